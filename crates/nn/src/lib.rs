@@ -1,0 +1,5 @@
+#![doc = include_str!("../README.md")]
+
+pub mod network;
+
+pub use network::{LearningGain, RbfNetwork, SigmaModification, Weights};

@@ -1,0 +1,203 @@
+//! The one interface both networks share, and the adaptive state it acts on.
+//!
+//! A network here is *structure only* (centres, width, layout): it maps an
+//! input `Z` to a regressor vector `S(Z)` (conventional RBF, eq. 29) or
+//! `S'(Z)` (DCRBF, eq. 36). The weights are a separate value, [`Weights`],
+//! owned by whoever adapts them (the controller), and the regressor lands in a
+//! caller's buffer. Nothing in this module allocates after construction.
+
+/// Weight matrix `Ŵ` of a network, `num_nodes × num_outputs`, stored
+/// column-major: column `γ` is `Ŵ_γ` (eq. 28 for the conventional RBF,
+/// `Ŵ_{k,γ}` of eq. 35 for the DCRBF). The network output is `Ŵᵀ S`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Weights {
+    rows: usize,
+    cols: usize,
+    data: Vec<f64>,
+}
+
+impl Weights {
+    /// All-zero weights, `rows × cols` (nodes × outputs).
+    ///
+    /// Allocates `rows·cols` values; use [`crate::size::checked_bytes`]
+    /// first when the size comes from user input.
+    pub fn zeros(rows: usize, cols: usize) -> Self {
+        Self { rows, cols, data: vec![0.0; rows * cols] }
+    }
+
+    /// Weights filled with one value `v` (e.g. a scenario's initial weight).
+    pub fn filled(rows: usize, cols: usize, v: f64) -> Self {
+        Self { rows, cols, data: vec![v; rows * cols] }
+    }
+
+    /// Wraps column-major data. Returns `None` when `data.len() != rows·cols`.
+    pub fn from_col_major(rows: usize, cols: usize, data: Vec<f64>) -> Option<Self> {
+        (data.len() == rows * cols).then_some(Self { rows, cols, data })
+    }
+
+    /// Number of rows: the regressor length (nodes).
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// Number of columns: the outputs (one per joint in the controller).
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Column-major storage, length `rows·cols`.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.data
+    }
+
+    /// Mutable column-major storage, length `rows·cols`.
+    pub fn as_mut_slice(&mut self) -> &mut [f64] {
+        &mut self.data
+    }
+
+    /// Column `γ`, i.e. `Ŵ_γ` (length `rows`). Panics if `γ ≥ cols`.
+    #[track_caller]
+    pub fn column(&self, gamma: usize) -> &[f64] {
+        assert!(gamma < self.cols, "column {gamma} out of range ({} columns)", self.cols);
+        &self.data[gamma * self.rows..(gamma + 1) * self.rows]
+    }
+
+    /// Mutable column `γ`. Panics if `γ ≥ cols`.
+    #[track_caller]
+    pub fn column_mut(&mut self, gamma: usize) -> &mut [f64] {
+        assert!(gamma < self.cols, "column {gamma} out of range ({} columns)", self.cols);
+        &mut self.data[gamma * self.rows..(gamma + 1) * self.rows]
+    }
+
+    /// Euclidean norm of column `γ`, `‖Ŵ_γ‖` (the quantity of Figs 4f/5f).
+    pub fn column_norm(&self, gamma: usize) -> f64 {
+        self.column(gamma).iter().map(|w| w * w).sum::<f64>().sqrt()
+    }
+
+    /// `y = Ŵᵀ s` (eqs 23, 34): `y_γ = Σ_i Ŵ_{iγ} s_i`.
+    ///
+    /// Panics (documented assert) if `s.len() != rows` or `y.len() != cols`.
+    #[track_caller]
+    pub fn output_into(&self, s: &[f64], y: &mut [f64]) {
+        assert_eq!(s.len(), self.rows, "regressor length");
+        assert_eq!(y.len(), self.cols, "output length");
+        for (g, yg) in y.iter_mut().enumerate() {
+            let col = &self.data[g * self.rows..(g + 1) * self.rows];
+            *yg = col.iter().zip(s).map(|(w, s)| w * s).sum();
+        }
+    }
+}
+
+/// Learning rate `Q_γ` of the adaptive law (50) for one output `γ`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LearningGain {
+    /// `Q_γ = q·I`, `q > 0`.
+    Scalar(f64),
+    /// `Q_γ = diag(q_1, …, q_N)`, one positive entry per node (length `N = rows`).
+    Diagonal(Vec<f64>),
+}
+
+impl LearningGain {
+    /// Entry `i` of the diagonal of `Q_γ`.
+    #[inline]
+    pub fn at(&self, i: usize) -> f64 {
+        match self {
+            LearningGain::Scalar(q) => *q,
+            LearningGain::Diagonal(d) => d[i],
+        }
+    }
+}
+
+/// Gains of the σ-modified gradient law (50),
+/// `Ŵ̇_{k,γ} = Q_γ [S'(Z) z_γ − θ_γ Ŵ_{k,γ}]`, one `Q_γ` and one `θ_γ` per output.
+///
+/// Stability (58) needs `0 < θ_γ < √2`; the controller validates that, this
+/// type only carries the numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SigmaModification {
+    /// `Q_γ`, one per output (length `cols`).
+    pub q: Vec<LearningGain>,
+    /// `θ_γ`, one per output (length `cols`), dimensionless.
+    pub theta: Vec<f64>,
+}
+
+/// What both the conventional RBF and the DCRBF offer the controller.
+///
+/// Every method writes into caller-provided storage and allocates nothing.
+/// Length mismatches are programmer errors and panic with a message
+/// (`#[track_caller]` asserts); user-facing validation happens at construction.
+pub trait RbfNetwork {
+    /// Input dimension `d·n` of `Z` (the paper: `4n`, ordered as eq. 65 /
+    /// Fig. 2, joint-major: `[ξ_1, ξ_2, …, ξ_n]`, `ξ_j` of length `d`).
+    fn input_dim(&self) -> usize;
+
+    /// Regressor length: `m^{dn}` for the conventional RBF, `n·m^d` for the DCRBF.
+    fn num_nodes(&self) -> usize;
+
+    /// Writes the regressor (`S(Z)`, eq. 29, or `S'(Z)`, eq. 36) into `s`
+    /// (length [`num_nodes`](Self::num_nodes)). `z` has length
+    /// [`input_dim`](Self::input_dim) and must be finite.
+    fn regressor(&self, z: &[f64], s: &mut [f64]);
+
+    /// Network output `y = Ŵᵀ s` (eq. 23 / 34) for a regressor computed by
+    /// [`regressor`](Self::regressor).
+    #[track_caller]
+    fn output(&self, w: &Weights, s: &[f64], y: &mut [f64]) {
+        assert_eq!(w.rows(), self.num_nodes(), "weight rows vs nodes");
+        w.output_into(s, y);
+    }
+
+    /// Writes `Ŵ̇ = Q_γ[s·err_γ − θ_γ Ŵ_γ]` (eq. 50) into `dw` (same shape as `w`).
+    /// `err` is the per-output error signal (`z` in the paper), length `cols`.
+    #[track_caller]
+    fn weight_derivative(
+        &self,
+        w: &Weights,
+        s: &[f64],
+        err: &[f64],
+        law: &SigmaModification,
+        dw: &mut Weights,
+    ) {
+        let (rows, cols) = (w.rows(), w.cols());
+        assert_eq!(rows, self.num_nodes(), "weight rows vs nodes");
+        assert_eq!(s.len(), rows, "regressor length");
+        assert_eq!(err.len(), cols, "error length");
+        assert_eq!((dw.rows(), dw.cols()), (rows, cols), "derivative shape");
+        assert_eq!(law.q.len(), cols, "one Q per output");
+        assert_eq!(law.theta.len(), cols, "one θ per output");
+        for g in 0..cols {
+            let (q, th, e) = (&law.q[g], law.theta[g], err[g]);
+            let wg = w.column(g);
+            let dg = &mut dw.as_mut_slice()[g * rows..(g + 1) * rows];
+            for i in 0..rows {
+                dg[i] = q.at(i) * (s[i] * e - th * wg[i]);
+            }
+        }
+    }
+
+    /// One explicit-Euler step of (50) over `dt` seconds, in place:
+    /// `Ŵ_γ ← Ŵ_γ + dt·Q_γ[s·err_γ − θ_γ Ŵ_γ]`.
+    #[track_caller]
+    fn gradient_step(
+        &self,
+        w: &mut Weights,
+        s: &[f64],
+        err: &[f64],
+        law: &SigmaModification,
+        dt: f64,
+    ) {
+        let (rows, cols) = (w.rows(), w.cols());
+        assert_eq!(rows, self.num_nodes(), "weight rows vs nodes");
+        assert_eq!(s.len(), rows, "regressor length");
+        assert_eq!(err.len(), cols, "error length");
+        assert_eq!(law.q.len(), cols, "one Q per output");
+        assert_eq!(law.theta.len(), cols, "one θ per output");
+        for g in 0..cols {
+            let (q, th, e) = (&law.q[g], law.theta[g], err[g]);
+            let wg = w.column_mut(g);
+            for i in 0..rows {
+                wg[i] += dt * q.at(i) * (s[i] * e - th * wg[i]);
+            }
+        }
+    }
+}

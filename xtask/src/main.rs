@@ -1,0 +1,58 @@
+//! `cargo xtask`: the runner that glues the neurobarrier crates together.
+//!
+//! Every subcommand lives in its own module with an `Args` struct and a
+//! `run` function; this file only dispatches. Timing and simulation work runs
+//! on optimised code because the `xtask` alias in `.cargo/config.toml` builds
+//! with `--release`.
+
+use clap::{Parser, Subcommand};
+
+mod bench_dynamics;
+mod dynamics;
+mod reproduce;
+mod scaling;
+mod simulate;
+mod sweep;
+
+/// neurobarrier's task runner.
+#[derive(Parser)]
+#[command(name = "cargo xtask", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Regenerate the paper's Section 4 experiment (Figs 4–6, report, metrics).
+    ReproducePaper(reproduce::Args),
+    /// Run one scenario file and write its trace, metrics and plots.
+    Simulate(simulate::Args),
+    /// Evaluate M, nonlinear effects, gravity, RNEA and FD of a URDF at given states (JSON).
+    Dynamics(dynamics::Args),
+    /// Time RNEA, CRBA, FD and NLE of a URDF (median ns per call).
+    BenchDynamics(bench_dynamics::Args),
+    /// Nodes, memory and step time of DCRBF vs conventional RBF for n = 1..=N joints.
+    Scaling(scaling::Args),
+    /// Monte Carlo over noise seeds and scenario values, in parallel.
+    Sweep(sweep::Args),
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::ReproducePaper(a) => reproduce::run(a),
+        Command::Simulate(a) => simulate::run(a),
+        Command::Dynamics(a) => dynamics::run(a),
+        Command::BenchDynamics(a) => bench_dynamics::run(a),
+        Command::Scaling(a) => scaling::run(a),
+        Command::Sweep(a) => sweep::run(a),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
