@@ -6,6 +6,9 @@
 //! owned by whoever adapts them (the controller), and the regressor lands in a
 //! caller's buffer. Nothing in this module allocates after construction.
 
+use crate::NnError;
+use crate::size::SizeLimit;
+
 /// Weight matrix `Ŵ` of a network, `num_nodes × num_outputs`, stored
 /// column-major: column `γ` is `Ŵ_γ` (eq. 28 for the conventional RBF,
 /// `Ŵ_{k,γ}` of eq. 35 for the DCRBF). The network output is `Ŵᵀ S`.
@@ -22,12 +25,36 @@ impl Weights {
     /// Allocates `rows·cols` values; use [`crate::size::checked_bytes`]
     /// first when the size comes from user input.
     pub fn zeros(rows: usize, cols: usize) -> Self {
-        Self { rows, cols, data: vec![0.0; rows * cols] }
+        Self {
+            rows,
+            cols,
+            data: vec![0.0; rows * cols],
+        }
+    }
+
+    /// All-zero weights that never abort: [`NnError::TooLarge`] (with the
+    /// bytes) when `rows·cols` overflows, exceeds `limit`, or the system
+    /// refuses the allocation (`try_reserve_exact`).
+    pub fn try_zeros(rows: usize, cols: usize, limit: SizeLimit) -> Result<Self, NnError> {
+        let what = || format!("weights {rows} × {cols} f64");
+        let count = (rows as u128).checked_mul(cols as u128);
+        limit.check(what, count.and_then(crate::size::checked_bytes))?;
+        let len = rows.checked_mul(cols).ok_or_else(|| NnError::TooLarge {
+            what: what(),
+            bytes: u128::MAX,
+            limit: limit.max_bytes,
+        })?;
+        let data = crate::size::try_zeroed_vec(len, limit, &what())?;
+        Ok(Self { rows, cols, data })
     }
 
     /// Weights filled with one value `v` (e.g. a scenario's initial weight).
     pub fn filled(rows: usize, cols: usize, v: f64) -> Self {
-        Self { rows, cols, data: vec![v; rows * cols] }
+        Self {
+            rows,
+            cols,
+            data: vec![v; rows * cols],
+        }
     }
 
     /// Wraps column-major data. Returns `None` when `data.len() != rows·cols`.
@@ -58,14 +85,22 @@ impl Weights {
     /// Column `γ`, i.e. `Ŵ_γ` (length `rows`). Panics if `γ ≥ cols`.
     #[track_caller]
     pub fn column(&self, gamma: usize) -> &[f64] {
-        assert!(gamma < self.cols, "column {gamma} out of range ({} columns)", self.cols);
+        assert!(
+            gamma < self.cols,
+            "column {gamma} out of range ({} columns)",
+            self.cols
+        );
         &self.data[gamma * self.rows..(gamma + 1) * self.rows]
     }
 
     /// Mutable column `γ`. Panics if `γ ≥ cols`.
     #[track_caller]
     pub fn column_mut(&mut self, gamma: usize) -> &mut [f64] {
-        assert!(gamma < self.cols, "column {gamma} out of range ({} columns)", self.cols);
+        assert!(
+            gamma < self.cols,
+            "column {gamma} out of range ({} columns)",
+            self.cols
+        );
         &mut self.data[gamma * self.rows..(gamma + 1) * self.rows]
     }
 
@@ -137,7 +172,21 @@ pub trait RbfNetwork {
     /// Writes the regressor (`S(Z)`, eq. 29, or `S'(Z)`, eq. 36) into `s`
     /// (length [`num_nodes`](Self::num_nodes)). `z` has length
     /// [`input_dim`](Self::input_dim) and must be finite.
+    ///
+    /// # Panics
+    /// (documented asserts) on `z.len() != input_dim()`, `s.len() != num_nodes()`
+    /// or a non-finite entry of `z`.
     fn regressor(&self, z: &[f64], s: &mut [f64]);
+
+    /// [`regressor`](Self::regressor) with typed errors instead of the asserts:
+    /// [`NnError::InputLength`] for a wrong `z` or `s` length,
+    /// [`NnError::NonFiniteInput`] for a NaN/∞ in `z` (then `s` is untouched).
+    /// Allocation-free like `regressor`.
+    fn try_regressor(&self, z: &[f64], s: &mut [f64]) -> Result<(), NnError> {
+        check_input(self.input_dim(), self.num_nodes(), z, s)?;
+        self.regressor(z, s);
+        Ok(())
+    }
 
     /// Network output `y = Ŵᵀ s` (eq. 23 / 34) for a regressor computed by
     /// [`regressor`](Self::regressor).
@@ -200,4 +249,47 @@ pub trait RbfNetwork {
             }
         }
     }
+}
+
+/// The checks behind [`RbfNetwork::try_regressor`].
+pub(crate) fn check_input(
+    input_dim: usize,
+    nodes: usize,
+    z: &[f64],
+    s: &[f64],
+) -> Result<(), NnError> {
+    if z.len() != input_dim {
+        return Err(NnError::InputLength {
+            what: "input Z",
+            expected: input_dim,
+            got: z.len(),
+        });
+    }
+    if s.len() != nodes {
+        return Err(NnError::InputLength {
+            what: "regressor buffer",
+            expected: nodes,
+            got: s.len(),
+        });
+    }
+    if let Some((index, &value)) = z.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        return Err(NnError::NonFiniteInput {
+            what: "input Z",
+            index,
+            value,
+        });
+    }
+    Ok(())
+}
+
+/// The documented asserts of [`RbfNetwork::regressor`].
+#[track_caller]
+#[inline]
+pub(crate) fn assert_input<N: RbfNetwork + ?Sized>(net: &N, z: &[f64], s: &[f64]) {
+    assert_eq!(z.len(), net.input_dim(), "input Z length");
+    assert_eq!(s.len(), net.num_nodes(), "regressor buffer length");
+    assert!(
+        z.iter().all(|v| v.is_finite()),
+        "input Z has a non-finite entry: {z:?}"
+    );
 }

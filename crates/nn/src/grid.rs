@@ -1,0 +1,226 @@
+//! Gaussian basis functions on a tensor grid of centres: [`GridSpec`],
+//! [`WidthConvention`] and the validated [`Grid`] both networks share.
+//!
+//! One joint's sub-network sees `ξ_j` with `d` input dimensions; dimension `i`
+//! has a level list `levels[i]` of `m_i` centre coordinates (the paper:
+//! `{−1, 1}`, `m = 2`, `d = 4`). Its `p = Π_i m_i` nodes are the tensor grid of
+//! those levels, **first input dimension fastest**: node
+//! `c = c_0 + m_0·(c_1 + m_1·(c_2 + …))` has centre
+//! `(levels[0][c_0], levels[1][c_1], …)`.
+//!
+//! Basis (eq. 24/26), with the default [`WidthConvention::Delta`]:
+//! `f_c(ξ) = exp(−‖ξ − δ_c‖² / Δ²)`.
+
+use crate::{MAX_DIMS_PER_JOINT, NnError};
+
+/// How [`GridSpec::width`] enters the Gaussian.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum WidthConvention {
+    /// The paper's (24): `exp(−‖x − c‖² / Δ²)`, `width = Δ`. Default.
+    #[default]
+    Delta,
+    /// The common statistics form `exp(−‖x − c‖² / (2b²))`, `width = b`
+    /// (equivalent to `Δ = √2·b`).
+    TwoBSquared,
+}
+
+/// Centres and width of one joint's sub-network (the conventional RBF uses
+/// the same levels for every joint's block of `Z`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridSpec {
+    /// One level list per input dimension of ONE joint (length `d`); each list
+    /// non-empty and finite. The paper: `vec![vec![-1.0, 1.0]; 4]`.
+    pub levels: Vec<Vec<f64>>,
+    /// Width `Δ` (or `b`, see `width_convention`), same unit as the inputs, `> 0`.
+    pub width: f64,
+    /// How `width` enters the Gaussian; default [`WidthConvention::Delta`].
+    pub width_convention: WidthConvention,
+}
+
+impl GridSpec {
+    /// `d` input dimensions that all use the same `levels`, width `Δ`
+    /// ([`WidthConvention::Delta`]). The paper: `GridSpec::uniform(4, &[-1.0, 1.0], Δ)`.
+    pub fn uniform(d: usize, levels: &[f64], width: f64) -> Self {
+        Self {
+            levels: vec![levels.to_vec(); d],
+            width,
+            width_convention: WidthConvention::Delta,
+        }
+    }
+
+    /// The denominator of the exponent: `Δ²` or `2b²`.
+    pub fn denominator(&self) -> f64 {
+        match self.width_convention {
+            WidthConvention::Delta => self.width * self.width,
+            WidthConvention::TwoBSquared => 2.0 * self.width * self.width,
+        }
+    }
+}
+
+/// A validated [`GridSpec`], flattened for the hot loops.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grid {
+    /// All levels, dimension after dimension.
+    levels: Vec<f64>,
+    /// `offsets[i]..offsets[i+1]` are the levels of dimension `i` (length `d+1`).
+    offsets: Vec<usize>,
+    /// `1 / (Δ²)` or `1 / (2b²)`.
+    inv_denom: f64,
+    /// Nodes per joint `p = Π m_i`.
+    nodes_per_joint: usize,
+    spec: GridSpec,
+}
+
+impl Grid {
+    /// Validates `spec`: `d ≥ 1`, `d ≤ MAX_DIMS_PER_JOINT`, non-empty finite level
+    /// lists, finite positive width, and `Π m_i` representable.
+    pub fn new(spec: &GridSpec) -> Result<Self, NnError> {
+        let d = spec.levels.len();
+        if d == 0 {
+            return Err(NnError::NoInputDims);
+        }
+        if d > MAX_DIMS_PER_JOINT {
+            return Err(NnError::TooManyInputDims {
+                d,
+                max: MAX_DIMS_PER_JOINT,
+            });
+        }
+        if !(spec.width.is_finite() && spec.width > 0.0) {
+            return Err(NnError::InvalidWidth { width: spec.width });
+        }
+        let denom = spec.denominator();
+        if !(denom.is_finite() && denom > 0.0) {
+            return Err(NnError::InvalidWidth { width: spec.width });
+        }
+        let mut levels = Vec::new();
+        let mut offsets = vec![0];
+        for (dim, l) in spec.levels.iter().enumerate() {
+            if l.is_empty() {
+                return Err(NnError::EmptyLevels { dim });
+            }
+            if let Some((index, &value)) = l.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+                return Err(NnError::NonFiniteLevel { dim, index, value });
+            }
+            levels.extend_from_slice(l);
+            offsets.push(levels.len());
+        }
+        let counts: Vec<usize> = spec.levels.iter().map(Vec::len).collect();
+        let p = crate::size::nodes_per_joint(&counts)
+            .and_then(crate::size::to_usize)
+            .ok_or_else(|| NnError::TooLarge {
+                what: format!("sub-network with level counts {counts:?}"),
+                bytes: u128::MAX,
+                limit: crate::size::DEFAULT_MAX_BYTES,
+            })?;
+        Ok(Self {
+            levels,
+            offsets,
+            inv_denom: 1.0 / denom,
+            nodes_per_joint: p,
+            spec: spec.clone(),
+        })
+    }
+
+    /// Input dimensions per joint, `d`.
+    #[inline]
+    pub fn dims(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// Levels of input dimension `i` (`m_i` values).
+    #[inline]
+    pub fn levels(&self, i: usize) -> &[f64] {
+        &self.levels[self.offsets[i]..self.offsets[i + 1]]
+    }
+
+    /// Level count `m_i` of dimension `i`.
+    #[inline]
+    pub fn count(&self, i: usize) -> usize {
+        self.offsets[i + 1] - self.offsets[i]
+    }
+
+    /// Nodes per joint sub-network, `p = Π_i m_i` (`m^d`).
+    #[inline]
+    pub fn nodes_per_joint(&self) -> usize {
+        self.nodes_per_joint
+    }
+
+    /// `1/Δ²` (or `1/(2b²)`).
+    #[inline]
+    pub fn inv_denominator(&self) -> f64 {
+        self.inv_denom
+    }
+
+    /// The spec this grid was built from.
+    pub fn spec(&self) -> &GridSpec {
+        &self.spec
+    }
+
+    /// Centre `δ_c` of node `c` of one sub-network (length `d`), written into
+    /// `out`. Panics if `c ≥ p` or `out.len() != d`.
+    #[track_caller]
+    pub fn centre(&self, c: usize, out: &mut [f64]) {
+        assert!(c < self.nodes_per_joint, "node {c} out of range");
+        assert_eq!(out.len(), self.dims(), "centre length");
+        let mut rest = c;
+        for (i, o) in out.iter_mut().enumerate() {
+            let m = self.count(i);
+            *o = self.levels(i)[rest % m];
+            rest /= m;
+        }
+    }
+
+    /// Squared distances `‖ξ − δ_c‖²` of `xi` (length `d`) to every centre,
+    /// written into `out` (length `p`), in node order. In-place tensor
+    /// expansion, `O(p)` work, no allocation.
+    #[inline]
+    pub(crate) fn squared_distances(&self, xi: &[f64], out: &mut [f64]) {
+        debug_assert_eq!(xi.len(), self.dims());
+        debug_assert_eq!(out.len(), self.nodes_per_joint);
+        out[0] = 0.0;
+        let mut sz = 1;
+        for (i, &x) in xi.iter().enumerate() {
+            let lv = self.levels(i);
+            // Highest level first so that block 0 (the source) is overwritten last.
+            for l in (0..lv.len()).rev() {
+                let dd = (x - lv[l]) * (x - lv[l]);
+                if l == 0 {
+                    for v in &mut out[..sz] {
+                        *v += dd;
+                    }
+                } else {
+                    let (src, dst) = out.split_at_mut(l * sz);
+                    for (d, s) in dst[..sz].iter_mut().zip(&src[..sz]) {
+                        *d = s + dd;
+                    }
+                }
+            }
+            sz *= lv.len();
+        }
+    }
+
+    /// `Σ_c f_c(ξ) = Π_i Σ_l exp(−(ξ_i − level_{i,l})²/Δ²)`: the sum of one
+    /// sub-network's Gaussians in `O(Σ m_i)` exponentials (product structure).
+    #[inline]
+    pub(crate) fn gaussian_sum(&self, xi: &[f64]) -> f64 {
+        let mut prod = 1.0;
+        for (i, &x) in xi.iter().enumerate() {
+            let s: f64 = self
+                .levels(i)
+                .iter()
+                .map(|&c| (-(x - c) * (x - c) * self.inv_denom).exp())
+                .sum();
+            prod *= s;
+        }
+        prod
+    }
+}
+
+/// Gaussian `exp(−‖x − c‖²/den)` by the direct formula (`den = Δ²` or `2b²`,
+/// see [`GridSpec::denominator`]). Panics if `x.len() != c.len()`.
+#[track_caller]
+pub fn gaussian(x: &[f64], c: &[f64], den: f64) -> f64 {
+    assert_eq!(x.len(), c.len(), "gaussian: x and c lengths");
+    let r2: f64 = x.iter().zip(c).map(|(a, b)| (a - b) * (a - b)).sum();
+    (-r2 / den).exp()
+}
