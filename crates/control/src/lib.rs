@@ -1,1 +1,24 @@
 #![doc = include_str!("../README.md")]
+// Per-joint laws index several parallel slices (x1, x2, x_d, gains) by joint;
+// index loops state that more plainly than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
+pub mod backstepping;
+pub mod controller;
+pub mod error;
+pub mod iblf;
+pub mod iblf_controller;
+pub mod log_blf;
+pub mod network_part;
+pub mod tau2;
+pub mod validation;
+pub mod virtual_control;
+
+pub use backstepping::{BacksteppingController, BacksteppingParams};
+pub use controller::{Controller, Diagnostics, InputLayout, Reference};
+pub use error::{ConfigError, StepError};
+pub use iblf_controller::{IblfController, IblfParams};
+pub use log_blf::{LogBlfController, LogBlfParams};
+pub use network_part::{AdaptScheme, NetworkPart, NoNetwork};
+pub use tau2::{DEFAULT_Z_THRESHOLD, Tau2Form};
+pub use validation::{check_assumption1, check_initial_state, check_reference};

@@ -1,0 +1,125 @@
+//! The interface every controller of this crate implements ([`Controller`]),
+//! its inputs ([`Reference`]) and its per-step record ([`Diagnostics`]).
+
+use crate::error::StepError;
+
+/// Desired trajectory at one instant, per joint (length n each): `x_d` (rad),
+/// `ẋ_d` (rad/s), `ẍ_d` (rad/s²).
+#[derive(Debug, Clone, Copy)]
+pub struct Reference<'a> {
+    /// `x_d`, rad.
+    pub xd: &'a [f64],
+    /// `ẋ_d`, rad/s.
+    pub xd_dot: &'a [f64],
+    /// `ẍ_d`, rad/s² (needed by `α̇`).
+    pub xd_ddot: &'a [f64],
+}
+
+/// Which four quantities of joint `i` form the network input `ξ_i`;
+/// `Z = [ξ_1, …, ξ_n]` (joint-major, length `4n`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InputLayout {
+    /// `ξ_i = [x_1i, x_2i, α_i, α̇_i]` — Fig. 2 and §3.2.3. The default.
+    #[default]
+    StateFig2,
+    /// `ξ_i = [e_i, z_i, α_i, α̇_i]` — as written in eqs (24)–(26).
+    ErrorEq24,
+}
+
+/// Quantities of the last successful [`Controller::compute`], per joint (length n)
+/// unless stated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnostics {
+    /// `e = x1 − x_d`, rad.
+    pub e: Vec<f64>,
+    /// `z = x2 − α`, rad/s.
+    pub z: Vec<f64>,
+    /// Virtual control `α`, rad/s.
+    pub alpha: Vec<f64>,
+    /// `α̇`, rad/s².
+    pub alpha_dot: Vec<f64>,
+    /// Network term `τ1 = −Ŵᵀ S(Z)`, N·m (zeros without a network).
+    pub tau1: Vec<f64>,
+    /// Robust/feedback term `τ2`, N·m.
+    pub tau2: Vec<f64>,
+    /// First-step Lyapunov function: the iBLF `V1` (7) for the iBLF
+    /// controller, `½ Σ log(k_b²/(k_b² − e²))` for the log-BLF,
+    /// `½ Σ e²` for plain backstepping.
+    pub v1: f64,
+    /// `‖Ŵ_γ‖` per output γ (at the time of compute), length n; zeros without a network.
+    pub weight_norms: Vec<f64>,
+    /// The network input `Z` (after any input scaling), length `4n`; empty without a network.
+    pub nn_input: Vec<f64>,
+}
+
+impl Diagnostics {
+    /// All-zero diagnostics for `n` joints and a network input of length `nn_dim`.
+    pub fn zeros(n: usize, nn_dim: usize) -> Self {
+        Self {
+            e: vec![0.0; n],
+            z: vec![0.0; n],
+            alpha: vec![0.0; n],
+            alpha_dot: vec![0.0; n],
+            tau1: vec![0.0; n],
+            tau2: vec![0.0; n],
+            v1: 0.0,
+            weight_norms: vec![0.0; n],
+            nn_input: vec![0.0; nn_dim],
+        }
+    }
+}
+
+/// A joint-space torque controller sampled at discrete instants, with optional
+/// adaptive weights.
+///
+/// `compute`, `adapt` and `adaptive_derivative` allocate nothing (proven by
+/// `tests/alloc.rs`). Slice lengths that differ from [`dof`](Self::dof) (or
+/// [`adaptive_len`](Self::adaptive_len)) are programmer errors and panic.
+pub trait Controller {
+    /// Number of joints n.
+    fn dof(&self) -> usize;
+
+    /// Short identifier, e.g. `"iblf"`, `"iblf-no-nn"`, `"log-blf"`, `"backstepping"`.
+    fn name(&self) -> &'static str;
+
+    /// Torque `τ` (N·m, length n) at one sample from position `x1` (rad),
+    /// velocity `x2` (rad/s) and the reference. Stores `S(Z)` and `z` for
+    /// [`adapt`](Self::adapt) / [`adaptive_derivative`](Self::adaptive_derivative)
+    /// and updates [`diagnostics`](Self::diagnostics). Allocates nothing.
+    ///
+    /// # Errors
+    /// [`StepError::NonFinite`] for NaN/∞ inputs or a non-finite result,
+    /// [`StepError::BarrierReached`] at or past a barrier,
+    /// [`StepError::ReferenceOutsideBarrier`] if `|x_d| ≥ k_a`. On an input
+    /// error nothing is modified; on a non-finite result `τ` is left
+    /// unspecified and the held `S`, `z` are zeroed (so adaptation only decays).
+    fn compute(
+        &mut self,
+        x1: &[f64],
+        x2: &[f64],
+        r: &Reference<'_>,
+        tau: &mut [f64],
+    ) -> Result<(), StepError>;
+
+    /// Discrete update of the weights over `dt ≥ 0` seconds with `S` and `z` of the
+    /// last compute held (zero-order hold), by the selected
+    /// [`AdaptScheme`](crate::AdaptScheme). No-op without a network.
+    fn adapt(&mut self, dt: f64);
+
+    /// Number of adaptive weights (`nodes × n`; 0 without a network).
+    fn adaptive_len(&self) -> usize;
+
+    /// Column-major `Ŵ` (column γ = `Ŵ_γ`), length [`adaptive_len`](Self::adaptive_len).
+    fn adaptive_state(&self) -> &[f64];
+
+    /// Mutable column-major `Ŵ` (e.g. for a simulator that integrates the weights).
+    fn adaptive_state_mut(&mut self) -> &mut [f64];
+
+    /// Eq. (50) at weights `w` with the last compute's `S` and `z` held:
+    /// `out = Q_γ[S z_γ − θ_γ w_γ]` per column. Both slices have length
+    /// [`adaptive_len`](Self::adaptive_len).
+    fn adaptive_derivative(&self, w: &[f64], out: &mut [f64]);
+
+    /// Quantities of the last successful compute.
+    fn diagnostics(&self) -> &Diagnostics;
+}

@@ -1,0 +1,213 @@
+//! Integral barrier Lyapunov function (iBLF) of §3.1, per joint: `V1` (7),
+//! `ρ` (9)/(10), their partial derivatives, the limit (22) and the bounds of
+//! Properties 2–3.
+//!
+//! All functions take one joint's scalars: the tracking error `e = x1 − x_d`
+//! (rad), the reference `x_d` (rad) and the barrier `k = k_a > 0` (rad), with
+//! `x1 = e + x_d`. They are defined inside the barrier, `|x_d| < k` and
+//! `|x1| < k`; outside it the results are meaningless (∞ or NaN) — the
+//! controller checks the barrier before calling them.
+//!
+//! # Closed forms used (derived here, checked against quadrature in the tests)
+//!
+//! Write `g(s) = k²/(k² − s²)` and `a = k − x_d > 0`, `b = k + x_d > 0`, so
+//! that `k² − (σ + x_d)² = (a − σ)(b + σ)`. Partial fractions give
+//! `g(σ + x_d) = (k/2)[1/(a − σ) + 1/(b + σ)]` and
+//! `σ g(σ + x_d) = (k/2)[a/(a − σ) − b/(b + σ)]`. With `p = −e/a`, `r = e/b`
+//! (both `> −1` inside the barrier), `h(x) = x − ln(1 + x) ≥ 0` and
+//! `ℓ(x) = ln(1 + x)/x`:
+//!
+//! * `V1 = (k/2)[a·h(p) + b·h(r)]` — a sum of two non-negative terms, so it
+//!   has no cancellation at small `e` (the textbook form
+//!   `(k²/2)ln((k² − x_d²)/(k² − x1²)) − k·x_d[atanh(x1/k) − atanh(x_d/k)]`
+//!   cancels to O(e²) from O(e) terms);
+//! * `ρ = (k/2)[ℓ(p)/a + ℓ(r)/b]`, equal to the stable form of NOTES.md,
+//!   `ρ = k²/(k² − x1·x_d) · atanh(u)/u`, `u = e·k/(k² − x1·x_d)` ([`rho`]);
+//! * `∂ρ/∂e = (g(x1) − ρ)/e = (k/2)[ℓ′(r)/b² − ℓ′(p)/a²]`, limit
+//!   `k² x_d/(k² − x_d²)²` at `e = 0`;
+//! * `∂ρ/∂x_d` (at fixed `e`) `= (g(x1) − g(x_d))/e = k²(e + 2x_d)/((k² − x1²)(k² − x_d²))`.
+//!
+//! Near `x = 0`, `h`, `ℓ` and `ℓ′` are evaluated from their Taylor series
+//! (radius [`SERIES_RADIUS`]); elsewhere from `ln_1p`.
+
+/// `|x|` below which `h`, `ℓ`, `ℓ′` use their Taylor series instead of `ln_1p`.
+pub const SERIES_RADIUS: f64 = 0.25;
+
+/// `|u|` below which `atanh(u)/u` uses its Taylor series `1 + u²/3 + u⁴/5 + u⁶/7 + u⁸/9`
+/// (truncation error below `u¹⁰/11 < 1e−20`).
+pub const ATANH_SERIES_RADIUS: f64 = 1e-2;
+
+/// `(ℓ(x), h(x), ℓ′(x))` with `ℓ = ln(1+x)/x`, `h = x − ln(1+x)`, for `x > −1`.
+#[inline]
+fn log1p_parts(x: f64) -> (f64, f64, f64) {
+    if x.abs() < SERIES_RADIUS {
+        // ℓ = Σ_{n≥0} (−x)^n/(n+1); h = x² Σ_{n≥0} (−x)^n/(n+2);
+        // ℓ′ = Σ_{n≥1} (−1)^n n x^{n−1}/(n+1) = −Σ_{n≥0} (n+1)(−x)^n/(n+2).
+        let mut ell = 0.0;
+        let mut hs = 0.0;
+        let mut dl = 0.0;
+        let mut t = 1.0; // (−x)^n
+        let mut n = 0.0_f64;
+        loop {
+            ell += t / (n + 1.0);
+            hs += t / (n + 2.0);
+            dl -= t * (n + 1.0) / (n + 2.0);
+            t *= -x;
+            n += 1.0;
+            if t.abs() < 1e-17 || n > 40.0 {
+                break;
+            }
+        }
+        (ell, x * x * hs, dl)
+    } else {
+        let l = x.ln_1p();
+        let ell = l / x;
+        (ell, x - l, (1.0 / (1.0 + x) - ell) / x)
+    }
+}
+
+/// `g(x1) = k²/(k² − x1²)`, the barrier gain multiplying `e_i` in (8), (12), (15).
+#[inline]
+pub fn barrier_gain(x1: f64, ka: f64) -> f64 {
+    ka * ka / ((ka - x1) * (ka + x1))
+}
+
+/// Integrand of (7), `p(σ, x_d) = σ k²/(k² − (σ + x_d)²)` (proof of Property 2).
+#[inline]
+pub fn v1_integrand(sigma: f64, xd: f64, ka: f64) -> f64 {
+    sigma * barrier_gain(sigma + xd, ka)
+}
+
+/// `∂p/∂σ = k²(k² + σ² − x_d²)/(k² − (σ + x_d)²)²` — the correct form of (18).
+///
+/// The printed (18) reads `(k² + σ² − x_d²)/(k² − (σ + x_d)²)`: it misses the
+/// positive factor `k²/(k² − (σ + x_d)²)` (the sign argument of Property 2 is
+/// unaffected). See [`dp_dsigma_printed`].
+#[inline]
+pub fn dp_dsigma(sigma: f64, xd: f64, ka: f64) -> f64 {
+    let s = sigma + xd;
+    let d = (ka - s) * (ka + s);
+    ka * ka * (ka * ka + sigma * sigma - xd * xd) / (d * d)
+}
+
+/// The printed (18), `(k² + σ² − x_d²)/(k² − (σ + x_d)²)` — kept to document the
+/// misprint; it is *not* `∂p/∂σ` (use [`dp_dsigma`]).
+#[inline]
+pub fn dp_dsigma_printed(sigma: f64, xd: f64, ka: f64) -> f64 {
+    let s = sigma + xd;
+    (ka * ka + sigma * sigma - xd * xd) / ((ka - s) * (ka + s))
+}
+
+/// `V1` of one joint, eq. (7): `∫_0^e σ k²/(k² − (σ + x_d)²) dσ` in closed form
+/// (module docs), exact to rounding inside the barrier. Units: rad².
+#[inline]
+pub fn v1(e: f64, xd: f64, ka: f64) -> f64 {
+    let a = ka - xd;
+    let b = ka + xd;
+    let (_, hp, _) = log1p_parts(-e / a);
+    let (_, hr, _) = log1p_parts(e / b);
+    0.5 * ka * (a * hp + b * hr)
+}
+
+/// Right-hand side of Property 2 (17) for one joint: `k² e²/(k² − x1²)`.
+#[inline]
+pub fn v1_upper_bound_17(e: f64, xd: f64, ka: f64) -> f64 {
+    e * e * barrier_gain(e + xd, ka)
+}
+
+/// `atanh(u)/u`, with the series near `u = 0` (value 1 there). `|u| < 1`.
+#[inline]
+pub fn atanh_over_u(u: f64) -> f64 {
+    if u.abs() < ATANH_SERIES_RADIUS {
+        let u2 = u * u;
+        1.0 + u2 * (1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (1.0 / 7.0 + u2 / 9.0)))
+    } else {
+        u.atanh() / u
+    }
+}
+
+/// `ρ` of eq. (9) in the stable form of NOTES.md:
+/// `ρ = k²/(k² − x1·x_d) · atanh(u)/u`, `u = e·k/(k² − x1·x_d)`, `x1 = e + x_d`.
+///
+/// Equal to the integral (9) to rounding everywhere inside the barrier,
+/// including `e = 0`, where it gives the limit (22).
+#[inline]
+pub fn rho(e: f64, xd: f64, ka: f64) -> f64 {
+    let x1 = e + xd;
+    let den = ka * ka - x1 * xd;
+    ka * ka / den * atanh_over_u(e * ka / den)
+}
+
+/// `ρ` as printed in (10): `(k/(2e)) ln[(k + x1)(k − x_d)/((k − x1)(k + x_d))]`.
+///
+/// **Numerically unstable** as `e → 0` (the log of a ratio near 1 divided by
+/// `e`; relative error ≈ 1e−4 at `e = 1e−12`) and undefined at `e = 0`
+/// (returns NaN there). Kept for the agreement test; use [`rho`].
+#[inline]
+pub fn rho_printed(e: f64, xd: f64, ka: f64) -> f64 {
+    let x1 = e + xd;
+    ka / (2.0 * e) * (((ka + x1) * (ka - xd)) / ((ka - x1) * (ka + xd))).ln()
+}
+
+/// The limit (22): `lim_{e→0} ρ = k²/(k² − x_d²)` (Property 4).
+#[inline]
+pub fn rho_limit(xd: f64, ka: f64) -> f64 {
+    barrier_gain(xd, ka)
+}
+
+/// `∂ρ/∂e` at fixed `x_d`: `(g(x1) − ρ)/e`, with limit `k² x_d/(k² − x_d²)²` at
+/// `e = 0`. Evaluated as `(k/2)[ℓ′(e/b)/b² − ℓ′(−e/a)/a²]` (series near 0), which
+/// is the same quantity without the cancellation of the quotient form.
+#[inline]
+pub fn drho_de(e: f64, xd: f64, ka: f64) -> f64 {
+    let a = ka - xd;
+    let b = ka + xd;
+    let (_, _, dp) = log1p_parts(-e / a);
+    let (_, _, dr) = log1p_parts(e / b);
+    0.5 * ka * (dr / (b * b) - dp / (a * a))
+}
+
+/// `∂ρ/∂x_d` at fixed `e` (so `x1 = e + x_d` moves with `x_d`):
+/// `k²(e + 2x_d)/((k² − x1²)(k² − x_d²))` — NOTES.md's formula, verified
+/// against finite differences of [`rho`] in the tests.
+#[inline]
+pub fn drho_dxd(e: f64, xd: f64, ka: f64) -> f64 {
+    let x1 = e + xd;
+    ka * ka * (e + 2.0 * xd) / ((ka - x1) * (ka + x1) * (ka - xd) * (ka + xd))
+}
+
+/// Everything the controller needs from the iBLF for one joint, computed with
+/// two `ln_1p` evaluations (see the module docs for the formulas).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JointTerms {
+    /// `V1` contribution (7), rad².
+    pub v1: f64,
+    /// `ρ` (9).
+    pub rho: f64,
+    /// `∂ρ/∂e` (1/rad).
+    pub drho_de: f64,
+    /// `∂ρ/∂x_d` at fixed `e` (1/rad).
+    pub drho_dxd: f64,
+    /// `g(x1) = k²/(k² − x1²)`.
+    pub g: f64,
+}
+
+impl JointTerms {
+    /// Evaluates the terms at `(e, x_d)` for barrier `k_a`; requires
+    /// `|x_d| < k_a`, `|e + x_d| < k_a`.
+    #[inline]
+    pub fn new(e: f64, xd: f64, ka: f64) -> Self {
+        let a = ka - xd;
+        let b = ka + xd;
+        let (lp, hp, dp) = log1p_parts(-e / a);
+        let (lr, hr, dr) = log1p_parts(e / b);
+        let hk = 0.5 * ka;
+        Self {
+            v1: hk * (a * hp + b * hr),
+            rho: hk * (lp / a + lr / b),
+            drho_de: hk * (dr / (b * b) - dp / (a * a)),
+            drho_dxd: drho_dxd(e, xd, ka),
+            g: barrier_gain(e + xd, ka),
+        }
+    }
+}

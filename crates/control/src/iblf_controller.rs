@@ -1,0 +1,321 @@
+//! The iBLF adaptive neural controller (48): `τ = τ1 + τ2`, `τ1 = −Ŵ_kᵀ S′(Z)`,
+//! `τ2` from (15), virtual control (11), adaptive law (50).
+
+use crate::controller::{Controller, Diagnostics, InputLayout, Reference};
+use crate::error::{ConfigError, StepError};
+use crate::iblf::JointTerms;
+use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart, NnState};
+use crate::tau2::{Tau2Form, tau2};
+use crate::validation::{check_k1_k2, check_len, check_positive, check_step_inputs, check_tau};
+use crate::virtual_control::virtual_control_from_terms;
+use nn::RbfNetwork;
+
+/// Gains of the iBLF law, per joint (length n each). No defaults: every value
+/// is a design choice (the paper's §4: `k1 = [35, 6]`, `k2 = [65, 15]`,
+/// `k_a = [1.1, 2.1]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct IblfParams {
+    /// `k_1i > 0` of the virtual control (11), 1/s.
+    pub k1: Vec<f64>,
+    /// `k_2i > 1` of `τ2` (15), condition (57); N·m·s/rad.
+    pub k2: Vec<f64>,
+    /// Barrier `k_ai > 0` on `|x_1i|` (rad), Assumption 1 (6).
+    pub ka: Vec<f64>,
+}
+
+impl IblfParams {
+    /// Checks lengths, finiteness, `k1 > 0`, `k2 > 1` (57), `k_a > 0`.
+    ///
+    /// # Errors
+    /// The first violated condition as a [`ConfigError`] naming joint and value.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let n = self.ka.len();
+        check_k1_k2(&self.k1, &self.k2, n)?;
+        for (i, &a) in self.ka.iter().enumerate() {
+            check_positive("k_a", i, a)?;
+        }
+        Ok(())
+    }
+}
+
+/// The iBLF adaptive neural controller of §3, generic over the network
+/// (DCRBF or conventional RBF). With `network = None` it is the
+/// "network off" baseline (`τ1 = 0`).
+///
+/// Parameters ([`IblfParams`], [`Tau2Form`], [`InputLayout`]) are fixed at
+/// construction; the weights are the adaptive state; all buffers are
+/// preallocated, so [`Controller::compute`], [`Controller::adapt`] and
+/// [`Controller::adaptive_derivative`] allocate nothing.
+#[derive(Debug, Clone)]
+pub struct IblfController<N: RbfNetwork> {
+    params: IblfParams,
+    tau2_form: Tau2Form,
+    layout: InputLayout,
+    nn: Option<NnState<N>>,
+    g: Vec<f64>,
+    diag: Diagnostics,
+}
+
+impl<N: RbfNetwork> IblfController<N> {
+    /// Builds the controller; `n = params.ka.len()`.
+    ///
+    /// # Errors
+    /// [`ConfigError`] for invalid gains ([`IblfParams::validate`]), a negative or
+    /// non-finite `z_threshold`, or a network part whose sizes do not match
+    /// (`input_dim = 4n`, weights `num_nodes × n`, one `Q_γ`/`θ_γ` per joint),
+    /// `Q_γ ≤ 0`, `θ_γ ∉ (0, √2)` (58), or non-finite initial weights.
+    pub fn new(
+        params: IblfParams,
+        network: Option<NetworkPart<N>>,
+        tau2: Tau2Form,
+        layout: InputLayout,
+    ) -> Result<Self, ConfigError> {
+        params.validate()?;
+        let n = params.ka.len();
+        check_tau2_form(tau2)?;
+        let nn = network.map(|p| NnState::new(p, n)).transpose()?;
+        let nn_dim = if nn.is_some() { D_PER_JOINT * n } else { 0 };
+        Ok(Self {
+            params,
+            tau2_form: tau2,
+            layout,
+            nn,
+            g: vec![0.0; n],
+            diag: Diagnostics::zeros(n, nn_dim),
+        })
+    }
+
+    /// Selects the discrete scheme of [`Controller::adapt`] (default [`AdaptScheme::ExactZoh`]).
+    pub fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self {
+        self.set_adapt_scheme(scheme);
+        self
+    }
+
+    /// Sets the discrete scheme of [`Controller::adapt`].
+    pub fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
+        if let Some(nn) = &mut self.nn {
+            nn.scheme = scheme;
+        }
+    }
+
+    /// The discrete adaptation scheme (`None` without a network).
+    pub fn adapt_scheme(&self) -> Option<AdaptScheme> {
+        self.nn.as_ref().map(|s| s.scheme)
+    }
+
+    /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
+    /// (`scale` of length 4n, joint-major like `Z`, every `c_j` finite and
+    /// non-zero). Default: identity (all ones). Ignored without a network.
+    ///
+    /// # Errors
+    /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
+    /// [`ConfigError::NotPositive`] (zero entry).
+    pub fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError> {
+        if let Some(nn) = &mut self.nn {
+            nn.set_scale(scale)?;
+        } else {
+            check_len(
+                "input scale (4n)",
+                D_PER_JOINT * self.params.ka.len(),
+                scale.len(),
+            )?;
+        }
+        Ok(self)
+    }
+
+    /// The gains.
+    pub fn params(&self) -> &IblfParams {
+        &self.params
+    }
+
+    /// The `τ2` form.
+    pub fn tau2_form(&self) -> Tau2Form {
+        self.tau2_form
+    }
+
+    /// The network input layout.
+    pub fn layout(&self) -> InputLayout {
+        self.layout
+    }
+
+    /// The network part (structure, current weights, law), if any.
+    pub fn network_part(&self) -> Option<&NetworkPart<N>> {
+        self.nn.as_ref().map(|s| &s.part)
+    }
+
+    /// The held regressor `S(Z)` of the last compute (empty without a network).
+    pub fn regressor(&self) -> &[f64] {
+        self.nn.as_ref().map_or(&[], |s| &s.s)
+    }
+}
+
+pub(crate) fn check_tau2_form(f: Tau2Form) -> Result<(), ConfigError> {
+    if let Tau2Form::MoorePenrose { z_threshold } = f {
+        if !z_threshold.is_finite() {
+            return Err(ConfigError::NonFinite {
+                what: "z_threshold",
+                joint: 0,
+                value: z_threshold,
+            });
+        }
+        if z_threshold < 0.0 {
+            return Err(ConfigError::NotPositive {
+                what: "z_threshold (must be >= 0)",
+                joint: 0,
+                value: z_threshold,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Implements the adaptive-state half of [`Controller`] for a type with an
+/// `nn: Option<NnState<N>>` and `diag: Diagnostics` field.
+macro_rules! impl_adaptive_part {
+    () => {
+        fn adapt(&mut self, dt: f64) {
+            if let Some(nn) = &mut self.nn {
+                nn.adapt(dt, &self.diag.z);
+            }
+        }
+
+        fn adaptive_len(&self) -> usize {
+            self.nn
+                .as_ref()
+                .map_or(0, |s| s.part.weights.as_slice().len())
+        }
+
+        fn adaptive_state(&self) -> &[f64] {
+            self.nn.as_ref().map_or(&[], |s| s.part.weights.as_slice())
+        }
+
+        fn adaptive_state_mut(&mut self) -> &mut [f64] {
+            match &mut self.nn {
+                Some(s) => s.part.weights.as_mut_slice(),
+                None => &mut [],
+            }
+        }
+
+        fn adaptive_derivative(&self, w: &[f64], out: &mut [f64]) {
+            match &self.nn {
+                Some(s) => s.derivative(w, &self.diag.z, out),
+                None => {
+                    assert!(
+                        w.is_empty() && out.is_empty(),
+                        "no network: adaptive length is 0"
+                    )
+                }
+            }
+        }
+
+        fn diagnostics(&self) -> &Diagnostics {
+            &self.diag
+        }
+    };
+}
+pub(crate) use impl_adaptive_part;
+
+/// Runs the network half of a step: input `Z`, `τ1`, weight norms; adds `τ1` to `tau`.
+macro_rules! network_step {
+    ($self:ident, $x1:ident, $x2:ident, $tau:ident) => {
+        if let Some(nn) = &mut $self.nn {
+            let d = &mut $self.diag;
+            nn.fill_input(
+                $self.layout,
+                $x1,
+                $x2,
+                &d.e,
+                &d.z,
+                &d.alpha,
+                &d.alpha_dot,
+                &mut d.nn_input,
+            );
+            nn.eval(&d.nn_input, &mut d.tau1, &mut d.weight_norms);
+            for (t, t1) in $tau.iter_mut().zip(&d.tau1) {
+                *t += t1;
+            }
+        }
+        if let Err(err) = check_tau($tau) {
+            if let Some(nn) = &mut $self.nn {
+                nn.clear_held();
+            }
+            $self.diag.z.iter_mut().for_each(|v| *v = 0.0);
+            return Err(err);
+        }
+    };
+}
+pub(crate) use network_step;
+
+impl<N: RbfNetwork> Controller for IblfController<N> {
+    fn dof(&self) -> usize {
+        self.params.ka.len()
+    }
+
+    fn name(&self) -> &'static str {
+        if self.nn.is_some() {
+            "iblf"
+        } else {
+            "iblf-no-nn"
+        }
+    }
+
+    fn compute(
+        &mut self,
+        x1: &[f64],
+        x2: &[f64],
+        r: &Reference<'_>,
+        tau: &mut [f64],
+    ) -> Result<(), StepError> {
+        let n = self.dof();
+        check_step_inputs(n, x1, x2, r, tau)?;
+        let p = &self.params;
+        for i in 0..n {
+            let ka = p.ka[i];
+            if x1[i].abs() >= ka {
+                return Err(StepError::BarrierReached {
+                    joint: i,
+                    x1: x1[i],
+                    ka,
+                });
+            }
+            if r.xd[i].abs() >= ka {
+                return Err(StepError::ReferenceOutsideBarrier {
+                    joint: i,
+                    xd: r.xd[i],
+                    ka,
+                });
+            }
+        }
+        let d = &mut self.diag;
+        let mut v1 = 0.0;
+        for i in 0..n {
+            let (ka, xd) = (p.ka[i], r.xd[i]);
+            let e = x1[i] - xd;
+            let t = JointTerms::new(e, xd, ka);
+            let vc = virtual_control_from_terms(
+                &t,
+                x1[i],
+                x2[i],
+                xd,
+                r.xd_dot[i],
+                r.xd_ddot[i],
+                p.k1[i],
+                ka,
+            );
+            v1 += t.v1;
+            d.e[i] = e;
+            d.alpha[i] = vc.alpha;
+            d.alpha_dot[i] = vc.alpha_dot;
+            d.z[i] = x2[i] - vc.alpha;
+            d.tau1[i] = 0.0;
+            self.g[i] = t.g;
+        }
+        d.v1 = v1;
+        tau2(self.tau2_form, &self.g, &d.e, &d.z, &p.k2, &mut d.tau2);
+        tau.copy_from_slice(&d.tau2);
+        network_step!(self, x1, x2, tau);
+        Ok(())
+    }
+
+    impl_adaptive_part!();
+}

@@ -1,0 +1,295 @@
+//! The adaptive network part shared by all controllers: the network structure,
+//! its weights (the adaptive state) and the adaptive law (50), plus the
+//! discrete update schemes.
+
+use crate::controller::InputLayout;
+use crate::error::ConfigError;
+use crate::validation::check_positive;
+use nn::{LearningGain, RbfNetwork, SigmaModification, Weights};
+
+/// A network with its weights and adaptive law, handed to a controller.
+///
+/// * `network`: structure only (centres, width); input dimension must be `4n`.
+/// * `weights`: `Ŵ`, `num_nodes × n` (column γ drives joint γ); the initial weights.
+/// * `law`: `Q_γ`, `θ_γ` of (50), one per joint; validated: `Q_γ > 0` (every
+///   diagonal entry, `Diagonal` of length `num_nodes`), `0 < θ_γ < √2` (58).
+#[derive(Debug, Clone)]
+pub struct NetworkPart<N> {
+    /// Network structure (an [`RbfNetwork`]).
+    pub network: N,
+    /// Initial weights `Ŵ(0)`, `num_nodes × n`.
+    pub weights: Weights,
+    /// Gains `Q_γ`, `θ_γ` of (50).
+    pub law: SigmaModification,
+}
+
+/// How [`Controller::adapt`](crate::Controller::adapt) advances the weights over
+/// one controller period `dt`, with `S` and `z` of the last compute held.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AdaptScheme {
+    /// Exact solution of the linear ODE `Ŵ̇ = Q(S z − θŴ)` with `S`, `z` held
+    /// (zero-order hold), per diagonal entry `q` of `Q_γ`:
+    /// `Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S z`. Unconditionally stable;
+    /// the factors are cached while `dt` does not change. The default.
+    #[default]
+    ExactZoh,
+    /// Explicit Euler, `Ŵ⁺ = Ŵ + dt·Q(S z − θŴ)` (stable for `qθdt < 2`).
+    ExplicitEuler,
+}
+
+/// A network with no nodes: the type to name for a controller without a
+/// network (`IblfController::<NoNetwork>::new(params, None, …)`).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoNetwork;
+
+impl RbfNetwork for NoNetwork {
+    fn input_dim(&self) -> usize {
+        0
+    }
+    fn num_nodes(&self) -> usize {
+        0
+    }
+    fn regressor(&self, _z: &[f64], _s: &mut [f64]) {}
+}
+
+/// Controller-side state of a network part: the part (structure, weights, law),
+/// the update scheme, the input scaling and scratch buffers.
+#[derive(Debug, Clone)]
+pub(crate) struct NnState<N> {
+    pub(crate) part: NetworkPart<N>,
+    pub(crate) scheme: AdaptScheme,
+    /// Per-dimension input scale, length `4n` (identity by default).
+    pub(crate) scale: Vec<f64>,
+    /// Held regressor `S(Z)` of the last compute (scratch).
+    pub(crate) s: Vec<f64>,
+    /// Network output (scratch), length n.
+    y: Vec<f64>,
+    /// dt for which `decay`/`gain` are valid (NaN: none yet).
+    zoh_dt: f64,
+    decay: Vec<f64>,
+    gain: Vec<f64>,
+}
+
+/// Input dimension per joint (`ξ_i` has 4 entries).
+pub(crate) const D_PER_JOINT: usize = 4;
+
+impl<N: RbfNetwork> NnState<N> {
+    pub(crate) fn new(part: NetworkPart<N>, n: usize) -> Result<Self, ConfigError> {
+        let len = |what, expected, got| {
+            if expected == got {
+                Ok(())
+            } else {
+                Err(ConfigError::Length {
+                    what,
+                    expected,
+                    got,
+                })
+            }
+        };
+        len(
+            "network input dimension (4n)",
+            D_PER_JOINT * n,
+            part.network.input_dim(),
+        )?;
+        let rows = part.network.num_nodes();
+        len("weight rows (network nodes)", rows, part.weights.rows())?;
+        len("weight columns (joints)", n, part.weights.cols())?;
+        len("adaptive law Q (one per joint)", n, part.law.q.len())?;
+        len(
+            "adaptive law theta (one per joint)",
+            n,
+            part.law.theta.len(),
+        )?;
+        for (g, q) in part.law.q.iter().enumerate() {
+            match q {
+                LearningGain::Scalar(v) => check_positive("Q", g, *v)?,
+                LearningGain::Diagonal(d) => {
+                    len("adaptive law Q diagonal (nodes)", rows, d.len())?;
+                    for v in d {
+                        check_positive("Q", g, *v)?;
+                    }
+                }
+            }
+        }
+        for (g, &th) in part.law.theta.iter().enumerate() {
+            if !th.is_finite() {
+                return Err(ConfigError::NonFinite {
+                    what: "theta",
+                    joint: g,
+                    value: th,
+                });
+            }
+            if !(th > 0.0 && th < std::f64::consts::SQRT_2) {
+                return Err(ConfigError::ThetaOutOfRange {
+                    joint: g,
+                    value: th,
+                });
+            }
+        }
+        for (i, &w) in part.weights.as_slice().iter().enumerate() {
+            if !w.is_finite() {
+                return Err(ConfigError::NonFinite {
+                    what: "initial weight",
+                    joint: i,
+                    value: w,
+                });
+            }
+        }
+        let nw = rows * n;
+        Ok(Self {
+            part,
+            scheme: AdaptScheme::default(),
+            scale: vec![1.0; D_PER_JOINT * n],
+            s: vec![0.0; rows],
+            y: vec![0.0; n],
+            zoh_dt: f64::NAN,
+            decay: vec![0.0; nw],
+            gain: vec![0.0; nw],
+        })
+    }
+
+    pub(crate) fn set_scale(&mut self, scale: &[f64]) -> Result<(), ConfigError> {
+        let n4 = self.scale.len();
+        if scale.len() != n4 {
+            return Err(ConfigError::Length {
+                what: "input scale (4n)",
+                expected: n4,
+                got: scale.len(),
+            });
+        }
+        for (i, &c) in scale.iter().enumerate() {
+            if !c.is_finite() {
+                return Err(ConfigError::NonFinite {
+                    what: "input scale",
+                    joint: i,
+                    value: c,
+                });
+            }
+            if c == 0.0 {
+                return Err(ConfigError::NotPositive {
+                    what: "|input scale|",
+                    joint: i,
+                    value: c,
+                });
+            }
+        }
+        self.scale.copy_from_slice(scale);
+        Ok(())
+    }
+
+    /// Fills `zin` (length 4n) from the per-joint signals, applying the scale.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub(crate) fn fill_input(
+        &self,
+        layout: InputLayout,
+        x1: &[f64],
+        x2: &[f64],
+        e: &[f64],
+        z: &[f64],
+        alpha: &[f64],
+        alpha_dot: &[f64],
+        zin: &mut [f64],
+    ) {
+        for j in 0..x1.len() {
+            let (a, b) = match layout {
+                InputLayout::StateFig2 => (x1[j], x2[j]),
+                InputLayout::ErrorEq24 => (e[j], z[j]),
+            };
+            let o = D_PER_JOINT * j;
+            zin[o] = self.scale[o] * a;
+            zin[o + 1] = self.scale[o + 1] * b;
+            zin[o + 2] = self.scale[o + 2] * alpha[j];
+            zin[o + 3] = self.scale[o + 3] * alpha_dot[j];
+        }
+    }
+
+    /// Regressor at `zin`, `τ1 = −Ŵᵀ S` into `tau1`, `‖Ŵ_γ‖` into `norms`.
+    #[inline]
+    pub(crate) fn eval(&mut self, zin: &[f64], tau1: &mut [f64], norms: &mut [f64]) {
+        self.part.network.regressor(zin, &mut self.s);
+        self.part
+            .network
+            .output(&self.part.weights, &self.s, &mut self.y);
+        for (t, y) in tau1.iter_mut().zip(&self.y) {
+            *t = -y;
+        }
+        for (g, nrm) in norms.iter_mut().enumerate() {
+            *nrm = self.part.weights.column_norm(g);
+        }
+    }
+
+    pub(crate) fn clear_held(&mut self) {
+        self.s.iter_mut().for_each(|v| *v = 0.0);
+    }
+
+    /// One discrete step of (50) over `dt` with `S` (held) and `z`.
+    #[track_caller]
+    pub(crate) fn adapt(&mut self, dt: f64, z: &[f64]) {
+        assert!(
+            dt.is_finite() && dt >= 0.0,
+            "adapt: dt must be finite and >= 0, got {dt}"
+        );
+        let rows = self.s.len();
+        let law = &self.part.law;
+        match self.scheme {
+            AdaptScheme::ExplicitEuler => {
+                let w = self.part.weights.as_mut_slice();
+                for (g, &zg) in z.iter().enumerate() {
+                    let (q, th) = (&law.q[g], law.theta[g]);
+                    let col = &mut w[g * rows..(g + 1) * rows];
+                    for (i, (wi, si)) in col.iter_mut().zip(&self.s).enumerate() {
+                        *wi += dt * q.at(i) * (si * zg - th * *wi);
+                    }
+                }
+            }
+            AdaptScheme::ExactZoh => {
+                if dt != self.zoh_dt {
+                    for g in 0..z.len() {
+                        let (q, th) = (&law.q[g], law.theta[g]);
+                        for i in 0..rows {
+                            let x = q.at(i) * th * dt;
+                            self.decay[g * rows + i] = (-x).exp();
+                            self.gain[g * rows + i] = -(-x).exp_m1() / th;
+                        }
+                    }
+                    self.zoh_dt = dt;
+                }
+                let w = self.part.weights.as_mut_slice();
+                for (g, &zg) in z.iter().enumerate() {
+                    let r = g * rows..(g + 1) * rows;
+                    for (((wi, si), d), k) in w[r.clone()]
+                        .iter_mut()
+                        .zip(&self.s)
+                        .zip(&self.decay[r.clone()])
+                        .zip(&self.gain[r])
+                    {
+                        *wi = d * *wi + k * si * zg;
+                    }
+                }
+            }
+        }
+    }
+
+    /// `out = Q_γ[S z_γ − θ_γ w_γ]` (50) at weights `w` (column-major).
+    #[track_caller]
+    pub(crate) fn derivative(&self, w: &[f64], z: &[f64], out: &mut [f64]) {
+        let rows = self.s.len();
+        let nw = rows * z.len();
+        assert_eq!(w.len(), nw, "adaptive_derivative: weight length");
+        assert_eq!(out.len(), nw, "adaptive_derivative: output length");
+        let law = &self.part.law;
+        for (g, &zg) in z.iter().enumerate() {
+            let (q, th) = (&law.q[g], law.theta[g]);
+            let r = g * rows..(g + 1) * rows;
+            for (i, ((o, wi), si)) in out[r.clone()]
+                .iter_mut()
+                .zip(&w[r])
+                .zip(&self.s)
+                .enumerate()
+            {
+                *o = q.at(i) * (si * zg - th * wi);
+            }
+        }
+    }
+}
