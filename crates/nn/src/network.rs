@@ -214,12 +214,22 @@ pub trait RbfNetwork {
         assert_eq!((dw.rows(), dw.cols()), (rows, cols), "derivative shape");
         assert_eq!(law.q.len(), cols, "one Q per output");
         assert_eq!(law.theta.len(), cols, "one θ per output");
-        for g in 0..cols {
-            let (q, th, e) = (&law.q[g], law.theta[g], err[g]);
+        for (g, &e) in err.iter().enumerate() {
+            let (q, th) = (&law.q[g], law.theta[g]);
             let wg = w.column(g);
             let dg = &mut dw.as_mut_slice()[g * rows..(g + 1) * rows];
-            for i in 0..rows {
-                dg[i] = q.at(i) * (s[i] * e - th * wg[i]);
+            match q {
+                LearningGain::Scalar(q) => {
+                    for ((d, &si), &wi) in dg.iter_mut().zip(s).zip(wg) {
+                        *d = q * (si * e - th * wi);
+                    }
+                }
+                LearningGain::Diagonal(qd) => {
+                    assert_eq!(qd.len(), rows, "diagonal Q length");
+                    for (((d, &si), &wi), &qi) in dg.iter_mut().zip(s).zip(wg).zip(qd) {
+                        *d = qi * (si * e - th * wi);
+                    }
+                }
             }
         }
     }
@@ -241,11 +251,22 @@ pub trait RbfNetwork {
         assert_eq!(err.len(), cols, "error length");
         assert_eq!(law.q.len(), cols, "one Q per output");
         assert_eq!(law.theta.len(), cols, "one θ per output");
-        for g in 0..cols {
-            let (q, th, e) = (&law.q[g], law.theta[g], err[g]);
+        for (g, &e) in err.iter().enumerate() {
+            let (q, th) = (&law.q[g], law.theta[g]);
             let wg = w.column_mut(g);
-            for i in 0..rows {
-                wg[i] += dt * q.at(i) * (s[i] * e - th * wg[i]);
+            match q {
+                LearningGain::Scalar(q) => {
+                    let k = dt * q;
+                    for (wi, &si) in wg.iter_mut().zip(s) {
+                        *wi += k * (si * e - th * *wi);
+                    }
+                }
+                LearningGain::Diagonal(qd) => {
+                    assert_eq!(qd.len(), rows, "diagonal Q length");
+                    for ((wi, &si), &qi) in wg.iter_mut().zip(s).zip(qd) {
+                        *wi += dt * qi * (si * e - th * *wi);
+                    }
+                }
             }
         }
     }
