@@ -60,10 +60,19 @@ impl ConventionalRbf {
         let grid = Grid::new(spec)?;
         let counts: Vec<usize> = (0..grid.dims()).map(|i| grid.count(i)).collect();
         let nodes = size::conventional_nodes(n_joints, &counts);
+        let weight_bytes = nodes
+            .and_then(|v| v.checked_mul(outputs as u128))
+            .and_then(size::checked_bytes);
         let what = || {
+            let show = |v: Option<u128>| {
+                v.map_or_else(|| "more than 2^128".to_string(), |v| v.to_string())
+            };
             format!(
-                "conventional RBF, n = {n_joints} joints, level counts {counts:?}: {} nodes × ({outputs} outputs + 1 regressor) f64",
-                nodes.map_or_else(|| "more than 2^128".to_string(), |v| v.to_string())
+                "conventional RBF, n = {n_joints} joints, level counts {counts:?}: {} nodes; weights {} × {outputs} f64 = {} bytes, plus a {}-node regressor",
+                show(nodes),
+                show(nodes),
+                show(weight_bytes),
+                show(nodes)
             )
         };
         limit.check(what, nodes.and_then(|v| size::network_bytes(v, outputs)))?;
