@@ -1,1 +1,27 @@
 #![doc = include_str!("../README.md")]
+
+mod aba;
+mod coriolis;
+mod crba;
+mod data;
+mod energy;
+mod error;
+mod jacobian;
+mod kinematics;
+mod loader;
+mod model;
+mod nle;
+mod rnea;
+pub mod spatial;
+
+pub use aba::{forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky};
+pub use coriolis::coriolis_matrix;
+pub use crba::crba;
+pub use data::Data;
+pub use energy::{kinetic_energy, potential_energy};
+pub use error::ModelError;
+pub use jacobian::frame_jacobian;
+pub use kinematics::forward_kinematics;
+pub use model::{JointInfo, JointKind, JointLimits, LinkId, LoadOptions, Model, Payload};
+pub use nle::{generalized_gravity, nonlinear_effects};
+pub use rnea::{rnea, rnea_with_forces};

@@ -1,0 +1,92 @@
+//! The Coriolis matrix `C(q, q̇)` in the Christoffel-consistent form (`Ṁ − 2C` skew-symmetric),
+//! computed with spatial algebra in the world frame (Echeandia & Wensing 2021; the algorithm of
+//! Pinocchio's `computeCoriolisMatrix`).
+//!
+//! With world-frame body Jacobians `J_k`, spatial inertias `I_k` and twists `V_k`:
+//! `C = Σ_k J_kᵀ (I_k J̇_k + B_k J_k)`, `B_k = ½ [(V_k×*) I_k − I_k (V_k×) + (I_k V_k)×̄]`,
+//! where `(h)×̄ m = m ×* h`. Then `Ṁ − 2C = Σ_k (J̇_kᵀ I_k J_k − J_kᵀ I_k J̇_k) − J_kᵀ (I_k V_k)×̄ J_k`
+//! is skew, and `C q̇ = Σ_k J_kᵀ (I_k J̇_k q̇ + V_k ×* I_k V_k)` is RNEA's velocity term.
+
+use crate::data::Data;
+use crate::kinematics::joint_placement;
+use crate::model::{Model, Motion1, ROOT};
+use crate::rnea::check_len;
+use crate::spatial::{Force, Motion};
+use nalgebra::{DMatrix, Vector3, Vector6};
+
+/// The Coriolis/centrifugal matrix `C(q, q̇)` with `C q̇ = nle − g` and `Ṁ − 2C` skew
+/// (paper eq. 1; eq. 63 with erratum 2 for the 2-link arm).
+///
+/// `q`, `v` (len nv). The nv × nv result lands in [`Data::coriolis`]. Allocation-free.
+///
+/// # Panics
+/// If a slice length differs from `model.nv()`.
+#[track_caller]
+pub fn coriolis_matrix<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> &'d DMatrix<f64> {
+    let n = model.nv();
+    check_len("coriolis_matrix: q", q, n);
+    check_len("coriolis_matrix: v", v, n);
+    let ws = &mut data.ws;
+    let c = &mut data.c;
+    // forward: world placements, twists, joint columns and their derivatives, B_k
+    for (i, body) in model.bodies.iter().enumerate() {
+        let x = joint_placement(body, q[i]);
+        let p = body.parent;
+        let o = if p == ROOT { x } else { ws.o_m[p].mul(&x) };
+        let z = Vector3::new(o.rot[(0, 2)], o.rot[(1, 2)], o.rot[(2, 2)]);
+        let s = match body.motion {
+            Motion1::RevoluteZ => Motion {
+                lin: o.trans.cross(&z),
+                ang: z,
+            },
+            Motion1::PrismaticZ => Motion {
+                lin: z,
+                ang: Vector3::zeros(),
+            },
+        };
+        let vp = if p == ROOT { Motion::zero() } else { ws.v[p] };
+        let vi = Motion {
+            lin: vp.lin + s.lin * v[i],
+            ang: vp.ang + s.ang * v[i],
+        };
+        let ds = vi.cross_motion(&s);
+        let yw = body.inertia.transformed(&o);
+        let y = yw.to_matrix();
+        let vx = vi.cross_matrix();
+        let h = Force::from_vector(&(y * vi.to_vector()));
+        let b = (-(vx.transpose() * y) - y * vx + h.cross_bar_matrix()) * 0.5;
+        ws.o_m[i] = o;
+        ws.v[i] = vi;
+        ws.jcol[i] = s.to_vector();
+        ws.djcol[i] = ds.to_vector();
+        ws.oyc[i] = y;
+        ws.ob[i] = b;
+    }
+    // backward: composite Y, B; fill C
+    for i in (0..n).rev() {
+        let y = ws.oyc[i];
+        let b = ws.ob[i];
+        let ji = ws.jcol[i];
+        let f1: Vector6<f64> = y * ws.djcol[i] + b * ji;
+        let f2a: Vector6<f64> = y * ji;
+        let f2b: Vector6<f64> = b.tr_mul(&ji);
+        c[(i, i)] = ji.dot(&f1);
+        let mut j = model.bodies[i].parent;
+        while j != ROOT {
+            c[(j, i)] = ws.jcol[j].dot(&f1);
+            c[(i, j)] = f2a.dot(&ws.djcol[j]) + f2b.dot(&ws.jcol[j]);
+            j = model.bodies[j].parent;
+        }
+        let p = model.bodies[i].parent;
+        if p != ROOT {
+            ws.oyc[p] += y;
+            ws.ob[p] += b;
+        }
+    }
+    c
+}

@@ -1,0 +1,147 @@
+//! [`Data`]: every result and scratch buffer of the algorithms, sized once from a
+//! [`Model`] so that no algorithm allocates.
+
+use crate::model::{LinkId, Model};
+use crate::spatial::{Force, Inertia, Motion, Se3};
+use nalgebra::{DMatrix, DVector, Isometry3, Matrix6, Matrix6xX, Vector6};
+
+/// Per-body scratch of the recursions (index = joint index).
+#[derive(Clone, Debug)]
+pub(crate) struct Workspace {
+    /// Placement of body i in its parent body's frame.
+    pub li_m: Vec<Se3>,
+    /// Placement of body i in the world (root) frame.
+    pub o_m: Vec<Se3>,
+    /// Body velocities (body frame).
+    pub v: Vec<Motion>,
+    /// Body accelerations (body frame).
+    pub a: Vec<Motion>,
+    /// Body forces (body frame).
+    pub f: Vec<Force>,
+    /// Composite rigid-body inertias (body frame).
+    pub ycrb: Vec<Inertia>,
+    /// ABA: articulated inertias (body frame).
+    pub ia: Vec<Matrix6<f64>>,
+    /// ABA: articulated bias forces (body frame).
+    pub pa: Vec<Force>,
+    /// ABA: U = Iᴬ S.
+    pub u: Vec<Vector6<f64>>,
+    /// ABA: 1 / (Sᵀ Iᴬ S).
+    pub d_inv: Vec<f64>,
+    /// ABA: τ − Sᵀ pᴬ.
+    pub uu: Vec<f64>,
+    /// ABA: velocity-product acceleration v × S q̇.
+    pub c: Vec<Motion>,
+    /// Coriolis: world-frame joint columns S.
+    pub jcol: Vec<Vector6<f64>>,
+    /// Coriolis: their time derivatives.
+    pub djcol: Vec<Vector6<f64>>,
+    /// Coriolis: world-frame composite inertias (6×6).
+    pub oyc: Vec<Matrix6<f64>>,
+    /// Coriolis: world-frame composite Coriolis inertias B (6×6).
+    pub ob: Vec<Matrix6<f64>>,
+    /// Cholesky forward dynamics: the tree-sparse LᵀDL factor of M.
+    pub chol: DMatrix<f64>,
+}
+
+/// Results and scratch space for the algorithms on one [`Model`].
+///
+/// Build once with [`Data::new`]; afterwards no algorithm allocates. Each algorithm writes its
+/// result into a field of `Data` and returns a reference to it; the accessors below read the
+/// last result. A `Data` must only be used with the model it was built from (the algorithms
+/// assert the sizes).
+#[derive(Clone, Debug)]
+pub struct Data {
+    pub(crate) ws: Workspace,
+    /// Link placements in the world frame, indexed by [`LinkId`].
+    pub(crate) link_se3: Vec<Se3>,
+    pub(crate) placements: Vec<Isometry3<f64>>,
+    pub(crate) tau: DVector<f64>,
+    pub(crate) nle: DVector<f64>,
+    pub(crate) g: DVector<f64>,
+    pub(crate) ddq: DVector<f64>,
+    pub(crate) m: DMatrix<f64>,
+    pub(crate) c: DMatrix<f64>,
+    pub(crate) jacobian: Matrix6xX<f64>,
+}
+
+impl Data {
+    /// Allocates every buffer for `model`.
+    pub fn new(model: &Model) -> Data {
+        let n = model.nv();
+        let nl = model.num_links();
+        Data {
+            ws: Workspace {
+                li_m: vec![Se3::identity(); n],
+                o_m: vec![Se3::identity(); n],
+                v: vec![Motion::zero(); n],
+                a: vec![Motion::zero(); n],
+                f: vec![Force::zero(); n],
+                ycrb: vec![Inertia::zero(); n],
+                ia: vec![Matrix6::zeros(); n],
+                pa: vec![Force::zero(); n],
+                u: vec![Vector6::zeros(); n],
+                d_inv: vec![0.0; n],
+                uu: vec![0.0; n],
+                c: vec![Motion::zero(); n],
+                jcol: vec![Vector6::zeros(); n],
+                djcol: vec![Vector6::zeros(); n],
+                oyc: vec![Matrix6::zeros(); n],
+                ob: vec![Matrix6::zeros(); n],
+                chol: DMatrix::zeros(n, n),
+            },
+            link_se3: vec![Se3::identity(); nl],
+            placements: vec![Isometry3::identity(); nl],
+            tau: DVector::zeros(n),
+            nle: DVector::zeros(n),
+            g: DVector::zeros(n),
+            ddq: DVector::zeros(n),
+            m: DMatrix::zeros(n, n),
+            c: DMatrix::zeros(n, n),
+            jacobian: Matrix6xX::zeros(n),
+        }
+    }
+
+    /// World pose of a link frame, as computed by the last
+    /// [`forward_kinematics`](crate::forward_kinematics) (or [`frame_jacobian`](crate::frame_jacobian),
+    /// which runs it). Identity before any call.
+    pub fn placement(&self, link: LinkId) -> &Isometry3<f64> {
+        &self.placements[link.0]
+    }
+
+    /// Joint torques of the last [`rnea`](crate::rnea) / [`rnea_with_forces`](crate::rnea_with_forces) (N·m or N, len nv).
+    pub fn tau(&self) -> &DVector<f64> {
+        &self.tau
+    }
+
+    /// C(q, q̇) q̇ + g(q) of the last [`nonlinear_effects`](crate::nonlinear_effects) (len nv).
+    pub fn nle(&self) -> &DVector<f64> {
+        &self.nle
+    }
+
+    /// g(q) of the last [`generalized_gravity`](crate::generalized_gravity) (len nv).
+    pub fn gravity_torque(&self) -> &DVector<f64> {
+        &self.g
+    }
+
+    /// q̈ of the last forward-dynamics call (rad/s² or m/s², len nv).
+    pub fn ddq(&self) -> &DVector<f64> {
+        &self.ddq
+    }
+
+    /// M(q) of the last [`crba`](crate::crba) (nv × nv, symmetric; also filled by
+    /// [`forward_dynamics_cholesky`](crate::forward_dynamics_cholesky)).
+    pub fn mass_matrix(&self) -> &DMatrix<f64> {
+        &self.m
+    }
+
+    /// C(q, q̇) of the last [`coriolis_matrix`](crate::coriolis_matrix) (nv × nv).
+    pub fn coriolis(&self) -> &DMatrix<f64> {
+        &self.c
+    }
+
+    /// The last [`frame_jacobian`](crate::frame_jacobian) (6 × nv).
+    pub fn jacobian(&self) -> &Matrix6xX<f64> {
+        &self.jacobian
+    }
+}

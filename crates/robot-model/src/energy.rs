@@ -1,0 +1,56 @@
+//! Kinetic and potential energy.
+
+use crate::data::Data;
+use crate::kinematics::{add_joint_velocity, body_placements};
+use crate::model::{Model, ROOT};
+use crate::rnea::check_len;
+use crate::spatial::Motion;
+
+/// Kinetic energy `T = ½ q̇ᵀ M(q) q̇` (J), summed body by body (`½ Σ vᵢᵀ Iᵢ vᵢ`).
+///
+/// `q`, `v` (len nv). Allocation-free.
+///
+/// # Panics
+/// If a slice length differs from `model.nv()`.
+#[track_caller]
+pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f64 {
+    let n = model.nv();
+    check_len("kinetic_energy: q", q, n);
+    check_len("kinetic_energy: v", v, n);
+    body_placements(model, data, q);
+    let ws = &mut data.ws;
+    let mut t = 0.0;
+    for (i, body) in model.bodies.iter().enumerate() {
+        let p = body.parent;
+        let mut vi = if p == ROOT {
+            Motion::zero()
+        } else {
+            ws.li_m[i].act_inv_motion(&ws.v[p])
+        };
+        add_joint_velocity(body.motion, &mut vi, v[i]);
+        ws.v[i] = vi;
+        t += body.inertia.mul_motion(&vi).dot(&vi);
+    }
+    0.5 * t
+}
+
+/// Potential energy of gravity `V = −Σᵢ mᵢ gᵀ cᵢ(q)` (J), `cᵢ` the world position of each
+/// mass, including the links welded to the root (a constant). `∂V/∂q = g(q)`.
+///
+/// `q` (len nv). Allocation-free.
+///
+/// # Panics
+/// If `q.len() != model.nv()`.
+#[track_caller]
+pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> f64 {
+    check_len("potential_energy: q", q, model.nv());
+    body_placements(model, data, q);
+    let g = model.gravity;
+    let mut v = -g.dot(&model.root_inertia.h);
+    for (i, body) in model.bodies.iter().enumerate() {
+        let o = &data.ws.o_m[i];
+        let mc = o.rot * body.inertia.h + o.trans * body.inertia.mass;
+        v -= g.dot(&mc);
+    }
+    v
+}

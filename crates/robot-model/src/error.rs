@@ -1,0 +1,303 @@
+//! The loader's error type: every way a URDF file or a [`LoadOptions`](crate::LoadOptions)
+//! can be rejected, each naming the file and the joint, link or attribute at fault.
+
+use std::path::PathBuf;
+
+/// Why a URDF could not be turned into a [`Model`](crate::Model).
+///
+/// Every variant names the source (`file`: the path given to
+/// [`Model::from_urdf_file`](crate::Model::from_urdf_file), or `"<string>"` for
+/// [`Model::from_urdf_str`](crate::Model::from_urdf_str)) and the joint, link or attribute at
+/// fault. The loader never panics on user input; everything it refuses lands here.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// The file could not be read.
+    #[error("cannot read URDF file {}: {source}", path.display())]
+    Io {
+        /// The path as given.
+        path: PathBuf,
+        /// The operating-system error.
+        source: std::io::Error,
+    },
+    /// The text is not well-formed XML.
+    #[error("{file}: malformed XML: {message}")]
+    Xml {
+        /// Source of the URDF.
+        file: String,
+        /// The XML parser's message, with line and column.
+        message: String,
+    },
+    /// The input is a xacro macro file, not plain URDF.
+    #[error(
+        "{file}: this is xacro, not URDF ({evidence}); expand it first, e.g. `xacro robot.urdf.xacro > robot.urdf`"
+    )]
+    Xacro {
+        /// Source of the URDF.
+        file: String,
+        /// What gave it away (namespace declaration, `<xacro:…>` element, file extension).
+        evidence: String,
+    },
+    /// The root element is not `<robot>`.
+    #[error("{file}: the root element is <{found}>, expected <robot>")]
+    NotARobot {
+        /// Source of the URDF.
+        file: String,
+        /// The root element's name.
+        found: String,
+    },
+    /// urdf-rs refused the document (a required element or attribute is missing, …).
+    #[error("{file}: URDF parse error: {message}")]
+    Urdf {
+        /// Source of the URDF.
+        file: String,
+        /// urdf-rs' message.
+        message: String,
+    },
+    /// A `<link>` or `<joint>` has no `name` attribute.
+    #[error("{file}: a <{element}> element has no name attribute")]
+    MissingName {
+        /// Source of the URDF.
+        file: String,
+        /// `"link"` or `"joint"`.
+        element: String,
+    },
+    /// A numeric attribute does not hold the expected number of finite numbers.
+    ///
+    /// urdf-rs silently drops unparsable tokens (`xyz="1 2 foo 3"` reads as `[1, 2, 3]`);
+    /// the loader re-reads the raw XML and refuses such values.
+    #[error("{file}: {owner}: <{element} {attribute}=\"{value}\">: expected {expected}")]
+    MalformedNumber {
+        /// Source of the URDF.
+        file: String,
+        /// The link or joint the element belongs to, e.g. ``joint `elbow` ``.
+        owner: String,
+        /// The element holding the attribute (`origin`, `axis`, `mass`, `inertia`, `limit`).
+        element: &'static str,
+        /// The attribute's name.
+        attribute: &'static str,
+        /// The raw attribute text.
+        value: String,
+        /// What was expected, e.g. "3 finite numbers separated by spaces".
+        expected: &'static str,
+    },
+    /// The URDF has no `<link>`.
+    #[error("{file}: the robot has no links")]
+    NoLinks {
+        /// Source of the URDF.
+        file: String,
+    },
+    /// Two links share a name.
+    #[error("{file}: link name `{link}` is used twice")]
+    DuplicateLink {
+        /// Source of the URDF.
+        file: String,
+        /// The repeated name.
+        link: String,
+    },
+    /// Two joints share a name.
+    #[error("{file}: joint name `{joint}` is used twice")]
+    DuplicateJoint {
+        /// Source of the URDF.
+        file: String,
+        /// The repeated name.
+        joint: String,
+    },
+    /// A joint refers to a link that does not exist.
+    #[error("{file}: joint `{joint}` names {role} link `{link}`, which does not exist")]
+    MissingLink {
+        /// Source of the URDF.
+        file: String,
+        /// The joint.
+        joint: String,
+        /// The missing link's name.
+        link: String,
+        /// `"parent"` or `"child"`.
+        role: String,
+    },
+    /// A link is the child of two joints.
+    #[error("{file}: link `{link}` has two parents (joints `{first}` and `{second}`)")]
+    MultipleParents {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+        /// The first joint naming it as child.
+        first: String,
+        /// The second joint naming it as child.
+        second: String,
+    },
+    /// More than one link has no parent: the links do not form one tree.
+    #[error("{file}: the robot has {} root links ({}); a URDF must have exactly one", roots.len(), roots.join(", "))]
+    MultipleRoots {
+        /// Source of the URDF.
+        file: String,
+        /// Every link without a parent joint.
+        roots: Vec<String>,
+    },
+    /// The joints form a cycle (some links are not reachable from a unique root).
+    #[error("{file}: the joints form a cycle through links {}", links.join(" → "))]
+    Cycle {
+        /// Source of the URDF.
+        file: String,
+        /// The links on the cycle.
+        links: Vec<String>,
+    },
+    /// A mass is zero, negative or not finite.
+    #[error("{file}: link `{link}` has mass {mass} kg; masses must be positive and finite")]
+    InvalidMass {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+        /// The offending mass (kg).
+        mass: f64,
+    },
+    /// An inertia tensor is not finite or not positive definite.
+    #[error(
+        "{file}: link `{link}`: inertia tensor is not positive definite (principal moments {moments:?} kg·m²)"
+    )]
+    InertiaNotPositiveDefinite {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+        /// Principal moments (eigenvalues), ascending; NaN if the tensor is not finite.
+        moments: [f64; 3],
+    },
+    /// The principal moments violate the triangle inequality `I_a + I_b ≥ I_c`, which every
+    /// physical mass distribution satisfies.
+    #[error(
+        "{file}: link `{link}`: principal moments {moments:?} kg·m² violate the triangle inequality I_a + I_b ≥ I_c"
+    )]
+    TriangleInequality {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+        /// Principal moments (eigenvalues), ascending.
+        moments: [f64; 3],
+    },
+    /// A link that moves has no `<inertial>` (urdf-rs would silently read it as massless).
+    #[error(
+        "{file}: link `{link}` has no <inertial> but moves (it hangs on a moving joint); add its inertia or set LoadOptions::allow_massless_links"
+    )]
+    MissingInertial {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+    },
+    /// A massless subtree hangs on a moving joint: the mass matrix would be singular.
+    #[error(
+        "{file}: joint `{joint}` moves a subtree with no mass or inertia about its axis, so the mass matrix is singular"
+    )]
+    MasslessJoint {
+        /// Source of the URDF.
+        file: String,
+        /// The joint.
+        joint: String,
+    },
+    /// Floating, planar and spherical joints are not supported.
+    #[error(
+        "{file}: joint `{joint}` is {kind}; only revolute, continuous, prismatic and fixed joints are supported"
+    )]
+    UnsupportedJoint {
+        /// Source of the URDF.
+        file: String,
+        /// The joint.
+        joint: String,
+        /// Its URDF type.
+        kind: String,
+    },
+    /// A mimic joint was not locked.
+    #[error(
+        "{file}: joint `{joint}` mimics `{mimicked}`; mimic joints are not supported unless locked (LoadOptions::lock)"
+    )]
+    UnlockedMimic {
+        /// Source of the URDF.
+        file: String,
+        /// The mimic joint.
+        joint: String,
+        /// The joint it follows.
+        mimicked: String,
+    },
+    /// A joint axis is zero or not finite.
+    #[error("{file}: joint `{joint}` has axis {axis:?}, which cannot be normalised")]
+    ZeroAxis {
+        /// Source of the URDF.
+        file: String,
+        /// The joint.
+        joint: String,
+        /// The axis as written.
+        axis: [f64; 3],
+    },
+    /// A `<limit>` is inconsistent (lower > upper, negative velocity or effort).
+    #[error("{file}: joint `{joint}`: invalid limit: {reason}")]
+    InvalidLimit {
+        /// Source of the URDF.
+        file: String,
+        /// The joint.
+        joint: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A lock names a joint the URDF does not have.
+    #[error("{file}: cannot lock joint `{joint}`: no such joint")]
+    UnknownLockJoint {
+        /// Source of the URDF.
+        file: String,
+        /// The requested joint.
+        joint: String,
+    },
+    /// A lock names a joint that is fixed, or cannot be locked (floating, planar, spherical).
+    #[error(
+        "{file}: cannot lock joint `{joint}`: it is {kind}, not revolute, continuous or prismatic"
+    )]
+    LockNotMovable {
+        /// Source of the URDF.
+        file: String,
+        /// The requested joint.
+        joint: String,
+        /// Its URDF type.
+        kind: String,
+    },
+    /// A lock position is not finite, outside the joint's position limits, or given twice.
+    #[error("{file}: cannot lock joint `{joint}` at {position}: {reason}")]
+    InvalidLock {
+        /// Source of the URDF.
+        file: String,
+        /// The joint.
+        joint: String,
+        /// The requested position (rad or m).
+        position: f64,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A payload names a link the URDF does not have.
+    #[error("{file}: payload on link `{link}`: no such link")]
+    UnknownPayloadLink {
+        /// Source of the URDF.
+        file: String,
+        /// The requested link.
+        link: String,
+    },
+    /// A payload's mass is not positive and finite, or its centre of mass is not finite.
+    #[error("{file}: payload on link `{link}`: {reason}")]
+    InvalidPayload {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// The gravity vector is not finite.
+    #[error("{file}: gravity {gravity:?} m/s² is not finite")]
+    InvalidGravity {
+        /// Source of the URDF.
+        file: String,
+        /// The requested gravity.
+        gravity: [f64; 3],
+    },
+}

@@ -1,0 +1,822 @@
+//! URDF loading and validation: text → [`Model`].
+//!
+//! The document is read twice: with roxmltree (strict XML, exact attribute text) to catch
+//! what urdf-rs silently accepts (xacro, mangled numbers, missing `<inertial>`), and with
+//! urdf-rs 0.10 (`read_from_string` only, never its `utils`) for the URDF structure. Then the
+//! tree is checked (links exist, one root, one parent per link, no cycle, unique names),
+//! joints are classified (moving, fixed, locked), fixed and locked joints are merged into
+//! composite bodies and each moving body frame is rotated so that its joint axis is z.
+
+use crate::error::ModelError;
+use crate::model::{
+    Body, JointInfo, JointKind, JointLimits, LinkEntry, LoadOptions, Model, Motion1, ROOT,
+};
+use crate::spatial::{Inertia, Se3, rpy_to_matrix};
+use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
+use std::collections::HashMap;
+use std::path::Path;
+
+/// What the strict re-scan of the raw XML learns about a link.
+#[derive(Debug, Default)]
+struct RawLink {
+    name: String,
+    has_inertial: bool,
+}
+
+/// What the strict re-scan of the raw XML learns about a joint.
+#[derive(Debug, Default)]
+struct RawJoint {
+    name: String,
+    has_limit: bool,
+    lower: Option<f64>,
+    upper: Option<f64>,
+    velocity: Option<f64>,
+    effort: Option<f64>,
+}
+
+/// Relative tolerance of the triangle-inequality check (`I_a + I_b ≥ I_c (1 − tol)`).
+pub(crate) const TRIANGLE_TOL: f64 = 1e-6;
+
+impl Model {
+    /// Loads a URDF file.
+    ///
+    /// Refuses xacro (by extension or content). Errors name the path.
+    pub fn from_urdf_file(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Model, ModelError> {
+        let path = path.as_ref();
+        let file = path.display().to_string();
+        if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("xacro"))
+        {
+            return Err(ModelError::Xacro {
+                file,
+                evidence: "the file name ends in .xacro".into(),
+            });
+        }
+        let xml = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        load(&xml, &file, opts)
+    }
+
+    /// Loads a URDF document held in a string (errors name the source `"<string>"`).
+    pub fn from_urdf_str(xml: &str, opts: &LoadOptions) -> Result<Model, ModelError> {
+        load(xml, "<string>", opts)
+    }
+}
+
+fn owner(kind: &str, name: &str) -> String {
+    format!("{kind} `{name}`")
+}
+
+/// Parses `n` whitespace-separated finite numbers, all tokens must parse.
+fn parse_numbers<const N: usize>(s: &str) -> Option<[f64; N]> {
+    let mut out = [0.0; N];
+    let mut count = 0;
+    for tok in s.split_whitespace() {
+        let v: f64 = tok.parse().ok()?;
+        if !v.is_finite() || count == N {
+            return None;
+        }
+        out[count] = v;
+        count += 1;
+    }
+    (count == N).then_some(out)
+}
+
+struct Scanner<'a> {
+    file: &'a str,
+}
+
+impl Scanner<'_> {
+    fn malformed(
+        &self,
+        own: &str,
+        element: &'static str,
+        attribute: &'static str,
+        value: &str,
+        expected: &'static str,
+    ) -> ModelError {
+        ModelError::MalformedNumber {
+            file: self.file.to_owned(),
+            owner: own.to_owned(),
+            element,
+            attribute,
+            value: value.to_owned(),
+            expected,
+        }
+    }
+
+    /// Checks an optional attribute holding `N` finite numbers.
+    fn check_vec<const N: usize>(
+        &self,
+        own: &str,
+        el: &roxmltree::Node,
+        element: &'static str,
+        attr: &'static str,
+    ) -> Result<(), ModelError> {
+        if let Some(v) = el.attribute(attr)
+            && parse_numbers::<N>(v).is_none()
+        {
+            let expected = if N == 4 {
+                "4 finite numbers separated by spaces"
+            } else {
+                "3 finite numbers separated by spaces"
+            };
+            return Err(self.malformed(own, element, attr, v, expected));
+        }
+        Ok(())
+    }
+
+    /// Reads a required attribute holding one finite number.
+    fn required_scalar(
+        &self,
+        own: &str,
+        el: &roxmltree::Node,
+        element: &'static str,
+        attr: &'static str,
+    ) -> Result<f64, ModelError> {
+        match el.attribute(attr) {
+            Some(v) => parse_numbers::<1>(v)
+                .map(|[x]| x)
+                .ok_or_else(|| self.malformed(own, element, attr, v, "one finite number")),
+            None => Err(self.malformed(
+                own,
+                element,
+                attr,
+                "",
+                "one finite number (the attribute is missing)",
+            )),
+        }
+    }
+
+    /// Reads an optional limit attribute: one number, not NaN (±inf allowed).
+    fn limit_scalar(
+        &self,
+        own: &str,
+        el: &roxmltree::Node,
+        attr: &'static str,
+    ) -> Result<Option<f64>, ModelError> {
+        match el.attribute(attr) {
+            None => Ok(None),
+            Some(v) => match v.trim().parse::<f64>() {
+                Ok(x) if !x.is_nan() => Ok(Some(x)),
+                _ => Err(self.malformed(own, "limit", attr, v, "one number")),
+            },
+        }
+    }
+
+    fn check_origin(&self, own: &str, el: &roxmltree::Node) -> Result<(), ModelError> {
+        self.check_vec::<3>(own, el, "origin", "xyz")?;
+        self.check_vec::<3>(own, el, "origin", "rpy")?;
+        self.check_vec::<4>(own, el, "origin", "quat_xyzw")
+    }
+
+    fn link(&self, node: roxmltree::Node) -> Result<RawLink, ModelError> {
+        let name = node
+            .attribute("name")
+            .ok_or_else(|| ModelError::MissingName {
+                file: self.file.to_owned(),
+                element: "link".into(),
+            })?;
+        let own = owner("link", name);
+        let mut has_inertial = false;
+        for inertial in node.children().filter(|c| c.has_tag_name("inertial")) {
+            has_inertial = true;
+            for el in inertial.children().filter(|c| c.is_element()) {
+                match el.tag_name().name() {
+                    "origin" => self.check_origin(&own, &el)?,
+                    "mass" => {
+                        self.required_scalar(&own, &el, "mass", "value")?;
+                    }
+                    "inertia" => {
+                        for attr in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"] {
+                            self.required_scalar(&own, &el, "inertia", attr)?;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        Ok(RawLink {
+            name: name.to_owned(),
+            has_inertial,
+        })
+    }
+
+    fn joint(&self, node: roxmltree::Node) -> Result<RawJoint, ModelError> {
+        let name = node
+            .attribute("name")
+            .ok_or_else(|| ModelError::MissingName {
+                file: self.file.to_owned(),
+                element: "joint".into(),
+            })?;
+        let own = owner("joint", name);
+        let mut raw = RawJoint {
+            name: name.to_owned(),
+            ..RawJoint::default()
+        };
+        for el in node.children().filter(|c| c.is_element()) {
+            match el.tag_name().name() {
+                "origin" => self.check_origin(&own, &el)?,
+                "axis" => self.check_vec::<3>(&own, &el, "axis", "xyz")?,
+                "limit" => {
+                    raw.has_limit = true;
+                    raw.lower = self.limit_scalar(&own, &el, "lower")?;
+                    raw.upper = self.limit_scalar(&own, &el, "upper")?;
+                    raw.velocity = self.limit_scalar(&own, &el, "velocity")?;
+                    raw.effort = self.limit_scalar(&own, &el, "effort")?;
+                }
+                _ => {}
+            }
+        }
+        Ok(raw)
+    }
+}
+
+/// Looks for xacro markers in the text.
+fn xacro_evidence(xml: &str) -> Option<&'static str> {
+    if xml.contains("xmlns:xacro") {
+        Some("it declares the xmlns:xacro namespace")
+    } else if xml.contains("<xacro:") {
+        Some("it contains <xacro:…> elements")
+    } else {
+        None
+    }
+}
+
+fn urdf_type_name(t: &urdf_rs::JointType) -> &'static str {
+    match t {
+        urdf_rs::JointType::Revolute => "revolute",
+        urdf_rs::JointType::Continuous => "continuous",
+        urdf_rs::JointType::Prismatic => "prismatic",
+        urdf_rs::JointType::Fixed => "fixed",
+        urdf_rs::JointType::Floating => "floating",
+        urdf_rs::JointType::Planar => "planar",
+        urdf_rs::JointType::Spherical => "spherical",
+    }
+}
+
+/// A rotation whose third column is the unit vector `a` (exact for axis-aligned `a`).
+fn frame_with_z(a: &Vector3<f64>) -> Matrix3<f64> {
+    // helper: the basis vector least aligned with a (first on ties)
+    let abs = a.abs();
+    let e = if abs.x <= abs.y && abs.x <= abs.z {
+        Vector3::x()
+    } else if abs.y <= abs.z {
+        Vector3::y()
+    } else {
+        Vector3::z()
+    };
+    let u = e.cross(a).normalize();
+    let w = a.cross(&u);
+    Matrix3::from_columns(&[u, w, *a])
+}
+
+/// Principal moments, ascending (NaN if not finite).
+fn principal_moments(i: &Matrix3<f64>) -> [f64; 3] {
+    if i.iter().any(|x| !x.is_finite()) {
+        return [f64::NAN; 3];
+    }
+    let eig = nalgebra::SymmetricEigen::new(*i);
+    let mut m = [eig.eigenvalues[0], eig.eigenvalues[1], eig.eigenvalues[2]];
+    m.sort_by(f64::total_cmp);
+    m
+}
+
+/// Link inertia in the link frame, or `None` if massless. Validates mass and tensor.
+fn link_inertia(
+    file: &str,
+    link: &urdf_rs::Link,
+    has_inertial: bool,
+    allow_massless: bool,
+) -> Result<Option<Inertia>, ModelError> {
+    if !has_inertial {
+        return Ok(None);
+    }
+    let inl = &link.inertial;
+    let t = &inl.inertia;
+    let mass = inl.mass.value;
+    let tensor = Matrix3::new(
+        t.ixx, t.ixy, t.ixz, t.ixy, t.iyy, t.iyz, t.ixz, t.iyz, t.izz,
+    );
+    if allow_massless && mass == 0.0 && tensor.iter().all(|x| *x == 0.0) {
+        return Ok(None);
+    }
+    if !(mass.is_finite() && mass > 0.0) {
+        return Err(ModelError::InvalidMass {
+            file: file.into(),
+            link: link.name.clone(),
+            mass,
+        });
+    }
+    let moments = principal_moments(&tensor);
+    if !moments.iter().all(|m| m.is_finite() && *m > 0.0) {
+        return Err(ModelError::InertiaNotPositiveDefinite {
+            file: file.into(),
+            link: link.name.clone(),
+            moments,
+        });
+    }
+    let [a, b, c] = moments;
+    if a + b < c * (1.0 - TRIANGLE_TOL) {
+        return Err(ModelError::TriangleInequality {
+            file: file.into(),
+            link: link.name.clone(),
+            moments,
+        });
+    }
+    let r = rpy_to_matrix(inl.origin.rpy.0);
+    let com = Vector3::from(inl.origin.xyz.0);
+    Ok(Some(Inertia::from_com(
+        mass,
+        com,
+        r * tensor * r.transpose(),
+    )))
+}
+
+/// How a URDF joint enters the model.
+#[derive(Clone, Copy, Debug)]
+enum Role {
+    /// Welded: constant transform from parent link frame to child link frame.
+    Weld(Se3),
+    /// Moving with a unit axis in the joint frame.
+    Moving { kind: JointKind, axis: Vector3<f64> },
+}
+
+fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> {
+    let err_file = || file.to_owned();
+    if let Some(evidence) = xacro_evidence(xml) {
+        return Err(ModelError::Xacro {
+            file: err_file(),
+            evidence: evidence.into(),
+        });
+    }
+    let g = opts.gravity;
+    if !g.iter().all(|x| x.is_finite()) {
+        return Err(ModelError::InvalidGravity {
+            file: err_file(),
+            gravity: [g.x, g.y, g.z],
+        });
+    }
+
+    // --- strict re-scan of the raw XML -----------------------------------------------------
+    let doc = roxmltree::Document::parse_with_options(
+        xml,
+        roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..Default::default()
+        },
+    )
+    .map_err(|e| ModelError::Xml {
+        file: err_file(),
+        message: e.to_string(),
+    })?;
+    let root = doc.root_element();
+    if root.tag_name().name() != "robot" {
+        return Err(ModelError::NotARobot {
+            file: err_file(),
+            found: root.tag_name().name().to_owned(),
+        });
+    }
+    let scanner = Scanner { file };
+    let mut raw_links = Vec::new();
+    let mut raw_joints = Vec::new();
+    for node in root.children().filter(|c| c.is_element()) {
+        match node.tag_name().name() {
+            "link" => raw_links.push(scanner.link(node)?),
+            "joint" => raw_joints.push(scanner.joint(node)?),
+            _ => {}
+        }
+    }
+
+    // --- urdf-rs ------------------------------------------------------------------------------
+    let robot = std::panic::catch_unwind(|| urdf_rs::read_from_string(xml))
+        .map_err(|_| ModelError::Urdf {
+            file: err_file(),
+            message: "urdf-rs panicked on this input".into(),
+        })?
+        .map_err(|e| ModelError::Urdf {
+            file: err_file(),
+            message: e.to_string(),
+        })?;
+    if robot.links.len() != raw_links.len()
+        || robot.joints.len() != raw_joints.len()
+        || robot
+            .links
+            .iter()
+            .zip(&raw_links)
+            .any(|(a, b)| a.name != b.name)
+        || robot
+            .joints
+            .iter()
+            .zip(&raw_joints)
+            .any(|(a, b)| a.name != b.name)
+    {
+        return Err(ModelError::Urdf {
+            file: err_file(),
+            message: "urdf-rs and the XML parser disagree on the links and joints of this document"
+                .into(),
+        });
+    }
+    if robot.links.is_empty() {
+        return Err(ModelError::NoLinks { file: err_file() });
+    }
+
+    // --- names and tree structure ---------------------------------------------------------
+    let mut link_index: HashMap<&str, usize> = HashMap::new();
+    for (i, l) in robot.links.iter().enumerate() {
+        if link_index.insert(l.name.as_str(), i).is_some() {
+            return Err(ModelError::DuplicateLink {
+                file: err_file(),
+                link: l.name.clone(),
+            });
+        }
+    }
+    let mut joint_index: HashMap<&str, usize> = HashMap::new();
+    for (i, j) in robot.joints.iter().enumerate() {
+        if joint_index.insert(j.name.as_str(), i).is_some() {
+            return Err(ModelError::DuplicateJoint {
+                file: err_file(),
+                joint: j.name.clone(),
+            });
+        }
+    }
+    let nl = robot.links.len();
+    let mut parent_joint: Vec<Option<usize>> = vec![None; nl];
+    let mut children: Vec<Vec<usize>> = vec![Vec::new(); nl];
+    let mut joint_ends = Vec::with_capacity(robot.joints.len());
+    for (ji, j) in robot.joints.iter().enumerate() {
+        let find = |name: &str, role: &str| {
+            link_index
+                .get(name)
+                .copied()
+                .ok_or_else(|| ModelError::MissingLink {
+                    file: err_file(),
+                    joint: j.name.clone(),
+                    link: name.to_owned(),
+                    role: role.to_owned(),
+                })
+        };
+        let p = find(&j.parent.link, "parent")?;
+        let c = find(&j.child.link, "child")?;
+        if let Some(first) = parent_joint[c] {
+            return Err(ModelError::MultipleParents {
+                file: err_file(),
+                link: robot.links[c].name.clone(),
+                first: robot.joints[first].name.clone(),
+                second: j.name.clone(),
+            });
+        }
+        parent_joint[c] = Some(ji);
+        children[p].push(ji);
+        joint_ends.push((p, c));
+    }
+    let roots: Vec<usize> = (0..nl).filter(|&l| parent_joint[l].is_none()).collect();
+    if roots.len() > 1 {
+        return Err(ModelError::MultipleRoots {
+            file: err_file(),
+            roots: roots.iter().map(|&l| robot.links[l].name.clone()).collect(),
+        });
+    }
+
+    // --- joint classification: supported types, locks, mimic, axes, limits ---------------
+    let mut locks: Vec<Option<f64>> = vec![None; robot.joints.len()];
+    for (name, pos) in &opts.locks {
+        let Some(&ji) = joint_index.get(name.as_str()) else {
+            return Err(ModelError::UnknownLockJoint {
+                file: err_file(),
+                joint: name.clone(),
+            });
+        };
+        let j = &robot.joints[ji];
+        let kind = urdf_type_name(&j.joint_type);
+        if !matches!(
+            j.joint_type,
+            urdf_rs::JointType::Revolute
+                | urdf_rs::JointType::Continuous
+                | urdf_rs::JointType::Prismatic
+        ) {
+            return Err(ModelError::LockNotMovable {
+                file: err_file(),
+                joint: name.clone(),
+                kind: kind.into(),
+            });
+        }
+        let bad = |reason: String| ModelError::InvalidLock {
+            file: err_file(),
+            joint: name.clone(),
+            position: *pos,
+            reason,
+        };
+        if locks[ji].is_some() {
+            return Err(bad("the joint is locked twice".into()));
+        }
+        if !pos.is_finite() {
+            return Err(bad("the position is not finite".into()));
+        }
+        let raw = &raw_joints[ji];
+        if j.joint_type != urdf_rs::JointType::Continuous && raw.has_limit {
+            let (lo, hi) = (raw.lower.unwrap_or(0.0), raw.upper.unwrap_or(0.0));
+            if *pos < lo || *pos > hi {
+                return Err(bad(format!(
+                    "outside the joint's position limits [{lo}, {hi}]"
+                )));
+            }
+        }
+        locks[ji] = Some(*pos);
+    }
+
+    let mut roles = Vec::with_capacity(robot.joints.len());
+    for (ji, j) in robot.joints.iter().enumerate() {
+        let kind = match j.joint_type {
+            urdf_rs::JointType::Revolute => Some(JointKind::Revolute),
+            urdf_rs::JointType::Continuous => Some(JointKind::Continuous),
+            urdf_rs::JointType::Prismatic => Some(JointKind::Prismatic),
+            urdf_rs::JointType::Fixed => None,
+            _ => {
+                return Err(ModelError::UnsupportedJoint {
+                    file: err_file(),
+                    joint: j.name.clone(),
+                    kind: urdf_type_name(&j.joint_type).into(),
+                });
+            }
+        };
+        let origin = Se3::from_xyz_rpy(j.origin.xyz.0, j.origin.rpy.0);
+        let Some(kind) = kind else {
+            roles.push(Role::Weld(origin));
+            continue;
+        };
+        if let Some(m) = &j.mimic
+            && locks[ji].is_none()
+        {
+            return Err(ModelError::UnlockedMimic {
+                file: err_file(),
+                joint: j.name.clone(),
+                mimicked: m.joint.clone(),
+            });
+        }
+        let axis_raw = Vector3::from(j.axis.xyz.0);
+        let norm = axis_raw.norm();
+        if !(norm.is_finite() && norm > 1e-12) {
+            return Err(ModelError::ZeroAxis {
+                file: err_file(),
+                joint: j.name.clone(),
+                axis: j.axis.xyz.0,
+            });
+        }
+        let axis = axis_raw / norm;
+        let raw = &raw_joints[ji];
+        let limit_err = |reason: String| ModelError::InvalidLimit {
+            file: err_file(),
+            joint: j.name.clone(),
+            reason,
+        };
+        if kind != JointKind::Continuous && raw.has_limit {
+            let (lo, hi) = (raw.lower.unwrap_or(0.0), raw.upper.unwrap_or(0.0));
+            if lo > hi {
+                return Err(limit_err(format!("lower {lo} > upper {hi}")));
+            }
+        }
+        if let Some(v) = raw.velocity.filter(|v| *v < 0.0) {
+            return Err(limit_err(format!("negative velocity limit {v}")));
+        }
+        if let Some(e) = raw.effort.filter(|e| *e < 0.0) {
+            return Err(limit_err(format!("negative effort limit {e}")));
+        }
+        match locks[ji] {
+            Some(pos) => {
+                let motion = match kind {
+                    JointKind::Prismatic => Se3::new(Matrix3::identity(), axis * pos),
+                    _ => Se3::new(
+                        *Rotation3::from_axis_angle(&Unit::new_unchecked(axis), pos).matrix(),
+                        Vector3::zeros(),
+                    ),
+                };
+                roles.push(Role::Weld(origin.mul(&motion)));
+            }
+            None => roles.push(Role::Moving { kind, axis }),
+        }
+    }
+
+    // --- cycle detection and depth-first traversal ------------------------------------------
+    let Some(&root_link) = roots.first() else {
+        // every link has a parent: follow parents from link 0 until one repeats
+        return Err(cycle_error(file, &robot, &parent_joint, &joint_ends, 0));
+    };
+    let mut link_body = vec![ROOT; nl];
+    let mut link_offset = vec![Se3::identity(); nl];
+    let mut visited = vec![false; nl];
+    let mut link_order = Vec::with_capacity(nl);
+    let mut bodies: Vec<Body> = Vec::new();
+    let mut joints: Vec<JointInfo> = Vec::new();
+    let mut body_joint: Vec<usize> = Vec::new();
+    // stack of (joint index) to expand; the root link is handled first
+    visited[root_link] = true;
+    link_order.push(root_link);
+    let mut stack: Vec<usize> = children[root_link].iter().rev().copied().collect();
+    while let Some(ji) = stack.pop() {
+        let (p, c) = joint_ends[ji];
+        if visited[c] {
+            // unreachable with one parent per link, kept as a guard
+            return Err(cycle_error(file, &robot, &parent_joint, &joint_ends, c));
+        }
+        visited[c] = true;
+        link_order.push(c);
+        match roles[ji] {
+            Role::Weld(x) => {
+                link_body[c] = link_body[p];
+                link_offset[c] = link_offset[p].mul(&x);
+            }
+            Role::Moving { kind, axis } => {
+                let j = &robot.joints[ji];
+                let ra = frame_with_z(&axis);
+                let origin = Se3::from_xyz_rpy(j.origin.xyz.0, j.origin.rpy.0);
+                let x_tree = link_offset[p]
+                    .mul(&origin)
+                    .mul(&Se3::new(ra, Vector3::zeros()));
+                let b = bodies.len();
+                bodies.push(Body {
+                    parent: link_body[p],
+                    motion: if kind == JointKind::Prismatic {
+                        Motion1::PrismaticZ
+                    } else {
+                        Motion1::RevoluteZ
+                    },
+                    x_tree,
+                    inertia: Inertia::zero(),
+                    subtree_end: b + 1,
+                });
+                let raw = &raw_joints[ji];
+                let position = match kind {
+                    JointKind::Continuous => None,
+                    _ if raw.lower.is_none() && raw.upper.is_none() => None,
+                    _ => Some((raw.lower.unwrap_or(0.0), raw.upper.unwrap_or(0.0))),
+                };
+                joints.push(JointInfo {
+                    name: j.name.clone(),
+                    kind,
+                    limits: JointLimits {
+                        position,
+                        velocity: raw.velocity,
+                        effort: raw.effort,
+                    },
+                    index: b,
+                });
+                body_joint.push(ji);
+                link_body[c] = b;
+                link_offset[c] = Se3::new(ra.transpose(), Vector3::zeros());
+            }
+        }
+        stack.extend(children[c].iter().rev().copied());
+    }
+    if let Some(l) = (0..nl).find(|&l| !visited[l]) {
+        return Err(cycle_error(file, &robot, &parent_joint, &joint_ends, l));
+    }
+    for i in (0..bodies.len()).rev() {
+        let (p, end) = (bodies[i].parent, bodies[i].subtree_end);
+        if p != ROOT {
+            bodies[p].subtree_end = bodies[p].subtree_end.max(end);
+        }
+    }
+
+    // --- inertias ------------------------------------------------------------------------------
+    let mut root_inertia = Inertia::zero();
+    let mut total_mass = 0.0;
+    for l in 0..nl {
+        let link = &robot.links[l];
+        let inertia = link_inertia(
+            file,
+            link,
+            raw_links[l].has_inertial,
+            opts.allow_massless_links,
+        )?;
+        match inertia {
+            Some(i) => {
+                total_mass += i.mass;
+                let ib = i.transformed(&link_offset[l]);
+                if link_body[l] == ROOT {
+                    root_inertia.add_assign(&ib);
+                } else {
+                    bodies[link_body[l]].inertia.add_assign(&ib);
+                }
+            }
+            None => {
+                if let Some(ji) = parent_joint[l]
+                    && matches!(roles[ji], Role::Moving { .. })
+                    && !raw_links[l].has_inertial
+                    && !opts.allow_massless_links
+                {
+                    return Err(ModelError::MissingInertial {
+                        file: err_file(),
+                        link: link.name.clone(),
+                    });
+                }
+            }
+        }
+    }
+    for p in &opts.payloads {
+        let Some(&l) = link_index.get(p.link.as_str()) else {
+            return Err(ModelError::UnknownPayloadLink {
+                file: err_file(),
+                link: p.link.clone(),
+            });
+        };
+        if !(p.mass.is_finite() && p.mass > 0.0) {
+            return Err(ModelError::InvalidPayload {
+                file: err_file(),
+                link: p.link.clone(),
+                reason: format!("mass {} kg is not positive and finite", p.mass),
+            });
+        }
+        if !p.com.iter().all(|x| x.is_finite()) {
+            return Err(ModelError::InvalidPayload {
+                file: err_file(),
+                link: p.link.clone(),
+                reason: format!("centre of mass {:?} m is not finite", p.com),
+            });
+        }
+        total_mass += p.mass;
+        let i = Inertia::from_com(p.mass, Vector3::from(p.com), Matrix3::zeros())
+            .transformed(&link_offset[l]);
+        if link_body[l] == ROOT {
+            root_inertia.add_assign(&i);
+        } else {
+            bodies[link_body[l]].inertia.add_assign(&i);
+        }
+    }
+
+    // every joint must move something with mass (else M is singular)
+    let mut composite: Vec<Inertia> = bodies.iter().map(|b| b.inertia).collect();
+    for i in (0..bodies.len()).rev() {
+        let resist = match bodies[i].motion {
+            Motion1::RevoluteZ => composite[i].i_o[(2, 2)],
+            Motion1::PrismaticZ => composite[i].mass,
+        };
+        if resist.is_nan() || resist <= 0.0 {
+            return Err(ModelError::MasslessJoint {
+                file: err_file(),
+                joint: robot.joints[body_joint[i]].name.clone(),
+            });
+        }
+        let p = bodies[i].parent;
+        if p != ROOT {
+            let c = composite[i].transformed(&bodies[i].x_tree);
+            composite[p].add_assign(&c);
+        }
+    }
+
+    let links = link_order
+        .iter()
+        .map(|&l| LinkEntry {
+            name: robot.links[l].name.clone(),
+            body: link_body[l],
+            offset: link_offset[l],
+        })
+        .collect();
+    Ok(Model {
+        name: robot.name.clone(),
+        bodies,
+        joints,
+        links,
+        root_inertia,
+        gravity: g,
+        total_mass,
+    })
+}
+
+/// Builds a [`ModelError::Cycle`] by following parent joints from `start` until a link repeats.
+fn cycle_error(
+    file: &str,
+    robot: &urdf_rs::Robot,
+    parent_joint: &[Option<usize>],
+    joint_ends: &[(usize, usize)],
+    start: usize,
+) -> ModelError {
+    let mut seen = vec![false; parent_joint.len()];
+    let mut path = Vec::new();
+    let mut l = start;
+    while !seen[l] {
+        seen[l] = true;
+        path.push(l);
+        match parent_joint[l] {
+            Some(j) => l = joint_ends[j].0,
+            None => break,
+        }
+    }
+    // keep only the loop part of the path
+    let first = path.iter().position(|&x| x == l).unwrap_or(0);
+    let mut links: Vec<String> = path[first..]
+        .iter()
+        .map(|&x| robot.links[x].name.clone())
+        .collect();
+    links.reverse();
+    if let Some(f) = links.first().cloned() {
+        links.push(f);
+    }
+    ModelError::Cycle {
+        file: file.to_owned(),
+        links,
+    }
+}

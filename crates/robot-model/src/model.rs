@@ -1,0 +1,254 @@
+//! The immutable robot description: [`Model`], its joints ([`JointInfo`]), links
+//! ([`LinkId`]) and the options it is loaded with ([`LoadOptions`], [`Payload`]).
+
+use crate::spatial::{Inertia, Se3};
+use nalgebra::Vector3;
+
+/// Options for [`Model::from_urdf_file`] / [`Model::from_urdf_str`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoadOptions {
+    /// Joints to lock, with the position (rad, or m for prismatic joints) they are fixed at.
+    /// A locked joint becomes a fixed joint; its links keep their mass. Default: none.
+    pub locks: Vec<(String, f64)>,
+    /// Gravity in the URDF's root (world) frame, m/s². Default `[0, 0, −9.81]`.
+    pub gravity: Vector3<f64>,
+    /// Point masses added to links (a tool, a grasped object). Default: none.
+    pub payloads: Vec<Payload>,
+    /// Accept links without `<inertial>` (or with an explicit zero mass and zero inertia)
+    /// on moving joints, treating them as massless. Default `false`: such a link is an error,
+    /// because urdf-rs would silently read a forgotten `<inertial>` as "no mass".
+    /// Links attached to the root through fixed or locked joints only may always be massless.
+    pub allow_massless_links: bool,
+}
+
+impl Default for LoadOptions {
+    fn default() -> Self {
+        LoadOptions {
+            locks: Vec::new(),
+            gravity: Vector3::new(0.0, 0.0, -9.81),
+            payloads: Vec::new(),
+            allow_massless_links: false,
+        }
+    }
+}
+
+impl LoadOptions {
+    /// Adds a lock of `joint` at `pos` (rad, or m for prismatic joints).
+    pub fn lock(mut self, joint: &str, pos: f64) -> Self {
+        self.locks.push((joint.to_owned(), pos));
+        self
+    }
+
+    /// Adds a point-mass payload.
+    pub fn payload(mut self, p: Payload) -> Self {
+        self.payloads.push(p);
+        self
+    }
+
+    /// Sets gravity (m/s², root frame).
+    pub fn gravity(mut self, g: Vector3<f64>) -> Self {
+        self.gravity = g;
+        self
+    }
+
+    /// Sets [`LoadOptions::allow_massless_links`].
+    pub fn allow_massless_links(mut self, allow: bool) -> Self {
+        self.allow_massless_links = allow;
+        self
+    }
+}
+
+/// A point mass rigidly attached to a link.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Payload {
+    /// The link's URDF name.
+    pub link: String,
+    /// Mass (kg), positive and finite.
+    pub mass: f64,
+    /// Position of the mass in the link frame (m).
+    pub com: [f64; 3],
+}
+
+/// The type of a moving joint (fixed and locked joints are merged away).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum JointKind {
+    /// Rotation about the axis, with position limits. q in rad.
+    Revolute,
+    /// Rotation about the axis without limits; one angle (nq = nv). q in rad.
+    Continuous,
+    /// Translation along the axis. q in m.
+    Prismatic,
+}
+
+/// Limits from a joint's `<limit>` element.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct JointLimits {
+    /// `(lower, upper)` (rad or m); `None` for continuous joints or when `<limit>` is absent.
+    pub position: Option<(f64, f64)>,
+    /// Velocity bound (rad/s or m/s), if given.
+    pub velocity: Option<f64>,
+    /// Effort bound (N·m or N), if given.
+    pub effort: Option<f64>,
+}
+
+/// A moving joint of the model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointInfo {
+    /// URDF name.
+    pub name: String,
+    /// Type.
+    pub kind: JointKind,
+    /// Limits.
+    pub limits: JointLimits,
+    /// Index of the joint in `q`, `v`, `τ` (depth-first order of the URDF tree).
+    pub index: usize,
+}
+
+/// A handle to a URDF link of a [`Model`] (every link, also those merged through fixed or
+/// locked joints). Obtained from [`Model::link_id`]; only meaningful for that model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct LinkId(pub(crate) usize);
+
+impl LinkId {
+    /// The link's position in [`Model::link_names`].
+    pub fn index(self) -> usize {
+        self.0
+    }
+}
+
+/// No parent body: the fixed root (world).
+pub(crate) const ROOT: usize = usize::MAX;
+
+/// How a body moves relative to its parent body, in the body's own frame (built so that the
+/// joint axis is the body frame's z axis).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Motion1 {
+    /// Rotation about z.
+    RevoluteZ,
+    /// Translation along z.
+    PrismaticZ,
+}
+
+/// A moving body: one moving joint plus every link rigidly attached to its child link.
+#[derive(Clone, Debug)]
+pub(crate) struct Body {
+    /// Parent body index, or [`ROOT`].
+    pub parent: usize,
+    /// Joint motion.
+    pub motion: Motion1,
+    /// Placement of this body's frame at q = 0 in the parent body's frame.
+    pub x_tree: Se3,
+    /// Composite inertia of the attached links, in this body's frame.
+    pub inertia: Inertia,
+    /// One past the last body of this body's subtree (subtrees are contiguous).
+    pub subtree_end: usize,
+}
+
+/// A URDF link: the body it is welded to, and where.
+#[derive(Clone, Debug)]
+pub(crate) struct LinkEntry {
+    pub name: String,
+    /// Body index or [`ROOT`].
+    pub body: usize,
+    /// Placement of the link frame in the body frame.
+    pub offset: Se3,
+}
+
+/// An immutable rigid-body model of a fixed-base kinematic tree, loaded from URDF.
+///
+/// Every moving joint (revolute, continuous, prismatic) is one degree of freedom, so
+/// `nq = nv`; fixed and locked joints are merged into composite bodies. Joint order is the
+/// depth-first order of the URDF tree, children visited in file order. Algorithms never
+/// modify a `Model`; their results and scratch space live in a [`Data`](crate::Data).
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub(crate) name: String,
+    pub(crate) bodies: Vec<Body>,
+    pub(crate) joints: Vec<JointInfo>,
+    pub(crate) links: Vec<LinkEntry>,
+    /// Inertia welded to the root (world), in the root frame.
+    pub(crate) root_inertia: Inertia,
+    pub(crate) gravity: Vector3<f64>,
+    pub(crate) total_mass: f64,
+}
+
+impl Model {
+    /// The URDF `<robot name>`.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Number of configuration variables (= [`Model::nv`]).
+    pub fn nq(&self) -> usize {
+        self.bodies.len()
+    }
+
+    /// Number of velocity variables (degrees of freedom).
+    pub fn nv(&self) -> usize {
+        self.bodies.len()
+    }
+
+    /// The moving joints, in model (depth-first) order; `joints()[i].index == i`.
+    pub fn joints(&self) -> &[JointInfo] {
+        &self.joints
+    }
+
+    /// Names of the moving joints, in model order.
+    pub fn joint_names(&self) -> impl Iterator<Item = &str> {
+        self.joints.iter().map(|j| j.name.as_str())
+    }
+
+    /// Index in `q` of the moving joint named `name` (`None` if it is unknown, fixed or locked).
+    pub fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joints.iter().position(|j| j.name == name)
+    }
+
+    /// The link named `name` (every URDF link, also those behind fixed or locked joints).
+    pub fn link_id(&self, name: &str) -> Option<LinkId> {
+        self.links.iter().position(|l| l.name == name).map(LinkId)
+    }
+
+    /// Names of all URDF links, in the order of [`LinkId::index`] (depth-first).
+    pub fn link_names(&self) -> impl Iterator<Item = &str> {
+        self.links.iter().map(|l| l.name.as_str())
+    }
+
+    /// Name of a link.
+    pub fn link_name(&self, link: LinkId) -> &str {
+        &self.links[link.0].name
+    }
+
+    /// Number of URDF links.
+    pub fn num_links(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Gravity in the root frame (m/s²).
+    pub fn gravity(&self) -> Vector3<f64> {
+        self.gravity
+    }
+
+    /// Total mass of all links and payloads (kg), including those welded to the root.
+    pub fn total_mass(&self) -> f64 {
+        self.total_mass
+    }
+
+    /// Index of the moving joint whose motion carries `link` (`None` if the link is welded
+    /// to the root).
+    pub fn supporting_joint(&self, link: LinkId) -> Option<usize> {
+        let b = self.links[link.0].body;
+        (b != ROOT).then_some(b)
+    }
+
+    /// Whether moving joint `ancestor` lies on the path from the root to joint `joint`
+    /// (a joint counts as its own ancestor).
+    pub fn is_ancestor(&self, ancestor: usize, joint: usize) -> bool {
+        ancestor <= joint && joint < self.bodies[ancestor].subtree_end
+    }
+
+    /// Parent moving joint of joint `i` (`None` if its parent is the root).
+    pub fn parent_joint(&self, i: usize) -> Option<usize> {
+        let p = self.bodies[i].parent;
+        (p != ROOT).then_some(p)
+    }
+}
