@@ -18,8 +18,8 @@
 use std::path::{Path, PathBuf};
 
 use robot_model::{
-    Data, LoadOptions, Model, coriolis_matrix, crba, forward_dynamics, forward_kinematics, frame_jacobian,
-    generalized_gravity, kinetic_energy, nonlinear_effects, potential_energy, rnea,
+    Data, LoadOptions, Model, coriolis_matrix, crba, forward_dynamics, forward_kinematics,
+    frame_jacobian, generalized_gravity, kinetic_energy, nonlinear_effects, potential_energy, rnea,
 };
 use serde::Deserialize;
 
@@ -70,7 +70,9 @@ fn data_dir() -> PathBuf {
 
 /// FNV-1a, 64 bit: the script stores it so a URDF edited after generation is caught here.
 fn fnv1a64(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3))
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
 }
 
 /// Collects every mismatch of one case, so a failure shows them all at once.
@@ -83,7 +85,11 @@ struct Checker {
 impl Checker {
     fn compare(&mut self, what: &str, state: usize, ours: &[f64], reference: &[f64]) {
         if ours.len() != reference.len() {
-            self.failures.push(format!("state {state}: {what}: {} values, Pinocchio has {}", ours.len(), reference.len()));
+            self.failures.push(format!(
+                "state {state}: {what}: {} values, Pinocchio has {}",
+                ours.len(),
+                reference.len()
+            ));
             return;
         }
         let scale = reference.iter().fold(1e-3_f64, |m, x| m.max(x.abs()));
@@ -92,13 +98,16 @@ impl Checker {
             .zip(reference)
             .enumerate()
             .map(|(i, (a, b))| ((a - b).abs(), i))
-            .fold((0.0, 0), |acc, x| if x.0 > acc.0 || x.0.is_nan() { x } else { acc });
+            .fold(
+                (0.0, 0),
+                |acc, x| if x.0 > acc.0 || x.0.is_nan() { x } else { acc },
+            );
         let rel = err / scale;
         match self.worst.iter_mut().find(|(w, _)| w == what) {
             Some(entry) => entry.1 = entry.1.max(rel),
             None => self.worst.push((what.to_owned(), rel)),
         }
-        if !(rel <= REL_TOL) {
+        if rel.is_nan() || rel > REL_TOL {
             self.failures.push(format!(
                 "state {state}: {what}[{at}]: robot-model {} vs Pinocchio {} (relative error {rel:.2e} > {REL_TOL:.0e})",
                 ours[at], reference[at]
@@ -114,7 +123,8 @@ fn flat(rows: &[Vec<f64>]) -> Vec<f64> {
 fn check_case(file: &str) {
     let path = data_dir().join(file);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let g: Golden = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let g: Golden =
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     let urdf = workspace_root().join(&g.urdf);
     let bytes = std::fs::read(&urdf).unwrap_or_else(|e| panic!("{}: {e}", urdf.display()));
     assert_eq!(
@@ -133,7 +143,11 @@ fn check_case(file: &str) {
     assert_eq!(model.nv(), g.nv, "{}: nv", g.case);
     assert_eq!(model.nq(), g.nv, "{}: nq", g.case);
     let names: Vec<&str> = model.joint_names().collect();
-    assert_eq!(names, g.joint_names, "{}: joint order (depth-first) differs from Pinocchio's", g.case);
+    assert_eq!(
+        names, g.joint_names,
+        "{}: joint order (depth-first) differs from Pinocchio's",
+        g.case
+    );
     assert!(
         (model.total_mass() - g.total_mass_urdf).abs() <= 1e-12 * g.total_mass_urdf,
         "{}: total mass {} vs the URDF's {}",
@@ -141,37 +155,79 @@ fn check_case(file: &str) {
         model.total_mass(),
         g.total_mass_urdf
     );
-    let link = model.link_id(&g.frame).unwrap_or_else(|| panic!("{}: no link {}", g.case, g.frame));
+    let link = model
+        .link_id(&g.frame)
+        .unwrap_or_else(|| panic!("{}: no link {}", g.case, g.frame));
 
     let mut data = Data::new(&model);
-    let mut c = Checker { case: g.case.clone(), failures: Vec::new(), worst: Vec::new() };
+    let mut c = Checker {
+        case: g.case.clone(),
+        failures: Vec::new(),
+        worst: Vec::new(),
+    };
     for (i, s) in g.states.iter().enumerate() {
-        let m: Vec<f64> = crba(&model, &mut data, &s.q).transpose().as_slice().to_vec(); // row-major
+        let m: Vec<f64> = crba(&model, &mut data, &s.q)
+            .transpose()
+            .as_slice()
+            .to_vec(); // row-major
         c.compare("mass_matrix", i, &m, &flat(&s.mass_matrix));
-        let x = nonlinear_effects(&model, &mut data, &s.q, &s.v).as_slice().to_vec();
+        let x = nonlinear_effects(&model, &mut data, &s.q, &s.v)
+            .as_slice()
+            .to_vec();
         c.compare("nonlinear_effects", i, &x, &s.nonlinear_effects);
-        let x = generalized_gravity(&model, &mut data, &s.q).as_slice().to_vec();
+        let x = generalized_gravity(&model, &mut data, &s.q)
+            .as_slice()
+            .to_vec();
         c.compare("gravity", i, &x, &s.gravity);
-        let x = rnea(&model, &mut data, &s.q, &s.v, &s.a).as_slice().to_vec();
+        let x = rnea(&model, &mut data, &s.q, &s.v, &s.a)
+            .as_slice()
+            .to_vec();
         c.compare("inverse_dynamics", i, &x, &s.inverse_dynamics);
-        let x = forward_dynamics(&model, &mut data, &s.q, &s.v, &s.tau).as_slice().to_vec();
+        let x = forward_dynamics(&model, &mut data, &s.q, &s.v, &s.tau)
+            .as_slice()
+            .to_vec();
         c.compare("forward_dynamics", i, &x, &s.forward_dynamics);
-        let x: Vec<f64> = coriolis_matrix(&model, &mut data, &s.q, &s.v).transpose().as_slice().to_vec();
+        let x: Vec<f64> = coriolis_matrix(&model, &mut data, &s.q, &s.v)
+            .transpose()
+            .as_slice()
+            .to_vec();
         c.compare("coriolis_matrix", i, &x, &flat(&s.coriolis_matrix));
         let t = kinetic_energy(&model, &mut data, &s.q, &s.v);
         c.compare("kinetic_energy", i, &[t], &[s.kinetic_energy]);
         let v = potential_energy(&model, &mut data, &s.q);
-        c.compare("potential_energy", i, &[v], &[s.potential_energy + g.potential_energy_root_links]);
-        let x: Vec<f64> = frame_jacobian(&model, &mut data, &s.q, link).transpose().as_slice().to_vec();
+        c.compare(
+            "potential_energy",
+            i,
+            &[v],
+            &[s.potential_energy + g.potential_energy_root_links],
+        );
+        let x: Vec<f64> = frame_jacobian(&model, &mut data, &s.q, link)
+            .transpose()
+            .as_slice()
+            .to_vec();
         c.compare("frame_jacobian", i, &x, &flat(&s.frame_jacobian));
         forward_kinematics(&model, &mut data, &s.q);
         let pose = data.placement(link);
-        c.compare("frame_translation", i, pose.translation.vector.as_slice(), &s.frame_translation);
+        c.compare(
+            "frame_translation",
+            i,
+            pose.translation.vector.as_slice(),
+            &s.frame_translation,
+        );
         let r = pose.rotation.to_rotation_matrix().into_inner().transpose();
         c.compare("frame_rotation", i, r.as_slice(), &flat(&s.frame_rotation));
     }
-    let worst: Vec<String> = c.worst.iter().map(|(w, e)| format!("{w} {e:.1e}")).collect();
-    eprintln!("{} (Pinocchio {}): worst relative errors: {}", c.case, g.pinocchio_version, worst.join(", "));
+    let worst: Vec<String> = c
+        .worst
+        .iter()
+        .map(|(w, e)| format!("{w} {e:.1e}"))
+        .collect();
+    eprintln!(
+        "{} (Pinocchio {}): worst relative errors: {}",
+        c.case,
+        g.pinocchio_version,
+        worst.join(", ")
+    );
     assert!(
         c.failures.is_empty(),
         "{}: {} mismatches with Pinocchio:\n  {}",
@@ -195,7 +251,12 @@ const CASES: &[&str] = &[
 fn every_golden_file_is_tested() {
     let mut files: Vec<String> = std::fs::read_dir(data_dir())
         .expect("tests/data exists")
-        .map(|e| e.expect("readable entry").file_name().to_string_lossy().into_owned())
+        .map(|e| {
+            e.expect("readable entry")
+                .file_name()
+                .to_string_lossy()
+                .into_owned()
+        })
         .filter(|n| n.starts_with("golden_") && n.ends_with(".json"))
         .collect();
     files.sort();
