@@ -1,0 +1,53 @@
+//! Shared helpers of the integration tests: the in-crate test robots and seeded random states.
+#![allow(dead_code)]
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use robot_model::{LoadOptions, Model};
+use std::path::PathBuf;
+
+/// Path of a test URDF in tests/urdf/.
+pub fn urdf_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/urdf").join(name)
+}
+
+/// Loads a test URDF with options.
+pub fn load_with(name: &str, opts: &LoadOptions) -> Model {
+    Model::from_urdf_file(urdf_path(name), opts).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+pub fn two_link() -> Model {
+    load_with("two_link.urdf", &LoadOptions::default())
+}
+
+pub fn chain6() -> Model {
+    load_with("chain6.urdf", &LoadOptions::default())
+}
+
+pub fn chain7() -> Model {
+    load_with("chain7.urdf", &LoadOptions::default())
+}
+
+/// The branching tree with its mimic finger locked half open.
+pub fn tree() -> Model {
+    load_with("tree.urdf", &LoadOptions::default().lock("finger_right_joint", 0.02))
+}
+
+/// Every model the identity tests run on, with a label.
+pub fn all_models() -> Vec<(&'static str, Model)> {
+    vec![("two_link", two_link()), ("chain6", chain6()), ("chain7", chain7()), ("tree", tree())]
+}
+
+pub fn rng(seed: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed)
+}
+
+/// A vector of `n` uniform samples in [-scale, scale].
+pub fn random_vec(rng: &mut ChaCha8Rng, n: usize, scale: f64) -> Vec<f64> {
+    (0..n).map(|_| rng.random_range(-scale..=scale)).collect()
+}
+
+pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}
