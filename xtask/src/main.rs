@@ -7,8 +7,14 @@
 
 use clap::{Parser, Subcommand};
 
+mod atomic;
 mod bench_dynamics;
 mod dynamics;
+mod figures;
+mod plot;
+mod progress;
+mod report;
+mod report_md;
 mod reproduce;
 mod scaling;
 mod simulate;

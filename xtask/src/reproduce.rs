@@ -1,10 +1,528 @@
-//! (module under construction in this session; replaced before landing)
+//! `cargo xtask reproduce-paper [--out DIR]`: the paper's Section 4
+//! experiment, regenerated.
+//!
+//! From `models/xia2019-2link/paper-dcrbf.toml` and `paper-rbf.toml` it builds
+//! five runs — `dcrbf` (the paper's Fig. 4), `rbf` (Fig. 5), and the
+//! ablations `no_nn` (network off), `log_blf` (the log-BLF of He, Chen & Yin
+//! 2016 with the same DCRBF) and `dcrbf_smooth_tau2` (the smooth τ2 of NOTES
+//! erratum 5) — by editing the loaded TOML and validating it again with
+//! `sim::Scenario::from_toml_value`. The runs go in parallel (rayon), one
+//! progress bar each. Then:
+//!
+//! * the Fig. 6 analysis on the `(Z, F(Z))` samples of the `rbf` run
+//!   (`nn::analysis::weight_analysis`);
+//! * `fig4a…f`, `fig5a…f`, `fig6`, `fig6_eps` and two ablation figures, PNG
+//!   and SVG;
+//! * `metrics.json` (the agreed shape), `provenance.json`, `report.md`;
+//! * `<run>/` per run through `sim::write_outputs`.
+//!
+//! Nothing is written unless every run could be set up and the analysis
+//! succeeded; every file is written atomically. The command fails (non-zero
+//! exit) if `dcrbf` or `rbf` did not run to the end, after writing what it
+//! has so that the failure can be inspected.
 
-/// Arguments.
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, anyhow, bail};
+use indicatif::MultiProgress;
+use rayon::prelude::*;
+use sim::{RunOutput, Scenario, Signal};
+
+use crate::figures::{self, PaperFigure, RunLabel};
+use crate::plot::{self, Figure, Inset, Panel, Series, palette};
+use crate::report::{self, PaperMetrics, RunSummary, WeightAnalysisSummary};
+
+/// Arguments of `reproduce-paper`.
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Output directory; default `out/reproduce-paper` in the workspace root.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Directory with `paper-dcrbf.toml` and `paper-rbf.toml`; default
+    /// `models/xia2019-2link` in the workspace root.
+    #[arg(long)]
+    pub models: Option<PathBuf>,
+    /// Use this noise seed for every run instead of the files' seeds.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Worker threads for the runs; default: one per core.
+    #[arg(long)]
+    pub jobs: Option<usize>,
+}
 
-/// Runs the command.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("this command is not built yet")
+/// The workspace root (the parent of `xtask/`).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
+}
+
+/// Which paper scenario a run starts from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Base {
+    Dcrbf,
+    Rbf,
+}
+
+/// One run of the reproduction.
+#[derive(Clone, Copy, Debug)]
+pub struct RunSpec {
+    /// Run name (a `metrics.json` key and a subdirectory).
+    pub name: &'static str,
+    base: Base,
+    /// What is changed from the base file.
+    pub change: &'static str,
+}
+
+/// The five runs, in report order.
+pub const RUNS: [RunSpec; 5] = [
+    RunSpec {
+        name: "dcrbf",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml as is (Fig. 4)",
+    },
+    RunSpec {
+        name: "rbf",
+        base: Base::Rbf,
+        change: "paper-rbf.toml as is, Fig. 6 samples on (Fig. 5)",
+    },
+    RunSpec {
+        name: "no_nn",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml with network.kind = \"none\" (τ1 = 0)",
+    },
+    RunSpec {
+        name: "log_blf",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml with controller.kind = \"log_blf\" (He, Chen & Yin 2016; k_b = k_a − k_c1)",
+    },
+    RunSpec {
+        name: "dcrbf_smooth_tau2",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml with controller.tau2 = \"smooth\" (erratum 5)",
+    },
+];
+
+fn table_mut<'a>(v: &'a mut toml::Value, key: &str) -> Result<&'a mut toml::Table> {
+    let root = v
+        .as_table_mut()
+        .ok_or_else(|| anyhow!("scenario is not a TOML table"))?;
+    root.entry(key.to_owned())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+        .as_table_mut()
+        .ok_or_else(|| anyhow!("`{key}` is not a table"))
+}
+
+/// Applies `spec`'s change to a parsed base scenario.
+pub fn edit(spec: &RunSpec, mut v: toml::Value, seed: Option<u64>) -> Result<toml::Value> {
+    {
+        let root = v
+            .as_table_mut()
+            .ok_or_else(|| anyhow!("scenario is not a TOML table"))?;
+        root.insert("name".into(), toml::Value::String(spec.name.into()));
+        if let Some(seed) = seed {
+            root.insert(
+                "seed".into(),
+                toml::Value::Integer(i64::try_from(seed).context("seed too large for TOML")?),
+            );
+        }
+    }
+    // The report's "5–30 s" columns need exactly this window.
+    let window = toml::Value::Array(vec![toml::Value::Float(5.0), toml::Value::Float(30.0)]);
+    table_mut(&mut v, "output")?.insert("metrics_window".into(), window);
+    match spec.name {
+        "rbf" => {
+            table_mut(&mut v, "output")?.insert("fig6_samples".into(), toml::Value::Boolean(true));
+        }
+        "no_nn" => {
+            let nw = table_mut(&mut v, "network")?;
+            nw.clear();
+            nw.insert("kind".into(), toml::Value::String("none".into()));
+        }
+        "log_blf" => {
+            let c = table_mut(&mut v, "controller")?;
+            c.insert("kind".into(), toml::Value::String("log_blf".into()));
+            c.remove("tau2");
+            c.remove("tau2_z_threshold");
+        }
+        "dcrbf_smooth_tau2" => {
+            let c = table_mut(&mut v, "controller")?;
+            c.insert("tau2".into(), toml::Value::String("smooth".into()));
+            c.remove("tau2_z_threshold");
+        }
+        _ => {}
+    }
+    Ok(v)
+}
+
+/// A loaded base file: its parsed TOML and where it lives.
+struct BaseFile {
+    path: PathBuf,
+    value: toml::Value,
+}
+
+fn load_base(path: &Path) -> Result<BaseFile> {
+    // Validate the file as written first, so a broken paper scenario reports
+    // its line numbers.
+    Scenario::from_file(path)?;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let value: toml::Value =
+        toml::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+    Ok(BaseFile {
+        path: path.to_path_buf(),
+        value,
+    })
+}
+
+/// A finished run.
+struct Done {
+    spec: RunSpec,
+    scenario: Scenario,
+    out: RunOutput,
+    description: String,
+}
+
+/// Runs `reproduce-paper`.
+pub fn run(args: Args) -> Result<()> {
+    let root = workspace_root();
+    let models = args
+        .models
+        .clone()
+        .unwrap_or_else(|| root.join("models/xia2019-2link"));
+    let out_dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| root.join("out/reproduce-paper"));
+    let dc = load_base(&models.join("paper-dcrbf.toml"))?;
+    let rb = load_base(&models.join("paper-rbf.toml"))?;
+
+    // Build and validate every scenario before running any.
+    let scenarios: Vec<(RunSpec, Scenario)> = RUNS
+        .iter()
+        .map(|spec| {
+            let base = if spec.base == Base::Dcrbf { &dc } else { &rb };
+            let v = edit(spec, base.value.clone(), args.seed)?;
+            let source = format!("{} [{}]", base.path.display(), spec.name);
+            let dir = base.path.parent().unwrap_or(Path::new("."));
+            let s = Scenario::from_toml_value(v, dir, &source)
+                .with_context(|| format!("run `{}`", spec.name))?;
+            Ok((*spec, s))
+        })
+        .collect::<Result<_>>()?;
+
+    let multi = MultiProgress::new();
+    let bars: Vec<_> = scenarios
+        .iter()
+        .map(|(spec, s)| crate::progress::bar(Some(&multi), spec.name, s.periods() as u64 + 1))
+        .collect();
+    let pool = {
+        let mut b = rayon::ThreadPoolBuilder::new();
+        if let Some(j) = args.jobs {
+            b = b.num_threads(j.max(1));
+        }
+        b.build().context("starting the worker threads")?
+    };
+    let results: Vec<Result<Done>> = pool.install(|| {
+        scenarios
+            .into_par_iter()
+            .zip(bars.into_par_iter())
+            .map(|((spec, scenario), bar)| {
+                let out = crate::progress::run(&scenario, &bar)
+                    .with_context(|| format!("run `{}`", spec.name))?;
+                let description = crate::simulate::describe(&out.metrics);
+                Ok(Done {
+                    spec,
+                    scenario,
+                    out,
+                    description,
+                })
+            })
+            .collect()
+    });
+    let _ = multi.clear();
+    let mut done = Vec::with_capacity(results.len());
+    let mut errors = Vec::new();
+    for r in results {
+        match r {
+            Ok(d) => done.push(d),
+            Err(e) => errors.push(format!("{e:#}")),
+        }
+    }
+    if !errors.is_empty() {
+        bail!(
+            "{} run(s) failed, nothing written:\n  {}",
+            errors.len(),
+            errors.join("\n  ")
+        );
+    }
+
+    // Fig. 6 analysis on the conventional RBF run.
+    let rbf = find(&done, "rbf")?;
+    let analysis = weight_analysis(&rbf.scenario, &rbf.out)?;
+
+    write_all(&out_dir, &done, &analysis)?;
+
+    let table = report::main_table(&rows(&done));
+    println!("{table}");
+    println!(
+        "Fig. 6: max |ΔW| = {}, ‖ε‖/‖W*‖ = {}, max |μ| = {} N·m, residuals projected / direct = {} / {} N·m",
+        report::num(analysis.analysis.max_abs_delta_w),
+        report::num(analysis.analysis.eps_rel),
+        report::num(analysis.analysis.max_abs_mu),
+        report::num(analysis.analysis.residual_projected),
+        report::num(analysis.analysis.residual_direct)
+    );
+    println!("wrote {}", out_dir.display());
+    for name in ["dcrbf", "rbf"] {
+        let d = find(&done, name)?;
+        if !d.out.outcome.is_completed() {
+            bail!(
+                "run `{name}` did not complete: {}",
+                report::outcome_text(&d.out.metrics)
+            );
+        }
+    }
+    Ok(())
+}
+
+fn find<'a>(done: &'a [Done], name: &str) -> Result<&'a Done> {
+    done.iter()
+        .find(|d| d.spec.name == name)
+        .ok_or_else(|| anyhow!("run `{name}` missing"))
+}
+
+fn rows(done: &[Done]) -> Vec<report::RunRow<'_>> {
+    done.iter()
+        .map(|d| report::RunRow {
+            name: d.spec.name,
+            description: &d.description,
+            metrics: &d.out.metrics,
+        })
+        .collect()
+}
+
+/// The Fig. 6 analysis and what it was computed from.
+pub struct Analysis {
+    /// nn's result.
+    pub analysis: nn::analysis::WeightAnalysis,
+    /// Number of `(Z, F(Z))` samples.
+    pub samples: usize,
+    /// Every how many controller periods a sample was taken.
+    pub stride: usize,
+    /// Conventional nodes `N`.
+    pub nodes: usize,
+    /// DCRBF nodes `n·m⁴`.
+    pub dc_nodes: usize,
+}
+
+fn weight_analysis(s: &Scenario, out: &RunOutput) -> Result<Analysis> {
+    use nn::RbfNetwork;
+    let f6 = out
+        .fig6
+        .as_ref()
+        .ok_or_else(|| anyhow!("the rbf run collected no Fig. 6 samples"))?;
+    let nw = &s.config().network;
+    let levels = nw
+        .levels
+        .as_deref()
+        .ok_or_else(|| anyhow!("rbf scenario has no network.levels"))?;
+    let width = nw
+        .width
+        .ok_or_else(|| anyhow!("rbf scenario has no network.width"))?;
+    let spec = nn::GridSpec::uniform(sim::build::INPUTS_PER_JOINT, levels, width);
+    let n = s.dof();
+    let conv = nn::ConventionalRbf::new(n, &spec)?;
+    let dc = nn::Dcrbf::new(n, &spec, false)?;
+    let analysis = nn::analysis::weight_analysis(&conv, &dc, &f6.z, &f6.f)
+        .context("Fig. 6 weight analysis")?;
+    Ok(Analysis {
+        samples: f6.len(),
+        stride: s.config().output.fig6_stride,
+        nodes: conv.num_nodes(),
+        dc_nodes: dc.num_nodes(),
+        analysis,
+    })
+}
+
+fn label(d: &Done) -> RunLabel {
+    RunLabel {
+        description: d.description.clone(),
+        provenance: format!(
+            "run `{}` · {}",
+            d.spec.name,
+            crate::simulate::provenance_line(&d.scenario)
+        ),
+    }
+}
+
+/// Every figure of the reproduction as `(stem, figure)`.
+fn all_figures(done: &[Done], a: &Analysis) -> Result<Vec<(String, Figure)>> {
+    let mut figs = Vec::new();
+    for (name, which) in [("dcrbf", PaperFigure::Fig4), ("rbf", PaperFigure::Fig5)] {
+        let d = find(done, name)?;
+        figs.extend(figures::paper_figure(
+            which,
+            &d.out.trace,
+            d.scenario.ka(),
+            &label(d),
+        ));
+    }
+    let rbf = find(done, "rbf")?;
+    let mut l6 = label(rbf);
+    l6.description = format!(
+        "N = {} conventional vs {} DCRBF nodes, {} samples of the rbf run",
+        a.nodes, a.dc_nodes, a.samples
+    );
+    let wa = &a.analysis;
+    figs.push((
+        "fig6".into(),
+        figures::fig6(wa.delta_w.as_slice(), wa.delta_w.rows(), &l6),
+    ));
+    figs.push((
+        "fig6_eps".into(),
+        figures::fig6_eps(wa.w_star.as_slice(), wa.eps.as_slice(), wa.eps.rows(), &l6),
+    ));
+    figs.push(("ablation_e".into(), ablation_e(done)));
+    figs.push(("ablation_tau2".into(), ablation_tau2(done)?));
+    Ok(figs)
+}
+
+/// `e_i` over 5–30 s of every run, one panel per joint.
+fn ablation_e(done: &[Done]) -> Figure {
+    let n = done.first().map_or(0, |d| d.scenario.dof());
+    let panels = (0..n)
+        .map(|j| Panel {
+            subtitle: Some(format!("joint {}", j + 1)),
+            x_label: "t (s)".into(),
+            y_label: format!("e_{{{}}} (rad)", j + 1),
+            series: done
+                .iter()
+                .enumerate()
+                .map(|(k, d)| {
+                    let mut s = Series::line(
+                        &d.spec.name.replace('_', " "),
+                        &d.out.trace.t,
+                        &d.out.trace.series(Signal::E, j),
+                        palette::SERIES[k % palette::SERIES.len()],
+                    );
+                    if let plot::Mark::Line { width, .. } = &mut s.mark {
+                        *width = 1.3;
+                    }
+                    s
+                })
+                .collect(),
+            x_range: Some((5.0, 30.0)),
+            ..Panel::default()
+        })
+        .collect();
+    let prov = done
+        .first()
+        .map(|d| crate::simulate::provenance_line(&d.scenario))
+        .unwrap_or_default();
+    Figure::new("Ablations — tracking error e over 5–30 s, all runs", panels).footer(prov)
+}
+
+/// τ of the paper's τ2 (15) against the smooth τ2, one panel per joint, with
+/// a zoom on the first second where z crosses 0.
+fn ablation_tau2(done: &[Done]) -> Result<Figure> {
+    let a = find(done, "dcrbf")?;
+    let b = find(done, "dcrbf_smooth_tau2")?;
+    let panels = (0..a.scenario.dof())
+        .map(|j| Panel {
+            subtitle: Some(format!("joint {}", j + 1)),
+            x_label: "t (s)".into(),
+            y_label: format!("τ_{{{}}} (N·m)", j + 1),
+            series: vec![
+                Series::line(
+                    "τ2 of (15), Moore–Penrose",
+                    &a.out.trace.t,
+                    &a.out.trace.series(Signal::Tau, j),
+                    palette::BLUE,
+                ),
+                Series::line(
+                    "smooth τ2 (erratum 5)",
+                    &b.out.trace.t,
+                    &b.out.trace.series(Signal::Tau, j),
+                    palette::VERMILION,
+                )
+                .dashed(),
+            ],
+            inset: Some(Inset {
+                x_range: (0.0, 1.0),
+                title: Some("0–1 s".into()),
+            }),
+            ..Panel::default()
+        })
+        .collect();
+    Ok(Figure::new(
+        "Ablation — control torque with the paper's τ2 against the smooth τ2 (DCRBF + iBLF)",
+        panels,
+    )
+    .footer(crate::simulate::provenance_line(&a.scenario)))
+}
+
+fn write_all(out_dir: &Path, done: &[Done], a: &Analysis) -> Result<()> {
+    // Everything that can fail without touching the disk comes first.
+    let metrics = PaperMetrics {
+        runs: done
+            .iter()
+            .map(|d| {
+                (
+                    d.spec.name.to_owned(),
+                    RunSummary::from_metrics(&d.out.metrics),
+                )
+            })
+            .collect(),
+        weight_analysis: WeightAnalysisSummary::from_analysis(&a.analysis),
+    };
+    let metrics_json = serde_json::to_string_pretty(&metrics)?;
+    let provenance = provenance_json(done)?;
+    let figs = all_figures(done, a)?;
+    let report = crate::report_md::render(&crate::report_md::Inputs {
+        runs: done
+            .iter()
+            .map(|d| crate::report_md::RunInfo {
+                row: report::RunRow {
+                    name: d.spec.name,
+                    description: &d.description,
+                    metrics: &d.out.metrics,
+                },
+                change: d.spec.change,
+                scenario: &d.scenario,
+            })
+            .collect(),
+        analysis: a,
+        figures: figs.iter().map(|(s, _)| s.as_str()).collect(),
+    });
+
+    std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
+    for d in done {
+        sim::write_outputs(&out_dir.join(d.spec.name), &d.scenario, &d.out)?;
+    }
+    for (stem, fig) in &figs {
+        plot::render(fig, out_dir, stem).with_context(|| format!("plotting {stem}"))?;
+    }
+    crate::atomic::write(&out_dir.join("metrics.json"), metrics_json.as_bytes())?;
+    crate::atomic::write(&out_dir.join("provenance.json"), provenance.as_bytes())?;
+    crate::atomic::write(&out_dir.join("report.md"), report.as_bytes())?;
+    Ok(())
+}
+
+fn provenance_json(done: &[Done]) -> Result<String> {
+    let mut runs = serde_json::Map::new();
+    for d in done {
+        let mut p = serde_json::to_value(sim::Provenance::of(&d.scenario))?;
+        if let Some(o) = p.as_object_mut() {
+            o.insert("change".into(), d.spec.change.into());
+        }
+        runs.insert(d.spec.name.to_owned(), p);
+    }
+    let v = serde_json::json!({
+        "command": "cargo xtask reproduce-paper",
+        "xtask_version": env!("CARGO_PKG_VERSION"),
+        "runs": runs,
+    });
+    Ok(serde_json::to_string_pretty(&v)?)
 }

@@ -1,10 +1,166 @@
-//! (module under construction in this session; replaced before landing)
+//! `cargo xtask simulate SCENARIO.toml [--out DIR]`: one scenario, end to end.
+//!
+//! Loads and validates the scenario (a bad file is a typed
+//! `sim::ScenarioError` whose message names the key and line, reported before
+//! anything is written), runs it with a progress bar, writes
+//! `sim::write_outputs` (`trace.csv`, `metrics.json`, `scenario.toml`, and
+//! `fig6_samples.csv` when asked) plus one figure per joint
+//! (`joint<i>.png`/`.svg`: `x_1` against `x_d` with `±k_a`, `e`, `z`, `τ`,
+//! `‖Ŵ‖`) into `DIR` (default `out/<scenario stem>`), and prints a short
+//! metrics summary. Every file is written atomically.
 
-/// Arguments.
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use sim::{Metrics, Scenario};
+
+use crate::figures::{RunLabel, joint_figure};
+use crate::report::{num, outcome_text, per_joint};
+
+/// Arguments of `simulate`.
 #[derive(clap::Args)]
-pub struct Args {}
+pub struct Args {
+    /// Scenario file (TOML; format in docs/scenario-format.md).
+    pub scenario: PathBuf,
+    /// Output directory; default `out/<scenario stem>` in the current directory.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Skip the figures (trace, metrics and scenario copy only).
+    #[arg(long)]
+    pub no_plots: bool,
+}
 
-/// Runs the command.
-pub fn run(_args: Args) -> anyhow::Result<()> {
-    anyhow::bail!("this command is not built yet")
+/// Runs `simulate`.
+pub fn run(args: Args) -> Result<()> {
+    let s = Scenario::from_file(&args.scenario)?;
+    let out_dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(&args.scenario));
+    let bar = crate::progress::bar(None, s.name(), s.periods() as u64 + 1);
+    let out = crate::progress::run(&s, &bar)?;
+    sim::write_outputs(&out_dir, &s, &out)?;
+    let mut written = vec!["trace.csv", "metrics.json", "scenario.toml"]
+        .into_iter()
+        .map(String::from)
+        .collect::<Vec<_>>();
+    if out.fig6.is_some() {
+        written.push("fig6_samples.csv".into());
+    }
+    if !args.no_plots {
+        let label = RunLabel {
+            description: describe(&out.metrics),
+            provenance: provenance_line(&s),
+        };
+        let with_network = out.metrics.weights > 0;
+        for (j, name) in out.metrics.joints.iter().enumerate() {
+            let fig = joint_figure(&out.trace, j, name, s.ka(), with_network, &label);
+            let stem = format!("joint{}", j + 1);
+            crate::plot::render(&fig, &out_dir, &stem)
+                .with_context(|| format!("plotting {stem}"))?;
+            written.push(format!("{stem}.png/.svg"));
+        }
+    }
+    print!("{}", summary(&out.metrics));
+    println!("wrote {} ({})", out_dir.display(), written.join(", "));
+    if !out.outcome.is_completed() {
+        // The run's files are written (they show what happened); the exit
+        // status still says the run did not complete.
+        anyhow::bail!("run did not complete: {}", outcome_text(&out.metrics));
+    }
+    Ok(())
+}
+
+/// `out/<stem>` for a scenario path.
+fn default_out(scenario: &Path) -> PathBuf {
+    let stem = scenario
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "run".into());
+    Path::new("out").join(stem)
+}
+
+/// `DCRBF (32 nodes) + iBLF` style description of a run.
+pub fn describe(m: &Metrics) -> String {
+    let law = match m.controller.as_str() {
+        "iblf" => "iBLF",
+        "log_blf" => "log-BLF",
+        "backstepping" => "backstepping",
+        other => other,
+    };
+    match m.network.as_str() {
+        "none" => format!("{law}, no network"),
+        "dcrbf" => format!("DCRBF ({} nodes) + {law}", m.nodes),
+        "rbf" => format!("conventional RBF ({} nodes) + {law}", m.nodes),
+        other => format!("{other} ({} nodes) + {law}", m.nodes),
+    }
+}
+
+/// Footer line: scenario, seed, version, commit.
+pub fn provenance_line(s: &Scenario) -> String {
+    let p = sim::Provenance::of(s);
+    let file = Path::new(&p.scenario_source)
+        .file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_else(|| p.scenario_source.clone());
+    let commit = p
+        .git_commit
+        .as_deref()
+        .map(|c| &c[..c.len().min(10)])
+        .unwrap_or("unknown");
+    format!(
+        "neurobarrier {} · commit {commit} · scenario {file} · seed {}",
+        p.neurobarrier_version, p.seed
+    )
+}
+
+/// A few lines of metrics for the terminal.
+pub fn summary(m: &Metrics) -> String {
+    let w = m.window;
+    let mut s = String::new();
+    s.push_str(&format!(
+        "{} — {}: {}\n",
+        m.scenario,
+        describe(m),
+        outcome_text(m)
+    ));
+    s.push_str(&format!(
+        "  joints                    {}\n",
+        m.joints.join(" / ")
+    ));
+    s.push_str(&format!(
+        "  RMS e, {}–{} s (rad)      {}\n",
+        num(w[0]),
+        num(w[1]),
+        per_joint(&m.rms_e_window)
+    ));
+    s.push_str(&format!(
+        "  max |e|, {}–{} s (rad)    {}\n",
+        num(w[0]),
+        num(w[1]),
+        per_joint(&m.max_abs_e_window)
+    ));
+    s.push_str(&format!(
+        "  RMS z, {}–{} s (rad/s)    {}\n",
+        num(w[0]),
+        num(w[1]),
+        per_joint(&m.rms_z_window)
+    ));
+    s.push_str(&format!(
+        "  min k_a − |x1| (rad)      {}\n",
+        per_joint(&m.min_barrier_margin)
+    ));
+    s.push_str(&format!("  violations (samples)      {}\n", m.violations));
+    s.push_str(&format!(
+        "  max |τ| (N·m)             {}\n",
+        per_joint(&m.max_abs_tau)
+    ));
+    s.push_str(&format!(
+        "  step time median/p90 (µs) {} / {}   wall {} s (× {} real time)\n",
+        num(m.step_time_ns_median / 1e3),
+        num(m.step_time_ns_p90 / 1e3),
+        num(m.wall_time_s),
+        num(m.real_time_factor)
+    ));
+    s
 }

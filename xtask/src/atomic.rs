@@ -1,0 +1,102 @@
+//! Atomic file output: every file xtask writes appears complete or not at all.
+//!
+//! A file is written to a temporary name in the *same directory* as its
+//! destination (so the final `rename` never crosses a file system), flushed
+//! and synced, then renamed over the destination. If anything fails before
+//! the rename the temporary file is removed, so an interrupted or failing run
+//! never leaves a half-written figure, report or `metrics.json` behind.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use anyhow::{Context, Result};
+
+/// Distinguishes temporary names made by concurrent writers in one process.
+static COUNTER: AtomicU64 = AtomicU64::new(0);
+
+/// A temporary path beside `dest`: `.<file name>.<pid>.<n>.tmp<.ext>`.
+///
+/// The destination's extension is kept at the end because some encoders
+/// (plotters' bitmap backend) choose the image format from it.
+pub fn temp_path_for(dest: &Path) -> PathBuf {
+    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
+    let name = dest
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".to_owned());
+    let ext = dest
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    dest.with_file_name(format!(".{name}.{}.{n}.tmp{ext}", std::process::id()))
+}
+
+/// Writes `bytes` to `dest` atomically (temp file + fsync + rename).
+pub fn write(dest: &Path, bytes: &[u8]) -> Result<()> {
+    write_with(dest, |tmp| {
+        let mut f = fs::File::create(tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        Ok(())
+    })
+}
+
+/// Lets `produce` write the temporary file at the path it is given, then
+/// renames it to `dest`. On any error the temporary file is deleted and
+/// `dest` is left untouched.
+pub fn write_with(dest: &Path, produce: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    let tmp = temp_path_for(dest);
+    let result = produce(&tmp)
+        .and_then(|()| {
+            fs::rename(&tmp, dest)
+                .with_context(|| format!("renaming {} to {}", tmp.display(), dest.display()))
+        })
+        .with_context(|| format!("writing {}", dest.display()));
+    if result.is_err() {
+        // The temporary file may or may not exist; either way it must go.
+        let _ = fs::remove_file(&tmp);
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn write_replaces_content_and_leaves_no_temp() {
+        let dir = std::env::temp_dir().join(format!("xtask-atomic-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let dest = dir.join("a.txt");
+        write(&dest, b"first").unwrap();
+        write(&dest, b"second").unwrap();
+        assert_eq!(fs::read(&dest).unwrap(), b"second");
+        let names: Vec<_> = fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names.len(), 1, "only the destination remains: {names:?}");
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn failing_producer_leaves_nothing() {
+        let dir = std::env::temp_dir().join(format!("xtask-atomic-fail-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let dest = dir.join("b.png");
+        let err = write_with(&dest, |tmp| {
+            assert_eq!(tmp.extension().unwrap(), "png", "extension is kept");
+            fs::write(tmp, b"half")?;
+            anyhow::bail!("encoder failed")
+        });
+        assert!(err.is_err());
+        assert_eq!(
+            fs::read_dir(&dir).unwrap().count(),
+            0,
+            "no temp, no destination"
+        );
+        fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,338 @@
+//! The figures themselves: which signals go into which panel, with the
+//! paper's symbols and units. [`crate::plot`] draws them.
+//!
+//! * [`paper_figure`]: the six panels (a)–(f) of the paper's Figs 4 and 5.
+//! * [`fig6`], [`fig6_eps`]: the weight-approximation error of Fig. 6 and the
+//!   informative quantity beside it (NOTES erratum 4).
+//! * [`joint_figure`]: the per-joint overview `cargo xtask simulate` writes.
+//!
+//! Notation (the paper's): `x_1 = q`, `x_2 = q̇`, joint `i` of a vector by a
+//! second subscript (`x_{11}` is joint 1 of `x_1`), `x_d` the reference,
+//! `α` the virtual control (11) — the paper's Fig. 5(b) caption calls it
+//! `x_{2d}` —, `e = x_1 − x_d`, `z = x_2 − α`, `τ` the applied torque and
+//! `Ŵ_γ` (conventional) or `Ŵ_{k,γ}` (DCRBF) the weights of output `γ`.
+
+use sim::{Signal, Trace};
+
+use crate::plot::{Figure, HLines, Inset, Panel, Series, palette};
+
+/// Which of the paper's figures a run stands for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PaperFigure {
+    /// Fig. 4: DCRBF with iBLF.
+    Fig4,
+    /// Fig. 5: conventional RBF with iBLF.
+    Fig5,
+}
+
+impl PaperFigure {
+    /// `4` or `5`.
+    pub fn number(self) -> u32 {
+        match self {
+            PaperFigure::Fig4 => 4,
+            PaperFigure::Fig5 => 5,
+        }
+    }
+
+    /// Weight symbol: `Ŵ_{k,γ}` for the DCRBF (eq. 36), `Ŵ_γ` otherwise.
+    fn weight_symbol(self, gamma: &str) -> String {
+        match self {
+            PaperFigure::Fig4 => format!("‖Ŵ_{{k,{gamma}}}‖"),
+            PaperFigure::Fig5 => format!("‖Ŵ_{{{gamma}}}‖"),
+        }
+    }
+}
+
+/// What a figure is drawn from, for titles and footers.
+#[derive(Clone, Debug)]
+pub struct RunLabel {
+    /// Short description, e.g. `DCRBF (32 nodes) + iBLF`.
+    pub description: String,
+    /// Provenance line for the footer.
+    pub provenance: String,
+}
+
+const T_LABEL: &str = "t (s)";
+
+fn colour(j: usize) -> plotters::style::RGBColor {
+    palette::SERIES[j % palette::SERIES.len()]
+}
+
+/// One panel per joint of `sig` (symbol `a(i)`) against `reference`
+/// (symbol `b(i)`), with `±k_a` when given; `i` is the 1-based joint.
+fn tracking_panels(
+    trace: &Trace,
+    (sig, a): (Signal, &dyn Fn(usize) -> String),
+    (reference, b): (Signal, &dyn Fn(usize) -> String),
+    unit: &str,
+    ka: Option<&[f64]>,
+) -> Vec<Panel> {
+    (0..trace.dof())
+        .map(|j| {
+            let i = j + 1;
+            let (a, b) = (a(i), b(i));
+            let mut p = Panel {
+                subtitle: Some(format!("joint {i}")),
+                x_label: T_LABEL.into(),
+                y_label: format!("{a}, {b} ({unit})"),
+                series: vec![
+                    Series::line(&a, &trace.t, &trace.series(sig, j), colour(0)),
+                    Series::line(&b, &trace.t, &trace.series(reference, j), palette::INK).dashed(),
+                ],
+                ..Panel::default()
+            };
+            if let Some(ka) = ka {
+                p.hlines
+                    .push(HLines::barrier(&format!("±k_{{a{i}}}"), ka[j]));
+            }
+            p
+        })
+        .collect()
+}
+
+/// One panel with `sig` of every joint.
+fn all_joints_panel(trace: &Trace, sig: Signal, sym: &str, y_label: &str) -> Panel {
+    Panel {
+        x_label: T_LABEL.into(),
+        y_label: y_label.into(),
+        series: (0..trace.dof())
+            .map(|j| {
+                Series::line(
+                    &format!("{sym}_{{{}}}", j + 1),
+                    &trace.t,
+                    &trace.series(sig, j),
+                    colour(j),
+                )
+            })
+            .collect(),
+        ..Panel::default()
+    }
+}
+
+/// The panels (a)–(f) of the paper's Fig. 4 or 5, as `(stem, figure)` with
+/// stems `fig4a` … `fig4f` (or `fig5…`).
+///
+/// (a) `x_1` against `x_d` with `±k_a`, one panel per joint; (b) `x_2`
+/// against `α`, one panel per joint; (c) `e` with a 5–30 s inset; (d) `z`;
+/// (e) `τ`; (f) `‖Ŵ_γ‖` (`‖Ŵ_{k,γ}‖` for the DCRBF).
+pub fn paper_figure(
+    which: PaperFigure,
+    trace: &Trace,
+    ka: &[f64],
+    label: &RunLabel,
+) -> Vec<(String, Figure)> {
+    let n = which.number();
+    let title =
+        |panel: char, what: &str| format!("Fig. {n}({panel}) — {}: {what}", label.description);
+    let x1 = tracking_panels(
+        trace,
+        (Signal::X1, &|i| format!("x_{{1{i}}}")),
+        (Signal::Xd, &|i| format!("x_{{d{i}}}")),
+        "rad",
+        Some(ka),
+    );
+    let x2 = tracking_panels(
+        trace,
+        (Signal::X2, &|i| format!("x_{{2{i}}}")),
+        (Signal::Alpha, &|i| format!("α_{{{i}}}")),
+        "rad/s",
+        None,
+    );
+    let mut e = all_joints_panel(trace, Signal::E, "e", "e (rad)");
+    e.inset = Some(Inset {
+        x_range: (5.0, 30.0),
+        title: Some("5–30 s".into()),
+    });
+    let z = all_joints_panel(trace, Signal::Z, "z", "z (rad/s)");
+    let tau = all_joints_panel(trace, Signal::Tau, "τ", "τ (N·m)");
+    let w = Panel {
+        x_label: T_LABEL.into(),
+        y_label: format!("{} (N·m)", which.weight_symbol("γ")),
+        series: (0..trace.dof())
+            .map(|j| {
+                Series::line(
+                    &which.weight_symbol(&(j + 1).to_string()),
+                    &trace.t,
+                    &trace.series(Signal::WeightNorm, j),
+                    colour(j),
+                )
+            })
+            .collect(),
+        ..Panel::default()
+    };
+    let figs = vec![
+        ('a', "x_1 and x_d".to_owned(), x1),
+        ('b', "x_2 and α".to_owned(), x2),
+        ('c', "tracking errors e".to_owned(), vec![e]),
+        ('d', "tracking errors z".to_owned(), vec![z]),
+        ('e', "control torques τ".to_owned(), vec![tau]),
+        (
+            'f',
+            format!("weight norms {}", which.weight_symbol("γ")),
+            vec![w],
+        ),
+    ];
+    figs.into_iter()
+        .map(|(p, what, panels)| {
+            let stacked = panels.len() > 1;
+            let mut f = Figure::new(title(p, &what), panels).footer(label.provenance.clone());
+            if stacked {
+                f.panel_height = 320;
+            }
+            (format!("fig{n}{p}"), f)
+        })
+        .collect()
+}
+
+/// Weight index axis (1-based, as the paper numbers weights).
+fn index_axis(len: usize) -> Vec<f64> {
+    (1..=len).map(|k| k as f64).collect()
+}
+
+/// Fig. 6: `ΔW_γ = W*_γ − A W*_{k,γ} − ε_γ` over the weight index, one panel
+/// per output `γ`. `delta_w` is column-major `nodes × outputs`.
+pub fn fig6(delta_w: &[f64], nodes: usize, label: &RunLabel) -> Figure {
+    let outputs = delta_w.len() / nodes.max(1);
+    let x = index_axis(nodes);
+    let panels = (0..outputs)
+        .map(|g| {
+            let y = &delta_w[g * nodes..(g + 1) * nodes];
+            Panel {
+                subtitle: Some(format!("γ = {}", g + 1)),
+                x_label: "weight index".into(),
+                y_label: format!("ΔW_{{{}}}", g + 1),
+                series: vec![Series::points(
+                    &format!("ΔW_{{{}}}", g + 1),
+                    &x,
+                    y,
+                    colour(g),
+                    2.0,
+                )],
+                x_range: Some((0.0, nodes as f64 + 1.0)),
+                ..Panel::default()
+            }
+        })
+        .collect();
+    Figure::new(
+        format!(
+            "Fig. 6 — weight approximation error ΔW_γ = W*_γ − AW*_{{k,γ}} − ε_γ ({})",
+            label.description
+        ),
+        panels,
+    )
+    .footer(label.provenance.clone())
+}
+
+/// Companion of Fig. 6: `ε_γ = κW*_γ` (the part of the conventional weights
+/// the DCRBF cannot represent) beside `W*_γ`, per output `γ`.
+pub fn fig6_eps(w_star: &[f64], eps: &[f64], nodes: usize, label: &RunLabel) -> Figure {
+    let outputs = eps.len() / nodes.max(1);
+    let x = index_axis(nodes);
+    let panels = (0..outputs)
+        .map(|g| {
+            let r = g * nodes..(g + 1) * nodes;
+            Panel {
+                subtitle: Some(format!("γ = {}", g + 1)),
+                x_label: "weight index".into(),
+                y_label: format!("W*_{{{0}}}, ε_{{{0}}} (N·m)", g + 1),
+                series: vec![
+                    Series::points(
+                        &format!("W*_{{{}}} = (φ^†g)_{{{}}}", g + 1, g + 1),
+                        &x,
+                        &w_star[r.clone()],
+                        palette::GREY,
+                        1.6,
+                    ),
+                    Series::points(
+                        &format!("ε_{{{0}}} = κW*_{{{0}}}", g + 1),
+                        &x,
+                        &eps[r],
+                        colour(g),
+                        2.0,
+                    ),
+                ],
+                x_range: Some((0.0, nodes as f64 + 1.0)),
+                ..Panel::default()
+            }
+        })
+        .collect();
+    Figure::new(
+        format!(
+            "Fig. 6, informative companion — ε_γ = κW*_γ, κ = E − AA^† ({})",
+            label.description
+        ),
+        panels,
+    )
+    .footer(label.provenance.clone())
+}
+
+/// Overview of joint `j` for `cargo xtask simulate`: `x_1` against `x_d`
+/// with `±k_a`, `e`, `z`, `τ` and, with a network, `‖Ŵ_j‖`.
+pub fn joint_figure(
+    trace: &Trace,
+    j: usize,
+    joint_name: &str,
+    ka: &[f64],
+    with_network: bool,
+    label: &RunLabel,
+) -> Figure {
+    let i = j + 1;
+    let t = &trace.t;
+    let one = |sig: Signal, sym: String, unit: &str, c| Panel {
+        x_label: T_LABEL.into(),
+        y_label: format!("{sym} ({unit})"),
+        series: vec![Series::line(&sym, t, &trace.series(sig, j), c)],
+        ..Panel::default()
+    };
+    let mut panels = vec![Panel {
+        x_label: T_LABEL.into(),
+        y_label: format!("x_{{1{i}}}, x_{{d{i}}} (rad)"),
+        series: vec![
+            Series::line(
+                &format!("x_{{1{i}}}"),
+                t,
+                &trace.series(Signal::X1, j),
+                colour(0),
+            ),
+            Series::line(
+                &format!("x_{{d{i}}}"),
+                t,
+                &trace.series(Signal::Xd, j),
+                palette::INK,
+            )
+            .dashed(),
+        ],
+        hlines: vec![HLines::barrier(&format!("±k_{{a{i}}}"), ka[j])],
+        ..Panel::default()
+    }];
+    let mut e = one(Signal::E, format!("e_{{{i}}}"), "rad", colour(0));
+    e.inset = inset_after_5s(trace);
+    panels.push(e);
+    panels.push(one(Signal::Z, format!("z_{{{i}}}"), "rad/s", colour(1)));
+    panels.push(one(Signal::Tau, format!("τ_{{{i}}}"), "N·m", colour(2)));
+    if with_network {
+        panels.push(one(
+            Signal::WeightNorm,
+            format!("‖Ŵ_{{{i}}}‖"),
+            "N·m",
+            colour(3),
+        ));
+    }
+    let mut f = Figure::new(
+        format!("{} — joint {i} ({joint_name})", label.description),
+        panels,
+    )
+    .footer(label.provenance.clone());
+    f.panel_height = 250;
+    f
+}
+
+/// A 5 s–end inset when the run lasts longer than 10 s (the paper's 5–30 s
+/// for its 30 s runs), none otherwise.
+fn inset_after_5s(trace: &Trace) -> Option<Inset> {
+    let end = trace.t.last().copied()?;
+    (end > 10.0).then(|| Inset {
+        x_range: (5.0, end),
+        title: Some(format!("5–{} s", crate::plot::format_tick(end, 0))),
+    })
+}

@@ -1,0 +1,392 @@
+//! `metrics.json` and `report.md` of `cargo xtask reproduce-paper`: the
+//! serialised shape other tools consume and the Markdown tables a reader
+//! checks. Everything here is pure (data in, text out) and unit-tested.
+
+use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
+use sim::Metrics;
+
+/// One run's entry in `metrics.json` (`runs.<name>`). Per-joint lists are in
+/// model joint order; errors in rad, torques in N·m, over the 5–30 s window
+/// where the name says so.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunSummary {
+    /// Regressor length (0 without a network).
+    pub nodes: usize,
+    /// Adaptive weights.
+    pub weights: usize,
+    /// RMS of `e_i` over 5–30 s (rad).
+    pub rms_e_5_30: Vec<f64>,
+    /// max `|e_i|` over 5–30 s (rad).
+    pub max_abs_e_5_30: Vec<f64>,
+    /// min over the run of `k_ai − |x_1i|` (rad).
+    pub min_barrier_margin: Vec<f64>,
+    /// Samples with `|x_1i| ≥ k_ai` for some joint.
+    pub violations: u64,
+    /// max `|τ_i|` (N·m).
+    pub max_abs_tau: Vec<f64>,
+}
+
+impl RunSummary {
+    /// The summary of a run's metrics (whose window must be 5–30 s).
+    pub fn from_metrics(m: &Metrics) -> Self {
+        Self {
+            nodes: m.nodes,
+            weights: m.weights,
+            rms_e_5_30: m.rms_e_window.clone(),
+            max_abs_e_5_30: m.max_abs_e_window.clone(),
+            min_barrier_margin: m.min_barrier_margin.clone(),
+            violations: m.violations,
+            max_abs_tau: m.max_abs_tau.clone(),
+        }
+    }
+}
+
+/// `metrics.json`'s `weight_analysis` (NOTES errata 3 and 4).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WeightAnalysisSummary {
+    /// max `|ΔW|`, `ΔW = W* − AW_k* − ε` (Fig. 6): rounding only.
+    pub max_abs_delta_w: f64,
+    /// `‖ε‖_F/‖W*‖_F`, `ε = κW*`.
+    pub eps_rel: f64,
+    /// max over the samples and outputs of `|μ(Z)|`, `μ = εᵀS(Z)` (N·m).
+    pub max_abs_mu: f64,
+    /// `‖φA·A†W* − g‖_F`: the projected DCRBF fit (N·m).
+    pub residual_projected: f64,
+    /// `‖φA·(φA)†g − g‖_F`: the direct DCRBF fit (N·m).
+    pub residual_direct: f64,
+}
+
+impl WeightAnalysisSummary {
+    /// The summary of `nn`'s analysis.
+    pub fn from_analysis(a: &nn::analysis::WeightAnalysis) -> Self {
+        Self {
+            max_abs_delta_w: a.max_abs_delta_w,
+            eps_rel: a.eps_rel,
+            max_abs_mu: a.max_abs_mu,
+            residual_projected: a.residual_projected,
+            residual_direct: a.residual_direct,
+        }
+    }
+}
+
+/// The whole `metrics.json`: `{"runs": {name: RunSummary, …}, "weight_analysis": {…}}`.
+/// Runs keep their insertion order (the order of the report).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaperMetrics {
+    /// `(name, summary)` in report order.
+    pub runs: Vec<(String, RunSummary)>,
+    /// The Fig. 6 analysis.
+    pub weight_analysis: WeightAnalysisSummary,
+}
+
+struct OrderedRuns<'a>(&'a [(String, RunSummary)]);
+
+impl Serialize for OrderedRuns<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
+
+impl Serialize for PaperMetrics {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(2))?;
+        map.serialize_entry("runs", &OrderedRuns(&self.runs))?;
+        map.serialize_entry("weight_analysis", &self.weight_analysis)?;
+        map.end()
+    }
+}
+
+// --------------------------------------------------------------- numbers --
+
+/// A number for a table: 3 significant digits, positional between 1e−3 and
+/// 1e5, scientific (`1.23e-16`) outside; `—` for NaN, `∞` for infinities.
+pub fn num(x: f64) -> String {
+    if x.is_nan() {
+        return "—".into();
+    }
+    if x.is_infinite() {
+        return if x > 0.0 {
+            "∞".into()
+        } else {
+            "−∞".into()
+        };
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let a = x.abs();
+    if (1e-3..1e5).contains(&a) {
+        let digits = (2 - a.log10().floor() as i32).max(0) as usize;
+        format!("{x:.digits$}")
+    } else {
+        format!("{x:.2e}")
+    }
+}
+
+/// Per-joint values joined as `a / b / …`.
+pub fn per_joint(v: &[f64]) -> String {
+    if v.is_empty() {
+        return "—".into();
+    }
+    v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" / ")
+}
+
+/// Escapes `|` for a Markdown table cell.
+fn cell(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+/// A Markdown table; cells are escaped.
+pub fn markdown_table(headers: &[&str], rows: &[Vec<String>]) -> String {
+    let mut out = String::new();
+    let line = |cells: Vec<String>| format!("| {} |\n", cells.join(" | "));
+    out.push_str(&line(headers.iter().map(|h| cell(h)).collect()));
+    out.push_str(&line(headers.iter().map(|_| "---".to_owned()).collect()));
+    for r in rows {
+        out.push_str(&line(r.iter().map(|c| cell(c)).collect()));
+    }
+    out
+}
+
+/// What the report shows about one run.
+#[derive(Debug, Clone)]
+pub struct RunRow<'a> {
+    /// Run name (`dcrbf`, …).
+    pub name: &'a str,
+    /// One-line description.
+    pub description: &'a str,
+    /// The run's metrics.
+    pub metrics: &'a Metrics,
+}
+
+/// Short text of a run's outcome.
+pub fn outcome_text(m: &Metrics) -> String {
+    match &m.outcome {
+        sim::Outcome::Completed => "completed".into(),
+        sim::Outcome::BarrierReached { t, joint, x1, ka } => {
+            format!(
+                "stopped at t = {} s: joint {} at barrier (x1 = {}, k = {})",
+                num(*t),
+                joint + 1,
+                num(*x1),
+                num(*ka)
+            )
+        }
+        sim::Outcome::NonFinite { t, what, joint } => {
+            format!(
+                "stopped at t = {} s: non-finite {what} (joint {})",
+                num(*t),
+                joint + 1
+            )
+        }
+        sim::Outcome::ReferenceOutsideBarrier { t, joint, xd, ka } => {
+            format!(
+                "stopped at t = {} s: reference of joint {} outside barrier (x_d = {}, k_a = {})",
+                num(*t),
+                joint + 1,
+                num(*xd),
+                num(*ka)
+            )
+        }
+        sim::Outcome::PlantDiverged { t } => format!("plant diverged after t = {} s", num(*t)),
+    }
+}
+
+/// The report's main table: one row per run, per-joint values `j1 / j2`.
+pub fn main_table(rows: &[RunRow<'_>]) -> String {
+    let headers = [
+        "run",
+        "law",
+        "network",
+        "nodes",
+        "weights",
+        "outcome",
+        "RMS e, 5–30 s (rad)",
+        "max |e|, 5–30 s (rad)",
+        "RMS z, 5–30 s (rad/s)",
+        "max |z|, 5–30 s (rad/s)",
+        "min k_a − |x1| (rad)",
+        "violations",
+        "max |τ| (N·m)",
+        "median step (µs)",
+        "wall (s)",
+    ];
+    let body: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| {
+            let m = r.metrics;
+            vec![
+                format!("`{}`", r.name),
+                m.controller.clone(),
+                m.network.clone(),
+                m.nodes.to_string(),
+                m.weights.to_string(),
+                outcome_text(m),
+                per_joint(&m.rms_e_window),
+                per_joint(&m.max_abs_e_window),
+                per_joint(&m.rms_z_window),
+                per_joint(&m.max_abs_z_window),
+                per_joint(&m.min_barrier_margin),
+                m.violations.to_string(),
+                per_joint(&m.max_abs_tau),
+                num(m.step_time_ns_median / 1e3),
+                num(m.wall_time_s),
+            ]
+        })
+        .collect();
+    markdown_table(&headers, &body)
+}
+
+/// One run's per-joint table (whole run and 5–30 s window).
+pub fn joint_table(m: &Metrics) -> String {
+    let headers = [
+        "joint",
+        "k_a (rad)",
+        "RMS e, all (rad)",
+        "max |e|, all (rad)",
+        "RMS e, 5–30 s (rad)",
+        "max |e|, 5–30 s (rad)",
+        "RMS z, 5–30 s (rad/s)",
+        "max |z|, 5–30 s (rad/s)",
+        "min k_a − |x1| (rad)",
+        "violations",
+        "max |τ| (N·m)",
+    ];
+    let get = |v: &[f64], j: usize| v.get(j).copied().map_or_else(|| "—".to_owned(), num);
+    let body: Vec<Vec<String>> = (0..m.joints.len())
+        .map(|j| {
+            vec![
+                format!("{} `{}`", j + 1, m.joints[j]),
+                get(&m.ka, j),
+                get(&m.rms_e, j),
+                get(&m.max_abs_e, j),
+                get(&m.rms_e_window, j),
+                get(&m.max_abs_e_window, j),
+                get(&m.rms_z_window, j),
+                get(&m.max_abs_z_window, j),
+                get(&m.min_barrier_margin, j),
+                m.violations_per_joint
+                    .get(j)
+                    .map_or_else(|| "—".into(), u64::to_string),
+                get(&m.max_abs_tau, j),
+            ]
+        })
+        .collect();
+    markdown_table(&headers, &body)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn summary(nodes: usize) -> RunSummary {
+        RunSummary {
+            nodes,
+            weights: 2 * nodes,
+            rms_e_5_30: vec![0.005, 0.009],
+            max_abs_e_5_30: vec![0.01, 0.02],
+            min_barrier_margin: vec![0.1, 0.08],
+            violations: 0,
+            max_abs_tau: vec![40.0, 12.0],
+        }
+    }
+
+    #[test]
+    fn metrics_json_has_exactly_the_agreed_shape() {
+        let names = ["dcrbf", "rbf", "no_nn", "log_blf", "dcrbf_smooth_tau2"];
+        let m = PaperMetrics {
+            runs: names.iter().map(|n| (n.to_string(), summary(32))).collect(),
+            weight_analysis: WeightAnalysisSummary {
+                max_abs_delta_w: 1e-16,
+                eps_rel: 0.3,
+                max_abs_mu: 2.0,
+                residual_projected: 5.0,
+                residual_direct: 4.0,
+            },
+        };
+        let text = serde_json::to_string_pretty(&m).unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let top: Vec<_> = v.as_object().unwrap().keys().cloned().collect();
+        assert_eq!(top, ["runs", "weight_analysis"]);
+        let runs = v["runs"].as_object().unwrap();
+        assert_eq!(runs.len(), 5);
+        // Insertion order is kept in the text (the report's order).
+        let pos: Vec<usize> = names
+            .iter()
+            .map(|n| text.find(&format!("\"{n}\"")).unwrap())
+            .collect();
+        assert!(pos.windows(2).all(|w| w[0] < w[1]), "{pos:?}");
+        for n in names {
+            let r = runs[n].as_object().unwrap();
+            let mut keys: Vec<_> = r.keys().cloned().collect();
+            keys.sort();
+            assert_eq!(
+                keys,
+                [
+                    "max_abs_e_5_30",
+                    "max_abs_tau",
+                    "min_barrier_margin",
+                    "nodes",
+                    "rms_e_5_30",
+                    "violations",
+                    "weights"
+                ]
+            );
+            assert!(r["nodes"].is_u64() && r["weights"].is_u64() && r["violations"].is_u64());
+            for k in [
+                "rms_e_5_30",
+                "max_abs_e_5_30",
+                "min_barrier_margin",
+                "max_abs_tau",
+            ] {
+                assert!(r[k].as_array().unwrap().iter().all(|x| x.is_f64()), "{k}");
+            }
+        }
+        let wa = v["weight_analysis"].as_object().unwrap();
+        let mut keys: Vec<_> = wa.keys().cloned().collect();
+        keys.sort();
+        assert_eq!(
+            keys,
+            [
+                "eps_rel",
+                "max_abs_delta_w",
+                "max_abs_mu",
+                "residual_direct",
+                "residual_projected"
+            ]
+        );
+        assert!(wa.values().all(|x| x.is_f64()));
+    }
+
+    #[test]
+    fn numbers_are_formatted_for_reading() {
+        assert_eq!(num(0.0051234), "0.00512");
+        assert_eq!(num(12.345), "12.3");
+        assert_eq!(num(1234.4), "1234");
+        assert_eq!(num(3.2e-16), "3.20e-16");
+        assert_eq!(num(f64::NAN), "—");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(per_joint(&[0.1, 0.25]), "0.100 / 0.250");
+    }
+
+    #[test]
+    fn tables_escape_pipes_and_have_one_line_per_row() {
+        let t = markdown_table(
+            &["a", "max |e|"],
+            &[vec!["1".into(), "2".into()], vec!["x|y".into(), "3".into()]],
+        );
+        let lines: Vec<_> = t.lines().collect();
+        assert_eq!(lines.len(), 4);
+        assert_eq!(lines[0], "| a | max \\|e\\| |");
+        assert_eq!(lines[1], "| --- | --- |");
+        assert_eq!(lines[3], "| x\\|y | 3 |");
+        // Every line has the same number of unescaped separators.
+        let seps = |l: &str| l.replace("\\|", "").matches('|').count();
+        assert!(lines.iter().all(|l| seps(l) == 3));
+    }
+}

@@ -1,0 +1,401 @@
+//! `report.md` of `cargo xtask reproduce-paper`: the tables a reader checks
+//! (runs, per-joint details, bounds), every parameter the paper leaves
+//! unstated with the value used, the Fig. 6 analysis, the errata applied and
+//! the provenance. Built from data only; the tables come from
+//! [`crate::report`].
+
+use sim::Scenario;
+use sim::config::{LayoutConfig, PerJoint, ScenarioConfig, Tau2Config, WeightScheme};
+
+use crate::report::{self, RunRow, markdown_table, num, per_joint};
+use crate::reproduce::Analysis;
+
+/// One run as the report needs it.
+pub struct RunInfo<'a> {
+    /// Name, description, metrics.
+    pub row: RunRow<'a>,
+    /// How the run differs from its base file.
+    pub change: &'a str,
+    /// The validated scenario.
+    pub scenario: &'a Scenario,
+}
+
+/// Everything the report is made of.
+pub struct Inputs<'a> {
+    /// The runs, in report order.
+    pub runs: Vec<RunInfo<'a>>,
+    /// The Fig. 6 analysis.
+    pub analysis: &'a Analysis,
+    /// Figure stems written beside the report.
+    pub figures: Vec<&'a str>,
+}
+
+/// The errata of NOTES.md and the other deviations from the printed paper,
+/// with where each one lives. Also the source of docs/paper-figures.md's list.
+pub const ERRATA: [&str; 10] = [
+    "**1. (61), G₁ uses `m1 l_k2` — must be `m1 l_k1`.** Not used as printed: the plant's M, C, G come from the URDF \
+     (`models/xia2019-2link/xia2019-2link.urdf`) through robot-model (RNEA/CRBA), which is checked against \
+     Pinocchio goldens (`crates/robot-model/tests/pinocchio_golden.rs`).",
+    "**1b. (61), G₁ also omits the term `m2 l_k2 g cos(q1 + q2)`** (found while writing the URDF, see its header: \
+     Pinocchio on the URDF agrees with the full form to 1e−14). Not used as printed, as 1.",
+    "**2. (63), C(2,2) = `m2 l1 l_k2 q̇1 sin q2` — must be 0.** Not used as printed: C(q, q̇)q̇ comes from the URDF; \
+     with the printed entry Ṁ − 2C is not skew-symmetric (robot-model's `coriolis_matrix` is the Christoffel form).",
+    "**3. (43), `W_k* = A†φ†g` is not the least-squares DCRBF fit `(φA)†g`.** Both are computed; their residuals are \
+     `residual_projected` and `residual_direct` below and in metrics.json.",
+    "**4. Fig. 6's `ΔW = W* − AW_k* − ε` is 0 by construction (ε = κW* = W* − AA†W*).** fig6 shows it (rounding only, \
+     max |ΔW| below); fig6_eps shows the informative ε_γ = κW*_γ next to W*_γ, and the report gives ‖ε‖/‖W*‖, \
+     max |μ(Z)| and both residuals.",
+    "**5. τ2 of (15)/(48) with `(zᵀ)† = z/‖z‖²` is discontinuous at z = 0.** The paper's form is the default \
+     (`controller.tau2 = \"moore_penrose\"`, with `(zᵀ)† = 0` for ‖z‖ ≤ `controller.tau2_z_threshold`); the smooth \
+     per-joint form with the same zᵀτ2 is run `dcrbf_smooth_tau2` (`controller.tau2 = \"smooth\"`).",
+    "**6. A has rank n(m⁴ − 1) + 1, not full column rank.** A† is a true pseudo-inverse: SVD of the dense A, \
+     cross-checked against the closed-form ANOVA projection (method and agreement below); never (AᵀA)⁻¹Aᵀ.",
+    "**ρ (10) is evaluated in the stable form** `ρ = k_a²/(k_a² − x1·x_d) · atanh(u)/u`, \
+     `u = e·k_a/(k_a² − x1·x_d)` (NOTES, numerics), and α̇ analytically; the printed (10) loses all precision as \
+     e → 0. Always on (control crate).",
+    "**Link inertias.** Table 1's I_i are taken as the inertias about each link's centre of mass (I_i = m_i l_i²/4 \
+     exactly), with the centre of mass at l_i/2 (\"material is uniform\"), in the URDF.",
+    "**Fig. 5(b)'s `x_2d`** is plotted as the virtual control α (11), the quantity x2 is driven to; the paper's \
+     weights `W_γ` / `W_{k,γ}` of Figs 4(f)/5(f) are the adaptive estimates Ŵ.",
+];
+
+fn fmt_list(v: &[f64]) -> String {
+    if v.is_empty() {
+        "—".into()
+    } else {
+        v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(", ")
+    }
+}
+
+fn per_joint_cfg(p: &Option<PerJoint>) -> String {
+    match p {
+        None => "—".into(),
+        Some(PerJoint::All(v)) => format!("{} (all joints)", num(*v)),
+        Some(PerJoint::Each(v)) => fmt_list(v),
+    }
+}
+
+/// Rows `[parameter, the paper, value]` of the unstated parameters of one scenario.
+pub fn unstated_parameters(s: &Scenario) -> Vec<[String; 4]> {
+    let c: &ScenarioConfig = s.config();
+    let nw = &c.network;
+    let d = &c.disturbance;
+    let it = &c.integrator;
+    let networked = s.config().network.kind != sim::config::NetworkKind::None;
+    let na = |v: String| {
+        if networked {
+            v
+        } else {
+            "— (no network)".into()
+        }
+    };
+    vec![
+        [
+            "learning gain Q_γ = q·I".into(),
+            "not given".into(),
+            na(per_joint_cfg(&nw.q)),
+            "`network.q`".into(),
+        ],
+        [
+            "σ-modification θ_γ".into(),
+            "0 < θ_γ < √2 (58), value not given".into(),
+            na(per_joint_cfg(&nw.theta)),
+            "`network.theta`".into(),
+        ],
+        [
+            "Gaussian width Δ, exp(−‖x − c‖²/Δ²)".into(),
+            "not given".into(),
+            na(nw.width.map_or("—".into(), num)),
+            "`network.width`".into(),
+        ],
+        [
+            "centre levels per input".into(),
+            "2 levels on [−1, 1]".into(),
+            na(nw.levels.as_deref().map_or("—".into(), fmt_list)),
+            "`network.levels`".into(),
+        ],
+        [
+            "sub-network input ξ_i".into(),
+            "Fig. 2: [x_1i, x_2i, α_i, α̇_i]; eqs 24–26: [e_i, z_i, α_i, α̇_i]".into(),
+            na(match nw.input_layout {
+                LayoutConfig::StateFig2 => "[x_1i, x_2i, α_i, α̇_i] (Fig. 2)".into(),
+                LayoutConfig::ErrorEq24 => "[e_i, z_i, α_i, α̇_i] (eqs 24–26)".into(),
+            }),
+            "`network.input_layout`".into(),
+        ],
+        [
+            "initial weights Ŵ(0)".into(),
+            "not given".into(),
+            na(num(nw.initial_weight)),
+            "`network.initial_weight`".into(),
+        ],
+        [
+            "DCRBF regressor normalisation".into(),
+            "none (printed S')".into(),
+            na(if nw.normalise {
+                "normalised".into()
+            } else {
+                "none".into()
+            }),
+            "`network.normalise`".into(),
+        ],
+        [
+            "noise d(t): standard deviation σ".into(),
+            "\"white Gaussian noise\", variance not given".into(),
+            format!("{} N, held over each controller period", num(d.noise_sigma)),
+            "`disturbance.noise_sigma`".into(),
+        ],
+        [
+            "noise d(t): one signal or one per component".into(),
+            "the same d(t) in both components".into(),
+            if d.noise_shared {
+                "shared".into()
+            } else {
+                "independent".into()
+            },
+            "`disturbance.noise_shared`".into(),
+        ],
+        [
+            "point where f acts (J of eq. 64)".into(),
+            "end effector (J is the tip Jacobian)".into(),
+            d.link
+                .clone()
+                .map_or("—".into(), |l| format!("origin of link `{l}`")),
+            "`disturbance.link`".into(),
+        ],
+        [
+            "noise seed".into(),
+            "—".into(),
+            s.seed.to_string(),
+            "`seed`".into(),
+        ],
+        [
+            "plant integrator and step".into(),
+            "not given".into(),
+            format!("RK4, dt = {} s", num(it.dt)),
+            "`integrator.dt`".into(),
+        ],
+        [
+            "controller period (ZOH of τ)".into(),
+            "not given".into(),
+            format!("{} s", num(s.controller_period())),
+            "`integrator.controller_period`".into(),
+        ],
+        [
+            "weight update (50) in discrete time".into(),
+            "continuous".into(),
+            na(match it.weights {
+                WeightScheme::ZohExact => "exact solution over each period with S', z held".into(),
+                WeightScheme::Rk4 => "RK4 at the plant step with S', z held".into(),
+            }),
+            "`integrator.weights`".into(),
+        ],
+        [
+            "(zᵀ)† near z = 0 (Moore–Penrose τ2)".into(),
+            "undefined at z = 0".into(),
+            match c.controller.tau2 {
+                Tau2Config::MoorePenrose => format!(
+                    "0 for ‖z‖ ≤ {} rad/s",
+                    num(c
+                        .controller
+                        .tau2_z_threshold
+                        .unwrap_or(control::DEFAULT_Z_THRESHOLD))
+                ),
+                Tau2Config::Smooth => "— (smooth τ2)".into(),
+            },
+            "`controller.tau2_z_threshold`".into(),
+        ],
+    ]
+}
+
+fn bounds_line(m: &sim::Metrics) -> String {
+    let b = &m.bounds;
+    let opt = |v: Option<f64>| v.map_or("—".into(), num);
+    format!(
+        "Theorem 3.1 bounds (as far as computable): p (55) = {} (terms k1 = {}, λ-term = {}, θ-term = {}); \
+         λ(M) over the trajectory ∈ [{}, {}] kg·m²; V1(0) = {}, V2(0) = {}; Ω_e lower bound (59) = {} rad, \
+         sup = k_a − k_c1 = {} rad; Ω_z lower bound (60) = {} rad/s. {}",
+        opt(b.p),
+        opt(b.p_terms[0]),
+        opt(b.p_terms[1]),
+        opt(b.p_terms[2]),
+        num(b.lambda_m_min),
+        num(b.lambda_m_max),
+        num(b.v1_0),
+        num(b.v2_0),
+        per_joint(&b.omega_e_lower),
+        per_joint(&b.omega_e_sup),
+        opt(b.omega_z_lower),
+        b.note
+    )
+}
+
+/// The whole report.
+pub fn render(inp: &Inputs<'_>) -> String {
+    let mut r = String::new();
+    let first = inp.runs.first().map(|ri| sim::Provenance::of(ri.scenario));
+    r.push_str("# Reproduction of Xia et al. (2019), Section 4: Figs 4–6\n\n");
+    if let Some(p) = &first {
+        r.push_str(&format!(
+            "Regenerated by `cargo xtask reproduce-paper` at {} UTC, neurobarrier {}, git commit {}. \
+             The mapping of the paper's figures to the files beside this report, and every deviation from the \
+             printed paper, are in `docs/paper-figures.md`.\n\n",
+            p.written_utc.as_deref().unwrap_or("unknown time"),
+            p.neurobarrier_version,
+            p.git_commit.as_deref().map_or("unknown".into(), |c| format!("`{c}`")),
+        ));
+    }
+
+    r.push_str("## Runs\n\n");
+    let rows: Vec<RunRow<'_>> = inp.runs.iter().map(|ri| ri.row.clone()).collect();
+    r.push_str(&report::main_table(&rows));
+    r.push_str(
+        "\nPer-joint values are given as joint 1 / joint 2. \"5–30 s\" is the window of the paper's Fig. 4(c)/5(c) \
+         insets; errors are sampled at every controller period. The barrier margin is min over the run of \
+         k_a − |x_1| (≤ 0 would be a violation); `violations` counts samples with |x_1i| ≥ k_ai on some joint. \
+         Step time is the median wall time of one control step (control law and weight update, not the plant), \
+         wall time that of the whole run loop; both are measured on this machine, not asserted.\n\n",
+    );
+    for ri in &inp.runs {
+        r.push_str(&format!(
+            "- `{}` — {}: {}.\n",
+            ri.row.name, ri.row.description, ri.change
+        ));
+    }
+    r.push('\n');
+
+    r.push_str("## Per-run details\n\n");
+    for ri in &inp.runs {
+        r.push_str(&format!(
+            "### `{}` — {}\n\n",
+            ri.row.name, ri.row.description
+        ));
+        r.push_str(&report::joint_table(ri.row.metrics));
+        r.push('\n');
+        r.push_str(&bounds_line(ri.row.metrics));
+        r.push_str("\n\n");
+    }
+
+    r.push_str("## Parameters the paper leaves unstated\n\n");
+    r.push_str(
+        "Values as read from the scenarios the runs used (the ablations inherit `dcrbf`'s).\n\n",
+    );
+    let dc = inp.runs.iter().find(|ri| ri.row.name == "dcrbf");
+    let rb = inp.runs.iter().find(|ri| ri.row.name == "rbf");
+    if let (Some(dc), Some(rb)) = (dc, rb) {
+        let a = unstated_parameters(dc.scenario);
+        let b = unstated_parameters(rb.scenario);
+        let body: Vec<Vec<String>> = a
+            .into_iter()
+            .zip(b)
+            .map(|(x, y)| {
+                vec![
+                    x[0].clone(),
+                    x[1].clone(),
+                    x[2].clone(),
+                    y[2].clone(),
+                    x[3].clone(),
+                ]
+            })
+            .collect();
+        r.push_str(&markdown_table(
+            &["parameter", "the paper", "dcrbf", "rbf", "scenario key"],
+            &body,
+        ));
+        r.push('\n');
+    }
+
+    r.push_str("## Fig. 6 analysis\n\n");
+    let a = &inp.analysis.analysis;
+    r.push_str(&format!(
+        "From {} samples (Z, F(Z)) taken every {} controller periods along the `rbf` run, with F the true unknown \
+         term of (47) computed from the plant model; conventional network N = {} nodes, DCRBF n·m⁴ = {} nodes, \
+         same centres and width.\n\n",
+        inp.analysis.samples, inp.analysis.stride, inp.analysis.nodes, inp.analysis.dc_nodes
+    ));
+    let body = vec![
+        vec![
+            "max |ΔW|, ΔW = W* − AW_k* − ε (Fig. 6; 0 by construction)".into(),
+            num(a.max_abs_delta_w),
+        ],
+        vec!["‖ε‖/‖W*‖, ε = κW*".into(), num(a.eps_rel)],
+        vec!["‖ε_γ‖ per output (N·m)".into(), per_joint(&a.eps_norms)],
+        vec![
+            "max |μ(Z)| on the samples, μ = εᵀS(Z) (N·m)".into(),
+            num(a.max_abs_mu),
+        ],
+        vec![
+            "bound (46) per output, ‖ε_γ‖·max ‖S(Z)‖ (N·m)".into(),
+            per_joint(&a.mu_bound),
+        ],
+        vec!["max ‖S(Z)‖ on the samples".into(), num(a.s_bound)],
+        vec![
+            "identity (45) check, max |εᵀS − (W*ᵀS − W_k*ᵀS')|".into(),
+            num(a.mu_identity_gap),
+        ],
+        vec![
+            "residual ‖φW* − g‖ (conventional fit, N·m)".into(),
+            num(a.residual_conventional),
+        ],
+        vec![
+            "residual ‖φA·A†W* − g‖ (projected DCRBF, eq. 43, N·m)".into(),
+            num(a.residual_projected),
+        ],
+        vec![
+            "residual ‖φA·(φA)†g − g‖ (direct DCRBF fit, N·m)".into(),
+            num(a.residual_direct),
+        ],
+        vec!["rank φ".into(), a.rank_phi.to_string()],
+        vec!["A† computed by".into(), format!("{:?}", a.projection)],
+        vec![
+            "max |A†W*(SVD) − A†W*(closed form)|".into(),
+            a.anova_vs_svd.map_or("—".into(), num),
+        ],
+    ];
+    r.push_str(&markdown_table(&["quantity", "value"], &body));
+    r.push('\n');
+
+    r.push_str("## Errata and deviations from the printed paper\n\n");
+    for e in ERRATA {
+        r.push_str(&format!("- {e}\n"));
+    }
+    r.push('\n');
+
+    r.push_str("## Provenance\n\n");
+    let body: Vec<Vec<String>> = inp
+        .runs
+        .iter()
+        .map(|ri| {
+            let p = sim::Provenance::of(ri.scenario);
+            vec![
+                format!("`{}`", ri.row.name),
+                p.scenario_source.clone(),
+                p.urdf.clone(),
+                p.seed.to_string(),
+                p.neurobarrier_version.clone(),
+                p.git_commit.clone().unwrap_or_else(|| "unknown".into()),
+            ]
+        })
+        .collect();
+    r.push_str(&markdown_table(
+        &["run", "scenario", "URDF", "seed", "version", "git commit"],
+        &body,
+    ));
+    r.push_str(
+        "\nEach run's directory holds `trace.csv`, `metrics.json` (full metrics with provenance) and \
+         `scenario.toml` (the exact scenario used, with a provenance header); `rbf/` also holds \
+         `fig6_samples.csv`. `provenance.json` beside this report collects the same per run.\n\n",
+    );
+
+    r.push_str("## Files\n\n");
+    r.push_str(&format!(
+        "Figures (PNG and SVG): {}.\n",
+        inp.figures
+            .iter()
+            .map(|f| format!("`{f}`"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    ));
+    r.push_str("Data: `metrics.json`, `provenance.json`, and one directory per run.\n");
+    r
+}
