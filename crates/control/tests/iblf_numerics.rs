@@ -5,8 +5,8 @@ mod common;
 
 use common::integrate;
 use control::iblf::{
-    barrier_gain, dp_dsigma, dp_dsigma_printed, drho_de, rho, rho_printed, v1, v1_integrand,
-    JointTerms, SERIES_RADIUS,
+    JointTerms, SERIES_RADIUS, barrier_gain, dp_dsigma, dp_dsigma_printed, drho_de, rho,
+    rho_printed, v1, v1_integrand,
 };
 
 fn rho_quad(e: f64, xd: f64, k: f64) -> f64 {
@@ -20,12 +20,18 @@ fn printed_rho_10_is_unstable_near_zero() {
     for e in [1e-6, 1e-9, 1e-12] {
         let exact = rho_quad(e, xd, k);
         let stable = rho(e, xd, k);
-        assert!((stable - exact).abs() <= 1e-14 * exact, "stable ρ at e = {e}");
+        assert!(
+            (stable - exact).abs() <= 1e-14 * exact,
+            "stable ρ at e = {e}"
+        );
         let _ = rho_printed(e, xd, k);
     }
     let e = 1e-12;
     let rel = (rho_printed(e, xd, k) - rho_quad(e, xd, k)).abs() / rho_quad(e, xd, k);
-    assert!(rel > 1e-7, "printed (10) expected to lose precision at e = 1e-12, rel err {rel}");
+    assert!(
+        rel > 1e-7,
+        "printed (10) expected to lose precision at e = 1e-12, rel err {rel}"
+    );
     assert!(rho_printed(0.0, xd, k).is_nan());
 }
 
@@ -37,7 +43,10 @@ fn printed_18_misses_a_factor() {
     let fd = (v1_integrand(sigma + h, xd, k) - v1_integrand(sigma - h, xd, k)) / (2.0 * h);
     assert!((dp_dsigma(sigma, xd, k) - fd).abs() < 1e-8 * fd.abs());
     let printed = dp_dsigma_printed(sigma, xd, k);
-    assert!((printed - fd).abs() > 0.1 * fd.abs(), "printed {printed} vs FD {fd}");
+    assert!(
+        (printed - fd).abs() > 0.1 * fd.abs(),
+        "printed {printed} vs FD {fd}"
+    );
     let factor = barrier_gain(sigma + xd, k);
     assert!((printed * factor - fd).abs() < 1e-8 * fd.abs());
 }
@@ -48,13 +57,21 @@ fn printed_18_misses_a_factor() {
 fn series_switch_is_seamless() {
     let (k, xd) = (1.3, 0.4);
     let (a, b) = (k - xd, k + xd);
-    for base in [SERIES_RADIUS * a, -SERIES_RADIUS * a, SERIES_RADIUS * b, -SERIES_RADIUS * b] {
+    for base in [
+        SERIES_RADIUS * a,
+        -SERIES_RADIUS * a,
+        SERIES_RADIUS * b,
+        -SERIES_RADIUS * b,
+    ] {
         for f in [1.0 - 1e-9, 1.0 + 1e-9] {
             let e = base * f;
             let vq = integrate(&|s| v1_integrand(s, xd, k), 0.0, e, 1e-15);
             assert!((v1(e, xd, k) - vq).abs() <= 1e-13 * vq, "V1 at e = {e}");
             let rq = rho_quad(e, xd, k);
-            assert!((JointTerms::new(e, xd, k).rho - rq).abs() <= 1e-14 * rq, "ρ at e = {e}");
+            assert!(
+                (JointTerms::new(e, xd, k).rho - rq).abs() <= 1e-14 * rq,
+                "ρ at e = {e}"
+            );
         }
         // ∂ρ/∂e on both sides of the switch equals the quotient (g(x1) − ρ)/e
         // (well conditioned at this |e|) with ρ from quadrature
@@ -62,7 +79,10 @@ fn series_switch_is_seamless() {
             let e = base * f;
             let quot = (barrier_gain(e + xd, k) - rho_quad(e, xd, k)) / e;
             let d = drho_de(e, xd, k);
-            assert!((d - quot).abs() <= 1e-13 * quot.abs().max(1.0), "∂ρ/∂e {d} vs {quot}");
+            assert!(
+                (d - quot).abs() <= 1e-13 * quot.abs().max(1.0),
+                "∂ρ/∂e {d} vs {quot}"
+            );
         }
     }
 }
@@ -77,7 +97,10 @@ fn v1_small_e_relative_precision() {
         // Taylor: V1 = g e²/2 + g' e³/3 + O(e⁴)
         let t = 0.5 * g0 * e * e + gp * e * e * e / 3.0;
         let v = v1(e, xd, k);
-        assert!((v - t).abs() <= 1e-14 * t + 10.0 * e.powi(4), "e = {e}: {v} vs {t}");
+        assert!(
+            (v - t).abs() <= 1e-14 * t + 10.0 * e.powi(4),
+            "e = {e}: {v} vs {t}"
+        );
     }
 }
 
@@ -89,7 +112,12 @@ fn near_barrier_finite_and_growing() {
     for d in [1e-2, 1e-4, 1e-8, 1e-12] {
         let e = k - d - xd;
         let t = JointTerms::new(e, xd, k);
-        assert!(t.v1.is_finite() && t.rho.is_finite() && t.drho_de.is_finite() && t.drho_dxd.is_finite());
+        assert!(
+            t.v1.is_finite()
+                && t.rho.is_finite()
+                && t.drho_de.is_finite()
+                && t.drho_dxd.is_finite()
+        );
         assert!(t.v1 > last);
         last = t.v1;
     }

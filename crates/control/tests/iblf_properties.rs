@@ -7,8 +7,8 @@ mod common;
 
 use common::integrate;
 use control::iblf::{
-    barrier_gain, dp_dsigma, drho_de, drho_dxd, rho, rho_limit, rho_printed, v1, v1_integrand,
-    v1_upper_bound_17, JointTerms,
+    JointTerms, barrier_gain, dp_dsigma, drho_de, drho_dxd, rho, rho_limit, rho_printed, v1,
+    v1_integrand, v1_upper_bound_17,
 };
 use control::virtual_control::{alpha, virtual_control};
 use proptest::prelude::*;

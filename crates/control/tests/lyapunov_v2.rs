@@ -11,7 +11,7 @@
 
 mod common;
 
-use common::{mat_vec, Arm2, SineRef, TinyNet};
+use common::{Arm2, SineRef, TinyNet, mat_vec};
 use control::iblf::v1;
 use control::virtual_control::alpha;
 use control::{
@@ -26,12 +26,21 @@ const K1: [f64; 2] = [35.0, 6.0];
 const K2: [f64; 2] = [65.0, 15.0];
 
 fn params() -> IblfParams {
-    IblfParams { k1: K1.to_vec(), k2: K2.to_vec(), ka: KA.to_vec() }
+    IblfParams {
+        k1: K1.to_vec(),
+        k2: K2.to_vec(),
+        ka: KA.to_vec(),
+    }
 }
 
 fn reference(ph: f64) -> SineRef {
     // |x_d| ≤ 0.9 k_a: x_d = 0.5 + 0.5 sin, 1.0 + 0.8 cos-like
-    SineRef { c: vec![0.3, 0.9], a: vec![0.6, 0.9], w: vec![0.5, 0.7], ph: vec![ph, 1.3 * ph + 0.4] }
+    SineRef {
+        c: vec![0.3, 0.9],
+        a: vec![0.6, 0.9],
+        w: vec![0.5, 0.7],
+        ph: vec![ph, 1.3 * ph + 0.4],
+    }
 }
 
 fn disturbance(t: f64) -> [f64; 2] {
@@ -63,9 +72,18 @@ struct Case {
 }
 
 fn case() -> impl Strategy<Value = Case> {
-    (-0.9f64..0.9, -0.9f64..0.9, -3.0f64..3.0, -3.0f64..3.0, 0.0f64..30.0).prop_map(
-        |(a, b, v0, v1, t)| Case { x1: [a * KA[0], b * KA[1]], x2: [v0, v1], t },
+    (
+        -0.9f64..0.9,
+        -0.9f64..0.9,
+        -3.0f64..3.0,
+        -3.0f64..3.0,
+        0.0f64..30.0,
     )
+        .prop_map(|(a, b, v0, v1, t)| Case {
+            x1: [a * KA[0], b * KA[1]],
+            x2: [v0, v1],
+            t,
+        })
 }
 
 /// Directional five-point derivative of V2 along (ẋ1, ẋ2, 1).
@@ -80,11 +98,16 @@ fn fd_v2(arm: &Arm2, r: &SineRef, c: &Case, acc: [f64; 2], h: f64) -> f64 {
 
 fn tiny_network(seed: f64) -> NetworkPart<TinyNet> {
     let n = 2;
-    let data = (0..2 * n * n).map(|i| ((i as f64 + 1.0) * (1.7 + seed)).sin() * 3.0).collect();
+    let data = (0..2 * n * n)
+        .map(|i| ((i as f64 + 1.0) * (1.7 + seed)).sin() * 3.0)
+        .collect();
     NetworkPart {
         network: TinyNet { n },
         weights: Weights::from_col_major(2 * n, n, data).unwrap(),
-        law: SigmaModification { q: vec![LearningGain::Scalar(10.0); n], theta: vec![0.1; n] },
+        law: SigmaModification {
+            q: vec![LearningGain::Scalar(10.0); n],
+            theta: vec![0.1; n],
+        },
     }
 }
 
@@ -92,8 +115,17 @@ fn tiny_network(seed: f64) -> NetworkPart<TinyNet> {
 fn step<C: Controller>(ctl: &mut C, c: &Case, r: &SineRef) -> [f64; 2] {
     let (xd, xdd, xddd) = r.at(c.t);
     let mut tau = [0.0; 2];
-    ctl.compute(&c.x1, &c.x2, &Reference { xd: &xd, xd_dot: &xdd, xd_ddot: &xddd }, &mut tau)
-        .expect("inside the barrier");
+    ctl.compute(
+        &c.x1,
+        &c.x2,
+        &Reference {
+            xd: &xd,
+            xd_dot: &xdd,
+            xd_ddot: &xddd,
+        },
+        &mut tau,
+    )
+    .expect("inside the barrier");
     tau
 }
 

@@ -39,7 +39,11 @@ pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
 
 fn gl_panel(f: &dyn Fn(f64) -> f64, a: f64, b: f64, x: &[f64], w: &[f64]) -> f64 {
     let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    x.iter().zip(w).map(|(xi, wi)| wi * f(c + h * xi)).sum::<f64>() * h
+    x.iter()
+        .zip(w)
+        .map(|(xi, wi)| wi * f(c + h * xi))
+        .sum::<f64>()
+        * h
 }
 
 /// Adaptive Gauss–Legendre (20-point panels, bisection until two halves agree
@@ -114,7 +118,13 @@ pub struct Arm2 {
 impl Arm2 {
     /// The paper's §4 arm (Table 1; centres at l/2).
     pub fn paper() -> Self {
-        Arm2 { m: [2.5, 1.2], l: [0.75, 0.45], lc: [0.375, 0.225], i: [0.35156, 0.06075], g: 9.81 }
+        Arm2 {
+            m: [2.5, 1.2],
+            l: [0.75, 0.45],
+            lc: [0.375, 0.225],
+            i: [0.35156, 0.06075],
+            g: 9.81,
+        }
     }
     pub fn mass(&self, q: [f64; 2]) -> [[f64; 2]; 2] {
         let [m1, m2] = self.m;
@@ -151,7 +161,10 @@ impl Arm2 {
         let [l1, l2] = self.l;
         let (s1, s12) = (q[0].sin(), (q[0] + q[1]).sin());
         let (c1, c12) = (q[0].cos(), (q[0] + q[1]).cos());
-        [[-l1 * s1 - l2 * s12, -l2 * s12], [l1 * c1 + l2 * c12, l2 * c12]]
+        [
+            [-l1 * s1 - l2 * s12, -l2 * s12],
+            [l1 * c1 + l2 * c12, l2 * c12],
+        ]
     }
     /// `q̈ = M⁻¹(τ − C q̇ − G − Jᵀ f)`.
     pub fn accel(&self, q: [f64; 2], v: [f64; 2], tau: [f64; 2], f: [f64; 2]) -> [f64; 2] {
@@ -161,15 +174,24 @@ impl Arm2 {
         let j = self.jacobian(q);
         let mut r = [0.0; 2];
         for a in 0..2 {
-            r[a] = tau[a] - (c[a][0] * v[0] + c[a][1] * v[1]) - g[a] - (j[0][a] * f[0] + j[1][a] * f[1]);
+            r[a] = tau[a]
+                - (c[a][0] * v[0] + c[a][1] * v[1])
+                - g[a]
+                - (j[0][a] * f[0] + j[1][a] * f[1]);
         }
         let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-        [(m[1][1] * r[0] - m[0][1] * r[1]) / det, (-m[1][0] * r[0] + m[0][0] * r[1]) / det]
+        [
+            (m[1][1] * r[0] - m[0][1] * r[1]) / det,
+            (-m[1][0] * r[0] + m[0][0] * r[1]) / det,
+        ]
     }
 }
 
 pub fn mat_vec(m: [[f64; 2]; 2], v: [f64; 2]) -> [f64; 2] {
-    [m[0][0] * v[0] + m[0][1] * v[1], m[1][0] * v[0] + m[1][1] * v[1]]
+    [
+        m[0][0] * v[0] + m[0][1] * v[1],
+        m[1][0] * v[0] + m[1][1] * v[1],
+    ]
 }
 
 /// A smooth reference `x_d(t) = c + A sin(ω t + φ)` per joint, with derivatives.
