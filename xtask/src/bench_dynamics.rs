@@ -27,6 +27,7 @@ use std::time::Instant;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use robot_model::{Data, JointKind, Model};
+use serde::Serialize;
 
 use crate::dynamics::{load_model, load_options, parse_lock};
 
@@ -207,22 +208,34 @@ pub(crate) fn bench(model: &Model, states: &States, reps: u32) -> Vec<Timing> {
     ]
 }
 
-/// The `--json` summary line.
+/// The `--json` summary: medians in ns per call, fields in the documented order.
+#[derive(Debug, Serialize)]
+struct Summary {
+    dof: usize,
+    rnea_ns: f64,
+    crba_ns: f64,
+    aba_ns: f64,
+    nle_ns: f64,
+}
+
+/// The `--json` summary line, `{"dof":n,"rnea_ns":…,"crba_ns":…,"aba_ns":…,"nle_ns":…}`
+/// (medians rounded to 0.1 ns).
 pub(crate) fn json_line(dof: usize, timings: &[Timing]) -> String {
     let get = |name: &str| {
-        timings
+        let m = timings
             .iter()
             .find(|t| t.name == name)
-            .map_or(f64::NAN, Timing::median)
+            .map_or(f64::NAN, Timing::median);
+        (m * 10.0).round() / 10.0
     };
-    serde_json::json!({
-        "dof": dof,
-        "rnea_ns": get("rnea"),
-        "crba_ns": get("crba"),
-        "aba_ns": get("aba"),
-        "nle_ns": get("nle"),
-    })
-    .to_string()
+    let summary = Summary {
+        dof,
+        rnea_ns: get("rnea"),
+        crba_ns: get("crba"),
+        aba_ns: get("aba"),
+        nle_ns: get("nle"),
+    };
+    serde_json::to_string(&summary).expect("a struct of numbers serialises")
 }
 
 /// Runs the command.
@@ -333,9 +346,22 @@ mod tests {
         let s = random_states(&m, 1000, 1);
         let t = bench(&m, &s, 3);
         let v: serde_json::Value = serde_json::from_str(&json_line(m.nv(), &t)).unwrap();
-        let mut keys: Vec<_> = v.as_object().unwrap().keys().map(String::as_str).collect();
-        keys.sort_unstable();
-        assert_eq!(keys, ["aba_ns", "crba_ns", "dof", "nle_ns", "rnea_ns"]);
+        let line = json_line(m.nv(), &t);
+        let order: Vec<usize> = [
+            "\"dof\"",
+            "\"rnea_ns\"",
+            "\"crba_ns\"",
+            "\"aba_ns\"",
+            "\"nle_ns\"",
+        ]
+        .iter()
+        .map(|k| line.find(k).expect("key present"))
+        .collect();
+        assert!(
+            order.windows(2).all(|w| w[0] < w[1]),
+            "documented key order: {line}"
+        );
+        assert_eq!(v.as_object().unwrap().len(), 5);
         assert_eq!(v["dof"], 2);
         for k in ["aba_ns", "crba_ns", "nle_ns", "rnea_ns"] {
             assert!(v[k].as_f64().unwrap() > 0.0, "{k}");
