@@ -1,1 +1,24 @@
 #![doc = include_str!("../README.md")]
+
+pub mod build;
+pub mod config;
+pub mod disturbance;
+pub mod error;
+pub mod integrator;
+pub mod metrics;
+pub mod output;
+pub mod plant;
+pub mod reference;
+pub mod run;
+pub mod scenario;
+pub mod trace;
+
+pub use build::NetworkSize;
+pub use config::ScenarioConfig;
+pub use error::{ScenarioError, SimError};
+pub use metrics::{BoundsReport, Metrics, Outcome, ultimate_bounds};
+pub use output::{Provenance, simulate_file, write_outputs};
+pub use reference::SinusoidReference;
+pub use run::{RunOutput, Simulation, run};
+pub use scenario::Scenario;
+pub use trace::{Fig6Samples, Signal, Trace};

@@ -1,0 +1,414 @@
+//! The scenario file format, as parsed (serde, `deny_unknown_fields`
+//! everywhere). Units: SI (rad, rad/s, N, N·m, kg, m, s). The format is
+//! documented key by key in `docs/scenario-format.md`; validation against
+//! the robot model lives in [`crate::scenario`].
+
+use serde::{Deserialize, Serialize};
+
+use crate::reference::SinusoidSum;
+
+/// A top-level scenario file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioConfig {
+    /// Short name (used in reports); default: the file stem.
+    #[serde(default)]
+    pub name: Option<String>,
+    /// Free text.
+    #[serde(default)]
+    pub description: Option<String>,
+    /// Simulated time `T` (s), > 0.
+    pub duration: f64,
+    /// Seed of the noise generator (ChaCha8).
+    pub seed: u64,
+    /// The robot.
+    pub robot: RobotConfig,
+    /// The reference `x_d(t)`.
+    pub reference: ReferenceConfig,
+    /// The initial state.
+    pub initial: InitialConfig,
+    /// Controller law and gains.
+    pub controller: ControllerConfig,
+    /// The adaptive network (`kind = "none"` switches it off).
+    pub network: NetworkConfig,
+    /// External force `f(t)`, friction; default none.
+    #[serde(default)]
+    pub disturbance: DisturbanceConfig,
+    /// Plant step, controller rate, weight scheme; defaults as documented.
+    #[serde(default)]
+    pub integrator: IntegratorConfig,
+    /// Trace decimation, metrics window, Fig. 6 samples.
+    #[serde(default)]
+    pub output: OutputConfig,
+}
+
+/// `[robot]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotConfig {
+    /// URDF path, relative to the scenario file's directory (or absolute).
+    pub urdf: String,
+    /// Joints locked at a fixed position (they leave the model's DOF).
+    #[serde(default)]
+    pub locks: Vec<LockConfig>,
+    /// Point masses added to links (robot-model `Payload`).
+    #[serde(default)]
+    pub payloads: Vec<PayloadConfig>,
+    /// Gravity in world axes (m/s²); default `[0, 0, −9.81]`.
+    #[serde(default)]
+    pub gravity: Option<[f64; 3]>,
+}
+
+/// One `[[robot.locks]]` entry.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LockConfig {
+    /// URDF joint name.
+    pub joint: String,
+    /// Locked position (rad, or m for prismatic).
+    pub position: f64,
+}
+
+/// One `[[robot.payloads]]` entry: a point mass fixed to a link.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PayloadConfig {
+    /// URDF link name.
+    pub link: String,
+    /// Mass (kg), ≥ 0.
+    pub mass: f64,
+    /// Position in the link frame (m); default origin.
+    #[serde(default)]
+    pub com: [f64; 3],
+}
+
+/// `[reference]`: one `[[reference.joints]]` per moving joint, model order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceConfig {
+    /// `x_d,i(t) = offset + Σ amplitude·sin|cos(omega·t + phase)` (rad).
+    pub joints: Vec<SinusoidSum>,
+}
+
+/// `[initial]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialConfig {
+    /// `x1(0) = q(0)` (rad), one per joint.
+    pub x1: Vec<f64>,
+    /// `x2(0) = q̇(0)` (rad/s); default zeros.
+    #[serde(default)]
+    pub x2: Option<Vec<f64>>,
+}
+
+/// Controller law.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// The paper's integral-BLF backstepping (eqs 11, 48).
+    Iblf,
+    /// Log-BLF of He, Chen & Yin (2016), `k_b = k_a`.
+    LogBlf,
+    /// Plain backstepping, no barrier (`k_a` only used for metrics).
+    Backstepping,
+}
+
+/// τ2 form (NOTES erratum 5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Tau2Config {
+    /// The paper's eq. (15): `−(zᵀ)† Σ k_ai² e_i z_i/(k_ai² − x_1i²) − k2 z`.
+    MoorePenrose,
+    /// Per joint `−k_ai² e_i/(k_ai² − x_1i²) − k2_i z_i`: same `zᵀτ2`, smooth.
+    Smooth,
+}
+
+/// `k_a` taken from the URDF's joint position limits.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct KaFromLimits {
+    /// `k_a,i = min(−lower_i, upper_i) − margin` (rad), margin ≥ 0; default 0.
+    #[serde(default)]
+    pub margin: f64,
+}
+
+/// `[controller]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerConfig {
+    /// `iblf` | `log_blf` | `backstepping`.
+    pub kind: ControllerKind,
+    /// `k1` (1/s), one per joint, > 0.
+    pub k1: Vec<f64>,
+    /// `k2` (N·m·s/rad), one per joint, > 1 (eq. 57).
+    pub k2: Vec<f64>,
+    /// Explicit `k_a` (rad), one per joint. Exactly one of `k_a` and
+    /// `k_a_from_urdf_limits` must be given.
+    #[serde(default)]
+    pub k_a: Option<Vec<f64>>,
+    /// `k_a` from the URDF limits.
+    #[serde(default)]
+    pub k_a_from_urdf_limits: Option<KaFromLimits>,
+    /// Log-BLF only: error barrier `k_b` (rad), one per joint; default
+    /// `k_a − k_c1` (the value that keeps `|x_1| < k_a`).
+    #[serde(default)]
+    pub k_b: Option<Vec<f64>>,
+    /// iBLF only: `moore_penrose` (default, the paper) | `smooth`.
+    #[serde(default = "default_tau2")]
+    pub tau2: Tau2Config,
+    /// `‖z‖` (rad/s) at or below which `(zᵀ)† = 0` in the Moore–Penrose
+    /// form; default `control::DEFAULT_Z_THRESHOLD` (1e-9).
+    #[serde(default)]
+    pub tau2_z_threshold: Option<f64>,
+}
+
+fn default_tau2() -> Tau2Config {
+    Tau2Config::MoorePenrose
+}
+
+/// Network kind.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NetworkKind {
+    /// Dimension-compressed RBF, `n·m⁴` nodes (eq. 36).
+    Dcrbf,
+    /// Conventional tensor-grid RBF, `m^{4n}` nodes (eq. 29).
+    Rbf,
+    /// No network: `τ1 = 0`.
+    None,
+}
+
+/// Sub-network input layout (NOTES "Not given by the paper").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LayoutConfig {
+    /// `ξ_i = [x_1i, x_2i, α_i, α̇_i]` (Fig. 2, default).
+    StateFig2,
+    /// `ξ_i = [e_i, z_i, α_i, α̇_i]` (eqs 24–26).
+    ErrorEq24,
+}
+
+/// A number given once for all joints or once per joint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PerJoint {
+    /// The same value for every joint.
+    All(f64),
+    /// One value per joint.
+    Each(Vec<f64>),
+}
+
+impl PerJoint {
+    /// Expands to `n` values; `None` if a per-joint list has the wrong length.
+    pub fn expand(&self, n: usize) -> Option<Vec<f64>> {
+        match self {
+            PerJoint::All(v) => Some(vec![*v; n]),
+            PerJoint::Each(v) => (v.len() == n).then(|| v.clone()),
+        }
+    }
+
+    /// Length as written (1 for a scalar).
+    pub fn written_len(&self) -> usize {
+        match self {
+            PerJoint::All(_) => 1,
+            PerJoint::Each(v) => v.len(),
+        }
+    }
+}
+
+/// `[network]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NetworkConfig {
+    /// `dcrbf` | `rbf` | `none`.
+    pub kind: NetworkKind,
+    /// Centre levels per input dimension, the same list for all 4 inputs of
+    /// every joint (the paper: `[-1, 1]`). Required unless `kind = "none"`.
+    #[serde(default)]
+    pub levels: Option<Vec<f64>>,
+    /// Gaussian width `Δ` in `exp(−‖x − c‖²/Δ²)`. Required unless `kind = "none"`.
+    #[serde(default)]
+    pub width: Option<f64>,
+    /// `state_fig2` (default) | `error_eq24`.
+    #[serde(default = "default_layout")]
+    pub input_layout: LayoutConfig,
+    /// Learning gain `Q_γ = q·I` (scalar or per joint), > 0.
+    #[serde(default)]
+    pub q: Option<PerJoint>,
+    /// σ-modification `θ_γ` (scalar or per joint), in (0, √2) (eq. 58).
+    #[serde(default)]
+    pub theta: Option<PerJoint>,
+    /// Every initial weight `Ŵ(0)`; default 0.
+    #[serde(default)]
+    pub initial_weight: f64,
+    /// DCRBF only: normalise the product-of-sums regressor; default false.
+    #[serde(default)]
+    pub normalise: bool,
+}
+
+fn default_layout() -> LayoutConfig {
+    LayoutConfig::StateFig2
+}
+
+/// World axis of a force component.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Axis {
+    /// World x.
+    X,
+    /// World y.
+    Y,
+    /// World z.
+    Z,
+}
+
+impl Axis {
+    /// 0, 1, 2.
+    pub fn index(self) -> usize {
+        match self {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        }
+    }
+}
+
+/// One `[[disturbance.force]]` entry: `f_axis(t) = offset + Σ terms + d(t)`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ForceComponent {
+    /// World axis (`x`, `y`, `z`); each at most once.
+    pub axis: Axis,
+    /// Constant part (N).
+    #[serde(default)]
+    pub offset: f64,
+    /// Harmonic terms (N).
+    #[serde(default)]
+    pub terms: Vec<crate::reference::Harmonic>,
+    /// Add the noise `d(t)` to this component; default true.
+    #[serde(default = "yes")]
+    pub noise: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// `[disturbance.friction]`: `τ_f = b q̇ + c tanh(q̇/v_s)`, subtracted from τ.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionConfig {
+    /// `b` (N·m·s/rad), scalar or per joint; default 0.
+    #[serde(default)]
+    pub viscous: Option<PerJoint>,
+    /// `c` (N·m), scalar or per joint; default 0.
+    #[serde(default)]
+    pub coulomb: Option<PerJoint>,
+    /// `v_s` (rad/s), > 0; default 0.01.
+    #[serde(default = "default_vs")]
+    pub smoothing_velocity: f64,
+}
+
+fn default_vs() -> f64 {
+    0.01
+}
+
+/// `[disturbance]`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DisturbanceConfig {
+    /// Link at whose frame origin `f` acts; required when `force` is non-empty.
+    #[serde(default)]
+    pub link: Option<String>,
+    /// Force components in world axes (N).
+    #[serde(default)]
+    pub force: Vec<ForceComponent>,
+    /// Standard deviation `σ` of `d(t)` (N), ≥ 0; default 0.
+    #[serde(default)]
+    pub noise_sigma: f64,
+    /// One `d(t)` for all noisy components (the paper, default) or one each.
+    #[serde(default = "yes")]
+    pub noise_shared: bool,
+    /// Joint friction-like torque; default none.
+    #[serde(default)]
+    pub friction: Option<FrictionConfig>,
+}
+
+/// How the adaptive weights are integrated (see the crate README).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WeightScheme {
+    /// Exact solution of (50) over the controller period with `S'(Z)`, `z`
+    /// held (control's `adapt`). Default.
+    ZohExact,
+    /// RK4 of (50) at the plant step with `S'(Z)`, `z` held
+    /// (control's `adaptive_derivative`).
+    Rk4,
+}
+
+/// `[integrator]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IntegratorConfig {
+    /// Plant RK4 step (s), > 0; default 1e-3.
+    #[serde(default = "default_dt")]
+    pub dt: f64,
+    /// Controller period (s), an integer multiple of `dt`; default `dt`.
+    #[serde(default)]
+    pub controller_period: Option<f64>,
+    /// `zoh_exact` (default) | `rk4`.
+    #[serde(default = "default_scheme")]
+    pub weights: WeightScheme,
+}
+
+fn default_dt() -> f64 {
+    1e-3
+}
+
+fn default_scheme() -> WeightScheme {
+    WeightScheme::ZohExact
+}
+
+impl Default for IntegratorConfig {
+    fn default() -> Self {
+        Self { dt: default_dt(), controller_period: None, weights: default_scheme() }
+    }
+}
+
+/// `[output]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputConfig {
+    /// Keep every N-th controller sample in the trace (≥ 1); default 10.
+    /// Metrics always use every sample.
+    #[serde(default = "default_decimation")]
+    pub trace_decimation: usize,
+    /// Metrics window `[t0, t1]` (s); default `[5, 30]` (the paper's inset).
+    #[serde(default = "default_window")]
+    pub metrics_window: [f64; 2],
+    /// Collect Fig. 6 samples `(Z, F(Z))`; default false.
+    #[serde(default)]
+    pub fig6_samples: bool,
+    /// Take a Fig. 6 sample every N-th controller sample (≥ 1); default 10.
+    #[serde(default = "default_decimation")]
+    pub fig6_stride: usize,
+}
+
+fn default_decimation() -> usize {
+    10
+}
+
+fn default_window() -> [f64; 2] {
+    [5.0, 30.0]
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        Self {
+            trace_decimation: default_decimation(),
+            metrics_window: default_window(),
+            fig6_samples: false,
+            fig6_stride: default_decimation(),
+        }
+    }
+}

@@ -1,0 +1,191 @@
+//! Typed errors: [`ScenarioError`] for everything a scenario file can get
+//! wrong (reported at load time, before anything runs or is written), and
+//! [`SimError`] for running and writing outputs.
+
+use std::path::PathBuf;
+
+/// A scenario that cannot be loaded or fails validation. Every variant names
+/// the scenario (`source`: its path or the name given to
+/// [`Scenario::from_toml_value`](crate::Scenario::from_toml_value)).
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum ScenarioError {
+    /// The scenario file could not be read.
+    #[error("{source_name}: cannot read scenario: {error}")]
+    Io {
+        /// Scenario path.
+        source_name: String,
+        /// Underlying error.
+        #[source]
+        error: std::io::Error,
+    },
+    /// TOML syntax error.
+    #[error("{source_name}:{line}:{col}: TOML syntax error: {message}")]
+    Syntax {
+        /// Scenario path or name.
+        source_name: String,
+        /// 1-based line (0 when unknown).
+        line: usize,
+        /// 1-based column (0 when unknown).
+        col: usize,
+        /// Parser message.
+        message: String,
+    },
+    /// A key the scenario format does not know (`deny_unknown_fields`).
+    #[error("{source_name}:{line}:{col}: unknown key `{key}` ({message})")]
+    UnknownKey {
+        /// Scenario path or name.
+        source_name: String,
+        /// The offending key.
+        key: String,
+        /// 1-based line of the key (0 when parsed from a `toml::Value`).
+        line: usize,
+        /// 1-based column (0 when unknown).
+        col: usize,
+        /// The parser's message, which lists the expected keys.
+        message: String,
+    },
+    /// A required key is absent.
+    #[error("{source_name}:{line}:{col}: missing key `{key}` ({message})")]
+    MissingField {
+        /// Scenario path or name.
+        source_name: String,
+        /// The missing key.
+        key: String,
+        /// 1-based line of the table that lacks it (0 when unknown).
+        line: usize,
+        /// 1-based column (0 when unknown).
+        col: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// A value of the wrong type or shape (e.g. a string where a number belongs).
+    #[error("{source_name}:{line}:{col}: {message}")]
+    BadValue {
+        /// Scenario path or name.
+        source_name: String,
+        /// 1-based line (0 when unknown).
+        line: usize,
+        /// 1-based column (0 when unknown).
+        col: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// A value that parses but is not allowed.
+    #[error("{source_name}: `{field}` = {value}: {reason}")]
+    Invalid {
+        /// Scenario path or name.
+        source_name: String,
+        /// Dotted key path, e.g. `integrator.dt`.
+        field: String,
+        /// The value as written.
+        value: String,
+        /// Why it is rejected.
+        reason: String,
+    },
+    /// A per-joint list whose length is not the model's number of joints.
+    #[error("{source_name}: `{field}` has {got} entries, the model has {expected} joints")]
+    Dimension {
+        /// Scenario path or name.
+        source_name: String,
+        /// Dotted key path.
+        field: String,
+        /// The model's number of moving joints.
+        expected: usize,
+        /// Entries in the scenario.
+        got: usize,
+    },
+    /// The robot's URDF file does not exist.
+    #[error("{source_name}: `robot.urdf` = {path:?}: file not found")]
+    UrdfNotFound {
+        /// Scenario path or name.
+        source_name: String,
+        /// The resolved path (relative paths are taken from the scenario's directory).
+        path: PathBuf,
+    },
+    /// The URDF exists but the model cannot be built from it.
+    #[error("{source_name}: robot model: {error}")]
+    Model {
+        /// Scenario path or name.
+        source_name: String,
+        /// Underlying error.
+        #[source]
+        error: robot_model::ModelError,
+    },
+    /// Assumption 1 (eq. 6): the reference's analytic bound `k_c1` reaches `k_a`.
+    #[error(
+        "{source_name}: `reference` joint {joint}: bound |x_d| ≤ {kc1} is not inside k_a = {ka} (Assumption 1, eq. 6): {error}"
+    )]
+    ReferenceOutsideBarrier {
+        /// Scenario path or name.
+        source_name: String,
+        /// 0-based joint index.
+        joint: usize,
+        /// `k_c1` of that joint (rad).
+        kc1: f64,
+        /// `k_a` of that joint (rad).
+        ka: f64,
+        /// The control crate's verdict.
+        #[source]
+        error: control::ConfigError,
+    },
+    /// The initial position is not strictly inside the barrier.
+    #[error("{source_name}: `initial.x1` joint {joint} = {x1} is not inside k_a = {ka}: {error}")]
+    InitialOutsideBarrier {
+        /// Scenario path or name.
+        source_name: String,
+        /// 0-based joint index.
+        joint: usize,
+        /// `x1(0)` of that joint (rad).
+        x1: f64,
+        /// `k_a` of that joint (rad).
+        ka: f64,
+        /// The control crate's verdict.
+        #[source]
+        error: control::ConfigError,
+    },
+    /// The control crate rejects the controller configuration (gains, (57), (58), …).
+    #[error("{source_name}: controller configuration: {error}")]
+    Control {
+        /// Scenario path or name.
+        source_name: String,
+        /// Underlying error.
+        #[source]
+        error: control::ConfigError,
+    },
+    /// The nn crate rejects the network configuration (levels, width, size).
+    #[error("{source_name}: network configuration: {error}")]
+    Network {
+        /// Scenario path or name.
+        source_name: String,
+        /// Underlying error.
+        #[source]
+        error: nn::NnError,
+    },
+}
+
+/// Failure while running a scenario or writing its outputs.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum SimError {
+    /// The scenario is invalid (also returned by [`crate::simulate_file`]).
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// Writing an output file failed; no partially written file is left behind.
+    #[error("cannot write {path:?}: {error}")]
+    Io {
+        /// File or directory concerned.
+        path: PathBuf,
+        /// Underlying error.
+        #[source]
+        error: std::io::Error,
+    },
+    /// Serialising metrics or the scenario copy failed.
+    #[error("cannot serialise {what}: {message}")]
+    Serialize {
+        /// What was being serialised.
+        what: &'static str,
+        /// Serializer message.
+        message: String,
+    },
+}

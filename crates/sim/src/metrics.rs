@@ -1,0 +1,344 @@
+//! Run metrics ([`Metrics`]), accumulated over every controller sample, and
+//! the ultimate bounds (59)–(60) of Theorem 3.1 as far as they can be
+//! computed ([`BoundsReport`], [`ultimate_bounds`]).
+
+use serde::Serialize;
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Outcome {
+    /// Ran for the whole duration.
+    Completed,
+    /// The controller refused a sample at or past its barrier
+    /// (`control::StepError::BarrierReached`); the run stopped at `t` and the
+    /// sample counts as a violation.
+    BarrierReached {
+        /// Time of the refused sample (s).
+        t: f64,
+        /// 0-based joint index.
+        joint: usize,
+        /// `x_1` of that joint (rad).
+        x1: f64,
+        /// The barrier the controller reports (rad).
+        ka: f64,
+    },
+    /// The controller reported a non-finite input or result.
+    NonFinite {
+        /// Time (s).
+        t: f64,
+        /// Which quantity.
+        what: String,
+        /// 0-based joint index.
+        joint: usize,
+    },
+    /// The reference reached the barrier at run time.
+    ReferenceOutsideBarrier {
+        /// Time (s).
+        t: f64,
+        /// 0-based joint index.
+        joint: usize,
+        /// `x_d` (rad).
+        xd: f64,
+        /// `k_a` (rad).
+        ka: f64,
+    },
+    /// The plant state became non-finite during integration (after `t`).
+    PlantDiverged {
+        /// Start of the controller period in which it happened (s).
+        t: f64,
+    },
+}
+
+impl Outcome {
+    /// True for [`Outcome::Completed`].
+    pub fn is_completed(&self) -> bool {
+        matches!(self, Outcome::Completed)
+    }
+}
+
+/// Accumulators updated at each controller sample (allocation-free).
+#[derive(Debug, Clone)]
+pub(crate) struct Accumulator {
+    n: usize,
+    window: [f64; 2],
+    pub(crate) samples: u64,
+    pub(crate) samples_window: u64,
+    sum_e2: Vec<f64>,
+    sum_z2: Vec<f64>,
+    max_e: Vec<f64>,
+    max_z: Vec<f64>,
+    sum_e2_w: Vec<f64>,
+    sum_z2_w: Vec<f64>,
+    max_e_w: Vec<f64>,
+    max_z_w: Vec<f64>,
+    min_margin: Vec<f64>,
+    violations_joint: Vec<u64>,
+    pub(crate) violations: u64,
+    max_tau: Vec<f64>,
+}
+
+impl Accumulator {
+    pub(crate) fn new(n: usize, window: [f64; 2]) -> Self {
+        let z = || vec![0.0; n];
+        Self {
+            n,
+            window,
+            samples: 0,
+            samples_window: 0,
+            sum_e2: z(),
+            sum_z2: z(),
+            max_e: z(),
+            max_z: z(),
+            sum_e2_w: z(),
+            sum_z2_w: z(),
+            max_e_w: z(),
+            max_z_w: z(),
+            min_margin: vec![f64::INFINITY; n],
+            violations_joint: vec![0; n],
+            violations: 0,
+            max_tau: z(),
+        }
+    }
+
+    /// Barrier bookkeeping for one sample's positions.
+    pub(crate) fn barrier(&mut self, x1: &[f64], ka: &[f64]) {
+        let mut any = false;
+        for i in 0..self.n {
+            let m = ka[i] - x1[i].abs();
+            self.min_margin[i] = self.min_margin[i].min(m);
+            if m <= 0.0 {
+                self.violations_joint[i] += 1;
+                any = true;
+            }
+        }
+        if any {
+            self.violations += 1;
+        }
+    }
+
+    /// A sample the controller refused at its barrier: counted once.
+    pub(crate) fn count_refusal(&mut self, joint: usize, violations_before: u64) {
+        if self.violations == violations_before {
+            self.violations += 1;
+            if joint < self.n {
+                self.violations_joint[joint] += 1;
+            }
+        }
+    }
+
+    /// Error/torque bookkeeping for one accepted sample.
+    pub(crate) fn sample(&mut self, t: f64, e: &[f64], z: &[f64], tau: &[f64]) {
+        self.samples += 1;
+        let inw = t >= self.window[0] && t <= self.window[1];
+        if inw {
+            self.samples_window += 1;
+        }
+        for i in 0..self.n {
+            let (ae, az) = (e[i].abs(), z[i].abs());
+            self.sum_e2[i] += e[i] * e[i];
+            self.sum_z2[i] += z[i] * z[i];
+            self.max_e[i] = self.max_e[i].max(ae);
+            self.max_z[i] = self.max_z[i].max(az);
+            self.max_tau[i] = self.max_tau[i].max(tau[i].abs());
+            if inw {
+                self.sum_e2_w[i] += e[i] * e[i];
+                self.sum_z2_w[i] += z[i] * z[i];
+                self.max_e_w[i] = self.max_e_w[i].max(ae);
+                self.max_z_w[i] = self.max_z_w[i].max(az);
+            }
+        }
+    }
+}
+
+fn rms(sum: &[f64], count: u64) -> Vec<f64> {
+    sum.iter().map(|s| if count == 0 { f64::NAN } else { (s / count as f64).sqrt() }).collect()
+}
+
+/// What Theorem 3.1's ultimate bounds (59)–(60) need and what of them this
+/// run can compute.
+///
+/// `p` (55) is computable: `k1`, `k2`, `θ`, `Q` are the scenario's and
+/// `λ_max(M)` is bounded by its maximum over the trajectory (eigenvalues of
+/// the plant's `M(x1)` at every trace row and at `t = 0`). `C` (56) is **not**:
+/// it needs `μ̄`, `η̄` and `‖W_k*‖`, which are unknown (estimates can be had
+/// from the Fig. 6 analysis; feed them to [`ultimate_bounds`]). `V3(0)` needs
+/// `W̃(0) = Ŵ(0) − W*`, also unknown; `V2(0)` is computed.
+///
+/// What is reported as `omega_*_lower` is the bound with `C = 0` and
+/// `W̃(0) = 0`, i.e. `D = 2V2(0)`: the smallest set the theorem could
+/// possibly assert, not the set it does assert. `omega_e_sup = k_a − k_c1` is
+/// the supremum of (59) over all `D`, a bound that holds whatever `C` is.
+/// (60) is evaluated as printed, with `λ_max(M)`; `½ zᵀMz ≤ V3` would give
+/// `λ_min(M)` instead — both are reported via `lambda_m_min/max`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BoundsReport {
+    /// `p` of (55) with `λ_max(M)` over the trajectory; `None` for laws other than iBLF.
+    pub p: Option<f64>,
+    /// The three candidates of (55): `min k1`, `λ_min(2(k2 − I))/λ_max(M)`,
+    /// `min_γ 2(θ_γ − θ_γ²/2)/λ_max(Q_γ⁻¹)` (None without a network).
+    pub p_terms: [Option<f64>; 3],
+    /// min over the trajectory of `λ_min(M(x1))` (kg·m²).
+    pub lambda_m_min: f64,
+    /// max over the trajectory of `λ_max(M(x1))` (kg·m²).
+    pub lambda_m_max: f64,
+    /// `V1(0)` (7).
+    pub v1_0: f64,
+    /// `V2(0) = V1(0) + ½ z(0)ᵀ M(x1(0)) z(0)` (13).
+    pub v2_0: f64,
+    /// `C` (56): not computable (μ̄, η̄, W* unknown); always `None` here.
+    pub c: Option<f64>,
+    /// (59) with `D = 2V2(0)` (C = 0, W̃(0) = 0): a lower bound of the theorem's set, rad.
+    pub omega_e_lower: Vec<f64>,
+    /// (60) with `D = 2V2(0)`, as printed (λ_max): a lower bound of the theorem's set, rad/s.
+    pub omega_z_lower: Option<f64>,
+    /// `k_a − k_c1`: (59) for any `D` lies below this (rad).
+    pub omega_e_sup: Vec<f64>,
+    /// Plain-language note on what was and was not computed.
+    pub note: &'static str,
+}
+
+/// The bound sets of (59)–(60) for given `p`, `V3(0)` and `C`:
+/// `D = 2(V3(0) + C/p)`,
+/// `|e_i| ≤ √((k_ai − k_c1i)²(1 − e^{−D}))`, `‖z‖ ≤ √(D/λ_max(M))` (as printed).
+/// Returns `(Ω_e per joint, Ω_z)`.
+pub fn ultimate_bounds(p: f64, v3_0: f64, c: f64, ka: &[f64], kc1: &[f64], lambda_max_m: f64) -> (Vec<f64>, f64) {
+    let d = 2.0 * (v3_0 + c / p);
+    let e = ka.iter().zip(kc1).map(|(a, c)| ((a - c) * (a - c) * (1.0 - (-d).exp())).sqrt()).collect();
+    (e, (d / lambda_max_m).sqrt())
+}
+
+/// Metrics of a run (per-joint vectors have length n; rad, rad/s, N·m).
+/// Errors are statistics over every controller sample, not only the traced
+/// ones. Written to `metrics.json` (with provenance).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Metrics {
+    /// Scenario name.
+    pub scenario: String,
+    /// Controller `name()` (e.g. `iblf`).
+    pub controller: String,
+    /// `dcrbf` | `rbf` | `none`.
+    pub network: String,
+    /// Regressor length.
+    pub nodes: usize,
+    /// Adaptive weights (`nodes·n`).
+    pub weights: usize,
+    /// Joint names (model order).
+    pub joints: Vec<String>,
+    /// Barrier `k_a` (rad).
+    pub ka: Vec<f64>,
+    /// How the run ended.
+    pub outcome: Outcome,
+    /// Accepted controller samples.
+    pub samples: u64,
+    /// Time of the last accepted sample (s).
+    pub t_end: f64,
+    /// RMS of `e` over the whole run.
+    pub rms_e: Vec<f64>,
+    /// max `|e|` over the whole run.
+    pub max_abs_e: Vec<f64>,
+    /// RMS of `z` over the whole run.
+    pub rms_z: Vec<f64>,
+    /// max `|z|` over the whole run.
+    pub max_abs_z: Vec<f64>,
+    /// The metrics window `[t0, t1]` (s), default `[5, 30]`.
+    pub window: [f64; 2],
+    /// Samples inside the window.
+    pub samples_window: u64,
+    /// RMS of `e` over the window.
+    pub rms_e_window: Vec<f64>,
+    /// max `|e|` over the window.
+    pub max_abs_e_window: Vec<f64>,
+    /// RMS of `z` over the window.
+    pub rms_z_window: Vec<f64>,
+    /// max `|z|` over the window.
+    pub max_abs_z_window: Vec<f64>,
+    /// min over samples of `k_ai − |x_1i|` (rad); ≤ 0 means a violation.
+    pub min_barrier_margin: Vec<f64>,
+    /// Samples with `|x_1i| ≥ k_ai`, per joint.
+    pub violations_per_joint: Vec<u64>,
+    /// Samples with `|x_1i| ≥ k_ai` for some joint (a refused barrier sample counts).
+    pub violations: u64,
+    /// max `|τ_i|` (N·m).
+    pub max_abs_tau: Vec<f64>,
+    /// Theorem 3.1's bounds, as far as computable.
+    pub bounds: BoundsReport,
+    /// Median wall time of one control step (`compute` + weight update), ns.
+    /// Measured, never asserted.
+    pub step_time_ns_median: f64,
+    /// 90th percentile of the same, ns.
+    pub step_time_ns_p90: f64,
+    /// Wall time of the whole run loop (s).
+    pub wall_time_s: f64,
+    /// Simulated time / wall time.
+    pub real_time_factor: f64,
+}
+
+impl Accumulator {
+    pub(crate) fn finish(&self) -> AccumulatedStats {
+        AccumulatedStats {
+            rms_e: rms(&self.sum_e2, self.samples),
+            max_abs_e: self.max_e.clone(),
+            rms_z: rms(&self.sum_z2, self.samples),
+            max_abs_z: self.max_z.clone(),
+            rms_e_window: rms(&self.sum_e2_w, self.samples_window),
+            max_abs_e_window: self.max_e_w.clone(),
+            rms_z_window: rms(&self.sum_z2_w, self.samples_window),
+            max_abs_z_window: self.max_z_w.clone(),
+            min_barrier_margin: self.min_margin.clone(),
+            violations_per_joint: self.violations_joint.clone(),
+            violations: self.violations,
+            max_abs_tau: self.max_tau.clone(),
+        }
+    }
+}
+
+pub(crate) struct AccumulatedStats {
+    pub rms_e: Vec<f64>,
+    pub max_abs_e: Vec<f64>,
+    pub rms_z: Vec<f64>,
+    pub max_abs_z: Vec<f64>,
+    pub rms_e_window: Vec<f64>,
+    pub max_abs_e_window: Vec<f64>,
+    pub rms_z_window: Vec<f64>,
+    pub max_abs_z_window: Vec<f64>,
+    pub min_barrier_margin: Vec<f64>,
+    pub violations_per_joint: Vec<u64>,
+    pub violations: u64,
+    pub max_abs_tau: Vec<f64>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accumulator_matches_direct_statistics() {
+        let mut acc = Accumulator::new(1, [1.0, 2.0]);
+        let es = [0.5, -1.0, 0.25, 2.0];
+        let ts = [0.0, 1.0, 1.5, 3.0];
+        for (t, e) in ts.iter().zip(es) {
+            acc.sample(*t, &[e], &[2.0 * e], &[-3.0 * e]);
+            acc.barrier(&[e], &[1.0]);
+        }
+        let s = acc.finish();
+        let all = ((0.25 + 1.0 + 0.0625 + 4.0) / 4.0f64).sqrt();
+        assert!((s.rms_e[0] - all).abs() < 1e-15);
+        assert!((s.rms_e_window[0] - ((1.0 + 0.0625) / 2.0f64).sqrt()).abs() < 1e-15);
+        assert_eq!(s.max_abs_e, vec![2.0]);
+        assert_eq!(s.max_abs_e_window, vec![1.0]);
+        assert_eq!(s.max_abs_z_window, vec![2.0]);
+        assert_eq!(s.max_abs_tau, vec![6.0]);
+        // |x1| ≥ 1 at e = −1 and e = 2.
+        assert_eq!(s.violations, 2);
+        assert_eq!(s.min_barrier_margin, vec![-1.0]);
+    }
+
+    #[test]
+    fn ultimate_bounds_formula() {
+        let (e, z) = ultimate_bounds(2.0, 0.5, 1.0, &[1.1], &[1.0], 4.0);
+        let d: f64 = 2.0 * (0.5 + 0.5);
+        assert!((e[0] - (0.01 * (1.0 - (-d).exp())).sqrt()).abs() < 1e-15);
+        assert!((z - (d / 4.0).sqrt()).abs() < 1e-15);
+    }
+}

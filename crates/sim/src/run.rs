@@ -1,0 +1,408 @@
+//! The closed loop: RK4 plant at `dt`, controller sampled every
+//! `controller_period` with zero-order hold of `τ`, weights advanced per the
+//! scenario's [`WeightScheme`]. [`Simulation`] separates setup (allocates)
+//! from stepping (allocation-free) from post-processing; [`run`] does all three.
+//!
+//! At controller sample `k` (`t_k = k·T_c`):
+//! 1. draw the noise `d(t_k)` (held until `t_{k+1}`);
+//! 2. evaluate `x_d`, `ẋ_d`, `ẍ_d` at `t_k`; `compute` τ from `x(t_k)`
+//!    with the weights `Ŵ(t_k)` (this also holds `S(Z)` and `z`);
+//! 3. record metrics / trace row / Fig. 6 sample for `t_k`;
+//! 4. advance the weights to `t_{k+1}`: `zoh_exact` — control's `adapt(T_c)`,
+//!    the exact solution of (50) with `S`, `z` held; `rk4` — RK4 of
+//!    `adaptive_derivative` at the plant step;
+//! 5. integrate the plant from `t_k` to `t_{k+1}` with `substeps` RK4 steps of
+//!    `dt`, `τ` held, `f(t)` deterministic part evaluated at each stage.
+
+use std::time::Instant;
+
+use control::{Controller, Reference, StepError};
+
+use crate::build::{NetworkSize, build_controller};
+use crate::config::{ControllerKind, NetworkKind, WeightScheme};
+use crate::error::{ScenarioError, SimError};
+use crate::integrator::Rk4;
+use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome};
+use crate::plant::Plant;
+use crate::reference::SinusoidReference;
+use crate::scenario::Scenario;
+use crate::trace::{Fig6Samples, Row, Trace};
+
+/// Everything a run produces.
+#[derive(Debug, Clone)]
+pub struct RunOutput {
+    /// The recorded time series.
+    pub trace: Trace,
+    /// Statistics and bounds.
+    pub metrics: Metrics,
+    /// How the run ended (also in `metrics.outcome`).
+    pub outcome: Outcome,
+    /// Fig. 6 samples when `output.fig6_samples = true`.
+    pub fig6: Option<Fig6Samples>,
+    /// Network size.
+    pub network: NetworkSize,
+    /// Final weights `Ŵ(T)`, column-major (`nodes × n`); empty without a network.
+    pub final_weights: Vec<f64>,
+}
+
+/// A prepared closed loop. Construction allocates everything; [`step`]
+/// and [`run_to_end`] allocate nothing; [`finish`] post-processes.
+///
+/// [`step`]: Simulation::step
+/// [`run_to_end`]: Simulation::run_to_end
+/// [`finish`]: Simulation::finish
+pub struct Simulation {
+    scenario: Scenario,
+    plant: Plant,
+    ctrl: Box<dyn Controller + Send>,
+    reference: SinusoidReference,
+    n: usize,
+    dt: f64,
+    period: f64,
+    substeps: usize,
+    periods: usize,
+    scheme: WeightScheme,
+    ka: Vec<f64>,
+    y: Vec<f64>,
+    tau: Vec<f64>,
+    xd: Vec<f64>,
+    xd_dot: Vec<f64>,
+    xd_ddot: Vec<f64>,
+    rk: Rk4,
+    rk_w: Rk4,
+    wbuf: Vec<f64>,
+    fbuf: Vec<f64>,
+    zbuf: Vec<f64>,
+    k: usize,
+    done: bool,
+    trace: Trace,
+    decimation: usize,
+    acc: Accumulator,
+    fig6: Option<Fig6Samples>,
+    stride: usize,
+    step_ns: Vec<u64>,
+    outcome: Outcome,
+    v1_0: f64,
+    v2_0: f64,
+    last_t: f64,
+    wall: f64,
+    size: NetworkSize,
+}
+
+impl std::fmt::Debug for Simulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Simulation").field("scenario", &self.scenario.name()).field("k", &self.k).finish()
+    }
+}
+
+impl Simulation {
+    /// Sets up the plant, controller, buffers and recorders for `s`.
+    ///
+    /// # Errors
+    /// [`SimError::Scenario`] if the controller cannot be built (cannot
+    /// happen for a scenario that validated, except when memory runs out).
+    pub fn new(s: &Scenario) -> Result<Self, SimError> {
+        let ctrl = build_controller(s).map_err(|e| {
+            SimError::Scenario(match e {
+                crate::build::BuildError::Config(error) => {
+                    ScenarioError::Control { source_name: s.source_name().to_owned(), error }
+                }
+                crate::build::BuildError::Nn(error) => {
+                    ScenarioError::Network { source_name: s.source_name().to_owned(), error }
+                }
+            })
+        })?;
+        let n = s.dof();
+        let cfg = s.config();
+        let link = cfg.disturbance.link.as_ref().and_then(|l| s.model().link_id(l));
+        let link = if cfg.disturbance.force.is_empty() { None } else { link };
+        let plant = Plant::new(s.model_arc(), link, s.force(s.seed), s.friction().cloned());
+        let periods = s.periods();
+        let decimation = cfg.output.trace_decimation;
+        let rows = periods / decimation + 2;
+        let stride = cfg.output.fig6_stride;
+        let fig6 = cfg.output.fig6_samples.then(|| Fig6Samples::with_capacity(4 * n, n, periods / stride + 2));
+        let mut y = vec![0.0; 2 * n];
+        y[..n].copy_from_slice(s.x1_0());
+        y[n..].copy_from_slice(s.x2_0());
+        let wlen = ctrl.adaptive_len();
+        let nodes = if n == 0 { 0 } else { wlen / n };
+        Ok(Self {
+            plant,
+            reference: s.reference().clone(),
+            n,
+            dt: s.dt(),
+            period: s.controller_period(),
+            substeps: s.substeps(),
+            periods,
+            scheme: cfg.integrator.weights,
+            ka: s.ka().to_vec(),
+            y,
+            tau: vec![0.0; n],
+            xd: vec![0.0; n],
+            xd_dot: vec![0.0; n],
+            xd_ddot: vec![0.0; n],
+            rk: Rk4::new(2 * n),
+            rk_w: Rk4::new(wlen),
+            wbuf: vec![0.0; wlen],
+            fbuf: vec![0.0; n],
+            zbuf: vec![0.0; 4 * n],
+            k: 0,
+            done: false,
+            trace: Trace::with_capacity(n, rows),
+            decimation,
+            acc: Accumulator::new(n, cfg.output.metrics_window),
+            fig6,
+            stride,
+            step_ns: Vec::with_capacity(periods + 1),
+            outcome: Outcome::Completed,
+            v1_0: f64::NAN,
+            v2_0: f64::NAN,
+            last_t: 0.0,
+            wall: 0.0,
+            size: NetworkSize { nodes, weights: wlen },
+            ctrl,
+            scenario: s.clone(),
+        })
+    }
+
+    /// True once the run has ended (completed or stopped).
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// Current plant state `[q; q̇]`.
+    pub fn state(&self) -> &[f64] {
+        &self.y
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &dyn Controller {
+        self.ctrl.as_ref()
+    }
+
+    /// One controller period (sample, record, adapt, integrate). Returns
+    /// false once the run has ended. Allocation-free.
+    pub fn step(&mut self) -> bool {
+        if self.done {
+            return false;
+        }
+        let n = self.n;
+        let k = self.k;
+        let t = k as f64 * self.period;
+        self.plant.force_mut().sample_noise();
+        self.reference.eval_into(t, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
+        let (q, v) = self.y.split_at(n);
+        let violations_before = self.acc.violations;
+        self.acc.barrier(q, &self.ka);
+        let r = Reference { xd: &self.xd, xd_dot: &self.xd_dot, xd_ddot: &self.xd_ddot };
+        let clock = Instant::now();
+        let res = self.ctrl.compute(q, v, &r, &mut self.tau);
+        if let Err(e) = res {
+            self.outcome = match e {
+                StepError::BarrierReached { joint, x1, ka } => Outcome::BarrierReached { t, joint, x1, ka },
+                StepError::NonFinite { what, joint } => Outcome::NonFinite { t, what: what.to_owned(), joint },
+                StepError::ReferenceOutsideBarrier { joint, xd, ka } => {
+                    Outcome::ReferenceOutsideBarrier { t, joint, xd, ka }
+                }
+            };
+            if let StepError::BarrierReached { joint, .. } = e {
+                // A refused sample counts as a violation (already counted if
+                // |x1| ≥ k_a; the log-BLF refuses on |e| ≥ k_b first).
+                self.acc.count_refusal(joint, violations_before);
+            }
+            self.done = true;
+            return false;
+        }
+        let last = k == self.periods;
+        if !last && self.scheme == WeightScheme::ZohExact {
+            self.ctrl.adapt(self.period);
+        }
+        self.step_ns.push(clock.elapsed().as_nanos() as u64);
+        let d = self.ctrl.diagnostics();
+        self.acc.sample(t, &d.e, &d.z, &self.tau);
+        self.last_t = t;
+        if k == 0 {
+            self.v1_0 = d.v1;
+            let m = self.plant.mass_matrix(q);
+            let mut s = 0.0;
+            for i in 0..n {
+                for j in 0..n {
+                    s += d.z[i] * m[(i, j)] * d.z[j];
+                }
+            }
+            self.v2_0 = d.v1 + 0.5 * s;
+        }
+        if k % self.decimation == 0 || last {
+            self.trace.push(Row {
+                t,
+                signals: [q, &self.xd, v, &d.alpha, &d.alpha_dot, &d.e, &d.z, &self.tau, &d.weight_norms],
+                v1: d.v1,
+            });
+        }
+        if let Some(f6) = &mut self.fig6
+            && k % self.stride == 0
+        {
+            if d.nn_input.len() == 4 * n {
+                self.zbuf.copy_from_slice(&d.nn_input);
+            } else {
+                let state = self.scenario.config().network.input_layout == crate::config::LayoutConfig::StateFig2;
+                for i in 0..n {
+                    let (a, b) = if state { (q[i], v[i]) } else { (d.e[i], d.z[i]) };
+                    self.zbuf[4 * i..4 * i + 4].copy_from_slice(&[a, b, d.alpha[i], d.alpha_dot[i]]);
+                }
+            }
+            self.plant.unknown_term(t, q, v, &d.alpha_dot, &mut self.fbuf);
+            f6.t.push(t);
+            f6.z.extend_from_slice(&self.zbuf);
+            f6.f.extend_from_slice(&self.fbuf);
+        }
+        if last {
+            self.done = true;
+            return false;
+        }
+        if self.scheme == WeightScheme::Rk4 && !self.wbuf.is_empty() {
+            self.wbuf.copy_from_slice(self.ctrl.adaptive_state());
+            let ctrl = &self.ctrl;
+            for s in 0..self.substeps {
+                let ts = t + s as f64 * self.dt;
+                self.rk_w.step(|_, w, dw| ctrl.adaptive_derivative(w, dw), ts, self.dt, &mut self.wbuf);
+            }
+            self.ctrl.adaptive_state_mut().copy_from_slice(&self.wbuf);
+        }
+        let (plant, tau) = (&mut self.plant, &self.tau);
+        for s in 0..self.substeps {
+            let ts = t + s as f64 * self.dt;
+            self.rk.step(|tt, y, dy| plant.derivative(tt, y, tau, dy), ts, self.dt, &mut self.y);
+        }
+        if self.y.iter().any(|x| !x.is_finite()) {
+            self.outcome = Outcome::PlantDiverged { t };
+            self.done = true;
+            return false;
+        }
+        self.k += 1;
+        true
+    }
+
+    /// Steps until the run ends. Allocation-free.
+    pub fn run_to_end(&mut self) {
+        let clock = Instant::now();
+        while self.step() {}
+        self.wall += clock.elapsed().as_secs_f64();
+    }
+
+    /// Post-processes into a [`RunOutput`] (allocates; call once at the end).
+    pub fn finish(mut self) -> RunOutput {
+        let bounds = self.bounds();
+        let s = &self.scenario;
+        let cfg = s.config();
+        let stats = self.acc.finish();
+        let mut ns = self.step_ns.clone();
+        ns.sort_unstable();
+        let pct = |p: f64| if ns.is_empty() { f64::NAN } else { ns[((ns.len() - 1) as f64 * p).round() as usize] as f64 };
+        let network = match cfg.network.kind {
+            NetworkKind::Dcrbf => "dcrbf",
+            NetworkKind::Rbf => "rbf",
+            NetworkKind::None => "none",
+        };
+        let simulated = self.last_t;
+        let metrics = Metrics {
+            scenario: s.name().to_owned(),
+            controller: self.ctrl.name().to_owned(),
+            network: network.to_owned(),
+            nodes: self.size.nodes,
+            weights: self.size.weights,
+            joints: s.joint_names(),
+            ka: self.ka.clone(),
+            outcome: self.outcome.clone(),
+            samples: self.acc.samples,
+            t_end: simulated,
+            rms_e: stats.rms_e,
+            max_abs_e: stats.max_abs_e,
+            rms_z: stats.rms_z,
+            max_abs_z: stats.max_abs_z,
+            window: cfg.output.metrics_window,
+            samples_window: self.acc.samples_window,
+            rms_e_window: stats.rms_e_window,
+            max_abs_e_window: stats.max_abs_e_window,
+            rms_z_window: stats.rms_z_window,
+            max_abs_z_window: stats.max_abs_z_window,
+            min_barrier_margin: stats.min_barrier_margin,
+            violations_per_joint: stats.violations_per_joint,
+            violations: stats.violations,
+            max_abs_tau: stats.max_abs_tau,
+            bounds,
+            step_time_ns_median: pct(0.5),
+            step_time_ns_p90: pct(0.9),
+            wall_time_s: self.wall,
+            real_time_factor: if self.wall > 0.0 { simulated / self.wall } else { f64::NAN },
+        };
+        RunOutput {
+            outcome: self.outcome.clone(),
+            final_weights: self.ctrl.adaptive_state().to_vec(),
+            trace: std::mem::replace(&mut self.trace, Trace::with_capacity(0, 0)),
+            metrics,
+            fig6: self.fig6.take(),
+            network: self.size,
+        }
+    }
+
+    fn bounds(&mut self) -> BoundsReport {
+        let n = self.n;
+        let (mut lmin, mut lmax) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut rows: Vec<Vec<f64>> = vec![self.scenario.x1_0().to_vec()];
+        for r in 0..self.trace.len() {
+            rows.push(self.trace.row(crate::trace::Signal::X1, r).to_vec());
+        }
+        for q in &rows {
+            let m = self.plant.mass_matrix(q).clone();
+            let eig = m.symmetric_eigenvalues();
+            lmin = lmin.min(eig.min());
+            lmax = lmax.max(eig.max());
+        }
+        let cfg = self.scenario.config();
+        let c = &cfg.controller;
+        let iblf = c.kind == ControllerKind::Iblf;
+        let k1min = c.k1.iter().copied().fold(f64::INFINITY, f64::min);
+        let k2min = c.k2.iter().copied().fold(f64::INFINITY, f64::min);
+        let t2 = 2.0 * (k2min - 1.0) / lmax;
+        let t3 = (cfg.network.kind != NetworkKind::None).then(|| {
+            self.scenario
+                .theta()
+                .iter()
+                .zip(self.scenario.q())
+                .map(|(th, q)| 2.0 * (th - 0.5 * th * th) * q)
+                .fold(f64::INFINITY, f64::min)
+        });
+        let p = iblf.then(|| k1min.min(t2).min(t3.unwrap_or(f64::INFINITY)));
+        let ka = self.scenario.ka();
+        let kc1 = self.scenario.kc1();
+        let d = 2.0 * self.v2_0;
+        let omega_e_lower: Vec<f64> =
+            (0..n).map(|i| ((ka[i] - kc1[i]).powi(2) * (1.0 - (-d).exp())).sqrt()).collect();
+        BoundsReport {
+            p,
+            p_terms: [Some(k1min), Some(t2), t3],
+            lambda_m_min: lmin,
+            lambda_m_max: lmax,
+            v1_0: self.v1_0,
+            v2_0: self.v2_0,
+            c: None,
+            omega_e_lower: if iblf { omega_e_lower } else { Vec::new() },
+            omega_z_lower: iblf.then(|| (d / lmax).sqrt()),
+            omega_e_sup: ka.iter().zip(kc1).map(|(a, c)| a - c).collect(),
+            note: "p uses max λ_max(M) over the trajectory; C (56) needs μ̄, η̄, ‖W_k*‖ which are unknown, and V3(0) needs W̃(0) = Ŵ(0) − W*, also unknown: omega_*_lower use C = 0, W̃(0) = 0 (D = 2V2(0)) and are lower bounds of the theorem's sets; omega_e_sup = k_a − k_c1 bounds (59) for any D. Use sim::ultimate_bounds with estimates from the Fig. 6 analysis for labelled estimates.",
+        }
+    }
+}
+
+/// Runs a scenario from start to end.
+///
+/// # Errors
+/// [`SimError`] if setup fails. A run that hits a barrier or diverges is not
+/// an error: see [`RunOutput::outcome`].
+pub fn run(s: &Scenario) -> Result<RunOutput, SimError> {
+    let mut sim = Simulation::new(s)?;
+    sim.run_to_end();
+    Ok(sim.finish())
+}

@@ -1,0 +1,583 @@
+//! Loading and validating a scenario: [`Scenario::from_file`] and
+//! [`Scenario::from_toml_value`] parse the TOML format of
+//! [`crate::config`], load the robot model, resolve `k_a`, and check
+//! everything that can be checked before a run (dimensions against the
+//! model's DOF, Assumption 1, the initial state, the integrator's rates, and
+//! a trial construction of the controller and its network so that every
+//! control/nn configuration error surfaces here, typed).
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use robot_model::{LoadOptions, Model, Payload};
+
+use crate::build::{BuildError, build_controller};
+use crate::config::{ControllerKind, NetworkKind, PerJoint, ScenarioConfig};
+use crate::disturbance::{Force, Friction};
+use crate::error::ScenarioError;
+use crate::reference::{SinusoidReference, SinusoidSum};
+
+/// A validated scenario, ready for [`crate::run`].
+///
+/// Everything is checked at construction; the parsed file stays available
+/// through [`Scenario::config`]. `seed` is public so that a sweep can run the
+/// same scenario with many seeds (it overrides the file's `seed`).
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    /// Seed of the noise generator; initialised from the file's `seed`.
+    pub seed: u64,
+    config: ScenarioConfig,
+    name: String,
+    source_name: String,
+    source_path: Option<PathBuf>,
+    source_text: String,
+    base_dir: PathBuf,
+    urdf_path: PathBuf,
+    model: Arc<Model>,
+    ka: Vec<f64>,
+    kc1: Vec<f64>,
+    kb: Vec<f64>,
+    reference: SinusoidReference,
+    x1_0: Vec<f64>,
+    x2_0: Vec<f64>,
+    q: Vec<f64>,
+    theta: Vec<f64>,
+    friction: Option<Friction>,
+    dt: f64,
+    controller_period: f64,
+    substeps: usize,
+    periods: usize,
+}
+
+/// 1-based (line, column) of byte `offset` in `text`.
+pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let offset = offset.min(text.len());
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let col = before.rfind('\n').map_or(before.chars().count(), |p| before[p + 1..].chars().count()) + 1;
+    (line, col)
+}
+
+fn backticked(message: &str, prefix: &str) -> Option<String> {
+    let rest = &message[message.find(prefix)? + prefix.len()..];
+    Some(rest[..rest.find('`')?].to_owned())
+}
+
+/// Turns a toml deserialisation error into a typed [`ScenarioError`].
+fn classify(e: &toml::de::Error, text: Option<&str>, source_name: &str) -> ScenarioError {
+    let message = e.message().trim().to_owned();
+    let (line, col) = match (text, e.span()) {
+        (Some(t), Some(span)) => line_col(t, span.start),
+        _ => (0, 0),
+    };
+    let source_name = source_name.to_owned();
+    if let Some(key) = backticked(&message, "unknown field `") {
+        ScenarioError::UnknownKey { source_name, key, line, col, message }
+    } else if let Some(key) = backticked(&message, "missing field `") {
+        ScenarioError::MissingField { source_name, key, line, col, message }
+    } else {
+        ScenarioError::BadValue { source_name, line, col, message }
+    }
+}
+
+struct Ctx<'a> {
+    source: &'a str,
+}
+
+impl Ctx<'_> {
+    fn invalid(&self, field: impl Into<String>, value: impl std::fmt::Debug, reason: impl Into<String>) -> ScenarioError {
+        ScenarioError::Invalid {
+            source_name: self.source.to_owned(),
+            field: field.into(),
+            value: format!("{value:?}"),
+            reason: reason.into(),
+        }
+    }
+
+    fn dim(&self, field: impl Into<String>, expected: usize, got: usize) -> Result<(), ScenarioError> {
+        if expected == got {
+            Ok(())
+        } else {
+            Err(ScenarioError::Dimension { source_name: self.source.to_owned(), field: field.into(), expected, got })
+        }
+    }
+
+    fn finite(&self, field: &str, v: &[f64]) -> Result<(), ScenarioError> {
+        match v.iter().position(|x| !x.is_finite()) {
+            Some(i) => Err(self.invalid(format!("{field}[{i}]"), v[i], "must be finite")),
+            None => Ok(()),
+        }
+    }
+
+    fn per_joint(&self, field: &str, v: &PerJoint, n: usize) -> Result<Vec<f64>, ScenarioError> {
+        let out = v.expand(n).ok_or_else(|| ScenarioError::Dimension {
+            source_name: self.source.to_owned(),
+            field: field.to_owned(),
+            expected: n,
+            got: v.written_len(),
+        })?;
+        self.finite(field, &out)?;
+        Ok(out)
+    }
+}
+
+impl Scenario {
+    /// Reads, parses and validates a scenario file. Relative paths inside
+    /// (the URDF) are taken from the file's directory.
+    ///
+    /// # Errors
+    /// [`ScenarioError`]: unknown keys and missing keys name the key and its
+    /// `line:col`; every other variant names the field and value.
+    pub fn from_file(path: &Path) -> Result<Scenario, ScenarioError> {
+        let source_name = path.display().to_string();
+        let text = std::fs::read_to_string(path)
+            .map_err(|error| ScenarioError::Io { source_name: source_name.clone(), error })?;
+        Self::from_toml_str(&text, path.parent().unwrap_or(Path::new(".")), &source_name, Some(path))
+    }
+
+    /// Parses and validates scenario text; `base_dir` resolves relative paths,
+    /// `source_name` names the scenario in errors and provenance.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file`].
+    pub fn from_toml_str(
+        text: &str,
+        base_dir: &Path,
+        source_name: &str,
+        source_path: Option<&Path>,
+    ) -> Result<Scenario, ScenarioError> {
+        if let Err(e) = text.parse::<toml::Table>() {
+            let (line, col) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+            return Err(ScenarioError::Syntax {
+                source_name: source_name.to_owned(),
+                line,
+                col,
+                message: e.message().trim().to_owned(),
+            });
+        }
+        let config: ScenarioConfig = toml::from_str(text).map_err(|e| classify(&e, Some(text), source_name))?;
+        Self::validate(config, text.to_owned(), base_dir, source_name, source_path)
+    }
+
+    /// Builds a scenario from an already parsed TOML value (e.g. a file whose
+    /// keys a sweep has overridden). Errors carry no line numbers (a
+    /// `toml::Value` has no spans) but still name the key.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file`].
+    pub fn from_toml_value(v: toml::Value, base_dir: &Path, source_name: &str) -> Result<Scenario, ScenarioError> {
+        let text = toml::to_string_pretty(&v).map_err(|e| ScenarioError::BadValue {
+            source_name: source_name.to_owned(),
+            line: 0,
+            col: 0,
+            message: e.to_string(),
+        })?;
+        let config: ScenarioConfig = v.try_into().map_err(|e| classify(&e, None, source_name))?;
+        Self::validate(config, text, base_dir, source_name, None)
+    }
+
+    fn validate(
+        config: ScenarioConfig,
+        source_text: String,
+        base_dir: &Path,
+        source_name: &str,
+        source_path: Option<&Path>,
+    ) -> Result<Scenario, ScenarioError> {
+        let cx = Ctx { source: source_name };
+        // Time and rates.
+        if !(config.duration.is_finite() && config.duration > 0.0) {
+            return Err(cx.invalid("duration", config.duration, "must be finite and > 0 s"));
+        }
+        let dt = config.integrator.dt;
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(cx.invalid("integrator.dt", dt, "must be finite and > 0 s"));
+        }
+        let controller_period = config.integrator.controller_period.unwrap_or(dt);
+        if !(controller_period.is_finite() && controller_period > 0.0) {
+            return Err(cx.invalid("integrator.controller_period", controller_period, "must be finite and > 0 s"));
+        }
+        let ratio = controller_period / dt;
+        let substeps = ratio.round();
+        if substeps < 1.0 || (ratio - substeps).abs() > 1e-9 * ratio.max(1.0) {
+            return Err(cx.invalid(
+                "integrator.controller_period",
+                controller_period,
+                format!("must be an integer multiple (≥ 1) of integrator.dt = {dt} s"),
+            ));
+        }
+        let substeps = substeps as usize;
+        let periods_f = config.duration / controller_period;
+        if periods_f > 1e9 {
+            return Err(cx.invalid("duration", config.duration, "more than 1e9 controller periods"));
+        }
+        let periods = (periods_f + 1e-9).floor().max(1.0) as usize;
+        let out = &config.output;
+        if out.trace_decimation == 0 {
+            return Err(cx.invalid("output.trace_decimation", 0, "must be ≥ 1"));
+        }
+        if out.fig6_stride == 0 {
+            return Err(cx.invalid("output.fig6_stride", 0, "must be ≥ 1"));
+        }
+        let [w0, w1] = out.metrics_window;
+        if !(w0.is_finite() && w1.is_finite() && w0 <= w1) {
+            return Err(cx.invalid("output.metrics_window", out.metrics_window, "must be finite with t0 ≤ t1"));
+        }
+
+        // Robot model.
+        let urdf_path = {
+            let p = PathBuf::from(&config.robot.urdf);
+            if p.is_absolute() { p } else { base_dir.join(p) }
+        };
+        if !urdf_path.is_file() {
+            return Err(ScenarioError::UrdfNotFound { source_name: source_name.to_owned(), path: urdf_path });
+        }
+        let mut opts = LoadOptions::default();
+        for l in &config.robot.locks {
+            if !l.position.is_finite() {
+                return Err(cx.invalid(format!("robot.locks[{}].position", l.joint), l.position, "must be finite"));
+            }
+            opts = opts.lock(&l.joint, l.position);
+        }
+        for p in &config.robot.payloads {
+            opts = opts.payload(Payload { link: p.link.clone(), mass: p.mass, com: p.com });
+        }
+        if let Some(g) = config.robot.gravity {
+            cx.finite("robot.gravity", &g)?;
+            opts = opts.gravity(nalgebra::Vector3::new(g[0], g[1], g[2]));
+        }
+        let model = Model::from_urdf_file(&urdf_path, &opts)
+            .map_err(|error| ScenarioError::Model { source_name: source_name.to_owned(), error })?;
+        let n = model.nv();
+        if n == 0 {
+            return Err(cx.invalid("robot.urdf", &config.robot.urdf, "the model has no moving joint"));
+        }
+
+        // Reference and initial state.
+        cx.dim("reference.joints", n, config.reference.joints.len())?;
+        for (i, j) in config.reference.joints.iter().enumerate() {
+            if !j.is_finite() {
+                return Err(cx.invalid(format!("reference.joints[{i}]"), j, "every number must be finite"));
+            }
+        }
+        let reference = SinusoidReference::new(config.reference.joints.clone());
+        let kc1 = reference.bound();
+        cx.dim("initial.x1", n, config.initial.x1.len())?;
+        cx.finite("initial.x1", &config.initial.x1)?;
+        let x2_0 = match &config.initial.x2 {
+            Some(v) => {
+                cx.dim("initial.x2", n, v.len())?;
+                cx.finite("initial.x2", v)?;
+                v.clone()
+            }
+            None => vec![0.0; n],
+        };
+
+        // Gains and barrier.
+        let c = &config.controller;
+        cx.dim("controller.k1", n, c.k1.len())?;
+        cx.finite("controller.k1", &c.k1)?;
+        cx.dim("controller.k2", n, c.k2.len())?;
+        cx.finite("controller.k2", &c.k2)?;
+        let ka = match (&c.k_a, &c.k_a_from_urdf_limits) {
+            (Some(ka), None) => {
+                cx.dim("controller.k_a", n, ka.len())?;
+                cx.finite("controller.k_a", ka)?;
+                ka.clone()
+            }
+            (None, Some(lim)) => {
+                if !(lim.margin.is_finite() && lim.margin >= 0.0) {
+                    return Err(cx.invalid("controller.k_a_from_urdf_limits.margin", lim.margin, "must be finite and ≥ 0 rad"));
+                }
+                let mut ka = Vec::with_capacity(n);
+                for j in model.joints() {
+                    let field = format!("controller.k_a_from_urdf_limits (joint `{}`)", j.name);
+                    let Some((lo, hi)) = j.limits.position else {
+                        return Err(cx.invalid(field, j.kind, "the URDF gives no position limits for this joint"));
+                    };
+                    if !(lo < 0.0 && hi > 0.0) {
+                        return Err(cx.invalid(field, (lo, hi), "a symmetric barrier needs lower < 0 < upper"));
+                    }
+                    let v = (-lo).min(hi) - lim.margin;
+                    if v <= 0.0 {
+                        return Err(cx.invalid(field, (lo, hi), format!("margin {} leaves k_a = {v} ≤ 0", lim.margin)));
+                    }
+                    ka.push(v);
+                }
+                ka
+            }
+            (Some(_), Some(_)) => {
+                return Err(cx.invalid("controller.k_a", "both", "give either `k_a` or `k_a_from_urdf_limits`, not both"));
+            }
+            (None, None) => {
+                return Err(ScenarioError::MissingField {
+                    source_name: source_name.to_owned(),
+                    key: "k_a".into(),
+                    line: 0,
+                    col: 0,
+                    message: "[controller] needs `k_a` or `k_a_from_urdf_limits`".into(),
+                });
+            }
+        };
+        if let Err(error) = control::check_assumption1(&ka, &kc1) {
+            let joint = match &error {
+                control::ConfigError::Assumption1 { joint, .. } => *joint,
+                control::ConfigError::NotPositive { joint, .. } => *joint,
+                _ => 0,
+            };
+            return Err(ScenarioError::ReferenceOutsideBarrier {
+                source_name: source_name.to_owned(),
+                joint,
+                kc1: kc1[joint],
+                ka: ka[joint],
+                error,
+            });
+        }
+        if let Err(error) = control::check_initial_state(&config.initial.x1, &ka) {
+            let joint = match &error {
+                control::ConfigError::InitialStateOutsideBarrier { joint, .. } => *joint,
+                _ => 0,
+            };
+            return Err(ScenarioError::InitialOutsideBarrier {
+                source_name: source_name.to_owned(),
+                joint,
+                x1: config.initial.x1[joint],
+                ka: ka[joint],
+                error,
+            });
+        }
+        let kb = match &c.k_b {
+            Some(kb) => {
+                cx.dim("controller.k_b", n, kb.len())?;
+                cx.finite("controller.k_b", kb)?;
+                kb.clone()
+            }
+            None => ka.iter().zip(&kc1).map(|(a, c)| a - c).collect(),
+        };
+        if c.k_b.is_some() && c.kind != ControllerKind::LogBlf {
+            return Err(cx.invalid("controller.k_b", &c.k_b, "only used by kind = \"log_blf\""));
+        }
+        if let Some(th) = c.tau2_z_threshold
+            && !(th.is_finite() && th >= 0.0)
+        {
+            return Err(cx.invalid("controller.tau2_z_threshold", th, "must be finite and ≥ 0 rad/s"));
+        }
+
+        // Network.
+        let nw = &config.network;
+        let (q, theta) = if nw.kind == NetworkKind::None {
+            (Vec::new(), Vec::new())
+        } else {
+            let levels = nw.levels.as_ref().ok_or_else(|| missing(source_name, "levels", "[network] needs `levels` unless kind = \"none\""))?;
+            if levels.is_empty() {
+                return Err(cx.invalid("network.levels", levels, "needs at least one level"));
+            }
+            cx.finite("network.levels", levels)?;
+            let width = nw.width.ok_or_else(|| missing(source_name, "width", "[network] needs `width` (Δ) unless kind = \"none\""))?;
+            if !(width.is_finite() && width > 0.0) {
+                return Err(cx.invalid("network.width", width, "must be finite and > 0"));
+            }
+            let q = nw.q.as_ref().ok_or_else(|| missing(source_name, "q", "[network] needs `q` (Q_γ) unless kind = \"none\""))?;
+            let theta = nw.theta.as_ref().ok_or_else(|| missing(source_name, "theta", "[network] needs `theta` (θ_γ) unless kind = \"none\""))?;
+            if !nw.initial_weight.is_finite() {
+                return Err(cx.invalid("network.initial_weight", nw.initial_weight, "must be finite"));
+            }
+            (cx.per_joint("network.q", q, n)?, cx.per_joint("network.theta", theta, n)?)
+        };
+
+        // Disturbance.
+        let d = &config.disturbance;
+        if !(d.noise_sigma.is_finite() && d.noise_sigma >= 0.0) {
+            return Err(cx.invalid("disturbance.noise_sigma", d.noise_sigma, "must be finite and ≥ 0 N"));
+        }
+        let mut seen = [false; 3];
+        for f in &d.force {
+            let a = f.axis.index();
+            if seen[a] {
+                return Err(cx.invalid("disturbance.force.axis", f.axis, "each axis at most once"));
+            }
+            seen[a] = true;
+            let s = SinusoidSum { offset: f.offset, terms: f.terms.clone() };
+            if !s.is_finite() {
+                return Err(cx.invalid(format!("disturbance.force ({:?})", f.axis), s, "every number must be finite"));
+            }
+        }
+        if !d.force.is_empty() {
+            let link = d.link.as_ref().ok_or_else(|| missing(source_name, "link", "[disturbance] with `force` needs `link`"))?;
+            if model.link_id(link).is_none() {
+                return Err(cx.invalid("disturbance.link", link, "no such link in the URDF"));
+            }
+        }
+        let friction = match &d.friction {
+            None => None,
+            Some(fc) => {
+                let zero = PerJoint::All(0.0);
+                let viscous = cx.per_joint("disturbance.friction.viscous", fc.viscous.as_ref().unwrap_or(&zero), n)?;
+                let coulomb = cx.per_joint("disturbance.friction.coulomb", fc.coulomb.as_ref().unwrap_or(&zero), n)?;
+                if let Some(i) = viscous.iter().chain(&coulomb).position(|v| *v < 0.0) {
+                    return Err(cx.invalid("disturbance.friction", i, "coefficients must be ≥ 0"));
+                }
+                let vs = fc.smoothing_velocity;
+                if !(vs.is_finite() && vs > 0.0) {
+                    return Err(cx.invalid("disturbance.friction.smoothing_velocity", vs, "must be finite and > 0 rad/s"));
+                }
+                Some(Friction { viscous, coulomb, smoothing_velocity: vs })
+            }
+        };
+
+        let name = config.name.clone().unwrap_or_else(|| {
+            source_path
+                .and_then(|p| p.file_stem())
+                .map_or_else(|| source_name.to_owned(), |s| s.to_string_lossy().into_owned())
+        });
+        let scenario = Scenario {
+            seed: config.seed,
+            x1_0: config.initial.x1.clone(),
+            config,
+            name,
+            source_name: source_name.to_owned(),
+            source_path: source_path.map(Path::to_path_buf),
+            source_text,
+            base_dir: base_dir.to_path_buf(),
+            urdf_path,
+            model: Arc::new(model),
+            ka,
+            kc1,
+            kb,
+            reference,
+            x2_0,
+            q,
+            theta,
+            friction,
+            dt,
+            controller_period,
+            substeps,
+            periods,
+        };
+        // Trial construction: every control / nn configuration error surfaces now.
+        build_controller(&scenario).map_err(|e| match e {
+            BuildError::Config(error) => ScenarioError::Control { source_name: source_name.to_owned(), error },
+            BuildError::Nn(error) => ScenarioError::Network { source_name: source_name.to_owned(), error },
+        })?;
+        Ok(scenario)
+    }
+
+    /// The parsed file (after defaults).
+    pub fn config(&self) -> &ScenarioConfig {
+        &self.config
+    }
+    /// The scenario's name: `name` from the file, else the file stem.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The path or name used in errors and provenance.
+    pub fn source_name(&self) -> &str {
+        &self.source_name
+    }
+    /// The file the scenario came from, if any.
+    pub fn source_path(&self) -> Option<&Path> {
+        self.source_path.as_deref()
+    }
+    /// The scenario text as read (or as serialised from a `toml::Value`).
+    pub fn source_text(&self) -> &str {
+        &self.source_text
+    }
+    /// Directory relative paths are resolved against.
+    pub fn base_dir(&self) -> &Path {
+        &self.base_dir
+    }
+    /// The resolved URDF path.
+    pub fn urdf_path(&self) -> &Path {
+        &self.urdf_path
+    }
+    /// The robot model (locks and payloads applied).
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+    /// Shared handle to the model.
+    pub fn model_arc(&self) -> Arc<Model> {
+        Arc::clone(&self.model)
+    }
+    /// Number of moving joints `n`.
+    pub fn dof(&self) -> usize {
+        self.model.nv()
+    }
+    /// Joint names in model order.
+    pub fn joint_names(&self) -> Vec<String> {
+        self.model.joint_names().map(str::to_owned).collect()
+    }
+    /// Resolved barrier `k_a` per joint (rad).
+    pub fn ka(&self) -> &[f64] {
+        &self.ka
+    }
+    /// `k_c1`: analytic bound of `|x_d|` per joint (rad), Assumption 1.
+    pub fn kc1(&self) -> &[f64] {
+        &self.kc1
+    }
+    /// Error barrier `k_b` of the log-BLF per joint (rad); default `k_a − k_c1`.
+    pub fn kb(&self) -> &[f64] {
+        &self.kb
+    }
+    /// The reference trajectory.
+    pub fn reference(&self) -> &SinusoidReference {
+        &self.reference
+    }
+    /// `x1(0)` (rad).
+    pub fn x1_0(&self) -> &[f64] {
+        &self.x1_0
+    }
+    /// `x2(0)` (rad/s).
+    pub fn x2_0(&self) -> &[f64] {
+        &self.x2_0
+    }
+    /// `Q_γ = q_γ·I` per joint (empty without a network).
+    pub fn q(&self) -> &[f64] {
+        &self.q
+    }
+    /// `θ_γ` per joint (empty without a network).
+    pub fn theta(&self) -> &[f64] {
+        &self.theta
+    }
+    /// Friction-like torque, if any.
+    pub fn friction(&self) -> Option<&Friction> {
+        self.friction.as_ref()
+    }
+    /// Plant RK4 step (s).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+    /// Controller period (s).
+    pub fn controller_period(&self) -> f64 {
+        self.controller_period
+    }
+    /// Plant steps per controller period.
+    pub fn substeps(&self) -> usize {
+        self.substeps
+    }
+    /// Number of controller periods simulated (`⌊duration / period⌋`); the
+    /// run has `periods + 1` controller samples, at `k·period`.
+    pub fn periods(&self) -> usize {
+        self.periods
+    }
+
+    /// The external force `f(t)` with this scenario's settings and the given seed.
+    pub fn force(&self, seed: u64) -> Force {
+        let d = &self.config.disturbance;
+        let mut axes: [SinusoidSum; 3] = Default::default();
+        let mut noisy = [false; 3];
+        for f in &d.force {
+            axes[f.axis.index()] = SinusoidSum { offset: f.offset, terms: f.terms.clone() };
+            noisy[f.axis.index()] = f.noise;
+        }
+        Force::new(axes, noisy, d.noise_sigma, d.noise_shared, seed)
+    }
+}
+
+fn missing(source_name: &str, key: &str, message: &str) -> ScenarioError {
+    ScenarioError::MissingField {
+        source_name: source_name.to_owned(),
+        key: key.to_owned(),
+        line: 0,
+        col: 0,
+        message: message.to_owned(),
+    }
+}

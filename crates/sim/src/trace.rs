@@ -1,0 +1,237 @@
+//! The recorded time series ([`Trace`]) and the Fig. 6 samples
+//! ([`Fig6Samples`]). Storage is columnar and preallocated, so recording
+//! allocates nothing during a run.
+
+use std::io::Write;
+
+/// A per-joint signal of the trace.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Signal {
+    /// `x1 = q` (rad).
+    X1,
+    /// `x_d` (rad).
+    Xd,
+    /// `x2 = q̇` (rad/s).
+    X2,
+    /// Virtual control `α` (rad/s), eq. (11).
+    Alpha,
+    /// `α̇` (rad/s²).
+    AlphaDot,
+    /// `e = x1 − x_d` (rad).
+    E,
+    /// `z = x2 − α` (rad/s).
+    Z,
+    /// Applied torque `τ` (N·m), held over the controller period.
+    Tau,
+    /// `‖Ŵ_γ‖` (Figs 4f/5f), zeros without a network.
+    WeightNorm,
+}
+
+impl Signal {
+    /// All per-joint signals in CSV column order.
+    pub const ALL: [Signal; 9] = [
+        Signal::X1,
+        Signal::Xd,
+        Signal::X2,
+        Signal::Alpha,
+        Signal::AlphaDot,
+        Signal::E,
+        Signal::Z,
+        Signal::Tau,
+        Signal::WeightNorm,
+    ];
+
+    /// CSV column stem (`x1`, `xd`, `x2`, `alpha`, `alpha_dot`, `e`, `z`, `tau`, `w_norm`).
+    pub fn stem(self) -> &'static str {
+        match self {
+            Signal::X1 => "x1",
+            Signal::Xd => "xd",
+            Signal::X2 => "x2",
+            Signal::Alpha => "alpha",
+            Signal::AlphaDot => "alpha_dot",
+            Signal::E => "e",
+            Signal::Z => "z",
+            Signal::Tau => "tau",
+            Signal::WeightNorm => "w_norm",
+        }
+    }
+}
+
+/// Time series of a run, one row per recorded controller sample (every
+/// `output.trace_decimation`-th sample, plus the last). Per-joint signals are
+/// stored row-major (`rows × n`); [`Trace::series`] extracts one joint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trace {
+    n: usize,
+    /// Sample times (s).
+    pub t: Vec<f64>,
+    data: [Vec<f64>; 9],
+    /// iBLF `V1` (7) (log-BLF / backstepping: their first-step function).
+    pub v1: Vec<f64>,
+}
+
+/// One row to record.
+pub(crate) struct Row<'a> {
+    pub t: f64,
+    pub signals: [&'a [f64]; 9],
+    pub v1: f64,
+}
+
+impl Trace {
+    /// An empty trace for `n` joints with room for `rows` rows.
+    pub fn with_capacity(n: usize, rows: usize) -> Self {
+        let v = || Vec::with_capacity(rows * n);
+        Self {
+            n,
+            t: Vec::with_capacity(rows),
+            data: [v(), v(), v(), v(), v(), v(), v(), v(), v()],
+            v1: Vec::with_capacity(rows),
+        }
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.n
+    }
+
+    /// Number of rows.
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// True without rows.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    fn index(sig: Signal) -> usize {
+        Signal::ALL.iter().position(|s| *s == sig).unwrap_or(0)
+    }
+
+    /// All values of `sig`, row-major (`rows × n`).
+    pub fn raw(&self, sig: Signal) -> &[f64] {
+        &self.data[Self::index(sig)]
+    }
+
+    /// `sig` at row `row` for all joints (length n).
+    pub fn row(&self, sig: Signal, row: usize) -> &[f64] {
+        &self.data[Self::index(sig)][row * self.n..(row + 1) * self.n]
+    }
+
+    /// `sig` of joint `joint` over all rows (allocates).
+    pub fn series(&self, sig: Signal, joint: usize) -> Vec<f64> {
+        assert!(joint < self.n, "joint {joint} out of range");
+        self.raw(sig).iter().skip(joint).step_by(self.n).copied().collect()
+    }
+
+    pub(crate) fn push(&mut self, r: Row<'_>) {
+        self.t.push(r.t);
+        for (d, s) in self.data.iter_mut().zip(r.signals) {
+            debug_assert_eq!(s.len(), self.n);
+            d.extend_from_slice(s);
+        }
+        self.v1.push(r.v1);
+    }
+
+    /// CSV header: `t`, then for each signal `stem_1 … stem_n` (1-based joint
+    /// numbers as in the paper), then `v1`.
+    pub fn csv_header(&self) -> String {
+        let mut h = String::from("t");
+        for s in Signal::ALL {
+            for j in 1..=self.n {
+                h.push_str(&format!(",{}_{j}", s.stem()));
+            }
+        }
+        h.push_str(",v1");
+        h
+    }
+
+    /// Writes the CSV (header + one line per row). Numbers use Rust's
+    /// shortest round-trip formatting, so the file reproduces every bit.
+    ///
+    /// # Errors
+    /// I/O errors of `w`.
+    pub fn write_csv<W: Write>(&self, mut w: W) -> std::io::Result<()> {
+        writeln!(w, "{}", self.csv_header())?;
+        for r in 0..self.len() {
+            write!(w, "{}", self.t[r])?;
+            for d in &self.data {
+                for v in &d[r * self.n..(r + 1) * self.n] {
+                    write!(w, ",{v}")?;
+                }
+            }
+            writeln!(w, ",{}", self.v1[r])?;
+        }
+        Ok(())
+    }
+}
+
+/// Samples `(Z, F(Z))` along a run for the Fig. 6 weight analysis, with
+/// `F(Z) = −(Jᵀf + C(x1, x2)x2 + G(x1) + M(x1)α̇)` the true unknown term of
+/// eq. (47) (plus `−τ_f` with friction), computed from the plant's model.
+///
+/// `z` is row-major `len × input_dim` (`Z` as the network sees it, joint-major
+/// `[ξ_1, …, ξ_n]`, `ξ_i` per the input layout); `f` is row-major
+/// `len × outputs` (N·m). These are exactly the `z_samples` and `targets`
+/// arguments of `nn::analysis::weight_analysis`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fig6Samples {
+    /// Length of one `Z` (`4n`).
+    pub input_dim: usize,
+    /// Outputs per sample (`n`).
+    pub outputs: usize,
+    /// Sample times (s).
+    pub t: Vec<f64>,
+    /// `Z` samples, row-major.
+    pub z: Vec<f64>,
+    /// `F(Z)` samples, row-major (N·m).
+    pub f: Vec<f64>,
+}
+
+impl Fig6Samples {
+    pub(crate) fn with_capacity(input_dim: usize, outputs: usize, rows: usize) -> Self {
+        Self {
+            input_dim,
+            outputs,
+            t: Vec::with_capacity(rows),
+            z: Vec::with_capacity(rows * input_dim),
+            f: Vec::with_capacity(rows * outputs),
+        }
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    /// True without samples.
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// Writes `t, Z_1 … Z_d, F_1 … F_n` as CSV.
+    ///
+    /// # Errors
+    /// I/O errors of `w`.
+    pub fn write_csv<W: Write>(&self, mut w: W) -> std::io::Result<()> {
+        write!(w, "t")?;
+        for i in 1..=self.input_dim {
+            write!(w, ",Z_{i}")?;
+        }
+        for i in 1..=self.outputs {
+            write!(w, ",F_{i}")?;
+        }
+        writeln!(w)?;
+        for r in 0..self.len() {
+            write!(w, "{}", self.t[r])?;
+            for v in &self.z[r * self.input_dim..(r + 1) * self.input_dim] {
+                write!(w, ",{v}")?;
+            }
+            for v in &self.f[r * self.outputs..(r + 1) * self.outputs] {
+                write!(w, ",{v}")?;
+            }
+            writeln!(w)?;
+        }
+        Ok(())
+    }
+}
