@@ -17,6 +17,7 @@ mod report;
 mod report_md;
 mod reproduce;
 mod scaling;
+mod scaling_plot;
 mod simulate;
 mod sweep;
 
