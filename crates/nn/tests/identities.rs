@@ -224,10 +224,10 @@ proptest! {
         dc.regressor(&zf, &mut sp);
         let mut mu = [0.0; 2];
         r.mu(&s, &mut mu);
-        for g in 0..2 {
+        for (g, mu_g) in mu.iter().enumerate() {
             let lhs: f64 = r.w_star.column(g).iter().zip(&s).map(|(a, b)| a * b).sum();
             let rhs: f64 = r.w_k_star.column(g).iter().zip(&sp).map(|(a, b)| a * b).sum();
-            prop_assert!((mu[g] - (lhs - rhs)).abs() <= 1e-9 * wscale * (1.0 + s.iter().sum::<f64>()));
+            prop_assert!((mu_g - (lhs - rhs)).abs() <= 1e-9 * wscale * (1.0 + s.iter().sum::<f64>()));
         }
         // W_k* really is A†W*: the closed form on W* reproduces it.
         let wk_closed = analysis::anova_projection_weights(&a, &r.w_star).unwrap();

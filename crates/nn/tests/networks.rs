@@ -168,8 +168,8 @@ fn gradient_step_and_weight_derivative_match_hand_computation() {
     let hand_dot = [
         10.0 * (e1 * 2.0 - 0.1 * 0.5),
         10.0 * (e1 * 2.0 - 0.1 * -0.25),
-        2.0 * (e1 * -1.0 - 0.5 * 1.0),
-        4.0 * (e1 * -1.0 - 0.5 * 2.0),
+        2.0 * (-e1 - 0.5 * 1.0),
+        4.0 * (-e1 - 0.5 * 2.0),
     ];
     let mut dw = Weights::zeros(2, 2);
     net.weight_derivative(&w0, &s, &err, &law, &mut dw);
