@@ -35,7 +35,7 @@ pub enum ModelError {
     Xacro {
         /// Source of the URDF.
         file: String,
-        /// What gave it away (namespace declaration, `<xacro:…>` element, file extension).
+        /// What gave it away (`<xacro:…>` element, `${…}` substitution, file extension).
         evidence: String,
     },
     /// The root element is not `<robot>`.

@@ -235,15 +235,36 @@ impl Scanner<'_> {
     }
 }
 
-/// Looks for xacro markers in the text.
-fn xacro_evidence(xml: &str) -> Option<&'static str> {
-    if xml.contains("xmlns:xacro") {
-        Some("it declares the xmlns:xacro namespace")
-    } else if xml.contains("<xacro:") {
-        Some("it contains <xacro:…> elements")
-    } else {
-        None
+/// Looks for xacro constructs in the raw text (before XML parsing, which would fail on an
+/// undeclared `xacro:` prefix).
+///
+/// A bare `xmlns:xacro` declaration is *not* evidence: flattened xacro output keeps it on
+/// `<robot>`, and manufacturer URDFs ship that way.
+fn xacro_text_evidence(xml: &str) -> Option<String> {
+    xml.contains("<xacro:")
+        .then(|| "it contains <xacro:…> elements".to_owned())
+}
+
+/// Looks for xacro constructs in the parsed document: elements in the xacro namespace and
+/// `${…}` / `$(…)` substitutions in attribute values.
+fn xacro_doc_evidence(doc: &roxmltree::Document) -> Option<String> {
+    for node in doc.descendants().filter(|n| n.is_element()) {
+        let tag = node.tag_name();
+        if tag.namespace().is_some_and(|ns| ns.contains("xacro")) {
+            return Some(format!("it contains a xacro element <{}>", tag.name()));
+        }
+        for a in node.attributes() {
+            if a.value().contains("${") || a.value().contains("$(") {
+                return Some(format!(
+                    "attribute {}=\"{}\" of <{}> is a xacro substitution",
+                    a.name(),
+                    a.value(),
+                    tag.name()
+                ));
+            }
+        }
     }
+    None
 }
 
 fn urdf_type_name(t: &urdf_rs::JointType) -> &'static str {
@@ -347,10 +368,10 @@ enum Role {
 
 fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> {
     let err_file = || file.to_owned();
-    if let Some(evidence) = xacro_evidence(xml) {
+    if let Some(evidence) = xacro_text_evidence(xml) {
         return Err(ModelError::Xacro {
             file: err_file(),
-            evidence: evidence.into(),
+            evidence,
         });
     }
     let g = opts.gravity;
@@ -373,6 +394,12 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         file: err_file(),
         message: e.to_string(),
     })?;
+    if let Some(evidence) = xacro_doc_evidence(&doc) {
+        return Err(ModelError::Xacro {
+            file: err_file(),
+            evidence,
+        });
+    }
     let root = doc.root_element();
     if root.tag_name().name() != "robot" {
         return Err(ModelError::NotARobot {

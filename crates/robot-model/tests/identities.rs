@@ -27,7 +27,11 @@ fn states(model: &Model, seed: u64) -> Vec<State> {
     let mut r = rng(seed);
     let n = model.nv();
     (0..STATES)
-        .map(|_| State { q: random_vec(&mut r, n, 2.0), v: random_vec(&mut r, n, 2.0), a: random_vec(&mut r, n, 5.0) })
+        .map(|_| State {
+            q: random_vec(&mut r, n, 2.0),
+            v: random_vec(&mut r, n, 2.0),
+            a: random_vec(&mut r, n, 5.0),
+        })
         .collect()
 }
 
@@ -46,9 +50,15 @@ fn mass_matrix_is_symmetric_positive_definite() {
         for s in states(&model, 1) {
             let m = mass_matrix(&model, &mut data, &s.q);
             let scale = m.amax();
-            assert!((&m - m.transpose()).amax() <= 1e-14 * scale, "{name}: M not symmetric");
+            assert!(
+                (&m - m.transpose()).amax() <= 1e-14 * scale,
+                "{name}: M not symmetric"
+            );
             let eig = m.clone().symmetric_eigenvalues();
-            assert!(eig.min() > 0.0, "{name}: M not positive definite, eigenvalues {eig}");
+            assert!(
+                eig.min() > 0.0,
+                "{name}: M not positive definite, eigenvalues {eig}"
+            );
             assert!(m.clone().cholesky().is_some(), "{name}: Cholesky failed");
         }
     }
@@ -70,7 +80,10 @@ fn crba_column_equals_rnea_of_unit_acceleration_minus_gravity() {
                 let col: Vec<f64> = (0..n).map(|k| tau[k] - g[k]).collect();
                 let expect: Vec<f64> = m.column(i).iter().copied().collect();
                 let err = max_abs_diff(&col, &expect);
-                assert!(err <= 1e-9 * (1.0 + m.amax()), "{name}: column {i}: error {err}");
+                assert!(
+                    err <= 1e-9 * (1.0 + m.amax()),
+                    "{name}: column {i}: error {err}"
+                );
             }
         }
     }
@@ -84,10 +97,17 @@ fn nle_equals_rnea_at_zero_acceleration_and_gravity_at_rest() {
         for s in states(&model, 3) {
             let h = nonlinear_effects(&model, &mut data, &s.q, &s.v).clone();
             let tau = rnea(&model, &mut data, &s.q, &s.v, &zero).clone();
-            assert!(max_abs_diff(h.as_slice(), tau.as_slice()) <= 1e-9 * (1.0 + norm_inf(tau.as_slice())), "{name}");
+            assert!(
+                max_abs_diff(h.as_slice(), tau.as_slice())
+                    <= 1e-9 * (1.0 + norm_inf(tau.as_slice())),
+                "{name}"
+            );
             let g = generalized_gravity(&model, &mut data, &s.q).clone();
             let tau0 = rnea(&model, &mut data, &s.q, &zero, &zero);
-            assert!(max_abs_diff(g.as_slice(), tau0.as_slice()) <= 1e-12 * (1.0 + g.amax()), "{name}");
+            assert!(
+                max_abs_diff(g.as_slice(), tau0.as_slice()) <= 1e-12 * (1.0 + g.amax()),
+                "{name}"
+            );
         }
     }
 }
@@ -101,7 +121,10 @@ fn rnea_equals_m_qdd_plus_nle() {
             let h = nonlinear_effects(&model, &mut data, &s.q, &s.v).clone();
             let tau = rnea(&model, &mut data, &s.q, &s.v, &s.a).clone();
             let expect = &m * DVector::from_column_slice(&s.a) + h;
-            assert!((tau - &expect).amax() <= 1e-9 * (1.0 + expect.amax()), "{name}");
+            assert!(
+                (tau - &expect).amax() <= 1e-9 * (1.0 + expect.amax()),
+                "{name}"
+            );
         }
     }
 }
@@ -116,11 +139,15 @@ fn forward_dynamics_inverts_rnea() {
             let aba = forward_dynamics_aba(&model, &mut data, &s.q, &s.v, tau.as_slice()).clone();
             let err = max_abs_diff(aba.as_slice(), &s.a);
             assert!(err <= 1e-9 * scale, "{name}: ABA error {err}");
-            let chol = forward_dynamics_cholesky(&model, &mut data, &s.q, &s.v, tau.as_slice()).clone();
+            let chol =
+                forward_dynamics_cholesky(&model, &mut data, &s.q, &s.v, tau.as_slice()).clone();
             let err = max_abs_diff(chol.as_slice(), &s.a);
             assert!(err <= 1e-9 * scale, "{name}: Cholesky error {err}");
             let fd = forward_dynamics(&model, &mut data, &s.q, &s.v, tau.as_slice());
-            assert!(max_abs_diff(fd.as_slice(), &s.a) <= 1e-9 * scale, "{name}: forward_dynamics");
+            assert!(
+                max_abs_diff(fd.as_slice(), &s.a) <= 1e-9 * scale,
+                "{name}: forward_dynamics"
+            );
         }
     }
 }
@@ -136,17 +163,27 @@ fn coriolis_reproduces_nle_and_mdot_minus_2c_is_skew() {
             let g = generalized_gravity(&model, &mut data, &s.q).clone();
             let nle = nonlinear_effects(&model, &mut data, &s.q, &s.v).clone();
             let cqd = &c * DVector::from_column_slice(&s.v) + g;
-            assert!((&cqd - &nle).amax() <= 1e-9 * (1.0 + nle.amax()), "{name}: C q̇ + g != nle");
+            assert!(
+                (&cqd - &nle).amax() <= 1e-9 * (1.0 + nle.amax()),
+                "{name}: C q̇ + g != nle"
+            );
             // Ṁ by central differences along q̇
             let qp: Vec<f64> = (0..n).map(|i| s.q[i] + h * s.v[i]).collect();
             let qm: Vec<f64> = (0..n).map(|i| s.q[i] - h * s.v[i]).collect();
-            let mdot = (mass_matrix(&model, &mut data, &qp) - mass_matrix(&model, &mut data, &qm)) / (2.0 * h);
+            let mdot = (mass_matrix(&model, &mut data, &qp) - mass_matrix(&model, &mut data, &qm))
+                / (2.0 * h);
             let n_mat = &mdot - &c * 2.0;
             let skew_err = (&n_mat + n_mat.transpose()).amax();
-            assert!(skew_err <= 1e-6 * (1.0 + mdot.amax()), "{name}: Ṁ − 2C not skew ({skew_err})");
+            assert!(
+                skew_err <= 1e-6 * (1.0 + mdot.amax()),
+                "{name}: Ṁ − 2C not skew ({skew_err})"
+            );
             // and Ṁ = C + Cᵀ (equivalent, sharper statement)
             let sym_err = (&mdot - (&c + c.transpose())).amax();
-            assert!(sym_err <= 1e-6 * (1.0 + mdot.amax()), "{name}: Ṁ != C + Cᵀ ({sym_err})");
+            assert!(
+                sym_err <= 1e-6 * (1.0 + mdot.amax()),
+                "{name}: Ṁ != C + Cᵀ ({sym_err})"
+            );
         }
     }
 }
@@ -164,14 +201,19 @@ fn energy_balance_along_forward_dynamics() {
             let tau = random_vec(&mut r, n, 10.0);
             let qdd = forward_dynamics(&model, &mut data, &s.q, &s.v, &tau).clone();
             let mut energy = |t: f64| {
-                let q: Vec<f64> = (0..n).map(|i| s.q[i] + s.v[i] * t + 0.5 * qdd[i] * t * t).collect();
+                let q: Vec<f64> = (0..n)
+                    .map(|i| s.q[i] + s.v[i] * t + 0.5 * qdd[i] * t * t)
+                    .collect();
                 let v: Vec<f64> = (0..n).map(|i| s.v[i] + qdd[i] * t).collect();
                 kinetic_energy(&model, &mut data, &q, &v) + potential_energy(&model, &mut data, &q)
             };
             let de = (energy(h) - energy(-h)) / (2.0 * h);
             let power: f64 = (0..n).map(|i| s.v[i] * tau[i]).sum();
             let scale = 1.0 + power.abs() + (0..n).map(|i| (s.v[i] * qdd[i]).abs()).sum::<f64>();
-            assert!((de - power).abs() <= 1e-6 * scale, "{name}: dE/dt {de} vs q̇ᵀτ {power}");
+            assert!(
+                (de - power).abs() <= 1e-6 * scale,
+                "{name}: dE/dt {de} vs q̇ᵀτ {power}"
+            );
         }
     }
 }
@@ -193,15 +235,24 @@ fn kinetic_energy_is_half_qdot_m_qdot_and_gravity_is_potential_gradient() {
                 let (mut qp, mut qm) = (s.q.clone(), s.q.clone());
                 qp[i] += h;
                 qm[i] -= h;
-                let d = (potential_energy(&model, &mut data, &qp) - potential_energy(&model, &mut data, &qm)) / (2.0 * h);
-                assert!((d - g[i]).abs() <= 1e-6 * (1.0 + g.amax()), "{name}: dV/dq{i} {d} vs g {}", g[i]);
+                let d = (potential_energy(&model, &mut data, &qp)
+                    - potential_energy(&model, &mut data, &qm))
+                    / (2.0 * h);
+                assert!(
+                    (d - g[i]).abs() <= 1e-6 * (1.0 + g.amax()),
+                    "{name}: dV/dq{i} {d} vs g {}",
+                    g[i]
+                );
             }
         }
     }
 }
 
 fn all_links(model: &Model) -> Vec<LinkId> {
-    model.link_names().map(|n| model.link_id(n).unwrap()).collect()
+    model
+        .link_names()
+        .map(|n| model.link_id(n).unwrap())
+        .collect()
 }
 
 #[test]
@@ -226,7 +277,11 @@ fn jacobian_equals_finite_differences_of_forward_kinematics() {
                     let dw = (xp.rotation * xm.rotation.inverse()).scaled_axis() / (2.0 * h);
                     let fd = Vector6::new(dp.x, dp.y, dp.z, dw.x, dw.y, dw.z);
                     let err = (fd - j.column(i)).amax();
-                    assert!(err <= 1e-6, "{name}: link {} column {i}: error {err}", model.link_name(link));
+                    assert!(
+                        err <= 1e-6,
+                        "{name}: link {} column {i}: error {err}",
+                        model.link_name(link)
+                    );
                 }
             }
         }
@@ -243,7 +298,10 @@ fn rnea_with_forces_subtracts_jacobian_transpose_times_wrench() {
             let picks: Vec<(LinkId, Vector6<f64>)> = (0..3)
                 .map(|k| {
                     let w = random_vec(&mut r, 6, 20.0);
-                    (links[(k * 7 + s.q.len()) % links.len()], Vector6::from_column_slice(&w))
+                    (
+                        links[(k * 7 + s.q.len()) % links.len()],
+                        Vector6::from_column_slice(&w),
+                    )
                 })
                 .collect();
             let mut expect = rnea(&model, &mut data, &s.q, &s.v, &s.a).clone();
@@ -252,7 +310,10 @@ fn rnea_with_forces_subtracts_jacobian_transpose_times_wrench() {
                 expect -= j.transpose() * w;
             }
             let tau = rnea_with_forces(&model, &mut data, &s.q, &s.v, &s.a, &picks);
-            assert!((tau - &expect).amax() <= 1e-9 * (1.0 + expect.amax()), "{name}");
+            assert!(
+                (tau - &expect).amax() <= 1e-9 * (1.0 + expect.amax()),
+                "{name}"
+            );
         }
     }
 }

@@ -38,21 +38,33 @@ fn closed_c(q: &[f64], qd: &[f64]) -> [[f64; 2]; 2] {
 /// (61) with erratum 1 (l_k1 in the first entry) plus the missing m2 l_k2 g cos(q1+q2).
 fn closed_g(q: &[f64]) -> [f64; 2] {
     let c12 = (q[0] + q[1]).cos();
-    [(M1 * LK1 + M2 * L1) * G * q[0].cos() + M2 * LK2 * G * c12, M2 * LK2 * G * c12]
+    [
+        (M1 * LK1 + M2 * L1) * G * q[0].cos() + M2 * LK2 * G * c12,
+        M2 * LK2 * G * c12,
+    ]
 }
 
 /// (64): the x and z rows of the tip's linear Jacobian.
 fn closed_j(q: &[f64]) -> [[f64; 2]; 2] {
     let (s1, c1) = q[0].sin_cos();
     let (s12, c12) = (q[0] + q[1]).sin_cos();
-    [[-L1 * s1 - L2 * s12, -L2 * s12], [L1 * c1 + L2 * c12, L2 * c12]]
+    [
+        [-L1 * s1 - L2 * s12, -L2 * s12],
+        [L1 * c1 + L2 * c12, L2 * c12],
+    ]
 }
 
 fn states() -> Vec<(Vec<f64>, Vec<f64>)> {
     let mut r = rng(61);
-    let mut out = vec![(vec![0.0, 0.0], vec![0.0, 0.0]), (vec![0.0, 2.0], vec![0.5, -1.0])];
+    let mut out = vec![
+        (vec![0.0, 0.0], vec![0.0, 0.0]),
+        (vec![0.0, 2.0], vec![0.5, -1.0]),
+    ];
     for _ in 0..200 {
-        out.push((random_vec(&mut r, 2, std::f64::consts::PI), random_vec(&mut r, 2, 3.0)));
+        out.push((
+            random_vec(&mut r, 2, std::f64::consts::PI),
+            random_vec(&mut r, 2, 3.0),
+        ));
     }
     out
 }
@@ -62,7 +74,10 @@ fn model_structure() {
     let model = common::two_link();
     assert_eq!(model.nq(), 2);
     assert_eq!(model.nv(), 2);
-    assert_eq!(model.joint_names().collect::<Vec<_>>(), ["joint1", "joint2"]);
+    assert_eq!(
+        model.joint_names().collect::<Vec<_>>(),
+        ["joint1", "joint2"]
+    );
     assert!((model.total_mass() - (M1 + M2)).abs() < 1e-15);
 }
 
@@ -75,7 +90,12 @@ fn mass_matrix_matches_eq62() {
         let e = closed_m(&q);
         for i in 0..2 {
             for j in 0..2 {
-                assert!((m[(i, j)] - e[i][j]).abs() < 1e-12, "M[{i},{j}] at {q:?}: {} vs {}", m[(i, j)], e[i][j]);
+                assert!(
+                    (m[(i, j)] - e[i][j]).abs() < 1e-12,
+                    "M[{i},{j}] at {q:?}: {} vs {}",
+                    m[(i, j)],
+                    e[i][j]
+                );
             }
         }
     }
@@ -90,7 +110,12 @@ fn coriolis_matches_corrected_eq63() {
         let e = closed_c(&q, &qd);
         for i in 0..2 {
             for j in 0..2 {
-                assert!((c[(i, j)] - e[i][j]).abs() < 1e-12, "C[{i},{j}] at {q:?} {qd:?}: {} vs {}", c[(i, j)], e[i][j]);
+                assert!(
+                    (c[(i, j)] - e[i][j]).abs() < 1e-12,
+                    "C[{i},{j}] at {q:?} {qd:?}: {} vs {}",
+                    c[(i, j)],
+                    e[i][j]
+                );
             }
         }
     }
@@ -104,7 +129,12 @@ fn gravity_matches_corrected_eq61() {
         let g = generalized_gravity(&model, &mut data, &q);
         let e = closed_g(&q);
         for i in 0..2 {
-            assert!((g[i] - e[i]).abs() < 1e-12, "G[{i}] at {q:?}: {} vs {}", g[i], e[i]);
+            assert!(
+                (g[i] - e[i]).abs() < 1e-12,
+                "G[{i}] at {q:?}: {} vs {}",
+                g[i],
+                e[i]
+            );
         }
     }
 }
@@ -114,7 +144,9 @@ fn gravity_matches_corrected_eq61() {
 /// of V(q) = g [m1 l_k1 sin q1 + m2 (l1 sin q1 + l_k2 sin(q1+q2))] written out by hand.
 #[test]
 fn closed_gravity_is_gradient_of_potential() {
-    let v = |q: &[f64]| G * (M1 * LK1 * q[0].sin() + M2 * (L1 * q[0].sin() + LK2 * (q[0] + q[1]).sin()));
+    let v = |q: &[f64]| {
+        G * (M1 * LK1 * q[0].sin() + M2 * (L1 * q[0].sin() + LK2 * (q[0] + q[1]).sin()))
+    };
     let model = common::two_link();
     let mut data = Data::new(&model);
     let h = 1e-6;
@@ -127,7 +159,9 @@ fn closed_gravity_is_gradient_of_potential() {
             let d = (v(&qp) - v(&qm)) / (2.0 * h);
             assert!((d - e[i]).abs() < 1e-8, "dV/dq{i}: {d} vs {}", e[i]);
             // and the model's potential energy agrees with the hand-written V up to a constant
-            let dm = (potential_energy(&model, &mut data, &qp) - potential_energy(&model, &mut data, &qm)) / (2.0 * h);
+            let dm = (potential_energy(&model, &mut data, &qp)
+                - potential_energy(&model, &mut data, &qm))
+                / (2.0 * h);
             assert!((dm - e[i]).abs() < 1e-8);
         }
     }
@@ -162,7 +196,10 @@ fn tip_jacobian_matches_eq64() {
         let e = closed_j(&q);
         for (row, jrow) in [(0usize, 0usize), (2, 1)] {
             for col in 0..2 {
-                assert!((j[(row, col)] - e[jrow][col]).abs() < 1e-12, "J[{row},{col}] at {q:?}");
+                assert!(
+                    (j[(row, col)] - e[jrow][col]).abs() < 1e-12,
+                    "J[{row},{col}] at {q:?}"
+                );
             }
         }
         // planar arm: no y motion, rotation about -y only

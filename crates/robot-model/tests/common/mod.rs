@@ -8,7 +8,9 @@ use std::path::PathBuf;
 
 /// Path of a test URDF in tests/urdf/.
 pub fn urdf_path(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/urdf").join(name)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/urdf")
+        .join(name)
 }
 
 /// Loads a test URDF with options.
@@ -30,12 +32,20 @@ pub fn chain7() -> Model {
 
 /// The branching tree with its mimic finger locked half open.
 pub fn tree() -> Model {
-    load_with("tree.urdf", &LoadOptions::default().lock("finger_right_joint", 0.02))
+    load_with(
+        "tree.urdf",
+        &LoadOptions::default().lock("finger_right_joint", 0.02),
+    )
 }
 
 /// Every model the identity tests run on, with a label.
 pub fn all_models() -> Vec<(&'static str, Model)> {
-    vec![("two_link", two_link()), ("chain6", chain6()), ("chain7", chain7()), ("tree", tree())]
+    vec![
+        ("two_link", two_link()),
+        ("chain6", chain6()),
+        ("chain7", chain7()),
+        ("tree", tree()),
+    ]
 }
 
 pub fn rng(seed: u64) -> ChaCha8Rng {
@@ -49,5 +59,8 @@ pub fn random_vec(rng: &mut ChaCha8Rng, n: usize, scale: f64) -> Vec<f64> {
 
 pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
