@@ -1,0 +1,403 @@
+//! A bad-input test for every error kind of the loader: each asserts the typed variant, that
+//! it names the link / joint / attribute at fault, and that the message says so. A seeded
+//! mutation fuzz checks that no input makes the loader panic.
+
+mod common;
+
+use nalgebra::Vector3;
+use robot_model::{LoadOptions, Model, ModelError, Payload};
+
+const INERTIAL: &str = r#"<inertial><origin xyz="0.1 0 0" rpy="0 0 0"/><mass value="1"/>
+  <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
+
+fn link(name: &str) -> String {
+    format!(r#"<link name="{name}">{INERTIAL}</link>"#)
+}
+
+fn link_with(name: &str, inertial: &str) -> String {
+    format!(r#"<link name="{name}">{inertial}</link>"#)
+}
+
+fn joint(name: &str, kind: &str, parent: &str, child: &str, extra: &str) -> String {
+    format!(
+        r#"<joint name="{name}" type="{kind}"><parent link="{parent}"/><child link="{child}"/>
+  <origin xyz="0 0 0.1" rpy="0 0 0"/><axis xyz="0 0 1"/>{extra}</joint>"#
+    )
+}
+
+const LIMIT: &str = r#"<limit lower="-1" upper="1" effort="10" velocity="2"/>"#;
+
+fn robot(parts: &[String]) -> String {
+    format!("<robot name=\"t\">{}</robot>", parts.concat())
+}
+
+/// A valid base → l1 → l2 chain with the given extra parts.
+fn chain(extra: &[String]) -> String {
+    let mut parts = vec![
+        "<link name=\"base\"/>".to_owned(),
+        link("l1"),
+        link("l2"),
+        joint("j1", "revolute", "base", "l1", LIMIT),
+        joint("j2", "continuous", "l1", "l2", ""),
+    ];
+    parts.extend_from_slice(extra);
+    robot(&parts)
+}
+
+fn load(xml: &str) -> Result<Model, ModelError> {
+    Model::from_urdf_str(xml, &LoadOptions::default())
+}
+
+fn err(xml: &str) -> ModelError {
+    load(xml).expect_err("the loader must refuse this input")
+}
+
+fn err_opts(xml: &str, opts: &LoadOptions) -> ModelError {
+    Model::from_urdf_str(xml, opts).expect_err("the loader must refuse this input")
+}
+
+#[test]
+fn the_base_chain_is_valid() {
+    let m = load(&chain(&[])).unwrap();
+    assert_eq!(m.nv(), 2);
+}
+
+#[test]
+fn malformed_xml() {
+    let e = err("<robot name=\"t\"><link name=\"a\"></robot>");
+    assert!(matches!(e, ModelError::Xml { ref file, .. } if file == "<string>"), "{e}");
+    assert!(e.to_string().contains("malformed XML"));
+    assert!(matches!(err(""), ModelError::Xml { .. }));
+}
+
+#[test]
+fn xacro_is_refused_with_a_message_saying_so() {
+    let xml = r#"<robot name="t" xmlns:xacro="http://www.ros.org/wiki/xacro">
+      <xacro:property name="l" value="0.3"/><link name="a"/></robot>"#;
+    let e = err(xml);
+    assert!(matches!(e, ModelError::Xacro { .. }), "{e}");
+    assert!(e.to_string().contains("xacro"));
+    // undeclared prefix (would otherwise be an XML error)
+    let e = err(r#"<robot name="t"><xacro:include filename="x.xacro"/><link name="a"/></robot>"#);
+    assert!(matches!(e, ModelError::Xacro { .. }), "{e}");
+    // substitutions
+    let e = err(&chain(&[r#"<link name="l3"><inertial><mass value="${m}"/></inertial></link>"#.to_owned()]));
+    assert!(matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains("${m}")), "{e}");
+    // file extension
+    let e = Model::from_urdf_file("/nonexistent/robot.urdf.xacro", &LoadOptions::default()).unwrap_err();
+    assert!(matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains(".xacro")), "{e}");
+}
+
+#[test]
+fn a_bare_xacro_namespace_declaration_is_accepted() {
+    // flattened xacro output keeps xmlns:xacro on <robot>, as manufacturer URDFs ship
+    let xml = chain(&[]).replacen("<robot name=\"t\">", "<robot name=\"t\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">", 1);
+    assert_eq!(load(&xml).unwrap().nv(), 2);
+}
+
+#[test]
+fn missing_file_names_the_path() {
+    let e = Model::from_urdf_file("/nonexistent/dir/arm.urdf", &LoadOptions::default()).unwrap_err();
+    assert!(matches!(e, ModelError::Io { ref path, .. } if path.ends_with("arm.urdf")), "{e}");
+    assert!(e.to_string().contains("/nonexistent/dir/arm.urdf"));
+}
+
+#[test]
+fn file_errors_name_the_file() {
+    let dir = std::env::temp_dir().join(format!("robot-model-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("two_roots.urdf");
+    std::fs::write(&path, robot(&[link("a"), link("b")])).unwrap();
+    let e = Model::from_urdf_file(&path, &LoadOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("two_roots.urdf"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn root_element_must_be_robot() {
+    let e = err("<model name=\"x\"/>");
+    assert!(matches!(e, ModelError::NotARobot { ref found, .. } if found == "model"), "{e}");
+}
+
+#[test]
+fn no_links() {
+    assert!(matches!(err("<robot name=\"t\"/>"), ModelError::NoLinks { .. }));
+}
+
+#[test]
+fn missing_name() {
+    let e = err(&robot(&["<link/>".to_owned()]));
+    assert!(matches!(e, ModelError::MissingName { ref element, .. } if element == "link"), "{e}");
+}
+
+#[test]
+fn urdf_rs_refusals_are_typed() {
+    let xml = chain(&[link("l3"), joint("j3", "weird", "l2", "l3", "")]);
+    assert!(matches!(err(&xml), ModelError::Urdf { .. }));
+}
+
+#[test]
+fn missing_parent_or_child_link() {
+    let e = err(&chain(&[link("l3"), joint("j3", "fixed", "ghost", "l3", "")]));
+    assert!(
+        matches!(e, ModelError::MissingLink { ref joint, ref link, ref role, .. } if joint == "j3" && link == "ghost" && role == "parent"),
+        "{e}"
+    );
+    let e = err(&chain(&[joint("j3", "fixed", "l2", "ghost", "")]));
+    assert!(matches!(e, ModelError::MissingLink { ref role, .. } if role == "child"), "{e}");
+}
+
+#[test]
+fn two_roots() {
+    let e = err(&chain(&[link("island")]));
+    assert!(matches!(e, ModelError::MultipleRoots { ref roots, .. } if roots.contains(&"island".to_owned())), "{e}");
+}
+
+#[test]
+fn two_parents() {
+    let e = err(&chain(&[joint("j3", "fixed", "base", "l2", "")]));
+    assert!(
+        matches!(e, ModelError::MultipleParents { ref link, ref first, ref second, .. } if link == "l2" && first == "j2" && second == "j3"),
+        "{e}"
+    );
+}
+
+#[test]
+fn cycles() {
+    // a cycle beside a root
+    let e = err(&chain(&[link("a"), link("b"), joint("ab", "fixed", "a", "b", ""), joint("ba", "fixed", "b", "a", "")]));
+    assert!(matches!(e, ModelError::Cycle { ref links, .. } if links.contains(&"a".to_owned()) && links.contains(&"b".to_owned())), "{e}");
+    // every link on a cycle (no root at all)
+    let e = err(&robot(&[link("a"), link("b"), joint("ab", "fixed", "a", "b", ""), joint("ba", "fixed", "b", "a", "")]));
+    assert!(matches!(e, ModelError::Cycle { .. }), "{e}");
+    // a self loop
+    let e = err(&robot(&[link("a"), joint("aa", "fixed", "a", "a", "")]));
+    assert!(matches!(e, ModelError::Cycle { .. }), "{e}");
+}
+
+#[test]
+fn duplicate_names() {
+    let e = err(&chain(&[link("l1")]));
+    assert!(matches!(e, ModelError::DuplicateLink { ref link, .. } if link == "l1"), "{e}");
+    let e = err(&chain(&[link("l3"), joint("j1", "fixed", "l2", "l3", "")]));
+    assert!(matches!(e, ModelError::DuplicateJoint { ref joint, .. } if joint == "j1"), "{e}");
+}
+
+fn inertial(mass: &str, i: [&str; 6]) -> String {
+    format!(
+        r#"<inertial><mass value="{mass}"/><inertia ixx="{}" ixy="{}" ixz="{}" iyy="{}" iyz="{}" izz="{}"/></inertial>"#,
+        i[0], i[1], i[2], i[3], i[4], i[5]
+    )
+}
+
+const GOOD_I: [&str; 6] = ["0.01", "0", "0", "0.01", "0", "0.01"];
+
+fn with_l3(inertial_xml: &str) -> String {
+    chain(&[link_with("l3", inertial_xml), joint("j3", "revolute", "l2", "l3", LIMIT)])
+}
+
+#[test]
+fn invalid_masses() {
+    for m in ["0", "-1.5"] {
+        let e = err(&with_l3(&inertial(m, GOOD_I)));
+        assert!(matches!(e, ModelError::InvalidMass { ref link, .. } if link == "l3"), "{m}: {e}");
+        assert!(e.to_string().contains("l3"));
+    }
+    for m in ["nan", "inf", "2kg"] {
+        let e = err(&with_l3(&inertial(m, GOOD_I)));
+        assert!(
+            matches!(e, ModelError::MalformedNumber { ref owner, element: "mass", attribute: "value", .. } if owner.contains("l3")),
+            "{m}: {e}"
+        );
+    }
+}
+
+#[test]
+fn inertia_not_positive_definite() {
+    for i in [["-0.01", "0", "0", "0.01", "0", "0.01"], ["0.01", "0.02", "0", "0.01", "0", "0.01"], ["0", "0", "0", "0", "0", "0"]] {
+        let e = err(&with_l3(&inertial("1", i)));
+        assert!(matches!(e, ModelError::InertiaNotPositiveDefinite { ref link, .. } if link == "l3"), "{i:?}: {e}");
+    }
+}
+
+#[test]
+fn triangle_inequality() {
+    let e = err(&with_l3(&inertial("1", ["0.01", "0", "0", "0.01", "0", "0.03"])));
+    assert!(matches!(e, ModelError::TriangleInequality { ref link, moments, .. } if link == "l3" && moments[2] == 0.03), "{e}");
+    // a thin rod (I_a + I_b = I_c) is fine
+    assert!(load(&with_l3(&inertial("1", ["0.01", "0", "0", "0.01", "0", "0.02"]))).is_ok());
+}
+
+#[test]
+fn mangled_numeric_attributes_are_caught() {
+    // urdf-rs would read this as [1, 2, 3]
+    let xml = chain(&[link("l3"), joint("j3", "fixed", "l2", "l3", "")]).replace(
+        r#"<joint name="j3" type="fixed"><parent link="l2"/><child link="l3"/>
+  <origin xyz="0 0 0.1""#,
+        r#"<joint name="j3" type="fixed"><parent link="l2"/><child link="l3"/>
+  <origin xyz="1 2 foo 3""#,
+    );
+    let e = err(&xml);
+    assert!(
+        matches!(e, ModelError::MalformedNumber { ref owner, element: "origin", attribute: "xyz", ref value, .. } if owner == "joint `j3`" && value == "1 2 foo 3"),
+        "{e}"
+    );
+    let cases: [(&str, &str, &str, &str); 6] = [
+        (r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 one"/>"#, "axis", "xyz"),
+        (r#"rpy="0 0 0"/><axis"#, r#"rpy="0 0"/><axis"#, "origin", "rpy"),
+        (r#"lower="-1""#, r#"lower="-1x""#, "limit", "lower"),
+        (r#"velocity="2""#, r#"velocity="fast""#, "limit", "velocity"),
+        (r#"ixx="0.01""#, r#"ixx="0.0.1""#, "inertia", "ixx"),
+        (r#"<origin xyz="0.1 0 0" rpy="0 0 0"/><mass"#, r#"<origin xyz="0.1 0 0 0" rpy="0 0 0"/><mass"#, "origin", "xyz"),
+    ];
+    for (good, bad, element, attribute) in cases {
+        let xml = chain(&[]).replacen(good, bad, 1);
+        assert_ne!(xml, chain(&[]), "{good} not found");
+        let e = err(&xml);
+        assert!(
+            matches!(e, ModelError::MalformedNumber { element: el, attribute: at, .. } if el == element && at == attribute),
+            "{bad}: {e}"
+        );
+        assert!(e.to_string().contains(attribute));
+    }
+}
+
+#[test]
+fn missing_inertial_on_a_moving_link() {
+    let xml = chain(&["<link name=\"l3\"/>".to_owned(), joint("j3", "revolute", "l2", "l3", LIMIT)]);
+    let e = err(&xml);
+    assert!(matches!(e, ModelError::MissingInertial { ref link, .. } if link == "l3"), "{e}");
+    assert!(e.to_string().contains("allow_massless_links"));
+    // a pure frame on a fixed joint is fine
+    assert!(load(&chain(&["<link name=\"tool\"/>".to_owned(), joint("jt", "fixed", "l2", "tool", "")])).is_ok());
+    // and a locked joint counts as fixed
+    let opts = LoadOptions::default().lock("j3", 0.5);
+    assert_eq!(Model::from_urdf_str(&xml, &opts).unwrap().nv(), 2);
+    // allowed on request when something heavier hangs below it
+    let xml2 = chain(&[
+        "<link name=\"l3\"/>".to_owned(),
+        joint("j3", "revolute", "l2", "l3", LIMIT),
+        link("l4"),
+        joint("j4", "fixed", "l3", "l4", ""),
+    ]);
+    let opts = LoadOptions::default().allow_massless_links(true);
+    assert_eq!(Model::from_urdf_str(&xml2, &opts).unwrap().nv(), 3);
+}
+
+#[test]
+fn a_joint_that_moves_nothing_is_refused_even_when_massless_links_are_allowed() {
+    let xml = chain(&["<link name=\"l3\"/>".to_owned(), joint("j3", "revolute", "l2", "l3", LIMIT)]);
+    let e = err_opts(&xml, &LoadOptions::default().allow_massless_links(true));
+    assert!(matches!(e, ModelError::MasslessJoint { ref joint, .. } if joint == "j3"), "{e}");
+}
+
+#[test]
+fn unsupported_joint_types() {
+    for kind in ["floating", "planar", "spherical"] {
+        let e = err(&chain(&[link("l3"), joint("j3", kind, "l2", "l3", "")]));
+        assert!(
+            matches!(e, ModelError::UnsupportedJoint { ref joint, kind: ref k, .. } if joint == "j3" && k == kind),
+            "{kind}: {e}"
+        );
+    }
+}
+
+#[test]
+fn mimic_joints_must_be_locked() {
+    let xml = chain(&[link("l3"), joint("j3", "revolute", "l2", "l3", &format!("{LIMIT}<mimic joint=\"j2\"/>"))]);
+    let e = err(&xml);
+    assert!(matches!(e, ModelError::UnlockedMimic { ref joint, ref mimicked, .. } if joint == "j3" && mimicked == "j2"), "{e}");
+    let m = Model::from_urdf_str(&xml, &LoadOptions::default().lock("j3", 0.1)).unwrap();
+    assert_eq!(m.nv(), 2);
+}
+
+#[test]
+fn lock_errors() {
+    let xml = chain(&[link("l3"), joint("j3", "fixed", "l2", "l3", "")]);
+    let e = err_opts(&xml, &LoadOptions::default().lock("nope", 0.0));
+    assert!(matches!(e, ModelError::UnknownLockJoint { ref joint, .. } if joint == "nope"), "{e}");
+    let e = err_opts(&xml, &LoadOptions::default().lock("j3", 0.0));
+    assert!(matches!(e, ModelError::LockNotMovable { ref joint, .. } if joint == "j3"), "{e}");
+    for (opts, what) in [
+        (LoadOptions::default().lock("j1", 1.5), "outside"),
+        (LoadOptions::default().lock("j1", f64::NAN), "finite"),
+        (LoadOptions::default().lock("j1", 0.0).lock("j1", 0.1), "twice"),
+    ] {
+        let e = err_opts(&xml, &opts);
+        assert!(matches!(e, ModelError::InvalidLock { ref joint, ref reason, .. } if joint == "j1" && reason.contains(what)), "{e}");
+    }
+    // continuous joints have no position limits
+    assert!(Model::from_urdf_str(&xml, &LoadOptions::default().lock("j2", 10.0)).is_ok());
+}
+
+#[test]
+fn zero_axis() {
+    let xml = chain(&[]).replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#, 1);
+    let e = err(&xml);
+    assert!(matches!(e, ModelError::ZeroAxis { ref joint, .. } if joint == "j1"), "{e}");
+}
+
+#[test]
+fn inconsistent_limits() {
+    let xml = chain(&[]).replacen(r#"lower="-1" upper="1""#, r#"lower="1" upper="-1""#, 1);
+    let e = err(&xml);
+    assert!(matches!(e, ModelError::InvalidLimit { ref joint, .. } if joint == "j1"), "{e}");
+    let xml = chain(&[]).replacen(r#"velocity="2""#, r#"velocity="-2""#, 1);
+    assert!(matches!(err(&xml), ModelError::InvalidLimit { .. }));
+}
+
+#[test]
+fn payload_errors() {
+    let xml = chain(&[]);
+    let p = |link: &str, mass: f64, com: [f64; 3]| LoadOptions::default().payload(Payload { link: link.into(), mass, com });
+    let e = err_opts(&xml, &p("ghost", 1.0, [0.0; 3]));
+    assert!(matches!(e, ModelError::UnknownPayloadLink { ref link, .. } if link == "ghost"), "{e}");
+    for (mass, com) in [(0.0, [0.0; 3]), (-1.0, [0.0; 3]), (f64::NAN, [0.0; 3]), (1.0, [f64::INFINITY, 0.0, 0.0])] {
+        let e = err_opts(&xml, &p("l2", mass, com));
+        assert!(matches!(e, ModelError::InvalidPayload { ref link, .. } if link == "l2"), "{e}");
+    }
+}
+
+#[test]
+fn gravity_must_be_finite() {
+    let e = err_opts(&chain(&[]), &LoadOptions::default().gravity(Vector3::new(0.0, f64::NAN, 0.0)));
+    assert!(matches!(e, ModelError::InvalidGravity { .. }), "{e}");
+}
+
+/// Seeded byte mutations of a valid tree URDF (deletions, duplications, garbage insertions):
+/// every one must come back as `Ok` or a typed `Err`, never a panic.
+#[test]
+fn mutated_input_never_panics() {
+    use rand::Rng;
+    let base = std::fs::read(common::urdf_path("tree.urdf")).unwrap();
+    let mut r = common::rng(99);
+    let garbage: &[&[u8]] = &[b"<", b">", b"\"", b"nan", b" 1e999", b"-", b"<link name=\"x\"/>", b"</joint>", b"&amp;", b"\xff"];
+    let mut errors = 0;
+    for _ in 0..300 {
+        let mut bytes = base.clone();
+        for _ in 0..r.random_range(1..4) {
+            let pos = r.random_range(0..bytes.len());
+            match r.random_range(0..3) {
+                0 => {
+                    let end = (pos + r.random_range(1..40)).min(bytes.len());
+                    bytes.drain(pos..end);
+                }
+                1 => {
+                    let end = (pos + r.random_range(1..40)).min(bytes.len());
+                    let chunk = bytes[pos..end].to_vec();
+                    bytes.splice(pos..pos, chunk);
+                }
+                _ => {
+                    let g = garbage[r.random_range(0..garbage.len())];
+                    bytes.splice(pos..pos, g.iter().copied());
+                }
+            }
+        }
+        let text = String::from_utf8_lossy(&bytes);
+        let opts = LoadOptions::default().lock("finger_right_joint", 0.0);
+        if Model::from_urdf_str(&text, &opts).is_err() {
+            errors += 1;
+        }
+    }
+    assert!(errors > 100, "the mutations should mostly break the file ({errors} errors)");
+}
