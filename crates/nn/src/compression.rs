@@ -29,10 +29,17 @@ pub struct CompressionMatrix {
 impl CompressionMatrix {
     /// `A` for `n_joints` joints of `nodes_per_joint = p` nodes each.
     /// [`NnError::TooLarge`] if `N = p^n` does not fit a `usize`; `ZeroJoints`
-    /// for `n = 0`; [`NnError::InvalidParameter`] for `p = 0`.
+    /// for `n = 0`; `TooManyJoints` for `n > MAX_JOINTS`;
+    /// [`NnError::InvalidParameter`] for `p = 0`.
     pub fn new(n_joints: usize, nodes_per_joint: usize) -> Result<Self, NnError> {
         if n_joints == 0 {
             return Err(NnError::ZeroJoints);
+        }
+        if n_joints > crate::MAX_JOINTS {
+            return Err(NnError::TooManyJoints {
+                n: n_joints,
+                max: crate::MAX_JOINTS,
+            });
         }
         if nodes_per_joint == 0 {
             return Err(NnError::InvalidParameter {
@@ -174,7 +181,6 @@ impl CompressionMatrix {
         assert_eq!(out.len(), self.rows, "out length");
         let (n, p) = (self.n_joints, self.nodes_per_joint);
         let mut digits = [0usize; crate::MAX_JOINTS];
-        assert!(n <= crate::MAX_JOINTS, "n ≤ MAX_JOINTS");
         for o in out.iter_mut() {
             *o = (0..n).map(|j| x[j * p + digits[j]]).sum();
             odometer(&mut digits[..n], p);
@@ -188,7 +194,6 @@ impl CompressionMatrix {
         assert_eq!(s.len(), self.rows, "s length");
         assert_eq!(out.len(), self.cols(), "out length");
         let (n, p) = (self.n_joints, self.nodes_per_joint);
-        assert!(n <= crate::MAX_JOINTS, "n ≤ MAX_JOINTS");
         out.fill(0.0);
         let mut digits = [0usize; crate::MAX_JOINTS];
         for &sk in s {

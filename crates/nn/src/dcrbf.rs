@@ -20,8 +20,10 @@ use crate::{GridSpec, MAX_JOINTS, NnError, RbfNetwork};
 /// so they stay exact when some `σ_l` underflows to 0.
 ///
 /// **Scale.** `S'` carries the factor `Π_{l≠j} σ_l`, which grows or shrinks
-/// like `σ^{n−1}` (with `Δ² = 2` and `ξ` at a centre of the paper's grid,
-/// `σ ≈ 3.2`, so ≈ 10³ at `n = 7`). [`Dcrbf::regressor_scale`] returns
+/// like `σ^{n−1}`: with the paper's grid (`d = 4`, levels `{−1, 1}`) and
+/// `Δ² = 2`, `σ` runs from 1.66 (`ξ` at a corner) to 2.17 (`ξ = 0`), so
+/// `Π_{l≠j} σ_l` is between 21 and 103 at `n = 7`; with a smaller `Δ` and inputs
+/// away from the centres it shrinks geometrically instead. [`Dcrbf::regressor_scale`] returns
 /// `P(Z) = Π_l σ_l` and [`Dcrbf::block_sums`] the `σ_l`.
 ///
 /// **Normalisation** (optional, off by default as printed). With

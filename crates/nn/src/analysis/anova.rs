@@ -23,7 +23,6 @@ pub fn anova_projection(a: &CompressionMatrix, w: &[f64], out: &mut [f64]) {
     let (n, p) = (a.n_joints(), a.nodes_per_joint());
     assert_eq!(w.len(), a.rows(), "w length");
     assert_eq!(out.len(), a.cols(), "out length");
-    assert!(n <= crate::MAX_JOINTS, "n ≤ MAX_JOINTS");
     // Block sums Σ_{k: k_j = c} W_k = (Aᵀw)_{(j,c)}.
     a.apply_transpose(w, out);
     let total: f64 = out[..p].iter().sum();
