@@ -37,24 +37,39 @@ pub const SERIES_RADIUS: f64 = 0.25;
 /// (truncation error below `u¹⁰/11 < 1e−20`).
 pub const ATANH_SERIES_RADIUS: f64 = 1e-2;
 
+/// Number of tabulated Taylor coefficients (enough for `|x| < SERIES_RADIUS`:
+/// `0.25^40 < 1e−24`).
+const SERIES_LEN: usize = 40;
+
+/// `[1/(n+1), 1/(n+2), (n+1)/(n+2)]` for `n = 0..SERIES_LEN`.
+const SERIES_COEF: [[f64; 3]; SERIES_LEN] = {
+    let mut c = [[0.0; 3]; SERIES_LEN];
+    let mut n = 0;
+    while n < SERIES_LEN {
+        let m = n as f64;
+        c[n] = [1.0 / (m + 1.0), 1.0 / (m + 2.0), (m + 1.0) / (m + 2.0)];
+        n += 1;
+    }
+    c
+};
+
 /// `(ℓ(x), h(x), ℓ′(x))` with `ℓ = ln(1+x)/x`, `h = x − ln(1+x)`, for `x > −1`.
 #[inline]
 fn log1p_parts(x: f64) -> (f64, f64, f64) {
     if x.abs() < SERIES_RADIUS {
         // ℓ = Σ_{n≥0} (−x)^n/(n+1); h = x² Σ_{n≥0} (−x)^n/(n+2);
         // ℓ′ = Σ_{n≥1} (−1)^n n x^{n−1}/(n+1) = −Σ_{n≥0} (n+1)(−x)^n/(n+2).
+        // Summed until (−x)^n < 1e−17 (the coefficients are ≤ 1, the sums ≈ 1, ½, −½).
         let mut ell = 0.0;
         let mut hs = 0.0;
         let mut dl = 0.0;
         let mut t = 1.0; // (−x)^n
-        let mut n = 0.0_f64;
-        loop {
-            ell += t / (n + 1.0);
-            hs += t / (n + 2.0);
-            dl -= t * (n + 1.0) / (n + 2.0);
+        for c in &SERIES_COEF {
+            ell += t * c[0];
+            hs += t * c[1];
+            dl -= t * c[2];
             t *= -x;
-            n += 1.0;
-            if t.abs() < 1e-17 || n > 40.0 {
+            if t.abs() < 1e-17 {
                 break;
             }
         }
@@ -197,17 +212,19 @@ impl JointTerms {
     /// `|x_d| < k_a`, `|e + x_d| < k_a`.
     #[inline]
     pub fn new(e: f64, xd: f64, ka: f64) -> Self {
-        let a = ka - xd;
-        let b = ka + xd;
-        let (lp, hp, dp) = log1p_parts(-e / a);
-        let (lr, hr, dr) = log1p_parts(e / b);
+        let (a, b) = (ka - xd, ka + xd);
+        let (ia, ib) = (1.0 / a, 1.0 / b);
+        let (lp, hp, dp) = log1p_parts(-e * ia);
+        let (lr, hr, dr) = log1p_parts(e * ib);
         let hk = 0.5 * ka;
+        let g = barrier_gain(e + xd, ka);
         Self {
             v1: hk * (a * hp + b * hr),
-            rho: hk * (lp / a + lr / b),
-            drho_de: hk * (dr / (b * b) - dp / (a * a)),
-            drho_dxd: drho_dxd(e, xd, ka),
-            g: barrier_gain(e + xd, ka),
+            rho: hk * (lp * ia + lr * ib),
+            drho_de: hk * (dr * ib * ib - dp * ia * ia),
+            // k²(e + 2x_d)/((k² − x1²)(k² − x_d²)) = (e + 2x_d)·g(x1)/((k − x_d)(k + x_d))
+            drho_dxd: (e + 2.0 * xd) * g * ia * ib,
+            g,
         }
     }
 }

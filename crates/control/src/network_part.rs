@@ -66,8 +66,26 @@ pub(crate) struct NnState<N> {
     y: Vec<f64>,
     /// dt for which `decay`/`gain` are valid (NaN: none yet).
     zoh_dt: f64,
+    /// Per-entry ZOH factors `e^{−qθdt}`, `(1 − e^{−qθdt})/θ` (diagonal `Q_γ`).
     decay: Vec<f64>,
     gain: Vec<f64>,
+    /// Per-column ZOH factors (scalar `Q_γ`).
+    col_decay: Vec<f64>,
+    col_gain: Vec<f64>,
+}
+
+/// `Σ v_i²` with four partial sums (lets the compiler vectorise).
+#[inline]
+fn sum_squares(v: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let mut it = v.chunks_exact(4);
+    for c in &mut it {
+        for k in 0..4 {
+            acc[k] += c[k] * c[k];
+        }
+    }
+    let tail: f64 = it.remainder().iter().map(|x| x * x).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Input dimension per joint (`ξ_i` has 4 entries).
@@ -145,6 +163,8 @@ impl<N: RbfNetwork> NnState<N> {
             zoh_dt: f64::NAN,
             decay: vec![0.0; nw],
             gain: vec![0.0; nw],
+            col_decay: vec![0.0; n],
+            col_gain: vec![0.0; n],
         })
     }
 
@@ -215,7 +235,7 @@ impl<N: RbfNetwork> NnState<N> {
             *t = -y;
         }
         for (g, nrm) in norms.iter_mut().enumerate() {
-            *nrm = self.part.weights.column_norm(g);
+            *nrm = sum_squares(self.part.weights.column(g)).sqrt();
         }
     }
 
@@ -246,11 +266,23 @@ impl<N: RbfNetwork> NnState<N> {
             AdaptScheme::ExactZoh => {
                 if dt != self.zoh_dt {
                     for g in 0..z.len() {
-                        let (q, th) = (&law.q[g], law.theta[g]);
-                        for i in 0..rows {
-                            let x = q.at(i) * th * dt;
-                            self.decay[g * rows + i] = (-x).exp();
-                            self.gain[g * rows + i] = -(-x).exp_m1() / th;
+                        let th = law.theta[g];
+                        let r = g * rows..(g + 1) * rows;
+                        match &law.q[g] {
+                            LearningGain::Scalar(q) => {
+                                let x = q * th * dt;
+                                self.col_decay[g] = (-x).exp();
+                                self.col_gain[g] = -(-x).exp_m1() / th;
+                            }
+                            LearningGain::Diagonal(qd) => {
+                                for ((d, k), q) in
+                                    self.decay[r.clone()].iter_mut().zip(&mut self.gain[r]).zip(qd)
+                                {
+                                    let x = q * th * dt;
+                                    *d = (-x).exp();
+                                    *k = -(-x).exp_m1() / th;
+                                }
+                            }
                         }
                     }
                     self.zoh_dt = dt;
@@ -258,13 +290,23 @@ impl<N: RbfNetwork> NnState<N> {
                 let w = self.part.weights.as_mut_slice();
                 for (g, &zg) in z.iter().enumerate() {
                     let r = g * rows..(g + 1) * rows;
-                    for (((wi, si), d), k) in w[r.clone()]
-                        .iter_mut()
-                        .zip(&self.s)
-                        .zip(&self.decay[r.clone()])
-                        .zip(&self.gain[r])
-                    {
-                        *wi = d * *wi + k * si * zg;
+                    match &law.q[g] {
+                        LearningGain::Scalar(_) => {
+                            let (d, kz) = (self.col_decay[g], self.col_gain[g] * zg);
+                            for (wi, si) in w[r].iter_mut().zip(&self.s) {
+                                *wi = d * *wi + kz * si;
+                            }
+                        }
+                        LearningGain::Diagonal(_) => {
+                            for (((wi, si), d), k) in w[r.clone()]
+                                .iter_mut()
+                                .zip(&self.s)
+                                .zip(&self.decay[r.clone()])
+                                .zip(&self.gain[r])
+                            {
+                                *wi = d * *wi + k * zg * si;
+                            }
+                        }
                     }
                 }
             }

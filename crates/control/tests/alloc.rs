@@ -1,0 +1,128 @@
+//! `compute`, `adapt` and `adaptive_derivative` allocate nothing after
+//! construction: a counting `#[global_allocator]` (counting on this thread only)
+//! around many steps of every controller, with nn's DCRBF (n = 2 and n = 7),
+//! both adaptation schemes, changing `dt`, and the error paths.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use control::{
+    AdaptScheme, BacksteppingController, BacksteppingParams, Controller, IblfController,
+    IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Reference,
+    Tau2Form,
+};
+use nn::{Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
+
+struct Counting;
+
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+// SAFETY: every call is forwarded unchanged to `System`; the wrapper only counts.
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if COUNTING.with(|c| c.get()) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if COUNTING.with(|c| c.get()) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn counted<R>(f: impl FnOnce() -> R) -> (R, usize) {
+    let before = ALLOCS.load(Ordering::Relaxed);
+    COUNTING.with(|c| c.set(true));
+    let r = f();
+    COUNTING.with(|c| c.set(false));
+    (r, ALLOCS.load(Ordering::Relaxed) - before)
+}
+
+fn dcrbf(n: usize, diag_q: bool) -> NetworkPart<Dcrbf> {
+    let net = Dcrbf::new(n, &GridSpec::uniform(4, &[-1.0, 1.0], 2f64.sqrt()), false).unwrap();
+    let rows = net.num_nodes();
+    let q = if diag_q { LearningGain::Diagonal(vec![5.0; rows]) } else { LearningGain::Scalar(10.0) };
+    NetworkPart {
+        network: net,
+        weights: Weights::filled(rows, n, 0.01),
+        law: SigmaModification { q: vec![q; n], theta: vec![0.1; n] },
+    }
+}
+
+fn exercise<C: Controller>(c: &mut C, n: usize) -> usize {
+    let ka = 2.0;
+    let mut x1 = vec![0.0; n];
+    let mut x2 = vec![0.0; n];
+    let mut xd = vec![0.0; n];
+    let mut xdd = vec![0.0; n];
+    let mut xddd = vec![0.0; n];
+    let mut tau = vec![0.0; n];
+    let mut w = vec![0.0; c.adaptive_len()];
+    let mut dw = vec![0.0; c.adaptive_len()];
+    let bad_x1 = vec![ka; n];
+    let nan_x2 = vec![f64::NAN; n];
+    let (_, count) = counted(|| {
+        for step in 0..500 {
+            let t = step as f64 * 1e-3;
+            for i in 0..n {
+                xd[i] = 0.5 * (t + i as f64).sin();
+                xdd[i] = 0.5 * (t + i as f64).cos();
+                xddd[i] = -xd[i];
+                x1[i] = xd[i] + 0.01 * (3.0 * t).cos();
+                x2[i] = xdd[i] + 0.1;
+            }
+            let r = Reference { xd: &xd, xd_dot: &xdd, xd_ddot: &xddd };
+            c.compute(&x1, &x2, &r, &mut tau).unwrap();
+            c.adapt(if step % 100 == 0 { 2e-3 } else { 1e-3 });
+            w.copy_from_slice(c.adaptive_state());
+            c.adaptive_derivative(&w, &mut dw);
+            let _ = c.compute(&bad_x1, &x2, &r, &mut tau);
+            let _ = c.compute(&x1, &nan_x2, &r, &mut tau);
+            let _ = c.diagnostics().v1;
+        }
+    });
+    count
+}
+
+#[test]
+fn per_step_paths_do_not_allocate() {
+    for n in [2usize, 7] {
+        let ka = vec![2.0; n];
+        let p = IblfParams { k1: vec![5.0; n], k2: vec![10.0; n], ka: ka.clone() };
+        for (form, scheme, diag) in [
+            (Tau2Form::paper(), AdaptScheme::ExactZoh, false),
+            (Tau2Form::Smooth, AdaptScheme::ExplicitEuler, true),
+            (Tau2Form::paper(), AdaptScheme::ExactZoh, true),
+        ] {
+            let mut c = IblfController::new(p.clone(), Some(dcrbf(n, diag)), form, InputLayout::StateFig2)
+                .unwrap()
+                .with_adapt_scheme(scheme);
+            assert_eq!(exercise(&mut c, n), 0, "iblf n = {n} {form:?} {scheme:?}");
+        }
+        let mut off = IblfController::<NoNetwork>::new(p.clone(), None, Tau2Form::paper(), InputLayout::ErrorEq24).unwrap();
+        assert_eq!(exercise(&mut off, n), 0, "iblf-no-nn n = {n}");
+        let lp = LogBlfParams { k1: vec![5.0; n], k2: vec![10.0; n], kb: vec![1.0; n] };
+        let mut lb = LogBlfController::new(lp, Some(dcrbf(n, false)), InputLayout::StateFig2).unwrap();
+        assert_eq!(exercise(&mut lb, n), 0, "log-blf n = {n}");
+        let bp = BacksteppingParams { k1: vec![5.0; n], k2: vec![10.0; n] };
+        let mut bs = BacksteppingController::new(bp, Some(dcrbf(n, false)), InputLayout::ErrorEq24).unwrap();
+        assert_eq!(exercise(&mut bs, n), 0, "backstepping n = {n}");
+    }
+    // the counter works
+    let (_, c) = counted(|| vec![1u8; 16]);
+    assert!(c >= 1);
+}
