@@ -20,6 +20,7 @@ mod scaling;
 mod scaling_plot;
 mod simulate;
 mod sweep;
+mod sweep_vary;
 
 /// neurobarrier's task runner.
 #[derive(Parser)]
