@@ -6,12 +6,16 @@ use control::{
     Controller, IblfController, IblfParams, InputLayout, NetworkPart, NoNetwork, Reference,
     Tau2Form,
 };
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
 use std::hint::black_box;
 
 fn params(n: usize) -> IblfParams {
-    IblfParams { k1: vec![10.0; n], k2: vec![20.0; n], ka: vec![2.0; n] }
+    IblfParams {
+        k1: vec![10.0; n],
+        k2: vec![20.0; n],
+        ka: vec![2.0; n],
+    }
 }
 
 fn part<N: RbfNetwork>(net: N, n: usize) -> NetworkPart<N> {
@@ -19,7 +23,10 @@ fn part<N: RbfNetwork>(net: N, n: usize) -> NetworkPart<N> {
     NetworkPart {
         network: net,
         weights: Weights::filled(rows, n, 0.01),
-        law: SigmaModification { q: vec![LearningGain::Scalar(10.0); n], theta: vec![0.1; n] },
+        law: SigmaModification {
+            q: vec![LearningGain::Scalar(10.0); n],
+            theta: vec![0.1; n],
+        },
     }
 }
 
@@ -45,8 +52,13 @@ fn inputs(n: usize) -> Inputs {
 }
 
 fn run<C: Controller>(c: &mut C, s: &mut Inputs) {
-    let r = Reference { xd: &s.xd, xd_dot: &s.xdd, xd_ddot: &s.xddd };
-    c.compute(black_box(&s.x1), black_box(&s.x2), &r, &mut s.tau).unwrap();
+    let r = Reference {
+        xd: &s.xd,
+        xd_dot: &s.xdd,
+        xd_ddot: &s.xddd,
+    };
+    c.compute(black_box(&s.x1), black_box(&s.x2), &r, &mut s.tau)
+        .unwrap();
     c.adapt(1e-3);
     black_box(&s.tau);
 }
@@ -63,13 +75,21 @@ fn bench(cr: &mut Criterion) {
         )
         .unwrap();
         let mut s = inputs(n);
-        g.bench_function(BenchmarkId::new("iblf_dcrbf", n), |b| b.iter(|| run(&mut c, &mut s)));
+        g.bench_function(BenchmarkId::new("iblf_dcrbf", n), |b| {
+            b.iter(|| run(&mut c, &mut s))
+        });
 
-        let mut off =
-            IblfController::<NoNetwork>::new(params(n), None, Tau2Form::paper(), InputLayout::StateFig2)
-                .unwrap();
+        let mut off = IblfController::<NoNetwork>::new(
+            params(n),
+            None,
+            Tau2Form::paper(),
+            InputLayout::StateFig2,
+        )
+        .unwrap();
         let mut s = inputs(n);
-        g.bench_function(BenchmarkId::new("iblf_no_nn", n), |b| b.iter(|| run(&mut off, &mut s)));
+        g.bench_function(BenchmarkId::new("iblf_no_nn", n), |b| {
+            b.iter(|| run(&mut off, &mut s))
+        });
     }
     let n = 2;
     let mut c = IblfController::new(
@@ -80,7 +100,9 @@ fn bench(cr: &mut Criterion) {
     )
     .unwrap();
     let mut s = inputs(n);
-    g.bench_function(BenchmarkId::new("iblf_conventional_rbf", n), |b| b.iter(|| run(&mut c, &mut s)));
+    g.bench_function(BenchmarkId::new("iblf_conventional_rbf", n), |b| {
+        b.iter(|| run(&mut c, &mut s))
+    });
     g.finish();
 
     // attribution: nn's DCRBF regressor alone at n = 7

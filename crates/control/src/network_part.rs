@@ -275,8 +275,10 @@ impl<N: RbfNetwork> NnState<N> {
                                 self.col_gain[g] = -(-x).exp_m1() / th;
                             }
                             LearningGain::Diagonal(qd) => {
-                                for ((d, k), q) in
-                                    self.decay[r.clone()].iter_mut().zip(&mut self.gain[r]).zip(qd)
+                                for ((d, k), q) in self.decay[r.clone()]
+                                    .iter_mut()
+                                    .zip(&mut self.gain[r])
+                                    .zip(qd)
                                 {
                                     let x = q * th * dt;
                                     *d = (-x).exp();

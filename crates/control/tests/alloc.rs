@@ -55,11 +55,18 @@ fn counted<R>(f: impl FnOnce() -> R) -> (R, usize) {
 fn dcrbf(n: usize, diag_q: bool) -> NetworkPart<Dcrbf> {
     let net = Dcrbf::new(n, &GridSpec::uniform(4, &[-1.0, 1.0], 2f64.sqrt()), false).unwrap();
     let rows = net.num_nodes();
-    let q = if diag_q { LearningGain::Diagonal(vec![5.0; rows]) } else { LearningGain::Scalar(10.0) };
+    let q = if diag_q {
+        LearningGain::Diagonal(vec![5.0; rows])
+    } else {
+        LearningGain::Scalar(10.0)
+    };
     NetworkPart {
         network: net,
         weights: Weights::filled(rows, n, 0.01),
-        law: SigmaModification { q: vec![q; n], theta: vec![0.1; n] },
+        law: SigmaModification {
+            q: vec![q; n],
+            theta: vec![0.1; n],
+        },
     }
 }
 
@@ -85,7 +92,11 @@ fn exercise<C: Controller>(c: &mut C, n: usize) -> usize {
                 x1[i] = xd[i] + 0.01 * (3.0 * t).cos();
                 x2[i] = xdd[i] + 0.1;
             }
-            let r = Reference { xd: &xd, xd_dot: &xdd, xd_ddot: &xddd };
+            let r = Reference {
+                xd: &xd,
+                xd_dot: &xdd,
+                xd_ddot: &xddd,
+            };
             c.compute(&x1, &x2, &r, &mut tau).unwrap();
             c.adapt(if step % 100 == 0 { 2e-3 } else { 1e-3 });
             w.copy_from_slice(c.adaptive_state());
@@ -102,24 +113,48 @@ fn exercise<C: Controller>(c: &mut C, n: usize) -> usize {
 fn per_step_paths_do_not_allocate() {
     for n in [2usize, 7] {
         let ka = vec![2.0; n];
-        let p = IblfParams { k1: vec![5.0; n], k2: vec![10.0; n], ka: ka.clone() };
+        let p = IblfParams {
+            k1: vec![5.0; n],
+            k2: vec![10.0; n],
+            ka: ka.clone(),
+        };
         for (form, scheme, diag) in [
             (Tau2Form::paper(), AdaptScheme::ExactZoh, false),
             (Tau2Form::Smooth, AdaptScheme::ExplicitEuler, true),
             (Tau2Form::paper(), AdaptScheme::ExactZoh, true),
         ] {
-            let mut c = IblfController::new(p.clone(), Some(dcrbf(n, diag)), form, InputLayout::StateFig2)
-                .unwrap()
-                .with_adapt_scheme(scheme);
+            let mut c = IblfController::new(
+                p.clone(),
+                Some(dcrbf(n, diag)),
+                form,
+                InputLayout::StateFig2,
+            )
+            .unwrap()
+            .with_adapt_scheme(scheme);
             assert_eq!(exercise(&mut c, n), 0, "iblf n = {n} {form:?} {scheme:?}");
         }
-        let mut off = IblfController::<NoNetwork>::new(p.clone(), None, Tau2Form::paper(), InputLayout::ErrorEq24).unwrap();
+        let mut off = IblfController::<NoNetwork>::new(
+            p.clone(),
+            None,
+            Tau2Form::paper(),
+            InputLayout::ErrorEq24,
+        )
+        .unwrap();
         assert_eq!(exercise(&mut off, n), 0, "iblf-no-nn n = {n}");
-        let lp = LogBlfParams { k1: vec![5.0; n], k2: vec![10.0; n], kb: vec![1.0; n] };
-        let mut lb = LogBlfController::new(lp, Some(dcrbf(n, false)), InputLayout::StateFig2).unwrap();
+        let lp = LogBlfParams {
+            k1: vec![5.0; n],
+            k2: vec![10.0; n],
+            kb: vec![1.0; n],
+        };
+        let mut lb =
+            LogBlfController::new(lp, Some(dcrbf(n, false)), InputLayout::StateFig2).unwrap();
         assert_eq!(exercise(&mut lb, n), 0, "log-blf n = {n}");
-        let bp = BacksteppingParams { k1: vec![5.0; n], k2: vec![10.0; n] };
-        let mut bs = BacksteppingController::new(bp, Some(dcrbf(n, false)), InputLayout::ErrorEq24).unwrap();
+        let bp = BacksteppingParams {
+            k1: vec![5.0; n],
+            k2: vec![10.0; n],
+        };
+        let mut bs =
+            BacksteppingController::new(bp, Some(dcrbf(n, false)), InputLayout::ErrorEq24).unwrap();
         assert_eq!(exercise(&mut bs, n), 0, "backstepping n = {n}");
     }
     // the counter works

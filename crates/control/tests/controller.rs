@@ -3,6 +3,8 @@
 //! evaluation, both τ2 forms, input layouts, the adaptive law (50) as a
 //! derivative and its two discrete schemes, and the baselines' exact forms.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::TinyNet;

@@ -1,6 +1,8 @@
 //! Deterministic numerical checks of the iBLF functions: the printed forms'
 //! defects (10), (18), the series/`ln_1p` switch, and the stable forms near e = 0.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::integrate;

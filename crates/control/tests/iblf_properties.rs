@@ -3,6 +3,8 @@
 //!
 //! Every property runs `CASES` = 64 random cases, states strictly inside the barrier.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::integrate;

@@ -9,6 +9,8 @@
 //!
 //! 64 proptest cases per property.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use common::{Arm2, SineRef, TinyNet, mat_vec};
