@@ -330,23 +330,34 @@ impl Inertia {
         self.i_o += o.i_o;
     }
 
-    /// The inertia given in frame `b` re-expressed in frame `a`, with `x = aMb`.
+    /// The inertia given in frame `b` re-expressed in frame `a`, with `x = aMb`:
+    /// `m' = m`, `h' = R h + m p`,
+    /// `I' = R I Rᵀ − (p h_rᵀ + h_r pᵀ) + (2 h_r·p + m |p|²) 1 − m p pᵀ` with `h_r = R h`.
+    /// Only the six unique entries of the symmetric results are computed.
     #[inline(always)]
     pub fn transformed(&self, x: &Se3) -> Inertia {
-        let rh = x.rot * self.h;
+        let r = &x.rot;
+        let i = &self.i_o;
+        let rh = r * self.h;
         let p = &x.trans;
-        let rir = x.rot * self.i_o * x.rot.transpose();
-        // I' = R I Rᵀ − (p hᵀ + h pᵀ) + 2 (h·p) 1 − m (p pᵀ − |p|² 1), h = R h_b
-        let ph = p * rh.transpose();
-        let diag = 2.0 * rh.dot(p) + self.mass * p.norm_squared();
-        let mut i_o = rir - ph - ph.transpose() - (p * p.transpose()) * self.mass;
-        i_o[(0, 0)] += diag;
-        i_o[(1, 1)] += diag;
-        i_o[(2, 2)] += diag;
+        let m = self.mass;
+        // T = R I (full), then I' = T Rᵀ on the upper triangle
+        let t = r * i;
+        let e = |a: usize, b: usize| {
+            t[(a, 0)] * r[(b, 0)] + t[(a, 1)] * r[(b, 1)] + t[(a, 2)] * r[(b, 2)]
+        };
+        let diag = 2.0 * rh.dot(p) + m * p.norm_squared();
+        let off = |a: usize, b: usize| -(p[a] * rh[b] + rh[a] * p[b]) - m * p[a] * p[b];
+        let i00 = e(0, 0) + off(0, 0) + diag;
+        let i11 = e(1, 1) + off(1, 1) + diag;
+        let i22 = e(2, 2) + off(2, 2) + diag;
+        let i01 = e(0, 1) + off(0, 1);
+        let i02 = e(0, 2) + off(0, 2);
+        let i12 = e(1, 2) + off(1, 2);
         Inertia {
-            mass: self.mass,
-            h: rh + p * self.mass,
-            i_o,
+            mass: m,
+            h: rh + p * m,
+            i_o: Matrix3::new(i00, i01, i02, i01, i11, i12, i02, i12, i22),
         }
     }
 
