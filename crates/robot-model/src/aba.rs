@@ -132,6 +132,7 @@ pub fn forward_dynamics_aba<'d>(
 ) -> &'d DVector<f64> {
     let n = model.nv();
     check_len("forward_dynamics: q", q, n);
+    data.check_model(model);
     check_len("forward_dynamics: v", v, n);
     check_len("forward_dynamics: tau", tau, n);
     aba_core(model, &mut data.ws, q, v, tau, &mut data.ddq);
@@ -200,6 +201,7 @@ pub fn forward_dynamics_cholesky<'d>(
 ) -> &'d DVector<f64> {
     let n = model.nv();
     check_len("forward_dynamics: q", q, n);
+    data.check_model(model);
     check_len("forward_dynamics: v", v, n);
     check_len("forward_dynamics: tau", tau, n);
     crba_core(model, &mut data.ws, q, &mut data.m);

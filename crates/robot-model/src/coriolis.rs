@@ -30,6 +30,7 @@ pub fn coriolis_matrix<'d>(
 ) -> &'d DMatrix<f64> {
     let n = model.nv();
     check_len("coriolis_matrix: q", q, n);
+    data.check_model(model);
     check_len("coriolis_matrix: v", v, n);
     let ws = &mut data.ws;
     let c = &mut data.c;

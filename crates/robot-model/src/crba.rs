@@ -72,6 +72,7 @@ pub(crate) fn crba_core(model: &Model, ws: &mut Workspace, q: &[f64], m: &mut DM
 #[track_caller]
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d DMatrix<f64> {
     check_len("crba: q", q, model.nv());
+    data.check_model(model);
     crba_core(model, &mut data.ws, q, &mut data.m);
     &data.m
 }

@@ -102,6 +102,20 @@ impl Data {
         }
     }
 
+    /// Asserts that this `Data` was sized for `model` (a programmer error otherwise).
+    #[track_caller]
+    #[inline]
+    pub(crate) fn check_model(&self, model: &Model) {
+        assert!(
+            self.ws.li_m.len() == model.nv() && self.link_se3.len() == model.num_links(),
+            "Data was built for a model with {} joints and {} links, not this one ({} and {})",
+            self.ws.li_m.len(),
+            self.link_se3.len(),
+            model.nv(),
+            model.num_links()
+        );
+    }
+
     /// World pose of a link frame, as computed by the last
     /// [`forward_kinematics`](crate::forward_kinematics) (or [`frame_jacobian`](crate::frame_jacobian),
     /// which runs it). Identity before any call.

@@ -16,6 +16,7 @@ use crate::spatial::Motion;
 pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f64 {
     let n = model.nv();
     check_len("kinetic_energy: q", q, n);
+    data.check_model(model);
     check_len("kinetic_energy: v", v, n);
     body_placements(model, data, q);
     let ws = &mut data.ws;
@@ -44,6 +45,7 @@ pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f
 #[track_caller]
 pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> f64 {
     check_len("potential_energy: q", q, model.nv());
+    data.check_model(model);
     body_placements(model, data, q);
     let g = model.gravity;
     let mut v = -g.dot(&model.root_inertia.h);

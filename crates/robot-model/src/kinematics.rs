@@ -94,6 +94,7 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
         q.len(),
         model.nq()
     );
+    data.check_model(model);
     body_placements(model, data, q);
     for (l, link) in model.links.iter().enumerate() {
         let x = if link.body == ROOT {

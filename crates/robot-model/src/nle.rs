@@ -22,6 +22,7 @@ pub fn nonlinear_effects<'d>(
 ) -> &'d DVector<f64> {
     let n = model.nv();
     check_len("nonlinear_effects: q", q, n);
+    data.check_model(model);
     check_len("nonlinear_effects: v", v, n);
     rnea_core::<true, false>(model, &mut data.ws, q, v, &[], &[], &mut data.nle);
     &data.nle
@@ -37,6 +38,7 @@ pub fn nonlinear_effects<'d>(
 #[track_caller]
 pub fn generalized_gravity<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d DVector<f64> {
     check_len("generalized_gravity: q", q, model.nv());
+    data.check_model(model);
     rnea_core::<false, false>(model, &mut data.ws, q, &[], &[], &[], &mut data.g);
     &data.g
 }

@@ -137,6 +137,7 @@ pub fn rnea_with_forces<'d>(
 ) -> &'d DVector<f64> {
     let n = model.nv();
     check_len("rnea: q", q, n);
+    data.check_model(model);
     check_len("rnea: v", v, n);
     check_len("rnea: a", a, n);
     rnea_core::<true, true>(model, &mut data.ws, q, v, a, fext, &mut data.tau);
