@@ -65,7 +65,10 @@ fn the_base_chain_is_valid() {
 #[test]
 fn malformed_xml() {
     let e = err("<robot name=\"t\"><link name=\"a\"></robot>");
-    assert!(matches!(e, ModelError::Xml { ref file, .. } if file == "<string>"), "{e}");
+    assert!(
+        matches!(e, ModelError::Xml { ref file, .. } if file == "<string>"),
+        "{e}"
+    );
     assert!(e.to_string().contains("malformed XML"));
     assert!(matches!(err(""), ModelError::Xml { .. }));
 }
@@ -81,24 +84,41 @@ fn xacro_is_refused_with_a_message_saying_so() {
     let e = err(r#"<robot name="t"><xacro:include filename="x.xacro"/><link name="a"/></robot>"#);
     assert!(matches!(e, ModelError::Xacro { .. }), "{e}");
     // substitutions
-    let e = err(&chain(&[r#"<link name="l3"><inertial><mass value="${m}"/></inertial></link>"#.to_owned()]));
-    assert!(matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains("${m}")), "{e}");
+    let e = err(&chain(&[
+        r#"<link name="l3"><inertial><mass value="${m}"/></inertial></link>"#.to_owned(),
+    ]));
+    assert!(
+        matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains("${m}")),
+        "{e}"
+    );
     // file extension
-    let e = Model::from_urdf_file("/nonexistent/robot.urdf.xacro", &LoadOptions::default()).unwrap_err();
-    assert!(matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains(".xacro")), "{e}");
+    let e = Model::from_urdf_file("/nonexistent/robot.urdf.xacro", &LoadOptions::default())
+        .unwrap_err();
+    assert!(
+        matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains(".xacro")),
+        "{e}"
+    );
 }
 
 #[test]
 fn a_bare_xacro_namespace_declaration_is_accepted() {
     // flattened xacro output keeps xmlns:xacro on <robot>, as manufacturer URDFs ship
-    let xml = chain(&[]).replacen("<robot name=\"t\">", "<robot name=\"t\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">", 1);
+    let xml = chain(&[]).replacen(
+        "<robot name=\"t\">",
+        "<robot name=\"t\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">",
+        1,
+    );
     assert_eq!(load(&xml).unwrap().nv(), 2);
 }
 
 #[test]
 fn missing_file_names_the_path() {
-    let e = Model::from_urdf_file("/nonexistent/dir/arm.urdf", &LoadOptions::default()).unwrap_err();
-    assert!(matches!(e, ModelError::Io { ref path, .. } if path.ends_with("arm.urdf")), "{e}");
+    let e =
+        Model::from_urdf_file("/nonexistent/dir/arm.urdf", &LoadOptions::default()).unwrap_err();
+    assert!(
+        matches!(e, ModelError::Io { ref path, .. } if path.ends_with("arm.urdf")),
+        "{e}"
+    );
     assert!(e.to_string().contains("/nonexistent/dir/arm.urdf"));
 }
 
@@ -116,18 +136,27 @@ fn file_errors_name_the_file() {
 #[test]
 fn root_element_must_be_robot() {
     let e = err("<model name=\"x\"/>");
-    assert!(matches!(e, ModelError::NotARobot { ref found, .. } if found == "model"), "{e}");
+    assert!(
+        matches!(e, ModelError::NotARobot { ref found, .. } if found == "model"),
+        "{e}"
+    );
 }
 
 #[test]
 fn no_links() {
-    assert!(matches!(err("<robot name=\"t\"/>"), ModelError::NoLinks { .. }));
+    assert!(matches!(
+        err("<robot name=\"t\"/>"),
+        ModelError::NoLinks { .. }
+    ));
 }
 
 #[test]
 fn missing_name() {
     let e = err(&robot(&["<link/>".to_owned()]));
-    assert!(matches!(e, ModelError::MissingName { ref element, .. } if element == "link"), "{e}");
+    assert!(
+        matches!(e, ModelError::MissingName { ref element, .. } if element == "link"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -138,19 +167,28 @@ fn urdf_rs_refusals_are_typed() {
 
 #[test]
 fn missing_parent_or_child_link() {
-    let e = err(&chain(&[link("l3"), joint("j3", "fixed", "ghost", "l3", "")]));
+    let e = err(&chain(&[
+        link("l3"),
+        joint("j3", "fixed", "ghost", "l3", ""),
+    ]));
     assert!(
         matches!(e, ModelError::MissingLink { ref joint, ref link, ref role, .. } if joint == "j3" && link == "ghost" && role == "parent"),
         "{e}"
     );
     let e = err(&chain(&[joint("j3", "fixed", "l2", "ghost", "")]));
-    assert!(matches!(e, ModelError::MissingLink { ref role, .. } if role == "child"), "{e}");
+    assert!(
+        matches!(e, ModelError::MissingLink { ref role, .. } if role == "child"),
+        "{e}"
+    );
 }
 
 #[test]
 fn two_roots() {
     let e = err(&chain(&[link("island")]));
-    assert!(matches!(e, ModelError::MultipleRoots { ref roots, .. } if roots.contains(&"island".to_owned())), "{e}");
+    assert!(
+        matches!(e, ModelError::MultipleRoots { ref roots, .. } if roots.contains(&"island".to_owned())),
+        "{e}"
+    );
 }
 
 #[test]
@@ -165,10 +203,23 @@ fn two_parents() {
 #[test]
 fn cycles() {
     // a cycle beside a root
-    let e = err(&chain(&[link("a"), link("b"), joint("ab", "fixed", "a", "b", ""), joint("ba", "fixed", "b", "a", "")]));
-    assert!(matches!(e, ModelError::Cycle { ref links, .. } if links.contains(&"a".to_owned()) && links.contains(&"b".to_owned())), "{e}");
+    let e = err(&chain(&[
+        link("a"),
+        link("b"),
+        joint("ab", "fixed", "a", "b", ""),
+        joint("ba", "fixed", "b", "a", ""),
+    ]));
+    assert!(
+        matches!(e, ModelError::Cycle { ref links, .. } if links.contains(&"a".to_owned()) && links.contains(&"b".to_owned())),
+        "{e}"
+    );
     // every link on a cycle (no root at all)
-    let e = err(&robot(&[link("a"), link("b"), joint("ab", "fixed", "a", "b", ""), joint("ba", "fixed", "b", "a", "")]));
+    let e = err(&robot(&[
+        link("a"),
+        link("b"),
+        joint("ab", "fixed", "a", "b", ""),
+        joint("ba", "fixed", "b", "a", ""),
+    ]));
     assert!(matches!(e, ModelError::Cycle { .. }), "{e}");
     // a self loop
     let e = err(&robot(&[link("a"), joint("aa", "fixed", "a", "a", "")]));
@@ -178,9 +229,15 @@ fn cycles() {
 #[test]
 fn duplicate_names() {
     let e = err(&chain(&[link("l1")]));
-    assert!(matches!(e, ModelError::DuplicateLink { ref link, .. } if link == "l1"), "{e}");
+    assert!(
+        matches!(e, ModelError::DuplicateLink { ref link, .. } if link == "l1"),
+        "{e}"
+    );
     let e = err(&chain(&[link("l3"), joint("j1", "fixed", "l2", "l3", "")]));
-    assert!(matches!(e, ModelError::DuplicateJoint { ref joint, .. } if joint == "j1"), "{e}");
+    assert!(
+        matches!(e, ModelError::DuplicateJoint { ref joint, .. } if joint == "j1"),
+        "{e}"
+    );
 }
 
 fn inertial(mass: &str, i: [&str; 6]) -> String {
@@ -193,14 +250,20 @@ fn inertial(mass: &str, i: [&str; 6]) -> String {
 const GOOD_I: [&str; 6] = ["0.01", "0", "0", "0.01", "0", "0.01"];
 
 fn with_l3(inertial_xml: &str) -> String {
-    chain(&[link_with("l3", inertial_xml), joint("j3", "revolute", "l2", "l3", LIMIT)])
+    chain(&[
+        link_with("l3", inertial_xml),
+        joint("j3", "revolute", "l2", "l3", LIMIT),
+    ])
 }
 
 #[test]
 fn invalid_masses() {
     for m in ["0", "-1.5"] {
         let e = err(&with_l3(&inertial(m, GOOD_I)));
-        assert!(matches!(e, ModelError::InvalidMass { ref link, .. } if link == "l3"), "{m}: {e}");
+        assert!(
+            matches!(e, ModelError::InvalidMass { ref link, .. } if link == "l3"),
+            "{m}: {e}"
+        );
         assert!(e.to_string().contains("l3"));
     }
     for m in ["nan", "inf", "2kg"] {
@@ -214,18 +277,37 @@ fn invalid_masses() {
 
 #[test]
 fn inertia_not_positive_definite() {
-    for i in [["-0.01", "0", "0", "0.01", "0", "0.01"], ["0.01", "0.02", "0", "0.01", "0", "0.01"], ["0", "0", "0", "0", "0", "0"]] {
+    for i in [
+        ["-0.01", "0", "0", "0.01", "0", "0.01"],
+        ["0.01", "0.02", "0", "0.01", "0", "0.01"],
+        ["0", "0", "0", "0", "0", "0"],
+    ] {
         let e = err(&with_l3(&inertial("1", i)));
-        assert!(matches!(e, ModelError::InertiaNotPositiveDefinite { ref link, .. } if link == "l3"), "{i:?}: {e}");
+        assert!(
+            matches!(e, ModelError::InertiaNotPositiveDefinite { ref link, .. } if link == "l3"),
+            "{i:?}: {e}"
+        );
     }
 }
 
 #[test]
 fn triangle_inequality() {
-    let e = err(&with_l3(&inertial("1", ["0.01", "0", "0", "0.01", "0", "0.03"])));
-    assert!(matches!(e, ModelError::TriangleInequality { ref link, moments, .. } if link == "l3" && moments[2] == 0.03), "{e}");
+    let e = err(&with_l3(&inertial(
+        "1",
+        ["0.01", "0", "0", "0.01", "0", "0.03"],
+    )));
+    assert!(
+        matches!(e, ModelError::TriangleInequality { ref link, moments, .. } if link == "l3" && moments[2] == 0.03),
+        "{e}"
+    );
     // a thin rod (I_a + I_b = I_c) is fine
-    assert!(load(&with_l3(&inertial("1", ["0.01", "0", "0", "0.01", "0", "0.02"]))).is_ok());
+    assert!(
+        load(&with_l3(&inertial(
+            "1",
+            ["0.01", "0", "0", "0.01", "0", "0.02"]
+        )))
+        .is_ok()
+    );
 }
 
 #[test]
@@ -243,12 +325,27 @@ fn mangled_numeric_attributes_are_caught() {
         "{e}"
     );
     let cases: [(&str, &str, &str, &str); 6] = [
-        (r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 one"/>"#, "axis", "xyz"),
-        (r#"rpy="0 0 0"/><axis"#, r#"rpy="0 0"/><axis"#, "origin", "rpy"),
+        (
+            r#"<axis xyz="0 0 1"/>"#,
+            r#"<axis xyz="0 0 one"/>"#,
+            "axis",
+            "xyz",
+        ),
+        (
+            r#"rpy="0 0 0"/><axis"#,
+            r#"rpy="0 0"/><axis"#,
+            "origin",
+            "rpy",
+        ),
         (r#"lower="-1""#, r#"lower="-1x""#, "limit", "lower"),
         (r#"velocity="2""#, r#"velocity="fast""#, "limit", "velocity"),
         (r#"ixx="0.01""#, r#"ixx="0.0.1""#, "inertia", "ixx"),
-        (r#"<origin xyz="0.1 0 0" rpy="0 0 0"/><mass"#, r#"<origin xyz="0.1 0 0 0" rpy="0 0 0"/><mass"#, "origin", "xyz"),
+        (
+            r#"<origin xyz="0.1 0 0" rpy="0 0 0"/><mass"#,
+            r#"<origin xyz="0.1 0 0 0" rpy="0 0 0"/><mass"#,
+            "origin",
+            "xyz",
+        ),
     ];
     for (good, bad, element, attribute) in cases {
         let xml = chain(&[]).replacen(good, bad, 1);
@@ -264,12 +361,24 @@ fn mangled_numeric_attributes_are_caught() {
 
 #[test]
 fn missing_inertial_on_a_moving_link() {
-    let xml = chain(&["<link name=\"l3\"/>".to_owned(), joint("j3", "revolute", "l2", "l3", LIMIT)]);
+    let xml = chain(&[
+        "<link name=\"l3\"/>".to_owned(),
+        joint("j3", "revolute", "l2", "l3", LIMIT),
+    ]);
     let e = err(&xml);
-    assert!(matches!(e, ModelError::MissingInertial { ref link, .. } if link == "l3"), "{e}");
+    assert!(
+        matches!(e, ModelError::MissingInertial { ref link, .. } if link == "l3"),
+        "{e}"
+    );
     assert!(e.to_string().contains("allow_massless_links"));
     // a pure frame on a fixed joint is fine
-    assert!(load(&chain(&["<link name=\"tool\"/>".to_owned(), joint("jt", "fixed", "l2", "tool", "")])).is_ok());
+    assert!(
+        load(&chain(&[
+            "<link name=\"tool\"/>".to_owned(),
+            joint("jt", "fixed", "l2", "tool", "")
+        ]))
+        .is_ok()
+    );
     // and a locked joint counts as fixed
     let opts = LoadOptions::default().lock("j3", 0.5);
     assert_eq!(Model::from_urdf_str(&xml, &opts).unwrap().nv(), 2);
@@ -286,9 +395,15 @@ fn missing_inertial_on_a_moving_link() {
 
 #[test]
 fn a_joint_that_moves_nothing_is_refused_even_when_massless_links_are_allowed() {
-    let xml = chain(&["<link name=\"l3\"/>".to_owned(), joint("j3", "revolute", "l2", "l3", LIMIT)]);
+    let xml = chain(&[
+        "<link name=\"l3\"/>".to_owned(),
+        joint("j3", "revolute", "l2", "l3", LIMIT),
+    ]);
     let e = err_opts(&xml, &LoadOptions::default().allow_massless_links(true));
-    assert!(matches!(e, ModelError::MasslessJoint { ref joint, .. } if joint == "j3"), "{e}");
+    assert!(
+        matches!(e, ModelError::MasslessJoint { ref joint, .. } if joint == "j3"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -304,9 +419,21 @@ fn unsupported_joint_types() {
 
 #[test]
 fn mimic_joints_must_be_locked() {
-    let xml = chain(&[link("l3"), joint("j3", "revolute", "l2", "l3", &format!("{LIMIT}<mimic joint=\"j2\"/>"))]);
+    let xml = chain(&[
+        link("l3"),
+        joint(
+            "j3",
+            "revolute",
+            "l2",
+            "l3",
+            &format!("{LIMIT}<mimic joint=\"j2\"/>"),
+        ),
+    ]);
     let e = err(&xml);
-    assert!(matches!(e, ModelError::UnlockedMimic { ref joint, ref mimicked, .. } if joint == "j3" && mimicked == "j2"), "{e}");
+    assert!(
+        matches!(e, ModelError::UnlockedMimic { ref joint, ref mimicked, .. } if joint == "j3" && mimicked == "j2"),
+        "{e}"
+    );
     let m = Model::from_urdf_str(&xml, &LoadOptions::default().lock("j3", 0.1)).unwrap();
     assert_eq!(m.nv(), 2);
 }
@@ -315,16 +442,28 @@ fn mimic_joints_must_be_locked() {
 fn lock_errors() {
     let xml = chain(&[link("l3"), joint("j3", "fixed", "l2", "l3", "")]);
     let e = err_opts(&xml, &LoadOptions::default().lock("nope", 0.0));
-    assert!(matches!(e, ModelError::UnknownLockJoint { ref joint, .. } if joint == "nope"), "{e}");
+    assert!(
+        matches!(e, ModelError::UnknownLockJoint { ref joint, .. } if joint == "nope"),
+        "{e}"
+    );
     let e = err_opts(&xml, &LoadOptions::default().lock("j3", 0.0));
-    assert!(matches!(e, ModelError::LockNotMovable { ref joint, .. } if joint == "j3"), "{e}");
+    assert!(
+        matches!(e, ModelError::LockNotMovable { ref joint, .. } if joint == "j3"),
+        "{e}"
+    );
     for (opts, what) in [
         (LoadOptions::default().lock("j1", 1.5), "outside"),
         (LoadOptions::default().lock("j1", f64::NAN), "finite"),
-        (LoadOptions::default().lock("j1", 0.0).lock("j1", 0.1), "twice"),
+        (
+            LoadOptions::default().lock("j1", 0.0).lock("j1", 0.1),
+            "twice",
+        ),
     ] {
         let e = err_opts(&xml, &opts);
-        assert!(matches!(e, ModelError::InvalidLock { ref joint, ref reason, .. } if joint == "j1" && reason.contains(what)), "{e}");
+        assert!(
+            matches!(e, ModelError::InvalidLock { ref joint, ref reason, .. } if joint == "j1" && reason.contains(what)),
+            "{e}"
+        );
     }
     // continuous joints have no position limits
     assert!(Model::from_urdf_str(&xml, &LoadOptions::default().lock("j2", 10.0)).is_ok());
@@ -334,14 +473,20 @@ fn lock_errors() {
 fn zero_axis() {
     let xml = chain(&[]).replacen(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#, 1);
     let e = err(&xml);
-    assert!(matches!(e, ModelError::ZeroAxis { ref joint, .. } if joint == "j1"), "{e}");
+    assert!(
+        matches!(e, ModelError::ZeroAxis { ref joint, .. } if joint == "j1"),
+        "{e}"
+    );
 }
 
 #[test]
 fn inconsistent_limits() {
     let xml = chain(&[]).replacen(r#"lower="-1" upper="1""#, r#"lower="1" upper="-1""#, 1);
     let e = err(&xml);
-    assert!(matches!(e, ModelError::InvalidLimit { ref joint, .. } if joint == "j1"), "{e}");
+    assert!(
+        matches!(e, ModelError::InvalidLimit { ref joint, .. } if joint == "j1"),
+        "{e}"
+    );
     let xml = chain(&[]).replacen(r#"velocity="2""#, r#"velocity="-2""#, 1);
     assert!(matches!(err(&xml), ModelError::InvalidLimit { .. }));
 }
@@ -349,18 +494,38 @@ fn inconsistent_limits() {
 #[test]
 fn payload_errors() {
     let xml = chain(&[]);
-    let p = |link: &str, mass: f64, com: [f64; 3]| LoadOptions::default().payload(Payload { link: link.into(), mass, com });
+    let p = |link: &str, mass: f64, com: [f64; 3]| {
+        LoadOptions::default().payload(Payload {
+            link: link.into(),
+            mass,
+            com,
+        })
+    };
     let e = err_opts(&xml, &p("ghost", 1.0, [0.0; 3]));
-    assert!(matches!(e, ModelError::UnknownPayloadLink { ref link, .. } if link == "ghost"), "{e}");
-    for (mass, com) in [(0.0, [0.0; 3]), (-1.0, [0.0; 3]), (f64::NAN, [0.0; 3]), (1.0, [f64::INFINITY, 0.0, 0.0])] {
+    assert!(
+        matches!(e, ModelError::UnknownPayloadLink { ref link, .. } if link == "ghost"),
+        "{e}"
+    );
+    for (mass, com) in [
+        (0.0, [0.0; 3]),
+        (-1.0, [0.0; 3]),
+        (f64::NAN, [0.0; 3]),
+        (1.0, [f64::INFINITY, 0.0, 0.0]),
+    ] {
         let e = err_opts(&xml, &p("l2", mass, com));
-        assert!(matches!(e, ModelError::InvalidPayload { ref link, .. } if link == "l2"), "{e}");
+        assert!(
+            matches!(e, ModelError::InvalidPayload { ref link, .. } if link == "l2"),
+            "{e}"
+        );
     }
 }
 
 #[test]
 fn gravity_must_be_finite() {
-    let e = err_opts(&chain(&[]), &LoadOptions::default().gravity(Vector3::new(0.0, f64::NAN, 0.0)));
+    let e = err_opts(
+        &chain(&[]),
+        &LoadOptions::default().gravity(Vector3::new(0.0, f64::NAN, 0.0)),
+    );
     assert!(matches!(e, ModelError::InvalidGravity { .. }), "{e}");
 }
 
@@ -371,7 +536,18 @@ fn mutated_input_never_panics() {
     use rand::Rng;
     let base = std::fs::read(common::urdf_path("tree.urdf")).unwrap();
     let mut r = common::rng(99);
-    let garbage: &[&[u8]] = &[b"<", b">", b"\"", b"nan", b" 1e999", b"-", b"<link name=\"x\"/>", b"</joint>", b"&amp;", b"\xff"];
+    let garbage: &[&[u8]] = &[
+        b"<",
+        b">",
+        b"\"",
+        b"nan",
+        b" 1e999",
+        b"-",
+        b"<link name=\"x\"/>",
+        b"</joint>",
+        b"&amp;",
+        b"\xff",
+    ];
     let mut errors = 0;
     for _ in 0..300 {
         let mut bytes = base.clone();
@@ -399,5 +575,8 @@ fn mutated_input_never_panics() {
             errors += 1;
         }
     }
-    assert!(errors > 100, "the mutations should mostly break the file ({errors} errors)");
+    assert!(
+        errors > 100,
+        "the mutations should mostly break the file ({errors} errors)"
+    );
 }

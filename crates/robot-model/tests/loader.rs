@@ -30,7 +30,11 @@ fn joint_order_is_depth_first_in_file_order() {
         assert_eq!(j.index, i);
         assert_eq!(m.joint_index(&j.name), Some(i));
     }
-    assert_eq!(m.joint_index("finger_right_joint"), None, "locked joints are not in q");
+    assert_eq!(
+        m.joint_index("finger_right_joint"),
+        None,
+        "locked joints are not in q"
+    );
     assert_eq!(m.joint_index("hand_fixed"), None);
     // every URDF link stays addressable, root first
     let links: Vec<&str> = m.link_names().collect();
@@ -40,7 +44,10 @@ fn joint_order_is_depth_first_in_file_order() {
         assert!(m.link_id(name).is_some(), "{name}");
     }
     assert!(m.link_id("nope").is_none());
-    assert_eq!(m.parent_joint(m.joint_index("jb2").unwrap()), m.joint_index("jb1"));
+    assert_eq!(
+        m.parent_joint(m.joint_index("jb2").unwrap()),
+        m.joint_index("jb1")
+    );
     assert_eq!(m.parent_joint(0), None);
 }
 
@@ -77,7 +84,12 @@ const UNIT_INERTIAL: &str = r#"<inertial><mass value="1"/><inertia ixx="0.1" ixy
 
 #[test]
 fn joint_origin_rpy_and_unnormalised_axis() {
-    let xml = single_joint("revolute", r#"<origin xyz="0.1 0.2 0.3" rpy="0.3 -0.5 0.7"/>"#, "1 2 2", UNIT_INERTIAL);
+    let xml = single_joint(
+        "revolute",
+        r#"<origin xyz="0.1 0.2 0.3" rpy="0.3 -0.5 0.7"/>"#,
+        "1 2 2",
+        UNIT_INERTIAL,
+    );
     let m = Model::from_urdf_str(&xml, &LoadOptions::default()).unwrap();
     let mut d = Data::new(&m);
     for q in [0.0, 0.4, -1.3, 2.9] {
@@ -102,11 +114,24 @@ fn joint_origin_rpy_and_unnormalised_axis() {
 fn inertial_origin_rotates_the_tensor() {
     // revolute about z through the origin: M = e_zᵀ R I Rᵀ e_z + m (cx² + cy²)
     let (mass, c, rpy) = (1.7, Vector3::new(0.2, -0.1, 0.3), [0.4, 0.9, -0.6]);
-    let i_urdf = Matrix3::new(0.03, 0.004, -0.002, 0.004, 0.02, 0.001, -0.002, 0.001, 0.025);
+    let i_urdf = Matrix3::new(
+        0.03, 0.004, -0.002, 0.004, 0.02, 0.001, -0.002, 0.001, 0.025,
+    );
     let inertial = format!(
         r#"<inertial><origin xyz="{} {} {}" rpy="{} {} {}"/><mass value="{mass}"/>
         <inertia ixx="{}" ixy="{}" ixz="{}" iyy="{}" iyz="{}" izz="{}"/></inertial>"#,
-        c.x, c.y, c.z, rpy[0], rpy[1], rpy[2], i_urdf[(0, 0)], i_urdf[(0, 1)], i_urdf[(0, 2)], i_urdf[(1, 1)], i_urdf[(1, 2)], i_urdf[(2, 2)]
+        c.x,
+        c.y,
+        c.z,
+        rpy[0],
+        rpy[1],
+        rpy[2],
+        i_urdf[(0, 0)],
+        i_urdf[(0, 1)],
+        i_urdf[(0, 2)],
+        i_urdf[(1, 1)],
+        i_urdf[(1, 2)],
+        i_urdf[(2, 2)]
     );
     let xml = single_joint("continuous", "", "0 0 1", &inertial);
     let m = Model::from_urdf_str(&xml, &LoadOptions::default()).unwrap();
@@ -127,7 +152,12 @@ fn inertial_origin_rotates_the_tensor() {
 
 #[test]
 fn prismatic_joint_moves_the_whole_mass() {
-    let xml = single_joint("prismatic", r#"<origin xyz="0 0 0" rpy="0 0.5 0"/>"#, "0 0 3", UNIT_INERTIAL);
+    let xml = single_joint(
+        "prismatic",
+        r#"<origin xyz="0 0 0" rpy="0 0.5 0"/>"#,
+        "0 0 3",
+        UNIT_INERTIAL,
+    );
     let m = Model::from_urdf_str(&xml, &LoadOptions::default()).unwrap();
     let mut d = Data::new(&m);
     let axis = Rotation3::from_euler_angles(0.0, 0.5, 0.0) * Vector3::z();
@@ -136,7 +166,9 @@ fn prismatic_joint_moves_the_whole_mass() {
         let g = generalized_gravity(&m, &mut d, &[q])[0];
         assert!((g - 9.81 * axis.z).abs() < 1e-14, "{g}");
         forward_kinematics(&m, &mut d, &[q]);
-        assert!((d.placement(m.link_id("l").unwrap()).translation.vector - axis * q).amax() < 1e-15);
+        assert!(
+            (d.placement(m.link_id("l").unwrap()).translation.vector - axis * q).amax() < 1e-15
+        );
     }
 }
 
@@ -156,11 +188,20 @@ fn world_link_with_fixed_joint() {
 fn total_mass_is_conserved_by_merging_and_locking() {
     for file in ["two_link.urdf", "chain6.urdf", "chain7.urdf"] {
         let m = load_with(file, &LoadOptions::default());
-        assert!((m.total_mass() - sum_of_masses(file)).abs() < 1e-12, "{file}");
+        assert!(
+            (m.total_mass() - sum_of_masses(file)).abs() < 1e-12,
+            "{file}"
+        );
     }
     let expect = sum_of_masses("tree.urdf");
     let a = common::tree();
-    let b = load_with("tree.urdf", &LoadOptions::default().lock("finger_right_joint", 0.0).lock("ja2", 0.3).lock("jw", 1.0));
+    let b = load_with(
+        "tree.urdf",
+        &LoadOptions::default()
+            .lock("finger_right_joint", 0.0)
+            .lock("ja2", 0.3)
+            .lock("jw", 1.0),
+    );
     assert!((a.total_mass() - expect).abs() < 1e-12);
     assert!((b.total_mass() - expect).abs() < 1e-12);
     assert_eq!(b.nv(), a.nv() - 2);
@@ -174,8 +215,18 @@ fn without(m: &DMatrix<f64>, k: usize) -> DMatrix<f64> {
 #[test]
 fn locked_model_is_the_full_model_restricted() {
     for (file, base_opts, lock, pos) in [
-        ("tree.urdf", LoadOptions::default().lock("finger_right_joint", 0.02), "ja3", 0.05),
-        ("tree.urdf", LoadOptions::default().lock("finger_right_joint", 0.02), "ja2", -0.7),
+        (
+            "tree.urdf",
+            LoadOptions::default().lock("finger_right_joint", 0.02),
+            "ja3",
+            0.05,
+        ),
+        (
+            "tree.urdf",
+            LoadOptions::default().lock("finger_right_joint", 0.02),
+            "ja2",
+            -0.7,
+        ),
         ("chain7.urdf", LoadOptions::default(), "joint4", -1.2),
         ("chain6.urdf", LoadOptions::default(), "j1", 0.4),
     ] {
@@ -205,8 +256,14 @@ fn locked_model_is_the_full_model_restricted() {
             forward_kinematics(&full, &mut df, &qf);
             forward_kinematics(&locked, &mut dl, &ql);
             for name in full.link_names() {
-                let (xf, xl) = (df.placement(full.link_id(name).unwrap()), dl.placement(locked.link_id(name).unwrap()));
-                assert!((xf.translation.vector - xl.translation.vector).amax() < 1e-13, "{name}");
+                let (xf, xl) = (
+                    df.placement(full.link_id(name).unwrap()),
+                    dl.placement(locked.link_id(name).unwrap()),
+                );
+                assert!(
+                    (xf.translation.vector - xl.translation.vector).amax() < 1e-13,
+                    "{name}"
+                );
                 assert!(xf.rotation.angle_to(&xl.rotation) < 1e-12, "{name}");
             }
         }
@@ -215,8 +272,14 @@ fn locked_model_is_the_full_model_restricted() {
 
 #[test]
 fn lock_position_moves_the_locked_link() {
-    let a = load_with("tree.urdf", &LoadOptions::default().lock("finger_right_joint", 0.0));
-    let b = load_with("tree.urdf", &LoadOptions::default().lock("finger_right_joint", 0.03));
+    let a = load_with(
+        "tree.urdf",
+        &LoadOptions::default().lock("finger_right_joint", 0.0),
+    );
+    let b = load_with(
+        "tree.urdf",
+        &LoadOptions::default().lock("finger_right_joint", 0.03),
+    );
     let (mut da, mut db) = (Data::new(&a), Data::new(&b));
     let q = vec![0.1; a.nv()];
     forward_kinematics(&a, &mut da, &q);
@@ -233,7 +296,14 @@ fn lock_position_moves_the_locked_link() {
 fn payload_adds_a_point_mass() {
     let base = common::two_link();
     let p = 0.8;
-    let with = load_with("two_link.urdf", &LoadOptions::default().payload(Payload { link: "tip".into(), mass: p, com: [0.0; 3] }));
+    let with = load_with(
+        "two_link.urdf",
+        &LoadOptions::default().payload(Payload {
+            link: "tip".into(),
+            mass: p,
+            com: [0.0; 3],
+        }),
+    );
     assert!((with.total_mass() - base.total_mass() - p).abs() < 1e-15);
     let (mut d0, mut d1) = (Data::new(&base), Data::new(&with));
     for q in [[0.0, 0.0], [0.3, -0.8], [1.2, 0.4]] {
@@ -255,7 +325,10 @@ fn payload_adds_a_point_mass() {
 
 #[test]
 fn gravity_option_is_used() {
-    let m = load_with("two_link.urdf", &LoadOptions::default().gravity(Vector3::new(0.0, 0.0, -1.62)));
+    let m = load_with(
+        "two_link.urdf",
+        &LoadOptions::default().gravity(Vector3::new(0.0, 0.0, -1.62)),
+    );
     assert_eq!(m.gravity(), Vector3::new(0.0, 0.0, -1.62));
     let mut d = Data::new(&m);
     let g = generalized_gravity(&m, &mut d, &[0.0, 0.0]);
