@@ -214,12 +214,13 @@ pub fn fig6(delta_w: &[f64], nodes: usize, label: &RunLabel) -> Figure {
         })
         .collect();
     Figure::new(
-        format!(
-            "Fig. 6 — weight approximation error ΔW_γ = W*_γ − AW*_{{k,γ}} − ε_γ ({})",
-            label.description
-        ),
+        "Fig. 6 — weight approximation error ΔW_γ = W*_γ − AW*_{k,γ} − ε_γ",
         panels,
     )
+    .subtitle(format!(
+        "{} · zero by construction: rounding only (NOTES erratum 4)",
+        label.description
+    ))
     .footer(label.provenance.clone())
 }
 
@@ -257,12 +258,13 @@ pub fn fig6_eps(w_star: &[f64], eps: &[f64], nodes: usize, label: &RunLabel) -> 
         })
         .collect();
     Figure::new(
-        format!(
-            "Fig. 6, informative companion — ε_γ = κW*_γ, κ = E − AA^† ({})",
-            label.description
-        ),
+        "Fig. 6, companion — ε_γ = κW*_γ beside W*_γ = (φ^†g)_γ, κ = E − AA^†",
         panels,
     )
+    .subtitle(format!(
+        "{} · ε_γ is the part of W*_γ the DCRBF cannot represent",
+        label.description
+    ))
     .footer(label.provenance.clone())
 }
 
@@ -335,4 +337,98 @@ fn inset_after_5s(trace: &Trace) -> Option<Inset> {
         x_range: (5.0, end),
         title: Some(format!("5–{} s", crate::plot::format_tick(end, 0))),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The paper's DCRBF scenario, shortened to 6 s.
+    fn short_run() -> (sim::Scenario, sim::RunOutput) {
+        let path = crate::reproduce::workspace_root().join("models/xia2019-2link/paper-dcrbf.toml");
+        let text = std::fs::read_to_string(&path).unwrap();
+        let mut v: toml::Value = toml::from_str(&text).unwrap();
+        v.as_table_mut()
+            .unwrap()
+            .insert("duration".into(), toml::Value::Float(6.0));
+        let s = sim::Scenario::from_toml_value(v, path.parent().unwrap(), "short").unwrap();
+        let out = sim::run(&s).unwrap();
+        (s, out)
+    }
+
+    fn label() -> RunLabel {
+        RunLabel {
+            description: "DCRBF (32 nodes) + iBLF".into(),
+            provenance: "test".into(),
+        }
+    }
+
+    fn assert_rendered(dir: &std::path::Path, stem: &str) {
+        for ext in ["png", "svg"] {
+            let p = dir.join(format!("{stem}.{ext}"));
+            let len = std::fs::metadata(&p).unwrap().len();
+            assert!(len > 2000, "{} is only {len} bytes", p.display());
+        }
+    }
+
+    #[test]
+    fn paper_and_joint_figures_render() {
+        let (s, out) = short_run();
+        let dir = std::env::temp_dir().join(format!("xtask-figures-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let figs = paper_figure(PaperFigure::Fig4, &out.trace, s.ka(), &label());
+        let stems: Vec<_> = figs.iter().map(|(s, _)| s.clone()).collect();
+        assert_eq!(
+            stems,
+            ["fig4a", "fig4b", "fig4c", "fig4d", "fig4e", "fig4f"]
+        );
+        // (a) and (b) have one panel per joint; (a) draws ±k_a.
+        assert_eq!(figs[0].1.panels.len(), 2);
+        assert_eq!(
+            figs[0].1.panels[1].hlines[0].ys,
+            vec![s.ka()[1], -s.ka()[1]]
+        );
+        assert!(
+            figs[2].1.panels[0].inset.is_some(),
+            "(c) has the 5–30 s inset"
+        );
+        for (stem, fig) in &figs {
+            crate::plot::render(fig, &dir, stem).unwrap();
+            assert_rendered(&dir, stem);
+        }
+        let jf = joint_figure(&out.trace, 1, "joint2", s.ka(), true, &label());
+        assert_eq!(jf.panels.len(), 5);
+        crate::plot::render(&jf, &dir, "joint2").unwrap();
+        assert_rendered(&dir, "joint2");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn fig6_figures_render_per_output() {
+        let nodes = 256;
+        let w: Vec<f64> = (0..2 * nodes)
+            .map(|k| ((k as f64) * 0.37).sin() * 1e3)
+            .collect();
+        let eps: Vec<f64> = w.iter().map(|x| 0.9 * x).collect();
+        let dw: Vec<f64> = (0..2 * nodes)
+            .map(|k| ((k as f64) * 1.1).cos() * 1e-13)
+            .collect();
+        let f = fig6(&dw, nodes, &label());
+        assert_eq!(f.panels.len(), 2);
+        assert_eq!(f.panels[1].series[0].points.len(), nodes);
+        assert_eq!(
+            f.panels[1].series[0].points[0],
+            (1.0, dw[nodes]),
+            "γ = 2 is the second column"
+        );
+        let e = fig6_eps(&w, &eps, nodes, &label());
+        assert_eq!(e.panels[0].series.len(), 2);
+        let dir = std::env::temp_dir().join(format!("xtask-fig6-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        crate::plot::render(&f, &dir, "fig6").unwrap();
+        crate::plot::render(&e, &dir, "fig6_eps").unwrap();
+        assert_rendered(&dir, "fig6");
+        assert_rendered(&dir, "fig6_eps");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

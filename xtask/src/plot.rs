@@ -9,7 +9,8 @@
 //!   viewer without DejaVu falls back to its sans-serif font.
 //! * **Symbols.** Labels take a small markup: `x_{d1}` is a subscript,
 //!   `10^{-3}` a superscript, a single character after `_`/`^` needs no braces
-//!   (`k_a`). Everything else is literal Unicode (α, τ, ‖Ŵ‖, ±, ·).
+//!   (`k_a`), a backslash makes the next character literal (`no\_nn`).
+//!   Everything else is literal Unicode (α, τ, ‖Ŵ‖, ±, ·).
 //! * **Fidelity.** Long series are decimated per pixel column by min/max
 //!   (every peak of a 30 000-sample trace survives); non-finite samples break
 //!   the line instead of being interpolated over. Axes whose values are tiny
@@ -210,6 +211,8 @@ pub struct Figure {
     pub panels: Vec<Panel>,
     /// Small grey provenance line at the bottom (markup).
     pub footer: Option<String>,
+    /// Second title line, smaller and grey (markup).
+    pub subtitle: Option<String>,
     /// Width in logical pixels (PNG is twice this).
     pub width: u32,
     /// Height of one panel in logical pixels.
@@ -223,6 +226,7 @@ impl Figure {
             title: title.into(),
             panels,
             footer: None,
+            subtitle: None,
             width: 900,
             panel_height: 380,
         }
@@ -234,13 +238,30 @@ impl Figure {
         self
     }
 
+    /// Sets the subtitle (second title line).
+    pub fn subtitle(mut self, subtitle: impl Into<String>) -> Self {
+        self.subtitle = Some(subtitle.into());
+        self
+    }
+
+    fn title_height(&self) -> u32 {
+        TITLE_H
+            + if self.subtitle.is_some() {
+                SUBTITLE_H
+            } else {
+                0
+            }
+    }
+
     fn height(&self) -> u32 {
-        TITLE_H + self.panels.len() as u32 * self.panel_height + FOOTER_H
+        self.title_height() + self.panels.len() as u32 * self.panel_height + FOOTER_H
     }
 }
 
 /// Title row height (logical px).
 const TITLE_H: u32 = 40;
+/// Extra height of a subtitle line (logical px).
+const SUBTITLE_H: u32 = 20;
 /// Footer row height (logical px).
 const FOOTER_H: u32 = 26;
 /// Scale of PNG output relative to logical pixels.
@@ -311,17 +332,34 @@ fn draw_figure<DB: DrawingBackend>(
 ) -> Result<()> {
     root.fill(&WHITE).map_err(plot_err)?;
     let (w, _) = root.dim_in_pixel();
-    let title_h = px(TITLE_H as f64, s);
+    let title_h = px(fig.title_height() as f64, s);
+    let avail = w as f64 - 24.0 * s;
+    let y = px(TITLE_H as f64, s) / 2 + px(2.0, s);
+    let size = fitted_size(root, &fig.title, 19.0 * s, avail, s)?;
     draw_rich(
         root,
         &fig.title,
-        (w as i32 / 2, title_h / 2 + px(2.0, s)),
-        19.0 * s,
+        (w as i32 / 2, y),
+        size,
         &BLACK,
         HPos::Center,
         false,
         s,
     )?;
+    if let Some(sub) = &fig.subtitle {
+        let size = fitted_size(root, sub, 13.5 * s, avail, s)?;
+        let y = px(TITLE_H as f64 + SUBTITLE_H as f64 / 2.0 - 6.0, s);
+        draw_rich(
+            root,
+            sub,
+            (w as i32 / 2, y),
+            size,
+            &palette::GREY,
+            HPos::Center,
+            false,
+            s,
+        )?;
+    }
     let panel_h = px(fig.panel_height as f64, s);
     for (k, panel) in fig.panels.iter().enumerate() {
         let top = title_h + k as i32 * panel_h;
@@ -368,6 +406,18 @@ impl std::ops::Mul<Sc> for f64 {
     fn mul(self, s: Sc) -> f64 {
         self * s.k
     }
+}
+
+/// `size`, reduced so that `text` fits in `avail` device pixels.
+fn fitted_size<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    size: f64,
+    avail: f64,
+    s: Sc,
+) -> Result<f64> {
+    let w = rich_width(area, text, size, s)? as f64;
+    Ok(if w > avail { size * avail / w } else { size })
 }
 
 /// Rounds logical pixels at scale `s` to device pixels.
@@ -445,7 +495,7 @@ fn axes_for(panel: &Panel, x_window: Option<(f64, f64)>, with_hlines: bool) -> A
         }
     };
     let max_abs = y.0.abs().max(y.1.abs());
-    let (y_factor, y_exponent) = if max_abs > 0.0 && !(1e-2..1e4).contains(&max_abs) {
+    let (y_factor, y_exponent) = if max_abs > 0.0 && !(1e-3..1e4).contains(&max_abs) {
         let p = max_abs.log10().floor() as i32;
         (10f64.powi(-p), Some(p))
     } else {
@@ -479,9 +529,20 @@ fn nice_step(raw: f64) -> f64 {
 }
 
 /// Decimals needed to print ticks over `range` with about `n` labels.
+///
+/// plotters may choose a step below `span / n`, down to the next smaller
+/// 1-2-5 value; the decimals follow that smaller step so that neighbouring
+/// labels never print alike.
 pub fn tick_decimals(range: (f64, f64), n: usize) -> usize {
-    let step = nice_step((range.1 - range.0).abs() / n.max(1) as f64);
-    (-step.log10().floor()).max(0.0) as usize
+    let raw = (range.1 - range.0).abs() / n.max(1) as f64;
+    let up = nice_step(raw);
+    // The largest 1-2-5 step ≤ raw.
+    let down = if up > raw {
+        nice_step(up / 2.6).min(raw)
+    } else {
+        up
+    };
+    (-(down * 1.0000001).log10().floor()).max(0.0) as usize
 }
 
 /// Formats a tick value with `decimals` decimals, a true minus sign and no `-0`.
@@ -708,7 +769,8 @@ fn draw_panel<DB: DrawingBackend>(
     panel: &Panel,
     s: Sc,
 ) -> Result<()> {
-    let axes = axes_for(panel, None, true);
+    let mut axes = axes_for(panel, None, true);
+    let inset_rect = panel.inset.as_ref().map(|_| place_inset(panel, &mut axes));
     // Space: legend row on top, tick labels + axis label below and left.
     let mut chart = build_chart(
         area,
@@ -785,9 +847,9 @@ fn draw_panel<DB: DrawingBackend>(
     }
     draw_legend(area, &legend_entries(panel), (rel(pxr.end, 0).0, row_y), s)?;
 
-    if let Some(inset) = &panel.inset {
+    if let (Some(inset), Some(rect)) = (&panel.inset, inset_rect) {
         let plot_rect = (rel(pxr.start, pyr.start), rel(pxr.end, pyr.end));
-        draw_inset(area, panel, inset, &chart, plot_rect, s)?;
+        draw_inset(area, panel, inset, rect, plot_rect, s)?;
     }
     Ok(())
 }
@@ -855,54 +917,74 @@ fn draw_legend<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Chooses where the inset goes (fewest data samples hidden) and draws it.
-fn draw_inset<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    panel: &Panel,
-    inset: &Inset,
-    main: &Chart<'_, DB>,
-    plot: ((i32, i32), (i32, i32)),
-    s: Sc,
-) -> Result<()> {
-    let ((x0, y0), (x1, y1)) = plot;
-    let (w, h) = (
-        ((x1 - x0) as f64 * 0.46) as i32,
-        ((y1 - y0) as f64 * 0.48) as i32,
-    );
-    let pad = px(10.0, s);
-    let candidates = [
-        (x1 - pad - w, y0 + pad),
-        (x1 - pad - w, y1 - pad - h),
-        (x0 + pad, y0 + pad),
-        (x0 + pad, y1 - pad - h),
-        ((x0 + x1 - w) / 2, y0 + pad),
-        ((x0 + x1 - w) / 2, y1 - pad - h),
+/// Inset size as a fraction of the plot area (width, height) and its
+/// distance from the plot's edges.
+const INSET_W: f64 = 0.46;
+const INSET_H: f64 = 0.46;
+const INSET_PAD: f64 = 0.02;
+
+/// Chooses where the inset goes, in plot fractions `(u0, v0)` of its
+/// lower-left corner (u right, v up): the candidate position hiding the
+/// fewest samples of the main plot. If every position hides some, the main
+/// y range is extended upwards so that the data fill the lower half and the
+/// inset sits in the empty band above them.
+fn place_inset(panel: &Panel, axes: &mut Axes) -> (f64, f64) {
+    let (w, h, p) = (INSET_W, INSET_H, INSET_PAD);
+    let top = [
+        (1.0 - p - w, 1.0 - p - h),
+        (p, 1.0 - p - h),
+        ((1.0 - w) / 2.0, 1.0 - p - h),
     ];
-    let main_axes = axes_for(panel, None, true);
-    let base = area.get_base_pixel();
-    let mut pixels = vec![];
-    for se in &panel.series {
-        for p in decimate(&se.points, main_axes.x, 600) {
-            if p.0.is_finite() && p.1.is_finite() {
-                let (u, v) = main
-                    .plotting_area()
-                    .map_coordinate(&(p.0, p.1 * main_axes.y_factor));
-                pixels.push((u - base.0, v - base.1));
-            }
-        }
-    }
-    let hidden = |c: &(i32, i32)| {
-        pixels
+    let bottom = [(1.0 - p - w, p), (p, p), ((1.0 - w) / 2.0, p)];
+    let points: Vec<(f64, f64)> = panel
+        .series
+        .iter()
+        .flat_map(|se| decimate(&se.points, axes.x, 600))
+        .filter(|p| p.0.is_finite() && p.1.is_finite())
+        .map(|(x, y)| {
+            let u = (x - axes.x.0) / (axes.x.1 - axes.x.0);
+            let v = (y * axes.y_factor - axes.y.0) / (axes.y.1 - axes.y.0);
+            (u, v)
+        })
+        .collect();
+    let hidden = |c: &(f64, f64)| {
+        points
             .iter()
             .filter(|(u, v)| *u >= c.0 && *u <= c.0 + w && *v >= c.1 && *v <= c.1 + h)
             .count()
     };
-    let best = candidates
-        .iter()
-        .min_by_key(|c| hidden(c))
-        .copied()
-        .unwrap_or(candidates[0]);
+    let all: Vec<(f64, f64)> = top.iter().chain(&bottom).copied().collect();
+    let best = all.iter().copied().min_by_key(hidden).unwrap_or(top[0]);
+    if hidden(&best) == 0 {
+        return best;
+    }
+    // Data may use the fraction below the inset, less a small gap.
+    let room = 1.0 - p - h - 0.04;
+    let (lo, hi) = axes.y;
+    axes.y = (lo, lo + (hi - lo) / room);
+    let v_scale = room;
+    let hidden_top = |c: &(f64, f64)| {
+        points
+            .iter()
+            .filter(|(u, v)| *u >= c.0 && *u <= c.0 + w && v * v_scale >= c.1)
+            .count()
+    };
+    top.iter().copied().min_by_key(hidden_top).unwrap_or(top[0])
+}
 
+/// Draws the inset at plot fractions `at` (lower-left corner).
+fn draw_inset<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    inset: &Inset,
+    at: (f64, f64),
+    plot: ((i32, i32), (i32, i32)),
+    s: Sc,
+) -> Result<()> {
+    let ((x0, y0), (x1, y1)) = plot;
+    let (pw, ph) = ((x1 - x0) as f64, (y1 - y0) as f64);
+    let (w, h) = ((pw * INSET_W) as i32, (ph * INSET_H) as i32);
+    let best = (x0 + (pw * at.0) as i32, y1 - (ph * at.1) as i32 - h);
     let sub = area.clone().shrink(best, (w as u32, h as u32));
     sub.fill(&WHITE).map_err(plot_err)?;
     let axes = axes_for(panel, Some(inset.x_range), false);
@@ -975,6 +1057,11 @@ pub fn parse_rich(text: &str) -> Vec<(String, Level)> {
     let mut base = String::new();
     while let Some(c) = chars.next() {
         let level = match c {
+            '\\' => {
+                // `\_`, `\^`, `\\`: the character itself.
+                base.extend(chars.next());
+                continue;
+            }
             '_' => Level::Sub,
             '^' => Level::Sup,
             _ => {
@@ -1176,6 +1263,7 @@ mod tests {
             vec![("k".into(), Level::Base), ("a".into(), Level::Sub)]
         );
         assert_eq!(parse_rich("10^{−3}")[1], ("−3".into(), Level::Sup));
+        assert_eq!(parse_rich("no\\_nn"), vec![("no_nn".into(), Level::Base)]);
     }
 
     #[test]
@@ -1197,6 +1285,9 @@ mod tests {
         assert_eq!(format_tick(-1.5, 1), "\u{2212}1.5");
         assert_eq!(tick_decimals((0.0, 30.0), 10), 0);
         assert_eq!(tick_decimals((-0.05, 0.05), 5), 2);
+        // span 3.8 over 7 labels: plotters may step by 0.5, so one decimal.
+        assert_eq!(tick_decimals((-1.5, 2.3), 7), 1);
+        assert_eq!(tick_decimals((0.0, 257.0), 10), 0);
     }
 
     #[test]

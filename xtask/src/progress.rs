@@ -8,7 +8,7 @@
 use std::time::{Duration, Instant};
 
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
-use sim::{RunOutput, Scenario, SimError, Simulation};
+use sim::{RunOutput, Scenario, Simulation};
 
 /// Controller periods between two bar updates.
 const UPDATE_EVERY: u64 = 250;
@@ -34,9 +34,9 @@ pub fn bar(multi: Option<&MultiProgress>, name: &str, len: u64) -> ProgressBar {
 /// Sets `s` up, steps it to the end while moving `bar`, and post-processes.
 ///
 /// # Errors
-/// [`SimError`] if the simulation cannot be set up; a run that stops at a
+/// `sim::SimError` if the simulation cannot be set up; a run that stops at a
 /// barrier is an outcome, not an error.
-pub fn run(s: &Scenario, bar: &ProgressBar) -> Result<RunOutput, SimError> {
+pub fn run(s: &Scenario, bar: &ProgressBar) -> anyhow::Result<RunOutput> {
     let mut sim = Simulation::new(s)?;
     let total = s.periods() as u64 + 1;
     bar.set_length(total);

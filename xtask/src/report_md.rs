@@ -230,6 +230,38 @@ fn bounds_line(m: &sim::Metrics) -> String {
     )
 }
 
+/// A plain reading of the Fig. 6 numbers (which of them carry information).
+pub fn fig6_reading(a: &nn::analysis::WeightAnalysis, w_norm: f64, rel_delta: f64) -> String {
+    let mut r = format!(
+        "Reading: ΔW is rounding only — {} relative to the largest entry of W* — as erratum 4 predicts; the \
+         information is in ε, μ and the residuals. ",
+        num(rel_delta)
+    );
+    if a.residual_projected > 10.0 * a.residual_direct {
+        r.push_str(&format!(
+            "Here W* = φ†g is the minimum-norm least-squares fit on one trajectory, and φ (rank {}) is badly \
+             conditioned on it: ‖W*‖ = {} N·m, so W*, ε = κW*, μ and the projected DCRBF fit A†W* \
+             (residual {}) are dominated by directions the trajectory hardly excites. The direct DCRBF fit (φA)†g \
+             reaches residual {} against {} for the conventional fit: on this data the 32-node DCRBF fits F(Z) \
+             about as well as the 256-node network, but not through A†W* as eq. (43) claims (erratum 3).\n\n",
+            a.rank_phi,
+            num(w_norm),
+            num(a.residual_projected),
+            num(a.residual_direct),
+            num(a.residual_conventional)
+        ));
+    } else {
+        r.push_str(&format!(
+            "The projected DCRBF fit A†W* has residual {}, the direct fit (φA)†g {} and the conventional fit {} \
+             (erratum 3: the direct fit is never worse than the projected one).\n\n",
+            num(a.residual_projected),
+            num(a.residual_direct),
+            num(a.residual_conventional)
+        ));
+    }
+    r
+}
+
 /// The whole report.
 pub fn render(inp: &Inputs<'_>) -> String {
     let mut r = String::new();
@@ -313,11 +345,20 @@ pub fn render(inp: &Inputs<'_>) -> String {
          same centres and width.\n\n",
         inp.analysis.samples, inp.analysis.stride, inp.analysis.nodes, inp.analysis.dc_nodes
     ));
+    let frob = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let w_norm = frob(a.w_star.as_slice());
+    let rel_delta = a.max_abs_delta_w / max_abs(a.w_star.as_slice());
     let body = vec![
         vec![
             "max |ΔW|, ΔW = W* − AW_k* − ε (Fig. 6; 0 by construction)".into(),
             num(a.max_abs_delta_w),
         ],
+        vec![
+            "max |ΔW| / max |W*| (relative rounding)".into(),
+            num(rel_delta),
+        ],
+        vec!["‖W*‖_F, W* = φ†g (N·m)".into(), num(w_norm)],
         vec!["‖ε‖/‖W*‖, ε = κW*".into(), num(a.eps_rel)],
         vec!["‖ε_γ‖ per output (N·m)".into(), per_joint(&a.eps_norms)],
         vec![
@@ -354,6 +395,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
     ];
     r.push_str(&markdown_table(&["quantity", "value"], &body));
     r.push('\n');
+    r.push_str(&fig6_reading(a, w_norm, rel_delta));
 
     r.push_str("## Errata and deviations from the printed paper\n\n");
     for e in ERRATA {

@@ -350,7 +350,7 @@ fn label(d: &Done) -> RunLabel {
     RunLabel {
         description: d.description.clone(),
         provenance: format!(
-            "run `{}` · {}",
+            "run {} · {}",
             d.spec.name,
             crate::simulate::provenance_line(&d.scenario)
         ),
@@ -402,13 +402,17 @@ fn ablation_e(done: &[Done]) -> Figure {
                 .enumerate()
                 .map(|(k, d)| {
                     let mut s = Series::line(
-                        &d.spec.name.replace('_', " "),
+                        &d.spec.name.replace('_', "\\_"),
                         &d.out.trace.t,
                         &d.out.trace.series(Signal::E, j),
                         palette::SERIES[k % palette::SERIES.len()],
                     );
-                    if let plot::Mark::Line { width, .. } = &mut s.mark {
+                    if let plot::Mark::Line { width, stroke } = &mut s.mark {
                         *width = 1.3;
+                        if d.spec.name == "dcrbf_smooth_tau2" {
+                            // Lies on top of `dcrbf`: dashed so both show.
+                            *stroke = plot::Stroke::Dashed;
+                        }
                     }
                     s
                 })

@@ -82,11 +82,14 @@ fn default_out(scenario: &Path) -> PathBuf {
 
 /// `DCRBF (32 nodes) + iBLF` style description of a run.
 pub fn describe(m: &Metrics) -> String {
-    let law = match m.controller.as_str() {
+    // control's names: `iblf`, `log-blf`, `backstepping`, with `-no-nn`
+    // appended when the network is off.
+    let base = m.controller.trim_end_matches("-no-nn").replace('-', "_");
+    let law = match base.as_str() {
         "iblf" => "iBLF",
         "log_blf" => "log-BLF",
         "backstepping" => "backstepping",
-        other => other,
+        _ => m.controller.as_str(),
     };
     match m.network.as_str() {
         "none" => format!("{law}, no network"),
