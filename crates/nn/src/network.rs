@@ -22,8 +22,8 @@ pub struct Weights {
 impl Weights {
     /// All-zero weights, `rows × cols` (nodes × outputs).
     ///
-    /// Allocates `rows·cols` values; use [`crate::size::checked_bytes`]
-    /// first when the size comes from user input.
+    /// Allocates `rows·cols` values and aborts if the system refuses; when the
+    /// size comes from user input use [`Weights::try_zeros`] instead.
     pub fn zeros(rows: usize, cols: usize) -> Self {
         Self {
             rows,

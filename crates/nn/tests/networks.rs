@@ -326,3 +326,39 @@ fn hot_path_errors_via_try_regressor() {
     dc.try_regressor(&z, &mut s).unwrap();
     assert!(s.iter().chain(&big).all(|v| v.is_finite() && *v > 0.0));
 }
+
+#[test]
+fn two_b_squared_convention_is_delta_sqrt2_b() {
+    // exp(−r²/(2b²)) with b = 0.8 is exp(−r²/Δ²) with Δ = √2·0.8.
+    let b = GridSpec {
+        levels: vec![vec![-1.0, 0.0, 1.0]; 3],
+        width: 0.8,
+        width_convention: WidthConvention::TwoBSquared,
+    };
+    let d = GridSpec {
+        width: 0.8 * 2f64.sqrt(),
+        width_convention: WidthConvention::Delta,
+        ..b.clone()
+    };
+    let (nb, nd) = (
+        Dcrbf::new(2, &b, false).unwrap(),
+        Dcrbf::new(2, &d, false).unwrap(),
+    );
+    let z = [0.1, 0.2, -0.3, 0.4, -0.5, 0.6];
+    let (mut sb, mut sd) = (vec![0.0; 54], vec![0.0; 54]);
+    nb.regressor(&z, &mut sb);
+    nd.regressor(&z, &mut sd);
+    for (x, y) in sb.iter().zip(&sd) {
+        assert!(close(*x, *y, 1e-13));
+    }
+    // And against the direct formula with 2b² for the first node of joint 1
+    // (centre (−1, −1, −1)), times σ_2 computed by hand.
+    let sigma2: f64 = (0..27)
+        .map(|c| gauss(&z[3..], &sub_centre(&b.levels, c), 2.0 * 0.64))
+        .sum();
+    assert!(close(
+        sb[0],
+        gauss(&z[..3], &[-1.0; 3], 2.0 * 0.64) * sigma2,
+        1e-13
+    ));
+}
