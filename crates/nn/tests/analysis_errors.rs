@@ -100,3 +100,63 @@ fn compression_matrix_errors() {
         Err(NnError::TooLarge { .. })
     ));
 }
+
+/// Forcing the closed form (as for sizes where `A` cannot be formed) gives the
+/// same `W_k*` as the SVD pseudo-inverse path, and `ΔW` is then exactly 0.
+#[test]
+fn closed_form_path_matches_svd_path() {
+    use nn::analysis::{AnalysisOptions, Projection, weight_analysis_with};
+    let spec = GridSpec::uniform(2, &[-1.0, 0.0, 1.0], 1.2);
+    let conv = ConventionalRbf::new(2, &spec).unwrap();
+    let dc = Dcrbf::new(2, &spec, false).unwrap();
+    let z: Vec<f64> = (0..4 * 200)
+        .map(|i| (0.37 * i as f64).sin() * 1.3)
+        .collect();
+    let g: Vec<f64> = z
+        .chunks(4)
+        .map(|r| (r[0] * r[3]).cos() + r[1] * r[2])
+        .collect();
+    let svd = weight_analysis(&conv, &dc, &z, &g).unwrap();
+    let closed = weight_analysis_with(
+        &conv,
+        &dc,
+        &z,
+        &g,
+        &AnalysisOptions {
+            svd_max_rows: 0,
+            ..AnalysisOptions::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(svd.projection, Projection::SvdPseudoinverse);
+    assert_eq!(closed.projection, Projection::AnovaClosedForm);
+    let scale0 = svd
+        .w_star
+        .as_slice()
+        .iter()
+        .fold(1.0f64, |m, v| m.max(v.abs()));
+    assert!(svd.anova_vs_svd.unwrap() < 1e-10 * scale0);
+    assert_eq!(closed.anova_vs_svd, None);
+    let scale = svd
+        .w_star
+        .as_slice()
+        .iter()
+        .fold(1.0f64, |m, v| m.max(v.abs()));
+    for (a, b) in svd
+        .w_k_star
+        .as_slice()
+        .iter()
+        .zip(closed.w_k_star.as_slice())
+    {
+        assert!((a - b).abs() <= 1e-10 * scale);
+    }
+    assert_eq!(closed.max_abs_delta_w, 0.0);
+    assert!(
+        (svd.residual_projected - closed.residual_projected).abs()
+            <= 1e-8 * (1.0 + svd.residual_projected)
+    );
+    assert!(closed.residual_direct <= closed.residual_projected + 1e-9);
+    // The conventional class contains the DCRBF class (range(φA) ⊆ range(φ)).
+    assert!(svd.residual_conventional <= svd.residual_direct + 1e-9 * (1.0 + svd.residual_direct));
+    assert!(svd.rank_phi <= 81);
+}

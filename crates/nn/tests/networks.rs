@@ -362,3 +362,25 @@ fn two_b_squared_convention_is_delta_sqrt2_b() {
         1e-13
     ));
 }
+
+#[test]
+fn conventional_fast_path_agrees_at_n4() {
+    // 2^16 nodes, beyond the proptest range.
+    let net = ConventionalRbf::new(4, &paper_spec(1.2)).unwrap();
+    let z: Vec<f64> = (0..16).map(|i| (0.9 * i as f64).cos()).collect();
+    let (mut s, mut f) = (vec![0.0; 1 << 16], vec![0.0; 1 << 16]);
+    net.regressor(&z, &mut s);
+    net.regressor_factored(&z, &mut f);
+    for (a, b) in s.iter().zip(&f) {
+        assert!(close(*a, *b, 1e-13));
+    }
+    // Spot-check one node against the direct formula with its hand-built centre.
+    let k = 40_000usize;
+    let mut c = Vec::new();
+    let mut rest = k;
+    for _ in 0..4 {
+        c.extend(sub_centre(&paper_spec(1.0).levels, rest % 16));
+        rest /= 16;
+    }
+    assert!(close(s[k], gauss(&z, &c, 1.44), 1e-13));
+}
