@@ -185,6 +185,26 @@ proptest! {
         }
     }
 
+    /// The scale of S' is 1ᵀS(Z), and the normalised DCRBF is Aᵀ(S/1ᵀS).
+    #[test]
+    fn scale_and_normalisation((n, spec, seed) in case()) {
+        let (conv, dc, a) = nets(n, &spec);
+        let dn = Dcrbf::new(n, &spec, true).unwrap();
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 6);
+        let z = rand_vec(&mut rng, conv.input_dim(), -2.0, 2.0);
+        let mut s = vec![0.0; conv.num_nodes()];
+        conv.regressor(&z, &mut s);
+        let total: f64 = s.iter().sum();
+        let p = dc.regressor_scale(&z);
+        prop_assert!((p - total).abs() <= 1e-12 * total);
+        let mut sn = vec![0.0; dn.num_nodes()];
+        dn.regressor(&z, &mut sn);
+        let normed: Vec<f64> = s.iter().map(|v| v / total).collect();
+        let mut ats = vec![0.0; a.cols()];
+        a.apply_transpose(&normed, &mut ats);
+        prop_assert!(max_abs_diff(&ats, &sn) <= 1e-12);
+    }
+
     /// Errata 3 and 4 and the identity (45) on random least-squares problems:
     /// residual_direct ≤ residual_projected, ΔW ≈ 0, μ = W*ᵀS − W_k*ᵀS'.
     #[test]
