@@ -11,8 +11,9 @@ use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 
 /// Forward dynamics `q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q))` (paper eq. 1 solved for q̈).
 ///
-/// This is [`forward_dynamics_aba`], the faster of the two variants on the 2-, 6- and 7-DOF
-/// benchmarks (see the crate README for the numbers). `q`, `v`, `tau` (len nv). The result
+/// This is [`forward_dynamics_aba`], the faster of the two variants on the 6- and 7-DOF
+/// benchmarks and level with [`forward_dynamics_cholesky`] on the 2-link arm (see the crate
+/// README for the numbers). `q`, `v`, `tau` (len nv). The result
 /// (rad/s² or m/s²) lands in [`Data::ddq`]. Allocation-free.
 ///
 /// # Panics

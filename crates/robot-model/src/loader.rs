@@ -300,7 +300,10 @@ fn principal_moments(i: &Matrix3<f64>) -> [f64; 3] {
     if i.iter().any(|x| !x.is_finite()) {
         return [f64::NAN; 3];
     }
-    let eig = nalgebra::SymmetricEigen::new(*i);
+    // bounded iterations: absurd magnitudes report NaN moments instead of looping
+    let Some(eig) = nalgebra::SymmetricEigen::try_new(*i, f64::EPSILON, 1000) else {
+        return [f64::NAN; 3];
+    };
     let mut m = [eig.eigenvalues[0], eig.eigenvalues[1], eig.eigenvalues[2]];
     m.sort_by(f64::total_cmp);
     m

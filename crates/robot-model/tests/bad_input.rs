@@ -291,6 +291,16 @@ fn inertia_not_positive_definite() {
 }
 
 #[test]
+fn absurd_inertia_magnitudes_are_errors_not_hangs() {
+    for i in [
+        ["1e300", "1e300", "1e300", "1e300", "1e300", "1e300"],
+        ["1e-300", "0", "0", "1e300", "1e-300", "1e300"],
+    ] {
+        assert!(load(&with_l3(&inertial("1", i))).is_err(), "{i:?}");
+    }
+}
+
+#[test]
 fn triangle_inequality() {
     let e = err(&with_l3(&inertial(
         "1",
