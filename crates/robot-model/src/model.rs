@@ -17,7 +17,11 @@ pub struct LoadOptions {
     /// Accept links without `<inertial>` (or with an explicit zero mass and zero inertia)
     /// on moving joints, treating them as massless. Default `false`: such a link is an error,
     /// because urdf-rs would silently read a forgotten `<inertial>` as "no mass".
-    /// Links attached to the root through fixed or locked joints only may always be massless.
+    /// Links that hang on a fixed or locked joint (pure frames such as `tool0`) may always be
+    /// massless. Even with this option, a moving joint whose whole subtree has no inertia
+    /// about its axis is refused ([`ModelError::MasslessJoint`](crate::ModelError::MasslessJoint));
+    /// other degenerate massless arrangements (a massless link between two coaxial joints)
+    /// leave M(q) singular, and forward dynamics then returns non-finite values.
     pub allow_massless_links: bool,
 }
 

@@ -335,3 +335,24 @@ fn gravity_option_is_used() {
     let expect = (2.5 * 0.375 + 1.2 * 0.75 + 1.2 * 0.225) * 1.62;
     assert!((g[0] - expect).abs() < 1e-12);
 }
+
+#[test]
+fn a_robot_without_moving_joints_has_nv_zero() {
+    let xml = r#"<robot name="statue"><link name="base"/>
+      <link name="body"><inertial><origin xyz="0 0 1"/><mass value="3"/>
+      <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.1"/></inertial></link>
+      <joint name="weld" type="fixed"><parent link="base"/><child link="body"/></joint></robot>"#;
+    let m = Model::from_urdf_str(xml, &LoadOptions::default()).unwrap();
+    assert_eq!(m.nv(), 0);
+    assert_eq!(m.total_mass(), 3.0);
+    let mut d = Data::new(&m);
+    assert_eq!(rnea(&m, &mut d, &[], &[], &[]).len(), 0);
+    assert_eq!(crba(&m, &mut d, &[]).len(), 0);
+    // the welded mass still has potential energy: V = m g z = 3 · 9.81 · 1
+    assert!((robot_model::potential_energy(&m, &mut d, &[]) - 3.0 * 9.81).abs() < 1e-12);
+    forward_kinematics(&m, &mut d, &[]);
+    assert_eq!(
+        d.placement(m.link_id("body").unwrap()).translation.vector,
+        Vector3::zeros()
+    );
+}
