@@ -1,0 +1,90 @@
+//! No allocation in the per-step loop after setup (plant + controller +
+//! recorders), for every controller/network combination the paper uses and
+//! with both weight schemes, friction, payload-free and Fig. 6 sampling on.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+struct Counting;
+
+static COUNTING: AtomicBool = AtomicBool::new(false);
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn scenario(edit: impl Fn(&mut toml::Table)) -> sim::Scenario {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
+    let text = std::fs::read_to_string(dir.join("paper-dcrbf.toml")).unwrap();
+    let mut t: toml::Table = text.parse().unwrap();
+    t.insert("duration".into(), 0.5.into());
+    edit(&mut t);
+    sim::Scenario::from_toml_value(t.into(), &dir, "alloc").unwrap()
+}
+
+fn table<'a>(t: &'a mut toml::Table, k: &str) -> &'a mut toml::Table {
+    t.get_mut(k).unwrap().as_table_mut().unwrap()
+}
+
+#[test]
+fn stepping_allocates_nothing() {
+    // The counter counts.
+    COUNTING.store(true, Ordering::SeqCst);
+    let probe = std::hint::black_box(vec![1u8; 16]);
+    COUNTING.store(false, Ordering::SeqCst);
+    assert!(ALLOCS.load(Ordering::SeqCst) >= 1);
+    drop(probe);
+    let cases: Vec<(&str, sim::Scenario)> = vec![
+        ("dcrbf zoh", scenario(|_| {})),
+        ("rbf rk4-weights", scenario(|t| {
+            table(t, "network").insert("kind".into(), "rbf".into());
+            table(t, "integrator").insert("weights".into(), "rk4".into());
+        })),
+        ("no-nn smooth, friction, 4 plant steps per sample", scenario(|t| {
+            table(t, "network").insert("kind".into(), "none".into());
+            table(t, "controller").insert("tau2".into(), "smooth".into());
+            let mut f = toml::Table::new();
+            f.insert("viscous".into(), 0.5.into());
+            f.insert("coulomb".into(), 0.2.into());
+            table(t, "disturbance").insert("friction".into(), f.into());
+            table(t, "integrator").insert("dt".into(), 0.00025.into());
+        })),
+        ("log-blf", scenario(|t| {
+            table(t, "controller").insert("kind".into(), "log_blf".into());
+        })),
+        ("backstepping", scenario(|t| {
+            table(t, "controller").insert("kind".into(), "backstepping".into());
+        })),
+    ];
+    for (name, s) in cases {
+        let mut simu = sim::Simulation::new(&s).unwrap();
+        ALLOCS.store(0, Ordering::SeqCst);
+        COUNTING.store(true, Ordering::SeqCst);
+        simu.run_to_end();
+        COUNTING.store(false, Ordering::SeqCst);
+        let n = ALLOCS.load(Ordering::SeqCst);
+        let out = simu.finish();
+        assert!(out.metrics.samples > 400, "{name}: ran {} samples", out.metrics.samples);
+        assert_eq!(n, 0, "{name}: {n} allocations in the step loop");
+    }
+}
