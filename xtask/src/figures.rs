@@ -307,9 +307,7 @@ pub fn joint_figure(
         hlines: vec![HLines::barrier(&format!("±k_{{a{i}}}"), ka[j])],
         ..Panel::default()
     }];
-    let mut e = one(Signal::E, format!("e_{{{i}}}"), "rad", colour(0));
-    e.inset = inset_after_5s(trace);
-    panels.push(e);
+    panels.push(one(Signal::E, format!("e_{{{i}}}"), "rad", colour(0)));
     panels.push(one(Signal::Z, format!("z_{{{i}}}"), "rad/s", colour(1)));
     panels.push(one(Signal::Tau, format!("τ_{{{i}}}"), "N·m", colour(2)));
     if with_network {
@@ -327,16 +325,6 @@ pub fn joint_figure(
     .footer(label.provenance.clone());
     f.panel_height = 250;
     f
-}
-
-/// A 5 s–end inset when the run lasts longer than 10 s (the paper's 5–30 s
-/// for its 30 s runs), none otherwise.
-fn inset_after_5s(trace: &Trace) -> Option<Inset> {
-    let end = trace.t.last().copied()?;
-    (end > 10.0).then(|| Inset {
-        x_range: (5.0, end),
-        title: Some(format!("5–{} s", crate::plot::format_tick(end, 0))),
-    })
 }
 
 #[cfg(test)]

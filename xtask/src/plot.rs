@@ -545,15 +545,19 @@ pub fn tick_decimals(range: (f64, f64), n: usize) -> usize {
     (-(down * 1.0000001).log10().floor()).max(0.0) as usize
 }
 
-/// Formats a tick value with `decimals` decimals, a true minus sign and no `-0`.
+/// Formats a tick value with at most `decimals` decimals (trailing zeros
+/// dropped), a true minus sign and no `-0`.
 pub fn format_tick(v: f64, decimals: usize) -> String {
-    let s = format!("{v:.decimals$}");
+    let mut s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s = s.trim_end_matches('0').trim_end_matches('.').to_owned();
+    }
     let is_zero = s
         .trim_start_matches('-')
         .chars()
         .all(|c| c == '0' || c == '.');
     if is_zero {
-        s.trim_start_matches('-').to_owned()
+        "0".to_owned()
     } else {
         s.replacen('-', "\u{2212}", 1)
     }
@@ -1281,7 +1285,9 @@ mod tests {
 
     #[test]
     fn tick_formatting() {
-        assert_eq!(format_tick(-0.0001, 2), "0.00");
+        assert_eq!(format_tick(-0.0001, 2), "0");
+        assert_eq!(format_tick(2.0, 1), "2");
+        assert_eq!(format_tick(0.25, 3), "0.25");
         assert_eq!(format_tick(-1.5, 1), "\u{2212}1.5");
         assert_eq!(tick_decimals((0.0, 30.0), 10), 0);
         assert_eq!(tick_decimals((-0.05, 0.05), 5), 2);

@@ -37,7 +37,8 @@ pub fn bar(multi: Option<&MultiProgress>, name: &str, len: u64) -> ProgressBar {
 /// `sim::SimError` if the simulation cannot be set up; a run that stops at a
 /// barrier is an outcome, not an error.
 pub fn run(s: &Scenario, bar: &ProgressBar) -> anyhow::Result<RunOutput> {
-    let mut sim = Simulation::new(s)?;
+    // sim's messages already include their sources' text: report them once.
+    let mut sim = Simulation::new(s).map_err(|e| anyhow::anyhow!("{e}"))?;
     let total = s.periods() as u64 + 1;
     bar.set_length(total);
     let clock = Instant::now();

@@ -30,33 +30,47 @@ pub struct Inputs<'a> {
     pub figures: Vec<&'a str>,
 }
 
-/// The errata of NOTES.md and the other deviations from the printed paper,
-/// with where each one lives. Also the source of docs/paper-figures.md's list.
-pub const ERRATA: [&str; 10] = [
-    "**1. (61), G₁ uses `m1 l_k2` — must be `m1 l_k1`.** Not used as printed: the plant's M, C, G come from the URDF \
-     (`models/xia2019-2link/xia2019-2link.urdf`) through robot-model (RNEA/CRBA), which is checked against \
-     Pinocchio goldens (`crates/robot-model/tests/pinocchio_golden.rs`).",
-    "**1b. (61), G₁ also omits the term `m2 l_k2 g cos(q1 + q2)`** (found while writing the URDF, see its header: \
-     Pinocchio on the URDF agrees with the full form to 1e−14). Not used as printed, as 1.",
-    "**2. (63), C(2,2) = `m2 l1 l_k2 q̇1 sin q2` — must be 0.** Not used as printed: C(q, q̇)q̇ comes from the URDF; \
-     with the printed entry Ṁ − 2C is not skew-symmetric (robot-model's `coriolis_matrix` is the Christoffel form).",
-    "**3. (43), `W_k* = A†φ†g` is not the least-squares DCRBF fit `(φA)†g`.** Both are computed; their residuals are \
-     `residual_projected` and `residual_direct` below and in metrics.json.",
-    "**4. Fig. 6's `ΔW = W* − AW_k* − ε` is 0 by construction (ε = κW* = W* − AA†W*).** fig6 shows it (rounding only, \
-     max |ΔW| below); fig6_eps shows the informative ε_γ = κW*_γ next to W*_γ, and the report gives ‖ε‖/‖W*‖, \
+/// The errata of NOTES.md and the other deviations from the printed paper
+/// (found by this project's crates), with where each one lives. The same
+/// list, with more detail, is in `docs/paper-figures.md`.
+pub const ERRATA: [&str; 14] = [
+    "**NOTES 1. (61): G₁ has `m1 l_k2` — must be `m1 l_k1`.** The printed closed form is not used: the plant's \
+     M, C, G come from the URDF (`models/xia2019-2link/xia2019-2link.urdf`) through robot-model (RNEA/CRBA), \
+     checked against the corrected closed forms (`crates/robot-model/tests/two_link.rs`) and Pinocchio goldens.",
+    "**(61), further: G₁ also lacks `m2 l_k2 g cos(q1 + q2)`** (robot-model README, Deviations): the complete \
+     G₁ is the gradient of the arm's potential energy; the URDF model has it.",
+    "**NOTES 2. (63): C(2,2) = `m2 l1 l_k2 q̇1 sin q2` must be 0.** robot-model's C is the Christoffel form \
+     (Ṁ − 2C skew, tested); the printed C is not used.",
+    "**NOTES 3. (43): `W_k* = A†φ†g` is not the least-squares DCRBF fit `(φA)†g`.** Both are computed; their \
+     residuals are `residual_projected` and `residual_direct` (Fig. 6 analysis below, metrics.json).",
+    "**NOTES 4. Fig. 6's `ΔW = W* − AW_k* − ε` is 0 by construction (ε = κW* = W* − AA†W*).** fig6 plots it \
+     (rounding only); fig6_eps plots the informative ε_γ = κW*_γ beside W*_γ; the report adds ‖ε‖/‖W*‖, \
      max |μ(Z)| and both residuals.",
-    "**5. τ2 of (15)/(48) with `(zᵀ)† = z/‖z‖²` is discontinuous at z = 0.** The paper's form is the default \
-     (`controller.tau2 = \"moore_penrose\"`, with `(zᵀ)† = 0` for ‖z‖ ≤ `controller.tau2_z_threshold`); the smooth \
-     per-joint form with the same zᵀτ2 is run `dcrbf_smooth_tau2` (`controller.tau2 = \"smooth\"`).",
-    "**6. A has rank n(m⁴ − 1) + 1, not full column rank.** A† is a true pseudo-inverse: SVD of the dense A, \
-     cross-checked against the closed-form ANOVA projection (method and agreement below); never (AᵀA)⁻¹Aᵀ.",
-    "**ρ (10) is evaluated in the stable form** `ρ = k_a²/(k_a² − x1·x_d) · atanh(u)/u`, \
-     `u = e·k_a/(k_a² − x1·x_d)` (NOTES, numerics), and α̇ analytically; the printed (10) loses all precision as \
-     e → 0. Always on (control crate).",
-    "**Link inertias.** Table 1's I_i are taken as the inertias about each link's centre of mass (I_i = m_i l_i²/4 \
-     exactly), with the centre of mass at l_i/2 (\"material is uniform\"), in the URDF.",
-    "**Fig. 5(b)'s `x_2d`** is plotted as the virtual control α (11), the quantity x2 is driven to; the paper's \
-     weights `W_γ` / `W_{k,γ}` of Figs 4(f)/5(f) are the adaptive estimates Ŵ.",
+    "**NOTES 5. τ2 of (15)/(48) with `(zᵀ)† = z/‖z‖²` is discontinuous at z = 0.** The paper's form is the \
+     default (`controller.tau2 = \"moore_penrose\"`; `(zᵀ)† = 0` for ‖z‖ ≤ `controller.tau2_z_threshold`, \
+     default 1e−9 rad/s); the smooth per-joint form with the same zᵀτ2 is run `dcrbf_smooth_tau2` \
+     (`controller.tau2 = \"smooth\"`), compared in `ablation_tau2`.",
+    "**NOTES 6. A has rank n(m⁴ − 1) + 1, not full column rank.** A† is a true pseudo-inverse (SVD of the dense \
+     A, cross-checked against the closed-form ANOVA projection; method and agreement in the Fig. 6 table), \
+     never (AᵀA)⁻¹Aᵀ.",
+    "**ρ (10) in the stable form** `ρ = k_a²/(k_a² − x1·x_d) · atanh(u)/u`, `u = e·k_a/(k_a² − x1·x_d)`, V1 in \
+     closed form, α̇ analytic (NOTES numerics; control README, Deviations 1 and 3). Always on.",
+    "**(14) drops ½zᵀṀz** (control README, Deviations 6): the exact V̇2 puts Cα where (47) has C x2. The control \
+     law is unchanged. The Fig. 6 targets F(Z) are computed as (47) is printed, \
+     F = −(Jᵀf + C(x1, x2)x2 + G + Mα̇) (sim's `Plant::unknown_term`).",
+    "**(18): ∂p/∂σ lacks a positive factor k²/(k² − (σ + x_d)²)**; the sign argument stands (control README, \
+     Deviations 6). **(20)** is finite only for |e_i| < k_ai − k_c1i.",
+    "**Discrete time.** The paper's laws are continuous. Here the plant is integrated by RK4 at dt, the \
+     controller samples with zero-order hold, and (50) is advanced over each period by its exact solution with \
+     S', z held (`integrator.weights = \"zoh_exact\"`; `\"rk4\"` selectable). The noise d(t) is drawn once per \
+     controller period and held.",
+    "**Link inertias.** Table 1's I_i are taken about each link's centre of mass (I_i = m_i l_i²/4 exactly), \
+     with the centre of mass at l_i/2 (\"material is uniform\"); the disturbance f acts at the tip (link `tool`) \
+     through Jᵀ, J being (64).",
+    "**Symbols in the figures.** Fig. 5(b)'s `x_2d` is drawn as the virtual control α (11), which x2 is driven \
+     to; the weights of Figs 4(f)/5(f) are the adaptive estimates Ŵ_{k,γ} (DCRBF) and Ŵ_γ (RBF).",
+    "**Network inputs.** ξ_i = [x_1i, x_2i, α_i, α̇_i] (Fig. 2; `network.input_layout = \"state_fig2\"`); the \
+     eqs (24)–(26) reading [e_i, z_i, α_i, α̇_i] is `\"error_eq24\"`.",
 ];
 
 fn fmt_list(v: &[f64]) -> String {
@@ -214,7 +228,7 @@ fn bounds_line(m: &sim::Metrics) -> String {
     format!(
         "Theorem 3.1 bounds (as far as computable): p (55) = {} (terms k1 = {}, λ-term = {}, θ-term = {}); \
          λ(M) over the trajectory ∈ [{}, {}] kg·m²; V1(0) = {}, V2(0) = {}; Ω_e lower bound (59) = {} rad, \
-         sup = k_a − k_c1 = {} rad; Ω_z lower bound (60) = {} rad/s. {}",
+         sup = k_a − k_c1 = {} rad; Ω_z lower bound (60) = {} rad/s.",
         opt(b.p),
         opt(b.p_terms[0]),
         opt(b.p_terms[1]),
@@ -226,7 +240,6 @@ fn bounds_line(m: &sim::Metrics) -> String {
         per_joint(&b.omega_e_lower),
         per_joint(&b.omega_e_sup),
         opt(b.omega_z_lower),
-        b.note
     )
 }
 
@@ -262,6 +275,18 @@ pub fn fig6_reading(a: &nn::analysis::WeightAnalysis, w_norm: f64, rel_delta: f6
     r
 }
 
+/// `Some(true)` if `git status --porcelain` in the workspace lists changes.
+pub fn git_dirty() -> Option<bool> {
+    let out = std::process::Command::new("git")
+        .arg("-C")
+        .arg(crate::reproduce::workspace_root())
+        .args(["status", "--porcelain", "--untracked-files=no"])
+        .stderr(std::process::Stdio::null())
+        .output()
+        .ok()?;
+    out.status.success().then(|| !out.stdout.is_empty())
+}
+
 /// The whole report.
 pub fn render(inp: &Inputs<'_>) -> String {
     let mut r = String::new();
@@ -269,12 +294,16 @@ pub fn render(inp: &Inputs<'_>) -> String {
     r.push_str("# Reproduction of Xia et al. (2019), Section 4: Figs 4–6\n\n");
     if let Some(p) = &first {
         r.push_str(&format!(
-            "Regenerated by `cargo xtask reproduce-paper` at {} UTC, neurobarrier {}, git commit {}. \
+            "Regenerated by `cargo xtask reproduce-paper` at {}, neurobarrier {}, git commit {}{}. \
              The mapping of the paper's figures to the files beside this report, and every deviation from the \
              printed paper, are in `docs/paper-figures.md`.\n\n",
             p.written_utc.as_deref().unwrap_or("unknown time"),
             p.neurobarrier_version,
             p.git_commit.as_deref().map_or("unknown".into(), |c| format!("`{c}`")),
+            match git_dirty() {
+                Some(true) => " (the working tree had uncommitted changes)",
+                _ => "",
+            },
         ));
     }
 
@@ -308,6 +337,12 @@ pub fn render(inp: &Inputs<'_>) -> String {
         r.push_str("\n\n");
     }
 
+    if let Some(ri) = inp.runs.first() {
+        r.push_str(&format!(
+            "On the bounds: {}\n\n",
+            ri.row.metrics.bounds.note
+        ));
+    }
     r.push_str("## Parameters the paper leaves unstated\n\n");
     r.push_str(
         "Values as read from the scenarios the runs used (the ablations inherit `dcrbf`'s).\n\n",
@@ -335,6 +370,13 @@ pub fn render(inp: &Inputs<'_>) -> String {
             &body,
         ));
         r.push('\n');
+    }
+    if let Some(lb) = inp.runs.iter().find(|ri| ri.row.name == "log_blf") {
+        r.push_str(&format!(
+            "`log_blf` uses the error barrier k_b = {} rad (`controller.k_b`, default k_a − k_c1: the value \
+             for which |e| < k_b keeps |x_1| < k_a).\n\n",
+            per_joint(lb.scenario.kb())
+        ));
     }
 
     r.push_str("## Fig. 6 analysis\n\n");

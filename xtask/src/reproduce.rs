@@ -165,7 +165,7 @@ struct BaseFile {
 fn load_base(path: &Path) -> Result<BaseFile> {
     // Validate the file as written first, so a broken paper scenario reports
     // its line numbers.
-    Scenario::from_file(path)?;
+    Scenario::from_file(path).map_err(|e| anyhow!("{e}"))?;
     let text =
         std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
     let value: toml::Value =
@@ -207,7 +207,7 @@ pub fn run(args: Args) -> Result<()> {
             let source = format!("{} [{}]", base.path.display(), spec.name);
             let dir = base.path.parent().unwrap_or(Path::new("."));
             let s = Scenario::from_toml_value(v, dir, &source)
-                .with_context(|| format!("run `{}`", spec.name))?;
+                .map_err(|e| anyhow!("run `{}`: {e}", spec.name))?;
             Ok((*spec, s))
         })
         .collect::<Result<_>>()?;
@@ -503,7 +503,8 @@ fn write_all(out_dir: &Path, done: &[Done], a: &Analysis) -> Result<()> {
 
     std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     for d in done {
-        sim::write_outputs(&out_dir.join(d.spec.name), &d.scenario, &d.out)?;
+        sim::write_outputs(&out_dir.join(d.spec.name), &d.scenario, &d.out)
+            .map_err(|e| anyhow!("{e}"))?;
     }
     for (stem, fig) in &figs {
         plot::render(fig, out_dir, stem).with_context(|| format!("plotting {stem}"))?;
@@ -526,6 +527,7 @@ fn provenance_json(done: &[Done]) -> Result<String> {
     let v = serde_json::json!({
         "command": "cargo xtask reproduce-paper",
         "xtask_version": env!("CARGO_PKG_VERSION"),
+        "git_dirty": crate::report_md::git_dirty(),
         "runs": runs,
     });
     Ok(serde_json::to_string_pretty(&v)?)

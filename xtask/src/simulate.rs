@@ -11,7 +11,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{Context, Result, anyhow};
 use sim::{Metrics, Scenario};
 
 use crate::figures::{RunLabel, joint_figure};
@@ -32,14 +32,15 @@ pub struct Args {
 
 /// Runs `simulate`.
 pub fn run(args: Args) -> Result<()> {
-    let s = Scenario::from_file(&args.scenario)?;
+    // sim's messages already carry their sources' text: report them once.
+    let s = Scenario::from_file(&args.scenario).map_err(|e| anyhow!("{e}"))?;
     let out_dir = args
         .out
         .clone()
         .unwrap_or_else(|| default_out(&args.scenario));
     let bar = crate::progress::bar(None, s.name(), s.periods() as u64 + 1);
     let out = crate::progress::run(&s, &bar)?;
-    sim::write_outputs(&out_dir, &s, &out)?;
+    sim::write_outputs(&out_dir, &s, &out).map_err(|e| anyhow!("{e}"))?;
     let mut written = vec!["trace.csv", "metrics.json", "scenario.toml"]
         .into_iter()
         .map(String::from)
@@ -119,51 +120,47 @@ pub fn provenance_line(s: &Scenario) -> String {
 
 /// A few lines of metrics for the terminal.
 pub fn summary(m: &Metrics) -> String {
-    let w = m.window;
-    let mut s = String::new();
-    s.push_str(&format!(
-        "{} — {}: {}\n",
-        m.scenario,
-        describe(m),
-        outcome_text(m)
-    ));
-    s.push_str(&format!(
-        "  joints                    {}\n",
-        m.joints.join(" / ")
-    ));
-    s.push_str(&format!(
-        "  RMS e, {}–{} s (rad)      {}\n",
-        num(w[0]),
-        num(w[1]),
-        per_joint(&m.rms_e_window)
-    ));
-    s.push_str(&format!(
-        "  max |e|, {}–{} s (rad)    {}\n",
-        num(w[0]),
-        num(w[1]),
-        per_joint(&m.max_abs_e_window)
-    ));
-    s.push_str(&format!(
-        "  RMS z, {}–{} s (rad/s)    {}\n",
-        num(w[0]),
-        num(w[1]),
-        per_joint(&m.rms_z_window)
-    ));
-    s.push_str(&format!(
-        "  min k_a − |x1| (rad)      {}\n",
-        per_joint(&m.min_barrier_margin)
-    ));
-    s.push_str(&format!("  violations (samples)      {}\n", m.violations));
-    s.push_str(&format!(
-        "  max |τ| (N·m)             {}\n",
-        per_joint(&m.max_abs_tau)
-    ));
-    s.push_str(&format!(
-        "  step time median/p90 (µs) {} / {}   wall {} s (× {} real time)\n",
-        num(m.step_time_ns_median / 1e3),
-        num(m.step_time_ns_p90 / 1e3),
-        num(m.wall_time_s),
-        num(m.real_time_factor)
-    ));
+    let w = format!("{}–{} s", m.window[0], m.window[1]);
+    let rows = [
+        ("joints".to_owned(), m.joints.join(" / ")),
+        (format!("RMS e, {w} (rad)"), per_joint(&m.rms_e_window)),
+        (
+            format!("max |e|, {w} (rad)"),
+            per_joint(&m.max_abs_e_window),
+        ),
+        (format!("RMS z, {w} (rad/s)"), per_joint(&m.rms_z_window)),
+        (
+            "min k_a − |x1| (rad)".to_owned(),
+            per_joint(&m.min_barrier_margin),
+        ),
+        ("violations (samples)".to_owned(), m.violations.to_string()),
+        ("max |τ| (N·m)".to_owned(), per_joint(&m.max_abs_tau)),
+        (
+            "step time median/p90 (µs)".to_owned(),
+            format!(
+                "{} / {}",
+                num(m.step_time_ns_median / 1e3),
+                num(m.step_time_ns_p90 / 1e3)
+            ),
+        ),
+        (
+            "wall time (s)".to_owned(),
+            format!(
+                "{} (× {} real time)",
+                num(m.wall_time_s),
+                num(m.real_time_factor)
+            ),
+        ),
+    ];
+    let width = rows
+        .iter()
+        .map(|(k, _)| k.chars().count())
+        .max()
+        .unwrap_or(0);
+    let mut s = format!("{} — {}: {}\n", m.scenario, describe(m), outcome_text(m));
+    for (k, v) in rows {
+        let pad = width - k.chars().count();
+        s.push_str(&format!("  {k}{}  {v}\n", " ".repeat(pad)));
+    }
     s
 }
