@@ -3,10 +3,10 @@
 
 use crate::crba::crba_core;
 use crate::data::{Data, Workspace};
-use crate::kinematics::{add_joint_velocity, cross_joint_velocity, joint_placement};
+use crate::kinematics::joint_placement;
 use crate::model::{Model, Motion1, ROOT};
 use crate::rnea::{check_len, rnea_core};
-use crate::spatial::{Force, Motion, transform_inertia_matrix};
+use crate::spatial::{Force, Motion};
 use nalgebra::{DMatrix, DVector, Vector3, Vector6};
 
 /// Forward dynamics `q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q))` (paper eq. 1 solved for q̈).
@@ -29,24 +29,13 @@ pub fn forward_dynamics<'d>(
     forward_dynamics_aba(model, data, q, v, tau)
 }
 
+/// ABA with every quantity in world coordinates (twists at the world origin, world joint
+/// columns `S_i`), so articulated inertias accumulate by plain addition instead of 6×6
+/// frame changes: `c_i = V_i × S_i q̇_i`, `p_i = V_i ×* (Y_i V_i)`,
+/// `U = Iᴬ S`, `D = Sᵀ U`, `u = τ − Sᵀ pᴬ`, and the parent receives `Iᴬ − U Uᵀ/D` and
+/// `pᴬ + (Iᴬ − U Uᵀ/D) c + U u/D`.
 #[inline(always)]
-fn s_col(m: Motion1, y: &nalgebra::Matrix6<f64>) -> Vector6<f64> {
-    match m {
-        Motion1::RevoluteZ => y.column(5).into_owned(),
-        Motion1::PrismaticZ => y.column(2).into_owned(),
-    }
-}
-
-#[inline(always)]
-fn s_comp(m: Motion1, x: &Vector6<f64>) -> f64 {
-    match m {
-        Motion1::RevoluteZ => x[5],
-        Motion1::PrismaticZ => x[2],
-    }
-}
-
-#[inline(always)]
-pub(crate) fn aba_core(
+pub(crate) fn aba_core_world(
     model: &Model,
     ws: &mut Workspace,
     q: &[f64],
@@ -55,63 +44,79 @@ pub(crate) fn aba_core(
     out: &mut DVector<f64>,
 ) {
     let n = model.nv();
-    // pass 1: kinematics, bias terms
     for (i, body) in model.bodies.iter().enumerate() {
         let x = joint_placement(body, q[i]);
         let p = body.parent;
-        let mut vi = if p == ROOT {
-            Motion::zero()
-        } else {
-            x.act_inv_motion(&ws.v[p])
+        let o = if p == ROOT { x } else { ws.o_m[p].mul(&x) };
+        let z = Vector3::new(o.rot[(0, 2)], o.rot[(1, 2)], o.rot[(2, 2)]);
+        let s = match body.motion {
+            Motion1::RevoluteZ => Motion {
+                lin: o.trans.cross(&z),
+                ang: z,
+            },
+            Motion1::PrismaticZ => Motion {
+                lin: z,
+                ang: Vector3::zeros(),
+            },
         };
-        add_joint_velocity(body.motion, &mut vi, v[i]);
-        ws.c[i] = cross_joint_velocity(body.motion, &vi, v[i]);
-        let h = body.inertia.mul_motion(&vi);
-        ws.pa[i] = vi.cross_force(&h);
-        ws.ia[i] = body.inertia.to_matrix();
+        let qd = v[i];
+        let vi = if p == ROOT {
+            Motion {
+                lin: s.lin * qd,
+                ang: s.ang * qd,
+            }
+        } else {
+            let vp = &ws.v[p];
+            Motion {
+                lin: vp.lin + s.lin * qd,
+                ang: vp.ang + s.ang * qd,
+            }
+        };
+        let cs = vi.cross_motion(&s);
+        ws.c[i] = Motion {
+            lin: cs.lin * qd,
+            ang: cs.ang * qd,
+        };
+        let y = body.inertia.transformed(&o);
+        ws.pa[i] = vi.cross_force(&y.mul_motion(&vi));
+        ws.ia[i] = y.to_matrix();
         ws.v[i] = vi;
-        ws.li_m[i] = x;
+        ws.o_m[i] = o;
+        ws.jcol[i] = s.to_vector();
     }
-    // pass 2: articulated inertias
     for i in (0..n).rev() {
-        let body = &model.bodies[i];
         let ia = ws.ia[i];
-        let u = s_col(body.motion, &ia);
-        let d_inv = 1.0 / s_comp(body.motion, &u);
-        let pa = ws.pa[i];
-        let uu = tau[i]
-            - match body.motion {
-                Motion1::RevoluteZ => pa.ang.z,
-                Motion1::PrismaticZ => pa.lin.z,
-            };
+        let s = ws.jcol[i];
+        let u: Vector6<f64> = ia * s;
+        let d_inv = 1.0 / s.dot(&u);
+        let pa = ws.pa[i].to_vector();
+        let uu = tau[i] - s.dot(&pa);
         ws.u[i] = u;
         ws.d_inv[i] = d_inv;
         ws.uu[i] = uu;
-        let p = body.parent;
+        let p = model.bodies[i].parent;
         if p != ROOT {
             let ia_a = ia - (u * d_inv) * u.transpose();
-            let c = ws.c[i].to_vector();
-            let pa_a = pa.to_vector() + ia_a * c + u * (uu * d_inv);
-            let x = &ws.li_m[i];
-            ws.ia[p] += transform_inertia_matrix(x, &ia_a);
-            let fp = x.act_force(&Force::from_vector(&pa_a));
+            let pa_a = pa + ia_a * ws.c[i].to_vector() + u * (uu * d_inv);
+            ws.ia[p] += ia_a;
+            let fp = Force::from_vector(&pa_a);
             ws.pa[p].add_assign(&fp);
         }
     }
-    // pass 3: accelerations
-    let a0 = Motion {
-        lin: -model.gravity,
-        ang: Vector3::zeros(),
-    };
+    let a0 = Vector6::new(
+        -model.gravity.x,
+        -model.gravity.y,
+        -model.gravity.z,
+        0.0,
+        0.0,
+        0.0,
+    );
     for (i, body) in model.bodies.iter().enumerate() {
         let p = body.parent;
-        let ap = if p == ROOT { a0 } else { ws.a[p] };
-        let ai = ws.li_m[i].act_inv_motion(&ap).add(&ws.c[i]);
-        let av = ai.to_vector();
-        let qdd = (ws.uu[i] - ws.u[i].dot(&av)) * ws.d_inv[i];
-        let mut ai = ai;
-        add_joint_velocity(body.motion, &mut ai, qdd);
-        ws.a[i] = ai;
+        let ap = if p == ROOT { a0 } else { ws.djcol[p] };
+        let ai = ap + ws.c[i].to_vector();
+        let qdd = (ws.uu[i] - ws.u[i].dot(&ai)) * ws.d_inv[i];
+        ws.djcol[i] = ai + ws.jcol[i] * qdd;
         out[i] = qdd;
     }
 }
@@ -136,7 +141,7 @@ pub fn forward_dynamics_aba<'d>(
     data.check_model(model);
     check_len("forward_dynamics: v", v, n);
     check_len("forward_dynamics: tau", tau, n);
-    aba_core(model, &mut data.ws, q, v, tau, &mut data.ddq);
+    aba_core_world(model, &mut data.ws, q, v, tau, &mut data.ddq);
     &data.ddq
 }
 

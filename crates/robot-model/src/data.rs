@@ -20,9 +20,9 @@ pub(crate) struct Workspace {
     pub f: Vec<Force>,
     /// Composite rigid-body inertias (body frame).
     pub ycrb: Vec<Inertia>,
-    /// ABA: articulated inertias (body frame).
+    /// ABA: articulated inertias (world frame).
     pub ia: Vec<Matrix6<f64>>,
-    /// ABA: articulated bias forces (body frame).
+    /// ABA: articulated bias forces (world frame).
     pub pa: Vec<Force>,
     /// ABA: U = Iᴬ S.
     pub u: Vec<Vector6<f64>>,
@@ -30,11 +30,11 @@ pub(crate) struct Workspace {
     pub d_inv: Vec<f64>,
     /// ABA: τ − Sᵀ pᴬ.
     pub uu: Vec<f64>,
-    /// ABA: velocity-product acceleration v × S q̇.
+    /// ABA: velocity-product acceleration V × S q̇ (world frame).
     pub c: Vec<Motion>,
-    /// Coriolis: world-frame joint columns S.
+    /// Coriolis and ABA: world-frame joint columns S.
     pub jcol: Vec<Vector6<f64>>,
-    /// Coriolis: their time derivatives.
+    /// Coriolis: their time derivatives; ABA: world-frame body accelerations.
     pub djcol: Vec<Vector6<f64>>,
     /// Coriolis: world-frame composite inertias (6×6).
     pub oyc: Vec<Matrix6<f64>>,

@@ -375,27 +375,3 @@ impl Inertia {
         out
     }
 }
-
-/// Re-expresses a symmetric 6×6 inertia-like matrix (articulated inertia) given in frame `b`
-/// in frame `a` (`x = aMb`): `X* Y X⁻¹`.
-#[inline(always)]
-pub fn transform_inertia_matrix(x: &Se3, y: &Matrix6<f64>) -> Matrix6<f64> {
-    let r = &x.rot;
-    let a = y.fixed_view::<3, 3>(0, 0);
-    let b = y.fixed_view::<3, 3>(0, 3);
-    let c = y.fixed_view::<3, 3>(3, 3);
-    let rt = r.transpose();
-    let a1 = r * a * rt;
-    let b1 = r * b * rt;
-    let c1 = r * c * rt;
-    let p = skew(&x.trans);
-    let b2 = b1 - a1 * p;
-    let pb2 = p * b2;
-    let c2 = c1 + pb2 - b1.transpose() * p;
-    let mut out = Matrix6::zeros();
-    out.fixed_view_mut::<3, 3>(0, 0).copy_from(&a1);
-    out.fixed_view_mut::<3, 3>(0, 3).copy_from(&b2);
-    out.fixed_view_mut::<3, 3>(3, 0).copy_from(&b2.transpose());
-    out.fixed_view_mut::<3, 3>(3, 3).copy_from(&c2);
-    out
-}
