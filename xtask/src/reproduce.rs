@@ -532,3 +532,78 @@ fn provenance_json(done: &[Done]) -> Result<String> {
     });
     Ok(serde_json::to_string_pretty(&v)?)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sim::config::{ControllerKind, NetworkKind, Tau2Config};
+
+    fn scenario(spec: &RunSpec) -> Scenario {
+        let dir = workspace_root().join("models/xia2019-2link");
+        let file = if spec.base == Base::Dcrbf {
+            "paper-dcrbf.toml"
+        } else {
+            "paper-rbf.toml"
+        };
+        let base = load_base(&dir.join(file)).unwrap();
+        let v = edit(spec, base.value, Some(7)).unwrap();
+        Scenario::from_toml_value(v, &dir, spec.name).unwrap()
+    }
+
+    #[test]
+    fn every_run_is_a_valid_scenario_with_exactly_its_change() {
+        let names: Vec<_> = RUNS.iter().map(|r| r.name).collect();
+        assert_eq!(
+            names,
+            ["dcrbf", "rbf", "no_nn", "log_blf", "dcrbf_smooth_tau2"]
+        );
+        let runs: Vec<Scenario> = RUNS.iter().map(scenario).collect();
+        let dc = &runs[0];
+        for (spec, s) in RUNS.iter().zip(&runs) {
+            let c = s.config();
+            assert_eq!(s.name(), spec.name);
+            assert_eq!(s.seed, 7, "--seed overrides every run");
+            assert_eq!(c.output.metrics_window, [5.0, 30.0]);
+            // Everything the ablations do not change equals the DCRBF run's.
+            if spec.base == Base::Dcrbf {
+                assert_eq!(c.controller.k1, dc.config().controller.k1);
+                assert_eq!(c.controller.k2, dc.config().controller.k2);
+                assert_eq!(s.ka(), dc.ka());
+                assert_eq!(c.disturbance, dc.config().disturbance);
+                assert_eq!(c.integrator, dc.config().integrator);
+                assert_eq!(c.reference, dc.config().reference);
+                assert_eq!(c.initial, dc.config().initial);
+            }
+        }
+        let kind = |i: usize| runs[i].config().controller.kind;
+        let net = |i: usize| runs[i].config().network.kind;
+        assert_eq!(
+            (kind(0), net(0), runs[0].config().controller.tau2),
+            (
+                ControllerKind::Iblf,
+                NetworkKind::Dcrbf,
+                Tau2Config::MoorePenrose
+            )
+        );
+        assert_eq!((kind(1), net(1)), (ControllerKind::Iblf, NetworkKind::Rbf));
+        assert!(
+            runs[1].config().output.fig6_samples,
+            "rbf collects the Fig. 6 samples"
+        );
+        assert_eq!((kind(2), net(2)), (ControllerKind::Iblf, NetworkKind::None));
+        assert_eq!(
+            (kind(3), net(3)),
+            (ControllerKind::LogBlf, NetworkKind::Dcrbf)
+        );
+        assert_eq!(
+            runs[3].config().network,
+            dc.config().network,
+            "log_blf keeps the DCRBF"
+        );
+        assert_eq!(
+            (kind(4), runs[4].config().controller.tau2),
+            (ControllerKind::Iblf, Tau2Config::Smooth)
+        );
+        assert_eq!(runs[4].config().network, dc.config().network);
+    }
+}
