@@ -23,14 +23,15 @@
 //!   cancels to O(e²) from O(e) terms);
 //! * `ρ = (k/2)[ℓ(p)/a + ℓ(r)/b]`, equal to the stable form of NOTES.md,
 //!   `ρ = k²/(k² − x1·x_d) · atanh(u)/u`, `u = e·k/(k² − x1·x_d)` ([`rho`]);
-//! * `∂ρ/∂e = (g(x1) − ρ)/e = (k/2)[ℓ′(r)/b² − ℓ′(p)/a²]`, limit
-//!   `k² x_d/(k² − x_d²)²` at `e = 0`;
+//! * `∂ρ/∂e = (g(x1) − ρ)/e = (k/2)[ℓ′(r)/b² − ℓ′(p)/a²]`
+//!   `= (k/2)[2k x_d/(a²b²) + e(φ(r)/b³ + φ(p)/a³)]`, `φ(x) = (ℓ′(x) + ½)/x > 0`,
+//!   limit `k² x_d/(k² − x_d²)²` at `e = 0`;
 //! * `∂ρ/∂x_d` (at fixed `e`) `= (g(x1) − g(x_d))/e = k²(e + 2x_d)/((k² − x1²)(k² − x_d²))`.
 //!
-//! Near `x = 0`, `h`, `ℓ` and `ℓ′` are evaluated from their Taylor series
+//! Near `x = 0`, `h`, `ℓ` and `φ` are evaluated from their Taylor series
 //! (radius [`SERIES_RADIUS`]); elsewhere from `ln_1p`.
 
-/// `|x|` below which `h`, `ℓ`, `ℓ′` use their Taylor series instead of `ln_1p`.
+/// `|x|` below which `h`, `ℓ`, `φ` use their Taylor series instead of `ln_1p`.
 pub const SERIES_RADIUS: f64 = 0.25;
 
 /// `|u|` below which `atanh(u)/u` uses its Taylor series `1 + u²/3 + u⁴/5 + u⁶/7 + u⁸/9`
@@ -41,44 +42,58 @@ pub const ATANH_SERIES_RADIUS: f64 = 1e-2;
 /// `0.25^40 < 1e−24`).
 const SERIES_LEN: usize = 40;
 
-/// `[1/(n+1), 1/(n+2), (n+1)/(n+2)]` for `n = 0..SERIES_LEN`.
+/// `[1/(n+1), 1/(n+2), (n+2)/(n+3)]` for `n = 0..SERIES_LEN`.
 const SERIES_COEF: [[f64; 3]; SERIES_LEN] = {
     let mut c = [[0.0; 3]; SERIES_LEN];
     let mut n = 0;
     while n < SERIES_LEN {
         let m = n as f64;
-        c[n] = [1.0 / (m + 1.0), 1.0 / (m + 2.0), (m + 1.0) / (m + 2.0)];
+        c[n] = [1.0 / (m + 1.0), 1.0 / (m + 2.0), (m + 2.0) / (m + 3.0)];
         n += 1;
     }
     c
 };
 
-/// `(ℓ(x), h(x), ℓ′(x))` with `ℓ = ln(1+x)/x`, `h = x − ln(1+x)`, for `x > −1`.
+/// `(ℓ(x), h(x), φ(x))` with `ℓ = ln(1+x)/x`, `h = x − ln(1+x)` and
+/// `φ = (ℓ′(x) + ½)/x` (so `ℓ′ = −½ + x φ`), for `x > −1`.
+///
+/// `ℓ > 0`, `h ≥ 0` and `φ > 0` (ℓ is convex), which is what makes the
+/// combinations below free of cancellation.
 #[inline]
 fn log1p_parts(x: f64) -> (f64, f64, f64) {
     if x.abs() < SERIES_RADIUS {
         // ℓ = Σ_{n≥0} (−x)^n/(n+1); h = x² Σ_{n≥0} (−x)^n/(n+2);
-        // ℓ′ = Σ_{n≥1} (−1)^n n x^{n−1}/(n+1) = −Σ_{n≥0} (n+1)(−x)^n/(n+2).
-        // Summed until (−x)^n < 1e−17 (the coefficients are ≤ 1, the sums ≈ 1, ½, −½).
+        // φ = Σ_{n≥0} (n+2)/(n+3) (−x)^n.
+        // Summed until (−x)^n < 1e−17 (the coefficients are ≤ 1, the sums ≈ 1, ½, ⅔).
         let mut ell = 0.0;
         let mut hs = 0.0;
-        let mut dl = 0.0;
+        let mut phi = 0.0;
         let mut t = 1.0; // (−x)^n
         for c in &SERIES_COEF {
             ell += t * c[0];
             hs += t * c[1];
-            dl -= t * c[2];
+            phi += t * c[2];
             t *= -x;
             if t.abs() < 1e-17 {
                 break;
             }
         }
-        (ell, x * x * hs, dl)
+        (ell, x * x * hs, phi)
     } else {
         let l = x.ln_1p();
         let ell = l / x;
-        (ell, x - l, (1.0 / (1.0 + x) - ell) / x)
+        let dl = (1.0 / (1.0 + x) - ell) / x;
+        (ell, x - l, (dl + 0.5) / x)
     }
+}
+
+/// `∂ρ/∂e` from the parts at `p = −e/a`, `r = e/b` (`ia = 1/a`, `ib = 1/b`):
+/// `(k/2)[ℓ′(r)/b² − ℓ′(p)/a²] = (k/2)[2k x_d/(a²b²) + e(φ(r)/b³ + φ(p)/a³)]`,
+/// a sum of terms with the signs of `x_d` and `e` (no cancellation at small e).
+#[inline]
+fn drho_de_from_parts(e: f64, xd: f64, ka: f64, ia: f64, ib: f64, phi_p: f64, phi_r: f64) -> f64 {
+    let (ia2, ib2) = (ia * ia, ib * ib);
+    0.5 * ka * (2.0 * ka * xd * ia2 * ib2 + e * (phi_r * ib2 * ib + phi_p * ia2 * ia))
 }
 
 /// `g(x1) = k²/(k² − x1²)`, the barrier gain multiplying `e_i` in (8), (12), (15).
@@ -149,7 +164,8 @@ pub fn atanh_over_u(u: f64) -> f64 {
 #[inline]
 pub fn rho(e: f64, xd: f64, ka: f64) -> f64 {
     let x1 = e + xd;
-    let den = ka * ka - x1 * xd;
+    // k² − x1·x_d = ½[(k² − x1²) + (k² − x_d²) + e²]: three non-negative terms
+    let den = 0.5 * ((ka - x1) * (ka + x1) + (ka - xd) * (ka + xd) + e * e);
     ka * ka / den * atanh_over_u(e * ka / den)
 }
 
@@ -171,15 +187,16 @@ pub fn rho_limit(xd: f64, ka: f64) -> f64 {
 }
 
 /// `∂ρ/∂e` at fixed `x_d`: `(g(x1) − ρ)/e`, with limit `k² x_d/(k² − x_d²)²` at
-/// `e = 0`. Evaluated as `(k/2)[ℓ′(e/b)/b² − ℓ′(−e/a)/a²]` (series near 0), which
-/// is the same quantity without the cancellation of the quotient form.
+/// `e = 0`. Evaluated as `(k/2)[2k x_d/(a²b²) + e(φ(e/b)/b³ + φ(−e/a)/a³)]`
+/// with `φ(x) = (ℓ′(x) + ½)/x > 0` (series near 0) — the same quantity as
+/// `(k/2)[ℓ′(e/b)/b² − ℓ′(−e/a)/a²]`, without the cancellation of the quotient
+/// form or of that difference.
 #[inline]
 pub fn drho_de(e: f64, xd: f64, ka: f64) -> f64 {
-    let a = ka - xd;
-    let b = ka + xd;
-    let (_, _, dp) = log1p_parts(-e / a);
-    let (_, _, dr) = log1p_parts(e / b);
-    0.5 * ka * (dr / (b * b) - dp / (a * a))
+    let (ia, ib) = (1.0 / (ka - xd), 1.0 / (ka + xd));
+    let (_, _, phi_p) = log1p_parts(-e * ia);
+    let (_, _, phi_r) = log1p_parts(e * ib);
+    drho_de_from_parts(e, xd, ka, ia, ib, phi_p, phi_r)
 }
 
 /// `∂ρ/∂x_d` at fixed `e` (so `x1 = e + x_d` moves with `x_d`):
@@ -214,14 +231,14 @@ impl JointTerms {
     pub fn new(e: f64, xd: f64, ka: f64) -> Self {
         let (a, b) = (ka - xd, ka + xd);
         let (ia, ib) = (1.0 / a, 1.0 / b);
-        let (lp, hp, dp) = log1p_parts(-e * ia);
-        let (lr, hr, dr) = log1p_parts(e * ib);
+        let (lp, hp, phi_p) = log1p_parts(-e * ia);
+        let (lr, hr, phi_r) = log1p_parts(e * ib);
         let hk = 0.5 * ka;
         let g = barrier_gain(e + xd, ka);
         Self {
             v1: hk * (a * hp + b * hr),
             rho: hk * (lp * ia + lr * ib),
-            drho_de: hk * (dr * ib * ib - dp * ia * ia),
+            drho_de: drho_de_from_parts(e, xd, ka, ia, ib, phi_p, phi_r),
             // k²(e + 2x_d)/((k² − x1²)(k² − x_d²)) = (e + 2x_d)·g(x1)/((k − x_d)(k + x_d))
             drho_dxd: (e + 2.0 * xd) * g * ia * ib,
             g,

@@ -547,7 +547,7 @@ fn backstepping_exact_form_and_no_barrier() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(common::proptest_config(64))]
 
     /// zᵀτ2 is the same for the paper's (15) and the smooth form (erratum 5),
     /// and equals −Σ g e z − zᵀk2 z.

@@ -32,7 +32,7 @@ fn close(a: f64, b: f64, rel: f64, abs: f64) -> bool {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(CASES))]
+    #![proptest_config(common::proptest_config(CASES))]
 
     /// V1 ≥ 0, V1 = 0 iff e = 0; closed form = quadrature of (7).
     #[test]

@@ -132,7 +132,7 @@ fn step<C: Controller>(ctl: &mut C, c: &Case, r: &SineRef) -> [f64; 2] {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(common::proptest_config(64))]
 
     /// With τ = τ1 + τ2 (network with fixed weights, both τ2 forms): V̇2 of (16)
     /// plus ½zᵀṀz equals the FD derivative; the printed (14) misses exactly ½zᵀṀz.

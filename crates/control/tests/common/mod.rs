@@ -219,3 +219,14 @@ impl SineRef {
         (x, xd, xdd)
     }
 }
+
+/// proptest configuration of this crate's tests: `cases` cases, a fixed seed
+/// (deterministic CI), no failure-persistence files.
+pub fn proptest_config(cases: u32) -> proptest::test_runner::Config {
+    proptest::test_runner::Config {
+        cases,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(0x1b1f_2019),
+        failure_persistence: None,
+        ..proptest::test_runner::Config::default()
+    }
+}
