@@ -7,7 +7,9 @@ use std::path::Path;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
-    let path = args.next().ok_or("usage: run_scenario SCENARIO.toml [OUT_DIR]")?;
+    let path = args
+        .next()
+        .ok_or("usage: run_scenario SCENARIO.toml [OUT_DIR]")?;
     let s = sim::Scenario::from_file(Path::new(&path))?;
     let out = sim::run(&s)?;
     if let Some(dir) = args.next() {

@@ -3,8 +3,8 @@
 //! `Box<dyn Controller + Send>`.
 
 use control::{
-    AdaptScheme, BacksteppingController, BacksteppingParams, Controller, IblfController, IblfParams,
-    InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Tau2Form,
+    AdaptScheme, BacksteppingController, BacksteppingParams, Controller, IblfController,
+    IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Tau2Form,
 };
 use nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
 
@@ -64,16 +64,31 @@ fn with_law<N: RbfNetwork + Send + 'static>(
                 },
                 Tau2Config::Smooth => Tau2Form::Smooth,
             };
-            let p = IblfParams { k1: c.k1.clone(), k2: c.k2.clone(), ka: s.ka().to_vec() };
-            Box::new(IblfController::new(p, net, tau2, lay)?.with_adapt_scheme(AdaptScheme::ExactZoh))
+            let p = IblfParams {
+                k1: c.k1.clone(),
+                k2: c.k2.clone(),
+                ka: s.ka().to_vec(),
+            };
+            Box::new(
+                IblfController::new(p, net, tau2, lay)?.with_adapt_scheme(AdaptScheme::ExactZoh),
+            )
         }
         ControllerKind::LogBlf => {
-            let p = LogBlfParams { k1: c.k1.clone(), k2: c.k2.clone(), kb: s.kb().to_vec() };
+            let p = LogBlfParams {
+                k1: c.k1.clone(),
+                k2: c.k2.clone(),
+                kb: s.kb().to_vec(),
+            };
             Box::new(LogBlfController::new(p, net, lay)?.with_adapt_scheme(AdaptScheme::ExactZoh))
         }
         ControllerKind::Backstepping => {
-            let p = BacksteppingParams { k1: c.k1.clone(), k2: c.k2.clone() };
-            Box::new(BacksteppingController::new(p, net, lay)?.with_adapt_scheme(AdaptScheme::ExactZoh))
+            let p = BacksteppingParams {
+                k1: c.k1.clone(),
+                k2: c.k2.clone(),
+            };
+            Box::new(
+                BacksteppingController::new(p, net, lay)?.with_adapt_scheme(AdaptScheme::ExactZoh),
+            )
         }
     })
 }
@@ -93,7 +108,8 @@ pub(crate) fn build_controller(s: &Scenario) -> Result<Box<dyn Controller + Send
     match s.config().network.kind {
         NetworkKind::None => with_law::<NoNetwork>(s, None).map_err(BuildError::Config),
         NetworkKind::Dcrbf => {
-            let net = Dcrbf::new(n, &grid(s), s.config().network.normalise).map_err(BuildError::Nn)?;
+            let net =
+                Dcrbf::new(n, &grid(s), s.config().network.normalise).map_err(BuildError::Nn)?;
             with_law(s, Some(part(s, net))).map_err(BuildError::Config)
         }
         NetworkKind::Rbf => {

@@ -371,7 +371,11 @@ fn default_scheme() -> WeightScheme {
 
 impl Default for IntegratorConfig {
     fn default() -> Self {
-        Self { dt: default_dt(), controller_period: None, weights: default_scheme() }
+        Self {
+            dt: default_dt(),
+            controller_period: None,
+            weights: default_scheme(),
+        }
     }
 }
 

@@ -34,8 +34,21 @@ impl Force {
     /// noise of standard deviation `sigma` (N) on the axes where `noisy` is
     /// true, shared or independent across axes, seeded with `seed`.
     /// The held noise starts at zero until the first [`Force::sample_noise`].
-    pub fn new(axes: [SinusoidSum; 3], noisy: [bool; 3], sigma: f64, shared: bool, seed: u64) -> Self {
-        Self { axes, noisy, sigma, shared, rng: ChaCha8Rng::seed_from_u64(seed), held: [0.0; 3] }
+    pub fn new(
+        axes: [SinusoidSum; 3],
+        noisy: [bool; 3],
+        sigma: f64,
+        shared: bool,
+        seed: u64,
+    ) -> Self {
+        Self {
+            axes,
+            noisy,
+            sigma,
+            shared,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+            held: [0.0; 3],
+        }
     }
 
     /// A force that is identically zero.
@@ -73,16 +86,14 @@ impl Force {
     /// `f(t)` (N, world axes): deterministic part at `t` plus the held noise.
     #[inline]
     pub fn at(&self, t: f64) -> [f64; 3] {
-        let mut f = [0.0; 3];
-        for a in 0..3 {
-            f[a] = self.axes[a].value(t) + self.held[a];
-        }
-        f
+        std::array::from_fn(|a| self.axes[a].value(t) + self.held[a])
     }
 
     /// True when the force is identically zero (no terms, no offset, no noise).
     pub fn is_zero(&self) -> bool {
-        self.axes.iter().all(|s| s.offset == 0.0 && s.terms.is_empty())
+        self.axes
+            .iter()
+            .all(|s| s.offset == 0.0 && s.terms.is_empty())
             && (self.sigma == 0.0 || !self.noisy.iter().any(|&b| b))
     }
 }
@@ -104,9 +115,13 @@ impl Friction {
     /// Writes `τ_f(q̇)` into `out` (length n). Allocation-free.
     #[track_caller]
     pub fn torque(&self, v: &[f64], out: &mut [f64]) {
-        assert!(v.len() == self.viscous.len() && out.len() == v.len(), "friction sizes");
+        assert!(
+            v.len() == self.viscous.len() && out.len() == v.len(),
+            "friction sizes"
+        );
         for i in 0..v.len() {
-            out[i] = self.viscous[i] * v[i] + self.coulomb[i] * (v[i] / self.smoothing_velocity).tanh();
+            out[i] =
+                self.viscous[i] * v[i] + self.coulomb[i] * (v[i] / self.smoothing_velocity).tanh();
         }
     }
 }
@@ -117,11 +132,22 @@ mod tests {
     use crate::reference::{Harmonic, Trig};
 
     fn paper_axes() -> [SinusoidSum; 3] {
-        let h = |kind, amplitude| Harmonic { kind, amplitude, omega: 1.0, phase: 0.0 };
+        let h = |kind, amplitude| Harmonic {
+            kind,
+            amplitude,
+            omega: 1.0,
+            phase: 0.0,
+        };
         [
-            SinusoidSum { offset: 0.5, terms: vec![h(Trig::Cos, 2.0)] },
+            SinusoidSum {
+                offset: 0.5,
+                terms: vec![h(Trig::Cos, 2.0)],
+            },
             SinusoidSum::default(),
-            SinusoidSum { offset: 1.0, terms: vec![h(Trig::Sin, 1.0)] },
+            SinusoidSum {
+                offset: 1.0,
+                terms: vec![h(Trig::Sin, 1.0)],
+            },
         ]
     }
 
@@ -191,7 +217,11 @@ mod tests {
 
     #[test]
     fn friction_is_odd_and_saturates() {
-        let fr = Friction { viscous: vec![0.5], coulomb: vec![2.0], smoothing_velocity: 0.01 };
+        let fr = Friction {
+            viscous: vec![0.5],
+            coulomb: vec![2.0],
+            smoothing_velocity: 0.01,
+        };
         let mut out = [0.0];
         fr.torque(&[1.0], &mut out);
         assert!((out[0] - (0.5 + 2.0 * 100f64.tanh())).abs() < 1e-15);

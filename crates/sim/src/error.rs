@@ -108,9 +108,9 @@ pub enum ScenarioError {
     Model {
         /// Scenario path or name.
         source_name: String,
-        /// Underlying error.
+        /// Underlying error (boxed: it is large).
         #[source]
-        error: robot_model::ModelError,
+        error: Box<robot_model::ModelError>,
     },
     /// Assumption 1 (eq. 6): the reference's analytic bound `k_c1` reaches `k_a`.
     #[error(

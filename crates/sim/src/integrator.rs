@@ -20,7 +20,13 @@ impl Rk4 {
     /// Workspace for states of length `len` (allocates `5·len` values).
     pub fn new(len: usize) -> Self {
         let v = vec![0.0; len];
-        Self { k1: v.clone(), k2: v.clone(), k3: v.clone(), k4: v.clone(), tmp: v }
+        Self {
+            k1: v.clone(),
+            k2: v.clone(),
+            k3: v.clone(),
+            k4: v.clone(),
+            tmp: v,
+        }
     }
 
     /// State length this workspace was sized for.
@@ -96,11 +102,20 @@ mod tests {
         // ẍ = −ω²x, x(0) = 1, ẋ(0) = 0 → x = cos ωt, ẋ = −ω sin ωt.
         let w = 3.0;
         let t = 10.0;
-        let y = integrate(|_, y, dy| {
-            dy[0] = y[1];
-            dy[1] = -w * w * y[0];
-        }, &[1.0, 0.0], t, 10_000);
-        assert!((y[0] - (w * t).cos()).abs() < 1e-9, "{}", y[0] - (w * t).cos());
+        let y = integrate(
+            |_, y, dy| {
+                dy[0] = y[1];
+                dy[1] = -w * w * y[0];
+            },
+            &[1.0, 0.0],
+            t,
+            10_000,
+        );
+        assert!(
+            (y[0] - (w * t).cos()).abs() < 1e-9,
+            "{}",
+            y[0] - (w * t).cos()
+        );
         assert!((y[1] + w * (w * t).sin()).abs() < 3e-9);
     }
 

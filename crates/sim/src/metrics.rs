@@ -152,7 +152,15 @@ impl Accumulator {
 }
 
 fn rms(sum: &[f64], count: u64) -> Vec<f64> {
-    sum.iter().map(|s| if count == 0 { f64::NAN } else { (s / count as f64).sqrt() }).collect()
+    sum.iter()
+        .map(|s| {
+            if count == 0 {
+                f64::NAN
+            } else {
+                (s / count as f64).sqrt()
+            }
+        })
+        .collect()
 }
 
 /// What Theorem 3.1's ultimate bounds (59)–(60) need and what of them this
@@ -202,9 +210,20 @@ pub struct BoundsReport {
 /// `D = 2(V3(0) + C/p)`,
 /// `|e_i| ≤ √((k_ai − k_c1i)²(1 − e^{−D}))`, `‖z‖ ≤ √(D/λ_max(M))` (as printed).
 /// Returns `(Ω_e per joint, Ω_z)`.
-pub fn ultimate_bounds(p: f64, v3_0: f64, c: f64, ka: &[f64], kc1: &[f64], lambda_max_m: f64) -> (Vec<f64>, f64) {
+pub fn ultimate_bounds(
+    p: f64,
+    v3_0: f64,
+    c: f64,
+    ka: &[f64],
+    kc1: &[f64],
+    lambda_max_m: f64,
+) -> (Vec<f64>, f64) {
     let d = 2.0 * (v3_0 + c / p);
-    let e = ka.iter().zip(kc1).map(|(a, c)| ((a - c) * (a - c) * (1.0 - (-d).exp())).sqrt()).collect();
+    let e = ka
+        .iter()
+        .zip(kc1)
+        .map(|(a, c)| ((a - c) * (a - c) * (1.0 - (-d).exp())).sqrt())
+        .collect();
     (e, (d / lambda_max_m).sqrt())
 }
 

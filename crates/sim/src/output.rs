@@ -51,7 +51,11 @@ impl Provenance {
 fn git_commit(dir: &Path) -> Option<String> {
     let out = std::process::Command::new("git")
         .arg("-C")
-        .arg(if dir.as_os_str().is_empty() { Path::new(".") } else { dir })
+        .arg(if dir.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            dir
+        })
         .args(["rev-parse", "HEAD"])
         .stderr(std::process::Stdio::null())
         .output()
@@ -66,7 +70,10 @@ fn git_commit(dir: &Path) -> Option<String> {
 /// `YYYY-MM-DDTHH:MM:SSZ` from the system clock (days-to-civil conversion
 /// of H. Hinnant's algorithm).
 fn utc_now() -> Option<String> {
-    let secs = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).ok()?.as_secs() as i64;
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .ok()?
+        .as_secs() as i64;
     let (days, rem) = (secs.div_euclid(86_400), secs.rem_euclid(86_400));
     let z = days + 719_468;
     let era = z.div_euclid(146_097);
@@ -77,7 +84,12 @@ fn utc_now() -> Option<String> {
     let d = doy - (153 * mp + 2) / 5 + 1;
     let m = if mp < 10 { mp + 3 } else { mp - 9 };
     let y = yoe + era * 400 + i64::from(m <= 2);
-    Some(format!("{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60))
+    Some(format!(
+        "{y:04}-{m:02}-{d:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    ))
 }
 
 #[derive(Serialize)]
@@ -97,19 +109,32 @@ pub fn scenario_copy(s: &Scenario, p: &Provenance) -> Result<String, SimError> {
     out.push_str(&format!("# source: {}\n", p.scenario_source));
     out.push_str(&format!("# urdf (resolved): {}\n", p.urdf));
     out.push_str(&format!("# seed (effective): {}\n", p.seed));
-    out.push_str(&format!("# neurobarrier version: {}\n", p.neurobarrier_version));
-    out.push_str(&format!("# git commit: {}\n", p.git_commit.as_deref().unwrap_or("unknown")));
-    out.push_str(&format!("# written (UTC): {}\n", p.written_utc.as_deref().unwrap_or("unknown")));
+    out.push_str(&format!(
+        "# neurobarrier version: {}\n",
+        p.neurobarrier_version
+    ));
+    out.push_str(&format!(
+        "# git commit: {}\n",
+        p.git_commit.as_deref().unwrap_or("unknown")
+    ));
+    out.push_str(&format!(
+        "# written (UTC): {}\n",
+        p.written_utc.as_deref().unwrap_or("unknown")
+    ));
     out.push_str("# Relative paths are relative to the source's directory, not to this copy.\n\n");
     if s.seed == s.config().seed {
         out.push_str(s.source_text());
     } else {
         let mut c = s.config().clone();
         c.seed = s.seed;
-        out.push_str("# (re-serialised with the effective seed; the source's comments are not kept)\n");
         out.push_str(
-            &toml::to_string_pretty(&c)
-                .map_err(|e| SimError::Serialize { what: "scenario copy", message: e.to_string() })?,
+            "# (re-serialised with the effective seed; the source's comments are not kept)\n",
+        );
+        out.push_str(
+            &toml::to_string_pretty(&c).map_err(|e| SimError::Serialize {
+                what: "scenario copy",
+                message: e.to_string(),
+            })?,
         );
     }
     if !out.ends_with('\n') {
@@ -121,7 +146,10 @@ pub fn scenario_copy(s: &Scenario, p: &Provenance) -> Result<String, SimError> {
 /// Writes `files` (name, bytes) into `dir` atomically as a set: all temp
 /// files first, then the renames; on failure the temp files are removed.
 pub fn write_files_atomically(dir: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), SimError> {
-    std::fs::create_dir_all(dir).map_err(|error| SimError::Io { path: dir.to_path_buf(), error })?;
+    std::fs::create_dir_all(dir).map_err(|error| SimError::Io {
+        path: dir.to_path_buf(),
+        error,
+    })?;
     let mut temps: Vec<(PathBuf, PathBuf)> = Vec::new();
     let cleanup = |temps: &[(PathBuf, PathBuf)]| {
         for (t, _) in temps {
@@ -144,7 +172,10 @@ pub fn write_files_atomically(dir: &Path, files: &[(&str, Vec<u8>)]) -> Result<(
     for (i, (tmp, target)) in temps.iter().enumerate() {
         if let Err(error) = std::fs::rename(tmp, target) {
             cleanup(&temps[i..]);
-            return Err(SimError::Io { path: target.clone(), error });
+            return Err(SimError::Io {
+                path: target.clone(),
+                error,
+            });
         }
     }
     Ok(())
@@ -159,14 +190,32 @@ pub fn write_files_atomically(dir: &Path, files: &[(&str, Vec<u8>)]) -> Result<(
 pub fn write_outputs(dir: &Path, s: &Scenario, out: &RunOutput) -> Result<(), SimError> {
     let prov = Provenance::of(s);
     let mut csv = Vec::new();
-    out.trace.write_csv(&mut csv).map_err(|error| SimError::Io { path: dir.join("trace.csv"), error })?;
-    let json = serde_json::to_vec_pretty(&MetricsFile { provenance: &prov, metrics: &out.metrics })
-        .map_err(|e| SimError::Serialize { what: "metrics.json", message: e.to_string() })?;
+    out.trace
+        .write_csv(&mut csv)
+        .map_err(|error| SimError::Io {
+            path: dir.join("trace.csv"),
+            error,
+        })?;
+    let json = serde_json::to_vec_pretty(&MetricsFile {
+        provenance: &prov,
+        metrics: &out.metrics,
+    })
+    .map_err(|e| SimError::Serialize {
+        what: "metrics.json",
+        message: e.to_string(),
+    })?;
     let copy = scenario_copy(s, &prov)?;
-    let mut files = vec![("trace.csv", csv), ("metrics.json", json), ("scenario.toml", copy.into_bytes())];
+    let mut files = vec![
+        ("trace.csv", csv),
+        ("metrics.json", json),
+        ("scenario.toml", copy.into_bytes()),
+    ];
     if let Some(f6) = &out.fig6 {
         let mut b = Vec::new();
-        f6.write_csv(&mut b).map_err(|error| SimError::Io { path: dir.join("fig6_samples.csv"), error })?;
+        f6.write_csv(&mut b).map_err(|error| SimError::Io {
+            path: dir.join("fig6_samples.csv"),
+            error,
+        })?;
         files.push(("fig6_samples.csv", b));
     }
     write_files_atomically(dir, &files)

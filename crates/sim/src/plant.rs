@@ -36,10 +36,24 @@ pub struct Plant {
 impl Plant {
     /// A plant on `model` with force `force` applied at `link` (None: no
     /// external force) and optional friction.
-    pub fn new(model: Arc<Model>, link: Option<LinkId>, force: Force, friction: Option<Friction>) -> Self {
+    pub fn new(
+        model: Arc<Model>,
+        link: Option<LinkId>,
+        force: Force,
+        friction: Option<Friction>,
+    ) -> Self {
         let n = model.nv();
         let data = Data::new(&model);
-        Self { model, data, n, link, force, friction, tau_eff: vec![0.0; n], scratch: vec![0.0; n] }
+        Self {
+            model,
+            data,
+            n,
+            link,
+            force,
+            friction,
+            tau_eff: vec![0.0; n],
+            scratch: vec![0.0; n],
+        }
     }
 
     /// Number of joints `n`; the state `[q; q̇]` has length `2n`.
@@ -82,7 +96,10 @@ impl Plant {
     #[track_caller]
     pub fn derivative(&mut self, t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]) {
         let n = self.n;
-        assert!(y.len() == 2 * n && dy.len() == 2 * n && tau.len() == n, "plant state sizes");
+        assert!(
+            y.len() == 2 * n && dy.len() == 2 * n && tau.len() == n,
+            "plant state sizes"
+        );
         let (q, v) = y.split_at(n);
         let f = self.force.at(t);
         let mut jtf = std::mem::take(&mut self.scratch);
@@ -106,9 +123,19 @@ impl Plant {
     /// `F = −(Jᵀ f(t) + C(q, q̇) q̇ + G(q) + M(q) α̇ + τ_f(q̇))` (N·m, length n).
     /// Allocation-free.
     #[track_caller]
-    pub fn unknown_term(&mut self, t: f64, q: &[f64], v: &[f64], alpha_dot: &[f64], out: &mut [f64]) {
+    pub fn unknown_term(
+        &mut self,
+        t: f64,
+        q: &[f64],
+        v: &[f64],
+        alpha_dot: &[f64],
+        out: &mut [f64],
+    ) {
         let n = self.n;
-        assert!(q.len() == n && v.len() == n && alpha_dot.len() == n && out.len() == n, "sizes");
+        assert!(
+            q.len() == n && v.len() == n && alpha_dot.len() == n && out.len() == n,
+            "sizes"
+        );
         let f = self.force.at(t);
         self.jt_f(q, f, out);
         let h = robot_model::nonlinear_effects(&self.model, &mut self.data, q, v);
@@ -125,8 +152,8 @@ impl Plant {
         }
         if let Some(fr) = &self.friction {
             fr.torque(v, &mut self.scratch);
-            for i in 0..n {
-                out[i] += self.scratch[i];
+            for (o, s) in out.iter_mut().zip(&self.scratch) {
+                *o += s;
             }
         }
         for o in out.iter_mut() {

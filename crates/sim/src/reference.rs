@@ -108,10 +108,21 @@ impl SinusoidReference {
 
     /// The paper's §4 reference, `x_d = [sin 0.5t, 2 cos 0.5t]` (rad).
     pub fn paper() -> Self {
-        let h = |kind, amplitude| Harmonic { kind, amplitude, omega: 0.5, phase: 0.0 };
+        let h = |kind, amplitude| Harmonic {
+            kind,
+            amplitude,
+            omega: 0.5,
+            phase: 0.0,
+        };
         Self::new(vec![
-            SinusoidSum { offset: 0.0, terms: vec![h(Trig::Sin, 1.0)] },
-            SinusoidSum { offset: 0.0, terms: vec![h(Trig::Cos, 2.0)] },
+            SinusoidSum {
+                offset: 0.0,
+                terms: vec![h(Trig::Sin, 1.0)],
+            },
+            SinusoidSum {
+                offset: 0.0,
+                terms: vec![h(Trig::Cos, 2.0)],
+            },
         ])
     }
 
@@ -130,7 +141,10 @@ impl SinusoidReference {
     #[track_caller]
     pub fn eval_into(&self, t: f64, xd: &mut [f64], xd_dot: &mut [f64], xd_ddot: &mut [f64]) {
         let n = self.joints.len();
-        assert!(xd.len() == n && xd_dot.len() == n && xd_ddot.len() == n, "reference buffers");
+        assert!(
+            xd.len() == n && xd_dot.len() == n && xd_ddot.len() == n,
+            "reference buffers"
+        );
         for (i, j) in self.joints.iter().enumerate() {
             let (a, b, c) = j.eval(t);
             xd[i] = a;
@@ -174,8 +188,18 @@ mod tests {
         let s = SinusoidSum {
             offset: 0.3,
             terms: vec![
-                Harmonic { kind: Trig::Sin, amplitude: 0.7, omega: 1.3, phase: 0.4 },
-                Harmonic { kind: Trig::Cos, amplitude: -0.2, omega: 3.1, phase: -1.0 },
+                Harmonic {
+                    kind: Trig::Sin,
+                    amplitude: 0.7,
+                    omega: 1.3,
+                    phase: 0.4,
+                },
+                Harmonic {
+                    kind: Trig::Cos,
+                    amplitude: -0.2,
+                    omega: 3.1,
+                    phase: -1.0,
+                },
             ],
         };
         let h = 1e-5;
@@ -196,12 +220,24 @@ mod tests {
         let s = SinusoidSum {
             offset: -0.1,
             terms: vec![
-                Harmonic { kind: Trig::Sin, amplitude: 0.5, omega: 1.0, phase: 0.0 },
-                Harmonic { kind: Trig::Cos, amplitude: 0.25, omega: 2.0, phase: 0.3 },
+                Harmonic {
+                    kind: Trig::Sin,
+                    amplitude: 0.5,
+                    omega: 1.0,
+                    phase: 0.0,
+                },
+                Harmonic {
+                    kind: Trig::Cos,
+                    amplitude: 0.25,
+                    omega: 2.0,
+                    phase: 0.3,
+                },
             ],
         };
         let b = s.bound();
-        let max = (0..100_000).map(|k| s.value(k as f64 * 1e-3).abs()).fold(0.0, f64::max);
+        let max = (0..100_000)
+            .map(|k| s.value(k as f64 * 1e-3).abs())
+            .fold(0.0, f64::max);
         assert!(max <= b);
         assert!(max > 0.7 * b, "bound should not be absurdly loose here");
     }

@@ -91,7 +91,10 @@ pub struct Simulation {
 
 impl std::fmt::Debug for Simulation {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Simulation").field("scenario", &self.scenario.name()).field("k", &self.k).finish()
+        f.debug_struct("Simulation")
+            .field("scenario", &self.scenario.name())
+            .field("k", &self.k)
+            .finish()
     }
 }
 
@@ -104,29 +107,42 @@ impl Simulation {
     pub fn new(s: &Scenario) -> Result<Self, SimError> {
         let ctrl = build_controller(s).map_err(|e| {
             SimError::Scenario(match e {
-                crate::build::BuildError::Config(error) => {
-                    ScenarioError::Control { source_name: s.source_name().to_owned(), error }
-                }
-                crate::build::BuildError::Nn(error) => {
-                    ScenarioError::Network { source_name: s.source_name().to_owned(), error }
-                }
+                crate::build::BuildError::Config(error) => ScenarioError::Control {
+                    source_name: s.source_name().to_owned(),
+                    error,
+                },
+                crate::build::BuildError::Nn(error) => ScenarioError::Network {
+                    source_name: s.source_name().to_owned(),
+                    error,
+                },
             })
         })?;
         let n = s.dof();
         let cfg = s.config();
-        let link = cfg.disturbance.link.as_ref().and_then(|l| s.model().link_id(l));
-        let link = if cfg.disturbance.force.is_empty() { None } else { link };
+        let link = cfg
+            .disturbance
+            .link
+            .as_ref()
+            .and_then(|l| s.model().link_id(l));
+        let link = if cfg.disturbance.force.is_empty() {
+            None
+        } else {
+            link
+        };
         let plant = Plant::new(s.model_arc(), link, s.force(s.seed), s.friction().cloned());
         let periods = s.periods();
         let decimation = cfg.output.trace_decimation;
         let rows = periods / decimation + 2;
         let stride = cfg.output.fig6_stride;
-        let fig6 = cfg.output.fig6_samples.then(|| Fig6Samples::with_capacity(4 * n, n, periods / stride + 2));
+        let fig6 = cfg
+            .output
+            .fig6_samples
+            .then(|| Fig6Samples::with_capacity(4 * n, n, periods / stride + 2));
         let mut y = vec![0.0; 2 * n];
         y[..n].copy_from_slice(s.x1_0());
         y[n..].copy_from_slice(s.x2_0());
         let wlen = ctrl.adaptive_len();
-        let nodes = if n == 0 { 0 } else { wlen / n };
+        let nodes = wlen.checked_div(n).unwrap_or(0);
         Ok(Self {
             plant,
             reference: s.reference().clone(),
@@ -160,7 +176,10 @@ impl Simulation {
             v2_0: f64::NAN,
             last_t: 0.0,
             wall: 0.0,
-            size: NetworkSize { nodes, weights: wlen },
+            size: NetworkSize {
+                nodes,
+                weights: wlen,
+            },
             ctrl,
             scenario: s.clone(),
         })
@@ -191,17 +210,28 @@ impl Simulation {
         let k = self.k;
         let t = k as f64 * self.period;
         self.plant.force_mut().sample_noise();
-        self.reference.eval_into(t, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
+        self.reference
+            .eval_into(t, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
         let (q, v) = self.y.split_at(n);
         let violations_before = self.acc.violations;
         self.acc.barrier(q, &self.ka);
-        let r = Reference { xd: &self.xd, xd_dot: &self.xd_dot, xd_ddot: &self.xd_ddot };
+        let r = Reference {
+            xd: &self.xd,
+            xd_dot: &self.xd_dot,
+            xd_ddot: &self.xd_ddot,
+        };
         let clock = Instant::now();
         let res = self.ctrl.compute(q, v, &r, &mut self.tau);
         if let Err(e) = res {
             self.outcome = match e {
-                StepError::BarrierReached { joint, x1, ka } => Outcome::BarrierReached { t, joint, x1, ka },
-                StepError::NonFinite { what, joint } => Outcome::NonFinite { t, what: what.to_owned(), joint },
+                StepError::BarrierReached { joint, x1, ka } => {
+                    Outcome::BarrierReached { t, joint, x1, ka }
+                }
+                StepError::NonFinite { what, joint } => Outcome::NonFinite {
+                    t,
+                    what: what.to_owned(),
+                    joint,
+                },
                 StepError::ReferenceOutsideBarrier { joint, xd, ka } => {
                     Outcome::ReferenceOutsideBarrier { t, joint, xd, ka }
                 }
@@ -233,26 +263,47 @@ impl Simulation {
             }
             self.v2_0 = d.v1 + 0.5 * s;
         }
-        if k % self.decimation == 0 || last {
+        if k.is_multiple_of(self.decimation) || last {
             self.trace.push(Row {
                 t,
-                signals: [q, &self.xd, v, &d.alpha, &d.alpha_dot, &d.e, &d.z, &self.tau, &d.weight_norms],
+                signals: [
+                    q,
+                    &self.xd,
+                    v,
+                    &d.alpha,
+                    &d.alpha_dot,
+                    &d.e,
+                    &d.z,
+                    &self.tau,
+                    &d.weight_norms,
+                ],
                 v1: d.v1,
             });
         }
         if let Some(f6) = &mut self.fig6
-            && k % self.stride == 0
+            && k.is_multiple_of(self.stride)
         {
             if d.nn_input.len() == 4 * n {
                 self.zbuf.copy_from_slice(&d.nn_input);
             } else {
-                let state = self.scenario.config().network.input_layout == crate::config::LayoutConfig::StateFig2;
+                let state = self.scenario.config().network.input_layout
+                    == crate::config::LayoutConfig::StateFig2;
                 for i in 0..n {
-                    let (a, b) = if state { (q[i], v[i]) } else { (d.e[i], d.z[i]) };
-                    self.zbuf[4 * i..4 * i + 4].copy_from_slice(&[a, b, d.alpha[i], d.alpha_dot[i]]);
+                    let (a, b) = if state {
+                        (q[i], v[i])
+                    } else {
+                        (d.e[i], d.z[i])
+                    };
+                    self.zbuf[4 * i..4 * i + 4].copy_from_slice(&[
+                        a,
+                        b,
+                        d.alpha[i],
+                        d.alpha_dot[i],
+                    ]);
                 }
             }
-            self.plant.unknown_term(t, q, v, &d.alpha_dot, &mut self.fbuf);
+            self.plant
+                .unknown_term(t, q, v, &d.alpha_dot, &mut self.fbuf);
             f6.t.push(t);
             f6.z.extend_from_slice(&self.zbuf);
             f6.f.extend_from_slice(&self.fbuf);
@@ -266,14 +317,24 @@ impl Simulation {
             let ctrl = &self.ctrl;
             for s in 0..self.substeps {
                 let ts = t + s as f64 * self.dt;
-                self.rk_w.step(|_, w, dw| ctrl.adaptive_derivative(w, dw), ts, self.dt, &mut self.wbuf);
+                self.rk_w.step(
+                    |_, w, dw| ctrl.adaptive_derivative(w, dw),
+                    ts,
+                    self.dt,
+                    &mut self.wbuf,
+                );
             }
             self.ctrl.adaptive_state_mut().copy_from_slice(&self.wbuf);
         }
         let (plant, tau) = (&mut self.plant, &self.tau);
         for s in 0..self.substeps {
             let ts = t + s as f64 * self.dt;
-            self.rk.step(|tt, y, dy| plant.derivative(tt, y, tau, dy), ts, self.dt, &mut self.y);
+            self.rk.step(
+                |tt, y, dy| plant.derivative(tt, y, tau, dy),
+                ts,
+                self.dt,
+                &mut self.y,
+            );
         }
         if self.y.iter().any(|x| !x.is_finite()) {
             self.outcome = Outcome::PlantDiverged { t };
@@ -299,7 +360,13 @@ impl Simulation {
         let stats = self.acc.finish();
         let mut ns = self.step_ns.clone();
         ns.sort_unstable();
-        let pct = |p: f64| if ns.is_empty() { f64::NAN } else { ns[((ns.len() - 1) as f64 * p).round() as usize] as f64 };
+        let pct = |p: f64| {
+            if ns.is_empty() {
+                f64::NAN
+            } else {
+                ns[((ns.len() - 1) as f64 * p).round() as usize] as f64
+            }
+        };
         let network = match cfg.network.kind {
             NetworkKind::Dcrbf => "dcrbf",
             NetworkKind::Rbf => "rbf",
@@ -335,7 +402,11 @@ impl Simulation {
             step_time_ns_median: pct(0.5),
             step_time_ns_p90: pct(0.9),
             wall_time_s: self.wall,
-            real_time_factor: if self.wall > 0.0 { simulated / self.wall } else { f64::NAN },
+            real_time_factor: if self.wall > 0.0 {
+                simulated / self.wall
+            } else {
+                f64::NAN
+            },
         };
         RunOutput {
             outcome: self.outcome.clone(),
@@ -378,8 +449,9 @@ impl Simulation {
         let ka = self.scenario.ka();
         let kc1 = self.scenario.kc1();
         let d = 2.0 * self.v2_0;
-        let omega_e_lower: Vec<f64> =
-            (0..n).map(|i| ((ka[i] - kc1[i]).powi(2) * (1.0 - (-d).exp())).sqrt()).collect();
+        let omega_e_lower: Vec<f64> = (0..n)
+            .map(|i| ((ka[i] - kc1[i]).powi(2) * (1.0 - (-d).exp())).sqrt())
+            .collect();
         BoundsReport {
             p,
             p_terms: [Some(k1min), Some(t2), t3],

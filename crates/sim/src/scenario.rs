@@ -54,7 +54,10 @@ pub(crate) fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let offset = offset.min(text.len());
     let before = &text[..offset];
     let line = before.matches('\n').count() + 1;
-    let col = before.rfind('\n').map_or(before.chars().count(), |p| before[p + 1..].chars().count()) + 1;
+    let col = before
+        .rfind('\n')
+        .map_or(before.chars().count(), |p| before[p + 1..].chars().count())
+        + 1;
     (line, col)
 }
 
@@ -72,11 +75,28 @@ fn classify(e: &toml::de::Error, text: Option<&str>, source_name: &str) -> Scena
     };
     let source_name = source_name.to_owned();
     if let Some(key) = backticked(&message, "unknown field `") {
-        ScenarioError::UnknownKey { source_name, key, line, col, message }
+        ScenarioError::UnknownKey {
+            source_name,
+            key,
+            line,
+            col,
+            message,
+        }
     } else if let Some(key) = backticked(&message, "missing field `") {
-        ScenarioError::MissingField { source_name, key, line, col, message }
+        ScenarioError::MissingField {
+            source_name,
+            key,
+            line,
+            col,
+            message,
+        }
     } else {
-        ScenarioError::BadValue { source_name, line, col, message }
+        ScenarioError::BadValue {
+            source_name,
+            line,
+            col,
+            message,
+        }
     }
 }
 
@@ -85,7 +105,12 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
-    fn invalid(&self, field: impl Into<String>, value: impl std::fmt::Debug, reason: impl Into<String>) -> ScenarioError {
+    fn invalid(
+        &self,
+        field: impl Into<String>,
+        value: impl std::fmt::Debug,
+        reason: impl Into<String>,
+    ) -> ScenarioError {
         ScenarioError::Invalid {
             source_name: self.source.to_owned(),
             field: field.into(),
@@ -94,11 +119,21 @@ impl Ctx<'_> {
         }
     }
 
-    fn dim(&self, field: impl Into<String>, expected: usize, got: usize) -> Result<(), ScenarioError> {
+    fn dim(
+        &self,
+        field: impl Into<String>,
+        expected: usize,
+        got: usize,
+    ) -> Result<(), ScenarioError> {
         if expected == got {
             Ok(())
         } else {
-            Err(ScenarioError::Dimension { source_name: self.source.to_owned(), field: field.into(), expected, got })
+            Err(ScenarioError::Dimension {
+                source_name: self.source.to_owned(),
+                field: field.into(),
+                expected,
+                got,
+            })
         }
     }
 
@@ -130,9 +165,16 @@ impl Scenario {
     /// `line:col`; every other variant names the field and value.
     pub fn from_file(path: &Path) -> Result<Scenario, ScenarioError> {
         let source_name = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|error| ScenarioError::Io { source_name: source_name.clone(), error })?;
-        Self::from_toml_str(&text, path.parent().unwrap_or(Path::new(".")), &source_name, Some(path))
+        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
+            source_name: source_name.clone(),
+            error,
+        })?;
+        Self::from_toml_str(
+            &text,
+            path.parent().unwrap_or(Path::new(".")),
+            &source_name,
+            Some(path),
+        )
     }
 
     /// Parses and validates scenario text; `base_dir` resolves relative paths,
@@ -155,7 +197,8 @@ impl Scenario {
                 message: e.message().trim().to_owned(),
             });
         }
-        let config: ScenarioConfig = toml::from_str(text).map_err(|e| classify(&e, Some(text), source_name))?;
+        let config: ScenarioConfig =
+            toml::from_str(text).map_err(|e| classify(&e, Some(text), source_name))?;
         Self::validate(config, text.to_owned(), base_dir, source_name, source_path)
     }
 
@@ -165,7 +208,11 @@ impl Scenario {
     ///
     /// # Errors
     /// As [`Scenario::from_file`].
-    pub fn from_toml_value(v: toml::Value, base_dir: &Path, source_name: &str) -> Result<Scenario, ScenarioError> {
+    pub fn from_toml_value(
+        v: toml::Value,
+        base_dir: &Path,
+        source_name: &str,
+    ) -> Result<Scenario, ScenarioError> {
         let text = toml::to_string_pretty(&v).map_err(|e| ScenarioError::BadValue {
             source_name: source_name.to_owned(),
             line: 0,
@@ -183,7 +230,9 @@ impl Scenario {
         source_name: &str,
         source_path: Option<&Path>,
     ) -> Result<Scenario, ScenarioError> {
-        let cx = Ctx { source: source_name };
+        let cx = Ctx {
+            source: source_name,
+        };
         // Time and rates.
         if !(config.duration.is_finite() && config.duration > 0.0) {
             return Err(cx.invalid("duration", config.duration, "must be finite and > 0 s"));
@@ -194,7 +243,11 @@ impl Scenario {
         }
         let controller_period = config.integrator.controller_period.unwrap_or(dt);
         if !(controller_period.is_finite() && controller_period > 0.0) {
-            return Err(cx.invalid("integrator.controller_period", controller_period, "must be finite and > 0 s"));
+            return Err(cx.invalid(
+                "integrator.controller_period",
+                controller_period,
+                "must be finite and > 0 s",
+            ));
         }
         let ratio = controller_period / dt;
         let substeps = ratio.round();
@@ -208,7 +261,11 @@ impl Scenario {
         let substeps = substeps as usize;
         let periods_f = config.duration / controller_period;
         if periods_f > 1e9 {
-            return Err(cx.invalid("duration", config.duration, "more than 1e9 controller periods"));
+            return Err(cx.invalid(
+                "duration",
+                config.duration,
+                "more than 1e9 controller periods",
+            ));
         }
         let periods = (periods_f + 1e-9).floor().max(1.0) as usize;
         let out = &config.output;
@@ -220,7 +277,11 @@ impl Scenario {
         }
         let [w0, w1] = out.metrics_window;
         if !(w0.is_finite() && w1.is_finite() && w0 <= w1) {
-            return Err(cx.invalid("output.metrics_window", out.metrics_window, "must be finite with t0 ≤ t1"));
+            return Err(cx.invalid(
+                "output.metrics_window",
+                out.metrics_window,
+                "must be finite with t0 ≤ t1",
+            ));
         }
 
         // Robot model.
@@ -229,34 +290,56 @@ impl Scenario {
             if p.is_absolute() { p } else { base_dir.join(p) }
         };
         if !urdf_path.is_file() {
-            return Err(ScenarioError::UrdfNotFound { source_name: source_name.to_owned(), path: urdf_path });
+            return Err(ScenarioError::UrdfNotFound {
+                source_name: source_name.to_owned(),
+                path: urdf_path,
+            });
         }
         let mut opts = LoadOptions::default();
         for l in &config.robot.locks {
             if !l.position.is_finite() {
-                return Err(cx.invalid(format!("robot.locks[{}].position", l.joint), l.position, "must be finite"));
+                return Err(cx.invalid(
+                    format!("robot.locks[{}].position", l.joint),
+                    l.position,
+                    "must be finite",
+                ));
             }
             opts = opts.lock(&l.joint, l.position);
         }
         for p in &config.robot.payloads {
-            opts = opts.payload(Payload { link: p.link.clone(), mass: p.mass, com: p.com });
+            opts = opts.payload(Payload {
+                link: p.link.clone(),
+                mass: p.mass,
+                com: p.com,
+            });
         }
         if let Some(g) = config.robot.gravity {
             cx.finite("robot.gravity", &g)?;
             opts = opts.gravity(nalgebra::Vector3::new(g[0], g[1], g[2]));
         }
-        let model = Model::from_urdf_file(&urdf_path, &opts)
-            .map_err(|error| ScenarioError::Model { source_name: source_name.to_owned(), error })?;
+        let model =
+            Model::from_urdf_file(&urdf_path, &opts).map_err(|error| ScenarioError::Model {
+                source_name: source_name.to_owned(),
+                error: Box::new(error),
+            })?;
         let n = model.nv();
         if n == 0 {
-            return Err(cx.invalid("robot.urdf", &config.robot.urdf, "the model has no moving joint"));
+            return Err(cx.invalid(
+                "robot.urdf",
+                &config.robot.urdf,
+                "the model has no moving joint",
+            ));
         }
 
         // Reference and initial state.
         cx.dim("reference.joints", n, config.reference.joints.len())?;
         for (i, j) in config.reference.joints.iter().enumerate() {
             if !j.is_finite() {
-                return Err(cx.invalid(format!("reference.joints[{i}]"), j, "every number must be finite"));
+                return Err(cx.invalid(
+                    format!("reference.joints[{i}]"),
+                    j,
+                    "every number must be finite",
+                ));
             }
         }
         let reference = SinusoidReference::new(config.reference.joints.clone());
@@ -286,27 +369,47 @@ impl Scenario {
             }
             (None, Some(lim)) => {
                 if !(lim.margin.is_finite() && lim.margin >= 0.0) {
-                    return Err(cx.invalid("controller.k_a_from_urdf_limits.margin", lim.margin, "must be finite and ≥ 0 rad"));
+                    return Err(cx.invalid(
+                        "controller.k_a_from_urdf_limits.margin",
+                        lim.margin,
+                        "must be finite and ≥ 0 rad",
+                    ));
                 }
                 let mut ka = Vec::with_capacity(n);
                 for j in model.joints() {
                     let field = format!("controller.k_a_from_urdf_limits (joint `{}`)", j.name);
                     let Some((lo, hi)) = j.limits.position else {
-                        return Err(cx.invalid(field, j.kind, "the URDF gives no position limits for this joint"));
+                        return Err(cx.invalid(
+                            field,
+                            j.kind,
+                            "the URDF gives no position limits for this joint",
+                        ));
                     };
                     if !(lo < 0.0 && hi > 0.0) {
-                        return Err(cx.invalid(field, (lo, hi), "a symmetric barrier needs lower < 0 < upper"));
+                        return Err(cx.invalid(
+                            field,
+                            (lo, hi),
+                            "a symmetric barrier needs lower < 0 < upper",
+                        ));
                     }
                     let v = (-lo).min(hi) - lim.margin;
                     if v <= 0.0 {
-                        return Err(cx.invalid(field, (lo, hi), format!("margin {} leaves k_a = {v} ≤ 0", lim.margin)));
+                        return Err(cx.invalid(
+                            field,
+                            (lo, hi),
+                            format!("margin {} leaves k_a = {v} ≤ 0", lim.margin),
+                        ));
                     }
                     ka.push(v);
                 }
                 ka
             }
             (Some(_), Some(_)) => {
-                return Err(cx.invalid("controller.k_a", "both", "give either `k_a` or `k_a_from_urdf_limits`, not both"));
+                return Err(cx.invalid(
+                    "controller.k_a",
+                    "both",
+                    "give either `k_a` or `k_a_from_urdf_limits`, not both",
+                ));
             }
             (None, None) => {
                 return Err(ScenarioError::MissingField {
@@ -359,7 +462,11 @@ impl Scenario {
         if let Some(th) = c.tau2_z_threshold
             && !(th.is_finite() && th >= 0.0)
         {
-            return Err(cx.invalid("controller.tau2_z_threshold", th, "must be finite and ≥ 0 rad/s"));
+            return Err(cx.invalid(
+                "controller.tau2_z_threshold",
+                th,
+                "must be finite and ≥ 0 rad/s",
+            ));
         }
 
         // Network.
@@ -367,27 +474,62 @@ impl Scenario {
         let (q, theta) = if nw.kind == NetworkKind::None {
             (Vec::new(), Vec::new())
         } else {
-            let levels = nw.levels.as_ref().ok_or_else(|| missing(source_name, "levels", "[network] needs `levels` unless kind = \"none\""))?;
+            let levels = nw.levels.as_ref().ok_or_else(|| {
+                missing(
+                    source_name,
+                    "levels",
+                    "[network] needs `levels` unless kind = \"none\"",
+                )
+            })?;
             if levels.is_empty() {
                 return Err(cx.invalid("network.levels", levels, "needs at least one level"));
             }
             cx.finite("network.levels", levels)?;
-            let width = nw.width.ok_or_else(|| missing(source_name, "width", "[network] needs `width` (Δ) unless kind = \"none\""))?;
+            let width = nw.width.ok_or_else(|| {
+                missing(
+                    source_name,
+                    "width",
+                    "[network] needs `width` (Δ) unless kind = \"none\"",
+                )
+            })?;
             if !(width.is_finite() && width > 0.0) {
                 return Err(cx.invalid("network.width", width, "must be finite and > 0"));
             }
-            let q = nw.q.as_ref().ok_or_else(|| missing(source_name, "q", "[network] needs `q` (Q_γ) unless kind = \"none\""))?;
-            let theta = nw.theta.as_ref().ok_or_else(|| missing(source_name, "theta", "[network] needs `theta` (θ_γ) unless kind = \"none\""))?;
+            let q = nw.q.as_ref().ok_or_else(|| {
+                missing(
+                    source_name,
+                    "q",
+                    "[network] needs `q` (Q_γ) unless kind = \"none\"",
+                )
+            })?;
+            let theta = nw.theta.as_ref().ok_or_else(|| {
+                missing(
+                    source_name,
+                    "theta",
+                    "[network] needs `theta` (θ_γ) unless kind = \"none\"",
+                )
+            })?;
             if !nw.initial_weight.is_finite() {
-                return Err(cx.invalid("network.initial_weight", nw.initial_weight, "must be finite"));
+                return Err(cx.invalid(
+                    "network.initial_weight",
+                    nw.initial_weight,
+                    "must be finite",
+                ));
             }
-            (cx.per_joint("network.q", q, n)?, cx.per_joint("network.theta", theta, n)?)
+            (
+                cx.per_joint("network.q", q, n)?,
+                cx.per_joint("network.theta", theta, n)?,
+            )
         };
 
         // Disturbance.
         let d = &config.disturbance;
         if !(d.noise_sigma.is_finite() && d.noise_sigma >= 0.0) {
-            return Err(cx.invalid("disturbance.noise_sigma", d.noise_sigma, "must be finite and ≥ 0 N"));
+            return Err(cx.invalid(
+                "disturbance.noise_sigma",
+                d.noise_sigma,
+                "must be finite and ≥ 0 N",
+            ));
         }
         let mut seen = [false; 3];
         for f in &d.force {
@@ -396,13 +538,26 @@ impl Scenario {
                 return Err(cx.invalid("disturbance.force.axis", f.axis, "each axis at most once"));
             }
             seen[a] = true;
-            let s = SinusoidSum { offset: f.offset, terms: f.terms.clone() };
+            let s = SinusoidSum {
+                offset: f.offset,
+                terms: f.terms.clone(),
+            };
             if !s.is_finite() {
-                return Err(cx.invalid(format!("disturbance.force ({:?})", f.axis), s, "every number must be finite"));
+                return Err(cx.invalid(
+                    format!("disturbance.force ({:?})", f.axis),
+                    s,
+                    "every number must be finite",
+                ));
             }
         }
         if !d.force.is_empty() {
-            let link = d.link.as_ref().ok_or_else(|| missing(source_name, "link", "[disturbance] with `force` needs `link`"))?;
+            let link = d.link.as_ref().ok_or_else(|| {
+                missing(
+                    source_name,
+                    "link",
+                    "[disturbance] with `force` needs `link`",
+                )
+            })?;
             if model.link_id(link).is_none() {
                 return Err(cx.invalid("disturbance.link", link, "no such link in the URDF"));
             }
@@ -411,23 +566,40 @@ impl Scenario {
             None => None,
             Some(fc) => {
                 let zero = PerJoint::All(0.0);
-                let viscous = cx.per_joint("disturbance.friction.viscous", fc.viscous.as_ref().unwrap_or(&zero), n)?;
-                let coulomb = cx.per_joint("disturbance.friction.coulomb", fc.coulomb.as_ref().unwrap_or(&zero), n)?;
+                let viscous = cx.per_joint(
+                    "disturbance.friction.viscous",
+                    fc.viscous.as_ref().unwrap_or(&zero),
+                    n,
+                )?;
+                let coulomb = cx.per_joint(
+                    "disturbance.friction.coulomb",
+                    fc.coulomb.as_ref().unwrap_or(&zero),
+                    n,
+                )?;
                 if let Some(i) = viscous.iter().chain(&coulomb).position(|v| *v < 0.0) {
                     return Err(cx.invalid("disturbance.friction", i, "coefficients must be ≥ 0"));
                 }
                 let vs = fc.smoothing_velocity;
                 if !(vs.is_finite() && vs > 0.0) {
-                    return Err(cx.invalid("disturbance.friction.smoothing_velocity", vs, "must be finite and > 0 rad/s"));
+                    return Err(cx.invalid(
+                        "disturbance.friction.smoothing_velocity",
+                        vs,
+                        "must be finite and > 0 rad/s",
+                    ));
                 }
-                Some(Friction { viscous, coulomb, smoothing_velocity: vs })
+                Some(Friction {
+                    viscous,
+                    coulomb,
+                    smoothing_velocity: vs,
+                })
             }
         };
 
         let name = config.name.clone().unwrap_or_else(|| {
-            source_path
-                .and_then(|p| p.file_stem())
-                .map_or_else(|| source_name.to_owned(), |s| s.to_string_lossy().into_owned())
+            source_path.and_then(|p| p.file_stem()).map_or_else(
+                || source_name.to_owned(),
+                |s| s.to_string_lossy().into_owned(),
+            )
         });
         let scenario = Scenario {
             seed: config.seed,
@@ -455,8 +627,14 @@ impl Scenario {
         };
         // Trial construction: every control / nn configuration error surfaces now.
         build_controller(&scenario).map_err(|e| match e {
-            BuildError::Config(error) => ScenarioError::Control { source_name: source_name.to_owned(), error },
-            BuildError::Nn(error) => ScenarioError::Network { source_name: source_name.to_owned(), error },
+            BuildError::Config(error) => ScenarioError::Control {
+                source_name: source_name.to_owned(),
+                error,
+            },
+            BuildError::Nn(error) => ScenarioError::Network {
+                source_name: source_name.to_owned(),
+                error,
+            },
         })?;
         Ok(scenario)
     }
@@ -565,7 +743,10 @@ impl Scenario {
         let mut axes: [SinusoidSum; 3] = Default::default();
         let mut noisy = [false; 3];
         for f in &d.force {
-            axes[f.axis.index()] = SinusoidSum { offset: f.offset, terms: f.terms.clone() };
+            axes[f.axis.index()] = SinusoidSum {
+                offset: f.offset,
+                terms: f.terms.clone(),
+            };
             noisy[f.axis.index()] = f.noise;
         }
         Force::new(axes, noisy, d.noise_sigma, d.noise_shared, seed)

@@ -121,7 +121,12 @@ impl Trace {
     /// `sig` of joint `joint` over all rows (allocates).
     pub fn series(&self, sig: Signal, joint: usize) -> Vec<f64> {
         assert!(joint < self.n, "joint {joint} out of range");
-        self.raw(sig).iter().skip(joint).step_by(self.n).copied().collect()
+        self.raw(sig)
+            .iter()
+            .skip(joint)
+            .step_by(self.n)
+            .copied()
+            .collect()
     }
 
     pub(crate) fn push(&mut self, r: Row<'_>) {

@@ -56,25 +56,37 @@ fn stepping_allocates_nothing() {
     drop(probe);
     let cases: Vec<(&str, sim::Scenario)> = vec![
         ("dcrbf zoh", scenario(|_| {})),
-        ("rbf rk4-weights", scenario(|t| {
-            table(t, "network").insert("kind".into(), "rbf".into());
-            table(t, "integrator").insert("weights".into(), "rk4".into());
-        })),
-        ("no-nn smooth, friction, 4 plant steps per sample", scenario(|t| {
-            table(t, "network").insert("kind".into(), "none".into());
-            table(t, "controller").insert("tau2".into(), "smooth".into());
-            let mut f = toml::Table::new();
-            f.insert("viscous".into(), 0.5.into());
-            f.insert("coulomb".into(), 0.2.into());
-            table(t, "disturbance").insert("friction".into(), f.into());
-            table(t, "integrator").insert("dt".into(), 0.00025.into());
-        })),
-        ("log-blf", scenario(|t| {
-            table(t, "controller").insert("kind".into(), "log_blf".into());
-        })),
-        ("backstepping", scenario(|t| {
-            table(t, "controller").insert("kind".into(), "backstepping".into());
-        })),
+        (
+            "rbf rk4-weights",
+            scenario(|t| {
+                table(t, "network").insert("kind".into(), "rbf".into());
+                table(t, "integrator").insert("weights".into(), "rk4".into());
+            }),
+        ),
+        (
+            "no-nn smooth, friction, 4 plant steps per sample",
+            scenario(|t| {
+                table(t, "network").insert("kind".into(), "none".into());
+                table(t, "controller").insert("tau2".into(), "smooth".into());
+                let mut f = toml::Table::new();
+                f.insert("viscous".into(), 0.5.into());
+                f.insert("coulomb".into(), 0.2.into());
+                table(t, "disturbance").insert("friction".into(), f.into());
+                table(t, "integrator").insert("dt".into(), 0.00025.into());
+            }),
+        ),
+        (
+            "log-blf",
+            scenario(|t| {
+                table(t, "controller").insert("kind".into(), "log_blf".into());
+            }),
+        ),
+        (
+            "backstepping",
+            scenario(|t| {
+                table(t, "controller").insert("kind".into(), "backstepping".into());
+            }),
+        ),
     ];
     for (name, s) in cases {
         let mut simu = sim::Simulation::new(&s).unwrap();
@@ -84,7 +96,11 @@ fn stepping_allocates_nothing() {
         COUNTING.store(false, Ordering::SeqCst);
         let n = ALLOCS.load(Ordering::SeqCst);
         let out = simu.finish();
-        assert!(out.metrics.samples > 400, "{name}: ran {} samples", out.metrics.samples);
+        assert!(
+            out.metrics.samples > 400,
+            "{name}: ran {} samples",
+            out.metrics.samples
+        );
         assert_eq!(n, 0, "{name}: {n} allocations in the step loop");
     }
 }

@@ -17,12 +17,16 @@ const L1: f64 = 0.75;
 const L2: f64 = 0.45;
 
 fn model() -> Arc<Model> {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link/xia2019-2link.urdf");
+    let p =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link/xia2019-2link.urdf");
     Arc::new(Model::from_urdf_file(p, &LoadOptions::default()).unwrap())
 }
 
 fn constant_force(fx: f64, fz: f64) -> Force {
-    let c = |o| SinusoidSum { offset: o, terms: vec![] };
+    let c = |o| SinusoidSum {
+        offset: o,
+        terms: vec![],
+    };
     Force::new([c(fx), c(0.0), c(fz)], [false; 3], 0.0, true, 0)
 }
 
@@ -34,13 +38,28 @@ fn jt_f_is_eq_64_transposed() {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
     for _ in 0..50 {
         let q = [rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0)];
-        let f = [rng.random_range(-5.0..5.0), 0.0, rng.random_range(-5.0..5.0)];
+        let f = [
+            rng.random_range(-5.0..5.0),
+            0.0,
+            rng.random_range(-5.0..5.0),
+        ];
         let mut out = [0.0; 2];
         p.jt_f(&q, f, &mut out);
-        let (s1, c1, s12, c12) = (q[0].sin(), q[0].cos(), (q[0] + q[1]).sin(), (q[0] + q[1]).cos());
+        let (s1, c1, s12, c12) = (
+            q[0].sin(),
+            q[0].cos(),
+            (q[0] + q[1]).sin(),
+            (q[0] + q[1]).cos(),
+        );
         // eq (64): rows d(x, y_vertical)/dq; the paper's f_y is world z.
-        let j = [[-L1 * s1 - L2 * s12, -L2 * s12], [L1 * c1 + L2 * c12, L2 * c12]];
-        let exp = [j[0][0] * f[0] + j[1][0] * f[2], j[0][1] * f[0] + j[1][1] * f[2]];
+        let j = [
+            [-L1 * s1 - L2 * s12, -L2 * s12],
+            [L1 * c1 + L2 * c12, L2 * c12],
+        ];
+        let exp = [
+            j[0][0] * f[0] + j[1][0] * f[2],
+            j[0][1] * f[0] + j[1][1] * f[2],
+        ];
         for i in 0..2 {
             assert!((out[i] - exp[i]).abs() < 1e-12, "{out:?} vs {exp:?}");
         }
@@ -54,7 +73,11 @@ fn derivative_solves_the_equation_of_motion() {
     // derivative against independent algorithms.
     let m = model();
     let tool = m.link_id("tool");
-    let fr = Friction { viscous: vec![0.3, 0.1], coulomb: vec![0.5, 0.2], smoothing_velocity: 0.05 };
+    let fr = Friction {
+        viscous: vec![0.3, 0.1],
+        coulomb: vec![0.5, 0.2],
+        smoothing_velocity: 0.05,
+    };
     let mut p = Plant::new(m.clone(), tool, constant_force(1.5, -2.0), Some(fr.clone()));
     let mut data = robot_model::Data::new(&m);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
@@ -74,7 +97,10 @@ fn derivative_solves_the_equation_of_motion() {
         for i in 0..2 {
             let lhs = mm[(i, 0)] * dy[2] + mm[(i, 1)] * dy[3] + h[i];
             let rhs = tau[i] - jtf[i] - tf[i];
-            assert!((lhs - rhs).abs() < 1e-9 * (1.0 + rhs.abs()), "{lhs} vs {rhs}");
+            assert!(
+                (lhs - rhs).abs() < 1e-9 * (1.0 + rhs.abs()),
+                "{lhs} vs {rhs}"
+            );
         }
     }
 }
@@ -85,10 +111,34 @@ fn unknown_term_satisfies_eq_47_identity() {
     // give F + τ = M (q̈ − α̇) for any α̇.
     let m = model();
     let tool = m.link_id("tool");
-    let h = Harmonic { kind: Trig::Cos, amplitude: 2.0, omega: 1.0, phase: 0.0 };
-    let axes = [SinusoidSum { offset: 0.5, terms: vec![h] }, SinusoidSum::default(), SinusoidSum { offset: 1.0, terms: vec![] }];
-    let fr = Friction { viscous: vec![0.2, 0.2], coulomb: vec![0.1, 0.3], smoothing_velocity: 0.01 };
-    let mut p = Plant::new(m.clone(), tool, Force::new(axes, [true, false, true], 0.1, true, 9), Some(fr));
+    let h = Harmonic {
+        kind: Trig::Cos,
+        amplitude: 2.0,
+        omega: 1.0,
+        phase: 0.0,
+    };
+    let axes = [
+        SinusoidSum {
+            offset: 0.5,
+            terms: vec![h],
+        },
+        SinusoidSum::default(),
+        SinusoidSum {
+            offset: 1.0,
+            terms: vec![],
+        },
+    ];
+    let fr = Friction {
+        viscous: vec![0.2, 0.2],
+        coulomb: vec![0.1, 0.3],
+        smoothing_velocity: 0.01,
+    };
+    let mut p = Plant::new(
+        m.clone(),
+        tool,
+        Force::new(axes, [true, false, true], 0.1, true, 9),
+        Some(fr),
+    );
     p.force_mut().sample_noise();
     let mut data = robot_model::Data::new(&m);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
@@ -110,14 +160,22 @@ fn unknown_term_satisfies_eq_47_identity() {
 }
 
 fn energy(m: &Model, d: &mut robot_model::Data, y: &[f64]) -> f64 {
-    robot_model::kinetic_energy(m, d, &y[..2], &y[2..]) + robot_model::potential_energy(m, d, &y[..2])
+    robot_model::kinetic_energy(m, d, &y[..2], &y[2..])
+        + robot_model::potential_energy(m, d, &y[..2])
 }
 
 #[test]
 fn free_swing_conserves_energy_and_friction_dissipates_it() {
     let m = model();
     let mut data = robot_model::Data::new(&m);
-    for friction in [None, Some(Friction { viscous: vec![0.2, 0.1], coulomb: vec![0.3, 0.1], smoothing_velocity: 0.01 })] {
+    for friction in [
+        None,
+        Some(Friction {
+            viscous: vec![0.2, 0.1],
+            coulomb: vec![0.3, 0.1],
+            smoothing_velocity: 0.01,
+        }),
+    ] {
         let dissipative = friction.is_some();
         let mut p = Plant::new(m.clone(), None, Force::zero(), friction);
         let mut y = vec![0.3, -0.4, 0.0, 0.0];
@@ -126,17 +184,29 @@ fn free_swing_conserves_energy_and_friction_dissipates_it() {
         let mut prev = e0;
         let dt = 1e-3;
         for k in 0..2000 {
-            rk.step(|t, y, dy| p.derivative(t, y, &[0.0, 0.0], dy), k as f64 * dt, dt, &mut y);
+            rk.step(
+                |t, y, dy| p.derivative(t, y, &[0.0, 0.0], dy),
+                k as f64 * dt,
+                dt,
+                &mut y,
+            );
             let e = energy(&m, &mut data, &y);
             if dissipative {
                 assert!(e <= prev + 1e-9, "energy rose at step {k}: {prev} → {e}");
             } else {
-                assert!((e - e0).abs() < 1e-6 * e0.abs().max(1.0), "drift {} at step {k}", e - e0);
+                assert!(
+                    (e - e0).abs() < 1e-6 * e0.abs().max(1.0),
+                    "drift {} at step {k}",
+                    e - e0
+                );
             }
             prev = e;
         }
         if dissipative {
-            assert!(prev < e0 - 0.1, "friction must remove energy: {e0} → {prev}");
+            assert!(
+                prev < e0 - 0.1,
+                "friction must remove energy: {e0} → {prev}"
+            );
         }
     }
 }

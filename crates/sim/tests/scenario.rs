@@ -12,7 +12,10 @@ fn dir() -> PathBuf {
 }
 
 fn paper() -> toml::Table {
-    std::fs::read_to_string(dir().join("paper-dcrbf.toml")).unwrap().parse().unwrap()
+    std::fs::read_to_string(dir().join("paper-dcrbf.toml"))
+        .unwrap()
+        .parse()
+        .unwrap()
 }
 
 fn table<'a>(t: &'a mut toml::Table, k: &str) -> &'a mut toml::Table {
@@ -41,7 +44,9 @@ fn k_a_from_urdf_limits_with_margin() {
     let mut lim = toml::Table::new();
     lim.insert("margin".into(), 0.1.into());
     table(&mut t, "controller").insert("k_a_from_urdf_limits".into(), lim.into());
-    assert!(matches!(load(t), Err(ScenarioError::Invalid { field, .. }) if field == "controller.k_a"));
+    assert!(
+        matches!(load(t), Err(ScenarioError::Invalid { field, .. }) if field == "controller.k_a")
+    );
 }
 
 #[test]
@@ -63,11 +68,22 @@ fn payload_adds_mass_and_runs() {
 fn friction_settings_are_validated() {
     let mut t = paper();
     let mut f = toml::Table::new();
-    f.insert("viscous".into(), toml::Value::Array(vec![0.1.into(), 0.2.into(), 0.3.into()]));
+    f.insert(
+        "viscous".into(),
+        toml::Value::Array(vec![0.1.into(), 0.2.into(), 0.3.into()]),
+    );
     table(&mut t, "disturbance").insert("friction".into(), f.into());
     match load(t) {
-        Err(ScenarioError::Dimension { field, expected, got, .. }) => {
-            assert_eq!((field.as_str(), expected, got), ("disturbance.friction.viscous", 2, 3))
+        Err(ScenarioError::Dimension {
+            field,
+            expected,
+            got,
+            ..
+        }) => {
+            assert_eq!(
+                (field.as_str(), expected, got),
+                ("disturbance.friction.viscous", 2, 3)
+            )
         }
         other => panic!("{other:?}"),
     }
@@ -76,7 +92,9 @@ fn friction_settings_are_validated() {
     f.insert("coulomb".into(), 0.5.into());
     f.insert("smoothing_velocity".into(), 0.0.into());
     table(&mut t, "disturbance").insert("friction".into(), f.into());
-    assert!(matches!(load(t), Err(ScenarioError::Invalid { field, .. }) if field == "disturbance.friction.smoothing_velocity"));
+    assert!(
+        matches!(load(t), Err(ScenarioError::Invalid { field, .. }) if field == "disturbance.friction.smoothing_velocity")
+    );
 }
 
 #[test]
