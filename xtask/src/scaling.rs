@@ -15,7 +15,7 @@
 //!   order hold) on an `n`-joint chain integrated by RK4 at 1 ms, `RTF =
 //!   simulated time / wall time`. The chain is the first `n` joints of the
 //!   7-DOF Panda (`models/panda/panda.urdf`, the other joints locked at
-//!   mid-range) or, with `--generated-chain` or when that file is missing, a
+//!   their nominal pose, see below) or, with `--generated-chain` or when that file is missing, a
 //!   generated spatial chain of `n` 1 kg links with alternating axes.
 //!
 //! A conventional entry whose bytes exceed `--max-bytes` (default 1 GiB, nn's
@@ -29,10 +29,16 @@
 //! With `--json` the last stdout line is exactly
 //! `[{"dof":n,"network":"dcrbf"|"rbf","nodes":…,"weights":…,"bytes":…,"step_ns":…|null,"infeasible":null|"reason"},…]`.
 //!
-//! The joint barrier of the Panda is centred on each joint's range: the
-//! controller sees `x1 = q − c` with `c` the mid-range, and `k_a` is 90 % of the
-//! half-range, so the symmetric iBLF constraint `|x1| < k_a` is the URDF range
-//! shrunk by 10 % (the Panda's joints 4 and 6 have ranges that exclude 0).
+//! The joint barrier is centred on each joint's range: the controller sees
+//! `x1 = q − c` with `c` the mid-range, and `k_a` is 90 % of the half-range,
+//! so the symmetric iBLF constraint `|x1| < k_a` is the URDF range shrunk by
+//! 10 % (the Panda's joints 4 and 6 have ranges that exclude 0). The nominal
+//! pose puts each joint a quarter of `k_a` off mid-range, alternating in sign
+//! (so that the Panda's joints 1 and 3 are not collinear); the reference is
+//! that pose plus `a_i sin(ω_i t)`, `a_i = min(0.1 k_a, 0.2)` rad. Gains:
+//! `k1 = 10`, `k2_i = max(2, 50/(M⁻¹)_ii)` at the nominal pose, `Q = 10`,
+//! `θ = 0.1`, smooth τ2, Fig. 2 input layout, zero initial weights; the
+//! DCRBF is normalised unless `--normalise false`.
 
 use anyhow::{Context as _, bail};
 use control::{
@@ -155,6 +161,10 @@ pub struct Entry {
     pub rtf: Option<f64>,
     /// Why the closed loop was not run or did not finish.
     pub rtf_note: Option<String>,
+    /// Median time of the network's regressor alone (`S(Z)` / `S'(Z)`), ns.
+    pub regressor_ns: Option<f64>,
+    /// Median time of one plant step (RK4, 4 forward-dynamics calls), ns.
+    pub plant_step_ns: Option<f64>,
 }
 
 /// The exact shape of one element of the `--json` line.
@@ -233,8 +243,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let chain_desc = match &arm {
         Some(_) => format!(
-            "first n joints of {} (others locked at mid-range)",
-            urdf.display()
+            "first n joints of {} (the others locked at their nominal pose)",
+            urdf.strip_prefix(crate_root()).unwrap_or(&urdf).display()
         ),
         None => "generated n-link chain (1 kg, 0.3 m links, alternating z/y axes)".to_string(),
     };
@@ -247,7 +257,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 "scaling: n = {n}, {:?}: step {}, RTF {}{}",
                 net,
                 fmt_ns(e.step_ns),
-                e.rtf.map_or_else(|| "—".into(), |r| format!("{r:.0}×")),
+                fmt_rtf(e.rtf),
                 e.infeasible
                     .as_ref()
                     .or(e.rtf_note.as_ref())
@@ -311,6 +321,8 @@ fn measure(args: &Args, arm: Option<&Arm>, n: usize, net: Network) -> anyhow::Re
         infeasible: None,
         rtf: None,
         rtf_note: None,
+        regressor_ns: None,
+        plant_step_ns: None,
     };
     if s.bytes > u128::from(args.max_bytes) {
         entry.infeasible = Some(format!(
@@ -480,6 +492,15 @@ fn time_and_run<N: RbfNetwork>(
         args.repetition_ms * 1e6,
     )?;
     entry.step_ns = Some(step);
+    let reps = args.repetitions.max(3);
+    if let Some(part) = ctrl.network_part() {
+        entry.regressor_ns = Some(median_regressor_ns(
+            &part.network,
+            reps,
+            args.repetition_ms * 1e6,
+        ));
+    }
+    entry.plant_step_ns = Some(median_plant_ns(plant, reps, args.repetition_ms * 1e6));
     // Closed loop: 4 plant evaluations + 1 control step per millisecond.
     let steps = (args.rtf_seconds / DT).round() as usize;
     let estimate_s = steps as f64 * step * 1e-9;
@@ -578,6 +599,80 @@ fn median_step_ns<C: Controller>(
         "weights became non-finite while timing"
     );
     Ok(median(&mut times))
+}
+
+/// Median over `reps` batches (sized to ~`target_ns` each) of the ns per call
+/// of `f(k)`, `k` counting calls.
+fn median_ns(reps: usize, target_ns: f64, mut f: impl FnMut(usize)) -> f64 {
+    let t0 = Instant::now();
+    f(0);
+    let first = t0.elapsed().as_nanos() as f64;
+    let t0 = Instant::now();
+    let mut calib = 1usize;
+    while first < 2e6 && t0.elapsed().as_nanos() < 2_000_000 && calib < 100_000 {
+        f(calib);
+        calib += 1;
+    }
+    let per = if calib > 1 {
+        t0.elapsed().as_nanos() as f64 / (calib - 1) as f64
+    } else {
+        first
+    };
+    let batch = ((target_ns / per.max(1.0)).round() as usize).clamp(1, 10_000_000);
+    let mut times: Vec<f64> = (0..reps)
+        .map(|_| {
+            let t0 = Instant::now();
+            for k in 0..batch {
+                f(k);
+            }
+            t0.elapsed().as_nanos() as f64 / batch as f64
+        })
+        .collect();
+    median(&mut times)
+}
+
+/// Median ns of `network.regressor` on 64 inputs spread over `[−1.5, 1.5]`.
+fn median_regressor_ns<N: RbfNetwork>(network: &N, reps: usize, target_ns: f64) -> f64 {
+    let dim = network.input_dim();
+    let zs: Vec<Vec<f64>> = (0..64)
+        .map(|k| {
+            (0..dim)
+                .map(|i| 1.5 * ((k * 7 + i * 3) as f64 * 0.37).sin())
+                .collect()
+        })
+        .collect();
+    let mut out = vec![0.0; network.num_nodes()];
+    median_ns(reps, target_ns, |k| {
+        network.regressor(&zs[k % zs.len()], &mut out);
+        std::hint::black_box(&out);
+    })
+}
+
+/// Median ns of one RK4 plant step (four `forward_dynamics` calls) at
+/// states along the reference, τ = 0.
+fn median_plant_ns(plant: &Plant, reps: usize, target_ns: f64) -> f64 {
+    let n = plant.n();
+    let mut data = Data::new(&plant.model);
+    let (mut xd, mut xdd, mut xddd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let states: Vec<(Vec<f64>, Vec<f64>)> = (0..64)
+        .map(|k| {
+            plant.reference(0.1 * k as f64, &mut xd, &mut xdd, &mut xddd);
+            (
+                (0..n).map(|i| plant.centre[i] + xd[i]).collect(),
+                xdd.clone(),
+            )
+        })
+        .collect();
+    let tau = vec![0.0; n];
+    let mut acc = 0.0;
+    let t = median_ns(reps, target_ns, |k| {
+        let (q, v) = &states[k % states.len()];
+        for _ in 0..4 {
+            acc += robot_model::forward_dynamics(&plant.model, &mut data, q, v, &tau)[0];
+        }
+    });
+    std::hint::black_box(acc);
+    t
 }
 
 /// Median of `v` (mean of the two middle values for even lengths); NaN if empty.
@@ -704,6 +799,14 @@ pub fn human_bytes(b: u128) -> String {
     }
 }
 
+fn fmt_rtf(r: Option<f64>) -> String {
+    match r {
+        None => "—".into(),
+        Some(r) if r < 10.0 => format!("{r:.2}×"),
+        Some(r) => format!("{r:.0}×"),
+    }
+}
+
 fn fmt_ns(ns: Option<f64>) -> String {
     match ns {
         None => "—".into(),
@@ -756,9 +859,8 @@ fn markdown(
         machine["available_parallelism"],
         machine["profile"].as_str().unwrap_or("?"),
     );
-    s +=
-        "| n | network | nodes | weights | bytes | step (median) | RBF/DCRBF step | RTF | note |\n";
-    s += "|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
+    s += "| n | network | nodes | weights | bytes | step (median) | of which regressor | RBF/DCRBF step | plant RK4 step | RTF | note |\n";
+    s += "|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for e in entries {
         let ratio = match (
             e.network,
@@ -775,7 +877,7 @@ fn markdown(
             .or_else(|| e.rtf_note.clone())
             .unwrap_or_default();
         s += &format!(
-            "| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
             e.dof,
             match e.network {
                 Network::Dcrbf => "DCRBF",
@@ -785,8 +887,10 @@ fn markdown(
             e.weights,
             human_bytes(e.bytes),
             fmt_ns(e.step_ns),
+            fmt_ns(e.regressor_ns),
             ratio,
-            e.rtf.map_or_else(|| "—".into(), |r| format!("{r:.0}×")),
+            fmt_ns(e.plant_step_ns),
+            fmt_rtf(e.rtf),
             note.replace('|', "\\|"),
         );
     }
@@ -942,6 +1046,8 @@ mod tests {
             infeasible: inf.map(str::to_string),
             rtf: Some(500.0),
             rtf_note: Some("x".into()),
+            regressor_ns: Some(5.0),
+            plant_step_ns: Some(6.0),
         };
         let line = json_line(&[
             e(Network::Dcrbf, Some(12.5), None),
@@ -995,6 +1101,8 @@ mod tests {
             infeasible: Some("x".into()),
             rtf: None,
             rtf_note: None,
+            regressor_ns: None,
+            plant_step_ns: None,
         };
         let line = json_line(&[e]).unwrap();
         assert!(line.contains(&format!("\"bytes\":{}", s.bytes)), "{line}");
