@@ -16,7 +16,7 @@ use control::{
     NoNetwork, Reference, StepError, Tau2Form, check_assumption1, check_initial_state,
     check_reference,
 };
-use nn::{Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
+use nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
 use proptest::prelude::*;
 
 fn params() -> IblfParams {
@@ -469,6 +469,40 @@ fn works_with_nn_dcrbf() {
     c.adapt(1e-3);
     assert!(c.adaptive_state().iter().any(|w| *w != 0.0));
     assert!(c.diagnostics().weight_norms.iter().all(|n| *n == 0.0)); // norms at compute time
+}
+
+/// … and over the conventional RBF (256 nodes at n = 2, eq. 65 ordering).
+#[test]
+fn works_with_nn_conventional_rbf() {
+    let spec = GridSpec::uniform(4, &[-1.0, 1.0], 2f64.sqrt());
+    let net = ConventionalRbf::new(2, &spec).unwrap();
+    let rows = net.num_nodes();
+    assert_eq!(rows, 256);
+    let part = NetworkPart {
+        network: net,
+        weights: Weights::filled(rows, 2, 0.01),
+        law: SigmaModification {
+            q: vec![LearningGain::Scalar(10.0); 2],
+            theta: vec![0.1; 2],
+        },
+    };
+    let mut c = IblfController::new(
+        params(),
+        Some(part),
+        Tau2Form::paper(),
+        InputLayout::ErrorEq24,
+    )
+    .unwrap();
+    let mut tau = [0.0; 2];
+    c.compute(&[0.0, 2.0], &[0.0, 0.0], &reference(), &mut tau)
+        .unwrap();
+    let s = c.regressor().to_vec();
+    let d = c.diagnostics();
+    for g in 0..2 {
+        let expect: f64 = -0.01 * s.iter().sum::<f64>();
+        assert!((d.tau1[g] - expect).abs() < 1e-12 * expect.abs().max(1e-300));
+        assert!((d.weight_norms[g] - 0.01 * 16.0).abs() < 1e-15);
+    }
 }
 
 #[test]
