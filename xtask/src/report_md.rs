@@ -275,6 +275,63 @@ pub fn fig6_reading(a: &nn::analysis::WeightAnalysis, w_norm: f64, rel_delta: f6
     r
 }
 
+/// Ratios of RMS e over 5–30 s to the `rbf` and `no_nn` runs, per joint,
+/// and the barrier verdict: the comparisons the paper's claims rest on.
+pub fn comparison(runs: &[RunInfo<'_>]) -> String {
+    let find = |n: &str| {
+        runs.iter()
+            .find(|ri| ri.row.name == n)
+            .map(|ri| ri.row.metrics)
+    };
+    let ratio = |a: &[f64], b: &[f64]| -> String {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| num(x / y))
+            .collect::<Vec<_>>()
+            .join(" / ")
+    };
+    let mut r = String::from("## Comparison\n\n");
+    let (Some(rbf), Some(off)) = (find("rbf"), find("no_nn")) else {
+        return String::new();
+    };
+    let body: Vec<Vec<String>> = runs
+        .iter()
+        .map(|ri| {
+            let m = ri.row.metrics;
+            vec![
+                format!("`{}`", ri.row.name),
+                ratio(&m.rms_e_window, &rbf.rms_e_window),
+                ratio(&m.rms_e_window, &off.rms_e_window),
+                ratio(&m.max_abs_e_window, &rbf.max_abs_e_window),
+            ]
+        })
+        .collect();
+    r.push_str(&markdown_table(
+        &[
+            "run",
+            "RMS e / RMS e of rbf",
+            "RMS e / RMS e of no_nn",
+            "max |e| / max |e| of rbf",
+        ],
+        &body,
+    ));
+    let violating: Vec<&str> = runs
+        .iter()
+        .filter(|ri| ri.row.metrics.violations > 0)
+        .map(|ri| ri.row.name)
+        .collect();
+    r.push_str(&format!(
+        "\nOver 5–30 s, per joint (joint 1 / joint 2); below 1 means smaller errors than the reference run. \
+         Barrier: {}.\n\n",
+        if violating.is_empty() {
+            "no run has a sample with |x_1i| ≥ k_ai".to_owned()
+        } else {
+            format!("samples with |x_1i| ≥ k_ai in {}", violating.join(", "))
+        }
+    ));
+    r
+}
+
 /// `Some(true)` if `git status --porcelain` in the workspace lists changes.
 pub fn git_dirty() -> Option<bool> {
     let out = std::process::Command::new("git")
@@ -325,6 +382,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
     }
     r.push('\n');
 
+    r.push_str(&comparison(&inp.runs));
     r.push_str("## Per-run details\n\n");
     for ri in &inp.runs {
         r.push_str(&format!(
