@@ -34,11 +34,22 @@ impl RunSummary {
             nodes: m.nodes,
             weights: m.weights,
             rms_e_5_30: m.rms_e_window.clone(),
-            max_abs_e_5_30: m.max_abs_e_window.clone(),
+            max_abs_e_5_30: window_max(m, &m.max_abs_e_window),
             min_barrier_margin: m.min_barrier_margin.clone(),
             violations: m.violations,
             max_abs_tau: m.max_abs_tau.clone(),
         }
+    }
+}
+
+/// A window maximum, NaN (`null` in JSON, `—` in tables) when the run has no
+/// sample in the window: sim starts window maxima at 0, which would read as
+/// a perfect run.
+pub fn window_max(m: &Metrics, v: &[f64]) -> Vec<f64> {
+    if m.samples_window == 0 {
+        vec![f64::NAN; v.len()]
+    } else {
+        v.to_vec()
     }
 }
 
@@ -228,9 +239,9 @@ pub fn main_table(rows: &[RunRow<'_>]) -> String {
                 m.weights.to_string(),
                 outcome_text(m),
                 per_joint(&m.rms_e_window),
-                per_joint(&m.max_abs_e_window),
+                per_joint(&window_max(m, &m.max_abs_e_window)),
                 per_joint(&m.rms_z_window),
-                per_joint(&m.max_abs_z_window),
+                per_joint(&window_max(m, &m.max_abs_z_window)),
                 per_joint(&m.min_barrier_margin),
                 m.violations.to_string(),
                 per_joint(&m.max_abs_tau),
@@ -266,9 +277,9 @@ pub fn joint_table(m: &Metrics) -> String {
                 get(&m.rms_e, j),
                 get(&m.max_abs_e, j),
                 get(&m.rms_e_window, j),
-                get(&m.max_abs_e_window, j),
+                get(&window_max(m, &m.max_abs_e_window), j),
                 get(&m.rms_z_window, j),
-                get(&m.max_abs_z_window, j),
+                get(&window_max(m, &m.max_abs_z_window), j),
                 get(&m.min_barrier_margin, j),
                 m.violations_per_joint
                     .get(j)
