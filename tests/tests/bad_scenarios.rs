@@ -82,7 +82,11 @@ impl Case {
     /// Expects a scenario error and that nothing was written.
     fn reject(&self, text: &str) -> ScenarioError {
         let (res, out) = self.run(text);
-        assert!(!out.exists(), "{} must not be created for a bad scenario", out.display());
+        assert!(
+            !out.exists(),
+            "{} must not be created for a bad scenario",
+            out.display()
+        );
         match res {
             Err(SimError::Scenario(e)) => e,
             Err(e) => panic!("expected a ScenarioError, got {e}"),
@@ -105,24 +109,43 @@ fn replace(text: &str, from: &str, to: &str) -> String {
 #[test]
 fn unknown_key_names_key_and_line() {
     let c = Case::new("unknown");
-    let text = replace(&template(), "k_a = [1.1, 2.1]\n", "k_a = [1.1, 2.1]\nk_c = 3.0\n");
+    let text = replace(
+        &template(),
+        "k_a = [1.1, 2.1]\n",
+        "k_a = [1.1, 2.1]\nk_c = 3.0\n",
+    );
     let line = text.lines().position(|l| l.starts_with("k_c =")).unwrap() + 1;
     let e = c.reject(&text);
     let msg = e.to_string();
     match &e {
-        ScenarioError::UnknownKey { key, line: l, col, .. } => {
+        ScenarioError::UnknownKey {
+            key, line: l, col, ..
+        } => {
             assert_eq!(key, "k_c");
             assert_eq!(*l, line);
             assert_eq!(*col, 1);
         }
         other => panic!("expected UnknownKey, got {other:?}"),
     }
-    assert!(msg.contains("k_c") && msg.contains(&format!(":{line}:")), "{msg}");
+    assert!(
+        msg.contains("k_c") && msg.contains(&format!(":{line}:")),
+        "{msg}"
+    );
     // Nested tables are checked too.
-    let text = replace(&template(), "offset = 0.5\n", "offset = 0.5\nphase_shift = 1.0\n");
-    let line = text.lines().position(|l| l.starts_with("phase_shift")).unwrap() + 1;
+    let text = replace(
+        &template(),
+        "offset = 0.5\n",
+        "offset = 0.5\nphase_shift = 1.0\n",
+    );
+    let line = text
+        .lines()
+        .position(|l| l.starts_with("phase_shift"))
+        .unwrap()
+        + 1;
     match c.reject(&text) {
-        ScenarioError::UnknownKey { key, line: l, .. } => assert_eq!((key.as_str(), l), ("phase_shift", line)),
+        ScenarioError::UnknownKey { key, line: l, .. } => {
+            assert_eq!((key.as_str(), l), ("phase_shift", line))
+        }
         other => panic!("expected UnknownKey, got {other:?}"),
     }
 }
@@ -158,7 +181,9 @@ fn reference_outside_barrier() {
 fn initial_state_outside_barrier() {
     let c = Case::new("initial");
     match c.reject(&replace(&template(), "x1 = [0.0, 2.0]", "x1 = [0.0, 2.1]")) {
-        ScenarioError::InitialOutsideBarrier { joint, x1, ka, .. } => assert_eq!((joint, x1, ka), (1, 2.1, 2.1)),
+        ScenarioError::InitialOutsideBarrier { joint, x1, ka, .. } => {
+            assert_eq!((joint, x1, ka), (1, 2.1, 2.1))
+        }
         other => panic!("expected InitialOutsideBarrier, got {other:?}"),
     }
 }
@@ -176,7 +201,11 @@ fn non_positive_dt() {
         }
     }
     // A controller period that is not a multiple of dt.
-    let text = replace(&template(), "dt = 0.001", "dt = 0.001\ncontroller_period = 0.0015");
+    let text = replace(
+        &template(),
+        "dt = 0.001",
+        "dt = 0.001\ncontroller_period = 0.0015",
+    );
     match c.reject(&text) {
         ScenarioError::Invalid { field, .. } => assert_eq!(field, "integrator.controller_period"),
         other => panic!("expected Invalid, got {other:?}"),
@@ -187,8 +216,15 @@ fn non_positive_dt() {
 fn theta_at_or_above_sqrt2() {
     let c = Case::new("theta");
     for theta in ["1.4142135623730951", "1.5"] {
-        match c.reject(&replace(&template(), "theta = 0.1", &format!("theta = {theta}"))) {
-            ScenarioError::Control { error: control::ConfigError::ThetaOutOfRange { value, .. }, .. } => {
+        match c.reject(&replace(
+            &template(),
+            "theta = 0.1",
+            &format!("theta = {theta}"),
+        )) {
+            ScenarioError::Control {
+                error: control::ConfigError::ThetaOutOfRange { value, .. },
+                ..
+            } => {
                 assert_eq!(value, theta.parse::<f64>().unwrap());
             }
             other => panic!("expected Control(ThetaOutOfRange), got {other:?}"),
@@ -201,7 +237,9 @@ fn urdf_not_found() {
     let c = Case::new("urdf");
     let text = replace(&template(), &urdf(), "/nonexistent/arm.urdf");
     match c.reject(&text) {
-        ScenarioError::UrdfNotFound { path, .. } => assert_eq!(path, PathBuf::from("/nonexistent/arm.urdf")),
+        ScenarioError::UrdfNotFound { path, .. } => {
+            assert_eq!(path, PathBuf::from("/nonexistent/arm.urdf"))
+        }
         other => panic!("expected UrdfNotFound, got {other:?}"),
     }
 }
@@ -209,8 +247,17 @@ fn urdf_not_found() {
 #[test]
 fn dimension_mismatch_against_the_model() {
     let c = Case::new("dims");
-    match c.reject(&replace(&template(), "k1 = [35.0, 6.0]", "k1 = [35.0, 6.0, 1.0]")) {
-        ScenarioError::Dimension { field, expected, got, .. } => {
+    match c.reject(&replace(
+        &template(),
+        "k1 = [35.0, 6.0]",
+        "k1 = [35.0, 6.0, 1.0]",
+    )) {
+        ScenarioError::Dimension {
+            field,
+            expected,
+            got,
+            ..
+        } => {
             assert_eq!((field.as_str(), expected, got), ("controller.k1", 2, 3))
         }
         other => panic!("expected Dimension, got {other:?}"),
@@ -222,25 +269,66 @@ fn good_scenario_writes_every_file_with_provenance() {
     let c = Case::new("good");
     let (res, out) = c.run(&template());
     let run = res.expect("valid scenario");
-    let mut names: Vec<String> =
-        std::fs::read_dir(&out).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    let mut names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
     names.sort();
-    assert_eq!(names, ["metrics.json", "scenario.toml", "trace.csv"], "no temp file may remain");
-    let m: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
+    assert_eq!(
+        names,
+        ["metrics.json", "scenario.toml", "trace.csv"],
+        "no temp file may remain"
+    );
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(m["provenance"]["seed"], 3);
-    assert_eq!(m["provenance"]["neurobarrier_version"], env!("CARGO_PKG_VERSION"));
+    assert_eq!(
+        m["provenance"]["neurobarrier_version"],
+        env!("CARGO_PKG_VERSION")
+    );
     assert_eq!(m["samples"], run.metrics.samples);
     // The trace CSV has a header and one line per row, and round-trips bits.
     let csv = std::fs::read_to_string(out.join("trace.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), run.trace.len() + 1);
     assert!(lines[0].starts_with("t,x1_1,x1_2,xd_1"));
-    let last: Vec<f64> = lines.last().unwrap().split(',').map(|v| v.parse().unwrap()).collect();
+    let last: Vec<f64> = lines
+        .last()
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
     assert_eq!(last[0].to_bits(), run.trace.t.last().unwrap().to_bits());
-    assert_eq!(last[1].to_bits(), run.trace.row(sim::Signal::X1, run.trace.len() - 1)[0].to_bits());
+    assert_eq!(
+        last[1].to_bits(),
+        run.trace.row(sim::Signal::X1, run.trace.len() - 1)[0].to_bits()
+    );
     // The scenario copy re-loads to the same configuration.
     let copy = sim::Scenario::from_file(&out.join("scenario.toml")).expect("copy re-loads");
     let orig = sim::Scenario::from_file(&c.dir.join("scenario.toml")).unwrap();
     assert_eq!(copy.config(), orig.config());
     assert!(copy.source_text().starts_with("# Copy of the scenario"));
+}
+
+#[test]
+fn failed_write_leaves_nothing_behind() {
+    let c = Case::new("blocked");
+    let p = c.dir.join("scenario.toml");
+    std::fs::write(&p, template()).unwrap();
+    let s = sim::Scenario::from_file(&p).unwrap();
+    let out = sim::run(&s).unwrap();
+    // `metrics.json` is taken by a non-empty directory: its rename must fail.
+    let dir = c.dir.join("out");
+    std::fs::create_dir_all(dir.join("metrics.json/blocker")).unwrap();
+    let err = sim::write_outputs(&dir, &s, &out).unwrap_err();
+    assert!(matches!(err, SimError::Io { .. }), "{err}");
+    let names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        ["metrics.json"],
+        "only the blocking directory may remain"
+    );
 }

@@ -144,7 +144,9 @@ pub fn scenario_copy(s: &Scenario, p: &Provenance) -> Result<String, SimError> {
 }
 
 /// Writes `files` (name, bytes) into `dir` atomically as a set: all temp
-/// files first, then the renames; on failure the temp files are removed.
+/// files first (same directory), then the renames. On failure the temp files
+/// are removed, and so are the files this call already renamed into place,
+/// so either every file is written completely or none of them is.
 pub fn write_files_atomically(dir: &Path, files: &[(&str, Vec<u8>)]) -> Result<(), SimError> {
     std::fs::create_dir_all(dir).map_err(|error| SimError::Io {
         path: dir.to_path_buf(),
@@ -171,6 +173,11 @@ pub fn write_files_atomically(dir: &Path, files: &[(&str, Vec<u8>)]) -> Result<(
     }
     for (i, (tmp, target)) in temps.iter().enumerate() {
         if let Err(error) = std::fs::rename(tmp, target) {
+            // All or nothing: drop the files this call already put in place
+            // and the remaining temporaries.
+            for (_, done) in &temps[..i] {
+                let _ = std::fs::remove_file(done);
+            }
             cleanup(&temps[i..]);
             return Err(SimError::Io {
                 path: target.clone(),
