@@ -103,7 +103,8 @@ pub trait Controller {
 
     /// Discrete update of the weights over `dt ≥ 0` seconds with `S` and `z` of the
     /// last compute held (zero-order hold), by the selected
-    /// [`AdaptScheme`](crate::AdaptScheme). No-op without a network.
+    /// [`AdaptScheme`](crate::AdaptScheme). No-op without a network. Panics if
+    /// `dt` is negative or not finite (a programmer error).
     fn adapt(&mut self, dt: f64);
 
     /// Number of adaptive weights (`nodes × n`; 0 without a network).
