@@ -534,10 +534,12 @@ fn plot(
                 toml::Value::Float(_) | toml::Value::Integer(_)
             )
         });
-    // One combination: every run against its seed, the mean as a level line.
+    // One combination: every run against its seed (offset from the first),
+    // the mean as a level line.
     let by_seed = combos.len() == 1;
+    let s0 = records.iter().map(|r| r.seed).min().unwrap_or(0);
     let x_label = if by_seed {
-        "noise seed".into()
+        format!("noise seed − {s0}")
     } else if numeric {
         varies[0].key.clone()
     } else {
@@ -545,7 +547,7 @@ fn plot(
     };
     let run_x = |r: &RunRecord| {
         if by_seed {
-            r.seed as f64
+            (r.seed - s0) as f64
         } else {
             combo_x(varies, &combos[r.combo], r.combo)
         }
@@ -553,7 +555,7 @@ fn plot(
     let (s_lo, s_hi) = records
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
-            (a.min(r.seed as f64), b.max(r.seed as f64))
+            (a.min((r.seed - s0) as f64), b.max((r.seed - s0) as f64))
         });
     let mut rms = Vec::new();
     let mut margin = Vec::new();
@@ -710,5 +712,29 @@ mod tests {
             lines[1]
         );
         assert_eq!(lines[2].split(',').count(), cols);
+    }
+
+    #[test]
+    fn empty_window_is_null_in_json_and_a_dash_in_markdown() {
+        let mut r = rec(0, 1, Status::Completed, [f64::NAN, f64::NAN], [0.5, 0.5], 0);
+        if let Some(m) = r.metrics.as_mut() {
+            m.max_abs_e_window = vec![f64::NAN; 2];
+        }
+        let s = summarise(&[], &[], 0, &[r]);
+        assert!(s.rms_e_window_mean.iter().all(|x| x.is_nan()));
+        let v = serde_json::to_value(&s).unwrap();
+        assert!(v["rms_e_window_mean"][0].is_null());
+        assert_eq!(v["min_barrier_margin"][1], 0.5);
+        let md = markdown(
+            "x",
+            "x.toml",
+            &[],
+            &[s],
+            &["a".into(), "b".into()],
+            1,
+            5,
+            0.1,
+        );
+        assert!(md.contains("| —, — |"), "{md}");
     }
 }
