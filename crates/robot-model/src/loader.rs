@@ -369,7 +369,15 @@ enum Role {
     Moving { kind: JointKind, axis: Vector3<f64> },
 }
 
-fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> {
+/// The document as urdf-rs reads it, plus the strict raw scan (same order of links and joints).
+struct Parsed {
+    robot: urdf_rs::Robot,
+    raw_links: Vec<RawLink>,
+    raw_joints: Vec<RawJoint>,
+}
+
+/// Stage 1: xacro detection, strict XML scan, urdf-rs, and their agreement.
+fn parse(xml: &str, file: &str) -> Result<Parsed, ModelError> {
     let err_file = || file.to_owned();
     if let Some(evidence) = xacro_text_evidence(xml) {
         return Err(ModelError::Xacro {
@@ -377,14 +385,6 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
             evidence,
         });
     }
-    let g = opts.gravity;
-    if !g.iter().all(|x| x.is_finite()) {
-        return Err(ModelError::InvalidGravity {
-            file: err_file(),
-            gravity: [g.x, g.y, g.z],
-        });
-    }
-
     // --- strict re-scan of the raw XML -----------------------------------------------------
     let doc = roxmltree::Document::parse_with_options(
         xml,
@@ -454,6 +454,31 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         return Err(ModelError::NoLinks { file: err_file() });
     }
 
+    Ok(Parsed {
+        robot,
+        raw_links,
+        raw_joints,
+    })
+}
+
+/// The link–joint graph: unique names, existing links, one parent per link, at most one root.
+/// (Cycles are found by the traversal in [`load`].)
+struct Graph<'a> {
+    link_index: HashMap<&'a str, usize>,
+    joint_index: HashMap<&'a str, usize>,
+    /// Joint whose child each link is.
+    parent_joint: Vec<Option<usize>>,
+    /// Joints leaving each link, in file order.
+    children: Vec<Vec<usize>>,
+    /// (parent link, child link) of each joint.
+    joint_ends: Vec<(usize, usize)>,
+    /// Links without a parent (at most one after this stage).
+    roots: Vec<usize>,
+}
+
+/// Stage 2: names and tree structure.
+fn graph<'a>(file: &str, robot: &'a urdf_rs::Robot) -> Result<Graph<'a>, ModelError> {
+    let err_file = || file.to_owned();
     // --- names and tree structure ---------------------------------------------------------
     let mut link_index: HashMap<&str, usize> = HashMap::new();
     for (i, l) in robot.links.iter().enumerate() {
@@ -511,7 +536,25 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         });
     }
 
-    // --- joint classification: supported types, locks, mimic, axes, limits ---------------
+    Ok(Graph {
+        link_index,
+        joint_index,
+        parent_joint,
+        children,
+        joint_ends,
+        roots,
+    })
+}
+
+/// Stage 3: the lock position of each joint (`None` if not locked), validated.
+fn lock_positions(
+    file: &str,
+    robot: &urdf_rs::Robot,
+    raw_joints: &[RawJoint],
+    joint_index: &HashMap<&str, usize>,
+    opts: &LoadOptions,
+) -> Result<Vec<Option<f64>>, ModelError> {
+    let err_file = || file.to_owned();
     let mut locks: Vec<Option<f64>> = vec![None; robot.joints.len()];
     for (name, pos) in &opts.locks {
         let Some(&ji) = joint_index.get(name.as_str()) else {
@@ -558,6 +601,17 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         locks[ji] = Some(*pos);
     }
 
+    Ok(locks)
+}
+
+/// Stage 4: how each joint enters the model (supported types, mimic, axes, limits).
+fn roles(
+    file: &str,
+    robot: &urdf_rs::Robot,
+    raw_joints: &[RawJoint],
+    locks: &[Option<f64>],
+) -> Result<Vec<Role>, ModelError> {
+    let err_file = || file.to_owned();
     let mut roles = Vec::with_capacity(robot.joints.len());
     for (ji, j) in robot.joints.iter().enumerate() {
         let kind = match j.joint_type {
@@ -629,6 +683,36 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
             None => roles.push(Role::Moving { kind, axis }),
         }
     }
+
+    Ok(roles)
+}
+
+fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> {
+    let err_file = || file.to_owned();
+    let g = opts.gravity;
+    if !g.iter().all(|x| x.is_finite()) {
+        return Err(ModelError::InvalidGravity {
+            file: err_file(),
+            gravity: [g.x, g.y, g.z],
+        });
+    }
+
+    let Parsed {
+        robot,
+        raw_links,
+        raw_joints,
+    } = parse(xml, file)?;
+    let Graph {
+        link_index,
+        joint_index,
+        parent_joint,
+        children,
+        joint_ends,
+        roots,
+    } = graph(file, &robot)?;
+    let locks = lock_positions(file, &robot, &raw_joints, &joint_index, opts)?;
+    let roles = roles(file, &robot, &raw_joints, &locks)?;
+    let nl = robot.links.len();
 
     // --- cycle detection and depth-first traversal ------------------------------------------
     let Some(&root_link) = roots.first() else {
@@ -777,25 +861,7 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         }
     }
 
-    // every joint must move something with mass (else M is singular)
-    let mut composite: Vec<Inertia> = bodies.iter().map(|b| b.inertia).collect();
-    for i in (0..bodies.len()).rev() {
-        let resist = match bodies[i].motion {
-            Motion1::RevoluteZ => composite[i].i_o[(2, 2)],
-            Motion1::PrismaticZ => composite[i].mass,
-        };
-        if resist.is_nan() || resist <= 0.0 {
-            return Err(ModelError::MasslessJoint {
-                file: err_file(),
-                joint: robot.joints[body_joint[i]].name.clone(),
-            });
-        }
-        let p = bodies[i].parent;
-        if p != ROOT {
-            let c = composite[i].transformed(&bodies[i].x_tree);
-            composite[p].add_assign(&c);
-        }
-    }
+    check_joints_move_mass(file, &robot, &bodies, &body_joint)?;
 
     let links = link_order
         .iter()
@@ -814,6 +880,36 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         gravity: g,
         total_mass,
     })
+}
+
+/// Stage 6: every moving joint must move something with inertia about its axis (mass along
+/// it, for a prismatic joint), else M(q) is singular. Composite inertias at q = 0.
+fn check_joints_move_mass(
+    file: &str,
+    robot: &urdf_rs::Robot,
+    bodies: &[Body],
+    body_joint: &[usize],
+) -> Result<(), ModelError> {
+    let mut composite: Vec<Inertia> = bodies.iter().map(|b| b.inertia).collect();
+    for i in (0..bodies.len()).rev() {
+        let resist = match bodies[i].motion {
+            Motion1::RevoluteZ => composite[i].i_o[(2, 2)],
+            Motion1::PrismaticZ => composite[i].mass,
+        };
+        if resist.is_nan() || resist <= 0.0 {
+            return Err(ModelError::MasslessJoint {
+                file: file.to_owned(),
+                joint: robot.joints[body_joint[i]].name.clone(),
+            });
+        }
+        let p = bodies[i].parent;
+        if p != ROOT {
+            let c = composite[i].transformed(&bodies[i].x_tree);
+            composite[p].add_assign(&c);
+        }
+    }
+
+    Ok(())
 }
 
 /// Builds a [`ModelError::Cycle`] by following parent joints from `start` until a link repeats.
