@@ -60,7 +60,9 @@ pub fn coriolis_matrix<'d>(
         let y = yw.to_matrix();
         let vx = vi.cross_matrix();
         let h = Force::from_vector(&(y * vi.to_vector()));
-        let b = (-(vx.transpose() * y) - y * vx + h.cross_bar_matrix()) * 0.5;
+        // (V×)ᵀ Y = (Y (V×))ᵀ since Y is symmetric: one 6×6 product
+        let t = y * vx;
+        let b = (h.cross_bar_matrix() - t - t.transpose()) * 0.5;
         ws.o_m[i] = o;
         ws.v[i] = vi;
         ws.jcol[i] = s.to_vector();
