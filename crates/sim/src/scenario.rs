@@ -17,7 +17,7 @@ use crate::disturbance::{Force, Friction};
 use crate::error::ScenarioError;
 use crate::reference::{SinusoidReference, SinusoidSum};
 
-/// A validated scenario, ready for [`crate::run`].
+/// A validated scenario, ready for [`crate::run()`].
 ///
 /// Everything is checked at construction; the parsed file stays available
 /// through [`Scenario::config`]. `seed` is public so that a sweep can run the
