@@ -13,29 +13,51 @@ fn path() -> PathBuf {
 /// The scenario file with `controller.kind` (and optionally `tau2`) replaced.
 fn variant(kind: &str, tau2: Option<&str>) -> Scenario {
     let p = path();
-    let mut v: toml::Value = std::fs::read_to_string(&p).unwrap().parse::<toml::Table>().unwrap().into();
+    let mut v: toml::Value = std::fs::read_to_string(&p)
+        .unwrap()
+        .parse::<toml::Table>()
+        .unwrap()
+        .into();
     let c = v.get_mut("controller").unwrap().as_table_mut().unwrap();
     c.insert("kind".into(), kind.into());
     if let Some(t) = tau2 {
         c.insert("tau2".into(), t.into());
     }
-    Scenario::from_toml_value(v, p.parent().unwrap(), &format!("barrier-disturbance ({kind})")).unwrap()
+    Scenario::from_toml_value(
+        v,
+        p.parent().unwrap(),
+        &format!("barrier-disturbance ({kind})"),
+    )
+    .unwrap()
 }
 
 fn no_nan(out: &sim::RunOutput) {
     for sig in Signal::ALL {
-        assert!(out.trace.raw(sig).iter().all(|x| x.is_finite()), "{sig:?} has a non-finite value");
+        assert!(
+            out.trace.raw(sig).iter().all(|x| x.is_finite()),
+            "{sig:?} has a non-finite value"
+        );
     }
 }
 
 #[test]
 fn backstepping_crosses_the_barrier() {
     let s = Scenario::from_file(&path()).unwrap();
-    assert_eq!(s.config().controller.kind, sim::config::ControllerKind::Backstepping);
+    assert_eq!(
+        s.config().controller.kind,
+        sim::config::ControllerKind::Backstepping
+    );
     let out = sim::run(&s).unwrap();
     let m = &out.metrics;
-    eprintln!("backstepping: min margin {:?}, violations {}", m.min_barrier_margin, m.violations);
-    assert!(out.outcome.is_completed(), "the baseline runs on across k_a: {:?}", out.outcome);
+    eprintln!(
+        "backstepping: min margin {:?}, violations {}",
+        m.min_barrier_margin, m.violations
+    );
+    assert!(
+        out.outcome.is_completed(),
+        "the baseline runs on across k_a: {:?}",
+        out.outcome
+    );
     assert!(m.violations > 100, "violations {}", m.violations);
     assert!(m.min_barrier_margin[0] < -0.1);
     // Seen in the trace itself, not only in the counters.
@@ -49,7 +71,10 @@ fn iblf_with_the_smooth_tau2_stays_inside() {
     let s = variant("iblf", Some("smooth"));
     let out = sim::run(&s).unwrap();
     let m = &out.metrics;
-    eprintln!("iblf (smooth τ2): min margin {:?}, max |τ| {:?}", m.min_barrier_margin, m.max_abs_tau);
+    eprintln!(
+        "iblf (smooth τ2): min margin {:?}, max |τ| {:?}",
+        m.min_barrier_margin, m.max_abs_tau
+    );
     assert_eq!(out.outcome, Outcome::Completed);
     assert_eq!(m.violations, 0);
     assert!(m.min_barrier_margin.iter().all(|v| *v > 0.0));

@@ -20,7 +20,11 @@ fn load(name: &str) -> Scenario {
 fn timed_run(s: &Scenario) -> RunOutput {
     let t0 = Instant::now();
     let out = sim::run(s).expect("run");
-    eprintln!("{}: {:.2} s wall (test profile)", s.name(), t0.elapsed().as_secs_f64());
+    eprintln!(
+        "{}: {:.2} s wall (test profile)",
+        s.name(),
+        t0.elapsed().as_secs_f64()
+    );
     out
 }
 
@@ -56,7 +60,10 @@ fn scenarios_carry_the_papers_values() {
         // x_d = [sin 0.5t, 2cos 0.5t], checked against the closed form.
         let (mut xd, mut v, mut a) = ([0.0; 2], [0.0; 2], [0.0; 2]);
         s.reference().eval_into(1.7, &mut xd, &mut v, &mut a);
-        assert!((xd[0] - (0.85f64).sin()).abs() < 1e-15 && (xd[1] - 2.0 * (0.85f64).cos()).abs() < 1e-15);
+        assert!(
+            (xd[0] - (0.85f64).sin()).abs() < 1e-15
+                && (xd[1] - 2.0 * (0.85f64).cos()).abs() < 1e-15
+        );
         let f = s.force(0);
         let t = 0.4f64;
         let fx = f.at(t);
@@ -75,9 +82,20 @@ fn both_runs_stay_inside_the_barrier_and_track() {
         let m = &out.metrics;
         eprintln!(
             "{}: rms_e[5,30] = {:?}, max|e|[5,30] = {:?}, min margin = {:?}, violations = {}, max|τ| = {:?}, step median {} ns",
-            s.name(), m.rms_e_window, m.max_abs_e_window, m.min_barrier_margin, m.violations, m.max_abs_tau, m.step_time_ns_median
+            s.name(),
+            m.rms_e_window,
+            m.max_abs_e_window,
+            m.min_barrier_margin,
+            m.violations,
+            m.max_abs_tau,
+            m.step_time_ns_median
         );
-        assert!(out.outcome.is_completed(), "{}: {:?}", s.name(), out.outcome);
+        assert!(
+            out.outcome.is_completed(),
+            "{}: {:?}",
+            s.name(),
+            out.outcome
+        );
         assert_eq!(m.samples, 30_001);
         assert_eq!(m.violations, 0, "{}", s.name());
         // Independently of the accumulator: every traced sample is inside.
@@ -88,16 +106,29 @@ fn both_runs_stay_inside_the_barrier_and_track() {
         }
         for i in 0..2 {
             assert!(m.min_barrier_margin[i] > 0.0);
-            assert!(m.max_abs_e_window[i] < 0.05, "{} joint {i}: max|e| = {}", s.name(), m.max_abs_e_window[i]);
+            assert!(
+                m.max_abs_e_window[i] < 0.05,
+                "{} joint {i}: max|e| = {}",
+                s.name(),
+                m.max_abs_e_window[i]
+            );
         }
         // The window statistics recomputed from the trace (every 10th sample).
         let t = &out.trace.t;
         for i in 0..2 {
             let e = out.trace.series(Signal::E, i);
-            let max_w = t.iter().zip(&e).filter(|(t, _)| **t >= 5.0).map(|(_, e)| e.abs()).fold(0.0, f64::max);
+            let max_w = t
+                .iter()
+                .zip(&e)
+                .filter(|(t, _)| **t >= 5.0)
+                .map(|(_, e)| e.abs())
+                .fold(0.0, f64::max);
             assert!(max_w <= m.max_abs_e_window[i]);
             // e = x1 − x_d, from the trace's own columns.
-            let (x1, xd) = (out.trace.series(Signal::X1, i), out.trace.series(Signal::Xd, i));
+            let (x1, xd) = (
+                out.trace.series(Signal::X1, i),
+                out.trace.series(Signal::Xd, i),
+            );
             for k in 0..e.len() {
                 assert!((e[k] - (x1[k] - xd[k])).abs() < 1e-12);
             }
@@ -125,14 +156,30 @@ fn same_seed_gives_a_bit_identical_trace() {
     assert_eq!(first.trace.len(), again.trace.len());
     for sig in Signal::ALL {
         let (a, b) = (first.trace.raw(sig), again.trace.raw(sig));
-        assert!(a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()), "{sig:?} differs");
+        assert!(
+            a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()),
+            "{sig:?} differs"
+        );
     }
-    assert!(first.trace.v1.iter().zip(&again.trace.v1).all(|(x, y)| x.to_bits() == y.to_bits()));
+    assert!(
+        first
+            .trace
+            .v1
+            .iter()
+            .zip(&again.trace.v1)
+            .all(|(x, y)| x.to_bits() == y.to_bits())
+    );
     // A different seed changes the noise, hence the trace.
     let mut other = s.clone();
     other.seed = s.seed + 1;
     let o = sim::run(&other).expect("run");
-    assert!(o.trace.raw(Signal::Tau).iter().zip(first.trace.raw(Signal::Tau)).any(|(x, y)| x != y));
+    assert!(
+        o.trace
+            .raw(Signal::Tau)
+            .iter()
+            .zip(first.trace.raw(Signal::Tau))
+            .any(|(x, y)| x != y)
+    );
 }
 
 /// Fig. 6 as the paper reads it (§4: "we assume that the neural network
@@ -177,7 +224,10 @@ fn fig6_delta_w_of_the_learned_weights_is_rounding_only() {
 #[test]
 fn fig6_least_squares_analysis() {
     let (s, out) = rbf();
-    let f6 = out.fig6.as_ref().expect("paper-rbf.toml collects Fig. 6 samples");
+    let f6 = out
+        .fig6
+        .as_ref()
+        .expect("paper-rbf.toml collects Fig. 6 samples");
     assert_eq!(f6.input_dim, 8);
     assert_eq!(f6.outputs, 2);
     assert!(f6.len() > 1000);
@@ -186,7 +236,11 @@ fn fig6_least_squares_analysis() {
     let dc = nn::Dcrbf::new(2, &spec, false).unwrap();
     let t0 = Instant::now();
     let wa = nn::analysis::weight_analysis(&conv, &dc, &f6.z, &f6.f).expect("weight analysis");
-    let max_w = wa.w_star.as_slice().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let max_w = wa
+        .w_star
+        .as_slice()
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
     eprintln!(
         "fig6 LS ({} samples, {:.2} s): rank φ = {}, max|W*| = {:e}, max|ΔW| = {:e}, ‖ε‖/‖W*‖ = {}, max|μ| = {:e}, residuals conventional {:e} projected {:e} direct {:e}",
         f6.len(),
@@ -200,7 +254,11 @@ fn fig6_least_squares_analysis() {
         wa.residual_projected,
         wa.residual_direct
     );
-    assert!(wa.max_abs_delta_w <= 1e-12 * max_w.max(1.0), "max |ΔW| = {} vs max |W*| = {max_w}", wa.max_abs_delta_w);
+    assert!(
+        wa.max_abs_delta_w <= 1e-12 * max_w.max(1.0),
+        "max |ΔW| = {} vs max |W*| = {max_w}",
+        wa.max_abs_delta_w
+    );
     // Erratum 3: the direct DCRBF fit is never worse than the projection.
     assert!(wa.residual_direct <= wa.residual_projected * (1.0 + 1e-9));
 }
