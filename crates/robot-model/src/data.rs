@@ -123,7 +123,7 @@ impl Data {
         &self.placements[link.0]
     }
 
-    /// Joint torques of the last [`rnea`](crate::rnea) / [`rnea_with_forces`](crate::rnea_with_forces) (N·m or N, len nv).
+    /// Joint torques of the last [`rnea`](fn@crate::rnea) / [`rnea_with_forces`](crate::rnea_with_forces) (N·m or N, len nv).
     pub fn tau(&self) -> &DVector<f64> {
         &self.tau
     }
@@ -143,7 +143,7 @@ impl Data {
         &self.ddq
     }
 
-    /// M(q) of the last [`crba`](crate::crba) (nv × nv, symmetric; also filled by
+    /// M(q) of the last [`crba`](fn@crate::crba) (nv × nv, symmetric; also filled by
     /// [`forward_dynamics_cholesky`](crate::forward_dynamics_cholesky)).
     pub fn mass_matrix(&self) -> &DMatrix<f64> {
         &self.m
