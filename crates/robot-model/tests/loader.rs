@@ -356,3 +356,34 @@ fn a_robot_without_moving_joints_has_nv_zero() {
         Vector3::zeros()
     );
 }
+
+#[test]
+fn tree_queries() {
+    let m = common::tree();
+    let j = |n: &str| m.joint_index(n).unwrap();
+    assert!(m.is_ancestor(j("ja1"), j("finger_left_joint")));
+    assert!(m.is_ancestor(j("jw"), j("jw")));
+    assert!(!m.is_ancestor(j("finger_left_joint"), j("jw")));
+    assert!(!m.is_ancestor(j("ja1"), j("jb2")));
+    assert!(m.is_ancestor(j("jb1"), j("jb2")));
+    // links carried by joints: welded ones report the joint that moves them
+    let l = |n: &str| m.link_id(n).unwrap();
+    assert_eq!(m.supporting_joint(l("base")), None);
+    assert_eq!(m.supporting_joint(l("hand")), Some(j("jw")));
+    assert_eq!(m.supporting_joint(l("tcp")), Some(j("jw")));
+    assert_eq!(
+        m.supporting_joint(l("finger_right")),
+        Some(j("jw")),
+        "locked finger rides on the wrist"
+    );
+    assert_eq!(
+        m.supporting_joint(l("finger_left")),
+        Some(j("finger_left_joint"))
+    );
+    for (i, name) in m.link_names().enumerate() {
+        assert_eq!(m.link_id(name).unwrap().index(), i);
+        assert_eq!(m.link_name(m.link_id(name).unwrap()), name);
+    }
+    assert_eq!(m.num_links(), m.link_names().count());
+    assert_eq!(m.name(), "tree");
+}
