@@ -219,8 +219,11 @@ fn fig6_delta_w_of_the_learned_weights_is_rounding_only() {
 /// Fig. 6 by least squares (eqs 40–46, NOTES erratum 3/4): `W* = φ†g` on the
 /// samples `(Z, F(Z))` of the RBF run. The trajectory is close to a closed
 /// curve in the 8-dimensional input space, so `φ` (3001 × 256) is
-/// numerically rank-deficient and the minimum-norm `W*` is huge; `ΔW` is then
-/// rounding relative to `‖W*‖`, and that is what is asserted.
+/// numerically rank-deficient: the plain minimum-norm `W*` has entries of
+/// order 1e8 and fits no better. Both fits therefore use a truncated SVD with
+/// the relative cut-off `rcond = 1e-6` (the value `cargo xtask
+/// reproduce-paper` uses and reports, `FIG6_RCOND` in xtask); `ΔW` is then pure
+/// rounding, below the absolute 1e-9.
 #[test]
 fn fig6_least_squares_analysis() {
     let (s, out) = rbf();
@@ -235,7 +238,12 @@ fn fig6_least_squares_analysis() {
     let conv = nn::ConventionalRbf::new(2, &spec).unwrap();
     let dc = nn::Dcrbf::new(2, &spec, false).unwrap();
     let t0 = Instant::now();
-    let wa = nn::analysis::weight_analysis(&conv, &dc, &f6.z, &f6.f).expect("weight analysis");
+    let opts = nn::analysis::AnalysisOptions {
+        rcond: 1e-6,
+        ..Default::default()
+    };
+    let wa = nn::analysis::weight_analysis_with(&conv, &dc, &f6.z, &f6.f, &opts)
+        .expect("weight analysis");
     let max_w = wa
         .w_star
         .as_slice()
@@ -255,9 +263,18 @@ fn fig6_least_squares_analysis() {
         wa.residual_direct
     );
     assert!(
-        wa.max_abs_delta_w <= 1e-12 * max_w.max(1.0),
-        "max |ΔW| = {} vs max |W*| = {max_w}",
+        wa.max_abs_delta_w <= 1e-9,
+        "max |ΔW| = {} (max |W*| = {max_w})",
         wa.max_abs_delta_w
+    );
+    // The truncation regularises without giving up the fit: the residual of
+    // the conventional fit stays within 10 % of the untruncated one's.
+    let plain = nn::analysis::weight_analysis(&conv, &dc, &f6.z, &f6.f).expect("plain analysis");
+    assert!(
+        wa.residual_conventional <= 1.1 * plain.residual_conventional,
+        "truncated {} vs plain {}",
+        wa.residual_conventional,
+        plain.residual_conventional
     );
     // Erratum 3: the direct DCRBF fit is never worse than the projection.
     assert!(wa.residual_direct <= wa.residual_projected * (1.0 + 1e-9));

@@ -442,8 +442,15 @@ pub fn render(inp: &Inputs<'_>) -> String {
     r.push_str(&format!(
         "From {} samples (Z, F(Z)) taken every {} controller periods along the `rbf` run, with F the true unknown \
          term of (47) computed from the plant model; conventional network N = {} nodes, DCRBF n·m⁴ = {} nodes, \
-         same centres and width.\n\n",
-        inp.analysis.samples, inp.analysis.stride, inp.analysis.nodes, inp.analysis.dc_nodes
+         same centres and width. Both least-squares fits (W* = φ†g and (φA)†g) use a truncated SVD that \
+         drops singular values below rcond·σ_max with rcond = {} (`FIG6_RCOND`): one trajectory makes φ \
+         numerically rank-deficient, and the plain pseudo-inverse returns weights of order 1e8 that fit no \
+         better.\n\n",
+        inp.analysis.samples,
+        inp.analysis.stride,
+        inp.analysis.nodes,
+        inp.analysis.dc_nodes,
+        crate::reproduce::FIG6_RCOND
     ));
     let frob = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -486,7 +493,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
             "residual ‖φA·(φA)†g − g‖ (direct DCRBF fit, N·m)".into(),
             num(a.residual_direct),
         ],
-        vec!["rank φ".into(), a.rank_phi.to_string()],
+        vec!["rank φ (machine cut-off)".into(), a.rank_phi.to_string()],
         vec!["A† computed by".into(), format!("{:?}", a.projection)],
         vec![
             "max |A†W*(SVD) − A†W*(closed form)|".into(),

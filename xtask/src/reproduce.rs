@@ -317,6 +317,13 @@ pub struct Analysis {
     pub dc_nodes: usize,
 }
 
+/// Relative singular-value cut-off of the Fig. 6 least-squares fits
+/// (`nn::analysis::AnalysisOptions::rcond`). One trajectory's samples make
+/// `φ` numerically rank-deficient; the plain pseudo-inverse then returns a
+/// `W*` of order 1e8 that fits no better (residual 59.9 against 63.6 N·m on
+/// the paper's run), so singular values below `1e-6·σ_max` are dropped.
+pub const FIG6_RCOND: f64 = 1e-6;
+
 fn weight_analysis(s: &Scenario, out: &RunOutput) -> Result<Analysis> {
     use nn::RbfNetwork;
     let f6 = out
@@ -335,7 +342,11 @@ fn weight_analysis(s: &Scenario, out: &RunOutput) -> Result<Analysis> {
     let n = s.dof();
     let conv = nn::ConventionalRbf::new(n, &spec)?;
     let dc = nn::Dcrbf::new(n, &spec, false)?;
-    let analysis = nn::analysis::weight_analysis(&conv, &dc, &f6.z, &f6.f)
+    let opts = nn::analysis::AnalysisOptions {
+        rcond: FIG6_RCOND,
+        ..Default::default()
+    };
+    let analysis = nn::analysis::weight_analysis_with(&conv, &dc, &f6.z, &f6.f, &opts)
         .context("Fig. 6 weight analysis")?;
     Ok(Analysis {
         samples: f6.len(),

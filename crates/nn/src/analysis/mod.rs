@@ -17,7 +17,9 @@ mod pinv;
 mod rls;
 
 pub use anova::{anova_projection, anova_projection_weights};
-pub use pinv::{lstsq_min_norm, numerical_rank, pinv, pinv_tolerance, singular_values};
+pub use pinv::{
+    lstsq_min_norm, lstsq_truncated, numerical_rank, pinv, pinv_tolerance, singular_values,
+};
 pub use rls::Rls;
 
 use crate::size::{self, SizeLimit};
@@ -74,6 +76,13 @@ pub struct AnalysisOptions {
     /// (so `ΔW` shows rounding, as Fig. 6), else `ε = W* − AW_k*`
     /// (`ΔW` exactly 0); default 1024.
     pub kappa_max_rows: usize,
+    /// Relative singular-value cut-off of the two fits `W* = φ†g` and
+    /// `(φA)†g`: singular values `σ ≤ rcond·σ_max` are discarded
+    /// ([`lstsq_truncated`]). Default `0` (the plain pseudo-inverse, machine
+    /// cut-off [`pinv_tolerance`]). Samples along one trajectory make `φ`
+    /// badly conditioned, and the plain pseudo-inverse then returns weights
+    /// of order 1e9 that fit no better; `1e-8` is a sensible choice there.
+    pub rcond: f64,
 }
 
 impl Default for AnalysisOptions {
@@ -82,6 +91,7 @@ impl Default for AnalysisOptions {
             limit: SizeLimit::default(),
             svd_max_rows: 4096,
             kappa_max_rows: 1024,
+            rcond: 0.0,
         }
     }
 }
@@ -246,7 +256,7 @@ pub fn weight_analysis_with(
     }
     let g = Mat::from_fn(ns, nout, |i, c| targets[i * nout + c]);
 
-    let w_star_m = lstsq_min_norm(phi.as_ref(), g.as_ref(), "φ")?;
+    let w_star_m = lstsq_truncated(phi.as_ref(), g.as_ref(), "φ", opts.rcond)?;
     let w_star = weights_from_mat(w_star_m.as_ref());
     let closed = anova_projection_weights(&a, &w_star)?;
 
@@ -311,7 +321,7 @@ pub fn weight_analysis_with(
     }
     let mu_bound = eps_norms.iter().map(|e| e * s_bound).collect();
 
-    let w_k_direct_m = lstsq_min_norm(phik.as_ref(), g.as_ref(), "φA")?;
+    let w_k_direct_m = lstsq_truncated(phik.as_ref(), g.as_ref(), "φA", opts.rcond)?;
     let rank_phi = numerical_rank(phi.as_ref())?;
     let residual_conventional = residual(phi.as_ref(), w_star_m.as_ref(), g.as_ref());
     let residual_projected = residual(phik.as_ref(), weights_view(&w_k_star), g.as_ref());

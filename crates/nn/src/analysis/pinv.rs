@@ -22,7 +22,11 @@ struct TruncatedSvd {
     v: Mat<f64>,
 }
 
-fn truncated_svd(a: MatRef<'_, f64>, what: &'static str) -> Result<TruncatedSvd, NnError> {
+fn truncated_svd(
+    a: MatRef<'_, f64>,
+    what: &'static str,
+    rcond: f64,
+) -> Result<TruncatedSvd, NnError> {
     let (m, n) = a.shape();
     if m == 0 || n == 0 {
         return Ok(TruncatedSvd {
@@ -46,7 +50,7 @@ fn truncated_svd(a: MatRef<'_, f64>, what: &'static str) -> Result<TruncatedSvd,
         .map_err(|_| NnError::SvdNoConvergence { what })?;
     let sv = svd.S().column_vector();
     let smax = (0..sv.nrows()).map(|i| sv[i]).fold(0.0, f64::max);
-    let tol = pinv_tolerance(m, n, smax);
+    let tol = pinv_tolerance(m, n, smax).max(rcond * smax);
     let keep: Vec<usize> = (0..sv.nrows()).filter(|&i| sv[i] > tol).collect();
     let r = keep.len();
     let (u, v) = (svd.U(), svd.V());
@@ -70,22 +74,36 @@ pub fn singular_values(a: MatRef<'_, f64>) -> Result<Vec<f64>, NnError> {
 
 /// Numerical rank: the number of singular values above [`pinv_tolerance`].
 pub fn numerical_rank(a: MatRef<'_, f64>) -> Result<usize, NnError> {
-    Ok(truncated_svd(a, "matrix")?.s.len())
+    Ok(truncated_svd(a, "matrix", 0.0)?.s.len())
 }
 
 /// Moore–Penrose pseudo-inverse `a† = V_r Σ_r⁻¹ U_rᵀ` (`cols × rows`).
 pub fn pinv(a: MatRef<'_, f64>) -> Result<Mat<f64>, NnError> {
-    let t = truncated_svd(a, "matrix")?;
+    let t = truncated_svd(a, "matrix", 0.0)?;
     let vs = Mat::from_fn(t.v.nrows(), t.v.ncols(), |i, k| t.v[(i, k)] / t.s[k]);
     Ok(&vs * t.u.transpose())
 }
 
 /// Minimum-norm least-squares solution `x = a† b` (`a`: `m × n`, `b`: `m × k`,
-/// `x`: `n × k`), without forming `a†`: `x = V_r Σ_r⁻¹ (U_rᵀ b)`.
+/// `x`: `n × k`), without forming `a†`: `x = V_r Σ_r⁻¹ (U_rᵀ b)`, with the
+/// machine cut-off [`pinv_tolerance`].
 pub fn lstsq_min_norm(
     a: MatRef<'_, f64>,
     b: MatRef<'_, f64>,
     what: &'static str,
+) -> Result<Mat<f64>, NnError> {
+    lstsq_truncated(a, b, what, 0.0)
+}
+
+/// Truncated-SVD least squares: as [`lstsq_min_norm`], but singular values
+/// `σ_i ≤ max(pinv_tolerance, rcond·σ_max)` are discarded. `rcond = 0` is the
+/// plain pseudo-inverse; a larger `rcond` (e.g. `1e-8`) regularises a badly
+/// conditioned interpolating matrix, as one trajectory's samples give.
+pub fn lstsq_truncated(
+    a: MatRef<'_, f64>,
+    b: MatRef<'_, f64>,
+    what: &'static str,
+    rcond: f64,
 ) -> Result<Mat<f64>, NnError> {
     if a.nrows() != b.nrows() {
         return Err(NnError::InputLength {
@@ -94,7 +112,7 @@ pub fn lstsq_min_norm(
             got: b.nrows(),
         });
     }
-    let t = truncated_svd(a, what)?;
+    let t = truncated_svd(a, what, rcond)?;
     let mut utb = t.u.transpose() * b;
     for k in 0..utb.nrows() {
         for c in 0..utb.ncols() {
