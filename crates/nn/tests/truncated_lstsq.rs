@@ -43,8 +43,9 @@ fn rcond_drops_exactly_the_small_singular_directions() {
     // Plain: x = v_1/σ_1 + v_3/σ_3 → x[1] = 0.1, x[0] = −1e9.
     assert!((plain[(1, 0)] - 1.0 / sigma[0]).abs() < 1e-15);
     assert!((plain[(0, 0)] + 1.0 / sigma[2]).abs() < 1e-6 / sigma[2]);
-    // Truncated at 1e-6·σ_max = 1e-5 > 1e-9: only v_1/σ_1 survives.
+    // Truncated at 1e-6·σ_max = 1e-5 > 1e-9: only v_1/σ_1 survives (the
+    // other entries are rounding, against 1e9 without the cut).
     assert!((cut[(1, 0)] - 1.0 / sigma[0]).abs() < 1e-15);
-    assert!(cut[(0, 0)].abs() < 1e-30);
-    assert!(cut[(2, 0)].abs() < 1e-30);
+    assert!(cut[(0, 0)].abs() < 1e-14);
+    assert!(cut[(2, 0)].abs() < 1e-14);
 }
