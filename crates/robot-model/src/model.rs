@@ -14,11 +14,12 @@ pub struct LoadOptions {
     pub gravity: Vector3<f64>,
     /// Point masses added to links (a tool, a grasped object). Default: none.
     pub payloads: Vec<Payload>,
-    /// Accept links without `<inertial>` (or with an explicit zero mass and zero inertia)
-    /// on moving joints, treating them as massless. Default `false`: such a link is an error,
-    /// because urdf-rs would silently read a forgotten `<inertial>` as "no mass".
-    /// Links that hang on a fixed or locked joint (pure frames such as `tool0`) may always be
-    /// massless. Even with this option, a moving joint whose whole subtree has no inertia
+    /// Accept massless links: links without `<inertial>` on moving joints, and `<inertial>`s
+    /// with an explicit zero mass and an all-zero tensor anywhere. Default `false`: the first
+    /// is an error because urdf-rs would silently read a forgotten `<inertial>` as "no
+    /// mass", the second because masses must be positive. Links without `<inertial>` that
+    /// hang on a fixed or locked joint, or the root (pure frames such as `world`, `tool0`),
+    /// are always accepted. Even with this option, a moving joint whose whole subtree has no inertia
     /// about its axis is refused ([`ModelError::MasslessJoint`](crate::ModelError::MasslessJoint));
     /// other degenerate massless arrangements (a massless link between two coaxial joints)
     /// leave M(q) singular, and forward dynamics then returns non-finite values.

@@ -590,3 +590,16 @@ fn mutated_input_never_panics() {
         "the mutations should mostly break the file ({errors} errors)"
     );
 }
+
+#[test]
+fn explicit_zero_mass_is_accepted_only_when_massless_links_are_allowed() {
+    let zero = inertial("0", ["0", "0", "0", "0", "0", "0"]);
+    let xml = chain(&[
+        link_with("frame", &zero),
+        joint("jf", "fixed", "l2", "frame", ""),
+    ]);
+    assert!(matches!(err(&xml), ModelError::InvalidMass { ref link, .. } if link == "frame"));
+    let m = Model::from_urdf_str(&xml, &LoadOptions::default().allow_massless_links(true)).unwrap();
+    let reference = load(&chain(&[])).unwrap();
+    assert_eq!(m.total_mass(), reference.total_mass());
+}
