@@ -342,6 +342,11 @@ fn measure(args: &Args, arm: Option<&Arm>, n: usize, net: Network) -> anyhow::Re
             .map(|nw| time_and_run(args, &plant, nw, &mut entry)),
     };
     match result {
+        // The weights themselves are allocated fallibly: a refusal is
+        // infeasible, not an abort.
+        Ok(Err(e)) if matches!(e.downcast_ref(), Some(nn::NnError::TooLarge { .. })) => {
+            entry.infeasible = Some(e.to_string());
+        }
         Ok(r) => r?,
         Err(e @ nn::NnError::TooLarge { .. }) => entry.infeasible = Some(e.to_string()),
         Err(e) => return Err(e).context("building the network"),
@@ -452,9 +457,18 @@ impl Plant {
         }
     }
 
-    fn controller<N: RbfNetwork>(&self, network: N) -> anyhow::Result<IblfController<N>> {
+    fn controller<N: RbfNetwork>(
+        &self,
+        network: N,
+        limit: nn::size::SizeLimit,
+    ) -> anyhow::Result<IblfController<N>> {
         let n = self.n();
-        let weights = Weights::zeros(network.num_nodes(), n);
+        let rows = network.num_nodes();
+        let len = rows
+            .checked_mul(n)
+            .context("weight count overflows usize")?;
+        let data = nn::size::try_zeroed_vec(len, limit, "weights")?;
+        let weights = Weights::from_col_major(rows, n, data).context("weight shape")?;
         let law = SigmaModification {
             q: vec![LearningGain::Scalar(10.0); n],
             theta: vec![0.1; n],
@@ -484,7 +498,10 @@ fn time_and_run<N: RbfNetwork>(
     network: N,
     entry: &mut Entry,
 ) -> anyhow::Result<()> {
-    let mut ctrl = plant.controller(network)?;
+    let mut ctrl = plant.controller(
+        network,
+        nn::size::SizeLimit::new(u128::from(args.max_bytes)),
+    )?;
     let step = median_step_ns(
         &mut ctrl,
         plant,
