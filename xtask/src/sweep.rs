@@ -218,9 +218,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .collect();
     let joints = scenarios[0].joint_names();
     std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let md = markdown(
-        &name, &source, &varies, &summaries, &joints, args.seeds, first_seed, wall,
-    );
+    let info = SweepInfo {
+        name: &name,
+        source: &source,
+        joints: &joints,
+        seeds: args.seeds,
+        first_seed,
+        wall,
+    };
+    let md = markdown(&info, &varies, &summaries);
     crate::atomic::write(&out.join("summary.md"), md.as_bytes())?;
     let json = serde_json::json!({
         "scenario": source,
@@ -382,17 +388,26 @@ fn vec_fmt(v: &[f64]) -> String {
         .join(", ")
 }
 
-#[allow(clippy::too_many_arguments)]
-fn markdown(
-    name: &str,
-    source: &str,
-    varies: &[Vary],
-    sums: &[ComboSummary],
-    joints: &[String],
+/// What the summary's heading states about a sweep.
+struct SweepInfo<'a> {
+    name: &'a str,
+    source: &'a str,
+    joints: &'a [String],
     seeds: u64,
     first_seed: u64,
+    /// Wall time of all runs, s.
     wall: f64,
-) -> String {
+}
+
+fn markdown(info: &SweepInfo<'_>, varies: &[Vary], sums: &[ComboSummary]) -> String {
+    let SweepInfo {
+        name,
+        source,
+        joints,
+        seeds,
+        first_seed,
+        wall,
+    } = *info;
     let mut s = format!(
         "# Sweep: {name}\n\nScenario `{source}`; {seeds} seeds per combination ({first_seed}…{}); {} runs in {wall:.1} s wall on {} threads.\nPer-joint values are listed in joint order ({}); e over the scenario's metrics window.\n\n",
         first_seed.wrapping_add(seeds - 1),
@@ -725,16 +740,16 @@ mod tests {
         let v = serde_json::to_value(&s).unwrap();
         assert!(v["rms_e_window_mean"][0].is_null());
         assert_eq!(v["min_barrier_margin"][1], 0.5);
-        let md = markdown(
-            "x",
-            "x.toml",
-            &[],
-            &[s],
-            &["a".into(), "b".into()],
-            1,
-            5,
-            0.1,
-        );
+        let joints = ["a".to_string(), "b".to_string()];
+        let info = SweepInfo {
+            name: "x",
+            source: "x.toml",
+            joints: &joints,
+            seeds: 1,
+            first_seed: 5,
+            wall: 0.1,
+        };
+        let md = markdown(&info, &[], &[s]);
         assert!(md.contains("| —, — |"), "{md}");
     }
 }
