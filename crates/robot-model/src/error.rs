@@ -13,12 +13,13 @@ use std::path::PathBuf;
 #[non_exhaustive]
 pub enum ModelError {
     /// The file could not be read.
-    #[error("cannot read URDF file {}: {source}", path.display())]
+    #[error("cannot read URDF file {}: {error}", path.display())]
     Io {
         /// The path as given.
         path: PathBuf,
-        /// The operating-system error.
-        source: std::io::Error,
+        /// The operating-system error (already part of the message, so it is
+        /// not also returned by `source()`).
+        error: std::io::Error,
     },
     /// The text is not well-formed XML.
     #[error("{file}: malformed XML: {message}")]

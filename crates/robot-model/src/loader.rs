@@ -53,9 +53,9 @@ impl Model {
                 evidence: "the file name ends in .xacro".into(),
             });
         }
-        let xml = std::fs::read_to_string(path).map_err(|source| ModelError::Io {
+        let xml = std::fs::read_to_string(path).map_err(|error| ModelError::Io {
             path: path.to_path_buf(),
-            source,
+            error,
         })?;
         load(&xml, &file, opts)
     }

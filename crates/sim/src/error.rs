@@ -7,6 +7,11 @@ use std::path::PathBuf;
 /// A scenario that cannot be loaded or fails validation. Every variant names
 /// the scenario (`source`: its path or the name given to
 /// [`Scenario::from_toml_value`](crate::Scenario::from_toml_value)).
+///
+/// Messages are self-contained: a variant that wraps a lower-level error
+/// (I/O, robot-model, control, nn) prints it as part of its own message and
+/// does not also return it from `source()`, so `{:#}` chains (anyhow) print
+/// each cause once.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ScenarioError {
@@ -16,7 +21,6 @@ pub enum ScenarioError {
         /// Scenario path.
         source_name: String,
         /// Underlying error.
-        #[source]
         error: std::io::Error,
     },
     /// TOML syntax error.
@@ -109,7 +113,6 @@ pub enum ScenarioError {
         /// Scenario path or name.
         source_name: String,
         /// Underlying error (boxed: it is large).
-        #[source]
         error: Box<robot_model::ModelError>,
     },
     /// Assumption 1 (eq. 6): the reference's analytic bound `k_c1` reaches `k_a`.
@@ -126,7 +129,6 @@ pub enum ScenarioError {
         /// `k_a` of that joint (rad).
         ka: f64,
         /// The control crate's verdict.
-        #[source]
         error: control::ConfigError,
     },
     /// The initial position is not strictly inside the barrier.
@@ -141,7 +143,6 @@ pub enum ScenarioError {
         /// `k_a` of that joint (rad).
         ka: f64,
         /// The control crate's verdict.
-        #[source]
         error: control::ConfigError,
     },
     /// The control crate rejects the controller configuration (gains, (57), (58), …).
@@ -150,7 +151,6 @@ pub enum ScenarioError {
         /// Scenario path or name.
         source_name: String,
         /// Underlying error.
-        #[source]
         error: control::ConfigError,
     },
     /// The nn crate rejects the network configuration (levels, width, size).
@@ -159,7 +159,6 @@ pub enum ScenarioError {
         /// Scenario path or name.
         source_name: String,
         /// Underlying error.
-        #[source]
         error: nn::NnError,
     },
 }
@@ -177,7 +176,6 @@ pub enum SimError {
         /// File or directory concerned.
         path: PathBuf,
         /// Underlying error.
-        #[source]
         error: std::io::Error,
     },
     /// Serialising metrics or the scenario copy failed.
