@@ -7,40 +7,16 @@
 //! never leaves a half-written figure, report or `metrics.json` behind.
 
 use std::fs;
-use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::path::Path;
 
 use anyhow::{Context, Result};
 
-/// Distinguishes temporary names made by concurrent writers in one process.
-static COUNTER: AtomicU64 = AtomicU64::new(0);
+pub use sim::output::temp_path_for;
 
-/// A temporary path beside `dest`: `.<file name>.<pid>.<n>.tmp<.ext>`.
-///
-/// The destination's extension is kept at the end because some encoders
-/// (plotters' bitmap backend) choose the image format from it.
-pub fn temp_path_for(dest: &Path) -> PathBuf {
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    let name = dest
-        .file_name()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "out".to_owned());
-    let ext = dest
-        .extension()
-        .map(|e| format!(".{}", e.to_string_lossy()))
-        .unwrap_or_default();
-    dest.with_file_name(format!(".{name}.{}.{n}.tmp{ext}", std::process::id()))
-}
-
-/// Writes `bytes` to `dest` atomically (temp file + fsync + rename).
+/// Writes `bytes` to `dest` atomically (temp file + fsync + rename), with
+/// `sim`'s writer: one implementation serves every output of the workspace.
 pub fn write(dest: &Path, bytes: &[u8]) -> Result<()> {
-    write_with(dest, |tmp| {
-        let mut f = fs::File::create(tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        Ok(())
-    })
+    sim::output::write_atomic(dest, bytes).with_context(|| format!("writing {}", dest.display()))
 }
 
 /// Lets `produce` write the temporary file at the path it is given, then

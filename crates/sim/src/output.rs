@@ -6,6 +6,7 @@
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use serde::Serialize;
 
@@ -143,6 +144,56 @@ pub fn scenario_copy(s: &Scenario, p: &Provenance) -> Result<String, SimError> {
     Ok(out)
 }
 
+/// Distinguishes temporary names made by concurrent writers in one process.
+static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
+
+/// A fresh temporary path beside `dest`, `.<file name>.<pid>.<n>.tmp<.ext>`:
+/// in the same directory, so the final `rename` never crosses a file system,
+/// and unique across threads and processes. The destination's extension is
+/// kept at the end because some encoders (plotters' bitmap backend) choose
+/// the format from it.
+pub fn temp_path_for(dest: &Path) -> PathBuf {
+    let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
+    let name = dest
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "out".to_owned());
+    let ext = dest
+        .extension()
+        .map(|e| format!(".{}", e.to_string_lossy()))
+        .unwrap_or_default();
+    dest.with_file_name(format!(".{name}.{}.{n}.tmp{ext}", std::process::id()))
+}
+
+/// Writes `bytes` to `dest` atomically: a temporary file beside it
+/// ([`temp_path_for`]), written and synced, then renamed over `dest`. On
+/// failure the temporary file is removed and `dest` is untouched.
+///
+/// # Errors
+/// [`SimError::Io`] naming the path that failed.
+pub fn write_atomic(dest: &Path, bytes: &[u8]) -> Result<(), SimError> {
+    let tmp = temp_path_for(dest);
+    let res = std::fs::File::create(&tmp)
+        .and_then(|mut f| {
+            f.write_all(bytes)?;
+            f.sync_all()
+        })
+        .map_err(|error| SimError::Io {
+            path: tmp.clone(),
+            error,
+        })
+        .and_then(|()| {
+            std::fs::rename(&tmp, dest).map_err(|error| SimError::Io {
+                path: dest.to_path_buf(),
+                error,
+            })
+        });
+    if res.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    res
+}
+
 /// Writes `files` (name, bytes) into `dir` atomically as a set: all temp
 /// files first (same directory), then the renames. On failure the temp files
 /// are removed, and so are the files this call already renamed into place,
@@ -160,7 +211,7 @@ pub fn write_files_atomically(dir: &Path, files: &[(&str, Vec<u8>)]) -> Result<(
     };
     for (name, bytes) in files {
         let target = dir.join(name);
-        let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+        let tmp = temp_path_for(&target);
         let res = std::fs::File::create(&tmp).and_then(|mut f| {
             f.write_all(bytes)?;
             f.sync_all()
