@@ -246,7 +246,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "first n joints of {} (the others locked at their nominal pose)",
             urdf.strip_prefix(crate_root()).unwrap_or(&urdf).display()
         ),
-        None => "generated n-link chain (1 kg, 0.3 m links, alternating z/y axes)".to_string(),
+        None => {
+            "generated n-link chain (1 kg, 0.3 m links along x, alternating z/y axes)".to_string()
+        }
     };
     let mut entries = Vec::new();
     for n in 1..=args.max_dof {
@@ -764,8 +766,10 @@ fn closed_loop<C: Controller>(ctrl: &mut C, plant: &Plant, steps: usize) -> anyh
     Ok(t0.elapsed().as_secs_f64())
 }
 
-/// URDF of a spatial chain of `n` revolute joints: 0.3 m, 1 kg links (COM at
-/// mid-link, uniform-rod inertia), axes alternating z, y, limits ±2.5 rad.
+/// URDF of a spatial chain of `n` revolute joints: 0.3 m, 1 kg links along
+/// the local x axis (COM at mid-link, uniform-rod inertia), axes alternating
+/// z, y (both perpendicular to the links, so every joint moves at least
+/// `m l²/3` of inertia), limits ±2.5 rad.
 pub fn generated_chain(n: usize) -> String {
     let mut x =
         String::from("<?xml version=\"1.0\"?>\n<robot name=\"chain\">\n  <link name=\"base\"/>\n");
@@ -782,17 +786,17 @@ pub fn generated_chain(n: usize) -> String {
         } else {
             "0 1 0"
         };
-        let z = if i == 0 { 0.0 } else { l };
+        let x0 = if i == 0 { 0.0 } else { l };
         x += &format!(
             "  <joint name=\"joint{}\" type=\"revolute\">\n    <parent link=\"{parent}\"/><child link=\"link{}\"/>\n    \
-             <origin xyz=\"0 0 {z}\" rpy=\"0 0 0\"/><axis xyz=\"{axis}\"/>\n    \
+             <origin xyz=\"{x0} 0 0\" rpy=\"0 0 0\"/><axis xyz=\"{axis}\"/>\n    \
              <limit lower=\"-2.5\" upper=\"2.5\" effort=\"100\" velocity=\"3\"/>\n  </joint>\n",
             i + 1,
             i + 1
         );
         x += &format!(
-            "  <link name=\"link{}\">\n    <inertial><origin xyz=\"0 0 {}\"/><mass value=\"{m}\"/>\n      \
-             <inertia ixx=\"{i_rod}\" iyy=\"{i_rod}\" izz=\"1e-4\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n  </link>\n",
+            "  <link name=\"link{}\">\n    <inertial><origin xyz=\"{} 0 0\"/><mass value=\"{m}\"/>\n      \
+             <inertia ixx=\"1e-4\" iyy=\"{i_rod}\" izz=\"{i_rod}\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>\n  </link>\n",
             i + 1,
             l / 2.0
         );
@@ -1146,5 +1150,50 @@ mod tests {
             assert_eq!(m.nv(), n);
             assert!((m.total_mass() - n as f64).abs() < 1e-12);
         }
+        // One link: a uniform rod about its end, M = m l²/3 (closed form).
+        let one = Model::from_urdf_str(&generated_chain(1), &LoadOptions::default()).unwrap();
+        let mut data = Data::new(&one);
+        let m = robot_model::crba(&one, &mut data, &[0.3]);
+        assert!((m[(0, 0)] - 0.3 * 0.3 / 3.0).abs() < 1e-12, "{}", m[(0, 0)]);
+    }
+
+    #[test]
+    fn end_to_end_on_a_generated_chain_writes_every_output() {
+        let out = std::env::temp_dir().join(format!("nb-scaling-e2e-{}", std::process::id()));
+        let args = Args {
+            max_dof: 2,
+            json: false,
+            out: out.clone(),
+            max_bytes: 4096,
+            repetitions: 3,
+            repetition_ms: 0.2,
+            rtf_seconds: 0.02,
+            rtf_budget: 60.0,
+            urdf: None,
+            generated_chain: true,
+            normalise: true,
+        };
+        run(args).unwrap();
+        let j: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("scaling.json")).unwrap())
+                .unwrap();
+        let e = j["entries"].as_array().unwrap();
+        assert_eq!(e.len(), 4);
+        // n = 2 conventional: 6144 B > 4096 B budget, reported, not built.
+        assert_eq!(e[3]["bytes"], 6144);
+        assert!(e[3]["step_ns"].is_null());
+        assert!(e[3]["infeasible"].as_str().unwrap().contains("6144 B"));
+        for k in 0..3 {
+            assert!(e[k]["step_ns"].as_f64().unwrap() > 0.0);
+            assert!(
+                e[k]["rtf"].as_f64().unwrap() > 0.0,
+                "closed loop ran: {}",
+                e[k]
+            );
+        }
+        for f in ["scaling.md", "scaling.png", "scaling.svg"] {
+            assert!(out.join(f).is_file(), "{f}");
+        }
+        std::fs::remove_dir_all(&out).unwrap();
     }
 }

@@ -752,4 +752,73 @@ mod tests {
         let md = markdown(&info, &[], &[s]);
         assert!(md.contains("| —, — |"), "{md}");
     }
+
+    #[test]
+    fn end_to_end_on_the_paper_scenario_writes_every_output() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let out = std::env::temp_dir().join(format!("nb-sweep-e2e-{}", std::process::id()));
+        let args = Args {
+            scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
+            seeds: 2,
+            first_seed: Some(11),
+            vary: vec!["disturbance.noise_sigma=0.1,0.2".into()],
+            duration: Some(0.5),
+            out: Some(out.clone()),
+        };
+        run(args).unwrap();
+        let j: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        assert_eq!(j["combinations"].as_array().unwrap().len(), 2);
+        let runs = j["runs"].as_array().unwrap();
+        assert_eq!(runs.len(), 4);
+        let seeds: Vec<u64> = runs.iter().map(|r| r["seed"].as_u64().unwrap()).collect();
+        assert_eq!(seeds, [11, 12, 11, 12]);
+        assert!(runs.iter().all(|r| r["status"] == "completed"));
+        // 0.5 s is before the [5, 30] s window: no window figures, but margins.
+        assert!(j["combinations"][0]["rms_e_window_mean"][0].is_null());
+        assert!(
+            j["combinations"][0]["min_barrier_margin"][0]
+                .as_f64()
+                .unwrap()
+                > 0.0
+        );
+        assert_eq!(
+            std::fs::read_to_string(out.join("runs.csv"))
+                .unwrap()
+                .lines()
+                .count(),
+            5
+        );
+        for f in ["summary.md", "sweep.png", "sweep.svg"] {
+            assert!(out.join(f).is_file(), "{f}");
+        }
+        let stray: Vec<_> = std::fs::read_dir(&out)
+            .unwrap()
+            .filter_map(|e| e.ok()?.file_name().into_string().ok())
+            .filter(|n| n.starts_with('.'))
+            .collect();
+        assert!(stray.is_empty(), "temporary files left: {stray:?}");
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    #[test]
+    fn a_bad_vary_stops_before_any_run_or_output() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let out = std::env::temp_dir().join(format!("nb-sweep-bad-{}", std::process::id()));
+        let args = Args {
+            scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
+            seeds: 2,
+            first_seed: None,
+            vary: vec!["disturbance.noise_sigma=-1".into()],
+            duration: Some(0.5),
+            out: Some(out.clone()),
+        };
+        let e = format!("{:#}", run(args).unwrap_err());
+        assert!(
+            e.contains("disturbance.noise_sigma = -1") && e.contains("noise_sigma"),
+            "{e}"
+        );
+        assert!(!out.exists());
+    }
 }
