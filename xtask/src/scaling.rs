@@ -1183,12 +1183,11 @@ mod tests {
         assert_eq!(e[3]["bytes"], 6144);
         assert!(e[3]["step_ns"].is_null());
         assert!(e[3]["infeasible"].as_str().unwrap().contains("6144 B"));
-        for k in 0..3 {
-            assert!(e[k]["step_ns"].as_f64().unwrap() > 0.0);
+        for entry in &e[..3] {
+            assert!(entry["step_ns"].as_f64().unwrap() > 0.0);
             assert!(
-                e[k]["rtf"].as_f64().unwrap() > 0.0,
-                "closed loop ran: {}",
-                e[k]
+                entry["rtf"].as_f64().unwrap() > 0.0,
+                "closed loop ran: {entry}"
             );
         }
         for f in ["scaling.md", "scaling.png", "scaling.svg"] {
