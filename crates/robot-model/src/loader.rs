@@ -837,11 +837,11 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
                 link: p.link.clone(),
             });
         };
-        if !(p.mass.is_finite() && p.mass > 0.0) {
+        if !(p.mass.is_finite() && p.mass >= 0.0) {
             return Err(ModelError::InvalidPayload {
                 file: err_file(),
                 link: p.link.clone(),
-                reason: format!("mass {} kg is not positive and finite", p.mass),
+                reason: format!("mass {} kg is negative or not finite", p.mass),
             });
         }
         if !p.com.iter().all(|x| x.is_finite()) {

@@ -68,7 +68,8 @@ impl LoadOptions {
 pub struct Payload {
     /// The link's URDF name.
     pub link: String,
-    /// Mass (kg), positive and finite.
+    /// Mass (kg), finite and ≥ 0 (0 kg is accepted and changes nothing, so a
+    /// sweep over payload masses may include the unloaded arm).
     pub mass: f64,
     /// Position of the mass in the link frame (m).
     pub com: [f64; 3],

@@ -324,6 +324,24 @@ fn payload_adds_a_point_mass() {
 }
 
 #[test]
+fn zero_payload_changes_nothing() {
+    let base = common::two_link();
+    let with = load_with(
+        "two_link.urdf",
+        &LoadOptions::default().payload(Payload {
+            link: "tip".into(),
+            mass: 0.0,
+            com: [0.1, 0.0, 0.0],
+        }),
+    );
+    assert_eq!(with.total_mass(), base.total_mass());
+    let (mut d0, mut d1) = (Data::new(&base), Data::new(&with));
+    let q = [0.3, -0.8];
+    let m0 = crba(&base, &mut d0, &q).clone();
+    assert_eq!(&m0, crba(&with, &mut d1, &q));
+}
+
+#[test]
 fn gravity_option_is_used() {
     let m = load_with(
         "two_link.urdf",
