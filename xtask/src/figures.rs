@@ -319,7 +319,11 @@ pub fn joint_figure(
         ));
     }
     let mut f = Figure::new(
-        format!("{} — joint {i} ({joint_name})", label.description),
+        format!(
+            "{} — joint {i} ({})",
+            label.description,
+            crate::plot::escape_rich(joint_name)
+        ),
         panels,
     )
     .footer(label.provenance.clone());

@@ -1044,6 +1044,19 @@ pub enum Level {
     Sup,
 }
 
+/// Escapes `text` so that [`parse_rich`] renders it literally (for names
+/// taken from user files, such as URDF joint names with underscores).
+pub fn escape_rich(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if matches!(c, '\\' | '_' | '^') {
+            out.push('\\');
+        }
+        out.push(c);
+    }
+    out
+}
+
 /// Splits label markup into runs: `a_{bc}` / `a_b` subscripts, `a^{bc}` /
 /// `a^b` superscripts, everything else literal.
 pub fn parse_rich(text: &str) -> Vec<(String, Level)> {
@@ -1175,6 +1188,15 @@ fn draw_rich<DB: DrawingBackend>(
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn escaped_names_render_literally() {
+        let runs = parse_rich(&escape_rich("panda_joint4 a^b \\ c"));
+        assert_eq!(
+            runs,
+            vec![("panda_joint4 a^b \\ c".to_owned(), Level::Base)]
+        );
+    }
+
     use super::*;
 
     fn demo_figure() -> Figure {
