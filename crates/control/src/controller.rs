@@ -72,6 +72,11 @@ impl Diagnostics {
 /// A joint-space torque controller sampled at discrete instants, with optional
 /// adaptive weights.
 ///
+/// Implemented by [`IblfController`](crate::IblfController),
+/// [`LogBlfController`](crate::LogBlfController) and
+/// [`BacksteppingController`](crate::BacksteppingController), all through one
+/// generic implementation over the part of the law that differs.
+///
 /// `compute`, `adapt` and `adaptive_derivative` allocate nothing (proven by
 /// `tests/alloc.rs`). Slice lengths that differ from [`dof`](Self::dof) (or
 /// [`adaptive_len`](Self::adaptive_len)) are programmer errors and panic.

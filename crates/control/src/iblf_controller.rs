@@ -1,12 +1,13 @@
 //! The iBLF adaptive neural controller (48): `τ = τ1 + τ2`, `τ1 = −Ŵ_kᵀ S′(Z)`,
 //! `τ2` from (15), virtual control (11), adaptive law (50).
 
-use crate::controller::{Controller, Diagnostics, InputLayout, Reference};
+use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
 use crate::iblf::JointTerms;
-use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart, NnState};
+use crate::law::{Core, Law};
+use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart};
 use crate::tau2::{Tau2Form, tau2};
-use crate::validation::{check_k1_k2, check_len, check_positive, check_step_inputs, check_tau};
+use crate::validation::{check_k1_k2, check_len, check_positive};
 use crate::virtual_control::virtual_control_from_terms;
 use nn::RbfNetwork;
 
@@ -41,19 +42,23 @@ impl IblfParams {
 /// The iBLF adaptive neural controller of §3, generic over the network
 /// (DCRBF or conventional RBF). With `network = None` it is the
 /// "network off" baseline (`τ1 = 0`).
+/// Implements [`Controller`](crate::Controller).
 ///
 /// Parameters ([`IblfParams`], [`Tau2Form`], [`InputLayout`]) are fixed at
 /// construction; the weights are the adaptive state; all buffers are
 /// preallocated, so [`Controller::compute`], [`Controller::adapt`] and
 /// [`Controller::adaptive_derivative`] allocate nothing.
+///
+/// [`Controller::compute`]: crate::Controller::compute
+/// [`Controller::adapt`]: crate::Controller::adapt
+/// [`Controller::adaptive_derivative`]: crate::Controller::adaptive_derivative
 #[derive(Debug, Clone)]
 pub struct IblfController<N: RbfNetwork> {
     params: IblfParams,
     tau2_form: Tau2Form,
-    layout: InputLayout,
-    nn: Option<NnState<N>>,
+    /// Barrier gains `g_i` of the last step (scratch for `τ2`).
     g: Vec<f64>,
-    diag: Diagnostics,
+    core: Core<N>,
 }
 
 impl<N: RbfNetwork> IblfController<N> {
@@ -73,34 +78,29 @@ impl<N: RbfNetwork> IblfController<N> {
         params.validate()?;
         let n = params.ka.len();
         check_tau2_form(tau2)?;
-        let nn = network.map(|p| NnState::new(p, n)).transpose()?;
-        let nn_dim = if nn.is_some() { D_PER_JOINT * n } else { 0 };
+        let core = Core::new(n, network, layout)?;
         Ok(Self {
             params,
             tau2_form: tau2,
-            layout,
-            nn,
             g: vec![0.0; n],
-            diag: Diagnostics::zeros(n, nn_dim),
+            core,
         })
     }
 
-    /// Selects the discrete scheme of [`Controller::adapt`] (default [`AdaptScheme::ExactZoh`]).
+    /// Selects the discrete scheme of [`Controller::adapt`](crate::Controller::adapt) (default [`AdaptScheme::ExactZoh`]).
     pub fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self {
         self.set_adapt_scheme(scheme);
         self
     }
 
-    /// Sets the discrete scheme of [`Controller::adapt`].
+    /// Sets the discrete scheme of [`Controller::adapt`](crate::Controller::adapt).
     pub fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
-        if let Some(nn) = &mut self.nn {
-            nn.scheme = scheme;
-        }
+        self.core.set_adapt_scheme(scheme);
     }
 
     /// The discrete adaptation scheme (`None` without a network).
     pub fn adapt_scheme(&self) -> Option<AdaptScheme> {
-        self.nn.as_ref().map(|s| s.scheme)
+        self.core.nn.as_ref().map(|s| s.scheme)
     }
 
     /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
@@ -111,7 +111,7 @@ impl<N: RbfNetwork> IblfController<N> {
     /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
     /// [`ConfigError::NotPositive`] (zero entry).
     pub fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError> {
-        if let Some(nn) = &mut self.nn {
+        if let Some(nn) = &mut self.core.nn {
             nn.set_scale(scale)?;
         } else {
             check_len(
@@ -135,17 +135,17 @@ impl<N: RbfNetwork> IblfController<N> {
 
     /// The network input layout.
     pub fn layout(&self) -> InputLayout {
-        self.layout
+        self.core.layout()
     }
 
     /// The network part (structure, current weights, law), if any.
     pub fn network_part(&self) -> Option<&NetworkPart<N>> {
-        self.nn.as_ref().map(|s| &s.part)
+        self.core.nn.as_ref().map(|s| &s.part)
     }
 
     /// The held regressor `S(Z)` of the last compute (empty without a network).
     pub fn regressor(&self) -> &[f64] {
-        self.nn.as_ref().map_or(&[], |s| &s.s)
+        self.core.nn.as_ref().map_or(&[], |s| &s.s)
     }
 }
 
@@ -169,108 +169,21 @@ pub(crate) fn check_tau2_form(f: Tau2Form) -> Result<(), ConfigError> {
     Ok(())
 }
 
-/// Implements the adaptive-state half of [`Controller`] for a type with an
-/// `nn: Option<NnState<N>>` and `diag: Diagnostics` field.
-macro_rules! impl_adaptive_part {
-    () => {
-        fn adapt(&mut self, dt: f64) {
-            if let Some(nn) = &mut self.nn {
-                nn.adapt(dt, &self.diag.z);
-            }
-        }
+impl<N: RbfNetwork> Law for IblfController<N> {
+    type Net = N;
+    const NAME: &'static str = "iblf";
+    const NAME_NO_NN: &'static str = "iblf-no-nn";
 
-        fn adaptive_len(&self) -> usize {
-            self.nn
-                .as_ref()
-                .map_or(0, |s| s.part.weights.as_slice().len())
-        }
-
-        fn adaptive_state(&self) -> &[f64] {
-            self.nn.as_ref().map_or(&[], |s| s.part.weights.as_slice())
-        }
-
-        fn adaptive_state_mut(&mut self) -> &mut [f64] {
-            match &mut self.nn {
-                Some(s) => s.part.weights.as_mut_slice(),
-                None => &mut [],
-            }
-        }
-
-        fn adaptive_derivative(&self, w: &[f64], out: &mut [f64]) {
-            match &self.nn {
-                Some(s) => s.derivative(w, &self.diag.z, out),
-                None => {
-                    assert!(
-                        w.is_empty() && out.is_empty(),
-                        "no network: adaptive length is 0"
-                    )
-                }
-            }
-        }
-
-        fn diagnostics(&self) -> &Diagnostics {
-            &self.diag
-        }
-    };
-}
-pub(crate) use impl_adaptive_part;
-
-/// Runs the network half of a step: input `Z`, `τ1`, weight norms; adds `τ1` to `tau`.
-macro_rules! network_step {
-    ($self:ident, $x1:ident, $x2:ident, $tau:ident) => {
-        if let Some(nn) = &mut $self.nn {
-            let d = &mut $self.diag;
-            nn.fill_input(
-                $self.layout,
-                $x1,
-                $x2,
-                &d.e,
-                &d.z,
-                &d.alpha,
-                &d.alpha_dot,
-                &mut d.nn_input,
-            );
-            nn.eval(&d.nn_input, &mut d.tau1, &mut d.weight_norms);
-            for (t, t1) in $tau.iter_mut().zip(&d.tau1) {
-                *t += t1;
-            }
-        }
-        if let Err(err) = check_tau($tau) {
-            if let Some(nn) = &mut $self.nn {
-                nn.clear_held();
-            }
-            $self.diag.z.iter_mut().for_each(|v| *v = 0.0);
-            return Err(err);
-        }
-    };
-}
-pub(crate) use network_step;
-
-impl<N: RbfNetwork> Controller for IblfController<N> {
-    fn dof(&self) -> usize {
-        self.params.ka.len()
+    fn core(&self) -> &Core<N> {
+        &self.core
     }
 
-    fn name(&self) -> &'static str {
-        if self.nn.is_some() {
-            "iblf"
-        } else {
-            "iblf-no-nn"
-        }
+    fn core_mut(&mut self) -> &mut Core<N> {
+        &mut self.core
     }
 
-    fn compute(
-        &mut self,
-        x1: &[f64],
-        x2: &[f64],
-        r: &Reference<'_>,
-        tau: &mut [f64],
-    ) -> Result<(), StepError> {
-        let n = self.dof();
-        check_step_inputs(n, x1, x2, r, tau)?;
-        let p = &self.params;
-        for i in 0..n {
-            let ka = p.ka[i];
+    fn check_barrier(&self, x1: &[f64], r: &Reference<'_>) -> Result<(), StepError> {
+        for (i, &ka) in self.params.ka.iter().enumerate() {
             if x1[i].abs() >= ka {
                 return Err(StepError::BarrierReached {
                     joint: i,
@@ -286,9 +199,15 @@ impl<N: RbfNetwork> Controller for IblfController<N> {
                 });
             }
         }
-        let d = &mut self.diag;
+        Ok(())
+    }
+
+    /// `α`, `α̇` from (11) with the iBLF terms of each joint, `V1` (7), then `τ2` (15).
+    fn first_step(&mut self, x1: &[f64], x2: &[f64], r: &Reference<'_>) {
+        let p = &self.params;
+        let d = &mut self.core.diag;
         let mut v1 = 0.0;
-        for i in 0..n {
+        for i in 0..x1.len() {
             let (ka, xd) = (p.ka[i], r.xd[i]);
             let e = x1[i] - xd;
             let t = JointTerms::new(e, xd, ka);
@@ -307,15 +226,9 @@ impl<N: RbfNetwork> Controller for IblfController<N> {
             d.alpha[i] = vc.alpha;
             d.alpha_dot[i] = vc.alpha_dot;
             d.z[i] = x2[i] - vc.alpha;
-            d.tau1[i] = 0.0;
             self.g[i] = t.g;
         }
         d.v1 = v1;
         tau2(self.tau2_form, &self.g, &d.e, &d.z, &p.k2, &mut d.tau2);
-        tau.copy_from_slice(&d.tau2);
-        network_step!(self, x1, x2, tau);
-        Ok(())
     }
-
-    impl_adaptive_part!();
 }

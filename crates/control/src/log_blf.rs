@@ -16,12 +16,11 @@
 //! function. A barrier on `|e_i|` keeps `|x_1i| < k_ai` when
 //! `k_bi = k_ai − k_c1i` (with `|x_di| ≤ k_c1i`).
 
-use crate::controller::{Controller, Diagnostics, InputLayout, Reference};
+use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
-use crate::iblf_controller::{impl_adaptive_part, network_step};
-use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart, NnState};
-use crate::validation::{check_k1_k2, check_positive, check_step_inputs, check_tau};
-use crate::virtual_control::virtual_control_plain;
+use crate::law::{Core, Law, plain_first_step};
+use crate::network_part::{AdaptScheme, NetworkPart};
+use crate::validation::{check_k1_k2, check_positive};
 use nn::RbfNetwork;
 
 /// Gains of the log-BLF baseline, per joint (length n each), no defaults.
@@ -36,12 +35,11 @@ pub struct LogBlfParams {
 }
 
 /// Log-type BLF controller (He, Chen & Yin 2016 form; module docs), optionally with a network.
+/// Implements [`Controller`](crate::Controller).
 #[derive(Debug, Clone)]
 pub struct LogBlfController<N: RbfNetwork> {
     params: LogBlfParams,
-    layout: InputLayout,
-    nn: Option<NnState<N>>,
-    diag: Diagnostics,
+    core: Core<N>,
 }
 
 impl<N: RbfNetwork> LogBlfController<N> {
@@ -61,21 +59,13 @@ impl<N: RbfNetwork> LogBlfController<N> {
         for (i, &b) in params.kb.iter().enumerate() {
             check_positive("k_b", i, b)?;
         }
-        let nn = network.map(|p| NnState::new(p, n)).transpose()?;
-        let nn_dim = if nn.is_some() { D_PER_JOINT * n } else { 0 };
-        Ok(Self {
-            params,
-            layout,
-            nn,
-            diag: Diagnostics::zeros(n, nn_dim),
-        })
+        let core = Core::new(n, network, layout)?;
+        Ok(Self { params, core })
     }
 
-    /// Selects the discrete scheme of [`Controller::adapt`] (default [`AdaptScheme::ExactZoh`]).
+    /// Selects the discrete scheme of [`Controller::adapt`](crate::Controller::adapt) (default [`AdaptScheme::ExactZoh`]).
     pub fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self {
-        if let Some(nn) = &mut self.nn {
-            nn.scheme = scheme;
-        }
+        self.core.set_adapt_scheme(scheme);
         self
     }
 
@@ -85,32 +75,23 @@ impl<N: RbfNetwork> LogBlfController<N> {
     }
 }
 
-impl<N: RbfNetwork> Controller for LogBlfController<N> {
-    fn dof(&self) -> usize {
-        self.params.kb.len()
+impl<N: RbfNetwork> Law for LogBlfController<N> {
+    type Net = N;
+    const NAME: &'static str = "log-blf";
+    const NAME_NO_NN: &'static str = "log-blf-no-nn";
+
+    fn core(&self) -> &Core<N> {
+        &self.core
     }
 
-    fn name(&self) -> &'static str {
-        if self.nn.is_some() {
-            "log-blf"
-        } else {
-            "log-blf-no-nn"
-        }
+    fn core_mut(&mut self) -> &mut Core<N> {
+        &mut self.core
     }
 
-    fn compute(
-        &mut self,
-        x1: &[f64],
-        x2: &[f64],
-        r: &Reference<'_>,
-        tau: &mut [f64],
-    ) -> Result<(), StepError> {
-        let n = self.dof();
-        check_step_inputs(n, x1, x2, r, tau)?;
-        let p = &self.params;
-        for i in 0..n {
+    /// `|e_i| ≥ k_bi` is reported with `ka = x_di ± k_bi`.
+    fn check_barrier(&self, x1: &[f64], r: &Reference<'_>) -> Result<(), StepError> {
+        for (i, &kb) in self.params.kb.iter().enumerate() {
             let e = x1[i] - r.xd[i];
-            let kb = p.kb[i];
             if e.abs() >= kb {
                 let ka = r.xd[i] + kb.copysign(e);
                 return Err(StepError::BarrierReached {
@@ -120,27 +101,16 @@ impl<N: RbfNetwork> Controller for LogBlfController<N> {
                 });
             }
         }
-        let d = &mut self.diag;
-        let mut v1 = 0.0;
-        for i in 0..n {
-            let e = x1[i] - r.xd[i];
-            let kb2 = p.kb[i] * p.kb[i];
-            let vc =
-                virtual_control_plain(x1[i], x2[i], r.xd[i], r.xd_dot[i], r.xd_ddot[i], p.k1[i]);
-            let z = x2[i] - vc.alpha;
-            v1 += -0.5 * (-(e * e) / kb2).ln_1p();
-            d.e[i] = e;
-            d.z[i] = z;
-            d.alpha[i] = vc.alpha;
-            d.alpha_dot[i] = vc.alpha_dot;
-            d.tau1[i] = 0.0;
-            d.tau2[i] = -e / ((p.kb[i] - e) * (p.kb[i] + e)) - p.k2[i] * z;
-        }
-        d.v1 = v1;
-        tau.copy_from_slice(&d.tau2);
-        network_step!(self, x1, x2, tau);
         Ok(())
     }
 
-    impl_adaptive_part!();
+    /// `V1 = ½ Σ log(k_bi²/(k_bi² − e_i²))`, coupling `e_i/(k_bi² − e_i²)`.
+    fn first_step(&mut self, x1: &[f64], x2: &[f64], r: &Reference<'_>) {
+        let p = &self.params;
+        plain_first_step(&p.k1, &p.k2, x1, x2, r, &mut self.core.diag, |i, e| {
+            let kb = p.kb[i];
+            let v = -0.5 * (-(e * e) / (kb * kb)).ln_1p();
+            (v, e / ((kb - e) * (kb + e)))
+        });
+    }
 }

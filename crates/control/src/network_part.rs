@@ -4,7 +4,7 @@
 
 use crate::controller::InputLayout;
 use crate::error::ConfigError;
-use crate::validation::check_positive;
+use crate::validation::{check_len, check_positive};
 use nn::{LearningGain, RbfNetwork, SigmaModification, Weights};
 
 /// A network with its weights and adaptive law, handed to a controller.
@@ -93,27 +93,16 @@ pub(crate) const D_PER_JOINT: usize = 4;
 
 impl<N: RbfNetwork> NnState<N> {
     pub(crate) fn new(part: NetworkPart<N>, n: usize) -> Result<Self, ConfigError> {
-        let len = |what, expected, got| {
-            if expected == got {
-                Ok(())
-            } else {
-                Err(ConfigError::Length {
-                    what,
-                    expected,
-                    got,
-                })
-            }
-        };
-        len(
+        check_len(
             "network input dimension (4n)",
             D_PER_JOINT * n,
             part.network.input_dim(),
         )?;
         let rows = part.network.num_nodes();
-        len("weight rows (network nodes)", rows, part.weights.rows())?;
-        len("weight columns (joints)", n, part.weights.cols())?;
-        len("adaptive law Q (one per joint)", n, part.law.q.len())?;
-        len(
+        check_len("weight rows (network nodes)", rows, part.weights.rows())?;
+        check_len("weight columns (joints)", n, part.weights.cols())?;
+        check_len("adaptive law Q (one per joint)", n, part.law.q.len())?;
+        check_len(
             "adaptive law theta (one per joint)",
             n,
             part.law.theta.len(),
@@ -122,7 +111,7 @@ impl<N: RbfNetwork> NnState<N> {
             match q {
                 LearningGain::Scalar(v) => check_positive("Q", g, *v)?,
                 LearningGain::Diagonal(d) => {
-                    len("adaptive law Q diagonal (nodes)", rows, d.len())?;
+                    check_len("adaptive law Q diagonal (nodes)", rows, d.len())?;
                     for v in d {
                         check_positive("Q", g, *v)?;
                     }
