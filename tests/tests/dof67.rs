@@ -62,8 +62,11 @@ fn check_inside_barrier(s: &Scenario, out: &RunOutput, dof: usize) {
     // DCRBF size, closed form n·m^d with m = 2, d = 4; one output per joint.
     assert_eq!(m.nodes, dof * 16);
     assert_eq!(m.weights, dof * dof * 16);
-    // Every recorded sample is finite and strictly inside |x1| < k_a.
+    // Every recorded sample is finite and strictly inside |x1 − c| < k_a
+    // (the trace's x1 is the joint position q; c = 0 for the UR5).
     let ka = s.ka();
+    let c = s.barrier_centre();
+    assert_eq!(m.barrier_centre, c, "{}: metrics.barrier_centre", s.name());
     assert!(!out.trace.is_empty());
     for sig in Signal::ALL {
         assert!(
@@ -76,9 +79,10 @@ fn check_inside_barrier(s: &Scenario, out: &RunOutput, dof: usize) {
     for (k, x) in x1.iter().enumerate() {
         let j = k % dof;
         assert!(
-            x.abs() < ka[j],
-            "{}: joint {j} at {x} outside k_a = {}",
+            (x - c[j]).abs() < ka[j],
+            "{}: joint {j} at {x} outside c ± k_a = {} ± {}",
             s.name(),
+            c[j],
             ka[j]
         );
     }
@@ -99,8 +103,8 @@ fn check_inside_barrier(s: &Scenario, out: &RunOutput, dof: usize) {
             .chain(&m.max_abs_tau)
             .all(|x| x.is_finite())
     );
-    // The actual joint positions stay inside the URDF's range, too (the
-    // symmetric barrier alone does not guarantee that for ranges excluding 0).
+    // The actual joint positions stay inside the URDF's range, too (implied
+    // when c ± k_a lies inside it, as for the centred URDF-derived barrier).
     let lim = urdf_limits(s);
     for (k, x) in x1.iter().enumerate() {
         let (lo, hi) = lim[k % dof];
@@ -123,11 +127,13 @@ fn check_reference_inside(s: &Scenario, min_gap: f64) {
         s.reference()
             .eval_into(k as f64 * 1e-3, &mut xd, &mut v, &mut a);
         for j in 0..n {
+            let c = s.barrier_centre()[j];
             assert!(
-                xd[j].abs() < s.ka()[j] - min_gap,
-                "{}: x_d{j} = {} near k_a",
+                (xd[j] - c).abs() < s.ka()[j] - min_gap,
+                "{}: x_d{j} = {} near c ± k_a = {c} ± {}",
                 s.name(),
-                xd[j]
+                xd[j],
+                s.ka()[j]
             );
             assert!(
                 xd[j] > lim[j].0 + min_gap && xd[j] < lim[j].1 - min_gap,
@@ -141,7 +147,9 @@ fn check_reference_inside(s: &Scenario, min_gap: f64) {
 #[test]
 fn ur5_six_dof_runs_inside_the_barrier() {
     let s = load_short("ur5/ur5-iblf-dcrbf.toml");
-    // k_a comes from the URDF limits (±2π) minus the file's 0.5 rad margin.
+    // k_a comes from the URDF limits (±2π) minus the file's 0.5 rad margin,
+    // about 0 (the ranges are symmetric).
+    assert!(s.barrier_centre().iter().all(|&c| c == 0.0));
     for (j, (&ka, (lo, hi))) in s.ka().iter().zip(urdf_limits(&s)).enumerate() {
         assert!(
             (ka - ((-lo).min(hi) - 0.5)).abs() < 1e-12,
@@ -156,14 +164,30 @@ fn ur5_six_dof_runs_inside_the_barrier() {
 #[test]
 fn panda_seven_dof_runs_inside_the_barrier() {
     let s = load_short("panda/panda-iblf-dcrbf.toml");
-    // k_a = max(−lower, upper) − 0.1 rad per joint (see the file).
-    for (j, (&ka, (lo, hi))) in s.ka().iter().zip(urdf_limits(&s)).enumerate() {
+    // The barrier is centred on each URDF range: c = (lower + upper)/2,
+    // k_a = (upper − lower)/2 − 0.1 rad, so c ± k_a = [lower + 0.1, upper − 0.1],
+    // inside the URDF range on every joint, including joints 4 and 6 whose
+    // ranges exclude 0.
+    let lim = urdf_limits(&s);
+    assert!(lim[3].1 < 0.0 && lim[5].0 < 0.0, "joints 4 and 6 exclude 0");
+    for (j, ((&ka, &c), (lo, hi))) in s
+        .ka()
+        .iter()
+        .zip(s.barrier_centre())
+        .zip(lim.iter().copied())
+        .enumerate()
+    {
+        assert!((c - 0.5 * (lo + hi)).abs() < 1e-12, "joint {j}: c = {c}");
         assert!(
-            (ka - ((-lo).max(hi) - 0.1)).abs() < 1e-9,
+            (ka - (0.5 * (hi - lo) - 0.1)).abs() < 1e-12,
             "joint {j}: k_a = {ka}"
         );
+        assert!(
+            c - ka > lo && c + ka < hi,
+            "joint {j}: c ± k_a inside the URDF range"
+        );
     }
-    // Joint 4 swings to −2.556 rad against k_a = 2.97: 0.4 rad to spare.
+    // Joint 4 swings to |x_d − c| ≤ 0.985 rad against k_a = 1.401: 0.4 rad to spare.
     check_reference_inside(&s, 0.4);
     let out = sim::run(&s).expect("run");
     check_inside_barrier(&s, &out, 7);

@@ -5,7 +5,8 @@
 //! anything is written), runs it with a progress bar, writes
 //! `sim::write_outputs` (`trace.csv`, `metrics.json`, `scenario.toml`, and
 //! `fig6_samples.csv` when asked) plus one figure per joint
-//! (`joint<i>.png`/`.svg`: `x_1` against `x_d` with `±k_a`, `e`, `z`, `τ`,
+//! (`joint<i>.png`/`.svg`: `x_1` against `x_d` with `±k_a` — `c ± k_a` for a
+//! centred barrier — `e`, `z`, `τ`,
 //! `‖Ŵ‖`) into `DIR` (default `out/<scenario stem>`), and prints a short
 //! metrics summary. Every file is written atomically.
 
@@ -55,7 +56,17 @@ pub fn run(args: Args) -> Result<()> {
         };
         let with_network = out.metrics.weights > 0;
         for (j, name) in out.metrics.joints.iter().enumerate() {
-            let fig = joint_figure(&out.trace, j, name, s.ka(), with_network, &label);
+            let mut fig = joint_figure(&out.trace, j, name, s.ka(), with_network, &label);
+            let c = s.barrier_centre()[j];
+            if c != 0.0 {
+                // A centred barrier: |x1 − c| < k_a, so the lines are c ± k_a.
+                let i = j + 1;
+                let ka = s.ka()[j];
+                if let Some(h) = fig.panels.first_mut().and_then(|p| p.hlines.first_mut()) {
+                    h.ys = vec![c + ka, c - ka];
+                    h.label = Some(format!("c_{{{i}}} ± k_{{a{i}}}"));
+                }
+            }
             let stem = format!("joint{}", j + 1);
             crate::plot::render(&fig, &out_dir, &stem)
                 .with_context(|| format!("plotting {stem}"))?;

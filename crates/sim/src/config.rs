@@ -127,9 +127,19 @@ pub enum Tau2Config {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct KaFromLimits {
-    /// `k_a,i = min(−lower_i, upper_i) − margin` (rad), margin ≥ 0; default 0.
+    /// Margin (rad) taken off the limits, ≥ 0; default 0.
     #[serde(default)]
     pub margin: f64,
+    /// `false` (default): a barrier about 0, `k_a,i = min(−lower_i, upper_i)
+    /// − margin` (needs `lower < 0 < upper`). `true`: a barrier centred on the
+    /// range, `c_i = (lower_i + upper_i)/2`, `k_a,i = (upper_i − lower_i)/2 −
+    /// margin`; the controller sees `x1 − c`.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub centred: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 /// `[controller]`.
@@ -149,6 +159,11 @@ pub struct ControllerConfig {
     /// `k_a` from the URDF limits.
     #[serde(default)]
     pub k_a_from_urdf_limits: Option<KaFromLimits>,
+    /// Barrier centre `c` (rad), one per joint, with an explicit `k_a`: the
+    /// constraint is `|x1_i − c_i| < k_a,i` and the controller sees `x1 − c`,
+    /// `x_d − c`. Default all 0 (the paper's eq. 6).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub barrier_centre: Option<Vec<f64>>,
     /// Log-BLF only: error barrier `k_b` (rad), one per joint; default
     /// `k_a − k_c1` (the value that keeps `|x_1| < k_a`).
     #[serde(default)]

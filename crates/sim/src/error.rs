@@ -115,35 +115,63 @@ pub enum ScenarioError {
         /// Underlying error (boxed: it is large).
         error: Box<robot_model::ModelError>,
     },
-    /// Assumption 1 (eq. 6): the reference's analytic bound `k_c1` reaches `k_a`.
+    /// Assumption 1 (eq. 6): the reference's analytic bound `k_c1` on
+    /// `|x_d − c|` reaches `k_a`.
     #[error(
-        "{source_name}: `reference` joint {joint}: bound |x_d| ≤ {kc1} is not inside k_a = {ka} (Assumption 1, eq. 6): {error}"
+        "{source_name}: `reference` joint {joint}: bound |x_d − c| ≤ {kc1} (barrier centre c = {centre}) is not inside k_a = {ka} (Assumption 1, eq. 6): {error}"
     )]
     ReferenceOutsideBarrier {
         /// Scenario path or name.
         source_name: String,
         /// 0-based joint index.
         joint: usize,
-        /// `k_c1` of that joint (rad).
+        /// `k_c1` of that joint (rad): the bound on `|x_d − c|`.
         kc1: f64,
         /// `k_a` of that joint (rad).
         ka: f64,
+        /// Barrier centre `c` of that joint (rad; 0 unless centred).
+        centre: f64,
         /// The control crate's verdict.
         error: control::ConfigError,
     },
-    /// The initial position is not strictly inside the barrier.
-    #[error("{source_name}: `initial.x1` joint {joint} = {x1} is not inside k_a = {ka}: {error}")]
+    /// The initial position is not strictly inside the barrier,
+    /// `|x1(0) − c| < k_a`.
+    #[error(
+        "{source_name}: `initial.x1` joint {joint} = {x1} is not inside c ± k_a = {centre} ± {ka}: {error}"
+    )]
     InitialOutsideBarrier {
         /// Scenario path or name.
         source_name: String,
         /// 0-based joint index.
         joint: usize,
-        /// `x1(0)` of that joint (rad).
+        /// `x1(0)` of that joint (rad), joint coordinates (the control
+        /// crate's verdict in `error` is about `x1(0) − c`).
         x1: f64,
         /// `k_a` of that joint (rad).
         ka: f64,
+        /// Barrier centre `c` of that joint (rad; 0 unless centred).
+        centre: f64,
         /// The control crate's verdict.
         error: control::ConfigError,
+    },
+    /// `k_a_from_urdf_limits = { centred = true }`: half the joint's range
+    /// minus the margin is not a positive barrier.
+    #[error(
+        "{source_name}: `controller.k_a_from_urdf_limits` joint `{joint}`: range [{lower}, {upper}] rad, half-width − margin {margin} = k_a {ka} is not > 0"
+    )]
+    CentredBarrierEmpty {
+        /// Scenario path or name.
+        source_name: String,
+        /// URDF joint name.
+        joint: String,
+        /// URDF lower limit (rad).
+        lower: f64,
+        /// URDF upper limit (rad).
+        upper: f64,
+        /// The scenario's margin (rad).
+        margin: f64,
+        /// `(upper − lower)/2 − margin` (rad).
+        ka: f64,
     },
     /// The control crate rejects the controller configuration (gains, (57), (58), …).
     #[error("{source_name}: controller configuration: {error}")]

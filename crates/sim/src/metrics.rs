@@ -12,7 +12,8 @@ pub enum Outcome {
     Completed,
     /// The controller refused a sample at or past its barrier
     /// (`control::StepError::BarrierReached`); the run stopped at `t` and the
-    /// sample counts as a violation.
+    /// sample counts as a violation. `x1` is in the controller's coordinates,
+    /// `q − c` (the joint position is `x1 + barrier_centre[joint]`).
     BarrierReached {
         /// Time of the refused sample (s).
         t: f64,
@@ -38,7 +39,7 @@ pub enum Outcome {
         t: f64,
         /// 0-based joint index.
         joint: usize,
-        /// `x_d` (rad).
+        /// `x_d − c` (rad), the controller's coordinates.
         xd: f64,
         /// `k_a` (rad).
         ka: f64,
@@ -101,7 +102,8 @@ impl Accumulator {
         }
     }
 
-    /// Barrier bookkeeping for one sample's positions.
+    /// Barrier bookkeeping for one sample's positions relative to the
+    /// barrier centre, `x1 − c`.
     pub(crate) fn barrier(&mut self, x1: &[f64], ka: &[f64]) {
         let mut any = false;
         for i in 0..self.n {
@@ -246,6 +248,10 @@ pub struct Metrics {
     pub joints: Vec<String>,
     /// Barrier `k_a` (rad).
     pub ka: Vec<f64>,
+    /// Barrier centre `c` (rad): the constraint is `|x1_i − c_i| < k_a,i`
+    /// (`x1` = the joint position `q`); all 0 unless the scenario centres it.
+    /// Plots draw `c ± k_a`.
+    pub barrier_centre: Vec<f64>,
     /// How the run ended.
     pub outcome: Outcome,
     /// Accepted controller samples.
@@ -272,11 +278,11 @@ pub struct Metrics {
     pub rms_z_window: Vec<f64>,
     /// max `|z|` over the window.
     pub max_abs_z_window: Vec<f64>,
-    /// min over samples of `k_ai − |x_1i|` (rad); ≤ 0 means a violation.
+    /// min over samples of `k_ai − |x_1i − c_i|` (rad); ≤ 0 means a violation.
     pub min_barrier_margin: Vec<f64>,
-    /// Samples with `|x_1i| ≥ k_ai`, per joint.
+    /// Samples with `|x_1i − c_i| ≥ k_ai`, per joint.
     pub violations_per_joint: Vec<u64>,
-    /// Samples with `|x_1i| ≥ k_ai` for some joint (a refused barrier sample counts).
+    /// Samples with `|x_1i − c_i| ≥ k_ai` for some joint (a refused barrier sample counts).
     pub violations: u64,
     /// max `|τ_i|` (N·m).
     pub max_abs_tau: Vec<f64>,

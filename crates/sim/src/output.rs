@@ -122,6 +122,14 @@ pub fn scenario_copy(s: &Scenario, p: &Provenance) -> Result<String, SimError> {
         "# written (UTC): {}\n",
         p.written_utc.as_deref().unwrap_or("unknown")
     ));
+    if s.is_centred() {
+        // Only for a centred barrier, so an uncentred copy is unchanged.
+        out.push_str(&format!(
+            "# barrier centre c (rad, |x1 − c| < k_a): {:?}\n# k_a (resolved, rad): {:?}\n",
+            s.barrier_centre(),
+            s.ka()
+        ));
+    }
     out.push_str("# Relative paths are relative to the source's directory, not to this copy.\n\n");
     if s.seed == s.config().seed {
         out.push_str(s.source_text());

@@ -84,6 +84,12 @@ impl SinusoidSum {
         self.offset.abs() + self.terms.iter().map(|h| h.amplitude.abs()).sum::<f64>()
     }
 
+    /// The bound `|offset − c| + Σ|a_k| ≥ sup_t |s(t) − c|` about a centre
+    /// `c`; `bound_about(0.0) == bound()` bit for bit.
+    pub fn bound_about(&self, c: f64) -> f64 {
+        (self.offset - c).abs() + self.terms.iter().map(|h| h.amplitude.abs()).sum::<f64>()
+    }
+
     /// True when every number in the signal is finite.
     pub fn is_finite(&self) -> bool {
         self.offset.is_finite()
@@ -157,6 +163,18 @@ impl SinusoidReference {
     /// (rad), the quantity Assumption 1 (eq. 6) compares with `k_a`.
     pub fn bound(&self) -> Vec<f64> {
         self.joints.iter().map(SinusoidSum::bound).collect()
+    }
+
+    /// `k_c1` about per-joint centres `c` (rad): `|offset_i − c_i| + Σ|a|`,
+    /// the bound on `|x_d,i − c_i|`. Panics if `c` has the wrong length.
+    #[track_caller]
+    pub fn bound_about(&self, c: &[f64]) -> Vec<f64> {
+        assert_eq!(c.len(), self.joints.len(), "one centre per joint");
+        self.joints
+            .iter()
+            .zip(c)
+            .map(|(j, &c)| j.bound_about(c))
+            .collect()
     }
 }
 

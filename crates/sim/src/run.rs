@@ -6,7 +6,9 @@
 //! At controller sample `k` (`t_k = k·T_c`):
 //! 1. draw the noise `d(t_k)` (held until `t_{k+1}`);
 //! 2. evaluate `x_d`, `ẋ_d`, `ẍ_d` at `t_k`; `compute` τ from `x(t_k)`
-//!    with the weights `Ŵ(t_k)` (this also holds `S(Z)` and `z`);
+//!    with the weights `Ŵ(t_k)` (this also holds `S(Z)` and `z`); with a
+//!    barrier centre `c` the controller is fed `x1 − c` and `x_d − c`
+//!    (`ẋ_d`, `ẍ_d`, `x2` as they are), and the barrier metrics use `x1 − c`;
 //! 3. record metrics / trace row / Fig. 6 sample for `t_k`;
 //! 4. advance the weights to `t_{k+1}`: `zoh_exact` — control's `adapt(T_c)`,
 //!    the exact solution of (50) with `S`, `z` held; `rk4` — RK4 of
@@ -63,6 +65,12 @@ pub struct Simulation {
     periods: usize,
     scheme: WeightScheme,
     ka: Vec<f64>,
+    /// Barrier centre `c` (rad): the controller sees `x1 − c`, `x_d − c`.
+    centre: Vec<f64>,
+    /// `q − c`, the controller's `x1`.
+    x1c: Vec<f64>,
+    /// `x_d − c`, the controller's `x_d`.
+    xdc: Vec<f64>,
     y: Vec<f64>,
     tau: Vec<f64>,
     xd: Vec<f64>,
@@ -153,6 +161,9 @@ impl Simulation {
             periods,
             scheme: cfg.integrator.weights,
             ka: s.ka().to_vec(),
+            centre: s.barrier_centre().to_vec(),
+            x1c: vec![0.0; n],
+            xdc: vec![0.0; n],
             y,
             tau: vec![0.0; n],
             xd: vec![0.0; n],
@@ -213,15 +224,23 @@ impl Simulation {
         self.reference
             .eval_into(t, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
         let (q, v) = self.y.split_at(n);
+        // The change of coordinates of a centred barrier: the controller sees
+        // x1 − c and x_d − c (ẋ_d, ẍ_d, x2 unchanged). With c = 0 the
+        // subtraction is exact, so an uncentred run is bit-identical.
+        for (i, c) in self.centre.iter().enumerate() {
+            self.x1c[i] = q[i] - c;
+            self.xdc[i] = self.xd[i] - c;
+        }
+        let x1c = &self.x1c;
         let violations_before = self.acc.violations;
-        self.acc.barrier(q, &self.ka);
+        self.acc.barrier(x1c, &self.ka);
         let r = Reference {
-            xd: &self.xd,
+            xd: &self.xdc,
             xd_dot: &self.xd_dot,
             xd_ddot: &self.xd_ddot,
         };
         let clock = Instant::now();
-        let res = self.ctrl.compute(q, v, &r, &mut self.tau);
+        let res = self.ctrl.compute(x1c, v, &r, &mut self.tau);
         if let Err(e) = res {
             self.outcome = match e {
                 StepError::BarrierReached { joint, x1, ka } => {
@@ -290,7 +309,7 @@ impl Simulation {
                     == crate::config::LayoutConfig::StateFig2;
                 for i in 0..n {
                     let (a, b) = if state {
-                        (q[i], v[i])
+                        (x1c[i], v[i])
                     } else {
                         (d.e[i], d.z[i])
                     };
@@ -381,6 +400,7 @@ impl Simulation {
             weights: self.size.weights,
             joints: s.joint_names(),
             ka: self.ka.clone(),
+            barrier_centre: self.centre.clone(),
             outcome: self.outcome.clone(),
             samples: self.acc.samples,
             t_end: simulated,

@@ -1,10 +1,11 @@
 //! Loading and validating a scenario: [`Scenario::from_file`] and
 //! [`Scenario::from_toml_value`] parse the TOML format of
-//! [`crate::config`], load the robot model, resolve `k_a`, and check
-//! everything that can be checked before a run (dimensions against the
-//! model's DOF, Assumption 1, the initial state, the integrator's rates, and
-//! a trial construction of the controller and its network so that every
-//! control/nn configuration error surfaces here, typed).
+//! [`crate::config`], load the robot model, resolve `k_a` and the barrier
+//! centre `c`, and check everything that can be checked before a run
+//! (dimensions against the model's DOF, Assumption 1 and the initial state
+//! about `c`, the integrator's rates, and a trial construction of the
+//! controller and its network so that every control/nn configuration error
+//! surfaces here, typed).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -35,6 +36,7 @@ pub struct Scenario {
     urdf_path: PathBuf,
     model: Arc<Model>,
     ka: Vec<f64>,
+    centre: Vec<f64>,
     kc1: Vec<f64>,
     kb: Vec<f64>,
     reference: SinusoidReference,
@@ -343,7 +345,6 @@ impl Scenario {
             }
         }
         let reference = SinusoidReference::new(config.reference.joints.clone());
-        let kc1 = reference.bound();
         cx.dim("initial.x1", n, config.initial.x1.len())?;
         cx.finite("initial.x1", &config.initial.x1)?;
         let x2_0 = match &config.initial.x2 {
@@ -361,11 +362,26 @@ impl Scenario {
         cx.finite("controller.k1", &c.k1)?;
         cx.dim("controller.k2", n, c.k2.len())?;
         cx.finite("controller.k2", &c.k2)?;
-        let ka = match (&c.k_a, &c.k_a_from_urdf_limits) {
+        if c.barrier_centre.is_some() && c.k_a.is_none() {
+            return Err(cx.invalid(
+                "controller.barrier_centre",
+                &c.barrier_centre,
+                "goes with an explicit `k_a`; with `k_a_from_urdf_limits` use `centred = true`",
+            ));
+        }
+        let (ka, centre) = match (&c.k_a, &c.k_a_from_urdf_limits) {
             (Some(ka), None) => {
                 cx.dim("controller.k_a", n, ka.len())?;
                 cx.finite("controller.k_a", ka)?;
-                ka.clone()
+                let centre = match &c.barrier_centre {
+                    Some(cen) => {
+                        cx.dim("controller.barrier_centre", n, cen.len())?;
+                        cx.finite("controller.barrier_centre", cen)?;
+                        cen.clone()
+                    }
+                    None => vec![0.0; n],
+                };
+                (ka.clone(), centre)
             }
             (None, Some(lim)) => {
                 if !(lim.margin.is_finite() && lim.margin >= 0.0) {
@@ -376,6 +392,7 @@ impl Scenario {
                     ));
                 }
                 let mut ka = Vec::with_capacity(n);
+                let mut centre = Vec::with_capacity(n);
                 for j in model.joints() {
                     let field = format!("controller.k_a_from_urdf_limits (joint `{}`)", j.name);
                     let Some((lo, hi)) = j.limits.position else {
@@ -385,11 +402,29 @@ impl Scenario {
                             "the URDF gives no position limits for this joint",
                         ));
                     };
+                    if lim.centred {
+                        let half = 0.5 * (hi - lo);
+                        let v = half - lim.margin;
+                        if !(v > 0.0 && v.is_finite()) {
+                            return Err(ScenarioError::CentredBarrierEmpty {
+                                source_name: source_name.to_owned(),
+                                joint: j.name.clone(),
+                                lower: lo,
+                                upper: hi,
+                                margin: lim.margin,
+                                ka: v,
+                            });
+                        }
+                        centre.push(0.5 * (lo + hi));
+                        ka.push(v);
+                        continue;
+                    }
                     if !(lo < 0.0 && hi > 0.0) {
                         return Err(cx.invalid(
                             field,
                             (lo, hi),
-                            "a symmetric barrier needs lower < 0 < upper",
+                            "a barrier about 0 needs lower < 0 < upper \
+                             (`centred = true` centres it on the range)",
                         ));
                     }
                     let v = (-lo).min(hi) - lim.margin;
@@ -401,8 +436,9 @@ impl Scenario {
                         ));
                     }
                     ka.push(v);
+                    centre.push(0.0);
                 }
-                ka
+                (ka, centre)
             }
             (Some(_), Some(_)) => {
                 return Err(cx.invalid(
@@ -421,6 +457,9 @@ impl Scenario {
                 });
             }
         };
+        // Assumption 1 in the controller's coordinates: |x_d − c| ≤ k_c1,
+        // k_c1,i = |offset_i − c_i| + Σ|a| (exactly `reference.bound()` for c = 0).
+        let kc1 = reference.bound_about(&centre);
         if let Err(error) = control::check_assumption1(&ka, &kc1) {
             let joint = match &error {
                 control::ConfigError::Assumption1 { joint, .. } => *joint,
@@ -432,10 +471,18 @@ impl Scenario {
                 joint,
                 kc1: kc1[joint],
                 ka: ka[joint],
+                centre: centre[joint],
                 error,
             });
         }
-        if let Err(error) = control::check_initial_state(&config.initial.x1, &ka) {
+        let x1_rel: Vec<f64> = config
+            .initial
+            .x1
+            .iter()
+            .zip(&centre)
+            .map(|(x, c)| x - c)
+            .collect();
+        if let Err(error) = control::check_initial_state(&x1_rel, &ka) {
             let joint = match &error {
                 control::ConfigError::InitialStateOutsideBarrier { joint, .. } => *joint,
                 _ => 0,
@@ -445,6 +492,7 @@ impl Scenario {
                 joint,
                 x1: config.initial.x1[joint],
                 ka: ka[joint],
+                centre: centre[joint],
                 error,
             });
         }
@@ -613,6 +661,7 @@ impl Scenario {
             urdf_path,
             model: Arc::new(model),
             ka,
+            centre,
             kc1,
             kb,
             reference,
@@ -687,7 +736,18 @@ impl Scenario {
     pub fn ka(&self) -> &[f64] {
         &self.ka
     }
-    /// `k_c1`: analytic bound of `|x_d|` per joint (rad), Assumption 1.
+    /// Barrier centre `c` per joint (rad): the constraint is `|x1_i − c_i| <
+    /// k_a,i` and the controller sees `x1 − c`, `x_d − c`. All 0 unless the
+    /// scenario gives `barrier_centre` or `k_a_from_urdf_limits.centred`.
+    pub fn barrier_centre(&self) -> &[f64] {
+        &self.centre
+    }
+    /// True when some joint's barrier centre is not 0.
+    pub fn is_centred(&self) -> bool {
+        self.centre.iter().any(|c| *c != 0.0)
+    }
+    /// `k_c1`: analytic bound of `|x_d − c|` per joint (rad), Assumption 1
+    /// (`|x_d|` when the centre is 0).
     pub fn kc1(&self) -> &[f64] {
         &self.kc1
     }

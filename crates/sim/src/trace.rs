@@ -7,9 +7,10 @@ use std::io::Write;
 /// A per-joint signal of the trace.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Signal {
-    /// `x1 = q` (rad).
+    /// `x1 = q` (rad), joint coordinates also for a centred barrier (the
+    /// controller saw `q − c`; the barrier is `c ± k_a`, `Metrics::barrier_centre`).
     X1,
-    /// `x_d` (rad).
+    /// `x_d` (rad), joint coordinates (the controller saw `x_d − c`).
     Xd,
     /// `x2 = q̇` (rad/s).
     X2,
@@ -176,7 +177,8 @@ impl Trace {
 /// eq. (47) (plus `−τ_f` with friction), computed from the plant's model.
 ///
 /// `z` is row-major `len × input_dim` (`Z` as the network sees it, joint-major
-/// `[ξ_1, …, ξ_n]`, `ξ_i` per the input layout); `f` is row-major
+/// `[ξ_1, …, ξ_n]`, `ξ_i` per the input layout; with a centred barrier the
+/// `x1` entries are `q − c`, what the controller saw); `f` is row-major
 /// `len × outputs` (N·m). These are exactly the `z_samples` and `targets`
 /// arguments of `nn::analysis::weight_analysis`.
 #[derive(Debug, Clone, PartialEq)]
