@@ -141,7 +141,11 @@ pub fn summary(m: &Metrics) -> String {
         ),
         (format!("RMS z, {w} (rad/s)"), per_joint(&m.rms_z_window)),
         (
-            "min k_a − |x1| (rad)".to_owned(),
+            if m.barrier_centre.iter().any(|&c| c != 0.0) {
+                "min k_a − |x1 − c| (rad)".to_owned()
+            } else {
+                "min k_a − |x1| (rad)".to_owned()
+            },
             per_joint(&m.min_barrier_margin),
         ),
         ("violations (samples)".to_owned(), m.violations.to_string()),
