@@ -4,6 +4,16 @@
 
 use std::path::PathBuf;
 
+/// `name:line:col`, or just `name` when the position is unknown (line 0: a
+/// scenario built from a `toml::Value`, e.g. after `sweep --vary`).
+fn at(name: &str, line: usize, col: usize) -> String {
+    if line == 0 {
+        name.to_owned()
+    } else {
+        format!("{name}:{line}:{col}")
+    }
+}
+
 /// A scenario that cannot be loaded or fails validation. Every variant names
 /// the scenario (`source`: its path or the name given to
 /// [`Scenario::from_toml_value`](crate::Scenario::from_toml_value)).
@@ -24,7 +34,7 @@ pub enum ScenarioError {
         error: std::io::Error,
     },
     /// TOML syntax error.
-    #[error("{source_name}:{line}:{col}: TOML syntax error: {message}")]
+    #[error("{}: TOML syntax error: {message}", at(source_name, *line, *col))]
     Syntax {
         /// Scenario path or name.
         source_name: String,
@@ -36,7 +46,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A key the scenario format does not know (`deny_unknown_fields`).
-    #[error("{source_name}:{line}:{col}: unknown key `{key}` ({message})")]
+    #[error("{}: unknown key `{key}` ({message})", at(source_name, *line, *col))]
     UnknownKey {
         /// Scenario path or name.
         source_name: String,
@@ -50,7 +60,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A required key is absent.
-    #[error("{source_name}:{line}:{col}: missing key `{key}` ({message})")]
+    #[error("{}: missing key `{key}` ({message})", at(source_name, *line, *col))]
     MissingField {
         /// Scenario path or name.
         source_name: String,
@@ -64,7 +74,7 @@ pub enum ScenarioError {
         message: String,
     },
     /// A value of the wrong type or shape (e.g. a string where a number belongs).
-    #[error("{source_name}:{line}:{col}: {message}")]
+    #[error("{}: {message}", at(source_name, *line, *col))]
     BadValue {
         /// Scenario path or name.
         source_name: String,
