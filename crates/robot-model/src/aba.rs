@@ -3,11 +3,11 @@
 
 use crate::crba::crba_core;
 use crate::data::{Data, Workspace};
-use crate::kinematics::joint_placement;
-use crate::model::{Model, Motion1, ROOT};
+use crate::kinematics::world_joint;
+use crate::model::{Model, ROOT};
 use crate::rnea::{check_len, rnea_core};
 use crate::spatial::{Force, Motion};
-use nalgebra::{DMatrix, DVector, Vector3, Vector6};
+use nalgebra::{DMatrix, DVector, Vector6};
 
 /// Forward dynamics `q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q))` (paper eq. 1 solved for q̈).
 ///
@@ -45,20 +45,8 @@ pub(crate) fn aba_core_world(
 ) {
     let n = model.nv();
     for (i, body) in model.bodies.iter().enumerate() {
-        let x = joint_placement(body, q[i]);
         let p = body.parent;
-        let o = if p == ROOT { x } else { ws.o_m[p].mul(&x) };
-        let z = Vector3::new(o.rot[(0, 2)], o.rot[(1, 2)], o.rot[(2, 2)]);
-        let s = match body.motion {
-            Motion1::RevoluteZ => Motion {
-                lin: o.trans.cross(&z),
-                ang: z,
-            },
-            Motion1::PrismaticZ => Motion {
-                lin: z,
-                ang: Vector3::zeros(),
-            },
-        };
+        let (o, s) = world_joint(body, (p != ROOT).then(|| &ws.o_m[p]), q[i]);
         let qd = v[i];
         let vi = if p == ROOT {
             Motion {

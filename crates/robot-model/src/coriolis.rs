@@ -8,11 +8,11 @@
 //! is skew, and `C q̇ = Σ_k J_kᵀ (I_k J̇_k q̇ + V_k ×* I_k V_k)` is RNEA's velocity term.
 
 use crate::data::Data;
-use crate::kinematics::joint_placement;
-use crate::model::{Model, Motion1, ROOT};
+use crate::kinematics::world_joint;
+use crate::model::{Model, ROOT};
 use crate::rnea::check_len;
 use crate::spatial::{Force, Motion};
-use nalgebra::{DMatrix, Vector3, Vector6};
+use nalgebra::{DMatrix, Vector6};
 
 /// The Coriolis/centrifugal matrix `C(q, q̇)` with `C q̇ = nle − g` and `Ṁ − 2C` skew
 /// (paper eq. 1; eq. 63 with erratum 2 for the 2-link arm).
@@ -36,20 +36,8 @@ pub fn coriolis_matrix<'d>(
     let c = &mut data.c;
     // forward: world placements, twists, joint columns and their derivatives, B_k
     for (i, body) in model.bodies.iter().enumerate() {
-        let x = joint_placement(body, q[i]);
         let p = body.parent;
-        let o = if p == ROOT { x } else { ws.o_m[p].mul(&x) };
-        let z = Vector3::new(o.rot[(0, 2)], o.rot[(1, 2)], o.rot[(2, 2)]);
-        let s = match body.motion {
-            Motion1::RevoluteZ => Motion {
-                lin: o.trans.cross(&z),
-                ang: z,
-            },
-            Motion1::PrismaticZ => Motion {
-                lin: z,
-                ang: Vector3::zeros(),
-            },
-        };
+        let (o, s) = world_joint(body, (p != ROOT).then(|| &ws.o_m[p]), q[i]);
         let vp = if p == ROOT { Motion::zero() } else { ws.v[p] };
         let vi = Motion {
             lin: vp.lin + s.lin * v[i],

@@ -39,6 +39,32 @@ pub(crate) fn joint_placement(body: &Body, q: f64) -> Se3 {
     }
 }
 
+/// World placement `⁰X_i` of body `i` (its parent's world placement `parent`, `None` for
+/// the root, composed with the joint placement at `q`) and its joint axis as a world-frame
+/// spatial motion `S_i = [p × z; z]` (revolute) or `[z; 0]` (prismatic), `z` the joint's
+/// world axis and `p` the body origin: the column of the Jacobian expressed at the world
+/// origin. The shared first step of the world-frame recursions (ABA, Coriolis).
+#[inline(always)]
+pub(crate) fn world_joint(body: &Body, parent: Option<&Se3>, q: f64) -> (Se3, Motion) {
+    let x = joint_placement(body, q);
+    let o = match parent {
+        None => x,
+        Some(op) => op.mul(&x),
+    };
+    let z = Vector3::new(o.rot[(0, 2)], o.rot[(1, 2)], o.rot[(2, 2)]);
+    let s = match body.motion {
+        Motion1::RevoluteZ => Motion {
+            lin: o.trans.cross(&z),
+            ang: z,
+        },
+        Motion1::PrismaticZ => Motion {
+            lin: z,
+            ang: Vector3::zeros(),
+        },
+    };
+    (o, s)
+}
+
 /// `v + S q̇` for the joint's motion subspace S (body frame, axis z).
 #[inline(always)]
 pub(crate) fn add_joint_velocity(m: Motion1, v: &mut Motion, qd: f64) {
