@@ -32,15 +32,7 @@ impl CompressionMatrix {
     /// for `n = 0`; `TooManyJoints` for `n > MAX_JOINTS`;
     /// [`NnError::InvalidParameter`] for `p = 0`.
     pub fn new(n_joints: usize, nodes_per_joint: usize) -> Result<Self, NnError> {
-        if n_joints == 0 {
-            return Err(NnError::ZeroJoints);
-        }
-        if n_joints > crate::MAX_JOINTS {
-            return Err(NnError::TooManyJoints {
-                n: n_joints,
-                max: crate::MAX_JOINTS,
-            });
-        }
+        crate::size::check_joints(n_joints)?;
         if nodes_per_joint == 0 {
             return Err(NnError::InvalidParameter {
                 what: "nodes_per_joint",

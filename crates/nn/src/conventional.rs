@@ -48,15 +48,7 @@ impl ConventionalRbf {
         outputs: usize,
         limit: SizeLimit,
     ) -> Result<Self, NnError> {
-        if n_joints == 0 {
-            return Err(NnError::ZeroJoints);
-        }
-        if n_joints > MAX_JOINTS {
-            return Err(NnError::TooManyJoints {
-                n: n_joints,
-                max: MAX_JOINTS,
-            });
-        }
+        size::check_joints(n_joints)?;
         let grid = Grid::new(spec)?;
         let counts: Vec<usize> = (0..grid.dims()).map(|i| grid.count(i)).collect();
         let nodes = size::conventional_nodes(n_joints, &counts);

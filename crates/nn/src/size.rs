@@ -118,3 +118,18 @@ pub fn try_zeroed_vec(len: usize, limit: SizeLimit, what: &str) -> Result<Vec<f6
     v.resize(len, 0.0);
     Ok(v)
 }
+
+/// Checks a joint count `n` against `1..=MAX_JOINTS`: [`NnError::ZeroJoints`] for 0,
+/// [`NnError::TooManyJoints`] above [`crate::MAX_JOINTS`]. Shared by every constructor.
+pub fn check_joints(n: usize) -> Result<(), crate::NnError> {
+    if n == 0 {
+        return Err(crate::NnError::ZeroJoints);
+    }
+    if n > crate::MAX_JOINTS {
+        return Err(crate::NnError::TooManyJoints {
+            n,
+            max: crate::MAX_JOINTS,
+        });
+    }
+    Ok(())
+}
