@@ -21,7 +21,6 @@
 //! optimised code.
 
 use std::hint::black_box;
-use std::path::PathBuf;
 use std::time::Instant;
 
 use rand::{Rng, SeedableRng};
@@ -29,20 +28,14 @@ use rand_chacha::ChaCha8Rng;
 use robot_model::{Data, JointKind, Model};
 use serde::Serialize;
 
-use crate::dynamics::{load_model, load_options, parse_lock};
+use crate::dynamics::UrdfArgs;
 
 /// Arguments of `cargo xtask bench-dynamics`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The URDF file to load.
-    #[arg(long, value_name = "FILE")]
-    pub urdf: PathBuf,
-    /// Lock a joint at a position (rad, or m for prismatic joints; default 0). Repeatable.
-    #[arg(long = "lock", value_name = "JOINT[=POS]", value_parser = parse_lock)]
-    pub locks: Vec<(String, f64)>,
-    /// Accept links without `<inertial>` on moving joints (treated as massless).
-    #[arg(long)]
-    pub allow_massless_links: bool,
+    /// The robot.
+    #[command(flatten)]
+    pub robot: UrdfArgs,
     /// Print a JSON summary as the last line.
     #[arg(long)]
     pub json: bool,
@@ -240,17 +233,14 @@ pub(crate) fn json_line(dof: usize, timings: &[Timing]) -> String {
 
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let model = load_model(
-        &args.urdf,
-        &load_options(&args.locks, args.allow_massless_links),
-    )?;
+    let model = args.robot.load()?;
     let n = args.states as usize;
     let states = random_states(&model, n, args.seed);
     let timings = bench(&model, &states, args.reps);
 
     println!(
         "{} ({} DOF): {} random states (seed {}), {} repetitions",
-        args.urdf.display(),
+        args.robot.urdf.display(),
         model.nv(),
         n,
         args.seed,
@@ -284,6 +274,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::dynamics::{load_model, load_options};
     use std::path::Path;
 
     fn model(rel: &str, locks: &[(String, f64)]) -> Model {

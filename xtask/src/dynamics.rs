@@ -27,9 +27,10 @@ use anyhow::Context;
 use robot_model::{Data, LoadOptions, Model};
 use serde::{Deserialize, Serialize};
 
-/// Arguments of `cargo xtask dynamics`.
+/// The robot options `dynamics` and `bench-dynamics` share: which URDF, which joints to
+/// lock, whether massless moving links are accepted.
 #[derive(clap::Args, Debug)]
-pub struct Args {
+pub struct UrdfArgs {
     /// The URDF file to load.
     #[arg(long, value_name = "FILE")]
     pub urdf: PathBuf,
@@ -41,6 +42,24 @@ pub struct Args {
     /// Accept links without `<inertial>` on moving joints (treated as massless).
     #[arg(long)]
     pub allow_massless_links: bool,
+}
+
+impl UrdfArgs {
+    /// Loads the model these options describe.
+    pub fn load(&self) -> anyhow::Result<Model> {
+        load_model(
+            &self.urdf,
+            &load_options(&self.locks, self.allow_massless_links),
+        )
+    }
+}
+
+/// Arguments of `cargo xtask dynamics`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The robot.
+    #[command(flatten)]
+    pub robot: UrdfArgs,
     /// JSON file with the array of states to evaluate.
     #[arg(long, value_name = "FILE.json")]
     pub states: PathBuf,
@@ -81,9 +100,9 @@ pub(crate) fn load_options(locks: &[(String, f64)], allow_massless_links: bool) 
     opts
 }
 
-/// Loads a URDF file with the given options, with the path in the error message.
+/// Loads a URDF file with the given options. `ModelError` already names the file.
 pub(crate) fn load_model(path: &Path, opts: &LoadOptions) -> anyhow::Result<Model> {
-    Model::from_urdf_file(path, opts).with_context(|| format!("loading URDF {}", path.display()))
+    Ok(Model::from_urdf_file(path, opts)?)
 }
 
 /// One input state, in the model's joint order.
@@ -279,10 +298,7 @@ pub(crate) fn evaluate(model: &Model, states: &[State]) -> anyhow::Result<Output
 
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
-    let model = load_model(
-        &args.urdf,
-        &load_options(&args.locks, args.allow_massless_links),
-    )?;
+    let model = args.robot.load()?;
     let text = std::fs::read_to_string(&args.states)
         .with_context(|| format!("reading states file {}", args.states.display()))?;
     let states =
