@@ -9,17 +9,11 @@ use control::{
 use nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
 
 use crate::config::{ControllerKind, LayoutConfig, NetworkKind, Tau2Config};
+use crate::error::ScenarioError;
 use crate::scenario::Scenario;
 
 /// Inputs per joint of each sub-network, `ξ_i = [·, ·, α_i, α̇_i]`.
 pub const INPUTS_PER_JOINT: usize = 4;
-
-/// Why a controller could not be built.
-#[derive(Debug)]
-pub(crate) enum BuildError {
-    Config(control::ConfigError),
-    Nn(nn::NnError),
-}
 
 /// Size of the network a scenario describes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -103,18 +97,27 @@ fn grid(s: &Scenario) -> GridSpec {
 }
 
 /// Builds the scenario's controller (allocates the network; call once per run).
-pub(crate) fn build_controller(s: &Scenario) -> Result<Box<dyn Controller + Send>, BuildError> {
+/// A control or nn configuration error is reported against the scenario's
+/// source name.
+pub(crate) fn build_controller(s: &Scenario) -> Result<Box<dyn Controller + Send>, ScenarioError> {
+    let control = |error| ScenarioError::Control {
+        source_name: s.source_name().to_owned(),
+        error,
+    };
+    let network = |error| ScenarioError::Network {
+        source_name: s.source_name().to_owned(),
+        error,
+    };
     let n = s.dof();
     match s.config().network.kind {
-        NetworkKind::None => with_law::<NoNetwork>(s, None).map_err(BuildError::Config),
+        NetworkKind::None => with_law::<NoNetwork>(s, None).map_err(control),
         NetworkKind::Dcrbf => {
-            let net =
-                Dcrbf::new(n, &grid(s), s.config().network.normalise).map_err(BuildError::Nn)?;
-            with_law(s, Some(part(s, net))).map_err(BuildError::Config)
+            let net = Dcrbf::new(n, &grid(s), s.config().network.normalise).map_err(network)?;
+            with_law(s, Some(part(s, net))).map_err(control)
         }
         NetworkKind::Rbf => {
-            let net = ConventionalRbf::new(n, &grid(s)).map_err(BuildError::Nn)?;
-            with_law(s, Some(part(s, net))).map_err(BuildError::Config)
+            let net = ConventionalRbf::new(n, &grid(s)).map_err(network)?;
+            with_law(s, Some(part(s, net))).map_err(control)
         }
     }
 }

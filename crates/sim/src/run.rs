@@ -22,7 +22,7 @@ use control::{Controller, Reference, StepError};
 
 use crate::build::{NetworkSize, build_controller};
 use crate::config::{ControllerKind, NetworkKind, WeightScheme};
-use crate::error::{ScenarioError, SimError};
+use crate::error::SimError;
 use crate::integrator::Rk4;
 use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome};
 use crate::plant::Plant;
@@ -113,18 +113,7 @@ impl Simulation {
     /// [`SimError::Scenario`] if the controller cannot be built (cannot
     /// happen for a scenario that validated, except when memory runs out).
     pub fn new(s: &Scenario) -> Result<Self, SimError> {
-        let ctrl = build_controller(s).map_err(|e| {
-            SimError::Scenario(match e {
-                crate::build::BuildError::Config(error) => ScenarioError::Control {
-                    source_name: s.source_name().to_owned(),
-                    error,
-                },
-                crate::build::BuildError::Nn(error) => ScenarioError::Network {
-                    source_name: s.source_name().to_owned(),
-                    error,
-                },
-            })
-        })?;
+        let ctrl = build_controller(s).map_err(SimError::Scenario)?;
         let n = s.dof();
         let cfg = s.config();
         let link = cfg

@@ -12,7 +12,7 @@ use std::sync::Arc;
 
 use robot_model::{LoadOptions, Model, Payload};
 
-use crate::build::{BuildError, build_controller};
+use crate::build::build_controller;
 use crate::config::{ControllerKind, NetworkKind, PerJoint, ScenarioConfig};
 use crate::disturbance::{Force, Friction};
 use crate::error::ScenarioError;
@@ -675,16 +675,7 @@ impl Scenario {
             periods,
         };
         // Trial construction: every control / nn configuration error surfaces now.
-        build_controller(&scenario).map_err(|e| match e {
-            BuildError::Config(error) => ScenarioError::Control {
-                source_name: source_name.to_owned(),
-                error,
-            },
-            BuildError::Nn(error) => ScenarioError::Network {
-                source_name: source_name.to_owned(),
-                error,
-            },
-        })?;
+        build_controller(&scenario)?;
         Ok(scenario)
     }
 
