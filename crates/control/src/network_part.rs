@@ -239,20 +239,15 @@ impl<N: RbfNetwork> NnState<N> {
             dt.is_finite() && dt >= 0.0,
             "adapt: dt must be finite and >= 0, got {dt}"
         );
-        let rows = self.s.len();
-        let law = &self.part.law;
         match self.scheme {
             AdaptScheme::ExplicitEuler => {
-                let w = self.part.weights.as_mut_slice();
-                for (g, &zg) in z.iter().enumerate() {
-                    let (q, th) = (&law.q[g], law.theta[g]);
-                    let col = &mut w[g * rows..(g + 1) * rows];
-                    for (i, (wi, si)) in col.iter_mut().zip(&self.s).enumerate() {
-                        *wi += dt * q.at(i) * (si * zg - th * *wi);
-                    }
-                }
+                let p = &mut self.part;
+                p.network
+                    .gradient_step(&mut p.weights, &self.s, z, &p.law, dt);
             }
             AdaptScheme::ExactZoh => {
+                let rows = self.s.len();
+                let law = &self.part.law;
                 if dt != self.zoh_dt {
                     for g in 0..z.len() {
                         let th = law.theta[g];
