@@ -65,18 +65,18 @@ pub(crate) struct Accumulator {
     window: [f64; 2],
     pub(crate) samples: u64,
     pub(crate) samples_window: u64,
-    sum_e2: Vec<f64>,
-    sum_z2: Vec<f64>,
-    max_e: Vec<f64>,
-    max_z: Vec<f64>,
-    sum_e2_w: Vec<f64>,
-    sum_z2_w: Vec<f64>,
-    max_e_w: Vec<f64>,
-    max_z_w: Vec<f64>,
-    min_margin: Vec<f64>,
-    violations_joint: Vec<u64>,
+    pub(crate) sum_e2: Vec<f64>,
+    pub(crate) sum_z2: Vec<f64>,
+    pub(crate) max_e: Vec<f64>,
+    pub(crate) max_z: Vec<f64>,
+    pub(crate) sum_e2_w: Vec<f64>,
+    pub(crate) sum_z2_w: Vec<f64>,
+    pub(crate) max_e_w: Vec<f64>,
+    pub(crate) max_z_w: Vec<f64>,
+    pub(crate) min_margin: Vec<f64>,
+    pub(crate) violations_joint: Vec<u64>,
     pub(crate) violations: u64,
-    max_tau: Vec<f64>,
+    pub(crate) max_tau: Vec<f64>,
 }
 
 impl Accumulator {
@@ -153,7 +153,8 @@ impl Accumulator {
     }
 }
 
-fn rms(sum: &[f64], count: u64) -> Vec<f64> {
+/// Per-joint RMS from sums of squares over `count` samples (NaN for none).
+pub(crate) fn rms(sum: &[f64], count: u64) -> Vec<f64> {
     sum.iter()
         .map(|s| {
             if count == 0 {
@@ -299,40 +300,6 @@ pub struct Metrics {
     pub real_time_factor: f64,
 }
 
-impl Accumulator {
-    pub(crate) fn finish(&self) -> AccumulatedStats {
-        AccumulatedStats {
-            rms_e: rms(&self.sum_e2, self.samples),
-            max_abs_e: self.max_e.clone(),
-            rms_z: rms(&self.sum_z2, self.samples),
-            max_abs_z: self.max_z.clone(),
-            rms_e_window: rms(&self.sum_e2_w, self.samples_window),
-            max_abs_e_window: self.max_e_w.clone(),
-            rms_z_window: rms(&self.sum_z2_w, self.samples_window),
-            max_abs_z_window: self.max_z_w.clone(),
-            min_barrier_margin: self.min_margin.clone(),
-            violations_per_joint: self.violations_joint.clone(),
-            violations: self.violations,
-            max_abs_tau: self.max_tau.clone(),
-        }
-    }
-}
-
-pub(crate) struct AccumulatedStats {
-    pub rms_e: Vec<f64>,
-    pub max_abs_e: Vec<f64>,
-    pub rms_z: Vec<f64>,
-    pub max_abs_z: Vec<f64>,
-    pub rms_e_window: Vec<f64>,
-    pub max_abs_e_window: Vec<f64>,
-    pub rms_z_window: Vec<f64>,
-    pub max_abs_z_window: Vec<f64>,
-    pub min_barrier_margin: Vec<f64>,
-    pub violations_per_joint: Vec<u64>,
-    pub violations: u64,
-    pub max_abs_tau: Vec<f64>,
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -346,17 +313,17 @@ mod tests {
             acc.sample(*t, &[e], &[2.0 * e], &[-3.0 * e]);
             acc.barrier(&[e], &[1.0]);
         }
-        let s = acc.finish();
         let all = ((0.25 + 1.0 + 0.0625 + 4.0) / 4.0f64).sqrt();
-        assert!((s.rms_e[0] - all).abs() < 1e-15);
-        assert!((s.rms_e_window[0] - ((1.0 + 0.0625) / 2.0f64).sqrt()).abs() < 1e-15);
-        assert_eq!(s.max_abs_e, vec![2.0]);
-        assert_eq!(s.max_abs_e_window, vec![1.0]);
-        assert_eq!(s.max_abs_z_window, vec![2.0]);
-        assert_eq!(s.max_abs_tau, vec![6.0]);
+        assert!((rms(&acc.sum_e2, acc.samples)[0] - all).abs() < 1e-15);
+        let in_window = ((1.0 + 0.0625) / 2.0f64).sqrt();
+        assert!((rms(&acc.sum_e2_w, acc.samples_window)[0] - in_window).abs() < 1e-15);
+        assert_eq!(acc.max_e, vec![2.0]);
+        assert_eq!(acc.max_e_w, vec![1.0]);
+        assert_eq!(acc.max_z_w, vec![2.0]);
+        assert_eq!(acc.max_tau, vec![6.0]);
         // |x1| ≥ 1 at e = −1 and e = 2.
-        assert_eq!(s.violations, 2);
-        assert_eq!(s.min_barrier_margin, vec![-1.0]);
+        assert_eq!(acc.violations, 2);
+        assert_eq!(acc.min_margin, vec![-1.0]);
     }
 
     #[test]

@@ -24,7 +24,7 @@ use crate::build::{NetworkSize, build_controller};
 use crate::config::{ControllerKind, NetworkKind, WeightScheme};
 use crate::error::SimError;
 use crate::integrator::Rk4;
-use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome};
+use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, rms};
 use crate::plant::Plant;
 use crate::reference::SinusoidReference;
 use crate::scenario::Scenario;
@@ -365,7 +365,7 @@ impl Simulation {
         let bounds = self.bounds();
         let s = &self.scenario;
         let cfg = s.config();
-        let stats = self.acc.finish();
+        let acc = &self.acc;
         let mut ns = self.step_ns.clone();
         ns.sort_unstable();
         let pct = |p: f64| {
@@ -391,22 +391,22 @@ impl Simulation {
             ka: self.ka.clone(),
             barrier_centre: self.centre.clone(),
             outcome: self.outcome.clone(),
-            samples: self.acc.samples,
+            samples: acc.samples,
             t_end: simulated,
-            rms_e: stats.rms_e,
-            max_abs_e: stats.max_abs_e,
-            rms_z: stats.rms_z,
-            max_abs_z: stats.max_abs_z,
+            rms_e: rms(&acc.sum_e2, acc.samples),
+            max_abs_e: acc.max_e.clone(),
+            rms_z: rms(&acc.sum_z2, acc.samples),
+            max_abs_z: acc.max_z.clone(),
             window: cfg.output.metrics_window,
-            samples_window: self.acc.samples_window,
-            rms_e_window: stats.rms_e_window,
-            max_abs_e_window: stats.max_abs_e_window,
-            rms_z_window: stats.rms_z_window,
-            max_abs_z_window: stats.max_abs_z_window,
-            min_barrier_margin: stats.min_barrier_margin,
-            violations_per_joint: stats.violations_per_joint,
-            violations: stats.violations,
-            max_abs_tau: stats.max_abs_tau,
+            samples_window: acc.samples_window,
+            rms_e_window: rms(&acc.sum_e2_w, acc.samples_window),
+            max_abs_e_window: acc.max_e_w.clone(),
+            rms_z_window: rms(&acc.sum_z2_w, acc.samples_window),
+            max_abs_z_window: acc.max_z_w.clone(),
+            min_barrier_margin: acc.min_margin.clone(),
+            violations_per_joint: acc.violations_joint.clone(),
+            violations: acc.violations,
+            max_abs_tau: acc.max_tau.clone(),
             bounds,
             step_time_ns_median: pct(0.5),
             step_time_ns_p90: pct(0.9),
