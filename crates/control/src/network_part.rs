@@ -62,8 +62,6 @@ pub(crate) struct NnState<N> {
     pub(crate) scale: Vec<f64>,
     /// Held regressor `S(Z)` of the last compute (scratch).
     pub(crate) s: Vec<f64>,
-    /// Network output (scratch), length n.
-    y: Vec<f64>,
     /// dt for which `decay`/`gain` are valid (NaN: none yet).
     zoh_dt: f64,
     /// Per-entry ZOH factors `e^{−qθdt}`, `(1 − e^{−qθdt})/θ` (diagonal `Q_γ`).
@@ -148,7 +146,6 @@ impl<N: RbfNetwork> NnState<N> {
             scheme: AdaptScheme::default(),
             scale: vec![1.0; D_PER_JOINT * n],
             s: vec![0.0; rows],
-            y: vec![0.0; n],
             zoh_dt: f64::NAN,
             decay: vec![0.0; nw],
             gain: vec![0.0; nw],
@@ -217,11 +214,9 @@ impl<N: RbfNetwork> NnState<N> {
     #[inline]
     pub(crate) fn eval(&mut self, zin: &[f64], tau1: &mut [f64], norms: &mut [f64]) {
         self.part.network.regressor(zin, &mut self.s);
-        self.part
-            .network
-            .output(&self.part.weights, &self.s, &mut self.y);
-        for (t, y) in tau1.iter_mut().zip(&self.y) {
-            *t = -y;
+        self.part.network.output(&self.part.weights, &self.s, tau1);
+        for t in tau1.iter_mut() {
+            *t = -*t;
         }
         for (g, nrm) in norms.iter_mut().enumerate() {
             *nrm = sum_squares(self.part.weights.column(g)).sqrt();
