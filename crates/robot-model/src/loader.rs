@@ -34,6 +34,13 @@ struct RawJoint {
     effort: Option<f64>,
 }
 
+impl RawJoint {
+    /// The position range `[lower, upper]` as URDF reads it: a missing bound is 0.
+    fn range(&self) -> (f64, f64) {
+        (self.lower.unwrap_or(0.0), self.upper.unwrap_or(0.0))
+    }
+}
+
 /// Relative tolerance of the triangle-inequality check (`I_a + I_b ≥ I_c (1 − tol)`).
 pub(crate) const TRIANGLE_TOL: f64 = 1e-6;
 
@@ -173,13 +180,21 @@ impl Scanner<'_> {
         self.check_vec::<4>(own, el, "origin", "quat_xyzw")
     }
 
-    fn link(&self, node: roxmltree::Node) -> Result<RawLink, ModelError> {
-        let name = node
-            .attribute("name")
+    /// The `name` attribute of a `<link>` or `<joint>` (`element`).
+    fn name<'n>(
+        &self,
+        node: &roxmltree::Node<'n, '_>,
+        element: &str,
+    ) -> Result<&'n str, ModelError> {
+        node.attribute("name")
             .ok_or_else(|| ModelError::MissingName {
                 file: self.file.to_owned(),
-                element: "link".into(),
-            })?;
+                element: element.into(),
+            })
+    }
+
+    fn link(&self, node: roxmltree::Node) -> Result<RawLink, ModelError> {
+        let name = self.name(&node, "link")?;
         let own = owner("link", name);
         let mut has_inertial = false;
         for inertial in node.children().filter(|c| c.has_tag_name("inertial")) {
@@ -206,12 +221,7 @@ impl Scanner<'_> {
     }
 
     fn joint(&self, node: roxmltree::Node) -> Result<RawJoint, ModelError> {
-        let name = node
-            .attribute("name")
-            .ok_or_else(|| ModelError::MissingName {
-                file: self.file.to_owned(),
-                element: "joint".into(),
-            })?;
+        let name = self.name(&node, "joint")?;
         let own = owner("joint", name);
         let mut raw = RawJoint {
             name: name.to_owned(),
@@ -591,7 +601,7 @@ fn lock_positions(
         }
         let raw = &raw_joints[ji];
         if j.joint_type != urdf_rs::JointType::Continuous && raw.has_limit {
-            let (lo, hi) = (raw.lower.unwrap_or(0.0), raw.upper.unwrap_or(0.0));
+            let (lo, hi) = raw.range();
             if *pos < lo || *pos > hi {
                 return Err(bad(format!(
                     "outside the joint's position limits [{lo}, {hi}]"
@@ -658,7 +668,7 @@ fn roles(
             reason,
         };
         if kind != JointKind::Continuous && raw.has_limit {
-            let (lo, hi) = (raw.lower.unwrap_or(0.0), raw.upper.unwrap_or(0.0));
+            let (lo, hi) = raw.range();
             if lo > hi {
                 return Err(limit_err(format!("lower {lo} > upper {hi}")));
             }
@@ -766,7 +776,7 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
                 let position = match kind {
                     JointKind::Continuous => None,
                     _ if raw.lower.is_none() && raw.upper.is_none() => None,
-                    _ => Some((raw.lower.unwrap_or(0.0), raw.upper.unwrap_or(0.0))),
+                    _ => Some(raw.range()),
                 };
                 joints.push(JointInfo {
                     name: j.name.clone(),
