@@ -7,7 +7,7 @@ use crate::iblf::JointTerms;
 use crate::law::{Core, Law};
 use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart};
 use crate::tau2::{Tau2Form, tau2};
-use crate::validation::{check_k1_k2, check_len, check_positive};
+use crate::validation::{check_finite, check_k1_k2, check_len, check_positive};
 use crate::virtual_control::virtual_control_from_terms;
 use nn::RbfNetwork;
 
@@ -151,13 +151,7 @@ impl<N: RbfNetwork> IblfController<N> {
 
 pub(crate) fn check_tau2_form(f: Tau2Form) -> Result<(), ConfigError> {
     if let Tau2Form::MoorePenrose { z_threshold } = f {
-        if !z_threshold.is_finite() {
-            return Err(ConfigError::NonFinite {
-                what: "z_threshold",
-                joint: 0,
-                value: z_threshold,
-            });
-        }
+        check_finite("z_threshold", 0, z_threshold)?;
         if z_threshold < 0.0 {
             return Err(ConfigError::NotPositive {
                 what: "z_threshold (must be >= 0)",

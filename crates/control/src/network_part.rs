@@ -4,7 +4,7 @@
 
 use crate::controller::InputLayout;
 use crate::error::ConfigError;
-use crate::validation::{check_len, check_positive};
+use crate::validation::{check_finite, check_len, check_positive};
 use nn::{LearningGain, RbfNetwork, SigmaModification, Weights};
 
 /// A network with its weights and adaptive law, handed to a controller.
@@ -117,13 +117,7 @@ impl<N: RbfNetwork> NnState<N> {
             }
         }
         for (g, &th) in part.law.theta.iter().enumerate() {
-            if !th.is_finite() {
-                return Err(ConfigError::NonFinite {
-                    what: "theta",
-                    joint: g,
-                    value: th,
-                });
-            }
+            check_finite("theta", g, th)?;
             if !(th > 0.0 && th < std::f64::consts::SQRT_2) {
                 return Err(ConfigError::ThetaOutOfRange {
                     joint: g,
@@ -132,13 +126,7 @@ impl<N: RbfNetwork> NnState<N> {
             }
         }
         for (i, &w) in part.weights.as_slice().iter().enumerate() {
-            if !w.is_finite() {
-                return Err(ConfigError::NonFinite {
-                    what: "initial weight",
-                    joint: i,
-                    value: w,
-                });
-            }
+            check_finite("initial weight", i, w)?;
         }
         let nw = rows * n;
         Ok(Self {
@@ -155,22 +143,9 @@ impl<N: RbfNetwork> NnState<N> {
     }
 
     pub(crate) fn set_scale(&mut self, scale: &[f64]) -> Result<(), ConfigError> {
-        let n4 = self.scale.len();
-        if scale.len() != n4 {
-            return Err(ConfigError::Length {
-                what: "input scale (4n)",
-                expected: n4,
-                got: scale.len(),
-            });
-        }
+        check_len("input scale (4n)", self.scale.len(), scale.len())?;
         for (i, &c) in scale.iter().enumerate() {
-            if !c.is_finite() {
-                return Err(ConfigError::NonFinite {
-                    what: "input scale",
-                    joint: i,
-                    value: c,
-                });
-            }
+            check_finite("input scale", i, c)?;
             if c == 0.0 {
                 return Err(ConfigError::NotPositive {
                     what: "|input scale|",

@@ -4,15 +4,23 @@
 use crate::controller::Reference;
 use crate::error::{ConfigError, StepError};
 
-/// `Ok` if `v` is finite and `> 0`.
-pub(crate) fn check_positive(what: &'static str, joint: usize, v: f64) -> Result<(), ConfigError> {
-    if !v.is_finite() {
+/// `Ok` if `v` is finite, else [`ConfigError::NonFinite`] naming `what` and `joint`.
+pub(crate) fn check_finite(what: &'static str, joint: usize, v: f64) -> Result<(), ConfigError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
         Err(ConfigError::NonFinite {
             what,
             joint,
             value: v,
         })
-    } else if v > 0.0 {
+    }
+}
+
+/// `Ok` if `v` is finite and `> 0`.
+pub(crate) fn check_positive(what: &'static str, joint: usize, v: f64) -> Result<(), ConfigError> {
+    check_finite(what, joint, v)?;
+    if v > 0.0 {
         Ok(())
     } else {
         Err(ConfigError::NotPositive {
@@ -47,13 +55,7 @@ pub(crate) fn check_k1_k2(k1: &[f64], k2: &[f64], n: usize) -> Result<(), Config
         check_positive("k1", i, v)?;
     }
     for (i, &v) in k2.iter().enumerate() {
-        if !v.is_finite() {
-            return Err(ConfigError::NonFinite {
-                what: "k2",
-                joint: i,
-                value: v,
-            });
-        }
+        check_finite("k2", i, v)?;
         if v <= 1.0 {
             return Err(ConfigError::K2NotAboveOne { joint: i, value: v });
         }
@@ -72,13 +74,7 @@ pub fn check_assumption1(ka: &[f64], kc1: &[f64]) -> Result<(), ConfigError> {
     check_len("k_c1", ka.len(), kc1.len())?;
     for (i, (&a, &c)) in ka.iter().zip(kc1).enumerate() {
         check_positive("k_a", i, a)?;
-        if !c.is_finite() {
-            return Err(ConfigError::NonFinite {
-                what: "k_c1",
-                joint: i,
-                value: c,
-            });
-        }
+        check_finite("k_c1", i, c)?;
         if c < 0.0 {
             return Err(ConfigError::NotPositive {
                 what: "k_c1 (must be >= 0)",
@@ -107,13 +103,7 @@ pub fn check_assumption1(ka: &[f64], kc1: &[f64]) -> Result<(), ConfigError> {
 pub fn check_reference(xd: &[f64], kc1: &[f64]) -> Result<(), ConfigError> {
     check_len("reference x_d", kc1.len(), xd.len())?;
     for (i, (&x, &c)) in xd.iter().zip(kc1).enumerate() {
-        if !x.is_finite() {
-            return Err(ConfigError::NonFinite {
-                what: "reference x_d",
-                joint: i,
-                value: x,
-            });
-        }
+        check_finite("reference x_d", i, x)?;
         if x.abs() > c {
             return Err(ConfigError::ReferenceBeyondBound {
                 joint: i,
@@ -134,13 +124,7 @@ pub fn check_initial_state(x1_0: &[f64], ka: &[f64]) -> Result<(), ConfigError> 
     check_len("x1(0)", ka.len(), x1_0.len())?;
     for (i, (&x, &a)) in x1_0.iter().zip(ka).enumerate() {
         check_positive("k_a", i, a)?;
-        if !x.is_finite() {
-            return Err(ConfigError::NonFinite {
-                what: "x1(0)",
-                joint: i,
-                value: x,
-            });
-        }
+        check_finite("x1(0)", i, x)?;
         if x.abs() >= a {
             return Err(ConfigError::InitialStateOutsideBarrier {
                 joint: i,
