@@ -109,6 +109,16 @@ pub(crate) fn aba_core_world(
     }
 }
 
+/// The argument checks of both forward-dynamics variants.
+#[track_caller]
+fn check_fd_args(model: &Model, data: &Data, q: &[f64], v: &[f64], tau: &[f64]) {
+    let n = model.nv();
+    check_len("forward_dynamics: q", q, n);
+    data.check_model(model);
+    check_len("forward_dynamics: v", v, n);
+    check_len("forward_dynamics: tau", tau, n);
+}
+
 /// Forward dynamics by the articulated-body algorithm (Featherstone), O(nv).
 ///
 /// `q`, `v`, `tau` (len nv). The result (rad/s² or m/s²) lands in [`Data::ddq`].
@@ -124,11 +134,7 @@ pub fn forward_dynamics_aba<'d>(
     v: &[f64],
     tau: &[f64],
 ) -> &'d DVector<f64> {
-    let n = model.nv();
-    check_len("forward_dynamics: q", q, n);
-    data.check_model(model);
-    check_len("forward_dynamics: v", v, n);
-    check_len("forward_dynamics: tau", tau, n);
+    check_fd_args(model, data, q, v, tau);
     aba_core_world(model, &mut data.ws, q, v, tau, &mut data.ddq);
     &data.ddq
 }
@@ -193,11 +199,7 @@ pub fn forward_dynamics_cholesky<'d>(
     v: &[f64],
     tau: &[f64],
 ) -> &'d DVector<f64> {
-    let n = model.nv();
-    check_len("forward_dynamics: q", q, n);
-    data.check_model(model);
-    check_len("forward_dynamics: v", v, n);
-    check_len("forward_dynamics: tau", tau, n);
+    check_fd_args(model, data, q, v, tau);
     crba_core(model, &mut data.ws, q, &mut data.m);
     rnea_core::<true, false>(model, &mut data.ws, q, v, &[], &[], &mut data.nle);
     data.ws.chol.copy_from(&data.m);

@@ -1,7 +1,7 @@
 //! Composite rigid-body algorithm: the joint-space mass matrix M(q).
 
 use crate::data::{Data, Workspace};
-use crate::kinematics::joint_placement;
+use crate::kinematics::{joint_placement, s_dot};
 use crate::model::{Model, Motion1, ROOT};
 use crate::rnea::check_len;
 use crate::spatial::{Force, Inertia};
@@ -19,15 +19,6 @@ fn inertia_times_s(m: Motion1, y: &Inertia) -> Force {
             lin: Vector3::new(0.0, 0.0, y.mass),
             ang: Vector3::new(y.h.y, -y.h.x, 0.0),
         },
-    }
-}
-
-/// `Sᵀ f`.
-#[inline(always)]
-pub(crate) fn s_dot(m: Motion1, f: &Force) -> f64 {
-    match m {
-        Motion1::RevoluteZ => f.ang.z,
-        Motion1::PrismaticZ => f.lin.z,
     }
 }
 

@@ -3,7 +3,7 @@
 
 use crate::data::Data;
 use crate::model::{Body, Model, Motion1, ROOT};
-use crate::spatial::{Motion, Se3};
+use crate::spatial::{Force, Motion, Se3};
 use nalgebra::{Matrix3, Vector3};
 
 /// Placement of body `body` in its parent body's frame at joint position `q`:
@@ -86,6 +86,15 @@ pub(crate) fn cross_joint_velocity(m: Motion1, v: &Motion, qd: f64) -> Motion {
             lin: Vector3::new(v.ang.y * qd, -v.ang.x * qd, 0.0),
             ang: Vector3::zeros(),
         },
+    }
+}
+
+/// `Sᵀ f`: the component of a body-frame force along the joint's motion subspace (axis z).
+#[inline(always)]
+pub(crate) fn s_dot(m: Motion1, f: &Force) -> f64 {
+    match m {
+        Motion1::RevoluteZ => f.ang.z,
+        Motion1::PrismaticZ => f.lin.z,
     }
 }
 

@@ -375,8 +375,13 @@ fn link_inertia(
 enum Role {
     /// Welded: constant transform from parent link frame to child link frame.
     Weld(Se3),
-    /// Moving with a unit axis in the joint frame.
-    Moving { kind: JointKind, axis: Vector3<f64> },
+    /// Moving with a unit axis in the joint frame; `origin` is the joint frame in the parent
+    /// link frame.
+    Moving {
+        kind: JointKind,
+        axis: Vector3<f64>,
+        origin: Se3,
+    },
 }
 
 /// The document as urdf-rs reads it, plus the strict raw scan (same order of links and joints).
@@ -690,7 +695,7 @@ fn roles(
                 };
                 roles.push(Role::Weld(origin.mul(&motion)));
             }
-            None => roles.push(Role::Moving { kind, axis }),
+            None => roles.push(Role::Moving { kind, axis, origin }),
         }
     }
 
@@ -753,10 +758,9 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
                 link_body[c] = link_body[p];
                 link_offset[c] = link_offset[p].mul(&x);
             }
-            Role::Moving { kind, axis } => {
+            Role::Moving { kind, axis, origin } => {
                 let j = &robot.joints[ji];
                 let ra = frame_with_z(&axis);
-                let origin = Se3::from_xyz_rpy(j.origin.xyz.0, j.origin.rpy.0);
                 let x_tree = link_offset[p]
                     .mul(&origin)
                     .mul(&Se3::new(ra, Vector3::zeros()));
@@ -808,6 +812,14 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
     // --- inertias ------------------------------------------------------------------------------
     let mut root_inertia = Inertia::zero();
     let mut total_mass = 0.0;
+    // adds an inertia given in link `l`'s frame to the body carrying `l` (or the root)
+    let mut attach = |l: usize, i: &Inertia| {
+        let ib = i.transformed(&link_offset[l]);
+        match link_body[l] {
+            ROOT => root_inertia.add_assign(&ib),
+            b => bodies[b].inertia.add_assign(&ib),
+        }
+    };
     for l in 0..nl {
         let link = &robot.links[l];
         let inertia = link_inertia(
@@ -819,12 +831,7 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         match inertia {
             Some(i) => {
                 total_mass += i.mass;
-                let ib = i.transformed(&link_offset[l]);
-                if link_body[l] == ROOT {
-                    root_inertia.add_assign(&ib);
-                } else {
-                    bodies[link_body[l]].inertia.add_assign(&ib);
-                }
+                attach(l, &i);
             }
             None => {
                 if let Some(ji) = parent_joint[l]
@@ -862,13 +869,10 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
             });
         }
         total_mass += p.mass;
-        let i = Inertia::from_com(p.mass, Vector3::from(p.com), Matrix3::zeros())
-            .transformed(&link_offset[l]);
-        if link_body[l] == ROOT {
-            root_inertia.add_assign(&i);
-        } else {
-            bodies[link_body[l]].inertia.add_assign(&i);
-        }
+        attach(
+            l,
+            &Inertia::from_com(p.mass, Vector3::from(p.com), Matrix3::zeros()),
+        );
     }
 
     check_joints_move_mass(file, &robot, &bodies, &body_joint)?;

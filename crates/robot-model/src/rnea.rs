@@ -2,8 +2,8 @@
 //! external forces on links.
 
 use crate::data::{Data, Workspace};
-use crate::kinematics::{add_joint_velocity, cross_joint_velocity, joint_placement};
-use crate::model::{LinkId, Model, Motion1, ROOT};
+use crate::kinematics::{add_joint_velocity, cross_joint_velocity, joint_placement, s_dot};
+use crate::model::{LinkId, Model, ROOT};
 use crate::spatial::{Force, Motion};
 use nalgebra::{DVector, Vector3, Vector6};
 
@@ -79,10 +79,7 @@ pub(crate) fn rnea_core<const VEL: bool, const ACC: bool>(
     for i in (0..model.bodies.len()).rev() {
         let body = &model.bodies[i];
         let fi = ws.f[i];
-        out[i] = match body.motion {
-            Motion1::RevoluteZ => fi.ang.z,
-            Motion1::PrismaticZ => fi.lin.z,
-        };
+        out[i] = s_dot(body.motion, &fi);
         if body.parent != ROOT {
             let fp = ws.li_m[i].act_force(&fi);
             ws.f[body.parent].add_assign(&fp);
