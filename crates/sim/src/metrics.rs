@@ -222,12 +222,20 @@ pub fn ultimate_bounds(
     lambda_max_m: f64,
 ) -> (Vec<f64>, f64) {
     let d = 2.0 * (v3_0 + c / p);
-    let e = ka
-        .iter()
+    (omega_e(d, ka, kc1), omega_z(d, lambda_max_m))
+}
+
+/// (59) for a given `D`: `|e_i| ≤ √((k_ai − k_c1i)²(1 − e^{−D}))`, per joint.
+pub(crate) fn omega_e(d: f64, ka: &[f64], kc1: &[f64]) -> Vec<f64> {
+    ka.iter()
         .zip(kc1)
         .map(|(a, c)| ((a - c) * (a - c) * (1.0 - (-d).exp())).sqrt())
-        .collect();
-    (e, (d / lambda_max_m).sqrt())
+        .collect()
+}
+
+/// (60) for a given `D`, as printed: `‖z‖ ≤ √(D/λ_max(M))`.
+pub(crate) fn omega_z(d: f64, lambda_max_m: f64) -> f64 {
+    (d / lambda_max_m).sqrt()
 }
 
 /// Metrics of a run (per-joint vectors have length n; rad, rad/s, N·m).

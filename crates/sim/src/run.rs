@@ -24,7 +24,7 @@ use crate::build::{NetworkSize, build_controller};
 use crate::config::{ControllerKind, NetworkKind, WeightScheme};
 use crate::error::SimError;
 use crate::integrator::Rk4;
-use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, rms};
+use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, omega_e, omega_z, rms};
 use crate::plant::Plant;
 use crate::reference::SinusoidReference;
 use crate::scenario::Scenario;
@@ -428,15 +428,10 @@ impl Simulation {
     }
 
     fn bounds(&mut self) -> BoundsReport {
-        let n = self.n;
         let (mut lmin, mut lmax) = (f64::INFINITY, f64::NEG_INFINITY);
-        let mut rows: Vec<Vec<f64>> = vec![self.scenario.x1_0().to_vec()];
-        for r in 0..self.trace.len() {
-            rows.push(self.trace.row(crate::trace::Signal::X1, r).to_vec());
-        }
-        for q in &rows {
-            let m = self.plant.mass_matrix(q).clone();
-            let eig = m.symmetric_eigenvalues();
+        let traced = (0..self.trace.len()).map(|r| self.trace.row(crate::trace::Signal::X1, r));
+        for q in std::iter::once(self.scenario.x1_0()).chain(traced) {
+            let eig = self.plant.mass_matrix(q).symmetric_eigenvalues();
             lmin = lmin.min(eig.min());
             lmax = lmax.max(eig.max());
         }
@@ -458,9 +453,6 @@ impl Simulation {
         let ka = self.scenario.ka();
         let kc1 = self.scenario.kc1();
         let d = 2.0 * self.v2_0;
-        let omega_e_lower: Vec<f64> = (0..n)
-            .map(|i| ((ka[i] - kc1[i]).powi(2) * (1.0 - (-d).exp())).sqrt())
-            .collect();
         BoundsReport {
             p,
             p_terms: [Some(k1min), Some(t2), t3],
@@ -469,8 +461,12 @@ impl Simulation {
             v1_0: self.v1_0,
             v2_0: self.v2_0,
             c: None,
-            omega_e_lower: if iblf { omega_e_lower } else { Vec::new() },
-            omega_z_lower: iblf.then(|| (d / lmax).sqrt()),
+            omega_e_lower: if iblf {
+                omega_e(d, ka, kc1)
+            } else {
+                Vec::new()
+            },
+            omega_z_lower: iblf.then(|| omega_z(d, lmax)),
             omega_e_sup: ka.iter().zip(kc1).map(|(a, c)| a - c).collect(),
             note: "p uses max λ_max(M) over the trajectory; C (56) needs μ̄, η̄, ‖W_k*‖ which are unknown, and V3(0) needs W̃(0) = Ŵ(0) − W*, also unknown: omega_*_lower use C = 0, W̃(0) = 0 (D = 2V2(0)) and are lower bounds of the theorem's sets; omega_e_sup = k_a − k_c1 bounds (59) for any D. Use sim::ultimate_bounds with estimates from the Fig. 6 analysis for labelled estimates.",
         }
