@@ -5,7 +5,7 @@ use crate::crba::crba_core;
 use crate::data::{Data, Workspace};
 use crate::kinematics::world_joint;
 use crate::model::{Model, ROOT};
-use crate::rnea::{check_len, rnea_core};
+use crate::rnea::rnea_core;
 use crate::spatial::{Force, Motion};
 use nalgebra::{DMatrix, DVector, Vector6};
 
@@ -109,16 +109,6 @@ pub(crate) fn aba_core_world(
     }
 }
 
-/// The argument checks of both forward-dynamics variants.
-#[track_caller]
-fn check_fd_args(model: &Model, data: &Data, q: &[f64], v: &[f64], tau: &[f64]) {
-    let n = model.nv();
-    check_len("forward_dynamics: q", q, n);
-    data.check_model(model);
-    check_len("forward_dynamics: v", v, n);
-    check_len("forward_dynamics: tau", tau, n);
-}
-
 /// Forward dynamics by the articulated-body algorithm (Featherstone), O(nv).
 ///
 /// `q`, `v`, `tau` (len nv). The result (rad/s² or m/s²) lands in [`Data::ddq`].
@@ -134,7 +124,11 @@ pub fn forward_dynamics_aba<'d>(
     v: &[f64],
     tau: &[f64],
 ) -> &'d DVector<f64> {
-    check_fd_args(model, data, q, v, tau);
+    data.check_args(
+        "forward_dynamics",
+        model,
+        [("q", q), ("v", v), ("tau", tau)],
+    );
     aba_core_world(model, &mut data.ws, q, v, tau, &mut data.ddq);
     &data.ddq
 }
@@ -199,7 +193,11 @@ pub fn forward_dynamics_cholesky<'d>(
     v: &[f64],
     tau: &[f64],
 ) -> &'d DVector<f64> {
-    check_fd_args(model, data, q, v, tau);
+    data.check_args(
+        "forward_dynamics",
+        model,
+        [("q", q), ("v", v), ("tau", tau)],
+    );
     crba_core(model, &mut data.ws, q, &mut data.m);
     rnea_core::<true, false>(model, &mut data.ws, q, v, &[], &[], &mut data.nle);
     data.ws.chol.copy_from(&data.m);

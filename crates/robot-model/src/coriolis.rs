@@ -10,7 +10,6 @@
 use crate::data::Data;
 use crate::kinematics::world_joint;
 use crate::model::{Model, ROOT};
-use crate::rnea::check_len;
 use crate::spatial::{Force, Motion};
 use nalgebra::{DMatrix, Vector6};
 
@@ -29,9 +28,7 @@ pub fn coriolis_matrix<'d>(
     v: &[f64],
 ) -> &'d DMatrix<f64> {
     let n = model.nv();
-    check_len("coriolis_matrix: q", q, n);
-    data.check_model(model);
-    check_len("coriolis_matrix: v", v, n);
+    data.check_args("coriolis_matrix", model, [("q", q), ("v", v)]);
     let ws = &mut data.ws;
     let c = &mut data.c;
     // forward: world placements, twists, joint columns and their derivatives, B_k

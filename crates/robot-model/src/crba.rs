@@ -3,7 +3,6 @@
 use crate::data::{Data, Workspace};
 use crate::kinematics::{joint_placement, s_dot};
 use crate::model::{Model, Motion1, ROOT};
-use crate::rnea::check_len;
 use crate::spatial::{Force, Inertia};
 use nalgebra::{DMatrix, Vector3};
 
@@ -62,8 +61,7 @@ pub(crate) fn crba_core(model: &Model, ws: &mut Workspace, q: &[f64], m: &mut DM
 /// If `q.len() != model.nv()`.
 #[track_caller]
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d DMatrix<f64> {
-    check_len("crba: q", q, model.nv());
-    data.check_model(model);
+    data.check_args("crba", model, [("q", q)]);
     crba_core(model, &mut data.ws, q, &mut data.m);
     &data.m
 }

@@ -116,6 +116,29 @@ impl Data {
         );
     }
 
+    /// The argument checks of every algorithm: each named slice has length `model.nv()`, and
+    /// this `Data` was sized for `model` (programmer errors: panics naming `algorithm` and
+    /// the slice).
+    #[track_caller]
+    #[inline]
+    pub(crate) fn check_args<const K: usize>(
+        &self,
+        algorithm: &str,
+        model: &Model,
+        args: [(&str, &[f64]); K],
+    ) {
+        let n = model.nv();
+        for (name, x) in args {
+            assert_eq!(
+                x.len(),
+                n,
+                "{algorithm}: {name} has length {}, model nv is {n}",
+                x.len()
+            );
+        }
+        self.check_model(model);
+    }
+
     /// World pose of a link frame, as computed by the last
     /// [`forward_kinematics`](crate::forward_kinematics) (or [`frame_jacobian`](crate::frame_jacobian),
     /// which runs it). Identity before any call.

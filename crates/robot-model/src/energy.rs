@@ -3,7 +3,6 @@
 use crate::data::Data;
 use crate::kinematics::{add_joint_velocity, body_placements};
 use crate::model::{Model, ROOT};
-use crate::rnea::check_len;
 use crate::spatial::Motion;
 
 /// Kinetic energy `T = ½ q̇ᵀ M(q) q̇` (J), summed body by body (`½ Σ vᵢᵀ Iᵢ vᵢ`).
@@ -14,10 +13,7 @@ use crate::spatial::Motion;
 /// If a slice length differs from `model.nv()`.
 #[track_caller]
 pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f64 {
-    let n = model.nv();
-    check_len("kinetic_energy: q", q, n);
-    data.check_model(model);
-    check_len("kinetic_energy: v", v, n);
+    data.check_args("kinetic_energy", model, [("q", q), ("v", v)]);
     body_placements(model, data, q);
     let ws = &mut data.ws;
     let mut t = 0.0;
@@ -44,8 +40,7 @@ pub fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f
 /// If `q.len() != model.nv()`.
 #[track_caller]
 pub fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> f64 {
-    check_len("potential_energy: q", q, model.nv());
-    data.check_model(model);
+    data.check_args("potential_energy", model, [("q", q)]);
     body_placements(model, data, q);
     let g = model.gravity;
     let mut v = -g.dot(&model.root_inertia.h);

@@ -122,14 +122,7 @@ pub(crate) fn body_placements(model: &Model, data: &mut Data, q: &[f64]) {
 /// If `q.len() != model.nq()` (a programmer error).
 #[track_caller]
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
-    assert_eq!(
-        q.len(),
-        model.nq(),
-        "forward_kinematics: q has length {}, model nq is {}",
-        q.len(),
-        model.nq()
-    );
-    data.check_model(model);
+    data.check_args("forward_kinematics", model, [("q", q)]); // nq = nv: one-DOF joints only
     body_placements(model, data, q);
     for (l, link) in model.links.iter().enumerate() {
         let x = if link.body == ROOT {

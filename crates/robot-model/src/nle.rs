@@ -3,7 +3,7 @@
 
 use crate::data::Data;
 use crate::model::Model;
-use crate::rnea::{check_len, rnea_core};
+use crate::rnea::rnea_core;
 use nalgebra::DVector;
 
 /// Nonlinear effects `h(q, q̇) = C(q, q̇) q̇ + g(q)` (paper eq. 1), i.e. RNEA at q̈ = 0.
@@ -20,10 +20,7 @@ pub fn nonlinear_effects<'d>(
     q: &[f64],
     v: &[f64],
 ) -> &'d DVector<f64> {
-    let n = model.nv();
-    check_len("nonlinear_effects: q", q, n);
-    data.check_model(model);
-    check_len("nonlinear_effects: v", v, n);
+    data.check_args("nonlinear_effects", model, [("q", q), ("v", v)]);
     rnea_core::<true, false>(model, &mut data.ws, q, v, &[], &[], &mut data.nle);
     &data.nle
 }
@@ -37,8 +34,7 @@ pub fn nonlinear_effects<'d>(
 /// If `q.len() != model.nv()`.
 #[track_caller]
 pub fn generalized_gravity<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d DVector<f64> {
-    check_len("generalized_gravity: q", q, model.nv());
-    data.check_model(model);
+    data.check_args("generalized_gravity", model, [("q", q)]);
     rnea_core::<false, false>(model, &mut data.ws, q, &[], &[], &[], &mut data.g);
     &data.g
 }

@@ -87,11 +87,6 @@ pub(crate) fn rnea_core<const VEL: bool, const ACC: bool>(
     }
 }
 
-#[track_caller]
-pub(crate) fn check_len(what: &str, x: &[f64], n: usize) {
-    assert_eq!(x.len(), n, "{what} has length {}, model nv is {n}", x.len());
-}
-
 /// Inverse dynamics by the recursive Newton–Euler algorithm:
 /// `τ = M(q) q̈ + C(q, q̇) q̇ + g(q)` (paper eq. 1 without disturbance).
 ///
@@ -132,11 +127,7 @@ pub fn rnea_with_forces<'d>(
     a: &[f64],
     fext: &[(LinkId, Vector6<f64>)],
 ) -> &'d DVector<f64> {
-    let n = model.nv();
-    check_len("rnea: q", q, n);
-    data.check_model(model);
-    check_len("rnea: v", v, n);
-    check_len("rnea: a", a, n);
+    data.check_args("rnea", model, [("q", q), ("v", v), ("a", a)]);
     rnea_core::<true, true>(model, &mut data.ws, q, v, a, fext, &mut data.tau);
     &data.tau
 }
