@@ -2,7 +2,7 @@
 //! DCRBF (levels {−1, 1}, d = 4, Δ = √2) for n = 2 and n = 7, with the
 //! conventional RBF at n = 2, and with the network off. Setup outside the timed closure.
 
-use control::{
+use neurobarrier_control::{
     Controller, IblfController, IblfParams, InputLayout, NetworkPart, NoNetwork, Reference,
     Tau2Form,
 };

@@ -8,9 +8,9 @@
 mod common;
 
 use common::TinyNet;
-use control::iblf::barrier_gain;
-use control::virtual_control::virtual_control;
-use control::{
+use neurobarrier_control::iblf::barrier_gain;
+use neurobarrier_control::virtual_control::virtual_control;
+use neurobarrier_control::{
     AdaptScheme, BacksteppingController, BacksteppingParams, ConfigError, Controller,
     IblfController, IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart,
     NoNetwork, Reference, StepError, Tau2Form, check_assumption1, check_initial_state,
@@ -337,7 +337,7 @@ fn network_off_is_tau2_only() {
 #[test]
 fn moore_penrose_at_zero_z() {
     let mut out = [1.0; 2];
-    control::tau2::tau2(
+    neurobarrier_control::tau2::tau2(
         Tau2Form::paper(),
         &[2.0, 3.0],
         &[0.1, -0.2],
@@ -346,7 +346,7 @@ fn moore_penrose_at_zero_z() {
         &mut out,
     );
     assert_eq!(out, [0.0, 0.0]);
-    control::tau2::tau2(
+    neurobarrier_control::tau2::tau2(
         Tau2Form::paper(),
         &[2.0, 3.0],
         &[0.1, -0.2],
@@ -593,8 +593,8 @@ proptest! {
         k2 in proptest::collection::vec(1.01f64..100.0, 7),
     ) {
         let (mut a, mut b) = ([0.0; 7], [0.0; 7]);
-        control::tau2::tau2(Tau2Form::paper(), &g, &e, &z, &k2, &mut a);
-        control::tau2::tau2(Tau2Form::Smooth, &g, &e, &z, &k2, &mut b);
+        neurobarrier_control::tau2::tau2(Tau2Form::paper(), &g, &e, &z, &k2, &mut a);
+        neurobarrier_control::tau2::tau2(Tau2Form::Smooth, &g, &e, &z, &k2, &mut b);
         let za: f64 = z.iter().zip(&a).map(|(x, y)| x * y).sum();
         let zb: f64 = z.iter().zip(&b).map(|(x, y)| x * y).sum();
         let expect: f64 = (0..7).map(|i| -g[i] * e[i] * z[i] - k2[i] * z[i] * z[i]).sum();

@@ -6,7 +6,7 @@
 mod common;
 
 use common::integrate;
-use control::iblf::{
+use neurobarrier_control::iblf::{
     JointTerms, SERIES_RADIUS, barrier_gain, dp_dsigma, dp_dsigma_printed, drho_de, rho,
     rho_printed, v1, v1_integrand,
 };

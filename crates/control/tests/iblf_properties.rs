@@ -8,11 +8,11 @@
 mod common;
 
 use common::integrate;
-use control::iblf::{
+use neurobarrier_control::iblf::{
     JointTerms, barrier_gain, dp_dsigma, drho_de, drho_dxd, rho, rho_limit, rho_printed, v1,
     v1_integrand, v1_upper_bound_17,
 };
-use control::virtual_control::{alpha, virtual_control};
+use neurobarrier_control::virtual_control::{alpha, virtual_control};
 use proptest::prelude::*;
 
 const CASES: u32 = 64;

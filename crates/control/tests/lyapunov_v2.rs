@@ -14,9 +14,9 @@
 mod common;
 
 use common::{Arm2, SineRef, TinyNet, mat_vec};
-use control::iblf::v1;
-use control::virtual_control::alpha;
-use control::{
+use neurobarrier_control::iblf::v1;
+use neurobarrier_control::virtual_control::alpha;
+use neurobarrier_control::{
     Controller, IblfController, IblfParams, InputLayout, NetworkPart, NoNetwork, Reference,
     Tau2Form,
 };

@@ -5,8 +5,8 @@
 // A counting `GlobalAlloc` is unsafe by definition; this test file only.
 #![allow(unsafe_code)]
 
-use nn::analysis::{Rls, anova_projection};
-use nn::{
+use neurobarrier_nn::analysis::{Rls, anova_projection};
+use neurobarrier_nn::{
     CompressionMatrix, ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork,
     SigmaModification, Weights,
 };

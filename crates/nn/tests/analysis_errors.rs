@@ -1,8 +1,8 @@
 //! Typed errors of the analysis entry points and the compression matrix.
 
-use nn::analysis::weight_analysis;
-use nn::size::SizeLimit;
-use nn::{CompressionMatrix, ConventionalRbf, Dcrbf, GridSpec, NnError};
+use neurobarrier_nn::analysis::weight_analysis;
+use neurobarrier_nn::size::SizeLimit;
+use neurobarrier_nn::{CompressionMatrix, ConventionalRbf, Dcrbf, GridSpec, NnError};
 
 fn spec(levels: &[f64]) -> GridSpec {
     GridSpec::uniform(2, levels, 1.0)
@@ -96,7 +96,7 @@ fn compression_matrix_errors() {
         other => panic!("expected TooLarge, got {other:?}"),
     }
     assert!(matches!(
-        nn::analysis::kappa(&a, SizeLimit::default()),
+        neurobarrier_nn::analysis::kappa(&a, SizeLimit::default()),
         Err(NnError::TooLarge { .. })
     ));
 }
@@ -105,7 +105,7 @@ fn compression_matrix_errors() {
 /// same `W_k*` as the SVD pseudo-inverse path, and `ΔW` is then exactly 0.
 #[test]
 fn closed_form_path_matches_svd_path() {
-    use nn::analysis::{AnalysisOptions, Projection, weight_analysis_with};
+    use neurobarrier_nn::analysis::{AnalysisOptions, Projection, weight_analysis_with};
     let spec = GridSpec::uniform(2, &[-1.0, 0.0, 1.0], 1.2);
     let conv = ConventionalRbf::new(2, &spec).unwrap();
     let dc = Dcrbf::new(2, &spec, false).unwrap();

@@ -2,8 +2,8 @@
 //! with faer: the ridge normal equations exactly, and `φ†g` as `δ → 0`.
 
 use faer::Mat;
-use nn::analysis::{Rls, lstsq_min_norm};
-use nn::{Dcrbf, GridSpec, NnError, RbfNetwork};
+use neurobarrier_nn::analysis::{Rls, lstsq_min_norm};
+use neurobarrier_nn::{Dcrbf, GridSpec, NnError, RbfNetwork};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

@@ -2,7 +2,7 @@
 //! `AnalysisOptions`) against a matrix whose SVD is known by construction.
 
 use faer::Mat;
-use nn::analysis::{lstsq_min_norm, lstsq_truncated};
+use neurobarrier_nn::analysis::{lstsq_min_norm, lstsq_truncated};
 
 /// `a = U diag(σ) Vᵀ` with `U`, `V` permutation-and-sign matrices, so the
 /// singular values and vectors are exact.

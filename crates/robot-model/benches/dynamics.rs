@@ -6,7 +6,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use robot_model::{
+use neurobarrier_robot_model::{
     Data, LoadOptions, Model, crba, forward_dynamics, forward_dynamics_aba,
     forward_dynamics_cholesky, nonlinear_effects, rnea,
 };

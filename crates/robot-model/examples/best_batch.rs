@@ -5,7 +5,7 @@
 //! `cargo run --release -p robot-model --example best_batch [URDF…]` (run from the workspace
 //! root; default: the models/ 2-link, UR5 and Panda).
 
-use robot_model::{
+use neurobarrier_robot_model::{
     Data, LoadOptions, Model, coriolis_matrix, crba, forward_dynamics_aba,
     forward_dynamics_cholesky, nonlinear_effects, rnea,
 };
@@ -23,7 +23,7 @@ fn best_batch_ns<F: FnMut(usize)>(mut f: F) -> f64 {
     best
 }
 
-fn main() -> Result<(), robot_model::ModelError> {
+fn main() -> Result<(), neurobarrier_robot_model::ModelError> {
     let mut files: Vec<String> = std::env::args().skip(1).collect();
     if files.is_empty() {
         files = [

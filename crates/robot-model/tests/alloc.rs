@@ -5,7 +5,7 @@
 mod common;
 
 use nalgebra::Vector6;
-use robot_model::{
+use neurobarrier_robot_model::{
     Data, coriolis_matrix, crba, forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky,
     forward_kinematics, frame_jacobian, generalized_gravity, kinetic_energy, nonlinear_effects,
     potential_energy, rnea, rnea_with_forces,

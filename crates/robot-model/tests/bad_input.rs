@@ -5,7 +5,7 @@
 mod common;
 
 use nalgebra::Vector3;
-use robot_model::{LoadOptions, Model, ModelError, Payload};
+use neurobarrier_robot_model::{LoadOptions, Model, ModelError, Payload};
 
 const INERTIAL: &str = r#"<inertial><origin xyz="0.1 0 0" rpy="0 0 0"/><mass value="1"/>
   <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;

@@ -9,7 +9,7 @@ mod common;
 
 use common::{all_models, max_abs_diff, random_vec, rng};
 use nalgebra::{DMatrix, DVector, Vector6};
-use robot_model::{
+use neurobarrier_robot_model::{
     Data, LinkId, Model, coriolis_matrix, crba, forward_dynamics, forward_dynamics_aba,
     forward_dynamics_cholesky, forward_kinematics, frame_jacobian, generalized_gravity,
     kinetic_energy, nonlinear_effects, potential_energy, rnea, rnea_with_forces,

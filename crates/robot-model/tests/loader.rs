@@ -6,7 +6,7 @@ mod common;
 
 use common::{load_with, random_vec, rng};
 use nalgebra::{DMatrix, Matrix3, Rotation3, Unit, Vector3};
-use robot_model::{
+use neurobarrier_robot_model::{
     Data, JointKind, LoadOptions, Model, Payload, crba, forward_kinematics, generalized_gravity,
     rnea,
 };
@@ -367,7 +367,7 @@ fn a_robot_without_moving_joints_has_nv_zero() {
     assert_eq!(rnea(&m, &mut d, &[], &[], &[]).len(), 0);
     assert_eq!(crba(&m, &mut d, &[]).len(), 0);
     // the welded mass still has potential energy: V = m g z = 3 · 9.81 · 1
-    assert!((robot_model::potential_energy(&m, &mut d, &[]) - 3.0 * 9.81).abs() < 1e-12);
+    assert!((neurobarrier_robot_model::potential_energy(&m, &mut d, &[]) - 3.0 * 9.81).abs() < 1e-12);
     forward_kinematics(&m, &mut d, &[]);
     assert_eq!(
         d.placement(m.link_id("body").unwrap()).translation.vector,

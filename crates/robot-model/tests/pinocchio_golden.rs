@@ -17,7 +17,7 @@
 
 use std::path::{Path, PathBuf};
 
-use robot_model::{
+use neurobarrier_robot_model::{
     Data, LoadOptions, Model, coriolis_matrix, crba, forward_dynamics, forward_kinematics,
     frame_jacobian, generalized_gravity, kinetic_energy, nonlinear_effects, potential_energy, rnea,
 };

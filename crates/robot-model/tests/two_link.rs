@@ -6,7 +6,7 @@
 mod common;
 
 use common::{random_vec, rng};
-use robot_model::{
+use neurobarrier_robot_model::{
     Data, coriolis_matrix, crba, frame_jacobian, generalized_gravity, nonlinear_effects,
     potential_energy,
 };

@@ -10,10 +10,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = args
         .next()
         .ok_or("usage: run_scenario SCENARIO.toml [OUT_DIR]")?;
-    let s = sim::Scenario::from_file(Path::new(&path))?;
-    let out = sim::run(&s)?;
+    let s = neurobarrier_sim::Scenario::from_file(Path::new(&path))?;
+    let out = neurobarrier_sim::run(&s)?;
     if let Some(dir) = args.next() {
-        sim::write_outputs(Path::new(&dir), &s, &out)?;
+        neurobarrier_sim::write_outputs(Path::new(&dir), &s, &out)?;
     }
     println!("{}", serde_json::to_string_pretty(&out.metrics)?);
     Ok(())

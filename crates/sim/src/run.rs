@@ -468,7 +468,7 @@ impl Simulation {
             },
             omega_z_lower: iblf.then(|| omega_z(d, lmax)),
             omega_e_sup: ka.iter().zip(kc1).map(|(a, c)| a - c).collect(),
-            note: "p uses max λ_max(M) over the trajectory; C (56) needs μ̄, η̄, ‖W_k*‖ which are unknown, and V3(0) needs W̃(0) = Ŵ(0) − W*, also unknown: omega_*_lower use C = 0, W̃(0) = 0 (D = 2V2(0)) and are lower bounds of the theorem's sets; omega_e_sup = k_a − k_c1 bounds (59) for any D. Use sim::ultimate_bounds with estimates from the Fig. 6 analysis for labelled estimates.",
+            note: "p uses max λ_max(M) over the trajectory; C (56) needs μ̄, η̄, ‖W_k*‖ which are unknown, and V3(0) needs W̃(0) = Ŵ(0) − W*, also unknown: omega_*_lower use C = 0, W̃(0) = 0 (D = 2V2(0)) and are lower bounds of the theorem's sets; omega_e_sup = k_a − k_c1 bounds (59) for any D. Use neurobarrier_sim::ultimate_bounds with estimates from the Fig. 6 analysis for labelled estimates.",
         }
     }
 }

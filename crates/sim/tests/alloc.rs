@@ -33,13 +33,13 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-fn scenario(edit: impl Fn(&mut toml::Table)) -> sim::Scenario {
+fn scenario(edit: impl Fn(&mut toml::Table)) -> neurobarrier_sim::Scenario {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
     let text = std::fs::read_to_string(dir.join("paper-dcrbf.toml")).unwrap();
     let mut t: toml::Table = text.parse().unwrap();
     t.insert("duration".into(), 0.5.into());
     edit(&mut t);
-    sim::Scenario::from_toml_value(t.into(), &dir, "alloc").unwrap()
+    neurobarrier_sim::Scenario::from_toml_value(t.into(), &dir, "alloc").unwrap()
 }
 
 fn table<'a>(t: &'a mut toml::Table, k: &str) -> &'a mut toml::Table {
@@ -54,7 +54,7 @@ fn stepping_allocates_nothing() {
     COUNTING.store(false, Ordering::SeqCst);
     assert!(ALLOCS.load(Ordering::SeqCst) >= 1);
     drop(probe);
-    let cases: Vec<(&str, sim::Scenario)> = vec![
+    let cases: Vec<(&str, neurobarrier_sim::Scenario)> = vec![
         ("dcrbf zoh", scenario(|_| {})),
         (
             "rbf rk4-weights",
@@ -89,7 +89,7 @@ fn stepping_allocates_nothing() {
         ),
     ];
     for (name, s) in cases {
-        let mut simu = sim::Simulation::new(&s).unwrap();
+        let mut simu = neurobarrier_sim::Simulation::new(&s).unwrap();
         ALLOCS.store(0, Ordering::SeqCst);
         COUNTING.store(true, Ordering::SeqCst);
         simu.run_to_end();

@@ -9,7 +9,7 @@
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
-use sim::{Outcome, RunOutput, Scenario, ScenarioError, Signal, Simulation};
+use neurobarrier_sim::{Outcome, RunOutput, Scenario, ScenarioError, Signal, Simulation};
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link")
@@ -65,7 +65,7 @@ fn zero_centre_reproduces_the_uncentred_run_bit_for_bit() {
     table(&mut t, "controller").insert("barrier_centre".into(), floats(&[0.0, 0.0]));
     let zero = load(t).unwrap();
     assert_eq!(zero.kc1(), base.kc1());
-    let (a, b) = (sim::run(&base).unwrap(), sim::run(&zero).unwrap());
+    let (a, b) = (neurobarrier_sim::run(&base).unwrap(), neurobarrier_sim::run(&zero).unwrap());
     assert!(a.outcome.is_completed());
     same_run(&a, &b);
     assert_eq!(a.metrics.barrier_centre, vec![0.0, 0.0]);
@@ -89,7 +89,7 @@ fn centred_urdf_barrier_on_a_symmetric_range_is_the_uncentred_one() {
     assert_eq!(c.barrier_centre(), &[0.0, 0.0]);
     assert_eq!(c.ka(), u.ka());
     assert!((c.ka()[0] - (PI - 0.5)).abs() < 1e-15);
-    same_run(&sim::run(&u).unwrap(), &sim::run(&c).unwrap());
+    same_run(&neurobarrier_sim::run(&u).unwrap(), &neurobarrier_sim::run(&c).unwrap());
 }
 
 /// The paper's arm without gravity and external force (joint 1 cyclic), with
@@ -119,7 +119,7 @@ fn centred_run_equals_the_shifted_problem() {
     assert_eq!(moved.barrier_centre(), &[c1, 0.0]);
     // Assumption 1 about c: |x_d1 − c1| ≤ 1 < k_a1 = 1.1.
     assert_eq!(moved.kc1(), plain.kc1());
-    let (a, b) = (sim::run(&plain).unwrap(), sim::run(&moved).unwrap());
+    let (a, b) = (neurobarrier_sim::run(&plain).unwrap(), neurobarrier_sim::run(&moved).unwrap());
     assert!(a.outcome.is_completed() && b.outcome.is_completed());
     assert_eq!(b.metrics.barrier_centre, vec![c1, 0.0]);
     let close = |x: &[f64], y: &[f64], tol: f64, what: &str| {
@@ -298,10 +298,10 @@ fn barrier_centre_is_validated() {
 #[test]
 fn outputs_carry_the_centre() {
     let s = shifted(0.7, true);
-    let out = sim::run(&s).unwrap();
+    let out = neurobarrier_sim::run(&s).unwrap();
     assert_eq!(out.outcome, Outcome::Completed);
     let tmp = std::env::temp_dir().join(format!("sim-centred-{}", std::process::id()));
-    sim::write_outputs(&tmp, &s, &out).unwrap();
+    neurobarrier_sim::write_outputs(&tmp, &s, &out).unwrap();
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(tmp.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(json["barrier_centre"], serde_json::json!([0.7, 0.0]));

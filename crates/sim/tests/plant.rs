@@ -8,10 +8,10 @@ use std::sync::Arc;
 
 use rand::{Rng, SeedableRng};
 use robot_model::{LoadOptions, Model};
-use sim::disturbance::{Force, Friction};
-use sim::integrator::Rk4;
-use sim::plant::Plant;
-use sim::reference::{Harmonic, SinusoidSum, Trig};
+use neurobarrier_sim::disturbance::{Force, Friction};
+use neurobarrier_sim::integrator::Rk4;
+use neurobarrier_sim::plant::Plant;
+use neurobarrier_sim::reference::{Harmonic, SinusoidSum, Trig};
 
 const L1: f64 = 0.75;
 const L2: f64 = 0.45;

@@ -5,7 +5,7 @@
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
-use sim::{Scenario, ScenarioError};
+use neurobarrier_sim::{Scenario, ScenarioError};
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link")
@@ -60,7 +60,7 @@ fn payload_adds_mass_and_runs() {
     t.insert("duration".into(), 1.0.into());
     let s = load(t).unwrap();
     assert!((s.model().total_mass() - base.model().total_mass() - 0.8).abs() < 1e-12);
-    let out = sim::run(&s).unwrap();
+    let out = neurobarrier_sim::run(&s).unwrap();
     assert!(out.outcome.is_completed());
 }
 
@@ -126,9 +126,9 @@ fn syntax_error_has_a_line() {
 fn seed_override_is_carried_into_the_copy() {
     let mut s = load(paper()).unwrap();
     s.seed = 99;
-    let prov = sim::Provenance::of(&s);
+    let prov = neurobarrier_sim::Provenance::of(&s);
     assert_eq!(prov.seed, 99);
-    let copy = sim::output::scenario_copy(&s, &prov).unwrap();
+    let copy = neurobarrier_sim::output::scenario_copy(&s, &prov).unwrap();
     let back = Scenario::from_toml_str(&copy, &dir(), "copy", None).unwrap();
     assert_eq!(back.seed, 99);
     let mut expected = s.config().clone();

@@ -4,7 +4,7 @@
 
 use std::path::{Path, PathBuf};
 
-use sim::{Scenario, Signal};
+use neurobarrier_sim::{Scenario, Signal};
 
 fn dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link")
@@ -40,8 +40,8 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
 fn zoh_exact_and_rk4_weights_agree() {
     // Both integrate the same linear ODE (50) with S, z held; RK4's error
     // for q·θ·dt = 1e-3 is far below 1e-10.
-    let a = sim::run(&paper(|_| {})).unwrap();
-    let b = sim::run(&paper(|t| set(t, "integrator", "weights", "rk4".into()))).unwrap();
+    let a = neurobarrier_sim::run(&paper(|_| {})).unwrap();
+    let b = neurobarrier_sim::run(&paper(|t| set(t, "integrator", "weights", "rk4".into()))).unwrap();
     let scale = a.final_weights.iter().fold(0.0f64, |m, w| m.max(w.abs()));
     assert!(scale > 1e-3);
     let d = max_diff(&a.final_weights, &b.final_weights);
@@ -60,7 +60,7 @@ fn plant_integration_converges_in_dt() {
             set(t, "disturbance", "noise_sigma", 0.0.into());
         });
         assert_eq!(s.substeps(), (0.002 / dt).round() as usize);
-        sim::run(&s).unwrap()
+        neurobarrier_sim::run(&s).unwrap()
     };
     let (a, b, c) = (run(1e-3), run(5e-4), run(2.5e-4));
     let d1 = max_diff(a.trace.raw(Signal::X1), b.trace.raw(Signal::X1));
@@ -75,7 +75,7 @@ fn controller_rate_is_honoured() {
     let s = paper(|t| set(t, "integrator", "controller_period", 0.004.into()));
     assert_eq!(s.substeps(), 4);
     assert_eq!(s.periods(), 750);
-    let out = sim::run(&s).unwrap();
+    let out = neurobarrier_sim::run(&s).unwrap();
     assert_eq!(out.metrics.samples, 751);
     // Traced every 10th sample: 0, 40 ms, 80 ms, …
     assert!((out.trace.t[1] - 0.04).abs() < 1e-12);

@@ -3,7 +3,7 @@
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use robot_model::{LoadOptions, Model};
+use neurobarrier_robot_model::{LoadOptions, Model};
 use std::path::PathBuf;
 
 /// Path of a test URDF in tests/urdf/.
