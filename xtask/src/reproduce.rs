@@ -338,7 +338,7 @@ fn weight_analysis(s: &Scenario, out: &RunOutput) -> Result<Analysis> {
     let width = nw
         .width
         .ok_or_else(|| anyhow!("rbf scenario has no network.width"))?;
-    let spec = nn::GridSpec::uniform(sim::build::INPUTS_PER_JOINT, levels, width);
+    let spec = nn::GridSpec::uniform(control::INPUTS_PER_JOINT, levels, width);
     let n = s.dof();
     let conv = nn::ConventionalRbf::new(n, &spec)?;
     let dc = nn::Dcrbf::new(n, &spec, false)?;

@@ -57,7 +57,7 @@ const ABA_7DOF_NS: f64 = 1900.0;
 /// Levels per input dimension (the paper's `{−1, 1}`).
 const LEVELS: [f64; 2] = [-1.0, 1.0];
 /// Inputs per joint, `ξ_j = [x1_j, x2_j, α_j, α̇_j]`.
-const D: usize = 4;
+const D: usize = control::INPUTS_PER_JOINT;
 /// Plant and controller period, s (1 kHz).
 const DT: f64 = 1e-3;
 

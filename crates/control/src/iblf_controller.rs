@@ -149,6 +149,59 @@ impl<N: RbfNetwork> IblfController<N> {
     }
 }
 
+/// Why [`IblfController::dcrbf`] could not build: the network's grid or size
+/// (nn), or a gain (control).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum DcrbfError {
+    /// The DCRBF could not be built (grid or size).
+    #[error("DCRBF: {0}")]
+    Network(nn::NnError),
+    /// A gain, `Q`, `θ` or the barrier is out of range.
+    #[error("{0}")]
+    Config(ConfigError),
+}
+
+impl IblfController<nn::Dcrbf> {
+    /// The paper's controller in one call: a DCRBF (eq. 36) with the same
+    /// centre `levels` (rad, rad/s — the grid of §4 is `[-1, 1]`) in each of
+    /// the [`INPUTS_PER_JOINT`](crate::INPUTS_PER_JOINT) inputs of every
+    /// joint, Gaussian width `width` (`Δ` of `exp(−‖x − c‖²/Δ²)`), zero
+    /// initial weights, `Q_γ = q·I` and `θ_γ = theta` for every joint in the
+    /// adaptive law (50), τ2 of (15) ([`Tau2Form::paper`]) and the Fig. 2
+    /// input layout ([`InputLayout::StateFig2`]); `n = params.ka.len()`.
+    ///
+    /// # Errors
+    /// [`DcrbfError::Network`] for a bad grid, [`DcrbfError::Config`] as
+    /// [`IblfController::new`] (e.g. `θ ∉ (0, √2)`, eq. 58).
+    pub fn dcrbf(
+        params: IblfParams,
+        levels: &[f64],
+        width: f64,
+        q: f64,
+        theta: f64,
+    ) -> Result<Self, DcrbfError> {
+        let n = params.ka.len();
+        let spec = nn::GridSpec::uniform(crate::INPUTS_PER_JOINT, levels, width);
+        let network = nn::Dcrbf::new(n, &spec, false).map_err(DcrbfError::Network)?;
+        let part = NetworkPart {
+            weights: nn::Weights::zeros(network.num_nodes(), n),
+            network,
+            law: nn::SigmaModification {
+                q: vec![nn::LearningGain::Scalar(q); n],
+                theta: vec![theta; n],
+            },
+        };
+        Self::new(
+            params,
+            Some(part),
+            Tau2Form::paper(),
+            InputLayout::StateFig2,
+        )
+        .map_err(DcrbfError::Config)
+    }
+}
+
 pub(crate) fn check_tau2_form(f: Tau2Form) -> Result<(), ConfigError> {
     if let Tau2Form::MoorePenrose { z_threshold } = f {
         check_finite("z_threshold", 0, z_threshold)?;

@@ -18,8 +18,12 @@ pub mod virtual_control;
 pub use backstepping::{BacksteppingController, BacksteppingParams};
 pub use controller::{Controller, Diagnostics, InputLayout, Reference};
 pub use error::{ConfigError, StepError};
-pub use iblf_controller::{IblfController, IblfParams};
+pub use iblf_controller::{DcrbfError, IblfController, IblfParams};
 pub use log_blf::{LogBlfController, LogBlfParams};
 pub use network_part::{AdaptScheme, NetworkPart, NoNetwork};
 pub use tau2::{DEFAULT_Z_THRESHOLD, Tau2Form};
 pub use validation::{check_assumption1, check_initial_state, check_reference};
+
+/// Inputs per joint of each sub-network, `ξ_i = [·, ·, α_i, α̇_i]` (Fig. 2,
+/// eqs 24–26): the network input `Z` has length `INPUTS_PER_JOINT · n`.
+pub const INPUTS_PER_JOINT: usize = 4;

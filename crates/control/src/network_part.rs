@@ -87,7 +87,7 @@ fn sum_squares(v: &[f64]) -> f64 {
 }
 
 /// Input dimension per joint (`ξ_i` has 4 entries).
-pub(crate) const D_PER_JOINT: usize = 4;
+pub(crate) const D_PER_JOINT: usize = crate::INPUTS_PER_JOINT;
 
 impl<N: RbfNetwork> NnState<N> {
     pub(crate) fn new(part: NetworkPart<N>, n: usize) -> Result<Self, ConfigError> {

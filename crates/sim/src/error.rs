@@ -216,6 +216,32 @@ pub enum SimError {
         /// Underlying error.
         error: std::io::Error,
     },
+    /// [`Simulation::from_parts`](crate::Simulation::from_parts) was given
+    /// parts of different sizes (e.g. a 2-DOF controller on a 3-DOF plant).
+    #[error(
+        "closed loop: {what} has length {got}, the plant has n = {n} joints (expected {expected})"
+    )]
+    Dimension {
+        /// The part or field.
+        what: &'static str,
+        /// Expected length.
+        expected: usize,
+        /// Given length.
+        got: usize,
+        /// Plant DOF.
+        n: usize,
+    },
+    /// [`Simulation::from_parts`](crate::Simulation::from_parts) was given
+    /// an out-of-range option.
+    #[error("closed loop: option `{what}` = {value}: {reason}")]
+    Option {
+        /// The option.
+        what: &'static str,
+        /// Its value.
+        value: String,
+        /// What it must be.
+        reason: &'static str,
+    },
     /// Serialising metrics or the scenario copy failed.
     #[error("cannot serialise {what}: {message}")]
     Serialize {

@@ -70,6 +70,14 @@ impl Rk4 {
     }
 }
 
+/// Plant steps of `dt` per controller period `period` (both s): `period/dt`
+/// when it is an integer ≥ 1 (to 1e-9 relative), else `None`.
+pub fn substeps(period: f64, dt: f64) -> Option<usize> {
+    let ratio = period / dt;
+    let k = ratio.round();
+    (k >= 1.0 && (ratio - k).abs() <= 1e-9 * ratio.max(1.0)).then_some(k as usize)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

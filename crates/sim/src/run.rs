@@ -3,6 +3,12 @@
 //! scenario's [`WeightScheme`]. [`Simulation`] separates setup (allocates)
 //! from stepping (allocation-free) from post-processing; [`run`] does all three.
 //!
+//! A [`Simulation`] runs any [`Controller`]: [`Simulation::from_parts`] takes a
+//! plant (with its disturbance), a boxed controller, a reference, the initial
+//! state and [`LoopOptions`]; [`Simulation::new`] is the scenario's way of
+//! building those parts (its controller from the validated
+//! [`ControllerSpec`](crate::build::ControllerSpec)).
+//!
 //! At controller sample `k` (`t_k = k·T_c`):
 //! 1. draw the noise `d(t_k)` (held until `t_{k+1}`);
 //! 2. evaluate `x_d`, `ẋ_d`, `ẍ_d` at `t_k`; `compute` τ from `x(t_k)`
@@ -18,11 +24,11 @@
 
 use std::time::Instant;
 
-use control::{Controller, Reference, StepError};
+use control::{Controller, InputLayout, Reference, StepError};
 
-use crate::build::{NetworkSize, build_controller};
-use crate::config::{ControllerKind, NetworkKind, WeightScheme};
-use crate::error::SimError;
+use crate::build::{Law, NetworkSize};
+use crate::config::WeightScheme;
+use crate::error::{ScenarioError, SimError};
 use crate::integrator::Rk4;
 use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, omega_e, omega_z, rms};
 use crate::plant::Plant;
@@ -47,16 +53,72 @@ pub struct RunOutput {
     pub final_weights: Vec<f64>,
 }
 
-/// A prepared closed loop. Construction allocates everything; [`step`]
-/// and [`run_to_end`] allocate nothing; [`finish`] post-processes.
+/// The gains the run's bounds report (eqs 55–60) needs, when the controller
+/// is one of this workspace's laws.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundGains {
+    /// True for the iBLF law (the theorem's sets only apply to it).
+    pub iblf: bool,
+    /// `k1` per joint (1/s).
+    pub k1: Vec<f64>,
+    /// `k2` per joint (N·m·s/rad).
+    pub k2: Vec<f64>,
+    /// `(Q_γ, θ_γ)` per joint when a network adapts; `None` without one.
+    pub sigma: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+/// Everything of a closed loop that is not the plant, the controller or the
+/// reference. Times in s, angles in rad, per-joint vectors of length `n`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoopOptions {
+    /// Run name (`metrics.scenario`).
+    pub name: String,
+    /// Joint names, model order (`metrics.joints`).
+    pub joint_names: Vec<String>,
+    /// Network label for `metrics.network` (`"dcrbf"`, `"rbf"`, `"none"` or
+    /// any name of a custom controller's approximator).
+    pub network: String,
+    /// Plant RK4 step (s), > 0.
+    pub dt: f64,
+    /// Controller period (s): an integer multiple (≥ 1) of `dt`; `τ` is held
+    /// over it.
+    pub controller_period: f64,
+    /// Controller periods simulated (≥ 1); `periods + 1` samples.
+    pub periods: usize,
+    /// How the adaptive weights are advanced.
+    pub weights: WeightScheme,
+    /// Barrier `k_a` per joint (rad) for metrics and violations.
+    pub ka: Vec<f64>,
+    /// Barrier centre `c` per joint (rad): the controller sees `x1 − c`,
+    /// `x_d − c`. All 0 for the paper's eq. (6).
+    pub centre: Vec<f64>,
+    /// `k_c1`, the bound of `|x_d − c|` per joint (rad), Assumption 1.
+    pub kc1: Vec<f64>,
+    /// Keep every N-th controller sample in the trace (≥ 1).
+    pub trace_decimation: usize,
+    /// Metrics window `[t0, t1]` (s).
+    pub metrics_window: [f64; 2],
+    /// Collect the Fig. 6 samples `(Z, F(Z))` every N-th controller sample
+    /// (≥ 1); `None`: do not collect.
+    pub fig6_stride: Option<usize>,
+    /// Which `Z` to record when the controller reports no network input.
+    pub layout: InputLayout,
+    /// Gains for the bounds report; `None` (a custom controller): the report
+    /// carries no `p` and no lower bounds of the theorem's sets.
+    pub bound_gains: Option<BoundGains>,
+}
+
+/// A prepared closed loop over any controller `C` (default: the boxed
+/// controller a scenario builds). Construction allocates everything;
+/// [`step`] and [`run_to_end`] allocate nothing; [`finish`] post-processes.
 ///
 /// [`step`]: Simulation::step
 /// [`run_to_end`]: Simulation::run_to_end
 /// [`finish`]: Simulation::finish
-pub struct Simulation {
-    scenario: Scenario,
+pub struct Simulation<C: Controller + ?Sized = dyn Controller + Send> {
+    opts: LoopOptions,
     plant: Plant,
-    ctrl: Box<dyn Controller + Send>,
+    ctrl: Box<C>,
     reference: SinusoidReference,
     n: usize,
     dt: f64,
@@ -64,9 +126,8 @@ pub struct Simulation {
     substeps: usize,
     periods: usize,
     scheme: WeightScheme,
-    ka: Vec<f64>,
-    /// Barrier centre `c` (rad): the controller sees `x1 − c`, `x_d − c`.
-    centre: Vec<f64>,
+    /// `x1(0)` (rad), for the bounds report.
+    x1_0: Vec<f64>,
     /// `q − c`, the controller's `x1`.
     x1c: Vec<f64>,
     /// `x_d − c`, the controller's `x_d`.
@@ -97,24 +158,28 @@ pub struct Simulation {
     size: NetworkSize,
 }
 
-impl std::fmt::Debug for Simulation {
+impl<C: Controller + ?Sized> std::fmt::Debug for Simulation<C> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Simulation")
-            .field("scenario", &self.scenario.name())
+            .field("name", &self.opts.name)
             .field("k", &self.k)
             .finish()
     }
 }
 
 impl Simulation {
-    /// Sets up the plant, controller, buffers and recorders for `s`.
+    /// Sets up the plant, controller, buffers and recorders for `s`; the
+    /// controller is built from [`Scenario::controller_spec`].
     ///
     /// # Errors
     /// [`SimError::Scenario`] if the controller cannot be built (cannot
     /// happen for a scenario that validated, except when memory runs out).
     pub fn new(s: &Scenario) -> Result<Self, SimError> {
-        let ctrl = build_controller(s).map_err(SimError::Scenario)?;
-        let n = s.dof();
+        let spec = s.controller_spec();
+        let ctrl = spec.build().map_err(|error| ScenarioError::Control {
+            source_name: s.source_name().to_owned(),
+            error,
+        })?;
         let cfg = s.config();
         let link = cfg
             .disturbance
@@ -127,30 +192,122 @@ impl Simulation {
             link
         };
         let plant = Plant::new(s.model_arc(), link, s.force(s.seed), s.friction().cloned());
-        let periods = s.periods();
-        let decimation = cfg.output.trace_decimation;
+        let opts = LoopOptions {
+            name: s.name().to_owned(),
+            joint_names: s.joint_names(),
+            network: spec.network_name().to_owned(),
+            dt: s.dt(),
+            controller_period: s.controller_period(),
+            periods: s.periods(),
+            weights: cfg.integrator.weights,
+            ka: s.ka().to_vec(),
+            centre: s.barrier_centre().to_vec(),
+            kc1: s.kc1().to_vec(),
+            trace_decimation: cfg.output.trace_decimation,
+            metrics_window: cfg.output.metrics_window,
+            fig6_stride: cfg.output.fig6_samples.then_some(cfg.output.fig6_stride),
+            layout: spec.layout,
+            bound_gains: Some(BoundGains {
+                iblf: matches!(spec.law, Law::Iblf { .. }),
+                k1: spec.k1.clone(),
+                k2: spec.k2.clone(),
+                sigma: spec
+                    .network
+                    .as_ref()
+                    .map(|n| (n.q.clone(), n.theta.clone())),
+            }),
+        };
+        Simulation::from_parts(plant, ctrl, s.reference().clone(), s.x1_0(), s.x2_0(), opts)
+    }
+}
+
+impl<C: Controller + ?Sized> Simulation<C> {
+    /// A closed loop of `plant` (its disturbance included) and `ctrl`
+    /// tracking `reference` from `x1(0) = x1_0` (rad), `x2(0) = x2_0` (rad/s).
+    ///
+    /// # Errors
+    /// [`SimError::Dimension`] if the controller, reference, initial state or
+    /// a per-joint option does not have the plant's `n`;
+    /// [`SimError::Option`] for `dt ≤ 0`, a `controller_period` that is not
+    /// a multiple of `dt`, or `periods`, `trace_decimation` or `fig6_stride`
+    /// of 0.
+    pub fn from_parts(
+        plant: Plant,
+        ctrl: Box<C>,
+        reference: SinusoidReference,
+        x1_0: &[f64],
+        x2_0: &[f64],
+        opts: LoopOptions,
+    ) -> Result<Self, SimError> {
+        let n = plant.dof();
+        let dim = |what, got: usize| {
+            if got == n {
+                Ok(())
+            } else {
+                Err(SimError::Dimension {
+                    what,
+                    expected: n,
+                    got,
+                    n,
+                })
+            }
+        };
+        dim("controller dof", ctrl.dof())?;
+        dim("reference", reference.dof())?;
+        dim("x1_0", x1_0.len())?;
+        dim("x2_0", x2_0.len())?;
+        dim("ka", opts.ka.len())?;
+        dim("centre", opts.centre.len())?;
+        dim("kc1", opts.kc1.len())?;
+        dim("joint_names", opts.joint_names.len())?;
+        let bad = |what, value: String, reason| {
+            Err(SimError::Option {
+                what,
+                value,
+                reason,
+            })
+        };
+        if !(opts.dt.is_finite() && opts.dt > 0.0) {
+            return bad("dt", opts.dt.to_string(), "must be finite and > 0 s");
+        }
+        let Some(substeps) = crate::integrator::substeps(opts.controller_period, opts.dt) else {
+            return bad(
+                "controller_period",
+                opts.controller_period.to_string(),
+                "must be an integer multiple (≥ 1) of dt",
+            );
+        };
+        for (what, v) in [
+            ("periods", opts.periods),
+            ("trace_decimation", opts.trace_decimation),
+            ("fig6_stride", opts.fig6_stride.unwrap_or(1)),
+        ] {
+            if v == 0 {
+                return bad(what, "0".into(), "must be ≥ 1");
+            }
+        }
+        let periods = opts.periods;
+        let decimation = opts.trace_decimation;
         let rows = periods / decimation + 2;
-        let stride = cfg.output.fig6_stride;
-        let fig6 = cfg
-            .output
-            .fig6_samples
-            .then(|| Fig6Samples::with_capacity(4 * n, n, periods / stride + 2));
+        let stride = opts.fig6_stride.unwrap_or(1);
+        let fig6 = opts
+            .fig6_stride
+            .map(|_| Fig6Samples::with_capacity(4 * n, n, periods / stride + 2));
         let mut y = vec![0.0; 2 * n];
-        y[..n].copy_from_slice(s.x1_0());
-        y[n..].copy_from_slice(s.x2_0());
+        y[..n].copy_from_slice(x1_0);
+        y[n..].copy_from_slice(x2_0);
         let wlen = ctrl.adaptive_len();
         let nodes = wlen.checked_div(n).unwrap_or(0);
         Ok(Self {
             plant,
-            reference: s.reference().clone(),
+            reference,
             n,
-            dt: s.dt(),
-            period: s.controller_period(),
-            substeps: s.substeps(),
+            dt: opts.dt,
+            period: opts.controller_period,
+            substeps,
             periods,
-            scheme: cfg.integrator.weights,
-            ka: s.ka().to_vec(),
-            centre: s.barrier_centre().to_vec(),
+            scheme: opts.weights,
+            x1_0: x1_0.to_vec(),
             x1c: vec![0.0; n],
             xdc: vec![0.0; n],
             y,
@@ -167,7 +324,7 @@ impl Simulation {
             done: false,
             trace: Trace::with_capacity(n, rows),
             decimation,
-            acc: Accumulator::new(n, cfg.output.metrics_window),
+            acc: Accumulator::new(n, opts.metrics_window),
             fig6,
             stride,
             step_ns: Vec::with_capacity(periods + 1),
@@ -181,7 +338,7 @@ impl Simulation {
                 weights: wlen,
             },
             ctrl,
-            scenario: s.clone(),
+            opts,
         })
     }
 
@@ -196,7 +353,7 @@ impl Simulation {
     }
 
     /// The controller.
-    pub fn controller(&self) -> &dyn Controller {
+    pub fn controller(&self) -> &C {
         self.ctrl.as_ref()
     }
 
@@ -216,13 +373,13 @@ impl Simulation {
         // The change of coordinates of a centred barrier: the controller sees
         // x1 − c and x_d − c (ẋ_d, ẍ_d, x2 unchanged). With c = 0 the
         // subtraction is exact, so an uncentred run is bit-identical.
-        for (i, c) in self.centre.iter().enumerate() {
+        for (i, c) in self.opts.centre.iter().enumerate() {
             self.x1c[i] = q[i] - c;
             self.xdc[i] = self.xd[i] - c;
         }
         let x1c = &self.x1c;
         let violations_before = self.acc.violations;
-        self.acc.barrier(x1c, &self.ka);
+        self.acc.barrier(x1c, &self.opts.ka);
         let r = Reference {
             xd: &self.xdc,
             xd_dot: &self.xd_dot,
@@ -294,8 +451,7 @@ impl Simulation {
             if d.nn_input.len() == 4 * n {
                 self.zbuf.copy_from_slice(&d.nn_input);
             } else {
-                let state = self.scenario.config().network.input_layout
-                    == crate::config::LayoutConfig::StateFig2;
+                let state = self.opts.layout == InputLayout::StateFig2;
                 for i in 0..n {
                     let (a, b) = if state {
                         (x1c[i], v[i])
@@ -363,8 +519,7 @@ impl Simulation {
     /// Post-processes into a [`RunOutput`] (allocates; call once at the end).
     pub fn finish(mut self) -> RunOutput {
         let bounds = self.bounds();
-        let s = &self.scenario;
-        let cfg = s.config();
+        let o = &self.opts;
         let acc = &self.acc;
         let mut ns = self.step_ns.clone();
         ns.sort_unstable();
@@ -375,21 +530,16 @@ impl Simulation {
                 ns[((ns.len() - 1) as f64 * p).round() as usize] as f64
             }
         };
-        let network = match cfg.network.kind {
-            NetworkKind::Dcrbf => "dcrbf",
-            NetworkKind::Rbf => "rbf",
-            NetworkKind::None => "none",
-        };
         let simulated = self.last_t;
         let metrics = Metrics {
-            scenario: s.name().to_owned(),
+            scenario: o.name.clone(),
             controller: self.ctrl.name().to_owned(),
-            network: network.to_owned(),
+            network: o.network.clone(),
             nodes: self.size.nodes,
             weights: self.size.weights,
-            joints: s.joint_names(),
-            ka: self.ka.clone(),
-            barrier_centre: self.centre.clone(),
+            joints: o.joint_names.clone(),
+            ka: o.ka.clone(),
+            barrier_centre: o.centre.clone(),
             outcome: self.outcome.clone(),
             samples: acc.samples,
             t_end: simulated,
@@ -397,7 +547,7 @@ impl Simulation {
             max_abs_e: acc.max_e.clone(),
             rms_z: rms(&acc.sum_z2, acc.samples),
             max_abs_z: acc.max_z.clone(),
-            window: cfg.output.metrics_window,
+            window: o.metrics_window,
             samples_window: acc.samples_window,
             rms_e_window: rms(&acc.sum_e2_w, acc.samples_window),
             max_abs_e_window: acc.max_e_w.clone(),
@@ -430,32 +580,35 @@ impl Simulation {
     fn bounds(&mut self) -> BoundsReport {
         let (mut lmin, mut lmax) = (f64::INFINITY, f64::NEG_INFINITY);
         let traced = (0..self.trace.len()).map(|r| self.trace.row(crate::trace::Signal::X1, r));
-        for q in std::iter::once(self.scenario.x1_0()).chain(traced) {
+        for q in std::iter::once(self.x1_0.as_slice()).chain(traced) {
             let eig = self.plant.mass_matrix(q).symmetric_eigenvalues();
             lmin = lmin.min(eig.min());
             lmax = lmax.max(eig.max());
         }
-        let cfg = self.scenario.config();
-        let c = &cfg.controller;
-        let iblf = c.kind == ControllerKind::Iblf;
-        let k1min = c.k1.iter().copied().fold(f64::INFINITY, f64::min);
-        let k2min = c.k2.iter().copied().fold(f64::INFINITY, f64::min);
-        let t2 = 2.0 * (k2min - 1.0) / lmax;
-        let t3 = (cfg.network.kind != NetworkKind::None).then(|| {
-            self.scenario
-                .theta()
+        let (ka, kc1) = (&self.opts.ka, &self.opts.kc1);
+        let g = self.opts.bound_gains.as_ref();
+        let iblf = g.is_some_and(|g| g.iblf);
+        let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+        let k1min = g.map(|g| min(&g.k1));
+        let t2 = g.map(|g| 2.0 * (min(&g.k2) - 1.0) / lmax);
+        let t3 = g.and_then(|g| g.sigma.as_ref()).map(|(q, theta)| {
+            theta
                 .iter()
-                .zip(self.scenario.q())
+                .zip(q)
                 .map(|(th, q)| 2.0 * (th - 0.5 * th * th) * q)
                 .fold(f64::INFINITY, f64::min)
         });
-        let p = iblf.then(|| k1min.min(t2).min(t3.unwrap_or(f64::INFINITY)));
-        let ka = self.scenario.ka();
-        let kc1 = self.scenario.kc1();
+        let inf = f64::INFINITY;
+        let p = iblf.then(|| {
+            k1min
+                .unwrap_or(inf)
+                .min(t2.unwrap_or(inf))
+                .min(t3.unwrap_or(inf))
+        });
         let d = 2.0 * self.v2_0;
         BoundsReport {
             p,
-            p_terms: [Some(k1min), Some(t2), t3],
+            p_terms: [k1min, t2, t3],
             lambda_m_min: lmin,
             lambda_m_max: lmax,
             v1_0: self.v1_0,

@@ -3,17 +3,25 @@
 //! [`crate::config`], load the robot model, resolve `k_a` and the barrier
 //! centre `c`, and check everything that can be checked before a run
 //! (dimensions against the model's DOF, Assumption 1 and the initial state
-//! about `c`, the integrator's rates, and a trial construction of the
-//! controller and its network so that every control/nn configuration error
-//! surfaces here, typed).
+//! about `c`, the integrator's rates) and produce the typed
+//! [`ControllerSpec`] that [`ControllerSpec::build`] reads: the network's
+//! structure is checked by nn and the gains by control's own validation here,
+//! so every control/nn configuration error surfaces at load time, typed,
+//! while the node-sized weights are allocated only when a run builds the
+//! controller.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use robot_model::{LoadOptions, Model, Payload};
 
-use crate::build::build_controller;
-use crate::config::{ControllerKind, NetworkKind, PerJoint, ScenarioConfig};
+use control::{InputLayout, Tau2Form};
+use nn::{ConventionalRbf, Dcrbf, GridSpec};
+
+use crate::build::{ControllerSpec, Law, Network, NetworkSpec};
+use crate::config::{
+    ControllerKind, LayoutConfig, NetworkKind, PerJoint, ScenarioConfig, Tau2Config,
+};
 use crate::disturbance::{Force, Friction};
 use crate::error::ScenarioError;
 use crate::reference::{SinusoidReference, SinusoidSum};
@@ -42,9 +50,8 @@ pub struct Scenario {
     reference: SinusoidReference,
     x1_0: Vec<f64>,
     x2_0: Vec<f64>,
-    q: Vec<f64>,
-    theta: Vec<f64>,
     friction: Option<Friction>,
+    controller: ControllerSpec,
     dt: f64,
     controller_period: f64,
     substeps: usize,
@@ -251,16 +258,13 @@ impl Scenario {
                 "must be finite and > 0 s",
             ));
         }
-        let ratio = controller_period / dt;
-        let substeps = ratio.round();
-        if substeps < 1.0 || (ratio - substeps).abs() > 1e-9 * ratio.max(1.0) {
+        let Some(substeps) = crate::integrator::substeps(controller_period, dt) else {
             return Err(cx.invalid(
                 "integrator.controller_period",
                 controller_period,
                 format!("must be an integer multiple (≥ 1) of integrator.dt = {dt} s"),
             ));
-        }
-        let substeps = substeps as usize;
+        };
         let periods_f = config.duration / controller_period;
         if periods_f > 1e9 {
             return Err(cx.invalid(
@@ -519,8 +523,8 @@ impl Scenario {
 
         // Network.
         let nw = &config.network;
-        let (q, theta) = if nw.kind == NetworkKind::None {
-            (Vec::new(), Vec::new())
+        let network_gains = if nw.kind == NetworkKind::None {
+            None
         } else {
             let levels = nw.levels.as_ref().ok_or_else(|| {
                 missing(
@@ -564,10 +568,12 @@ impl Scenario {
                     "must be finite",
                 ));
             }
-            (
+            Some((
+                levels.clone(),
+                width,
                 cx.per_joint("network.q", q, n)?,
                 cx.per_joint("network.theta", theta, n)?,
-            )
+            ))
         };
 
         // Disturbance.
@@ -643,6 +649,58 @@ impl Scenario {
             }
         };
 
+        // The controller description; every control / nn configuration
+        // error surfaces now, without allocating the weights.
+        let net_err = |error| ScenarioError::Network {
+            source_name: source_name.to_owned(),
+            error,
+        };
+        let network = match network_gains {
+            None => None,
+            Some((levels, width, q, theta)) => {
+                let grid = GridSpec::uniform(control::INPUTS_PER_JOINT, &levels, width);
+                let network = match nw.kind {
+                    NetworkKind::Rbf => {
+                        Network::Rbf(ConventionalRbf::new(n, &grid).map_err(net_err)?)
+                    }
+                    _ => Network::Dcrbf(Dcrbf::new(n, &grid, nw.normalise).map_err(net_err)?),
+                };
+                Some(NetworkSpec {
+                    network,
+                    q,
+                    theta,
+                    initial_weight: nw.initial_weight,
+                })
+            }
+        };
+        let law = match c.kind {
+            ControllerKind::Iblf => Law::Iblf {
+                tau2: match c.tau2 {
+                    Tau2Config::MoorePenrose => Tau2Form::MoorePenrose {
+                        z_threshold: c.tau2_z_threshold.unwrap_or(control::DEFAULT_Z_THRESHOLD),
+                    },
+                    Tau2Config::Smooth => Tau2Form::Smooth,
+                },
+            },
+            ControllerKind::LogBlf => Law::LogBlf { kb: kb.clone() },
+            ControllerKind::Backstepping => Law::Backstepping,
+        };
+        let controller = ControllerSpec {
+            law,
+            k1: c.k1.clone(),
+            k2: c.k2.clone(),
+            ka: ka.clone(),
+            layout: match nw.input_layout {
+                LayoutConfig::StateFig2 => InputLayout::StateFig2,
+                LayoutConfig::ErrorEq24 => InputLayout::ErrorEq24,
+            },
+            network,
+        };
+        controller.check().map_err(|error| ScenarioError::Control {
+            source_name: source_name.to_owned(),
+            error,
+        })?;
+
         let name = config.name.clone().unwrap_or_else(|| {
             source_path.and_then(|p| p.file_stem()).map_or_else(
                 || source_name.to_owned(),
@@ -666,16 +724,13 @@ impl Scenario {
             kb,
             reference,
             x2_0,
-            q,
-            theta,
             friction,
+            controller,
             dt,
             controller_period,
             substeps,
             periods,
         };
-        // Trial construction: every control / nn configuration error surfaces now.
-        build_controller(&scenario)?;
         Ok(scenario)
     }
 
@@ -760,11 +815,16 @@ impl Scenario {
     }
     /// `Q_γ = q_γ·I` per joint (empty without a network).
     pub fn q(&self) -> &[f64] {
-        &self.q
+        self.controller.network.as_ref().map_or(&[], |s| &s.q)
     }
     /// `θ_γ` per joint (empty without a network).
     pub fn theta(&self) -> &[f64] {
-        &self.theta
+        self.controller.network.as_ref().map_or(&[], |s| &s.theta)
+    }
+    /// The validated controller description; [`ControllerSpec::build`]
+    /// allocates the controller from it.
+    pub fn controller_spec(&self) -> &ControllerSpec {
+        &self.controller
     }
     /// Friction-like torque, if any.
     pub fn friction(&self) -> Option<&Friction> {
