@@ -1,23 +1,18 @@
 //! `cargo xtask`: the runner that glues the neurobarrier crates together.
 //!
 //! Every subcommand lives in its own module with an `Args` struct and a
-//! `run` function; this file only dispatches. Timing and simulation work runs
+//! `run` function that calls into the library crates (`experiments`,
+//! `sim`, `plot`) and prints; this file only dispatches. Timing and simulation work runs
 //! on optimised code because the `xtask` alias in `.cargo/config.toml` builds
 //! with `--release`.
 
 use clap::{Parser, Subcommand};
 
-mod atomic;
 mod bench_dynamics;
 mod dynamics;
-mod figures;
-mod plot;
 mod progress;
-mod report;
-mod report_md;
 mod reproduce;
 mod scaling;
-mod scaling_plot;
 mod simulate;
 mod sweep;
 mod sweep_vary;

@@ -50,7 +50,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::scaling_plot::{Panel, Series, write_panels};
+use plot::log::{Panel, Series, write_panels};
 
 /// Pinocchio's ABA on a 7-DOF arm on this kind of machine (issue 6), ns.
 const ABA_7DOF_NS: f64 = 1900.0;
@@ -272,7 +272,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .with_context(|| format!("creating {}", args.out.display()))?;
     let machine = machine_notes();
     let md = markdown(&entries, &chain_desc, &machine, args.normalise);
-    crate::atomic::write(&args.out.join("scaling.md"), md.as_bytes())?;
+    plot::atomic::write(&args.out.join("scaling.md"), md.as_bytes())?;
     let json = serde_json::json!({
         "levels_per_input": LEVELS.len(),
         "inputs_per_joint": D,
@@ -283,7 +283,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "machine": machine,
         "entries": entries,
     });
-    crate::atomic::write(
+    plot::atomic::write(
         &args.out.join("scaling.json"),
         (serde_json::to_string_pretty(&json)? + "\n").as_bytes(),
     )?;

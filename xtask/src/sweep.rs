@@ -33,8 +33,8 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::scaling_plot::{Panel, Series, write_panels};
 use crate::sweep_vary::{Vary, combinations, label, parse_vary, set};
+use plot::log::{Panel, Series, write_panels};
 
 /// Arguments of `cargo xtask sweep`.
 #[derive(clap::Args)]
@@ -227,7 +227,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         wall,
     };
     let md = markdown(&info, &varies, &summaries);
-    crate::atomic::write(&out.join("summary.md"), md.as_bytes())?;
+    plot::atomic::write(&out.join("summary.md"), md.as_bytes())?;
     let json = serde_json::json!({
         "scenario": source,
         "name": name,
@@ -240,11 +240,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "combinations": summaries,
         "runs": records,
     });
-    crate::atomic::write(
+    plot::atomic::write(
         &out.join("summary.json"),
         (serde_json::to_string_pretty(&json)? + "\n").as_bytes(),
     )?;
-    crate::atomic::write(
+    plot::atomic::write(
         &out.join("runs.csv"),
         runs_csv(&varies, &combos, &records, joints.len()).as_bytes(),
     )?;

@@ -1,4 +1,4 @@
-//! Atomic file output: every file xtask writes appears complete or not at all.
+//! Atomic file output for figures: every file appears complete or not at all.
 //!
 //! A file is written to a temporary name in the *same directory* as its
 //! destination (so the final `rename` never crosses a file system), flushed
@@ -14,7 +14,7 @@ use anyhow::{Context, Result};
 pub use sim::output::temp_path_for;
 
 /// Writes `bytes` to `dest` atomically (temp file + fsync + rename), with
-/// `sim`'s writer: one implementation serves every output of the workspace.
+/// `sim`'s writer: one implementation (sim's `output::write_atomic`) serves every output of the workspace.
 pub fn write(dest: &Path, bytes: &[u8]) -> Result<()> {
     sim::output::write_atomic(dest, bytes).with_context(|| format!("writing {}", dest.display()))
 }
@@ -43,7 +43,7 @@ mod tests {
 
     #[test]
     fn write_replaces_content_and_leaves_no_temp() {
-        let dir = std::env::temp_dir().join(format!("xtask-atomic-{}", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("plot-atomic-{}", std::process::id()));
         fs::create_dir_all(&dir).unwrap();
         let dest = dir.join("a.txt");
         write(&dest, b"first").unwrap();
@@ -59,7 +59,7 @@ mod tests {
 
     #[test]
     fn failing_producer_leaves_nothing() {
-        let dir = std::env::temp_dir().join(format!("xtask-atomic-fail-{}", std::process::id()));
+        let dir = std::env::temp_dir().join(format!("plot-atomic-fail-{}", std::process::id()));
         fs::create_dir_all(&dir).unwrap();
         let dest = dir.join("b.png");
         let err = write_with(&dest, |tmp| {

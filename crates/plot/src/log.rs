@@ -1,7 +1,6 @@
-//! Plots for `cargo xtask scaling` and `cargo xtask sweep`, drawn with
-//! plotters into PNG (bitmap backend) and SVG, with the DejaVu Sans font
-//! shipped in `assets/fonts/` registered through plotters' `ab_glyph`
-//! feature, so no system font library is needed.
+//! Side-by-side scatter/line panels with optional log axes (the scaling
+//! study and the sweep), drawn with plotters into PNG and SVG with the same
+//! shipped font and palette as [`crate::figure`].
 //!
 //! Both files are written atomically (temporary sibling + rename, see
 //! [`crate::atomic`]).
@@ -10,24 +9,6 @@ use anyhow::{Context as _, anyhow};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
-
-/// The shipped font (DejaVu Sans, licence in `assets/fonts/LICENSE-DejaVu.txt`).
-static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
-
-/// Registers the shipped font as plotters' `sans-serif` family (idempotent).
-pub fn register_font() -> anyhow::Result<()> {
-    static ONCE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    let ok = *ONCE.get_or_init(|| {
-        plotters::style::register_font("sans-serif", FontStyle::Normal, FONT).is_ok()
-    });
-    if ok {
-        Ok(())
-    } else {
-        Err(anyhow!(
-            "the shipped font assets/fonts/DejaVuSans.ttf is invalid"
-        ))
-    }
-}
 
 /// One series of a log-scale line plot: a label, a colour index and points;
 /// `hollow` draws open markers without a line (e.g. sizes that were not built).
@@ -115,7 +96,7 @@ macro_rules! series {
             .configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .label_font(("sans-serif", 12))
+            .label_font((crate::figure::FONT, 12))
             .position(SeriesLabelPosition::UpperLeft)
             .draw()
             .map_err($e)?;
@@ -123,21 +104,14 @@ macro_rules! series {
 }
 
 fn palette(i: usize) -> RGBColor {
-    const P: [RGBColor; 6] = [
-        RGBColor(31, 119, 180),
-        RGBColor(214, 39, 40),
-        RGBColor(44, 160, 44),
-        RGBColor(148, 103, 189),
-        RGBColor(255, 127, 14),
-        RGBColor(23, 190, 207),
-    ];
-    P[i % P.len()]
+    let p = crate::figure::palette::SERIES;
+    p[i % p.len()]
 }
 
 /// Writes `panels` side by side into `<dir>/<stem>.png` and `<dir>/<stem>.svg`
 /// (each panel 600×450 px), atomically.
 pub fn write_panels(dir: &Path, stem: &str, panels: &[Panel]) -> anyhow::Result<()> {
-    register_font()?;
+    crate::figure::ensure_font()?;
     let size = (600 * panels.len().max(1) as u32, 450);
     std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     crate::atomic::write_with(&dir.join(format!("{stem}.png")), |tmp| {
@@ -229,7 +203,7 @@ where
     let (x0, x1, y0, y1) = bounds(p);
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("{e}");
     let mut b = ChartBuilder::on(area);
-    b.caption(&p.title, ("sans-serif", 18))
+    b.caption(&p.title, (crate::figure::FONT, 18))
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(70);
@@ -241,7 +215,7 @@ where
             .configure_mesh()
             .x_desc(&p.x_label)
             .y_desc(&p.y_label)
-            .label_style(("sans-serif", 13))
+            .label_style((crate::figure::FONT, 13))
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .x_labels(x_labels(p, x0, x1))
             .x_label_formatter(&|v| x_fmt(p, *v))
@@ -254,7 +228,7 @@ where
             .configure_mesh()
             .x_desc(&p.x_label)
             .y_desc(&p.y_label)
-            .label_style(("sans-serif", 13))
+            .label_style((crate::figure::FONT, 13))
             .x_labels(x_labels(p, x0, x1))
             .x_label_formatter(&|v| x_fmt(p, *v))
             .draw()

@@ -1,5 +1,7 @@
-//! Figures for `simulate` and `reproduce-paper`: time-series line plots with
-//! legends, barrier lines, an optional zoom inset, rendered to PNG and SVG.
+//! Time-series figures (the paper's Figs 4–6, the ablations, a run's joint
+//! figures): line plots with legends, barrier lines, an optional zoom inset,
+//! rendered to PNG and SVG. The log-axis panels of [`crate::log`] share this
+//! module's font and [`palette`].
 //!
 //! * **Fonts.** DejaVu Sans ships in `assets/fonts/` (licence beside it) and is
 //!   compiled into the binary with `include_bytes!` and registered through
@@ -32,10 +34,10 @@ use plotters::style::{FontStyle, FontTransform, register_font};
 pub const FONT: &str = "DejaVu Sans, sans-serif";
 
 /// DejaVu Sans, compiled in (licence: `assets/fonts/LICENSE-DejaVu.txt`).
-static FONT_BYTES: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+static FONT_BYTES: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
 
 /// Registers the shipped font with plotters once per process.
-fn ensure_font() -> Result<()> {
+pub(crate) fn ensure_font() -> Result<()> {
     static REGISTERED: OnceLock<bool> = OnceLock::new();
     let ok = *REGISTERED.get_or_init(|| register_font(FONT, FontStyle::Normal, FONT_BYTES).is_ok());
     if ok {

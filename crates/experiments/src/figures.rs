@@ -1,5 +1,5 @@
 //! The figures themselves: which signals go into which panel, with the
-//! paper's symbols and units. [`crate::plot`] draws them.
+//! paper's symbols and units. neurobarrier-plot draws them.
 //!
 //! * [`paper_figure`]: the six panels (a)–(f) of the paper's Figs 4 and 5.
 //! * [`fig6`], [`fig6_eps`]: the weight-approximation error of Fig. 6 and the
@@ -14,7 +14,7 @@
 
 use sim::{Signal, Trace};
 
-use crate::plot::{Figure, HLines, Inset, Panel, Series, palette};
+use plot::{Figure, HLines, Inset, Panel, Series, palette};
 
 /// Which of the paper's figures a run stands for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,7 +54,7 @@ pub struct RunLabel {
 
 const T_LABEL: &str = "t (s)";
 
-fn colour(j: usize) -> plotters::style::RGBColor {
+fn colour(j: usize) -> plot::RGBColor {
     palette::SERIES[j % palette::SERIES.len()]
 }
 
@@ -322,7 +322,7 @@ pub fn joint_figure(
         format!(
             "{} — joint {i} ({})",
             label.description,
-            crate::plot::escape_rich(joint_name)
+            plot::escape_rich(joint_name)
         ),
         panels,
     )
@@ -337,7 +337,7 @@ mod tests {
 
     /// The paper's DCRBF scenario, shortened to 6 s.
     fn short_run() -> (sim::Scenario, sim::RunOutput) {
-        let path = crate::reproduce::workspace_root().join("models/xia2019-2link/paper-dcrbf.toml");
+        let path = crate::models_dir().join("xia2019-2link/paper-dcrbf.toml");
         let text = std::fs::read_to_string(&path).unwrap();
         let mut v: toml::Value = toml::from_str(&text).unwrap();
         v.as_table_mut()
@@ -385,12 +385,12 @@ mod tests {
             "(c) has the 5–30 s inset"
         );
         for (stem, fig) in &figs {
-            crate::plot::render(fig, &dir, stem).unwrap();
+            plot::render(fig, &dir, stem).unwrap();
             assert_rendered(&dir, stem);
         }
         let jf = joint_figure(&out.trace, 1, "joint2", s.ka(), true, &label());
         assert_eq!(jf.panels.len(), 5);
-        crate::plot::render(&jf, &dir, "joint2").unwrap();
+        plot::render(&jf, &dir, "joint2").unwrap();
         assert_rendered(&dir, "joint2");
         std::fs::remove_dir_all(&dir).unwrap();
     }
@@ -417,8 +417,8 @@ mod tests {
         assert_eq!(e.panels[0].series.len(), 2);
         let dir = std::env::temp_dir().join(format!("xtask-fig6-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
-        crate::plot::render(&f, &dir, "fig6").unwrap();
-        crate::plot::render(&e, &dir, "fig6_eps").unwrap();
+        plot::render(&f, &dir, "fig6").unwrap();
+        plot::render(&e, &dir, "fig6_eps").unwrap();
         assert_rendered(&dir, "fig6");
         assert_rendered(&dir, "fig6_eps");
         std::fs::remove_dir_all(&dir).unwrap();

@@ -7,8 +7,8 @@
 use sim::Scenario;
 use sim::config::{LayoutConfig, PerJoint, ScenarioConfig, Tau2Config, WeightScheme};
 
+use crate::fig6::Analysis;
 use crate::report::{self, RunRow, markdown_table, num, per_joint};
-use crate::reproduce::Analysis;
 
 /// One run as the report needs it.
 pub struct RunInfo<'a> {
@@ -332,11 +332,12 @@ pub fn comparison(runs: &[RunInfo<'_>]) -> String {
     r
 }
 
-/// `Some(true)` if `git status --porcelain` in the workspace lists changes.
-pub fn git_dirty() -> Option<bool> {
+/// `Some(true)` if `git status --porcelain` in `dir`'s repository lists
+/// changes; `None` outside a repository or without git.
+pub fn git_dirty(dir: &std::path::Path) -> Option<bool> {
     let out = std::process::Command::new("git")
         .arg("-C")
-        .arg(crate::reproduce::workspace_root())
+        .arg(dir)
         .args(["status", "--porcelain", "--untracked-files=no"])
         .stderr(std::process::Stdio::null())
         .output()
@@ -357,7 +358,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
             p.written_utc.as_deref().unwrap_or("unknown time"),
             p.neurobarrier_version,
             p.git_commit.as_deref().map_or("unknown".into(), |c| format!("`{c}`")),
-            match git_dirty() {
+            match inp.runs.first().and_then(|ri| git_dirty(ri.scenario.base_dir())) {
                 Some(true) => " (the working tree had uncommitted changes)",
                 _ => "",
             },
@@ -450,7 +451,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
         inp.analysis.stride,
         inp.analysis.nodes,
         inp.analysis.dc_nodes,
-        crate::reproduce::FIG6_RCOND
+        crate::fig6::FIG6_RCOND
     ));
     let frob = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));

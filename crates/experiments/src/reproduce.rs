@@ -1,0 +1,561 @@
+//! The paper's Section 4 experiment, regenerated ([`reproduce_paper`]).
+//!
+//! From `paper-dcrbf.toml` and `paper-rbf.toml` (in
+//! [`ReproduceOptions::models`]) it builds five runs — `dcrbf` (the paper's
+//! Fig. 4), `rbf` (Fig. 5), and the ablations `no_nn` (network off),
+//! `log_blf` (the log-BLF of He, Chen & Yin 2016 with the same DCRBF) and
+//! `dcrbf_smooth_tau2` (the smooth τ2 of NOTES erratum 5) — by editing the
+//! loaded TOML and validating it again with
+//! `sim::Scenario::from_toml_value`. The runs go in parallel (rayon). Then:
+//!
+//! * the Fig. 6 analysis on the `(Z, F(Z))` samples of the `rbf` run
+//!   ([`crate::fig6`]);
+//! * `fig4a…f`, `fig5a…f`, `fig6`, `fig6_eps` and two ablation figures, PNG
+//!   and SVG (neurobarrier-plot);
+//! * `metrics.json` (the agreed shape), `provenance.json`, `report.md`;
+//! * `<run>/` per run through `sim::write_outputs`.
+//!
+//! Nothing is written unless every run could be set up and the analysis
+//! succeeded; every file is written atomically. No printing, no flags:
+//! progress goes through an optional callback, the result is returned.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, anyhow, bail};
+use plot::{Figure, Inset, Panel, Series, palette};
+use rayon::prelude::*;
+use sim::{RunOutput, Scenario, Signal};
+
+use crate::fig6::Analysis;
+use crate::figures::{self, PaperFigure, RunLabel};
+use crate::report::{self, PaperMetrics, RunSummary, WeightAnalysisSummary};
+use crate::summary::{describe, provenance_line};
+use crate::{Progress, run_scenario};
+
+/// Options of [`reproduce_paper`].
+#[derive(Debug, Clone)]
+pub struct ReproduceOptions {
+    /// Output directory (created if missing).
+    pub out: PathBuf,
+    /// Directory with `paper-dcrbf.toml` and `paper-rbf.toml` (the
+    /// workspace's `models/xia2019-2link`).
+    pub models: PathBuf,
+    /// Use this noise seed for every run instead of the files' seeds.
+    pub seed: Option<u64>,
+    /// Worker threads for the runs; `None`: one per core.
+    pub jobs: Option<usize>,
+}
+
+/// Which paper scenario a run starts from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Base {
+    Dcrbf,
+    Rbf,
+}
+
+/// One run of the reproduction.
+#[derive(Clone, Copy, Debug)]
+pub struct RunSpec {
+    /// Run name (a `metrics.json` key and a subdirectory).
+    pub name: &'static str,
+    base: Base,
+    /// What is changed from the base file.
+    pub change: &'static str,
+}
+
+/// The five runs, in report order.
+pub const RUNS: [RunSpec; 5] = [
+    RunSpec {
+        name: "dcrbf",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml as is (Fig. 4)",
+    },
+    RunSpec {
+        name: "rbf",
+        base: Base::Rbf,
+        change: "paper-rbf.toml as is, Fig. 6 samples on (Fig. 5)",
+    },
+    RunSpec {
+        name: "no_nn",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml with network.kind = \"none\" (τ1 = 0)",
+    },
+    RunSpec {
+        name: "log_blf",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml with controller.kind = \"log_blf\" (He, Chen & Yin 2016; k_b = k_a − k_c1)",
+    },
+    RunSpec {
+        name: "dcrbf_smooth_tau2",
+        base: Base::Dcrbf,
+        change: "paper-dcrbf.toml with controller.tau2 = \"smooth\" (erratum 5)",
+    },
+];
+
+fn table_mut<'a>(v: &'a mut toml::Value, key: &str) -> Result<&'a mut toml::Table> {
+    let root = v
+        .as_table_mut()
+        .ok_or_else(|| anyhow!("scenario is not a TOML table"))?;
+    root.entry(key.to_owned())
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+        .as_table_mut()
+        .ok_or_else(|| anyhow!("`{key}` is not a table"))
+}
+
+/// Applies `spec`'s change to a parsed base scenario.
+pub fn edit(spec: &RunSpec, mut v: toml::Value, seed: Option<u64>) -> Result<toml::Value> {
+    {
+        let root = v
+            .as_table_mut()
+            .ok_or_else(|| anyhow!("scenario is not a TOML table"))?;
+        root.insert("name".into(), toml::Value::String(spec.name.into()));
+        if let Some(seed) = seed {
+            root.insert(
+                "seed".into(),
+                toml::Value::Integer(i64::try_from(seed).context("seed too large for TOML")?),
+            );
+        }
+    }
+    // The report's "5–30 s" columns need exactly this window.
+    let window = toml::Value::Array(vec![toml::Value::Float(5.0), toml::Value::Float(30.0)]);
+    table_mut(&mut v, "output")?.insert("metrics_window".into(), window);
+    match spec.name {
+        "rbf" => {
+            table_mut(&mut v, "output")?.insert("fig6_samples".into(), toml::Value::Boolean(true));
+        }
+        "no_nn" => {
+            let nw = table_mut(&mut v, "network")?;
+            nw.clear();
+            nw.insert("kind".into(), toml::Value::String("none".into()));
+        }
+        "log_blf" => {
+            let c = table_mut(&mut v, "controller")?;
+            c.insert("kind".into(), toml::Value::String("log_blf".into()));
+            c.remove("tau2");
+            c.remove("tau2_z_threshold");
+        }
+        "dcrbf_smooth_tau2" => {
+            let c = table_mut(&mut v, "controller")?;
+            c.insert("tau2".into(), toml::Value::String("smooth".into()));
+            c.remove("tau2_z_threshold");
+        }
+        _ => {}
+    }
+    Ok(v)
+}
+
+/// A loaded base file: its parsed TOML and where it lives.
+struct BaseFile {
+    path: PathBuf,
+    value: toml::Value,
+}
+
+fn load_base(path: &Path) -> Result<BaseFile> {
+    // Validate the file as written first, so a broken paper scenario reports
+    // its line numbers.
+    Scenario::from_file(path).map_err(|e| anyhow!("{e}"))?;
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let value: toml::Value =
+        toml::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+    Ok(BaseFile {
+        path: path.to_path_buf(),
+        value,
+    })
+}
+
+/// A finished run.
+#[derive(Debug)]
+pub struct Done {
+    /// Which run.
+    pub spec: RunSpec,
+    /// Its validated scenario.
+    pub scenario: Scenario,
+    /// What it produced.
+    pub out: RunOutput,
+    /// `DCRBF (32 nodes) + iBLF` style description.
+    pub description: String,
+}
+
+/// What [`reproduce_paper`] wrote and computed.
+#[derive(Debug)]
+pub struct Reproduction {
+    /// The five runs, in [`RUNS`] order.
+    pub runs: Vec<Done>,
+    /// The Fig. 6 analysis of the `rbf` run.
+    pub analysis: Analysis,
+    /// The report's main table (Markdown).
+    pub table: String,
+}
+
+impl Reproduction {
+    /// The run called `name`.
+    ///
+    /// # Errors
+    /// If no run has that name.
+    pub fn run(&self, name: &str) -> Result<&Done> {
+        find(&self.runs, name)
+    }
+}
+
+/// Runs the five scenarios, the Fig. 6 analysis, and writes every output
+/// into `opts.out`. `progress(run, done, total)` is called from the worker
+/// threads as each run advances (controller periods).
+///
+/// # Errors
+/// A base file that does not validate, a run that cannot be set up, the
+/// analysis, or a write. A run that stops at a barrier is not an error here:
+/// its outcome is in the result (the runner decides).
+pub fn reproduce_paper(
+    opts: &ReproduceOptions,
+    progress: Option<Progress<'_>>,
+) -> Result<Reproduction> {
+    let models = &opts.models;
+    let dc = load_base(&models.join("paper-dcrbf.toml"))?;
+    let rb = load_base(&models.join("paper-rbf.toml"))?;
+
+    // Build and validate every scenario before running any.
+    let scenarios: Vec<(RunSpec, Scenario)> = RUNS
+        .iter()
+        .map(|spec| {
+            let base = if spec.base == Base::Dcrbf { &dc } else { &rb };
+            let v = edit(spec, base.value.clone(), opts.seed)?;
+            let source = format!("{} [{}]", base.path.display(), spec.name);
+            let dir = base.path.parent().unwrap_or(Path::new("."));
+            let s = Scenario::from_toml_value(v, dir, &source)
+                .map_err(|e| anyhow!("run `{}`: {e}", spec.name))?;
+            Ok((*spec, s))
+        })
+        .collect::<Result<_>>()?;
+
+    let pool = {
+        let mut b = rayon::ThreadPoolBuilder::new();
+        if let Some(j) = opts.jobs {
+            b = b.num_threads(j.max(1));
+        }
+        b.build().context("starting the worker threads")?
+    };
+    let results: Vec<Result<Done>> = pool.install(|| {
+        scenarios
+            .into_par_iter()
+            .map(|(spec, scenario)| {
+                let out = run_scenario(&scenario, spec.name, progress)
+                    .with_context(|| format!("run `{}`", spec.name))?;
+                let description = describe(&out.metrics);
+                Ok(Done {
+                    spec,
+                    scenario,
+                    out,
+                    description,
+                })
+            })
+            .collect()
+    });
+    let mut done = Vec::with_capacity(results.len());
+    let mut errors = Vec::new();
+    for r in results {
+        match r {
+            Ok(d) => done.push(d),
+            Err(e) => errors.push(format!("{e:#}")),
+        }
+    }
+    if !errors.is_empty() {
+        bail!(
+            "{} run(s) failed, nothing written:\n  {}",
+            errors.len(),
+            errors.join("\n  ")
+        );
+    }
+
+    // Fig. 6 analysis on the conventional RBF run.
+    let rbf = find(&done, "rbf")?;
+    let analysis = crate::fig6::weight_analysis(&rbf.scenario, &rbf.out)?;
+
+    write_all(&opts.out, &done, &analysis)?;
+    let table = report::main_table(&rows(&done));
+    Ok(Reproduction {
+        runs: done,
+        analysis,
+        table,
+    })
+}
+
+fn find<'a>(done: &'a [Done], name: &str) -> Result<&'a Done> {
+    done.iter()
+        .find(|d| d.spec.name == name)
+        .ok_or_else(|| anyhow!("run `{name}` missing"))
+}
+
+fn rows(done: &[Done]) -> Vec<report::RunRow<'_>> {
+    done.iter()
+        .map(|d| report::RunRow {
+            name: d.spec.name,
+            description: &d.description,
+            metrics: &d.out.metrics,
+        })
+        .collect()
+}
+
+fn label(d: &Done) -> RunLabel {
+    RunLabel {
+        description: d.description.clone(),
+        provenance: format!("run {} · {}", d.spec.name, provenance_line(&d.scenario)),
+    }
+}
+
+/// Every figure of the reproduction as `(stem, figure)`.
+fn all_figures(done: &[Done], a: &Analysis) -> Result<Vec<(String, Figure)>> {
+    let mut figs = Vec::new();
+    for (name, which) in [("dcrbf", PaperFigure::Fig4), ("rbf", PaperFigure::Fig5)] {
+        let d = find(done, name)?;
+        figs.extend(figures::paper_figure(
+            which,
+            &d.out.trace,
+            d.scenario.ka(),
+            &label(d),
+        ));
+    }
+    let rbf = find(done, "rbf")?;
+    let mut l6 = label(rbf);
+    l6.description = format!(
+        "N = {} conventional vs {} DCRBF nodes, {} samples of the rbf run",
+        a.nodes, a.dc_nodes, a.samples
+    );
+    let wa = &a.analysis;
+    figs.push((
+        "fig6".into(),
+        figures::fig6(wa.delta_w.as_slice(), wa.delta_w.rows(), &l6),
+    ));
+    figs.push((
+        "fig6_eps".into(),
+        figures::fig6_eps(wa.w_star.as_slice(), wa.eps.as_slice(), wa.eps.rows(), &l6),
+    ));
+    figs.push(("ablation_e".into(), ablation_e(done)));
+    figs.push(("ablation_tau2".into(), ablation_tau2(done)?));
+    Ok(figs)
+}
+
+/// `e_i` over 5–30 s of every run, one panel per joint.
+fn ablation_e(done: &[Done]) -> Figure {
+    let n = done.first().map_or(0, |d| d.scenario.dof());
+    let panels = (0..n)
+        .map(|j| Panel {
+            subtitle: Some(format!("joint {}", j + 1)),
+            x_label: "t (s)".into(),
+            y_label: format!("e_{{{}}} (rad)", j + 1),
+            series: done
+                .iter()
+                .enumerate()
+                .map(|(k, d)| {
+                    let mut s = Series::line(
+                        &d.spec.name.replace('_', "\\_"),
+                        &d.out.trace.t,
+                        &d.out.trace.series(Signal::E, j),
+                        palette::SERIES[k % palette::SERIES.len()],
+                    );
+                    if let plot::Mark::Line { width, stroke } = &mut s.mark {
+                        *width = 1.3;
+                        if d.spec.name == "dcrbf_smooth_tau2" {
+                            // Lies on top of `dcrbf`: dashed so both show.
+                            *stroke = plot::Stroke::Dashed;
+                        }
+                    }
+                    s
+                })
+                .collect(),
+            x_range: Some((5.0, 30.0)),
+            ..Panel::default()
+        })
+        .collect();
+    let prov = done
+        .first()
+        .map(|d| provenance_line(&d.scenario))
+        .unwrap_or_default();
+    Figure::new("Ablations — tracking error e over 5–30 s, all runs", panels).footer(prov)
+}
+
+/// τ of the paper's τ2 (15) against the smooth τ2, one panel per joint, with
+/// a zoom on the first second where z crosses 0.
+fn ablation_tau2(done: &[Done]) -> Result<Figure> {
+    let a = find(done, "dcrbf")?;
+    let b = find(done, "dcrbf_smooth_tau2")?;
+    let panels = (0..a.scenario.dof())
+        .map(|j| Panel {
+            subtitle: Some(format!("joint {}", j + 1)),
+            x_label: "t (s)".into(),
+            y_label: format!("τ_{{{}}} (N·m)", j + 1),
+            series: vec![
+                Series::line(
+                    "τ2 of (15), Moore–Penrose",
+                    &a.out.trace.t,
+                    &a.out.trace.series(Signal::Tau, j),
+                    palette::BLUE,
+                ),
+                Series::line(
+                    "smooth τ2 (erratum 5)",
+                    &b.out.trace.t,
+                    &b.out.trace.series(Signal::Tau, j),
+                    palette::VERMILION,
+                )
+                .dashed(),
+            ],
+            inset: Some(Inset {
+                x_range: (0.0, 1.0),
+                title: Some("0–1 s".into()),
+            }),
+            ..Panel::default()
+        })
+        .collect();
+    Ok(Figure::new(
+        "Ablation — control torque with the paper's τ2 against the smooth τ2 (DCRBF + iBLF)",
+        panels,
+    )
+    .footer(provenance_line(&a.scenario)))
+}
+
+fn write_all(out_dir: &Path, done: &[Done], a: &Analysis) -> Result<()> {
+    // Everything that can fail without touching the disk comes first.
+    let metrics = PaperMetrics {
+        runs: done
+            .iter()
+            .map(|d| {
+                (
+                    d.spec.name.to_owned(),
+                    RunSummary::from_metrics(&d.out.metrics),
+                )
+            })
+            .collect(),
+        weight_analysis: WeightAnalysisSummary::from_analysis(&a.analysis),
+    };
+    let metrics_json = serde_json::to_string_pretty(&metrics)?;
+    let provenance = provenance_json(done)?;
+    let figs = all_figures(done, a)?;
+    let report = crate::report_md::render(&crate::report_md::Inputs {
+        runs: done
+            .iter()
+            .map(|d| crate::report_md::RunInfo {
+                row: report::RunRow {
+                    name: d.spec.name,
+                    description: &d.description,
+                    metrics: &d.out.metrics,
+                },
+                change: d.spec.change,
+                scenario: &d.scenario,
+            })
+            .collect(),
+        analysis: a,
+        figures: figs.iter().map(|(s, _)| s.as_str()).collect(),
+    });
+
+    std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
+    for d in done {
+        sim::write_outputs(&out_dir.join(d.spec.name), &d.scenario, &d.out)
+            .map_err(|e| anyhow!("{e}"))?;
+    }
+    for (stem, fig) in &figs {
+        plot::render(fig, out_dir, stem).with_context(|| format!("plotting {stem}"))?;
+    }
+    plot::atomic::write(&out_dir.join("metrics.json"), metrics_json.as_bytes())?;
+    plot::atomic::write(&out_dir.join("provenance.json"), provenance.as_bytes())?;
+    plot::atomic::write(&out_dir.join("report.md"), report.as_bytes())?;
+    Ok(())
+}
+
+/// The directory of the runs' scenarios (for `git status`).
+fn models_dir(done: &[Done]) -> &Path {
+    done.first()
+        .map_or(Path::new("."), |d| d.scenario.base_dir())
+}
+
+fn provenance_json(done: &[Done]) -> Result<String> {
+    let mut runs = serde_json::Map::new();
+    for d in done {
+        let mut p = serde_json::to_value(sim::Provenance::of(&d.scenario))?;
+        if let Some(o) = p.as_object_mut() {
+            o.insert("change".into(), d.spec.change.into());
+        }
+        runs.insert(d.spec.name.to_owned(), p);
+    }
+    let v = serde_json::json!({
+        "command": "cargo xtask reproduce-paper",
+        "xtask_version": env!("CARGO_PKG_VERSION"),
+        "git_dirty": crate::report_md::git_dirty(models_dir(done)),
+        "runs": runs,
+    });
+    Ok(serde_json::to_string_pretty(&v)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use sim::config::{ControllerKind, NetworkKind, Tau2Config};
+
+    fn scenario(spec: &RunSpec) -> Scenario {
+        let dir = crate::models_dir().join("xia2019-2link");
+        let file = if spec.base == Base::Dcrbf {
+            "paper-dcrbf.toml"
+        } else {
+            "paper-rbf.toml"
+        };
+        let base = load_base(&dir.join(file)).unwrap();
+        let v = edit(spec, base.value, Some(7)).unwrap();
+        Scenario::from_toml_value(v, &dir, spec.name).unwrap()
+    }
+
+    #[test]
+    fn every_run_is_a_valid_scenario_with_exactly_its_change() {
+        let names: Vec<_> = RUNS.iter().map(|r| r.name).collect();
+        assert_eq!(
+            names,
+            ["dcrbf", "rbf", "no_nn", "log_blf", "dcrbf_smooth_tau2"]
+        );
+        let runs: Vec<Scenario> = RUNS.iter().map(scenario).collect();
+        let dc = &runs[0];
+        for (spec, s) in RUNS.iter().zip(&runs) {
+            let c = s.config();
+            assert_eq!(s.name(), spec.name);
+            assert_eq!(s.seed, 7, "--seed overrides every run");
+            assert_eq!(c.output.metrics_window, [5.0, 30.0]);
+            // Everything the ablations do not change equals the DCRBF run's.
+            if spec.base == Base::Dcrbf {
+                assert_eq!(c.controller.k1, dc.config().controller.k1);
+                assert_eq!(c.controller.k2, dc.config().controller.k2);
+                assert_eq!(s.ka(), dc.ka());
+                assert_eq!(c.disturbance, dc.config().disturbance);
+                assert_eq!(c.integrator, dc.config().integrator);
+                assert_eq!(c.reference, dc.config().reference);
+                assert_eq!(c.initial, dc.config().initial);
+            }
+        }
+        let kind = |i: usize| runs[i].config().controller.kind;
+        let net = |i: usize| runs[i].config().network.kind;
+        assert_eq!(
+            (kind(0), net(0), runs[0].config().controller.tau2),
+            (
+                ControllerKind::Iblf,
+                NetworkKind::Dcrbf,
+                Tau2Config::MoorePenrose
+            )
+        );
+        assert_eq!((kind(1), net(1)), (ControllerKind::Iblf, NetworkKind::Rbf));
+        assert!(
+            runs[1].config().output.fig6_samples,
+            "rbf collects the Fig. 6 samples"
+        );
+        assert_eq!((kind(2), net(2)), (ControllerKind::Iblf, NetworkKind::None));
+        assert_eq!(
+            (kind(3), net(3)),
+            (ControllerKind::LogBlf, NetworkKind::Dcrbf)
+        );
+        assert_eq!(
+            runs[3].config().network,
+            dc.config().network,
+            "log_blf keeps the DCRBF"
+        );
+        assert_eq!(
+            (kind(4), runs[4].config().controller.tau2),
+            (ControllerKind::Iblf, Tau2Config::Smooth)
+        );
+        assert_eq!(runs[4].config().network, dc.config().network);
+    }
+}
