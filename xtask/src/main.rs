@@ -15,7 +15,6 @@ mod reproduce;
 mod scaling;
 mod simulate;
 mod sweep;
-mod sweep_vary;
 
 /// neurobarrier's task runner.
 #[derive(Parser)]

@@ -6,6 +6,8 @@ pub mod report;
 pub mod report_md;
 pub mod reproduce;
 pub mod summary;
+pub mod sweep;
+pub mod sweep_vary;
 
 use std::time::Instant;
 

@@ -1,4 +1,4 @@
-//! `--vary key=v1,v2,…` for `cargo xtask sweep`: parsing a dotted key path
+//! `vary = "key=v1,v2,…"` of a sweep (`cargo xtask sweep --vary`): parsing a dotted key path
 //! into a scenario's TOML document, typing the values after the value already
 //! in the file, and the Cartesian product of several `--vary` options.
 //!
