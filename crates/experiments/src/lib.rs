@@ -5,6 +5,7 @@ pub mod figures;
 pub mod report;
 pub mod report_md;
 pub mod reproduce;
+pub mod scaling;
 pub mod summary;
 pub mod sweep;
 pub mod sweep_vary;
