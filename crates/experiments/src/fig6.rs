@@ -58,7 +58,7 @@ pub fn weight_analysis(s: &Scenario, out: &RunOutput) -> Result<Analysis> {
         .context("Fig. 6 weight analysis")?;
     Ok(Analysis {
         samples: f6.len(),
-        stride: s.config().output.fig6_stride,
+        stride: s.config().output.approximation_stride,
         nodes: conv.num_nodes(),
         dc_nodes: dc.num_nodes(),
         analysis,

@@ -132,8 +132,8 @@ pub fn unstated_parameters(s: &Scenario) -> Vec<[String; 4]> {
             "sub-network input ξ_i".into(),
             "Fig. 2: [x_1i, x_2i, α_i, α̇_i]; eqs 24–26: [e_i, z_i, α_i, α̇_i]".into(),
             na(match nw.input_layout {
-                LayoutConfig::StateFig2 => "[x_1i, x_2i, α_i, α̇_i] (Fig. 2)".into(),
-                LayoutConfig::ErrorEq24 => "[e_i, z_i, α_i, α̇_i] (eqs 24–26)".into(),
+                LayoutConfig::State => "[x_1i, x_2i, α_i, α̇_i] (Fig. 2)".into(),
+                LayoutConfig::Error => "[e_i, z_i, α_i, α̇_i] (eqs 24–26)".into(),
             }),
             "`network.input_layout`".into(),
         ],

@@ -5,8 +5,8 @@
 //! Fig. 4), `rbf` (Fig. 5), and the ablations `no_nn` (network off),
 //! `log_blf` (the log-BLF of He, Chen & Yin 2016 with the same DCRBF) and
 //! `dcrbf_smooth_tau2` (the smooth τ2 of NOTES erratum 5) — by editing the
-//! loaded TOML and validating it again with
-//! `sim::Scenario::from_toml_value`. The runs go in parallel (rayon). Then:
+//! loaded configuration as a Rust value and validating it again with
+//! `sim::Scenario::from_config`. The runs go in parallel (rayon). Then:
 //!
 //! * the Fig. 6 analysis on the `(Z, F(Z))` samples of the `rbf` run
 //!   ([`crate::fig6`]);
@@ -24,6 +24,9 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, anyhow, bail};
 use plot::{Figure, Inset, Panel, Series, palette};
 use rayon::prelude::*;
+use sim::config::{
+    ControllerKind, LayoutConfig, NetworkConfig, NetworkKind, ScenarioConfig, Tau2Config,
+};
 use sim::{RunOutput, Scenario, Signal};
 
 use crate::fig6::Analysis;
@@ -92,75 +95,54 @@ pub const RUNS: [RunSpec; 5] = [
     },
 ];
 
-fn table_mut<'a>(v: &'a mut toml::Value, key: &str) -> Result<&'a mut toml::Table> {
-    let root = v
-        .as_table_mut()
-        .ok_or_else(|| anyhow!("scenario is not a TOML table"))?;
-    root.entry(key.to_owned())
-        .or_insert_with(|| toml::Value::Table(toml::Table::new()))
-        .as_table_mut()
-        .ok_or_else(|| anyhow!("`{key}` is not a table"))
-}
-
-/// Applies `spec`'s change to a parsed base scenario.
-pub fn edit(spec: &RunSpec, mut v: toml::Value, seed: Option<u64>) -> Result<toml::Value> {
-    {
-        let root = v
-            .as_table_mut()
-            .ok_or_else(|| anyhow!("scenario is not a TOML table"))?;
-        root.insert("name".into(), toml::Value::String(spec.name.into()));
-        if let Some(seed) = seed {
-            root.insert(
-                "seed".into(),
-                toml::Value::Integer(i64::try_from(seed).context("seed too large for TOML")?),
-            );
-        }
+/// Applies `spec`'s change to a base scenario's configuration (a typed
+/// variant: the result is validated again by `Scenario::from_config`).
+pub fn edit(spec: &RunSpec, mut c: ScenarioConfig, seed: Option<u64>) -> ScenarioConfig {
+    c.name = Some(spec.name.into());
+    if let Some(seed) = seed {
+        c.seed = seed;
     }
     // The report's "5–30 s" columns need exactly this window.
-    let window = toml::Value::Array(vec![toml::Value::Float(5.0), toml::Value::Float(30.0)]);
-    table_mut(&mut v, "output")?.insert("metrics_window".into(), window);
+    c.output.metrics_window = [5.0, 30.0];
     match spec.name {
-        "rbf" => {
-            table_mut(&mut v, "output")?.insert("fig6_samples".into(), toml::Value::Boolean(true));
-        }
+        "rbf" => c.output.approximation_samples = true,
         "no_nn" => {
-            let nw = table_mut(&mut v, "network")?;
-            nw.clear();
-            nw.insert("kind".into(), toml::Value::String("none".into()));
+            c.network = NetworkConfig {
+                kind: NetworkKind::None,
+                levels: None,
+                width: None,
+                input_layout: LayoutConfig::State,
+                q: None,
+                theta: None,
+                initial_weight: 0.0,
+                normalise: false,
+            }
         }
         "log_blf" => {
-            let c = table_mut(&mut v, "controller")?;
-            c.insert("kind".into(), toml::Value::String("log_blf".into()));
-            c.remove("tau2");
-            c.remove("tau2_z_threshold");
+            c.controller.kind = ControllerKind::LogBlf;
+            c.controller.tau2 = Tau2Config::MoorePenrose;
+            c.controller.tau2_z_threshold = None;
         }
         "dcrbf_smooth_tau2" => {
-            let c = table_mut(&mut v, "controller")?;
-            c.insert("tau2".into(), toml::Value::String("smooth".into()));
-            c.remove("tau2_z_threshold");
+            c.controller.tau2 = Tau2Config::Smooth;
+            c.controller.tau2_z_threshold = None;
         }
         _ => {}
     }
-    Ok(v)
+    c
 }
 
-/// A loaded base file: its parsed TOML and where it lives.
+/// A validated base file.
 struct BaseFile {
     path: PathBuf,
-    value: toml::Value,
+    scenario: Scenario,
 }
 
 fn load_base(path: &Path) -> Result<BaseFile> {
-    // Validate the file as written first, so a broken paper scenario reports
-    // its line numbers.
-    Scenario::from_file(path).map_err(|e| anyhow!("{e}"))?;
-    let text =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let value: toml::Value =
-        toml::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+    // Validated as written, so a broken paper scenario reports its lines.
     Ok(BaseFile {
         path: path.to_path_buf(),
-        value,
+        scenario: Scenario::from_file(path).map_err(|e| anyhow!("{e}"))?,
     })
 }
 
@@ -219,10 +201,9 @@ pub fn reproduce_paper(
         .iter()
         .map(|spec| {
             let base = if spec.base == Base::Dcrbf { &dc } else { &rb };
-            let v = edit(spec, base.value.clone(), opts.seed)?;
+            let c = edit(spec, base.scenario.config().clone(), opts.seed);
             let source = format!("{} [{}]", base.path.display(), spec.name);
-            let dir = base.path.parent().unwrap_or(Path::new("."));
-            let s = Scenario::from_toml_value(v, dir, &source)
+            let s = Scenario::from_config(c, base.scenario.base_dir(), &source)
                 .map_err(|e| anyhow!("run `{}`: {e}", spec.name))?;
             Ok((*spec, s))
         })
@@ -488,7 +469,6 @@ fn provenance_json(done: &[Done]) -> Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use sim::config::{ControllerKind, NetworkKind, Tau2Config};
 
     fn scenario(spec: &RunSpec) -> Scenario {
         let dir = crate::models_dir().join("xia2019-2link");
@@ -498,8 +478,8 @@ mod tests {
             "paper-rbf.toml"
         };
         let base = load_base(&dir.join(file)).unwrap();
-        let v = edit(spec, base.value, Some(7)).unwrap();
-        Scenario::from_toml_value(v, &dir, spec.name).unwrap()
+        let c = edit(spec, base.scenario.config().clone(), Some(7));
+        Scenario::from_config(c, &dir, spec.name).unwrap()
     }
 
     #[test]
@@ -539,7 +519,7 @@ mod tests {
         );
         assert_eq!((kind(1), net(1)), (ControllerKind::Iblf, NetworkKind::Rbf));
         assert!(
-            runs[1].config().output.fig6_samples,
+            runs[1].config().output.approximation_samples,
             "rbf collects the Fig. 6 samples"
         );
         assert_eq!((kind(2), net(2)), (ControllerKind::Iblf, NetworkKind::None));

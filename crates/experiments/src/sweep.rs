@@ -172,7 +172,9 @@ pub fn sweep(
     }
     // Output only: the sweep writes no Fig. 6 analysis.
     if let Some(t) = doc.get_mut("output").and_then(toml::Value::as_table_mut) {
-        t.insert("fig6_samples".into(), toml::Value::Boolean(false));
+        // Either spelling (the old key is an alias) would clash with the other.
+        t.remove("fig6_samples");
+        t.insert("approximation_samples".into(), toml::Value::Boolean(false));
     }
     let varies: Vec<Vary> = args
         .vary

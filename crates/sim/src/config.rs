@@ -197,10 +197,15 @@ pub enum NetworkKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum LayoutConfig {
-    /// `ξ_i = [x_1i, x_2i, α_i, α̇_i]` (Fig. 2, default).
-    StateFig2,
-    /// `ξ_i = [e_i, z_i, α_i, α̇_i]` (eqs 24–26).
-    ErrorEq24,
+    /// `ξ_i = [x_1i, x_2i, α_i, α̇_i]`: the state, as drawn in the paper's
+    /// Fig. 2 (default). TOML `"state"`; the old spelling `"state_fig2"` is
+    /// accepted.
+    #[serde(alias = "state_fig2")]
+    State,
+    /// `ξ_i = [e_i, z_i, α_i, α̇_i]`: the errors, as written in the paper's
+    /// eqs (24)–(26). TOML `"error"`; `"error_eq24"` is accepted.
+    #[serde(alias = "error_eq24")]
+    Error,
 }
 
 /// A number given once for all joints or once per joint.
@@ -244,7 +249,7 @@ pub struct NetworkConfig {
     /// Gaussian width `Δ` in `exp(−‖x − c‖²/Δ²)`. Required unless `kind = "none"`.
     #[serde(default)]
     pub width: Option<f64>,
-    /// `state_fig2` (default) | `error_eq24`.
+    /// `state` (default) | `error`.
     #[serde(default = "default_layout")]
     pub input_layout: LayoutConfig,
     /// Learning gain `Q_γ = q·I` (scalar or per joint), > 0.
@@ -262,7 +267,7 @@ pub struct NetworkConfig {
 }
 
 fn default_layout() -> LayoutConfig {
-    LayoutConfig::StateFig2
+    LayoutConfig::State
 }
 
 /// World axis of a force component.
@@ -405,12 +410,16 @@ pub struct OutputConfig {
     /// Metrics window `[t0, t1]` (s); default `[5, 30]` (the paper's inset).
     #[serde(default = "default_window")]
     pub metrics_window: [f64; 2],
-    /// Collect Fig. 6 samples `(Z, F(Z))`; default false.
-    #[serde(default)]
-    pub fig6_samples: bool,
-    /// Take a Fig. 6 sample every N-th controller sample (≥ 1); default 10.
-    #[serde(default = "default_decimation")]
-    pub fig6_stride: usize,
+    /// Collect the samples `(Z, F(Z))` of the network input and the unknown
+    /// term (eq. 47) for the weight-approximation analysis (the paper's
+    /// Fig. 6); default false. TOML `approximation_samples`; the old key
+    /// `fig6_samples` is accepted.
+    #[serde(default, alias = "fig6_samples")]
+    pub approximation_samples: bool,
+    /// Take an approximation sample every N-th controller sample (≥ 1);
+    /// default 10. TOML `approximation_stride`; `fig6_stride` is accepted.
+    #[serde(default = "default_decimation", alias = "fig6_stride")]
+    pub approximation_stride: usize,
 }
 
 fn default_decimation() -> usize {
@@ -426,8 +435,8 @@ impl Default for OutputConfig {
         Self {
             trace_decimation: default_decimation(),
             metrics_window: default_window(),
-            fig6_samples: false,
-            fig6_stride: default_decimation(),
+            approximation_samples: false,
+            approximation_stride: default_decimation(),
         }
     }
 }

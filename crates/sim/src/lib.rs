@@ -21,4 +21,4 @@ pub use output::{Provenance, simulate_file, write_outputs};
 pub use reference::SinusoidReference;
 pub use run::{RunOutput, Simulation, run};
 pub use scenario::Scenario;
-pub use trace::{Fig6Samples, Signal, Trace};
+pub use trace::{ApproximationSamples, Signal, Trace};

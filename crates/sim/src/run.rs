@@ -34,7 +34,7 @@ use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, omega_e, omega
 use crate::plant::Plant;
 use crate::reference::SinusoidReference;
 use crate::scenario::Scenario;
-use crate::trace::{Fig6Samples, Row, Trace};
+use crate::trace::{ApproximationSamples, Row, Trace};
 
 /// Everything a run produces.
 #[derive(Debug, Clone)]
@@ -45,8 +45,9 @@ pub struct RunOutput {
     pub metrics: Metrics,
     /// How the run ended (also in `metrics.outcome`).
     pub outcome: Outcome,
-    /// Fig. 6 samples when `output.fig6_samples = true`.
-    pub fig6: Option<Fig6Samples>,
+    /// The approximation samples `(Z, F(Z))` (the paper's Fig. 6) when
+    /// `output.approximation_samples = true`.
+    pub fig6: Option<ApproximationSamples>,
     /// Network size.
     pub network: NetworkSize,
     /// Final weights `Ŵ(T)`, column-major (`nodes × n`); empty without a network.
@@ -100,7 +101,7 @@ pub struct LoopOptions {
     pub metrics_window: [f64; 2],
     /// Collect the Fig. 6 samples `(Z, F(Z))` every N-th controller sample
     /// (≥ 1); `None`: do not collect.
-    pub fig6_stride: Option<usize>,
+    pub approximation_stride: Option<usize>,
     /// Which `Z` to record when the controller reports no network input.
     pub layout: InputLayout,
     /// Gains for the bounds report; `None` (a custom controller): the report
@@ -147,7 +148,7 @@ pub struct Simulation<C: Controller + ?Sized = dyn Controller + Send> {
     trace: Trace,
     decimation: usize,
     acc: Accumulator,
-    fig6: Option<Fig6Samples>,
+    fig6: Option<ApproximationSamples>,
     stride: usize,
     step_ns: Vec<u64>,
     outcome: Outcome,
@@ -205,7 +206,10 @@ impl Simulation {
             kc1: s.kc1().to_vec(),
             trace_decimation: cfg.output.trace_decimation,
             metrics_window: cfg.output.metrics_window,
-            fig6_stride: cfg.output.fig6_samples.then_some(cfg.output.fig6_stride),
+            approximation_stride: cfg
+                .output
+                .approximation_samples
+                .then_some(cfg.output.approximation_stride),
             layout: spec.layout,
             bound_gains: Some(BoundGains {
                 iblf: matches!(spec.law, Law::Iblf { .. }),
@@ -229,7 +233,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
     /// [`SimError::Dimension`] if the controller, reference, initial state or
     /// a per-joint option does not have the plant's `n`;
     /// [`SimError::Option`] for `dt ≤ 0`, a `controller_period` that is not
-    /// a multiple of `dt`, or `periods`, `trace_decimation` or `fig6_stride`
+    /// a multiple of `dt`, or `periods`, `trace_decimation` or `approximation_stride`
     /// of 0.
     pub fn from_parts(
         plant: Plant,
@@ -280,7 +284,10 @@ impl<C: Controller + ?Sized> Simulation<C> {
         for (what, v) in [
             ("periods", opts.periods),
             ("trace_decimation", opts.trace_decimation),
-            ("fig6_stride", opts.fig6_stride.unwrap_or(1)),
+            (
+                "approximation_stride",
+                opts.approximation_stride.unwrap_or(1),
+            ),
         ] {
             if v == 0 {
                 return bad(what, "0".into(), "must be ≥ 1");
@@ -289,10 +296,10 @@ impl<C: Controller + ?Sized> Simulation<C> {
         let periods = opts.periods;
         let decimation = opts.trace_decimation;
         let rows = periods / decimation + 2;
-        let stride = opts.fig6_stride.unwrap_or(1);
+        let stride = opts.approximation_stride.unwrap_or(1);
         let fig6 = opts
-            .fig6_stride
-            .map(|_| Fig6Samples::with_capacity(4 * n, n, periods / stride + 2));
+            .approximation_stride
+            .map(|_| ApproximationSamples::with_capacity(4 * n, n, periods / stride + 2));
         let mut y = vec![0.0; 2 * n];
         y[..n].copy_from_slice(x1_0);
         y[n..].copy_from_slice(x2_0);

@@ -232,6 +232,28 @@ impl Scenario {
         Self::validate(config, text, base_dir, source_name, None)
     }
 
+    /// Validates a scenario given as a Rust value — the typed way to make a
+    /// variant: load a file's [`Scenario::config`], edit fields, validate
+    /// again. `base_dir` resolves relative paths; `source_name` names the
+    /// scenario in errors and provenance; the source text is the config
+    /// serialised as TOML.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file`] (without line numbers).
+    pub fn from_config(
+        config: ScenarioConfig,
+        base_dir: &Path,
+        source_name: &str,
+    ) -> Result<Scenario, ScenarioError> {
+        let text = toml::to_string_pretty(&config).map_err(|e| ScenarioError::BadValue {
+            source_name: source_name.to_owned(),
+            line: 0,
+            col: 0,
+            message: e.to_string(),
+        })?;
+        Self::validate(config, text, base_dir, source_name, None)
+    }
+
     fn validate(
         config: ScenarioConfig,
         source_text: String,
@@ -278,8 +300,8 @@ impl Scenario {
         if out.trace_decimation == 0 {
             return Err(cx.invalid("output.trace_decimation", 0, "must be ≥ 1"));
         }
-        if out.fig6_stride == 0 {
-            return Err(cx.invalid("output.fig6_stride", 0, "must be ≥ 1"));
+        if out.approximation_stride == 0 {
+            return Err(cx.invalid("output.approximation_stride", 0, "must be ≥ 1"));
         }
         let [w0, w1] = out.metrics_window;
         if !(w0.is_finite() && w1.is_finite() && w0 <= w1) {
@@ -691,8 +713,8 @@ impl Scenario {
             k2: c.k2.clone(),
             ka: ka.clone(),
             layout: match nw.input_layout {
-                LayoutConfig::StateFig2 => InputLayout::StateFig2,
-                LayoutConfig::ErrorEq24 => InputLayout::ErrorEq24,
+                LayoutConfig::State => InputLayout::StateFig2,
+                LayoutConfig::Error => InputLayout::ErrorEq24,
             },
             network,
         };

@@ -1,5 +1,5 @@
 //! The recorded time series ([`Trace`]) and the Fig. 6 samples
-//! ([`Fig6Samples`]). Storage is columnar and preallocated, so recording
+//! ([`ApproximationSamples`]). Storage is columnar and preallocated, so recording
 //! allocates nothing during a run.
 
 use std::io::Write;
@@ -182,7 +182,7 @@ impl Trace {
 /// `len × outputs` (N·m). These are exactly the `z_samples` and `targets`
 /// arguments of `nn::analysis::weight_analysis`.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Fig6Samples {
+pub struct ApproximationSamples {
     /// Length of one `Z` (`4n`).
     pub input_dim: usize,
     /// Outputs per sample (`n`).
@@ -195,7 +195,7 @@ pub struct Fig6Samples {
     pub f: Vec<f64>,
 }
 
-impl Fig6Samples {
+impl ApproximationSamples {
     pub(crate) fn with_capacity(input_dim: usize, outputs: usize, rows: usize) -> Self {
         Self {
             input_dim,

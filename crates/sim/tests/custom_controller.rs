@@ -98,7 +98,7 @@ fn options(n: usize) -> LoopOptions {
         kc1: reference.bound(),
         trace_decimation: 1,
         metrics_window: [0.5, 2.0],
-        fig6_stride: None,
+        approximation_stride: None,
         layout: control::InputLayout::StateFig2,
         bound_gains: None,
     }
