@@ -135,3 +135,41 @@ fn seed_override_is_carried_into_the_copy() {
     expected.seed = 99;
     assert_eq!(back.config(), &expected);
 }
+
+#[test]
+fn renamed_keys_accept_their_old_spelling() {
+    // The paper files still use the old keys; the new spelling parses to the
+    // same configuration.
+    let old = load(paper()).unwrap();
+    let mut t = paper();
+    let out = table(&mut t, "output");
+    let samples = out.remove("fig6_samples").unwrap();
+    let stride = out.remove("fig6_stride").unwrap();
+    out.insert("approximation_samples".into(), samples);
+    out.insert("approximation_stride".into(), stride);
+    table(&mut t, "network").insert("input_layout".into(), "state".into());
+    let new = load(t).unwrap();
+    assert_eq!(old.config(), new.config());
+    assert!(new.config().output.approximation_samples);
+    assert_eq!(new.config().output.approximation_stride, 10);
+    let mut t = paper();
+    table(&mut t, "network").insert("input_layout".into(), "error_eq24".into());
+    assert_eq!(
+        load(t).unwrap().config().network.input_layout,
+        neurobarrier_sim::config::LayoutConfig::Error
+    );
+}
+
+#[test]
+fn a_typed_variant_validates_like_the_file() {
+    // Edit the parsed configuration as a Rust value, validate again.
+    let base = Scenario::from_file(&dir().join("paper-dcrbf.toml")).unwrap();
+    let mut c = base.config().clone();
+    c.controller.k1 = vec![0.0, 6.0];
+    let err = Scenario::from_config(c.clone(), base.base_dir(), "variant").unwrap_err();
+    assert!(matches!(err, ScenarioError::Control { .. }), "{err}");
+    c.controller.k1 = vec![30.0, 5.0];
+    let v = Scenario::from_config(c, base.base_dir(), "variant").unwrap();
+    assert_eq!(v.controller_spec().k1, [30.0, 5.0]);
+    assert_eq!(v.ka(), base.ka());
+}
