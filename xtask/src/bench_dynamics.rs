@@ -114,16 +114,10 @@ pub(crate) fn random_states(model: &Model, n: usize, seed: u64) -> States {
     s
 }
 
-/// Median of a non-empty list.
+/// Median of a list (NaN if empty): the workspace's one median,
+/// `experiments::scaling::median`, on a copy.
 pub(crate) fn median(xs: &[f64]) -> f64 {
-    let mut v = xs.to_vec();
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
+    experiments::scaling::median(&mut xs.to_vec())
 }
 
 /// Timing of one algorithm: mean ns per call of each timed repetition.

@@ -222,12 +222,7 @@ impl Scenario {
         base_dir: &Path,
         source_name: &str,
     ) -> Result<Scenario, ScenarioError> {
-        let text = toml::to_string_pretty(&v).map_err(|e| ScenarioError::BadValue {
-            source_name: source_name.to_owned(),
-            line: 0,
-            col: 0,
-            message: e.to_string(),
-        })?;
+        let text = as_toml(&v, source_name)?;
         let config: ScenarioConfig = v.try_into().map_err(|e| classify(&e, None, source_name))?;
         Self::validate(config, text, base_dir, source_name, None)
     }
@@ -245,12 +240,7 @@ impl Scenario {
         base_dir: &Path,
         source_name: &str,
     ) -> Result<Scenario, ScenarioError> {
-        let text = toml::to_string_pretty(&config).map_err(|e| ScenarioError::BadValue {
-            source_name: source_name.to_owned(),
-            line: 0,
-            col: 0,
-            message: e.to_string(),
-        })?;
+        let text = as_toml(&config, source_name)?;
         Self::validate(config, text, base_dir, source_name, None)
     }
 
@@ -884,6 +874,16 @@ impl Scenario {
         }
         Force::new(axes, noisy, d.noise_sigma, d.noise_shared, seed)
     }
+}
+
+/// `v` as TOML text (the source text of a scenario built from a value).
+fn as_toml(v: &impl serde::Serialize, source_name: &str) -> Result<String, ScenarioError> {
+    toml::to_string_pretty(v).map_err(|e| ScenarioError::BadValue {
+        source_name: source_name.to_owned(),
+        line: 0,
+        col: 0,
+        message: e.to_string(),
+    })
 }
 
 fn missing(source_name: &str, key: &str, message: &str) -> ScenarioError {
