@@ -216,6 +216,16 @@ pub enum SimError {
         /// Underlying error.
         error: std::io::Error,
     },
+    /// The output folder cannot be used (names no folder, is a file, is a
+    /// foreign non-empty folder, is locked by another writer, …); reported
+    /// before the run when checked by [`crate::output::StagedDir::begin`].
+    #[error("output folder {path:?}: {reason}")]
+    Output {
+        /// The folder (or file) concerned.
+        path: PathBuf,
+        /// Why it cannot be used.
+        reason: String,
+    },
     /// Serialising metrics or the scenario copy failed.
     #[error("cannot serialise {what}: {message}")]
     Serialize {
