@@ -276,7 +276,12 @@ fn good_scenario_writes_every_file_with_provenance() {
     names.sort();
     assert_eq!(
         names,
-        ["metrics.json", "scenario.toml", "trace.csv"],
+        [
+            sim::output::OUTPUT_MARKER,
+            "metrics.json",
+            "scenario.toml",
+            "trace.csv"
+        ],
         "no temp file may remain"
     );
     let m: serde_json::Value =
@@ -311,24 +316,46 @@ fn good_scenario_writes_every_file_with_provenance() {
 }
 
 #[test]
-fn failed_write_leaves_nothing_behind() {
+fn unusable_output_folder_is_refused_before_the_run_and_old_set_is_kept() {
     let c = Case::new("blocked");
     let p = c.dir.join("scenario.toml");
     std::fs::write(&p, template()).unwrap();
-    let s = sim::Scenario::from_file(&p).unwrap();
-    let out = sim::run(&s).unwrap();
-    // `metrics.json` is taken by a non-empty directory: its rename must fail.
+    // `--out` naming a regular file: refused before anything runs.
+    let file = c.dir.join("a-file");
+    std::fs::write(&file, b"keep").unwrap();
+    match sim::simulate_file(&p, &file) {
+        Err(SimError::Output { path, reason }) => {
+            assert_eq!(path, file);
+            assert!(reason.contains("not a directory"), "{reason}");
+        }
+        other => panic!("expected SimError::Output, got {other:?}"),
+    }
+    assert_eq!(std::fs::read(&file).unwrap(), b"keep");
+    // A rerun into a used folder replaces the whole set: the first run's
+    // fig6_samples.csv does not survive beside a second run without it.
     let dir = c.dir.join("out");
-    std::fs::create_dir_all(dir.join("metrics.json/blocker")).unwrap();
-    let err = sim::write_outputs(&dir, &s, &out).unwrap_err();
-    assert!(matches!(err, SimError::Io { .. }), "{err}");
-    let names: Vec<String> = std::fs::read_dir(&dir)
+    let with_fig6 = replace(
+        &template(),
+        "dt = 0.001\n",
+        "dt = 0.001\n\n[output]\nfig6_samples = true\n",
+    );
+    std::fs::write(&p, with_fig6).unwrap();
+    sim::simulate_file(&p, &dir).unwrap();
+    assert!(dir.join("fig6_samples.csv").is_file());
+    std::fs::write(&p, template()).unwrap();
+    sim::simulate_file(&p, &dir).unwrap();
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
         .collect();
+    names.sort();
     assert_eq!(
         names,
-        ["metrics.json"],
-        "only the blocking directory may remain"
+        [
+            sim::output::OUTPUT_MARKER,
+            "metrics.json",
+            "scenario.toml",
+            "trace.csv"
+        ]
     );
 }

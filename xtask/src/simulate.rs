@@ -8,7 +8,9 @@
 //! (`joint<i>.png`/`.svg`: `x_1` against `x_d` with `±k_a` — `c ± k_a` for a
 //! centred barrier — `e`, `z`, `τ`,
 //! `‖Ŵ‖`) into `DIR` (default `out/<scenario stem>`), and prints a short
-//! metrics summary. Every file is written atomically.
+//! metrics summary. The folder is checked before the run and replaced as a
+//! whole at the end (`sim::output::StagedDir`): no stale file of an earlier
+//! run survives, and a killed run leaves the old set or the new one.
 
 use std::path::{Path, PathBuf};
 
@@ -39,9 +41,12 @@ pub fn run(args: Args) -> Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| default_out(&args.scenario));
+    // The output folder is checked (and its orphans handled) before the run;
+    // the new set replaces the old one as a whole at the end.
+    let stage = sim::output::StagedDir::begin(&out_dir).map_err(|e| anyhow!("{e}"))?;
     let bar = crate::progress::bar(None, s.name(), s.periods() as u64 + 1);
     let out = crate::progress::run(&s, &bar)?;
-    sim::write_outputs(&out_dir, &s, &out).map_err(|e| anyhow!("{e}"))?;
+    sim::output::write_outputs_into(&stage, &s, &out).map_err(|e| anyhow!("{e}"))?;
     let mut written = vec!["trace.csv", "metrics.json", "scenario.toml"]
         .into_iter()
         .map(String::from)
@@ -68,11 +73,12 @@ pub fn run(args: Args) -> Result<()> {
                 }
             }
             let stem = format!("joint{}", j + 1);
-            crate::plot::render(&fig, &out_dir, &stem)
+            crate::plot::render(&fig, stage.path(), &stem)
                 .with_context(|| format!("plotting {stem}"))?;
             written.push(format!("{stem}.png/.svg"));
         }
     }
+    stage.commit().map_err(|e| anyhow!("{e}"))?;
     print!("{}", summary(&out.metrics));
     println!("wrote {} ({})", out_dir.display(), written.join(", "));
     if !out.outcome.is_completed() {
