@@ -153,6 +153,57 @@ impl Accumulator {
     }
 }
 
+/// `v` when it summarises `count > 0` samples, else NaN per joint: a
+/// statistic of no sample is absent (`null` in `metrics.json`, with the
+/// reason in [`Metrics::absent`]), never the accumulator's start value 0.
+pub(crate) fn present(v: &[f64], count: u64) -> Vec<f64> {
+    if count == 0 {
+        vec![f64::NAN; v.len()]
+    } else {
+        v.to_vec()
+    }
+}
+
+/// Why statistics of a run are absent or cover less than asked: one line
+/// per group (`Metrics::absent`). `window` is the scenario's metrics window,
+/// `t_end` the time of the last accepted sample, `duration` the scenario's.
+pub(crate) fn absent_notes(
+    samples: u64,
+    samples_window: u64,
+    window: [f64; 2],
+    t_end: f64,
+    duration: f64,
+) -> Vec<String> {
+    let mut notes = Vec::new();
+    if samples == 0 {
+        notes.push(
+            "rms_e, max_abs_e, rms_z, max_abs_z, max_abs_tau, step_time_ns_*: absent, \
+             the controller refused the first sample (see outcome)"
+                .to_owned(),
+        );
+    }
+    let [w0, w1] = window;
+    if samples_window == 0 {
+        let why = if w0 > duration {
+            format!("the run lasts {duration} s and the window starts after it")
+        } else if w0 > t_end {
+            format!("the run stopped at t = {t_end} s, before the window")
+        } else {
+            "no controller sample falls inside it".to_owned()
+        };
+        notes.push(format!(
+            "rms_e_window, max_abs_e_window, rms_z_window, max_abs_z_window: absent, \
+             no sample in the metrics window [{w0}, {w1}] s: {why}"
+        ));
+    } else if w1 - t_end > 1e-9 * w1.abs().max(1.0) {
+        notes.push(format!(
+            "*_window: the metrics window [{w0}, {w1}] s extends past the last sample \
+             (t = {t_end} s); the statistics cover [{w0}, {t_end}] s ({samples_window} samples)"
+        ));
+    }
+    notes
+}
+
 /// Per-joint RMS from sums of squares over `count` samples (NaN for none).
 pub(crate) fn rms(sum: &[f64], count: u64) -> Vec<f64> {
     sum.iter()
@@ -265,6 +316,10 @@ pub struct Metrics {
     pub outcome: Outcome,
     /// Accepted controller samples.
     pub samples: u64,
+    /// Why statistics are absent (NaN in memory, `null` in JSON) or cover
+    /// less than asked, one line per group; empty when every statistic is
+    /// present and covers what its name says.
+    pub absent: Vec<String>,
     /// Time of the last accepted sample (s).
     pub t_end: f64,
     /// RMS of `e` over the whole run.
@@ -279,9 +334,9 @@ pub struct Metrics {
     pub window: [f64; 2],
     /// Samples inside the window.
     pub samples_window: u64,
-    /// RMS of `e` over the window.
+    /// RMS of `e` over the window (NaN when the window holds no sample).
     pub rms_e_window: Vec<f64>,
-    /// max `|e|` over the window.
+    /// max `|e|` over the window (NaN when the window holds no sample).
     pub max_abs_e_window: Vec<f64>,
     /// RMS of `z` over the window.
     pub rms_z_window: Vec<f64>,
@@ -298,13 +353,13 @@ pub struct Metrics {
     /// Theorem 3.1's bounds, as far as computable.
     pub bounds: BoundsReport,
     /// Median wall time of one control step (`compute` + weight update), ns.
-    /// Measured, never asserted.
+    /// Measured, never asserted; NaN (`null`) with no accepted sample.
     pub step_time_ns_median: f64,
     /// 90th percentile of the same, ns.
     pub step_time_ns_p90: f64,
     /// Wall time of the whole run loop (s).
     pub wall_time_s: f64,
-    /// Simulated time / wall time.
+    /// Simulated time / wall time; NaN (`null`) when the wall time is 0.
     pub real_time_factor: f64,
 }
 
@@ -332,6 +387,32 @@ mod tests {
         // |x1| ≥ 1 at e = −1 and e = 2.
         assert_eq!(acc.violations, 2);
         assert_eq!(acc.min_margin, vec![-1.0]);
+    }
+
+    #[test]
+    fn empty_statistics_are_absent_with_a_reason() {
+        let acc = Accumulator::new(2, [5.0, 30.0]);
+        assert!(
+            present(&acc.max_e_w, acc.samples_window)
+                .iter()
+                .all(|x| x.is_nan())
+        );
+        assert_eq!(present(&[1.0, 2.0], 3), [1.0, 2.0]);
+        // A 0.5 s run and the default window: absent, because it starts later.
+        let n = absent_notes(501, 0, [5.0, 30.0], 0.5, 0.5);
+        assert_eq!(n.len(), 1);
+        assert!(
+            n[0].contains("max_abs_e_window") && n[0].contains("starts after"),
+            "{n:?}"
+        );
+        // Stopped at 2 s, before the window.
+        let n = absent_notes(2001, 0, [5.0, 30.0], 2.0, 30.0);
+        assert!(n[0].contains("stopped at t = 2 s"), "{n:?}");
+        // A window past the end is said to be clipped.
+        let n = absent_notes(20001, 15001, [5.0, 30.0], 20.0, 20.0);
+        assert!(n[0].contains("cover [5, 20] s"), "{n:?}");
+        assert!(absent_notes(30001, 25001, [5.0, 30.0], 30.0, 30.0).is_empty());
+        assert_eq!(absent_notes(0, 0, [0.0, 1.0], 0.0, 1.0).len(), 2);
     }
 
     #[test]

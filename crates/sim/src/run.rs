@@ -24,7 +24,9 @@ use crate::build::{NetworkSize, build_controller};
 use crate::config::{ControllerKind, NetworkKind, WeightScheme};
 use crate::error::SimError;
 use crate::integrator::Rk4;
-use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, omega_e, omega_z, rms};
+use crate::metrics::{
+    Accumulator, BoundsReport, Metrics, Outcome, absent_notes, omega_e, omega_z, present, rms,
+};
 use crate::plant::Plant;
 use crate::reference::SinusoidReference;
 use crate::scenario::Scenario;
@@ -392,21 +394,28 @@ impl Simulation {
             barrier_centre: self.centre.clone(),
             outcome: self.outcome.clone(),
             samples: acc.samples,
+            absent: absent_notes(
+                acc.samples,
+                acc.samples_window,
+                cfg.output.metrics_window,
+                simulated,
+                cfg.duration,
+            ),
             t_end: simulated,
             rms_e: rms(&acc.sum_e2, acc.samples),
-            max_abs_e: acc.max_e.clone(),
+            max_abs_e: present(&acc.max_e, acc.samples),
             rms_z: rms(&acc.sum_z2, acc.samples),
-            max_abs_z: acc.max_z.clone(),
+            max_abs_z: present(&acc.max_z, acc.samples),
             window: cfg.output.metrics_window,
             samples_window: acc.samples_window,
             rms_e_window: rms(&acc.sum_e2_w, acc.samples_window),
-            max_abs_e_window: acc.max_e_w.clone(),
+            max_abs_e_window: present(&acc.max_e_w, acc.samples_window),
             rms_z_window: rms(&acc.sum_z2_w, acc.samples_window),
-            max_abs_z_window: acc.max_z_w.clone(),
+            max_abs_z_window: present(&acc.max_z_w, acc.samples_window),
             min_barrier_margin: acc.min_margin.clone(),
             violations_per_joint: acc.violations_joint.clone(),
             violations: acc.violations,
-            max_abs_tau: acc.max_tau.clone(),
+            max_abs_tau: present(&acc.max_tau, acc.samples),
             bounds,
             step_time_ns_median: pct(0.5),
             step_time_ns_p90: pct(0.9),
