@@ -33,6 +33,21 @@ pub enum ScenarioError {
         /// Underlying error.
         error: std::io::Error,
     },
+    /// An input or a run's preallocated memory over its limit
+    /// ([`crate::limits`]); checked before the input is held or the memory
+    /// allocated.
+    #[error("{source_name}: {what} is {bytes} bytes, over the limit of {limit} bytes")]
+    TooLarge {
+        /// Scenario path or name.
+        source_name: String,
+        /// What is too large (the file; the run's trace + Fig. 6 samples + step times).
+        what: String,
+        /// Its size in bytes (at least this much for a file read up to the
+        /// limit; `u64::MAX` when the computation overflowed).
+        bytes: u64,
+        /// The limit (bytes).
+        limit: u64,
+    },
     /// TOML syntax error.
     #[error("{}: TOML syntax error: {message}", at(source_name, *line, *col))]
     Syntax {

@@ -5,6 +5,7 @@ pub mod config;
 pub mod disturbance;
 pub mod error;
 pub mod integrator;
+pub mod limits;
 pub mod metrics;
 pub mod output;
 pub mod plant;

@@ -167,10 +167,7 @@ impl Scenario {
     /// `line:col`; every other variant names the field and value.
     pub fn from_file(path: &Path) -> Result<Scenario, ScenarioError> {
         let source_name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|error| ScenarioError::Io {
-            source_name: source_name.clone(),
-            error,
-        })?;
+        let text = crate::limits::read_scenario_text(path, crate::limits::MAX_SCENARIO_BYTES)?;
         Self::from_toml_str(
             &text,
             path.parent().unwrap_or(Path::new(".")),
@@ -190,6 +187,15 @@ impl Scenario {
         source_name: &str,
         source_path: Option<&Path>,
     ) -> Result<Scenario, ScenarioError> {
+        let limit = crate::limits::MAX_SCENARIO_BYTES;
+        if text.len() as u64 > limit {
+            return Err(ScenarioError::TooLarge {
+                source_name: source_name.to_owned(),
+                what: "scenario text".into(),
+                bytes: text.len() as u64,
+                limit,
+            });
+        }
         if let Err(e) = text.parse::<toml::Table>() {
             let (line, col) = e.span().map_or((0, 0), |s| line_col(text, s.start));
             return Err(ScenarioError::Syntax {
@@ -285,6 +291,8 @@ impl Scenario {
                 "must be finite with t0 ≤ t1",
             ));
         }
+        // Ranges of every number, the name, dt ≤ controller period ≤ duration.
+        crate::limits::check_ranges(&config, source_name)?;
 
         // Robot model.
         let urdf_path = {
@@ -331,6 +339,23 @@ impl Scenario {
                 &config.robot.urdf,
                 "the model has no moving joint",
             ));
+        }
+        // The memory the run will preallocate, before it is allocated.
+        let fig6_stride = out.fig6_samples.then_some(out.fig6_stride);
+        let bytes = crate::limits::run_memory_bytes(n, periods, out.trace_decimation, fig6_stride)
+            .unwrap_or(u64::MAX);
+        if bytes > crate::limits::MAX_RUN_BYTES {
+            return Err(ScenarioError::TooLarge {
+                source_name: source_name.to_owned(),
+                what: format!(
+                    "the run's preallocated memory ({periods} controller periods, {n} joints: \
+                     trace every {} samples{}, step times)",
+                    out.trace_decimation,
+                    fig6_stride.map_or(String::new(), |s| format!(", Fig. 6 samples every {s}"))
+                ),
+                bytes,
+                limit: crate::limits::MAX_RUN_BYTES,
+            });
         }
 
         // Reference and initial state.
@@ -643,12 +668,10 @@ impl Scenario {
             }
         };
 
-        let name = config.name.clone().unwrap_or_else(|| {
-            source_path.and_then(|p| p.file_stem()).map_or_else(
-                || source_name.to_owned(),
-                |s| s.to_string_lossy().into_owned(),
-            )
-        });
+        let name = config
+            .name
+            .clone()
+            .unwrap_or_else(|| default_name(source_path, source_name));
         let scenario = Scenario {
             seed: config.seed,
             x1_0: config.initial.x1.clone(),
@@ -802,6 +825,29 @@ impl Scenario {
         }
         Force::new(axes, noisy, d.noise_sigma, d.noise_shared, seed)
     }
+}
+
+/// The name of a scenario without `name`: the file stem, or the source name
+/// (a path's stem when it is a path), made one safe path component
+/// ([`crate::output::sanitise_component`]) if it is not one already.
+fn default_name(source_path: Option<&Path>, source_name: &str) -> String {
+    use crate::output::{check_component, sanitise_component};
+    let safe = |s: &str| {
+        if check_component(s).is_ok() {
+            s.to_owned()
+        } else {
+            sanitise_component(s)
+        }
+    };
+    if let Some(stem) = source_path.and_then(Path::file_stem) {
+        return safe(&stem.to_string_lossy());
+    }
+    if check_component(source_name).is_ok() {
+        return source_name.to_owned();
+    }
+    Path::new(source_name)
+        .file_stem()
+        .map_or_else(|| safe(source_name), |s| safe(&s.to_string_lossy()))
 }
 
 fn missing(source_name: &str, key: &str, message: &str) -> ScenarioError {

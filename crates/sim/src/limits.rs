@@ -1,0 +1,522 @@
+//! Input limits of the sim crate, checked before any work starts: the
+//! scenario file's size ([`read_scenario_text`]), the ranges of scenario
+//! values ([`check_ranges`]), the memory a run will allocate
+//! ([`run_memory_bytes`], overflow-checked), and the run count and seed range
+//! of a sweep ([`sweep_runs`], [`seed_range`]). Every refusal is a typed
+//! error that states the value and the limit. `docs/limits.md` lists them.
+
+use std::io::Read;
+use std::path::Path;
+
+use crate::config::{PerJoint, ScenarioConfig};
+use crate::error::ScenarioError;
+use crate::reference::SinusoidSum;
+
+/// Largest scenario file read (bytes): 64 MiB. A longer input (or an
+/// endless one, `/dev/zero`) is refused after reading this much plus one byte.
+pub const MAX_SCENARIO_BYTES: u64 = 64 << 20;
+
+/// Largest memory (bytes) a run may preallocate for its trace, Fig. 6
+/// samples and step-time record: 2 GiB.
+pub const MAX_RUN_BYTES: u64 = 2 << 30;
+
+/// Smallest plant step `integrator.dt` (s).
+pub const MIN_DT: f64 = 1e-9;
+
+/// Largest magnitude of a gain (`k1` 1/s, `k2` N·m·s/rad, `q`, friction
+/// coefficients, `tau2_z_threshold`), of a network level or width, and of an
+/// initial weight.
+pub const MAX_GAIN: f64 = 1e6;
+
+/// Largest magnitude of a force value (N): offsets, amplitudes, noise σ.
+pub const MAX_FORCE: f64 = 1e6;
+
+/// Largest magnitude of a gravity component (m/s²).
+pub const MAX_GRAVITY: f64 = 1e3;
+
+/// Largest payload mass (kg).
+pub const MAX_PAYLOAD_MASS: f64 = 1e4;
+
+/// Largest magnitude of a length (m: payload centre of mass) and of a joint
+/// position (rad or m: `k_a`, barrier centre, `k_b`, margin, reference
+/// offsets and amplitudes, `x1(0)`, lock positions).
+pub const MAX_POSITION: f64 = 1e3;
+
+/// Largest magnitude of an angular frequency (rad/s) or velocity
+/// (`x2(0)`, rad/s; friction smoothing velocity).
+pub const MAX_RATE: f64 = 1e4;
+
+/// Largest magnitude of a phase (rad): beyond it `sin` loses all precision.
+pub const MAX_PHASE: f64 = 1e6;
+
+/// Largest number of harmonic terms in one signal.
+pub const MAX_TERMS: usize = 1000;
+
+/// Default largest number of runs of a sweep (`--max-runs` overrides it).
+pub const DEFAULT_MAX_SWEEP_RUNS: u64 = 100_000;
+
+/// Reads a scenario file as UTF-8 text, refusing more than `limit` bytes
+/// ([`MAX_SCENARIO_BYTES`] for [`crate::Scenario::from_file`]) before it is
+/// all in memory: at most `limit + 1` bytes are ever read.
+///
+/// # Errors
+/// [`ScenarioError::TooLarge`] (size and limit), [`ScenarioError::Io`]
+/// (unreadable, or not UTF-8).
+pub fn read_scenario_text(path: &Path, limit: u64) -> Result<String, ScenarioError> {
+    let source_name = path.display().to_string();
+    let io = |error| ScenarioError::Io {
+        source_name: source_name.clone(),
+        error,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > limit {
+        return Err(ScenarioError::TooLarge {
+            source_name: source_name.clone(),
+            what: "scenario file".into(),
+            bytes: bytes.len() as u64,
+            limit,
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        io(std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            format!("not UTF-8 text: {e}"),
+        ))
+    })
+}
+
+/// Bytes a run of `n` joints and `periods` controller periods preallocates:
+/// the trace (`periods/decimation + 2` rows of `9n + 2` f64), the Fig. 6
+/// samples when collected (`periods/stride + 2` rows of `4n + n + 1` f64),
+/// and one `u64` step time per sample (`periods + 1`). Computed in checked
+/// `u64` arithmetic.
+///
+/// # Errors
+/// The item whose size overflowed `u64`, as text.
+pub fn run_memory_bytes(
+    n: usize,
+    periods: usize,
+    decimation: usize,
+    fig6_stride: Option<usize>,
+) -> Result<u64, &'static str> {
+    let (n, p) = (n as u64, periods as u64);
+    let rows = |per: usize| -> Option<u64> { (p / (per.max(1) as u64)).checked_add(2) };
+    let trace = rows(decimation)
+        .and_then(|r| r.checked_mul(n.checked_mul(9)?.checked_add(2)?))
+        .and_then(|c| c.checked_mul(8))
+        .ok_or("trace")?;
+    let fig6 = match fig6_stride {
+        Some(st) => rows(st)
+            .and_then(|r| r.checked_mul(n.checked_mul(5)?.checked_add(1)?))
+            .and_then(|c| c.checked_mul(8))
+            .ok_or("Fig. 6 samples")?,
+        None => 0,
+    };
+    let steps = p
+        .checked_add(1)
+        .and_then(|s| s.checked_mul(8))
+        .ok_or("step times")?;
+    trace
+        .checked_add(fig6)
+        .and_then(|b| b.checked_add(steps))
+        .ok_or("total")
+}
+
+/// A sweep guard that failed: too many runs, or a seed range past `u64::MAX`.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SweepLimitError {
+    /// `combinations × seeds` exceeds the limit (or `u64`).
+    #[error(
+        "{combinations} value combination(s) × {seeds} seeds = {runs} runs exceeds the limit of {limit} runs (raise it with --max-runs)"
+    )]
+    TooManyRuns {
+        /// Value combinations.
+        combinations: u64,
+        /// Seeds per combination.
+        seeds: u64,
+        /// The product, as text (it may not fit `u64`).
+        runs: String,
+        /// The limit.
+        limit: u64,
+    },
+    /// `first + count − 1` passes `u64::MAX`.
+    #[error(
+        "seeds {first} … {first} + {count} − 1 pass the largest seed {max} (u64); lower --first-seed or --seeds"
+    )]
+    SeedOverflow {
+        /// First seed.
+        first: u64,
+        /// Number of seeds.
+        count: u64,
+        /// `u64::MAX`.
+        max: u64,
+    },
+    /// Zero seeds.
+    #[error("--seeds must be at least 1")]
+    NoSeeds,
+}
+
+/// The number of runs of a sweep, `combinations × seeds`, if it is at most
+/// `max_runs`.
+///
+/// # Errors
+/// [`SweepLimitError::TooManyRuns`] (with the product, computed in `u128`).
+pub fn sweep_runs(combinations: u64, seeds: u64, max_runs: u64) -> Result<u64, SweepLimitError> {
+    let runs = u128::from(combinations) * u128::from(seeds);
+    if runs > u128::from(max_runs) {
+        return Err(SweepLimitError::TooManyRuns {
+            combinations,
+            seeds,
+            runs: runs.to_string(),
+            limit: max_runs,
+        });
+    }
+    Ok(runs as u64)
+}
+
+/// The seeds `first, first + 1, …, first + count − 1`, refusing a range
+/// that would wrap past `u64::MAX`.
+///
+/// # Errors
+/// [`SweepLimitError::NoSeeds`], [`SweepLimitError::SeedOverflow`].
+pub fn seed_range(
+    first: u64,
+    count: u64,
+) -> Result<std::ops::RangeInclusive<u64>, SweepLimitError> {
+    if count == 0 {
+        return Err(SweepLimitError::NoSeeds);
+    }
+    let last = first
+        .checked_add(count - 1)
+        .ok_or(SweepLimitError::SeedOverflow {
+            first,
+            count,
+            max: u64::MAX,
+        })?;
+    Ok(first..=last)
+}
+
+/// Value checks of one scenario: each refusal names the field and value.
+struct Check<'a> {
+    source: &'a str,
+}
+
+impl Check<'_> {
+    fn err(&self, field: String, value: f64, lo: f64, hi: f64, unit: &str) -> ScenarioError {
+        ScenarioError::Invalid {
+            source_name: self.source.to_owned(),
+            field,
+            value: format!("{value:?}"),
+            reason: format!("must be finite and in [{lo:e}, {hi:e}] {unit}"),
+        }
+    }
+
+    /// A scalar finite and in `[lo, hi]`.
+    fn range(
+        &self,
+        field: &str,
+        v: &[f64],
+        lo: f64,
+        hi: f64,
+        unit: &str,
+    ) -> Result<(), ScenarioError> {
+        match v
+            .iter()
+            .find(|x| !(x.is_finite() && **x >= lo && **x <= hi))
+        {
+            Some(x) => Err(self.err(field.to_owned(), *x, lo, hi, unit)),
+            None => Ok(()),
+        }
+    }
+
+    /// Every element finite and in `[lo, hi]`; the field gets `[i]`.
+    fn list(
+        &self,
+        field: &str,
+        v: &[f64],
+        lo: f64,
+        hi: f64,
+        unit: &str,
+    ) -> Result<(), ScenarioError> {
+        match v
+            .iter()
+            .position(|x| !(x.is_finite() && *x >= lo && *x <= hi))
+        {
+            Some(i) => Err(self.err(format!("{field}[{i}]"), v[i], lo, hi, unit)),
+            None => Ok(()),
+        }
+    }
+
+    fn sym(&self, field: &str, v: &[f64], max: f64, unit: &str) -> Result<(), ScenarioError> {
+        self.list(field, v, -max, max, unit)
+    }
+
+    fn per_joint(
+        &self,
+        field: &str,
+        v: &Option<PerJoint>,
+        lo: f64,
+        hi: f64,
+        unit: &str,
+    ) -> Result<(), ScenarioError> {
+        match v {
+            None => Ok(()),
+            Some(PerJoint::All(x)) => self.range(field, &[*x], lo, hi, unit),
+            Some(PerJoint::Each(xs)) => self.list(field, xs, lo, hi, unit),
+        }
+    }
+
+    fn signal(
+        &self,
+        field: &str,
+        s: &SinusoidSum,
+        amp: f64,
+        unit: &str,
+    ) -> Result<(), ScenarioError> {
+        if s.terms.len() > MAX_TERMS {
+            return Err(ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: format!("{field}.terms"),
+                value: format!("{} terms", s.terms.len()),
+                reason: format!("at most {MAX_TERMS} harmonic terms"),
+            });
+        }
+        self.range(&format!("{field}.offset"), &[s.offset], -amp, amp, unit)?;
+        for (k, h) in s.terms.iter().enumerate() {
+            let f = format!("{field}.terms[{k}]");
+            self.range(&format!("{f}.amplitude"), &[h.amplitude], -amp, amp, unit)?;
+            self.range(
+                &format!("{f}.omega"),
+                &[h.omega],
+                -MAX_RATE,
+                MAX_RATE,
+                "rad/s",
+            )?;
+            self.range(
+                &format!("{f}.phase"),
+                &[h.phase],
+                -MAX_PHASE,
+                MAX_PHASE,
+                "rad",
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// Checks the ranges of every number of a parsed scenario that can be
+/// checked without the robot model (see the constants of this module), the
+/// `name` (one path component, [`crate::output::check_component`]), and the
+/// time axis: `MIN_DT ≤ dt`, `controller_period ≤ duration`, metrics window
+/// `0 ≤ t0 ≤ t1`. Dimensions against the model, signs and the paper's
+/// conditions ((57), (58), Assumption 1) are checked by
+/// [`crate::Scenario`]'s validation and the control crate.
+///
+/// # Errors
+/// [`ScenarioError::Invalid`] naming the field and value.
+pub fn check_ranges(c: &ScenarioConfig, source: &str) -> Result<(), ScenarioError> {
+    let k = Check { source };
+    if let Some(name) = &c.name {
+        crate::output::check_component(name).map_err(|reason| ScenarioError::Invalid {
+            source_name: source.to_owned(),
+            field: "name".into(),
+            value: format!("{name:?}"),
+            reason: format!(
+                "must be one safe path component (it names output folders): it {reason}"
+            ),
+        })?;
+    }
+    let dt = c.integrator.dt;
+    k.range("integrator.dt", &[dt], MIN_DT, c.duration, "s (≤ duration)")?;
+    if let Some(p) = c.integrator.controller_period {
+        k.range(
+            "integrator.controller_period",
+            &[p],
+            dt,
+            c.duration,
+            "s (dt ≤ controller_period ≤ duration)",
+        )?;
+    }
+    let [w0, _] = c.output.metrics_window;
+    k.range("output.metrics_window[0]", &[w0], 0.0, f64::MAX, "s")?;
+
+    let r = &c.robot;
+    if let Some(g) = r.gravity {
+        k.sym("robot.gravity", &g, MAX_GRAVITY, "m/s²")?;
+    }
+    for (i, l) in r.locks.iter().enumerate() {
+        k.range(
+            &format!("robot.locks[{i}].position"),
+            &[l.position],
+            -MAX_POSITION,
+            MAX_POSITION,
+            "rad or m",
+        )?;
+    }
+    for (i, p) in r.payloads.iter().enumerate() {
+        k.range(
+            &format!("robot.payloads[{i}].mass"),
+            &[p.mass],
+            0.0,
+            MAX_PAYLOAD_MASS,
+            "kg",
+        )?;
+        k.sym(
+            &format!("robot.payloads[{i}].com"),
+            &p.com,
+            MAX_POSITION,
+            "m",
+        )?;
+    }
+    for (i, j) in c.reference.joints.iter().enumerate() {
+        k.signal(&format!("reference.joints[{i}]"), j, MAX_POSITION, "rad")?;
+    }
+    k.sym("initial.x1", &c.initial.x1, MAX_POSITION, "rad")?;
+    if let Some(x2) = &c.initial.x2 {
+        k.sym("initial.x2", x2, MAX_RATE, "rad/s")?;
+    }
+    let ct = &c.controller;
+    k.sym("controller.k1", &ct.k1, MAX_GAIN, "1/s")?;
+    k.sym("controller.k2", &ct.k2, MAX_GAIN, "N·m·s/rad")?;
+    for (f, v) in [
+        ("controller.k_a", &ct.k_a),
+        ("controller.barrier_centre", &ct.barrier_centre),
+        ("controller.k_b", &ct.k_b),
+    ] {
+        if let Some(v) = v {
+            k.sym(f, v, MAX_POSITION, "rad")?;
+        }
+    }
+    if let Some(l) = &ct.k_a_from_urdf_limits {
+        k.range(
+            "controller.k_a_from_urdf_limits.margin",
+            &[l.margin],
+            0.0,
+            MAX_POSITION,
+            "rad",
+        )?;
+    }
+    if let Some(t) = ct.tau2_z_threshold {
+        k.range("controller.tau2_z_threshold", &[t], 0.0, MAX_GAIN, "rad/s")?;
+    }
+    let nw = &c.network;
+    if let Some(l) = &nw.levels {
+        k.sym("network.levels", l, MAX_GAIN, "")?;
+    }
+    if let Some(w) = nw.width {
+        k.range("network.width", &[w], f64::MIN_POSITIVE, MAX_GAIN, "")?;
+    }
+    k.per_joint("network.q", &nw.q, f64::MIN_POSITIVE, MAX_GAIN, "")?;
+    k.range(
+        "network.initial_weight",
+        &[nw.initial_weight],
+        -MAX_GAIN,
+        MAX_GAIN,
+        "",
+    )?;
+    let d = &c.disturbance;
+    k.range(
+        "disturbance.noise_sigma",
+        &[d.noise_sigma],
+        0.0,
+        MAX_FORCE,
+        "N",
+    )?;
+    for (i, f) in d.force.iter().enumerate() {
+        let s = SinusoidSum {
+            offset: f.offset,
+            terms: f.terms.clone(),
+        };
+        k.signal(&format!("disturbance.force[{i}]"), &s, MAX_FORCE, "N")?;
+    }
+    if let Some(fr) = &d.friction {
+        k.per_joint(
+            "disturbance.friction.viscous",
+            &fr.viscous,
+            0.0,
+            MAX_GAIN,
+            "N·m·s/rad",
+        )?;
+        k.per_joint(
+            "disturbance.friction.coulomb",
+            &fr.coulomb,
+            0.0,
+            MAX_GAIN,
+            "N·m",
+        )?;
+        k.range(
+            "disturbance.friction.smoothing_velocity",
+            &[fr.smoothing_velocity],
+            f64::MIN_POSITIVE,
+            MAX_RATE,
+            "rad/s",
+        )?;
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn memory_is_computed_and_overflow_is_caught() {
+        // 2 joints, 30 000 periods, decimation 10, stride 10 (the paper run):
+        // trace 3002 × 20, Fig. 6 3002 × 11, step times 30 001, × 8 bytes.
+        let b = run_memory_bytes(2, 30_000, 10, Some(10)).unwrap();
+        assert_eq!(b, (3002 * 20 + 3002 * 11 + 30_001) * 8);
+        assert_eq!(
+            run_memory_bytes(2, 30_000, 10, None).unwrap(),
+            (3002 * 20 + 30_001) * 8
+        );
+        assert!(run_memory_bytes(usize::MAX, usize::MAX, 1, Some(1)).is_err());
+        // 5e5 s at 1 ms (the case) is far over the limit.
+        assert!(run_memory_bytes(2, 500_000_000, 10, Some(10)).unwrap() > MAX_RUN_BYTES);
+    }
+
+    #[test]
+    fn sweep_guards() {
+        assert_eq!(sweep_runs(10, 100, 1000), Ok(1000));
+        let e = sweep_runs(1_000_000, 1000, DEFAULT_MAX_SWEEP_RUNS).unwrap_err();
+        assert!(e.to_string().contains("1000000000 runs"), "{e}");
+        assert!(sweep_runs(u64::MAX, u64::MAX, u64::MAX).is_err());
+        assert_eq!(seed_range(5, 3), Ok(5..=7));
+        assert_eq!(seed_range(u64::MAX, 1), Ok(u64::MAX..=u64::MAX));
+        assert!(matches!(
+            seed_range(u64::MAX - 1, 3),
+            Err(SweepLimitError::SeedOverflow { .. })
+        ));
+        assert_eq!(seed_range(0, 0), Err(SweepLimitError::NoSeeds));
+    }
+
+    #[test]
+    fn bounded_read_refuses_long_and_endless_input() {
+        let dir = std::env::temp_dir().join(format!("nb-limits-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("big.toml");
+        std::fs::write(&p, vec![b'#'; 101]).unwrap();
+        match read_scenario_text(&p, 100) {
+            Err(ScenarioError::TooLarge { bytes, limit, .. }) => {
+                assert_eq!((bytes, limit), (101, 100))
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(read_scenario_text(&p, 101).unwrap().len(), 101);
+        #[cfg(unix)]
+        assert!(matches!(
+            read_scenario_text(Path::new("/dev/zero"), 1 << 20),
+            Err(ScenarioError::TooLarge { .. })
+        ));
+        std::fs::write(&p, [0xff, 0xfe]).unwrap();
+        assert!(matches!(
+            read_scenario_text(&p, 100),
+            Err(ScenarioError::Io { .. })
+        ));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
