@@ -58,6 +58,9 @@ pub struct Args {
     /// Output directory; default `out/sweep/<scenario name>`.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Largest number of runs (combinations × seeds) accepted.
+    #[arg(long, default_value_t = sim::limits::DEFAULT_MAX_SWEEP_RUNS)]
+    pub max_runs: u64,
 }
 
 /// One run's result.
@@ -135,8 +138,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if args.seeds == 0 {
         bail!("--seeds must be at least 1");
     }
-    let text = std::fs::read_to_string(&args.scenario)
-        .with_context(|| format!("reading {}", args.scenario.display()))?;
+    let text = sim::limits::read_scenario_text(&args.scenario, sim::limits::MAX_SCENARIO_BYTES)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     let mut doc: toml::Value = toml::from_str(&text)
         .with_context(|| format!("{}: TOML syntax error", args.scenario.display()))?;
     let base_dir = args
@@ -161,6 +164,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .iter()
         .map(|v| parse_vary(v, &doc))
         .collect::<anyhow::Result<_>>()?;
+    // Refuse a sweep too large to run before materialising its combinations.
+    let n_combos = varies
+        .iter()
+        .try_fold(1u64, |a, v| a.checked_mul(v.values.len() as u64))
+        .unwrap_or(u64::MAX);
+    sim::limits::sweep_runs(n_combos, args.seeds, args.max_runs)?;
     let combos = combinations(&varies);
     // Validate every combination before running anything.
     let mut scenarios = Vec::with_capacity(combos.len());
@@ -183,8 +192,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out/sweep").join(&name));
+    let seeds = sim::limits::seed_range(first_seed, args.seeds)?;
+    // The output folder is checked before the runs and replaced as a whole.
+    let stage = sim::output::StagedDir::begin(&out).map_err(|e| anyhow::anyhow!("{e}"))?;
     let jobs: Vec<(usize, u64)> = (0..scenarios.len())
-        .flat_map(|c| (0..args.seeds).map(move |k| (c, first_seed.wrapping_add(k))))
+        .flat_map(|c| seeds.clone().map(move |s| (c, s)))
         .collect();
     let pb = ProgressBar::new(jobs.len() as u64);
     pb.set_style(
@@ -217,7 +229,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .map(|(i, c)| summarise(&varies, c, i, &records))
         .collect();
     let joints = scenarios[0].joint_names();
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let dir = stage.path();
     let info = SweepInfo {
         name: &name,
         source: &source,
@@ -227,7 +239,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         wall,
     };
     let md = markdown(&info, &varies, &summaries);
-    crate::atomic::write(&out.join("summary.md"), md.as_bytes())?;
+    crate::atomic::write(&dir.join("summary.md"), md.as_bytes())?;
     let json = serde_json::json!({
         "scenario": source,
         "name": name,
@@ -241,14 +253,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         "runs": records,
     });
     crate::atomic::write(
-        &out.join("summary.json"),
+        &dir.join("summary.json"),
         (serde_json::to_string_pretty(&json)? + "\n").as_bytes(),
     )?;
     crate::atomic::write(
-        &out.join("runs.csv"),
+        &dir.join("runs.csv"),
         runs_csv(&varies, &combos, &records, joints.len()).as_bytes(),
     )?;
-    plot(&out, &varies, &combos, &records, &joints)?;
+    plot(dir, &varies, &combos, &records, &joints)?;
+    stage.commit().map_err(|e| anyhow::anyhow!("{e}"))?;
     print!("{md}");
     eprintln!(
         "sweep: {} runs in {wall:.1} s; wrote {}/summary.{{md,json}}, runs.csv, sweep.{{png,svg}}",
@@ -296,7 +309,8 @@ fn run_one(s: &sim::Scenario, combo: usize, seed: u64) -> RunRecord {
                 real_time_factor: m.real_time_factor,
             };
             if out.outcome.is_completed() {
-                (Status::Completed, String::new(), Some(metrics))
+                // Absent statistics are empty cells; the reason goes here.
+                (Status::Completed, m.absent.join("; "), Some(metrics))
             } else {
                 (Status::Stopped, format!("{:?}", out.outcome), Some(metrics))
             }
@@ -478,6 +492,15 @@ fn csv_field(s: &str) -> String {
     }
 }
 
+/// A number for `runs.csv`: an absent (non-finite) value is an empty cell.
+fn csv_num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:e}")
+    } else {
+        String::new()
+    }
+}
+
 fn runs_csv(varies: &[Vary], combos: &[Vec<usize>], records: &[RunRecord], n: usize) -> String {
     let mut h: Vec<String> = vec!["combo".into()];
     h.extend(varies.iter().map(|v| v.key.clone()));
@@ -504,10 +527,10 @@ fn runs_csv(varies: &[Vary], combos: &[Vec<usize>], records: &[RunRecord], n: us
         match &r.metrics {
             Some(m) => {
                 for v in [&m.rms_e_window, &m.max_abs_e_window, &m.min_barrier_margin] {
-                    row.extend(v.iter().map(|x| format!("{x:e}")));
+                    row.extend(v.iter().map(|x| csv_num(*x)));
                 }
                 row.push(m.violations.to_string());
-                row.push(format!("{:e}", m.real_time_factor));
+                row.push(csv_num(m.real_time_factor));
             }
             None => row.extend(std::iter::repeat_n(String::new(), 3 * n + 2)),
         }
@@ -764,6 +787,7 @@ mod tests {
             vary: vec!["disturbance.noise_sigma=0.1,0.2".into()],
             duration: Some(0.5),
             out: Some(out.clone()),
+            max_runs: sim::limits::DEFAULT_MAX_SWEEP_RUNS,
         };
         run(args).unwrap();
         let j: serde_json::Value =
@@ -796,7 +820,7 @@ mod tests {
         let stray: Vec<_> = std::fs::read_dir(&out)
             .unwrap()
             .filter_map(|e| e.ok()?.file_name().into_string().ok())
-            .filter(|n| n.starts_with('.'))
+            .filter(|n| n.starts_with('.') && n != sim::output::OUTPUT_MARKER)
             .collect();
         assert!(stray.is_empty(), "temporary files left: {stray:?}");
         std::fs::remove_dir_all(&out).unwrap();
@@ -813,6 +837,7 @@ mod tests {
             vary: vec!["disturbance.noise_sigma=-1".into()],
             duration: Some(0.5),
             out: Some(out.clone()),
+            max_runs: sim::limits::DEFAULT_MAX_SWEEP_RUNS,
         };
         let e = format!("{:#}", run(args).unwrap_err());
         assert!(

@@ -201,6 +201,15 @@ pub fn seed_range(
     Ok(first..=last)
 }
 
+/// `x` for a message: plain for 1e-3 ≤ |x| < 1e4 (and 0), else `1e6` style.
+fn short(x: f64) -> String {
+    if x == 0.0 || x.is_infinite() || (1e-3..1e4).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 /// Value checks of one scenario: each refusal names the field and value.
 struct Check<'a> {
     source: &'a str,
@@ -212,7 +221,13 @@ impl Check<'_> {
             source_name: self.source.to_owned(),
             field,
             value: format!("{value:?}"),
-            reason: format!("must be finite and in [{lo:e}, {hi:e}] {unit}"),
+            reason: format!(
+                "must be finite and in [{}, {}] {unit}",
+                short(lo),
+                short(hi)
+            )
+            .trim_end()
+            .to_owned(),
         }
     }
 
@@ -343,7 +358,7 @@ pub fn check_ranges(c: &ScenarioConfig, source: &str) -> Result<(), ScenarioErro
         )?;
     }
     let [w0, _] = c.output.metrics_window;
-    k.range("output.metrics_window[0]", &[w0], 0.0, f64::MAX, "s")?;
+    k.range("output.metrics_window[0]", &[w0], 0.0, f64::INFINITY, "s")?;
 
     let r = &c.robot;
     if let Some(g) = r.gravity {

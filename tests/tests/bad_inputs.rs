@@ -1,0 +1,93 @@
+//! Runs the regression corpus `tests/bad-inputs/` (issue 14): every file is
+//! refused with the typed error its `# expect:` line names, and the message
+//! names the file (and, for `Invalid`, the field).
+
+use std::path::{Path, PathBuf};
+
+use sim::{Scenario, ScenarioError};
+
+fn corpus(kind: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("bad-inputs")
+        .join(kind);
+    let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    v.sort();
+    v
+}
+
+/// `(variant, field)` from the first line, `# expect: Variant [field]`.
+fn expectation(text: &str, file: &Path) -> (String, Option<String>) {
+    let line = text.lines().next().unwrap_or_default();
+    let rest = line
+        .strip_prefix("# expect: ")
+        .unwrap_or_else(|| panic!("{}: first line must be `# expect: …`", file.display()));
+    let mut it = rest.split_whitespace();
+    let variant = it.next().unwrap().to_owned();
+    (variant, it.next().map(str::to_owned))
+}
+
+/// The variant name of an error, from its `Debug` form.
+fn variant(e: &ScenarioError) -> String {
+    format!("{e:?}")
+        .split(|c: char| !c.is_alphanumeric())
+        .next()
+        .unwrap()
+        .to_owned()
+}
+
+#[test]
+fn every_bad_scenario_gets_its_typed_error() {
+    let files = corpus("scenario");
+    assert!(files.len() >= 20, "corpus too small: {}", files.len());
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
+        let (want, field) = expectation(&text, f);
+        let e = match Scenario::from_file(f) {
+            Ok(_) => panic!("{}: accepted", f.display()),
+            Err(e) => e,
+        };
+        let msg = e.to_string();
+        assert_eq!(variant(&e), want, "{}: {msg}", f.display());
+        assert!(
+            msg.contains(&f.display().to_string()),
+            "{}: {msg}",
+            f.display()
+        );
+        if let Some(field) = field {
+            match &e {
+                ScenarioError::Invalid { field: got, .. } => {
+                    assert_eq!(got, &field, "{}: {msg}", f.display())
+                }
+                other => panic!(
+                    "{}: a field is expected only for Invalid: {other:?}",
+                    f.display()
+                ),
+            }
+            assert!(msg.contains(&format!("`{field}`")), "{msg}");
+        }
+        println!("{}: {msg}", f.file_name().unwrap().to_string_lossy());
+    }
+}
+
+#[test]
+fn endless_input_is_refused_at_the_size_limit() {
+    // /dev/zero: read until the limit + 1 byte, then refused.
+    #[cfg(unix)]
+    match Scenario::from_file(Path::new("/dev/zero")) {
+        Err(ScenarioError::TooLarge { bytes, limit, .. }) => {
+            assert_eq!(limit, sim::limits::MAX_SCENARIO_BYTES);
+            assert_eq!(bytes, limit + 1);
+        }
+        other => panic!("expected TooLarge, got {other:?}"),
+    }
+    // A directory is an I/O error naming it, not a panic.
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("bad-inputs");
+    assert!(matches!(
+        Scenario::from_file(&dir),
+        Err(ScenarioError::Io { .. })
+    ));
+}
