@@ -91,3 +91,33 @@ fn endless_input_is_refused_at_the_size_limit() {
         Err(ScenarioError::Io { .. })
     ));
 }
+
+/// A run shorter than the start of its metrics window: the window
+/// statistics are absent (`null`) with the reason, never `max |e| = 0.0`.
+#[test]
+fn an_empty_window_is_absent_with_its_reason_not_zero() {
+    let src =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../models/xia2019-2link/paper-dcrbf.toml");
+    let mut t: toml::Table = std::fs::read_to_string(&src).unwrap().parse().unwrap();
+    t.insert("duration".into(), 0.2.into());
+    let s =
+        Scenario::from_toml_value(t.into(), src.parent().unwrap(), "paper-dcrbf 0.2 s").unwrap();
+    let out = sim::run(&s).unwrap();
+    let m = &out.metrics;
+    assert_eq!(m.window, [5.0, 30.0]);
+    assert_eq!(m.samples_window, 0);
+    assert!(m.max_abs_e_window.iter().all(|x| x.is_nan()));
+    assert!(m.rms_e_window.iter().all(|x| x.is_nan()));
+    assert_eq!(m.absent.len(), 1, "{:?}", m.absent);
+    assert!(m.absent[0].contains("max_abs_e_window") && m.absent[0].contains("0.2 s"));
+    // Whole-run statistics exist and are finite.
+    assert!(m.max_abs_e.iter().chain(&m.rms_e).all(|x| x.is_finite()));
+    let dir = std::env::temp_dir().join(format!("nb-absent-{}", std::process::id()));
+    sim::write_outputs(&dir, &s, &out).unwrap();
+    let text = std::fs::read_to_string(dir.join("metrics.json")).unwrap();
+    assert!(!text.contains("NaN"), "metrics.json carries NaN");
+    let j: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert!(j["max_abs_e_window"][0].is_null() && j["rms_e_window"][1].is_null());
+    assert!(j["absent"][0].as_str().unwrap().contains("starts after"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

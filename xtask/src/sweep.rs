@@ -827,6 +827,44 @@ mod tests {
     }
 
     #[test]
+    fn too_many_runs_and_seed_overflow_stop_before_any_run_or_output() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let out = std::env::temp_dir().join(format!("nb-sweep-big-{}", std::process::id()));
+        let values = (0..1000)
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(",");
+        let args = |seeds, first_seed, max_runs| Args {
+            scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
+            seeds,
+            first_seed,
+            vary: vec![
+                format!("seed={values}"),
+                format!("disturbance.noise_sigma={values}"),
+            ],
+            duration: Some(0.5),
+            out: Some(out.clone()),
+            max_runs,
+        };
+        // 1000 × 1000 values × 1000 seeds = 10⁹ runs.
+        let e = format!(
+            "{:#}",
+            run(args(1000, None, sim::limits::DEFAULT_MAX_SWEEP_RUNS)).unwrap_err()
+        );
+        assert!(
+            e.contains("1000000000 runs") && e.contains("--max-runs"),
+            "{e}"
+        );
+        let one = Args {
+            vary: vec![],
+            ..args(3, Some(u64::MAX - 1), 10)
+        };
+        let e = format!("{:#}", run(one).unwrap_err());
+        assert!(e.contains("pass the largest seed"), "{e}");
+        assert!(!out.exists());
+    }
+
+    #[test]
     fn a_bad_vary_stops_before_any_run_or_output() {
         let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         let out = std::env::temp_dir().join(format!("nb-sweep-bad-{}", std::process::id()));
