@@ -13,51 +13,32 @@ use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-fn urdf() -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../models/xia2019-2link/xia2019-2link.urdf")
+/// The paper's DCRBF scenario cut to 0.1 s with the given seed; `fig6`
+/// switches the Fig. 6 samples on, so the new set has one file more than the
+/// old (a stale file would show). Written into `dir` (the URDF path made
+/// absolute).
+fn scenario(dir: &Path, tag: &str, seed: u64, fig6: bool) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../models/xia2019-2link/paper-dcrbf.toml")
         .canonicalize()
-        .unwrap()
-        .display()
-        .to_string()
-}
-
-/// A 0.1 s two-link scenario; `fig6` switches the Fig. 6 samples on, so the
-/// new set has one file more than the old (a stale file would show).
-fn scenario(seed: u64, fig6: bool) -> String {
-    format!(
-        r#"duration = 0.1
-seed = {seed}
-[robot]
-urdf = "{}"
-[[reference.joints]]
-terms = [{{ kind = "sin", amplitude = 1.0, omega = 0.5 }}]
-[[reference.joints]]
-terms = [{{ kind = "cos", amplitude = 2.0, omega = 0.5 }}]
-[initial]
-x1 = [0.0, 2.0]
-[controller]
-kind = "iblf"
-k1 = [35.0, 6.0]
-k2 = [65.0, 15.0]
-k_a = [1.1, 2.1]
-[network]
-kind = "dcrbf"
-levels = [-1.0, 1.0]
-width = 1.4142135623730951
-q = 10.0
-theta = 0.1
-[disturbance]
-link = "tool"
-noise_sigma = 0.5
-[[disturbance.force]]
-axis = "x"
-[output]
-metrics_window = [0.0, 0.1]
-fig6_samples = {fig6}
-"#,
-        urdf()
-    )
+        .unwrap();
+    let mut t: toml::Table = std::fs::read_to_string(&src).unwrap().parse().unwrap();
+    t.insert("duration".into(), 0.1.into());
+    t.insert("seed".into(), toml::Value::Integer(seed as i64));
+    let urdf = src.parent().unwrap().join("xia2019-2link.urdf");
+    let mut robot = t["robot"].as_table().unwrap().clone();
+    robot.insert("urdf".into(), urdf.display().to_string().into());
+    t.insert("robot".into(), robot.into());
+    let mut output = t["output"].as_table().unwrap().clone();
+    output.insert("fig6_samples".into(), fig6.into());
+    output.insert(
+        "metrics_window".into(),
+        toml::Value::Array(vec![0.0.into(), 0.1.into()]),
+    );
+    t.insert("output".into(), output.into());
+    let p = dir.join(format!("{tag}.toml"));
+    std::fs::write(&p, toml::to_string(&t).unwrap()).unwrap();
+    p
 }
 
 fn names(dir: &Path) -> Vec<String> {
@@ -105,9 +86,8 @@ fn sigkill_at_every_point_leaves_the_old_or_the_new_set_whole() {
     let root = std::env::temp_dir().join(format!("nb-kill-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&root);
     std::fs::create_dir_all(root.join("outs")).unwrap();
-    let (old_s, new_s) = (root.join("old.toml"), root.join("new.toml"));
-    std::fs::write(&old_s, scenario(1, false)).unwrap();
-    std::fs::write(&new_s, scenario(2, true)).unwrap();
+    let old_s = scenario(&root, "old", 1, false);
+    let new_s = scenario(&root, "new", 2, true);
     // The two reference sets, each written by an uninterrupted writer.
     let reference = |s: &PathBuf, tag: &str| -> Set {
         let dir = root.join(tag);

@@ -73,20 +73,34 @@ pub fn read_scenario_text(path: &Path, limit: u64) -> Result<String, ScenarioErr
     file.take(limit.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(io)?;
-    if bytes.len() as u64 > limit {
-        return Err(ScenarioError::TooLarge {
-            source_name: source_name.clone(),
-            what: "scenario file".into(),
-            bytes: bytes.len() as u64,
-            limit,
-        });
-    }
+    check_size(&source_name, "scenario file", bytes.len(), limit)?;
     String::from_utf8(bytes).map_err(|e| {
         io(std::io::Error::new(
             std::io::ErrorKind::InvalidData,
             format!("not UTF-8 text: {e}"),
         ))
     })
+}
+
+/// Refuses an input of `bytes` over `limit`.
+///
+/// # Errors
+/// [`ScenarioError::TooLarge`] stating both.
+pub fn check_size(
+    source_name: &str,
+    what: &str,
+    bytes: usize,
+    limit: u64,
+) -> Result<(), ScenarioError> {
+    if bytes as u64 > limit {
+        return Err(ScenarioError::TooLarge {
+            source_name: source_name.to_owned(),
+            what: what.to_owned(),
+            bytes: bytes as u64,
+            limit,
+        });
+    }
+    Ok(())
 }
 
 /// Bytes a run of `n` joints and `periods` controller periods preallocates:
@@ -210,6 +224,9 @@ fn short(x: f64) -> String {
     }
 }
 
+/// The result of one value check.
+type Res = Result<(), ScenarioError>;
+
 /// Value checks of one scenario: each refusal names the field and value.
 struct Check<'a> {
     source: &'a str,
@@ -231,40 +248,31 @@ impl Check<'_> {
         }
     }
 
-    /// A scalar finite and in `[lo, hi]`.
-    fn range(
-        &self,
-        field: &str,
-        v: &[f64],
-        lo: f64,
-        hi: f64,
-        unit: &str,
-    ) -> Result<(), ScenarioError> {
-        match v
-            .iter()
-            .find(|x| !(x.is_finite() && **x >= lo && **x <= hi))
-        {
-            Some(x) => Err(self.err(field.to_owned(), *x, lo, hi, unit)),
-            None => Ok(()),
-        }
-    }
-
-    /// Every element finite and in `[lo, hi]`; the field gets `[i]`.
-    fn list(
-        &self,
-        field: &str,
-        v: &[f64],
-        lo: f64,
-        hi: f64,
-        unit: &str,
-    ) -> Result<(), ScenarioError> {
-        match v
+    /// Every value finite and in `[lo, hi]`; with `indexed` the field of
+    /// the first bad one gets `[i]`.
+    fn check(&self, field: &str, v: &[f64], lo: f64, hi: f64, unit: &str, idx: bool) -> Res {
+        let Some(i) = v
             .iter()
             .position(|x| !(x.is_finite() && *x >= lo && *x <= hi))
-        {
-            Some(i) => Err(self.err(format!("{field}[{i}]"), v[i], lo, hi, unit)),
-            None => Ok(()),
-        }
+        else {
+            return Ok(());
+        };
+        let field = if idx {
+            format!("{field}[{i}]")
+        } else {
+            field.to_owned()
+        };
+        Err(self.err(field, v[i], lo, hi, unit))
+    }
+
+    /// A scalar field.
+    fn range(&self, field: &str, v: &[f64], lo: f64, hi: f64, unit: &str) -> Res {
+        self.check(field, v, lo, hi, unit, false)
+    }
+
+    /// A list field.
+    fn list(&self, field: &str, v: &[f64], lo: f64, hi: f64, unit: &str) -> Res {
+        self.check(field, v, lo, hi, unit, true)
     }
 
     fn sym(&self, field: &str, v: &[f64], max: f64, unit: &str) -> Result<(), ScenarioError> {

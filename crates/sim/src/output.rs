@@ -691,13 +691,13 @@ mod tests {
         d
     }
 
+    /// The entries of `dir`, sorted.
     fn names(dir: &Path) -> Vec<String> {
-        let mut v: Vec<String> = std::fs::read_dir(dir)
+        let set: std::collections::BTreeSet<String> = std::fs::read_dir(dir)
             .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .map(|e| e.unwrap().file_name().into_string().unwrap())
             .collect();
-        v.sort();
-        v
+        set.into_iter().collect()
     }
 
     #[test]

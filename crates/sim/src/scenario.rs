@@ -187,15 +187,12 @@ impl Scenario {
         source_name: &str,
         source_path: Option<&Path>,
     ) -> Result<Scenario, ScenarioError> {
-        let limit = crate::limits::MAX_SCENARIO_BYTES;
-        if text.len() as u64 > limit {
-            return Err(ScenarioError::TooLarge {
-                source_name: source_name.to_owned(),
-                what: "scenario text".into(),
-                bytes: text.len() as u64,
-                limit,
-            });
-        }
+        crate::limits::check_size(
+            source_name,
+            "scenario text",
+            text.len(),
+            crate::limits::MAX_SCENARIO_BYTES,
+        )?;
         if let Err(e) = text.parse::<toml::Table>() {
             let (line, col) = e.span().map_or((0, 0), |s| line_col(text, s.start));
             return Err(ScenarioError::Syntax {
