@@ -21,6 +21,35 @@ pub enum ModelError {
         /// not also returned by `source()`).
         error: std::io::Error,
     },
+    /// The file is larger than [`LoadOptions::max_file_bytes`](crate::LoadOptions::max_file_bytes),
+    /// or is not UTF-8 text (checked before parsing starts).
+    #[error("URDF input refused: {0}")]
+    Input(crate::input::InputError),
+    /// The document is larger than [`LoadOptions::max_file_bytes`](crate::LoadOptions::max_file_bytes)
+    /// (a string given to [`Model::from_urdf_str`](crate::Model::from_urdf_str)).
+    #[error("{file}: the document is {bytes} bytes, more than the limit of {limit} bytes")]
+    TooLarge {
+        /// Source of the URDF.
+        file: String,
+        /// Its length in bytes.
+        bytes: usize,
+        /// The limit in bytes.
+        limit: u64,
+    },
+    /// Elements nest deeper than [`LoadOptions::max_xml_depth`](crate::LoadOptions::max_xml_depth)
+    /// (checked by a linear scan before any XML parser runs, so a hostile file cannot
+    /// overflow the stack).
+    #[error("{file}: line {line}: XML elements nest {depth} deep, more than the limit of {limit}")]
+    TooDeep {
+        /// Source of the URDF.
+        file: String,
+        /// The depth reached when the scan stopped (limit + 1).
+        depth: usize,
+        /// The limit.
+        limit: usize,
+        /// 1-based line where the limit was exceeded.
+        line: usize,
+    },
     /// The text is not well-formed XML.
     #[error("{file}: malformed XML: {message}")]
     Xml {

@@ -6,6 +6,7 @@ mod crba;
 mod data;
 mod energy;
 mod error;
+pub mod input;
 mod jacobian;
 mod kinematics;
 mod loader;
@@ -22,6 +23,8 @@ pub use energy::{kinetic_energy, potential_energy};
 pub use error::ModelError;
 pub use jacobian::frame_jacobian;
 pub use kinematics::forward_kinematics;
-pub use model::{JointInfo, JointKind, JointLimits, LinkId, LoadOptions, Model, Payload};
+pub use model::{
+    DEFAULT_MAX_XML_DEPTH, JointInfo, JointKind, JointLimits, LinkId, LoadOptions, Model, Payload,
+};
 pub use nle::{generalized_gravity, nonlinear_effects};
 pub use rnea::{rnea, rnea_with_forces};

@@ -8,6 +8,7 @@
 //! composite bodies and each moving body frame is rotated so that its joint axis is z.
 
 use crate::error::ModelError;
+use crate::input::{InputError, read_to_string_limited};
 use crate::model::{
     Body, JointInfo, JointKind, JointLimits, LinkEntry, LoadOptions, Model, Motion1, ROOT,
 };
@@ -47,7 +48,9 @@ pub(crate) const TRIANGLE_TOL: f64 = 1e-6;
 impl Model {
     /// Loads a URDF file.
     ///
-    /// Refuses xacro (by extension or content). Errors name the path.
+    /// Refuses xacro (by extension or content). Errors name the path. The file is read
+    /// through [`read_to_string_limited`] with [`LoadOptions::max_file_bytes`], so a huge
+    /// file or a device such as `/dev/zero` is refused without being read whole.
     pub fn from_urdf_file(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Model, ModelError> {
         let path = path.as_ref();
         let file = path.display().to_string();
@@ -60,9 +63,9 @@ impl Model {
                 evidence: "the file name ends in .xacro".into(),
             });
         }
-        let xml = std::fs::read_to_string(path).map_err(|error| ModelError::Io {
-            path: path.to_path_buf(),
-            error,
+        let xml = read_to_string_limited(path, opts.max_file_bytes).map_err(|e| match e {
+            InputError::Io { path, error } => ModelError::Io { path, error },
+            other => ModelError::Input(other),
         })?;
         load(&xml, &file, opts)
     }
@@ -391,6 +394,106 @@ struct Parsed {
     raw_joints: Vec<RawJoint>,
 }
 
+/// The element nesting depth of `xml`, by a linear scan that needs no stack: `Err((depth,
+/// line))` as soon as the depth exceeds `limit`, else `Ok(max depth)`.
+///
+/// It skips comments, CDATA, processing instructions and declarations (`<!DOCTYPE …>`, with
+/// an internal subset), and quoted attribute values, so `>` inside them does not count. On
+/// malformed text the count may be off, which is harmless: the XML parser refuses such text
+/// right after, and the scan itself never recurses, so it cannot overflow.
+pub(crate) fn xml_depth(xml: &str, limit: usize) -> Result<usize, (usize, usize)> {
+    let b = xml.as_bytes();
+    let (mut i, mut depth, mut max, mut line) = (0usize, 0usize, 0usize, 1usize);
+    // index just past the first occurrence of `pat` at or after `from` (counting lines)
+    let skip_to = |from: usize, pat: &[u8], line: &mut usize| -> usize {
+        let mut k = from;
+        while k < b.len() {
+            if b[k..].starts_with(pat) {
+                return k + pat.len();
+            }
+            if b[k] == b'\n' {
+                *line += 1;
+            }
+            k += 1;
+        }
+        b.len()
+    };
+    while i < b.len() {
+        match b[i] {
+            b'\n' => {
+                line += 1;
+                i += 1;
+            }
+            b'<' if b[i..].starts_with(b"<!--") => i = skip_to(i + 4, b"-->", &mut line),
+            b'<' if b[i..].starts_with(b"<![CDATA[") => i = skip_to(i + 9, b"]]>", &mut line),
+            b'<' if b[i..].starts_with(b"<?") => i = skip_to(i + 2, b"?>", &mut line),
+            b'<' if b[i..].starts_with(b"<!") => {
+                // a declaration; an internal DTD subset `[...]` may hold `>`
+                let mut k = i + 2;
+                let mut bracket = false;
+                while k < b.len() && !(b[k] == b'>' && !bracket) {
+                    match b[k] {
+                        b'[' => bracket = true,
+                        b']' => bracket = false,
+                        b'\n' => line += 1,
+                        _ => {}
+                    }
+                    k += 1;
+                }
+                i = k + 1;
+            }
+            b'<' if b[i..].starts_with(b"</") => {
+                depth = depth.saturating_sub(1);
+                i = skip_to(i + 2, b">", &mut line);
+            }
+            b'<' => {
+                // a start tag: find its end outside quoted values
+                let mut k = i + 1;
+                let mut quote = None;
+                while k < b.len() {
+                    match (b[k], quote) {
+                        (b'\n', _) => line += 1,
+                        (q @ (b'"' | b'\''), None) => quote = Some(q),
+                        (q, Some(open)) if q == open => quote = None,
+                        (b'>', None) => break,
+                        _ => {}
+                    }
+                    k += 1;
+                }
+                let self_closing = k > i + 1 && k < b.len() && b[k - 1] == b'/';
+                if !self_closing {
+                    depth += 1;
+                    if depth > limit {
+                        return Err((depth, line));
+                    }
+                    max = max.max(depth);
+                }
+                i = k + 1;
+            }
+            _ => i += 1,
+        }
+    }
+    Ok(max)
+}
+
+/// Stage 0: the input limits of [`LoadOptions`], checked before any parser sees the text.
+fn check_limits(xml: &str, file: &str, opts: &LoadOptions) -> Result<(), ModelError> {
+    if xml.len() as u64 > opts.max_file_bytes {
+        return Err(ModelError::TooLarge {
+            file: file.to_owned(),
+            bytes: xml.len(),
+            limit: opts.max_file_bytes,
+        });
+    }
+    xml_depth(xml, opts.max_xml_depth).map_err(|(depth, line)| ModelError::TooDeep {
+        file: file.to_owned(),
+        depth,
+        limit: opts.max_xml_depth,
+        line,
+    })?;
+    Ok(())
+}
+
 /// Stage 1: xacro detection, strict XML scan, urdf-rs, and their agreement.
 fn parse(xml: &str, file: &str) -> Result<Parsed, ModelError> {
     let err_file = || file.to_owned();
@@ -712,6 +815,7 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         });
     }
 
+    check_limits(xml, file, opts)?;
     let Parsed {
         robot,
         raw_links,

@@ -24,7 +24,19 @@ pub struct LoadOptions {
     /// other degenerate massless arrangements (a massless link between two coaxial joints)
     /// leave M(q) singular, and forward dynamics then returns non-finite values.
     pub allow_massless_links: bool,
+    /// Largest URDF accepted, in bytes. Default
+    /// [`DEFAULT_MAX_INPUT_BYTES`](crate::input::DEFAULT_MAX_INPUT_BYTES) (64 MiB). A file
+    /// is refused before it is read ([`ModelError::Input`](crate::ModelError::Input)); a
+    /// string before it is parsed ([`ModelError::TooLarge`](crate::ModelError::TooLarge)).
+    pub max_file_bytes: u64,
+    /// Deepest element nesting accepted (the `<robot>` element is depth 1; real URDFs stay
+    /// below 10). Default [`DEFAULT_MAX_XML_DEPTH`] = 64. Checked by a linear scan of the
+    /// text before any XML parser runs ([`ModelError::TooDeep`](crate::ModelError::TooDeep)).
+    pub max_xml_depth: usize,
 }
+
+/// Default of [`LoadOptions::max_xml_depth`]: 64 nested elements.
+pub const DEFAULT_MAX_XML_DEPTH: usize = 64;
 
 impl Default for LoadOptions {
     fn default() -> Self {
@@ -33,6 +45,8 @@ impl Default for LoadOptions {
             gravity: Vector3::new(0.0, 0.0, -9.81),
             payloads: Vec::new(),
             allow_massless_links: false,
+            max_file_bytes: crate::input::DEFAULT_MAX_INPUT_BYTES,
+            max_xml_depth: DEFAULT_MAX_XML_DEPTH,
         }
     }
 }
@@ -53,6 +67,18 @@ impl LoadOptions {
     /// Sets gravity (m/s², root frame).
     pub fn gravity(mut self, g: Vector3<f64>) -> Self {
         self.gravity = g;
+        self
+    }
+
+    /// Sets [`LoadOptions::max_file_bytes`] (bytes).
+    pub fn max_file_bytes(mut self, bytes: u64) -> Self {
+        self.max_file_bytes = bytes;
+        self
+    }
+
+    /// Sets [`LoadOptions::max_xml_depth`] (nested elements).
+    pub fn max_xml_depth(mut self, depth: usize) -> Self {
+        self.max_xml_depth = depth;
         self
     }
 

@@ -1,0 +1,166 @@
+//! Bounded reading of input files (URDF, scenario and states files).
+//!
+//! [`read_to_string_limited`] is the one place where the workspace turns a user-given path
+//! into text. It refuses a file larger than a byte limit *before* reading it when the size is
+//! known (a regular file), and otherwise reads at most `limit + 1` bytes, so `/dev/zero`, a
+//! FIFO or a growing file can never make it read without bound. The limits themselves are
+//! documented in `docs/limits.md`.
+
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// Default maximum size of one input file: 64 MiB (67 108 864 bytes).
+///
+/// The largest manufacturer URDF we know of is well under 1 MiB, and a states or scenario
+/// file of 64 MiB holds hundreds of thousands of states.
+pub const DEFAULT_MAX_INPUT_BYTES: u64 = 64 * 1024 * 1024;
+
+/// Why [`read_to_string_limited`] refused a file.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum InputError {
+    /// The file could not be opened or read.
+    #[error("cannot read {}: {error}", path.display())]
+    Io {
+        /// The path as given.
+        path: PathBuf,
+        /// The operating-system error (already part of the message, so it is not also
+        /// returned by `source()`).
+        error: std::io::Error,
+    },
+    /// The file is larger than the limit.
+    #[error(
+        "{}: the file is {} bytes, more than the limit of {limit} bytes",
+        path.display(),
+        match size { Some(s) => s.to_string(), None => format!("at least {}", limit.saturating_add(1)) }
+    )]
+    TooLarge {
+        /// The path as given.
+        path: PathBuf,
+        /// The size in bytes when known before reading (a regular file); `None` when the
+        /// reader stopped after `limit + 1` bytes of a stream (a device, a FIFO).
+        size: Option<u64>,
+        /// The limit in bytes.
+        limit: u64,
+    },
+    /// The file is not valid UTF-8.
+    #[error("{}: not valid UTF-8 text (first invalid byte at offset {offset})", path.display())]
+    NotUtf8 {
+        /// The path as given.
+        path: PathBuf,
+        /// Byte offset of the first invalid byte.
+        offset: usize,
+    },
+}
+
+/// Reads the UTF-8 text file at `path`, refusing it if it holds more than `limit` bytes.
+///
+/// A regular file's size is checked from its metadata before any byte is read; any other
+/// file (device, FIFO, procfs) is read through `take(limit + 1)`, so at most `limit + 1`
+/// bytes are ever read and held. Errors name the path and, for
+/// [`InputError::TooLarge`], the size and the limit.
+///
+/// ```
+/// use neurobarrier_robot_model::input::{InputError, read_to_string_limited};
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// let e = read_to_string_limited("/dev/zero", 1024).unwrap_err();
+/// assert!(matches!(e, InputError::TooLarge { size: None, limit: 1024, .. }));
+/// # Ok(()) }
+/// ```
+pub fn read_to_string_limited(path: impl AsRef<Path>, limit: u64) -> Result<String, InputError> {
+    let path = path.as_ref();
+    let io = |error| InputError::Io {
+        path: path.to_path_buf(),
+        error,
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let meta = file.metadata().map_err(io)?;
+    if meta.is_file() && meta.len() > limit {
+        return Err(InputError::TooLarge {
+            path: path.to_path_buf(),
+            size: Some(meta.len()),
+            limit,
+        });
+    }
+    let mut bytes = Vec::new();
+    if meta.is_file() {
+        // the size is known and within the limit: one allocation
+        bytes.reserve(usize::try_from(meta.len()).unwrap_or(0));
+    }
+    file.take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > limit {
+        return Err(InputError::TooLarge {
+            path: path.to_path_buf(),
+            // a regular file that grew while being read reports what was read
+            size: meta.is_file().then_some(bytes.len() as u64),
+            limit,
+        });
+    }
+    String::from_utf8(bytes).map_err(|e| InputError::NotUtf8 {
+        path: path.to_path_buf(),
+        offset: e.utf8_error().valid_up_to(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn temp(name: &str, bytes: &[u8]) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("nb-input-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(name);
+        std::fs::write(&p, bytes).unwrap();
+        p
+    }
+
+    #[test]
+    fn reads_a_file_at_the_limit_and_refuses_one_byte_more() {
+        let p = temp("exact.txt", b"abcd");
+        assert_eq!(read_to_string_limited(&p, 4).unwrap(), "abcd");
+        let e = read_to_string_limited(&p, 3).unwrap_err();
+        assert!(matches!(
+            e,
+            InputError::TooLarge {
+                size: Some(4),
+                limit: 3,
+                ..
+            }
+        ));
+        let msg = e.to_string();
+        assert!(
+            msg.contains("4 bytes") && msg.contains("limit of 3 bytes"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn dev_zero_stops_after_limit_plus_one_bytes() {
+        if !Path::new("/dev/zero").exists() {
+            return;
+        }
+        let e = read_to_string_limited("/dev/zero", 10).unwrap_err();
+        assert!(matches!(
+            e,
+            InputError::TooLarge {
+                size: None,
+                limit: 10,
+                ..
+            }
+        ));
+        assert!(e.to_string().contains("at least 11"), "{e}");
+    }
+
+    #[test]
+    fn invalid_utf8_names_the_offset_and_missing_files_the_path() {
+        let p = temp("bad.txt", b"ok\xffno");
+        let e = read_to_string_limited(&p, 100).unwrap_err();
+        assert!(matches!(e, InputError::NotUtf8 { offset: 2, .. }), "{e}");
+        let missing = p.with_file_name("does-not-exist.txt");
+        let e = read_to_string_limited(&missing, 100).unwrap_err();
+        assert!(matches!(e, InputError::Io { .. }));
+        assert!(e.to_string().contains("does-not-exist.txt"));
+    }
+}

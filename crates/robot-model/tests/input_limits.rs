@@ -1,0 +1,105 @@
+//! Input limits checked before any parsing: file size (a regular file, a string, `/dev/zero`)
+//! and element nesting depth (a 12 000-deep URDF used to overflow the stack inside urdf-rs).
+
+use neurobarrier_robot_model::input::InputError;
+use neurobarrier_robot_model::{DEFAULT_MAX_XML_DEPTH, LoadOptions, Model, ModelError};
+
+/// `<robot>` holding one link and `depth - 1` nested `<a>` elements (depth `depth` in all).
+fn nested(depth: usize) -> String {
+    let inner = depth.saturating_sub(1);
+    format!(
+        "<robot name=\"deep\"><link name=\"base\"/>\n{}{}</robot>",
+        "<a>".repeat(inner),
+        "</a>".repeat(inner)
+    )
+}
+
+#[test]
+fn a_12000_deep_document_is_refused_with_depth_line_and_limit() {
+    let e = Model::from_urdf_str(&nested(12_000), &LoadOptions::default()).unwrap_err();
+    match &e {
+        ModelError::TooDeep {
+            depth, limit, line, ..
+        } => {
+            assert_eq!(*limit, DEFAULT_MAX_XML_DEPTH);
+            assert_eq!(*depth, DEFAULT_MAX_XML_DEPTH + 1);
+            assert_eq!(*line, 2);
+        }
+        other => panic!("expected TooDeep, got {other}"),
+    }
+    let msg = e.to_string();
+    assert!(
+        msg.contains("65 deep") && msg.contains("limit of 64"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn depth_counting_matches_the_xml_structure() {
+    // exactly at the limit loads (the wrappers are unknown elements, which URDF ignores);
+    // one more is refused
+    let opts = LoadOptions::default().max_xml_depth(5);
+    assert!(Model::from_urdf_str(&nested(5), &opts).is_ok());
+    assert!(matches!(
+        Model::from_urdf_str(&nested(6), &opts),
+        Err(ModelError::TooDeep { depth: 6, .. })
+    ));
+    // self-closing tags, comments, CDATA, `>` inside quotes and a DTD do not add depth
+    let tricky = r#"<?xml version="1.0"?>
+<!DOCTYPE robot [ <!ENTITY x "1"> ]>
+<robot name="a>b"><!-- <a><a><a> --><a q='>'><![CDATA[<a><a>]]></a><link name="base"/></robot>"#;
+    let opts = LoadOptions::default().max_xml_depth(2);
+    assert!(Model::from_urdf_str(tricky, &opts).is_ok());
+}
+
+#[test]
+fn a_string_over_the_size_limit_is_refused_before_parsing() {
+    let xml = "<robot name=\"r\"><link name=\"base\"/></robot>";
+    let opts = LoadOptions::default().max_file_bytes(10);
+    let e = Model::from_urdf_str(xml, &opts).unwrap_err();
+    assert!(
+        matches!(e, ModelError::TooLarge { bytes, limit: 10, .. } if bytes == xml.len()),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_file_over_the_size_limit_is_refused_with_its_size() {
+    let dir = std::env::temp_dir().join(format!("nb-limits-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("big.urdf");
+    let xml = format!(
+        "<robot name=\"r\">{}<link name=\"base\"/></robot>",
+        " ".repeat(2000)
+    );
+    std::fs::write(&path, &xml).unwrap();
+    let opts = LoadOptions::default().max_file_bytes(1000);
+    let e = Model::from_urdf_file(&path, &opts).unwrap_err();
+    assert!(
+        matches!(&e, ModelError::Input(InputError::TooLarge { size: Some(s), limit: 1000, .. }) if *s == xml.len() as u64),
+        "{e}"
+    );
+    assert!(e.to_string().contains("big.urdf"), "{e}");
+    assert!(Model::from_urdf_file(&path, &LoadOptions::default()).is_ok());
+}
+
+#[test]
+fn dev_zero_as_a_urdf_is_refused_after_a_bounded_read() {
+    if !std::path::Path::new("/dev/zero").exists() {
+        return;
+    }
+    // the default 64 MiB limit: at most 64 MiB + 1 byte is read, then refused
+    let e = Model::from_urdf_file("/dev/zero", &LoadOptions::default()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            ModelError::Input(InputError::TooLarge {
+                size: None,
+                limit: 67_108_864,
+                ..
+            })
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("/dev/zero"), "{e}");
+}
