@@ -7,8 +7,10 @@ the Rust test never calls Python.
 
 Regenerate (from the workspace root, after changing a URDF in models/):
 
-    python3 -m pip install pin==4.1.0      # PyPI package `pin`, imports as `pinocchio`
-    python3 scripts/pinocchio_golden.py    # rewrites crates/robot-model/tests/data/golden_*.json
+    python3 -m venv target/venv && target/venv/bin/pip install pin==4.1.0
+    target/venv/bin/python scripts/pinocchio_golden.py   # rewrites tests/data/golden_*.json
+
+(PyPI package `pin` imports as `pinocchio`.)
 
 The output is deterministic: a fixed seed per case, numpy's PCG64 generator,
 and floats written with repr (shortest round-trip form). Each file records
@@ -42,11 +44,13 @@ Continuous joints have one angle in robot-model (nq = nv) but (cos, sin) in
 Pinocchio (nq = 2, nv = 1); the script converts, and writes the angle.
 
 Joint order: robot-model orders moving joints depth-first through the URDF
-tree. This script computes that order from the XML itself (children in the
-order their joints appear in the file) and asserts it equals Pinocchio's
-order for every case, so the golden vectors need no permutation. (Pinocchio's
-URDF parser also walks the tree depth-first; the two orders agree for every
-model here, including the Panda hand's two finger branches.)
+tree, a link's children in the order their joints appear in the file. This
+script computes that order from the XML itself and writes every vector and
+matrix in it. Pinocchio's URDF parser (urdfdom) also walks depth-first, but
+visits a link's children sorted by joint name; where the two differ (Baxter:
+the right arm comes first in the file, `left_*` sorts first) Pinocchio's
+inputs and outputs are permuted by joint name (`perm`), and both orders are
+recorded (`joint_names`, `pinocchio_joint_names`).
 
 Locked joints (the Panda-with-hand fixture): the full model is reduced with
 pinocchio.buildReducedModel at the lock positions; the locked joints vanish
@@ -90,6 +94,40 @@ CASES = [
         [("panda_finger_joint2", 0.01)],
         "panda_leftfinger",
         78,
+    ),
+    # Unmodified manufacturer URDFs (models/vendor/, provenance in
+    # models/README.md): zero-mass frames, zero-mass roots and point masses.
+    # Kinova Gen3: zero-mass `end_effector_link`, camera frames without
+    # <inertial>, four continuous joints.
+    (
+        "vendor_kinova_gen3_7dof_vision",
+        "models/vendor/GEN3-7DOF-VISION_ARM_URDF_V12.urdf",
+        [],
+        "end_effector_link",
+        1407,
+    ),
+    # UR5: root `world` without <inertial>, then `base` with an explicit
+    # 0 kg / zero tensor, zero-mass `ee_link` and `tool0`.
+    ("vendor_ur5_robot", "models/vendor/ur5_robot.urdf", [], "tool0", 1405),
+    # Panda: zero-mass `panda_link8` and `panda_hand_tcp`; the mimic finger
+    # (and its twin) locked.
+    (
+        "vendor_panda",
+        "models/vendor/panda.urdf",
+        [("panda_finger_joint1", 0.02), ("panda_finger_joint2", 0.02)],
+        "panda_hand_tcp",
+        1408,
+    ),
+    # Baxter: a 57-link tree (torso, head, two arms), `base` without
+    # <inertial>, 1e-4 kg point masses with a zero tensor (`left_gripper`,
+    # `right_gripper`) and 1e-4 kg / 1e-8 kg m^2 sensor frames; the two mimic
+    # fingers locked, the other two stay prismatic (17 DOF).
+    (
+        "vendor_baxter",
+        "models/vendor/baxter.urdf",
+        [("l_gripper_r_finger_joint", -0.01), ("r_gripper_r_finger_joint", -0.01)],
+        "left_gripper",
+        1409,
     ),
 ]
 
@@ -235,11 +273,18 @@ def run_case(name, urdf_rel, locks, frame, seed):
     model.gravity.linear = np.array(GRAVITY)
     data = model.createData()
 
-    names = [model.names[i] for i in range(1, model.njoints)]
-    ours = [j for j in dfs_order if j not in lock_names]
-    if names != ours:
-        sys.exit(f"{name}: Pinocchio joint order {names} != URDF depth-first order {ours}")
+    pin_names = [model.names[i] for i in range(1, model.njoints)]
+    names = [j for j in dfs_order if j not in lock_names]
+    if sorted(pin_names) != sorted(names):
+        sys.exit(f"{name}: Pinocchio joints {pin_names} != URDF moving joints {names}")
     nv = model.nv
+    # Every joint here has nv = 1, so joint k of robot-model's order is
+    # velocity index perm[k] of Pinocchio's. Pinocchio (urdfdom) visits a
+    # link's children sorted by joint NAME, robot-model in FILE order; they
+    # differ for Baxter (right arm first in the file, `left_*` first by name).
+    assert all(model.joints[i].nv == 1 for i in range(1, model.njoints)), name
+    perm = np.array([model.joints[model.getJointId(j)].idx_v for j in names])
+    ix = np.ix_(perm, perm)
 
     fid = model.getFrameId(frame, pin.BODY)
     assert fid < len(model.frames), f"{name}: no body frame {frame}"
@@ -252,18 +297,20 @@ def run_case(name, urdf_rel, locks, frame, seed):
         v = np.array([rng.uniform(-(vel or 2.0), vel or 2.0) for (_, _, _, vel, _) in lims])
         a = rng.uniform(-3.0, 3.0, nv)
         tau = np.array([rng.uniform(-(eff or 40.0) / 4, (eff or 40.0) / 4) for (_, _, _, _, eff) in lims])
-        qp = to_pin_q(model, q)
+        q_pin, v_pin, a_pin, tau_pin = (np.zeros(nv) for _ in range(4))
+        q_pin[perm], v_pin[perm], a_pin[perm], tau_pin[perm] = q, v, a, tau
+        qp = to_pin_q(model, q_pin)
 
         mass = pin.crba(model, data, qp).copy()
-        mass = np.triu(mass) + np.triu(mass, 1).T
-        nle = pin.nonLinearEffects(model, data, qp, v).copy()
-        grav = pin.computeGeneralizedGravity(model, data, qp).copy()
-        tau_id = pin.rnea(model, data, qp, v, a).copy()
-        qdd = pin.aba(model, data, qp, v, tau).copy()
-        cor = pin.computeCoriolisMatrix(model, data, qp, v).copy()
-        ke = float(pin.computeKineticEnergy(model, data, qp, v))
+        mass = (np.triu(mass) + np.triu(mass, 1).T)[ix]
+        nle = pin.nonLinearEffects(model, data, qp, v_pin)[perm]
+        grav = pin.computeGeneralizedGravity(model, data, qp)[perm]
+        tau_id = pin.rnea(model, data, qp, v_pin, a_pin)[perm]
+        qdd = pin.aba(model, data, qp, v_pin, tau_pin)[perm]
+        cor = pin.computeCoriolisMatrix(model, data, qp, v_pin)[ix]
+        ke = float(pin.computeKineticEnergy(model, data, qp, v_pin))
         pe = float(pin.computePotentialEnergy(model, data, qp))
-        jac = pin.computeFrameJacobian(model, data, qp, fid, pin.LOCAL_WORLD_ALIGNED).copy()
+        jac = pin.computeFrameJacobian(model, data, qp, fid, pin.LOCAL_WORLD_ALIGNED)[:, perm]
         pin.framesForwardKinematics(model, data, qp)
         place = data.oMf[fid]
 
@@ -308,7 +355,9 @@ def run_case(name, urdf_rel, locks, frame, seed):
         "nq": nv,
         "nv": nv,
         "joint_names": names,
-        "joint_order_note": "Pinocchio's order; asserted equal to the URDF depth-first order",
+        "pinocchio_joint_names": pin_names,
+        "joint_order_note": "robot-model's order (URDF depth-first, children in file order); "
+        "Pinocchio's results are permuted into it (its own order is pinocchio_joint_names)",
         "total_mass_urdf": sum(masses.values()),
         "potential_energy_root_links": root_links_potential(root, children, links),
         "states": states,

@@ -28,7 +28,7 @@ use robot_model::{Data, LoadOptions, Model};
 use serde::{Deserialize, Serialize};
 
 /// The robot options `dynamics` and `bench-dynamics` share: which URDF, which joints to
-/// lock, whether massless moving links are accepted.
+/// lock, whether moving links must carry a positive definite inertia.
 #[derive(clap::Args, Debug)]
 pub struct UrdfArgs {
     /// The URDF file to load.
@@ -39,18 +39,17 @@ pub struct UrdfArgs {
     /// be locked.
     #[arg(long = "lock", value_name = "JOINT[=POS]", value_parser = parse_lock)]
     pub locks: Vec<(String, f64)>,
-    /// Accept links without `<inertial>` on moving joints (treated as massless).
+    /// Require every link on a moving joint to have an `<inertial>` with a positive mass and
+    /// a positive definite tensor (robot-model's `LoadOptions::strict_inertia`). By default
+    /// massless frames, zero-mass roots and point masses are accepted, as Pinocchio does.
     #[arg(long)]
-    pub allow_massless_links: bool,
+    pub strict_inertia: bool,
 }
 
 impl UrdfArgs {
     /// Loads the model these options describe.
     pub fn load(&self) -> anyhow::Result<Model> {
-        load_model(
-            &self.urdf,
-            &load_options(&self.locks, self.allow_massless_links),
-        )
+        load_model(&self.urdf, &load_options(&self.locks, self.strict_inertia))
     }
 }
 
@@ -90,10 +89,10 @@ pub(crate) fn parse_lock(s: &str) -> Result<(String, f64), String> {
     Ok((name.to_owned(), pos))
 }
 
-/// Load options from the command line's locks and massless-link flag (gravity: the default
-/// `[0, 0, −9.81]` m/s² along the URDF root's z axis).
-pub(crate) fn load_options(locks: &[(String, f64)], allow_massless_links: bool) -> LoadOptions {
-    let mut opts = LoadOptions::default().allow_massless_links(allow_massless_links);
+/// Load options from the command line's locks and `--strict-inertia` flag (gravity: the
+/// default `[0, 0, −9.81]` m/s² along the URDF root's z axis).
+pub(crate) fn load_options(locks: &[(String, f64)], strict_inertia: bool) -> LoadOptions {
+    let mut opts = LoadOptions::default().strict_inertia(strict_inertia);
     for (joint, pos) in locks {
         opts = opts.lock(joint, *pos);
     }

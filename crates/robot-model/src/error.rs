@@ -173,8 +173,12 @@ pub enum ModelError {
         /// The links on the cycle.
         links: Vec<String>,
     },
-    /// A mass is zero, negative or not finite.
-    #[error("{file}: link `{link}` has mass {mass} kg; masses must be positive and finite")]
+    /// A mass is negative or not finite, or (with
+    /// [`LoadOptions::strict_inertia`](crate::LoadOptions::strict_inertia)) zero on a link
+    /// that moves.
+    #[error(
+        "{file}: link `{link}` has mass {mass} kg; masses must be finite and ≥ 0 (> 0 on moving links with LoadOptions::strict_inertia)"
+    )]
     InvalidMass {
         /// Source of the URDF.
         file: String,
@@ -183,9 +187,10 @@ pub enum ModelError {
         /// The offending mass (kg).
         mass: f64,
     },
-    /// An inertia tensor is not finite or not positive definite.
+    /// With [`LoadOptions::strict_inertia`](crate::LoadOptions::strict_inertia): the
+    /// inertia tensor of a moving link is not positive definite.
     #[error(
-        "{file}: link `{link}`: inertia tensor is not positive definite (principal moments {moments:?} kg·m²)"
+        "{file}: link `{link}`: inertia tensor is not positive definite (principal moments {moments:?} kg·m²), which LoadOptions::strict_inertia requires of moving links"
     )]
     InertiaNotPositiveDefinite {
         /// Source of the URDF.
@@ -194,6 +199,91 @@ pub enum ModelError {
         link: String,
         /// Principal moments (eigenvalues), ascending; NaN if the tensor is not finite.
         moments: [f64; 3],
+    },
+    /// An inertia tensor has a negative principal moment (beyond a relative rounding
+    /// tolerance of 1e-6 of the largest), or its eigen-decomposition fails.
+    #[error(
+        "{file}: link `{link}`: inertia tensor is not positive semi-definite (principal moments {moments:?} kg·m²)"
+    )]
+    InertiaNotPositiveSemidefinite {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+        /// Principal moments (eigenvalues), ascending; NaN if they could not be computed.
+        moments: [f64; 3],
+    },
+    /// A link has a zero mass but a non-zero inertia tensor, which no mass distribution has.
+    #[error(
+        "{file}: link `{link}` has mass 0 kg but a non-zero inertia tensor (principal moments {moments:?} kg·m²)"
+    )]
+    InertiaWithoutMass {
+        /// Source of the URDF.
+        file: String,
+        /// The link.
+        link: String,
+        /// Principal moments (eigenvalues), ascending.
+        moments: [f64; 3],
+    },
+    /// A number is finite but beyond the loader's plausibility bound for its quantity (see
+    /// [`MAX_LENGTH`](crate::MAX_LENGTH), [`MAX_MASS`](crate::MAX_MASS),
+    /// [`MAX_INERTIA`](crate::MAX_INERTIA)): products of such values would overflow in the
+    /// dynamics.
+    #[error(
+        "{file}: {owner}: <{element} {attribute}> = {value:e} {unit} is beyond the plausibility bound ±{limit:e} {unit}"
+    )]
+    Implausible {
+        /// Source of the URDF.
+        file: String,
+        /// The link or joint the element belongs to, e.g. ``link `l2` ``.
+        owner: String,
+        /// The element (`origin`, `mass`, `inertia`).
+        element: &'static str,
+        /// The attribute (`xyz`, `value`, `ixx`, …).
+        attribute: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The bound.
+        limit: f64,
+        /// Its unit (`m`, `kg`, `kg·m²`).
+        unit: &'static str,
+    },
+    /// An element that a link, joint or inertial may hold once appears twice.
+    #[error("{file}: line {line}: {owner} has a second <{element}>; it may have only one")]
+    DuplicateElement {
+        /// Source of the URDF.
+        file: String,
+        /// The link or joint, e.g. ``joint `elbow` ``.
+        owner: String,
+        /// The repeated element.
+        element: String,
+        /// 1-based line of the second occurrence.
+        line: u32,
+    },
+    /// The mass matrix at q = 0 is singular: a joint moves no inertia that the other joints
+    /// do not already move (a massless link between coaxial joints, a point mass on the
+    /// axis, …). Found as a vanishing pivot of M(0) = L D Lᵀ.
+    #[error(
+        "{file}: joint `{joint}`: the mass matrix at q = 0 is singular (pivot {pivot:e} against diagonal M = {diagonal:e}); this joint moves no mass or inertia that the joints before it do not already move"
+    )]
+    SingularMassMatrix {
+        /// Source of the URDF.
+        file: String,
+        /// The first joint (in model order) whose pivot vanishes.
+        joint: String,
+        /// The pivot d_i of L D Lᵀ (kg·m², or kg for a prismatic joint).
+        pivot: f64,
+        /// The diagonal entry M_ii it is compared with.
+        diagonal: f64,
+    },
+    /// The model has no moving joint, and the caller needs at least one degree of freedom
+    /// (from [`Model::require_dof`](crate::Model::require_dof)).
+    #[error(
+        "robot `{robot}` has no moving joint (every joint is fixed or locked); at least one degree of freedom is needed"
+    )]
+    NoDof {
+        /// The robot's name.
+        robot: String,
     },
     /// The principal moments violate the triangle inequality `I_a + I_b ≥ I_c`, which every
     /// physical mass distribution satisfies.
@@ -208,9 +298,10 @@ pub enum ModelError {
         /// Principal moments (eigenvalues), ascending.
         moments: [f64; 3],
     },
-    /// A link that moves has no `<inertial>` (urdf-rs would silently read it as massless).
+    /// With [`LoadOptions::strict_inertia`](crate::LoadOptions::strict_inertia): a link that
+    /// moves has no `<inertial>`.
     #[error(
-        "{file}: link `{link}` has no <inertial> but moves (it hangs on a moving joint); add its inertia or set LoadOptions::allow_massless_links"
+        "{file}: link `{link}` has no <inertial> but moves (it hangs on a moving joint), which LoadOptions::strict_inertia refuses"
     )]
     MissingInertial {
         /// Source of the URDF.
@@ -322,8 +413,11 @@ pub enum ModelError {
         /// What is wrong.
         reason: String,
     },
-    /// The gravity vector is not finite.
-    #[error("{file}: gravity {gravity:?} m/s² is not finite")]
+    /// The gravity vector is not finite or beyond [`MAX_GRAVITY`](crate::MAX_GRAVITY).
+    #[error(
+        "{file}: gravity {gravity:?} m/s² is not finite or beyond the bound ±{} m/s² per component",
+        crate::MAX_GRAVITY
+    )]
     InvalidGravity {
         /// Source of the URDF.
         file: String,

@@ -10,7 +10,8 @@
 use crate::error::ModelError;
 use crate::input::{InputError, read_to_string_limited};
 use crate::model::{
-    Body, JointInfo, JointKind, JointLimits, LinkEntry, LoadOptions, Model, Motion1, ROOT,
+    Body, JointInfo, JointKind, JointLimits, LinkEntry, LoadOptions, MAX_GRAVITY, MAX_INERTIA,
+    MAX_LENGTH, MAX_MASS, Model, Motion1, ROOT,
 };
 use crate::spatial::{Inertia, Se3, rpy_to_matrix};
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
@@ -97,9 +98,57 @@ fn parse_numbers<const N: usize>(s: &str) -> Option<[f64; N]> {
 
 struct Scanner<'a> {
     file: &'a str,
+    doc: &'a roxmltree::Document<'a>,
 }
 
+/// A plausibility bound for a numeric attribute: the limit and its unit.
+type Bound = Option<(f64, &'static str)>;
+
 impl Scanner<'_> {
+    /// 1-based line of `node` in the document.
+    fn line(&self, node: &roxmltree::Node) -> u32 {
+        self.doc.text_pos_at(node.range().start).row
+    }
+
+    /// Refuses a second child element named `tag` among `node`'s children, naming its line.
+    fn unique_children(
+        &self,
+        own: &str,
+        node: &roxmltree::Node,
+        tags: &[&str],
+    ) -> Result<(), ModelError> {
+        for tag in tags {
+            if let Some(second) = node.children().filter(|c| c.has_tag_name(*tag)).nth(1) {
+                return Err(ModelError::DuplicateElement {
+                    file: self.file.to_owned(),
+                    owner: own.to_owned(),
+                    element: (*tag).to_owned(),
+                    line: self.line(&second),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn implausible(
+        &self,
+        own: &str,
+        element: &'static str,
+        attribute: &'static str,
+        value: f64,
+        (limit, unit): (f64, &'static str),
+    ) -> ModelError {
+        ModelError::Implausible {
+            file: self.file.to_owned(),
+            owner: own.to_owned(),
+            element,
+            attribute,
+            value,
+            limit,
+            unit,
+        }
+    }
+
     fn malformed(
         &self,
         own: &str,
@@ -118,39 +167,51 @@ impl Scanner<'_> {
         }
     }
 
-    /// Checks an optional attribute holding `N` finite numbers.
+    /// Checks an optional attribute holding `N` finite numbers, each within `bound`.
     fn check_vec<const N: usize>(
         &self,
         own: &str,
         el: &roxmltree::Node,
         element: &'static str,
         attr: &'static str,
+        bound: Bound,
     ) -> Result<(), ModelError> {
-        if let Some(v) = el.attribute(attr)
-            && parse_numbers::<N>(v).is_none()
-        {
+        let Some(v) = el.attribute(attr) else {
+            return Ok(());
+        };
+        let Some(xs) = parse_numbers::<N>(v) else {
             let expected = if N == 4 {
                 "4 finite numbers separated by spaces"
             } else {
                 "3 finite numbers separated by spaces"
             };
             return Err(self.malformed(own, element, attr, v, expected));
+        };
+        if let Some(b) = bound
+            && let Some(x) = xs.iter().find(|x| x.abs() > b.0)
+        {
+            return Err(self.implausible(own, element, attr, *x, b));
         }
         Ok(())
     }
 
-    /// Reads a required attribute holding one finite number.
+    /// Reads a required attribute holding one finite number within `bound`.
     fn required_scalar(
         &self,
         own: &str,
         el: &roxmltree::Node,
         element: &'static str,
         attr: &'static str,
+        bound: (f64, &'static str),
     ) -> Result<f64, ModelError> {
         match el.attribute(attr) {
-            Some(v) => parse_numbers::<1>(v)
-                .map(|[x]| x)
-                .ok_or_else(|| self.malformed(own, element, attr, v, "one finite number")),
+            Some(v) => match parse_numbers::<1>(v) {
+                Some([x]) if x.abs() > bound.0 => {
+                    Err(self.implausible(own, element, attr, x, bound))
+                }
+                Some([x]) => Ok(x),
+                None => Err(self.malformed(own, element, attr, v, "one finite number")),
+            },
             None => Err(self.malformed(
                 own,
                 element,
@@ -177,10 +238,11 @@ impl Scanner<'_> {
         }
     }
 
+    /// An `<origin>`: `xyz` within [`MAX_LENGTH`], `rpy` and `quat_xyzw` finite.
     fn check_origin(&self, own: &str, el: &roxmltree::Node) -> Result<(), ModelError> {
-        self.check_vec::<3>(own, el, "origin", "xyz")?;
-        self.check_vec::<3>(own, el, "origin", "rpy")?;
-        self.check_vec::<4>(own, el, "origin", "quat_xyzw")
+        self.check_vec::<3>(own, el, "origin", "xyz", Some((MAX_LENGTH, "m")))?;
+        self.check_vec::<3>(own, el, "origin", "rpy", None)?;
+        self.check_vec::<4>(own, el, "origin", "quat_xyzw", None)
     }
 
     /// The `name` attribute of a `<link>` or `<joint>` (`element`).
@@ -200,17 +262,20 @@ impl Scanner<'_> {
         let name = self.name(&node, "link")?;
         let own = owner("link", name);
         let mut has_inertial = false;
+        self.unique_children(&own, &node, &["inertial"])?;
         for inertial in node.children().filter(|c| c.has_tag_name("inertial")) {
             has_inertial = true;
+            self.unique_children(&own, &inertial, &["origin", "mass", "inertia"])?;
             for el in inertial.children().filter(|c| c.is_element()) {
                 match el.tag_name().name() {
                     "origin" => self.check_origin(&own, &el)?,
                     "mass" => {
-                        self.required_scalar(&own, &el, "mass", "value")?;
+                        self.required_scalar(&own, &el, "mass", "value", (MAX_MASS, "kg"))?;
                     }
                     "inertia" => {
                         for attr in ["ixx", "ixy", "ixz", "iyy", "iyz", "izz"] {
-                            self.required_scalar(&own, &el, "inertia", attr)?;
+                            let bound = (MAX_INERTIA, "kg·m²");
+                            self.required_scalar(&own, &el, "inertia", attr, bound)?;
                         }
                     }
                     _ => {}
@@ -230,10 +295,25 @@ impl Scanner<'_> {
             name: name.to_owned(),
             ..RawJoint::default()
         };
+        self.unique_children(
+            &own,
+            &node,
+            &[
+                "origin",
+                "parent",
+                "child",
+                "axis",
+                "limit",
+                "mimic",
+                "dynamics",
+                "calibration",
+                "safety_controller",
+            ],
+        )?;
         for el in node.children().filter(|c| c.is_element()) {
             match el.tag_name().name() {
                 "origin" => self.check_origin(&own, &el)?,
-                "axis" => self.check_vec::<3>(&own, &el, "axis", "xyz")?,
+                "axis" => self.check_vec::<3>(&own, &el, "axis", "xyz", None)?,
                 "limit" => {
                     raw.has_limit = true;
                     raw.lower = self.limit_scalar(&own, &el, "lower")?;
@@ -322,14 +402,29 @@ fn principal_moments(i: &Matrix3<f64>) -> [f64; 3] {
     m
 }
 
+/// Relative tolerance below zero for the smallest principal moment (rounding in published
+/// tables): a moment ≥ −1e-6 · (largest moment) counts as zero.
+pub(crate) const PSD_TOL: f64 = 1e-6;
+
 /// Link inertia in the link frame, or `None` if massless. Validates mass and tensor.
+///
+/// Default policy: no `<inertial>`, or 0 kg with a zero tensor, is massless; a positive mass
+/// needs a positive semi-definite tensor obeying the triangle inequality (a zero tensor is a
+/// point mass). `strict` (for links on moving joints with [`LoadOptions::strict_inertia`])
+/// requires an `<inertial>` with a positive mass and a positive definite tensor.
 fn link_inertia(
     file: &str,
     link: &urdf_rs::Link,
     has_inertial: bool,
-    allow_massless: bool,
+    strict: bool,
 ) -> Result<Option<Inertia>, ModelError> {
     if !has_inertial {
+        if strict {
+            return Err(ModelError::MissingInertial {
+                file: file.into(),
+                link: link.name.clone(),
+            });
+        }
         return Ok(None);
     }
     let inl = &link.inertial;
@@ -338,25 +433,41 @@ fn link_inertia(
     let tensor = Matrix3::new(
         t.ixx, t.ixy, t.ixz, t.ixy, t.iyy, t.iyz, t.ixz, t.iyz, t.izz,
     );
-    if allow_massless && mass == 0.0 && tensor.iter().all(|x| *x == 0.0) {
-        return Ok(None);
+    let invalid_mass = || ModelError::InvalidMass {
+        file: file.into(),
+        link: link.name.clone(),
+        mass,
+    };
+    if !(mass.is_finite() && mass >= 0.0) || (strict && mass <= 0.0) {
+        return Err(invalid_mass());
     }
-    if !(mass.is_finite() && mass > 0.0) {
-        return Err(ModelError::InvalidMass {
+    let zero_tensor = tensor.iter().all(|x| *x == 0.0);
+    if mass == 0.0 {
+        if zero_tensor {
+            return Ok(None);
+        }
+        return Err(ModelError::InertiaWithoutMass {
             file: file.into(),
             link: link.name.clone(),
-            mass,
+            moments: principal_moments(&tensor),
         });
     }
     let moments = principal_moments(&tensor);
-    if !moments.iter().all(|m| m.is_finite() && *m > 0.0) {
+    let [a, b, c] = moments;
+    if strict && !moments.iter().all(|m| m.is_finite() && *m > 0.0) {
         return Err(ModelError::InertiaNotPositiveDefinite {
             file: file.into(),
             link: link.name.clone(),
             moments,
         });
     }
-    let [a, b, c] = moments;
+    if !moments.iter().all(|m| m.is_finite()) || a < -PSD_TOL * c.abs() {
+        return Err(ModelError::InertiaNotPositiveSemidefinite {
+            file: file.into(),
+            link: link.name.clone(),
+            moments,
+        });
+    }
     if a + b < c * (1.0 - TRIANGLE_TOL) {
         return Err(ModelError::TriangleInequality {
             file: file.into(),
@@ -528,7 +639,7 @@ fn parse(xml: &str, file: &str) -> Result<Parsed, ModelError> {
             found: root.tag_name().name().to_owned(),
         });
     }
-    let scanner = Scanner { file };
+    let scanner = Scanner { file, doc: &doc };
     let mut raw_links = Vec::new();
     let mut raw_joints = Vec::new();
     for node in root.children().filter(|c| c.is_element()) {
@@ -707,6 +818,11 @@ fn lock_positions(
         if !pos.is_finite() {
             return Err(bad("the position is not finite".into()));
         }
+        if j.joint_type == urdf_rs::JointType::Prismatic && pos.abs() > MAX_LENGTH {
+            return Err(bad(format!(
+                "beyond the plausibility bound ±{MAX_LENGTH:e} m"
+            )));
+        }
         let raw = &raw_joints[ji];
         if j.joint_type != urdf_rs::JointType::Continuous && raw.has_limit {
             let (lo, hi) = raw.range();
@@ -759,7 +875,14 @@ fn roles(
                 mimicked: m.joint.clone(),
             });
         }
+        // scaled by its largest component first, so huge finite axes normalise too
         let axis_raw = Vector3::from(j.axis.xyz.0);
+        let scale = axis_raw.amax();
+        let axis_raw = if scale.is_finite() && scale > 0.0 {
+            axis_raw / scale
+        } else {
+            axis_raw
+        };
         let norm = axis_raw.norm();
         if !(norm.is_finite() && norm > 1e-12) {
             return Err(ModelError::ZeroAxis {
@@ -808,7 +931,7 @@ fn roles(
 fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> {
     let err_file = || file.to_owned();
     let g = opts.gravity;
-    if !g.iter().all(|x| x.is_finite()) {
+    if !g.iter().all(|x| x.is_finite() && x.abs() <= MAX_GRAVITY) {
         return Err(ModelError::InvalidGravity {
             file: err_file(),
             gravity: [g.x, g.y, g.z],
@@ -925,30 +1048,11 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         }
     };
     for l in 0..nl {
-        let link = &robot.links[l];
-        let inertia = link_inertia(
-            file,
-            link,
-            raw_links[l].has_inertial,
-            opts.allow_massless_links,
-        )?;
-        match inertia {
-            Some(i) => {
-                total_mass += i.mass;
-                attach(l, &i);
-            }
-            None => {
-                if let Some(ji) = parent_joint[l]
-                    && matches!(roles[ji], Role::Moving { .. })
-                    && !raw_links[l].has_inertial
-                    && !opts.allow_massless_links
-                {
-                    return Err(ModelError::MissingInertial {
-                        file: err_file(),
-                        link: link.name.clone(),
-                    });
-                }
-            }
+        let moving = parent_joint[l].is_some_and(|ji| matches!(roles[ji], Role::Moving { .. }));
+        let strict = opts.strict_inertia && moving;
+        if let Some(i) = link_inertia(file, &robot.links[l], raw_links[l].has_inertial, strict)? {
+            total_mass += i.mass;
+            attach(l, &i);
         }
     }
     for p in &opts.payloads {
@@ -958,18 +1062,24 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
                 link: p.link.clone(),
             });
         };
-        if !(p.mass.is_finite() && p.mass >= 0.0) {
+        if !(p.mass.is_finite() && (0.0..=MAX_MASS).contains(&p.mass)) {
             return Err(ModelError::InvalidPayload {
                 file: err_file(),
                 link: p.link.clone(),
-                reason: format!("mass {} kg is negative or not finite", p.mass),
+                reason: format!(
+                    "mass {} kg is negative, not finite or beyond the bound {MAX_MASS:e} kg",
+                    p.mass
+                ),
             });
         }
-        if !p.com.iter().all(|x| x.is_finite()) {
+        if !p.com.iter().all(|x| x.is_finite() && x.abs() <= MAX_LENGTH) {
             return Err(ModelError::InvalidPayload {
                 file: err_file(),
                 link: p.link.clone(),
-                reason: format!("centre of mass {:?} m is not finite", p.com),
+                reason: format!(
+                    "centre of mass {:?} m is not finite or beyond the bound ±{MAX_LENGTH:e} m",
+                    p.com
+                ),
             });
         }
         total_mass += p.mass;
@@ -989,7 +1099,7 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
             offset: link_offset[l],
         })
         .collect();
-    Ok(Model {
+    let model = Model {
         name: robot.name.clone(),
         bodies,
         joints,
@@ -997,7 +1107,54 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         root_inertia,
         gravity: g,
         total_mass,
-    })
+    };
+    check_mass_matrix_regular(file, &model)?;
+    Ok(model)
+}
+
+/// Relative pivot tolerance of [`check_mass_matrix_regular`]: a pivot `d_i ≤ 1e-12 · M_ii`
+/// (or ≤ [`MIN_PIVOT`]) counts as zero.
+pub(crate) const PIVOT_TOL: f64 = 1e-12;
+
+/// Absolute pivot floor of [`check_mass_matrix_regular`], kg·m² (kg for prismatic joints).
+pub(crate) const MIN_PIVOT: f64 = 1e-20;
+
+/// Stage 7: M(0) must be positive definite. Its L D Lᵀ factorisation (dense, in model
+/// order) names the first joint whose pivot vanishes; this catches every massless
+/// arrangement [`check_joints_move_mass`] cannot see, such as a massless link between two
+/// coaxial joints.
+fn check_mass_matrix_regular(file: &str, model: &Model) -> Result<(), ModelError> {
+    let n = model.nv();
+    if n == 0 {
+        return Ok(());
+    }
+    let mut data = crate::Data::new(model);
+    let mut l = crate::crba(model, &mut data, &vec![0.0; n]).clone();
+    // in place: lower triangle becomes L (unit diagonal implied), diagonal becomes D
+    for i in 0..n {
+        let diagonal = l[(i, i)];
+        for k in 0..i {
+            let lik = l[(i, k)];
+            l[(i, i)] -= lik * lik * l[(k, k)];
+        }
+        let d = l[(i, i)];
+        if !(d.is_finite() && d > PIVOT_TOL * diagonal && d > MIN_PIVOT) {
+            return Err(ModelError::SingularMassMatrix {
+                file: file.to_owned(),
+                joint: model.joints[i].name.clone(),
+                pivot: d,
+                diagonal,
+            });
+        }
+        for r in i + 1..n {
+            let mut x = l[(r, i)];
+            for k in 0..i {
+                x -= l[(r, k)] * l[(i, k)] * l[(k, k)];
+            }
+            l[(r, i)] = x / d;
+        }
+    }
+    Ok(())
 }
 
 /// Stage 6: every moving joint must move something with inertia about its axis (mass along

@@ -14,16 +14,21 @@ pub struct LoadOptions {
     pub gravity: Vector3<f64>,
     /// Point masses added to links (a tool, a grasped object). Default: none.
     pub payloads: Vec<Payload>,
-    /// Accept massless links: links without `<inertial>` on moving joints, and `<inertial>`s
-    /// with an explicit zero mass and an all-zero tensor anywhere. Default `false`: the first
-    /// is an error because urdf-rs would silently read a forgotten `<inertial>` as "no
-    /// mass", the second because masses must be positive. Links without `<inertial>` that
-    /// hang on a fixed or locked joint, or the root (pure frames such as `world`, `tool0`),
-    /// are always accepted. Even with this option, a moving joint whose whole subtree has no inertia
-    /// about its axis is refused ([`ModelError::MasslessJoint`](crate::ModelError::MasslessJoint));
-    /// other degenerate massless arrangements (a massless link between two coaxial joints)
-    /// leave M(q) singular, and forward dynamics then returns non-finite values.
-    pub allow_massless_links: bool,
+    /// Require every link that hangs on a moving joint to have an `<inertial>` with a
+    /// positive mass and a positive definite tensor. Default `false`.
+    ///
+    /// By default the loader accepts what is physically valid, as real URDFs are written:
+    /// links without `<inertial>` or with 0 kg and a zero tensor anywhere (roots, frames,
+    /// massless intermediate links), point masses (a positive mass with a zero tensor), and
+    /// positive semi-definite tensors. It refuses only what makes the dynamics meaningless: a
+    /// joint whose subtree has no inertia about its axis
+    /// ([`ModelError::MasslessJoint`](crate::ModelError::MasslessJoint)) and any other
+    /// arrangement that makes M(0) singular
+    /// ([`ModelError::SingularMassMatrix`](crate::ModelError::SingularMassMatrix)). Set this
+    /// for hand-written URDFs, where a forgotten `<inertial>` (which urdf-rs reads as "no
+    /// mass") should be an error rather than a massless link. Frames (the root, links on
+    /// fixed or locked joints) follow the default rules either way.
+    pub strict_inertia: bool,
     /// Largest URDF accepted, in bytes. Default
     /// [`DEFAULT_MAX_INPUT_BYTES`](crate::input::DEFAULT_MAX_INPUT_BYTES) (64 MiB). A file
     /// is refused before it is read ([`ModelError::Input`](crate::ModelError::Input)); a
@@ -38,13 +43,29 @@ pub struct LoadOptions {
 /// Default of [`LoadOptions::max_xml_depth`]: 64 nested elements.
 pub const DEFAULT_MAX_XML_DEPTH: usize = 64;
 
+/// Plausibility bound on lengths (m): every component of a joint or inertial origin `xyz`
+/// (hence every centre of mass), of a payload position, and a prismatic lock position must
+/// satisfy |x| ≤ 1e6 m (1000 km). Beyond it, products in the dynamics (m·c², forces times
+/// lever arms) can overflow; such a value is a typo or a hostile file, not a robot.
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// Plausibility bound on masses (kg): a link's or payload's mass must be ≤ 1e9 kg.
+pub const MAX_MASS: f64 = 1e9;
+
+/// Plausibility bound on inertia tensor components (kg·m²): |I_ij| ≤ 1e21 =
+/// [`MAX_MASS`] · [`MAX_LENGTH`]².
+pub const MAX_INERTIA: f64 = 1e21;
+
+/// Plausibility bound on each gravity component (m/s²): |g_i| ≤ 1e6.
+pub const MAX_GRAVITY: f64 = 1e6;
+
 impl Default for LoadOptions {
     fn default() -> Self {
         LoadOptions {
             locks: Vec::new(),
             gravity: Vector3::new(0.0, 0.0, -9.81),
             payloads: Vec::new(),
-            allow_massless_links: false,
+            strict_inertia: false,
             max_file_bytes: crate::input::DEFAULT_MAX_INPUT_BYTES,
             max_xml_depth: DEFAULT_MAX_XML_DEPTH,
         }
@@ -82,9 +103,9 @@ impl LoadOptions {
         self
     }
 
-    /// Sets [`LoadOptions::allow_massless_links`].
-    pub fn allow_massless_links(mut self, allow: bool) -> Self {
-        self.allow_massless_links = allow;
+    /// Sets [`LoadOptions::strict_inertia`].
+    pub fn strict_inertia(mut self, strict: bool) -> Self {
+        self.strict_inertia = strict;
         self
     }
 }
@@ -213,6 +234,18 @@ impl Model {
     /// Number of configuration variables (= [`Model::nv`]).
     pub fn nq(&self) -> usize {
         self.bodies.len()
+    }
+
+    /// The number of degrees of freedom, or [`ModelError::NoDof`](crate::ModelError::NoDof)
+    /// if there are none (every joint fixed or locked). For callers that need at least one
+    /// moving joint (benchmarks, controllers); loading such a model is not an error.
+    pub fn require_dof(&self) -> Result<usize, crate::ModelError> {
+        if self.nv() == 0 {
+            return Err(crate::ModelError::NoDof {
+                robot: self.name.clone(),
+            });
+        }
+        Ok(self.nv())
     }
 
     /// Number of velocity variables (degrees of freedom).

@@ -258,8 +258,21 @@ fn with_l3(inertial_xml: &str) -> String {
 
 #[test]
 fn invalid_masses() {
+    // negative always; zero only with strict_inertia (by default a zero mass with a
+    // non-zero tensor is InertiaWithoutMass)
+    let e = err(&with_l3(&inertial("-1.5", GOOD_I)));
+    assert!(
+        matches!(e, ModelError::InvalidMass { ref link, .. } if link == "l3"),
+        "{e}"
+    );
+    let e = err(&with_l3(&inertial("0", GOOD_I)));
+    assert!(
+        matches!(e, ModelError::InertiaWithoutMass { ref link, .. } if link == "l3"),
+        "{e}"
+    );
+    let strict = LoadOptions::default().strict_inertia(true);
     for m in ["0", "-1.5"] {
-        let e = err(&with_l3(&inertial(m, GOOD_I)));
+        let e = err_opts(&with_l3(&inertial(m, GOOD_I)), &strict);
         assert!(
             matches!(e, ModelError::InvalidMass { ref link, .. } if link == "l3"),
             "{m}: {e}"
@@ -276,18 +289,33 @@ fn invalid_masses() {
 }
 
 #[test]
-fn inertia_not_positive_definite() {
+fn inertia_not_positive_semidefinite() {
+    // eigenvalues −0.01 and 1 − 2 = −0.01: indefinite
     for i in [
         ["-0.01", "0", "0", "0.01", "0", "0.01"],
         ["0.01", "0.02", "0", "0.01", "0", "0.01"],
-        ["0", "0", "0", "0", "0", "0"],
     ] {
         let e = err(&with_l3(&inertial("1", i)));
         assert!(
-            matches!(e, ModelError::InertiaNotPositiveDefinite { ref link, .. } if link == "l3"),
+            matches!(e, ModelError::InertiaNotPositiveSemidefinite { ref link, .. } if link == "l3"),
             "{i:?}: {e}"
         );
     }
+}
+
+#[test]
+fn strict_inertia_requires_positive_definite_tensors_on_moving_links() {
+    let strict = LoadOptions::default().strict_inertia(true);
+    // a rod (one zero moment) and a point mass below l3 so that j3 moves something
+    let rod = ["0", "0", "0", "0.01", "0", "0.01"];
+    let xml = with_l3(&inertial("1", rod));
+    assert!(load(&xml).is_ok(), "semi-definite is valid by default");
+    let e = err_opts(&xml, &strict);
+    assert!(
+        matches!(e, ModelError::InertiaNotPositiveDefinite { ref link, .. } if link == "l3"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("strict_inertia"), "{e}");
 }
 
 #[test]
@@ -370,17 +398,18 @@ fn mangled_numeric_attributes_are_caught() {
 }
 
 #[test]
-fn missing_inertial_on_a_moving_link() {
+fn missing_inertial_on_a_moving_link_is_refused_only_when_strict() {
     let xml = chain(&[
         "<link name=\"l3\"/>".to_owned(),
         joint("j3", "revolute", "l2", "l3", LIMIT),
     ]);
-    let e = err(&xml);
+    let strict = LoadOptions::default().strict_inertia(true);
+    let e = err_opts(&xml, &strict);
     assert!(
         matches!(e, ModelError::MissingInertial { ref link, .. } if link == "l3"),
         "{e}"
     );
-    assert!(e.to_string().contains("allow_massless_links"));
+    assert!(e.to_string().contains("strict_inertia"));
     // a pure frame on a fixed joint is fine
     assert!(
         load(&chain(&[
@@ -392,28 +421,58 @@ fn missing_inertial_on_a_moving_link() {
     // and a locked joint counts as fixed
     let opts = LoadOptions::default().lock("j3", 0.5);
     assert_eq!(Model::from_urdf_str(&xml, &opts).unwrap().nv(), 2);
-    // allowed on request when something heavier hangs below it
+    // accepted by default when something heavier hangs below it (a massless intermediate
+    // link), refused when strict
     let xml2 = chain(&[
         "<link name=\"l3\"/>".to_owned(),
         joint("j3", "revolute", "l2", "l3", LIMIT),
         link("l4"),
         joint("j4", "fixed", "l3", "l4", ""),
     ]);
-    let opts = LoadOptions::default().allow_massless_links(true);
-    assert_eq!(Model::from_urdf_str(&xml2, &opts).unwrap().nv(), 3);
+    assert_eq!(load(&xml2).unwrap().nv(), 3);
+    assert!(matches!(
+        err_opts(&xml2, &strict),
+        ModelError::MissingInertial { .. }
+    ));
 }
 
 #[test]
-fn a_joint_that_moves_nothing_is_refused_even_when_massless_links_are_allowed() {
+fn a_joint_that_moves_nothing_is_refused() {
     let xml = chain(&[
         "<link name=\"l3\"/>".to_owned(),
         joint("j3", "revolute", "l2", "l3", LIMIT),
     ]);
-    let e = err_opts(&xml, &LoadOptions::default().allow_massless_links(true));
+    let e = err(&xml);
     assert!(
         matches!(e, ModelError::MasslessJoint { ref joint, .. } if joint == "j3"),
         "{e}"
     );
+    // a point mass exactly on the axis has no inertia about it either
+    let on_axis = r#"<inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>"#;
+    let e = err(&with_l3(on_axis));
+    assert!(
+        matches!(e, ModelError::MasslessJoint { ref joint, .. } if joint == "j3"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_massless_link_between_coaxial_joints_makes_m_singular() {
+    // j3 and j4 both rotate about z through the same point; l3 is massless, so j3 and j4
+    // move the same inertia: M has two equal rows. j3's composite inertia is positive, so
+    // only the L D Lᵀ pivot of M(0) sees it, at j4.
+    let xml = chain(&[
+        "<link name=\"l3\"/>".to_owned(),
+        joint("j3", "revolute", "l2", "l3", LIMIT),
+        link("l4"),
+        r#"<joint name="j4" type="continuous"><parent link="l3"/><child link="l4"/><axis xyz="0 0 1"/></joint>"#.to_owned(),
+    ]);
+    let e = err(&xml);
+    assert!(
+        matches!(e, ModelError::SingularMassMatrix { ref joint, .. } if joint == "j4"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("singular"), "{e}");
 }
 
 #[test]
@@ -592,14 +651,33 @@ fn mutated_input_never_panics() {
 }
 
 #[test]
-fn explicit_zero_mass_is_accepted_only_when_massless_links_are_allowed() {
+fn explicit_zero_mass_frames_and_point_masses_are_accepted_by_default() {
     let zero = inertial("0", ["0", "0", "0", "0", "0", "0"]);
     let xml = chain(&[
         link_with("frame", &zero),
         joint("jf", "fixed", "l2", "frame", ""),
     ]);
-    assert!(matches!(err(&xml), ModelError::InvalidMass { ref link, .. } if link == "frame"));
-    let m = Model::from_urdf_str(&xml, &LoadOptions::default().allow_massless_links(true)).unwrap();
     let reference = load(&chain(&[])).unwrap();
-    assert_eq!(m.total_mass(), reference.total_mass());
+    for opts in [
+        LoadOptions::default(),
+        LoadOptions::default().strict_inertia(true),
+    ] {
+        let m = Model::from_urdf_str(&xml, &opts).unwrap();
+        assert_eq!(m.total_mass(), reference.total_mass());
+    }
+    // a zero-mass root
+    let root0 = robot(&[
+        link_with("base", &zero),
+        link("l1"),
+        joint("j1", "revolute", "base", "l1", LIMIT),
+    ]);
+    assert_eq!(load(&root0).unwrap().nv(), 1);
+    // a 1e-9 kg point mass with a zero tensor on a fixed joint adds exactly its mass
+    let point = inertial("1e-9", ["0", "0", "0", "0", "0", "0"]);
+    let xml = chain(&[
+        link_with("tcp", &point),
+        joint("jt", "fixed", "l2", "tcp", ""),
+    ]);
+    let m = load(&xml).unwrap();
+    assert_eq!(m.total_mass(), reference.total_mass() + 1e-9);
 }

@@ -1,15 +1,17 @@
-//! robot-model against golden values from Pinocchio 4.1 for every URDF in `models/`.
+//! robot-model against golden values from Pinocchio 4.1 for every URDF in `models/`,
+//! including the unmodified manufacturer URDFs of `models/vendor/` loaded with the default
+//! options (zero-mass frames, zero-mass roots, point masses).
 //!
 //! The numbers live in `tests/data/golden_<case>.json`, written by
 //! `scripts/pinocchio_golden.py` (see its header for how to regenerate them); this test never
 //! calls Python. Each file names its URDF (relative to the workspace root), the locks it was
-//! made with, the joint order (Pinocchio's, which the script asserts equals the URDF
-//! depth-first order robot-model uses) and ten seeded random states with Pinocchio's M (CRBA),
+//! made with, the joint order (robot-model's URDF depth-first order; the script permutes
+//! Pinocchio's results into it by joint name, see its header) and ten seeded random states with Pinocchio's M (CRBA),
 //! nonlinear effects, gravity torque, RNEA, ABA, Coriolis matrix, kinetic and potential energy,
 //! and the world-aligned frame Jacobian and world placement of one link.
 //!
-//! Tolerance: every quantity must agree to 1e-9 relative to its largest entry,
-//! `max|ours − pinocchio| ≤ 1e-9 · max(max|pinocchio|, 1e-3)`.
+//! Tolerance: every quantity must agree to 1e-10 relative to its largest entry,
+//! `max|ours − pinocchio| ≤ 1e-10 · max(max|pinocchio|, 1e-3)`.
 //!
 //! Potential energy: Pinocchio sums `−m gᵀc` over the moving bodies only; robot-model also
 //! counts the links welded to the root (a constant, stored in each file as
@@ -23,7 +25,7 @@ use neurobarrier_robot_model::{
 };
 use serde::Deserialize;
 
-const REL_TOL: f64 = 1e-9;
+const REL_TOL: f64 = 1e-10;
 
 #[derive(Deserialize)]
 struct Golden {
@@ -145,7 +147,7 @@ fn check_case(file: &str) {
     let names: Vec<&str> = model.joint_names().collect();
     assert_eq!(
         names, g.joint_names,
-        "{}: joint order (depth-first) differs from Pinocchio's",
+        "{}: joint order (depth-first, children in file order) differs from the golden file's",
         g.case
     );
     assert!(
@@ -245,6 +247,10 @@ const CASES: &[&str] = &[
     "golden_ur5_robot_continuous.json",
     "golden_franka_panda_hand_gazebo.json",
     "golden_franka_panda_hand_gazebo_prismatic.json",
+    "golden_vendor_kinova_gen3_7dof_vision.json",
+    "golden_vendor_ur5_robot.json",
+    "golden_vendor_panda.json",
+    "golden_vendor_baxter.json",
 ];
 
 #[test]
@@ -296,4 +302,29 @@ fn panda_fixture_with_locked_fingers() {
 #[test]
 fn panda_fixture_with_a_prismatic_finger() {
     check_case("golden_franka_panda_hand_gazebo_prismatic.json");
+}
+
+/// Kinova's own Gen3 URDF: zero-mass `end_effector_link`, camera frames without `<inertial>`.
+#[test]
+fn vendor_kinova_gen3_unmodified() {
+    check_case("golden_vendor_kinova_gen3_7dof_vision.json");
+}
+
+/// UR5 as shipped: root `world` without `<inertial>`, `base` with 0 kg and a zero tensor.
+#[test]
+fn vendor_ur5_unmodified() {
+    check_case("golden_vendor_ur5_robot.json");
+}
+
+/// Panda as shipped: zero-mass `panda_link8` and `panda_hand_tcp`.
+#[test]
+fn vendor_panda_unmodified() {
+    check_case("golden_vendor_panda.json");
+}
+
+/// Baxter as shipped: a 17-DOF tree with 1e-4 kg point masses (zero tensor) on fixed joints;
+/// Pinocchio orders its arms differently (by joint name), the golden file is permuted.
+#[test]
+fn vendor_baxter_unmodified() {
+    check_case("golden_vendor_baxter.json");
 }
