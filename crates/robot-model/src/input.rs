@@ -3,8 +3,10 @@
 //! [`read_to_string_limited`] is the one place where the workspace turns a user-given path
 //! into text. It refuses a file larger than a byte limit *before* reading it when the size is
 //! known (a regular file), and otherwise reads at most `limit + 1` bytes, so `/dev/zero`, a
-//! FIFO or a growing file can never make it read without bound. The limits themselves are
-//! documented in `docs/limits.md`.
+//! FIFO or a growing file can never make it read without bound. [`buffer_bytes`] sizes a
+//! buffer a command is about to allocate (states, traces, samples) with overflow checks, so
+//! an absurd count is refused with the bytes it would need instead of aborting on allocation.
+//! The limits themselves are documented in `docs/limits.md`.
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -15,7 +17,11 @@ use std::path::{Path, PathBuf};
 /// file of 64 MiB holds hundreds of thousands of states.
 pub const DEFAULT_MAX_INPUT_BYTES: u64 = 64 * 1024 * 1024;
 
-/// Why [`read_to_string_limited`] refused a file.
+/// Default memory budget of one buffer sized by [`buffer_bytes`]: 1 GiB (1 073 741 824
+/// bytes).
+pub const DEFAULT_MAX_BUFFER_BYTES: u64 = 1 << 30;
+
+/// Why [`read_to_string_limited`] refused a file, or [`buffer_bytes`] a buffer.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum InputError {
@@ -40,6 +46,19 @@ pub enum InputError {
         /// The size in bytes when known before reading (a regular file); `None` when the
         /// reader stopped after `limit + 1` bytes of a stream (a device, a FIFO).
         size: Option<u64>,
+        /// The limit in bytes.
+        limit: u64,
+    },
+    /// A buffer would need more memory than the limit.
+    #[error(
+        "{what} would need {} bytes, more than the limit of {limit} bytes",
+        match bytes { Some(b) => b.to_string(), None => "more than 2^64".to_owned() }
+    )]
+    TooMuchMemory {
+        /// What the buffer is for, e.g. "4000000000 states × 7 joints × 4 vectors of f64".
+        what: String,
+        /// The bytes it would need; `None` if the product overflows `u64`.
+        bytes: Option<u64>,
         /// The limit in bytes.
         limit: u64,
     },
@@ -104,6 +123,36 @@ pub fn read_to_string_limited(path: impl AsRef<Path>, limit: u64) -> Result<Stri
     })
 }
 
+/// The size in bytes of a buffer of `factors.iter().product()` elements of `elem_bytes`
+/// bytes each, refused with [`InputError::TooMuchMemory`] if it exceeds `limit` or
+/// overflows `u64`. `what` names the buffer in the message. Call it before allocating.
+///
+/// ```
+/// use neurobarrier_robot_model::input::{InputError, buffer_bytes};
+/// // 4e9 states of 7 joints, 4 vectors of f64 each: 896 GB
+/// let e = buffer_bytes("states", &[4_000_000_000, 7, 4], 8, 1 << 30).unwrap_err();
+/// assert!(matches!(e, InputError::TooMuchMemory { bytes: Some(896_000_000_000), .. }));
+/// assert_eq!(buffer_bytes("states", &[1000, 7, 4], 8, 1 << 30).unwrap(), 224_000);
+/// ```
+pub fn buffer_bytes(
+    what: &str,
+    factors: &[u64],
+    elem_bytes: u64,
+    limit: u64,
+) -> Result<u64, InputError> {
+    let bytes = factors
+        .iter()
+        .try_fold(elem_bytes, |acc, f| acc.checked_mul(*f));
+    match bytes {
+        Some(b) if b <= limit => Ok(b),
+        _ => Err(InputError::TooMuchMemory {
+            what: what.to_owned(),
+            bytes,
+            limit,
+        }),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -151,6 +200,23 @@ mod tests {
             }
         ));
         assert!(e.to_string().contains("at least 11"), "{e}");
+    }
+
+    #[test]
+    fn buffer_sizes_overflow_into_an_error_not_a_wrap() {
+        assert_eq!(buffer_bytes("b", &[], 8, 8).unwrap(), 8);
+        assert_eq!(buffer_bytes("b", &[0, u64::MAX], 8, 0).unwrap(), 0);
+        let e = buffer_bytes("trace", &[u64::MAX, 2], 8, u64::MAX).unwrap_err();
+        assert!(matches!(e, InputError::TooMuchMemory { bytes: None, .. }));
+        assert!(
+            e.to_string().contains("trace") && e.to_string().contains("2^64"),
+            "{e}"
+        );
+        let e = buffer_bytes("b", &[3], 8, 23).unwrap_err();
+        assert!(
+            e.to_string().contains("24 bytes") && e.to_string().contains("23 bytes"),
+            "{e}"
+        );
     }
 
     #[test]

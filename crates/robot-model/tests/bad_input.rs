@@ -681,3 +681,124 @@ fn explicit_zero_mass_frames_and_point_masses_are_accepted_by_default() {
     let m = load(&xml).unwrap();
     assert_eq!(m.total_mass(), reference.total_mass() + 1e-9);
 }
+
+#[test]
+fn huge_values_are_implausible_and_name_the_link_or_joint() {
+    // a centre of mass of 1e308 used to be reported as "a subtree with no mass"
+    let com = r#"<inertial><origin xyz="1e308 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
+    let e = err(&with_l3(com));
+    assert!(
+        matches!(e, ModelError::Implausible { ref owner, element: "origin", attribute: "xyz", value, .. } if owner.contains("l3") && value == 1e308),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains("1e308") && e.to_string().contains("1e6"),
+        "{e}"
+    );
+    // a mass of 1e308
+    let e = err(&with_l3(&inertial("1e308", GOOD_I)));
+    assert!(
+        matches!(e, ModelError::Implausible { ref owner, element: "mass", .. } if owner.contains("l3")),
+        "{e}"
+    );
+    // an inertia of 1e300
+    let e = err(&with_l3(&inertial(
+        "1",
+        ["1e300", "0", "0", "1e300", "0", "1e300"],
+    )));
+    assert!(
+        matches!(
+            e,
+            ModelError::Implausible {
+                element: "inertia",
+                attribute: "ixx",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    // a joint origin of -2e6 m
+    let xml = chain(&[]).replacen("xyz=\"0 0 0.1\"", "xyz=\"0 -2e6 0.1\"", 1);
+    let e = err(&xml);
+    assert!(
+        matches!(e, ModelError::Implausible { ref owner, value, .. } if owner.contains("j1") && value == -2e6),
+        "{e}"
+    );
+    // at the bounds it loads
+    let xml = chain(&[]).replacen("xyz=\"0 0 0.1\"", "xyz=\"0 1e6 0.1\"", 1);
+    assert!(load(&xml).is_ok());
+    // a huge but finite axis is normalised, not reported as zero
+    let xml = chain(&[]).replacen("<axis xyz=\"0 0 1\"/>", "<axis xyz=\"0 0 1e308\"/>", 1);
+    assert_eq!(load(&xml).unwrap().nv(), 2);
+    // gravity, payloads and prismatic locks have bounds too
+    let e = err_opts(
+        &chain(&[]),
+        &LoadOptions::default().gravity(Vector3::new(0.0, 0.0, -1e300)),
+    );
+    assert!(matches!(e, ModelError::InvalidGravity { .. }), "{e}");
+    let big = Payload {
+        link: "l2".into(),
+        mass: 1.0,
+        com: [0.0, 0.0, 1e300],
+    };
+    let e = err_opts(&chain(&[]), &LoadOptions::default().payload(big));
+    assert!(matches!(e, ModelError::InvalidPayload { .. }), "{e}");
+}
+
+#[test]
+fn a_duplicated_axis_names_the_joint_and_the_line() {
+    let xml = chain(&[]).replacen(
+        "<axis xyz=\"0 0 1\"/>",
+        "<axis xyz=\"0 0 1\"/>\n<axis xyz=\"1 0 0\"/>",
+        1,
+    );
+    let e = err(&xml);
+    match &e {
+        ModelError::DuplicateElement {
+            owner,
+            element,
+            line,
+            ..
+        } => {
+            assert_eq!(owner, "joint `j1`");
+            assert_eq!(element, "axis");
+            // the second <axis> is on the line after the first
+            let first = xml.lines().position(|l| l.contains("<axis")).unwrap() + 1;
+            assert_eq!(*line as usize, first + 1);
+        }
+        other => panic!("expected DuplicateElement, got {other}"),
+    }
+    // a second <inertial> in a link, a second <mass> in an inertial
+    let two = format!("{INERTIAL}{INERTIAL}");
+    assert!(matches!(
+        err(&with_l3(&two)),
+        ModelError::DuplicateElement { ref element, .. } if element == "inertial"
+    ));
+    let two_masses = INERTIAL.replacen(
+        "<mass value=\"1\"/>",
+        "<mass value=\"1\"/><mass value=\"2\"/>",
+        1,
+    );
+    assert!(matches!(
+        err(&with_l3(&two_masses)),
+        ModelError::DuplicateElement { ref element, .. } if element == "mass"
+    ));
+}
+
+#[test]
+fn a_model_without_moving_joints_loads_but_require_dof_refuses_it() {
+    let xml = robot(&[
+        "<link name=\"base\"/>".to_owned(),
+        link("l1"),
+        joint("j1", "fixed", "base", "l1", ""),
+    ]);
+    let m = load(&xml).unwrap();
+    assert_eq!(m.nv(), 0);
+    let e = m.require_dof().unwrap_err();
+    assert!(
+        matches!(e, ModelError::NoDof { ref robot } if robot == "t"),
+        "{e}"
+    );
+    assert!(e.to_string().contains("no moving joint"), "{e}");
+    assert_eq!(load(&chain(&[])).unwrap().require_dof().unwrap(), 2);
+}

@@ -1,0 +1,1 @@
+<model name="m"><link name="base"/></model>
