@@ -234,6 +234,13 @@ pub(crate) fn json_line(dof: usize, timings: &[Timing]) -> String {
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let model = args.robot.load()?;
+    let nv = model.require_dof()?;
+    robot_model::input::buffer_bytes(
+        &format!("{} states × {nv} joints × 4 vectors of f64", args.states),
+        &[u64::from(args.states), nv as u64, 4],
+        8,
+        robot_model::input::DEFAULT_MAX_BUFFER_BYTES,
+    )?;
     let n = args.states as usize;
     let states = random_states(&model, n, args.seed);
     let timings = bench(&model, &states, args.reps);

@@ -298,8 +298,11 @@ pub(crate) fn evaluate(model: &Model, states: &[State]) -> anyhow::Result<Output
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let model = args.robot.load()?;
-    let text = std::fs::read_to_string(&args.states)
-        .with_context(|| format!("reading states file {}", args.states.display()))?;
+    let text = robot_model::input::read_to_string_limited(
+        &args.states,
+        robot_model::input::DEFAULT_MAX_INPUT_BYTES,
+    )
+    .with_context(|| format!("reading states file {}", args.states.display()))?;
     let states =
         parse_states(&text, model.nv()).with_context(|| format!("in {}", args.states.display()))?;
     let output = evaluate(&model, &states)?;
