@@ -542,7 +542,7 @@ pub(crate) fn xml_depth(xml: &str, limit: usize) -> Result<usize, (usize, usize)
                 // a declaration; an internal DTD subset `[...]` may hold `>`
                 let mut k = i + 2;
                 let mut bracket = false;
-                while k < b.len() && !(b[k] == b'>' && !bracket) {
+                while k < b.len() && (bracket || b[k] != b'>') {
                     match b[k] {
                         b'[' => bracket = true,
                         b']' => bracket = false,
