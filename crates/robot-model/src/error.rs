@@ -50,6 +50,16 @@ pub enum ModelError {
         /// 1-based line where the limit was exceeded.
         line: usize,
     },
+    /// The model has more moving joints than [`LoadOptions::max_dof`](crate::LoadOptions::max_dof).
+    #[error("{file}: the robot has {dof} moving joints, more than the limit of {limit}")]
+    TooManyDof {
+        /// Source of the URDF.
+        file: String,
+        /// Moving (not fixed, not locked) joints in the file.
+        dof: usize,
+        /// The limit.
+        limit: usize,
+    },
     /// The text is not well-formed XML.
     #[error("{file}: malformed XML: {message}")]
     Xml {

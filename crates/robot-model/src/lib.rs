@@ -24,8 +24,8 @@ pub use error::ModelError;
 pub use jacobian::frame_jacobian;
 pub use kinematics::forward_kinematics;
 pub use model::{
-    DEFAULT_MAX_XML_DEPTH, JointInfo, JointKind, JointLimits, LinkId, LoadOptions, MAX_GRAVITY,
-    MAX_INERTIA, MAX_LENGTH, MAX_MASS, Model, Payload,
+    DEFAULT_MAX_DOF, DEFAULT_MAX_XML_DEPTH, JointInfo, JointKind, JointLimits, LinkId, LoadOptions,
+    MAX_GRAVITY, MAX_INERTIA, MAX_LENGTH, MAX_MASS, Model, Payload,
 };
 pub use nle::{generalized_gravity, nonlinear_effects};
 pub use rnea::{rnea, rnea_with_forces};

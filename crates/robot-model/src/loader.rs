@@ -954,6 +954,17 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
     } = graph(file, &robot)?;
     let locks = lock_positions(file, &robot, &raw_joints, &joint_index, opts)?;
     let roles = roles(file, &robot, &raw_joints, &locks)?;
+    let dof = roles
+        .iter()
+        .filter(|r| matches!(r, Role::Moving { .. }))
+        .count();
+    if dof > opts.max_dof {
+        return Err(ModelError::TooManyDof {
+            file: err_file(),
+            dof,
+            limit: opts.max_dof,
+        });
+    }
     let nl = robot.links.len();
 
     // --- cycle detection and depth-first traversal ------------------------------------------

@@ -38,7 +38,16 @@ pub struct LoadOptions {
     /// below 10). Default [`DEFAULT_MAX_XML_DEPTH`] = 64. Checked by a linear scan of the
     /// text before any XML parser runs ([`ModelError::TooDeep`](crate::ModelError::TooDeep)).
     pub max_xml_depth: usize,
+    /// Most moving joints accepted. Default [`DEFAULT_MAX_DOF`] = 1024. The loader checks
+    /// M(0) with a dense L D Lᵀ (O(nv³) time, nv² memory), and every [`Data`](crate::Data)
+    /// holds nv × nv matrices, so a hostile file with 10⁵ joints is refused
+    /// ([`ModelError::TooManyDof`](crate::ModelError::TooManyDof)) before either is
+    /// allocated.
+    pub max_dof: usize,
 }
+
+/// Default of [`LoadOptions::max_dof`]: 1024 moving joints.
+pub const DEFAULT_MAX_DOF: usize = 1024;
 
 /// Default of [`LoadOptions::max_xml_depth`]: 64 nested elements.
 pub const DEFAULT_MAX_XML_DEPTH: usize = 64;
@@ -68,6 +77,7 @@ impl Default for LoadOptions {
             strict_inertia: false,
             max_file_bytes: crate::input::DEFAULT_MAX_INPUT_BYTES,
             max_xml_depth: DEFAULT_MAX_XML_DEPTH,
+            max_dof: DEFAULT_MAX_DOF,
         }
     }
 }
@@ -100,6 +110,12 @@ impl LoadOptions {
     /// Sets [`LoadOptions::max_xml_depth`] (nested elements).
     pub fn max_xml_depth(mut self, depth: usize) -> Self {
         self.max_xml_depth = depth;
+        self
+    }
+
+    /// Sets [`LoadOptions::max_dof`] (moving joints).
+    pub fn max_dof(mut self, dof: usize) -> Self {
+        self.max_dof = dof;
         self
     }
 

@@ -103,3 +103,46 @@ fn dev_zero_as_a_urdf_is_refused_after_a_bounded_read() {
     );
     assert!(e.to_string().contains("/dev/zero"), "{e}");
 }
+
+/// A serial chain of `n` revolute joints about alternating axes.
+fn chain(n: usize) -> String {
+    let mut s = String::from("<robot name=\"long\"><link name=\"l0\"/>");
+    let inertial = r#"<inertial><origin xyz="0.05 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
+    for i in 1..=n {
+        let axis = ["1 0 0", "0 1 0", "0 0 1"][i % 3];
+        s.push_str(&format!(
+            "<link name=\"l{i}\">{inertial}</link><joint name=\"j{i}\" type=\"continuous\"><parent link=\"l{}\"/><child link=\"l{i}\"/><origin xyz=\"0 0 0.1\"/><axis xyz=\"{axis}\"/></joint>",
+            i - 1
+        ));
+    }
+    s.push_str("</robot>");
+    s
+}
+
+#[test]
+fn more_moving_joints_than_max_dof_are_refused_before_any_nv_squared_allocation() {
+    let xml = chain(20);
+    let opts = LoadOptions::default().max_dof(19);
+    let e = Model::from_urdf_str(&xml, &opts).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            ModelError::TooManyDof {
+                dof: 20,
+                limit: 19,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("20 moving joints"), "{e}");
+    assert_eq!(
+        Model::from_urdf_str(&xml, &LoadOptions::default())
+            .unwrap()
+            .nv(),
+        20
+    );
+    // a locked joint does not count
+    let opts = LoadOptions::default().max_dof(19).lock("j20", 0.0);
+    assert_eq!(Model::from_urdf_str(&xml, &opts).unwrap().nv(), 19);
+}

@@ -83,6 +83,18 @@ CASES = {
     "Xml--truncated-document": arm()[:120],
     "NotARobot--root-element-is-not-robot": '<model name="m"><link name="base"/></model>\n',
     "NoLinks--robot-without-links": '<robot name="empty"></robot>\n',
+    # entity expansion ("billion laughs"): 10^9 bytes from a 1 KB file
+    "Xml--billion-laughs-entity-expansion": '<?xml version="1.0"?>\n<!DOCTYPE robot [\n'
+    + '<!ENTITY l0 "lol">\n'
+    + "".join(f'<!ENTITY l{i} "' + f"&l{i-1};" * 10 + '">\n' for i in range(1, 10))
+    + ']>\n<robot name="&l9;"><link name="base"/></robot>\n',
+    # 1025 moving joints: over the default max_dof (refused before the links'
+    # inertias are looked at, so they are bare)
+    "TooManyDof--1025-joint-chain": robot(
+        '  <link name="l0"/>\n',
+        *(f'  <link name="l{i}"/>\n' + joint(f"j{i}", f"l{i-1}", f"l{i}", kind="continuous",
+                                axis=f'<axis xyz="{["1 0 0", "0 1 0", "0 0 1"][i % 3]}"/>')
+          for i in range(1, 1026))),
 }
 
 for name, text in CASES.items():
