@@ -266,9 +266,11 @@ impl Scanner<'_> {
         for inertial in node.children().filter(|c| c.has_tag_name("inertial")) {
             has_inertial = true;
             self.unique_children(&own, &inertial, &["origin", "mass", "inertia"])?;
+            // the inertial origin is the centre of mass: say so in messages
+            let own_com = format!("{own} <inertial> (centre of mass)");
             for el in inertial.children().filter(|c| c.is_element()) {
                 match el.tag_name().name() {
-                    "origin" => self.check_origin(&own, &el)?,
+                    "origin" => self.check_origin(&own_com, &el)?,
                     "mass" => {
                         self.required_scalar(&own, &el, "mass", "value", (MAX_MASS, "kg"))?;
                     }
