@@ -5,7 +5,6 @@
 //! of a sweep ([`sweep_runs`], [`seed_range`]). Every refusal is a typed
 //! error that states the value and the limit. `docs/limits.md` lists them.
 
-use std::io::Read;
 use std::path::Path;
 
 use crate::config::{PerJoint, ScenarioConfig};
@@ -57,28 +56,28 @@ pub const DEFAULT_MAX_SWEEP_RUNS: u64 = 100_000;
 
 /// Reads a scenario file as UTF-8 text, refusing more than `limit` bytes
 /// ([`MAX_SCENARIO_BYTES`] for [`crate::Scenario::from_file`]) before it is
-/// all in memory: at most `limit + 1` bytes are ever read.
+/// all in memory, with the workspace's one bounded reader
+/// (`robot_model::input::read_to_string_limited`: a regular file is refused
+/// from its size, a stream after `limit + 1` bytes).
 ///
 /// # Errors
-/// [`ScenarioError::TooLarge`] (size and limit), [`ScenarioError::Io`]
-/// (unreadable, or not UTF-8).
+/// [`ScenarioError::TooLarge`] (size — `limit + 1` for a stream — and
+/// limit), [`ScenarioError::Io`] (unreadable, or not UTF-8).
 pub fn read_scenario_text(path: &Path, limit: u64) -> Result<String, ScenarioError> {
+    use robot_model::input::{InputError, read_to_string_limited};
     let source_name = path.display().to_string();
-    let io = |error| ScenarioError::Io {
-        source_name: source_name.clone(),
-        error,
-    };
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut bytes = Vec::new();
-    file.take(limit.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(io)?;
-    check_size(&source_name, "scenario file", bytes.len(), limit)?;
-    String::from_utf8(bytes).map_err(|e| {
-        io(std::io::Error::new(
-            std::io::ErrorKind::InvalidData,
-            format!("not UTF-8 text: {e}"),
-        ))
+    read_to_string_limited(path, limit).map_err(|e| match e {
+        InputError::TooLarge { size, limit, .. } => ScenarioError::TooLarge {
+            source_name,
+            what: "scenario file".into(),
+            bytes: size.unwrap_or(limit.saturating_add(1)),
+            limit,
+        },
+        InputError::Io { error, .. } => ScenarioError::Io { source_name, error },
+        other => ScenarioError::Io {
+            source_name,
+            error: std::io::Error::new(std::io::ErrorKind::InvalidData, other.to_string()),
+        },
     })
 }
 
