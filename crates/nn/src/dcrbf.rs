@@ -14,8 +14,10 @@ use crate::{GridSpec, MAX_JOINTS, NnError, RbfNetwork};
 ///
 /// `S'_{(j,c)}(Z) = f^{(j)}_c · Π_{l≠j} σ_l`,  `σ_l = Σ_k f^{(l)}_k`,
 ///
-/// computed in `O(n·p)` with `n·p` exponentials, never forming the
-/// compression matrix `A` (yet equal to `AᵀS(Z)`, eq. 39). The products
+/// computed in `O(n·p)` with `n·Σ_i m_i` exponentials (`f^{(j)}_c` as the
+/// product of per-dimension factors `exp(−(ξ_{j,i} − δ_{c,i})²/Δ²)`, see
+/// docs/performance.md for the error against the direct per-node `exp`), never
+/// forming the compression matrix `A` (yet equal to `AᵀS(Z)`, eq. 39). The products
 /// `Π_{l≠j} σ_l` use prefix/suffix products, not a division of `Π σ` by `σ_j`,
 /// so they stay exact when some `σ_l` underflows to 0.
 ///
@@ -30,9 +32,11 @@ use crate::{GridSpec, MAX_JOINTS, NnError, RbfNetwork};
 /// `normalise = true` the regressor is `S'(Z)/P(Z)`, i.e.
 /// `S'_{(j,c)} = f^{(j)}_c / σ_j` — each block is a normalised RBF that sums to 1,
 /// and `S'/P = Aᵀ(S/1ᵀS)` is the compression of the normalised conventional
-/// RBF (`1ᵀS(Z) = P(Z)`). It is evaluated with a shift by the smallest squared
-/// distance (log-sum-exp style), so it is finite and sums to 1 for every finite
-/// input, even where every `f` underflows. It changes the function class and
+/// RBF (`1ᵀS(Z) = P(Z)`). It is evaluated per input dimension: each
+/// dimension's factors are shifted by their smallest squared distance
+/// (log-sum-exp style) and divided by their sum, and `f^{(j)}_c/σ_j` is the
+/// product of those normalised factors, so it is finite and sums to 1 (up to
+/// rounding) for every finite input, even where every `f` underflows. It changes the function class and
 /// the meaning of the weights, so it is not the paper's network.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Dcrbf {
@@ -138,7 +142,7 @@ impl RbfNetwork for Dcrbf {
         self.grid.nodes_per_joint() * self.n_joints
     }
 
-    /// `S'(Z)` (eq. 36), or `S'(Z)/P(Z)` when normalised; `n·p` exponentials.
+    /// `S'(Z)` (eq. 36), or `S'(Z)/P(Z)` when normalised; `n·Σ_i m_i` exponentials.
     ///
     /// # Panics
     /// If `z.len() != d·n`, `s.len() != n·p`, or `z` has a non-finite entry
@@ -147,30 +151,9 @@ impl RbfNetwork for Dcrbf {
     fn regressor(&self, z: &[f64], s: &mut [f64]) {
         crate::network::assert_input(self, z, s);
         let (d, p, n) = (self.grid.dims(), self.grid.nodes_per_joint(), self.n_joints);
-        let inv = self.grid.inv_denominator();
         let mut sums = [0.0f64; MAX_JOINTS];
         for ((block, xi), sum) in s.chunks_exact_mut(p).zip(z.chunks_exact(d)).zip(&mut sums) {
-            self.grid.squared_distances(xi, block);
-            if self.normalise {
-                let r0 = block.iter().copied().fold(f64::INFINITY, f64::min);
-                let mut acc = 0.0;
-                for v in block.iter_mut() {
-                    *v = (-(*v - r0) * inv).exp();
-                    acc += *v;
-                }
-                // acc ≥ 1 (the nearest centre contributes exp(0) = 1).
-                let r = 1.0 / acc;
-                for v in block.iter_mut() {
-                    *v *= r;
-                }
-            } else {
-                let mut acc = 0.0;
-                for v in block.iter_mut() {
-                    *v = (-*v * inv).exp();
-                    acc += *v;
-                }
-                *sum = acc;
-            }
+            *sum = self.grid.product_gaussians(xi, block, self.normalise);
         }
         if self.normalise {
             return;

@@ -170,33 +170,73 @@ impl Grid {
         }
     }
 
-    /// Squared distances `‖ξ − δ_c‖²` of `xi` (length `d`) to every centre,
-    /// written into `out` (length `p`), in node order. In-place tensor
-    /// expansion, `O(p)` work, no allocation.
+    /// One sub-network's Gaussians `f_c(ξ)` (length `p`, node order) written
+    /// into `out` as products of per-dimension factors,
+    /// `f_c = Π_i e_{i,c_i}`, `e_{i,l} = exp(−(ξ_i − level_{i,l})²/Δ²)`
+    /// (`exp` of a sum of squares is the product of the `exp`s): `Σ m_i`
+    /// exponentials and about `2p` multiplications instead of `p` exponentials.
+    /// Returns `σ = Σ_c f_c = Π_i Σ_l e_{i,l}` (the same products as
+    /// [`gaussian_sum`](Self::gaussian_sum), bit for bit).
+    ///
+    /// With `normalise` each dimension's factors are shifted by their
+    /// smallest squared distance and divided by their sum, so `out` holds
+    /// `f_c/σ` (every factor in `(0, 1]`, the largest ≥ `1/m_i`, so nothing
+    /// underflows to an all-zero block) and the return value is 1.
+    ///
+    /// Against the direct per-node form `exp(−‖ξ − δ_c‖²/Δ²)` the relative
+    /// difference is a few ulp plus `ε·‖ξ − δ_c‖²/Δ²` (the rounding of the
+    /// argument of the direct form); nn's tests bound it (docs/performance.md).
+    /// In-place tensor expansion, `O(p)` work, no allocation.
     #[inline]
-    pub(crate) fn squared_distances(&self, xi: &[f64], out: &mut [f64]) {
+    pub(crate) fn product_gaussians(&self, xi: &[f64], out: &mut [f64], normalise: bool) -> f64 {
         debug_assert_eq!(xi.len(), self.dims());
         debug_assert_eq!(out.len(), self.nodes_per_joint);
-        out[0] = 0.0;
+        let inv = self.inv_denom;
+        out[0] = 1.0;
         let mut sz = 1;
+        let mut sigma = 1.0;
         for (i, &x) in xi.iter().enumerate() {
             let lv = self.levels(i);
-            // Highest level first so that block 0 (the source) is overwritten last.
-            for l in (0..lv.len()).rev() {
-                let dd = (x - lv[l]) * (x - lv[l]);
-                if l == 0 {
-                    for v in &mut out[..sz] {
-                        *v += dd;
-                    }
+            // The factors of levels l ≥ 1 are parked at out[l·sz], the first
+            // entry of the block they are about to fill (not yet written).
+            let r0 = if normalise {
+                lv.iter()
+                    .map(|&c| (x - c) * (x - c) * inv)
+                    .fold(f64::INFINITY, f64::min)
+            } else {
+                0.0
+            };
+            let factor = |c: f64| {
+                if normalise {
+                    (-((x - c) * (x - c) * inv - r0)).exp()
                 } else {
-                    let (src, dst) = out.split_at_mut(l * sz);
-                    for (d, s) in dst[..sz].iter_mut().zip(&src[..sz]) {
-                        *d = s + dd;
-                    }
+                    (-(x - c) * (x - c) * inv).exp()
+                }
+            };
+            let e0 = factor(lv[0]);
+            let mut sum = e0;
+            for (l, &c) in lv.iter().enumerate().skip(1) {
+                let e = factor(c);
+                sum += e;
+                out[l * sz] = e;
+            }
+            let scale = if normalise { 1.0 / sum } else { 1.0 };
+            // Highest level first so that block 0 (the source) is scaled last.
+            for l in (1..lv.len()).rev() {
+                let e = out[l * sz] * scale;
+                let (src, dst) = out.split_at_mut(l * sz);
+                for (d, s) in dst[..sz].iter_mut().zip(&src[..sz]) {
+                    *d = s * e;
                 }
             }
+            let e = e0 * scale;
+            for v in &mut out[..sz] {
+                *v *= e;
+            }
+            sigma *= sum;
             sz *= lv.len();
         }
+        if normalise { 1.0 } else { sigma }
     }
 
     /// `Σ_c f_c(ξ) = Π_i Σ_l exp(−(ξ_i − level_{i,l})²/Δ²)`: the sum of one
