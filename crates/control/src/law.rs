@@ -69,7 +69,7 @@ impl<N: RbfNetwork> Core<N> {
                 &d.alpha_dot,
                 &mut d.nn_input,
             );
-            nn.eval(&d.nn_input, &mut d.tau1, &mut d.weight_norms);
+            nn.eval(&d.nn_input, &d.z, &mut d.tau1, &mut d.weight_norms);
             for (t, t1) in tau.iter_mut().zip(&d.tau1) {
                 *t += t1;
             }
@@ -158,7 +158,11 @@ impl<C: Law> Controller for C {
 
     fn adaptive_state_mut(&mut self) -> &mut [f64] {
         match &mut self.core_mut().nn {
-            Some(s) => s.part.weights.as_mut_slice(),
+            Some(s) => {
+                // The caller may change Ŵ: the update `eval` prepared is stale.
+                s.pending = false;
+                s.part.weights.as_mut_slice()
+            }
             None => &mut [],
         }
     }

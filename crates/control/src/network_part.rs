@@ -70,20 +70,62 @@ pub(crate) struct NnState<N> {
     /// Per-column ZOH factors (scalar `Q_γ`).
     col_decay: Vec<f64>,
     col_gain: Vec<f64>,
+    /// `Ŵ⁺` of the ZOH update at `zoh_dt`, written by the fused pass of
+    /// [`eval`](Self::eval) while it reads `Ŵ` for `τ1`; valid while `pending`.
+    next: Weights,
+    /// `next` is the update of the current weights with the held `S`, `z`
+    /// over `zoh_dt`: [`adapt`](Self::adapt) at that `dt` swaps it in.
+    pub(crate) pending: bool,
 }
 
-/// `Σ v_i²` with four partial sums (lets the compiler vectorise).
-#[inline]
-fn sum_squares(v: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let mut it = v.chunks_exact(4);
-    for c in &mut it {
-        for k in 0..4 {
-            acc[k] += c[k] * c[k];
+/// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each (the
+/// compiler vectorises them). With `next = Some(..)` it also writes
+/// `next_i = upd(i, w_i, s_i)` in the same pass, so `Ŵ` is read once for `τ1`,
+/// `‖Ŵ_γ‖` and the ZOH update.
+#[inline(always)]
+fn fused_column(
+    w: &[f64],
+    s: &[f64],
+    next: Option<&mut [f64]>,
+    upd: impl Fn(usize, f64, f64) -> f64,
+) -> (f64, f64) {
+    debug_assert_eq!(w.len(), s.len());
+    let (mut dot, mut sq) = ([0.0; 4], [0.0; 4]);
+    let (w4, s4) = (w.chunks_exact(4), s.chunks_exact(4));
+    let (wt, st) = (w4.remainder(), s4.remainder());
+    let n4 = w.len() - wt.len();
+    match next {
+        None => {
+            for (wc, sc) in w4.zip(s4) {
+                for k in 0..4 {
+                    dot[k] += wc[k] * sc[k];
+                    sq[k] += wc[k] * wc[k];
+                }
+            }
+        }
+        Some(next) => {
+            let (nh, nt) = next.split_at_mut(n4);
+            for (i, ((wc, sc), nc)) in w4.zip(s4).zip(nh.chunks_exact_mut(4)).enumerate() {
+                for k in 0..4 {
+                    dot[k] += wc[k] * sc[k];
+                    sq[k] += wc[k] * wc[k];
+                    nc[k] = upd(4 * i + k, wc[k], sc[k]);
+                }
+            }
+            for (k, ((&wi, &si), ni)) in wt.iter().zip(st).zip(nt).enumerate() {
+                *ni = upd(n4 + k, wi, si);
+            }
         }
     }
-    let tail: f64 = it.remainder().iter().map(|x| x * x).sum();
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+    let (mut dt, mut qt) = (0.0, 0.0);
+    for (&wi, &si) in wt.iter().zip(st) {
+        dt += wi * si;
+        qt += wi * wi;
+    }
+    (
+        (dot[0] + dot[1]) + (dot[2] + dot[3]) + dt,
+        (sq[0] + sq[1]) + (sq[2] + sq[3]) + qt,
+    )
 }
 
 /// Input dimension per joint (`ξ_i` has 4 entries).
@@ -139,6 +181,8 @@ impl<N: RbfNetwork> NnState<N> {
             gain: vec![0.0; nw],
             col_decay: vec![0.0; n],
             col_gain: vec![0.0; n],
+            next: Weights::zeros(rows, n),
+            pending: false,
         })
     }
 
@@ -185,20 +229,48 @@ impl<N: RbfNetwork> NnState<N> {
         }
     }
 
-    /// Regressor at `zin`, `τ1 = −Ŵᵀ S` into `tau1`, `‖Ŵ_γ‖` into `norms`.
+    /// Regressor at `zin`, `τ1 = −Ŵᵀ S` into `tau1`, `‖Ŵ_γ‖` into `norms`, in
+    /// one pass over `Ŵ`. When the ZOH factors of a previous
+    /// [`adapt`](Self::adapt) are cached, the same pass writes the update
+    /// `Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S z` with this `S` and `z`
+    /// (the error `z` of the step, length n) into `next` and marks it
+    /// `pending`; `adapt` at that `dt` then only swaps it in.
     #[inline]
-    pub(crate) fn eval(&mut self, zin: &[f64], tau1: &mut [f64], norms: &mut [f64]) {
+    pub(crate) fn eval(&mut self, zin: &[f64], z: &[f64], tau1: &mut [f64], norms: &mut [f64]) {
         self.part.network.regressor(zin, &mut self.s);
-        self.part.network.output(&self.part.weights, &self.s, tau1);
-        for t in tau1.iter_mut() {
-            *t = -*t;
+        let rows = self.s.len();
+        let w = self.part.weights.as_slice();
+        assert_eq!(w.len(), rows * tau1.len(), "weights vs regressor");
+        let speculate = self.scheme == AdaptScheme::ExactZoh && !self.zoh_dt.is_nan();
+        let next = self.next.as_mut_slice();
+        for (g, (t, nrm)) in tau1.iter_mut().zip(norms.iter_mut()).enumerate() {
+            let r = g * rows..(g + 1) * rows;
+            let (wg, s) = (&w[r.clone()], &self.s[..]);
+            let (dot, sq) = if !speculate {
+                fused_column(wg, s, None, |_, _, _| 0.0)
+            } else {
+                let zg = z[g];
+                match &self.part.law.q[g] {
+                    LearningGain::Scalar(_) => {
+                        let (d, kz) = (self.col_decay[g], self.col_gain[g] * zg);
+                        fused_column(wg, s, Some(&mut next[r]), |_, wi, si| d * wi + kz * si)
+                    }
+                    LearningGain::Diagonal(_) => {
+                        let (dv, kv) = (&self.decay[r.clone()], &self.gain[r.clone()]);
+                        fused_column(wg, s, Some(&mut next[r]), |i, wi, si| {
+                            dv[i] * wi + kv[i] * zg * si
+                        })
+                    }
+                }
+            };
+            *t = -dot;
+            *nrm = sq.sqrt();
         }
-        for (g, nrm) in norms.iter_mut().enumerate() {
-            *nrm = sum_squares(self.part.weights.column(g)).sqrt();
-        }
+        self.pending = speculate;
     }
 
     pub(crate) fn clear_held(&mut self) {
+        self.pending = false;
         self.s.iter_mut().for_each(|v| *v = 0.0);
     }
 
@@ -209,6 +281,13 @@ impl<N: RbfNetwork> NnState<N> {
             dt.is_finite() && dt >= 0.0,
             "adapt: dt must be finite and >= 0, got {dt}"
         );
+        let pending = std::mem::replace(&mut self.pending, false);
+        if pending && dt == self.zoh_dt && self.scheme == AdaptScheme::ExactZoh {
+            // Computed by `eval` from these weights, this S and z, bit for bit
+            // the update below.
+            std::mem::swap(&mut self.part.weights, &mut self.next);
+            return;
+        }
         match self.scheme {
             AdaptScheme::ExplicitEuler => {
                 let p = &mut self.part;
