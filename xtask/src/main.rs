@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 
 mod atomic;
 mod bench_dynamics;
+mod bench_step;
 mod dynamics;
 mod figures;
 mod plot;
@@ -40,6 +41,8 @@ enum Command {
     Dynamics(dynamics::Args),
     /// Time RNEA, CRBA, FD and NLE of a URDF (median ns per call).
     BenchDynamics(bench_dynamics::Args),
+    /// Time the DCRBF step and the closed loop against robot-model's ABA (same-run ratios).
+    BenchStep(bench_step::Args),
     /// Nodes, memory and step time of DCRBF vs conventional RBF for n = 1..=N joints.
     Scaling(scaling::Args),
     /// Monte Carlo over noise seeds and scenario values, in parallel.
@@ -53,6 +56,7 @@ fn main() -> std::process::ExitCode {
         Command::Simulate(a) => simulate::run(a),
         Command::Dynamics(a) => dynamics::run(a),
         Command::BenchDynamics(a) => bench_dynamics::run(a),
+        Command::BenchStep(a) => bench_step::run(a),
         Command::Scaling(a) => scaling::run(a),
         Command::Sweep(a) => sweep::run(a),
     };

@@ -99,7 +99,7 @@ fn grid(s: &Scenario) -> GridSpec {
 /// Builds the scenario's controller (allocates the network; call once per run).
 /// A control or nn configuration error is reported against the scenario's
 /// source name.
-pub(crate) fn build_controller(s: &Scenario) -> Result<Box<dyn Controller + Send>, ScenarioError> {
+pub fn build_controller(s: &Scenario) -> Result<Box<dyn Controller + Send>, ScenarioError> {
     let control = |error| ScenarioError::Control {
         source_name: s.source_name().to_owned(),
         error,
