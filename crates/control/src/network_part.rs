@@ -80,23 +80,28 @@ pub(crate) struct NnState<N> {
 
 /// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each (the
 /// compiler vectorises them). With `next = Some(..)` it also writes
-/// `next_i = upd(i, w_i, s_i)` in the same pass, so `Ŵ` is read once for `τ1`,
-/// `‖Ŵ_γ‖` and the ZOH update.
+/// `next_i = upd(w_i, s_i, a_i, b_i)` in the same pass (`a`, `b`: per-entry
+/// factors, ignored by a scalar update), so `Ŵ` is read once for `τ1`,
+/// `‖Ŵ_γ‖` and the ZOH update. All slices have the length of `w`.
 #[inline(always)]
 fn fused_column(
     w: &[f64],
     s: &[f64],
+    (a, b): (&[f64], &[f64]),
     next: Option<&mut [f64]>,
-    upd: impl Fn(usize, f64, f64) -> f64,
+    upd: impl Fn(f64, f64, f64, f64) -> f64,
 ) -> (f64, f64) {
-    debug_assert_eq!(w.len(), s.len());
+    let len = w.len();
+    let (s, a, b) = (&s[..len], &a[..len], &b[..len]);
     let (mut dot, mut sq) = ([0.0; 4], [0.0; 4]);
-    let (w4, s4) = (w.chunks_exact(4), s.chunks_exact(4));
-    let (wt, st) = (w4.remainder(), s4.remainder());
-    let n4 = w.len() - wt.len();
+    let n4 = len - len % 4;
+    let lanes = w[..n4]
+        .chunks_exact(4)
+        .zip(s[..n4].chunks_exact(4))
+        .zip(a[..n4].chunks_exact(4).zip(b[..n4].chunks_exact(4)));
     match next {
         None => {
-            for (wc, sc) in w4.zip(s4) {
+            for (wc, sc) in w[..n4].chunks_exact(4).zip(s[..n4].chunks_exact(4)) {
                 for k in 0..4 {
                     dot[k] += wc[k] * sc[k];
                     sq[k] += wc[k] * wc[k];
@@ -104,23 +109,23 @@ fn fused_column(
             }
         }
         Some(next) => {
-            let (nh, nt) = next.split_at_mut(n4);
-            for (i, ((wc, sc), nc)) in w4.zip(s4).zip(nh.chunks_exact_mut(4)).enumerate() {
+            let next = &mut next[..len];
+            for (((wc, sc), (ac, bc)), nc) in lanes.zip(next[..n4].chunks_exact_mut(4)) {
                 for k in 0..4 {
                     dot[k] += wc[k] * sc[k];
                     sq[k] += wc[k] * wc[k];
-                    nc[k] = upd(4 * i + k, wc[k], sc[k]);
+                    nc[k] = upd(wc[k], sc[k], ac[k], bc[k]);
                 }
             }
-            for (k, ((&wi, &si), ni)) in wt.iter().zip(st).zip(nt).enumerate() {
-                *ni = upd(n4 + k, wi, si);
+            for i in n4..len {
+                next[i] = upd(w[i], s[i], a[i], b[i]);
             }
         }
     }
     let (mut dt, mut qt) = (0.0, 0.0);
-    for (&wi, &si) in wt.iter().zip(st) {
-        dt += wi * si;
-        qt += wi * wi;
+    for i in n4..len {
+        dt += w[i] * s[i];
+        qt += w[i] * w[i];
     }
     (
         (dot[0] + dot[1]) + (dot[2] + dot[3]) + dt,
@@ -247,19 +252,19 @@ impl<N: RbfNetwork> NnState<N> {
             let r = g * rows..(g + 1) * rows;
             let (wg, s) = (&w[r.clone()], &self.s[..]);
             let (dot, sq) = if !speculate {
-                fused_column(wg, s, None, |_, _, _| 0.0)
+                fused_column(wg, s, (s, s), None, |_, _, _, _| 0.0)
             } else {
                 let zg = z[g];
                 match &self.part.law.q[g] {
                     LearningGain::Scalar(_) => {
                         let (d, kz) = (self.col_decay[g], self.col_gain[g] * zg);
-                        fused_column(wg, s, Some(&mut next[r]), |_, wi, si| d * wi + kz * si)
+                        let upd = |wi: f64, si: f64, _: f64, _: f64| d * wi + kz * si;
+                        fused_column(wg, s, (s, s), Some(&mut next[r]), upd)
                     }
                     LearningGain::Diagonal(_) => {
-                        let (dv, kv) = (&self.decay[r.clone()], &self.gain[r.clone()]);
-                        fused_column(wg, s, Some(&mut next[r]), |i, wi, si| {
-                            dv[i] * wi + kv[i] * zg * si
-                        })
+                        let factors = (&self.decay[r.clone()], &self.gain[r.clone()]);
+                        let upd = |wi: f64, si: f64, d: f64, k: f64| d * wi + k * zg * si;
+                        fused_column(wg, s, factors, Some(&mut next[r]), upd)
                     }
                 }
             };
