@@ -78,11 +78,13 @@ pub(crate) struct NnState<N> {
     pub(crate) pending: bool,
 }
 
-/// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each (the
-/// compiler vectorises them). With `next = Some(..)` it also writes
-/// `next_i = upd(w_i, s_i, a_i, b_i)` in the same pass (`a`, `b`: per-entry
-/// factors, ignored by a scalar update), so `Ŵ` is read once for `τ1`,
-/// `‖Ŵ_γ‖` and the ZOH update. All slices have the length of `w`.
+/// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each. With
+/// `next = Some(..)` it first writes `next_i = upd(w_i, s_i, a_i, b_i)` (`a`,
+/// `b`: per-entry factors, ignored by a scalar update). The three loops run
+/// over one column of `Ŵ` while it sits in L1, so `Ŵ` is fetched once for
+/// `τ1`, `‖Ŵ_γ‖` and the ZOH update; each loop has one kind of lane, which the
+/// compiler vectorises (a loop mixing them is not). All slices have the
+/// length of `w`.
 #[inline(always)]
 fn fused_column(
     w: &[f64],
@@ -93,44 +95,35 @@ fn fused_column(
 ) -> (f64, f64) {
     let len = w.len();
     let (s, a, b) = (&s[..len], &a[..len], &b[..len]);
-    let (mut dot, mut sq) = ([0.0; 4], [0.0; 4]);
-    let n4 = len - len % 4;
-    let lanes = w[..n4]
-        .chunks_exact(4)
-        .zip(s[..n4].chunks_exact(4))
-        .zip(a[..n4].chunks_exact(4).zip(b[..n4].chunks_exact(4)));
-    match next {
-        None => {
-            for (wc, sc) in w[..n4].chunks_exact(4).zip(s[..n4].chunks_exact(4)) {
-                for k in 0..4 {
-                    dot[k] += wc[k] * sc[k];
-                    sq[k] += wc[k] * wc[k];
-                }
-            }
-        }
-        Some(next) => {
-            let next = &mut next[..len];
-            for (((wc, sc), (ac, bc)), nc) in lanes.zip(next[..n4].chunks_exact_mut(4)) {
-                for k in 0..4 {
-                    dot[k] += wc[k] * sc[k];
-                    sq[k] += wc[k] * wc[k];
-                    nc[k] = upd(wc[k], sc[k], ac[k], bc[k]);
-                }
-            }
-            for i in n4..len {
-                next[i] = upd(w[i], s[i], a[i], b[i]);
-            }
+    if let Some(next) = next {
+        for ((o, (&wi, &si)), (&ai, &bi)) in next[..len]
+            .iter_mut()
+            .zip(w.iter().zip(s))
+            .zip(a.iter().zip(b))
+        {
+            *o = upd(wi, si, ai, bi);
         }
     }
-    let (mut dt, mut qt) = (0.0, 0.0);
-    for i in n4..len {
-        dt += w[i] * s[i];
-        qt += w[i] * w[i];
+    (partial_sums(w, s), partial_sums(w, w))
+}
+
+/// `Σ x_i y_i` with four partial sums, `((p0 + p1) + (p2 + p3)) + tail`.
+#[inline(always)]
+fn partial_sums(x: &[f64], y: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (x4, y4) = (x.chunks_exact(4), y.chunks_exact(4));
+    let tail: f64 = x4
+        .remainder()
+        .iter()
+        .zip(y4.remainder())
+        .map(|(a, b)| a * b)
+        .sum();
+    for (xc, yc) in x4.zip(y4) {
+        for k in 0..4 {
+            acc[k] += xc[k] * yc[k];
+        }
     }
-    (
-        (dot[0] + dot[1]) + (dot[2] + dot[3]) + dt,
-        (sq[0] + sq[1]) + (sq[2] + sq[3]) + qt,
-    )
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Input dimension per joint (`ξ_i` has 4 entries).
