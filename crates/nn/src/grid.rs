@@ -213,6 +213,23 @@ impl Grid {
                     (-(x - c) * (x - c) * inv).exp()
                 }
             };
+            if let &[c0, c1] = lv {
+                // Two levels (the paper's grid): one pass over the source
+                // block fills both halves; the same values as the general
+                // path below, bit for bit.
+                let (e0, e1) = (factor(c0), factor(c1));
+                let sum = e0 + e1;
+                let scale = if normalise { 1.0 / sum } else { 1.0 };
+                let (e0, e1) = (e0 * scale, e1 * scale);
+                let (lo, hi) = out[..2 * sz].split_at_mut(sz);
+                for (l, h) in lo.iter_mut().zip(hi.iter_mut()) {
+                    *h = *l * e1;
+                    *l *= e0;
+                }
+                sigma *= sum;
+                sz *= 2;
+                continue;
+            }
             let e0 = factor(lv[0]);
             let mut sum = e0;
             for (l, &c) in lv.iter().enumerate().skip(1) {
