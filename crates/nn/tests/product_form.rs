@@ -13,22 +13,10 @@
 //! machine epsilon; the tests assert that bound and that it is far below the
 //! 1e-9 the paper's metrics are held to.
 
+use neurobarrier_nn::grid::Grid;
 use neurobarrier_nn::{Dcrbf, GridSpec, RbfNetwork, WidthConvention};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-
-/// Centre of sub-node `c`, first dimension fastest (decoded by hand).
-fn sub_centre(levels: &[Vec<f64>], c: usize) -> Vec<f64> {
-    let mut rest = c;
-    levels
-        .iter()
-        .map(|l| {
-            let v = l[rest % l.len()];
-            rest /= l.len();
-            v
-        })
-        .collect()
-}
 
 /// `‖x − c‖²/den` summed in index order.
 fn arg(x: &[f64], c: &[f64], den: f64) -> f64 {
@@ -37,18 +25,29 @@ fn arg(x: &[f64], c: &[f64], den: f64) -> f64 {
 
 /// The printed `S'` (eq. 36), or `S'/P` when normalised, from `n·p` direct
 /// exponentials, and the largest (unshifted) argument.
-fn direct(levels: &[Vec<f64>], den: f64, z: &[f64], normalise: bool) -> (Vec<f64>, f64) {
+///
+/// The centres come from [`Grid::centre`](neurobarrier_nn::grid::Grid::centre)
+/// (their order is pinned by hand in `tests/networks.rs`); everything else is
+/// the formula written out.
+fn direct(spec: &GridSpec, z: &[f64], normalise: bool) -> (Vec<f64>, f64) {
+    let grid = Grid::new(spec).unwrap();
+    let (levels, den) = (&spec.levels, spec.denominator());
     let d = levels.len();
     let p: usize = levels.iter().map(Vec::len).product();
+    let centres: Vec<Vec<f64>> = (0..p)
+        .map(|c| {
+            let mut v = vec![0.0; d];
+            grid.centre(c, &mut v);
+            v
+        })
+        .collect();
     let n = z.len() / d;
     let mut r_max: f64 = 0.0;
     let mut f = vec![0.0; n * p];
     let mut sums = vec![0.0; n];
     for j in 0..n {
         let xi = &z[d * j..d * (j + 1)];
-        let r: Vec<f64> = (0..p)
-            .map(|c| arg(xi, &sub_centre(levels, c), den))
-            .collect();
+        let r: Vec<f64> = centres.iter().map(|c| arg(xi, c, den)).collect();
         let r0 = if normalise {
             r.iter().copied().fold(f64::INFINITY, f64::min)
         } else {
@@ -101,7 +100,7 @@ fn check(spec: &GridSpec, n: usize, z: &[f64], normalise: bool) -> f64 {
     let net = Dcrbf::new(n, spec, normalise).unwrap();
     let mut s = vec![f64::NAN; net.num_nodes()];
     net.regressor(z, &mut s);
-    let (slow, r_max) = direct(&spec.levels, spec.denominator(), z, normalise);
+    let (slow, r_max) = direct(spec, z, normalise);
     let d = spec.levels.len() as f64;
     let bound = f64::EPSILON * n as f64 * (2.0 * d + (d + 2.0) * r_max.max(1.0));
     let err = max_rel_err(&s, &slow);
@@ -157,7 +156,7 @@ fn normalised_product_form_survives_where_every_direct_gaussian_underflows() {
     let z = [40.0; 12];
     let mut s = vec![0.0; 48];
     net.regressor(&z, &mut s);
-    let (slow, _) = direct(&spec.levels, 1.0, &z, true);
+    let (slow, _) = direct(&spec, &z, true);
     for (block, sb) in s.chunks(16).zip(slow.chunks(16)) {
         assert!((block.iter().sum::<f64>() - 1.0).abs() <= 16.0 * f64::EPSILON);
         // Node 15 is (1, 1, 1, 1), the centre nearest to (40, 40, 40, 40).
