@@ -70,19 +70,59 @@ pub(crate) struct NnState<N> {
     /// Per-column ZOH factors (scalar `Q_γ`).
     col_decay: Vec<f64>,
     col_gain: Vec<f64>,
+    /// `Ŵ⁺` of the ZOH update at `zoh_dt`, written by the fused pass of
+    /// [`eval`](Self::eval) while it reads `Ŵ` for `τ1`; valid while `pending`.
+    next: Weights,
+    /// `next` is the update of the current weights with the held `S`, `z`
+    /// over `zoh_dt`: [`adapt`](Self::adapt) at that `dt` swaps it in.
+    pub(crate) pending: bool,
 }
 
-/// `Σ v_i²` with four partial sums (lets the compiler vectorise).
-#[inline]
-fn sum_squares(v: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let mut it = v.chunks_exact(4);
-    for c in &mut it {
-        for k in 0..4 {
-            acc[k] += c[k] * c[k];
+/// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each. With
+/// `next = Some(..)` it first writes `next_i = upd(w_i, s_i, a_i, b_i)` (`a`,
+/// `b`: per-entry factors, ignored by a scalar update). The three loops run
+/// over one column of `Ŵ` while it sits in L1, so `Ŵ` is fetched once for
+/// `τ1`, `‖Ŵ_γ‖` and the ZOH update; each loop has one kind of lane, which the
+/// compiler vectorises (a loop mixing them is not). All slices have the
+/// length of `w`.
+#[inline(always)]
+fn fused_column(
+    w: &[f64],
+    s: &[f64],
+    (a, b): (&[f64], &[f64]),
+    next: Option<&mut [f64]>,
+    upd: impl Fn(f64, f64, f64, f64) -> f64,
+) -> (f64, f64) {
+    let len = w.len();
+    let (s, a, b) = (&s[..len], &a[..len], &b[..len]);
+    if let Some(next) = next {
+        for ((o, (&wi, &si)), (&ai, &bi)) in next[..len]
+            .iter_mut()
+            .zip(w.iter().zip(s))
+            .zip(a.iter().zip(b))
+        {
+            *o = upd(wi, si, ai, bi);
         }
     }
-    let tail: f64 = it.remainder().iter().map(|x| x * x).sum();
+    (partial_sums(w, s), partial_sums(w, w))
+}
+
+/// `Σ x_i y_i` with four partial sums, `((p0 + p1) + (p2 + p3)) + tail`.
+#[inline(always)]
+fn partial_sums(x: &[f64], y: &[f64]) -> f64 {
+    let mut acc = [0.0; 4];
+    let (x4, y4) = (x.chunks_exact(4), y.chunks_exact(4));
+    let tail: f64 = x4
+        .remainder()
+        .iter()
+        .zip(y4.remainder())
+        .map(|(a, b)| a * b)
+        .sum();
+    for (xc, yc) in x4.zip(y4) {
+        for k in 0..4 {
+            acc[k] += xc[k] * yc[k];
+        }
+    }
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
@@ -139,6 +179,8 @@ impl<N: RbfNetwork> NnState<N> {
             gain: vec![0.0; nw],
             col_decay: vec![0.0; n],
             col_gain: vec![0.0; n],
+            next: Weights::zeros(rows, n),
+            pending: false,
         })
     }
 
@@ -185,20 +227,48 @@ impl<N: RbfNetwork> NnState<N> {
         }
     }
 
-    /// Regressor at `zin`, `τ1 = −Ŵᵀ S` into `tau1`, `‖Ŵ_γ‖` into `norms`.
+    /// Regressor at `zin`, `τ1 = −Ŵᵀ S` into `tau1`, `‖Ŵ_γ‖` into `norms`, in
+    /// one pass over `Ŵ`. When the ZOH factors of a previous
+    /// [`adapt`](Self::adapt) are cached, the same pass writes the update
+    /// `Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S z` with this `S` and `z`
+    /// (the error `z` of the step, length n) into `next` and marks it
+    /// `pending`; `adapt` at that `dt` then only swaps it in.
     #[inline]
-    pub(crate) fn eval(&mut self, zin: &[f64], tau1: &mut [f64], norms: &mut [f64]) {
+    pub(crate) fn eval(&mut self, zin: &[f64], z: &[f64], tau1: &mut [f64], norms: &mut [f64]) {
         self.part.network.regressor(zin, &mut self.s);
-        self.part.network.output(&self.part.weights, &self.s, tau1);
-        for t in tau1.iter_mut() {
-            *t = -*t;
+        let rows = self.s.len();
+        let w = self.part.weights.as_slice();
+        assert_eq!(w.len(), rows * tau1.len(), "weights vs regressor");
+        let speculate = self.scheme == AdaptScheme::ExactZoh && !self.zoh_dt.is_nan();
+        let next = self.next.as_mut_slice();
+        for (g, (t, nrm)) in tau1.iter_mut().zip(norms.iter_mut()).enumerate() {
+            let r = g * rows..(g + 1) * rows;
+            let (wg, s) = (&w[r.clone()], &self.s[..]);
+            let (dot, sq) = if !speculate {
+                fused_column(wg, s, (s, s), None, |_, _, _, _| 0.0)
+            } else {
+                let zg = z[g];
+                match &self.part.law.q[g] {
+                    LearningGain::Scalar(_) => {
+                        let (d, kz) = (self.col_decay[g], self.col_gain[g] * zg);
+                        let upd = |wi: f64, si: f64, _: f64, _: f64| d * wi + kz * si;
+                        fused_column(wg, s, (s, s), Some(&mut next[r]), upd)
+                    }
+                    LearningGain::Diagonal(_) => {
+                        let factors = (&self.decay[r.clone()], &self.gain[r.clone()]);
+                        let upd = |wi: f64, si: f64, d: f64, k: f64| d * wi + k * zg * si;
+                        fused_column(wg, s, factors, Some(&mut next[r]), upd)
+                    }
+                }
+            };
+            *t = -dot;
+            *nrm = sq.sqrt();
         }
-        for (g, nrm) in norms.iter_mut().enumerate() {
-            *nrm = sum_squares(self.part.weights.column(g)).sqrt();
-        }
+        self.pending = speculate;
     }
 
     pub(crate) fn clear_held(&mut self) {
+        self.pending = false;
         self.s.iter_mut().for_each(|v| *v = 0.0);
     }
 
@@ -209,6 +279,13 @@ impl<N: RbfNetwork> NnState<N> {
             dt.is_finite() && dt >= 0.0,
             "adapt: dt must be finite and >= 0, got {dt}"
         );
+        let pending = std::mem::replace(&mut self.pending, false);
+        if pending && dt == self.zoh_dt && self.scheme == AdaptScheme::ExactZoh {
+            // Computed by `eval` from these weights, this S and z, bit for bit
+            // the update below.
+            std::mem::swap(&mut self.part.weights, &mut self.next);
+            return;
+        }
         match self.scheme {
             AdaptScheme::ExplicitEuler => {
                 let p = &mut self.part;
