@@ -28,6 +28,9 @@ pub struct Args {
     /// Output directory; default `out/sweep/<scenario name>`.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Largest number of runs (combinations × seeds) accepted.
+    #[arg(long, default_value_t = sim::limits::DEFAULT_MAX_SWEEP_RUNS)]
+    pub max_runs: u64,
 }
 
 /// Runs the command.
@@ -39,6 +42,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         vary: args.vary,
         duration: args.duration,
         out: args.out,
+        max_runs: args.max_runs,
     };
     let pb = ProgressBar::new(0);
     pb.set_style(ProgressStyle::with_template(

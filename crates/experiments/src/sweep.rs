@@ -52,6 +52,9 @@ pub struct SweepOptions {
     /// Output directory; default `out/sweep/<scenario name>` (relative to
     /// the current directory).
     pub out: Option<PathBuf>,
+    /// Largest number of runs (combinations × seeds) accepted (the runner's
+    /// default: `sim::limits::DEFAULT_MAX_SWEEP_RUNS`).
+    pub max_runs: u64,
 }
 
 /// What [`sweep`] ran and wrote.
@@ -143,9 +146,9 @@ pub struct ComboSummary {
 /// outputs. `progress("sweep", runs done, total runs)` is called as runs end.
 ///
 /// # Errors
-/// `seeds = 0`, an unreadable scenario, a bad `vary` or an invalid
-/// combination (before anything runs), or a failed write. A run that fails
-/// is recorded, not an error.
+/// `seeds = 0`, an unreadable scenario, a bad `vary`, too many runs or an
+/// invalid combination (before anything runs), or a failed write. A run that
+/// fails is recorded, not an error.
 pub fn sweep(
     args: &SweepOptions,
     progress: Option<crate::Progress<'_>>,
@@ -153,8 +156,8 @@ pub fn sweep(
     if args.seeds == 0 {
         bail!("--seeds must be at least 1");
     }
-    let text = std::fs::read_to_string(&args.scenario)
-        .with_context(|| format!("reading {}", args.scenario.display()))?;
+    let text = sim::limits::read_scenario_text(&args.scenario, sim::limits::MAX_SCENARIO_BYTES)
+        .map_err(|e| anyhow::anyhow!("{e}"))?;
     let mut doc: toml::Value = toml::from_str(&text)
         .with_context(|| format!("{}: TOML syntax error", args.scenario.display()))?;
     let base_dir = args
@@ -181,6 +184,12 @@ pub fn sweep(
         .iter()
         .map(|v| parse_vary(v, &doc))
         .collect::<anyhow::Result<_>>()?;
+    // Refuse a sweep too large to run before materialising its combinations.
+    let n_combos = varies
+        .iter()
+        .try_fold(1u64, |a, v| a.checked_mul(v.values.len() as u64))
+        .unwrap_or(u64::MAX);
+    sim::limits::sweep_runs(n_combos, args.seeds, args.max_runs)?;
     let combos = combinations(&varies);
     // Validate every combination before running anything.
     let mut scenarios = Vec::with_capacity(combos.len());
@@ -203,8 +212,11 @@ pub fn sweep(
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out/sweep").join(&name));
+    let seeds = sim::limits::seed_range(first_seed, args.seeds)?;
+    // The output folder is checked before the runs and replaced as a whole.
+    let stage = sim::output::StagedDir::begin(&out).map_err(|e| anyhow::anyhow!("{e}"))?;
     let jobs: Vec<(usize, u64)> = (0..scenarios.len())
-        .flat_map(|c| (0..args.seeds).map(move |k| (c, first_seed.wrapping_add(k))))
+        .flat_map(|c| seeds.clone().map(move |s| (c, s)))
         .collect();
     let total = jobs.len() as u64;
     let finished = std::sync::atomic::AtomicU64::new(0);
@@ -227,7 +239,7 @@ pub fn sweep(
         .map(|(i, c)| summarise(&varies, c, i, &records))
         .collect();
     let joints = scenarios[0].joint_names();
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let dir = stage.path();
     let info = SweepInfo {
         name: &name,
         source: &source,
@@ -237,7 +249,7 @@ pub fn sweep(
         wall,
     };
     let md = markdown(&info, &varies, &summaries);
-    plot::atomic::write(&out.join("summary.md"), md.as_bytes())?;
+    plot::atomic::write(&dir.join("summary.md"), md.as_bytes())?;
     let json = serde_json::json!({
         "scenario": source,
         "name": name,
@@ -251,14 +263,15 @@ pub fn sweep(
         "runs": records,
     });
     plot::atomic::write(
-        &out.join("summary.json"),
+        &dir.join("summary.json"),
         (serde_json::to_string_pretty(&json)? + "\n").as_bytes(),
     )?;
     plot::atomic::write(
-        &out.join("runs.csv"),
+        &dir.join("runs.csv"),
         runs_csv(&varies, &combos, &records, joints.len()).as_bytes(),
     )?;
-    plot(&out, &varies, &combos, &records, &joints)?;
+    plot(dir, &varies, &combos, &records, &joints)?;
+    stage.commit().map_err(|e| anyhow::anyhow!("{e}"))?;
     Ok(SweepResult {
         out,
         markdown: md,
@@ -306,7 +319,8 @@ fn run_one(s: &sim::Scenario, combo: usize, seed: u64) -> RunRecord {
                 real_time_factor: m.real_time_factor,
             };
             if out.outcome.is_completed() {
-                (Status::Completed, String::new(), Some(metrics))
+                // Absent statistics are empty cells; the reason goes here.
+                (Status::Completed, m.absent.join("; "), Some(metrics))
             } else {
                 (Status::Stopped, format!("{:?}", out.outcome), Some(metrics))
             }
@@ -488,6 +502,15 @@ fn csv_field(s: &str) -> String {
     }
 }
 
+/// A number for `runs.csv`: an absent (non-finite) value is an empty cell.
+fn csv_num(x: f64) -> String {
+    if x.is_finite() {
+        format!("{x:e}")
+    } else {
+        String::new()
+    }
+}
+
 fn runs_csv(varies: &[Vary], combos: &[Vec<usize>], records: &[RunRecord], n: usize) -> String {
     let mut h: Vec<String> = vec!["combo".into()];
     h.extend(varies.iter().map(|v| v.key.clone()));
@@ -514,10 +537,10 @@ fn runs_csv(varies: &[Vary], combos: &[Vec<usize>], records: &[RunRecord], n: us
         match &r.metrics {
             Some(m) => {
                 for v in [&m.rms_e_window, &m.max_abs_e_window, &m.min_barrier_margin] {
-                    row.extend(v.iter().map(|x| format!("{x:e}")));
+                    row.extend(v.iter().map(|x| csv_num(*x)));
                 }
                 row.push(m.violations.to_string());
-                row.push(format!("{:e}", m.real_time_factor));
+                row.push(csv_num(m.real_time_factor));
             }
             None => row.extend(std::iter::repeat_n(String::new(), 3 * n + 2)),
         }
@@ -774,6 +797,7 @@ mod tests {
             vary: vec!["disturbance.noise_sigma=0.1,0.2".into()],
             duration: Some(0.5),
             out: Some(out.clone()),
+            max_runs: sim::limits::DEFAULT_MAX_SWEEP_RUNS,
         };
         sweep(&args, None).unwrap();
         let j: serde_json::Value =
@@ -806,10 +830,48 @@ mod tests {
         let stray: Vec<_> = std::fs::read_dir(&out)
             .unwrap()
             .filter_map(|e| e.ok()?.file_name().into_string().ok())
-            .filter(|n| n.starts_with('.'))
+            .filter(|n| n.starts_with('.') && n != sim::output::OUTPUT_MARKER)
             .collect();
         assert!(stray.is_empty(), "temporary files left: {stray:?}");
         std::fs::remove_dir_all(&out).unwrap();
+    }
+
+    #[test]
+    fn too_many_runs_and_seed_overflow_stop_before_any_run_or_output() {
+        let root = crate::models_dir().join("..");
+        let out = std::env::temp_dir().join(format!("nb-sweep-big-{}", std::process::id()));
+        let values = (0..1000)
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(",");
+        let args = |seeds, first_seed, max_runs| SweepOptions {
+            scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
+            seeds,
+            first_seed,
+            vary: vec![
+                format!("seed={values}"),
+                format!("disturbance.noise_sigma={values}"),
+            ],
+            duration: Some(0.5),
+            out: Some(out.clone()),
+            max_runs,
+        };
+        // 1000 × 1000 values × 1000 seeds = 10⁹ runs.
+        let e = format!(
+            "{:#}",
+            sweep(&args(1000, None, sim::limits::DEFAULT_MAX_SWEEP_RUNS), None).unwrap_err()
+        );
+        assert!(
+            e.contains("1000000000 runs") && e.contains("--max-runs"),
+            "{e}"
+        );
+        let one = SweepOptions {
+            vary: vec![],
+            ..args(3, Some(u64::MAX - 1), 10)
+        };
+        let e = format!("{:#}", sweep(&one, None).unwrap_err());
+        assert!(e.contains("pass the largest seed"), "{e}");
+        assert!(!out.exists());
     }
 
     #[test]
@@ -823,6 +885,7 @@ mod tests {
             vary: vec!["disturbance.noise_sigma=-1".into()],
             duration: Some(0.5),
             out: Some(out.clone()),
+            max_runs: sim::limits::DEFAULT_MAX_SWEEP_RUNS,
         };
         let e = format!("{:#}", sweep(&args, None).unwrap_err());
         assert!(

@@ -92,6 +92,7 @@ fn options(n: usize) -> LoopOptions {
         dt: PERIOD,
         controller_period: PERIOD,
         periods: 2000,
+        duration: 2.0,
         weights: WeightScheme::ZohExact,
         ka: vec![1.1, 2.1],
         centre: vec![0.0; n],
