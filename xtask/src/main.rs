@@ -21,6 +21,7 @@ mod scaling_plot;
 mod simulate;
 mod sweep;
 mod sweep_vary;
+mod test_cmd;
 
 /// neurobarrier's task runner.
 #[derive(Parser)]
@@ -44,6 +45,8 @@ enum Command {
     Scaling(scaling::Args),
     /// Monte Carlo over noise seeds and scenario values, in parallel.
     Sweep(sweep::Args),
+    /// Every test: cargo test --workspace, then the Python wheel and its pytest suite.
+    Test(test_cmd::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -55,6 +58,7 @@ fn main() -> std::process::ExitCode {
         Command::BenchDynamics(a) => bench_dynamics::run(a),
         Command::Scaling(a) => scaling::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Test(a) => test_cmd::run_tests(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -1,0 +1,293 @@
+"""Type stubs of the Rust extension ``neurobarrier._native``.
+
+Arrays are float64 NumPy arrays; ``n`` is the number of joints (``nv``).
+Any argument typed ``ArrayLike`` accepts a float64 ndarray of the stated
+shape or a list/tuple of floats; other dtypes or shapes raise ``ValueError``
+naming the argument and the expected shape; NaN/inf entries raise
+``ValueError`` naming the index. Units: SI (rad, rad/s, rad/s², m, kg, N·m, s).
+"""
+
+import os
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = Union[npt.NDArray[np.float64], Sequence[float]]
+Vector = npt.NDArray[np.float64]
+Matrix = npt.NDArray[np.float64]
+
+__version__: str
+
+class NeurobarrierError(ValueError):
+    """Base class of every neurobarrier error (a ValueError)."""
+
+class ModelError(NeurobarrierError):
+    """A URDF could not be loaded; the message is the loader's (file, joint, link, attribute)."""
+
+class ConfigError(NeurobarrierError):
+    """Invalid controller gains or network settings (quantity, joint, value)."""
+
+class ScenarioError(NeurobarrierError):
+    """An invalid scenario: unknown or missing key, bad value, missing URDF."""
+
+class SimulationError(NeurobarrierError):
+    """A simulation could not be set up or its output not written."""
+
+class StepError(NeurobarrierError):
+    """A control step was refused."""
+
+class BarrierReached(StepError):
+    """``|x1[joint]| >= ka``: the joint is at or past its barrier."""
+
+    joint: int
+    x1: float
+    ka: float
+
+class ReferenceOutsideBarrier(StepError):
+    """``|xd[joint]| >= ka``: the reference is at or past the barrier."""
+
+    joint: int
+    xd: float
+    ka: float
+
+class NonFiniteError(StepError):
+    """A NaN/inf input (``what`` = "x1", "x2", "xd", "xd_dot", "xd_ddot") or result ("tau")."""
+
+    what: str
+    joint: int
+
+class Model:
+    """A URDF robot and its workspace (Pinocchio's Model + Data in one object).
+
+    Joint order: depth-first order of the URDF tree (``joint_names``). Frames
+    are URDF links (``link_names``); the world frame is the root link's.
+    """
+
+    @staticmethod
+    def from_urdf(
+        path: Union[str, os.PathLike[str]],
+        lock: Optional[Mapping[str, float]] = None,
+        gravity: Optional[ArrayLike] = None,
+        allow_massless_links: bool = False,
+    ) -> "Model":
+        """Loads a URDF file; ``lock`` fixes joints at positions (rad or m);
+        ``gravity`` (3,) m/s² in the world frame, default [0, 0, -9.81].
+        Raises ``ModelError``."""
+    @staticmethod
+    def from_urdf_string(
+        text: str,
+        lock: Optional[Mapping[str, float]] = None,
+        gravity: Optional[ArrayLike] = None,
+        allow_massless_links: bool = False,
+    ) -> "Model":
+        """Loads a URDF document from a string. Raises ``ModelError``."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def nq(self) -> int: ...
+    @property
+    def nv(self) -> int: ...
+    @property
+    def joint_names(self) -> List[str]: ...
+    @property
+    def link_names(self) -> List[str]: ...
+    @property
+    def joints(self) -> List[Dict[str, Any]]:
+        """Per joint: name, kind, index, lower, upper (rad or m), velocity, effort (None if absent)."""
+    @property
+    def lower_position_limit(self) -> Vector:
+        """(n,) rad or m; -inf where the URDF gives none."""
+    @property
+    def upper_position_limit(self) -> Vector:
+        """(n,) rad or m; inf where the URDF gives none."""
+    @property
+    def velocity_limit(self) -> Vector:
+        """(n,) rad/s or m/s; inf where none."""
+    @property
+    def effort_limit(self) -> Vector:
+        """(n,) N·m or N; inf where none."""
+    @property
+    def gravity_vector(self) -> Vector:
+        """(3,) m/s², world frame."""
+    @property
+    def total_mass(self) -> float:
+        """kg, payloads included."""
+    def rnea(self, q: ArrayLike, v: ArrayLike, a: ArrayLike) -> Vector:
+        """Inverse dynamics τ = M(q)a + C(q,v)v + g(q), (n,) N·m."""
+    def crba(self, q: ArrayLike) -> Matrix:
+        """The full symmetric mass matrix M(q), (n, n) kg·m²."""
+    def nonlinear_effects(self, q: ArrayLike, v: ArrayLike) -> Vector:
+        """C(q,v)v + g(q), (n,) N·m."""
+    def gravity(self, q: ArrayLike) -> Vector:
+        """Generalized gravity g(q), (n,) N·m."""
+    def generalized_gravity(self, q: ArrayLike) -> Vector:
+        """Same as ``gravity``."""
+    def coriolis_matrix(self, q: ArrayLike, v: ArrayLike) -> Matrix:
+        """C(q, v) with Ṁ − 2C skew, (n, n)."""
+    def aba(self, q: ArrayLike, v: ArrayLike, tau: ArrayLike) -> Vector:
+        """Forward dynamics q̈ = M⁻¹(τ − Cv − g) by ABA, (n,) rad/s²."""
+    def forward_dynamics(self, q: ArrayLike, v: ArrayLike, tau: ArrayLike) -> Vector:
+        """Same as ``aba``."""
+    def frame_placement(self, q: ArrayLike, frame: str) -> Matrix:
+        """World pose of link ``frame``, 4×4 homogeneous (m)."""
+    def frame_jacobian(self, q: ArrayLike, frame: str) -> Matrix:
+        """(6, n) Jacobian, rows [v; ω], world-aligned axes (LOCAL_WORLD_ALIGNED)."""
+    def kinetic_energy(self, q: ArrayLike, v: ArrayLike) -> float:
+        """½ vᵀ M(q) v, J."""
+    def potential_energy(self, q: ArrayLike) -> float:
+        """−Σ mᵢ gᵀ cᵢ over every link, J."""
+
+class Dcrbf:
+    """Dimension-compressed RBF network (eq. 36), n·m^d nodes."""
+
+    def __init__(
+        self,
+        n_joints: int,
+        levels: Optional[ArrayLike] = None,
+        width: float = ...,
+        dims: int = 4,
+        normalise: bool = False,
+    ) -> None:
+        """Centres ``levels`` (default (-1, 1)) per input, width Δ (default √2). Raises ``ConfigError``."""
+    @property
+    def input_dim(self) -> int: ...
+    @property
+    def num_nodes(self) -> int: ...
+    @property
+    def n_joints(self) -> int: ...
+    def regressor(self, z: ArrayLike) -> Vector:
+        """S'(Z), (num_nodes,), for z of shape (input_dim,)."""
+    def output(self, weights: Matrix, z: ArrayLike) -> Vector:
+        """Ŵᵀ S'(Z), (outputs,), for weights (num_nodes, outputs)."""
+
+class ConventionalRbf:
+    """Conventional tensor-grid RBF network (eq. 29), m^(d·n) nodes."""
+
+    def __init__(
+        self,
+        n_joints: int,
+        levels: Optional[ArrayLike] = None,
+        width: float = ...,
+        dims: int = 4,
+    ) -> None:
+        """As ``Dcrbf``; too large a grid raises ``ConfigError`` stating the bytes."""
+    @property
+    def input_dim(self) -> int: ...
+    @property
+    def num_nodes(self) -> int: ...
+    @property
+    def n_joints(self) -> int: ...
+    def regressor(self, z: ArrayLike) -> Vector:
+        """S(Z), (num_nodes,), for z of shape (input_dim,)."""
+    def output(self, weights: Matrix, z: ArrayLike) -> Vector:
+        """Ŵᵀ S(Z), (outputs,), for weights (num_nodes, outputs)."""
+
+class Controller:
+    """A joint-space torque controller (base of the three laws)."""
+
+    @property
+    def dof(self) -> int: ...
+    @property
+    def name(self) -> str:
+        """"iblf", "iblf-no-nn", "log-blf", "log-blf-no-nn", "backstepping", …"""
+    @property
+    def nodes(self) -> int:
+        """Regressor length (0 without a network)."""
+    def compute(
+        self,
+        x1: ArrayLike,
+        x2: ArrayLike,
+        xd: ArrayLike,
+        xd_dot: ArrayLike,
+        xd_ddot: ArrayLike,
+        out: Optional[Vector] = None,
+    ) -> Vector:
+        """τ (n,) N·m from x1 (rad), x2 (rad/s), xd (rad), xd_dot (rad/s), xd_ddot (rad/s²).
+
+        With ``out`` (float64 (n,)) the torque is written there and returned.
+        Raises ``BarrierReached``, ``ReferenceOutsideBarrier``, ``NonFiniteError``."""
+    def adapt(self, dt: float) -> None:
+        """Advances the weights over dt ≥ 0 s by the adaptive law (50), S and z held."""
+    def diagnostics(self) -> Dict[str, Any]:
+        """e, z, alpha, alpha_dot, tau1, tau2, weight_norms (n,); nn_input (4n,); v1 (float)."""
+    @property
+    def weights(self) -> Matrix:
+        """Ŵ, (nodes, n); assign an array of that shape to set it."""
+    @weights.setter
+    def weights(self, w: Matrix) -> None: ...
+
+class IblfController(Controller):
+    """iBLF adaptive neural controller, eq. (48); barrier |x1_i| < ka_i."""
+
+    def __init__(
+        self,
+        k1: ArrayLike,
+        k2: ArrayLike,
+        ka: ArrayLike,
+        network: Optional[Union[Dcrbf, ConventionalRbf]] = None,
+        *,
+        q: float = 10.0,
+        theta: float = 0.1,
+        initial_weight: float = 0.0,
+        tau2: str = "moore_penrose",
+        z_threshold: float = 1e-9,
+        input_layout: str = "state_fig2",
+        adapt_scheme: str = "zoh_exact",
+    ) -> None: ...
+    @staticmethod
+    def dcrbf(
+        k1: ArrayLike,
+        k2: ArrayLike,
+        ka: ArrayLike,
+        *,
+        levels: Optional[ArrayLike] = None,
+        width: float = ...,
+        normalise: bool = False,
+        q: float = 10.0,
+        theta: float = 0.1,
+        initial_weight: float = 0.0,
+        tau2: str = "moore_penrose",
+    ) -> "IblfController":
+        """The paper's case: iBLF with a DCRBF of n·2⁴ nodes (levels (-1, 1), Δ = √2)."""
+
+class LogBlfController(Controller):
+    """Log-type BLF baseline (He, Chen & Yin 2016); barrier |e_i| < kb_i."""
+
+    def __init__(
+        self,
+        k1: ArrayLike,
+        k2: ArrayLike,
+        kb: ArrayLike,
+        network: Optional[Union[Dcrbf, ConventionalRbf]] = None,
+        *,
+        q: float = 10.0,
+        theta: float = 0.1,
+        initial_weight: float = 0.0,
+        input_layout: str = "state_fig2",
+        adapt_scheme: str = "zoh_exact",
+    ) -> None: ...
+
+class BacksteppingController(Controller):
+    """Backstepping without a barrier (baseline)."""
+
+    def __init__(
+        self,
+        k1: ArrayLike,
+        k2: ArrayLike,
+        network: Optional[Union[Dcrbf, ConventionalRbf]] = None,
+        *,
+        q: float = 10.0,
+        theta: float = 0.1,
+        initial_weight: float = 0.0,
+        input_layout: str = "state_fig2",
+        adapt_scheme: str = "zoh_exact",
+    ) -> None: ...
+
+def simulate(
+    scenario: Union[str, Dict[str, Any]], base_dir: Optional[str] = None
+) -> Dict[str, Any]:
+    """Runs a scenario; see ``neurobarrier.simulate`` (which wraps the dict in SimulationResult)."""
+
+def load_scenario(path: Union[str, os.PathLike[str]]) -> Dict[str, Any]:
+    """A scenario TOML file as a dict, ``robot.urdf`` made absolute."""

@@ -1,0 +1,210 @@
+//! Reading NumPy arguments into preallocated Rust buffers and writing results
+//! back as float64 arrays.
+//!
+//! Every argument is checked before any Rust algorithm sees it, so the
+//! crates' length asserts can never fire from Python: a NumPy array must have
+//! dtype float64 and the expected shape, a list or tuple must hold the
+//! expected number of floats, and every entry must be finite. Each failure is
+//! a `ValueError` naming the argument, the expected shape and what was given.
+
+use numpy::{
+    PyArray1, PyArray2, PyArrayDescrMethods, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods,
+    dtype,
+};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// `ValueError("{name}: expected {expected}, got {got}")`.
+fn shape_error(name: &str, expected: &str, got: &str) -> PyErr {
+    PyValueError::new_err(format!("{name}: expected {expected}, got {got}"))
+}
+
+fn shape_text(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        s => format!(
+            "({})",
+            s.iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    }
+}
+
+/// Checks that every entry is finite; the error names the argument and index.
+pub fn check_finite(name: &str, v: &[f64]) -> PyResult<()> {
+    match v.iter().position(|x| !x.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(PyValueError::new_err(format!(
+            "{name}[{i}] is not finite ({})",
+            v[i]
+        ))),
+    }
+}
+
+/// Checks that `x` is finite; the error names the argument.
+pub fn check_scalar(name: &str, x: f64) -> PyResult<()> {
+    if x.is_finite() {
+        Ok(())
+    } else {
+        Err(PyValueError::new_err(format!("{name} is not finite ({x})")))
+    }
+}
+
+/// Returns the array if `obj` is a NumPy array of dtype float64 and `shape`;
+/// `None` if `obj` is not a NumPy array at all.
+fn f64_array<'py>(
+    obj: &Bound<'py, PyAny>,
+    name: &str,
+    shape: &[usize],
+) -> PyResult<Option<Bound<'py, PyUntypedArray>>> {
+    let Ok(arr) = obj.cast::<PyUntypedArray>() else {
+        return Ok(None);
+    };
+    let expected = format!("a float64 array of shape {}", shape_text(shape));
+    let dt = arr.dtype();
+    if !dt.is_equiv_to(&dtype::<f64>(obj.py())) {
+        return Err(shape_error(name, &expected, &format!("dtype {dt}")));
+    }
+    if arr.shape() != shape {
+        return Err(shape_error(
+            name,
+            &expected,
+            &format!("shape {}", shape_text(arr.shape())),
+        ));
+    }
+    Ok(Some(arr.clone()))
+}
+
+/// Copies a length-`dst.len()` float64 vector argument into `dst`
+/// (allocation-free for a NumPy array; a list or tuple is converted).
+pub fn read_vec(obj: &Bound<'_, PyAny>, name: &str, dst: &mut [f64]) -> PyResult<()> {
+    let n = dst.len();
+    if let Some(arr) = f64_array(obj, name, &[n])? {
+        let arr = arr.cast::<PyArray1<f64>>()?.readonly();
+        match arr.as_slice() {
+            Ok(s) => dst.copy_from_slice(s),
+            Err(_) => {
+                for (d, s) in dst.iter_mut().zip(arr.as_array().iter()) {
+                    *d = *s;
+                }
+            }
+        }
+    } else {
+        let v: Vec<f64> = obj.extract().map_err(|_| {
+            shape_error(
+                name,
+                &format!("a float64 array of shape ({n},)"),
+                &format!("{}", type_name(obj)),
+            )
+        })?;
+        if v.len() != n {
+            return Err(shape_error(
+                name,
+                &format!("a float64 array of shape ({n},)"),
+                &format!("a sequence of length {}", v.len()),
+            ));
+        }
+        dst.copy_from_slice(&v);
+    }
+    check_finite(name, dst)
+}
+
+/// A float64 vector argument of any length (for constructors: gains, levels).
+pub fn read_any_vec(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    let v: Vec<f64> = if let Ok(arr) = obj.cast::<PyUntypedArray>() {
+        let n = if arr.ndim() == 1 { arr.shape()[0] } else { 0 };
+        let mut v = vec![0.0; n];
+        read_vec(obj, name, &mut v)?;
+        v
+    } else {
+        obj.extract().map_err(|_| {
+            shape_error(name, "a sequence of floats", &format!("{}", type_name(obj)))
+        })?
+    };
+    check_finite(name, &v)?;
+    Ok(v)
+}
+
+/// Copies a `rows × cols` float64 matrix argument into `dst`, column-major.
+pub fn read_matrix_col_major(
+    obj: &Bound<'_, PyAny>,
+    name: &str,
+    rows: usize,
+    cols: usize,
+    dst: &mut [f64],
+) -> PyResult<()> {
+    let expected = format!("a float64 array of shape ({rows}, {cols})");
+    let Some(arr) = f64_array(obj, name, &[rows, cols])? else {
+        return Err(shape_error(name, &expected, &format!("{}", type_name(obj))));
+    };
+    let arr = arr.cast::<PyArray2<f64>>()?.readonly();
+    let view = arr.as_array();
+    for ((r, c), x) in view.indexed_iter() {
+        dst[c * rows + r] = *x;
+    }
+    check_finite(name, dst)
+}
+
+/// Writes `src` into the `out` array (float64, shape `(src.len(),)`, writeable).
+pub fn write_out<'py>(out: &Bound<'py, PyAny>, src: &[f64]) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let n = src.len();
+    if f64_array(out, "out", &[n])?.is_none() {
+        return Err(shape_error(
+            "out",
+            &format!("a float64 array of shape ({n},)"),
+            &format!("{}", type_name(out)),
+        ));
+    }
+    let arr = out.cast::<PyArray1<f64>>()?;
+    let mut rw = arr
+        .try_readwrite()
+        .map_err(|e| PyValueError::new_err(format!("out: the array is not writeable ({e})")))?;
+    let mut view = rw.as_array_mut();
+    for (d, s) in view.iter_mut().zip(src) {
+        *d = *s;
+    }
+    Ok(arr.clone())
+}
+
+/// A new float64 vector.
+pub fn vec_out<'py>(py: Python<'py>, v: &[f64]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v)
+}
+
+/// A new C-ordered `rows × cols` float64 matrix from column-major data.
+pub fn col_major_out<'py>(
+    py: Python<'py>,
+    rows: usize,
+    cols: usize,
+    data: &[f64],
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let mut row_major = vec![0.0; rows * cols];
+    for c in 0..cols {
+        for r in 0..rows {
+            row_major[r * cols + c] = data[c * rows + r];
+        }
+    }
+    row_major_out(py, rows, cols, row_major)
+}
+
+/// A new C-ordered `rows × cols` float64 matrix from row-major data.
+pub fn row_major_out(
+    py: Python<'_>,
+    rows: usize,
+    cols: usize,
+    data: Vec<f64>,
+) -> PyResult<Bound<'_, PyArray2<f64>>> {
+    let a = numpy::ndarray::Array2::from_shape_vec((rows, cols), data)
+        .map_err(|e| PyValueError::new_err(format!("internal shape error: {e}")))?;
+    Ok(PyArray2::from_owned_array(py, a))
+}
+
+/// The Python type name of `obj`, for messages.
+pub fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map(|n| format!("an object of type {n}"))
+        .unwrap_or_else(|_| "an object of unknown type".to_owned())
+}

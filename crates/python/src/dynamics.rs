@@ -1,0 +1,413 @@
+//! `neurobarrier.Model`: a URDF robot with its own workspace, and the
+//! rigid-body algorithms under the names Pinocchio uses.
+//!
+//! The Python object owns a `robot_model::Model` and its `Data`, so one
+//! object is one (model, data) pair of Pinocchio. Every method checks its
+//! arguments (float64, shape `(nv,)`, finite) before calling the Rust
+//! algorithm, copies them into preallocated buffers and returns new float64
+//! arrays. Units are SI: rad, rad/s, rad/s², m, kg, N·m (N, m for prismatic
+//! joints). The results are those of the Rust functions, bit for bit.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use numpy::{PyArray1, PyArray2};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use robot_model::{Data, JointKind, LinkId, LoadOptions, Model};
+
+use crate::arrays::{read_vec, row_major_out, vec_out};
+use crate::errors::model_error;
+
+/// A robot loaded from URDF together with its workspace (Pinocchio's Model + Data).
+#[pyclass(name = "Model", module = "neurobarrier._native")]
+pub struct PyModel {
+    model: Arc<Model>,
+    data: Data,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+}
+
+fn load_options(
+    lock: Option<&Bound<'_, PyDict>>,
+    gravity: Option<&Bound<'_, PyAny>>,
+    allow_massless_links: bool,
+) -> PyResult<LoadOptions> {
+    let mut opts = LoadOptions::default().allow_massless_links(allow_massless_links);
+    if let Some(lock) = lock {
+        for (k, v) in lock.iter() {
+            let joint: String = k
+                .extract()
+                .map_err(|_| PyValueError::new_err("lock: keys must be joint names (str)"))?;
+            let pos: f64 = v.extract().map_err(|_| {
+                PyValueError::new_err(format!("lock[{joint:?}]: expected a position (float)"))
+            })?;
+            opts = opts.lock(&joint, pos);
+        }
+    }
+    if let Some(g) = gravity {
+        let mut v = [0.0; 3];
+        read_vec(g, "gravity", &mut v)?;
+        opts = opts.gravity(nalgebra::Vector3::new(v[0], v[1], v[2]));
+    }
+    Ok(opts)
+}
+
+impl PyModel {
+    fn wrap(model: Model) -> Self {
+        let n = model.nv();
+        let data = Data::new(&model);
+        Self {
+            model: Arc::new(model),
+            data,
+            q: vec![0.0; n],
+            v: vec![0.0; n],
+            a: vec![0.0; n],
+        }
+    }
+
+    fn link(&self, frame: &str) -> PyResult<LinkId> {
+        self.model.link_id(frame).ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "frame: no link named {frame:?}; the links are {}",
+                self.model.link_names().collect::<Vec<_>>().join(", ")
+            ))
+        })
+    }
+
+    fn matrix<'py>(
+        py: Python<'py>,
+        m: &nalgebra::DMatrix<f64>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (r, c) = m.shape();
+        let mut rows = Vec::with_capacity(r * c);
+        for i in 0..r {
+            for j in 0..c {
+                rows.push(m[(i, j)]);
+            }
+        }
+        row_major_out(py, r, c, rows)
+    }
+}
+
+#[pymethods]
+impl PyModel {
+    /// Loads a URDF file. `lock` maps joint names to the position (rad or m)
+    /// they are fixed at; `gravity` is the world-frame gravity (m/s², default
+    /// `[0, 0, -9.81]`). Raises `ModelError` carrying the loader's message.
+    #[staticmethod]
+    #[pyo3(signature = (path, lock=None, gravity=None, allow_massless_links=false))]
+    fn from_urdf(
+        path: PathBuf,
+        lock: Option<&Bound<'_, PyDict>>,
+        gravity: Option<&Bound<'_, PyAny>>,
+        allow_massless_links: bool,
+    ) -> PyResult<Self> {
+        let opts = load_options(lock, gravity, allow_massless_links)?;
+        let model = Model::from_urdf_file(&path, &opts).map_err(|e| model_error(&e))?;
+        Ok(Self::wrap(model))
+    }
+
+    /// Loads a URDF document from a string (errors name the source `<string>`).
+    #[staticmethod]
+    #[pyo3(signature = (text, lock=None, gravity=None, allow_massless_links=false))]
+    fn from_urdf_string(
+        text: &str,
+        lock: Option<&Bound<'_, PyDict>>,
+        gravity: Option<&Bound<'_, PyAny>>,
+        allow_massless_links: bool,
+    ) -> PyResult<Self> {
+        let opts = load_options(lock, gravity, allow_massless_links)?;
+        let model = Model::from_urdf_str(text, &opts).map_err(|e| model_error(&e))?;
+        Ok(Self::wrap(model))
+    }
+
+    /// The URDF robot name.
+    #[getter]
+    fn name(&self) -> &str {
+        self.model.name()
+    }
+
+    /// Number of position coordinates (= nv: one-DOF joints only).
+    #[getter]
+    fn nq(&self) -> usize {
+        self.model.nq()
+    }
+
+    /// Number of velocity coordinates (moving joints).
+    #[getter]
+    fn nv(&self) -> usize {
+        self.model.nv()
+    }
+
+    /// Moving joint names in `q` order (depth-first order of the URDF tree).
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.model.joint_names().map(str::to_owned).collect()
+    }
+
+    /// Every URDF link name (frames for `frame_placement`/`frame_jacobian`).
+    #[getter]
+    fn link_names(&self) -> Vec<String> {
+        self.model.link_names().map(str::to_owned).collect()
+    }
+
+    /// The moving joints: a list of dicts with `name`, `kind` ("revolute",
+    /// "continuous", "prismatic"), `index`, `lower`, `upper` (rad or m),
+    /// `velocity` (rad/s or m/s) and `effort` (N·m or N); `None` where the
+    /// URDF gives no limit.
+    #[getter]
+    fn joints<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let list = PyList::empty(py);
+        for j in self.model.joints() {
+            let d = PyDict::new(py);
+            d.set_item("name", &j.name)?;
+            let kind = match j.kind {
+                JointKind::Revolute => "revolute",
+                JointKind::Continuous => "continuous",
+                JointKind::Prismatic => "prismatic",
+            };
+            d.set_item("kind", kind)?;
+            d.set_item("index", j.index)?;
+            d.set_item("lower", j.limits.position.map(|p| p.0))?;
+            d.set_item("upper", j.limits.position.map(|p| p.1))?;
+            d.set_item("velocity", j.limits.velocity)?;
+            d.set_item("effort", j.limits.effort)?;
+            list.append(d)?;
+        }
+        Ok(list)
+    }
+
+    /// Lower position limits, shape `(nv,)` (rad or m; `-inf` where none).
+    #[getter]
+    fn lower_position_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let v: Vec<f64> = self
+            .model
+            .joints()
+            .iter()
+            .map(|j| j.limits.position.map_or(f64::NEG_INFINITY, |p| p.0))
+            .collect();
+        vec_out(py, &v)
+    }
+
+    /// Upper position limits, shape `(nv,)` (rad or m; `inf` where none).
+    #[getter]
+    fn upper_position_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let v: Vec<f64> = self
+            .model
+            .joints()
+            .iter()
+            .map(|j| j.limits.position.map_or(f64::INFINITY, |p| p.1))
+            .collect();
+        vec_out(py, &v)
+    }
+
+    /// Velocity limits, shape `(nv,)` (rad/s or m/s; `inf` where none).
+    #[getter]
+    fn velocity_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let v: Vec<f64> = self
+            .model
+            .joints()
+            .iter()
+            .map(|j| j.limits.velocity.unwrap_or(f64::INFINITY))
+            .collect();
+        vec_out(py, &v)
+    }
+
+    /// Effort limits, shape `(nv,)` (N·m or N; `inf` where none).
+    #[getter]
+    fn effort_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let v: Vec<f64> = self
+            .model
+            .joints()
+            .iter()
+            .map(|j| j.limits.effort.unwrap_or(f64::INFINITY))
+            .collect();
+        vec_out(py, &v)
+    }
+
+    /// Gravity in the world frame, shape `(3,)`, m/s².
+    #[getter]
+    fn gravity_vector<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        let g = self.model.gravity();
+        vec_out(py, &[g[0], g[1], g[2]])
+    }
+
+    /// Total mass of the robot (kg), payloads included.
+    #[getter]
+    fn total_mass(&self) -> f64 {
+        self.model.total_mass()
+    }
+
+    /// Inverse dynamics `τ = M(q) a + C(q, v) v + g(q)`, shape `(nv,)` (N·m).
+    fn rnea<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        a: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        read_vec(q, "q", &mut self.q)?;
+        read_vec(v, "v", &mut self.v)?;
+        read_vec(a, "a", &mut self.a)?;
+        let t = robot_model::rnea(&self.model, &mut self.data, &self.q, &self.v, &self.a);
+        Ok(vec_out(py, t.as_slice()))
+    }
+
+    /// The full symmetric joint-space mass matrix `M(q)`, shape `(nv, nv)` (kg·m²).
+    fn crba<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        read_vec(q, "q", &mut self.q)?;
+        let m = robot_model::crba(&self.model, &mut self.data, &self.q);
+        Self::matrix(py, m)
+    }
+
+    /// `C(q, v) v + g(q)`, shape `(nv,)` (N·m).
+    fn nonlinear_effects<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        read_vec(q, "q", &mut self.q)?;
+        read_vec(v, "v", &mut self.v)?;
+        let h = robot_model::nonlinear_effects(&self.model, &mut self.data, &self.q, &self.v);
+        Ok(vec_out(py, h.as_slice()))
+    }
+
+    /// The generalized gravity `g(q)`, shape `(nv,)` (N·m).
+    fn gravity<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        read_vec(q, "q", &mut self.q)?;
+        let g = robot_model::generalized_gravity(&self.model, &mut self.data, &self.q);
+        Ok(vec_out(py, g.as_slice()))
+    }
+
+    /// Same as `gravity(q)` (Pinocchio's `computeGeneralizedGravity`).
+    fn generalized_gravity<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.gravity(py, q)
+    }
+
+    /// The Coriolis matrix `C(q, v)` with `Ṁ − 2C` skew, shape `(nv, nv)` (N·m·s).
+    fn coriolis_matrix<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        read_vec(q, "q", &mut self.q)?;
+        read_vec(v, "v", &mut self.v)?;
+        let c = robot_model::coriolis_matrix(&self.model, &mut self.data, &self.q, &self.v);
+        Self::matrix(py, c)
+    }
+
+    /// Forward dynamics by ABA, `q̈ = M⁻¹(τ − C v − g)`, shape `(nv,)` (rad/s²).
+    fn aba<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        read_vec(q, "q", &mut self.q)?;
+        read_vec(v, "v", &mut self.v)?;
+        read_vec(tau, "tau", &mut self.a)?;
+        let dd =
+            robot_model::forward_dynamics(&self.model, &mut self.data, &self.q, &self.v, &self.a);
+        Ok(vec_out(py, dd.as_slice()))
+    }
+
+    /// Same as `aba(q, v, tau)`.
+    fn forward_dynamics<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        v: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.aba(py, q, v, tau)
+    }
+
+    /// World placement of link `frame` as a 4×4 homogeneous transform (m).
+    fn frame_placement<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let link = self.link(frame)?;
+        read_vec(q, "q", &mut self.q)?;
+        robot_model::forward_kinematics(&self.model, &mut self.data, &self.q);
+        let h = self.data.placement(link).to_homogeneous();
+        let mut rows = Vec::with_capacity(16);
+        for i in 0..4 {
+            for j in 0..4 {
+                rows.push(h[(i, j)]);
+            }
+        }
+        row_major_out(py, 4, 4, rows)
+    }
+
+    /// The 6 × nv Jacobian of link `frame`: rows `[v; ω]` of its origin, in
+    /// world-aligned axes (Pinocchio's `LOCAL_WORLD_ALIGNED`).
+    fn frame_jacobian<'py>(
+        &mut self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        frame: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let link = self.link(frame)?;
+        read_vec(q, "q", &mut self.q)?;
+        let j = robot_model::frame_jacobian(&self.model, &mut self.data, &self.q, link);
+        let n = j.ncols();
+        let mut rows = Vec::with_capacity(6 * n);
+        for r in 0..6 {
+            for c in 0..n {
+                rows.push(j[(r, c)]);
+            }
+        }
+        row_major_out(py, 6, n, rows)
+    }
+
+    /// Kinetic energy `½ vᵀ M(q) v` (J).
+    fn kinetic_energy(&mut self, q: &Bound<'_, PyAny>, v: &Bound<'_, PyAny>) -> PyResult<f64> {
+        read_vec(q, "q", &mut self.q)?;
+        read_vec(v, "v", &mut self.v)?;
+        Ok(robot_model::kinetic_energy(
+            &self.model,
+            &mut self.data,
+            &self.q,
+            &self.v,
+        ))
+    }
+
+    /// Potential energy `−Σ mᵢ gᵀ cᵢ` over every link (J).
+    fn potential_energy(&mut self, q: &Bound<'_, PyAny>) -> PyResult<f64> {
+        read_vec(q, "q", &mut self.q)?;
+        Ok(robot_model::potential_energy(
+            &self.model,
+            &mut self.data,
+            &self.q,
+        ))
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Model(name={:?}, nv={})",
+            self.model.name(),
+            self.model.nv()
+        )
+    }
+}

@@ -1,0 +1,151 @@
+//! The exception hierarchy of the `neurobarrier` Python package and the
+//! conversions from the Rust crates' typed errors.
+//!
+//! ```text
+//! ValueError
+//! └── NeurobarrierError
+//!     ├── ModelError          robot_model::ModelError (URDF, locks, payloads)
+//!     ├── ConfigError         control::ConfigError, nn::NnError (gains, networks)
+//!     ├── ScenarioError       sim::ScenarioError (unknown keys, bad values, missing URDF)
+//!     ├── SimulationError     sim::SimError other than a scenario error
+//!     └── StepError           control::StepError (one control step refused)
+//!         ├── BarrierReached           |x_1i| ≥ k_ai (attributes joint, x1, ka)
+//!         ├── ReferenceOutsideBarrier  |x_di| ≥ k_ai (attributes joint, xd, ka)
+//!         └── NonFiniteError           NaN/∞ input or result (attributes what, joint)
+//! ```
+//!
+//! Every message is the Rust error's `Display`, which names the file, field,
+//! joint and value at fault.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+pyo3::create_exception!(
+    neurobarrier,
+    NeurobarrierError,
+    PyValueError,
+    "Base class of every neurobarrier error (a ValueError)."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    ModelError,
+    NeurobarrierError,
+    "A URDF could not be loaded (the message names the file and the joint, link or attribute)."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    ConfigError,
+    NeurobarrierError,
+    "Invalid controller gains or network settings (names the quantity, joint and value)."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    ScenarioError,
+    NeurobarrierError,
+    "An invalid scenario (names the key, and its line for a file)."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    SimulationError,
+    NeurobarrierError,
+    "A simulation could not be set up or its output not written."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    StepError,
+    NeurobarrierError,
+    "A control step was refused (base of BarrierReached, ReferenceOutsideBarrier, NonFiniteError)."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    BarrierReached,
+    StepError,
+    "A joint is at or past its barrier, |x1[joint]| >= ka; attributes joint, x1 (rad), ka (rad)."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    ReferenceOutsideBarrier,
+    StepError,
+    "The reference is at or past the barrier, |xd[joint]| >= ka; attributes joint, xd (rad), ka (rad)."
+);
+pyo3::create_exception!(
+    neurobarrier,
+    NonFiniteError,
+    StepError,
+    "A NaN or infinite input or result; attributes what (the quantity) and joint."
+);
+
+/// Adds the exception classes to the module.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("NeurobarrierError", py.get_type::<NeurobarrierError>())?;
+    m.add("ModelError", py.get_type::<ModelError>())?;
+    m.add("ConfigError", py.get_type::<ConfigError>())?;
+    m.add("ScenarioError", py.get_type::<ScenarioError>())?;
+    m.add("SimulationError", py.get_type::<SimulationError>())?;
+    m.add("StepError", py.get_type::<StepError>())?;
+    m.add("BarrierReached", py.get_type::<BarrierReached>())?;
+    m.add(
+        "ReferenceOutsideBarrier",
+        py.get_type::<ReferenceOutsideBarrier>(),
+    )?;
+    m.add("NonFiniteError", py.get_type::<NonFiniteError>())?;
+    Ok(())
+}
+
+/// A URDF error as `ModelError`.
+pub fn model_error(e: &robot_model::ModelError) -> PyErr {
+    ModelError::new_err(e.to_string())
+}
+
+/// A controller configuration error as `ConfigError`.
+pub fn config_error(e: &control::ConfigError) -> PyErr {
+    ConfigError::new_err(e.to_string())
+}
+
+/// A network construction error as `ConfigError`.
+pub fn nn_error(e: &nn::NnError) -> PyErr {
+    ConfigError::new_err(e.to_string())
+}
+
+/// A simulation error: `ScenarioError` for a bad scenario, `SimulationError` otherwise.
+pub fn sim_error(e: &sim::SimError) -> PyErr {
+    match e {
+        sim::SimError::Scenario(s) => ScenarioError::new_err(s.to_string()),
+        other => SimulationError::new_err(other.to_string()),
+    }
+}
+
+/// A refused control step as the matching `StepError` subclass, with its
+/// fields as attributes.
+pub fn step_error(py: Python<'_>, e: &control::StepError) -> PyErr {
+    let msg = e.to_string();
+    let err = match e {
+        control::StepError::BarrierReached { .. } => BarrierReached::new_err(msg),
+        control::StepError::ReferenceOutsideBarrier { .. } => ReferenceOutsideBarrier::new_err(msg),
+        control::StepError::NonFinite { .. } => NonFiniteError::new_err(msg),
+    };
+    let value = err.value(py);
+    let set = || -> PyResult<()> {
+        match *e {
+            control::StepError::BarrierReached { joint, x1, ka } => {
+                value.setattr("joint", joint)?;
+                value.setattr("x1", x1)?;
+                value.setattr("ka", ka)
+            }
+            control::StepError::ReferenceOutsideBarrier { joint, xd, ka } => {
+                value.setattr("joint", joint)?;
+                value.setattr("xd", xd)?;
+                value.setattr("ka", ka)
+            }
+            control::StepError::NonFinite { what, joint } => {
+                value.setattr("what", what)?;
+                value.setattr("joint", joint)
+            }
+        }
+    };
+    match set() {
+        Ok(()) => err,
+        Err(e) => e,
+    }
+}

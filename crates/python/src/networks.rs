@@ -1,0 +1,238 @@
+//! `neurobarrier.Dcrbf` and `neurobarrier.ConventionalRbf`: the network
+//! structures of the `nn` crate with their regressor and output.
+//!
+//! A network is structure only (centres on a tensor grid, Gaussian width):
+//! `regressor(z)` is `S(Z)` (eq. 29, conventional) or `S'(Z)` (eq. 36,
+//! DCRBF) and `output(weights, z)` is `Ŵᵀ S(Z)` (eqs 23, 34). The input is
+//! joint-major, `Z = [ξ_1, …, ξ_n]` with `d` entries per joint (the
+//! controllers use `d = 4`).
+
+use nn::{ConventionalRbf, Dcrbf, GridSpec, RbfNetwork, Weights};
+use numpy::PyArray1;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+use crate::arrays::{read_any_vec, read_matrix_col_major, read_vec, vec_out};
+use crate::errors::nn_error;
+
+/// The paper's Gaussian width, `Δ = √2` (`Δ² = 2`).
+const SQRT_2: f64 = std::f64::consts::SQRT_2;
+
+fn spec(levels: &Bound<'_, PyAny>, width: f64, dims: usize) -> PyResult<GridSpec> {
+    let levels = read_any_vec(levels, "levels")?;
+    Ok(GridSpec::uniform(dims, &levels, width))
+}
+
+/// `S(z)` into `s`, after checking `z` (float64, `(input_dim,)`, finite).
+fn regressor_of<N: RbfNetwork>(
+    net: &N,
+    z: &Bound<'_, PyAny>,
+    zbuf: &mut [f64],
+    s: &mut [f64],
+) -> PyResult<()> {
+    read_vec(z, "z", zbuf)?;
+    net.try_regressor(zbuf, s)
+        .map_err(|e| PyValueError::new_err(format!("z: {e}")))
+}
+
+/// `Ŵᵀ S(z)` for weights of shape `(num_nodes, outputs)`.
+fn output_of<'py, N: RbfNetwork>(
+    py: Python<'py>,
+    net: &N,
+    weights: &Bound<'py, PyAny>,
+    z: &Bound<'py, PyAny>,
+    zbuf: &mut [f64],
+    s: &mut [f64],
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let rows = net.num_nodes();
+    let cols = weights
+        .getattr("shape")
+        .ok()
+        .and_then(|sh| sh.extract::<Vec<usize>>().ok())
+        .and_then(|sh| (sh.len() == 2).then_some(sh[1]))
+        .unwrap_or(1);
+    let mut w = vec![0.0; rows * cols];
+    read_matrix_col_major(weights, "weights", rows, cols, &mut w)?;
+    regressor_of(net, z, zbuf, s)?;
+    let w = Weights::from_col_major(rows, cols, w)
+        .ok_or_else(|| PyValueError::new_err("weights: inconsistent size"))?;
+    let mut y = vec![0.0; cols];
+    net.output(&w, s, &mut y);
+    Ok(vec_out(py, &y))
+}
+
+/// The dimension-compressed RBF network (DCRBF) of §3.2, `n·m^d` nodes.
+#[pyclass(name = "Dcrbf", module = "neurobarrier._native")]
+pub struct PyDcrbf {
+    pub(crate) net: Dcrbf,
+    z: Vec<f64>,
+    s: Vec<f64>,
+}
+
+impl PyDcrbf {
+    /// As the Python constructor.
+    pub(crate) fn build(
+        n_joints: usize,
+        levels: Option<&Bound<'_, PyAny>>,
+        width: f64,
+        dims: usize,
+        normalise: bool,
+    ) -> PyResult<Self> {
+        let spec = match levels {
+            Some(l) => spec(l, width, dims)?,
+            None => GridSpec::uniform(dims, &[-1.0, 1.0], width),
+        };
+        let net = Dcrbf::new(n_joints, &spec, normalise).map_err(|e| nn_error(&e))?;
+        Ok(Self {
+            z: vec![0.0; net.input_dim()],
+            s: vec![0.0; net.num_nodes()],
+            net,
+        })
+    }
+}
+
+#[pymethods]
+impl PyDcrbf {
+    /// `n_joints` sub-networks of `dims` inputs each, centres on the grid
+    /// `levels^dims` (same unit as the inputs), Gaussian width `Δ = width`
+    /// (eq. 24: `exp(−‖ξ − δ‖²/Δ²)`); `normalise` divides `S'(Z)` by its sum.
+    /// The paper: levels `(-1, 1)`, `Δ = √2`, `dims = 4` (32 nodes for n = 2).
+    #[new]
+    #[pyo3(signature = (n_joints, levels=None, width=SQRT_2, dims=4, normalise=false))]
+    fn new(
+        n_joints: usize,
+        levels: Option<&Bound<'_, PyAny>>,
+        width: f64,
+        dims: usize,
+        normalise: bool,
+    ) -> PyResult<Self> {
+        Self::build(n_joints, levels, width, dims, normalise)
+    }
+    /// Input dimension `d·n` of `Z`.
+    #[getter]
+    fn input_dim(&self) -> usize {
+        self.net.input_dim()
+    }
+
+    /// Regressor length `n·m^d`.
+    #[getter]
+    fn num_nodes(&self) -> usize {
+        self.net.num_nodes()
+    }
+
+    /// Number of joints (sub-networks) `n`.
+    #[getter]
+    fn n_joints(&self) -> usize {
+        self.net.n_joints()
+    }
+
+    /// `S'(Z)` (eq. 36), shape `(num_nodes,)`, for `z` of shape `(input_dim,)`.
+    fn regressor<'py>(
+        &mut self,
+        py: Python<'py>,
+        z: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        regressor_of(&self.net, z, &mut self.z, &mut self.s)?;
+        Ok(vec_out(py, &self.s))
+    }
+
+    /// `Ŵᵀ S'(Z)` (eq. 34), shape `(outputs,)`, for weights `(num_nodes, outputs)`.
+    fn output<'py>(
+        &mut self,
+        py: Python<'py>,
+        weights: &Bound<'py, PyAny>,
+        z: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        output_of(py, &self.net, weights, z, &mut self.z, &mut self.s)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Dcrbf(n_joints={}, input_dim={}, num_nodes={})",
+            self.net.n_joints(),
+            self.net.input_dim(),
+            self.net.num_nodes()
+        )
+    }
+}
+
+/// The conventional tensor-grid RBF network of eq. (29), `m^{d·n}` nodes.
+#[pyclass(name = "ConventionalRbf", module = "neurobarrier._native")]
+pub struct PyConventionalRbf {
+    pub(crate) net: ConventionalRbf,
+    z: Vec<f64>,
+    s: Vec<f64>,
+}
+
+#[pymethods]
+impl PyConventionalRbf {
+    /// The same grid as `Dcrbf` over all `d·n` inputs at once: `m^{d·n}`
+    /// nodes (256 for the paper's n = 2, m = 2, d = 4). Sizes whose storage
+    /// exceeds the crate's memory limit raise `ConfigError` stating the bytes.
+    #[new]
+    #[pyo3(signature = (n_joints, levels=None, width=SQRT_2, dims=4))]
+    fn new(
+        n_joints: usize,
+        levels: Option<&Bound<'_, PyAny>>,
+        width: f64,
+        dims: usize,
+    ) -> PyResult<Self> {
+        let spec = match levels {
+            Some(l) => spec(l, width, dims)?,
+            None => GridSpec::uniform(dims, &[-1.0, 1.0], width),
+        };
+        let net = ConventionalRbf::new(n_joints, &spec).map_err(|e| nn_error(&e))?;
+        Ok(Self {
+            z: vec![0.0; net.input_dim()],
+            s: vec![0.0; net.num_nodes()],
+            net,
+        })
+    }
+
+    /// Input dimension `d·n` of `Z`.
+    #[getter]
+    fn input_dim(&self) -> usize {
+        self.net.input_dim()
+    }
+
+    /// Regressor length `m^{d·n}`.
+    #[getter]
+    fn num_nodes(&self) -> usize {
+        self.net.num_nodes()
+    }
+
+    /// Number of joints `n`.
+    #[getter]
+    fn n_joints(&self) -> usize {
+        self.net.n_joints()
+    }
+
+    /// `S(Z)` (eq. 29), shape `(num_nodes,)`, for `z` of shape `(input_dim,)`.
+    fn regressor<'py>(
+        &mut self,
+        py: Python<'py>,
+        z: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        regressor_of(&self.net, z, &mut self.z, &mut self.s)?;
+        Ok(vec_out(py, &self.s))
+    }
+
+    /// `Ŵᵀ S(Z)` (eq. 23), shape `(outputs,)`, for weights `(num_nodes, outputs)`.
+    fn output<'py>(
+        &mut self,
+        py: Python<'py>,
+        weights: &Bound<'py, PyAny>,
+        z: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        output_of(py, &self.net, weights, z, &mut self.z, &mut self.s)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "ConventionalRbf(n_joints={}, input_dim={}, num_nodes={})",
+            self.net.n_joints(),
+            self.net.input_dim(),
+            self.net.num_nodes()
+        )
+    }
+}

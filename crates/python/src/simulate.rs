@@ -1,0 +1,249 @@
+//! `simulate(scenario)` and `load_scenario(path)`: sim's closed loop from
+//! Python, with the GIL released while it steps and Ctrl-C honoured.
+//!
+//! A scenario is a path to a TOML file or a dict of the same shape (the
+//! format of docs/scenario-format.md; unknown keys raise `ScenarioError`
+//! naming the key). The run is sim's steppable `Simulation`: it advances
+//! `CHUNK` controller periods at a time with the GIL released
+//! (`Python::detach`), then checks for signals, so a long run can be
+//! interrupted with Ctrl-C (`KeyboardInterrupt`) and other Python threads run
+//! meanwhile. The result is a dict: `trace` (NumPy arrays), `metrics` (the
+//! dict `metrics.json` holds, without `provenance`), `outcome`,
+//! `final_weights` and `network`.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
+use sim::{RunOutput, Scenario, Signal, Simulation};
+
+use crate::arrays::{col_major_out, row_major_out, vec_out};
+use crate::errors::{ScenarioError, sim_error};
+
+/// Controller periods stepped between two signal checks: about 2–20 ms of
+/// work for the shipped scenarios, so Ctrl-C answers promptly.
+const CHUNK: usize = 2000;
+
+/// A Python value (from a scenario dict) as a TOML value; `path` names it in errors.
+fn to_toml(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
+    if obj.is_instance_of::<PyBool>() {
+        return Ok(toml::Value::Boolean(obj.extract()?));
+    }
+    if obj.is_instance_of::<PyInt>() {
+        let i: i64 = obj.extract().map_err(|_| {
+            PyValueError::new_err(format!("scenario {path}: integer out of the 64-bit range"))
+        })?;
+        return Ok(toml::Value::Integer(i));
+    }
+    if obj.is_instance_of::<PyFloat>() {
+        return Ok(toml::Value::Float(obj.extract()?));
+    }
+    if obj.is_instance_of::<PyString>() {
+        return Ok(toml::Value::String(obj.extract()?));
+    }
+    if let Ok(d) = obj.cast::<PyDict>() {
+        let mut t = toml::Table::new();
+        for (k, v) in d.iter() {
+            let key: String = k.extract().map_err(|_| {
+                PyValueError::new_err(format!("scenario {path}: keys must be str, got {k}"))
+            })?;
+            let sub = if path.is_empty() {
+                key.clone()
+            } else {
+                format!("{path}.{key}")
+            };
+            t.insert(key, to_toml(&v, &sub)?);
+        }
+        return Ok(toml::Value::Table(t));
+    }
+    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+        let mut a = Vec::new();
+        for (i, v) in obj.try_iter()?.enumerate() {
+            a.push(to_toml(&v?, &format!("{path}[{i}]"))?);
+        }
+        return Ok(toml::Value::Array(a));
+    }
+    if obj.hasattr("tolist")? {
+        // A NumPy array or scalar: its Python equivalent.
+        return to_toml(&obj.call_method0("tolist")?, path);
+    }
+    Err(PyTypeError::new_err(format!(
+        "scenario {path}: unsupported value of type {}",
+        obj.get_type().name()?
+    )))
+}
+
+/// A TOML value as a Python object.
+fn from_toml<'py>(py: Python<'py>, v: &toml::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        toml::Value::String(s) => s.into_pyobject(py)?.into_any(),
+        toml::Value::Integer(i) => i.into_pyobject(py)?.into_any(),
+        toml::Value::Float(f) => f.into_pyobject(py)?.into_any(),
+        toml::Value::Boolean(b) => b.into_pyobject(py)?.to_owned().into_any(),
+        toml::Value::Datetime(d) => d.to_string().into_pyobject(py)?.into_any(),
+        toml::Value::Array(a) => {
+            let l = PyList::empty(py);
+            for x in a {
+                l.append(from_toml(py, x)?)?;
+            }
+            l.into_any()
+        }
+        toml::Value::Table(t) => {
+            let d = PyDict::new(py);
+            for (k, x) in t {
+                d.set_item(k, from_toml(py, x)?)?;
+            }
+            d.into_any()
+        }
+    })
+}
+
+/// A JSON value as a Python object (`null` — also a NaN metric — is `None`).
+fn from_json<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match v {
+        serde_json::Value::Null => py.None().into_bound(py),
+        serde_json::Value::Bool(b) => b.into_pyobject(py)?.to_owned().into_any(),
+        serde_json::Value::Number(n) => {
+            if let Some(i) = n.as_i64() {
+                i.into_pyobject(py)?.into_any()
+            } else if let Some(u) = n.as_u64() {
+                u.into_pyobject(py)?.into_any()
+            } else {
+                n.as_f64().unwrap_or(f64::NAN).into_pyobject(py)?.into_any()
+            }
+        }
+        serde_json::Value::String(s) => s.into_pyobject(py)?.into_any(),
+        serde_json::Value::Array(a) => {
+            let l = PyList::empty(py);
+            for x in a {
+                l.append(from_json(py, x)?)?;
+            }
+            l.into_any()
+        }
+        serde_json::Value::Object(o) => {
+            let d = PyDict::new(py);
+            for (k, x) in o {
+                d.set_item(k, from_json(py, x)?)?;
+            }
+            d.into_any()
+        }
+    })
+}
+
+fn to_json<T: serde::Serialize>(x: &T) -> PyResult<serde_json::Value> {
+    serde_json::to_value(x).map_err(|e| PyValueError::new_err(format!("serialising: {e}")))
+}
+
+/// The scenario a Python argument describes.
+fn scenario_of(obj: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Scenario> {
+    if let Ok(d) = obj.cast::<PyDict>() {
+        let value = to_toml(d.as_any(), "")?;
+        let base = match base_dir {
+            Some(b) => b,
+            None => std::env::current_dir().map_err(|e| {
+                PyValueError::new_err(format!("base_dir: cannot read the current directory: {e}"))
+            })?,
+        };
+        return Scenario::from_toml_value(value, &base, "<dict>")
+            .map_err(|e| ScenarioError::new_err(e.to_string()));
+    }
+    let path: PathBuf = obj.extract().map_err(|_| {
+        PyTypeError::new_err("scenario: expected a path (str or os.PathLike) or a dict")
+    })?;
+    Scenario::from_file(&path).map_err(|e| ScenarioError::new_err(e.to_string()))
+}
+
+/// Reads a scenario TOML file into a dict of the same shape, with
+/// `robot.urdf` made absolute (relative to the file), so that
+/// `simulate(load_scenario(p))` runs from any directory.
+#[pyfunction]
+pub fn load_scenario<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyAny>> {
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        ScenarioError::new_err(format!("cannot read scenario file {}: {e}", path.display()))
+    })?;
+    let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        ScenarioError::new_err(format!("{}: {}", path.display(), e.message().trim()))
+    })?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    if let Some(toml::Value::Table(robot)) = table.get_mut("robot")
+        && let Some(toml::Value::String(u)) = robot.get_mut("urdf")
+    {
+        let abs = dir.join(&*u);
+        let abs = std::path::absolute(&abs).unwrap_or(abs);
+        *u = abs.display().to_string();
+    }
+    from_toml(py, &toml::Value::Table(table))
+}
+
+/// Steps `sim` to its end, `CHUNK` periods at a time with the GIL released,
+/// checking for Ctrl-C in between. Returns the stepping wall time (s).
+fn step_to_end(py: Python<'_>, sim: &mut Simulation) -> PyResult<f64> {
+    let clock = Instant::now();
+    loop {
+        let more = py.detach(|| {
+            for _ in 0..CHUNK {
+                if !sim.step() {
+                    return false;
+                }
+            }
+            true
+        });
+        if !more {
+            return Ok(clock.elapsed().as_secs_f64());
+        }
+        py.check_signals()?;
+    }
+}
+
+fn trace_dict<'py>(py: Python<'py>, out: &RunOutput) -> PyResult<Bound<'py, PyDict>> {
+    let tr = &out.trace;
+    let (rows, n) = (tr.len(), tr.dof());
+    let d = PyDict::new(py);
+    d.set_item("t", vec_out(py, &tr.t))?;
+    for sig in Signal::ALL {
+        d.set_item(
+            sig.stem(),
+            row_major_out(py, rows, n, tr.raw(sig).to_vec())?,
+        )?;
+    }
+    d.set_item("v1", vec_out(py, &tr.v1))?;
+    Ok(d)
+}
+
+/// Runs a scenario (a path or a dict, relative paths in a dict taken from
+/// `base_dir`, default the current directory) and returns a dict:
+/// `trace` (`t` (rows,), s; `x1`, `xd`, `x2`, `alpha`, `alpha_dot`, `e`, `z`,
+/// `tau`, `w_norm` (rows, n); `v1` (rows,)), `metrics`, `outcome`,
+/// `final_weights` (nodes, n) and `network` (`nodes`, `weights`).
+#[pyfunction]
+#[pyo3(signature = (scenario, base_dir=None))]
+pub fn simulate<'py>(
+    py: Python<'py>,
+    scenario: &Bound<'py, PyAny>,
+    base_dir: Option<PathBuf>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let s = scenario_of(scenario, base_dir)?;
+    let mut sim = Simulation::new(&s).map_err(|e| sim_error(&e))?;
+    let wall = step_to_end(py, &mut sim)?;
+    let mut out = sim.finish();
+    // As `cargo xtask simulate`: the wall time of the stepping loop.
+    out.metrics.wall_time_s = wall;
+    out.metrics.real_time_factor = if wall > 0.0 {
+        out.metrics.t_end / wall
+    } else {
+        f64::NAN
+    };
+    let result = PyDict::new(py);
+    result.set_item("trace", trace_dict(py, &out)?)?;
+    result.set_item("metrics", from_json(py, &to_json(&out.metrics)?)?)?;
+    result.set_item("outcome", from_json(py, &to_json(&out.outcome)?)?)?;
+    let n = s.dof();
+    result.set_item(
+        "final_weights",
+        col_major_out(py, out.network.nodes, n, &out.final_weights)?,
+    )?;
+    result.set_item("network", from_json(py, &to_json(&out.network)?)?)?;
+    Ok(result)
+}

@@ -1,0 +1,57 @@
+"""examples/python/*.py run to completion (short durations), and the README's
+Python session runs as written."""
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT
+
+EXAMPLES = sorted((ROOT / "examples" / "python").glob("*.py"))
+
+
+def run(args, cwd, env_extra=None):
+    env = dict(os.environ, **(env_extra or {}))
+    return subprocess.run([sys.executable, *args], cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
+
+
+def test_examples_exist():
+    names = {p.name for p in EXAMPLES}
+    assert {"paper_run.py", "panda_iblf_dcrbf.py", "plant_loop.py"} <= names
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
+def test_example_runs_to_completion(path, tmp_path):
+    r = run([str(path)], cwd=tmp_path, env_extra={"NEUROBARRIER_EXAMPLE_DURATION": "1.0"})
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.strip()
+    if path.name != "plant_loop.py":
+        assert "outcome: completed" in r.stdout, r.stdout
+    if path.name == "paper_run.py":
+        try:
+            import matplotlib  # noqa: F401
+        except ImportError:
+            assert "skipping the plot" in r.stdout
+        else:
+            assert (tmp_path / "paper_run.png").stat().st_size > 0
+
+
+def readme_session():
+    text = (ROOT / "README.md").read_text()
+    section = text.split("\n## Python", 1)[1]
+    blocks = re.findall(r"```python\n(.*?)```", section, flags=re.S)
+    assert blocks, "the README's Python section has no ```python block"
+    return blocks[0]
+
+
+def test_readme_session_runs_as_written():
+    code = readme_session()
+    lines = [ln for ln in code.splitlines() if ln.strip()]
+    assert len(lines) <= 10, f"the README session has {len(lines)} lines"
+    r = run(["-c", code], cwd=ROOT)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "completed" in r.stdout
