@@ -2,11 +2,11 @@
 //! DCRBF (levels {−1, 1}, d = 4, Δ = √2) for n = 2 and n = 7, with the
 //! conventional RBF at n = 2, and with the network off. Setup outside the timed closure.
 
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use neurobarrier_control::{
     Controller, IblfController, IblfParams, InputLayout, NetworkPart, NoNetwork, Reference,
     Tau2Form,
 };
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
 use std::hint::black_box;
 

@@ -5,7 +5,9 @@
 //! Setup is outside the timed closure.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use neurobarrier_nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
+use neurobarrier_nn::{
+    ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights,
+};
 use std::hint::black_box;
 
 fn spec() -> GridSpec {

@@ -8,7 +8,9 @@
 use faer::{Mat, MatRef};
 use neurobarrier_nn::analysis::{self, numerical_rank, pinv};
 use neurobarrier_nn::size::SizeLimit;
-use neurobarrier_nn::{CompressionMatrix, ConventionalRbf, Dcrbf, GridSpec, RbfNetwork, WidthConvention};
+use neurobarrier_nn::{
+    CompressionMatrix, ConventionalRbf, Dcrbf, GridSpec, RbfNetwork, WidthConvention,
+};
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -321,7 +323,8 @@ fn anova_closed_form_at_a_size_where_a_cannot_be_formed() {
 /// faer views are zero-copy over this crate's column-major storage.
 #[test]
 fn weights_view_is_zero_copy() {
-    let w = neurobarrier_nn::Weights::from_col_major(2, 3, vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]).unwrap();
+    let w =
+        neurobarrier_nn::Weights::from_col_major(2, 3, vec![1.0, 2.0, 3.0, 4.0, 5.0, 6.0]).unwrap();
     let v = analysis::weights_view(&w);
     assert_eq!(v[(1, 2)], 6.0);
     assert_eq!(v.as_ptr(), w.as_slice().as_ptr());

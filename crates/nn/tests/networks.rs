@@ -39,7 +39,11 @@ fn gaussian_matches_direct_formula_and_width_conventions() {
     let x = [0.3, -0.7, 1.2];
     let c = [1.0, -1.0, 0.5];
     let r2: f64 = 0.7f64.powi(2) + 0.3f64.powi(2) + 0.7f64.powi(2);
-    assert!(close(neurobarrier_nn::gaussian(&x, &c, 2.0), (-r2 / 2.0).exp(), 1e-15));
+    assert!(close(
+        neurobarrier_nn::gaussian(&x, &c, 2.0),
+        (-r2 / 2.0).exp(),
+        1e-15
+    ));
     // Δ = √2 and b = 1 (2b² = 2) are the same basis.
     let mut a = GridSpec::uniform(1, &[-1.0, 1.0], 2f64.sqrt());
     let mut b = a.clone();

@@ -4,12 +4,12 @@
 //! seeded random states prepared outside the timed closure; each iteration cycles through them.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use neurobarrier_robot_model::{
     Data, LoadOptions, Model, crba, forward_dynamics, forward_dynamics_aba,
     forward_dynamics_cholesky, nonlinear_effects, rnea,
 };
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 use std::path::Path;
 

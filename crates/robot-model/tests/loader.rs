@@ -367,7 +367,9 @@ fn a_robot_without_moving_joints_has_nv_zero() {
     assert_eq!(rnea(&m, &mut d, &[], &[], &[]).len(), 0);
     assert_eq!(crba(&m, &mut d, &[]).len(), 0);
     // the welded mass still has potential energy: V = m g z = 3 · 9.81 · 1
-    assert!((neurobarrier_robot_model::potential_energy(&m, &mut d, &[]) - 3.0 * 9.81).abs() < 1e-12);
+    assert!(
+        (neurobarrier_robot_model::potential_energy(&m, &mut d, &[]) - 3.0 * 9.81).abs() < 1e-12
+    );
     forward_kinematics(&m, &mut d, &[]);
     assert_eq!(
         d.placement(m.link_id("body").unwrap()).translation.vector,

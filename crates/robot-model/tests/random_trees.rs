@@ -8,14 +8,14 @@
 mod common;
 
 use nalgebra::{DVector, Vector6};
-use rand::Rng;
-use rand::seq::SliceRandom;
-use rand_chacha::ChaCha8Rng;
 use neurobarrier_robot_model::{
     Data, LoadOptions, Model, coriolis_matrix, crba, forward_dynamics_aba,
     forward_dynamics_cholesky, forward_kinematics, frame_jacobian, generalized_gravity,
     nonlinear_effects, rnea,
 };
+use rand::Rng;
+use rand::seq::SliceRandom;
+use rand_chacha::ChaCha8Rng;
 
 const ROBOTS: usize = 40;
 

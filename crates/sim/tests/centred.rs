@@ -65,7 +65,10 @@ fn zero_centre_reproduces_the_uncentred_run_bit_for_bit() {
     table(&mut t, "controller").insert("barrier_centre".into(), floats(&[0.0, 0.0]));
     let zero = load(t).unwrap();
     assert_eq!(zero.kc1(), base.kc1());
-    let (a, b) = (neurobarrier_sim::run(&base).unwrap(), neurobarrier_sim::run(&zero).unwrap());
+    let (a, b) = (
+        neurobarrier_sim::run(&base).unwrap(),
+        neurobarrier_sim::run(&zero).unwrap(),
+    );
     assert!(a.outcome.is_completed());
     same_run(&a, &b);
     assert_eq!(a.metrics.barrier_centre, vec![0.0, 0.0]);
@@ -89,7 +92,10 @@ fn centred_urdf_barrier_on_a_symmetric_range_is_the_uncentred_one() {
     assert_eq!(c.barrier_centre(), &[0.0, 0.0]);
     assert_eq!(c.ka(), u.ka());
     assert!((c.ka()[0] - (PI - 0.5)).abs() < 1e-15);
-    same_run(&neurobarrier_sim::run(&u).unwrap(), &neurobarrier_sim::run(&c).unwrap());
+    same_run(
+        &neurobarrier_sim::run(&u).unwrap(),
+        &neurobarrier_sim::run(&c).unwrap(),
+    );
 }
 
 /// The paper's arm without gravity and external force (joint 1 cyclic), with
@@ -119,7 +125,10 @@ fn centred_run_equals_the_shifted_problem() {
     assert_eq!(moved.barrier_centre(), &[c1, 0.0]);
     // Assumption 1 about c: |x_d1 − c1| ≤ 1 < k_a1 = 1.1.
     assert_eq!(moved.kc1(), plain.kc1());
-    let (a, b) = (neurobarrier_sim::run(&plain).unwrap(), neurobarrier_sim::run(&moved).unwrap());
+    let (a, b) = (
+        neurobarrier_sim::run(&plain).unwrap(),
+        neurobarrier_sim::run(&moved).unwrap(),
+    );
     assert!(a.outcome.is_completed() && b.outcome.is_completed());
     assert_eq!(b.metrics.barrier_centre, vec![c1, 0.0]);
     let close = |x: &[f64], y: &[f64], tol: f64, what: &str| {

@@ -6,12 +6,12 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use rand::{Rng, SeedableRng};
-use robot_model::{LoadOptions, Model};
 use neurobarrier_sim::disturbance::{Force, Friction};
 use neurobarrier_sim::integrator::Rk4;
 use neurobarrier_sim::plant::Plant;
 use neurobarrier_sim::reference::{Harmonic, SinusoidSum, Trig};
+use rand::{Rng, SeedableRng};
+use robot_model::{LoadOptions, Model};
 
 const L1: f64 = 0.75;
 const L2: f64 = 0.45;

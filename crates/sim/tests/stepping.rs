@@ -41,7 +41,8 @@ fn zoh_exact_and_rk4_weights_agree() {
     // Both integrate the same linear ODE (50) with S, z held; RK4's error
     // for q·θ·dt = 1e-3 is far below 1e-10.
     let a = neurobarrier_sim::run(&paper(|_| {})).unwrap();
-    let b = neurobarrier_sim::run(&paper(|t| set(t, "integrator", "weights", "rk4".into()))).unwrap();
+    let b =
+        neurobarrier_sim::run(&paper(|t| set(t, "integrator", "weights", "rk4".into()))).unwrap();
     let scale = a.final_weights.iter().fold(0.0f64, |m, w| m.max(w.abs()));
     assert!(scale > 1e-3);
     let d = max_diff(&a.final_weights, &b.final_weights);

@@ -1,9 +1,9 @@
 //! Shared helpers of the integration tests: the in-crate test robots and seeded random states.
 #![allow(dead_code)]
 
+use neurobarrier_robot_model::{LoadOptions, Model};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use neurobarrier_robot_model::{LoadOptions, Model};
 use std::path::PathBuf;
 
 /// Path of a test URDF in tests/urdf/.
