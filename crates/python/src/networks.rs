@@ -49,7 +49,10 @@ fn output_of<'py, N: RbfNetwork>(
         .getattr("shape")
         .ok()
         .and_then(|sh| sh.extract::<Vec<usize>>().ok())
-        .and_then(|sh| (sh.len() == 2).then_some(sh[1]))
+        .and_then(|sh| match sh.as_slice() {
+            [_, cols] => Some(*cols),
+            _ => None,
+        })
         .unwrap_or(1);
     let mut w = vec![0.0; rows * cols];
     read_matrix_col_major(weights, "weights", rows, cols, &mut w)?;

@@ -59,7 +59,7 @@ def test_non_contiguous_arrays_are_read_correctly(model):
 
 
 def test_unknown_frame(model):
-    with pytest.raises(ValueError, match="no link named 'hand'"):
+    with pytest.raises(ValueError, match='no link named "hand"'):
         model.frame_jacobian(np.zeros(2), "hand")
 
 
@@ -73,7 +73,7 @@ def test_urdf_errors_carry_the_rust_message():
         nb.Model.from_urdf_string("<robot")
     with pytest.raises(nb.ModelError, match="cannot lock joint `nope`: no such joint"):
         nb.Model.from_urdf(URDF, lock={"nope": 0.0})
-    with pytest.raises(ValueError, match=r"lock\['joint1'\]"):
+    with pytest.raises(ValueError, match=r'lock\["joint1"\]'):
         nb.Model.from_urdf(URDF, lock={"joint1": "x"})
 
 

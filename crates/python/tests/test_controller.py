@@ -101,7 +101,7 @@ def test_backstepping_closed_form():
     alpha = xdd - np.array(K1) * e
     z = X2 - alpha
     np.testing.assert_allclose(tau, -e - np.array(K2) * z, rtol=1e-14, atol=1e-14)
-    assert c.name == "backstepping" and c.nodes == 0
+    assert c.name == "backstepping-no-nn" and c.nodes == 0
 
 
 def test_iblf_smooth_no_network_closed_form():

@@ -125,27 +125,41 @@ except ImportError:  # the optional `pin` wheel is not installed
     pin = None
 
 
+def to_pin_q(pm, q):
+    """One angle per joint -> Pinocchio's q, where a continuous joint is (cos, sin)."""
+    out = np.zeros(pm.nq)
+    for jid in range(1, pm.njoints):
+        j = pm.joints[jid]
+        if j.nq == 2:
+            out[j.idx_q], out[j.idx_q + 1] = np.cos(q[j.idx_v]), np.sin(q[j.idx_v])
+        else:
+            out[j.idx_q] = q[j.idx_v]
+    return out
+
+
 @pytest.mark.skipif(pin is None, reason="pinocchio (PyPI `pin`) is not installed: live 1e-10 comparison skipped")
 @pytest.mark.parametrize("path", GOLDENS, ids=lambda p: p.stem)
 def test_matches_live_pinocchio(path):
     g = load(path)
     pm = pin.buildModelFromUrdf(str(ROOT / g["urdf"]))
     if g["locks"]:
-        names = [j for j, _ in g["locks"]]
         q_ref = pin.neutral(pm)
         for j, p in g["locks"]:
-            q_ref[pm.idx_qs[pm.getJointId(j)]] = p
-        pm = pin.buildReducedModel(pm, [pm.getJointId(j) for j in names], q_ref)
+            q_ref[pm.joints[pm.getJointId(j)].idx_q] = p
+        pm = pin.buildReducedModel(pm, [pm.getJointId(j) for j, _ in g["locks"]], q_ref)
     pm.gravity.linear = np.array(g["gravity"])
     pd = pm.createData()
     m = model_of(g)
+    assert [pm.names[i] for i in range(1, pm.njoints)] == m.joint_names
     for s in g["states"]:
         q, v, a, tau = (np.array(s[k]) for k in ("q", "v", "a", "tau"))
-        close("rnea", m.rnea(q, v, a), pin.rnea(pm, pd, q, v, a), 1e-10)
-        M = pin.crba(pm, pd, q)
+        pq = to_pin_q(pm, q)
+        close("rnea", m.rnea(q, v, a), pin.rnea(pm, pd, pq, v, a), 1e-10)
+        M = pin.crba(pm, pd, pq)
         M = np.triu(M) + np.triu(M, 1).T
         close("crba", m.crba(q), M, 1e-10)
-        close("nle", m.nonlinear_effects(q, v), pin.nonLinearEffects(pm, pd, q, v), 1e-10)
-        close("gravity", m.gravity(q), pin.computeGeneralizedGravity(pm, pd, q), 1e-10)
-        close("aba", m.aba(q, v, tau), pin.aba(pm, pd, q, v, tau), 1e-10)
-        close("coriolis", m.coriolis_matrix(q, v), pin.computeCoriolisMatrix(pm, pd, q, v), 1e-10)
+        close("nle", m.nonlinear_effects(q, v), pin.nonLinearEffects(pm, pd, pq, v), 1e-10)
+        close("gravity", m.gravity(q), pin.computeGeneralizedGravity(pm, pd, pq), 1e-10)
+        close("aba", m.aba(q, v, tau), pin.aba(pm, pd, pq, v, tau), 1e-10)
+        close("coriolis", m.coriolis_matrix(q, v), pin.computeCoriolisMatrix(pm, pd, pq, v), 1e-10)
+        close("kinetic", m.kinetic_energy(q, v), pin.computeKineticEnergy(pm, pd, pq, v), 1e-10)
