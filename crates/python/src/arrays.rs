@@ -96,7 +96,7 @@ pub fn read_vec(obj: &Bound<'_, PyAny>, name: &str, dst: &mut [f64]) -> PyResult
             shape_error(
                 name,
                 &format!("a float64 array of shape ({n},)"),
-                &format!("{}", type_name(obj)),
+                &type_name(obj),
             )
         })?;
         if v.len() != n {
@@ -119,9 +119,8 @@ pub fn read_any_vec(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
         read_vec(obj, name, &mut v)?;
         v
     } else {
-        obj.extract().map_err(|_| {
-            shape_error(name, "a sequence of floats", &format!("{}", type_name(obj)))
-        })?
+        obj.extract()
+            .map_err(|_| shape_error(name, "a sequence of floats", &type_name(obj)))?
     };
     check_finite(name, &v)?;
     Ok(v)
@@ -137,7 +136,7 @@ pub fn read_matrix_col_major(
 ) -> PyResult<()> {
     let expected = format!("a float64 array of shape ({rows}, {cols})");
     let Some(arr) = f64_array(obj, name, &[rows, cols])? else {
-        return Err(shape_error(name, &expected, &format!("{}", type_name(obj))));
+        return Err(shape_error(name, &expected, &type_name(obj)));
     };
     let arr = arr.cast::<PyArray2<f64>>()?.readonly();
     let view = arr.as_array();
@@ -154,7 +153,7 @@ pub fn write_out<'py>(out: &Bound<'py, PyAny>, src: &[f64]) -> PyResult<Bound<'p
         return Err(shape_error(
             "out",
             &format!("a float64 array of shape ({n},)"),
-            &format!("{}", type_name(out)),
+            &type_name(out),
         ));
     }
     let arr = out.cast::<PyArray1<f64>>()?;

@@ -4,7 +4,8 @@
    with neurobarrier.Model to the tolerance of the Rust test
    pinocchio_golden.rs: max|ours - pin| <= 1e-9 * max(max|pin|, 1e-3).
 2. Bit for bit: `cargo xtask dynamics` (the Rust CLI, serde_json's shortest
-   round-trip numbers) at the golden states equals the Python results exactly.
+   round-trip numbers) at the golden states (rounded to 12 significant digits,
+   which both JSON parsers read exactly) equals the Python results exactly.
 3. Where `pinocchio` (PyPI `pin`) is importable: agreement to 1e-10 at the
    golden states and the URDFs' own models, computed live; skipped otherwise.
 """
@@ -76,7 +77,13 @@ def test_matches_pinocchio_goldens(path):
 @pytest.mark.parametrize("path", GOLDENS, ids=lambda p: p.stem)
 def test_bit_for_bit_with_rust_cli(path, cargo_xtask, tmp_path):
     g = load(path)
-    states = [{"q": s["q"], "qd": s["v"], "qdd": s["a"], "tau": s["tau"]} for s in g["states"]]
+    # serde_json (without its float_roundtrip feature) parses long decimals to within an
+    # ulp, not always to the nearest double; with 12 significant digits its exact fast path
+    # applies, so the CLI and Python evaluate the very same doubles.
+    def q12(x):
+        return [float(f"{v:.12g}") for v in x]
+
+    states = [{"q": q12(s["q"]), "qd": q12(s["v"]), "qdd": q12(s["a"]), "tau": q12(s["tau"])} for s in g["states"]]
     sf = tmp_path / "states.json"
     sf.write_text(json.dumps(states))
     args = ["dynamics", "--urdf", ROOT / g["urdf"], "--states", sf]
@@ -87,7 +94,8 @@ def test_bit_for_bit_with_rust_cli(path, cargo_xtask, tmp_path):
     out = json.loads(r.stdout)
     m = model_of(g)
     assert out["joints"] == m.joint_names
-    for s, (st, rust) in zip(g["states"], zip(states, out["states"])):
+    assert len(out["states"]) == len(states)
+    for st, rust in zip(states, out["states"]):
         q, v, a, tau = (np.array(st[k]) for k in ("q", "qd", "qdd", "tau"))
         np.testing.assert_array_equal(m.crba(q), np.array(rust["mass_matrix"]))
         np.testing.assert_array_equal(m.nonlinear_effects(q, v), rust["nonlinear_effects"])
