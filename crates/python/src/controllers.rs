@@ -197,57 +197,6 @@ fn iblf_controller(
     Ok(PyController::wrap(ctl))
 }
 
-/// The log-BLF baseline (He, Chen & Yin 2016): barrier `|e_i| < kb_i`.
-#[allow(clippy::too_many_arguments)]
-fn log_blf_controller(
-    k1: &Bound<'_, PyAny>,
-    k2: &Bound<'_, PyAny>,
-    kb: &Bound<'_, PyAny>,
-    network: Option<&Bound<'_, PyAny>>,
-    q: f64,
-    theta: f64,
-    initial_weight: f64,
-    input_layout: &str,
-    adapt_scheme: &str,
-) -> PyResult<PyController> {
-    let params = LogBlfParams {
-        k1: read_any_vec(k1, "k1")?,
-        k2: read_any_vec(k2, "k2")?,
-        kb: read_any_vec(kb, "kb")?,
-    };
-    let n = params.kb.len();
-    let o = options(q, theta, initial_weight, input_layout, adapt_scheme)?;
-    let ctl = with_network!(net_of(network)?, n, &o, |p| {
-        LogBlfController::new(params.clone(), p, o.layout).map(|c| c.with_adapt_scheme(o.scheme))
-    })?;
-    Ok(PyController::wrap(ctl))
-}
-
-/// Plain backstepping without a barrier (the comparison baseline).
-#[allow(clippy::too_many_arguments)]
-fn backstepping_controller(
-    k1: &Bound<'_, PyAny>,
-    k2: &Bound<'_, PyAny>,
-    network: Option<&Bound<'_, PyAny>>,
-    q: f64,
-    theta: f64,
-    initial_weight: f64,
-    input_layout: &str,
-    adapt_scheme: &str,
-) -> PyResult<PyController> {
-    let params = BacksteppingParams {
-        k1: read_any_vec(k1, "k1")?,
-        k2: read_any_vec(k2, "k2")?,
-    };
-    let n = params.k1.len();
-    let o = options(q, theta, initial_weight, input_layout, adapt_scheme)?;
-    let ctl = with_network!(net_of(network)?, n, &o, |p| {
-        BacksteppingController::new(params.clone(), p, o.layout)
-            .map(|c| c.with_adapt_scheme(o.scheme))
-    })?;
-    Ok(PyController::wrap(ctl))
-}
-
 #[pymethods]
 impl PyController {
     /// Number of joints n.
@@ -473,18 +422,18 @@ impl PyLogBlfController {
         input_layout: &str,
         adapt_scheme: &str,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let c = log_blf_controller(
-            k1,
-            k2,
-            kb,
-            network,
-            q,
-            theta,
-            initial_weight,
-            input_layout,
-            adapt_scheme,
-        )?;
-        Ok(PyClassInitializer::from(c).add_subclass(Self))
+        let params = LogBlfParams {
+            k1: read_any_vec(k1, "k1")?,
+            k2: read_any_vec(k2, "k2")?,
+            kb: read_any_vec(kb, "kb")?,
+        };
+        let n = params.kb.len();
+        let o = options(q, theta, initial_weight, input_layout, adapt_scheme)?;
+        let ctl = with_network!(net_of(network)?, n, &o, |p| {
+            LogBlfController::new(params.clone(), p, o.layout)
+                .map(|c| c.with_adapt_scheme(o.scheme))
+        })?;
+        Ok(PyClassInitializer::from(PyController::wrap(ctl)).add_subclass(Self))
     }
 }
 
@@ -510,16 +459,16 @@ impl PyBacksteppingController {
         input_layout: &str,
         adapt_scheme: &str,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let c = backstepping_controller(
-            k1,
-            k2,
-            network,
-            q,
-            theta,
-            initial_weight,
-            input_layout,
-            adapt_scheme,
-        )?;
-        Ok(PyClassInitializer::from(c).add_subclass(Self))
+        let params = BacksteppingParams {
+            k1: read_any_vec(k1, "k1")?,
+            k2: read_any_vec(k2, "k2")?,
+        };
+        let n = params.k1.len();
+        let o = options(q, theta, initial_weight, input_layout, adapt_scheme)?;
+        let ctl = with_network!(net_of(network)?, n, &o, |p| {
+            BacksteppingController::new(params.clone(), p, o.layout)
+                .map(|c| c.with_adapt_scheme(o.scheme))
+        })?;
+        Ok(PyClassInitializer::from(PyController::wrap(ctl)).add_subclass(Self))
     }
 }

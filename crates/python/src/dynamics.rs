@@ -77,6 +77,16 @@ impl PyModel {
         })
     }
 
+    /// One value per moving joint, from its limits, as a `(nv,)` array.
+    fn per_joint<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&robot_model::JointLimits) -> f64,
+    ) -> Bound<'py, PyArray1<f64>> {
+        let v: Vec<f64> = self.model.joints().iter().map(|j| f(&j.limits)).collect();
+        vec_out(py, &v)
+    }
+
     fn matrix<'py>(
         py: Python<'py>,
         m: &nalgebra::DMatrix<f64>,
@@ -183,49 +193,25 @@ impl PyModel {
     /// Lower position limits, shape `(nv,)` (rad or m; `-inf` where none).
     #[getter]
     fn lower_position_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v: Vec<f64> = self
-            .model
-            .joints()
-            .iter()
-            .map(|j| j.limits.position.map_or(f64::NEG_INFINITY, |p| p.0))
-            .collect();
-        vec_out(py, &v)
+        self.per_joint(py, |l| l.position.map_or(f64::NEG_INFINITY, |p| p.0))
     }
 
     /// Upper position limits, shape `(nv,)` (rad or m; `inf` where none).
     #[getter]
     fn upper_position_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v: Vec<f64> = self
-            .model
-            .joints()
-            .iter()
-            .map(|j| j.limits.position.map_or(f64::INFINITY, |p| p.1))
-            .collect();
-        vec_out(py, &v)
+        self.per_joint(py, |l| l.position.map_or(f64::INFINITY, |p| p.1))
     }
 
     /// Velocity limits, shape `(nv,)` (rad/s or m/s; `inf` where none).
     #[getter]
     fn velocity_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v: Vec<f64> = self
-            .model
-            .joints()
-            .iter()
-            .map(|j| j.limits.velocity.unwrap_or(f64::INFINITY))
-            .collect();
-        vec_out(py, &v)
+        self.per_joint(py, |l| l.velocity.unwrap_or(f64::INFINITY))
     }
 
     /// Effort limits, shape `(nv,)` (N·m or N; `inf` where none).
     #[getter]
     fn effort_limit<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        let v: Vec<f64> = self
-            .model
-            .joints()
-            .iter()
-            .map(|j| j.limits.effort.unwrap_or(f64::INFINITY))
-            .collect();
-        vec_out(py, &v)
+        self.per_joint(py, |l| l.effort.unwrap_or(f64::INFINITY))
     }
 
     /// Gravity in the world frame, shape `(3,)`, m/s².

@@ -18,8 +18,12 @@ use crate::errors::nn_error;
 /// The paper's Gaussian width, `Δ = √2` (`Δ² = 2`).
 const SQRT_2: f64 = std::f64::consts::SQRT_2;
 
-fn spec(levels: &Bound<'_, PyAny>, width: f64, dims: usize) -> PyResult<GridSpec> {
-    let levels = read_any_vec(levels, "levels")?;
+/// `dims` inputs on the grid `levels` (default the paper's `(-1, 1)`), width `Δ`.
+fn spec(levels: Option<&Bound<'_, PyAny>>, width: f64, dims: usize) -> PyResult<GridSpec> {
+    let levels = match levels {
+        Some(l) => read_any_vec(l, "levels")?,
+        None => vec![-1.0, 1.0],
+    };
     Ok(GridSpec::uniform(dims, &levels, width))
 }
 
@@ -64,6 +68,64 @@ fn output_of<'py, N: RbfNetwork>(
     Ok(vec_out(py, &y))
 }
 
+/// The methods both network classes share; `$new` is the constructor block
+/// (with its attributes), `$s` the regressor's name in the docs.
+macro_rules! network_class {
+    ($ty:ident, $pyname:literal, $s:literal, $eq:literal, { $($new:tt)* }) => {
+        #[pymethods]
+        impl $ty {
+            $($new)*
+
+            /// Input dimension `d·n` of `Z`.
+            #[getter]
+            fn input_dim(&self) -> usize {
+                self.net.input_dim()
+            }
+
+            /// Regressor length (`n·m^d` DCRBF, `m^{d·n}` conventional).
+            #[getter]
+            fn num_nodes(&self) -> usize {
+                self.net.num_nodes()
+            }
+
+            /// Number of joints `n`.
+            #[getter]
+            fn n_joints(&self) -> usize {
+                self.net.n_joints()
+            }
+
+            #[doc = concat!("`", $s, "` (eq. ", $eq, "), shape `(num_nodes,)`, for `z` of shape `(input_dim,)`.")]
+            fn regressor<'py>(
+                &mut self,
+                py: Python<'py>,
+                z: &Bound<'py, PyAny>,
+            ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+                regressor_of(&self.net, z, &mut self.z, &mut self.s)?;
+                Ok(vec_out(py, &self.s))
+            }
+
+            #[doc = concat!("`Ŵᵀ ", $s, "`, shape `(outputs,)`, for weights of shape `(num_nodes, outputs)`.")]
+            fn output<'py>(
+                &mut self,
+                py: Python<'py>,
+                weights: &Bound<'py, PyAny>,
+                z: &Bound<'py, PyAny>,
+            ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+                output_of(py, &self.net, weights, z, &mut self.z, &mut self.s)
+            }
+
+            fn __repr__(&self) -> String {
+                format!(
+                    concat!($pyname, "(n_joints={}, input_dim={}, num_nodes={})"),
+                    self.net.n_joints(),
+                    self.net.input_dim(),
+                    self.net.num_nodes()
+                )
+            }
+        }
+    };
+}
+
 /// The dimension-compressed RBF network (DCRBF) of §3.2, `n·m^d` nodes.
 #[pyclass(name = "Dcrbf", module = "neurobarrier._native")]
 pub struct PyDcrbf {
@@ -81,10 +143,7 @@ impl PyDcrbf {
         dims: usize,
         normalise: bool,
     ) -> PyResult<Self> {
-        let spec = match levels {
-            Some(l) => spec(l, width, dims)?,
-            None => GridSpec::uniform(dims, &[-1.0, 1.0], width),
-        };
+        let spec = spec(levels, width, dims)?;
         let net = Dcrbf::new(n_joints, &spec, normalise).map_err(|e| nn_error(&e))?;
         Ok(Self {
             z: vec![0.0; net.input_dim()],
@@ -94,8 +153,7 @@ impl PyDcrbf {
     }
 }
 
-#[pymethods]
-impl PyDcrbf {
+network_class!(PyDcrbf, "Dcrbf", "S'(Z)", "36", {
     /// `n_joints` sub-networks of `dims` inputs each, centres on the grid
     /// `levels^dims` (same unit as the inputs), Gaussian width `Δ = width`
     /// (eq. 24: `exp(−‖ξ − δ‖²/Δ²)`); `normalise` divides `S'(Z)` by its sum.
@@ -111,53 +169,7 @@ impl PyDcrbf {
     ) -> PyResult<Self> {
         Self::build(n_joints, levels, width, dims, normalise)
     }
-    /// Input dimension `d·n` of `Z`.
-    #[getter]
-    fn input_dim(&self) -> usize {
-        self.net.input_dim()
-    }
-
-    /// Regressor length `n·m^d`.
-    #[getter]
-    fn num_nodes(&self) -> usize {
-        self.net.num_nodes()
-    }
-
-    /// Number of joints (sub-networks) `n`.
-    #[getter]
-    fn n_joints(&self) -> usize {
-        self.net.n_joints()
-    }
-
-    /// `S'(Z)` (eq. 36), shape `(num_nodes,)`, for `z` of shape `(input_dim,)`.
-    fn regressor<'py>(
-        &mut self,
-        py: Python<'py>,
-        z: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        regressor_of(&self.net, z, &mut self.z, &mut self.s)?;
-        Ok(vec_out(py, &self.s))
-    }
-
-    /// `Ŵᵀ S'(Z)` (eq. 34), shape `(outputs,)`, for weights `(num_nodes, outputs)`.
-    fn output<'py>(
-        &mut self,
-        py: Python<'py>,
-        weights: &Bound<'py, PyAny>,
-        z: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        output_of(py, &self.net, weights, z, &mut self.z, &mut self.s)
-    }
-
-    fn __repr__(&self) -> String {
-        format!(
-            "Dcrbf(n_joints={}, input_dim={}, num_nodes={})",
-            self.net.n_joints(),
-            self.net.input_dim(),
-            self.net.num_nodes()
-        )
-    }
-}
+});
 
 /// The conventional tensor-grid RBF network of eq. (29), `m^{d·n}` nodes.
 #[pyclass(name = "ConventionalRbf", module = "neurobarrier._native")]
@@ -167,8 +179,7 @@ pub struct PyConventionalRbf {
     s: Vec<f64>,
 }
 
-#[pymethods]
-impl PyConventionalRbf {
+network_class!(PyConventionalRbf, "ConventionalRbf", "S(Z)", "29", {
     /// The same grid as `Dcrbf` over all `d·n` inputs at once: `m^{d·n}`
     /// nodes (256 for the paper's n = 2, m = 2, d = 4). Sizes whose storage
     /// exceeds the crate's memory limit raise `ConfigError` stating the bytes.
@@ -180,10 +191,7 @@ impl PyConventionalRbf {
         width: f64,
         dims: usize,
     ) -> PyResult<Self> {
-        let spec = match levels {
-            Some(l) => spec(l, width, dims)?,
-            None => GridSpec::uniform(dims, &[-1.0, 1.0], width),
-        };
+        let spec = spec(levels, width, dims)?;
         let net = ConventionalRbf::new(n_joints, &spec).map_err(|e| nn_error(&e))?;
         Ok(Self {
             z: vec![0.0; net.input_dim()],
@@ -191,51 +199,4 @@ impl PyConventionalRbf {
             net,
         })
     }
-
-    /// Input dimension `d·n` of `Z`.
-    #[getter]
-    fn input_dim(&self) -> usize {
-        self.net.input_dim()
-    }
-
-    /// Regressor length `m^{d·n}`.
-    #[getter]
-    fn num_nodes(&self) -> usize {
-        self.net.num_nodes()
-    }
-
-    /// Number of joints `n`.
-    #[getter]
-    fn n_joints(&self) -> usize {
-        self.net.n_joints()
-    }
-
-    /// `S(Z)` (eq. 29), shape `(num_nodes,)`, for `z` of shape `(input_dim,)`.
-    fn regressor<'py>(
-        &mut self,
-        py: Python<'py>,
-        z: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        regressor_of(&self.net, z, &mut self.z, &mut self.s)?;
-        Ok(vec_out(py, &self.s))
-    }
-
-    /// `Ŵᵀ S(Z)` (eq. 23), shape `(outputs,)`, for weights `(num_nodes, outputs)`.
-    fn output<'py>(
-        &mut self,
-        py: Python<'py>,
-        weights: &Bound<'py, PyAny>,
-        z: &Bound<'py, PyAny>,
-    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        output_of(py, &self.net, weights, z, &mut self.z, &mut self.s)
-    }
-
-    fn __repr__(&self) -> String {
-        format!(
-            "ConventionalRbf(n_joints={}, input_dim={}, num_nodes={})",
-            self.net.n_joints(),
-            self.net.input_dim(),
-            self.net.num_nodes()
-        )
-    }
-}
+});
