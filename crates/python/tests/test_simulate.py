@@ -95,7 +95,8 @@ def test_missing_scenario_file():
 
 def test_two_threads_run_in_parallel():
     """The GIL is released while stepping: the two calls' intervals overlap."""
-    d = short(PANDA, 4.0)
+    d = short(PANDA, 40.0)  # 80 000 periods of the 7-DOF arm: long enough to overlap on a loaded machine
+    d["output"]["trace_decimation"] = 1000
     barrier = threading.Barrier(2)
 
     def work(_):
