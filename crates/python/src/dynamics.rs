@@ -33,9 +33,9 @@ pub struct PyModel {
 fn load_options(
     lock: Option<&Bound<'_, PyDict>>,
     gravity: Option<&Bound<'_, PyAny>>,
-    allow_massless_links: bool,
+    strict_inertia: bool,
 ) -> PyResult<LoadOptions> {
-    let mut opts = LoadOptions::default().allow_massless_links(allow_massless_links);
+    let mut opts = LoadOptions::default().strict_inertia(strict_inertia);
     if let Some(lock) = lock {
         for (k, v) in lock.iter() {
             let joint: String = k
@@ -106,30 +106,32 @@ impl PyModel {
 impl PyModel {
     /// Loads a URDF file. `lock` maps joint names to the position (rad or m)
     /// they are fixed at; `gravity` is the world-frame gravity (m/s², default
-    /// `[0, 0, -9.81]`). Raises `ModelError` carrying the loader's message.
+    /// `[0, 0, -9.81]`); `strict_inertia` is `LoadOptions::strict_inertia`
+    /// (refuse massless moving links). Raises `ModelError` carrying the
+    /// loader's message.
     #[staticmethod]
-    #[pyo3(signature = (path, lock=None, gravity=None, allow_massless_links=false))]
+    #[pyo3(signature = (path, lock=None, gravity=None, strict_inertia=false))]
     fn from_urdf(
         path: PathBuf,
         lock: Option<&Bound<'_, PyDict>>,
         gravity: Option<&Bound<'_, PyAny>>,
-        allow_massless_links: bool,
+        strict_inertia: bool,
     ) -> PyResult<Self> {
-        let opts = load_options(lock, gravity, allow_massless_links)?;
+        let opts = load_options(lock, gravity, strict_inertia)?;
         let model = Model::from_urdf_file(&path, &opts).map_err(|e| model_error(&e))?;
         Ok(Self::wrap(model))
     }
 
     /// Loads a URDF document from a string (errors name the source `<string>`).
     #[staticmethod]
-    #[pyo3(signature = (text, lock=None, gravity=None, allow_massless_links=false))]
+    #[pyo3(signature = (text, lock=None, gravity=None, strict_inertia=false))]
     fn from_urdf_string(
         text: &str,
         lock: Option<&Bound<'_, PyDict>>,
         gravity: Option<&Bound<'_, PyAny>>,
-        allow_massless_links: bool,
+        strict_inertia: bool,
     ) -> PyResult<Self> {
-        let opts = load_options(lock, gravity, allow_massless_links)?;
+        let opts = load_options(lock, gravity, strict_inertia)?;
         let model = Model::from_urdf_str(text, &opts).map_err(|e| model_error(&e))?;
         Ok(Self::wrap(model))
     }

@@ -2,7 +2,7 @@
 
 1. Every committed Pinocchio golden (crates/robot-model/tests/data) agrees
    with neurobarrier.Model to the tolerance of the Rust test
-   pinocchio_golden.rs: max|ours - pin| <= 1e-9 * max(max|pin|, 1e-3).
+   pinocchio_golden.rs: max|ours - pin| <= 1e-10 * max(max|pin|, 1e-3).
 2. Bit for bit: `cargo xtask dynamics` (the Rust CLI, serde_json's shortest
    round-trip numbers) at the golden states (rounded to 12 significant digits,
    which both JSON parsers read exactly) equals the Python results exactly.
@@ -19,7 +19,7 @@ import neurobarrier as nb
 from conftest import GOLDEN, ROOT
 
 GOLDENS = sorted(GOLDEN.glob("golden_*.json"))
-REL_TOL = 1e-9
+REL_TOL = 1e-10
 
 
 def load(path):
@@ -40,7 +40,7 @@ def close(name, ours, ref, tol=REL_TOL):
 
 
 def test_goldens_present():
-    assert len(GOLDENS) >= 6, "the Pinocchio goldens of robot-model are missing"
+    assert len(GOLDENS) >= 10, "the Pinocchio goldens of robot-model are missing"
 
 
 @pytest.mark.parametrize("path", GOLDENS, ids=lambda p: p.stem)
@@ -134,7 +134,7 @@ except ImportError:  # the optional `pin` wheel is not installed
 
 
 def to_pin_q(pm, q):
-    """One angle per joint -> Pinocchio's q, where a continuous joint is (cos, sin)."""
+    """Angles in Pinocchio's joint order -> Pinocchio's q, where a continuous joint is (cos, sin)."""
     out = np.zeros(pm.nq)
     for jid in range(1, pm.njoints):
         j = pm.joints[jid]
@@ -158,16 +158,20 @@ def test_matches_live_pinocchio(path):
     pm.gravity.linear = np.array(g["gravity"])
     pd = pm.createData()
     m = model_of(g)
-    assert [pm.names[i] for i in range(1, pm.njoints)] == m.joint_names
+    # Pinocchio may order joints differently (children by name): P maps ours to its order.
+    P = np.zeros((m.nv, m.nv))
+    for jid in range(1, pm.njoints):
+        P[pm.joints[jid].idx_v, m.joint_names.index(pm.names[jid])] = 1.0
     for s in g["states"]:
         q, v, a, tau = (np.array(s[k]) for k in ("q", "v", "a", "tau"))
-        pq = to_pin_q(pm, q)
-        close("rnea", m.rnea(q, v, a), pin.rnea(pm, pd, pq, v, a), 1e-10)
+        pq, pv, pa, pt = to_pin_q(pm, P @ q), P @ v, P @ a, P @ tau
+        close("rnea", m.rnea(q, v, a), P.T @ pin.rnea(pm, pd, pq, pv, pa), 1e-10)
         M = pin.crba(pm, pd, pq)
         M = np.triu(M) + np.triu(M, 1).T
-        close("crba", m.crba(q), M, 1e-10)
-        close("nle", m.nonlinear_effects(q, v), pin.nonLinearEffects(pm, pd, pq, v), 1e-10)
-        close("gravity", m.gravity(q), pin.computeGeneralizedGravity(pm, pd, pq), 1e-10)
-        close("aba", m.aba(q, v, tau), pin.aba(pm, pd, pq, v, tau), 1e-10)
-        close("coriolis", m.coriolis_matrix(q, v), pin.computeCoriolisMatrix(pm, pd, pq, v), 1e-10)
-        close("kinetic", m.kinetic_energy(q, v), pin.computeKineticEnergy(pm, pd, pq, v), 1e-10)
+        close("crba", m.crba(q), P.T @ M @ P, 1e-10)
+        close("nle", m.nonlinear_effects(q, v), P.T @ pin.nonLinearEffects(pm, pd, pq, pv), 1e-10)
+        close("gravity", m.gravity(q), P.T @ pin.computeGeneralizedGravity(pm, pd, pq), 1e-10)
+        close("aba", m.aba(q, v, tau), P.T @ pin.aba(pm, pd, pq, pv, pt), 1e-10)
+        C = pin.computeCoriolisMatrix(pm, pd, pq, pv)
+        close("coriolis", m.coriolis_matrix(q, v), P.T @ C @ P, 1e-10)
+        close("kinetic", m.kinetic_energy(q, v), pin.computeKineticEnergy(pm, pd, pq, pv), 1e-10)

@@ -69,17 +69,18 @@ class Model:
         path: Union[str, os.PathLike[str]],
         lock: Optional[Mapping[str, float]] = None,
         gravity: Optional[ArrayLike] = None,
-        allow_massless_links: bool = False,
+        strict_inertia: bool = False,
     ) -> "Model":
         """Loads a URDF file; ``lock`` fixes joints at positions (rad or m);
-        ``gravity`` (3,) m/s² in the world frame, default [0, 0, -9.81].
-        Raises ``ModelError``."""
+        ``gravity`` (3,) m/s² in the world frame, default [0, 0, -9.81];
+        ``strict_inertia`` refuses massless moving links (robot-model's
+        ``LoadOptions::strict_inertia``). Raises ``ModelError``."""
     @staticmethod
     def from_urdf_string(
         text: str,
         lock: Optional[Mapping[str, float]] = None,
         gravity: Optional[ArrayLike] = None,
-        allow_massless_links: bool = False,
+        strict_inertia: bool = False,
     ) -> "Model":
         """Loads a URDF document from a string. Raises ``ModelError``."""
     @property
