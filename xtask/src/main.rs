@@ -16,6 +16,7 @@ mod reproduce;
 mod scaling;
 mod simulate;
 mod sweep;
+mod test_cmd;
 
 /// neurobarrier's task runner.
 #[derive(Parser)]
@@ -41,6 +42,8 @@ enum Command {
     Scaling(scaling::Args),
     /// Monte Carlo over noise seeds and scenario values, in parallel.
     Sweep(sweep::Args),
+    /// Every test: cargo test --workspace, then the Python wheel and its pytest suite.
+    Test(test_cmd::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -53,6 +56,7 @@ fn main() -> std::process::ExitCode {
         Command::BenchStep(a) => bench_step::run(a),
         Command::Scaling(a) => scaling::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Test(a) => test_cmd::run_tests(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
