@@ -4,7 +4,8 @@
 //! It binds the workspace crates without adding numerics of its own:
 //! [`dynamics`] (robot-model: `Model`), [`networks`] (nn: `Dcrbf`,
 //! `ConventionalRbf`), [`controllers`] (control: `IblfController` and the
-//! baselines), [`simulate`] (sim: `simulate`, `load_scenario`) and
+//! baselines), [`simulate`] (sim: `simulate`, `load_scenario`), [`experiments`]
+//! (`reproduce_paper`, `sweep`, `scaling`) and
 //! [`errors`] (the exception hierarchy). The pure-Python package in
 //! `python/neurobarrier/` re-exports everything and holds the type stubs.
 //!
@@ -23,12 +24,12 @@ pub mod arrays;
 pub mod controllers;
 pub mod dynamics;
 pub mod errors;
+pub mod experiments;
 pub mod networks;
 pub mod simulate;
 
 /// The extension module. Adding a function is one `add_function` line here
-/// (e.g. the experiments crate's `reproduce_paper`, `sweep`, `scaling`) plus
-/// its re-export in `python/neurobarrier/__init__.py` and its stub.
+/// plus its re-export in `python/neurobarrier/__init__.py` and its stub.
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
@@ -41,6 +42,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<controllers::PyBacksteppingController>()?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::load_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::reproduce_paper, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(experiments::scaling, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

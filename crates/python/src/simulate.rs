@@ -101,7 +101,10 @@ fn from_toml<'py>(py: Python<'py>, v: &toml::Value) -> PyResult<Bound<'py, PyAny
 }
 
 /// A JSON value as a Python object (`null` — also a NaN metric — is `None`).
-fn from_json<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn from_json<'py>(
+    py: Python<'py>,
+    v: &serde_json::Value,
+) -> PyResult<Bound<'py, PyAny>> {
     Ok(match v {
         serde_json::Value::Null => py.None().into_bound(py),
         serde_json::Value::Bool(b) => b.into_pyobject(py)?.to_owned().into_any(),
@@ -132,7 +135,7 @@ fn from_json<'py>(py: Python<'py>, v: &serde_json::Value) -> PyResult<Bound<'py,
     })
 }
 
-fn to_json<T: serde::Serialize>(x: &T) -> PyResult<serde_json::Value> {
+pub(crate) fn to_json<T: serde::Serialize>(x: &T) -> PyResult<serde_json::Value> {
     serde_json::to_value(x).map_err(|e| PyValueError::new_err(format!("serialising: {e}")))
 }
 
@@ -160,9 +163,8 @@ fn scenario_of(obj: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Sc
 /// `simulate(load_scenario(p))` runs from any directory.
 #[pyfunction]
 pub fn load_scenario<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyAny>> {
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        ScenarioError::new_err(format!("cannot read scenario file {}: {e}", path.display()))
-    })?;
+    let text = sim::limits::read_scenario_text(&path, sim::limits::MAX_SCENARIO_BYTES)
+        .map_err(|e| ScenarioError::new_err(e.to_string()))?;
     let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
         ScenarioError::new_err(format!("{}: {}", path.display(), e.message().trim()))
     })?;

@@ -14,6 +14,10 @@ in and out.
   ``LogBlfController``, ``BacksteppingController``: ``compute(x1, x2, xd,
   xd_dot, xd_ddot) -> tau`` and ``adapt(dt)``, ``diagnostics()``, ``weights``.
 - ``simulate(scenario)``: a scenario file or dict, run with the GIL released.
+- ``reproduce_paper(out_dir)``, ``sweep(scenario, seeds, vary=[...])``,
+  ``scaling(out)``: the experiments ``cargo xtask`` runs, same defaults, same
+  files written (atomically) into the output folder; each returns a dict of
+  what it wrote.
 
 Units are SI throughout: rad, rad/s, rad/s², m, kg, N·m, s. Vectors have shape
 ``(n,)`` for an n-joint robot. Errors derive from ``NeurobarrierError``, a
@@ -47,6 +51,9 @@ from ._native import (
     SimulationError,
     StepError,
     load_scenario,
+    reproduce_paper,
+    scaling,
+    sweep,
 )
 
 __version__ = _native.__version__
@@ -70,7 +77,10 @@ __all__ = [
     "SimulationResult",
     "StepError",
     "load_scenario",
+    "reproduce_paper",
+    "scaling",
     "simulate",
+    "sweep",
 ]
 
 

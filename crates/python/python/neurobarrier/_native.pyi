@@ -292,3 +292,36 @@ def simulate(
 
 def load_scenario(path: Union[str, os.PathLike[str]]) -> Dict[str, Any]:
     """A scenario TOML file as a dict, ``robot.urdf`` made absolute."""
+
+def reproduce_paper(
+    out_dir: Union[str, os.PathLike[str]],
+    models: Optional[Union[str, os.PathLike[str]]] = None,
+    seed: Optional[int] = None,
+    jobs: Optional[int] = None,
+) -> Dict[str, Any]:
+    """The paper's five runs + Fig. 6 analysis into ``out_dir``; see ``neurobarrier.reproduce_paper``."""
+
+def sweep(
+    scenario: Union[str, os.PathLike[str]],
+    seeds: int,
+    vary: List[str] = ...,
+    first_seed: Optional[int] = None,
+    duration: Optional[float] = None,
+    out: Optional[Union[str, os.PathLike[str]]] = None,
+    max_runs: int = ...,
+) -> Dict[str, Any]:
+    """A Monte Carlo sweep (combinations × seeds); see ``neurobarrier.sweep``."""
+
+def scaling(
+    out: Union[str, os.PathLike[str]] = "out/scaling",
+    max_dof: int = 7,
+    max_bytes: int = 1 << 30,
+    repetitions: int = 7,
+    repetition_ms: float = 100.0,
+    rtf_seconds: float = 2.0,
+    rtf_budget: float = 60.0,
+    urdf: Optional[Union[str, os.PathLike[str]]] = None,
+    generated_chain: bool = False,
+    normalise: bool = True,
+) -> Dict[str, Any]:
+    """The DCRBF-vs-RBF scaling study; see ``neurobarrier.scaling``."""

@@ -1,0 +1,162 @@
+//! `reproduce_paper`, `sweep` and `scaling`: the experiments crate
+//! (`neurobarrier-experiments`) from Python, the same functions `cargo xtask`
+//! calls, with the same defaults.
+//!
+//! Each call runs with the GIL released (`Python::detach`), so other Python
+//! threads go on meanwhile; the work itself is parallel (rayon, one worker
+//! per core unless `jobs` says otherwise). The experiments have no
+//! cancellation point, so Ctrl-C is delivered as `KeyboardInterrupt` when the
+//! call returns (the signal is checked right after). Every output is written
+//! atomically into `out` by the experiments crate; the returned dicts carry
+//! what the files hold.
+
+use std::path::PathBuf;
+
+use ::experiments::scaling::{ScalingOptions, scaling as run_scaling};
+use ::experiments::sweep::{SweepOptions, sweep as run_sweep};
+use ::experiments::{ReproduceOptions, reproduce_paper as run_reproduce};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::errors::NeurobarrierError;
+use crate::simulate::{from_json, to_json};
+
+/// An experiments-crate error as a `NeurobarrierError` with the whole cause chain.
+fn experiment_error(what: &str, e: &anyhow::Error) -> PyErr {
+    NeurobarrierError::new_err(format!("{what}: {e:#}"))
+}
+
+/// Runs the paper's five Section 4 runs (`dcrbf`, `rbf`, `no_nn`, `log_blf`,
+/// `dcrbf_smooth_tau2`), the Fig. 6 analysis, and writes the figures,
+/// `report.md`, `metrics.json` and `provenance.json` into `out_dir`, as
+/// `cargo xtask reproduce-paper` does. `models` is the directory holding
+/// `paper-dcrbf.toml` and `paper-rbf.toml` (default: the workspace's
+/// `models/xia2019-2link`, relative to the current directory); `seed`
+/// replaces every file's noise seed; `jobs` sets the worker threads (default
+/// one per core). Returns `{"out", "table", "metrics"}`: the output folder,
+/// the report's main table (Markdown) and the `metrics.json` document.
+#[pyfunction]
+#[pyo3(signature = (out_dir, models=None, seed=None, jobs=None))]
+pub fn reproduce_paper<'py>(
+    py: Python<'py>,
+    out_dir: PathBuf,
+    models: Option<PathBuf>,
+    seed: Option<u64>,
+    jobs: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let opts = ReproduceOptions {
+        out: out_dir,
+        models: models.unwrap_or_else(|| PathBuf::from("models/xia2019-2link")),
+        seed,
+        jobs,
+    };
+    let table = py
+        .detach(|| run_reproduce(&opts, None).map(|r| r.table))
+        .map_err(|e| experiment_error("reproduce_paper", &e))?;
+    py.check_signals()?;
+    let path = opts.out.join("metrics.json");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| NeurobarrierError::new_err(format!("reading back {}: {e}", path.display())))?;
+    // Python's own parser: correctly rounded, so the dict equals what
+    // `json.loads` of the file gives, digit for digit.
+    let metrics = py.import("json")?.call_method1("loads", (text,))?;
+    let d = PyDict::new(py);
+    d.set_item("out", opts.out.display().to_string())?;
+    d.set_item("table", table)?;
+    d.set_item("metrics", metrics)?;
+    Ok(d)
+}
+
+/// A Monte Carlo sweep of one scenario file, as `cargo xtask sweep`: every
+/// combination of the `vary` values (`"key=v1,v2,…"`, a dotted path into the
+/// scenario TOML, e.g. `"disturbance.noise_sigma=0,0.5"`) times `seeds` noise
+/// seeds starting at `first_seed` (default the file's `seed`); `duration`
+/// (s) overrides the file's; `out` defaults to `out/sweep/<name>`;
+/// `max_runs` refuses a larger sweep before anything runs (default
+/// `sim::limits::DEFAULT_MAX_SWEEP_RUNS`). Writes `runs.csv`,
+/// `summary.json`, `summary.md` and the sweep figure. Returns `{"out",
+/// "markdown", "summaries", "records", "wall_s"}`; a run that stops at a
+/// barrier is a record with its status, not an exception.
+#[pyfunction]
+#[pyo3(signature = (scenario, seeds, vary=Vec::new(), first_seed=None, duration=None, out=None, max_runs=sim::limits::DEFAULT_MAX_SWEEP_RUNS))]
+#[allow(clippy::too_many_arguments)]
+pub fn sweep<'py>(
+    py: Python<'py>,
+    scenario: PathBuf,
+    seeds: u64,
+    vary: Vec<String>,
+    first_seed: Option<u64>,
+    duration: Option<f64>,
+    out: Option<PathBuf>,
+    max_runs: u64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let opts = SweepOptions {
+        scenario,
+        seeds,
+        first_seed,
+        vary,
+        duration,
+        out,
+        max_runs,
+    };
+    let r = py
+        .detach(|| run_sweep(&opts, None))
+        .map_err(|e| experiment_error("sweep", &e))?;
+    py.check_signals()?;
+    let d = PyDict::new(py);
+    d.set_item("out", r.out.display().to_string())?;
+    d.set_item("markdown", &r.markdown)?;
+    d.set_item("summaries", from_json(py, &to_json(&r.summaries)?)?)?;
+    d.set_item("records", from_json(py, &to_json(&r.records)?)?)?;
+    d.set_item("wall_s", r.wall_s)?;
+    Ok(d)
+}
+
+/// The scaling study, as `cargo xtask scaling` (same defaults): the DCRBF
+/// against the conventional RBF for n = 1..=`max_dof` joints — nodes,
+/// weights, memory, the median step time of `repetitions` repetitions of
+/// about `repetition_ms` ms each, and the closed-loop real-time factor over
+/// `rtf_seconds` of simulated time (skipped past `rtf_budget` s of estimated
+/// wall time); networks over `max_bytes` are reported infeasible. The chain is
+/// the first n joints of `urdf` (default the Panda) or a `generated_chain`.
+/// Writes `scaling.md`, `scaling.json` and the plot into `out`. Returns
+/// `{"entries", "markdown", "notes"}`. Timings depend on the machine and its
+/// load; sizes do not.
+#[pyfunction]
+#[pyo3(signature = (out="out/scaling".into(), max_dof=7, max_bytes=1 << 30, repetitions=7, repetition_ms=100.0, rtf_seconds=2.0, rtf_budget=60.0, urdf=None, generated_chain=false, normalise=true))]
+#[allow(clippy::too_many_arguments)]
+pub fn scaling<'py>(
+    py: Python<'py>,
+    out: PathBuf,
+    max_dof: usize,
+    max_bytes: u64,
+    repetitions: usize,
+    repetition_ms: f64,
+    rtf_seconds: f64,
+    rtf_budget: f64,
+    urdf: Option<PathBuf>,
+    generated_chain: bool,
+    normalise: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let opts = ScalingOptions {
+        max_dof,
+        out,
+        max_bytes,
+        repetitions,
+        repetition_ms,
+        rtf_seconds,
+        rtf_budget,
+        urdf,
+        generated_chain,
+        normalise,
+    };
+    let r = py
+        .detach(|| run_scaling(&opts, None))
+        .map_err(|e| experiment_error("scaling", &e))?;
+    py.check_signals()?;
+    let d = PyDict::new(py);
+    d.set_item("entries", from_json(py, &to_json(&r.entries)?)?)?;
+    d.set_item("markdown", &r.markdown)?;
+    d.set_item("notes", r.notes)?;
+    Ok(d)
+}
