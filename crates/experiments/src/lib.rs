@@ -9,6 +9,7 @@ pub mod scaling;
 pub mod summary;
 pub mod sweep;
 pub mod sweep_vary;
+pub mod timing;
 
 use std::time::Instant;
 

@@ -53,6 +53,8 @@ use std::time::Instant;
 
 use plot::log::{Panel, Series, write_panels};
 
+use crate::timing::median;
+
 /// Pinocchio's ABA on a 7-DOF arm on this kind of machine (issue 6), ns.
 const ABA_7DOF_NS: f64 = 1900.0;
 /// Levels per input dimension (the paper's `{−1, 1}`).
@@ -704,20 +706,6 @@ fn median_plant_ns(plant: &Plant, reps: usize, target_ns: f64) -> f64 {
     t
 }
 
-/// Median of `v` (mean of the two middle values for even lengths); NaN if empty.
-pub fn median(v: &mut [f64]) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let m = v.len() / 2;
-    if v.len() % 2 == 1 {
-        v[m]
-    } else {
-        0.5 * (v[m - 1] + v[m])
-    }
-}
-
 /// Runs `steps` ms of the closed loop from `x1(0) = x_d(0)`, `x2(0) = ẋ_d(0)`;
 /// returns the wall time, s.
 fn closed_loop<C: Controller>(ctrl: &mut C, plant: &Plant, steps: usize) -> anyhow::Result<f64> {
@@ -1137,13 +1125,6 @@ mod tests {
         };
         let line = json_line(&[e]).unwrap();
         assert!(line.contains(&format!("\"bytes\":{}", s.bytes)), "{line}");
-    }
-
-    #[test]
-    fn median_of_odd_and_even() {
-        assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
-        assert_eq!(median(&mut [4.0, 1.0, 3.0, 2.0]), 2.5);
-        assert!(median(&mut []).is_nan());
     }
 
     #[test]
