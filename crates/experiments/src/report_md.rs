@@ -332,19 +332,6 @@ pub fn comparison(runs: &[RunInfo<'_>]) -> String {
     r
 }
 
-/// `Some(true)` if `git status --porcelain` in `dir`'s repository lists
-/// changes; `None` outside a repository or without git.
-pub fn git_dirty(dir: &std::path::Path) -> Option<bool> {
-    let out = std::process::Command::new("git")
-        .arg("-C")
-        .arg(dir)
-        .args(["status", "--porcelain", "--untracked-files=no"])
-        .stderr(std::process::Stdio::null())
-        .output()
-        .ok()?;
-    out.status.success().then_some(!out.stdout.is_empty())
-}
-
 /// The whole report.
 pub fn render(inp: &Inputs<'_>) -> String {
     let mut r = String::new();
@@ -358,7 +345,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
             p.written_utc.as_deref().unwrap_or("unknown time"),
             p.neurobarrier_version,
             p.git_commit.as_deref().map_or("unknown".into(), |c| format!("`{c}`")),
-            match inp.runs.first().and_then(|ri| git_dirty(ri.scenario.base_dir())) {
+            match inp.runs.first().and_then(|ri| sim::output::git_dirty(ri.scenario.base_dir())) {
                 Some(true) => " (the working tree had uncommitted changes)",
                 _ => "",
             },

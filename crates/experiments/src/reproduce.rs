@@ -460,7 +460,7 @@ fn provenance_json(done: &[Done]) -> Result<String> {
     let v = serde_json::json!({
         "command": "cargo xtask reproduce-paper",
         "xtask_version": env!("CARGO_PKG_VERSION"),
-        "git_dirty": crate::report_md::git_dirty(models_dir(done)),
+        "git_dirty": sim::output::git_dirty(models_dir(done)),
         "runs": runs,
     });
     Ok(serde_json::to_string_pretty(&v)?)

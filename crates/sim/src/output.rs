@@ -58,7 +58,10 @@ impl Provenance {
     }
 }
 
-fn git_commit(dir: &Path) -> Option<String> {
+/// The workspace's one git describe: `git -C dir <args>` (`dir = "."` when
+/// empty), its stdout if git ran and succeeded; `None` without git or outside
+/// a repository. Stderr is discarded.
+fn git_output(dir: &Path, args: &[&str]) -> Option<Vec<u8>> {
     let out = std::process::Command::new("git")
         .arg("-C")
         .arg(if dir.as_os_str().is_empty() {
@@ -66,15 +69,26 @@ fn git_commit(dir: &Path) -> Option<String> {
         } else {
             dir
         })
-        .args(["rev-parse", "HEAD"])
+        .args(args)
         .stderr(std::process::Stdio::null())
         .output()
         .ok()?;
-    if !out.status.success() {
-        return None;
-    }
-    let s = String::from_utf8(out.stdout).ok()?.trim().to_owned();
+    out.status.success().then_some(out.stdout)
+}
+
+/// `git rev-parse HEAD` in `dir`'s repository (a hex commit id of at least 7
+/// digits); `None` outside a repository or without git.
+pub fn git_commit(dir: &Path) -> Option<String> {
+    let out = git_output(dir, &["rev-parse", "HEAD"])?;
+    let s = String::from_utf8(out).ok()?.trim().to_owned();
     (s.len() >= 7 && s.bytes().all(|b| b.is_ascii_hexdigit())).then_some(s)
+}
+
+/// `Some(true)` if `git status --porcelain --untracked-files=no` in `dir`'s
+/// repository lists changes to tracked files; `None` outside a repository or
+/// without git.
+pub fn git_dirty(dir: &Path) -> Option<bool> {
+    git_output(dir, &["status", "--porcelain", "--untracked-files=no"]).map(|o| !o.is_empty())
 }
 
 /// `YYYY-MM-DDTHH:MM:SSZ` from the system clock (days-to-civil conversion
