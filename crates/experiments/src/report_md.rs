@@ -30,47 +30,67 @@ pub struct Inputs<'a> {
     pub figures: Vec<&'a str>,
 }
 
-/// The errata of NOTES.md and the other deviations from the printed paper
-/// (found by this project's crates), with where each one lives. The same
-/// list, with more detail, is in `docs/paper-figures.md`.
-pub const ERRATA: [&str; 14] = [
-    "**NOTES 1. (61): G₁ has `m1 l_k2` — must be `m1 l_k1`.** The printed closed form is not used: the plant's \
-     M, C, G come from the URDF (`models/xia2019-2link/xia2019-2link.urdf`) through robot-model (RNEA/CRBA), \
-     checked against the corrected closed forms (`crates/robot-model/tests/two_link.rs`) and Pinocchio goldens.",
-    "**(61), further: G₁ also lacks `m2 l_k2 g cos(q1 + q2)`** (robot-model README, Deviations): the complete \
-     G₁ is the gradient of the arm's potential energy; the URDF model has it.",
-    "**NOTES 2. (63): C(2,2) = `m2 l1 l_k2 q̇1 sin q2` must be 0.** robot-model's C is the Christoffel form \
-     (Ṁ − 2C skew, tested); the printed C is not used.",
-    "**NOTES 3. (43): `W_k* = A†φ†g` is not the least-squares DCRBF fit `(φA)†g`.** Both are computed; their \
-     residuals are `residual_projected` and `residual_direct` (Fig. 6 analysis below, metrics.json).",
-    "**NOTES 4. Fig. 6's `ΔW = W* − AW_k* − ε` is 0 by construction (ε = κW* = W* − AA†W*).** fig6 plots it \
-     (rounding only); fig6_eps plots the informative ε_γ = κW*_γ beside W*_γ; the report adds ‖ε‖/‖W*‖, \
-     max |μ(Z)| and both residuals.",
-    "**NOTES 5. τ2 of (15)/(48) with `(zᵀ)† = z/‖z‖²` is discontinuous at z = 0.** The paper's form is the \
-     default (`controller.tau2 = \"moore_penrose\"`; `(zᵀ)† = 0` for ‖z‖ ≤ `controller.tau2_z_threshold`, \
-     default 1e−9 rad/s); the smooth per-joint form with the same zᵀτ2 is run `dcrbf_smooth_tau2` \
-     (`controller.tau2 = \"smooth\"`), compared in `ablation_tau2`.",
-    "**NOTES 6. A has rank n(m⁴ − 1) + 1, not full column rank.** A† is a true pseudo-inverse (SVD of the dense \
-     A, cross-checked against the closed-form ANOVA projection; method and agreement in the Fig. 6 table), \
-     never (AᵀA)⁻¹Aᵀ.",
-    "**ρ (10) in the stable form** `ρ = k_a²/(k_a² − x1·x_d) · atanh(u)/u`, `u = e·k_a/(k_a² − x1·x_d)`, V1 in \
-     closed form, α̇ analytic (NOTES numerics; control README, Deviations 1 and 3). Always on.",
-    "**(14) drops ½zᵀṀz** (control README, Deviations 6): the exact V̇2 puts Cα where (47) has C x2. The control \
-     law is unchanged. The Fig. 6 targets F(Z) are computed as (47) is printed, \
-     F = −(Jᵀf + C(x1, x2)x2 + G + Mα̇) (sim's `Plant::unknown_term`).",
-    "**(18): ∂p/∂σ lacks a positive factor k²/(k² − (σ + x_d)²)**; the sign argument stands (control README, \
-     Deviations 6). **(20)** is finite only for |e_i| < k_ai − k_c1i.",
-    "**Discrete time.** The paper's laws are continuous. Here the plant is integrated by RK4 at dt, the \
-     controller samples with zero-order hold, and (50) is advanced over each period by its exact solution with \
-     S', z held (`integrator.weights = \"zoh_exact\"`; `\"rk4\"` selectable). The noise d(t) is drawn once per \
-     controller period and held.",
-    "**Link inertias.** Table 1's I_i are taken about each link's centre of mass (I_i = m_i l_i²/4 exactly), \
-     with the centre of mass at l_i/2 (\"material is uniform\"); the disturbance f acts at the tip (link `tool`) \
-     through Jᵀ, J being (64).",
-    "**Symbols in the figures.** Fig. 5(b)'s `x_2d` is drawn as the virtual control α (11), which x2 is driven \
-     to; the weights of Figs 4(f)/5(f) are the adaptive estimates Ŵ_{k,γ} (DCRBF) and Ŵ_γ (RBF).",
-    "**Network inputs.** ξ_i = [x_1i, x_2i, α_i, α̇_i] (Fig. 2; `network.input_layout = \"state_fig2\"`); the \
-     eqs (24)–(26) reading [e_i, z_i, α_i, α̇_i] is `\"error_eq24\"`.",
+/// The errata of NOTES.md (1–6) and the other deviations from the printed
+/// paper (found by this project's crates), with where each one lives; the
+/// report prints them as a numbered list. This is the one source of the
+/// list: `docs/paper-figures.md` ("Deviations from the printed paper") holds
+/// the same items in the same order, rewrapped, and a test keeps the two
+/// texts equal up to line breaks.
+pub const ERRATA: [&str; 15] = [
+    "**(61), G₁ = (m1 l_k2 + m2 l1) g cos q1 must read m1 l_k1** (NOTES 1), and G₁ also lacks m2 l_k2 g \
+     cos(q1 + q2) (robot-model README, Deviations). The printed closed forms are not used anywhere: the \
+     plant's M, C, G and J come from `models/xia2019-2link/xia2019-2link.urdf` through robot-model \
+     (RNEA/CRBA), which is tested against the corrected closed forms \
+     (`crates/robot-model/tests/two_link.rs`) and Pinocchio goldens.",
+    "**(63), C(2,2) = m2 l1 l_k2 q̇1 sin q2 must be 0** (NOTES 2); robot-model's C is the Christoffel \
+     form (Ṁ − 2C skew-symmetric, tested).",
+    "**(43), A†φ†g ≠ (φA)†g** (NOTES 3): W_k* = A†φ†g is not the least-squares DCRBF fit. Both fits are \
+     computed and their residuals reported (`residual_projected`, `residual_direct`; the Fig. 6 analysis \
+     of `report.md` and `metrics.json`).",
+    "**Fig. 6's ΔW = W* − AW_k* − ε is zero by construction** (NOTES 4; ε = κW* = W* − AA†W*): `fig6` \
+     still shows it, as the paper does (rounding only); `fig6_eps` plots the informative ε_γ = κW*_γ \
+     beside W*_γ, and the report gives ‖ε‖/‖W*‖, max |μ(Z)| and both residuals.",
+    "**τ2 of (15)/(48) is discontinuous at z = 0** (NOTES 5). The paper's Moore–Penrose form, (zᵀ)† = \
+     z/‖z‖², is the default, `controller.tau2 = \"moore_penrose\"`, with (zᵀ)† = 0 for ‖z‖ ≤ \
+     `controller.tau2_z_threshold` (default 1e−9 rad/s; the paper defines only z = 0). The smooth \
+     per-joint form, with the same zᵀτ2 and hence the same Lyapunov derivative, is `controller.tau2 = \
+     \"smooth\"` (run `dcrbf_smooth_tau2`, figure `ablation_tau2`). On this experiment the two track \
+     alike (RMS e within a few per cent, see the report's tables).",
+    "**A has rank n(m⁴ − 1) + 1, not full column rank** (NOTES 6): A† is a true pseudo-inverse (SVD of \
+     the dense A, cross-checked against the closed-form ANOVA projection, which is used for large N; \
+     method and agreement in the Fig. 6 table of `report.md`), never (AᵀA)⁻¹Aᵀ.",
+    "**ρ (10) in its stable form** ρ = k_a²/(k_a² − x1·x_d)·atanh(u)/u, u = e·k_a/(k_a² − x1·x_d); V1 in \
+     closed form; α̇ analytic (NOTES numerics; control README, Deviations 1 and 3). Always on.",
+    "**(14) drops ½zᵀṀz** (control README, Deviations 6): the exact V̇2 has Cα where (47) has C x2. The \
+     control law does not change. The Fig. 6 targets use (47) as printed, F = −(Jᵀf + C(x1, x2)x2 + G + \
+     Mα̇) (sim's `Plant::unknown_term`).",
+    "**(18): ∂p/∂σ lacks a positive factor k²/(k² − (σ + x_d)²)**; the sign argument stands (control \
+     README, Deviations 6). **(20)** is finite only for |e_i| < k_ai − k_c1i. Neither changes a result.",
+    "**Discrete time.** The paper's laws are continuous. The plant is integrated by RK4 at \
+     `integrator.dt` (1 ms), the controller runs at `integrator.controller_period` (1 ms) with zero-order \
+     hold of τ, the weight law (50) is advanced by its exact solution over each period with S′(Z) and z \
+     held (`integrator.weights = \"zoh_exact\"`; `\"rk4\"` selectable), and the noise d(t) is drawn once \
+     per controller period and held.",
+    "**Unstated values, chosen** (each is commented in the scenario files and printed in `report.md`): \
+     Q_γ = 10·I (`network.q`), θ_γ = 0.1 (`network.theta`), Δ = √2 (`network.width`), σ of d(t) = 0.1 N \
+     (`disturbance.noise_sigma`, shared by both components as printed, `disturbance.noise_shared`), Ŵ(0) \
+     = 0 (`network.initial_weight`), the unnormalised S′ (`network.normalise = false`), seed 20190101 \
+     (`seed`, or `--seed`).",
+    "**Network input.** ξ_i = [x_1i, x_2i, α_i, α̇_i] as in Fig. 2 and §3.2.3 (`network.input_layout = \
+     \"state\"`, control's `InputLayout::State`); the eqs (24)–(26) reading [e_i, z_i, α_i, α̇_i] is \
+     `\"error\"` (`InputLayout::Error`). The old spellings `\"state_fig2\"` and `\"error_eq24\"` are \
+     accepted.",
+    "**The arm.** Table 1's I_i are taken about each link's centre of mass (I_i = m_i l_i²/4 exactly), \
+     which sits at l_i/2 (\"material is uniform\"); joint angles are measured from the horizontal, as cos \
+     q1 in (61) implies; the disturbance f acts at the tip (`disturbance.link = \"tool\"`) through Jᵀ, J \
+     being (64).",
+    "**Figure symbols.** Fig. 5(b)'s x_2d is drawn as the virtual control α (11), which x2 is driven to; \
+     the weights in Figs 4(f)/5(f) are the adaptive estimates Ŵ_{k,γ} (DCRBF) and Ŵ_γ (RBF). Panels (a) \
+     and (b) use one set of axes per joint (the two joints' ranges and barriers differ), where the paper \
+     overlays them.",
+    "**Fig. 6's ideal weights** are least-squares fits on samples of the `rbf` run rather than the \
+     adaptive weights at 30 s, with a truncated SVD (`rcond = 1e−6`) because one trajectory makes φ \
+     rank-deficient.",
 ];
 
 fn fmt_list(v: &[f64]) -> String {
@@ -493,8 +513,8 @@ pub fn render(inp: &Inputs<'_>) -> String {
     r.push_str(&fig6_reading(a, w_norm, rel_delta));
 
     r.push_str("## Errata and deviations from the printed paper\n\n");
-    for e in ERRATA {
-        r.push_str(&format!("- {e}\n"));
+    for (k, e) in ERRATA.iter().enumerate() {
+        r.push_str(&format!("{}. {e}\n", k + 1));
     }
     r.push('\n');
 
@@ -535,4 +555,75 @@ pub fn render(inp: &Inputs<'_>) -> String {
     ));
     r.push_str("Data: `metrics.json`, `provenance.json`, and one directory per run.\n");
     r
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ERRATA;
+
+    /// `text` with every run of whitespace (line breaks, indentation) made one space.
+    fn collapse(text: &str) -> String {
+        text.split_whitespace().collect::<Vec<_>>().join(" ")
+    }
+
+    /// The numbered items of the "Deviations from the printed paper" section
+    /// of `docs/paper-figures.md`, each with its line breaks collapsed.
+    fn doc_errata() -> Vec<String> {
+        let path = crate::models_dir().join("../docs/paper-figures.md");
+        let doc = std::fs::read_to_string(&path).expect("docs/paper-figures.md is readable");
+        let start = doc
+            .find("## Deviations from the printed paper\n")
+            .expect("the section exists");
+        let section = &doc[start..];
+        let end = section[3..].find("\n## ").map_or(section.len(), |e| e + 3);
+        let mut items: Vec<String> = Vec::new();
+        for line in section[..end].lines() {
+            let number = line.split_once(". ").and_then(|(k, rest)| {
+                (!k.is_empty() && k.bytes().all(|b| b.is_ascii_digit())).then_some((k, rest))
+            });
+            match number {
+                Some((k, rest)) => {
+                    assert_eq!(k, (items.len() + 1).to_string(), "items numbered in order");
+                    items.push(rest.to_owned());
+                }
+                None if line.starts_with("   ") => {
+                    let last = items
+                        .last_mut()
+                        .expect("an indented line continues an item");
+                    last.push(' ');
+                    last.push_str(line);
+                }
+                None => assert!(items.is_empty() || line.is_empty(), "{line:?}"),
+            }
+        }
+        items.iter().map(|i| collapse(i)).collect()
+    }
+
+    #[test]
+    fn errata_equal_the_docs() {
+        let doc = doc_errata();
+        let ours: Vec<String> = ERRATA.iter().map(|e| collapse(e)).collect();
+        assert_eq!(
+            doc.len(),
+            ours.len(),
+            "as many items in the docs as in ERRATA"
+        );
+        for (k, (d, e)) in doc.iter().zip(&ours).enumerate() {
+            assert_eq!(
+                d,
+                e,
+                "erratum {} differs between docs/paper-figures.md and ERRATA",
+                k + 1
+            );
+        }
+    }
+
+    #[test]
+    fn the_report_numbers_the_errata_as_the_docs_do() {
+        // "erratum 4" in the docs, the figures and the report's readings is
+        // item 4 of this list.
+        assert!(ERRATA[3].contains("Fig. 6's ΔW"));
+        assert!(ERRATA[4].contains("τ2 of (15)/(48)"));
+        assert!(ERRATA[2].contains("(43)"));
+    }
 }
