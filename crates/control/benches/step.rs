@@ -71,7 +71,7 @@ fn bench(cr: &mut Criterion) {
             params(n),
             Some(part(Dcrbf::new(n, &spec, false).unwrap(), n)),
             Tau2Form::paper(),
-            InputLayout::StateFig2,
+            InputLayout::State,
         )
         .unwrap();
         let mut s = inputs(n);
@@ -83,7 +83,7 @@ fn bench(cr: &mut Criterion) {
             params(n),
             None,
             Tau2Form::paper(),
-            InputLayout::StateFig2,
+            InputLayout::State,
         )
         .unwrap();
         let mut s = inputs(n);
@@ -96,7 +96,7 @@ fn bench(cr: &mut Criterion) {
         params(n),
         Some(part(ConventionalRbf::new(n, &spec).unwrap(), n)),
         Tau2Form::paper(),
-        InputLayout::StateFig2,
+        InputLayout::State,
     )
     .unwrap();
     let mut s = inputs(n);

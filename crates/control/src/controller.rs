@@ -19,11 +19,13 @@ pub struct Reference<'a> {
 /// `Z = [ξ_1, …, ξ_n]` (joint-major, length `4n`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum InputLayout {
-    /// `ξ_i = [x_1i, x_2i, α_i, α̇_i]` — Fig. 2 and §3.2.3. The default.
+    /// The state: `ξ_i = [x_1i, x_2i, α_i, α̇_i]` — the paper's Fig. 2 and
+    /// §3.2.3. The default (scenario TOML `"state"`).
     #[default]
-    StateFig2,
-    /// `ξ_i = [e_i, z_i, α_i, α̇_i]` — as written in eqs (24)–(26).
-    ErrorEq24,
+    State,
+    /// The errors: `ξ_i = [e_i, z_i, α_i, α̇_i]` — as written in the paper's
+    /// eqs (24)–(26) (scenario TOML `"error"`).
+    Error,
 }
 
 /// Quantities of the last successful [`Controller::compute`], per joint (length n)

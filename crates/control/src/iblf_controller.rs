@@ -169,7 +169,7 @@ impl IblfController<nn::Dcrbf> {
     /// joint, Gaussian width `width` (`Δ` of `exp(−‖x − c‖²/Δ²)`), zero
     /// initial weights, `Q_γ = q·I` and `θ_γ = theta` for every joint in the
     /// adaptive law (50), τ2 of (15) ([`Tau2Form::paper`]) and the Fig. 2
-    /// input layout ([`InputLayout::StateFig2`]); `n = params.ka.len()`.
+    /// input layout ([`InputLayout::State`]); `n = params.ka.len()`.
     ///
     /// # Errors
     /// [`DcrbfError::Network`] for a bad grid, [`DcrbfError::Config`] as
@@ -192,13 +192,8 @@ impl IblfController<nn::Dcrbf> {
                 theta: vec![theta; n],
             },
         };
-        Self::new(
-            params,
-            Some(part),
-            Tau2Form::paper(),
-            InputLayout::StateFig2,
-        )
-        .map_err(DcrbfError::Config)
+        Self::new(params, Some(part), Tau2Form::paper(), InputLayout::State)
+            .map_err(DcrbfError::Config)
     }
 }
 

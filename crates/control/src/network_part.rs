@@ -216,8 +216,8 @@ impl<N: RbfNetwork> NnState<N> {
     ) {
         for j in 0..x1.len() {
             let (a, b) = match layout {
-                InputLayout::StateFig2 => (x1[j], x2[j]),
-                InputLayout::ErrorEq24 => (e[j], z[j]),
+                InputLayout::State => (x1[j], x2[j]),
+                InputLayout::Error => (e[j], z[j]),
             };
             let o = D_PER_JOINT * j;
             zin[o] = self.scale[o] * a;

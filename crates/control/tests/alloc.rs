@@ -123,21 +123,17 @@ fn per_step_paths_do_not_allocate() {
             (Tau2Form::Smooth, AdaptScheme::ExplicitEuler, true),
             (Tau2Form::paper(), AdaptScheme::ExactZoh, true),
         ] {
-            let mut c = IblfController::new(
-                p.clone(),
-                Some(dcrbf(n, diag)),
-                form,
-                InputLayout::StateFig2,
-            )
-            .unwrap()
-            .with_adapt_scheme(scheme);
+            let mut c =
+                IblfController::new(p.clone(), Some(dcrbf(n, diag)), form, InputLayout::State)
+                    .unwrap()
+                    .with_adapt_scheme(scheme);
             assert_eq!(exercise(&mut c, n), 0, "iblf n = {n} {form:?} {scheme:?}");
         }
         let mut off = IblfController::<NoNetwork>::new(
             p.clone(),
             None,
             Tau2Form::paper(),
-            InputLayout::ErrorEq24,
+            InputLayout::Error,
         )
         .unwrap();
         assert_eq!(exercise(&mut off, n), 0, "iblf-no-nn n = {n}");
@@ -146,15 +142,14 @@ fn per_step_paths_do_not_allocate() {
             k2: vec![10.0; n],
             kb: vec![1.0; n],
         };
-        let mut lb =
-            LogBlfController::new(lp, Some(dcrbf(n, false)), InputLayout::StateFig2).unwrap();
+        let mut lb = LogBlfController::new(lp, Some(dcrbf(n, false)), InputLayout::State).unwrap();
         assert_eq!(exercise(&mut lb, n), 0, "log-blf n = {n}");
         let bp = BacksteppingParams {
             k1: vec![5.0; n],
             k2: vec![10.0; n],
         };
         let mut bs =
-            BacksteppingController::new(bp, Some(dcrbf(n, false)), InputLayout::ErrorEq24).unwrap();
+            BacksteppingController::new(bp, Some(dcrbf(n, false)), InputLayout::Error).unwrap();
         assert_eq!(exercise(&mut bs, n), 0, "backstepping n = {n}");
     }
     // the counter works

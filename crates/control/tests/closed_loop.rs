@@ -98,7 +98,7 @@ fn paper_experiment_stays_inside_the_barrier() {
         iblf_params(),
         Some(dcrbf()),
         Tau2Form::paper(),
-        InputLayout::StateFig2,
+        InputLayout::State,
     )
     .unwrap();
     let (peak, rms) = run(&mut with_nn, t_end);
@@ -123,7 +123,7 @@ fn paper_experiment_stays_inside_the_barrier() {
         iblf_params(),
         Some(dcrbf()),
         Tau2Form::Smooth,
-        InputLayout::ErrorEq24,
+        InputLayout::Error,
     )
     .unwrap();
     let (peak, rms) = run(&mut smooth, t_end);
@@ -136,7 +136,7 @@ fn paper_experiment_stays_inside_the_barrier() {
         iblf_params(),
         None,
         Tau2Form::paper(),
-        InputLayout::StateFig2,
+        InputLayout::State,
     )
     .unwrap();
     let (peak, rms) = run(&mut off, t_end);
@@ -156,7 +156,7 @@ fn baselines_track() {
         k2: vec![65.0, 15.0],
         kb: vec![0.1, 0.1],
     };
-    let mut lb = LogBlfController::new(lp, Some(dcrbf()), InputLayout::StateFig2).unwrap();
+    let mut lb = LogBlfController::new(lp, Some(dcrbf()), InputLayout::State).unwrap();
     let (peak, rms) = run(&mut lb, t_end);
     eprintln!("log-blf peak {peak:?} rms {rms:?}");
     assert!(
@@ -167,7 +167,7 @@ fn baselines_track() {
         k1: vec![35.0, 6.0],
         k2: vec![65.0, 15.0],
     };
-    let mut bs = BacksteppingController::new(bp, Some(dcrbf()), InputLayout::StateFig2).unwrap();
+    let mut bs = BacksteppingController::new(bp, Some(dcrbf()), InputLayout::State).unwrap();
     let (peak, rms) = run(&mut bs, t_end);
     eprintln!("backstepping peak {peak:?} rms {rms:?}");
     assert!(rms[0] < 0.05 && rms[1] < 0.1, "backstepping: {rms:?}");
@@ -179,7 +179,7 @@ fn network_input_dimension_is_four_per_joint() {
         iblf_params(),
         Some(dcrbf()),
         Tau2Form::paper(),
-        InputLayout::StateFig2,
+        InputLayout::State,
     )
     .unwrap();
     assert_eq!(c.network_part().unwrap().network.input_dim(), 8);

@@ -54,7 +54,7 @@ fn reference() -> Reference<'static> {
 #[test]
 fn config_errors_are_typed() {
     let mk = |p: IblfParams| {
-        IblfController::<NoNetwork>::new(p, None, Tau2Form::Smooth, InputLayout::StateFig2)
+        IblfController::<NoNetwork>::new(p, None, Tau2Form::Smooth, InputLayout::State)
     };
     let mut p = params();
     p.k2[1] = 1.0;
@@ -109,7 +109,7 @@ fn config_errors_are_typed() {
         params(),
         None,
         Tau2Form::MoorePenrose { z_threshold: -1.0 },
-        InputLayout::StateFig2,
+        InputLayout::State,
     );
     assert!(matches!(
         bad_thr.unwrap_err(),
@@ -117,7 +117,7 @@ fn config_errors_are_typed() {
     ));
 
     let mkn = |n: NetworkPart<TinyNet>| {
-        IblfController::new(params(), Some(n), Tau2Form::Smooth, InputLayout::StateFig2)
+        IblfController::new(params(), Some(n), Tau2Form::Smooth, InputLayout::State)
     };
     for th in [0.0, std::f64::consts::SQRT_2, 2.0, -0.1] {
         assert_eq!(
@@ -207,7 +207,7 @@ fn step_outcomes_at_the_barrier_are_typed_never_nan() {
         params(),
         Some(tiny(0.1, LearningGain::Scalar(1.0))),
         Tau2Form::paper(),
-        InputLayout::StateFig2,
+        InputLayout::State,
     )
     .unwrap();
     let mut tau = [0.0; 2];
@@ -272,7 +272,7 @@ fn step_outcomes_at_the_barrier_are_typed_never_nan() {
 fn tau_is_tau1_plus_tau2_for_both_layouts() {
     let (x1, x2) = ([0.3, 1.2], [0.5, -0.7]);
     let p = params();
-    for layout in [InputLayout::StateFig2, InputLayout::ErrorEq24] {
+    for layout in [InputLayout::State, InputLayout::Error] {
         let scale = [0.5, 2.0, 1.0, 0.1, 1.0, 1.0, 0.25, 0.01];
         let mut c = IblfController::new(
             p.clone(),
@@ -291,8 +291,8 @@ fn tau_is_tau1_plus_tau2_for_both_layouts() {
             let vc = virtual_control(x1[i], x2[i], XD[i], XDD[i], XDDD[i], p.k1[i], p.ka[i]);
             let (e, z) = (x1[i] - XD[i], x2[i] - vc.alpha);
             let (a, b) = match layout {
-                InputLayout::StateFig2 => (x1[i], x2[i]),
-                InputLayout::ErrorEq24 => (e, z),
+                InputLayout::State => (x1[i], x2[i]),
+                InputLayout::Error => (e, z),
             };
             let xi = [a, b, vc.alpha, vc.alpha_dot];
             for k in 0..4 {
@@ -318,7 +318,7 @@ fn tau_is_tau1_plus_tau2_for_both_layouts() {
 #[test]
 fn network_off_is_tau2_only() {
     let mut c =
-        IblfController::<NoNetwork>::new(params(), None, Tau2Form::paper(), InputLayout::StateFig2)
+        IblfController::<NoNetwork>::new(params(), None, Tau2Form::paper(), InputLayout::State)
             .unwrap();
     assert_eq!(c.name(), "iblf-no-nn");
     assert_eq!(c.adaptive_len(), 0);
@@ -371,7 +371,7 @@ fn adaptive_law_and_discrete_schemes() {
                 params(),
                 Some(tiny(0.3, q.clone())),
                 Tau2Form::Smooth,
-                InputLayout::StateFig2,
+                InputLayout::State,
             )
             .unwrap()
             .with_adapt_scheme(s)
@@ -454,13 +454,8 @@ fn works_with_nn_dcrbf() {
             theta: vec![0.1; 2],
         },
     };
-    let mut c = IblfController::new(
-        params(),
-        Some(part),
-        Tau2Form::paper(),
-        InputLayout::StateFig2,
-    )
-    .unwrap();
+    let mut c =
+        IblfController::new(params(), Some(part), Tau2Form::paper(), InputLayout::State).unwrap();
     assert_eq!(c.name(), "iblf");
     assert_eq!(c.adaptive_len(), 64);
     let mut tau = [0.0; 2];
@@ -486,13 +481,8 @@ fn works_with_nn_conventional_rbf() {
             theta: vec![0.1; 2],
         },
     };
-    let mut c = IblfController::new(
-        params(),
-        Some(part),
-        Tau2Form::paper(),
-        InputLayout::ErrorEq24,
-    )
-    .unwrap();
+    let mut c =
+        IblfController::new(params(), Some(part), Tau2Form::paper(), InputLayout::Error).unwrap();
     let mut tau = [0.0; 2];
     c.compute(&[0.0, 2.0], &[0.0, 0.0], &reference(), &mut tau)
         .unwrap();
@@ -512,8 +502,7 @@ fn log_blf_exact_form() {
         k2: vec![65.0, 15.0],
         kb: vec![0.1, 0.1],
     };
-    let mut c =
-        LogBlfController::<NoNetwork>::new(p.clone(), None, InputLayout::StateFig2).unwrap();
+    let mut c = LogBlfController::<NoNetwork>::new(p.clone(), None, InputLayout::State).unwrap();
     assert_eq!(c.name(), "log-blf-no-nn");
     let (x1, x2) = ([0.45, 1.46], [0.5, -0.7]);
     let mut tau = [0.0; 2];
@@ -544,7 +533,7 @@ fn log_blf_exact_form() {
         ..p
     };
     assert!(matches!(
-        LogBlfController::<NoNetwork>::new(bad, None, InputLayout::StateFig2).unwrap_err(),
+        LogBlfController::<NoNetwork>::new(bad, None, InputLayout::State).unwrap_err(),
         ConfigError::NotPositive {
             what: "k_b",
             joint: 1,
@@ -562,7 +551,7 @@ fn backstepping_exact_form_and_no_barrier() {
     let mut c = BacksteppingController::new(
         p.clone(),
         Some(tiny(0.1, LearningGain::Scalar(1.0))),
-        InputLayout::StateFig2,
+        InputLayout::State,
     )
     .unwrap();
     assert_eq!(c.name(), "backstepping");

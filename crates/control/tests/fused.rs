@@ -44,7 +44,7 @@ fn controller(
         k2: vec![8.0; n],
         ka: vec![1.5; n],
     };
-    IblfController::new(params, Some(part), Tau2Form::Smooth, InputLayout::StateFig2).unwrap()
+    IblfController::new(params, Some(part), Tau2Form::Smooth, InputLayout::State).unwrap()
 }
 
 /// Step `k`'s state and reference (inside `|x| < 1.5`).

@@ -141,7 +141,7 @@ proptest! {
         let arm = Arm2::paper();
         let r = reference(ph);
         let form = if smooth { Tau2Form::Smooth } else { Tau2Form::paper() };
-        let mut ctl = IblfController::new(params(), Some(tiny_network(ph)), form, InputLayout::StateFig2).unwrap();
+        let mut ctl = IblfController::new(params(), Some(tiny_network(ph)), form, InputLayout::State).unwrap();
         let tau = step(&mut ctl, &c, &r);
         let d = ctl.diagnostics().clone();
         let f = disturbance(c.t);
@@ -182,7 +182,7 @@ proptest! {
         let arm = Arm2::paper();
         let r = reference(ph);
         let form = if smooth { Tau2Form::Smooth } else { Tau2Form::paper() };
-        let mut ctl = IblfController::<NoNetwork>::new(params(), None, form, InputLayout::StateFig2).unwrap();
+        let mut ctl = IblfController::<NoNetwork>::new(params(), None, form, InputLayout::State).unwrap();
         let tau2 = step(&mut ctl, &c, &r);
         let d = ctl.diagnostics().clone();
         prop_assert_eq!(&d.tau2[..], &tau2[..]);

@@ -32,13 +32,8 @@ fn equals_the_long_construction_step_for_step() {
             theta: vec![0.1; 2],
         },
     };
-    let mut long = IblfController::new(
-        params(),
-        Some(part),
-        Tau2Form::paper(),
-        InputLayout::StateFig2,
-    )
-    .unwrap();
+    let mut long =
+        IblfController::new(params(), Some(part), Tau2Form::paper(), InputLayout::State).unwrap();
     assert_eq!(short.adaptive_len(), 2 * 2 * 16);
     // n·m^d nodes (eq. 36): n = 2 joints, m = 2 levels, d = INPUTS_PER_JOINT.
     assert_eq!(

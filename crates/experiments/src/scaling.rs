@@ -500,7 +500,7 @@ impl Plant {
                 law,
             }),
             Tau2Form::Smooth,
-            InputLayout::StateFig2,
+            InputLayout::State,
         )?)
     }
 }

@@ -464,7 +464,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
             if d.nn_input.len() == 4 * n {
                 self.zbuf.copy_from_slice(&d.nn_input);
             } else {
-                let state = self.opts.layout == InputLayout::StateFig2;
+                let state = self.opts.layout == InputLayout::State;
                 for i in 0..n {
                     let (a, b) = if state {
                         (x1c[i], v[i])

@@ -727,8 +727,8 @@ impl Scenario {
             k2: c.k2.clone(),
             ka: ka.clone(),
             layout: match nw.input_layout {
-                LayoutConfig::State => InputLayout::StateFig2,
-                LayoutConfig::Error => InputLayout::ErrorEq24,
+                LayoutConfig::State => InputLayout::State,
+                LayoutConfig::Error => InputLayout::Error,
             },
             network,
         };

@@ -191,7 +191,7 @@ fn controller_input_is_q_minus_c() {
         let q: Vec<f64> = sim.state()[..2].to_vec();
         assert!(sim.step());
         let d = sim.controller().diagnostics();
-        // state_fig2: ξ_i = [x1_i, x2_i, α_i, α̇_i] with x1 = q − c.
+        // the state layout: ξ_i = [x1_i, x2_i, α_i, α̇_i] with x1 = q − c.
         for i in 0..2 {
             assert_eq!(d.nn_input[4 * i].to_bits(), (q[i] - c[i]).to_bits());
         }

@@ -100,7 +100,7 @@ fn options(n: usize) -> LoopOptions {
         trace_decimation: 1,
         metrics_window: [0.5, 2.0],
         approximation_stride: None,
-        layout: control::InputLayout::StateFig2,
+        layout: control::InputLayout::State,
         bound_gains: None,
     }
 }
