@@ -12,9 +12,11 @@
 //!   (regressor + τ) plus one [`control::Controller::adapt`] (weight update)
 //!   of an [`control::IblfController`], timed over batches of steps cycling
 //!   through precomputed in-barrier states, median over several repetitions;
-//! * the **closed-loop real-time factor**: the same controller at 1 kHz (zero
-//!   order hold) on an `n`-joint chain integrated by RK4 at 1 ms, `RTF =
-//!   simulated time / wall time`. The chain is the first `n` joints of the
+//! * the **closed-loop real-time factor**: the same controller (fresh
+//!   weights) at 1 kHz on an `n`-joint chain in sim's [`sim::Simulation`]
+//!   (RK4 plant at 1 ms, zero-order hold, no disturbance; the same loop as a
+//!   scenario run, trace and metrics included), `RTF = simulated time / wall
+//!   time`. The chain is the first `n` joints of the
 //!   7-DOF Panda (`models/panda/panda.urdf`, the other joints locked at
 //!   their nominal pose, see below) or, with `--generated-chain` or when that file is missing, a
 //!   generated spatial chain of `n` 1 kg links with alternating axes.
@@ -48,7 +50,14 @@ use control::{
 use nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
 use robot_model::{Data, LoadOptions, Model};
 use serde::Serialize;
+use sim::config::WeightScheme;
+use sim::disturbance::Force;
+use sim::plant::Plant as SimPlant;
+use sim::reference::{Harmonic, SinusoidSum, Trig};
+use sim::run::LoopOptions;
+use sim::{Simulation, SinusoidReference};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 use plot::log::{Panel, Series, write_panels};
@@ -61,7 +70,7 @@ const ABA_7DOF_NS: f64 = 1900.0;
 const LEVELS: [f64; 2] = [-1.0, 1.0];
 /// Inputs per joint, `ξ_j = [x1_j, x2_j, α_j, α̇_j]`.
 const D: usize = control::INPUTS_PER_JOINT;
-/// Plant and controller period, s (1 kHz).
+/// Chain and controller period, s (1 kHz).
 const DT: f64 = 1e-3;
 
 /// Options of [`scaling`] (the runner's defaults in brackets).
@@ -348,7 +357,7 @@ fn measure(
         return Ok(entry);
     }
     let limit = nn::size::SizeLimit::new(u128::from(args.max_bytes));
-    let plant = Plant::new(arm, n)?;
+    let plant = Chain::new(arm, n)?;
     let result = match net {
         Network::Dcrbf => Dcrbf::with_limit(n, &grid_spec(), args.normalise, n, limit)
             .map(|nw| time_and_run(args, &plant, nw, &mut entry)),
@@ -375,25 +384,23 @@ struct Arm {
     full: Model,
 }
 
-struct Plant {
-    model: Model,
+struct Chain {
+    model: Arc<Model>,
     /// Joint centre `c_i` (mid-range), rad: the controller sees `q − c`.
     centre: Vec<f64>,
     /// Barrier `k_a`, rad (90 % of the half-range).
     ka: Vec<f64>,
-    /// Reference offset `o_i` (rad, controller coordinates): `±k_a/4`.
-    offset: Vec<f64>,
-    /// Reference amplitude `a_i` (rad) of `x_d,i = o_i + a_i sin(ω_i t)`.
-    amp: Vec<f64>,
-    /// Reference frequency `ω_i`, rad/s.
-    omega: Vec<f64>,
+    /// The reference in joint coordinates, `x_d,i = c_i + o_i + a_i sin(ω_i t)`
+    /// (rad): offset `o_i = ±k_a/4` off mid-range, amplitude
+    /// `a_i = min(0.1 k_a, 0.2)`, `ω_i = 0.8 + 0.15 i` rad/s.
+    reference: SinusoidReference,
     /// `k2_i = max(2, 50 s⁻¹ / (M⁻¹(q0))_ii)` (N·m·s/rad): a 50 rad/s velocity
     /// loop on the apparent inertia of every joint, so the spectral radius of
     /// `dt·M⁻¹K2` (≤ its trace) keeps the 1 kHz zero-order-hold loop stable.
     k2: Vec<f64>,
 }
 
-impl Plant {
+impl Chain {
     /// Nominal position of joint `i` with range `(lo, hi)`: a quarter of the
     /// barrier away from mid-range, alternating in sign along the chain, so
     /// that no two consecutive axes line up (the Panda's joints 1 and 3 are
@@ -436,8 +443,19 @@ impl Plant {
             .enumerate()
             .map(|(i, &r)| Self::nominal(i, r) - 0.5 * (r.0 + r.1))
             .collect();
-        let amp = ka.iter().map(|k| (0.1 * k).min(0.2)).collect();
-        let omega = (0..n).map(|i| 0.8 + 0.15 * i as f64).collect();
+        let reference = SinusoidReference::new(
+            (0..n)
+                .map(|i| SinusoidSum {
+                    offset: centre[i] + offset[i],
+                    terms: vec![Harmonic {
+                        kind: Trig::Sin,
+                        amplitude: (0.1 * ka[i]).min(0.2),
+                        omega: 0.8 + 0.15 * i as f64,
+                        phase: 0.0,
+                    }],
+                })
+                .collect(),
+        );
         let q0: Vec<f64> = centre.iter().zip(&offset).map(|(c, o)| c + o).collect();
         let mut data = Data::new(&model);
         let m = robot_model::crba(&model, &mut data, &q0).clone();
@@ -446,12 +464,10 @@ impl Plant {
             .context("singular mass matrix at the nominal pose")?;
         let k2 = (0..n).map(|i| (50.0 / minv[(i, i)]).max(2.0)).collect();
         Ok(Self {
-            model,
+            model: Arc::new(model),
             centre,
             ka,
-            offset,
-            amp,
-            omega,
+            reference,
             k2,
         })
     }
@@ -460,14 +476,11 @@ impl Plant {
         self.ka.len()
     }
 
-    /// Reference in controller coordinates at time `t`.
+    /// Reference in controller coordinates at time `t`: `x_d − c`, `ẋ_d`, `ẍ_d`.
     fn reference(&self, t: f64, xd: &mut [f64], xdd: &mut [f64], xddd: &mut [f64]) {
-        for i in 0..self.n() {
-            let (a, w) = (self.amp[i], self.omega[i]);
-            let (s, c) = (w * t).sin_cos();
-            xd[i] = self.offset[i] + a * s;
-            xdd[i] = a * w * c;
-            xddd[i] = -a * w * w * s;
+        self.reference.eval_into(t, xd, xdd, xddd);
+        for (x, c) in xd.iter_mut().zip(&self.centre) {
+            *x -= c;
         }
     }
 
@@ -506,16 +519,14 @@ impl Plant {
 }
 
 /// Times the control step, then runs the closed loop; fills `entry`.
-fn time_and_run<N: RbfNetwork>(
+fn time_and_run<N: RbfNetwork + Clone>(
     args: &ScalingOptions,
-    plant: &Plant,
+    plant: &Chain,
     network: N,
     entry: &mut Entry,
 ) -> anyhow::Result<()> {
-    let mut ctrl = plant.controller(
-        network,
-        nn::size::SizeLimit::new(u128::from(args.max_bytes)),
-    )?;
+    let limit = nn::size::SizeLimit::new(u128::from(args.max_bytes));
+    let mut ctrl = plant.controller(network.clone(), limit)?;
     let step = median_step_ns(
         &mut ctrl,
         plant,
@@ -542,9 +553,10 @@ fn time_and_run<N: RbfNetwork>(
         ));
         return Ok(());
     }
-    // Up to three runs (median), each from fresh weights: the timing adapted
-    // them on states that were not a trajectory; the controller holds no other
-    // state.
+    // Up to three runs (median), each with a fresh controller (zero
+    // weights): the timing adapted the timed one on states that were not a
+    // trajectory. Its weights go before the runs allocate theirs.
+    drop(ctrl);
     let runs = if 3.0 * estimate_s > args.rtf_budget {
         1
     } else {
@@ -552,8 +564,8 @@ fn time_and_run<N: RbfNetwork>(
     };
     let mut rtfs = Vec::with_capacity(runs);
     for _ in 0..runs {
-        ctrl.adaptive_state_mut().fill(0.0);
-        match closed_loop(&mut ctrl, plant, steps) {
+        let ctrl = plant.controller(network.clone(), limit)?;
+        match closed_loop(ctrl, plant, entry.network, steps) {
             Ok(wall) => rtfs.push(steps as f64 * DT / wall),
             Err(e) => {
                 entry.rtf_note = Some(format!("closed loop stopped: {e:#}"));
@@ -568,7 +580,7 @@ fn time_and_run<N: RbfNetwork>(
 /// Median ns of one `compute` + `adapt`, over `reps` batches of ~`target_ns`.
 fn median_step_ns<C: Controller>(
     ctrl: &mut C,
-    plant: &Plant,
+    plant: &Chain,
     reps: usize,
     target_ns: f64,
 ) -> anyhow::Result<f64> {
@@ -681,7 +693,7 @@ fn median_regressor_ns<N: RbfNetwork>(network: &N, reps: usize, target_ns: f64) 
 
 /// Median ns of one RK4 plant step (four `forward_dynamics` calls) at
 /// states along the reference, τ = 0.
-fn median_plant_ns(plant: &Plant, reps: usize, target_ns: f64) -> f64 {
+fn median_plant_ns(plant: &Chain, reps: usize, target_ns: f64) -> f64 {
     let n = plant.n();
     let mut data = Data::new(&plant.model);
     let (mut xd, mut xdd, mut xddd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
@@ -706,62 +718,55 @@ fn median_plant_ns(plant: &Plant, reps: usize, target_ns: f64) -> f64 {
     t
 }
 
-/// Runs `steps` ms of the closed loop from `x1(0) = x_d(0)`, `x2(0) = ẋ_d(0)`;
-/// returns the wall time, s.
-fn closed_loop<C: Controller>(ctrl: &mut C, plant: &Plant, steps: usize) -> anyhow::Result<f64> {
-    let n = plant.n();
-    let model = &plant.model;
-    let mut data = Data::new(model);
+/// Runs `steps` ms of the closed loop of `ctrl` on `chain` in sim's
+/// [`Simulation`] (RK4 plant at [`DT`], zero-order hold, the controller's
+/// `adapt` once per period, no disturbance) from `x1(0) = x_d(0)`,
+/// `x2(0) = ẋ_d(0)`; returns the wall time of the stepping, s.
+///
+/// # Errors
+/// The loop cannot be set up, or it stops before the end (the outcome is
+/// named).
+fn closed_loop<C: Controller>(
+    ctrl: C,
+    chain: &Chain,
+    network: Network,
+    steps: usize,
+) -> anyhow::Result<f64> {
+    let n = chain.n();
+    let reference = chain.reference.clone();
     let (mut xd, mut xdd, mut xddd) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    plant.reference(0.0, &mut xd, &mut xdd, &mut xddd);
-    let mut q: Vec<f64> = (0..n).map(|i| plant.centre[i] + xd[i]).collect();
-    let mut v = xdd.clone();
-    let mut x1 = vec![0.0; n];
-    let mut tau = vec![0.0; n];
-    let (mut qt, mut vt) = (vec![0.0; n], vec![0.0; n]);
-    let mut kq = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
-    let mut kv = [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]];
+    reference.eval_into(0.0, &mut xd, &mut xdd, &mut xddd);
+    let opts = LoopOptions {
+        name: format!("scaling n = {n}, {network:?}"),
+        joint_names: chain
+            .model
+            .joints()
+            .iter()
+            .map(|j| j.name.clone())
+            .collect(),
+        network: format!("{network:?}").to_lowercase(),
+        dt: DT,
+        controller_period: DT,
+        periods: steps,
+        duration: steps as f64 * DT,
+        weights: WeightScheme::ZohExact,
+        ka: chain.ka.clone(),
+        centre: chain.centre.clone(),
+        kc1: reference.bound_about(&chain.centre),
+        trace_decimation: 1,
+        metrics_window: [0.0, steps as f64 * DT],
+        approximation_stride: None,
+        layout: InputLayout::State,
+        bound_gains: None,
+    };
+    let plant = SimPlant::new(Arc::clone(&chain.model), None, Force::zero(), None);
+    let mut sim = Simulation::from_parts(plant, Box::new(ctrl), reference, &xd, &xdd, opts)?;
     let t0 = Instant::now();
-    for k in 0..steps {
-        let t = k as f64 * DT;
-        plant.reference(t, &mut xd, &mut xdd, &mut xddd);
-        for i in 0..n {
-            x1[i] = q[i] - plant.centre[i];
-        }
-        let r = Reference {
-            xd: &xd,
-            xd_dot: &xdd,
-            xd_ddot: &xddd,
-        };
-        ctrl.compute(&x1, &v, &r, &mut tau)
-            .with_context(|| format!("at t = {t:.3} s"))?;
-        ctrl.adapt(DT);
-        // RK4 on (q, v) with τ held.
-        for stage in 0..4 {
-            let h = [0.0, 0.5 * DT, 0.5 * DT, DT][stage];
-            for i in 0..n {
-                let (pq, pv) = if stage == 0 {
-                    (0.0, 0.0)
-                } else {
-                    (kq[stage - 1][i], kv[stage - 1][i])
-                };
-                qt[i] = q[i] + h * pq;
-                vt[i] = v[i] + h * pv;
-            }
-            let a = robot_model::forward_dynamics(model, &mut data, &qt, &vt, &tau);
-            kq[stage].copy_from_slice(&vt);
-            kv[stage].copy_from_slice(a.as_slice());
-        }
-        for i in 0..n {
-            q[i] += DT / 6.0 * (kq[0][i] + 2.0 * kq[1][i] + 2.0 * kq[2][i] + kq[3][i]);
-            v[i] += DT / 6.0 * (kv[0][i] + 2.0 * kv[1][i] + 2.0 * kv[2][i] + kv[3][i]);
-        }
-        anyhow::ensure!(
-            q.iter().chain(&v).all(|x| x.is_finite()),
-            "non-finite state at t = {t:.3} s"
-        );
-    }
-    Ok(t0.elapsed().as_secs_f64())
+    sim.run_to_end();
+    let wall = t0.elapsed().as_secs_f64();
+    let outcome = sim.finish().metrics.outcome;
+    anyhow::ensure!(outcome.is_completed(), "{outcome:?}");
+    Ok(wall)
 }
 
 /// URDF of a spatial chain of `n` revolute joints: 0.3 m, 1 kg links along
@@ -871,7 +876,7 @@ fn markdown(
     s += &format!(
         "Grid: m = {} levels per input, d = {D} inputs per joint; outputs = n; DCRBF regressor normalised: {normalise}.\n\
          Step = `IblfController::compute` + `adapt` (median over repetitions). RTF = simulated / wall time of the closed loop \
-         (RK4 at 1 ms, controller at 1 kHz) on the {chain}.\n\
+         (sim's `Simulation`: RK4 at 1 ms, controller at 1 kHz, trace and metrics) on the {chain}.\n\
          Machine: {}, {} hardware threads, {} profile.\n\n",
         LEVELS.len(),
         machine["cpu"].as_str().unwrap_or("?"),
@@ -1146,6 +1151,29 @@ mod tests {
         let mut data = Data::new(&one);
         let m = robot_model::crba(&one, &mut data, &[0.3]);
         assert!((m[(0, 0)] - 0.3 * 0.3 / 3.0).abs() < 1e-12, "{}", m[(0, 0)]);
+    }
+
+    #[test]
+    fn chain_reference_is_the_documented_sinusoid_in_controller_coordinates() {
+        // Generated chain: ranges ±2.5 rad, so c = 0, k_a = 0.45·5 = 2.25 rad,
+        // o_i = ±k_a/4 = ±0.5625 rad (+ for even i), a_i = min(0.225, 0.2) = 0.2 rad,
+        // ω_i = 0.8 + 0.15 i rad/s.
+        let chain = Chain::new(None, 3).unwrap();
+        let t = 0.7;
+        let (mut xd, mut xdd, mut xddd) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+        chain.reference(t, &mut xd, &mut xdd, &mut xddd);
+        for i in 0..3 {
+            let o = if i % 2 == 0 { 0.5625 } else { -0.5625 };
+            let w = 0.8 + 0.15 * i as f64;
+            assert!((xd[i] - (o + 0.2 * (w * t).sin())).abs() < 1e-15, "x_d {i}");
+            assert!((xdd[i] - 0.2 * w * (w * t).cos()).abs() < 1e-15, "ẋ_d {i}");
+            assert!(
+                (xddd[i] + 0.2 * w * w * (w * t).sin()).abs() < 1e-15,
+                "ẍ_d {i}"
+            );
+        }
+        assert_eq!(chain.centre, [0.0; 3]);
+        assert_eq!(chain.ka, [2.25; 3]);
     }
 
     #[test]
