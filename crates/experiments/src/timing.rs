@@ -73,9 +73,16 @@ impl States {
         self.q.is_empty()
     }
 
-    /// State `i` of the flat vector `x` (one of `q`, `v`, `a`, `tau`).
-    fn slice<'a>(&self, x: &'a [f64], i: usize) -> &'a [f64] {
-        &x[i * self.nv..(i + 1) * self.nv]
+    /// State `i` as `(q, q̇, q̈, τ)` slices, each through
+    /// [`std::hint::black_box`] so a timed call cannot be hoisted.
+    fn state(&self, i: usize) -> (&[f64], &[f64], &[f64], &[f64]) {
+        let r = i * self.nv..(i + 1) * self.nv;
+        black_box((
+            &self.q[r.clone()],
+            &self.v[r.clone()],
+            &self.a[r.clone()],
+            &self.tau[r],
+        ))
     }
 }
 
@@ -184,41 +191,23 @@ fn time_each_state(name: &str, n: usize, reps: u32, mut f: impl FnMut(usize)) ->
 pub fn bench_dynamics(model: &Model, states: &States, reps: u32) -> Vec<Timing> {
     let mut data = Data::new(model);
     let n = states.len();
-    let (q, v, a, tau) = (&states.q, &states.v, &states.a, &states.tau);
     let s = states;
     vec![
         time_each_state("rnea", n, reps, |i| {
-            black_box(robot_model::rnea(
-                model,
-                &mut data,
-                black_box(s.slice(q, i)),
-                black_box(s.slice(v, i)),
-                black_box(s.slice(a, i)),
-            ));
+            let (q, v, a, _) = s.state(i);
+            black_box(robot_model::rnea(model, &mut data, q, v, a));
         }),
         time_each_state("crba", n, reps, |i| {
-            black_box(robot_model::crba(
-                model,
-                &mut data,
-                black_box(s.slice(q, i)),
-            ));
+            let (q, ..) = s.state(i);
+            black_box(robot_model::crba(model, &mut data, q));
         }),
         time_each_state("aba", n, reps, |i| {
-            black_box(robot_model::forward_dynamics(
-                model,
-                &mut data,
-                black_box(s.slice(q, i)),
-                black_box(s.slice(v, i)),
-                black_box(s.slice(tau, i)),
-            ));
+            let (q, v, _, tau) = s.state(i);
+            black_box(robot_model::forward_dynamics(model, &mut data, q, v, tau));
         }),
         time_each_state("nle", n, reps, |i| {
-            black_box(robot_model::nonlinear_effects(
-                model,
-                &mut data,
-                black_box(s.slice(q, i)),
-                black_box(s.slice(v, i)),
-            ));
+            let (q, v, ..) = s.state(i);
+            black_box(robot_model::nonlinear_effects(model, &mut data, q, v));
         }),
     ]
 }
@@ -464,15 +453,9 @@ fn aba_workload(n: usize, s: &Scenario) -> Workload<'_> {
     Workload::new(format!("aba_n{n}"), move |batch| {
         let t0 = Instant::now();
         for _ in 0..batch {
-            let r = (i % ABA_STATES) * n..(i % ABA_STATES + 1) * n;
+            let (q, v, _, tau) = states.state(i % ABA_STATES);
             i += 1;
-            black_box(robot_model::forward_dynamics(
-                model,
-                &mut data,
-                black_box(&states.q[r.clone()]),
-                black_box(&states.v[r.clone()]),
-                black_box(&states.tau[r]),
-            ));
+            black_box(robot_model::forward_dynamics(model, &mut data, q, v, tau));
         }
         Ok(t0.elapsed().as_nanos() as f64)
     })
