@@ -105,10 +105,11 @@ macro_rules! with_network {
 
 fn layout_of(s: &str) -> PyResult<InputLayout> {
     match s {
-        "state_fig2" => Ok(InputLayout::StateFig2),
-        "error_eq24" => Ok(InputLayout::ErrorEq24),
+        // The scenario TOML's spellings; the older paper-numbered ones are aliases.
+        "state" | "state_fig2" => Ok(InputLayout::State),
+        "error" | "error_eq24" => Ok(InputLayout::Error),
         _ => Err(PyValueError::new_err(format!(
-            "input_layout: expected \"state_fig2\" or \"error_eq24\", got {s:?}"
+            "input_layout: expected \"state\" or \"error\", got {s:?}"
         ))),
     }
 }
@@ -323,12 +324,12 @@ impl PyIblfController {
     /// dimension 4n) or `None` (no network: `τ1 = 0`). Law (50): `Q = q·I`,
     /// `θ = theta ∈ (0, √2)` (58), `Ŵ(0) = initial_weight`. `tau2`:
     /// "moore_penrose" (15) or "smooth" (erratum 5); `input_layout`:
-    /// "state_fig2" (`ξ_i = [x1, x2, α, α̇]`) or "error_eq24" (`[e, z, α, α̇]`);
+    /// "state" (`ξ_i = [x1, x2, α, α̇]`, Fig. 2) or "error" (`[e, z, α, α̇]`, eqs 24–26);
     /// `adapt_scheme`: "zoh_exact" or "explicit_euler".
     #[new]
     #[pyo3(signature = (k1, k2, ka, network=None, *, q=10.0, theta=0.1, initial_weight=0.0,
         tau2="moore_penrose", z_threshold=control::DEFAULT_Z_THRESHOLD,
-        input_layout="state_fig2", adapt_scheme="zoh_exact"))]
+        input_layout="state", adapt_scheme="zoh_exact"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         k1: &Bound<'_, PyAny>,
@@ -391,7 +392,7 @@ impl PyIblfController {
             initial_weight,
             tau2,
             control::DEFAULT_Z_THRESHOLD,
-            "state_fig2",
+            "state",
             "zoh_exact",
         )?;
         Py::new(py, PyClassInitializer::from(c).add_subclass(Self))
@@ -409,7 +410,7 @@ impl PyLogBlfController {
     /// `ka − k_c1`), each of length n; the other arguments as for `IblfController`.
     #[new]
     #[pyo3(signature = (k1, k2, kb, network=None, *, q=10.0, theta=0.1, initial_weight=0.0,
-        input_layout="state_fig2", adapt_scheme="zoh_exact"))]
+        input_layout="state", adapt_scheme="zoh_exact"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         k1: &Bound<'_, PyAny>,
@@ -447,7 +448,7 @@ impl PyBacksteppingController {
     /// as for `IblfController`.
     #[new]
     #[pyo3(signature = (k1, k2, network=None, *, q=10.0, theta=0.1, initial_weight=0.0,
-        input_layout="state_fig2", adapt_scheme="zoh_exact"))]
+        input_layout="state", adapt_scheme="zoh_exact"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         k1: &Bound<'_, PyAny>,

@@ -233,7 +233,7 @@ class IblfController(Controller):
         initial_weight: float = 0.0,
         tau2: str = "moore_penrose",
         z_threshold: float = 1e-9,
-        input_layout: str = "state_fig2",
+        input_layout: str = "state",
         adapt_scheme: str = "zoh_exact",
     ) -> None: ...
     @staticmethod
@@ -265,7 +265,7 @@ class LogBlfController(Controller):
         q: float = 10.0,
         theta: float = 0.1,
         initial_weight: float = 0.0,
-        input_layout: str = "state_fig2",
+        input_layout: str = "state",
         adapt_scheme: str = "zoh_exact",
     ) -> None: ...
 
@@ -281,7 +281,7 @@ class BacksteppingController(Controller):
         q: float = 10.0,
         theta: float = 0.1,
         initial_weight: float = 0.0,
-        input_layout: str = "state_fig2",
+        input_layout: str = "state",
         adapt_scheme: str = "zoh_exact",
     ) -> None: ...
 
