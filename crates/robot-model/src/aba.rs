@@ -4,8 +4,8 @@
 use crate::crba::crba_core;
 use crate::data::{Data, Workspace};
 use crate::kinematics::world_joint;
-use crate::model::{Model, ROOT};
-use crate::rnea::rnea_core;
+use crate::model::{LinkId, Model, ROOT};
+use crate::rnea::{rnea_core, wrench_at_world_origin};
 use crate::spatial::{Force, Motion};
 use nalgebra::{DMatrix, DVector, Vector6};
 
@@ -33,7 +33,9 @@ pub fn forward_dynamics<'d>(
 /// columns `S_i`), so articulated inertias accumulate by plain addition instead of 6×6
 /// frame changes: `c_i = V_i × S_i q̇_i`, `p_i = V_i ×* (Y_i V_i)`,
 /// `U = Iᴬ S`, `D = Sᵀ U`, `u = τ − Sᵀ pᴬ`, and the parent receives `Iᴬ − U Uᵀ/D` and
-/// `pᴬ + (Iᴬ − U Uᵀ/D) c + U u/D`.
+/// `pᴬ + (Iᴬ − U Uᵀ/D) c + U u/D`. An external wrench on a link enters its body's bias force
+/// as `p_i −= f_ext` (moved to the world origin, world axes), as in Pinocchio's
+/// `aba(model, data, q, v, tau, fext)`.
 #[inline(always)]
 pub(crate) fn aba_core_world(
     model: &Model,
@@ -41,6 +43,7 @@ pub(crate) fn aba_core_world(
     q: &[f64],
     v: &[f64],
     tau: &[f64],
+    fext: &[(LinkId, Vector6<f64>)],
     out: &mut DVector<f64>,
 ) {
     let n = model.nv();
@@ -71,6 +74,12 @@ pub(crate) fn aba_core_world(
         ws.v[i] = vi;
         ws.o_m[i] = o;
         ws.jcol[i] = s.to_vector();
+    }
+    for (link, w) in fext {
+        if let Some((b, at_world)) = wrench_at_world_origin(model, &ws.o_m, *link, w) {
+            ws.pa[b].lin -= at_world.lin;
+            ws.pa[b].ang -= at_world.ang;
+        }
     }
     for i in (0..n).rev() {
         let ia = ws.ia[i];
@@ -129,7 +138,39 @@ pub fn forward_dynamics_aba<'d>(
         model,
         [("q", q), ("v", v), ("tau", tau)],
     );
-    aba_core_world(model, &mut data.ws, q, v, tau, &mut data.ddq);
+    aba_core_world(model, &mut data.ws, q, v, tau, &[], &mut data.ddq);
+    &data.ddq
+}
+
+/// Forward dynamics with external wrenches acting on links, by the ABA:
+/// `q̈ = M(q)⁻¹ (τ + Σ_k J_kᵀ w_k − C(q, q̇) q̇ − g(q))`, the inverse of
+/// [`rnea_with_forces`](crate::rnea_with_forces) (Pinocchio's `aba(model, data, q, v, tau, fext)`).
+///
+/// `q`, `v`, `tau` (len nv). Each `(link, w)` is a wrench `w = [f (N); n (N·m)]` exerted **on**
+/// the robot, applied at the origin of `link`'s frame and expressed in world-aligned axes (the
+/// frame of [`frame_jacobian`](crate::frame_jacobian)). Wrenches on links welded to the root do
+/// nothing; a link may appear several times. The paper's eq. (1) disturbance `τ − Jᵀ f` is
+/// `w = [−f; 0]`. Costs one ABA plus a few flops per wrench, where `τ + Jᵀ w` by
+/// [`frame_jacobian`](crate::frame_jacobian) would add a forward-kinematics pass. The result
+/// (rad/s² or m/s²) lands in [`Data::ddq`]. Allocation-free.
+///
+/// # Panics
+/// If a slice length differs from `model.nv()` or a link is not a link of `model`.
+#[track_caller]
+pub fn forward_dynamics_with_forces<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+    fext: &[(LinkId, Vector6<f64>)],
+) -> &'d DVector<f64> {
+    data.check_args(
+        "forward_dynamics",
+        model,
+        [("q", q), ("v", v), ("tau", tau)],
+    );
+    aba_core_world(model, &mut data.ws, q, v, tau, fext, &mut data.ddq);
     &data.ddq
 }
 

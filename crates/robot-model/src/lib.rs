@@ -15,7 +15,9 @@ mod nle;
 mod rnea;
 pub mod spatial;
 
-pub use aba::{forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky};
+pub use aba::{
+    forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky, forward_dynamics_with_forces,
+};
 pub use coriolis::coriolis_matrix;
 pub use crba::crba;
 pub use data::Data;

@@ -4,7 +4,7 @@
 use crate::data::{Data, Workspace};
 use crate::kinematics::{add_joint_velocity, cross_joint_velocity, joint_placement, s_dot};
 use crate::model::{LinkId, Model, ROOT};
-use crate::spatial::{Force, Motion};
+use crate::spatial::{Force, Motion, Se3};
 use nalgebra::{DVector, Vector3, Vector6};
 
 /// The shared RNEA recursion. `VEL`/`ACC` switch the velocity and acceleration terms off
@@ -58,23 +58,12 @@ pub(crate) fn rnea_core<const VEL: bool, const ACC: bool>(
         ws.li_m[i] = x;
     }
     for (link, w) in fext {
-        let entry = &model.links[link.0];
-        let b = entry.body;
-        if b == ROOT {
-            continue;
+        if let Some((b, at_world)) = wrench_at_world_origin(model, &ws.o_m, *link, w) {
+            // in body coordinates
+            let fb = ws.o_m[b].act_inv_force(&at_world);
+            ws.f[b].lin -= fb.lin;
+            ws.f[b].ang -= fb.ang;
         }
-        let o = &ws.o_m[b];
-        let origin = o.transform_point(&entry.offset.trans);
-        let f = Vector3::new(w[0], w[1], w[2]);
-        let n = Vector3::new(w[3], w[4], w[5]);
-        // wrench at the world origin, world axes, then in body coordinates
-        let at_world = Force {
-            lin: f,
-            ang: n + origin.cross(&f),
-        };
-        let fb = o.act_inv_force(&at_world);
-        ws.f[b].lin -= fb.lin;
-        ws.f[b].ang -= fb.ang;
     }
     for i in (0..model.bodies.len()).rev() {
         let body = &model.bodies[i];
@@ -85,6 +74,34 @@ pub(crate) fn rnea_core<const VEL: bool, const ACC: bool>(
             ws.f[body.parent].add_assign(&fp);
         }
     }
+}
+
+/// The wrench `w = [f; n]` (world-aligned axes, applied at the origin of `link`'s frame) moved
+/// to the world origin: `[f; n + p × f]`, `p` the link origin in world coordinates from the
+/// body placements `o_m`. Returns the body the link is welded to, or `None` for a link welded
+/// to the root (such a wrench does nothing).
+#[inline(always)]
+pub(crate) fn wrench_at_world_origin(
+    model: &Model,
+    o_m: &[Se3],
+    link: LinkId,
+    w: &Vector6<f64>,
+) -> Option<(usize, Force)> {
+    let entry = &model.links[link.0];
+    let b = entry.body;
+    if b == ROOT {
+        return None;
+    }
+    let origin = o_m[b].transform_point(&entry.offset.trans);
+    let f = Vector3::new(w[0], w[1], w[2]);
+    let n = Vector3::new(w[3], w[4], w[5]);
+    Some((
+        b,
+        Force {
+            lin: f,
+            ang: n + origin.cross(&f),
+        },
+    ))
 }
 
 /// Inverse dynamics by the recursive Newton–Euler algorithm:

@@ -7,8 +7,8 @@ mod common;
 use nalgebra::Vector6;
 use neurobarrier_robot_model::{
     Data, coriolis_matrix, crba, forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky,
-    forward_kinematics, frame_jacobian, generalized_gravity, kinetic_energy, nonlinear_effects,
-    potential_energy, rnea, rnea_with_forces,
+    forward_dynamics_with_forces, forward_kinematics, frame_jacobian, generalized_gravity,
+    kinetic_energy, nonlinear_effects, potential_energy, rnea, rnea_with_forces,
 };
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -79,6 +79,7 @@ fn no_algorithm_allocates_after_data_new() {
             sink += coriolis_matrix(&model, &mut data, &q, &v)[(0, 0)];
             sink += forward_dynamics(&model, &mut data, &q, &v, &a)[0];
             sink += forward_dynamics_aba(&model, &mut data, &q, &v, &a)[0];
+            sink += forward_dynamics_with_forces(&model, &mut data, &q, &v, &a, &fext)[0];
             sink += forward_dynamics_cholesky(&model, &mut data, &q, &v, &a)[0];
             sink += kinetic_energy(&model, &mut data, &q, &v);
             sink += potential_energy(&model, &mut data, &q);

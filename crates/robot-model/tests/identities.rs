@@ -1,5 +1,6 @@
 //! Cross-checks between the algorithms and against finite differences, on the 2-link arm,
-//! the seeded 6- and 7-DOF chains and the branching tree, at seeded random states.
+//! the seeded 6- and 7-DOF chains and the branching tree (plus the UR5 and Panda of models/
+//! for forward dynamics with external forces), at seeded random states.
 //!
 //! Tolerances: identities that hold exactly in exact arithmetic are checked to 1e-9 (relative
 //! to the magnitudes involved); central finite differences with step h have truncation error
@@ -11,8 +12,9 @@ use common::{all_models, max_abs_diff, random_vec, rng};
 use nalgebra::{DMatrix, DVector, Vector6};
 use neurobarrier_robot_model::{
     Data, LinkId, Model, coriolis_matrix, crba, forward_dynamics, forward_dynamics_aba,
-    forward_dynamics_cholesky, forward_kinematics, frame_jacobian, generalized_gravity,
-    kinetic_energy, nonlinear_effects, potential_energy, rnea, rnea_with_forces,
+    forward_dynamics_cholesky, forward_dynamics_with_forces, forward_kinematics, frame_jacobian,
+    generalized_gravity, kinetic_energy, nonlinear_effects, potential_energy, rnea,
+    rnea_with_forces,
 };
 
 const STATES: usize = 25;
@@ -331,6 +333,89 @@ fn tree_branches_are_dynamically_decoupled_in_m() {
         for (i, j) in [(a, b), (fl, b), (fl, b2), (a, b2)] {
             assert_eq!(m[(i, j)], 0.0);
             assert_eq!(m[(j, i)], 0.0);
+        }
+    }
+}
+
+/// The in-crate test robots plus the UR5 and the Panda of the workspace's models/.
+fn models_with_arms() -> Vec<(&'static str, Model)> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models");
+    let mut all = all_models();
+    for (name, file) in [("ur5", "ur5/ur5.urdf"), ("panda", "panda/panda.urdf")] {
+        let path = root.join(file);
+        let model = Model::from_urdf_file(&path, &neurobarrier_robot_model::LoadOptions::default())
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        all.push((name, model));
+    }
+    all
+}
+
+/// Three seeded random wrenches (|component| ≤ 20 N or N·m) on links picked by `k`.
+fn random_wrenches(
+    links: &[LinkId],
+    r: &mut rand_chacha::ChaCha8Rng,
+    k: usize,
+) -> Vec<(LinkId, Vector6<f64>)> {
+    (0..3)
+        .map(|j| {
+            let w = random_vec(r, 6, 20.0);
+            (
+                links[(j * 7 + k) % links.len()],
+                Vector6::from_column_slice(&w),
+            )
+        })
+        .collect()
+}
+
+/// ABA with external wrenches equals the plain ABA on `τ + Σ Jᵀ w`, with `J` from
+/// `frame_jacobian` (an independent path: forward kinematics and Jacobian columns). Both are
+/// one ABA on the same state, so they agree to rounding: 1e-12 relative to `1 + |q̈|∞`.
+#[test]
+fn aba_with_forces_equals_aba_on_tau_plus_jacobian_transpose_wrench() {
+    for (name, model) in models_with_arms() {
+        let mut data = Data::new(&model);
+        let links = all_links(&model);
+        let mut r = rng(12);
+        for (k, s) in states(&model, 12).iter().enumerate() {
+            let tau = DVector::from_column_slice(&random_vec(&mut r, model.nv(), 30.0));
+            let picks = random_wrenches(&links, &mut r, k);
+            let mut tau_eff = tau.clone();
+            for (link, w) in &picks {
+                tau_eff += frame_jacobian(&model, &mut data, &s.q, *link).transpose() * w;
+            }
+            let expect =
+                forward_dynamics_aba(&model, &mut data, &s.q, &s.v, tau_eff.as_slice()).clone();
+            let got =
+                forward_dynamics_with_forces(&model, &mut data, &s.q, &s.v, tau.as_slice(), &picks);
+            let err = (got - &expect).amax();
+            assert!(
+                err <= 1e-12 * (1.0 + expect.amax()),
+                "{name}: |Δq̈| = {err:e}, |q̈| = {:e}",
+                expect.amax()
+            );
+        }
+    }
+}
+
+/// `rnea_with_forces(q, v, FD_fext(q, v, τ, w), w) = τ`: the two algorithms invert each other
+/// with the same wrenches.
+#[test]
+fn rnea_with_forces_inverts_aba_with_forces() {
+    for (name, model) in models_with_arms() {
+        let mut data = Data::new(&model);
+        let links = all_links(&model);
+        let mut r = rng(13);
+        for (k, s) in states(&model, 13).iter().enumerate() {
+            let tau = random_vec(&mut r, model.nv(), 30.0);
+            let picks = random_wrenches(&links, &mut r, k);
+            let qdd =
+                forward_dynamics_with_forces(&model, &mut data, &s.q, &s.v, &tau, &picks).clone();
+            let back = rnea_with_forces(&model, &mut data, &s.q, &s.v, qdd.as_slice(), &picks);
+            let err = max_abs_diff(back.as_slice(), &tau);
+            assert!(
+                err <= 1e-9 * (1.0 + norm_inf(&tau)),
+                "{name}: |Δτ| = {err:e}"
+            );
         }
     }
 }
