@@ -5,7 +5,9 @@
 //!
 //! with `J` the world-aligned linear rows (3 × n) of the frame Jacobian of the
 //! disturbance link (robot-model's `frame_jacobian`, Pinocchio
-//! LOCAL_WORLD_ALIGNED) and `f` a world-frame force (N). For the 2-link arm
+//! LOCAL_WORLD_ALIGNED) and `f` a world-frame force (N) applied at the link
+//! origin. The integrator's derivative passes it to the ABA as an external
+//! wrench instead of forming `Jᵀ f` (same equation, different rounding). For the 2-link arm
 //! (links along +x, joint axes −y, gravity −z), the paper's planar
 //! `f = [f_x, f_y]` with `y` vertical is world `[f_x, 0, f_z]`, and these rows
 //! are exactly eq. (64).
@@ -16,6 +18,7 @@
 
 use std::sync::Arc;
 
+use nalgebra::Vector6;
 use robot_model::{Data, LinkId, Model};
 
 use crate::disturbance::{Force, Friction};
@@ -92,7 +95,10 @@ impl Plant {
 
     /// `ẏ` for state `y = [q; q̇]` (length 2n) under held torque `tau` at time
     /// `t` (s): `q̇`, and `q̈` from forward dynamics with
-    /// `τ − Jᵀ f(t) − τ_f(q̇)`. Allocation-free.
+    /// `τ − Jᵀ f(t) − τ_f(q̇)`. The disturbance enters the ABA as the external
+    /// wrench `[−f; 0]` at the link origin (robot-model's
+    /// `forward_dynamics_with_forces`), one ABA per call with no Jacobian pass.
+    /// Allocation-free.
     #[track_caller]
     pub fn derivative(&mut self, t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]) {
         let n = self.n;
@@ -101,20 +107,29 @@ impl Plant {
             "plant state sizes"
         );
         let (q, v) = y.split_at(n);
-        let f = self.force.at(t);
-        let mut jtf = std::mem::take(&mut self.scratch);
-        self.jt_f(q, f, &mut jtf);
-        for i in 0..n {
-            self.tau_eff[i] = tau[i] - jtf[i];
-        }
-        self.scratch = jtf;
+        self.tau_eff.copy_from_slice(tau);
         if let Some(fr) = &self.friction {
             fr.torque(v, &mut self.scratch);
             for i in 0..n {
                 self.tau_eff[i] -= self.scratch[i];
             }
         }
-        let qdd = robot_model::forward_dynamics(&self.model, &mut self.data, q, v, &self.tau_eff);
+        let qdd = match self.link {
+            None => robot_model::forward_dynamics(&self.model, &mut self.data, q, v, &self.tau_eff),
+            Some(link) => {
+                // −Jᵀ f is the wrench w = [−f; 0] on the robot at the link origin
+                let f = self.force.at(t);
+                let w = Vector6::new(-f[0], -f[1], -f[2], 0.0, 0.0, 0.0);
+                robot_model::forward_dynamics_with_forces(
+                    &self.model,
+                    &mut self.data,
+                    q,
+                    v,
+                    &self.tau_eff,
+                    &[(link, w)],
+                )
+            }
+        };
         dy[..n].copy_from_slice(v);
         dy[n..].copy_from_slice(qdd.as_slice());
     }
