@@ -236,6 +236,11 @@ const STAGE_INFIX: &str = ".nb-stage.";
 const BACKUP_INFIX: &str = ".nb-backup.";
 /// Suffix of the per-target lock file `.<name>.nb-lock` (kept between runs).
 const LOCK_SUFFIX: &str = ".nb-lock";
+/// Attempts to take a held lock before a writer is refused (with
+/// [`LOCK_RETRY_PAUSE`] between them: 0.5 s in all).
+const LOCK_RETRIES: u32 = 25;
+/// Pause between two attempts to take a held lock.
+const LOCK_RETRY_PAUSE: std::time::Duration = std::time::Duration::from_millis(20);
 
 /// Checks that `name` is one safe path component: non-empty, at most 255
 /// bytes, not `.` or `..`, no `/`, `\\`, `:` or NUL, no control character,
@@ -561,7 +566,20 @@ fn lock_and_recover(target: &Path, name: &str) -> Result<(PathBuf, File), SimErr
         .write(true)
         .open(&lock_path)
         .map_err(io_err(&lock_path))?;
-    match lock.try_lock() {
+    // A lock can look held for a moment after its writer let go: a child
+    // process forked meanwhile (e.g. `git describe` for the provenance)
+    // shares the open file until it execs. Retry briefly before refusing.
+    let mut tries = 0;
+    let locked = loop {
+        match lock.try_lock() {
+            Err(std::fs::TryLockError::WouldBlock) if tries < LOCK_RETRIES => {
+                tries += 1;
+                std::thread::sleep(LOCK_RETRY_PAUSE);
+            }
+            other => break other,
+        }
+    };
+    match locked {
         Ok(()) => {}
         Err(std::fs::TryLockError::WouldBlock) => {
             return Err(output_err(
