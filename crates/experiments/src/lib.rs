@@ -51,12 +51,7 @@ pub fn run_scenario(
     }
     let wall = clock.elapsed().as_secs_f64();
     let mut out = sim.finish();
-    out.metrics.wall_time_s = wall;
-    out.metrics.real_time_factor = if wall > 0.0 {
-        out.metrics.t_end / wall
-    } else {
-        f64::NAN
-    };
+    out.metrics.set_wall_time(wall);
     if let Some(p) = progress {
         p(name, k + 1, total);
     }

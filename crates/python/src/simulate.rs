@@ -231,12 +231,7 @@ pub fn simulate<'py>(
     let wall = step_to_end(py, &mut sim)?;
     let mut out = sim.finish();
     // As `cargo xtask simulate`: the wall time of the stepping loop.
-    out.metrics.wall_time_s = wall;
-    out.metrics.real_time_factor = if wall > 0.0 {
-        out.metrics.t_end / wall
-    } else {
-        f64::NAN
-    };
+    out.metrics.set_wall_time(wall);
     let result = PyDict::new(py);
     result.set_item("trace", trace_dict(py, &out)?)?;
     result.set_item("metrics", from_json(py, &to_json(&out.metrics)?)?)?;

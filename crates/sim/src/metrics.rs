@@ -363,6 +363,21 @@ pub struct Metrics {
     pub real_time_factor: f64,
 }
 
+impl Metrics {
+    /// Records the wall time (s) of the loop that stepped the run:
+    /// `wall_time_s`, and `real_time_factor = t_end / wall` (NaN when the
+    /// wall time is 0). A caller that drives a [`crate::Simulation`] itself
+    /// times its own loop and calls this after `finish`.
+    pub fn set_wall_time(&mut self, wall_s: f64) {
+        self.wall_time_s = wall_s;
+        self.real_time_factor = if wall_s > 0.0 {
+            self.t_end / wall_s
+        } else {
+            f64::NAN
+        };
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
