@@ -2,7 +2,8 @@
 //!
 //! 1. `cargo test --workspace --locked` (the Rust-only path, which needs no Python);
 //! 2. a virtualenv at `target/python-venv` (`python3 -m venv`, made once and reused) with
-//!    maturin, numpy and pytest from PyPI, plus matplotlib and Pinocchio (`pin`) when they
+//!    maturin, numpy, pytest, MuJoCo (`mujoco`, the independent plant) and Ray (`ray`, the
+//!    distributed sweep engine) from PyPI, plus matplotlib and Pinocchio (`pin`) when they
 //!    install (optional: the tests that need them skip, saying so, without them);
 //! 3. the wheel of `crates/python`, built by maturin with the release profile into this
 //!    workspace's `target/` (the same directory and profile as the `cargo xtask` runner, so
@@ -37,7 +38,13 @@ pub struct Args {
 }
 
 /// The packages the Python suite needs, from PyPI.
-const REQUIRED: &[&str] = &["maturin>=1.16,<2", "numpy", "pytest"];
+const REQUIRED: &[&str] = &[
+    "maturin>=1.16,<2",
+    "numpy",
+    "pytest",
+    "mujoco>=3.3",
+    "ray>=2.40",
+];
 /// Packages some tests use when present (the plot of the paper example, the live
 /// Pinocchio comparison); each is installed on its own and may fail.
 const OPTIONAL: &[&str] = &["matplotlib", "pin"];
@@ -94,7 +101,10 @@ pub fn run_tests(args: Args) -> Result<()> {
         .args(pkgs);
         c
     };
-    run(&mut pip(REQUIRED), "pip install maturin numpy pytest")?;
+    run(
+        &mut pip(REQUIRED),
+        "pip install maturin numpy pytest mujoco ray",
+    )?;
     if !args.no_optional {
         for p in OPTIONAL {
             if let Err(e) = run(&mut pip(&[p]), &format!("pip install {p} (optional)")) {
