@@ -279,3 +279,25 @@ fn fig6_least_squares_analysis() {
     // Erratum 3: the direct DCRBF fit is never worse than the projection.
     assert!(wa.residual_direct <= wa.residual_projected * (1.0 + 1e-9));
 }
+
+/// Erratum 16 (NOTES 11): Lemma 2.2's `|S′_i| ≤ √n·‖S‖` fails on the paper's
+/// own trajectory, while the tight bound `m^{2(n−1)} = 4` (Cauchy–Schwarz) and
+/// `‖S′‖²/‖S‖² ≤ λ_max(AAᵀ) = 32` hold on every sample.
+#[test]
+fn lemma_2_2_fails_on_the_paper_run() {
+    let (s, out) = rbf();
+    let f6 = out.fig6.as_ref().expect("Fig. 6 samples");
+    let spec = nn::GridSpec::uniform(4, &[-1.0, 1.0], s.config().network.width.unwrap());
+    let conv = nn::ConventionalRbf::new(2, &spec).unwrap();
+    let dc = nn::Dcrbf::new(2, &spec, false).unwrap();
+    let st = experiments::fig6::regressor_stats(&conv, &dc, &f6.z).expect("stats");
+    eprintln!("Lemma 2.2 on the rbf run: {st:?}");
+    assert_eq!(st.samples, f6.len());
+    assert!(
+        st.max_component_ratio > 2f64.sqrt(),
+        "the paper run is a counter-example: {st:?}"
+    );
+    assert!(st.max_component_ratio <= 4.0 * (1.0 + 1e-12));
+    assert!(st.max_norm_ratio.powi(2) <= 32.0 * (1.0 + 1e-12));
+    assert!(st.mean_scale > 1.0 && st.mean_scale <= 32.0);
+}

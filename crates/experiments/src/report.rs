@@ -66,17 +66,21 @@ pub struct WeightAnalysisSummary {
     pub residual_projected: f64,
     /// `‖φA·(φA)†g − g‖_F`: the direct DCRBF fit (N·m).
     pub residual_direct: f64,
+    /// Lemma 2.2's bounds and the regressor scale on the same samples (erratum 16).
+    pub regressor: crate::fig6::RegressorStats,
 }
 
 impl WeightAnalysisSummary {
-    /// The summary of `nn`'s analysis.
-    pub fn from_analysis(a: &nn::analysis::WeightAnalysis) -> Self {
+    /// The summary of the Fig. 6 analysis.
+    pub fn from_analysis(a: &crate::fig6::Analysis) -> Self {
+        let w = &a.analysis;
         Self {
-            max_abs_delta_w: a.max_abs_delta_w,
-            eps_rel: a.eps_rel,
-            max_abs_mu: a.max_abs_mu,
-            residual_projected: a.residual_projected,
-            residual_direct: a.residual_direct,
+            max_abs_delta_w: w.max_abs_delta_w,
+            eps_rel: w.eps_rel,
+            max_abs_mu: w.max_abs_mu,
+            residual_projected: w.residual_projected,
+            residual_direct: w.residual_direct,
+            regressor: a.regressor,
         }
     }
 }
@@ -318,6 +322,16 @@ mod tests {
                 max_abs_mu: 2.0,
                 residual_projected: 5.0,
                 residual_direct: 4.0,
+                regressor: crate::fig6::RegressorStats {
+                    samples: 10,
+                    max_component_ratio: 2.5,
+                    lemma_component_bound: 2f64.sqrt(),
+                    tight_component_bound: 4.0,
+                    max_norm_ratio: 4.5,
+                    lemma_norm_bound: 8.0,
+                    tight_norm_bound: 32f64.sqrt(),
+                    mean_scale: 14.0,
+                },
             },
         };
         let text = serde_json::to_string_pretty(&m).unwrap();
@@ -367,11 +381,19 @@ mod tests {
                 "eps_rel",
                 "max_abs_delta_w",
                 "max_abs_mu",
+                "regressor",
                 "residual_direct",
                 "residual_projected"
             ]
         );
-        assert!(wa.values().all(|x| x.is_f64()));
+        assert!(
+            wa.iter()
+                .filter(|(k, _)| *k != "regressor")
+                .all(|(_, x)| x.is_f64())
+        );
+        let reg = wa["regressor"].as_object().unwrap();
+        assert_eq!(reg.len(), 8);
+        assert!(reg["samples"].is_u64());
     }
 
     #[test]

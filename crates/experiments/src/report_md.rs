@@ -36,7 +36,7 @@ pub struct Inputs<'a> {
 /// list: `docs/paper-figures.md` ("Deviations from the printed paper") holds
 /// the same items in the same order, rewrapped, and a test keeps the two
 /// texts equal up to line breaks.
-pub const ERRATA: [&str; 15] = [
+pub const ERRATA: [&str; 16] = [
     "**(61), G₁ = (m1 l_k2 + m2 l1) g cos q1 must read m1 l_k1** (NOTES 1), and G₁ also lacks m2 l_k2 g \
      cos(q1 + q2) (robot-model README, Deviations). The printed closed forms are not used anywhere: the \
      plant's M, C, G and J come from `models/xia2019-2link/xia2019-2link.urdf` through robot-model \
@@ -91,6 +91,13 @@ pub const ERRATA: [&str; 15] = [
     "**Fig. 6's ideal weights** are least-squares fits on samples of the `rbf` run rather than the \
      adaptive weights at 30 s, with a truncated SVD (`rcond = 1e−6`) because one trajectory makes φ \
      rank-deficient.",
+    "**Lemma 2.2's bound |S′_i| ≤ √n·s is false** (NOTES 11). Block j of S′ is f^{(j)}·Π_{l≠j} σ_l, and \
+     σ_l ≤ m²‖f^{(l)}‖ only, so the tight bounds are |S′_i| ≤ m^{2(n−1)}‖S‖ and ‖S′‖ ≤ √n·m^{2(n−1)}‖S‖; \
+     the lemma's ‖S′‖ ≤ n·m²·s holds at n = 2 and fails for n ≥ 3. A closed-form counter-example: ξ_1 on \
+     the node (1, 1, 1, 1), ξ_2 = 0, Δ = √2 give max |S′_i|/‖S‖ = 4/(1 + e^{−4})² = 3.86 > √2 \
+     (`experiments::fig6::regressor_stats`, tested); on the `rbf` run's samples the report's Fig. 6 \
+     table gives the measured maximum (2.68 at the paper's seed). The set Ω_w of (3), and with it the \
+     constants of the stability argument, must use the tight bound; no run depends on it.",
 ];
 
 fn fmt_list(v: &[f64]) -> String {
@@ -263,6 +270,22 @@ fn bounds_line(m: &sim::Metrics) -> String {
     )
 }
 
+/// How to read the DCRBF-vs-RBF rows: the regressor-scale effect, measured on
+/// the `rbf` run's samples, and where the fair comparison is.
+pub fn regressor_scale_reading(st: &crate::fig6::RegressorStats) -> String {
+    format!(
+        "Reading the DCRBF-vs-RBF rows: at equal Q and θ the DCRBF's regressor is larger, mean ‖S′(Z)‖²/‖S(Z)‖² \
+         = {} on the `rbf` run's samples (S′ = AᵀS; at n = 2, m = 2 AAᵀ has eigenvalues 32, 16 and 0), so under \
+         σ-modification (50) the DCRBF learns with an effective adaptive gain about {}× the conventional \
+         network's. A tracking difference at equal Q and θ is therefore mostly this regressor-scale effect, \
+         not evidence of better approximation. The comparison study (`cargo xtask compare`, \
+         `docs/compare.md`) matches the scale, tunes every controller on training seeds and reports on \
+         held-out ones.\n\n",
+        num(st.mean_scale),
+        num(st.mean_scale)
+    )
+}
+
 /// A plain reading of the Fig. 6 numbers (which of them carry information).
 pub fn fig6_reading(a: &nn::analysis::WeightAnalysis, w_norm: f64, rel_delta: f64) -> String {
     let mut r = format!(
@@ -391,6 +414,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
     r.push('\n');
 
     r.push_str(&comparison(&inp.runs));
+    r.push_str(&regressor_scale_reading(&inp.analysis.regressor));
     r.push_str("## Per-run details\n\n");
     for ri in &inp.runs {
         r.push_str(&format!(
@@ -500,6 +524,28 @@ pub fn render(inp: &Inputs<'_>) -> String {
         vec![
             "residual ‖φA·(φA)†g − g‖ (direct DCRBF fit, N·m)".into(),
             num(a.residual_direct),
+        ],
+        vec![
+            "Lemma 2.2: max |S′_i(Z)|/‖S(Z)‖ on the samples (claimed ≤ √n; tight bound p^{(n−1)/2})".into(),
+            format!(
+                "{} (claimed {}, tight {})",
+                num(inp.analysis.regressor.max_component_ratio),
+                num(inp.analysis.regressor.lemma_component_bound),
+                num(inp.analysis.regressor.tight_component_bound)
+            ),
+        ],
+        vec![
+            "Lemma 2.2: max ‖S′(Z)‖/‖S(Z)‖ on the samples (claimed ≤ n·m²; tight √n·p^{(n−1)/2})".into(),
+            format!(
+                "{} (claimed {}, tight {})",
+                num(inp.analysis.regressor.max_norm_ratio),
+                num(inp.analysis.regressor.lemma_norm_bound),
+                num(inp.analysis.regressor.tight_norm_bound)
+            ),
+        ],
+        vec![
+            "regressor scale, mean ‖S′(Z)‖²/‖S(Z)‖² on the samples".into(),
+            num(inp.analysis.regressor.mean_scale),
         ],
         vec!["rank φ (machine cut-off)".into(), a.rank_phi.to_string()],
         vec!["A† computed by".into(), format!("{:?}", a.projection)],

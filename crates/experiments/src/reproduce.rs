@@ -406,7 +406,7 @@ fn write_all(out_dir: &Path, done: &[Done], a: &Analysis) -> Result<()> {
                 )
             })
             .collect(),
-        weight_analysis: WeightAnalysisSummary::from_analysis(&a.analysis),
+        weight_analysis: WeightAnalysisSummary::from_analysis(a),
     };
     let metrics_json = serde_json::to_string_pretty(&metrics)?;
     let provenance = provenance_json(done)?;
