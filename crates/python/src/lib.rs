@@ -6,7 +6,8 @@
 //! `ConventionalRbf`), [`controllers`] (control: `IblfController` and the
 //! baselines), [`simulate`] (sim: `simulate`, `load_scenario`), [`experiments`]
 //! (`reproduce_paper`, `sweep`, `scaling`) and
-//! [`errors`] (the exception hierarchy). The pure-Python package in
+//! [`external`] (`ExternalLoop`, `plant_rollout`: a plant stepped in Python,
+//! e.g. MuJoCo) and [`errors`] (the exception hierarchy). The pure-Python package in
 //! `python/neurobarrier/` re-exports everything and holds the type stubs.
 //!
 //! Nothing here panics on user input: every argument is validated (dtype,
@@ -25,6 +26,7 @@ pub mod controllers;
 pub mod dynamics;
 pub mod errors;
 pub mod experiments;
+pub mod external;
 pub mod networks;
 pub mod simulate;
 
@@ -45,6 +47,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiments::reproduce_paper, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::scaling, m)?)?;
+    m.add_class::<external::PyExternalLoop>()?;
+    m.add_function(wrap_pyfunction!(external::plant_rollout, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

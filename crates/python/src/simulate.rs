@@ -140,7 +140,7 @@ pub(crate) fn to_json<T: serde::Serialize>(x: &T) -> PyResult<serde_json::Value>
 }
 
 /// The scenario a Python argument describes.
-fn scenario_of(obj: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Scenario> {
+pub(crate) fn scenario_of(obj: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Scenario> {
     if let Ok(d) = obj.cast::<PyDict>() {
         let value = to_toml(d.as_any(), "")?;
         let base = match base_dir {
@@ -232,11 +232,20 @@ pub fn simulate<'py>(
     let mut out = sim.finish();
     // As `cargo xtask simulate`: the wall time of the stepping loop.
     out.metrics.set_wall_time(wall);
+    result_dict(py, &out, s.dof())
+}
+
+/// The dict [`simulate`] returns, for any run's output (also
+/// `ExternalLoop.finish`'s).
+pub(crate) fn result_dict<'py>(
+    py: Python<'py>,
+    out: &RunOutput,
+    n: usize,
+) -> PyResult<Bound<'py, PyDict>> {
     let result = PyDict::new(py);
-    result.set_item("trace", trace_dict(py, &out)?)?;
+    result.set_item("trace", trace_dict(py, out)?)?;
     result.set_item("metrics", from_json(py, &to_json(&out.metrics)?)?)?;
     result.set_item("outcome", from_json(py, &to_json(&out.outcome)?)?)?;
-    let n = s.dof();
     result.set_item(
         "final_weights",
         col_major_out(py, out.network.nodes, n, &out.final_weights)?,

@@ -373,6 +373,36 @@ impl<C: Controller + ?Sized> Simulation<C> {
     /// One controller period (sample, record, adapt, integrate). Returns
     /// false once the run has ended. Allocation-free.
     pub fn step(&mut self) -> bool {
+        if !self.sample() {
+            return false;
+        }
+        let t = self.k as f64 * self.period;
+        let (plant, tau) = (&mut self.plant, &self.tau);
+        for s in 0..self.substeps {
+            let ts = t + s as f64 * self.dt;
+            self.rk.step(
+                |tt, y, dy| plant.derivative(tt, y, tau, dy),
+                ts,
+                self.dt,
+                &mut self.y,
+            );
+        }
+        if self.y.iter().any(|x| !x.is_finite()) {
+            self.outcome = Outcome::PlantDiverged { t };
+            self.done = true;
+            return false;
+        }
+        self.k += 1;
+        true
+    }
+
+    /// Steps 1–4 of the module doc at `t_k = k·T_c` from the current state:
+    /// noise, reference, `compute`, recording, the weights to `t_{k+1}`.
+    /// Leaves `τ` to be held over `[t_k, t_{k+1})`; returns false (and ends
+    /// the run) when the controller refuses the sample or `k` is the last
+    /// sample. The one recording path of [`step`](Self::step) and of
+    /// [`ExternalLoop`](crate::external::ExternalLoop). Allocation-free.
+    pub(crate) fn sample(&mut self) -> bool {
         if self.done {
             return false;
         }
@@ -503,23 +533,48 @@ impl<C: Controller + ?Sized> Simulation<C> {
             }
             self.ctrl.adaptive_state_mut().copy_from_slice(&self.wbuf);
         }
-        let (plant, tau) = (&mut self.plant, &self.tau);
-        for s in 0..self.substeps {
-            let ts = t + s as f64 * self.dt;
-            self.rk.step(
-                |tt, y, dy| plant.derivative(tt, y, tau, dy),
-                ts,
-                self.dt,
-                &mut self.y,
-            );
+        true
+    }
+
+    /// The plant (its disturbance force included).
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    /// `t_k = k·T_c` (s): the time of the next controller sample.
+    pub fn time(&self) -> f64 {
+        self.k as f64 * self.period
+    }
+
+    /// The torque `τ` (N·m, length n) of the last sample, held until the next.
+    pub fn tau(&self) -> &[f64] {
+        &self.tau
+    }
+
+    /// For [`ExternalLoop`](crate::external::ExternalLoop): sets the state
+    /// at `t_k` from outside, or ends the run as
+    /// [`Outcome::PlantDiverged`] at `t_{k−1}` if it is not finite.
+    /// Returns false if the run has ended. Allocation-free.
+    pub(crate) fn set_external_state(&mut self, q: &[f64], v: &[f64]) -> bool {
+        if self.done {
+            return false;
         }
-        if self.y.iter().any(|x| !x.is_finite()) {
-            self.outcome = Outcome::PlantDiverged { t };
+        if q.iter().chain(v).any(|x| !x.is_finite()) {
+            self.outcome = Outcome::PlantDiverged {
+                t: self.k.saturating_sub(1) as f64 * self.period,
+            };
             self.done = true;
             return false;
         }
-        self.k += 1;
+        self.y[..self.n].copy_from_slice(q);
+        self.y[self.n..].copy_from_slice(v);
         true
+    }
+
+    /// For [`ExternalLoop`](crate::external::ExternalLoop): the plant
+    /// outside has been advanced to `t_{k+1}`.
+    pub(crate) fn advance_external(&mut self) {
+        self.k += 1;
     }
 
     /// Steps until the run ends. Allocation-free.

@@ -14,6 +14,10 @@ in and out.
   ``LogBlfController``, ``BacksteppingController``: ``compute(x1, x2, xd,
   xd_dot, xd_ddot) -> tau`` and ``adapt(dt)``, ``diagnostics()``, ``weights``.
 - ``simulate(scenario)``: a scenario file or dict, run with the GIL released.
+- ``ExternalLoop``, ``plant_rollout``: the closed loop with a plant stepped
+  outside (``neurobarrier.mujoco.simulate_mujoco`` runs it on MuJoCo, when
+  ``mujoco`` is installed) and the internal plant's open loop under given
+  torques.
 - ``reproduce_paper(out_dir)``, ``sweep(scenario, seeds, vary=[...])``,
   ``scaling(out)``: the experiments ``cargo xtask`` runs, same defaults, same
   files written (atomically) into the output folder; each returns a dict of
@@ -40,6 +44,7 @@ from ._native import (
     ConventionalRbf,
     Controller,
     Dcrbf,
+    ExternalLoop,
     IblfController,
     LogBlfController,
     Model,
@@ -51,6 +56,7 @@ from ._native import (
     SimulationError,
     StepError,
     load_scenario,
+    plant_rollout,
     reproduce_paper,
     scaling,
     sweep,
@@ -65,6 +71,7 @@ __all__ = [
     "ConventionalRbf",
     "Controller",
     "Dcrbf",
+    "ExternalLoop",
     "IblfController",
     "LogBlfController",
     "Model",
@@ -77,6 +84,7 @@ __all__ = [
     "SimulationResult",
     "StepError",
     "load_scenario",
+    "plant_rollout",
     "reproduce_paper",
     "scaling",
     "simulate",

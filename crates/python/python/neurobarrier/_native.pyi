@@ -325,3 +325,74 @@ def scaling(
     normalise: bool = True,
 ) -> Dict[str, Any]:
     """The DCRBF-vs-RBF scaling study; see ``neurobarrier.scaling``."""
+
+class ExternalLoop:
+    """A scenario's closed loop whose plant is stepped by the caller (e.g. MuJoCo).
+
+    The controller, reference, seeded disturbance noise, trace and metrics of
+    ``simulate``; the state at each controller sample ``t_k`` comes from outside.
+    See ``neurobarrier.mujoco`` for the MuJoCo plant built on it.
+    """
+
+    def __init__(
+        self, scenario: Union[str, Dict[str, Any]], base_dir: Optional[str] = None
+    ) -> None: ...
+    @property
+    def dof(self) -> int:
+        """Number of joints n."""
+    @property
+    def dt(self) -> float:
+        """The scenario's plant step (s)."""
+    @property
+    def controller_period(self) -> float:
+        """Controller period T_c (s); τ is held over it."""
+    @property
+    def substeps(self) -> int:
+        """Plant steps of dt per controller period."""
+    @property
+    def periods(self) -> int:
+        """Controller periods of the run (periods + 1 samples)."""
+    @property
+    def time(self) -> float:
+        """t_k (s): the time of the state the next ``control`` call expects."""
+    @property
+    def done(self) -> bool:
+        """True once the run has ended."""
+    @property
+    def x1_0(self) -> Vector:
+        """x1(0) (rad), (n,)."""
+    @property
+    def x2_0(self) -> Vector:
+        """x2(0) (rad/s), (n,)."""
+    @property
+    def joint_names(self) -> List[str]:
+        """Moving joints, model order."""
+    @property
+    def disturbance_link(self) -> Optional[str]:
+        """The URDF link the disturbance force acts on, or None."""
+    def plant_spec(self) -> Dict[str, Any]:
+        """``urdf`` (absolute path), ``locks`` [(joint, position)], ``payloads``
+        [(link, mass kg, com (3,) m)], ``gravity`` (3,) m/s², ``friction`` (None
+        or ``viscous``, ``coulomb``, ``smoothing_velocity``), ``disturbance_link``."""
+    def force(self, t: float) -> Tuple[float, float, float]:
+        """f(t) (N, world axes) with the noise held since the last sample; it acts
+        on the robot as −f at the disturbance link's origin."""
+    def control(self, q: ArrayLike, qd: ArrayLike, out: Vector) -> bool:
+        """The sample at ``time`` from q (rad), qd (rad/s): writes τ (N·m) into
+        ``out`` (float64 (n,)) and returns True, or returns False once the run
+        has ended (last sample, barrier refusal, non-finite state)."""
+    def finish(
+        self, wall_time_s: Optional[float] = None, out_dir: Optional[str] = None
+    ) -> Dict[str, Any]:
+        """The dict ``simulate`` returns; with ``out_dir``, the run's files too."""
+
+def plant_rollout(
+    scenario: Union[str, Dict[str, Any]],
+    tau: Matrix,
+    x1_0: Optional[ArrayLike] = None,
+    x2_0: Optional[ArrayLike] = None,
+    disturbance: bool = False,
+    base_dir: Optional[str] = None,
+) -> Matrix:
+    """neurobarrier's plant under held torques: RK4 at the scenario's dt, row k of
+    ``tau`` (steps, n) held over [k·dt, (k+1)·dt); returns the states (steps + 1, 2n)."""

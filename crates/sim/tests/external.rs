@@ -1,0 +1,219 @@
+//! `ExternalLoop`: fed the internal plant's own RK4 states (integrated here,
+//! outside the loop, with a second `Plant` and `Rk4`), it reproduces
+//! `Simulation` bit for bit — trace, Fig. 6 samples, weights, metrics; its
+//! `control` allocates nothing; a refused or non-finite state ends the run
+//! with the same outcomes as the internal loop.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+use neurobarrier_sim::integrator::Rk4;
+use neurobarrier_sim::plant::Plant;
+use neurobarrier_sim::{ExternalLoop, Outcome, RunOutput, Scenario, SimError};
+
+struct Counting;
+
+static COUNTING: AtomicBool = AtomicBool::new(false);
+static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn models() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models")
+}
+
+/// `file` (under models/) shortened to `duration` s.
+fn scenario(file: &str, duration: f64, edit: impl Fn(&mut toml::Table)) -> Scenario {
+    let path = models().join(file);
+    let dir = path.parent().unwrap().to_path_buf();
+    let mut t: toml::Table = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+    t.insert("duration".into(), duration.into());
+    edit(&mut t);
+    Scenario::from_toml_value(t.into(), &dir, "external").unwrap()
+}
+
+/// The internal plant, built independently of the loop from the scenario's
+/// parts, the same way as `Simulation::new` does it.
+fn own_plant(s: &Scenario) -> Plant {
+    let cfg = s.config();
+    let link = cfg
+        .disturbance
+        .link
+        .as_ref()
+        .filter(|_| !cfg.disturbance.force.is_empty())
+        .and_then(|l| s.model().link_id(l));
+    Plant::new(s.model_arc(), link, s.force(s.seed), s.friction().cloned())
+}
+
+/// Runs `s` through an `ExternalLoop`, integrating `own_plant` here with
+/// `substeps` RK4 steps of `dt` per period; counts the allocations of the
+/// `control` calls after the first.
+fn external_run(s: &Scenario) -> (RunOutput, usize) {
+    let n = s.dof();
+    let mut lp = ExternalLoop::new(s).unwrap();
+    let mut plant = own_plant(s);
+    let mut rk = Rk4::new(2 * n);
+    let mut y = [s.x1_0(), s.x2_0()].concat();
+    let mut tau = vec![0.0; n];
+    let mut k = 0usize;
+    ALLOCS.store(0, Ordering::Relaxed);
+    loop {
+        // The loop draws d(t_k) for its own force at this sample; the plant
+        // here draws the same sequence from the same seed.
+        plant.force_mut().sample_noise();
+        COUNTING.store(k > 0, Ordering::Relaxed);
+        let got = lp.control(&y[..n], &y[n..]).unwrap();
+        COUNTING.store(false, Ordering::Relaxed);
+        let Some(t) = got else { break };
+        tau.copy_from_slice(t);
+        let t0 = k as f64 * s.controller_period();
+        for j in 0..s.substeps() {
+            let ts = t0 + j as f64 * s.dt();
+            rk.step(
+                |tt, y, dy| plant.derivative(tt, y, &tau, dy),
+                ts,
+                s.dt(),
+                &mut y,
+            );
+        }
+        k += 1;
+        assert_eq!(lp.time(), k as f64 * s.controller_period());
+    }
+    (lp.finish(), ALLOCS.load(Ordering::Relaxed))
+}
+
+fn csv(out: &RunOutput) -> (Vec<u8>, Vec<u8>) {
+    let mut a = Vec::new();
+    out.trace.write_csv(&mut a).unwrap();
+    let mut b = Vec::new();
+    if let Some(f) = &out.fig6 {
+        f.write_csv(&mut b).unwrap();
+    }
+    (a, b)
+}
+
+/// The metrics as JSON without the timing fields (wall clock).
+fn metrics_json(out: &RunOutput) -> serde_json::Value {
+    let mut v = serde_json::to_value(&out.metrics).unwrap();
+    let o = v.as_object_mut().unwrap();
+    for k in [
+        "step_time_ns_median",
+        "step_time_ns_p90",
+        "wall_time_s",
+        "real_time_factor",
+    ] {
+        assert!(o.remove(k).is_some(), "{k}");
+    }
+    v
+}
+
+fn assert_same(s: &Scenario) {
+    let internal = neurobarrier_sim::run(s).unwrap();
+    let (external, allocs) = external_run(s);
+    assert_eq!(allocs, 0, "ExternalLoop::control allocated");
+    assert_eq!(external.outcome, internal.outcome);
+    assert!(internal.trace.len() > 10);
+    let (ta, fa) = csv(&internal);
+    let (tb, fb) = csv(&external);
+    assert!(ta == tb, "traces differ");
+    assert!(fa == fb, "Fig. 6 samples differ");
+    let bits = |w: &[f64]| w.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&external.final_weights), bits(&internal.final_weights));
+    assert_eq!(metrics_json(&external), metrics_json(&internal));
+}
+
+#[test]
+fn reproduces_the_internal_loop_bit_for_bit() {
+    // The paper's scenario (disturbance with noise, Fig. 6 on), 2 s.
+    assert_same(&scenario("xia2019-2link/paper-dcrbf.toml", 2.0, |_| {}));
+    // The Panda: payload, friction, a centred barrier, 2 kHz, 0.5 s.
+    assert_same(&scenario("panda/panda-iblf-dcrbf.toml", 0.5, |_| {}));
+    // Substeps > 1 and the RK4 weight scheme.
+    assert_same(&scenario("xia2019-2link/paper-dcrbf.toml", 1.0, |t| {
+        let i = t.get_mut("integrator").unwrap().as_table_mut().unwrap();
+        i.insert("controller_period".into(), 0.004.into());
+        i.insert("weights".into(), "rk4".into());
+    }));
+}
+
+#[test]
+fn a_state_at_the_barrier_or_non_finite_ends_the_run() {
+    let s = scenario("xia2019-2link/paper-dcrbf.toml", 1.0, |_| {});
+    let ka = s.ka().to_vec();
+    let mut lp = ExternalLoop::new(&s).unwrap();
+    assert!(lp.control(s.x1_0(), s.x2_0()).unwrap().is_some());
+    // Joint 1 at its barrier: the iBLF refuses (eq. 6 does not hold).
+    assert!(lp.control(&[ka[0], 0.0], &[0.0, 0.0]).unwrap().is_none());
+    assert!(lp.is_done());
+    let out = lp.finish();
+    assert!(
+        matches!(out.outcome, Outcome::BarrierReached { joint: 0, t, .. } if t == s.controller_period()),
+        "{:?}",
+        out.outcome
+    );
+    assert_eq!(out.metrics.violations, 1);
+
+    let mut lp = ExternalLoop::new(&s).unwrap();
+    assert!(lp.control(s.x1_0(), s.x2_0()).unwrap().is_some());
+    assert!(lp.control(&[f64::NAN, 0.0], &[0.0, 0.0]).unwrap().is_none());
+    // Diverged over [t_0, t_1), as the internal loop reports it.
+    assert_eq!(lp.finish().outcome, Outcome::PlantDiverged { t: 0.0 });
+
+    let mut lp = ExternalLoop::new(&s).unwrap();
+    assert!(matches!(
+        lp.control(&[0.0], &[0.0, 0.0]),
+        Err(SimError::Dimension {
+            what: "q",
+            expected: 2,
+            got: 1,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn force_is_the_plant_force_at_the_disturbance_link() {
+    let s = scenario("xia2019-2link/paper-dcrbf.toml", 1.0, |_| {});
+    let mut lp = ExternalLoop::new(&s).unwrap();
+    assert_eq!(lp.disturbance_link(), Some("tool"));
+    lp.control(s.x1_0(), s.x2_0()).unwrap();
+    // f = [2 cos t + 0.5 + d, 0, sin t + 1 + d] with one shared held d.
+    let t = 0.0007;
+    let f = lp.force(t);
+    let d = f[0] - (2.0 * t.cos() + 0.5);
+    assert!(d != 0.0 && d.abs() < 1.0, "held noise {d}");
+    assert_eq!(f[1], 0.0);
+    assert!((f[2] - (t.sin() + 1.0) - d).abs() < 1e-15);
+    // Without a force table there is no link and no force.
+    let quiet = scenario("xia2019-2link/paper-dcrbf.toml", 1.0, |t| {
+        t.get_mut("disturbance")
+            .unwrap()
+            .as_table_mut()
+            .unwrap()
+            .remove("force");
+    });
+    let lp = ExternalLoop::new(&quiet).unwrap();
+    assert_eq!(lp.disturbance_link(), None);
+    assert_eq!(lp.force(1.0), [0.0; 3]);
+}
