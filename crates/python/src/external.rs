@@ -14,9 +14,11 @@
 //! step, with the GIL released.
 
 use std::path::PathBuf;
+use std::sync::{Mutex, MutexGuard};
+
 use std::time::Instant;
 
-use numpy::{PyArray2, PyArrayMethods};
+use numpy::{PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -32,18 +34,30 @@ use crate::simulate::{result_dict, scenario_of};
 #[pyclass(name = "ExternalLoop", module = "neurobarrier._native")]
 pub struct PyExternalLoop {
     scenario: Scenario,
-    inner: Option<sim::ExternalLoop>,
+    /// The loop (behind a mutex: a pyclass must be `Sync`; `None` after `finish`).
+    inner: Mutex<Option<sim::ExternalLoop>>,
     q: Vec<f64>,
     qd: Vec<f64>,
     started: Option<Instant>,
 }
 
-impl PyExternalLoop {
-    fn inner(&mut self) -> PyResult<&mut sim::ExternalLoop> {
-        self.inner
-            .as_mut()
-            .ok_or_else(|| PyValueError::new_err("ExternalLoop: finish() was already called"))
-    }
+type Inner = Mutex<Option<sim::ExternalLoop>>;
+
+/// The lock on the loop (a poisoned lock still holds a usable loop: no call
+/// leaves it half-updated).
+fn lock(inner: &Inner) -> MutexGuard<'_, Option<sim::ExternalLoop>> {
+    inner
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+fn finished() -> PyErr {
+    PyValueError::new_err("ExternalLoop: finish() was already called")
+}
+
+/// Calls `f` on the live loop.
+fn with<T>(inner: &Inner, f: impl FnOnce(&mut sim::ExternalLoop) -> T) -> PyResult<T> {
+    lock(inner).as_mut().map(f).ok_or_else(finished)
 }
 
 #[pymethods]
@@ -58,7 +72,7 @@ impl PyExternalLoop {
         let n = s.dof();
         Ok(Self {
             scenario: s,
-            inner: Some(inner),
+            inner: Mutex::new(Some(inner)),
             q: vec![0.0; n],
             qd: vec![0.0; n],
             started: None,
@@ -97,14 +111,14 @@ impl PyExternalLoop {
 
     /// `t_k` (s), the time of the state the next `control` call expects.
     #[getter]
-    fn time(&mut self) -> PyResult<f64> {
-        Ok(self.inner()?.time())
+    fn time(&self) -> PyResult<f64> {
+        with(&self.inner, |l| l.time())
     }
 
     /// True once the run has ended.
     #[getter]
-    fn done(&mut self) -> PyResult<bool> {
-        Ok(self.inner()?.is_done())
+    fn done(&self) -> PyResult<bool> {
+        with(&self.inner, |l| l.is_done())
     }
 
     /// `x1(0)` (rad), (n,).
@@ -127,8 +141,8 @@ impl PyExternalLoop {
 
     /// The URDF link the disturbance force acts on, or None.
     #[getter]
-    fn disturbance_link(&mut self) -> PyResult<Option<String>> {
-        Ok(self.inner()?.disturbance_link().map(str::to_owned))
+    fn disturbance_link(&self) -> PyResult<Option<String>> {
+        with(&self.inner, |l| l.disturbance_link().map(str::to_owned))
     }
 
     /// What an external plant needs to match the internal one: `urdf`
@@ -141,7 +155,10 @@ impl PyExternalLoop {
         let s = &self.scenario;
         let cfg = &s.config().robot;
         let d = PyDict::new(py);
-        d.set_item("urdf", std::path::absolute(s.urdf_path())?)?;
+        d.set_item(
+            "urdf",
+            std::path::absolute(s.urdf_path())?.display().to_string(),
+        )?;
         let locks = PyList::empty(py);
         for l in &cfg.locks {
             locks.append((l.joint.clone(), l.position))?;
@@ -164,18 +181,15 @@ impl PyExternalLoop {
                 d.set_item("friction", fd)?;
             }
         }
-        let link = self
-            .inner
-            .as_ref()
-            .and_then(|l| l.disturbance_link().map(str::to_owned));
+        let link = with(&self.inner, |l| l.disturbance_link().map(str::to_owned))?;
         d.set_item("disturbance_link", link)?;
         Ok(d)
     }
 
     /// `f(t)` (N, world axes) at `t` (s), with the noise drawn at the last
     /// sample; it acts on the robot as `−f` at the disturbance link's origin.
-    fn force(&mut self, t: f64) -> PyResult<(f64, f64, f64)> {
-        let f = self.inner()?.force(t);
+    fn force(&self, t: f64) -> PyResult<(f64, f64, f64)> {
+        let f = with(&self.inner, |l| l.force(t))?;
         Ok((f[0], f[1], f[2]))
     }
 

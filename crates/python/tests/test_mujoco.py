@@ -27,10 +27,9 @@ nbm = pytest.importorskip("neurobarrier.mujoco")
 
 UR5 = MODELS / "ur5" / "ur5-iblf-dcrbf.toml"
 SCENARIOS = {"2link": PAPER, "ur5": UR5, "panda": PANDA}
-# The unmodelled dynamics of the issue: 0.1 kg·m² armature on every joint,
-# viscous damping and dry friction (MuJoCo's frictionloss) the controller
-# does not know, on top of the Panda scenario's own friction.
-UNMODELLED = {"armature": 0.1, "damping": 0.5, "frictionloss": 0.5}
+# The unmodelled dynamics of the issue (0.1 kg·m² armature, damping,
+# frictionloss), on top of the Panda scenario's own friction.
+UNMODELLED = nbm.UNMODELLED
 
 
 def at_dt(path, dt=1e-3, **top):

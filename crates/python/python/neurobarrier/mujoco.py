@@ -44,7 +44,8 @@ every RK4 stage, as ours) plus ``−c tanh(q̇/v_s)`` in ``qfrc_applied``.
 
 Where the plants differ by construction (both documented in docs/mujoco.md):
 MuJoCo holds ``xfrc_applied`` and ``qfrc_applied`` over each RK4 step (the
-force at ``t`` and the lever arm and Coulomb term at the step's start),
+force at the step's midpoint time, the lever arm and the Coulomb term at its
+start state),
 while neurobarrier evaluates ``f(t)``, ``J(q)`` and ``τ_f(q̇)`` at every RK4
 stage; the difference is O(dt) per step and vanishes with no disturbance
 and no Coulomb friction (the open-loop comparison).
@@ -74,6 +75,7 @@ except ImportError as _e:  # pragma: no cover - exercised only without mujoco
 from . import SimulationResult, _native
 
 __all__ = [
+    "UNMODELLED",
     "MujocoPlant",
     "build_model",
     "compare_open_loop",
@@ -82,6 +84,12 @@ __all__ = [
 
 Scenario = Union[str, "os.PathLike[str]", Mapping[str, Any]]
 PerJoint = Union[None, float, Sequence[float]]
+
+#: The unmodelled dynamics of docs/mujoco.md (``build_model``'s options): joint
+#: armature 0.1 kg·m² (a rotor inertia about the size of a Panda link's),
+#: viscous damping 0.5 N·m·s/rad and MuJoCo's dry friction (``frictionloss``)
+#: 0.5 N·m on every joint, none of which the controller is told about.
+UNMODELLED: Dict[str, float] = {"armature": 0.1, "damping": 0.5, "frictionloss": 0.5}
 
 
 @dataclass
@@ -122,10 +130,11 @@ class MujocoPlant:
         if self.body < 0:
             return
         mujoco.mj_kinematics(self.model, d)
-        force = -np.asarray(f, dtype=np.float64)
-        arm = d.xpos[self.body] - d.xipos[self.body]
-        d.xfrc_applied[self.body, :3] = force
-        d.xfrc_applied[self.body, 3:] = np.cross(arm, force)
+        b = self.body
+        fx, fy, fz = -f[0], -f[1], -f[2]
+        # The lever arm from the centre of mass to the link origin (m, world).
+        ax, ay, az = (d.xpos[b] - d.xipos[b]).tolist()
+        d.xfrc_applied[b] = (fx, fy, fz, ay * fz - az * fy, az * fx - ax * fz, ax * fy - ay * fx)
 
     def apply_coulomb(self, d: Any) -> None:
         """Sets ``qfrc_applied`` to the scenario's ``−c tanh(q̇/v_s)`` at ``d``'s velocities."""
@@ -359,7 +368,9 @@ def simulate_mujoco(
         d.ctrl[mp.actuators] = tau
         t0 = k * period
         for j in range(sub):
-            mp.apply_force(d, lp.force(t0 + j * dt))
+            # f at the step's midpoint: MuJoCo holds xfrc_applied over the
+            # step, and RK4's stage weights average f(t) to f(t + dt/2) + O(dt²).
+            mp.apply_force(d, lp.force(t0 + (j + 0.5) * dt))
             mp.apply_coulomb(d)
             mujoco.mj_step(m, d)
         k += 1
