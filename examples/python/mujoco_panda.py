@@ -36,7 +36,7 @@ def variant(base, kind=None, network=True):
     if kind is not None:
         s["controller"]["kind"] = kind
     if not network:
-        s.pop("network", None)
+        s["network"]["kind"] = "none"
     return s
 
 

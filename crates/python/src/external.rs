@@ -214,10 +214,10 @@ impl PyExternalLoop {
             }
         }
         self.started.get_or_insert_with(Instant::now);
-        let inner = self
-            .inner
-            .as_mut()
-            .ok_or_else(|| PyValueError::new_err("ExternalLoop: finish() was already called"))?;
+        let mut g = lock(&self.inner);
+        let Some(inner) = g.as_mut() else {
+            return Err(finished());
+        };
         match inner
             .control(&self.q, &self.qd)
             .map_err(|e| sim_error(&e))?
@@ -242,10 +242,9 @@ impl PyExternalLoop {
         wall_time_s: Option<f64>,
         out_dir: Option<PathBuf>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let inner = self
-            .inner
-            .take()
-            .ok_or_else(|| PyValueError::new_err("ExternalLoop: finish() was already called"))?;
+        let Some(inner) = lock(&self.inner).take() else {
+            return Err(finished());
+        };
         let mut out = inner.finish();
         let wall =
             wall_time_s.unwrap_or_else(|| self.started.map_or(0.0, |c| c.elapsed().as_secs_f64()));

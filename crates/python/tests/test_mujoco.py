@@ -83,10 +83,7 @@ def test_disturbance_sign_and_frame_match_jt_f(name):
         mp.apply_force(d, f)
         mujoco.mj_forward(mp.model, d)
         a1 = d.qacc[mp.qvel].copy()
-        full = np.zeros((mp.model.nv, mp.model.nv))
-        mujoco.mj_fullM(mp.model, full, d.qM)
-        m = full[np.ix_(mp.qvel, mp.qvel)]
-        generalised = m @ (a1 - a0)
+        generalised = mp.mass_matrix(d) @ (a1 - a0)
         jt_f = ours.frame_jacobian(q, link)[:3].T @ f
         assert np.max(np.abs(generalised + jt_f)) <= 1e-8 * max(1.0, np.max(np.abs(jt_f))), (generalised, -jt_f)
 
@@ -113,7 +110,7 @@ def variant(path, kind, network=True, duration=None):
     s = nb.load_scenario(path)
     s["controller"]["kind"] = kind
     if not network:
-        del s["network"]
+        s["network"]["kind"] = "none"
     if duration is not None:
         s["duration"] = duration
     return s
@@ -160,3 +157,14 @@ def test_plant_rollout_matches_simulate_without_controller():
     assert np.ptp(e) < 1e-6 * max(1.0, np.max(np.abs(e)))
     with pytest.raises(ValueError, match="tau"):
         nb.plant_rollout(s, np.zeros((3, 3)))
+
+
+def test_command_line_prints_the_open_loop_difference():
+    r = subprocess.run(
+        [sys.executable, "-m", "neurobarrier.mujoco", str(PAPER), "--duration", "0.2"],
+        capture_output=True,
+        text=True,
+    )
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["steps"] == 200 and out["max_abs_q"] <= 1e-8 and len(out["per_joint_q"]) == 2

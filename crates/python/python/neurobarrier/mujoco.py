@@ -91,6 +91,9 @@ PerJoint = Union[None, float, Sequence[float]]
 #: 0.5 N·m on every joint, none of which the controller is told about.
 UNMODELLED: Dict[str, float] = {"armature": 0.1, "damping": 0.5, "frictionloss": 0.5}
 
+#: Amplitude (rad/s²) of the default open-loop excitation, per unit of M_ii.
+ACCELERATION = 5.0
+
 
 @dataclass
 class MujocoPlant:
@@ -123,6 +126,17 @@ class MujocoPlant:
         d.qvel[self.qvel] = qd
         mujoco.mj_forward(self.model, d)
         return d
+
+    def mass_matrix(self, d: Any) -> np.ndarray:
+        """MuJoCo's joint-space inertia M(q) (n, n) at ``d`` (after
+        ``mj_forward``), in neurobarrier's joint order; armature included."""
+        nv = self.model.nv
+        full = np.zeros((nv, nv))
+        try:
+            mujoco.mj_fullM(self.model, d, full)  # MuJoCo ≥ 3.5 / 4.x
+        except TypeError:
+            mujoco.mj_fullM(self.model, full, d.qM)  # MuJoCo 3.3–3.4
+        return full[np.ix_(self.qvel, self.qvel)]
 
     def apply_force(self, d: Any, f: Sequence[float]) -> None:
         """Sets ``xfrc_applied`` for the world force ``f`` (N) acting as ``−f``
@@ -396,8 +410,11 @@ def compare_open_loop(
     Args:
         scenario, base_dir: as ``neurobarrier.simulate``.
         tau: torques (steps, n) in N·m; default ``duration/dt`` steps of
-            the gravity torque at ``x1(0)`` plus a seeded sum of sinusoids of
-            1 N·m (0.1–2 Hz), which moves every joint without flinging it.
+            the gravity torque at ``x1(0)`` plus, per joint, a seeded
+            sinusoid (0.5–2 Hz) of amplitude ``ACCELERATION`` × the joint's
+            ``M_ii(x1(0))``, which moves every joint by a few tenths of a rad
+            without flinging it. (The sequence is computed from MuJoCo's
+            model; both plants then get the same numbers.)
         duration: simulated time (s) of the default torque sequence.
         seed: seed of the default sequence's frequencies and phases.
         **plant: ``build_model``'s options (default: the comparable model).
@@ -410,15 +427,19 @@ def compare_open_loop(
     lp = _loop(scenario, base_dir)
     n, dt = lp.dof, lp.dt
     q0, v0 = np.asarray(lp.x1_0), np.asarray(lp.x2_0)
-    ps = lp.plant_spec()
+    # The rigid bodies alone, as plant_rollout integrates them.
+    mp = build_model(lp, scenario_friction=False, **plant)
+    m = mp.model
     if tau is None:
         steps = int(round(duration / dt))
+        d = mp.data(q0, np.zeros(n))
+        g = d.qfrc_bias[mp.qvel].copy()
+        inertia = np.diag(mp.mass_matrix(d))
         rng = np.random.default_rng(seed)
-        g = _gravity_torque(ps, q0)
         t = np.arange(steps)[:, None] * dt
-        w = 2 * np.pi * rng.uniform(0.1, 2.0, size=(1, n))
+        w = 2 * np.pi * rng.uniform(0.5, 2.0, size=(1, n))
         ph = rng.uniform(0, 2 * np.pi, size=(1, n))
-        tau = g[None, :] + np.sin(w * t + ph)
+        tau = g[None, :] + ACCELERATION * inertia[None, :] * np.sin(w * t + ph)
     tau = np.ascontiguousarray(tau, dtype=np.float64)
     if tau.ndim != 2 or tau.shape[1] != n:
         raise ValueError(f"tau: expected shape (steps, {n}), got {tau.shape}")
@@ -427,9 +448,6 @@ def compare_open_loop(
         tau,
         base_dir=None if base_dir is None else os.fspath(base_dir),
     )
-    # The rigid bodies alone, as plant_rollout integrates them.
-    mp = build_model(lp, scenario_friction=False, **plant)
-    m = mp.model
     d = mp.data(q0, v0)
     theirs = np.empty_like(ours)
     theirs[0, :n] = d.qpos[mp.qpos]
@@ -449,13 +467,6 @@ def compare_open_loop(
         "dt": dt,
         "q_travel": float(np.abs(ours[:, :n] - ours[0, :n]).max()),
     }
-
-
-def _gravity_torque(ps: Mapping[str, Any], q: np.ndarray) -> np.ndarray:
-    """G(q) (N·m) of the scenario's model, from neurobarrier's ``Model``."""
-    lock = {j: p for j, p in ps["locks"]} or None
-    model = _native.Model.from_urdf(ps["urdf"], lock=lock, gravity=ps["gravity"])
-    return np.asarray(model.gravity(q))
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
