@@ -306,19 +306,11 @@ pub fn plant_rollout<'py>(
     if let Some(x) = x2_0 {
         read_vec(x, "x2_0", &mut y[n..])?;
     }
-    let cfg = s.config();
-    let (link, force, friction) = if disturbance {
-        let link = cfg
-            .disturbance
-            .link
-            .as_ref()
-            .filter(|_| !cfg.disturbance.force.is_empty())
-            .and_then(|l| s.model().link_id(l));
-        (link, s.force(s.seed), s.friction().cloned())
+    let mut plant = if disturbance {
+        s.plant()
     } else {
-        (None, sim::disturbance::Force::zero(), None)
+        Plant::new(s.model_arc(), None, sim::disturbance::Force::zero(), None)
     };
-    let mut plant = Plant::new(s.model_arc(), link, force, friction);
     let dt = s.dt();
     let states = py.detach(|| {
         let mut rk = Rk4::new(2 * n);

@@ -52,12 +52,7 @@ impl ExternalLoop {
     /// # Errors
     /// As [`Simulation::new`].
     pub fn new(s: &Scenario) -> Result<Self, SimError> {
-        let cfg = s.config();
-        let link = cfg
-            .disturbance
-            .link
-            .clone()
-            .filter(|_| !cfg.disturbance.force.is_empty());
+        let link = s.disturbance_link().map(str::to_owned);
         Ok(Self::from_simulation(Simulation::new(s)?, link))
     }
 }

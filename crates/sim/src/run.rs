@@ -187,17 +187,7 @@ impl Simulation {
             error,
         })?;
         let cfg = s.config();
-        let link = cfg
-            .disturbance
-            .link
-            .as_ref()
-            .and_then(|l| s.model().link_id(l));
-        let link = if cfg.disturbance.force.is_empty() {
-            None
-        } else {
-            link
-        };
-        let plant = Plant::new(s.model_arc(), link, s.force(s.seed), s.friction().cloned());
+        let plant = s.plant();
         let opts = LoopOptions {
             name: s.name().to_owned(),
             joint_names: s.joint_names(),

@@ -882,6 +882,26 @@ impl Scenario {
         self.periods
     }
 
+    /// The URDF link the disturbance force acts on: `disturbance.link` when
+    /// the scenario has a `[[disturbance.force]]` table, else `None`.
+    pub fn disturbance_link(&self) -> Option<&str> {
+        let d = &self.config.disturbance;
+        d.link.as_deref().filter(|_| !d.force.is_empty())
+    }
+
+    /// The scenario's plant: its model, the force `f(t)` of
+    /// [`Scenario::force`] (seed [`Scenario::seed`]) at
+    /// [`Scenario::disturbance_link`], and its friction.
+    pub fn plant(&self) -> crate::plant::Plant {
+        let link = self.disturbance_link().and_then(|l| self.model.link_id(l));
+        crate::plant::Plant::new(
+            self.model_arc(),
+            link,
+            self.force(self.seed),
+            self.friction.clone(),
+        )
+    }
+
     /// The external force `f(t)` with this scenario's settings and the given seed.
     pub fn force(&self, seed: u64) -> Force {
         let d = &self.config.disturbance;

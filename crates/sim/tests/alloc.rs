@@ -1,6 +1,7 @@
 //! No allocation in the per-step loop after setup (plant + controller +
 //! recorders), for every controller/network combination the paper uses and
-//! with both weight schemes, friction, payload-free and Fig. 6 sampling on.
+//! with both weight schemes, friction, payload-free and Fig. 6 sampling on;
+//! and in `ExternalLoop::control`.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
@@ -103,4 +104,20 @@ fn stepping_allocates_nothing() {
         );
         assert_eq!(n, 0, "{name}: {n} allocations in the step loop");
     }
+    // The externally stepped loop: `ExternalLoop::control` (the same sample
+    // path, the state given from outside) allocates nothing either.
+    let s = scenario(|_| {});
+    let mut lp = neurobarrier_sim::ExternalLoop::new(&s).unwrap();
+    let (q, v) = (s.x1_0().to_vec(), s.x2_0().to_vec());
+    let mut calls = 0;
+    ALLOCS.store(0, Ordering::SeqCst);
+    COUNTING.store(true, Ordering::SeqCst);
+    while let Ok(Some(_)) = lp.control(&q, &v) {
+        calls += 1;
+    }
+    COUNTING.store(false, Ordering::SeqCst);
+    let n = ALLOCS.load(Ordering::SeqCst);
+    assert_eq!(lp.finish().outcome, neurobarrier_sim::Outcome::Completed);
+    assert_eq!(calls, s.periods(), "control returned τ once per period");
+    assert_eq!(n, 0, "external loop: {n} allocations in control");
 }

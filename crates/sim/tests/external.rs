@@ -1,43 +1,13 @@
 //! `ExternalLoop`: fed the internal plant's own RK4 states (integrated here,
 //! outside the loop, with a second `Plant` and `Rk4`), it reproduces
-//! `Simulation` bit for bit — trace, Fig. 6 samples, weights, metrics; its
-//! `control` allocates nothing; a refused or non-finite state ends the run
-//! with the same outcomes as the internal loop.
+//! `Simulation` bit for bit — trace, Fig. 6 samples, weights, metrics; a
+//! refused or non-finite state ends the run with the same outcomes as the
+//! internal loop. (`alloc.rs` shows that `control` allocates nothing.)
 
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use neurobarrier_sim::integrator::Rk4;
-use neurobarrier_sim::plant::Plant;
 use neurobarrier_sim::{ExternalLoop, Outcome, RunOutput, Scenario, SimError};
-
-struct Counting;
-
-static COUNTING: AtomicBool = AtomicBool::new(false);
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-#[allow(unsafe_code)]
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
-            ALLOCS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
-            ALLOCS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.realloc(p, l, n) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 fn models() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models")
@@ -53,39 +23,23 @@ fn scenario(file: &str, duration: f64, edit: impl Fn(&mut toml::Table)) -> Scena
     Scenario::from_toml_value(t.into(), &dir, "external").unwrap()
 }
 
-/// The internal plant, built independently of the loop from the scenario's
-/// parts, the same way as `Simulation::new` does it.
-fn own_plant(s: &Scenario) -> Plant {
-    let cfg = s.config();
-    let link = cfg
-        .disturbance
-        .link
-        .as_ref()
-        .filter(|_| !cfg.disturbance.force.is_empty())
-        .and_then(|l| s.model().link_id(l));
-    Plant::new(s.model_arc(), link, s.force(s.seed), s.friction().cloned())
-}
-
-/// Runs `s` through an `ExternalLoop`, integrating `own_plant` here with
-/// `substeps` RK4 steps of `dt` per period; counts the allocations of the
-/// `control` calls after the first.
-fn external_run(s: &Scenario) -> (RunOutput, usize) {
+/// Runs `s` through an `ExternalLoop`, integrating a second copy of the
+/// scenario's plant here with `substeps` RK4 steps of `dt` per period.
+fn external_run(s: &Scenario) -> RunOutput {
     let n = s.dof();
     let mut lp = ExternalLoop::new(s).unwrap();
-    let mut plant = own_plant(s);
+    let mut plant = s.plant();
     let mut rk = Rk4::new(2 * n);
     let mut y = [s.x1_0(), s.x2_0()].concat();
     let mut tau = vec![0.0; n];
     let mut k = 0usize;
-    ALLOCS.store(0, Ordering::Relaxed);
     loop {
         // The loop draws d(t_k) for its own force at this sample; the plant
         // here draws the same sequence from the same seed.
         plant.force_mut().sample_noise();
-        COUNTING.store(k > 0, Ordering::Relaxed);
-        let got = lp.control(&y[..n], &y[n..]).unwrap();
-        COUNTING.store(false, Ordering::Relaxed);
-        let Some(t) = got else { break };
+        let Some(t) = lp.control(&y[..n], &y[n..]).unwrap() else {
+            break;
+        };
         tau.copy_from_slice(t);
         let t0 = k as f64 * s.controller_period();
         for j in 0..s.substeps() {
@@ -100,7 +54,7 @@ fn external_run(s: &Scenario) -> (RunOutput, usize) {
         k += 1;
         assert_eq!(lp.time(), k as f64 * s.controller_period());
     }
-    (lp.finish(), ALLOCS.load(Ordering::Relaxed))
+    lp.finish()
 }
 
 fn csv(out: &RunOutput) -> (Vec<u8>, Vec<u8>) {
@@ -130,8 +84,7 @@ fn metrics_json(out: &RunOutput) -> serde_json::Value {
 
 fn assert_same(s: &Scenario) {
     let internal = neurobarrier_sim::run(s).unwrap();
-    let (external, allocs) = external_run(s);
-    assert_eq!(allocs, 0, "ExternalLoop::control allocated");
+    let external = external_run(s);
     assert_eq!(external.outcome, internal.outcome);
     assert!(internal.trace.len() > 10);
     let (ta, fa) = csv(&internal);
