@@ -412,9 +412,11 @@ def compare_open_loop(
         tau: torques (steps, n) in N·m; default ``duration/dt`` steps of
             the gravity torque at ``x1(0)`` plus, per joint, a seeded
             sinusoid (0.5–2 Hz) of amplitude ``ACCELERATION`` × the joint's
-            ``M_ii(x1(0))``, which moves every joint by a few tenths of a rad
-            without flinging it. (The sequence is computed from MuJoCo's
-            model; both plants then get the same numbers.)
+            ``M_ii(x1(0))``. Away from ``x1(0)`` gravity is not compensated,
+            so the arm falls and swings through large angles (``q_travel``
+            reports how far): a demanding trajectory, not a still arm. (The
+            sequence is computed on MuJoCo's model; both plants then get the
+            same numbers.)
         duration: simulated time (s) of the default torque sequence.
         seed: seed of the default sequence's frequencies and phases.
         **plant: ``build_model``'s options (default: the comparable model).
