@@ -87,6 +87,98 @@ fn log1p_parts(x: f64) -> (f64, f64, f64) {
     }
 }
 
+/// [`log1p_parts`] of every entry of `xs` into `out` (same length), bit for
+/// bit the same values, with the series of up to four entries summed side by
+/// side: lane `k` adds exactly the terms the scalar loop adds (its `(−x)ⁿ` is
+/// set to 0 at the scalar loop's exit, so every later term adds `±0`, which
+/// leaves a positive sum unchanged), and the lanes stop together. Four
+/// independent dependency chains instead of one, and registers the compiler
+/// can fill four lanes wide. Entries with `|x| ≥ SERIES_RADIUS` take the
+/// `ln_1p` branch of [`log1p_parts`].
+#[inline(always)]
+pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)]) {
+    debug_assert_eq!(xs.len(), out.len());
+    for (xc, oc) in xs.chunks(4).zip(out.chunks_mut(4)) {
+        let mut x = [0.0f64; 4];
+        let mut t = [0.0f64; 4]; // (−x)^n per lane; 0 for unused lanes
+        for ((xk, tk), &v) in x.iter_mut().zip(&mut t).zip(xc) {
+            if v.abs() < SERIES_RADIUS {
+                *xk = v;
+                *tk = 1.0;
+            }
+        }
+        let (mut ell, mut hs, mut phi) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
+        for c in &SERIES_COEF {
+            for k in 0..4 {
+                ell[k] += t[k] * c[0];
+                hs[k] += t[k] * c[1];
+                phi[k] += t[k] * c[2];
+                let tn = t[k] * -x[k];
+                t[k] = if tn.abs() < 1e-17 { 0.0 } else { tn };
+            }
+            if t.iter().all(|&v| v == 0.0) {
+                break;
+            }
+        }
+        for (k, (o, &v)) in oc.iter_mut().zip(xc).enumerate() {
+            *o = if v.abs() < SERIES_RADIUS {
+                (ell[k], v * v * hs[k], phi[k])
+            } else {
+                log1p_parts(v)
+            };
+        }
+    }
+}
+
+/// [`log1p_parts_batch`] with explicit four-lane vectors (`S::F64_LANES ==
+/// 4`, AVX2): the same lanes and operations, bit for bit.
+#[inline(always)]
+pub(crate) fn log1p_parts_batch_simd<S: pulp::Simd>(
+    simd: S,
+    xs: &[f64],
+    out: &mut [(f64, f64, f64)],
+) {
+    use pulp::bytemuck::cast_slice;
+    debug_assert_eq!(S::F64_LANES, 4);
+    debug_assert_eq!(xs.len(), out.len());
+    let (zero, tiny) = (simd.splat_f64s(0.0), simd.splat_f64s(1e-17));
+    for (xc, oc) in xs.chunks(4).zip(out.chunks_mut(4)) {
+        let mut x = [0.0f64; 4];
+        let mut t = [0.0f64; 4];
+        for ((xk, tk), &v) in x.iter_mut().zip(&mut t).zip(xc) {
+            if v.abs() < SERIES_RADIUS {
+                *xk = v;
+                *tk = 1.0;
+            }
+        }
+        let neg_x = simd.neg_f64s(cast_slice::<f64, S::f64s>(&x)[0]);
+        let mut tv = cast_slice::<f64, S::f64s>(&t)[0];
+        let (mut ell, mut hs, mut phi) = (zero, zero, zero);
+        for c in &SERIES_COEF {
+            ell = simd.add_f64s(ell, simd.mul_f64s(tv, simd.splat_f64s(c[0])));
+            hs = simd.add_f64s(hs, simd.mul_f64s(tv, simd.splat_f64s(c[1])));
+            phi = simd.add_f64s(phi, simd.mul_f64s(tv, simd.splat_f64s(c[2])));
+            let tn = simd.mul_f64s(tv, neg_x);
+            tv = simd.select_f64s(simd.less_than_f64s(simd.abs_f64s(tn), tiny), zero, tn);
+            if simd.reduce_max_f64s(simd.abs_f64s(tv)) == 0.0 {
+                break;
+            }
+        }
+        let lanes = |v: &S::f64s| -> [f64; 4] {
+            let a: &[f64] = cast_slice(std::slice::from_ref(v));
+            [a[0], a[1], a[2], a[3]]
+        };
+        let (ell, hs, phi) = (lanes(&ell), lanes(&hs), lanes(&phi));
+        for (k, (o, &v)) in oc.iter_mut().zip(xc).enumerate() {
+            *o = if v.abs() < SERIES_RADIUS {
+                (ell[k], v * v * hs[k], phi[k])
+            } else {
+                log1p_parts(v)
+            };
+        }
+    }
+}
+
 /// `∂ρ/∂e` from the parts at `p = −e/a`, `r = e/b` (`ia = 1/a`, `ib = 1/b`):
 /// `(k/2)[ℓ′(r)/b² − ℓ′(p)/a²] = (k/2)[2k x_d/(a²b²) + e(φ(r)/b³ + φ(p)/a³)]`,
 /// a sum of terms with the signs of `x_d` and `e` (no cancellation at small e).
@@ -229,10 +321,36 @@ impl JointTerms {
     /// `|x_d| < k_a`, `|e + x_d| < k_a`.
     #[inline]
     pub fn new(e: f64, xd: f64, ka: f64) -> Self {
+        let (ia, ib) = Self::inverses(xd, ka);
+        let (p, r) = Self::arguments(e, ia, ib);
+        Self::from_parts(e, xd, ka, (ia, ib), log1p_parts(p), log1p_parts(r))
+    }
+
+    /// `(1/a, 1/b) = (1/(k_a − x_d), 1/(k_a + x_d))`.
+    #[inline(always)]
+    pub(crate) fn inverses(xd: f64, ka: f64) -> (f64, f64) {
+        (1.0 / (ka - xd), 1.0 / (ka + xd))
+    }
+
+    /// The arguments `(p, r) = (−e/a, e/b)` of the two `ln(1 + x)` parts.
+    #[inline(always)]
+    pub(crate) fn arguments(e: f64, ia: f64, ib: f64) -> (f64, f64) {
+        (-e * ia, e * ib)
+    }
+
+    /// [`new`](Self::new) from the inverses of [`inverses`](Self::inverses)
+    /// and the [`log1p_parts`] at the [`arguments`](Self::arguments) (so a
+    /// controller can evaluate the parts of all joints in one batch).
+    #[inline(always)]
+    pub(crate) fn from_parts(
+        e: f64,
+        xd: f64,
+        ka: f64,
+        (ia, ib): (f64, f64),
+        (lp, hp, phi_p): (f64, f64, f64),
+        (lr, hr, phi_r): (f64, f64, f64),
+    ) -> Self {
         let (a, b) = (ka - xd, ka + xd);
-        let (ia, ib) = (1.0 / a, 1.0 / b);
-        let (lp, hp, phi_p) = log1p_parts(-e * ia);
-        let (lr, hr, phi_r) = log1p_parts(e * ib);
         let hk = 0.5 * ka;
         let g = barrier_gain(e + xd, ka);
         Self {
@@ -242,6 +360,49 @@ impl JointTerms {
             // k²(e + 2x_d)/((k² − x1²)(k² − x_d²)) = (e + 2x_d)·g(x1)/((k − x_d)(k + x_d))
             drho_dxd: (e + 2.0 * xd) * g * ia * ib,
             g,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The batched series (and its AVX2 form, where the CPU has it) is the
+    /// scalar one bit for bit, for every batch length (full and partial lanes
+    /// of four), arguments on both sides of `SERIES_RADIUS` mixed in one
+    /// batch, and `x = 0`.
+    #[test]
+    fn batch_is_the_scalar_parts_bit_for_bit() {
+        let pool = [
+            0.0, 1e-300, -1e-9, 3e-4, -0.02, 0.07, -0.1999, 0.2499, -0.2499, 0.25, -0.25, 0.6,
+            -0.9, 3.0, 1e-17, -0.125,
+        ];
+        for len in 1..=pool.len() {
+            for shift in 0..pool.len() {
+                let xs: Vec<f64> = (0..len).map(|i| pool[(i + shift) % pool.len()]).collect();
+                let mut out = vec![(0.0, 0.0, 0.0); len];
+                log1p_parts_batch(&xs, &mut out);
+                #[cfg(target_arch = "x86_64")]
+                if let Some(v3) = pulp::x86::V3::try_new() {
+                    let mut wide = vec![(0.0, 0.0, 0.0); len];
+                    log1p_parts_batch_simd(v3, &xs, &mut wide);
+                    let bits = |v: &[(f64, f64, f64)]| -> Vec<[u64; 3]> {
+                        v.iter()
+                            .map(|p| [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()])
+                            .collect()
+                    };
+                    assert_eq!(bits(&wide), bits(&out), "AVX2 lanes, len {len}");
+                }
+                for (&x, &(l, h, p)) in xs.iter().zip(&out) {
+                    let (l0, h0, p0) = log1p_parts(x);
+                    assert_eq!(
+                        (l.to_bits(), h.to_bits(), p.to_bits()),
+                        (l0.to_bits(), h0.to_bits(), p0.to_bits()),
+                        "x = {x}, len {len}"
+                    );
+                }
+            }
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
-use crate::iblf::JointTerms;
+use crate::iblf::{JointTerms, log1p_parts_batch, log1p_parts_batch_simd};
 use crate::law::{Core, Law};
 use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart};
 use crate::tau2::{Tau2Form, tau2};
@@ -58,7 +58,35 @@ pub struct IblfController<N: RbfNetwork> {
     tau2_form: Tau2Form,
     /// Barrier gains `g_i` of the last step (scratch for `τ2`).
     g: Vec<f64>,
+    /// Per joint `(1/(k_a − x_d), 1/(k_a + x_d))` of the last step (scratch).
+    inv: Vec<(f64, f64)>,
+    /// The `2n` arguments `(−e/a, e/b)` of the `ln(1 + x)` parts and the
+    /// parts themselves (scratch, joint-major).
+    args: Vec<f64>,
+    parts: Vec<(f64, f64, f64)>,
+    /// Instruction set of the batched series, detected at construction.
+    arch: pulp::Arch,
     core: Core<N>,
+}
+
+/// [`log1p_parts_batch`] as a [`pulp::WithSimd`] operation (compiled for
+/// the baseline and for AVX2, picked at run time; the same arithmetic).
+struct SeriesBatch<'a> {
+    args: &'a [f64],
+    parts: &'a mut [(f64, f64, f64)],
+}
+
+impl pulp::WithSimd for SeriesBatch<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        if S::F64_LANES == 4 {
+            log1p_parts_batch_simd(simd, self.args, self.parts);
+        } else {
+            log1p_parts_batch(self.args, self.parts);
+        }
+    }
 }
 
 impl<N: RbfNetwork> IblfController<N> {
@@ -83,6 +111,10 @@ impl<N: RbfNetwork> IblfController<N> {
             params,
             tau2_form: tau2,
             g: vec![0.0; n],
+            inv: vec![(0.0, 0.0); n],
+            args: vec![0.0; 2 * n],
+            parts: vec![(0.0, 0.0, 0.0); 2 * n],
+            arch: pulp::Arch::new(),
             core,
         })
     }
@@ -245,14 +277,35 @@ impl<N: RbfNetwork> Law for IblfController<N> {
     }
 
     /// `α`, `α̇` from (11) with the iBLF terms of each joint, `V1` (7), then `τ2` (15).
+    /// The terms are [`JointTerms::new`]'s, bit for bit, with the `ln(1 + x)`
+    /// parts of all joints evaluated in one batch ([`log1p_parts_batch`]).
     fn first_step(&mut self, x1: &[f64], x2: &[f64], r: &Reference<'_>) {
         let p = &self.params;
+        for i in 0..x1.len() {
+            let (ka, xd) = (p.ka[i], r.xd[i]);
+            let inv = JointTerms::inverses(xd, ka);
+            let (pa, ra) = JointTerms::arguments(x1[i] - xd, inv.0, inv.1);
+            self.inv[i] = inv;
+            self.args[2 * i] = pa;
+            self.args[2 * i + 1] = ra;
+        }
+        self.arch.dispatch(SeriesBatch {
+            args: &self.args,
+            parts: &mut self.parts,
+        });
         let d = &mut self.core.diag;
         let mut v1 = 0.0;
         for i in 0..x1.len() {
             let (ka, xd) = (p.ka[i], r.xd[i]);
             let e = x1[i] - xd;
-            let t = JointTerms::new(e, xd, ka);
+            let t = JointTerms::from_parts(
+                e,
+                xd,
+                ka,
+                self.inv[i],
+                self.parts[2 * i],
+                self.parts[2 * i + 1],
+            );
             let vc = virtual_control_from_terms(
                 &t,
                 x1[i],

@@ -76,15 +76,21 @@ pub(crate) struct NnState<N> {
     /// `next` is the update of the current weights with the held `S`, `z`
     /// over `zoh_dt`: [`adapt`](Self::adapt) at that `dt` swaps it in.
     pub(crate) pending: bool,
+    /// The instruction set of the fused pass, detected once at construction
+    /// (AVX2 where the CPU has it, else the baseline).
+    arch: pulp::Arch,
 }
 
-/// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each. With
-/// `next = Some(..)` it first writes `next_i = upd(w_i, s_i, a_i, b_i)` (`a`,
-/// `b`: per-entry factors, ignored by a scalar update). The three loops run
-/// over one column of `Ŵ` while it sits in L1, so `Ŵ` is fetched once for
-/// `τ1`, `‖Ŵ_γ‖` and the ZOH update; each loop has one kind of lane, which the
-/// compiler vectorises (a loop mixing them is not). All slices have the
-/// length of `w`.
+/// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each
+/// (`((p0 + p1) + (p2 + p3)) + tail`, lane `k` summing the entries `4j + k`,
+/// the tail of `len mod 4` entries summed in order). With `next = Some(..)`
+/// the same pass writes `next_i = upd(w_i, s_i, a_i, b_i)` (`a`, `b`:
+/// per-entry factors, ignored by a scalar update), so `Ŵ` is read once for
+/// `τ1`, `‖Ŵ_γ‖` and the ZOH update. Every lane is the sequential sum of its
+/// own entries, so the result is the same bit for bit whether the compiler
+/// keeps the four lanes in one AVX2 register, two SSE2 registers or four
+/// scalars (no contraction into FMA: Rust does not fuse `a*b + c`). All
+/// slices have the length of `w`.
 #[inline(always)]
 fn fused_column(
     w: &[f64],
@@ -95,35 +101,213 @@ fn fused_column(
 ) -> (f64, f64) {
     let len = w.len();
     let (s, a, b) = (&s[..len], &a[..len], &b[..len]);
+    let (w4, wt) = w.as_chunks::<4>();
+    let (s4, st) = s.as_chunks::<4>();
+    let mut dot = [0.0f64; 4];
+    let mut sq = [0.0f64; 4];
     if let Some(next) = next {
-        for ((o, (&wi, &si)), (&ai, &bi)) in next[..len]
-            .iter_mut()
-            .zip(w.iter().zip(s))
-            .zip(a.iter().zip(b))
+        let (n4, nt) = next[..len].as_chunks_mut::<4>();
+        let (a4, at) = a.as_chunks::<4>();
+        let (b4, bt) = b.as_chunks::<4>();
+        for (((nc, wc), sc), (ac, bc)) in n4.iter_mut().zip(w4).zip(s4).zip(a4.iter().zip(b4)) {
+            for k in 0..4 {
+                nc[k] = upd(wc[k], sc[k], ac[k], bc[k]);
+                dot[k] += wc[k] * sc[k];
+                sq[k] += wc[k] * wc[k];
+            }
+        }
+        for ((o, (&wi, &si)), (&ai, &bi)) in
+            nt.iter_mut().zip(wt.iter().zip(st)).zip(at.iter().zip(bt))
         {
             *o = upd(wi, si, ai, bi);
         }
-    }
-    (partial_sums(w, s), partial_sums(w, w))
-}
-
-/// `Σ x_i y_i` with four partial sums, `((p0 + p1) + (p2 + p3)) + tail`.
-#[inline(always)]
-fn partial_sums(x: &[f64], y: &[f64]) -> f64 {
-    let mut acc = [0.0; 4];
-    let (x4, y4) = (x.chunks_exact(4), y.chunks_exact(4));
-    let tail: f64 = x4
-        .remainder()
-        .iter()
-        .zip(y4.remainder())
-        .map(|(a, b)| a * b)
-        .sum();
-    for (xc, yc) in x4.zip(y4) {
-        for k in 0..4 {
-            acc[k] += xc[k] * yc[k];
+    } else {
+        for (wc, sc) in w4.iter().zip(s4) {
+            for k in 0..4 {
+                dot[k] += wc[k] * sc[k];
+                sq[k] += wc[k] * wc[k];
+            }
         }
     }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+    let tail_dot: f64 = wt.iter().zip(st).map(|(x, y)| x * y).sum();
+    let tail_sq: f64 = wt.iter().map(|x| x * x).sum();
+    (
+        (dot[0] + dot[1]) + (dot[2] + dot[3]) + tail_dot,
+        (sq[0] + sq[1]) + (sq[2] + sq[3]) + tail_sq,
+    )
+}
+
+/// The update [`fused_column_simd`] writes into `Ŵ⁺` (none: only the sums).
+#[derive(Clone, Copy)]
+enum Update<'a> {
+    None,
+    /// `Ŵ⁺_i = d·w_i + kz·s_i` (scalar `Q_γ`).
+    Scalar {
+        d: f64,
+        kz: f64,
+    },
+    /// `Ŵ⁺_i = d_i·w_i + (k_i·z)·s_i` (diagonal `Q_γ`).
+    Diagonal {
+        d: &'a [f64],
+        k: &'a [f64],
+        z: f64,
+    },
+}
+
+/// [`fused_column`] with explicit four-lane vectors (`S::F64_LANES == 4`,
+/// AVX2): the same lanes, the same sums and updates, bit for bit.
+#[inline(always)]
+fn fused_column_simd<S: pulp::Simd>(
+    simd: S,
+    w: &[f64],
+    s: &[f64],
+    update: Update<'_>,
+    next: Option<&mut [f64]>,
+) -> (f64, f64) {
+    use pulp::bytemuck::{cast_slice, cast_slice_mut};
+    debug_assert_eq!(S::F64_LANES, 4);
+    let len = w.len();
+    let main = len - len % 4;
+    let s = &s[..len];
+    let (wv, sv): (&[S::f64s], &[S::f64s]) = (cast_slice(&w[..main]), cast_slice(&s[..main]));
+    let mut dot = simd.splat_f64s(0.0);
+    let mut sq = dot;
+    let mut sums = |wi: S::f64s, si: S::f64s| {
+        dot = simd.add_f64s(dot, simd.mul_f64s(wi, si));
+        sq = simd.add_f64s(sq, simd.mul_f64s(wi, wi));
+    };
+    match (update, next) {
+        (Update::Scalar { d, kz }, Some(next)) => {
+            let next = &mut next[..len];
+            let (dv, kv) = (simd.splat_f64s(d), simd.splat_f64s(kz));
+            let nv: &mut [S::f64s] = cast_slice_mut(&mut next[..main]);
+            for ((o, &wi), &si) in nv.iter_mut().zip(wv).zip(sv) {
+                *o = simd.add_f64s(simd.mul_f64s(dv, wi), simd.mul_f64s(kv, si));
+                sums(wi, si);
+            }
+            for i in main..len {
+                next[i] = d * w[i] + kz * s[i];
+            }
+        }
+        (Update::Diagonal { d, k, z }, Some(next)) => {
+            let (next, d, k) = (&mut next[..len], &d[..len], &k[..len]);
+            let (dv, kv): (&[S::f64s], &[S::f64s]) =
+                (cast_slice(&d[..main]), cast_slice(&k[..main]));
+            let zv = simd.splat_f64s(z);
+            let nv: &mut [S::f64s] = cast_slice_mut(&mut next[..main]);
+            for ((o, (&wi, &si)), (&di, &ki)) in
+                nv.iter_mut().zip(wv.iter().zip(sv)).zip(dv.iter().zip(kv))
+            {
+                let kz = simd.mul_f64s(ki, zv);
+                *o = simd.add_f64s(simd.mul_f64s(di, wi), simd.mul_f64s(kz, si));
+                sums(wi, si);
+            }
+            for i in main..len {
+                next[i] = d[i] * w[i] + k[i] * z * s[i];
+            }
+        }
+        _ => {
+            for (&wi, &si) in wv.iter().zip(sv) {
+                sums(wi, si);
+            }
+        }
+    }
+    let (d4, q4): (&[f64], &[f64]) = (
+        cast_slice(std::slice::from_ref(&dot)),
+        cast_slice(std::slice::from_ref(&sq)),
+    );
+    let (wt, st) = (&w[main..], &s[main..]);
+    let tail_dot: f64 = wt.iter().zip(st).map(|(x, y)| x * y).sum();
+    let tail_sq: f64 = wt.iter().map(|x| x * x).sum();
+    (
+        (d4[0] + d4[1]) + (d4[2] + d4[3]) + tail_dot,
+        (q4[0] + q4[1]) + (q4[2] + q4[3]) + tail_sq,
+    )
+}
+
+/// The column loop of [`NnState::eval`] as a [`pulp::WithSimd`] operation,
+/// so that [`pulp::Arch::dispatch`] compiles it (inlined) once for the
+/// baseline target and once with AVX2 and picks one at run time; the
+/// arithmetic is the same (see [`fused_column`]), only the register width
+/// differs.
+struct FusedPass<'a> {
+    w: &'a [f64],
+    s: &'a [f64],
+    z: &'a [f64],
+    q: &'a [LearningGain],
+    /// Per-column ZOH factors (scalar `Q_γ`).
+    col: (&'a [f64], &'a [f64]),
+    /// Per-entry ZOH factors (diagonal `Q_γ`).
+    entry: (&'a [f64], &'a [f64]),
+    /// `Ŵ⁺`, written when the ZOH factors are cached.
+    next: Option<&'a mut [f64]>,
+    tau1: &'a mut [f64],
+    norms: &'a mut [f64],
+}
+
+impl pulp::WithSimd for FusedPass<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        let Self {
+            w,
+            s,
+            z,
+            q,
+            col,
+            entry,
+            mut next,
+            tau1,
+            norms,
+        } = self;
+        let rows = s.len();
+        for (g, (t, nrm)) in tau1.iter_mut().zip(norms.iter_mut()).enumerate() {
+            let r = g * rows..(g + 1) * rows;
+            let wg = &w[r.clone()];
+            if S::F64_LANES == 4 {
+                let update = match next.is_some() {
+                    false => Update::None,
+                    true => match &q[g] {
+                        LearningGain::Scalar(_) => Update::Scalar {
+                            d: col.0[g],
+                            kz: col.1[g] * z[g],
+                        },
+                        LearningGain::Diagonal(_) => Update::Diagonal {
+                            d: &entry.0[r.clone()],
+                            k: &entry.1[r.clone()],
+                            z: z[g],
+                        },
+                    },
+                };
+                let nx = next.as_deref_mut().map(|n| &mut n[r]);
+                let (dot, sq) = fused_column_simd(simd, wg, s, update, nx);
+                *t = -dot;
+                *nrm = sq.sqrt();
+                continue;
+            }
+            let (dot, sq) = match next.as_deref_mut() {
+                None => fused_column(wg, s, (s, s), None, |_, _, _, _| 0.0),
+                Some(next) => {
+                    let zg = z[g];
+                    match &q[g] {
+                        LearningGain::Scalar(_) => {
+                            let (d, kz) = (col.0[g], col.1[g] * zg);
+                            let upd = |wi: f64, si: f64, _: f64, _: f64| d * wi + kz * si;
+                            fused_column(wg, s, (s, s), Some(&mut next[r]), upd)
+                        }
+                        LearningGain::Diagonal(_) => {
+                            let factors = (&entry.0[r.clone()], &entry.1[r.clone()]);
+                            let upd = |wi: f64, si: f64, d: f64, k: f64| d * wi + k * zg * si;
+                            fused_column(wg, s, factors, Some(&mut next[r]), upd)
+                        }
+                    }
+                }
+            };
+            *t = -dot;
+            *nrm = sq.sqrt();
+        }
+    }
 }
 
 /// Input dimension per joint (`ξ_i` has 4 entries).
@@ -181,6 +365,7 @@ impl<N: RbfNetwork> NnState<N> {
             col_gain: vec![0.0; n],
             next: Weights::zeros(rows, n),
             pending: false,
+            arch: pulp::Arch::new(),
         })
     }
 
@@ -240,30 +425,18 @@ impl<N: RbfNetwork> NnState<N> {
         let w = self.part.weights.as_slice();
         assert_eq!(w.len(), rows * tau1.len(), "weights vs regressor");
         let speculate = self.scheme == AdaptScheme::ExactZoh && !self.zoh_dt.is_nan();
-        let next = self.next.as_mut_slice();
-        for (g, (t, nrm)) in tau1.iter_mut().zip(norms.iter_mut()).enumerate() {
-            let r = g * rows..(g + 1) * rows;
-            let (wg, s) = (&w[r.clone()], &self.s[..]);
-            let (dot, sq) = if !speculate {
-                fused_column(wg, s, (s, s), None, |_, _, _, _| 0.0)
-            } else {
-                let zg = z[g];
-                match &self.part.law.q[g] {
-                    LearningGain::Scalar(_) => {
-                        let (d, kz) = (self.col_decay[g], self.col_gain[g] * zg);
-                        let upd = |wi: f64, si: f64, _: f64, _: f64| d * wi + kz * si;
-                        fused_column(wg, s, (s, s), Some(&mut next[r]), upd)
-                    }
-                    LearningGain::Diagonal(_) => {
-                        let factors = (&self.decay[r.clone()], &self.gain[r.clone()]);
-                        let upd = |wi: f64, si: f64, d: f64, k: f64| d * wi + k * zg * si;
-                        fused_column(wg, s, factors, Some(&mut next[r]), upd)
-                    }
-                }
-            };
-            *t = -dot;
-            *nrm = sq.sqrt();
-        }
+        let pass = FusedPass {
+            w,
+            s: &self.s,
+            z,
+            q: &self.part.law.q,
+            col: (&self.col_decay, &self.col_gain),
+            entry: (&self.decay, &self.gain),
+            next: speculate.then_some(self.next.as_mut_slice()),
+            tau1,
+            norms,
+        };
+        self.arch.dispatch(pass);
         self.pending = speculate;
     }
 
@@ -364,6 +537,55 @@ impl<N: RbfNetwork> NnState<N> {
                 .enumerate()
             {
                 *o = q.at(i) * (si * zg - th * wi);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The explicit four-lane pass (AVX2, where the CPU has it) gives the
+    /// portable pass's sums and updates bit for bit, for lengths with and
+    /// without a tail and all three kinds of update.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn simd_pass_is_the_portable_pass_bit_for_bit() {
+        let Some(v3) = pulp::x86::V3::try_new() else {
+            return;
+        };
+        // deterministic, irregular values of both signs and mixed magnitudes
+        let v = |i: usize, k: f64| (i as f64 * k).sin() * 10f64.powi((i % 7) as i32 - 3);
+        for len in [1, 3, 4, 5, 16, 31, 32, 113] {
+            let w: Vec<f64> = (0..len).map(|i| v(i, 1.3)).collect();
+            let s: Vec<f64> = (0..len).map(|i| v(i, 0.7).abs()).collect();
+            let d: Vec<f64> = (0..len).map(|i| 1.0 - 1e-3 * v(i, 2.1).abs()).collect();
+            let k: Vec<f64> = (0..len).map(|i| 1e-2 * v(i, 0.3).abs()).collect();
+            let (dc, kz, z) = (0.999, 0.37, -1.7);
+            let cases: [(Update<'_>, bool); 3] = [
+                (Update::None, false),
+                (Update::Scalar { d: dc, kz }, true),
+                (Update::Diagonal { d: &d, k: &k, z }, true),
+            ];
+            for (update, writes) in cases {
+                let (mut a, mut b) = (vec![0.0; len], vec![0.0; len]);
+                let wide = fused_column_simd(v3, &w, &s, update, writes.then_some(&mut a[..]));
+                let port = match update {
+                    Update::None => fused_column(&w, &s, (&s, &s), None, |_, _, _, _| 0.0),
+                    Update::Scalar { d, kz } => {
+                        let upd = |wi: f64, si: f64, _: f64, _: f64| d * wi + kz * si;
+                        fused_column(&w, &s, (&s, &s), Some(&mut b), upd)
+                    }
+                    Update::Diagonal { d, k, z } => {
+                        let upd = |wi: f64, si: f64, d: f64, k: f64| d * wi + k * z * si;
+                        fused_column(&w, &s, (d, k), Some(&mut b), upd)
+                    }
+                };
+                assert_eq!(wide.0.to_bits(), port.0.to_bits(), "dot, len {len}");
+                assert_eq!(wide.1.to_bits(), port.1.to_bits(), "norm², len {len}");
+                let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                assert_eq!(bits(&a), bits(&b), "update, len {len}");
             }
         }
     }

@@ -592,3 +592,48 @@ proptest! {
         prop_assert!((zb - expect).abs() <= 1e-12 * scale);
     }
 }
+
+/// At n = 7 (two partial lanes of the batched `ln(1 + x)` series, errors on
+/// both sides of its series radius and `e = 0`) the controller's `α`, `α̇` and
+/// `V1` are those of the per-joint functions `virtual_control` and
+/// `JointTerms::new`, bit for bit.
+#[test]
+fn seven_joint_first_step_is_the_per_joint_terms_bit_for_bit() {
+    use neurobarrier_control::iblf::JointTerms;
+    let n = 7;
+    let p = IblfParams {
+        k1: (0..n).map(|i| 5.0 + i as f64).collect(),
+        k2: vec![3.0; n],
+        ka: (0..n).map(|i| 1.0 + 0.1 * i as f64).collect(),
+    };
+    let xd: Vec<f64> = (0..n).map(|i| 0.3 * (i as f64).sin()).collect();
+    // e = 0, small errors (series) and large ones (ln_1p branch: |e|/(k ∓ x_d) ≥ 0.25)
+    let e = [0.0, 1e-6, -0.01, 0.05, -0.4, 0.6, -0.2];
+    let x1: Vec<f64> = (0..n).map(|i| xd[i] + e[i]).collect();
+    let x2: Vec<f64> = (0..n).map(|i| 0.2 * (i as f64).cos()).collect();
+    let xdd: Vec<f64> = (0..n).map(|i| 0.4 - 0.1 * i as f64).collect();
+    let xddd: Vec<f64> = (0..n).map(|i| -0.3 * xd[i]).collect();
+    let r = Reference {
+        xd: &xd,
+        xd_dot: &xdd,
+        xd_ddot: &xddd,
+    };
+    let mut c =
+        IblfController::<NoNetwork>::new(p.clone(), None, Tau2Form::Smooth, InputLayout::State)
+            .unwrap();
+    let mut tau = vec![0.0; n];
+    c.compute(&x1, &x2, &r, &mut tau).unwrap();
+    let d = c.diagnostics();
+    let mut v1 = 0.0;
+    for i in 0..n {
+        let vc = virtual_control(x1[i], x2[i], xd[i], xdd[i], xddd[i], p.k1[i], p.ka[i]);
+        assert_eq!(d.alpha[i].to_bits(), vc.alpha.to_bits(), "alpha {i}");
+        assert_eq!(
+            d.alpha_dot[i].to_bits(),
+            vc.alpha_dot.to_bits(),
+            "alpha_dot {i}"
+        );
+        v1 += JointTerms::new(x1[i] - xd[i], xd[i], p.ka[i]).v1;
+    }
+    assert_eq!(d.v1.to_bits(), v1.to_bits());
+}

@@ -68,6 +68,9 @@ pub struct Grid {
     inv_denom: f64,
     /// Nodes per joint `p = Π m_i`.
     nodes_per_joint: usize,
+    /// Every dimension has exactly two levels (the paper's grid): the
+    /// regressor takes [`Grid::two_level_gaussians`].
+    two_level: bool,
     spec: GridSpec,
 }
 
@@ -113,6 +116,7 @@ impl Grid {
                 limit: crate::size::DEFAULT_MAX_BYTES,
             })?;
         Ok(Self {
+            two_level: spec.levels.iter().all(|l| l.len() == 2),
             levels,
             offsets,
             inv_denom: 1.0 / denom,
@@ -191,6 +195,16 @@ impl Grid {
     pub(crate) fn product_gaussians(&self, xi: &[f64], out: &mut [f64], normalise: bool) -> f64 {
         debug_assert_eq!(xi.len(), self.dims());
         debug_assert_eq!(out.len(), self.nodes_per_joint);
+        if self.two_level {
+            self.two_level_gaussians(xi, out, normalise)
+        } else {
+            self.general_gaussians(xi, out, normalise)
+        }
+    }
+
+    /// [`product_gaussians`](Self::product_gaussians) for any level counts.
+    #[inline]
+    fn general_gaussians(&self, xi: &[f64], out: &mut [f64], normalise: bool) -> f64 {
         let inv = self.inv_denom;
         out[0] = 1.0;
         let mut sz = 1;
@@ -256,6 +270,67 @@ impl Grid {
         if normalise { 1.0 } else { sigma }
     }
 
+    /// [`product_gaussians`](Self::product_gaussians) for a grid whose every
+    /// dimension has two levels `(c_0, c_1)` (the paper's `{−1, 1}`), bit for
+    /// bit the same values as the general path: the squared distances
+    /// `r_l = (ξ_i − c_l)²/Δ²` and factors `e_l = exp(−r_l)` (normalised:
+    /// `exp(−(r_l − min r))`, which is exactly 1 for the nearer level, so that
+    /// `exp` is skipped), then the tensor expansion `out[c] = ((e_{0,c_0}·e_{1,c_1})·…)`
+    /// in the same order. `d = 4` (the paper's `ξ_j`) is unrolled.
+    #[inline]
+    fn two_level_gaussians(&self, xi: &[f64], out: &mut [f64], normalise: bool) -> f64 {
+        let inv = self.inv_denom;
+        let factors = |i: usize, x: f64| -> (f64, f64, f64) {
+            let (c0, c1) = (self.levels[2 * i], self.levels[2 * i + 1]);
+            let (r0, r1) = ((x - c0) * (x - c0) * inv, (x - c1) * (x - c1) * inv);
+            if normalise {
+                // r − min(r) is exactly 0 for the nearer level, exp(−0) = 1.
+                let (e0, e1) = if r0 <= r1 {
+                    (1.0, (-(r1 - r0)).exp())
+                } else {
+                    ((-(r0 - r1)).exp(), 1.0)
+                };
+                let sum = e0 + e1;
+                let scale = 1.0 / sum;
+                (e0 * scale, e1 * scale, sum)
+            } else {
+                let (e0, e1) = ((-r0).exp(), (-r1).exp());
+                (e0, e1, e0 + e1)
+            }
+        };
+        let mut sigma = 1.0;
+        if let (Ok(xi), Ok(out)) = (
+            <&[f64; 4]>::try_from(xi),
+            <&mut [f64; 16]>::try_from(&mut *out),
+        ) {
+            let mut e = [(0.0, 0.0); 4];
+            for (i, (ei, &x)) in e.iter_mut().zip(xi).enumerate() {
+                let (e0, e1, sum) = factors(i, x);
+                *ei = (e0, e1);
+                sigma *= sum;
+            }
+            // out[c0 + 2c1 + 4c2 + 8c3] = ((e0[c0]·e1[c1])·e2[c2])·e3[c3]
+            let a = [e[0].0, e[0].1];
+            let b: [f64; 4] = expand(&a, e[1]);
+            let c: [f64; 8] = expand(&b, e[2]);
+            *out = expand(&c, e[3]);
+        } else {
+            out[0] = 1.0;
+            let mut sz = 1;
+            for (i, &x) in xi.iter().enumerate() {
+                let (e0, e1, sum) = factors(i, x);
+                let (lo, hi) = out[..2 * sz].split_at_mut(sz);
+                for (l, h) in lo.iter_mut().zip(hi.iter_mut()) {
+                    *h = *l * e1;
+                    *l *= e0;
+                }
+                sigma *= sum;
+                sz *= 2;
+            }
+        }
+        if normalise { 1.0 } else { sigma }
+    }
+
     /// `Σ_c f_c(ξ) = Π_i Σ_l exp(−(ξ_i − level_{i,l})²/Δ²)`: the sum of one
     /// sub-network's Gaussians in `O(Σ m_i)` exponentials (product structure).
     #[inline]
@@ -273,6 +348,20 @@ impl Grid {
     }
 }
 
+/// One two-level step of the tensor expansion: `[src·e0, src·e1]` (the
+/// block of level 0, then that of level 1).
+#[inline(always)]
+fn expand<const M: usize, const N: usize>(src: &[f64; M], (e0, e1): (f64, f64)) -> [f64; N] {
+    debug_assert_eq!(N, 2 * M);
+    let mut out = [0.0; N];
+    let (lo, hi) = out.split_at_mut(M);
+    for ((l, h), &v) in lo.iter_mut().zip(hi.iter_mut()).zip(src) {
+        *l = v * e0;
+        *h = v * e1;
+    }
+    out
+}
+
 /// Gaussian `exp(−‖x − c‖²/den)` by the direct formula (`den = Δ²` or `2b²`,
 /// see [`GridSpec::denominator`]). Panics if `x.len() != c.len()`.
 #[track_caller]
@@ -280,4 +369,54 @@ pub fn gaussian(x: &[f64], c: &[f64], den: f64) -> f64 {
     assert_eq!(x.len(), c.len(), "gaussian: x and c lengths");
     let r2: f64 = x.iter().zip(c).map(|(a, b)| (a - b) * (a - b)).sum();
     (-r2 / den).exp()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// The two-level path (unrolled at d = 4, looped otherwise) gives the
+    /// general path's values bit for bit, normalised or not, including inputs
+    /// far from the centres and ties between the two levels.
+    #[test]
+    fn two_level_path_is_the_general_path_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(15);
+        for d in 1..=6 {
+            for trial in 0..50 {
+                let levels: Vec<Vec<f64>> = (0..d)
+                    .map(|_| {
+                        let a: f64 = rng.random_range(-2.0..1.0);
+                        vec![a, a + rng.random_range(0.1..2.0)]
+                    })
+                    .collect();
+                let spec = GridSpec {
+                    levels,
+                    width: rng.random_range(0.3..3.0),
+                    width_convention: WidthConvention::Delta,
+                };
+                let grid = Grid::new(&spec).unwrap();
+                assert!(grid.two_level);
+                let xi: Vec<f64> = (0..d)
+                    .map(|i| match trial % 3 {
+                        // exactly between the two levels: a tie
+                        0 => 0.5 * (spec.levels[i][0] + spec.levels[i][1]),
+                        1 => rng.random_range(-30.0..30.0),
+                        _ => rng.random_range(-3.0..3.0),
+                    })
+                    .collect();
+                let p = grid.nodes_per_joint();
+                for normalise in [false, true] {
+                    let (mut fast, mut slow) = (vec![0.0; p], vec![0.0; p]);
+                    let sf = grid.two_level_gaussians(&xi, &mut fast, normalise);
+                    let ss = grid.general_gaussians(&xi, &mut slow, normalise);
+                    assert_eq!(sf.to_bits(), ss.to_bits(), "d {d} sigma");
+                    for (a, b) in fast.iter().zip(&slow) {
+                        assert_eq!(a.to_bits(), b.to_bits(), "d {d}, {normalise}: {a} vs {b}");
+                    }
+                }
+            }
+        }
+    }
 }

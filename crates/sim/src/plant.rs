@@ -34,6 +34,10 @@ pub struct Plant {
     friction: Option<Friction>,
     tau_eff: Vec<f64>,
     scratch: Vec<f64>,
+    /// `(t, f(t))` of the last force evaluation: RK4's two middle stages
+    /// share `t + h/2`, so the second reuses the first's sines. Cleared by
+    /// [`force_mut`](Self::force_mut) (the held noise may change).
+    last_force: Option<(f64, [f64; 3])>,
 }
 
 impl Plant {
@@ -56,6 +60,7 @@ impl Plant {
             friction,
             tau_eff: vec![0.0; n],
             scratch: vec![0.0; n],
+            last_force: None,
         }
     }
 
@@ -71,6 +76,7 @@ impl Plant {
 
     /// The disturbance force (mutable: the run draws its noise each sample).
     pub fn force_mut(&mut self) -> &mut Force {
+        self.last_force = None;
         &mut self.force
     }
 
@@ -118,7 +124,14 @@ impl Plant {
             None => robot_model::forward_dynamics(&self.model, &mut self.data, q, v, &self.tau_eff),
             Some(link) => {
                 // −Jᵀ f is the wrench w = [−f; 0] on the robot at the link origin
-                let f = self.force.at(t);
+                let f = match self.last_force {
+                    Some((tl, f)) if tl == t => f,
+                    _ => {
+                        let f = self.force.at(t);
+                        self.last_force = Some((t, f));
+                        f
+                    }
+                };
                 let w = Vector6::new(-f[0], -f[1], -f[2], 0.0, 0.0, 0.0);
                 robot_model::forward_dynamics_with_forces(
                     &self.model,
