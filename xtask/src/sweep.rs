@@ -1,9 +1,14 @@
-//! `cargo xtask sweep SCENARIO.toml --seeds N [--vary key=v1,v2,…]… [--out DIR]`:
-//! `experiments::sweep::sweep` with a progress bar; prints `summary.md`.
+//! `cargo xtask sweep SCENARIO.toml --seeds N [--vary key=v1,v2,…]… [--out DIR] [--resume]`:
+//! `experiments::sweep::sweep_with` (the local, rayon backend) with a progress
+//! bar; prints `summary.md`. Every finished run is in the output folder's
+//! journal as soon as it ends, so after Ctrl-C (or a kill) `--resume` runs
+//! only the rest.
+//! `python -m neurobarrier sweep` takes the same arguments plus
+//! `--backend ray`.
 
 use std::path::PathBuf;
 
-use experiments::sweep::{SweepOptions, sweep};
+use experiments::sweep::{SweepControl, SweepOptions, sweep_with};
 use indicatif::{ProgressBar, ProgressStyle};
 
 /// Arguments of `cargo xtask sweep`.
@@ -31,6 +36,13 @@ pub struct Args {
     /// Largest number of runs (combinations × seeds) accepted.
     #[arg(long, default_value_t = sim::limits::DEFAULT_MAX_SWEEP_RUNS)]
     pub max_runs: u64,
+    /// Skip the runs already in the output folder's `journal.jsonl` (of the
+    /// same sweep; a journal of another sweep is refused).
+    #[arg(long)]
+    pub resume: bool,
+    /// Worker threads; default one per core.
+    #[arg(long)]
+    pub jobs: Option<usize>,
 }
 
 /// Runs the command.
@@ -44,6 +56,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         out: args.out,
         max_runs: args.max_runs,
     };
+    let resume = args.resume;
+    let jobs = args.jobs;
     let pb = ProgressBar::new(0);
     pb.set_style(ProgressStyle::with_template(
         "sweep {bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}",
@@ -52,15 +66,23 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         pb.set_length(total);
         pb.set_position(k);
     };
-    let r = sweep(&opts, Some(&progress));
+    let r = sweep_with(
+        &opts,
+        &SweepControl {
+            resume,
+            progress: Some(&progress),
+            jobs,
+            ..SweepControl::default()
+        },
+    );
     pb.finish_and_clear();
     let r = r?;
     print!("{}", r.markdown);
     eprintln!(
-        "sweep: {} runs in {:.1} s on {} threads; wrote {}/summary.{{md,json}}, runs.csv, sweep.{{png,svg}}",
+        "sweep: {} runs in {:.1} s on {} threads; wrote {}/summary.{{md,json}}, runs.csv, sweep.{{png,svg}}, journal.jsonl",
         r.records.len(),
         r.wall_s,
-        rayon::current_num_threads(),
+        jobs.unwrap_or_else(rayon::current_num_threads),
         r.out.display()
     );
     Ok(())

@@ -8,6 +8,8 @@ pub mod reproduce;
 pub mod scaling;
 pub mod summary;
 pub mod sweep;
+pub mod sweep_journal;
+pub mod sweep_plan;
 pub mod sweep_vary;
 pub mod timing;
 

@@ -12,7 +12,17 @@
 //! sweep; a run that stops at a barrier (or diverges) is recorded with its
 //! outcome and counted in the violations.
 //!
-//! Outputs (each written atomically, in [`SweepOptions::out`]):
+//! The engine is split so that other backends share it: [`SweepPlan`]
+//! (`sweep_plan`) is the counted, canonical run list and runs any part of
+//! it; [`SweepSession`] (`sweep_journal`) owns the output folder, journals
+//! finished runs (`journal.jsonl`, for [`SweepControl::resume`]) and writes
+//! the outputs from records gathered in any order. [`sweep_with`] is the
+//! rayon backend; the Python package's Ray backend drives the same plan and
+//! session from a cluster. Runs are listed in canonical order (combination,
+//! then seed) in every output.
+//!
+//! Outputs (each written atomically, in [`SweepOptions::out`]; the folder is
+//! replaced as a whole):
 //! * `summary.md`, `summary.json` — per value combination: runs, completed,
 //!   failed, mean and max over seeds of the RMS tracking error `e` over the
 //!   scenario's metrics window (per joint), max `|e|` in the window, total
@@ -20,19 +30,24 @@
 //!   and every failure;
 //! * `runs.csv` — one row per run;
 //! * `sweep.png`, `sweep.svg` — RMS error and minimum margin of every run
-//!   against the varied value (or the combination index), with the means.
+//!   against the varied value (or the combination index), with the means;
+//! * `journal.jsonl` — the finished runs, one JSON line each.
 //!
 //! Fig. 6 sample collection is switched off in the swept scenarios (it only
 //! feeds an output the sweep does not write; it does not change a trajectory).
 
-use anyhow::{Context as _, bail};
+use anyhow::Context as _;
 use plot::log::{Panel, Series, write_panels};
 use rayon::prelude::*;
-use serde::Serialize;
+use serde::{Deserialize, Deserializer, Serialize};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::{Arc, Mutex, PoisonError};
 use std::time::Instant;
 
-use crate::sweep_vary::{Vary, combinations, label, parse_vary, set};
+pub use crate::sweep_journal::{Interrupted, RunInfo, SweepSession};
+pub use crate::sweep_plan::{PlanSpec, SweepPlan};
+use crate::sweep_vary::{Vary, label};
 
 /// Options of [`sweep`].
 #[derive(Debug, Clone, PartialEq)]
@@ -72,8 +87,8 @@ pub struct SweepResult {
     pub wall_s: f64,
 }
 
-/// One run's result.
-#[derive(Debug, Clone, Serialize)]
+/// One run's result (a line of the journal; JSON with `null` for NaN).
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RunRecord {
     /// Index of the value combination.
     pub combo: usize,
@@ -88,7 +103,7 @@ pub struct RunRecord {
 }
 
 /// How a run ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Status {
     /// Ran the whole duration.
@@ -99,20 +114,37 @@ pub enum Status {
     Failed,
 }
 
-/// The metrics a sweep keeps from [`sim::Metrics`].
-#[derive(Debug, Clone, Serialize)]
+/// The metrics a sweep keeps from [`sim::Metrics`]. Every field but
+/// `real_time_factor` (a timing) is a function of the run's scenario,
+/// values and seed alone, equal bit for bit on every backend.
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct RunMetrics {
     /// RMS of `e` over the metrics window, per joint (rad); NaN (JSON null)
     /// when the window holds no sample.
+    #[serde(deserialize_with = "nan_vec")]
     pub rms_e_window: Vec<f64>,
     /// max `|e|` over the metrics window, per joint (rad).
+    #[serde(deserialize_with = "nan_vec")]
     pub max_abs_e_window: Vec<f64>,
     /// Samples with `|x_1i| ≥ k_ai` for some joint.
     pub violations: u64,
     /// min `k_ai − |x_1i|`, per joint (rad).
+    #[serde(deserialize_with = "nan_vec")]
     pub min_barrier_margin: Vec<f64>,
     /// Simulated time / wall time.
+    #[serde(deserialize_with = "nan_f64")]
     pub real_time_factor: f64,
+}
+
+/// JSON `null` (serde_json's NaN and infinities) read back as NaN.
+fn nan_vec<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<f64>, D::Error> {
+    let v: Vec<Option<f64>> = Vec::deserialize(d)?;
+    Ok(v.into_iter().map(|x| x.unwrap_or(f64::NAN)).collect())
+}
+
+/// JSON `null` read back as NaN.
+fn nan_f64<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 /// Summary of one value combination.
@@ -142,8 +174,28 @@ pub struct ComboSummary {
     pub not_completed: Vec<(u64, Status, String)>,
 }
 
+/// What a caller may add to a [`sweep`]: resume from the journal, a
+/// cancellation flag, progress, the worker threads. The default is a plain
+/// sweep (no resume, never cancelled, no progress, rayon's global pool).
+#[derive(Default, Clone, Copy)]
+pub struct SweepControl<'a> {
+    /// Skip the runs the output folder's journal holds
+    /// ([`crate::sweep_journal`]); a journal of another plan is refused.
+    pub resume: bool,
+    /// Checked before each run starts: once set, no new run starts, the
+    /// runs in flight finish and are journaled, and the sweep returns
+    /// [`crate::sweep_journal::Interrupted`].
+    pub cancel: Option<&'a AtomicBool>,
+    /// `progress("sweep", runs done, total runs)`, called as runs end
+    /// (runs resumed from the journal count as done).
+    pub progress: Option<crate::Progress<'a>>,
+    /// Worker threads; default rayon's global pool (one per core).
+    pub jobs: Option<usize>,
+}
+
 /// Validates every combination, runs them all (in parallel) and writes the
 /// outputs. `progress("sweep", runs done, total runs)` is called as runs end.
+/// Same as [`sweep_with`] with only `progress` set.
 ///
 /// # Errors
 /// `seeds = 0`, an unreadable scenario, a bad `vary`, too many runs or an
@@ -153,112 +205,140 @@ pub fn sweep(
     args: &SweepOptions,
     progress: Option<crate::Progress<'_>>,
 ) -> anyhow::Result<SweepResult> {
-    if args.seeds == 0 {
-        bail!("--seeds must be at least 1");
-    }
-    let text = sim::limits::read_scenario_text(&args.scenario, sim::limits::MAX_SCENARIO_BYTES)
-        .map_err(|e| anyhow::anyhow!("{e}"))?;
-    let mut doc: toml::Value = toml::from_str(&text)
-        .with_context(|| format!("{}: TOML syntax error", args.scenario.display()))?;
-    let base_dir = args
-        .scenario
-        .parent()
-        .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
-    let source = args.scenario.display().to_string();
-    if let Some(d) = args.duration {
-        set(
-            &mut doc,
-            "duration",
-            &[crate::sweep_vary::Segment::Key("duration".into())],
-            toml::Value::Float(d),
-        )?;
-    }
-    // Output only: the sweep writes no Fig. 6 analysis.
-    if let Some(t) = doc.get_mut("output").and_then(toml::Value::as_table_mut) {
-        // Either spelling (the old key is an alias) would clash with the other.
-        t.remove("fig6_samples");
-        t.insert("approximation_samples".into(), toml::Value::Boolean(false));
-    }
-    let varies: Vec<Vary> = args
-        .vary
-        .iter()
-        .map(|v| parse_vary(v, &doc))
-        .collect::<anyhow::Result<_>>()?;
-    // Refuse a sweep too large to run before materialising its combinations.
-    let n_combos = varies
-        .iter()
-        .try_fold(1u64, |a, v| a.checked_mul(v.values.len() as u64))
-        .unwrap_or(u64::MAX);
-    sim::limits::sweep_runs(n_combos, args.seeds, args.max_runs)?;
-    let combos = combinations(&varies);
+    sweep_with(
+        args,
+        &SweepControl {
+            progress,
+            ..SweepControl::default()
+        },
+    )
+}
+
+/// [`sweep`] with the options of [`SweepControl`]: the plan
+/// ([`SweepPlan`]) is counted and every combination validated, the output
+/// folder is checked and its journal opened ([`SweepSession`]), the pending
+/// runs run in parallel (rayon) and are journaled as they end, and the
+/// outputs are written in canonical order.
+///
+/// # Errors
+/// As [`sweep`]; [`crate::sweep_journal::Interrupted`] when cancelled; a
+/// journal of another plan with `resume`.
+pub fn sweep_with(args: &SweepOptions, ctl: &SweepControl<'_>) -> anyhow::Result<SweepResult> {
+    let plan = Arc::new(SweepPlan::new(PlanSpec::from_options(args)?)?);
     // Validate every combination before running anything.
-    let mut scenarios = Vec::with_capacity(combos.len());
-    for c in &combos {
-        let mut d = doc.clone();
-        for (v, &i) in varies.iter().zip(c) {
-            set(&mut d, &v.key, &v.path, v.values[i].clone())?;
-        }
-        let s = sim::Scenario::from_toml_value(d, &base_dir, &source).with_context(|| {
-            format!(
-                "the scenario with {} is invalid",
-                describe_combo(&varies, c)
-            )
-        })?;
-        scenarios.push(s);
-    }
-    let first_seed = args.first_seed.unwrap_or(scenarios[0].seed);
-    let name = scenarios[0].name().to_string();
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("out/sweep").join(&name));
-    let seeds = sim::limits::seed_range(first_seed, args.seeds)?;
+    plan.validate_all()?;
+    let out = args.out.clone().unwrap_or_else(|| plan.default_out());
     // The output folder is checked before the runs and replaced as a whole.
-    let stage = sim::output::StagedDir::begin(&out).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let jobs: Vec<(usize, u64)> = (0..scenarios.len())
-        .flat_map(|c| seeds.clone().map(move |s| (c, s)))
-        .collect();
-    let total = jobs.len() as u64;
-    let finished = std::sync::atomic::AtomicU64::new(0);
+    let session = SweepSession::begin(Arc::clone(&plan), &out, ctl.resume)?;
+    let pending = session.pending();
+    let total = plan.total();
+    let finished = AtomicU64::new(session.done());
+    let session = Mutex::new(session);
+    let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
+    let stop = AtomicBool::new(false);
     let t0 = Instant::now();
-    let records: Vec<RunRecord> = jobs
-        .par_iter()
-        .map(|&(c, seed)| {
-            let r = run_one(&scenarios[c], c, seed);
-            let k = finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            if let Some(p) = progress {
+    let work = || {
+        pending.par_iter().for_each(|&i| {
+            let cancelled = ctl.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+            if cancelled || stop.load(Ordering::Relaxed) {
+                return;
+            }
+            let res = plan.run(i).and_then(|r| lock(&session).record(r));
+            if let Err(e) = res {
+                stop.store(true, Ordering::Relaxed);
+                lock(&failure).get_or_insert(e);
+                return;
+            }
+            let k = finished.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(p) = ctl.progress {
                 p("sweep", k, total);
             }
-            r
-        })
-        .collect();
+        });
+    };
+    let workers = match ctl.jobs {
+        Some(j) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(j)
+                .build()
+                .context("creating the sweep's thread pool")?;
+            pool.install(work);
+            j
+        }
+        None => {
+            work();
+            rayon::current_num_threads()
+        }
+    };
     let wall = t0.elapsed().as_secs_f64();
+    if let Some(e) = failure.into_inner().unwrap_or_else(PoisonError::into_inner) {
+        return Err(e);
+    }
+    let session = session.into_inner().unwrap_or_else(PoisonError::into_inner);
+    session.finish(&RunInfo {
+        backend: "local".into(),
+        workers,
+        wall_s: wall,
+    })
+}
+
+fn lock<T>(m: &Mutex<T>) -> std::sync::MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// Writes `summary.md`, `summary.json`, `runs.csv` and `sweep.{png,svg}`
+/// of `records` (every run of `plan`, in canonical order) into `dir`;
+/// returns the Markdown and the per-combination summaries.
+///
+/// # Errors
+/// A failed write.
+pub(crate) fn write_outputs(
+    dir: &Path,
+    plan: &SweepPlan,
+    records: &[RunRecord],
+    info: &RunInfo,
+) -> anyhow::Result<(String, Vec<ComboSummary>)> {
+    let varies = plan.varies();
+    let combos: Vec<Vec<usize>> = (0..plan.combinations())
+        .map(|c| plan.combo_values(c))
+        .collect();
+    // Records are sorted by combination: each one's runs are contiguous.
+    let groups = by_combo(records, combos.len());
     let summaries: Vec<ComboSummary> = combos
         .iter()
         .enumerate()
-        .map(|(i, c)| summarise(&varies, c, i, &records))
+        .map(|(i, c)| summarise(varies, c, i, groups[i]))
         .collect();
-    let joints = scenarios[0].joint_names();
-    let dir = stage.path();
-    let info = SweepInfo {
-        name: &name,
-        source: &source,
-        joints: &joints,
-        seeds: args.seeds,
-        first_seed,
-        wall,
+    let joints = plan.joints();
+    let source = &plan.spec().source;
+    let sinfo = SweepInfo {
+        name: plan.name(),
+        source,
+        joints,
+        seeds: plan.seeds(),
+        first_seed: plan.first_seed(),
+        wall: info.wall_s,
+        backend: &info.backend,
+        workers: info.workers,
     };
-    let md = markdown(&info, &varies, &summaries);
+    let md = markdown(&sinfo, varies, &summaries);
     plot::atomic::write(&dir.join("summary.md"), md.as_bytes())?;
+    let base = &plan.spec().base_dir;
     let json = serde_json::json!({
         "scenario": source,
-        "name": name,
-        "seeds": args.seeds,
-        "first_seed": first_seed,
+        "name": plan.name(),
+        "seeds": plan.seeds(),
+        "first_seed": plan.first_seed(),
         "vary": varies.iter().map(|v| serde_json::json!({"key": v.key, "values": v.values.iter().map(label).collect::<Vec<_>>()})).collect::<Vec<_>>(),
         "joints": joints,
-        "wall_time_s": wall,
-        "threads": rayon::current_num_threads(),
+        "plan_hash": plan.hash(),
+        "backend": info.backend,
+        "wall_time_s": info.wall_s,
+        "threads": info.workers,
+        "provenance": {
+            "neurobarrier_version": env!("CARGO_PKG_VERSION"),
+            "git_commit": sim::output::git_commit(base),
+            "git_dirty": sim::output::git_dirty(base),
+        },
         "combinations": summaries,
         "runs": records,
     });
@@ -268,80 +348,23 @@ pub fn sweep(
     )?;
     plot::atomic::write(
         &dir.join("runs.csv"),
-        runs_csv(&varies, &combos, &records, joints.len()).as_bytes(),
+        runs_csv(varies, &combos, records, joints.len()).as_bytes(),
     )?;
-    plot(dir, &varies, &combos, &records, &joints)?;
-    stage.commit().map_err(|e| anyhow::anyhow!("{e}"))?;
-    Ok(SweepResult {
-        out,
-        markdown: md,
-        summaries,
-        records,
-        wall_s: wall,
-    })
+    plot(dir, varies, &combos, &groups, joints)?;
+    Ok((md, summaries))
 }
 
-fn describe_combo(varies: &[Vary], c: &[usize]) -> String {
-    if varies.is_empty() {
-        return "no varied key".into();
+/// The runs of each combination, as slices of the canonically sorted records.
+fn by_combo(records: &[RunRecord], n: usize) -> Vec<&[RunRecord]> {
+    let mut out = Vec::with_capacity(n);
+    let mut rest = records;
+    for c in 0..n {
+        let k = rest.iter().take_while(|r| r.combo == c).count();
+        let (head, tail) = rest.split_at(k);
+        out.push(head);
+        rest = tail;
     }
-    varies
-        .iter()
-        .zip(c)
-        .map(|(v, &i)| format!("{} = {}", v.key, label(&v.values[i])))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// One simulation; never panics out, never returns an error.
-fn run_one(s: &sim::Scenario, combo: usize, seed: u64) -> RunRecord {
-    let mut s = s.clone();
-    s.seed = seed;
-    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        sim::run(&s).map_err(|e| e.to_string())
-    }));
-    let (status, message, metrics) = match result {
-        Ok(Ok(out)) => {
-            let m = &out.metrics;
-            // An empty window (a run shorter than its start) has no error figures.
-            let window = |v: &[f64]| {
-                if m.samples_window == 0 {
-                    vec![f64::NAN; v.len()]
-                } else {
-                    v.to_vec()
-                }
-            };
-            let metrics = RunMetrics {
-                rms_e_window: window(&m.rms_e_window),
-                max_abs_e_window: window(&m.max_abs_e_window),
-                violations: m.violations,
-                min_barrier_margin: m.min_barrier_margin.clone(),
-                real_time_factor: m.real_time_factor,
-            };
-            if out.outcome.is_completed() {
-                // Absent statistics are empty cells; the reason goes here.
-                (Status::Completed, m.absent.join("; "), Some(metrics))
-            } else {
-                (Status::Stopped, format!("{:?}", out.outcome), Some(metrics))
-            }
-        }
-        Ok(Err(e)) => (Status::Failed, e, None),
-        Err(p) => {
-            let msg = p
-                .downcast_ref::<String>()
-                .cloned()
-                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
-                .unwrap_or_else(|| "panic".into());
-            (Status::Failed, format!("panicked: {msg}"), None)
-        }
-    };
-    RunRecord {
-        combo,
-        seed,
-        status,
-        message,
-        metrics,
-    }
+    out
 }
 
 /// Aggregates the runs of combination `index`.
@@ -421,6 +444,10 @@ struct SweepInfo<'a> {
     first_seed: u64,
     /// Wall time of all runs, s.
     wall: f64,
+    /// `local` or `ray`.
+    backend: &'a str,
+    /// Threads (local) or CPUs (Ray).
+    workers: usize,
 }
 
 fn markdown(info: &SweepInfo<'_>, varies: &[Vary], sums: &[ComboSummary]) -> String {
@@ -431,12 +458,18 @@ fn markdown(info: &SweepInfo<'_>, varies: &[Vary], sums: &[ComboSummary]) -> Str
         seeds,
         first_seed,
         wall,
+        backend,
+        workers,
     } = *info;
+    let on = if backend == "local" {
+        format!("{workers} threads")
+    } else {
+        format!("{backend} ({workers} CPUs)")
+    };
     let mut s = format!(
-        "# Sweep: {name}\n\nScenario `{source}`; {seeds} seeds per combination ({first_seed}…{}); {} runs in {wall:.1} s wall on {} threads.\nPer-joint values are listed in joint order ({}); e over the scenario's metrics window.\n\n",
+        "# Sweep: {name}\n\nScenario `{source}`; {seeds} seeds per combination ({first_seed}…{}); {} runs in {wall:.1} s wall on {on}.\nPer-joint values are listed in joint order ({}); e over the scenario's metrics window.\n\n",
         first_seed.wrapping_add(seeds - 1),
         sums.iter().map(|c| c.runs).sum::<usize>(),
-        rayon::current_num_threads(),
         joints.join(", ")
     );
     let keys: Vec<&str> = varies.iter().map(|v| v.key.as_str()).collect();
@@ -572,9 +605,10 @@ fn plot(
     dir: &Path,
     varies: &[Vary],
     combos: &[Vec<usize>],
-    records: &[RunRecord],
+    groups: &[&[RunRecord]],
     joints: &[String],
 ) -> anyhow::Result<()> {
+    let records = || groups.iter().flat_map(|g| g.iter());
     let numeric = varies.len() == 1
         && combos.iter().all(|c| {
             matches!(
@@ -585,7 +619,7 @@ fn plot(
     // One combination: every run against its seed (offset from the first),
     // the mean as a level line.
     let by_seed = combos.len() == 1;
-    let s0 = records.iter().map(|r| r.seed).min().unwrap_or(0);
+    let s0 = records().map(|r| r.seed).min().unwrap_or(0);
     let x_label = if by_seed {
         format!("noise seed − {s0}")
     } else if numeric {
@@ -600,17 +634,14 @@ fn plot(
             combo_x(varies, &combos[r.combo], r.combo)
         }
     };
-    let (s_lo, s_hi) = records
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
-            (a.min((r.seed - s0) as f64), b.max((r.seed - s0) as f64))
-        });
+    let (s_lo, s_hi) = records().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), r| {
+        (a.min((r.seed - s0) as f64), b.max((r.seed - s0) as f64))
+    });
     let mut rms = Vec::new();
     let mut margin = Vec::new();
     for (j, jn) in joints.iter().enumerate() {
         let pts = |f: &dyn Fn(&RunMetrics) -> f64| -> Vec<(f64, f64)> {
-            records
-                .iter()
+            records()
                 .filter_map(|r| r.metrics.as_ref().map(|m| (run_x(r), f(m))))
                 .collect()
         };
@@ -619,9 +650,8 @@ fn plot(
                 .iter()
                 .enumerate()
                 .filter_map(|(i, c)| {
-                    let v: Vec<f64> = records
+                    let v: Vec<f64> = groups[i]
                         .iter()
-                        .filter(|r| r.combo == i)
                         .filter_map(|r| r.metrics.as_ref().map(f))
                         .collect();
                     (!v.is_empty()).then(|| {
@@ -781,6 +811,8 @@ mod tests {
             seeds: 1,
             first_seed: 5,
             wall: 0.1,
+            backend: "local",
+            workers: 2,
         };
         let md = markdown(&info, &[], &[s]);
         assert!(md.contains("| —, — |"), "{md}");
@@ -893,5 +925,121 @@ mod tests {
             "{e}"
         );
         assert!(!out.exists());
+    }
+
+    fn records_equal_but_timing(a: &[RunRecord], b: &[RunRecord]) {
+        assert_eq!(a.len(), b.len());
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!((x.combo, x.seed, x.status), (y.combo, y.seed, y.status));
+            assert_eq!(x.message, y.message);
+            let (mx, my) = (x.metrics.as_ref().unwrap(), y.metrics.as_ref().unwrap());
+            let bits = |v: &[f64]| v.iter().map(|f| f.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&mx.rms_e_window), bits(&my.rms_e_window));
+            assert_eq!(bits(&mx.max_abs_e_window), bits(&my.max_abs_e_window));
+            assert_eq!(bits(&mx.min_barrier_margin), bits(&my.min_barrier_margin));
+            assert_eq!(mx.violations, my.violations);
+        }
+    }
+
+    #[test]
+    fn journal_lines_read_back_bit_for_bit() {
+        let mut r = rec(
+            3,
+            9,
+            Status::Stopped,
+            [0.1 + 0.2, 5e-324],
+            [f64::MAX, -1e-300],
+            4,
+        );
+        if let Some(m) = r.metrics.as_mut() {
+            m.max_abs_e_window = vec![f64::NAN, 2.0 / 3.0];
+            m.real_time_factor = f64::INFINITY;
+        }
+        let line = serde_json::to_string(&r).unwrap();
+        let back: RunRecord = serde_json::from_str(&line).unwrap();
+        let (a, b) = (r.metrics.unwrap(), back.metrics.unwrap());
+        for (x, y) in [
+            (&a.rms_e_window, &b.rms_e_window),
+            (&a.min_barrier_margin, &b.min_barrier_margin),
+        ] {
+            assert_eq!(
+                x.iter().map(|f| f.to_bits()).collect::<Vec<_>>(),
+                y.iter().map(|f| f.to_bits()).collect::<Vec<_>>()
+            );
+        }
+        // serde_json writes NaN and infinities as null: they come back as NaN.
+        assert!(b.max_abs_e_window[0].is_nan());
+        assert_eq!(b.max_abs_e_window[1].to_bits(), (2.0f64 / 3.0).to_bits());
+        assert!(b.real_time_factor.is_nan());
+        assert_eq!(
+            (back.combo, back.seed, back.status),
+            (3, 9, Status::Stopped)
+        );
+    }
+
+    #[test]
+    fn a_cancelled_sweep_resumes_to_the_uninterrupted_records() {
+        let root = crate::models_dir().join("..");
+        let base = std::env::temp_dir().join(format!("nb-sweep-resume-{}", std::process::id()));
+        let args = |out: &str, seeds| SweepOptions {
+            scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
+            seeds,
+            first_seed: Some(5),
+            vary: vec![
+                "disturbance.noise_sigma=0.1,0.5".into(),
+                "output.metrics_window=[0.0, 0.2]".into(),
+            ],
+            duration: Some(0.2),
+            out: Some(base.join(out)),
+            max_runs: 100,
+        };
+        let full = sweep(&args("full", 3), None).unwrap();
+        let cancel = AtomicBool::new(false);
+        let stop = |_: &str, k: u64, _: u64| {
+            if k >= 2 {
+                cancel.store(true, Ordering::Relaxed);
+            }
+        };
+        let cut = args("cut", 3);
+        let e = sweep_with(
+            &cut,
+            &SweepControl {
+                cancel: Some(&cancel),
+                progress: Some(&stop),
+                jobs: Some(1),
+                ..SweepControl::default()
+            },
+        )
+        .unwrap_err();
+        let i = e.downcast_ref::<Interrupted>().unwrap();
+        assert_eq!((i.done, i.total), (2, 6));
+        assert!(e.to_string().contains("--resume"), "{e}");
+        let journal = base.join("cut").join(crate::sweep_journal::JOURNAL);
+        assert_eq!(
+            std::fs::read_to_string(&journal).unwrap().lines().count(),
+            3
+        );
+        assert!(!base.join("cut/summary.json").exists());
+        let resume = SweepControl {
+            resume: true,
+            ..SweepControl::default()
+        };
+        // Another plan (one more seed) does not resume this journal.
+        let e = format!("{:#}", sweep_with(&args("cut", 4), &resume).unwrap_err());
+        assert!(e.contains("different sweep"), "{e}");
+        let done = sweep_with(&cut, &resume).unwrap();
+        records_equal_but_timing(&done.records, &full.records);
+        assert_eq!(
+            serde_json::to_value(&done.summaries).unwrap(),
+            serde_json::to_value(&full.summaries).unwrap()
+        );
+        assert_eq!(
+            std::fs::read_to_string(&journal).unwrap().lines().count(),
+            7
+        );
+        // Resuming a finished sweep reruns nothing.
+        let again = sweep_with(&cut, &resume).unwrap();
+        records_equal_but_timing(&again.records, &full.records);
+        std::fs::remove_dir_all(&base).unwrap();
     }
 }
