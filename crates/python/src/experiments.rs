@@ -1,6 +1,6 @@
-//! `reproduce_paper`, `sweep` and `scaling`: the experiments crate
+//! `reproduce_paper` and `scaling`: the experiments crate
 //! (`neurobarrier-experiments`) from Python, the same functions `cargo xtask`
-//! calls, with the same defaults.
+//! calls, with the same defaults (the sweep is in [`crate::sweep`]).
 //!
 //! Each call runs with the GIL released (`Python::detach`), so other Python
 //! threads go on meanwhile; the work itself is parallel (rayon, one worker
@@ -13,7 +13,6 @@
 use std::path::PathBuf;
 
 use ::experiments::scaling::{ScalingOptions, scaling as run_scaling};
-use ::experiments::sweep::{SweepOptions, sweep as run_sweep};
 use ::experiments::{ReproduceOptions, reproduce_paper as run_reproduce};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -64,51 +63,6 @@ pub fn reproduce_paper<'py>(
     d.set_item("out", opts.out.display().to_string())?;
     d.set_item("table", table)?;
     d.set_item("metrics", metrics)?;
-    Ok(d)
-}
-
-/// A Monte Carlo sweep of one scenario file, as `cargo xtask sweep`: every
-/// combination of the `vary` values (`"key=v1,v2,…"`, a dotted path into the
-/// scenario TOML, e.g. `"disturbance.noise_sigma=0,0.5"`) times `seeds` noise
-/// seeds starting at `first_seed` (default the file's `seed`); `duration`
-/// (s) overrides the file's; `out` defaults to `out/sweep/<name>`;
-/// `max_runs` refuses a larger sweep before anything runs (default
-/// `sim::limits::DEFAULT_MAX_SWEEP_RUNS`). Writes `runs.csv`,
-/// `summary.json`, `summary.md` and the sweep figure. Returns `{"out",
-/// "markdown", "summaries", "records", "wall_s"}`; a run that stops at a
-/// barrier is a record with its status, not an exception.
-#[pyfunction]
-#[pyo3(signature = (scenario, seeds, vary=Vec::new(), first_seed=None, duration=None, out=None, max_runs=sim::limits::DEFAULT_MAX_SWEEP_RUNS))]
-#[allow(clippy::too_many_arguments)]
-pub fn sweep<'py>(
-    py: Python<'py>,
-    scenario: PathBuf,
-    seeds: u64,
-    vary: Vec<String>,
-    first_seed: Option<u64>,
-    duration: Option<f64>,
-    out: Option<PathBuf>,
-    max_runs: u64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let opts = SweepOptions {
-        scenario,
-        seeds,
-        first_seed,
-        vary,
-        duration,
-        out,
-        max_runs,
-    };
-    let r = py
-        .detach(|| run_sweep(&opts, None))
-        .map_err(|e| experiment_error("sweep", &e))?;
-    py.check_signals()?;
-    let d = PyDict::new(py);
-    d.set_item("out", r.out.display().to_string())?;
-    d.set_item("markdown", &r.markdown)?;
-    d.set_item("summaries", from_json(py, &to_json(&r.summaries)?)?)?;
-    d.set_item("records", from_json(py, &to_json(&r.records)?)?)?;
-    d.set_item("wall_s", r.wall_s)?;
     Ok(d)
 }
 

@@ -5,7 +5,8 @@
 //! [`dynamics`] (robot-model: `Model`), [`networks`] (nn: `Dcrbf`,
 //! `ConventionalRbf`), [`controllers`] (control: `IblfController` and the
 //! baselines), [`simulate`] (sim: `simulate`, `load_scenario`), [`experiments`]
-//! (`reproduce_paper`, `sweep`, `scaling`) and
+//! (`reproduce_paper`, `scaling`), [`sweep`] (the sweep engine's local
+//! backend, and the driver and worker halves of the Ray backend) and
 //! [`errors`] (the exception hierarchy). The pure-Python package in
 //! `python/neurobarrier/` re-exports everything and holds the type stubs.
 //!
@@ -27,6 +28,7 @@ pub mod errors;
 pub mod experiments;
 pub mod networks;
 pub mod simulate;
+pub mod sweep;
 
 /// The extension module. Adding a function is one `add_function` line here
 /// plus its re-export in `python/neurobarrier/__init__.py` and its stub.
@@ -43,7 +45,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::load_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::reproduce_paper, m)?)?;
-    m.add_function(wrap_pyfunction!(experiments::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_run_batch, m)?)?;
+    m.add_class::<sweep::PySweepSession>()?;
     m.add_function(wrap_pyfunction!(experiments::scaling, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())

@@ -21,15 +21,24 @@ def run(args, cwd, env_extra=None):
 
 def test_examples_exist():
     names = {p.name for p in EXAMPLES}
-    assert {"paper_run.py", "panda_iblf_dcrbf.py", "plant_loop.py"} <= names
+    assert {"paper_run.py", "panda_iblf_dcrbf.py", "plant_loop.py", "sweep_ray.py"} <= names
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.stem)
 def test_example_runs_to_completion(path, tmp_path):
-    r = run([str(path)], cwd=tmp_path, env_extra={"NEUROBARRIER_EXAMPLE_DURATION": "1.0"})
+    # the sweep: 3 payloads x 3 noise levels x 1 seed of 1 s on a local Ray
+    env = {"NEUROBARRIER_EXAMPLE_DURATION": "1.0", "NEUROBARRIER_EXAMPLE_SEEDS": "1"}
+    if path.name == "sweep_ray.py":
+        pytest.importorskip("ray", reason="sweep_ray.py needs ray (cargo xtask test installs it)")
+    r = run([str(path)], cwd=tmp_path, env_extra=env)
     assert r.returncode == 0, r.stdout + r.stderr
     assert r.stdout.strip()
-    if path.name != "plant_loop.py":
+    if path.name == "sweep_ray.py":
+        assert "9 runs on Ray" in r.stdout and "9 completed" in r.stdout, r.stdout
+        out = tmp_path / "out" / "sweep-ray-panda"
+        for f in ["summary.md", "runs.csv", "sweep.png", "sweep.svg", "journal.jsonl"]:
+            assert (out / f).stat().st_size > 0, f
+    elif path.name != "plant_loop.py":
         assert "outcome: completed" in r.stdout, r.stdout
     if path.name == "paper_run.py":
         try:

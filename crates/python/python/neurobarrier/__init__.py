@@ -17,7 +17,9 @@ in and out.
 - ``reproduce_paper(out_dir)``, ``sweep(scenario, seeds, vary=[...])``,
   ``scaling(out)``: the experiments ``cargo xtask`` runs, same defaults, same
   files written (atomically) into the output folder; each returns a dict of
-  what it wrote.
+  what it wrote. ``sweep(..., backend="ray")`` runs the same sweep on a Ray
+  cluster (docs/sweeps.md); ``python -m neurobarrier sweep`` is its shell
+  command.
 
 Units are SI throughout: rad, rad/s, rad/s², m, kg, N·m, s. Vectors have shape
 ``(n,)`` for an n-joint robot. Errors derive from ``NeurobarrierError``, a
@@ -53,8 +55,8 @@ from ._native import (
     load_scenario,
     reproduce_paper,
     scaling,
-    sweep,
 )
+from ._sweep import sweep
 
 __version__ = _native.__version__
 

@@ -8,7 +8,7 @@ naming the argument and the expected shape; NaN/inf entries raise
 """
 
 import os
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -309,8 +309,44 @@ def sweep(
     duration: Optional[float] = None,
     out: Optional[Union[str, os.PathLike[str]]] = None,
     max_runs: int = ...,
+    resume: bool = False,
+    jobs: Optional[int] = None,
+    progress: Optional[Callable[[int, int], Any]] = None,
 ) -> Dict[str, Any]:
-    """A Monte Carlo sweep (combinations × seeds); see ``neurobarrier.sweep``."""
+    """The local (rayon) sweep; see ``neurobarrier.sweep``."""
+
+class SweepSession:
+    """The driver of a distributed sweep (plan, output folder, journal); see ``neurobarrier.sweep``."""
+
+    def __init__(
+        self,
+        scenario: Union[str, os.PathLike[str]],
+        seeds: int,
+        vary: List[str] = ...,
+        first_seed: Optional[int] = None,
+        duration: Optional[float] = None,
+        out: Optional[Union[str, os.PathLike[str]]] = None,
+        max_runs: int = ...,
+        resume: bool = False,
+    ) -> None: ...
+    @property
+    def plan_json(self) -> str: ...
+    @property
+    def plan_hash(self) -> str: ...
+    @property
+    def total(self) -> int: ...
+    @property
+    def done(self) -> int: ...
+    @property
+    def journal(self) -> str: ...
+    def pending(self) -> List[int]: ...
+    def record(self, lines: List[str]) -> None: ...
+    def finish(self, backend: str, workers: int, wall_s: float) -> Dict[str, Any]: ...
+    def close(self) -> None: ...
+    def interrupted_message(self) -> str: ...
+
+def sweep_run_batch(plan_json: str, plan_hash: str, indices: List[int]) -> List[str]:
+    """Runs a batch of a plan's runs (a Ray task's work); JSON lines of the records."""
 
 def scaling(
     out: Union[str, os.PathLike[str]] = "out/scaling",
