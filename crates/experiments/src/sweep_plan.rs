@@ -63,6 +63,8 @@ impl PlanSpec {
     ///
     /// # Errors
     /// An unreadable or oversized scenario file.
+    ///
+    /// The base directory is made absolute (against the current directory).
     pub fn from_options(args: &SweepOptions) -> anyhow::Result<Self> {
         let text = sim::limits::read_scenario_text(&args.scenario, sim::limits::MAX_SCENARIO_BYTES)
             .map_err(|e| anyhow::anyhow!("{e}"))?;
@@ -70,6 +72,9 @@ impl PlanSpec {
             .scenario
             .parent()
             .map_or_else(|| PathBuf::from("."), Path::to_path_buf);
+        // Absolute, so that a worker in another directory (a Ray worker)
+        // resolves the URDF to the same file.
+        let base_dir = std::path::absolute(&base_dir).unwrap_or(base_dir);
         Ok(Self {
             scenario_text: text,
             source: args.scenario.display().to_string(),
