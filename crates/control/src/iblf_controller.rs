@@ -5,9 +5,9 @@ use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
 use crate::iblf::JointTerms;
 use crate::law::{Core, Law};
-use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart};
+use crate::network_part::{AdaptScheme, NetworkPart};
 use crate::tau2::{Tau2Form, tau2};
-use crate::validation::{check_finite, check_k1_k2, check_len, check_positive};
+use crate::validation::{check_finite, check_k1_k2, check_positive};
 use crate::virtual_control::virtual_control_from_terms;
 use nn::RbfNetwork;
 
@@ -111,15 +111,7 @@ impl<N: RbfNetwork> IblfController<N> {
     /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
     /// [`ConfigError::NotPositive`] (zero entry).
     pub fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError> {
-        if let Some(nn) = &mut self.core.nn {
-            nn.set_scale(scale)?;
-        } else {
-            check_len(
-                "input scale (4n)",
-                D_PER_JOINT * self.params.ka.len(),
-                scale.len(),
-            )?;
-        }
+        self.core.set_input_scale(self.params.ka.len(), scale)?;
         Ok(self)
     }
 

@@ -52,6 +52,20 @@ impl<N: RbfNetwork> Core<N> {
         }
     }
 
+    /// Sets the per-dimension input scale (length `4n`) of the network, or
+    /// only checks its length without one (the `with_input_scale` of every
+    /// controller).
+    pub(crate) fn set_input_scale(&mut self, n: usize, scale: &[f64]) -> Result<(), ConfigError> {
+        match &mut self.nn {
+            Some(nn) => nn.set_scale(scale),
+            None => crate::validation::check_len(
+                "input scale (4n)",
+                crate::network_part::D_PER_JOINT * n,
+                scale.len(),
+            ),
+        }
+    }
+
     /// The network half of a step, after [`Law::first_step`]: `τ = τ2`, then
     /// input `Z`, `τ1`, weight norms and `τ += τ1` with a network; a non-finite
     /// `τ` zeroes the held `S` and `z` (so adaptation only decays).

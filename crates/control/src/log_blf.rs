@@ -69,6 +69,19 @@ impl<N: RbfNetwork> LogBlfController<N> {
         self
     }
 
+    /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
+    /// (`scale` of length 4n, joint-major like `Z`, every `c_j` finite and
+    /// non-zero), as [`IblfController::with_input_scale`](crate::IblfController::with_input_scale).
+    /// Default: identity. Ignored without a network.
+    ///
+    /// # Errors
+    /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
+    /// [`ConfigError::NotPositive`] (zero entry).
+    pub fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError> {
+        self.core.set_input_scale(self.params.kb.len(), scale)?;
+        Ok(self)
+    }
+
     /// The gains.
     pub fn params(&self) -> &LogBlfParams {
         &self.params

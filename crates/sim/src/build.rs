@@ -3,7 +3,9 @@
 //! barrier and input layout. Scenario validation produces one
 //! ([`crate::Scenario::controller_spec`]); [`ControllerSpec::build`] reads
 //! only it and allocates the controller behind `Box<dyn Controller + Send>`,
-//! once per run. This module knows nothing about scenarios.
+//! once per run. This module knows nothing about scenarios. The
+//! model-based references ([`Law::ModelBased`]) are built here too, on the
+//! nominal model they carry ([`crate::model_based`]).
 
 use control::{
     AdaptScheme, BacksteppingController, BacksteppingParams, ConfigError, Controller,
@@ -11,6 +13,8 @@ use control::{
     NoNetwork, Tau2Form,
 };
 use nn::{ConventionalRbf, Dcrbf, LearningGain, RbfNetwork, SigmaModification, Weights};
+
+use crate::model_based::{ModelBasedController, ModelBasedKind};
 
 /// Size of the network a controller carries.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -37,6 +41,35 @@ pub enum Law {
     },
     /// Plain backstepping, no barrier.
     Backstepping,
+    /// A model-based reference on robot-model's dynamics (not the paper).
+    ModelBased(ModelBasedSpec),
+}
+
+/// A model-based controller: law, diagonal gains and the model it uses.
+#[derive(Debug, Clone)]
+pub struct ModelBasedSpec {
+    /// Computed torque or PD + gravity compensation.
+    pub kind: ModelBasedKind,
+    /// `K_p` per joint, ≥ 0 (1/s² computed torque, N·m/rad PD + G).
+    pub kp: Vec<f64>,
+    /// `K_d` per joint, ≥ 0 (1/s computed torque, N·m·s/rad PD + G).
+    pub kd: Vec<f64>,
+    /// Barrier centre `c` per joint (rad): the controller is fed `x1 − c`
+    /// and evaluates its model at `q = x1 + c`.
+    pub centre: Vec<f64>,
+    /// The controller's model (the plant's, or the nominal one).
+    pub model: std::sync::Arc<robot_model::Model>,
+}
+
+impl PartialEq for ModelBasedSpec {
+    /// Equal gains and kind and the same model instance.
+    fn eq(&self, other: &Self) -> bool {
+        self.kind == other.kind
+            && self.kp == other.kp
+            && self.kd == other.kd
+            && self.centre == other.centre
+            && std::sync::Arc::ptr_eq(&self.model, &other.model)
+    }
 }
 
 /// The network structure (its grid of centres; no node-sized storage).
@@ -76,6 +109,9 @@ pub struct ControllerSpec {
     pub ka: Vec<f64>,
     /// Sub-network input layout.
     pub layout: InputLayout,
+    /// Per-dimension input scale `c_j` of the network input (`Z_j = c_j
+    /// ξ_j`, length `4n`, joint-major); empty: identity (the paper).
+    pub input_scale: Vec<f64>,
     /// The network; `None` switches `τ1` off.
     pub network: Option<NetworkSpec>,
 }
@@ -136,6 +172,9 @@ impl ControllerSpec {
         let probe = |s: &NetworkSpec| Probe {
             dim: s.network_input_dim(),
         };
+        if let Law::ModelBased(m) = &self.law {
+            return model_based(m).map(drop);
+        }
         let part = self.network.as_ref().map(|s| self.part(s, probe(s)));
         self.with_law(part).map(drop)
     }
@@ -146,6 +185,9 @@ impl ControllerSpec {
     /// # Errors
     /// [`ConfigError`] (cannot happen after [`check`](Self::check) passed).
     pub fn build(&self) -> Result<Box<dyn Controller + Send>, ConfigError> {
+        if let Law::ModelBased(m) = &self.law {
+            return Ok(Box::new(model_based(m)?));
+        }
         match self.network.as_ref() {
             None => self.with_law::<NoNetwork>(None),
             Some(s) => match &s.network {
@@ -173,6 +215,13 @@ impl ControllerSpec {
     ) -> Result<Box<dyn Controller + Send>, ConfigError> {
         let (k1, k2, lay) = (self.k1.clone(), self.k2.clone(), self.layout);
         let zoh = AdaptScheme::ExactZoh;
+        let identity;
+        let scale = if self.input_scale.is_empty() {
+            identity = vec![1.0; control::INPUTS_PER_JOINT * self.dof()];
+            &identity
+        } else {
+            &self.input_scale
+        };
         Ok(match &self.law {
             Law::Iblf { tau2 } => {
                 let p = IblfParams {
@@ -180,7 +229,8 @@ impl ControllerSpec {
                     k2,
                     ka: self.ka.clone(),
                 };
-                Box::new(IblfController::new(p, net, *tau2, lay)?.with_adapt_scheme(zoh))
+                let c = IblfController::new(p, net, *tau2, lay)?;
+                Box::new(c.with_adapt_scheme(zoh).with_input_scale(scale)?)
             }
             Law::LogBlf { kb } => {
                 let p = LogBlfParams {
@@ -188,14 +238,57 @@ impl ControllerSpec {
                     k2,
                     kb: kb.clone(),
                 };
-                Box::new(LogBlfController::new(p, net, lay)?.with_adapt_scheme(zoh))
+                let c = LogBlfController::new(p, net, lay)?;
+                Box::new(c.with_adapt_scheme(zoh).with_input_scale(scale)?)
             }
             Law::Backstepping => {
                 let p = BacksteppingParams { k1, k2 };
-                Box::new(BacksteppingController::new(p, net, lay)?.with_adapt_scheme(zoh))
+                let c = BacksteppingController::new(p, net, lay)?;
+                Box::new(c.with_adapt_scheme(zoh).with_input_scale(scale)?)
             }
+            Law::ModelBased(m) => Box::new(model_based(m)?),
         })
     }
+}
+
+/// The model-based controller of `m`, with control's [`ConfigError`] for a
+/// vector of the wrong length, a non-finite entry or a gain ≤ 0.
+fn model_based(m: &ModelBasedSpec) -> Result<ModelBasedController, ConfigError> {
+    let n = m.model.nv();
+    for (what, v, gain) in [
+        ("kp", &m.kp, true),
+        ("kd", &m.kd, true),
+        ("barrier centre", &m.centre, false),
+    ] {
+        if v.len() != n {
+            return Err(ConfigError::Length {
+                what,
+                expected: n,
+                got: v.len(),
+            });
+        }
+        if let Some(joint) = v.iter().position(|x| !x.is_finite()) {
+            return Err(ConfigError::NonFinite {
+                what,
+                joint,
+                value: v[joint],
+            });
+        }
+        if let Some(joint) = v.iter().position(|x| gain && *x <= 0.0) {
+            return Err(ConfigError::NotPositive {
+                what,
+                joint,
+                value: v[joint],
+            });
+        }
+    }
+    Ok(ModelBasedController::new(
+        m.kind,
+        m.model.clone(),
+        m.kp.clone(),
+        m.kd.clone(),
+        m.centre.clone(),
+    ))
 }
 
 impl NetworkSpec {

@@ -111,6 +111,40 @@ pub enum ControllerKind {
     LogBlf,
     /// Plain backstepping, no barrier (`k_a` only used for metrics).
     Backstepping,
+    /// Computed torque on robot-model's dynamics (not the paper; a
+    /// reference): `τ = M(q)(q̈_d − K_d ė − K_p e) + C(q, q̇)q̇ + G(q)`
+    /// ([`crate::model_based`]); needs `kp`, `kd` and `[network] kind = "none"`.
+    ComputedTorque,
+    /// PD + gravity compensation on robot-model's dynamics (not the paper):
+    /// `τ = −K_p e − K_d ė + G(q)`; needs `kp`, `kd`, no network.
+    PdGravity,
+}
+
+impl ControllerKind {
+    /// True for the model-based references (`computed_torque`, `pd_gravity`).
+    pub fn is_model_based(self) -> bool {
+        matches!(
+            self,
+            ControllerKind::ComputedTorque | ControllerKind::PdGravity
+        )
+    }
+}
+
+/// Which rigid-body model a model-based controller uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerModel {
+    /// The plant's own model (URDF, locks, gravity and `robot.payloads`):
+    /// the exact model. Default.
+    #[default]
+    Plant,
+    /// The nominal URDF (locks and gravity, without `robot.payloads`): the
+    /// payload is unknown to the controller (a model mismatch).
+    Nominal,
+}
+
+fn is_default_model(m: &ControllerModel) -> bool {
+    *m == ControllerModel::Plant
 }
 
 /// τ2 form (NOTES erratum 5).
@@ -146,12 +180,27 @@ fn is_false(b: &bool) -> bool {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerConfig {
-    /// `iblf` | `log_blf` | `backstepping`.
+    /// `iblf` | `log_blf` | `backstepping` | `computed_torque` | `pd_gravity`.
     pub kind: ControllerKind,
-    /// `k1` (1/s), one per joint, > 0.
+    /// `k1` (1/s), one per joint, > 0. Required by the paper's laws, not
+    /// used (must be absent) by the model-based kinds.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub k1: Vec<f64>,
-    /// `k2` (N·m·s/rad), one per joint, > 1 (eq. 57).
+    /// `k2` (N·m·s/rad), one per joint, > 1 (eq. 57). As `k1`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub k2: Vec<f64>,
+    /// Model-based kinds only: `K_p` per joint, ≥ 0 (computed torque: 1/s²;
+    /// PD + gravity: N·m/rad).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kp: Option<Vec<f64>>,
+    /// Model-based kinds only: `K_d` per joint, ≥ 0 (computed torque: 1/s;
+    /// PD + gravity: N·m·s/rad).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kd: Option<Vec<f64>>,
+    /// Model-based kinds only: `plant` (default, the exact model) |
+    /// `nominal` (without `robot.payloads`).
+    #[serde(default, skip_serializing_if = "is_default_model")]
+    pub model: ControllerModel,
     /// Explicit `k_a` (rad), one per joint. Exactly one of `k_a` and
     /// `k_a_from_urdf_limits` must be given.
     #[serde(default)]
@@ -264,6 +313,14 @@ pub struct NetworkConfig {
     /// DCRBF only: normalise the product-of-sums regressor; default false.
     #[serde(default)]
     pub normalise: bool,
+    /// Scale the network input into the centres' box (not in the paper):
+    /// `Z_j = (L / r_j) ξ_j` with `L = max |level|` and the range `r_j` of
+    /// input `j` of joint `i`: `k_a,i` for `x_1i` (the barrier bounds it),
+    /// `r_v,i = max|ẋ_d,i| + k1_i k_a,i` for `x_2i` and `α_i`, and
+    /// `max|ẍ_d,i| + k1_i r_v,i` for `α̇_i` (analytic bounds of the
+    /// reference). Default false: the paper's raw input.
+    #[serde(default, skip_serializing_if = "is_false")]
+    pub input_normalisation: bool,
 }
 
 fn default_layout() -> LayoutConfig {
@@ -352,6 +409,19 @@ pub struct DisturbanceConfig {
     /// Joint friction-like torque; default none.
     #[serde(default)]
     pub friction: Option<FrictionConfig>,
+    /// Standard deviation (rad) of Gaussian noise on the position the
+    /// controller measures (not the plant's), ≥ 0; default 0
+    /// ([`crate::measurement`]).
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub measurement_noise_x1: f64,
+    /// Standard deviation (rad/s) of Gaussian noise on the measured
+    /// velocity, ≥ 0; default 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub measurement_noise_x2: f64,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// How the adaptive weights are integrated (see the crate README).

@@ -405,6 +405,25 @@ pub fn check_ranges(c: &ScenarioConfig, source: &str) -> Result<(), ScenarioErro
     let ct = &c.controller;
     k.sym("controller.k1", &ct.k1, MAX_GAIN, "1/s")?;
     k.sym("controller.k2", &ct.k2, MAX_GAIN, "N·m·s/rad")?;
+    for (f, v) in [("controller.kp", &ct.kp), ("controller.kd", &ct.kd)] {
+        if let Some(v) = v {
+            k.list(f, v, 0.0, MAX_GAIN, "")?;
+        }
+    }
+    k.range(
+        "disturbance.measurement_noise_x1",
+        &[c.disturbance.measurement_noise_x1],
+        0.0,
+        MAX_POSITION,
+        "rad",
+    )?;
+    k.range(
+        "disturbance.measurement_noise_x2",
+        &[c.disturbance.measurement_noise_x2],
+        0.0,
+        MAX_RATE,
+        "rad/s",
+    )?;
     for (f, v) in [
         ("controller.k_a", &ct.k_a),
         ("controller.barrier_centre", &ct.barrier_centre),

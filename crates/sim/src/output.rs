@@ -93,7 +93,7 @@ pub fn git_dirty(dir: &Path) -> Option<bool> {
 
 /// `YYYY-MM-DDTHH:MM:SSZ` from the system clock (days-to-civil conversion
 /// of H. Hinnant's algorithm).
-fn utc_now() -> Option<String> {
+pub fn utc_now() -> Option<String> {
     let secs = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .ok()?

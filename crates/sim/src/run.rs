@@ -187,6 +187,17 @@ impl Simulation {
             error,
         })?;
         let cfg = s.config();
+        let (n1, n2) = (
+            cfg.disturbance.measurement_noise_x1,
+            cfg.disturbance.measurement_noise_x2,
+        );
+        let ctrl: Box<dyn Controller + Send> = if n1 > 0.0 || n2 > 0.0 {
+            Box::new(crate::measurement::NoisyMeasurement::new(
+                ctrl, n1, n2, s.seed,
+            ))
+        } else {
+            ctrl
+        };
         let link = cfg
             .disturbance
             .link
@@ -217,7 +228,7 @@ impl Simulation {
                 .approximation_samples
                 .then_some(cfg.output.approximation_stride),
             layout: spec.layout,
-            bound_gains: Some(BoundGains {
+            bound_gains: (!matches!(spec.law, Law::ModelBased(_))).then(|| BoundGains {
                 iblf: matches!(spec.law, Law::Iblf { .. }),
                 k1: spec.k1.clone(),
                 k2: spec.k2.clone(),

@@ -18,12 +18,14 @@ use robot_model::{LoadOptions, Model, Payload};
 use control::{InputLayout, Tau2Form};
 use nn::{ConventionalRbf, Dcrbf, GridSpec};
 
-use crate::build::{ControllerSpec, Law, Network, NetworkSpec};
+use crate::build::{ControllerSpec, Law, ModelBasedSpec, Network, NetworkSpec};
 use crate::config::{
-    ControllerKind, LayoutConfig, NetworkKind, PerJoint, ScenarioConfig, Tau2Config,
+    ControllerKind, ControllerModel, LayoutConfig, NetworkKind, PerJoint, ScenarioConfig,
+    Tau2Config,
 };
 use crate::disturbance::{Force, Friction};
 use crate::error::ScenarioError;
+use crate::model_based::ModelBasedKind;
 use crate::reference::{SinusoidReference, SinusoidSum};
 
 /// A validated scenario, ready for [`crate::run()`].
@@ -329,6 +331,7 @@ impl Scenario {
             }
             opts = opts.lock(&l.joint, l.position);
         }
+        let mut nominal_opts = opts.clone();
         for p in &config.robot.payloads {
             opts = opts.payload(Payload {
                 link: p.link.clone(),
@@ -339,12 +342,13 @@ impl Scenario {
         if let Some(g) = config.robot.gravity {
             cx.finite("robot.gravity", &g)?;
             opts = opts.gravity(nalgebra::Vector3::new(g[0], g[1], g[2]));
+            nominal_opts = nominal_opts.gravity(nalgebra::Vector3::new(g[0], g[1], g[2]));
         }
-        let model =
-            Model::from_urdf_file(&urdf_path, &opts).map_err(|error| ScenarioError::Model {
-                source_name: source_name.to_owned(),
-                error: Box::new(error),
-            })?;
+        let model_err = |error| ScenarioError::Model {
+            source_name: source_name.to_owned(),
+            error: Box::new(error),
+        };
+        let model = Arc::new(Model::from_urdf_file(&urdf_path, &opts).map_err(model_err)?);
         let n = model.nv();
         if n == 0 {
             return Err(cx.invalid(
@@ -398,10 +402,62 @@ impl Scenario {
 
         // Gains and barrier.
         let c = &config.controller;
-        cx.dim("controller.k1", n, c.k1.len())?;
-        cx.finite("controller.k1", &c.k1)?;
-        cx.dim("controller.k2", n, c.k2.len())?;
-        cx.finite("controller.k2", &c.k2)?;
+        if c.kind.is_model_based() {
+            for (f, v) in [("controller.k1", &c.k1), ("controller.k2", &c.k2)] {
+                if !v.is_empty() {
+                    return Err(cx.invalid(
+                        f,
+                        v,
+                        "not used by a model-based kind (give `kp` and `kd`)",
+                    ));
+                }
+            }
+            for (f, v) in [("controller.kp", &c.kp), ("controller.kd", &c.kd)] {
+                let v = v.as_ref().ok_or_else(|| {
+                    missing(
+                        source_name,
+                        &f["controller.".len()..],
+                        "a model-based [controller] needs `kp` and `kd`",
+                    )
+                })?;
+                cx.dim(f, n, v.len())?;
+                cx.finite(f, v)?;
+                if let Some(i) = v.iter().position(|x| *x <= 0.0) {
+                    return Err(cx.invalid(format!("{f}[{i}]"), v[i], "must be > 0"));
+                }
+            }
+            if config.network.kind != NetworkKind::None {
+                return Err(cx.invalid(
+                    "network.kind",
+                    config.network.kind,
+                    "a model-based controller has no network: use kind = \"none\"",
+                ));
+            }
+        } else {
+            for (f, v) in [("controller.k1", &c.k1), ("controller.k2", &c.k2)] {
+                if v.is_empty() {
+                    return Err(missing(
+                        source_name,
+                        &f["controller.".len()..],
+                        "[controller] needs `k1` and `k2`",
+                    ));
+                }
+                cx.dim(f, n, v.len())?;
+                cx.finite(f, v)?;
+            }
+            for (f, v) in [("controller.kp", &c.kp), ("controller.kd", &c.kd)] {
+                if v.is_some() {
+                    return Err(cx.invalid(f, v, "only used by the model-based kinds"));
+                }
+            }
+            if c.model != ControllerModel::Plant {
+                return Err(cx.invalid(
+                    "controller.model",
+                    c.model,
+                    "only used by the model-based kinds",
+                ));
+            }
+        }
         if c.barrier_centre.is_some() && c.k_a.is_none() {
             return Err(cx.invalid(
                 "controller.barrier_centre",
@@ -720,6 +776,30 @@ impl Scenario {
             },
             ControllerKind::LogBlf => Law::LogBlf { kb: kb.clone() },
             ControllerKind::Backstepping => Law::Backstepping,
+            ControllerKind::ComputedTorque | ControllerKind::PdGravity => {
+                let model = match c.model {
+                    ControllerModel::Plant => Arc::clone(&model),
+                    ControllerModel::Nominal => Arc::new(
+                        Model::from_urdf_file(&urdf_path, &nominal_opts).map_err(model_err)?,
+                    ),
+                };
+                Law::ModelBased(ModelBasedSpec {
+                    kind: if c.kind == ControllerKind::ComputedTorque {
+                        ModelBasedKind::ComputedTorque
+                    } else {
+                        ModelBasedKind::PdGravity
+                    },
+                    kp: c.kp.clone().unwrap_or_default(),
+                    kd: c.kd.clone().unwrap_or_default(),
+                    centre: centre.clone(),
+                    model,
+                })
+            }
+        };
+        let input_scale = if nw.input_normalisation && network.is_some() {
+            input_scale(&config, &ka, &c.k1)
+        } else {
+            Vec::new()
         };
         let controller = ControllerSpec {
             law,
@@ -730,6 +810,7 @@ impl Scenario {
                 LayoutConfig::State => InputLayout::State,
                 LayoutConfig::Error => InputLayout::Error,
             },
+            input_scale,
             network,
         };
         controller.check().map_err(|error| ScenarioError::Control {
@@ -751,7 +832,7 @@ impl Scenario {
             source_text,
             base_dir: base_dir.to_path_buf(),
             urdf_path,
-            model: Arc::new(model),
+            model,
             ka,
             centre,
             kc1,
@@ -896,6 +977,36 @@ impl Scenario {
         }
         Force::new(axes, noisy, d.noise_sigma, d.noise_shared, seed)
     }
+}
+
+/// The input scale of `network.input_normalisation`, length `4n`
+/// (joint-major `[x1, x2, α, α̇]`): `L / r` with `L = max |level|` and the
+/// ranges `r` of [`crate::config::NetworkConfig::input_normalisation`]
+/// (from `k_a`, `k1` and the reference's analytic derivative bounds
+/// `Σ|a ω|`, `Σ|a ω²|`).
+fn input_scale(config: &ScenarioConfig, ka: &[f64], k1: &[f64]) -> Vec<f64> {
+    let half = config
+        .network
+        .levels
+        .as_ref()
+        .map_or(1.0, |l| l.iter().fold(0.0_f64, |m, v| m.max(v.abs())));
+    let mut out = Vec::with_capacity(control::INPUTS_PER_JOINT * ka.len());
+    for ((j, &ka), &k1) in config.reference.joints.iter().zip(ka).zip(k1) {
+        let v = j
+            .terms
+            .iter()
+            .map(|h| (h.amplitude * h.omega).abs())
+            .sum::<f64>();
+        let a = j
+            .terms
+            .iter()
+            .map(|h| (h.amplitude * h.omega * h.omega).abs())
+            .sum::<f64>();
+        let rv = v + k1 * ka;
+        let ra = a + k1 * rv;
+        out.extend([half / ka, half / rv, half / rv, half / ra]);
+    }
+    out
 }
 
 /// `v` as TOML text (the source text of a scenario built from a value).

@@ -1,0 +1,88 @@
+//! Measurement noise on the controller's inputs: [`NoisyMeasurement`] wraps
+//! any [`Controller`] and feeds it `x1 + n1`, `x2 + n2` with independent
+//! zero-mean Gaussian `n1 ~ N(0, σ1²)` (rad) and `n2 ~ N(0, σ2²)` (rad/s)
+//! per joint, drawn once per controller sample from a seeded ChaCha8
+//! generator. The plant, the metrics and the trace keep the true state: the
+//! noise only corrupts what the controller sees (an encoder and a velocity
+//! estimate). Not part of the paper (scenario keys
+//! `disturbance.measurement_noise_x1` / `_x2`, docs/scenario-format.md).
+
+use control::{Controller, Diagnostics, Reference, StepError};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// Seed offset of the measurement-noise stream (so it never repeats the
+/// force noise `d(t)` drawn from the scenario's own seed).
+pub const SEED_OFFSET: u64 = 0x6d65_6173_7572_65;
+
+/// A controller whose position and velocity inputs carry Gaussian noise.
+pub struct NoisyMeasurement<C: ?Sized> {
+    sigma_x1: f64,
+    sigma_x2: f64,
+    rng: ChaCha8Rng,
+    x1: Vec<f64>,
+    x2: Vec<f64>,
+    inner: Box<C>,
+}
+
+impl<C: Controller + ?Sized> NoisyMeasurement<C> {
+    /// Wraps `inner`; `sigma_x1` (rad) and `sigma_x2` (rad/s) are the
+    /// standard deviations (finite, ≥ 0, checked by scenario validation),
+    /// `seed` seeds the noise stream.
+    pub fn new(inner: Box<C>, sigma_x1: f64, sigma_x2: f64, seed: u64) -> Self {
+        let n = inner.dof();
+        Self {
+            sigma_x1,
+            sigma_x2,
+            rng: ChaCha8Rng::seed_from_u64(seed.wrapping_add(SEED_OFFSET)),
+            x1: vec![0.0; n],
+            x2: vec![0.0; n],
+            inner,
+        }
+    }
+}
+
+impl<C: Controller + ?Sized> Controller for NoisyMeasurement<C> {
+    fn dof(&self) -> usize {
+        self.inner.dof()
+    }
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+    fn compute(
+        &mut self,
+        x1: &[f64],
+        x2: &[f64],
+        r: &Reference<'_>,
+        tau: &mut [f64],
+    ) -> Result<(), StepError> {
+        for (o, x) in self.x1.iter_mut().zip(x1) {
+            let d: f64 = StandardNormal.sample(&mut self.rng);
+            *o = x + self.sigma_x1 * d;
+        }
+        for (o, x) in self.x2.iter_mut().zip(x2) {
+            let d: f64 = StandardNormal.sample(&mut self.rng);
+            *o = x + self.sigma_x2 * d;
+        }
+        self.inner.compute(&self.x1, &self.x2, r, tau)
+    }
+    fn adapt(&mut self, dt: f64) {
+        self.inner.adapt(dt);
+    }
+    fn adaptive_len(&self) -> usize {
+        self.inner.adaptive_len()
+    }
+    fn adaptive_state(&self) -> &[f64] {
+        self.inner.adaptive_state()
+    }
+    fn adaptive_state_mut(&mut self) -> &mut [f64] {
+        self.inner.adaptive_state_mut()
+    }
+    fn adaptive_derivative(&self, w: &[f64], out: &mut [f64]) {
+        self.inner.adaptive_derivative(w, out);
+    }
+    fn diagnostics(&self) -> &Diagnostics {
+        self.inner.diagnostics()
+    }
+}
