@@ -1,5 +1,7 @@
 #![doc = include_str!("../README.md")]
 
+pub mod compare;
+pub mod compare_report;
 pub mod fig6;
 pub mod figures;
 pub mod report;

@@ -116,6 +116,7 @@ pub fn edit(spec: &RunSpec, mut c: ScenarioConfig, seed: Option<u64>) -> Scenari
                 theta: None,
                 initial_weight: 0.0,
                 normalise: false,
+                input_normalisation: false,
             }
         }
         "log_blf" => {
