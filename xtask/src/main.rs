@@ -10,6 +10,7 @@ use clap::{Parser, Subcommand};
 
 mod bench_dynamics;
 mod bench_step;
+mod compare;
 mod dynamics;
 mod progress;
 mod reproduce;
@@ -42,6 +43,8 @@ enum Command {
     Scaling(scaling::Args),
     /// Monte Carlo over noise seeds and scenario values, in parallel.
     Sweep(sweep::Args),
+    /// The controller comparison study: controllers × conditions × seeds (docs/compare.md).
+    Compare(compare::Args),
     /// Every test: cargo test --workspace, then the Python wheel and its pytest suite.
     Test(test_cmd::Args),
 }
@@ -56,6 +59,7 @@ fn main() -> std::process::ExitCode {
         Command::BenchStep(a) => bench_step::run(a),
         Command::Scaling(a) => scaling::run(a),
         Command::Sweep(a) => sweep::run(a),
+        Command::Compare(a) => compare::run(a),
         Command::Test(a) => test_cmd::run_tests(a),
     };
     match result {

@@ -196,6 +196,14 @@ impl ControllerId {
         )
     }
 
+    /// True for the variants with `network.input_normalisation`.
+    pub fn is_normalised(self) -> bool {
+        matches!(
+            self,
+            ControllerId::IblfDcrbfNormalised | ControllerId::IblfRbfNormalised
+        )
+    }
+
     fn is_rbf(self) -> bool {
         matches!(
             self,
@@ -628,10 +636,10 @@ pub fn controller_config(
     scale(&mut nw.q, t.q_factor);
     scale(&mut nw.theta, t.theta_factor);
     c.controller.k2.iter_mut().for_each(|x| *x *= t.k2_factor);
-    nw.input_normalisation = matches!(
-        k,
-        ControllerId::IblfDcrbfNormalised | ControllerId::IblfRbfNormalised
-    );
+    nw.input_normalisation = k.is_normalised();
+    if !nw.input_normalisation {
+        nw.input_range = None;
+    }
     if k.is_rbf() {
         nw.kind = NetworkKind::Rbf;
         // The conventional RBF has no normalised variant of its regressor.
@@ -869,6 +877,36 @@ fn measure_scale(
     })
 }
 
+/// The range `r` of every network input (`4n`, joint-major `[x1 − c, x2,
+/// α, α̇]`, rad, rad/s, rad/s, rad/s²): the max absolute value on the iBLF +
+/// DCRBF run of `base` with the first training seed (at least 1e-6).
+///
+/// # Errors
+/// If the scenario does not validate.
+pub fn input_ranges(
+    base: &ScenarioConfig,
+    dir: &Path,
+    training: &TrainingSeeds,
+) -> Result<Vec<f64>> {
+    let c = controller_config(base, ControllerId::IblfDcrbf, Tuning::IDENTITY, false, 1.0);
+    let mut s = Scenario::from_config(c, dir, "input-range-pilot")?;
+    s.seed = training.seeds()[0];
+    let out = crate::run_scenario(&s, "input-range-pilot", None)?;
+    let n = s.dof();
+    let centre = s.barrier_centre();
+    let sigs = [Signal::X1, Signal::X2, Signal::Alpha, Signal::AlphaDot];
+    let mut r = vec![1e-6_f64; 4 * n];
+    for (k, sig) in sigs.iter().enumerate() {
+        for row in out.trace.raw(*sig).chunks_exact(n) {
+            for (j, v) in row.iter().enumerate() {
+                let v = if k == 0 { v - centre[j] } else { *v };
+                r[4 * j + k] = r[4 * j + k].max(v.abs());
+            }
+        }
+    }
+    Ok(r)
+}
+
 /// Runs the study and returns its results (no files; [`compare`] writes
 /// them). `progress` is called as `(phase, runs done, runs in the phase)`.
 ///
@@ -878,7 +916,7 @@ pub fn run_study(opts: &CompareOptions, progress: Option<Progress<'_>>) -> Resul
     let t0 = Instant::now();
     let training = opts.seeds.training();
     let penalty = opts.effort_penalty;
-    let mut problems = Vec::new();
+    let mut problems: Vec<Problem> = Vec::new();
     for &robot in &opts.robots {
         for &condition in &opts.conditions {
             let (base, dir) = condition_config(
@@ -901,6 +939,26 @@ pub fn run_study(opts: &CompareOptions, progress: Option<Progress<'_>>) -> Resul
             }
         }
     }
+    // The input ranges of the normalised variants: measured on a pilot run
+    // of iBLF + DCRBF (first training seed) in the same condition.
+    let mut pilots: Vec<(Robot, Condition, Vec<f64>)> = Vec::new();
+    let mut runs = 0usize;
+    for p in problems.iter_mut().filter(|p| p.controller.is_normalised()) {
+        let known = pilots
+            .iter()
+            .find(|(r, c, _)| *r == p.robot && *c == p.condition)
+            .map(|(_, _, v)| v.clone());
+        let ranges = match known {
+            Some(v) => v,
+            None => {
+                runs += 1;
+                let v = input_ranges(&p.base, &p.dir, &training)?;
+                pilots.push((p.robot, p.condition, v.clone()));
+                v
+            }
+        };
+        p.base.network.input_range = Some(ranges);
+    }
     // Validate every scenario before anything runs.
     for p in &problems {
         let c = controller_config(
@@ -920,7 +978,6 @@ pub fn run_study(opts: &CompareOptions, progress: Option<Progress<'_>>) -> Resul
         })?;
     }
     let counter = std::sync::atomic::AtomicU64::new(0);
-    let mut runs = 0usize;
     // 1. The regressor scale (training seed).
     let regressor_scale = match problems
         .iter()

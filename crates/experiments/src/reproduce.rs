@@ -117,6 +117,7 @@ pub fn edit(spec: &RunSpec, mut c: ScenarioConfig, seed: Option<u64>) -> Scenari
                 initial_weight: 0.0,
                 normalise: false,
                 input_normalisation: false,
+                input_range: None,
             }
         }
         "log_blf" => {

@@ -315,12 +315,18 @@ pub struct NetworkConfig {
     pub normalise: bool,
     /// Scale the network input into the centres' box (not in the paper):
     /// `Z_j = (L / r_j) ξ_j` with `L = max |level|` and the range `r_j` of
-    /// input `j` of joint `i`: `k_a,i` for `x_1i` (the barrier bounds it),
-    /// `r_v,i = max|ẋ_d,i| + k1_i k_a,i` for `x_2i` and `α_i`, and
-    /// `max|ẍ_d,i| + k1_i r_v,i` for `α̇_i` (analytic bounds of the
-    /// reference). Default false: the paper's raw input.
+    /// input `j`: `input_range` when given, else for joint `i` `k_a,i` for
+    /// `x_1i` (the barrier bounds it), `r_v,i = max|ẋ_d,i| + k1_i k_a,i` for
+    /// `x_2i` and `α_i`, and `max|ẍ_d,i| + k1_i r_v,i` for `α̇_i` (analytic,
+    /// conservative bounds from the reference). Default false: the paper's
+    /// raw input.
     #[serde(default, skip_serializing_if = "is_false")]
     pub input_normalisation: bool,
+    /// With `input_normalisation`: the range `r` of each input, 4 values
+    /// (`[x1, x2, α, α̇]`, the same for every joint) or `4n` (joint-major),
+    /// each > 0 (units of the input: rad, rad/s, rad/s, rad/s²).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub input_range: Option<Vec<f64>>,
 }
 
 fn default_layout() -> LayoutConfig {

@@ -796,6 +796,31 @@ impl Scenario {
                 })
             }
         };
+        if let Some(r) = &nw.input_range {
+            let per = control::INPUTS_PER_JOINT;
+            if !nw.input_normalisation {
+                return Err(cx.invalid(
+                    "network.input_range",
+                    r,
+                    "only used with input_normalisation = true",
+                ));
+            }
+            if r.len() != per && r.len() != per * n {
+                return Err(ScenarioError::Dimension {
+                    source_name: source_name.to_owned(),
+                    field: "network.input_range (4 or 4n)".into(),
+                    expected: per * n,
+                    got: r.len(),
+                });
+            }
+            if let Some(i) = r.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
+                return Err(cx.invalid(
+                    format!("network.input_range[{i}]"),
+                    r[i],
+                    "must be finite and > 0",
+                ));
+            }
+        }
         let input_scale = if nw.input_normalisation && network.is_some() {
             input_scale(&config, &ka, &c.k1)
         } else {
@@ -981,16 +1006,21 @@ impl Scenario {
 
 /// The input scale of `network.input_normalisation`, length `4n`
 /// (joint-major `[x1, x2, α, α̇]`): `L / r` with `L = max |level|` and the
-/// ranges `r` of [`crate::config::NetworkConfig::input_normalisation`]
-/// (from `k_a`, `k1` and the reference's analytic derivative bounds
-/// `Σ|a ω|`, `Σ|a ω²|`).
+/// ranges `r` of [`crate::config::NetworkConfig::input_normalisation`]:
+/// `network.input_range` (validated: 4 or `4n` values > 0), else from
+/// `k_a`, `k1` and the reference's analytic derivative bounds `Σ|a ω|`,
+/// `Σ|a ω²|`.
 fn input_scale(config: &ScenarioConfig, ka: &[f64], k1: &[f64]) -> Vec<f64> {
     let half = config
         .network
         .levels
         .as_ref()
         .map_or(1.0, |l| l.iter().fold(0.0_f64, |m, v| m.max(v.abs())));
-    let mut out = Vec::with_capacity(control::INPUTS_PER_JOINT * ka.len());
+    let per = control::INPUTS_PER_JOINT;
+    if let Some(r) = &config.network.input_range {
+        return (0..per * ka.len()).map(|j| half / r[j % r.len()]).collect();
+    }
+    let mut out = Vec::with_capacity(per * ka.len());
     for ((j, &ka), &k1) in config.reference.joints.iter().zip(ka).zip(k1) {
         let v = j
             .terms

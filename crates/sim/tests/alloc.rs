@@ -1,6 +1,8 @@
 //! No allocation in the per-step loop after setup (plant + controller +
 //! recorders), for every controller/network combination the paper uses and
-//! with both weight schemes, friction, payload-free and Fig. 6 sampling on.
+//! with both weight schemes, friction, payload-free and Fig. 6 sampling on;
+//! also the model-based references, the normalised input and measurement
+//! noise.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::path::Path;
@@ -46,6 +48,20 @@ fn table<'a>(t: &'a mut toml::Table, k: &str) -> &'a mut toml::Table {
     t.get_mut(k).unwrap().as_table_mut().unwrap()
 }
 
+/// Switches the scenario to a model-based kind (gains `kp`, `kd`, no network).
+fn model_based(t: &mut toml::Table, kind: &str) {
+    let c = table(t, "controller");
+    c.insert("kind".into(), kind.into());
+    c.remove("k1");
+    c.remove("k2");
+    c.remove("tau2");
+    c.insert("kp".into(), toml::Value::try_from([100.0, 100.0]).unwrap());
+    c.insert("kd".into(), toml::Value::try_from([20.0, 20.0]).unwrap());
+    let mut n = toml::Table::new();
+    n.insert("kind".into(), "none".into());
+    t.insert("network".into(), n.into());
+}
+
 #[test]
 fn stepping_allocates_nothing() {
     // The counter counts.
@@ -87,6 +103,20 @@ fn stepping_allocates_nothing() {
                 table(t, "controller").insert("kind".into(), "backstepping".into());
             }),
         ),
+        (
+            "dcrbf, normalised input, measurement noise",
+            scenario(|t| {
+                table(t, "network").insert("input_normalisation".into(), true.into());
+                let d = table(t, "disturbance");
+                d.insert("measurement_noise_x1".into(), 1e-4.into());
+                d.insert("measurement_noise_x2".into(), 1e-2.into());
+            }),
+        ),
+        (
+            "computed torque",
+            scenario(|t| model_based(t, "computed_torque")),
+        ),
+        ("pd + gravity", scenario(|t| model_based(t, "pd_gravity"))),
     ];
     for (name, s) in cases {
         let mut simu = neurobarrier_sim::Simulation::new(&s).unwrap();
