@@ -141,6 +141,9 @@ pub enum ControllerId {
     LogBlfDcrbf,
     /// Plain backstepping (no barrier) + DCRBF.
     BacksteppingDcrbf,
+    /// Plain backstepping without a network (the barrier-stress baseline of
+    /// `tests/scenarios/barrier-disturbance.toml`).
+    BacksteppingNone,
     /// Computed torque on robot-model's dynamics.
     ComputedTorque,
     /// PD + gravity compensation on robot-model's dynamics.
@@ -149,7 +152,7 @@ pub enum ControllerId {
 
 impl ControllerId {
     /// Every controller, in report order.
-    pub const ALL: [ControllerId; 10] = [
+    pub const ALL: [ControllerId; 11] = [
         ControllerId::IblfDcrbf,
         ControllerId::IblfDcrbfNormalised,
         ControllerId::IblfRbf,
@@ -158,6 +161,7 @@ impl ControllerId {
         ControllerId::IblfNone,
         ControllerId::LogBlfDcrbf,
         ControllerId::BacksteppingDcrbf,
+        ControllerId::BacksteppingNone,
         ControllerId::ComputedTorque,
         ControllerId::PdGravity,
     ];
@@ -173,6 +177,7 @@ impl ControllerId {
             ControllerId::IblfNone => "iBLF, no network",
             ControllerId::LogBlfDcrbf => "log-BLF + DCRBF",
             ControllerId::BacksteppingDcrbf => "backstepping + DCRBF",
+            ControllerId::BacksteppingNone => "backstepping, no network",
             ControllerId::ComputedTorque => "computed torque",
             ControllerId::PdGravity => "PD + gravity",
         }
@@ -183,6 +188,7 @@ impl ControllerId {
         !matches!(
             self,
             ControllerId::BacksteppingDcrbf
+                | ControllerId::BacksteppingNone
                 | ControllerId::ComputedTorque
                 | ControllerId::PdGravity
         )
@@ -192,7 +198,10 @@ impl ControllerId {
     pub fn has_network(self) -> bool {
         !matches!(
             self,
-            ControllerId::IblfNone | ControllerId::ComputedTorque | ControllerId::PdGravity
+            ControllerId::IblfNone
+                | ControllerId::BacksteppingNone
+                | ControllerId::ComputedTorque
+                | ControllerId::PdGravity
         )
     }
 
@@ -233,6 +242,10 @@ pub struct Tuning {
     pub theta_factor: f64,
     /// Factor on `controller.k2`.
     pub k2_factor: f64,
+    /// Model-based references: computed torque's bandwidth `ω` (rad/s,
+    /// `K_p = ω²`, `K_d = 2ω`), or PD + gravity's factor on `(K_p, K_d) =
+    /// (k1 k2, k2)`; 0 elsewhere.
+    pub gain: f64,
 }
 
 impl Tuning {
@@ -241,26 +254,34 @@ impl Tuning {
         q_factor: 1.0,
         theta_factor: 1.0,
         k2_factor: 1.0,
+        gain: 0.0,
     };
 }
 
-/// The stated tuning grid of `c` (the identity first):
-/// network controllers `Q × {1, 5}` × `θ × {1, 0.1}` (4 points); the
-/// no-network iBLF `k2 × {1, 1.5, 3}` (3 points); the model-based
-/// references and the matched RBF are not tuned (their gains are stated in
-/// [`controller_config`]).
+/// The stated tuning grid of `c` (the identity first for the paper's
+/// laws): network controllers `Q × {1, 5}` × `θ × {1, 0.1}` (4 points); the
+/// no-network laws `k2 × {1, 1.5, 3}` (3 points); computed torque `ω ∈
+/// {10, 30, 100}` rad/s; PD + gravity `(K_p, K_d) = f·(k1 k2, k2)`, `f ∈
+/// {1, 3, 10}`; the matched RBF is not tuned (it is defined by the paper's
+/// settings and the measured scale).
 pub fn grid(c: ControllerId) -> Vec<Tuning> {
+    let each = |v: [f64; 3], f: fn(f64) -> Tuning| v.iter().map(|&x| f(x)).collect();
     match c {
-        ControllerId::IblfNone => [1.0, 1.5, 3.0]
-            .iter()
-            .map(|&k| Tuning {
+        ControllerId::IblfNone | ControllerId::BacksteppingNone => {
+            each([1.0, 1.5, 3.0], |k| Tuning {
                 k2_factor: k,
                 ..Tuning::IDENTITY
             })
-            .collect(),
-        ControllerId::ComputedTorque | ControllerId::PdGravity | ControllerId::IblfRbfMatched => {
-            vec![Tuning::IDENTITY]
         }
+        ControllerId::ComputedTorque => each([10.0, 30.0, 100.0], |w| Tuning {
+            gain: w,
+            ..Tuning::IDENTITY
+        }),
+        ControllerId::PdGravity => each([1.0, 3.0, 10.0], |f| Tuning {
+            gain: f,
+            ..Tuning::IDENTITY
+        }),
+        ControllerId::IblfRbfMatched => vec![Tuning::IDENTITY],
         _ => {
             let mut v = Vec::new();
             for q in [1.0, 5.0] {
@@ -268,7 +289,7 @@ pub fn grid(c: ControllerId) -> Vec<Tuning> {
                     v.push(Tuning {
                         q_factor: q,
                         theta_factor: th,
-                        k2_factor: 1.0,
+                        ..Tuning::IDENTITY
                     });
                 }
             }
@@ -611,11 +632,10 @@ pub fn condition_config(
 }
 
 /// The scenario of controller `k` at grid point `t` on a condition's base
-/// `c`. The model-based references' gains: computed torque `K_p = k1²`,
-/// `K_d = 2 k1` (critically damped at the iBLF's first-step rate `k1`);
-/// PD + gravity `K_p = k1 k2`, `K_d = k2` (the linear part of
-/// backstepping's `−k2 (ė + k1 e)`). In the mismatch condition they use the
-/// nominal model. `matched_ratio` is `r` of [`ControllerId::IblfRbfMatched`].
+/// `c`. The model-based references' gains ([`Tuning::gain`]): computed
+/// torque `K_p = ω²`, `K_d = 2ω` (critically damped); PD + gravity `f` times
+/// `K_p = k1 k2`, `K_d = k2` (the linear part of backstepping's `−k2 (ė +
+/// k1 e)`). In the mismatch condition they use the nominal model. `matched_ratio` is `r` of [`ControllerId::IblfRbfMatched`].
 pub fn controller_config(
     c: &ScenarioConfig,
     k: ControllerId,
@@ -652,6 +672,10 @@ pub fn controller_config(
     match k {
         ControllerId::LogBlfDcrbf => c.controller.kind = ControllerKind::LogBlf,
         ControllerId::BacksteppingDcrbf => c.controller.kind = ControllerKind::Backstepping,
+        ControllerId::BacksteppingNone => {
+            c.controller.kind = ControllerKind::Backstepping;
+            c.network.kind = NetworkKind::None;
+        }
         ControllerId::IblfNone => nw.kind = NetworkKind::None,
         ControllerId::ComputedTorque | ControllerId::PdGravity => {
             let (k1, k2) = (c.controller.k1.clone(), c.controller.k2.clone());
@@ -661,15 +685,16 @@ pub fn controller_config(
             } else {
                 ControllerKind::PdGravity
             };
+            let (w, f) = (t.gain, t.gain);
             c.controller.kp = Some(if ct {
-                k1.iter().map(|x| x * x).collect()
+                vec![w * w; k1.len()]
             } else {
-                k1.iter().zip(&k2).map(|(a, b)| a * b).collect()
+                k1.iter().zip(&k2).map(|(a, b)| f * a * b).collect()
             });
             c.controller.kd = Some(if ct {
-                k1.iter().map(|x| 2.0 * x).collect()
+                vec![2.0 * w; k1.len()]
             } else {
-                k2
+                k2.iter().map(|b| f * b).collect()
             });
             c.controller.k1.clear();
             c.controller.k2.clear();
@@ -964,7 +989,7 @@ pub fn run_study(opts: &CompareOptions, progress: Option<Progress<'_>>) -> Resul
         let c = controller_config(
             &p.base,
             p.controller,
-            Tuning::IDENTITY,
+            grid(p.controller)[0],
             p.condition.has_mismatch(),
             1.0,
         );

@@ -70,10 +70,42 @@ fn under_barrier_stress_backstepping_crosses_and_the_barrier_laws_do_not() {
             .aggregate
             .violations
     };
+    let entry = |id| {
+        c.entry(Robot::TwoLink, Condition::BarrierStress, id)
+            .unwrap()
+    };
+    // Plain backstepping + DCRBF crosses k_a and keeps running past it.
     assert!(v(ControllerId::BacksteppingDcrbf) > 0);
-    for id in &ids[1..] {
-        assert_eq!(v(*id), 0, "{}", id.name());
+    let margin = |id| {
+        entry(id)
+            .aggregate
+            .min_margin
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(margin(ControllerId::BacksteppingDcrbf) < 0.0);
+    // Both iBLF variants complete with 0 violations.
+    for id in [ControllerId::IblfDcrbf, ControllerId::IblfNone] {
+        assert_eq!(v(id), 0, "{}", id.name());
+        assert_eq!(entry(id).aggregate.stopped, 0, "{}", id.name());
+        assert!(margin(id) > 0.0, "{}", id.name());
     }
+    // Measured: the sampled log-BLF reaches its *error* barrier k_b = k_a − k_c1
+    // early in the transient and the run is refused there (one refused sample,
+    // counted as a violation), while |x1| stays well inside k_a.
+    let log = entry(ControllerId::LogBlfDcrbf);
+    assert!(log.aggregate.violations <= 1);
+    assert!(margin(ControllerId::LogBlfDcrbf) > 0.1);
+    assert!(
+        log.aggregate.stopped == 0
+            || log
+                .runs
+                .iter()
+                .all(|r| r.outcome.starts_with("BarrierReached")),
+        "{:?}",
+        log.runs
+    );
 }
 
 #[test]
