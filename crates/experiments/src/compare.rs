@@ -344,11 +344,12 @@ impl SeedSets {
 }
 
 impl Default for SeedSets {
-    /// Training `{1, 2}`, held out `{101, 102, 103}`.
+    /// Training `{1}`, held out `{101, 102}` (sized for the 15-minute
+    /// budget of `cargo xtask compare` on a 2-core machine).
     fn default() -> Self {
         Self {
-            training: vec![1, 2],
-            held_out: vec![101, 102, 103],
+            training: vec![1],
+            held_out: vec![101, 102],
         }
     }
 }
@@ -370,7 +371,8 @@ pub struct CompareOptions {
     pub seeds: SeedSets,
     /// Simulated time of a 2-link run (s); default 30 (the paper's).
     pub duration_two_link: f64,
-    /// Simulated time of a Panda run (s); default 20 (its scenario's).
+    /// Simulated time of a Panda run (s); default 10 (its scenario has 20;
+    /// halved for the study's time budget).
     pub duration_panda: f64,
     /// Start of the metrics window (s); default 5 (the paper's inset). The
     /// window ends at the run's duration.
@@ -392,7 +394,7 @@ impl CompareOptions {
             controllers: ControllerId::ALL.to_vec(),
             seeds: SeedSets::default(),
             duration_two_link: 30.0,
-            duration_panda: 20.0,
+            duration_panda: 10.0,
             window_start: 5.0,
             effort_penalty: 1e-7,
         }
