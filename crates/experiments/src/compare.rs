@@ -7,7 +7,8 @@
 //! * Controllers ([`ControllerId`]): iBLF + DCRBF, iBLF + conventional RBF
 //!   (2-link only: `2^{4n}` nodes do not fit for the Panda), both with and
 //!   without input normalisation (`network.input_normalisation`), the
-//!   regressor-scale-matched RBF (paper gains only), iBLF without a network,
+//!   regressor-scale-matched RBF (paper gains only; scale from
+//!   [`crate::fig6::regressor_stats`]), iBLF without a network,
 //!   log-BLF + DCRBF, plain backstepping + DCRBF, and the model-based
 //!   references computed torque and PD + gravity compensation
 //!   ([`sim::model_based`]).
@@ -492,7 +493,8 @@ pub struct Entry {
 /// The regressor scale measured for the matched comparison.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RegressorScale {
-    /// `Σ‖S′(Z)‖² / Σ‖S(Z)‖²` over the DCRBF run's samples `Z`.
+    /// Mean of `‖S′(Z)‖²/‖S(Z)‖²` over the DCRBF run's samples `Z`
+    /// ([`crate::fig6::regressor_stats`]).
     pub ratio: f64,
     /// Samples used.
     pub samples: usize,
@@ -845,13 +847,14 @@ fn parameters(c: &ScenarioConfig) -> String {
     s
 }
 
-/// `Σ‖S′(Z)‖² / Σ‖S(Z)‖²` of the DCRBF (`dcrbf`) and the conventional RBF
-/// (`rbf`) of two validated scenarios over the samples `z` (rows of `4n`).
+/// The regressor scale of the DCRBF (`dcrbf`) against the conventional RBF
+/// (`rbf`) of two validated scenarios over the samples `z` (rows of `4n`):
+/// [`crate::fig6::regressor_stats`]'s mean of `‖S′(Z)‖²/‖S(Z)‖²`.
 ///
 /// # Errors
-/// If either scenario has no network of the expected kind.
+/// If either scenario has no network of the expected kind, or as
+/// [`crate::fig6::regressor_stats`].
 pub fn regressor_ratio(dcrbf: &Scenario, rbf: &Scenario, z: &[f64]) -> Result<f64> {
-    use nn::RbfNetwork as _;
     use sim::build::Network;
     let net = |s: &Scenario| {
         s.controller_spec()
@@ -862,19 +865,7 @@ pub fn regressor_ratio(dcrbf: &Scenario, rbf: &Scenario, z: &[f64]) -> Result<f6
     let (Some(Network::Dcrbf(d)), Some(Network::Rbf(r))) = (net(dcrbf), net(rbf)) else {
         bail!("the regressor scale needs a DCRBF and a conventional RBF scenario");
     };
-    let dim = d.input_dim();
-    let (mut sd, mut sr) = (vec![0.0; d.num_nodes()], vec![0.0; r.num_nodes()]);
-    let (mut nd, mut nr) = (0.0, 0.0);
-    for row in z.chunks_exact(dim) {
-        d.regressor(row, &mut sd);
-        r.regressor(row, &mut sr);
-        nd += sd.iter().map(|x| x * x).sum::<f64>();
-        nr += sr.iter().map(|x| x * x).sum::<f64>();
-    }
-    if nr <= 0.0 {
-        bail!("the conventional RBF's regressor vanishes on every sample");
-    }
-    Ok(nd / nr)
+    Ok(crate::fig6::regressor_stats(&r, &d, z)?.mean_scale)
 }
 
 /// Measures the 2-link regressor scale at the paper's settings on the
