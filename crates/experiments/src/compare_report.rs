@@ -200,27 +200,38 @@ pub fn conclusions(c: &Comparison) -> Vec<String> {
         let k = Condition::BarrierStress;
         let es = entries(c, r, k);
         if !es.is_empty() {
-            let crossed: Vec<&str> = es
+            let margin = |e: &Entry| {
+                e.aggregate
+                    .min_margin
+                    .iter()
+                    .copied()
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let names = |f: &dyn Fn(&Entry) -> bool| {
+                let v: Vec<&str> = es
+                    .iter()
+                    .filter(|e| f(e))
+                    .map(|e| e.controller.name())
+                    .collect();
+                if v.is_empty() {
+                    "none".to_owned()
+                } else {
+                    v.join(", ")
+                }
+            };
+            let crossed = names(&|e| margin(e) <= 0.0);
+            let refused = names(&|e| e.aggregate.stopped > 0);
+            let iblf_ok = es
                 .iter()
-                .filter(|e| e.aggregate.violations > 0)
-                .map(|e| e.controller.name())
-                .collect();
-            let barrier_ok = es
-                .iter()
-                .filter(|e| e.controller.has_barrier())
-                .all(|e| e.aggregate.violations == 0);
+                .filter(|e| e.controller.has_barrier() && e.controller != ControllerId::LogBlfDcrbf)
+                .all(|e| e.aggregate.violations == 0 && e.aggregate.stopped == 0);
             out.push(format!(
-                "{} / barrier stress: {}; every barrier law (iBLF, log-BLF) {}.",
+                "{} / barrier stress: the position crossed k_a under {crossed}; runs stopped by a controller's barrier refusal: {refused}; every iBLF variant {}.",
                 r.name(),
-                if crossed.is_empty() {
-                    "no controller crossed k_a".to_owned()
+                if iblf_ok {
+                    "completed with 0 violations"
                 } else {
-                    format!("{} crossed k_a", crossed.join(", "))
-                },
-                if barrier_ok {
-                    "had 0 violations"
-                } else {
-                    "did not stay inside"
+                    "did not complete inside the barrier"
                 }
             ));
         }
@@ -282,9 +293,9 @@ pub fn markdown(c: &Comparison) -> String {
         num(c.effort_penalty)
     ));
     s.push_str(
-        "- Grid: network controllers Q × {1, 5} × θ × {1, 0.1}; iBLF without network k2 × {1, 1.5, 3}; \
-         the model-based references are not tuned (computed torque Kp = k1², Kd = 2k1; PD + gravity \
-         Kp = k1·k2, Kd = k2).\n",
+        "- Grid (training seeds): network controllers Q × {1, 5} × θ × {1, 0.1}; laws without a \
+         network k2 × {1, 1.5, 3}; computed torque ω ∈ {10, 30, 100} rad/s (Kp = ω², Kd = 2ω); \
+         PD + gravity f·(Kp, Kd) = f·(k1·k2, k2), f ∈ {1, 3, 10}; the matched RBF is not tuned.\n",
     );
     if let Some(r) = &c.regressor_scale {
         s.push_str(&format!(

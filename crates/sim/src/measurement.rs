@@ -14,7 +14,7 @@ use rand_distr::{Distribution, StandardNormal};
 
 /// Seed offset of the measurement-noise stream (so it never repeats the
 /// force noise `d(t)` drawn from the scenario's own seed).
-pub const SEED_OFFSET: u64 = 0x6d65_6173_7572_65;
+pub const SEED_OFFSET: u64 = 0x006d_6561_7375_7265;
 
 /// A controller whose position and velocity inputs carry Gaussian noise.
 pub struct NoisyMeasurement<C: ?Sized> {
