@@ -127,6 +127,9 @@ impl Condition {
 pub enum ControllerId {
     /// iBLF + DCRBF (the paper).
     IblfDcrbf,
+    /// iBLF + DCRBF at the paper's `Q`, `θ`, untuned (paper gains, 2-link
+    /// only): the reference of the regressor-scale-matched comparison.
+    IblfDcrbfPaper,
     /// iBLF + DCRBF with `network.input_normalisation = true`.
     IblfDcrbfNormalised,
     /// iBLF + conventional RBF (2-link only).
@@ -153,8 +156,9 @@ pub enum ControllerId {
 
 impl ControllerId {
     /// Every controller, in report order.
-    pub const ALL: [ControllerId; 11] = [
+    pub const ALL: [ControllerId; 12] = [
         ControllerId::IblfDcrbf,
+        ControllerId::IblfDcrbfPaper,
         ControllerId::IblfDcrbfNormalised,
         ControllerId::IblfRbf,
         ControllerId::IblfRbfNormalised,
@@ -171,6 +175,7 @@ impl ControllerId {
     pub fn name(self) -> &'static str {
         match self {
             ControllerId::IblfDcrbf => "iBLF + DCRBF",
+            ControllerId::IblfDcrbfPaper => "iBLF + DCRBF, paper's Q, θ (untuned)",
             ControllerId::IblfDcrbfNormalised => "iBLF + DCRBF, normalised input",
             ControllerId::IblfRbf => "iBLF + RBF",
             ControllerId::IblfRbfNormalised => "iBLF + RBF, normalised input",
@@ -224,7 +229,7 @@ impl ControllerId {
     /// Whether the study runs this controller on `robot` in `condition`.
     pub fn runs_in(self, robot: Robot, condition: Condition) -> bool {
         match self {
-            ControllerId::IblfRbfMatched => {
+            ControllerId::IblfRbfMatched | ControllerId::IblfDcrbfPaper => {
                 robot == Robot::TwoLink && condition == Condition::PaperGains
             }
             c if c.is_rbf() => robot == Robot::TwoLink,
@@ -282,7 +287,7 @@ pub fn grid(c: ControllerId) -> Vec<Tuning> {
             gain: f,
             ..Tuning::IDENTITY
         }),
-        ControllerId::IblfRbfMatched => vec![Tuning::IDENTITY],
+        ControllerId::IblfRbfMatched | ControllerId::IblfDcrbfPaper => vec![Tuning::IDENTITY],
         _ => {
             let mut v = Vec::new();
             for q in [1.0, 5.0] {

@@ -157,17 +157,17 @@ pub fn conclusions(c: &Comparison) -> Vec<String> {
         ));
     }
     if let (Some(d), Some(m), Some(s)) = (
-        get(r, pg, ControllerId::IblfDcrbf),
+        get(r, pg, ControllerId::IblfDcrbfPaper),
         get(r, pg, ControllerId::IblfRbfMatched),
         c.regressor_scale.as_ref(),
     ) {
-        let verdict = if rms(d) < rms(m) {
-            "the DCRBF still beats the conventional RBF"
+        let verdict = if rms(d) < 0.9 * rms(m) {
+            "the DCRBF still beats the conventional RBF by more than 10 %"
         } else {
-            "the DCRBF does not beat the conventional RBF"
+            "the DCRBF does not beat the conventional RBF (less than 10 % apart or worse)"
         };
         out.push(format!(
-            "With the RBF's gain scaled by the measured regressor scale ‖S′‖²/‖S‖² = {} (Q × r, θ / r), its mean RMS e is {} rad against the DCRBF's {} rad: {verdict} once the regressor scale is matched.",
+            "At the paper's Q, θ, with the RBF's gain scaled by the measured regressor scale ‖S′‖²/‖S‖² = {} (Q × r, θ / r), its mean RMS e is {} rad against the DCRBF's {} rad: {verdict} once the regressor scale is matched.",
             num(s.ratio),
             num(rms(m)),
             num(rms(d))
