@@ -73,11 +73,11 @@ fn computed_torque_with_the_exact_model_follows_the_linear_error_dynamics() {
     // ë + 4ė + 25e = 0: e = e^{−2t}(e0 cos ω t + (2 e0/ω) sin ω t), ω = √21.
     let w = (kp - kd * kd / 4.0_f64).sqrt();
     let mut worst: f64 = 0.0;
-    for j in 0..2 {
+    for (j, &e0) in e0.iter().enumerate() {
         let e = out.trace.series(Signal::E, j);
         for (t, e) in out.trace.t.iter().zip(&e) {
-            let exact = (-kd / 2.0 * t).exp()
-                * (e0[j] * (w * t).cos() + kd / 2.0 * e0[j] / w * (w * t).sin());
+            let exact =
+                (-kd / 2.0 * t).exp() * (e0 * (w * t).cos() + kd / 2.0 * e0 / w * (w * t).sin());
             worst = worst.max((e - exact).abs());
         }
     }
