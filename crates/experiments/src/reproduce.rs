@@ -116,6 +116,8 @@ pub fn edit(spec: &RunSpec, mut c: ScenarioConfig, seed: Option<u64>) -> Scenari
                 theta: None,
                 initial_weight: 0.0,
                 normalise: false,
+                input_normalisation: false,
+                input_range: None,
             }
         }
         "log_blf" => {
