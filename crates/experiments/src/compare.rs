@@ -264,34 +264,43 @@ impl Tuning {
     };
 }
 
+/// Factors on `network.q` in the network controllers' tuning grid.
+pub const Q_FACTORS: [f64; 2] = [1.0, 5.0];
+/// Factors on `network.theta` in the network controllers' tuning grid.
+pub const THETA_FACTORS: [f64; 2] = [1.0, 0.1];
+/// Factors on `controller.k2` for the laws without a network.
+pub const K2_FACTORS: [f64; 3] = [1.0, 1.5, 3.0];
+/// Computed torque's bandwidths `ω` (rad/s; `K_p = ω²`, `K_d = 2ω`).
+pub const CT_OMEGAS: [f64; 3] = [10.0, 30.0, 100.0];
+/// PD + gravity's factors `f` on `(K_p, K_d) = (k1 k2, k2)`.
+pub const PD_FACTORS: [f64; 3] = [1.0, 3.0, 10.0];
+
 /// The stated tuning grid of `c` (the identity first for the paper's
-/// laws): network controllers `Q × {1, 5}` × `θ × {1, 0.1}` (4 points); the
-/// no-network laws `k2 × {1, 1.5, 3}` (3 points); computed torque `ω ∈
-/// {10, 30, 100}` rad/s; PD + gravity `(K_p, K_d) = f·(k1 k2, k2)`, `f ∈
-/// {1, 3, 10}`; the matched RBF is not tuned (it is defined by the paper's
-/// settings and the measured scale).
+/// laws): network controllers `Q ×` [`Q_FACTORS`] `× θ ×` [`THETA_FACTORS`]
+/// (4 points); the no-network laws `k2 ×` [`K2_FACTORS`]; computed torque
+/// `ω ∈` [`CT_OMEGAS`]; PD + gravity `(K_p, K_d) = f·(k1 k2, k2)`, `f ∈`
+/// [`PD_FACTORS`]; the matched RBF and the paper's untuned DCRBF are not
+/// tuned (they are defined by the paper's settings and the measured scale).
 pub fn grid(c: ControllerId) -> Vec<Tuning> {
-    let each = |v: [f64; 3], f: fn(f64) -> Tuning| v.iter().map(|&x| f(x)).collect();
+    let each = |v: &[f64], f: fn(f64) -> Tuning| v.iter().map(|&x| f(x)).collect();
     match c {
-        ControllerId::IblfNone | ControllerId::BacksteppingNone => {
-            each([1.0, 1.5, 3.0], |k| Tuning {
-                k2_factor: k,
-                ..Tuning::IDENTITY
-            })
-        }
-        ControllerId::ComputedTorque => each([10.0, 30.0, 100.0], |w| Tuning {
+        ControllerId::IblfNone | ControllerId::BacksteppingNone => each(&K2_FACTORS, |k| Tuning {
+            k2_factor: k,
+            ..Tuning::IDENTITY
+        }),
+        ControllerId::ComputedTorque => each(&CT_OMEGAS, |w| Tuning {
             gain: w,
             ..Tuning::IDENTITY
         }),
-        ControllerId::PdGravity => each([1.0, 3.0, 10.0], |f| Tuning {
+        ControllerId::PdGravity => each(&PD_FACTORS, |f| Tuning {
             gain: f,
             ..Tuning::IDENTITY
         }),
         ControllerId::IblfRbfMatched | ControllerId::IblfDcrbfPaper => vec![Tuning::IDENTITY],
         _ => {
             let mut v = Vec::new();
-            for q in [1.0, 5.0] {
-                for th in [1.0, 0.1] {
+            for q in Q_FACTORS {
+                for th in THETA_FACTORS {
                     v.push(Tuning {
                         q_factor: q,
                         theta_factor: th,
@@ -302,6 +311,28 @@ pub fn grid(c: ControllerId) -> Vec<Tuning> {
             v
         }
     }
+}
+
+/// Whether `t` lies on the edge of `c`'s grid in the direction of more
+/// aggressive learning or feedback (the largest `Q` or `k2` factor, the
+/// smallest `θ` factor, the largest model-based gain): a chosen point there
+/// means the grid did not bracket the optimum.
+pub fn on_aggressive_edge(c: ControllerId, t: &Tuning) -> bool {
+    let max = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    match c {
+        ControllerId::IblfRbfMatched | ControllerId::IblfDcrbfPaper => false,
+        ControllerId::IblfNone | ControllerId::BacksteppingNone => t.k2_factor == max(&K2_FACTORS),
+        ControllerId::ComputedTorque => t.gain == max(&CT_OMEGAS),
+        ControllerId::PdGravity => t.gain == max(&PD_FACTORS),
+        _ => t.q_factor == max(&Q_FACTORS) || t.theta_factor == min(&THETA_FACTORS),
+    }
+}
+
+/// `{a, b, c}` for the report's statement of the grid.
+pub fn set_text(v: &[f64]) -> String {
+    let items: Vec<String> = v.iter().map(|x| format!("{x}")).collect();
+    format!("{{{}}}", items.join(", "))
 }
 
 /// The training and held-out noise seeds, disjoint by construction.
@@ -350,12 +381,12 @@ impl SeedSets {
 }
 
 impl Default for SeedSets {
-    /// Training `{1}`, held out `{101, 102}` (sized for the 15-minute
-    /// budget of `cargo xtask compare` on a 2-core machine).
+    /// Training `{1, 2}`, held out `{101, 102, 103}` (sized for the
+    /// 15-minute budget of `cargo xtask compare` on a 2-core machine).
     fn default() -> Self {
         Self {
-            training: vec![1],
-            held_out: vec![101, 102],
+            training: vec![1, 2],
+            held_out: vec![101, 102, 103],
         }
     }
 }
@@ -377,8 +408,7 @@ pub struct CompareOptions {
     pub seeds: SeedSets,
     /// Simulated time of a 2-link run (s); default 30 (the paper's).
     pub duration_two_link: f64,
-    /// Simulated time of a Panda run (s); default 10 (its scenario has 20;
-    /// halved for the study's time budget).
+    /// Simulated time of a Panda run (s); default 20 (its scenario's).
     pub duration_panda: f64,
     /// Start of the metrics window (s); default 5 (the paper's inset). The
     /// window ends at the run's duration.
@@ -400,7 +430,7 @@ impl CompareOptions {
             controllers: ControllerId::ALL.to_vec(),
             seeds: SeedSets::default(),
             duration_two_link: 30.0,
-            duration_panda: 10.0,
+            duration_panda: 20.0,
             window_start: 5.0,
             effort_penalty: 1e-7,
         }

@@ -143,6 +143,26 @@ pub fn conclusions(c: &Comparison) -> Vec<String> {
             }
         }
     }
+    {
+        use crate::compare::on_aggressive_edge;
+        let tuned: Vec<&Entry> = c
+            .entries
+            .iter()
+            .filter(|e| crate::compare::grid(e.controller).len() > 1)
+            .collect();
+        let edge = tuned
+            .iter()
+            .filter(|e| on_aggressive_edge(e.controller, &e.tuning))
+            .count();
+        if edge > 0 {
+            out.push(format!(
+                "In {edge} of {} tuned (robot, condition, controller) cells the chosen point lies on the grid's \
+                 aggressive edge (largest Q or k2, smallest θ, or largest model-based gain): there the grid did not \
+                 bracket the optimum, and the tuned rows are what this grid reaches, not the best each law can do.",
+                tuned.len()
+            ));
+        }
+    }
     let r = Robot::TwoLink;
     let pg = Condition::PaperGains;
     if let (Some(d), Some(b)) = (
@@ -292,11 +312,21 @@ pub fn markdown(c: &Comparison) -> String {
         "- Objective: J = mean over joints of RMS e (window) + λ ∫Σ τ² dt with λ = {} rad/(N²·m²·s); a run that stops early has J = ∞.\n",
         num(c.effort_penalty)
     ));
-    s.push_str(
-        "- Grid (training seeds): network controllers Q × {1, 5} × θ × {1, 0.1}; laws without a \
-         network k2 × {1, 1.5, 3}; computed torque ω ∈ {10, 30, 100} rad/s (Kp = ω², Kd = 2ω); \
-         PD + gravity f·(Kp, Kd) = f·(k1·k2, k2), f ∈ {1, 3, 10}; the matched RBF is not tuned.\n",
-    );
+    {
+        use crate::compare::{
+            CT_OMEGAS, K2_FACTORS, PD_FACTORS, Q_FACTORS, THETA_FACTORS, set_text,
+        };
+        s.push_str(&format!(
+            "- Grid (training seeds): network controllers Q × {} × θ × {}; laws without a network k2 × {}; \
+             computed torque ω ∈ {} rad/s (Kp = ω², Kd = 2ω); PD + gravity f·(Kp, Kd) = f·(k1·k2, k2), \
+             f ∈ {}; the matched RBF and the paper's DCRBF are not tuned.\n",
+            set_text(&Q_FACTORS),
+            set_text(&THETA_FACTORS),
+            set_text(&K2_FACTORS),
+            set_text(&CT_OMEGAS),
+            set_text(&PD_FACTORS)
+        ));
+    }
     if let Some(r) = &c.regressor_scale {
         s.push_str(&format!(
             "- Regressor scale (2-link, paper settings): ‖S′‖²/‖S‖² = {} over {} samples of the iBLF + DCRBF run (training seed {}); the matched RBF uses Q × {} and θ / {}.\n",

@@ -172,3 +172,29 @@ fn tuning_never_reads_the_held_out_seeds() {
     assert!(seen.iter().all(|s| [1, 2].contains(s)));
     assert!(seen.iter().all(|s| !sets.held_out().contains(s)));
 }
+
+/// The edge test the report's "did not bracket the optimum" sentence uses:
+/// each grid's first point (the paper's values, or the mildest gain) is not
+/// on the aggressive edge, its last (most aggressive) point is, and an
+/// untuned controller never is.
+#[test]
+fn the_aggressive_edge_of_each_grid_is_recognised() {
+    use neurobarrier_experiments::compare::{grid, on_aggressive_edge};
+    for id in ControllerId::ALL {
+        let g = grid(id);
+        if g.len() == 1 {
+            assert!(!on_aggressive_edge(id, &g[0]), "{}", id.name());
+            continue;
+        }
+        // Exactly the points with an extreme factor are on the edge, and
+        // some point is and some is not.
+        let on: Vec<bool> = g.iter().map(|t| on_aggressive_edge(id, t)).collect();
+        assert!(
+            on.iter().any(|&x| x) && on.iter().any(|&x| !x),
+            "{}: {on:?}",
+            id.name()
+        );
+        assert!(on_aggressive_edge(id, g.last().unwrap()), "{}", id.name());
+        assert!(!on_aggressive_edge(id, &g[0]), "{}", id.name());
+    }
+}
