@@ -115,6 +115,18 @@ impl Condition {
         }
     }
 
+    /// A one-word name for figure axes.
+    pub fn short_name(self) -> &'static str {
+        match self {
+            Condition::PaperGains => "paper",
+            Condition::LowGains => "low gains",
+            Condition::Mismatch => "mismatch",
+            Condition::BarrierStress => "stress",
+            Condition::Incommensurate => "incomm.",
+            Condition::MeasurementNoise => "noise",
+        }
+    }
+
     /// True when the plant differs from the model the references use.
     pub fn has_mismatch(self) -> bool {
         self == Condition::Mismatch

@@ -427,7 +427,7 @@ pub fn figures(dir: &Path, c: &Comparison) -> Result<()> {
         let names: Vec<String> = conds
             .iter()
             .enumerate()
-            .map(|(i, k)| format!("{i} {}", k.name()))
+            .map(|(i, k)| format!("{i} {}", k.short_name()))
             .collect();
         write_panels(
             dir,
@@ -441,6 +441,7 @@ pub fn figures(dir: &Path, c: &Comparison) -> Result<()> {
                     series: effort,
                     hlines: Vec::new(),
                     integer_x: false,
+                    legend: plot::log::LegendCorner::LowerRight,
                 },
                 Panel {
                     title: format!("{}: min barrier margin per condition", r.name()),
@@ -450,6 +451,7 @@ pub fn figures(dir: &Path, c: &Comparison) -> Result<()> {
                     series: margin,
                     hlines: vec![(0.0, "barrier".into())],
                     integer_x: true,
+                    legend: plot::log::LegendCorner::UpperLeft,
                 },
             ],
         )?;

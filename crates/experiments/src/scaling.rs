@@ -985,6 +985,7 @@ fn plot(dir: &Path, entries: &[Entry]) -> anyhow::Result<()> {
         ],
         hlines: vec![],
         integer_x: true,
+        legend: Default::default(),
     };
     let time = Panel {
         title: "Median control step (compute + adapt)".into(),
@@ -1007,6 +1008,7 @@ fn plot(dir: &Path, entries: &[Entry]) -> anyhow::Result<()> {
         ],
         hlines: vec![(ABA_7DOF_NS, "Pinocchio ABA, 7-DOF (≈1.9 µs)".into())],
         integer_x: true,
+        legend: Default::default(),
     };
     write_panels(dir, "scaling", &[mem, time])
 }

@@ -705,6 +705,7 @@ fn plot(
         series: rms,
         hlines: vec![],
         integer_x: by_seed || !numeric,
+        legend: Default::default(),
     };
     let p2 = Panel {
         title: "Minimum barrier margin k_a − |x1|".into(),
@@ -714,6 +715,7 @@ fn plot(
         series: margin,
         hlines: vec![(0.0, "barrier".into())],
         integer_x: by_seed || !numeric,
+        legend: Default::default(),
     };
     write_panels(dir, "sweep", &[p1, p2])
 }

@@ -40,6 +40,33 @@ pub struct Panel {
     pub hlines: Vec<(f64, String)>,
     /// Label the x axis with integers only (e.g. a joint count).
     pub integer_x: bool,
+    /// Which corner of the plot area holds the legend; default upper left.
+    pub legend: LegendCorner,
+}
+
+/// The corner of a panel's plot area that holds its legend.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum LegendCorner {
+    /// Upper left (the default).
+    #[default]
+    UpperLeft,
+    /// Upper right.
+    UpperRight,
+    /// Lower left.
+    LowerLeft,
+    /// Lower right.
+    LowerRight,
+}
+
+impl LegendCorner {
+    fn position(self) -> SeriesLabelPosition {
+        match self {
+            LegendCorner::UpperLeft => SeriesLabelPosition::UpperLeft,
+            LegendCorner::UpperRight => SeriesLabelPosition::UpperRight,
+            LegendCorner::LowerLeft => SeriesLabelPosition::LowerLeft,
+            LegendCorner::LowerRight => SeriesLabelPosition::LowerRight,
+        }
+    }
 }
 
 /// Draws the series, reference lines and legend of a panel on a built chart
@@ -97,7 +124,7 @@ macro_rules! series {
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font((crate::figure::FONT, 12))
-            .position(SeriesLabelPosition::UpperLeft)
+            .position($p.legend.position())
             .draw()
             .map_err($e)?;
     }};
@@ -266,6 +293,7 @@ mod tests {
             ],
             hlines: vec![(1e3, "ref".into())],
             integer_x: true,
+            legend: Default::default(),
         };
         write_panels(&dir, "p", &[panel]).unwrap();
         let png = std::fs::read(dir.join("p.png")).unwrap();
