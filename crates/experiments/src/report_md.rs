@@ -488,6 +488,18 @@ pub fn render(inp: &Inputs<'_>) -> String {
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let w_norm = frob(a.w_star.as_slice());
     let rel_delta = a.max_abs_delta_w / max_abs(a.w_star.as_slice());
+    let reg = &inp.analysis.regressor;
+    let bound_row = |what: &str, [measured, claimed, tight]: [f64; 3]| {
+        vec![
+            what.to_owned(),
+            format!(
+                "{} (claimed {}, tight {})",
+                num(measured),
+                num(claimed),
+                num(tight)
+            ),
+        ]
+    };
     let body = vec![
         vec![
             "max |ΔW|, ΔW = W* − AW_k* − ε (Fig. 6; 0 by construction)".into(),
@@ -525,27 +537,25 @@ pub fn render(inp: &Inputs<'_>) -> String {
             "residual ‖φA·(φA)†g − g‖ (direct DCRBF fit, N·m)".into(),
             num(a.residual_direct),
         ],
-        vec![
-            "Lemma 2.2: max |S′_i(Z)|/‖S(Z)‖ on the samples (claimed ≤ √n; tight bound p^{(n−1)/2})".into(),
-            format!(
-                "{} (claimed {}, tight {})",
-                num(inp.analysis.regressor.max_component_ratio),
-                num(inp.analysis.regressor.lemma_component_bound),
-                num(inp.analysis.regressor.tight_component_bound)
-            ),
-        ],
-        vec![
-            "Lemma 2.2: max ‖S′(Z)‖/‖S(Z)‖ on the samples (claimed ≤ n·m²; tight √n·p^{(n−1)/2})".into(),
-            format!(
-                "{} (claimed {}, tight {})",
-                num(inp.analysis.regressor.max_norm_ratio),
-                num(inp.analysis.regressor.lemma_norm_bound),
-                num(inp.analysis.regressor.tight_norm_bound)
-            ),
-        ],
+        bound_row(
+            "Lemma 2.2: max |S′_i(Z)|/‖S(Z)‖ on the samples (claimed ≤ √n; tight bound p^{(n−1)/2})",
+            [
+                reg.max_component_ratio,
+                reg.lemma_component_bound,
+                reg.tight_component_bound,
+            ],
+        ),
+        bound_row(
+            "Lemma 2.2: max ‖S′(Z)‖/‖S(Z)‖ on the samples (claimed ≤ n·m²; tight √n·p^{(n−1)/2})",
+            [
+                reg.max_norm_ratio,
+                reg.lemma_norm_bound,
+                reg.tight_norm_bound,
+            ],
+        ),
         vec![
             "regressor scale, mean ‖S′(Z)‖²/‖S(Z)‖² on the samples".into(),
-            num(inp.analysis.regressor.mean_scale),
+            num(reg.mean_scale),
         ],
         vec!["rank φ (machine cut-off)".into(), a.rank_phi.to_string()],
         vec!["A† computed by".into(), format!("{:?}", a.projection)],

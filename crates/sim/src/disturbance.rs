@@ -11,16 +11,12 @@
 //! reproducible bit for bit from its seed. `shared = true` (the paper's
 //! printed `f = [2cos t + 0.5 + d(t), sin t + 1 + d(t)]`) draws one `d(t)`
 //! and adds it to every noisy axis; `shared = false` draws one per axis.
-//!
-//! Axes whose harmonics share an argument `ωt + φ` (the paper's `2cos t` and
-//! `sin t`) share one `sin_cos` per evaluation ([`Force::at`]); the sums are
-//! the per-axis [`SinusoidSum::value`]'s bit for bit.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 
-use crate::reference::{SinusoidSum, Trig};
+use crate::reference::SinusoidSum;
 
 /// Deterministic part plus held noise of a world-frame force `f(t)` (N).
 #[derive(Debug, Clone)]
@@ -31,78 +27,6 @@ pub struct Force {
     shared: bool,
     rng: ChaCha8Rng,
     held: [f64; 3],
-    shared_args: Option<SharedArgs>,
-}
-
-/// The harmonics of all three axes grouped by their argument `(ω, φ)`, so
-/// that one `sin_cos` serves every term with that argument.
-///
-/// `uses` is ordered by argument (in order of first appearance: x's terms,
-/// then y's, then z's), then axis, then term. Built only when this order
-/// adds each axis's terms in that axis's own order (so the sums are
-/// [`SinusoidSum::value`]'s bit for bit), and when at least two terms share
-/// an argument.
-#[derive(Debug, Clone)]
-struct SharedArgs {
-    /// The distinct `(ω, φ)` (rad/s, rad), compared bit for bit.
-    args: Vec<(f64, f64)>,
-    /// `(argument index, axis, kind, amplitude)`, one per harmonic term.
-    uses: Vec<(usize, usize, Trig, f64)>,
-}
-
-impl SharedArgs {
-    fn new(axes: &[SinusoidSum; 3]) -> Option<Self> {
-        let mut args: Vec<(f64, f64)> = Vec::new();
-        let mut uses = Vec::new();
-        for (axis, s) in axes.iter().enumerate() {
-            let mut last = 0;
-            for h in &s.terms {
-                let key = (h.omega.to_bits(), h.phase.to_bits());
-                let k = match args
-                    .iter()
-                    .position(|&(w, p)| (w.to_bits(), p.to_bits()) == key)
-                {
-                    Some(k) => k,
-                    None => {
-                        args.push((h.omega, h.phase));
-                        args.len() - 1
-                    }
-                };
-                if k < last {
-                    // grouping would reorder this axis's additions
-                    return None;
-                }
-                last = k;
-                uses.push((k, axis, h.kind, h.amplitude));
-            }
-        }
-        if args.len() == uses.len() {
-            return None;
-        }
-        // stable: within one argument, axis then term order is kept
-        uses.sort_by_key(|u| u.0);
-        Some(Self { args, uses })
-    }
-
-    /// `offset + Σ a·trig(ωt + φ)` per axis, one `sin_cos` per argument.
-    #[inline]
-    fn eval(&self, offsets: [f64; 3], t: f64) -> [f64; 3] {
-        let mut s = offsets;
-        let mut current = usize::MAX;
-        let (mut sn, mut cs) = (0.0, 0.0);
-        for &(k, axis, kind, a) in &self.uses {
-            if k != current {
-                let (w, p) = self.args[k];
-                (sn, cs) = (w * t + p).sin_cos();
-                current = k;
-            }
-            s[axis] += match kind {
-                Trig::Sin => a * sn,
-                Trig::Cos => a * cs,
-            };
-        }
-        s
-    }
 }
 
 impl Force {
@@ -117,9 +41,7 @@ impl Force {
         shared: bool,
         seed: u64,
     ) -> Self {
-        let shared_args = SharedArgs::new(&axes);
         Self {
-            shared_args,
             axes,
             noisy,
             sigma,
@@ -164,11 +86,7 @@ impl Force {
     /// `f(t)` (N, world axes): deterministic part at `t` plus the held noise.
     #[inline]
     pub fn at(&self, t: f64) -> [f64; 3] {
-        let det = match &self.shared_args {
-            Some(g) => g.eval(std::array::from_fn(|a| self.axes[a].offset), t),
-            None => std::array::from_fn(|a| self.axes[a].value(t)),
-        };
-        std::array::from_fn(|a| det[a] + self.held[a])
+        std::array::from_fn(|a| self.axes[a].value(t) + self.held[a])
     }
 
     /// True when the force is identically zero (no terms, no offset, no noise).
@@ -242,77 +160,6 @@ mod tests {
             assert!((v[0] - (2.0 * t.cos() + 0.5)).abs() < 1e-15);
             assert_eq!(v[1], 0.0);
             assert!((v[2] - (t.sin() + 1.0)).abs() < 1e-15);
-        }
-    }
-
-    #[test]
-    fn shared_sin_cos_is_the_per_axis_sum_bit_for_bit() {
-        let h = |kind, amplitude, omega, phase| Harmonic {
-            kind,
-            amplitude,
-            omega,
-            phase,
-        };
-        let sum = |offset, terms| SinusoidSum { offset, terms };
-        let cases: Vec<([SinusoidSum; 3], bool)> = vec![
-            // the paper's: x and z share ωt = t
-            (paper_axes(), true),
-            // several shared arguments, in order on every axis, a repeat on one axis
-            (
-                [
-                    sum(
-                        0.3,
-                        vec![h(Trig::Sin, 1.1, 0.7, 0.2), h(Trig::Cos, -2.0, 1.9, 0.0)],
-                    ),
-                    sum(
-                        -1.0,
-                        vec![
-                            h(Trig::Cos, 0.4, 0.7, 0.2),
-                            h(Trig::Sin, 3.0, 0.7, 0.2),
-                            h(Trig::Sin, 0.9, 1.9, 0.0),
-                        ],
-                    ),
-                    sum(0.0, vec![h(Trig::Cos, 1e-3, 5.3, -0.4)]),
-                ],
-                true,
-            ),
-            // y visits the arguments in the other order: per-axis fallback
-            (
-                [
-                    sum(
-                        0.1,
-                        vec![h(Trig::Sin, 1.0, 0.5, 0.0), h(Trig::Cos, 2.0, 1.5, 0.0)],
-                    ),
-                    sum(
-                        0.2,
-                        vec![h(Trig::Cos, 0.7, 1.5, 0.0), h(Trig::Sin, 0.3, 0.5, 0.0)],
-                    ),
-                    SinusoidSum::default(),
-                ],
-                false,
-            ),
-            // no shared argument (−0 and +0 phases are different arguments)
-            (
-                [
-                    sum(0.0, vec![h(Trig::Sin, 1.0, 1.0, 0.0)]),
-                    sum(0.0, vec![h(Trig::Sin, 1.0, 1.0, -0.0)]),
-                    sum(0.5, vec![]),
-                ],
-                false,
-            ),
-        ];
-        for (axes, grouped) in cases {
-            let mut f = Force::new(axes.clone(), [true, true, false], 0.2, false, 3);
-            assert_eq!(f.shared_args.is_some(), grouped);
-            for k in 0..500 {
-                if k % 7 == 0 {
-                    f.sample_noise();
-                }
-                let t = -3.0 + 0.0137 * k as f64;
-                let d = f.held_noise();
-                let want: [f64; 3] = std::array::from_fn(|a| axes[a].value(t) + d[a]);
-                assert_eq!(f.at(t).map(f64::to_bits), want.map(f64::to_bits), "t = {t}");
-            }
         }
     }
 

@@ -377,7 +377,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
         if !self.sample() {
             return false;
         }
-        let t = self.k as f64 * self.period;
+        let t = self.time();
         let (plant, tau) = (&mut self.plant, &self.tau);
         for s in 0..self.substeps {
             let ts = t + s as f64 * self.dt;
