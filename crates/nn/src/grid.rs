@@ -222,9 +222,9 @@ impl Grid {
             };
             let factor = |c: f64| {
                 if normalise {
-                    (-((x - c) * (x - c) * inv - r0)).exp()
+                    exp1(-((x - c) * (x - c) * inv - r0))
                 } else {
-                    (-(x - c) * (x - c) * inv).exp()
+                    exp1(-(x - c) * (x - c) * inv)
                 }
             };
             if let &[c0, c1] = lv {
@@ -270,31 +270,80 @@ impl Grid {
         if normalise { 1.0 } else { sigma }
     }
 
-    /// [`product_gaussians`](Self::product_gaussians) for a grid whose every
-    /// dimension has two levels `(c_0, c_1)` (the paper's `{−1, 1}`), bit for
-    /// bit the same values as the general path: the squared distances
-    /// `r_l = (ξ_i − c_l)²/Δ²` and factors `e_l = exp(−r_l)` (normalised:
-    /// `exp(−(r_l − min r))`, which is exactly 1 for the nearer level, so that
-    /// `exp` is skipped), then the tensor expansion `out[c] = ((e_{0,c_0}·e_{1,c_1})·…)`
-    /// in the same order. `d = 4` (the paper's `ξ_j`) is unrolled.
+    /// Every dimension has two levels (the paper's grid): the regressor
+    /// takes the batched two-level path ([`two_level_exponents`](Self::two_level_exponents),
+    /// one [`lanes::exp_in_place`] for all joints, [`two_level_expand`](Self::two_level_expand)).
     #[inline]
-    fn two_level_gaussians(&self, xi: &[f64], out: &mut [f64], normalise: bool) -> f64 {
+    pub(crate) fn is_two_level(&self) -> bool {
+        self.two_level
+    }
+
+    /// The squared distances `r_l = (ξ_i − c_l)²/Δ²` of dimension `i` to its
+    /// two levels.
+    #[inline(always)]
+    fn two_level_r(&self, i: usize, x: f64) -> (f64, f64) {
+        let (c0, c1) = (self.levels[2 * i], self.levels[2 * i + 1]);
         let inv = self.inv_denom;
+        ((x - c0) * (x - c0) * inv, (x - c1) * (x - c1) * inv)
+    }
+
+    /// Exponentials per dimension of the two-level path: 1 normalised, 2
+    /// otherwise.
+    #[inline]
+    pub(crate) fn two_level_exps_per_dim(normalise: bool) -> usize {
+        if normalise { 1 } else { 2 }
+    }
+
+    /// The arguments of the two-level factors' exponentials for one joint's
+    /// `ξ` (length `d`) into `out` (length `d·k`, `k` of
+    /// [`two_level_exps_per_dim`](Self::two_level_exps_per_dim)):
+    /// `(−r_0, −r_1)` per dimension, or normalised `−(r_far − r_near)`
+    /// (the nearer level's shifted factor is `exp(−0) = 1` exactly, so it
+    /// needs none).
+    #[inline]
+    pub(crate) fn two_level_exponents(&self, xi: &[f64], normalise: bool, out: &mut [f64]) {
+        if normalise {
+            for (i, (o, &x)) in out.iter_mut().zip(xi).enumerate() {
+                let (r0, r1) = self.two_level_r(i, x);
+                *o = if r0 <= r1 { -(r1 - r0) } else { -(r0 - r1) };
+            }
+        } else {
+            for (i, (o, &x)) in out.chunks_exact_mut(2).zip(xi).enumerate() {
+                let (r0, r1) = self.two_level_r(i, x);
+                o[0] = -r0;
+                o[1] = -r1;
+            }
+        }
+    }
+
+    /// One joint's Gaussians (length `p`, node order) from the
+    /// exponentials `exps` of its [`two_level_exponents`](Self::two_level_exponents):
+    /// per dimension the factors `(e_0, e_1)` (normalised: the far one and
+    /// `1`, both divided by their sum), then the tensor expansion
+    /// `out[c] = ((e_{0,c_0}·e_{1,c_1})·…)`, unrolled at `d = 4` (the paper's
+    /// `ξ_j`). Returns `σ = Π_i (e_{i,0} + e_{i,1})` (1 when normalised). The
+    /// same values as [`general_gaussians`](Self::general_gaussians) bit for bit.
+    #[inline]
+    pub(crate) fn two_level_expand(
+        &self,
+        xi: &[f64],
+        normalise: bool,
+        exps: &[f64],
+        out: &mut [f64],
+    ) -> f64 {
         let factors = |i: usize, x: f64| -> (f64, f64, f64) {
-            let (c0, c1) = (self.levels[2 * i], self.levels[2 * i + 1]);
-            let (r0, r1) = ((x - c0) * (x - c0) * inv, (x - c1) * (x - c1) * inv);
             if normalise {
-                // r − min(r) is exactly 0 for the nearer level, exp(−0) = 1.
+                let (r0, r1) = self.two_level_r(i, x);
                 let (e0, e1) = if r0 <= r1 {
-                    (1.0, (-(r1 - r0)).exp())
+                    (1.0, exps[i])
                 } else {
-                    ((-(r0 - r1)).exp(), 1.0)
+                    (exps[i], 1.0)
                 };
                 let sum = e0 + e1;
                 let scale = 1.0 / sum;
                 (e0 * scale, e1 * scale, sum)
             } else {
-                let (e0, e1) = ((-r0).exp(), (-r1).exp());
+                let (e0, e1) = (exps[2 * i], exps[2 * i + 1]);
                 (e0, e1, e0 + e1)
             }
         };
@@ -331,6 +380,20 @@ impl Grid {
         if normalise { 1.0 } else { sigma }
     }
 
+    /// [`product_gaussians`](Self::product_gaussians) for a grid whose every
+    /// dimension has two levels `(c_0, c_1)`, one joint at a time:
+    /// [`two_level_exponents`](Self::two_level_exponents), their `exp`, and
+    /// [`two_level_expand`](Self::two_level_expand). (The DCRBF batches the
+    /// first two over all joints.)
+    #[inline]
+    fn two_level_gaussians(&self, xi: &[f64], out: &mut [f64], normalise: bool) -> f64 {
+        let k = Self::two_level_exps_per_dim(normalise) * xi.len();
+        let mut exps = [0.0; 2 * crate::MAX_DIMS_PER_JOINT];
+        self.two_level_exponents(xi, normalise, &mut exps[..k]);
+        lanes::exp_in_place(&mut exps[..k]);
+        self.two_level_expand(xi, normalise, &exps[..k], out)
+    }
+
     /// `Σ_c f_c(ξ) = Π_i Σ_l exp(−(ξ_i − level_{i,l})²/Δ²)`: the sum of one
     /// sub-network's Gaussians in `O(Σ m_i)` exponentials (product structure).
     #[inline]
@@ -340,12 +403,19 @@ impl Grid {
             let s: f64 = self
                 .levels(i)
                 .iter()
-                .map(|&c| (-(x - c) * (x - c) * self.inv_denom).exp())
+                .map(|&c| exp1(-(x - c) * (x - c) * self.inv_denom))
                 .sum();
             prod *= s;
         }
         prod
     }
+}
+
+/// `e^x` by the four-lane kernel of [`lanes::exp_lanes`], so that a single
+/// factor has the same bits as the batched ones ([`lanes::exp_in_place`]).
+#[inline]
+fn exp1(x: f64) -> f64 {
+    lanes::exp_lanes([x, 0.0, 0.0, 0.0])[0]
 }
 
 /// One two-level step of the tensor expansion: `[src·e0, src·e1]` (the

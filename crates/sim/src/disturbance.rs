@@ -98,7 +98,8 @@ impl Force {
     }
 }
 
-/// Joint friction-like torque `τ_f = b ⊙ q̇ + c ⊙ tanh(q̇ / v_s)` (N·m), which
+/// Joint friction-like torque `τ_f = b ⊙ q̇ + c ⊙ tanh(q̇ / v_s)` (N·m, `tanh`
+/// from [`lanes::tanh_in_place`], within 3 ulp of libm's), which
 /// the plant subtracts from the applied torque: viscous `b` (N·m·s/rad),
 /// smooth Coulomb `c` (N·m) with smoothing velocity `v_s` (rad/s, > 0).
 #[derive(Debug, Clone, PartialEq)]
@@ -119,9 +120,18 @@ impl Friction {
             v.len() == self.viscous.len() && out.len() == v.len(),
             "friction sizes"
         );
-        for i in 0..v.len() {
-            out[i] =
-                self.viscous[i] * v[i] + self.coulomb[i] * (v[i] / self.smoothing_velocity).tanh();
+        // tanh of all joints four at a time (lanes: within 3 ulp of libm's,
+        // the same bits on every CPU), then the two terms per joint.
+        for (o, &vi) in out.iter_mut().zip(v) {
+            *o = vi / self.smoothing_velocity;
+        }
+        lanes::tanh_in_place(out);
+        for ((o, &vi), (&b, &c)) in out
+            .iter_mut()
+            .zip(v)
+            .zip(self.viscous.iter().zip(&self.coulomb))
+        {
+            *o = b * vi + c * *o;
         }
     }
 }
