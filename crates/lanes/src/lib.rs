@@ -60,6 +60,10 @@ trait Ops: Copy {
     fn pow2(self, k: Self::V) -> Self::V;
     fn load(self, x: [f64; 4]) -> Self::V;
     fn store(self, v: Self::V) -> [f64; 4];
+    /// The first `x.len() < 4` lanes from `x`, the others 0.
+    fn load_partial(self, x: &[f64]) -> Self::V;
+    /// The first `out.len() < 4` lanes into `out`.
+    fn store_partial(self, out: &mut [f64], v: Self::V);
 }
 
 /// Plain four-lane arrays (whatever the compiler makes of them).
@@ -139,6 +143,16 @@ impl Ops for Portable {
     fn store(self, v: [f64; 4]) -> [f64; 4] {
         v
     }
+    #[inline(always)]
+    fn load_partial(self, x: &[f64]) -> [f64; 4] {
+        std::array::from_fn(|l| x.get(l).copied().unwrap_or(0.0))
+    }
+    #[inline(always)]
+    fn store_partial(self, out: &mut [f64], v: [f64; 4]) {
+        for (o, x) in out.iter_mut().zip(v) {
+            *o = x;
+        }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -213,6 +227,14 @@ mod avx2 {
         #[inline(always)]
         fn store(self, v: f64x4) -> [f64; 4] {
             pulp::cast(v)
+        }
+        #[inline(always)]
+        fn load_partial(self, x: &[f64]) -> f64x4 {
+            pulp::Simd::partial_load_f64s(self, x)
+        }
+        #[inline(always)]
+        fn store_partial(self, out: &mut [f64], v: f64x4) {
+            pulp::Simd::partial_store_f64s(self, out, v)
         }
     }
 }
@@ -361,30 +383,28 @@ enum Kind {
 /// of four, then the tail padded with zeros (the padding lanes are
 /// discarded).
 #[inline(always)]
-fn apply<O: Ops>(o: O, kind: Kind, x: [f64; 4]) -> [f64; 4] {
-    let v = o.load(x);
-    o.store(match kind {
+fn apply<O: Ops>(o: O, kind: Kind, v: O::V) -> O::V {
+    match kind {
         Kind::Exp => exp_v(o, v),
         Kind::Expm1 => expm1_v(o, v),
         Kind::Tanh => tanh_v(o, v),
-    })
+    }
 }
 
 /// Applies `kind` to `xs` in place with the operations `o`: whole chunks
-/// of four, then the tail padded with zeros (the padding lanes are
-/// discarded). No closures: everything is `#[inline(always)]`, so the AVX2
-/// instantiation is compiled in one target-feature context.
+/// of four, then the tail as a partial vector (masked load and store in
+/// AVX2; the unused lanes hold 0 and are discarded). No closures:
+/// everything is `#[inline(always)]`, so the AVX2 instantiation is
+/// compiled in one target-feature context.
 #[inline(always)]
 fn in_place<O: Ops>(o: O, xs: &mut [f64], kind: Kind) {
     let (chunks, tail) = xs.as_chunks_mut::<4>();
     for c in chunks {
-        *c = apply(o, kind, *c);
+        *c = o.store(apply(o, kind, o.load(*c)));
     }
     if !tail.is_empty() {
-        let mut pad = [0.0; 4];
-        pad[..tail.len()].copy_from_slice(tail);
-        let r = apply(o, kind, pad);
-        tail.copy_from_slice(&r[..tail.len()]);
+        let v = apply(o, kind, o.load_partial(tail));
+        o.store_partial(tail, v);
     }
 }
 

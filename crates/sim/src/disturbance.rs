@@ -121,9 +121,11 @@ impl Friction {
             "friction sizes"
         );
         // tanh of all joints four at a time (lanes: within 3 ulp of libm's,
-        // the same bits on every CPU), then the two terms per joint.
+        // the same bits on every CPU), then the two terms per joint. One
+        // division for all joints (q̇·(1/v_s), within 1 ulp of q̇/v_s).
+        let inv = 1.0 / self.smoothing_velocity;
         for (o, &vi) in out.iter_mut().zip(v) {
-            *o = vi / self.smoothing_velocity;
+            *o = vi * inv;
         }
         lanes::tanh_in_place(out);
         for ((o, &vi), (&b, &c)) in out

@@ -113,11 +113,19 @@ impl Plant {
             "plant state sizes"
         );
         let (q, v) = y.split_at(n);
-        self.tau_eff.copy_from_slice(tau);
-        if let Some(fr) = &self.friction {
-            fr.torque(v, &mut self.scratch);
-            for i in 0..n {
-                self.tau_eff[i] -= self.scratch[i];
+        let (dq, dv) = dy.split_at_mut(n);
+        match &self.friction {
+            Some(fr) => {
+                fr.torque(v, &mut self.scratch);
+                // one loop (not two copies): the effective torque and q̇
+                for i in 0..n {
+                    self.tau_eff[i] = tau[i] - self.scratch[i];
+                    dq[i] = v[i];
+                }
+            }
+            None => {
+                self.tau_eff.copy_from_slice(tau);
+                dq.copy_from_slice(v);
             }
         }
         let qdd = match self.link {
@@ -143,8 +151,7 @@ impl Plant {
                 )
             }
         };
-        dy[..n].copy_from_slice(v);
-        dy[n..].copy_from_slice(qdd.as_slice());
+        dv.copy_from_slice(qdd.as_slice());
     }
 
     /// The unknown term of eq. (47) at time `t`:

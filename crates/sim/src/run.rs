@@ -341,7 +341,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
             acc: Accumulator::new(n, opts.metrics_window),
             fig6,
             stride,
-            step_ns: Vec::with_capacity(periods + 1),
+            step_ns: crate::trace::prefaulted(periods + 1),
             outcome: Outcome::Completed,
             v1_0: f64::NAN,
             v2_0: f64::NAN,

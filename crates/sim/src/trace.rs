@@ -58,6 +58,19 @@ impl Signal {
     }
 }
 
+/// An empty `Vec` with room for `cap` values whose memory has been written
+/// once (zeros), so the operating system has mapped every page before the
+/// simulation loop pushes into it: a loop that records a row per period
+/// then runs without page faults (the cost of first touching the memory,
+/// ≈ 0.5 µs per 4 kB page here, is paid once at construction instead of in
+/// the loop; the total is the same). Allocation happens here, not later.
+pub(crate) fn prefaulted<T: Copy + Default>(cap: usize) -> Vec<T> {
+    let mut v = Vec::with_capacity(cap);
+    v.resize(cap, T::default());
+    v.clear();
+    v
+}
+
 /// Time series of a run, one row per recorded controller sample (every
 /// `output.trace_decimation`-th sample, plus the last). Per-joint signals are
 /// stored row-major (`rows × n`); [`Trace::series`] extracts one joint.
@@ -79,14 +92,16 @@ pub(crate) struct Row<'a> {
 }
 
 impl Trace {
-    /// An empty trace for `n` joints with room for `rows` rows.
+    /// An empty trace for `n` joints with room for `rows` rows. The room is
+    /// written once here ([`prefaulted`]), so that recording a row in the
+    /// loop never takes a page fault.
     pub fn with_capacity(n: usize, rows: usize) -> Self {
-        let v = || Vec::with_capacity(rows * n);
+        let v = || prefaulted(rows * n);
         Self {
             n,
-            t: Vec::with_capacity(rows),
+            t: prefaulted(rows),
             data: [v(), v(), v(), v(), v(), v(), v(), v(), v()],
-            v1: Vec::with_capacity(rows),
+            v1: prefaulted(rows),
         }
     }
 
@@ -200,9 +215,9 @@ impl ApproximationSamples {
         Self {
             input_dim,
             outputs,
-            t: Vec::with_capacity(rows),
-            z: Vec::with_capacity(rows * input_dim),
-            f: Vec::with_capacity(rows * outputs),
+            t: prefaulted(rows),
+            z: prefaulted(rows * input_dim),
+            f: prefaulted(rows * outputs),
         }
     }
 
