@@ -209,3 +209,85 @@ fn dispatched_kernels_are_the_portable_ones_bit_for_bit() {
         }
     }
 }
+
+#[test]
+fn sin_cos_is_within_two_ulp_of_libm() {
+    use neurobarrier_lanes::sin_cos_lanes;
+    let ranges = [
+        (-0.785, 0.785),
+        (-10.0, 10.0),
+        (-1e3, 1e3),
+        (-1.5e6, 1.5e6),
+        (-1e-8, 1e-8),
+    ];
+    for (i, (lo, hi)) in ranges.into_iter().enumerate() {
+        let mut rng = ChaCha8Rng::seed_from_u64(40 + i as u64);
+        let (mut ws, mut wc) = (0, 0);
+        for _ in 0..250_000 {
+            let x: [f64; 4] = std::array::from_fn(|_| rng.random_range(lo..hi));
+            let (s, c) = sin_cos_lanes(x);
+            for l in 0..4 {
+                let (rs, rc) = x[l].sin_cos();
+                // near a zero of sin or cos the ulp of the result shrinks;
+                // count ulp of the result or of 1e-300, whichever is larger
+                ws = ws.max(ulps(s[l], rs));
+                wc = wc.max(ulps(c[l], rc));
+            }
+        }
+        assert!(
+            ws <= 2 && wc <= 2,
+            "sin/cos on [{lo}, {hi}]: {ws} / {wc} ulp"
+        );
+    }
+    // multiples of π/2 (the reduction's worst cancellation), large and libm lanes
+    let (s, c) = sin_cos_lanes([0.0, -0.0, std::f64::consts::FRAC_PI_2, 1e7]);
+    assert_eq!(s[0].to_bits(), 0.0f64.to_bits());
+    assert_eq!(s[1].to_bits(), (-0.0f64).to_bits());
+    assert_eq!((c[0], c[1]), (1.0, 1.0));
+    assert_eq!(s[2], 1.0);
+    assert!(ulps(c[2], std::f64::consts::FRAC_PI_2.cos()) <= 2);
+    assert_eq!((s[3], c[3]), 1e7f64.sin_cos());
+    let (s, c) = sin_cos_lanes([f64::NAN, f64::INFINITY, -f64::INFINITY, 1.0]);
+    assert!(s[..3].iter().chain(&c[..3]).all(|v| v.is_nan()));
+    assert_eq!((s[3], c[3]), 1f64.sin_cos());
+    for k in 1..2000 {
+        let x = k as f64 * std::f64::consts::FRAC_PI_2;
+        let (s, c) = sin_cos_lanes([x, -x, x + 1e-9, x - 1e-9]);
+        for l in 0..4 {
+            let v = [x, -x, x + 1e-9, x - 1e-9][l];
+            let (rs, rc) = v.sin_cos();
+            assert!(
+                (s[l] - rs).abs() <= 2.5e-16 && (c[l] - rc).abs() <= 2.5e-16,
+                "near k·π/2, k = {k}: {v}"
+            );
+        }
+    }
+}
+
+#[test]
+fn sin_cos_slices_are_the_lanes_bit_for_bit() {
+    use neurobarrier_lanes::{sin_cos_into, sin_cos_lanes};
+    let mut rng = ChaCha8Rng::seed_from_u64(77);
+    for len in 0..=11 {
+        let xs: Vec<f64> = (0..len)
+            .map(|i| rng.random_range(-50.0..50.0) * if i == 5 { 1e6 } else { 1.0 })
+            .collect();
+        let (mut s, mut c) = (vec![0.0; len], vec![0.0; len]);
+        sin_cos_into(&xs, &mut s, &mut c);
+        for (i, &x) in xs.iter().enumerate() {
+            let mut v = [0.0; 4];
+            v[i % 4] = x;
+            let (ls, lc) = sin_cos_lanes(v);
+            assert_eq!(
+                s[i].to_bits(),
+                ls[i % 4].to_bits(),
+                "sin, len {len}, entry {i}"
+            );
+            assert_eq!(
+                c[i].to_bits(),
+                lc[i % 4].to_bits(),
+                "cos, len {len}, entry {i}"
+            );
+        }
+    }
+}
