@@ -49,10 +49,6 @@ trait Ops: Copy {
     fn gt(self, a: Self::V, b: Self::V) -> Self::M;
     fn le(self, a: Self::V, b: Self::V) -> Self::M;
     fn eq(self, a: Self::V, b: Self::V) -> Self::M;
-    fn ge(self, a: Self::V, b: Self::V) -> Self::M;
-    fn or_m(self, a: Self::M, b: Self::M) -> Self::M;
-    /// `−a` (the sign bit flipped).
-    fn neg(self, a: Self::V) -> Self::V;
     /// `m ? a : b` per lane.
     fn select(self, m: Self::M, a: Self::V, b: Self::V) -> Self::V;
     fn abs(self, a: Self::V) -> Self::V;
@@ -122,18 +118,6 @@ impl Ops for Portable {
     #[inline(always)]
     fn eq(self, a: [f64; 4], b: [f64; 4]) -> [bool; 4] {
         lanewise!(a, b, |x, y| x == y)
-    }
-    #[inline(always)]
-    fn ge(self, a: [f64; 4], b: [f64; 4]) -> [bool; 4] {
-        lanewise!(a, b, |x, y| x >= y)
-    }
-    #[inline(always)]
-    fn or_m(self, a: [bool; 4], b: [bool; 4]) -> [bool; 4] {
-        lanewise!(a, b, |x, y| x | y)
-    }
-    #[inline(always)]
-    fn neg(self, a: [f64; 4]) -> [f64; 4] {
-        a.map(|x| -x)
     }
     #[inline(always)]
     fn select(self, m: [bool; 4], a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
@@ -214,18 +198,6 @@ mod avx2 {
         #[inline(always)]
         fn eq(self, a: f64x4, b: f64x4) -> m64x4 {
             self.cmp_eq_f64x4(a, b)
-        }
-        #[inline(always)]
-        fn ge(self, a: f64x4, b: f64x4) -> m64x4 {
-            self.cmp_ge_f64x4(a, b)
-        }
-        #[inline(always)]
-        fn or_m(self, a: m64x4, b: m64x4) -> m64x4 {
-            self.or_m64x4(a, b)
-        }
-        #[inline(always)]
-        fn neg(self, a: f64x4) -> f64x4 {
-            self.xor_f64x4(a, self.splat_f64x4(-0.0))
         }
         #[inline(always)]
         fn select(self, m: m64x4, a: f64x4, b: f64x4) -> f64x4 {
@@ -335,137 +307,6 @@ fn tanh_v<O: Ops>(o: O, x: O::V) -> O::V {
     let u = expm1_v(o, o.mul(o.splat(-2.0), o.abs(x)));
     let t = o.div(o.sub(o.splat(0.0), u), o.add(o.splat(2.0), u));
     o.copysign(t, x)
-}
-
-/// `π/2` in three parts (fdlibm's `pio2_1`, `pio2_2`, `pio2_2t`): the first
-/// two have 33 significant bits, so `k·P1` and `k·P2` are exact for
-/// `|k| < 2^20`.
-const PIO2_1: f64 = f64::from_bits(0x3ff9_21fb_5440_0000);
-const PIO2_2: f64 = f64::from_bits(0x3dd0_b461_1a60_0000);
-const PIO2_3: f64 = f64::from_bits(0x3ba3_198a_2e03_7073);
-/// Beyond `|x| = SINCOS_LIMIT` (`|k| ≥ 2^20`) the three-part reduction is
-/// not exact; [`sin_cos_lanes`] hands such lanes (and NaN, `±∞`) to libm.
-pub const SINCOS_LIMIT: f64 = 1.6e6;
-/// `(−1)^{i+1}/(2i+3)!`, `i = 0..9`: `sin r = r + r·z·S(z)`, `z = r²`, up to
-/// `r^19/19!` (the next term is below `1e−22` on `|r| ≤ π/4`).
-const SIN_C: [f64; 9] = {
-    let mut c = [0.0; 9];
-    let mut f = 1.0;
-    let mut n = 1;
-    while n <= 19 {
-        f *= n as f64;
-        if n >= 3 && n % 2 == 1 {
-            let i = (n - 3) / 2;
-            c[i] = if i % 2 == 0 { -1.0 / f } else { 1.0 / f };
-        }
-        n += 1;
-    }
-    c
-};
-/// `(−1)^j/(2j)!`, `j = 2..10`: `cos r = 1 − (z/2 − z²·C(z))` up to `r^18/18!`.
-const COS_C: [f64; 8] = {
-    let mut c = [0.0; 8];
-    let mut f = 1.0;
-    let mut n = 1;
-    while n <= 18 {
-        f *= n as f64;
-        if n >= 4 && n % 2 == 0 {
-            let j = n / 2;
-            c[j - 2] = if j % 2 == 0 { 1.0 / f } else { -1.0 / f };
-        }
-        n += 1;
-    }
-    c
-};
-
-/// `(sin x, cos x)` for `|x| < SINCOS_LIMIT`: `x = k·π/2 + r`, `|r| ≤ π/4`,
-/// both polynomials by Estrin's scheme, then the quadrant `k mod 4`.
-#[inline(always)]
-fn sin_cos_v<O: Ops>(o: O, x: O::V) -> (O::V, O::V) {
-    let shift = o.splat(SHIFT);
-    let kf = o.sub(
-        o.add(o.mul(x, o.splat(std::f64::consts::FRAC_2_PI)), shift),
-        shift,
-    );
-    let r = o.sub(
-        o.sub(
-            o.sub(x, o.mul(kf, o.splat(PIO2_1))),
-            o.mul(kf, o.splat(PIO2_2)),
-        ),
-        o.mul(kf, o.splat(PIO2_3)),
-    );
-    let z = o.mul(r, r);
-    let z2 = o.mul(z, z);
-    let z4 = o.mul(z2, z2);
-    let z8 = o.mul(z4, z4);
-    let s01 = o.add(o.splat(SIN_C[0]), o.mul(o.splat(SIN_C[1]), z));
-    let s23 = o.add(o.splat(SIN_C[2]), o.mul(o.splat(SIN_C[3]), z));
-    let s45 = o.add(o.splat(SIN_C[4]), o.mul(o.splat(SIN_C[5]), z));
-    let s67 = o.add(o.splat(SIN_C[6]), o.mul(o.splat(SIN_C[7]), z));
-    let sp = o.add(
-        o.add(
-            o.add(s01, o.mul(s23, z2)),
-            o.mul(o.add(s45, o.mul(s67, z2)), z4),
-        ),
-        o.mul(o.splat(SIN_C[8]), z8),
-    );
-    let sn = o.add(r, o.mul(o.mul(r, z), sp));
-    let c01 = o.add(o.splat(COS_C[0]), o.mul(o.splat(COS_C[1]), z));
-    let c23 = o.add(o.splat(COS_C[2]), o.mul(o.splat(COS_C[3]), z));
-    let c45 = o.add(o.splat(COS_C[4]), o.mul(o.splat(COS_C[5]), z));
-    let c67 = o.add(o.splat(COS_C[6]), o.mul(o.splat(COS_C[7]), z));
-    let cp = o.add(
-        o.add(c01, o.mul(c23, z2)),
-        o.mul(o.add(c45, o.mul(c67, z2)), z4),
-    );
-    let cs = o.sub(o.splat(1.0), o.sub(o.mul(o.splat(0.5), z), o.mul(z2, cp)));
-    // q = k mod 4 in {0, 1, 2, 3}
-    let q = o.sub(
-        kf,
-        o.mul(
-            o.splat(4.0),
-            o.sub(o.add(o.mul(kf, o.splat(0.25)), shift), shift),
-        ),
-    );
-    let q = o.select(o.lt(q, o.splat(0.0)), o.add(q, o.splat(4.0)), q);
-    let (one, two, three) = (o.splat(1.0), o.splat(2.0), o.splat(3.0));
-    let swap = o.or_m(o.eq(q, one), o.eq(q, three));
-    let s = o.select(swap, cs, sn);
-    let k = o.select(swap, sn, cs);
-    let s = o.select(o.ge(q, two), o.neg(s), s);
-    let k = o.select(o.or_m(o.eq(q, one), o.eq(q, two)), o.neg(k), k);
-    // sin(±0) = ±0 (r + r·z·S rounds −0 to +0)
-    let zero = o.splat(0.0);
-    (o.select(o.eq(x, zero), x, s), k)
-}
-
-/// `(sin x, cos x)` of four lanes (rad): within 1 ulp of glibc's for
-/// `|x| ≤ 10` and within 2 ulp for `|x| < `[`SINCOS_LIMIT`] (tested), by a three-part
-/// Cody–Waite reduction to `|r| ≤ π/4` and Taylor polynomials to `r^19`;
-/// lanes beyond it, and NaN or `±∞`, take libm's `sin_cos`. No FMA, the
-/// same bits on every CPU (below the limit), as [`exp_lanes`].
-#[inline]
-pub fn sin_cos_lanes(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
-    let (mut s, mut c) = sin_cos_v(Portable, x);
-    fix_large(x, &mut s, &mut c);
-    (s, c)
-}
-
-/// `|x| ≥ SINCOS_LIMIT`, or NaN.
-#[inline(always)]
-fn beyond_limit(x: f64) -> bool {
-    x.abs().partial_cmp(&SINCOS_LIMIT) != Some(std::cmp::Ordering::Less)
-}
-
-/// The libm fallback of the sin/cos kernels for `|x| ≥ SINCOS_LIMIT`, NaN
-/// and `±∞` (`!(|x| < limit)`).
-#[inline(always)]
-fn fix_large(x: [f64; 4], s: &mut [f64; 4], c: &mut [f64; 4]) {
-    for l in 0..4 {
-        if beyond_limit(x[l]) {
-            (s[l], c[l]) = x[l].sin_cos();
-        }
-    }
 }
 
 /// `e^x` of four lanes. Within 1 ulp of the exact value (tested against
@@ -591,62 +432,6 @@ fn dispatch(xs: &mut [f64], kind: Kind) {
         return v3.vectorize(InPlace(v3, xs, kind));
     }
     in_place(Portable, xs, kind);
-}
-
-/// `sin`/`cos` of a slice as one AVX2 call (see [`InPlace`]).
-#[cfg(target_arch = "x86_64")]
-struct SinCos<'a>(pulp::x86::V3, &'a [f64], &'a mut [f64], &'a mut [f64]);
-
-#[inline(always)]
-fn sin_cos_slices<O: Ops>(o: O, x: &[f64], s: &mut [f64], c: &mut [f64]) {
-    let (xc, xt) = x.as_chunks::<4>();
-    let (sc, st) = s[..x.len()].as_chunks_mut::<4>();
-    let (cc, ct) = c[..x.len()].as_chunks_mut::<4>();
-    for ((xi, si), ci) in xc.iter().zip(sc).zip(cc) {
-        let (a, b) = sin_cos_v(o, o.load(*xi));
-        (*si, *ci) = (o.store(a), o.store(b));
-        fix_large(*xi, si, ci);
-    }
-    if !xt.is_empty() {
-        let (a, b) = sin_cos_v(o, o.load_partial(xt));
-        o.store_partial(st, a);
-        o.store_partial(ct, b);
-        for ((&xi, si), ci) in xt.iter().zip(st.iter_mut()).zip(ct.iter_mut()) {
-            if beyond_limit(xi) {
-                (*si, *ci) = xi.sin_cos();
-            }
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-impl pulp::NullaryFnOnce for SinCos<'_> {
-    type Output = ();
-
-    #[inline(always)]
-    fn call(self) {
-        let SinCos(v3, x, s, c) = self;
-        sin_cos_slices(v3, x, s, c);
-    }
-}
-
-/// `(s_i, c_i) ← (sin x_i, cos x_i)` for every entry of `x`
-/// ([`sin_cos_lanes`], four at a time, AVX2 where the CPU has it; the same
-/// bits either way). Allocation-free.
-///
-/// # Panics
-/// If `s` or `c` is shorter than `x`.
-#[track_caller]
-pub fn sin_cos_into(x: &[f64], s: &mut [f64], c: &mut [f64]) {
-    assert!(
-        s.len() >= x.len() && c.len() >= x.len(),
-        "sin_cos_into: output shorter than input"
-    );
-    #[cfg(target_arch = "x86_64")]
-    if let Some(v3) = pulp::x86::V3::try_new() {
-        return v3.vectorize(SinCos(v3, x, s, c));
-    }
-    sin_cos_slices(Portable, x, s, c);
 }
 
 /// `x ← e^x` for every entry of `xs` ([`exp_lanes`], four at a time), in

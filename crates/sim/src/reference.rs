@@ -36,56 +36,6 @@ pub struct Harmonic {
     pub phase: f64,
 }
 
-/// Adds the terms `a·trig(ωt + φ)` (each tagged with its output slot) and
-/// their first two time derivatives to `s`, `ds`, `dds`, in the order
-/// given, with the `sin`/`cos` of up to four terms per
-/// [`lanes::sin_cos_into`] call (AVX2 where the CPU has it; within 2 ulp of
-/// libm's, the same bits on every CPU). Allocation-free.
-#[inline]
-fn accumulate<'a>(
-    t: f64,
-    terms: impl Iterator<Item = (usize, &'a Harmonic)>,
-    s: &mut [f64],
-    ds: &mut [f64],
-    dds: &mut [f64],
-) {
-    let mut args = [0.0; 4];
-    let mut batch: [Option<(usize, &Harmonic)>; 4] = [None; 4];
-    let mut k = 0;
-    let mut flush = |args: &[f64; 4], batch: &[Option<(usize, &Harmonic)>; 4], k: usize| {
-        let (mut sn, mut cs) = ([0.0; 4], [0.0; 4]);
-        lanes::sin_cos_into(&args[..k], &mut sn, &mut cs);
-        for (l, item) in batch[..k].iter().enumerate() {
-            let Some((i, h)) = *item else { continue };
-            let (a, w) = (h.amplitude, h.omega);
-            match h.kind {
-                Trig::Sin => {
-                    s[i] += a * sn[l];
-                    ds[i] += a * w * cs[l];
-                    dds[i] -= a * w * w * sn[l];
-                }
-                Trig::Cos => {
-                    s[i] += a * cs[l];
-                    ds[i] -= a * w * sn[l];
-                    dds[i] -= a * w * w * cs[l];
-                }
-            }
-        }
-    };
-    for (slot, h) in terms {
-        args[k] = h.omega * t + h.phase;
-        batch[k] = Some((slot, h));
-        k += 1;
-        if k == 4 {
-            flush(&args, &batch, k);
-            k = 0;
-        }
-    }
-    if k > 0 {
-        flush(&args, &batch, k);
-    }
-}
-
 /// A scalar signal `s(t) = offset + Σ_k a_k·trig_k(ω_k t + φ_k)`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -99,19 +49,27 @@ pub struct SinusoidSum {
 }
 
 impl SinusoidSum {
-    /// `(s(t), ṡ(t), s̈(t))`, all analytic (`sin`/`cos` from
-    /// [`lanes::sin_cos_into`], four terms at a time).
+    /// `(s(t), ṡ(t), s̈(t))`, all analytic.
     #[inline]
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
-        let (mut s, mut ds, mut dds) = ([self.offset], [0.0], [0.0]);
-        accumulate(
-            t,
-            self.terms.iter().map(|h| (0, h)),
-            &mut s,
-            &mut ds,
-            &mut dds,
-        );
-        (s[0], ds[0], dds[0])
+        let (mut s, mut ds, mut dds) = (self.offset, 0.0, 0.0);
+        for h in &self.terms {
+            let (sn, cs) = (h.omega * t + h.phase).sin_cos();
+            let (a, w) = (h.amplitude, h.omega);
+            match h.kind {
+                Trig::Sin => {
+                    s += a * sn;
+                    ds += a * w * cs;
+                    dds -= a * w * w * sn;
+                }
+                Trig::Cos => {
+                    s += a * cs;
+                    ds -= a * w * sn;
+                    dds -= a * w * w * cs;
+                }
+            }
+        }
+        (s, ds, dds)
     }
 
     /// `s(t)` only.
@@ -194,18 +152,11 @@ impl SinusoidReference {
             "reference buffers"
         );
         for (i, j) in self.joints.iter().enumerate() {
-            xd[i] = j.offset;
-            xd_dot[i] = 0.0;
-            xd_ddot[i] = 0.0;
+            let (a, b, c) = j.eval(t);
+            xd[i] = a;
+            xd_dot[i] = b;
+            xd_ddot[i] = c;
         }
-        // every joint's terms in one stream, four sin/cos at a time; each
-        // joint's sums in its own term order, as SinusoidSum::eval
-        let terms = self
-            .joints
-            .iter()
-            .enumerate()
-            .flat_map(|(i, j)| j.terms.iter().map(move |h| (i, h)));
-        accumulate(t, terms, xd, xd_dot, xd_ddot);
     }
 
     /// `k_c1`: per joint the analytic bound `|offset| + Σ|a|` on `|x_d|`
