@@ -44,11 +44,15 @@ trait Ops: Copy {
     fn add(self, a: Self::V, b: Self::V) -> Self::V;
     fn sub(self, a: Self::V, b: Self::V) -> Self::V;
     fn mul(self, a: Self::V, b: Self::V) -> Self::V;
+    /// `a·b + c` rounded once (fused multiply-add).
+    fn fma(self, a: Self::V, b: Self::V, c: Self::V) -> Self::V;
     fn div(self, a: Self::V, b: Self::V) -> Self::V;
     fn lt(self, a: Self::V, b: Self::V) -> Self::M;
     fn gt(self, a: Self::V, b: Self::V) -> Self::M;
     fn le(self, a: Self::V, b: Self::V) -> Self::M;
     fn eq(self, a: Self::V, b: Self::V) -> Self::M;
+    /// `−a` (the sign bit flipped).
+    fn neg(self, a: Self::V) -> Self::V;
     /// `m ? a : b` per lane.
     fn select(self, m: Self::M, a: Self::V, b: Self::V) -> Self::V;
     fn abs(self, a: Self::V) -> Self::V;
@@ -100,6 +104,10 @@ impl Ops for Portable {
         lanewise!(a, b, |x, y| x * y)
     }
     #[inline(always)]
+    fn fma(self, a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> [f64; 4] {
+        std::array::from_fn(|l| a[l].mul_add(b[l], c[l]))
+    }
+    #[inline(always)]
     fn div(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
         lanewise!(a, b, |x, y| x / y)
     }
@@ -118,6 +126,10 @@ impl Ops for Portable {
     #[inline(always)]
     fn eq(self, a: [f64; 4], b: [f64; 4]) -> [bool; 4] {
         lanewise!(a, b, |x, y| x == y)
+    }
+    #[inline(always)]
+    fn neg(self, a: [f64; 4]) -> [f64; 4] {
+        a.map(|x| -x)
     }
     #[inline(always)]
     fn select(self, m: [bool; 4], a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
@@ -180,6 +192,10 @@ mod avx2 {
             self.mul_f64x4(a, b)
         }
         #[inline(always)]
+        fn fma(self, a: f64x4, b: f64x4, c: f64x4) -> f64x4 {
+            self.mul_add_f64x4(a, b, c)
+        }
+        #[inline(always)]
         fn div(self, a: f64x4, b: f64x4) -> f64x4 {
             self.div_f64x4(a, b)
         }
@@ -198,6 +214,10 @@ mod avx2 {
         #[inline(always)]
         fn eq(self, a: f64x4, b: f64x4) -> m64x4 {
             self.cmp_eq_f64x4(a, b)
+        }
+        #[inline(always)]
+        fn neg(self, a: f64x4) -> f64x4 {
+            self.xor_f64x4(a, self.splat_f64x4(-0.0))
         }
         #[inline(always)]
         fn select(self, m: m64x4, a: f64x4, b: f64x4) -> f64x4 {
@@ -254,26 +274,24 @@ fn reduce<O: Ops>(o: O, x: O::V) -> (O::V, O::V, O::V) {
     let x = o.select(o.lt(x, lo), lo, x);
     let x = o.select(o.gt(x, hi), hi, x);
     let shift = o.splat(SHIFT);
-    let kf = o.sub(o.add(o.mul(x, o.splat(LOG2E)), shift), shift);
-    let r = o.sub(
-        o.sub(x, o.mul(kf, o.splat(LN2_HI))),
-        o.mul(kf, o.splat(LN2_LO)),
-    );
+    let kf = o.sub(o.fma(x, o.splat(LOG2E), shift), shift);
+    let nk = o.neg(kf);
+    let r = o.fma(nk, o.splat(LN2_LO), o.fma(nk, o.splat(LN2_HI), x));
     let r2 = o.mul(r, r);
     let r4 = o.mul(r2, r2);
     let r8 = o.mul(r4, r4);
-    let p01 = o.add(o.splat(C[0]), o.mul(o.splat(C[1]), r));
-    let p23 = o.add(o.splat(C[2]), o.mul(o.splat(C[3]), r));
-    let p45 = o.add(o.splat(C[4]), o.mul(o.splat(C[5]), r));
-    let p67 = o.add(o.splat(C[6]), o.mul(o.splat(C[7]), r));
-    let p89 = o.add(o.splat(C[8]), o.mul(o.splat(C[9]), r));
-    let pab = o.add(o.splat(C[10]), o.mul(o.splat(C[11]), r));
-    let q03 = o.add(p01, o.mul(p23, r2));
-    let q47 = o.add(p45, o.mul(p67, r2));
-    let q8b = o.add(p89, o.mul(pab, r2));
-    let q = o.add(o.add(q03, o.mul(q47, r4)), o.mul(q8b, r8));
-    let s = o.add(r, o.mul(r2, q));
-    let k1 = o.sub(o.add(o.mul(kf, o.splat(0.5)), shift), shift);
+    let p01 = o.fma(o.splat(C[1]), r, o.splat(C[0]));
+    let p23 = o.fma(o.splat(C[3]), r, o.splat(C[2]));
+    let p45 = o.fma(o.splat(C[5]), r, o.splat(C[4]));
+    let p67 = o.fma(o.splat(C[7]), r, o.splat(C[6]));
+    let p89 = o.fma(o.splat(C[9]), r, o.splat(C[8]));
+    let pab = o.fma(o.splat(C[11]), r, o.splat(C[10]));
+    let q03 = o.fma(p23, r2, p01);
+    let q47 = o.fma(p67, r2, p45);
+    let q8b = o.fma(pab, r2, p89);
+    let q = o.fma(q8b, r8, o.fma(q47, r4, q03));
+    let s = o.fma(r2, q, r);
+    let k1 = o.sub(o.fma(kf, o.splat(0.5), shift), shift);
     (s, k1, o.sub(kf, k1))
 }
 
@@ -292,7 +310,7 @@ fn expm1_v<O: Ops>(o: O, x: O::V) -> O::V {
     // k ≤ 52: 2^k − 1 is exact for k ≥ −53 (and rounds to −1 below), and
     // 2^k·s adds the small part without cancellation.
     let scale = o.mul(p1, p2);
-    let mid = o.add(o.sub(scale, one), o.mul(scale, s));
+    let mid = o.fma(scale, s, o.sub(scale, one));
     // k > 52: e^x − 1 = 2^k(1 + s) − 1, no cancellation left.
     let big = o.sub(o.mul(o.mul(o.add(one, s), p1), p2), one);
     let zero = o.splat(0.0);
@@ -314,9 +332,12 @@ fn tanh_v<O: Ops>(o: O, x: O::V) -> O::V {
 /// `exp(0) = 1`; `+∞` above 709.78, subnormal results rounded once, `0`
 /// below −745.13 and at `−∞`; NaN in, NaN out.
 ///
-/// No fused multiply-add: every lane is the same sequence of IEEE
-/// additions and multiplications as in the AVX2 kernels of
-/// [`exp_in_place`], so the result does not depend on the CPU.
+/// The same bits on every CPU: every lane is one fixed sequence of IEEE
+/// additions, multiplications and fused multiply-adds (`a·b + c` rounded
+/// once: `vfmadd` in the AVX2 kernels of [`exp_in_place`], [`f64::mul_add`]
+/// here, which is the hardware instruction where the target has it and
+/// libm's correctly rounded `fma` otherwise — slow, but only CPUs without
+/// AVX2 run this path in a loop).
 #[inline]
 pub fn exp_lanes(x: [f64; 4]) -> [f64; 4] {
     exp_v(Portable, x)
@@ -326,7 +347,7 @@ pub fn exp_lanes(x: [f64; 4]) -> [f64; 4] {
 /// arguments (for `|x| ≤ ln2/2` it is the reduction's own `r + r²q(r)` with
 /// `r = x` exactly): within 2 ulp of the exact value (tested against glibc);
 /// `−1` below about −37.4, `+∞` above 709.78, `expm1(±0) = ±0`, NaN in, NaN
-/// out. No FMA, as [`exp_lanes`].
+/// out. The same bits on every CPU, as [`exp_lanes`].
 #[inline]
 pub fn expm1_lanes(x: [f64; 4]) -> [f64; 4] {
     expm1_v(Portable, x)
@@ -335,8 +356,8 @@ pub fn expm1_lanes(x: [f64; 4]) -> [f64; 4] {
 /// `tanh(x)` of four lanes as `sign(x)·(−u/(2 + u))`, `u = e^{−2|x|} − 1`
 /// ([`expm1_lanes`]): no cancellation at small `|x|`, `±1` beyond
 /// `|x| ≈ 19.1`, `tanh(±0) = ±0`, `tanh(±∞) = ±1`, NaN in, NaN out. Within
-/// 3 ulp of the exact value (tested against glibc). No FMA, as
-/// [`exp_lanes`].
+/// 3 ulp of the exact value (tested against glibc). The same bits on every
+/// CPU, as [`exp_lanes`].
 #[inline]
 pub fn tanh_lanes(x: [f64; 4]) -> [f64; 4] {
     tanh_v(Portable, x)

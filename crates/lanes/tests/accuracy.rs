@@ -204,6 +204,10 @@ fn dispatched_kernels_are_the_portable_ones_bit_for_bit() {
             v[..c.len()].copy_from_slice(c);
             let p = lane_fn(v);
             for l in 0..c.len() {
+                // NaN in, NaN out (its sign and payload carry no meaning)
+                if y[l].is_nan() && p[l].is_nan() {
+                    continue;
+                }
                 assert_eq!(y[l].to_bits(), p[l].to_bits(), "x = {:e}", c[l]);
             }
         }

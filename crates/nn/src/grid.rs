@@ -205,33 +205,18 @@ impl Grid {
     /// [`product_gaussians`](Self::product_gaussians) for any level counts.
     #[inline]
     fn general_gaussians(&self, xi: &[f64], out: &mut [f64], normalise: bool) -> f64 {
-        let inv = self.inv_denom;
         out[0] = 1.0;
         let mut sz = 1;
         let mut sigma = 1.0;
         for (i, &x) in xi.iter().enumerate() {
-            let lv = self.levels(i);
-            // The factors of levels l ≥ 1 are parked at out[l·sz], the first
-            // entry of the block they are about to fill (not yet written).
-            let r0 = if normalise {
-                lv.iter()
-                    .map(|&c| (x - c) * (x - c) * inv)
-                    .fold(f64::INFINITY, f64::min)
-            } else {
-                0.0
-            };
-            let factor = |c: f64| {
-                if normalise {
-                    exp1(-((x - c) * (x - c) * inv - r0))
-                } else {
-                    exp1(-(x - c) * (x - c) * inv)
-                }
-            };
-            if let &[c0, c1] = lv {
+            let m = self.count(i);
+            if m == 2 {
                 // Two levels (the paper's grid): one pass over the source
                 // block fills both halves; the same values as the general
                 // path below, bit for bit.
-                let (e0, e1) = (factor(c0), factor(c1));
+                let mut e = [0.0; 2];
+                self.level_factors(i, x, normalise, |l, v| e[l] = v);
+                let [e0, e1] = e;
                 let sum = e0 + e1;
                 let scale = if normalise { 1.0 / sum } else { 1.0 };
                 let (e0, e1) = (e0 * scale, e1 * scale);
@@ -244,16 +229,20 @@ impl Grid {
                 sz *= 2;
                 continue;
             }
-            let e0 = factor(lv[0]);
-            let mut sum = e0;
-            for (l, &c) in lv.iter().enumerate().skip(1) {
-                let e = factor(c);
-                sum += e;
-                out[l * sz] = e;
-            }
+            // The factors of levels l ≥ 1 are parked at out[l·sz], the first
+            // entry of the block they are about to fill (not yet written).
+            let (mut e0, mut sum) = (0.0, 0.0);
+            self.level_factors(i, x, normalise, |l, e| {
+                if l == 0 {
+                    (e0, sum) = (e, e);
+                } else {
+                    sum += e;
+                    out[l * sz] = e;
+                }
+            });
             let scale = if normalise { 1.0 / sum } else { 1.0 };
             // Highest level first so that block 0 (the source) is scaled last.
-            for l in (1..lv.len()).rev() {
+            for l in (1..m).rev() {
                 let e = out[l * sz] * scale;
                 let (src, dst) = out.split_at_mut(l * sz);
                 for (d, s) in dst[..sz].iter_mut().zip(&src[..sz]) {
@@ -265,9 +254,41 @@ impl Grid {
                 *v *= e;
             }
             sigma *= sum;
-            sz *= lv.len();
+            sz *= m;
         }
         if normalise { 1.0 } else { sigma }
+    }
+
+    /// The factors `e_{i,l} = exp(−(ξ_i − c_l)²/Δ²)` of dimension `i` at
+    /// `x` (normalised: `exp(−((ξ_i − c_l)²/Δ² − min_l …))`), handed to
+    /// `f(l, e)` in level order; the exponentials are taken up to sixteen at
+    /// a time by [`lanes::exp_in_place`], so every path of the grid has the
+    /// same bits as the batched two-level one.
+    #[inline]
+    fn level_factors(&self, i: usize, x: f64, normalise: bool, mut f: impl FnMut(usize, f64)) {
+        let (lv, inv) = (self.levels(i), self.inv_denom);
+        let r0 = if normalise {
+            lv.iter()
+                .map(|&c| (x - c) * (x - c) * inv)
+                .fold(f64::INFINITY, f64::min)
+        } else {
+            0.0
+        };
+        let mut buf = [0.0; 16];
+        for (k, chunk) in lv.chunks(16).enumerate() {
+            for (b, &c) in buf.iter_mut().zip(chunk) {
+                *b = if normalise {
+                    -((x - c) * (x - c) * inv - r0)
+                } else {
+                    -(x - c) * (x - c) * inv
+                };
+            }
+            let e = &mut buf[..chunk.len()];
+            lanes::exp_in_place(e);
+            for (j, &v) in e.iter().enumerate() {
+                f(16 * k + j, v);
+            }
+        }
     }
 
     /// Every dimension has two levels (the paper's grid): the regressor
@@ -400,22 +421,14 @@ impl Grid {
     pub(crate) fn gaussian_sum(&self, xi: &[f64]) -> f64 {
         let mut prod = 1.0;
         for (i, &x) in xi.iter().enumerate() {
-            let s: f64 = self
-                .levels(i)
-                .iter()
-                .map(|&c| exp1(-(x - c) * (x - c) * self.inv_denom))
-                .sum();
-            prod *= s;
+            let mut sum = 0.0;
+            self.level_factors(i, x, false, |l, e| {
+                sum = if l == 0 { e } else { sum + e };
+            });
+            prod *= sum;
         }
         prod
     }
-}
-
-/// `e^x` by the four-lane kernel of [`lanes::exp_lanes`], so that a single
-/// factor has the same bits as the batched ones ([`lanes::exp_in_place`]).
-#[inline]
-fn exp1(x: f64) -> f64 {
-    lanes::exp_lanes([x, 0.0, 0.0, 0.0])[0]
 }
 
 /// One two-level step of the tensor expansion: `[src·e0, src·e1]` (the
