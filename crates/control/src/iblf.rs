@@ -87,96 +87,179 @@ fn log1p_parts(x: f64) -> (f64, f64, f64) {
     }
 }
 
+/// Largest number of four-lane vectors whose series [`log1p_parts_batch`]
+/// and [`series_sums_simd`] sum side by side (16 arguments: the 2n of n ≤ 8
+/// joints in one loop).
+pub(crate) const SERIES_VECTORS: usize = 4;
+
+/// The scalar loop's exit: term `n` of the series is added while
+/// `|(−x)ⁿ| ≥ SERIES_TINY`.
+const SERIES_TINY: f64 = 1e-17;
+
 /// [`log1p_parts`] of every entry of `xs` into `out` (same length), bit for
-/// bit the same values, with the series of up to four entries summed side by
-/// side: lane `k` adds exactly the terms the scalar loop adds (its `(−x)ⁿ` is
-/// set to 0 at the scalar loop's exit, so every later term adds `±0`, which
-/// leaves a positive sum unchanged), and the lanes stop together. Four
-/// independent dependency chains instead of one, and registers the compiler
-/// can fill four lanes wide. Entries with `|x| ≥ SERIES_RADIUS` take the
-/// `ln_1p` branch of [`log1p_parts`].
+/// bit the same values, with the series of up to `4·SERIES_VECTORS` entries
+/// summed side by side in one loop.
+///
+/// Lane `k` adds exactly the terms the scalar loop adds: the scalar loop adds
+/// term `n` (`(−x)ⁿ·c_n`) and stops once `|(−x)ⁿ⁺¹| < 1e-17`; since `|x| < 1`,
+/// the rounded `|(−x)ⁿ|` never increases with `n`, so "term `n` is added"
+/// is "`|(−x)ⁿ| ≥ 1e-17`" on its own. The lanes therefore advance `(−x)ⁿ`
+/// unconditionally (a chain of multiplications only) and add the term masked
+/// to `+0` once it is below the threshold; `+0` leaves the (positive) sums
+/// unchanged, and the loop ends when no lane of any vector has a live term.
+/// Entries with `|x| ≥ SERIES_RADIUS` (and unused lanes) start at
+/// `(−x)⁰ = 0` and take the `ln_1p` branch of [`log1p_parts`].
 #[inline(always)]
 pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)]) {
     debug_assert_eq!(xs.len(), out.len());
-    for (xc, oc) in xs.chunks(4).zip(out.chunks_mut(4)) {
-        let mut x = [0.0f64; 4];
-        let mut t = [0.0f64; 4]; // (−x)^n per lane; 0 for unused lanes
-        for ((xk, tk), &v) in x.iter_mut().zip(&mut t).zip(xc) {
-            if v.abs() < SERIES_RADIUS {
-                *xk = v;
-                *tk = 1.0;
-            }
-        }
-        let (mut ell, mut hs, mut phi) = ([0.0f64; 4], [0.0f64; 4], [0.0f64; 4]);
-        for c in &SERIES_COEF {
-            for k in 0..4 {
-                ell[k] += t[k] * c[0];
-                hs[k] += t[k] * c[1];
-                phi[k] += t[k] * c[2];
-                let tn = t[k] * -x[k];
-                t[k] = if tn.abs() < 1e-17 { 0.0 } else { tn };
-            }
-            if t.iter().all(|&v| v == 0.0) {
-                break;
-            }
-        }
-        for (k, (o, &v)) in oc.iter_mut().zip(xc).enumerate() {
-            *o = if v.abs() < SERIES_RADIUS {
-                (ell[k], v * v * hs[k], phi[k])
-            } else {
-                log1p_parts(v)
-            };
+    let group = 4 * SERIES_VECTORS;
+    for (xc, oc) in xs.chunks(group).zip(out.chunks_mut(group)) {
+        match xc.len().div_ceil(4) {
+            1 => series_group::<1>(xc, oc),
+            2 => series_group::<2>(xc, oc),
+            3 => series_group::<3>(xc, oc),
+            _ => series_group::<SERIES_VECTORS>(xc, oc),
         }
     }
 }
 
+/// `(x, (−x)⁰)` per lane of `V` four-lane vectors for up to `4V` entries:
+/// `(x, 1)` inside the series radius, `(0, 0)` outside it and in unused lanes.
+#[inline(always)]
+fn series_lanes<const V: usize>(xs: &[f64]) -> ([[f64; 4]; V], [[f64; 4]; V]) {
+    let (mut x, mut t) = ([[0.0f64; 4]; V], [[0.0f64; 4]; V]);
+    for (i, &v) in xs.iter().enumerate() {
+        if v.abs() < SERIES_RADIUS {
+            x[i / 4][i % 4] = v;
+            t[i / 4][i % 4] = 1.0;
+        }
+    }
+    (x, t)
+}
+
+/// Writes [`log1p_parts`] of `xs` (up to `4V` entries) from the series sums
+/// `(ℓ, h/x², φ)` of their lanes, or `ln_1p` outside the series radius.
+#[inline(always)]
+fn series_finish<const V: usize>(
+    xs: &[f64],
+    sums: &[[[f64; 4]; V]; 3],
+    out: &mut [(f64, f64, f64)],
+) {
+    for (i, (o, &v)) in out.iter_mut().zip(xs).enumerate() {
+        let (j, k) = (i / 4, i % 4);
+        *o = if v.abs() < SERIES_RADIUS {
+            (sums[0][j][k], v * v * sums[1][j][k], sums[2][j][k])
+        } else {
+            log1p_parts(v)
+        };
+    }
+}
+
+/// One group of [`log1p_parts_batch`] (up to `4V` entries), portable.
+#[inline(always)]
+fn series_group<const V: usize>(xs: &[f64], out: &mut [(f64, f64, f64)]) {
+    let (x, mut t) = series_lanes::<V>(xs);
+    let mut sums = [[[0.0f64; 4]; V]; 3]; // ℓ, h/x², φ
+    for c in &SERIES_COEF {
+        let mut live = false;
+        for j in 0..V {
+            for k in 0..4 {
+                let on = t[j][k].abs() >= SERIES_TINY;
+                live |= on;
+                let tm = if on { t[j][k] } else { 0.0 };
+                sums[0][j][k] += tm * c[0];
+                sums[1][j][k] += tm * c[1];
+                sums[2][j][k] += tm * c[2];
+                t[j][k] *= -x[j][k];
+            }
+        }
+        if !live {
+            break;
+        }
+    }
+    series_finish::<V>(xs, &sums, out);
+}
+
+/// The series sums `(ℓ, h/x², φ)` of [`log1p_parts`] for `V` four-lane
+/// vectors of arguments `x` (`S::F64_LANES == 4`, AVX2) with start terms
+/// `t0` (`1` in a lane inside the series radius, `0` elsewhere, where `x`
+/// must be 0 too): the loop of [`log1p_parts_batch`] (module docs there),
+/// bit for bit. Per vector and term: one multiplication on the `(−x)ⁿ`
+/// chain; the compare, the mask and the sums hang off it.
+#[inline(always)]
+pub(crate) fn series_sums_simd<S: pulp::Simd, const V: usize>(
+    simd: S,
+    x: [S::f64s; V],
+    t0: [S::f64s; V],
+) -> [[S::f64s; V]; 3] {
+    use pulp::bytemuck::{cast, cast_slice};
+    debug_assert_eq!(S::F64_LANES, 4);
+    let (zero, tiny) = (simd.splat_f64s(0.0), simd.splat_f64s(SERIES_TINY));
+    let neg_x = x.map(|v| simd.neg_f64s(v));
+    let mut t = t0;
+    let mut sums = [[zero; V]; 3];
+    for c in &SERIES_COEF {
+        let c = c.map(|v| simd.splat_f64s(v));
+        let mut live = simd.transmute_u64s_f64s(zero);
+        for j in 0..V {
+            // the mask as bits (`cast` checks the sizes at run time: this
+            // branch is compiled for the one-lane `pulp::Scalar` too, where a
+            // mask is a `bool`, but only runs with four-lane vectors)
+            let on: S::u64s = cast(simd.greater_than_or_equal_f64s(simd.abs_f64s(t[j]), tiny));
+            live = simd.or_u64s(live, on);
+            let tm = simd.transmute_f64s_u64s(simd.and_u64s(on, simd.transmute_u64s_f64s(t[j])));
+            for (s, ck) in sums.iter_mut().zip(c) {
+                s[j] = simd.add_f64s(s[j], simd.mul_f64s(tm, ck));
+            }
+            t[j] = simd.mul_f64s(t[j], neg_x[j]);
+        }
+        let l: &[u64] = cast_slice(std::slice::from_ref(&live));
+        if (l[0] | l[1]) | (l[2] | l[3]) == 0 {
+            break;
+        }
+    }
+    sums
+}
+
 /// [`log1p_parts_batch`] with explicit four-lane vectors (`S::F64_LANES ==
-/// 4`, AVX2): the same lanes and operations, bit for bit.
+/// 4`, AVX2; [`series_sums_simd`]): the same lanes and operations, bit for
+/// bit.
 #[inline(always)]
 pub(crate) fn log1p_parts_batch_simd<S: pulp::Simd>(
     simd: S,
     xs: &[f64],
     out: &mut [(f64, f64, f64)],
 ) {
-    use pulp::bytemuck::cast_slice;
-    debug_assert_eq!(S::F64_LANES, 4);
     debug_assert_eq!(xs.len(), out.len());
-    let (zero, tiny) = (simd.splat_f64s(0.0), simd.splat_f64s(1e-17));
-    for (xc, oc) in xs.chunks(4).zip(out.chunks_mut(4)) {
-        let mut x = [0.0f64; 4];
-        let mut t = [0.0f64; 4];
-        for ((xk, tk), &v) in x.iter_mut().zip(&mut t).zip(xc) {
-            if v.abs() < SERIES_RADIUS {
-                *xk = v;
-                *tk = 1.0;
-            }
-        }
-        let neg_x = simd.neg_f64s(cast_slice::<f64, S::f64s>(&x)[0]);
-        let mut tv = cast_slice::<f64, S::f64s>(&t)[0];
-        let (mut ell, mut hs, mut phi) = (zero, zero, zero);
-        for c in &SERIES_COEF {
-            ell = simd.add_f64s(ell, simd.mul_f64s(tv, simd.splat_f64s(c[0])));
-            hs = simd.add_f64s(hs, simd.mul_f64s(tv, simd.splat_f64s(c[1])));
-            phi = simd.add_f64s(phi, simd.mul_f64s(tv, simd.splat_f64s(c[2])));
-            let tn = simd.mul_f64s(tv, neg_x);
-            tv = simd.select_f64s(simd.less_than_f64s(simd.abs_f64s(tn), tiny), zero, tn);
-            if simd.reduce_max_f64s(simd.abs_f64s(tv)) == 0.0 {
-                break;
-            }
-        }
-        let lanes = |v: &S::f64s| -> [f64; 4] {
-            let a: &[f64] = cast_slice(std::slice::from_ref(v));
-            [a[0], a[1], a[2], a[3]]
-        };
-        let (ell, hs, phi) = (lanes(&ell), lanes(&hs), lanes(&phi));
-        for (k, (o, &v)) in oc.iter_mut().zip(xc).enumerate() {
-            *o = if v.abs() < SERIES_RADIUS {
-                (ell[k], v * v * hs[k], phi[k])
-            } else {
-                log1p_parts(v)
-            };
+    let group = 4 * SERIES_VECTORS;
+    for (xc, oc) in xs.chunks(group).zip(out.chunks_mut(group)) {
+        match xc.len().div_ceil(4) {
+            1 => series_group_simd::<S, 1>(simd, xc, oc),
+            2 => series_group_simd::<S, 2>(simd, xc, oc),
+            3 => series_group_simd::<S, 3>(simd, xc, oc),
+            _ => series_group_simd::<S, SERIES_VECTORS>(simd, xc, oc),
         }
     }
+}
+
+/// One group of [`log1p_parts_batch_simd`] (up to `4V` entries).
+#[inline(always)]
+fn series_group_simd<S: pulp::Simd, const V: usize>(
+    simd: S,
+    xs: &[f64],
+    out: &mut [(f64, f64, f64)],
+) {
+    use pulp::bytemuck::cast_slice;
+    let (x, t) = series_lanes::<V>(xs);
+    let load = |a: &[f64; 4]| cast_slice::<f64, S::f64s>(a)[0];
+    let sums = series_sums_simd::<S, V>(simd, x.each_ref().map(load), t.each_ref().map(load));
+    let lanes = sums.map(|s| {
+        s.map(|v| {
+            let a: &[f64] = cast_slice(std::slice::from_ref(&v));
+            [a[0], a[1], a[2], a[3]]
+        })
+    });
+    series_finish::<V>(xs, &lanes, out);
 }
 
 /// `∂ρ/∂e` from the parts at `p = −e/a`, `r = e/b` (`ia = 1/a`, `ib = 1/b`):
@@ -370,37 +453,39 @@ mod tests {
 
     /// The batched series (and its AVX2 form, where the CPU has it) is the
     /// scalar one bit for bit, for every batch length (full and partial lanes
-    /// of four), arguments on both sides of `SERIES_RADIUS` mixed in one
-    /// batch, and `x = 0`.
+    /// of four, one and two groups of `4·SERIES_VECTORS`), arguments on both
+    /// sides of `SERIES_RADIUS` mixed in one batch (`ln_1p` lanes next to
+    /// series lanes), `x = ±0`, denormals and tiny arguments (a lane whose
+    /// series ends after one or two terms next to one that runs ≈ 28 terms,
+    /// its `(−x)ⁿ` underflowing meanwhile), and the largest arguments below
+    /// the radius.
     #[test]
     fn batch_is_the_scalar_parts_bit_for_bit() {
+        let below = SERIES_RADIUS.next_down();
         let pool = [
             0.0, 1e-300, -1e-9, 3e-4, -0.02, 0.07, -0.1999, 0.2499, -0.2499, 0.25, -0.25, 0.6,
-            -0.9, 3.0, 1e-17, -0.125,
+            -0.9, 3.0, 1e-17, -0.125, -0.0, 5e-324, -2.2e-308, below, -below, 1e-9, 3.2e-9, -1e-17,
+            0.1, -0.05, 1.5e-3, -7e-6, 0.2, -0.24, 0.125, 0.0625,
         ];
-        for len in 1..=pool.len() {
+        let bits = |v: &[(f64, f64, f64)]| -> Vec<[u64; 3]> {
+            v.iter()
+                .map(|p| [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()])
+                .collect()
+        };
+        for len in 1..=pool.len() + 3 {
             for shift in 0..pool.len() {
-                let xs: Vec<f64> = (0..len).map(|i| pool[(i + shift) % pool.len()]).collect();
+                let xs: Vec<f64> = (0..len)
+                    .map(|i| pool[(i * 7 + shift) % pool.len()])
+                    .collect();
                 let mut out = vec![(0.0, 0.0, 0.0); len];
                 log1p_parts_batch(&xs, &mut out);
+                let scalar: Vec<_> = xs.iter().map(|&x| log1p_parts(x)).collect();
+                assert_eq!(bits(&out), bits(&scalar), "portable, {xs:?}");
                 #[cfg(target_arch = "x86_64")]
                 if let Some(v3) = pulp::x86::V3::try_new() {
                     let mut wide = vec![(0.0, 0.0, 0.0); len];
                     log1p_parts_batch_simd(v3, &xs, &mut wide);
-                    let bits = |v: &[(f64, f64, f64)]| -> Vec<[u64; 3]> {
-                        v.iter()
-                            .map(|p| [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()])
-                            .collect()
-                    };
-                    assert_eq!(bits(&wide), bits(&out), "AVX2 lanes, len {len}");
-                }
-                for (&x, &(l, h, p)) in xs.iter().zip(&out) {
-                    let (l0, h0, p0) = log1p_parts(x);
-                    assert_eq!(
-                        (l.to_bits(), h.to_bits(), p.to_bits()),
-                        (l0.to_bits(), h0.to_bits(), p0.to_bits()),
-                        "x = {x}, len {len}"
-                    );
+                    assert_eq!(bits(&wide), bits(&scalar), "AVX2 lanes, {xs:?}");
                 }
             }
         }
