@@ -60,7 +60,7 @@ const SERIES_COEF: [[f64; 3]; SERIES_LEN] = {
 /// `ℓ > 0`, `h ≥ 0` and `φ > 0` (ℓ is convex), which is what makes the
 /// combinations below free of cancellation.
 #[inline]
-fn log1p_parts(x: f64) -> (f64, f64, f64) {
+pub(crate) fn log1p_parts(x: f64) -> (f64, f64, f64) {
     if x.abs() < SERIES_RADIUS {
         // ℓ = Σ_{n≥0} (−x)^n/(n+1); h = x² Σ_{n≥0} (−x)^n/(n+2);
         // φ = Σ_{n≥0} (n+2)/(n+3) (−x)^n.
@@ -195,11 +195,20 @@ pub(crate) fn series_sums_simd<S: pulp::Simd, const V: usize>(
     use pulp::bytemuck::{cast, cast_slice};
     debug_assert_eq!(S::F64_LANES, 4);
     let (zero, tiny) = (simd.splat_f64s(0.0), simd.splat_f64s(SERIES_TINY));
-    let neg_x = x.map(|v| simd.neg_f64s(v));
+    // (no closures around the `simd` calls: a closure does not inherit the
+    // AVX2 context of `pulp`'s dispatch, and its intrinsics would not inline)
+    let mut neg_x = [zero; V];
+    for j in 0..V {
+        neg_x[j] = simd.neg_f64s(x[j]);
+    }
     let mut t = t0;
     let mut sums = [[zero; V]; 3];
-    for c in &SERIES_COEF {
-        let c = c.map(|v| simd.splat_f64s(v));
+    for cs in &SERIES_COEF {
+        let c = [
+            simd.splat_f64s(cs[0]),
+            simd.splat_f64s(cs[1]),
+            simd.splat_f64s(cs[2]),
+        ];
         let mut live = simd.transmute_u64s_f64s(zero);
         for j in 0..V {
             // the mask as bits (`cast` checks the sizes at run time: this
@@ -208,8 +217,8 @@ pub(crate) fn series_sums_simd<S: pulp::Simd, const V: usize>(
             let on: S::u64s = cast(simd.greater_than_or_equal_f64s(simd.abs_f64s(t[j]), tiny));
             live = simd.or_u64s(live, on);
             let tm = simd.transmute_f64s_u64s(simd.and_u64s(on, simd.transmute_u64s_f64s(t[j])));
-            for (s, ck) in sums.iter_mut().zip(c) {
-                s[j] = simd.add_f64s(s[j], simd.mul_f64s(tm, ck));
+            for i in 0..3 {
+                sums[i][j] = simd.add_f64s(sums[i][j], simd.mul_f64s(tm, c[i]));
             }
             t[j] = simd.mul_f64s(t[j], neg_x[j]);
         }
@@ -224,6 +233,7 @@ pub(crate) fn series_sums_simd<S: pulp::Simd, const V: usize>(
 /// [`log1p_parts_batch`] with explicit four-lane vectors (`S::F64_LANES ==
 /// 4`, AVX2; [`series_sums_simd`]): the same lanes and operations, bit for
 /// bit.
+#[cfg(test)]
 #[inline(always)]
 pub(crate) fn log1p_parts_batch_simd<S: pulp::Simd>(
     simd: S,
@@ -243,6 +253,7 @@ pub(crate) fn log1p_parts_batch_simd<S: pulp::Simd>(
 }
 
 /// One group of [`log1p_parts_batch_simd`] (up to `4V` entries).
+#[cfg(test)]
 #[inline(always)]
 fn series_group_simd<S: pulp::Simd, const V: usize>(
     simd: S,

@@ -3,7 +3,8 @@
 
 use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
-use crate::iblf::{JointTerms, log1p_parts_batch, log1p_parts_batch_simd};
+use crate::iblf::{JointTerms, log1p_parts_batch};
+use crate::iblf_lanes::{JointSignals, LaneParams, first_step_lanes};
 use crate::law::{Core, Law};
 use crate::network_part::{AdaptScheme, NetworkPart};
 use crate::tau2::{Tau2Form, tau2};
@@ -64,28 +65,79 @@ pub struct IblfController<N: RbfNetwork> {
     /// parts themselves (scratch, joint-major).
     args: Vec<f64>,
     parts: Vec<(f64, f64, f64)>,
-    /// Instruction set of the batched series, detected at construction.
+    /// `k_a`, `k_1` padded to four-lane vectors (for [`first_step_lanes`]).
+    lanes: LaneParams,
+    /// Instruction set of the first step, detected at construction.
     arch: pulp::Arch,
     core: Core<N>,
 }
 
-/// [`log1p_parts_batch`] as a [`pulp::WithSimd`] operation (compiled for
-/// the baseline and for AVX2, picked at run time; the same arithmetic).
-struct SeriesBatch<'a> {
-    args: &'a [f64],
+/// The first step of all joints ([`Law::first_step`] without `τ2`) as a
+/// [`pulp::WithSimd`] operation, compiled for the baseline and for AVX2 and
+/// picked at run time: four-lane vectors across joints
+/// ([`first_step_lanes`]) where the CPU has them, else per joint with the
+/// `ln(1 + x)` parts of all joints in one batch ([`log1p_parts_batch`]).
+/// The same arithmetic either way, bit for bit. Returns `V1`.
+struct FirstStep<'a, 'b> {
+    params: &'a IblfParams,
+    lanes: &'a LaneParams,
+    /// Scratch of the per-joint path: `(1/a, 1/b)` per joint, the `2n`
+    /// arguments `(−e/a, e/b)` and their parts (joint-major).
+    inv: &'a mut [(f64, f64)],
+    args: &'a mut [f64],
     parts: &'a mut [(f64, f64, f64)],
+    sig: JointSignals<'b>,
 }
 
-impl pulp::WithSimd for SeriesBatch<'_> {
-    type Output = ();
+impl pulp::WithSimd for FirstStep<'_, '_> {
+    type Output = f64;
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, simd: S) {
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> f64 {
+        let Self {
+            params: p,
+            lanes,
+            inv,
+            args,
+            parts,
+            mut sig,
+        } = self;
         if S::F64_LANES == 4 {
-            log1p_parts_batch_simd(simd, self.args, self.parts);
-        } else {
-            log1p_parts_batch(self.args, self.parts);
+            return first_step_lanes(simd, lanes, &mut sig);
         }
+        let s = &mut sig;
+        for i in 0..s.x1.len() {
+            let (ka, xd) = (p.ka[i], s.xd[i]);
+            let iv = JointTerms::inverses(xd, ka);
+            let (pa, ra) = JointTerms::arguments(s.x1[i] - xd, iv.0, iv.1);
+            inv[i] = iv;
+            args[2 * i] = pa;
+            args[2 * i + 1] = ra;
+        }
+        log1p_parts_batch(args, parts);
+        let mut v1 = 0.0;
+        for i in 0..s.x1.len() {
+            let (ka, xd) = (p.ka[i], s.xd[i]);
+            let e = s.x1[i] - xd;
+            let t = JointTerms::from_parts(e, xd, ka, inv[i], parts[2 * i], parts[2 * i + 1]);
+            let vc = virtual_control_from_terms(
+                &t,
+                s.x1[i],
+                s.x2[i],
+                xd,
+                s.xd_dot[i],
+                s.xd_ddot[i],
+                p.k1[i],
+                ka,
+            );
+            v1 += t.v1;
+            s.e[i] = e;
+            s.alpha[i] = vc.alpha;
+            s.alpha_dot[i] = vc.alpha_dot;
+            s.z[i] = s.x2[i] - vc.alpha;
+            s.g[i] = t.g;
+        }
+        v1
     }
 }
 
@@ -107,6 +159,7 @@ impl<N: RbfNetwork> IblfController<N> {
         let n = params.ka.len();
         check_tau2_form(tau2)?;
         let core = Core::new(n, network, layout)?;
+        let lanes = LaneParams::new(&params.ka, &params.k1);
         Ok(Self {
             params,
             tau2_form: tau2,
@@ -114,6 +167,7 @@ impl<N: RbfNetwork> IblfController<N> {
             inv: vec![(0.0, 0.0); n],
             args: vec![0.0; 2 * n],
             parts: vec![(0.0, 0.0, 0.0); 2 * n],
+            lanes,
             arch: pulp::Arch::new(),
             core,
         })
@@ -269,53 +323,31 @@ impl<N: RbfNetwork> Law for IblfController<N> {
     }
 
     /// `α`, `α̇` from (11) with the iBLF terms of each joint, `V1` (7), then `τ2` (15).
-    /// The terms are [`JointTerms::new`]'s, bit for bit, with the `ln(1 + x)`
-    /// parts of all joints evaluated in one batch ([`log1p_parts_batch`]).
+    /// The terms are [`JointTerms::new`]'s, bit for bit, evaluated four
+    /// joints at a time ([`FirstStep`]).
     fn first_step(&mut self, x1: &[f64], x2: &[f64], r: &Reference<'_>) {
-        let p = &self.params;
-        for i in 0..x1.len() {
-            let (ka, xd) = (p.ka[i], r.xd[i]);
-            let inv = JointTerms::inverses(xd, ka);
-            let (pa, ra) = JointTerms::arguments(x1[i] - xd, inv.0, inv.1);
-            self.inv[i] = inv;
-            self.args[2 * i] = pa;
-            self.args[2 * i + 1] = ra;
-        }
-        self.arch.dispatch(SeriesBatch {
-            args: &self.args,
-            parts: &mut self.parts,
-        });
         let d = &mut self.core.diag;
-        let mut v1 = 0.0;
-        for i in 0..x1.len() {
-            let (ka, xd) = (p.ka[i], r.xd[i]);
-            let e = x1[i] - xd;
-            let t = JointTerms::from_parts(
-                e,
-                xd,
-                ka,
-                self.inv[i],
-                self.parts[2 * i],
-                self.parts[2 * i + 1],
-            );
-            let vc = virtual_control_from_terms(
-                &t,
-                x1[i],
-                x2[i],
-                xd,
-                r.xd_dot[i],
-                r.xd_ddot[i],
-                p.k1[i],
-                ka,
-            );
-            v1 += t.v1;
-            d.e[i] = e;
-            d.alpha[i] = vc.alpha;
-            d.alpha_dot[i] = vc.alpha_dot;
-            d.z[i] = x2[i] - vc.alpha;
-            self.g[i] = t.g;
-        }
+        let v1 = self.arch.dispatch(FirstStep {
+            params: &self.params,
+            lanes: &self.lanes,
+            inv: &mut self.inv,
+            args: &mut self.args,
+            parts: &mut self.parts,
+            sig: JointSignals {
+                x1,
+                x2,
+                xd: r.xd,
+                xd_dot: r.xd_dot,
+                xd_ddot: r.xd_ddot,
+                e: &mut d.e,
+                z: &mut d.z,
+                alpha: &mut d.alpha,
+                alpha_dot: &mut d.alpha_dot,
+                g: &mut self.g,
+            },
+        });
         d.v1 = v1;
+        let p = &self.params;
         tau2(self.tau2_form, &self.g, &d.e, &d.z, &p.k2, &mut d.tau2);
     }
 }

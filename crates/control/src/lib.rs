@@ -8,6 +8,7 @@ pub mod controller;
 pub mod error;
 pub mod iblf;
 pub mod iblf_controller;
+mod iblf_lanes;
 mod law;
 pub mod log_blf;
 pub mod network_part;

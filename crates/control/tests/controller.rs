@@ -593,47 +593,51 @@ proptest! {
     }
 }
 
-/// At n = 7 (two partial lanes of the batched `ln(1 + x)` series, errors on
-/// both sides of its series radius and `e = 0`) the controller's `α`, `α̇` and
-/// `V1` are those of the per-joint functions `virtual_control` and
+/// For n = 1…10 (the step lays the joints out four to a vector, eight to a
+/// block: one or two joints sharing a series vector, partial and full
+/// vectors, two blocks), with errors on both sides of the `ln(1 + x)`
+/// series radius and `e = 0`, the controller's `e`, `z`, `α`, `α̇` and `V1`
+/// are those of the per-joint functions `virtual_control` and
 /// `JointTerms::new`, bit for bit.
 #[test]
-fn seven_joint_first_step_is_the_per_joint_terms_bit_for_bit() {
+fn first_step_is_the_per_joint_terms_bit_for_bit() {
     use neurobarrier_control::iblf::JointTerms;
-    let n = 7;
-    let p = IblfParams {
-        k1: (0..n).map(|i| 5.0 + i as f64).collect(),
-        k2: vec![3.0; n],
-        ka: (0..n).map(|i| 1.0 + 0.1 * i as f64).collect(),
-    };
-    let xd: Vec<f64> = (0..n).map(|i| 0.3 * (i as f64).sin()).collect();
     // e = 0, small errors (series) and large ones (ln_1p branch: |e|/(k ∓ x_d) ≥ 0.25)
-    let e = [0.0, 1e-6, -0.01, 0.05, -0.4, 0.6, -0.2];
-    let x1: Vec<f64> = (0..n).map(|i| xd[i] + e[i]).collect();
-    let x2: Vec<f64> = (0..n).map(|i| 0.2 * (i as f64).cos()).collect();
-    let xdd: Vec<f64> = (0..n).map(|i| 0.4 - 0.1 * i as f64).collect();
-    let xddd: Vec<f64> = (0..n).map(|i| -0.3 * xd[i]).collect();
-    let r = Reference {
-        xd: &xd,
-        xd_dot: &xdd,
-        xd_ddot: &xddd,
-    };
-    let mut c =
-        IblfController::<NoNetwork>::new(p.clone(), None, Tau2Form::Smooth, InputLayout::State)
-            .unwrap();
-    let mut tau = vec![0.0; n];
-    c.compute(&x1, &x2, &r, &mut tau).unwrap();
-    let d = c.diagnostics();
-    let mut v1 = 0.0;
-    for i in 0..n {
-        let vc = virtual_control(x1[i], x2[i], xd[i], xdd[i], xddd[i], p.k1[i], p.ka[i]);
-        assert_eq!(d.alpha[i].to_bits(), vc.alpha.to_bits(), "alpha {i}");
-        assert_eq!(
-            d.alpha_dot[i].to_bits(),
-            vc.alpha_dot.to_bits(),
-            "alpha_dot {i}"
-        );
-        v1 += JointTerms::new(x1[i] - xd[i], xd[i], p.ka[i]).v1;
+    let errors = [0.0, 1e-6, -0.01, 0.05, -0.4, 0.6, -0.2, 0.3, -1e-12, 0.02];
+    for n in 1..=10 {
+        let p = IblfParams {
+            k1: (0..n).map(|i| 5.0 + i as f64).collect(),
+            k2: vec![3.0; n],
+            ka: (0..n).map(|i| 1.0 + 0.1 * i as f64).collect(),
+        };
+        let xd: Vec<f64> = (0..n).map(|i| 0.3 * (i as f64).sin()).collect();
+        let x1: Vec<f64> = (0..n).map(|i| xd[i] + errors[(i + n) % 10]).collect();
+        let x2: Vec<f64> = (0..n).map(|i| 0.2 * (i as f64).cos()).collect();
+        let xdd: Vec<f64> = (0..n).map(|i| 0.4 - 0.1 * i as f64).collect();
+        let xddd: Vec<f64> = (0..n).map(|i| -0.3 * xd[i]).collect();
+        let r = Reference {
+            xd: &xd,
+            xd_dot: &xdd,
+            xd_ddot: &xddd,
+        };
+        let mut c =
+            IblfController::<NoNetwork>::new(p.clone(), None, Tau2Form::Smooth, InputLayout::State)
+                .unwrap();
+        let mut tau = vec![0.0; n];
+        c.compute(&x1, &x2, &r, &mut tau).unwrap();
+        let d = c.diagnostics();
+        let mut v1 = 0.0;
+        for i in 0..n {
+            let vc = virtual_control(x1[i], x2[i], xd[i], xdd[i], xddd[i], p.k1[i], p.ka[i]);
+            let want = [x1[i] - xd[i], x2[i] - vc.alpha, vc.alpha, vc.alpha_dot];
+            let got = [d.e[i], d.z[i], d.alpha[i], d.alpha_dot[i]];
+            assert_eq!(
+                got.map(f64::to_bits),
+                want.map(f64::to_bits),
+                "n = {n}, joint {i}"
+            );
+            v1 += JointTerms::new(x1[i] - xd[i], xd[i], p.ka[i]).v1;
+        }
+        assert_eq!(d.v1.to_bits(), v1.to_bits(), "V1, n = {n}");
     }
-    assert_eq!(d.v1.to_bits(), v1.to_bits());
 }
