@@ -92,23 +92,28 @@ pub(crate) fn log1p_parts(x: f64) -> (f64, f64, f64) {
 /// joints in one loop).
 pub(crate) const SERIES_VECTORS: usize = 4;
 
-/// The scalar loop's exit: term `n` of the series is added while
-/// `|(−x)ⁿ| ≥ SERIES_TINY`.
+/// The scalar loop's exit: it stops once `|(−x)ⁿ| < SERIES_TINY`.
 const SERIES_TINY: f64 = 1e-17;
 
 /// [`log1p_parts`] of every entry of `xs` into `out` (same length), bit for
 /// bit the same values, with the series of up to `4·SERIES_VECTORS` entries
 /// summed side by side in one loop.
 ///
-/// Lane `k` adds exactly the terms the scalar loop adds: the scalar loop adds
-/// term `n` (`(−x)ⁿ·c_n`) and stops once `|(−x)ⁿ⁺¹| < 1e-17`; since `|x| < 1`,
-/// the rounded `|(−x)ⁿ|` never increases with `n`, so "term `n` is added"
-/// is "`|(−x)ⁿ| ≥ 1e-17`" on its own. The lanes therefore advance `(−x)ⁿ`
-/// unconditionally (a chain of multiplications only) and add the term masked
-/// to `+0` once it is below the threshold; `+0` leaves the (positive) sums
-/// unchanged, and the loop ends when no lane of any vector has a live term.
-/// Entries with `|x| ≥ SERIES_RADIUS` (and unused lanes) start at
-/// `(−x)⁰ = 0` and take the `ln_1p` branch of [`log1p_parts`].
+/// The scalar loop adds term `n`, `(−x)ⁿ·c_n`, and stops once
+/// `|(−x)ⁿ⁺¹| < 1e-17`. The batch adds every term of every lane,
+/// unconditionally, until the lane with the largest `|x|` stops; a lane that
+/// would have stopped earlier adds a few more terms, each of magnitude
+/// `< 1e-17` (`|(−x)ⁿ|` rounded never increases with `n` as `|x| < 1`, and
+/// `c_n ≤ 1`), and those leave its sums unchanged bit for bit: for
+/// `|x| < 1/4` the sums are `ℓ ∈ (0.89, 1.16)`, `h/x² ∈ (0.42, 0.61)`,
+/// `φ ∈ (0.51, 0.93)`, where adjacent doubles are at least `2⁻⁵⁴ ≈ 5.6e-17`
+/// apart, so adding less than half of that (`2.8e-17`) rounds back to the
+/// same sum. The largest `|x|` has the largest `|(−x)ⁿ|` at every `n`
+/// (rounding is monotone), so its lane runs exactly the scalar loop's terms
+/// and stops last. Each vector's data chain is then one multiplication per
+/// term, with no compare or mask on it. Entries with `|x| ≥ SERIES_RADIUS`
+/// (and unused lanes) start at `(−x)⁰ = 0`, sum zeros and take the `ln_1p`
+/// branch of [`log1p_parts`].
 #[inline(always)]
 pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)]) {
     debug_assert_eq!(xs.len(), out.len());
@@ -160,20 +165,19 @@ fn series_finish<const V: usize>(
 fn series_group<const V: usize>(xs: &[f64], out: &mut [(f64, f64, f64)]) {
     let (x, mut t) = series_lanes::<V>(xs);
     let mut sums = [[[0.0f64; 4]; V]; 3]; // ℓ, h/x², φ
+    let x_max = x.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut t_max = 1.0; // |(−x_max)ⁿ|
     for c in &SERIES_COEF {
-        let mut live = false;
         for j in 0..V {
             for k in 0..4 {
-                let on = t[j][k].abs() >= SERIES_TINY;
-                live |= on;
-                let tm = if on { t[j][k] } else { 0.0 };
-                sums[0][j][k] += tm * c[0];
-                sums[1][j][k] += tm * c[1];
-                sums[2][j][k] += tm * c[2];
+                sums[0][j][k] += t[j][k] * c[0];
+                sums[1][j][k] += t[j][k] * c[1];
+                sums[2][j][k] += t[j][k] * c[2];
                 t[j][k] *= -x[j][k];
             }
         }
-        if !live {
+        t_max *= x_max;
+        if t_max < SERIES_TINY {
             break;
         }
     }
@@ -183,25 +187,28 @@ fn series_group<const V: usize>(xs: &[f64], out: &mut [(f64, f64, f64)]) {
 /// The series sums `(ℓ, h/x², φ)` of [`log1p_parts`] for `V` four-lane
 /// vectors of arguments `x` (`S::F64_LANES == 4`, AVX2) with start terms
 /// `t0` (`1` in a lane inside the series radius, `0` elsewhere, where `x`
-/// must be 0 too): the loop of [`log1p_parts_batch`] (module docs there),
-/// bit for bit. Per vector and term: one multiplication on the `(−x)ⁿ`
-/// chain; the compare, the mask and the sums hang off it.
+/// must be 0 too): the loop of [`log1p_parts_batch`] (the rounding argument
+/// is there), bit for bit. Per vector and term: one multiplication on the
+/// `(−x)ⁿ` chain and three products added to the sums; the exit is a scalar
+/// chain of its own, `|x_max|ⁿ`.
 #[inline(always)]
 pub(crate) fn series_sums_simd<S: pulp::Simd, const V: usize>(
     simd: S,
     x: [S::f64s; V],
     t0: [S::f64s; V],
 ) -> [[S::f64s; V]; 3] {
-    use pulp::bytemuck::{cast, cast_slice};
     debug_assert_eq!(S::F64_LANES, 4);
-    let (zero, tiny) = (simd.splat_f64s(0.0), simd.splat_f64s(SERIES_TINY));
+    let zero = simd.splat_f64s(0.0);
     // (no closures around the `simd` calls: a closure does not inherit the
     // AVX2 context of `pulp`'s dispatch, and its intrinsics would not inline)
     let mut neg_x = [zero; V];
+    let mut x_max = 0.0f64;
     for j in 0..V {
         neg_x[j] = simd.neg_f64s(x[j]);
+        x_max = x_max.max(simd.reduce_max_f64s(simd.abs_f64s(x[j])));
     }
     let mut t = t0;
+    let mut t_max = 1.0; // |(−x_max)ⁿ|
     let mut sums = [[zero; V]; 3];
     for cs in &SERIES_COEF {
         let c = [
@@ -209,21 +216,14 @@ pub(crate) fn series_sums_simd<S: pulp::Simd, const V: usize>(
             simd.splat_f64s(cs[1]),
             simd.splat_f64s(cs[2]),
         ];
-        let mut live = simd.transmute_u64s_f64s(zero);
         for j in 0..V {
-            // the mask as bits (`cast` checks the sizes at run time: this
-            // branch is compiled for the one-lane `pulp::Scalar` too, where a
-            // mask is a `bool`, but only runs with four-lane vectors)
-            let on: S::u64s = cast(simd.greater_than_or_equal_f64s(simd.abs_f64s(t[j]), tiny));
-            live = simd.or_u64s(live, on);
-            let tm = simd.transmute_f64s_u64s(simd.and_u64s(on, simd.transmute_u64s_f64s(t[j])));
             for i in 0..3 {
-                sums[i][j] = simd.add_f64s(sums[i][j], simd.mul_f64s(tm, c[i]));
+                sums[i][j] = simd.add_f64s(sums[i][j], simd.mul_f64s(t[j], c[i]));
             }
             t[j] = simd.mul_f64s(t[j], neg_x[j]);
         }
-        let l: &[u64] = cast_slice(std::slice::from_ref(&live));
-        if (l[0] | l[1]) | (l[2] | l[3]) == 0 {
+        t_max *= x_max;
+        if t_max < SERIES_TINY {
             break;
         }
     }
@@ -498,6 +498,43 @@ mod tests {
                     log1p_parts_batch_simd(v3, &xs, &mut wide);
                     assert_eq!(bits(&wide), bits(&scalar), "AVX2 lanes, {xs:?}");
                 }
+            }
+        }
+    }
+
+    /// The unmasked batch (every lane adds terms until the lane with the
+    /// largest `|x|` stops) on 4000 random batches: arguments log-uniform in
+    /// magnitude over `[1e-20, 1/4)` with random signs, one lane of each
+    /// batch close to the radius so that the others add many terms below
+    /// `1e-17` — bit for bit the scalar loop, portable and AVX2.
+    #[test]
+    fn extra_tiny_terms_leave_the_sums_unchanged() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let bits = |v: &[(f64, f64, f64)]| -> Vec<[u64; 3]> {
+            v.iter()
+                .map(|p| [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()])
+                .collect()
+        };
+        for _ in 0..4000 {
+            let len = rng.random_range(1..=16);
+            let mut xs: Vec<f64> = (0..len)
+                .map(|_| {
+                    let mag = 10f64.powf(rng.random_range(-20.0..SERIES_RADIUS.log10()));
+                    if rng.random_bool(0.5) { mag } else { -mag }
+                })
+                .collect();
+            let far = rng.random_range(0..len);
+            xs[far] = rng.random_range(0.2..SERIES_RADIUS)
+                * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
+            let scalar: Vec<_> = xs.iter().map(|&x| log1p_parts(x)).collect();
+            let mut out = vec![(0.0, 0.0, 0.0); len];
+            log1p_parts_batch(&xs, &mut out);
+            assert_eq!(bits(&out), bits(&scalar), "portable, {xs:?}");
+            #[cfg(target_arch = "x86_64")]
+            if let Some(v3) = pulp::x86::V3::try_new() {
+                log1p_parts_batch_simd(v3, &xs, &mut out);
+                assert_eq!(bits(&out), bits(&scalar), "AVX2, {xs:?}");
             }
         }
     }
