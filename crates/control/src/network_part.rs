@@ -212,17 +212,88 @@ fn fused_column_simd<S: pulp::Simd>(
             }
         }
     }
+    lane_sums::<S>(dot, sq, &w[main..], &s[main..])
+}
+
+/// The column sums of [`fused_column`] from the four-lane partial sums `dot`
+/// (of `w s`) and `sq` (of `w²`) and the tail entries `wt`, `st`:
+/// `((p0 + p1) + (p2 + p3)) + tail`.
+#[inline(always)]
+fn lane_sums<S: pulp::Simd>(dot: S::f64s, sq: S::f64s, wt: &[f64], st: &[f64]) -> (f64, f64) {
+    use pulp::bytemuck::cast_slice;
     let (d4, q4): (&[f64], &[f64]) = (
         cast_slice(std::slice::from_ref(&dot)),
         cast_slice(std::slice::from_ref(&sq)),
     );
-    let (wt, st) = (&w[main..], &s[main..]);
     let tail_dot: f64 = wt.iter().zip(st).map(|(x, y)| x * y).sum();
     let tail_sq: f64 = wt.iter().map(|x| x * x).sum();
     (
         (d4[0] + d4[1]) + (d4[2] + d4[3]) + tail_dot,
         (q4[0] + q4[1]) + (q4[2] + q4[3]) + tail_sq,
     )
+}
+
+/// [`fused_column_simd`] of two columns `w[0]`, `w[1]` (same length) with
+/// the same regressor `s` in one loop: each column keeps its own four lanes
+/// and its own order, so both results are [`fused_column_simd`]'s bit for
+/// bit; `S′` is loaded once per four rows for both, and the two columns'
+/// sums are two independent chains each. `upd`: the scalar-`Q_γ` factors
+/// `(d, kz)` of each column, with `next` the two columns of `Ŵ⁺`.
+#[inline(always)]
+fn fused_pair_simd<S: pulp::Simd>(
+    simd: S,
+    w: [&[f64]; 2],
+    s: &[f64],
+    upd: Option<([(f64, f64); 2], [&mut [f64]; 2])>,
+) -> [(f64, f64); 2] {
+    use pulp::bytemuck::{cast_slice, cast_slice_mut};
+    debug_assert_eq!(S::F64_LANES, 4);
+    let len = w[0].len();
+    let main = len - len % 4;
+    let (w0, w1, s) = (&w[0][..len], &w[1][..len], &s[..len]);
+    let (w0v, w1v, sv): (&[S::f64s], &[S::f64s], &[S::f64s]) = (
+        cast_slice(&w0[..main]),
+        cast_slice(&w1[..main]),
+        cast_slice(&s[..main]),
+    );
+    let zero = simd.splat_f64s(0.0);
+    let (mut dot0, mut sq0, mut dot1, mut sq1) = (zero, zero, zero, zero);
+    match upd {
+        Some(([(d0, kz0), (d1, kz1)], [n0, n1])) => {
+            let (n0, n1) = (&mut n0[..len], &mut n1[..len]);
+            let (dv0, kv0) = (simd.splat_f64s(d0), simd.splat_f64s(kz0));
+            let (dv1, kv1) = (simd.splat_f64s(d1), simd.splat_f64s(kz1));
+            let n0v: &mut [S::f64s] = cast_slice_mut(&mut n0[..main]);
+            let n1v: &mut [S::f64s] = cast_slice_mut(&mut n1[..main]);
+            for (((o0, o1), (&a, &b)), &si) in
+                n0v.iter_mut().zip(n1v).zip(w0v.iter().zip(w1v)).zip(sv)
+            {
+                *o0 = simd.add_f64s(simd.mul_f64s(dv0, a), simd.mul_f64s(kv0, si));
+                *o1 = simd.add_f64s(simd.mul_f64s(dv1, b), simd.mul_f64s(kv1, si));
+                dot0 = simd.add_f64s(dot0, simd.mul_f64s(a, si));
+                sq0 = simd.add_f64s(sq0, simd.mul_f64s(a, a));
+                dot1 = simd.add_f64s(dot1, simd.mul_f64s(b, si));
+                sq1 = simd.add_f64s(sq1, simd.mul_f64s(b, b));
+            }
+            for i in main..len {
+                n0[i] = d0 * w0[i] + kz0 * s[i];
+                n1[i] = d1 * w1[i] + kz1 * s[i];
+            }
+        }
+        None => {
+            for ((&a, &b), &si) in w0v.iter().zip(w1v).zip(sv) {
+                dot0 = simd.add_f64s(dot0, simd.mul_f64s(a, si));
+                sq0 = simd.add_f64s(sq0, simd.mul_f64s(a, a));
+                dot1 = simd.add_f64s(dot1, simd.mul_f64s(b, si));
+                sq1 = simd.add_f64s(sq1, simd.mul_f64s(b, b));
+            }
+        }
+    }
+    let st = &s[main..];
+    [
+        lane_sums::<S>(dot0, sq0, &w0[main..], st),
+        lane_sums::<S>(dot1, sq1, &w1[main..], st),
+    ]
 }
 
 /// The column loop of [`NnState::eval`] as a [`pulp::WithSimd`] operation,
@@ -262,30 +333,53 @@ impl pulp::WithSimd for FusedPass<'_> {
             norms,
         } = self;
         let rows = s.len();
+        let cols = tau1.len();
+        let mut g = 0;
+        while S::F64_LANES == 4 && g < cols {
+            let r = g * rows..(g + 1) * rows;
+            // two columns at a time where both have a scalar `Q_γ` (or no update)
+            let scalar = |g: usize| matches!(q[g], LearningGain::Scalar(_));
+            if g + 1 < cols && (next.is_none() || (scalar(g) && scalar(g + 1))) {
+                let w2 = [&w[r.clone()], &w[r.end..r.end + rows]];
+                let upd = next.as_deref_mut().map(|n| {
+                    let (n0, n1) = n[r.start..r.end + rows].split_at_mut(rows);
+                    let f = |g: usize| (col.0[g], col.1[g] * z[g]);
+                    ([f(g), f(g + 1)], [n0, n1])
+                });
+                let sums = fused_pair_simd(simd, w2, s, upd);
+                for (k, (dot, sq)) in sums.into_iter().enumerate() {
+                    tau1[g + k] = -dot;
+                    norms[g + k] = sq.sqrt();
+                }
+                g += 2;
+                continue;
+            }
+            let update = match next.is_some() {
+                false => Update::None,
+                true => match &q[g] {
+                    LearningGain::Scalar(_) => Update::Scalar {
+                        d: col.0[g],
+                        kz: col.1[g] * z[g],
+                    },
+                    LearningGain::Diagonal(_) => Update::Diagonal {
+                        d: &entry.0[r.clone()],
+                        k: &entry.1[r.clone()],
+                        z: z[g],
+                    },
+                },
+            };
+            let nx = next.as_deref_mut().map(|n| &mut n[r.clone()]);
+            let (dot, sq) = fused_column_simd(simd, &w[r], s, update, nx);
+            tau1[g] = -dot;
+            norms[g] = sq.sqrt();
+            g += 1;
+        }
+        if S::F64_LANES == 4 {
+            return;
+        }
         for (g, (t, nrm)) in tau1.iter_mut().zip(norms.iter_mut()).enumerate() {
             let r = g * rows..(g + 1) * rows;
             let wg = &w[r.clone()];
-            if S::F64_LANES == 4 {
-                let update = match next.is_some() {
-                    false => Update::None,
-                    true => match &q[g] {
-                        LearningGain::Scalar(_) => Update::Scalar {
-                            d: col.0[g],
-                            kz: col.1[g] * z[g],
-                        },
-                        LearningGain::Diagonal(_) => Update::Diagonal {
-                            d: &entry.0[r.clone()],
-                            k: &entry.1[r.clone()],
-                            z: z[g],
-                        },
-                    },
-                };
-                let nx = next.as_deref_mut().map(|n| &mut n[r]);
-                let (dot, sq) = fused_column_simd(simd, wg, s, update, nx);
-                *t = -dot;
-                *nrm = sq.sqrt();
-                continue;
-            }
             let (dot, sq) = match next.as_deref_mut() {
                 None => fused_column(wg, s, (s, s), None, |_, _, _, _| 0.0),
                 Some(next) => {
@@ -548,7 +642,8 @@ mod tests {
 
     /// The explicit four-lane pass (AVX2, where the CPU has it) gives the
     /// portable pass's sums and updates bit for bit, for lengths with and
-    /// without a tail and all three kinds of update.
+    /// without a tail and all three kinds of update; the two-column pass
+    /// gives the one-column pass's, column by column.
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn simd_pass_is_the_portable_pass_bit_for_bit() {
@@ -586,6 +681,44 @@ mod tests {
                 assert_eq!(wide.1.to_bits(), port.1.to_bits(), "norm², len {len}");
                 let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
                 assert_eq!(bits(&a), bits(&b), "update, len {len}");
+            }
+            // two columns in one loop: each column's single-column pass, bit for bit
+            let w1: Vec<f64> = (0..len).map(|i| v(i, 0.9) - 0.3).collect();
+            let (dc1, kz1) = (0.998, -2.1);
+            for writes in [false, true] {
+                let (mut a0, mut a1) = (vec![0.0; len], vec![0.0; len]);
+                let upd = writes.then(|| ([(dc, kz), (dc1, kz1)], [&mut a0[..], &mut a1[..]]));
+                let pair = fused_pair_simd(v3, [&w, &w1], &s, upd);
+                let (mut b0, mut b1) = (vec![0.0; len], vec![0.0; len]);
+                let (u0, u1) = match writes {
+                    false => (Update::None, Update::None),
+                    true => (
+                        Update::Scalar { d: dc, kz },
+                        Update::Scalar { d: dc1, kz: kz1 },
+                    ),
+                };
+                let one = [
+                    fused_column_simd(v3, &w, &s, u0, writes.then_some(&mut b0[..])),
+                    fused_column_simd(v3, &w1, &s, u1, writes.then_some(&mut b1[..])),
+                ];
+                for k in 0..2 {
+                    assert_eq!(
+                        pair[k].0.to_bits(),
+                        one[k].0.to_bits(),
+                        "pair dot {k}, len {len}"
+                    );
+                    assert_eq!(
+                        pair[k].1.to_bits(),
+                        one[k].1.to_bits(),
+                        "pair norm² {k}, len {len}"
+                    );
+                }
+                let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+                assert_eq!(
+                    (bits(&a0), bits(&a1)),
+                    (bits(&b0), bits(&b1)),
+                    "pair update, len {len}"
+                );
             }
         }
     }
