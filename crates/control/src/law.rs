@@ -71,7 +71,9 @@ impl<N: RbfNetwork> Core<N> {
     /// `τ` zeroes the held `S` and `z` (so adaptation only decays).
     fn network_step(&mut self, x1: &[f64], x2: &[f64], tau: &mut [f64]) -> Result<(), StepError> {
         let d = &mut self.diag;
-        tau.copy_from_slice(&d.tau2);
+        // τ = τ2 (+ τ1), element by element (a `copy_from_slice` of n values
+        // is a `memcpy` call), and whether every τ_i is finite in the same pass
+        let mut finite = true;
         if let Some(nn) = &mut self.nn {
             nn.fill_input(
                 self.layout,
@@ -84,11 +86,17 @@ impl<N: RbfNetwork> Core<N> {
                 &mut d.nn_input,
             );
             nn.eval(&d.nn_input, &d.z, &mut d.tau1, &mut d.weight_norms);
-            for (t, t1) in tau.iter_mut().zip(&d.tau1) {
-                *t += t1;
+            for ((t, t2), t1) in tau.iter_mut().zip(&d.tau2).zip(&d.tau1) {
+                *t = t2 + t1;
+                finite &= t.is_finite();
+            }
+        } else {
+            for (t, t2) in tau.iter_mut().zip(&d.tau2) {
+                *t = *t2;
+                finite &= t.is_finite();
             }
         }
-        if let Err(err) = check_tau(tau) {
+        if let Err(err) = if finite { Ok(()) } else { check_tau(tau) } {
             if let Some(nn) = &mut self.nn {
                 nn.clear_held();
             }

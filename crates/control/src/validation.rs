@@ -162,6 +162,14 @@ pub(crate) fn check_step_inputs(
         ("xd_dot", r.xd_dot),
         ("xd_ddot", r.xd_ddot),
     ];
+    // one branch-free pass for the common case, then the search for the
+    // first non-finite entry only if there is one
+    let finite = sig.iter().fold(true, |ok, (_, v)| {
+        v.iter().fold(ok, |ok, x| ok & x.is_finite())
+    });
+    if finite {
+        return Ok(());
+    }
     for (what, v) in sig {
         if let Some(joint) = v.iter().position(|x| !x.is_finite()) {
             return Err(StepError::NonFinite { what, joint });
