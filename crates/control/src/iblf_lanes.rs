@@ -196,7 +196,8 @@ fn block<S: pulp::Simd, const V: usize, const W: usize>(
             let (mut l, mut hh, mut f): ([f64; 4], [f64; 4], [f64; 4]) =
                 (cast(ell[w]), cast(h[w]), cast(phi[w]));
             for i in 0..live {
-                if !(x[i].abs() < SERIES_RADIUS) {
+                let inside = x[i].abs() < SERIES_RADIUS;
+                if !inside {
                     (l[i], hh[i], f[i]) = log1p_parts(x[i]);
                 }
             }

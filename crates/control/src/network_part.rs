@@ -233,6 +233,10 @@ fn lane_sums<S: pulp::Simd>(dot: S::f64s, sq: S::f64s, wt: &[f64], st: &[f64]) -
     )
 }
 
+/// The scalar-`Q_γ` ZOH factors `(d, kz)` of two columns and their two
+/// columns of `Ŵ⁺` ([`fused_pair_simd`]).
+type PairUpdate<'a> = ([(f64, f64); 2], [&'a mut [f64]; 2]);
+
 /// [`fused_column_simd`] of two columns `w[0]`, `w[1]` (same length) with
 /// the same regressor `s` in one loop: each column keeps its own four lanes
 /// and its own order, so both results are [`fused_column_simd`]'s bit for
@@ -244,18 +248,16 @@ fn fused_pair_simd<S: pulp::Simd>(
     simd: S,
     w: [&[f64]; 2],
     s: &[f64],
-    upd: Option<([(f64, f64); 2], [&mut [f64]; 2])>,
+    upd: Option<PairUpdate<'_>>,
 ) -> [(f64, f64); 2] {
     use pulp::bytemuck::{cast_slice, cast_slice_mut};
     debug_assert_eq!(S::F64_LANES, 4);
     let len = w[0].len();
     let main = len - len % 4;
     let (w0, w1, s) = (&w[0][..len], &w[1][..len], &s[..len]);
-    let (w0v, w1v, sv): (&[S::f64s], &[S::f64s], &[S::f64s]) = (
-        cast_slice(&w0[..main]),
-        cast_slice(&w1[..main]),
-        cast_slice(&s[..main]),
-    );
+    let w0v: &[S::f64s] = cast_slice(&w0[..main]);
+    let w1v: &[S::f64s] = cast_slice(&w1[..main]);
+    let sv: &[S::f64s] = cast_slice(&s[..main]);
     let zero = simd.splat_f64s(0.0);
     let (mut dot0, mut sq0, mut dot1, mut sq1) = (zero, zero, zero, zero);
     match upd {
