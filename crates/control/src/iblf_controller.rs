@@ -351,3 +351,86 @@ impl<N: RbfNetwork> Law for IblfController<N> {
         tau2(self.tau2_form, &self.g, &d.e, &d.z, &p.k2, &mut d.tau2);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pulp::WithSimd;
+    use rand::{Rng, SeedableRng};
+
+    /// The first step's portable path (one-lane `pulp::Scalar`: per joint,
+    /// with the batched series) and its four-lane path (AVX2, where the CPU
+    /// has it) agree bit for bit, n = 1…10, errors on both sides of the
+    /// series radius.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn first_step_portable_and_four_lane_paths_agree_bit_for_bit() {
+        let Some(v3) = pulp::x86::V3::try_new() else {
+            return;
+        };
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
+        for n in 1..=10 {
+            for _ in 0..30 {
+                let params = IblfParams {
+                    k1: (0..n).map(|_| rng.random_range(0.5..50.0)).collect(),
+                    k2: vec![2.0; n],
+                    ka: (0..n).map(|_| rng.random_range(0.3..3.0)).collect(),
+                };
+                let xd: Vec<f64> = params
+                    .ka
+                    .iter()
+                    .map(|k| k * rng.random_range(-0.9..0.9))
+                    .collect();
+                let x1: Vec<f64> = (0..n)
+                    .map(|i| {
+                        let room = params.ka[i] - xd[i].abs();
+                        xd[i] + room * rng.random_range(-0.99..0.99) * rng.random_range(0.0..1.0)
+                    })
+                    .collect();
+                let mut draw =
+                    || -> Vec<f64> { (0..n).map(|_| rng.random_range(-2.0..2.0)).collect() };
+                let (x2, xd_dot, xd_ddot) = (draw(), draw(), draw());
+                let lanes = LaneParams::new(&params.ka, &params.k1);
+                let run = |four: bool| {
+                    let mut out = vec![vec![0.0; n]; 5];
+                    let (mut inv, mut args, mut parts) = (
+                        vec![(0.0, 0.0); n],
+                        vec![0.0; 2 * n],
+                        vec![(0.0, 0.0, 0.0); 2 * n],
+                    );
+                    let [e, z, alpha, alpha_dot, g] = &mut out[..] else {
+                        unreachable!()
+                    };
+                    let op = FirstStep {
+                        params: &params,
+                        lanes: &lanes,
+                        inv: &mut inv,
+                        args: &mut args,
+                        parts: &mut parts,
+                        sig: JointSignals {
+                            x1: &x1,
+                            x2: &x2,
+                            xd: &xd,
+                            xd_dot: &xd_dot,
+                            xd_ddot: &xd_ddot,
+                            e,
+                            z,
+                            alpha,
+                            alpha_dot,
+                            g,
+                        },
+                    };
+                    let v1 = if four {
+                        v3.vectorize(|| op.with_simd(v3))
+                    } else {
+                        op.with_simd(pulp::Scalar::new())
+                    };
+                    let mut bits: Vec<u64> = out.iter().flatten().map(|v| v.to_bits()).collect();
+                    bits.push(v1.to_bits());
+                    bits
+                };
+                assert_eq!(run(false), run(true), "n = {n}, x1 = {x1:?}, xd = {xd:?}");
+            }
+        }
+    }
+}
