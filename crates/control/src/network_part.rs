@@ -112,8 +112,8 @@ fn fused_column(
         for (((nc, wc), sc), (ac, bc)) in n4.iter_mut().zip(w4).zip(s4).zip(a4.iter().zip(b4)) {
             for k in 0..4 {
                 nc[k] = upd(wc[k], sc[k], ac[k], bc[k]);
-                dot[k] += wc[k] * sc[k];
-                sq[k] += wc[k] * wc[k];
+                dot[k] = wc[k].mul_add(sc[k], dot[k]);
+                sq[k] = wc[k].mul_add(wc[k], sq[k]);
             }
         }
         for ((o, (&wi, &si)), (&ai, &bi)) in
@@ -124,17 +124,28 @@ fn fused_column(
     } else {
         for (wc, sc) in w4.iter().zip(s4) {
             for k in 0..4 {
-                dot[k] += wc[k] * sc[k];
-                sq[k] += wc[k] * wc[k];
+                dot[k] = wc[k].mul_add(sc[k], dot[k]);
+                sq[k] = wc[k].mul_add(wc[k], sq[k]);
             }
         }
     }
-    let tail_dot: f64 = wt.iter().zip(st).map(|(x, y)| x * y).sum();
-    let tail_sq: f64 = wt.iter().map(|x| x * x).sum();
+    let (tail_dot, tail_sq) = tail_sums(wt, st);
     (
         (dot[0] + dot[1]) + (dot[2] + dot[3]) + tail_dot,
         (sq[0] + sq[1]) + (sq[2] + sq[3]) + tail_sq,
     )
+}
+
+/// `(Σ w_i s_i, Σ w_i²)` of a column's tail (fewer than four entries), in
+/// order, with fused multiply-adds as the four-lane sums.
+#[inline(always)]
+fn tail_sums(wt: &[f64], st: &[f64]) -> (f64, f64) {
+    let (mut d, mut q) = (0.0f64, 0.0f64);
+    for (&x, &y) in wt.iter().zip(st) {
+        d = x.mul_add(y, d);
+        q = x.mul_add(x, q);
+    }
+    (d, q)
 }
 
 /// The update [`fused_column_simd`] writes into `Ŵ⁺` (none: only the sums).
@@ -173,8 +184,8 @@ fn fused_column_simd<S: pulp::Simd>(
     let mut dot = simd.splat_f64s(0.0);
     let mut sq = dot;
     let mut sums = |wi: S::f64s, si: S::f64s| {
-        dot = simd.add_f64s(dot, simd.mul_f64s(wi, si));
-        sq = simd.add_f64s(sq, simd.mul_f64s(wi, wi));
+        dot = simd.mul_add_f64s(wi, si, dot);
+        sq = simd.mul_add_f64s(wi, wi, sq);
     };
     match (update, next) {
         (Update::Scalar { d, kz }, Some(next)) => {
@@ -182,11 +193,11 @@ fn fused_column_simd<S: pulp::Simd>(
             let (dv, kv) = (simd.splat_f64s(d), simd.splat_f64s(kz));
             let nv: &mut [S::f64s] = cast_slice_mut(&mut next[..main]);
             for ((o, &wi), &si) in nv.iter_mut().zip(wv).zip(sv) {
-                *o = simd.add_f64s(simd.mul_f64s(dv, wi), simd.mul_f64s(kv, si));
+                *o = simd.mul_add_f64s(dv, wi, simd.mul_f64s(kv, si));
                 sums(wi, si);
             }
             for i in main..len {
-                next[i] = d * w[i] + kz * s[i];
+                next[i] = d.mul_add(w[i], kz * s[i]);
             }
         }
         (Update::Diagonal { d, k, z }, Some(next)) => {
@@ -199,11 +210,11 @@ fn fused_column_simd<S: pulp::Simd>(
                 nv.iter_mut().zip(wv.iter().zip(sv)).zip(dv.iter().zip(kv))
             {
                 let kz = simd.mul_f64s(ki, zv);
-                *o = simd.add_f64s(simd.mul_f64s(di, wi), simd.mul_f64s(kz, si));
+                *o = simd.mul_add_f64s(di, wi, simd.mul_f64s(kz, si));
                 sums(wi, si);
             }
             for i in main..len {
-                next[i] = d[i] * w[i] + k[i] * z * s[i];
+                next[i] = d[i].mul_add(w[i], k[i] * z * s[i]);
             }
         }
         _ => {
@@ -225,8 +236,7 @@ fn lane_sums<S: pulp::Simd>(dot: S::f64s, sq: S::f64s, wt: &[f64], st: &[f64]) -
         cast_slice(std::slice::from_ref(&dot)),
         cast_slice(std::slice::from_ref(&sq)),
     );
-    let tail_dot: f64 = wt.iter().zip(st).map(|(x, y)| x * y).sum();
-    let tail_sq: f64 = wt.iter().map(|x| x * x).sum();
+    let (tail_dot, tail_sq) = tail_sums(wt, st);
     (
         (d4[0] + d4[1]) + (d4[2] + d4[3]) + tail_dot,
         (q4[0] + q4[1]) + (q4[2] + q4[3]) + tail_sq,
@@ -270,24 +280,24 @@ fn fused_pair_simd<S: pulp::Simd>(
             for (((o0, o1), (&a, &b)), &si) in
                 n0v.iter_mut().zip(n1v).zip(w0v.iter().zip(w1v)).zip(sv)
             {
-                *o0 = simd.add_f64s(simd.mul_f64s(dv0, a), simd.mul_f64s(kv0, si));
-                *o1 = simd.add_f64s(simd.mul_f64s(dv1, b), simd.mul_f64s(kv1, si));
-                dot0 = simd.add_f64s(dot0, simd.mul_f64s(a, si));
-                sq0 = simd.add_f64s(sq0, simd.mul_f64s(a, a));
-                dot1 = simd.add_f64s(dot1, simd.mul_f64s(b, si));
-                sq1 = simd.add_f64s(sq1, simd.mul_f64s(b, b));
+                *o0 = simd.mul_add_f64s(dv0, a, simd.mul_f64s(kv0, si));
+                *o1 = simd.mul_add_f64s(dv1, b, simd.mul_f64s(kv1, si));
+                dot0 = simd.mul_add_f64s(a, si, dot0);
+                sq0 = simd.mul_add_f64s(a, a, sq0);
+                dot1 = simd.mul_add_f64s(b, si, dot1);
+                sq1 = simd.mul_add_f64s(b, b, sq1);
             }
             for i in main..len {
-                n0[i] = d0 * w0[i] + kz0 * s[i];
-                n1[i] = d1 * w1[i] + kz1 * s[i];
+                n0[i] = d0.mul_add(w0[i], kz0 * s[i]);
+                n1[i] = d1.mul_add(w1[i], kz1 * s[i]);
             }
         }
         None => {
             for ((&a, &b), &si) in w0v.iter().zip(w1v).zip(sv) {
-                dot0 = simd.add_f64s(dot0, simd.mul_f64s(a, si));
-                sq0 = simd.add_f64s(sq0, simd.mul_f64s(a, a));
-                dot1 = simd.add_f64s(dot1, simd.mul_f64s(b, si));
-                sq1 = simd.add_f64s(sq1, simd.mul_f64s(b, b));
+                dot0 = simd.mul_add_f64s(a, si, dot0);
+                sq0 = simd.mul_add_f64s(a, a, sq0);
+                dot1 = simd.mul_add_f64s(b, si, dot1);
+                sq1 = simd.mul_add_f64s(b, b, sq1);
             }
         }
     }
@@ -389,12 +399,12 @@ impl pulp::WithSimd for FusedPass<'_> {
                     match &q[g] {
                         LearningGain::Scalar(_) => {
                             let (d, kz) = (col.0[g], col.1[g] * zg);
-                            let upd = |wi: f64, si: f64, _: f64, _: f64| d * wi + kz * si;
+                            let upd = |wi: f64, si: f64, _: f64, _: f64| d.mul_add(wi, kz * si);
                             fused_column(wg, s, (s, s), Some(&mut next[r]), upd)
                         }
                         LearningGain::Diagonal(_) => {
                             let factors = (&entry.0[r.clone()], &entry.1[r.clone()]);
-                            let upd = |wi: f64, si: f64, d: f64, k: f64| d * wi + k * zg * si;
+                            let upd = |wi: f64, si: f64, d: f64, k: f64| d.mul_add(wi, k * zg * si);
                             fused_column(wg, s, factors, Some(&mut next[r]), upd)
                         }
                     }
@@ -596,7 +606,7 @@ impl<N: RbfNetwork> NnState<N> {
                         LearningGain::Scalar(_) => {
                             let (d, kz) = (self.col_decay[g], self.col_gain[g] * zg);
                             for (wi, si) in w[r].iter_mut().zip(&self.s) {
-                                *wi = d * *wi + kz * si;
+                                *wi = d.mul_add(*wi, kz * si);
                             }
                         }
                         LearningGain::Diagonal(_) => {
@@ -606,7 +616,7 @@ impl<N: RbfNetwork> NnState<N> {
                                 .zip(&self.decay[r.clone()])
                                 .zip(&self.gain[r])
                             {
-                                *wi = d * *wi + k * zg * si;
+                                *wi = d.mul_add(*wi, k * zg * si);
                             }
                         }
                     }
@@ -671,11 +681,11 @@ mod tests {
                 let port = match update {
                     Update::None => fused_column(&w, &s, (&s, &s), None, |_, _, _, _| 0.0),
                     Update::Scalar { d, kz } => {
-                        let upd = |wi: f64, si: f64, _: f64, _: f64| d * wi + kz * si;
+                        let upd = |wi: f64, si: f64, _: f64, _: f64| d.mul_add(wi, kz * si);
                         fused_column(&w, &s, (&s, &s), Some(&mut b), upd)
                     }
                     Update::Diagonal { d, k, z } => {
-                        let upd = |wi: f64, si: f64, d: f64, k: f64| d * wi + k * z * si;
+                        let upd = |wi: f64, si: f64, d: f64, k: f64| d.mul_add(wi, k * z * si);
                         fused_column(&w, &s, (d, k), Some(&mut b), upd)
                     }
                 };

@@ -83,7 +83,8 @@ fn zoh(c: &IblfController<Dcrbf>, w: &[f64], dt: f64) -> Vec<f64> {
         for i in 0..rows {
             let x = law.q[g].at(i) * law.theta[g] * dt;
             let (d, k) = ((-x).exp(), -(-x).exp_m1() / law.theta[g]);
-            out[g * rows + i] = d * w[g * rows + i] + k * z[g] * s[i];
+            // e^{−x}·w + ((1 − e^{−x})/θ·z)·s, the first product fused with the sum
+            out[g * rows + i] = d.mul_add(w[g * rows + i], k * z[g] * s[i]);
         }
     }
     out

@@ -352,8 +352,9 @@ pub struct Metrics {
     pub max_abs_tau: Vec<f64>,
     /// Theorem 3.1's bounds, as far as computable.
     pub bounds: BoundsReport,
-    /// Median wall time of one control step (`compute` + weight update), ns.
-    /// Measured, never asserted; NaN (`null`) with no accepted sample.
+    /// Median wall time of one control step (`compute` + weight update), ns,
+    /// over every [`STEP_TIMING_STRIDE`](crate::run::STEP_TIMING_STRIDE)-th
+    /// sample. Measured, never asserted; NaN (`null`) with no accepted sample.
     pub step_time_ns_median: f64,
     /// 90th percentile of the same, ns.
     pub step_time_ns_p90: f64,

@@ -24,6 +24,13 @@
 
 use std::time::Instant;
 
+/// The controller's wall-clock time (`compute` + `adapt`) is taken on every
+/// `STEP_TIMING_STRIDE`-th sample (`k = 0, 8, 16, …`), so that the two clock
+/// reads (≈ 50 ns on the machines of docs/performance.md, 1–2 % of a 7-DOF
+/// period) are not paid on every period; the median and 90th percentile of
+/// [`Metrics`](crate::Metrics)`::step_time_ns_*` are over those samples.
+pub const STEP_TIMING_STRIDE: usize = 8;
+
 use control::{Controller, InputLayout, Reference, StepError};
 
 use crate::build::{Law, NetworkSize};
@@ -341,7 +348,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
             acc: Accumulator::new(n, opts.metrics_window),
             fig6,
             stride,
-            step_ns: crate::trace::prefaulted(periods + 1),
+            step_ns: crate::trace::prefaulted(periods / STEP_TIMING_STRIDE + 2),
             outcome: Outcome::Completed,
             v1_0: f64::NAN,
             v2_0: f64::NAN,
@@ -429,7 +436,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
             xd_dot: &self.xd_dot,
             xd_ddot: &self.xd_ddot,
         };
-        let clock = Instant::now();
+        let clock = k.is_multiple_of(STEP_TIMING_STRIDE).then(Instant::now);
         let res = self.ctrl.compute(x1c, v, &r, &mut self.tau);
         if let Err(e) = res {
             self.outcome = match e {
@@ -457,7 +464,9 @@ impl<C: Controller + ?Sized> Simulation<C> {
         if !last && self.scheme == WeightScheme::ZohExact {
             self.ctrl.adapt(self.period);
         }
-        self.step_ns.push(clock.elapsed().as_nanos() as u64);
+        if let Some(clock) = clock {
+            self.step_ns.push(clock.elapsed().as_nanos() as u64);
+        }
         let d = self.ctrl.diagnostics();
         self.acc.sample(t, &d.e, &d.z, &self.tau);
         self.last_t = t;
