@@ -181,6 +181,21 @@ fn block<S: pulp::Simd, const V: usize, const W: usize>(
             out
         };
         [split(l), split(hs), split(f)]
+    } else if W == 4 {
+        // two series of two vectors each: 2·(3 sums + t + −x) + 3 coefficient
+        // registers fit the 16 AVX2 registers (one series of four spills its
+        // sums to the stack and adds a store–load to every step of their
+        // chains); each vector's sums are the same either way (a lane stops
+        // with the largest |x| of its series, and extra terms < 1e-17 round
+        // away, see `series_sums_simd`)
+        let lo = series_sums_simd::<S, 2>(s, [xs[0], xs[1]], [t0[0], t0[1]]);
+        let hi = series_sums_simd::<S, 2>(s, [xs[2], xs[3]], [t0[2], t0[3]]);
+        let mut out = [[zero; W]; 3];
+        for i in 0..3 {
+            out[i][..2].copy_from_slice(&lo[i]);
+            out[i][2..].copy_from_slice(&hi[i]);
+        }
+        out
     } else {
         series_sums_simd::<S, W>(s, xs, t0)
     };
