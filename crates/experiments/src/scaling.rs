@@ -64,8 +64,15 @@ use plot::log::{Panel, Series, write_panels};
 
 use crate::timing::median;
 
-/// Pinocchio's ABA on a 7-DOF arm on this kind of machine (issue 6), ns.
-const ABA_7DOF_NS: f64 = 1900.0;
+/// One forward-dynamics call (ABA) on the `n`-joint chain, measured in this
+/// run: a quarter of the plant's RK4 step (four ABAs plus a few vector
+/// operations), ns. The yardstick of the step's cost; Pinocchio is not timed
+/// here (a figure from another run is no comparison, docs/performance.md).
+fn aba_ns(entries: &[Entry], n: usize) -> Option<f64> {
+    find(entries, n, Network::Dcrbf)
+        .and_then(|e| e.plant_step_ns)
+        .map(|t| t / 4.0)
+}
 /// Levels per input dimension (the paper's `{−1, 1}`).
 const LEVELS: [f64; 2] = [-1.0, 1.0];
 /// Inputs per joint, `ξ_j = [x1_j, x2_j, α_j, α̇_j]`.
@@ -922,12 +929,14 @@ fn markdown(
     let dc = |n| find(entries, n, Network::Dcrbf).and_then(|e| e.step_ns);
     let rb = |n| find(entries, n, Network::Rbf).and_then(|e| e.step_ns);
     let verdict = |ok: bool| if ok { "met" } else { "NOT met" };
-    if let Some(d7) = dc(7) {
+    if let (Some(d7), Some(a7)) = (dc(7), aba_ns(entries, 7)) {
         s += &format!(
-            "- DCRBF control step, 7 joints: {} vs ≈{} for Pinocchio's ABA on a 7-DOF arm — {}.\n",
+            "- DCRBF control step, 7 joints: {} against {} for one robot-model ABA on the same chain \
+             (a quarter of the plant's RK4 step, measured in this run): {:.2} ABAs. The same-run \
+             ratios of issue 15 are `cargo xtask bench-step`'s (docs/performance.md).\n",
             fmt_ns(Some(d7)),
-            fmt_ns(Some(ABA_7DOF_NS)),
-            verdict(d7 <= ABA_7DOF_NS)
+            fmt_ns(Some(a7)),
+            d7 / a7
         );
     }
     for (n, goal) in [(2, 8.0), (3, 100.0)] {
@@ -1006,7 +1015,10 @@ fn plot(dir: &Path, entries: &[Entry]) -> anyhow::Result<()> {
                 hollow: false,
             },
         ],
-        hlines: vec![(ABA_7DOF_NS, "Pinocchio ABA, 7-DOF (≈1.9 µs)".into())],
+        hlines: aba_ns(entries, 7)
+            .map(|a| (a, "robot-model ABA, 7-DOF (this run)".into()))
+            .into_iter()
+            .collect(),
         integer_x: true,
         legend: Default::default(),
     };
