@@ -44,6 +44,21 @@ fn worst(
     (worst, at)
 }
 
+/// Asserts that `f` is within `bound` ulp of `reference` on every range.
+fn check(
+    name: &str,
+    f: fn([f64; 4]) -> [f64; 4],
+    reference: fn(f64) -> f64,
+    ranges: &[(f64, f64)],
+    bound: u64,
+    seed: u64,
+) {
+    for (i, &(lo, hi)) in ranges.iter().enumerate() {
+        let (w, at) = worst(f, reference, lo, hi, seed + i as u64);
+        assert!(w <= bound, "{name} on [{lo}, {hi}]: {w} ulp at {at}");
+    }
+}
+
 #[test]
 fn exp_is_within_one_ulp_of_libm() {
     let ranges = [
@@ -55,11 +70,7 @@ fn exp_is_within_one_ulp_of_libm() {
         (700.0, 709.78),
         (-60.0, 0.0), // the regressor's arguments −(ξ − c)²/Δ²
     ];
-    for (i, (lo, hi)) in ranges.into_iter().enumerate() {
-        let (w, at) = worst(exp_lanes, f64::exp, lo, hi, i as u64);
-        eprintln!("exp [{lo},{hi}] {w} at {at}");
-        assert!(w <= 1, "exp on [{lo}, {hi}]: {w} ulp at {at}");
-    }
+    check("exp", exp_lanes, f64::exp, &ranges, 1, 0);
 }
 
 #[test]
@@ -71,11 +82,7 @@ fn expm1_is_within_two_ulp_of_libm() {
         (-3.0, 3.0),
         (-700.0, 709.7),
     ];
-    for (i, (lo, hi)) in ranges.into_iter().enumerate() {
-        let (w, at) = worst(expm1_lanes, f64::exp_m1, lo, hi, 10 + i as u64);
-        eprintln!("expm1 [{lo},{hi}] {w} at {at}");
-        assert!(w <= 2, "expm1 on [{lo}, {hi}]: {w} ulp at {at}");
-    }
+    check("expm1", expm1_lanes, f64::exp_m1, &ranges, 2, 10);
 }
 
 #[test]
@@ -87,11 +94,7 @@ fn tanh_is_within_three_ulp_of_libm() {
         (-1e-9, 1e-9),
         (-1e-300, 1e-300),
     ];
-    for (i, (lo, hi)) in ranges.into_iter().enumerate() {
-        let (w, at) = worst(tanh_lanes, f64::tanh, lo, hi, 20 + i as u64);
-        eprintln!("tanh [{lo},{hi}] {w} at {at}");
-        assert!(w <= 3, "tanh on [{lo}, {hi}]: {w} ulp at {at}");
-    }
+    check("tanh", tanh_lanes, f64::tanh, &ranges, 3, 20);
 }
 
 #[test]
