@@ -144,18 +144,20 @@ fn tanh_is_odd_and_monotone_on_a_fine_grid() {
     }
 }
 
+/// Each slice function with its four-lane function.
+type Pair = (fn(&mut [f64]), fn([f64; 4]) -> [f64; 4]);
+const PAIRS: [Pair; 3] = [
+    (exp_in_place, exp_lanes),
+    (expm1_in_place, expm1_lanes),
+    (tanh_in_place, tanh_lanes),
+];
+
 #[test]
 fn slices_match_the_lane_functions_for_every_length() {
     let mut rng = ChaCha8Rng::seed_from_u64(99);
     for len in 0..=13 {
         let xs: Vec<f64> = (0..len).map(|_| rng.random_range(-5.0..5.0)).collect();
-        type Pair = (fn(&mut [f64]), fn([f64; 4]) -> [f64; 4]);
-        let pairs: [Pair; 3] = [
-            (exp_in_place, exp_lanes),
-            (expm1_in_place, expm1_lanes),
-            (tanh_in_place, tanh_lanes),
-        ];
-        for (slice_fn, lane_fn) in pairs {
+        for (slice_fn, lane_fn) in PAIRS {
             let mut ys = xs.clone();
             slice_fn(&mut ys);
             for (i, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
@@ -193,13 +195,7 @@ fn dispatched_kernels_are_the_portable_ones_bit_for_bit() {
         5e-324,
         -5e-324,
     ]);
-    type Pair = (fn(&mut [f64]), fn([f64; 4]) -> [f64; 4]);
-    let pairs: [Pair; 3] = [
-        (exp_in_place, exp_lanes),
-        (expm1_in_place, expm1_lanes),
-        (tanh_in_place, tanh_lanes),
-    ];
-    for (slice_fn, lane_fn) in pairs {
+    for (slice_fn, lane_fn) in PAIRS {
         let mut ys = xs.clone();
         slice_fn(&mut ys);
         for (c, y) in xs.chunks(4).zip(ys.chunks(4)) {
