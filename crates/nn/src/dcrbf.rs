@@ -192,22 +192,33 @@ impl RbfNetwork for Dcrbf {
                 *sum = self.grid.product_gaussians(xi, block, self.normalise);
             }
         }
-        if self.normalise {
-            return;
+        if !self.normalise {
+            scale_blocks(s, &sums[..n], p);
         }
-        // suffix[j] = Π_{l>j} σ_l; the prefix product runs alongside.
-        let mut suffix = [1.0f64; MAX_JOINTS];
-        for j in (0..n.saturating_sub(1)).rev() {
-            suffix[j] = suffix[j + 1] * sums[j + 1];
+    }
+}
+
+/// Block `j` (length `p`) of `s` times `Π_{l≠j} σ_l` (`sums` = the `σ_l`),
+/// from prefix and suffix products (no division, so a `σ_l` that underflows
+/// to 0 zeroes the other blocks exactly instead of making NaN): the scale of
+/// the printed regressor (36). One implementation for every path;
+/// `#[inline(always)]`, so inside the AVX2 regressor it is compiled with
+/// AVX2 too.
+#[inline(always)]
+fn scale_blocks(s: &mut [f64], sums: &[f64], p: usize) {
+    let n = sums.len();
+    // suffix[j] = Π_{l>j} σ_l; the prefix product runs alongside.
+    let mut suffix = [1.0f64; MAX_JOINTS];
+    for j in (0..n.saturating_sub(1)).rev() {
+        suffix[j] = suffix[j + 1] * sums[j + 1];
+    }
+    let mut prefix = 1.0;
+    for (j, block) in s.chunks_exact_mut(p).enumerate() {
+        let scale = prefix * suffix[j];
+        for v in block.iter_mut() {
+            *v *= scale;
         }
-        let mut prefix = 1.0;
-        for (j, block) in s.chunks_exact_mut(p).enumerate() {
-            let scale = prefix * suffix[j];
-            for v in block.iter_mut() {
-                *v *= scale;
-            }
-            prefix *= sums[j];
-        }
+        prefix *= sums[j];
     }
 }
 
@@ -311,23 +322,8 @@ mod avx2 {
                 let out: [f64; 16] = pulp::cast(out);
                 block.copy_from_slice(&out);
             }
-            if normalise {
-                return;
-            }
-            let n = z.len() / 4;
-            // suffix[j] = Π_{l>j} σ_l; the prefix product runs alongside.
-            let mut suffix = [1.0f64; MAX_JOINTS];
-            for j in (0..n.saturating_sub(1)).rev() {
-                suffix[j] = suffix[j + 1] * sums[j + 1];
-            }
-            let mut prefix = 1.0;
-            for (j, block) in s.chunks_exact_mut(16).enumerate() {
-                let scale = simd.splat_f64x4(prefix * suffix[j]);
-                let (v, _) = block.as_chunks_mut::<4>();
-                for c in v {
-                    *c = pulp::cast(simd.mul_f64x4(pulp::cast(*c), scale));
-                }
-                prefix *= sums[j];
+            if !normalise {
+                super::scale_blocks(s, &sums[..z.len() / 4], 16);
             }
         }
     }
