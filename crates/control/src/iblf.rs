@@ -28,56 +28,27 @@
 //!   limit `k² x_d/(k² − x_d²)²` at `e = 0`;
 //! * `∂ρ/∂x_d` (at fixed `e`) `= (g(x1) − g(x_d))/e = k²(e + 2x_d)/((k² − x1²)(k² − x_d²))`.
 //!
-//! Near `x = 0`, `h`, `ℓ` and `φ` are evaluated from their Taylor series
-//! (radius [`SERIES_RADIUS`]); elsewhere from `ln_1p`.
+//! Near `x = 0` (`|x| <` [`SERIES_RADIUS`]), `h/x²`, `ℓ` and `φ` are
+//! evaluated from fixed polynomials of degree 19 (near-minimax, within 2 ulp;
+//! `scripts/log1p_parts_poly.py`); elsewhere from `ln_1p`.
 
-/// `|x|` below which `h`, `ℓ`, `φ` use their Taylor series instead of `ln_1p`.
+/// `|x|` below which `h`, `ℓ`, `φ` use their polynomials instead of `ln_1p`.
 pub const SERIES_RADIUS: f64 = 0.25;
 
 /// `|u|` below which `atanh(u)/u` uses its Taylor series `1 + u²/3 + u⁴/5 + u⁶/7 + u⁸/9`
 /// (truncation error below `u¹⁰/11 < 1e−20`).
 pub const ATANH_SERIES_RADIUS: f64 = 1e-2;
 
-/// Number of tabulated Taylor coefficients (enough for `|x| < SERIES_RADIUS`:
-/// `0.25^40 < 1e−24`).
-const SERIES_LEN: usize = 40;
-
-/// `[1/(n+1), 1/(n+2), (n+2)/(n+3)]` for `n = 0..SERIES_LEN`.
-const SERIES_COEF: [[f64; 3]; SERIES_LEN] = {
-    let mut c = [[0.0; 3]; SERIES_LEN];
-    let mut n = 0;
-    while n < SERIES_LEN {
-        let m = n as f64;
-        c[n] = [1.0 / (m + 1.0), 1.0 / (m + 2.0), (m + 2.0) / (m + 3.0)];
-        n += 1;
-    }
-    c
-};
-
 /// `(ℓ(x), h(x), φ(x))` with `ℓ = ln(1+x)/x`, `h = x − ln(1+x)` and
 /// `φ = (ℓ′(x) + ½)/x` (so `ℓ′ = −½ + x φ`), for `x > −1`.
 ///
 /// `ℓ > 0`, `h ≥ 0` and `φ > 0` (ℓ is convex), which is what makes the
-/// combinations below free of cancellation.
+/// combinations below free of cancellation. Inside [`SERIES_RADIUS`]:
+/// [`poly_parts`] (within 2 ulp); outside it: from `ln_1p`.
 #[inline]
 pub(crate) fn log1p_parts(x: f64) -> (f64, f64, f64) {
     if x.abs() < SERIES_RADIUS {
-        // ℓ = Σ_{n≥0} (−x)^n/(n+1); h = x² Σ_{n≥0} (−x)^n/(n+2);
-        // φ = Σ_{n≥0} (n+2)/(n+3) (−x)^n.
-        // Summed until (−x)^n < 1e−17 (the coefficients are ≤ 1, the sums ≈ 1, ½, ⅔).
-        let mut ell = 0.0;
-        let mut hs = 0.0;
-        let mut phi = 0.0;
-        let mut t = 1.0; // (−x)^n
-        for c in &SERIES_COEF {
-            ell += t * c[0];
-            hs += t * c[1];
-            phi += t * c[2];
-            t *= -x;
-            if t.abs() < 1e-17 {
-                break;
-            }
-        }
+        let [ell, hs, phi] = poly_parts(x);
         (ell, x * x * hs, phi)
     } else {
         let l = x.ln_1p();
@@ -87,190 +58,75 @@ pub(crate) fn log1p_parts(x: f64) -> (f64, f64, f64) {
     }
 }
 
-/// Largest number of four-lane vectors whose series [`log1p_parts_batch`]
-/// and [`series_sums_simd`] sum side by side (16 arguments: the 2n of n ≤ 8
-/// joints in one loop).
-pub(crate) const SERIES_VECTORS: usize = 4;
-
-/// The scalar loop's exit: it stops once `|(−x)ⁿ| < SERIES_TINY`.
-const SERIES_TINY: f64 = 1e-17;
-
-/// [`log1p_parts`] of every entry of `xs` into `out` (same length), bit for
-/// bit the same values, with the series of up to `4·SERIES_VECTORS` entries
-/// summed side by side in one loop.
+/// `[ℓ(x), h(x)/x², φ(x)]` for `|x| < SERIES_RADIUS` from their degree-19
+/// polynomials ([`LOG1P_POLY`](crate::log1p_poly::LOG1P_POLY): the
+/// interpolants at the Chebyshev nodes of `[−¼, ¼]`, generated and checked
+/// by `scripts/log1p_parts_poly.py`). The three functions are analytic
+/// there and near 1, ½, ⅔, so a fixed polynomial is accurate to a relative
+/// 1e−17 before rounding: within 2 ulp of the 60-digit series in f64 (the
+/// Taylor series summed term by term was within 4.9 ulp, with a term count
+/// that depends on `x`, a loop exit that mispredicts when it changes).
 ///
-/// The scalar loop adds term `n`, `(−x)ⁿ·c_n`, and stops once
-/// `|(−x)ⁿ⁺¹| < 1e-17`. The batch adds every term of every lane,
-/// unconditionally, until the lane with the largest `|x|` stops; a lane that
-/// would have stopped earlier adds a few more terms, each of magnitude
-/// `< 1e-17` (`|(−x)ⁿ|` rounded never increases with `n` as `|x| < 1`, and
-/// `c_n ≤ 1`), and those leave its sums unchanged bit for bit: for
-/// `|x| < 1/4` the sums are `ℓ ∈ (0.89, 1.16)`, `h/x² ∈ (0.42, 0.61)`,
-/// `φ ∈ (0.51, 0.93)`, where adjacent doubles are at least `2⁻⁵⁴ ≈ 5.6e-17`
-/// apart, so adding less than half of that (`2.8e-17`) rounds back to the
-/// same sum. The largest `|x|` has the largest `|(−x)ⁿ|` at every `n`
-/// (rounding is monotone), so its lane runs exactly the scalar loop's terms
-/// and stops last. Each vector's data chain is then one multiplication per
-/// term, with no compare or mask on it. Entries with `|x| ≥ SERIES_RADIUS`
-/// (and unused lanes) start at `(−x)⁰ = 0`, sum zeros and take the `ln_1p`
-/// branch of [`log1p_parts`].
+/// Evaluated as four Horner chains in `x⁴` (`q_k = Σ_m c_{4m+k} x^{4m}`),
+/// then `(q0 + x q1) + x²(q2 + x q3)`, every step a fused multiply-add; the
+/// same steps on four lanes in [`poly_parts_simd`], bit for bit.
+#[inline(always)]
+pub(crate) fn poly_parts(x: f64) -> [f64; 3] {
+    use crate::log1p_poly::LOG1P_POLY as C;
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let mut out = [0.0; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut q = [0.0f64; 4];
+        for (k, qk) in q.iter_mut().enumerate() {
+            let mut acc = C[16 + k][i];
+            for m in (0..4).rev() {
+                acc = acc.mul_add(x4, C[4 * m + k][i]);
+            }
+            *qk = acc;
+        }
+        let lo = x.mul_add(q[1], q[0]);
+        let hi = x.mul_add(q[3], q[2]);
+        *o = x2.mul_add(hi, lo);
+    }
+    out
+}
+
+/// [`poly_parts`] of four lanes `x` (`S::F64_LANES == 4`, AVX2): the same
+/// steps in every lane, bit for bit. Twelve independent Horner chains of four
+/// fused multiply-adds, no branch.
+#[inline(always)]
+pub(crate) fn poly_parts_simd<S: pulp::Simd>(simd: S, x: S::f64s) -> [S::f64s; 3] {
+    use crate::log1p_poly::LOG1P_POLY as C;
+    debug_assert_eq!(S::F64_LANES, 4);
+    // (no closures around the `simd` calls: a closure does not inherit the
+    // AVX2 context of `pulp`'s dispatch, and its intrinsics would not inline)
+    let x2 = simd.mul_f64s(x, x);
+    let x4 = simd.mul_f64s(x2, x2);
+    let mut out = [x; 3];
+    for (i, o) in out.iter_mut().enumerate() {
+        let mut q = [x; 4];
+        for (k, qk) in q.iter_mut().enumerate() {
+            let mut acc = simd.splat_f64s(C[16 + k][i]);
+            for m in (0..4).rev() {
+                acc = simd.mul_add_f64s(acc, x4, simd.splat_f64s(C[4 * m + k][i]));
+            }
+            *qk = acc;
+        }
+        let lo = simd.mul_add_f64s(x, q[1], q[0]);
+        let hi = simd.mul_add_f64s(x, q[3], q[2]);
+        *o = simd.mul_add_f64s(x2, hi, lo);
+    }
+    out
+}
+
+/// [`log1p_parts`] of every entry of `xs` into `out` (same length).
 #[inline(always)]
 pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)]) {
     debug_assert_eq!(xs.len(), out.len());
-    let group = 4 * SERIES_VECTORS;
-    for (xc, oc) in xs.chunks(group).zip(out.chunks_mut(group)) {
-        match xc.len().div_ceil(4) {
-            1 => series_group::<1>(xc, oc),
-            2 => series_group::<2>(xc, oc),
-            3 => series_group::<3>(xc, oc),
-            _ => series_group::<SERIES_VECTORS>(xc, oc),
-        }
+    for (o, &x) in out.iter_mut().zip(xs) {
+        *o = log1p_parts(x);
     }
-}
-
-/// `(x, (−x)⁰)` per lane of `V` four-lane vectors for up to `4V` entries:
-/// `(x, 1)` inside the series radius, `(0, 0)` outside it and in unused lanes.
-#[inline(always)]
-fn series_lanes<const V: usize>(xs: &[f64]) -> ([[f64; 4]; V], [[f64; 4]; V]) {
-    let (mut x, mut t) = ([[0.0f64; 4]; V], [[0.0f64; 4]; V]);
-    for (i, &v) in xs.iter().enumerate() {
-        if v.abs() < SERIES_RADIUS {
-            x[i / 4][i % 4] = v;
-            t[i / 4][i % 4] = 1.0;
-        }
-    }
-    (x, t)
-}
-
-/// Writes [`log1p_parts`] of `xs` (up to `4V` entries) from the series sums
-/// `(ℓ, h/x², φ)` of their lanes, or `ln_1p` outside the series radius.
-#[inline(always)]
-fn series_finish<const V: usize>(
-    xs: &[f64],
-    sums: &[[[f64; 4]; V]; 3],
-    out: &mut [(f64, f64, f64)],
-) {
-    for (i, (o, &v)) in out.iter_mut().zip(xs).enumerate() {
-        let (j, k) = (i / 4, i % 4);
-        *o = if v.abs() < SERIES_RADIUS {
-            (sums[0][j][k], v * v * sums[1][j][k], sums[2][j][k])
-        } else {
-            log1p_parts(v)
-        };
-    }
-}
-
-/// One group of [`log1p_parts_batch`] (up to `4V` entries), portable.
-#[inline(always)]
-fn series_group<const V: usize>(xs: &[f64], out: &mut [(f64, f64, f64)]) {
-    let (x, mut t) = series_lanes::<V>(xs);
-    let mut sums = [[[0.0f64; 4]; V]; 3]; // ℓ, h/x², φ
-    let x_max = x.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-    let mut t_max = 1.0; // |(−x_max)ⁿ|
-    for c in &SERIES_COEF {
-        for j in 0..V {
-            for k in 0..4 {
-                sums[0][j][k] += t[j][k] * c[0];
-                sums[1][j][k] += t[j][k] * c[1];
-                sums[2][j][k] += t[j][k] * c[2];
-                t[j][k] *= -x[j][k];
-            }
-        }
-        t_max *= x_max;
-        if t_max < SERIES_TINY {
-            break;
-        }
-    }
-    series_finish::<V>(xs, &sums, out);
-}
-
-/// The series sums `(ℓ, h/x², φ)` of [`log1p_parts`] for `V` four-lane
-/// vectors of arguments `x` (`S::F64_LANES == 4`, AVX2) with start terms
-/// `t0` (`1` in a lane inside the series radius, `0` elsewhere, where `x`
-/// must be 0 too): the loop of [`log1p_parts_batch`] (the rounding argument
-/// is there), bit for bit. Per vector and term: one multiplication on the
-/// `(−x)ⁿ` chain and three products added to the sums; the exit is a scalar
-/// chain of its own, `|x_max|ⁿ`.
-#[inline(always)]
-pub(crate) fn series_sums_simd<S: pulp::Simd, const V: usize>(
-    simd: S,
-    x: [S::f64s; V],
-    t0: [S::f64s; V],
-) -> [[S::f64s; V]; 3] {
-    debug_assert_eq!(S::F64_LANES, 4);
-    let zero = simd.splat_f64s(0.0);
-    // (no closures around the `simd` calls: a closure does not inherit the
-    // AVX2 context of `pulp`'s dispatch, and its intrinsics would not inline)
-    let mut neg_x = [zero; V];
-    let mut x_max = 0.0f64;
-    for j in 0..V {
-        neg_x[j] = simd.neg_f64s(x[j]);
-        x_max = x_max.max(simd.reduce_max_f64s(simd.abs_f64s(x[j])));
-    }
-    let mut t = t0;
-    let mut t_max = 1.0; // |(−x_max)ⁿ|
-    let mut sums = [[zero; V]; 3];
-    for cs in &SERIES_COEF {
-        let c = [
-            simd.splat_f64s(cs[0]),
-            simd.splat_f64s(cs[1]),
-            simd.splat_f64s(cs[2]),
-        ];
-        for j in 0..V {
-            for i in 0..3 {
-                sums[i][j] = simd.add_f64s(sums[i][j], simd.mul_f64s(t[j], c[i]));
-            }
-            t[j] = simd.mul_f64s(t[j], neg_x[j]);
-        }
-        t_max *= x_max;
-        if t_max < SERIES_TINY {
-            break;
-        }
-    }
-    sums
-}
-
-/// [`log1p_parts_batch`] with explicit four-lane vectors (`S::F64_LANES ==
-/// 4`, AVX2; [`series_sums_simd`]): the same lanes and operations, bit for
-/// bit.
-#[cfg(test)]
-#[inline(always)]
-pub(crate) fn log1p_parts_batch_simd<S: pulp::Simd>(
-    simd: S,
-    xs: &[f64],
-    out: &mut [(f64, f64, f64)],
-) {
-    debug_assert_eq!(xs.len(), out.len());
-    let group = 4 * SERIES_VECTORS;
-    for (xc, oc) in xs.chunks(group).zip(out.chunks_mut(group)) {
-        match xc.len().div_ceil(4) {
-            1 => series_group_simd::<S, 1>(simd, xc, oc),
-            2 => series_group_simd::<S, 2>(simd, xc, oc),
-            3 => series_group_simd::<S, 3>(simd, xc, oc),
-            _ => series_group_simd::<S, SERIES_VECTORS>(simd, xc, oc),
-        }
-    }
-}
-
-/// One group of [`log1p_parts_batch_simd`] (up to `4V` entries).
-#[cfg(test)]
-#[inline(always)]
-fn series_group_simd<S: pulp::Simd, const V: usize>(
-    simd: S,
-    xs: &[f64],
-    out: &mut [(f64, f64, f64)],
-) {
-    use pulp::bytemuck::cast_slice;
-    let (x, t) = series_lanes::<V>(xs);
-    let load = |a: &[f64; 4]| cast_slice::<f64, S::f64s>(a)[0];
-    let sums = series_sums_simd::<S, V>(simd, x.each_ref().map(load), t.each_ref().map(load));
-    let lanes = sums.map(|s| {
-        s.map(|v| {
-            let a: &[f64] = cast_slice(std::slice::from_ref(&v));
-            [a[0], a[1], a[2], a[3]]
-        })
-    });
-    series_finish::<V>(xs, &lanes, out);
 }
 
 /// `∂ρ/∂e` from the parts at `p = −e/a`, `r = e/b` (`ia = 1/a`, `ib = 1/b`):
@@ -462,80 +318,78 @@ impl JointTerms {
 mod tests {
     use super::*;
 
-    /// The batched series (and its AVX2 form, where the CPU has it) is the
-    /// scalar one bit for bit, for every batch length (full and partial lanes
-    /// of four, one and two groups of `4·SERIES_VECTORS`), arguments on both
-    /// sides of `SERIES_RADIUS` mixed in one batch (`ln_1p` lanes next to
-    /// series lanes), `x = ±0`, denormals and tiny arguments (a lane whose
-    /// series ends after one or two terms next to one that runs ≈ 28 terms,
-    /// its `(−x)ⁿ` underflowing meanwhile), and the largest arguments below
-    /// the radius.
+    /// `log1p_parts` against the 60-digit series (mpmath, rounded to f64;
+    /// `scripts/log1p_parts_poly.py` writes the table) at 240 arguments
+    /// inside the polynomials' radius, `±0`, denormals, tiny and largest
+    /// arguments included: within 3 ulp each (the script measures ≤ 1.93 ulp
+    /// against the exact values; the Taylor sum of earlier versions reached
+    /// 4.9 ulp, so the bound is not loose).
     #[test]
-    fn batch_is_the_scalar_parts_bit_for_bit() {
-        let below = SERIES_RADIUS.next_down();
-        let pool = [
-            0.0, 1e-300, -1e-9, 3e-4, -0.02, 0.07, -0.1999, 0.2499, -0.2499, 0.25, -0.25, 0.6,
-            -0.9, 3.0, 1e-17, -0.125, -0.0, 5e-324, -2.2e-308, below, -below, 1e-9, 3.2e-9, -1e-17,
-            0.1, -0.05, 1.5e-3, -7e-6, 0.2, -0.24, 0.125, 0.0625,
-        ];
-        let bits = |v: &[(f64, f64, f64)]| -> Vec<[u64; 3]> {
-            v.iter()
-                .map(|p| [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()])
-                .collect()
-        };
-        for len in 1..=pool.len() + 3 {
-            for shift in 0..pool.len() {
-                let xs: Vec<f64> = (0..len)
-                    .map(|i| pool[(i * 7 + shift) % pool.len()])
-                    .collect();
-                let mut out = vec![(0.0, 0.0, 0.0); len];
-                log1p_parts_batch(&xs, &mut out);
-                let scalar: Vec<_> = xs.iter().map(|&x| log1p_parts(x)).collect();
-                assert_eq!(bits(&out), bits(&scalar), "portable, {xs:?}");
-                #[cfg(target_arch = "x86_64")]
-                if let Some(v3) = pulp::x86::V3::try_new() {
-                    let mut wide = vec![(0.0, 0.0, 0.0); len];
-                    log1p_parts_batch_simd(v3, &xs, &mut wide);
-                    assert_eq!(bits(&wide), bits(&scalar), "AVX2 lanes, {xs:?}");
+    fn parts_match_the_60_digit_golden_values() {
+        let table = include_str!("../tests/data/log1p_parts_golden.csv");
+        let mut rows = 0;
+        for line in table.lines().filter(|l| !l.starts_with('#')) {
+            let v: Vec<f64> = line.split(',').map(|t| t.trim().parse().unwrap()).collect();
+            let [x, ell, hs, phi] = v[..] else {
+                panic!("row {line}")
+            };
+            let (l, h, f) = log1p_parts(x);
+            let got = [l, if x == 0.0 { 0.5 } else { h / (x * x) }, f];
+            // h itself: x²·(h/x²), compare the factor where x² is normal
+            let want = [ell, hs, phi];
+            for k in 0..3 {
+                if k == 1 && (x * x) < f64::MIN_POSITIVE * 1e3 {
+                    assert_eq!(h, x * x * poly_parts(x)[1], "h at tiny x = {x:e}");
+                    continue;
                 }
+                let ulp = (want[k].next_up() - want[k]).abs();
+                let err = (got[k] - want[k]).abs() / ulp;
+                assert!(
+                    err <= 3.0,
+                    "part {k} at x = {x:e}: {} vs {} ({err} ulp)",
+                    got[k],
+                    want[k]
+                );
             }
+            rows += 1;
         }
+        assert_eq!(rows, 240);
     }
 
-    /// The unmasked batch (every lane adds terms until the lane with the
-    /// largest `|x|` stops) on 4000 random batches: arguments log-uniform in
-    /// magnitude over `[1e-20, 1/4)` with random signs, one lane of each
-    /// batch close to the radius so that the others add many terms below
-    /// `1e-17` — bit for bit the scalar loop, portable and AVX2.
+    /// The four-lane polynomials (AVX2, where the CPU has it) are the scalar
+    /// ones bit for bit, lane by lane, and `log1p_parts_batch` is
+    /// `log1p_parts` entry by entry.
     #[test]
-    fn extra_tiny_terms_leave_the_sums_unchanged() {
+    fn lanes_and_batch_are_the_scalar_parts_bit_for_bit() {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-        let bits = |v: &[(f64, f64, f64)]| -> Vec<[u64; 3]> {
-            v.iter()
-                .map(|p| [p.0.to_bits(), p.1.to_bits(), p.2.to_bits()])
-                .collect()
-        };
-        for _ in 0..4000 {
-            let len = rng.random_range(1..=16);
-            let mut xs: Vec<f64> = (0..len)
-                .map(|_| {
-                    let mag = 10f64.powf(rng.random_range(-20.0..SERIES_RADIUS.log10()));
+        let below = SERIES_RADIUS.next_down();
+        let pool = [
+            0.0, -0.0, 1e-300, 5e-324, -2.2e-308, below, -below, 1e-9, -0.125,
+        ];
+        for case in 0..4000 {
+            let xs: [f64; 4] = std::array::from_fn(|i| match (case + i) % 3 {
+                0 => pool[rng.random_range(0..pool.len())],
+                1 => rng.random_range(-below..below),
+                _ => {
+                    let mag = 10f64.powf(rng.random_range(-20.0..below.log10()));
                     if rng.random_bool(0.5) { mag } else { -mag }
-                })
-                .collect();
-            let far = rng.random_range(0..len);
-            xs[far] = rng.random_range(0.2..SERIES_RADIUS)
-                * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
-            let scalar: Vec<_> = xs.iter().map(|&x| log1p_parts(x)).collect();
-            let mut out = vec![(0.0, 0.0, 0.0); len];
-            log1p_parts_batch(&xs, &mut out);
-            assert_eq!(bits(&out), bits(&scalar), "portable, {xs:?}");
+                }
+            });
+            let scalar = xs.map(poly_parts);
             #[cfg(target_arch = "x86_64")]
             if let Some(v3) = pulp::x86::V3::try_new() {
-                log1p_parts_batch_simd(v3, &xs, &mut out);
-                assert_eq!(bits(&out), bits(&scalar), "AVX2, {xs:?}");
+                use pulp::bytemuck::cast;
+                let lanes: [[f64; 4]; 3] = v3.vectorize(|| poly_parts_simd(v3, cast(xs))).map(cast);
+                for i in 0..4 {
+                    for k in 0..3 {
+                        assert_eq!(lanes[k][i].to_bits(), scalar[i][k].to_bits(), "{xs:?}");
+                    }
+                }
             }
+            let mut out = [(0.0, 0.0, 0.0); 4];
+            log1p_parts_batch(&xs, &mut out);
+            assert_eq!(out, xs.map(log1p_parts));
         }
     }
 }

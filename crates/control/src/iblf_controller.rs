@@ -4,7 +4,7 @@
 use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
 use crate::iblf::{JointTerms, log1p_parts_batch};
-use crate::iblf_lanes::{JointSignals, LaneParams, first_step_lanes};
+use crate::iblf_lanes::{JointSignals, LaneParams, first_step_lanes, inputs_inside_lanes};
 use crate::law::{Core, Law};
 use crate::network_part::{AdaptScheme, NetworkPart};
 use crate::tau2::{Tau2Form, tau2};
@@ -78,7 +78,13 @@ pub struct IblfController<N: RbfNetwork> {
 /// ([`first_step_lanes`]) where the CPU has them, else per joint with the
 /// `ln(1 + x)` parts of all joints in one batch ([`log1p_parts_batch`]).
 /// The same arithmetic either way, bit for bit. Returns `V1`.
+///
+/// With `check`, it first checks in the same pass that every input is
+/// finite and inside the barrier (`|x_1i| < k_ai`, `|x_di| < k_ai`) and
+/// returns `None`, with nothing written, if one is not; the caller then
+/// finds the typed error with the per-joint checks.
 struct FirstStep<'a, 'b> {
+    check: bool,
     params: &'a IblfParams,
     lanes: &'a LaneParams,
     /// Scratch of the per-joint path: `(1/a, 1/b)` per joint, the `2n`
@@ -90,11 +96,12 @@ struct FirstStep<'a, 'b> {
 }
 
 impl pulp::WithSimd for FirstStep<'_, '_> {
-    type Output = f64;
+    type Output = Option<f64>;
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, simd: S) -> f64 {
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> Option<f64> {
         let Self {
+            check,
             params: p,
             lanes,
             inv,
@@ -103,9 +110,15 @@ impl pulp::WithSimd for FirstStep<'_, '_> {
             mut sig,
         } = self;
         if S::F64_LANES == 4 {
-            return first_step_lanes(simd, lanes, &mut sig);
+            if check && !inputs_inside_lanes(simd, lanes, &sig) {
+                return None;
+            }
+            return Some(first_step_lanes(simd, lanes, &mut sig));
         }
         let s = &mut sig;
+        if check && !(0..s.x1.len()).all(|i| inputs_inside(p.ka[i], s, i)) {
+            return None;
+        }
         for i in 0..s.x1.len() {
             let (ka, xd) = (p.ka[i], s.xd[i]);
             let iv = JointTerms::inverses(xd, ka);
@@ -137,8 +150,21 @@ impl pulp::WithSimd for FirstStep<'_, '_> {
             s.z[i] = s.x2[i] - vc.alpha;
             s.g[i] = t.g;
         }
-        v1
+        Some(v1)
     }
+}
+
+/// Joint `i`'s inputs are finite and inside the barrier `k_a`: `|x1| < k_a`,
+/// `|x_d| < k_a` (false for NaN, and `k_a` is finite) and `x2`, `ẋ_d`, `ẍ_d`
+/// finite — what [`check_step_finite`](crate::validation::check_step_finite)
+/// and [`Law::check_barrier`] accept, per joint.
+#[inline(always)]
+fn inputs_inside(ka: f64, s: &JointSignals<'_>, i: usize) -> bool {
+    s.x1[i].abs() < ka
+        && s.xd[i].abs() < ka
+        && s.x2[i].is_finite()
+        && s.xd_dot[i].is_finite()
+        && s.xd_ddot[i].is_finite()
 }
 
 impl<N: RbfNetwork> IblfController<N> {
@@ -326,8 +352,36 @@ impl<N: RbfNetwork> Law for IblfController<N> {
     /// The terms are [`JointTerms::new`]'s, bit for bit, evaluated four
     /// joints at a time ([`FirstStep`]).
     fn first_step(&mut self, x1: &[f64], x2: &[f64], r: &Reference<'_>) {
+        self.first_step_with(false, x1, x2, r);
+    }
+
+    /// The default's checks fused into the first step's pass ([`FirstStep`]
+    /// with `check`); only when an input fails them do the per-joint checks
+    /// run, to name the first one (the same error as the default).
+    fn checked_first_step(
+        &mut self,
+        x1: &[f64],
+        x2: &[f64],
+        r: &Reference<'_>,
+    ) -> Result<(), StepError> {
+        if self.first_step_with(true, x1, x2, r) {
+            return Ok(());
+        }
+        crate::validation::check_step_finite(x1, x2, r)?;
+        self.check_barrier(x1, r)?;
+        // (not reached: the fused check fails only where these do)
+        self.first_step(x1, x2, r);
+        Ok(())
+    }
+}
+
+impl<N: RbfNetwork> IblfController<N> {
+    /// [`Law::first_step`]; with `check`, only if every input is finite and
+    /// inside the barrier (else nothing is written and it returns false).
+    fn first_step_with(&mut self, check: bool, x1: &[f64], x2: &[f64], r: &Reference<'_>) -> bool {
         let d = &mut self.core.diag;
         let v1 = self.arch.dispatch(FirstStep {
+            check,
             params: &self.params,
             lanes: &self.lanes,
             inv: &mut self.inv,
@@ -346,9 +400,13 @@ impl<N: RbfNetwork> Law for IblfController<N> {
                 g: &mut self.g,
             },
         });
+        let Some(v1) = v1 else {
+            return false;
+        };
         d.v1 = v1;
         let p = &self.params;
         tau2(self.tau2_form, &self.g, &d.e, &d.z, &p.k2, &mut d.tau2);
+        true
     }
 }
 
@@ -402,6 +460,7 @@ mod tests {
                         unreachable!()
                     };
                     let op = FirstStep {
+                        check: true,
                         params: &params,
                         lanes: &lanes,
                         inv: &mut inv,
@@ -424,7 +483,8 @@ mod tests {
                         v3.vectorize(|| op.with_simd(v3))
                     } else {
                         op.with_simd(pulp::Scalar::new())
-                    };
+                    }
+                    .expect("inputs inside the barrier");
                     let mut bits: Vec<u64> = out.iter().flatten().map(|v| v.to_bits()).collect();
                     bits.push(v1.to_bits());
                     bits

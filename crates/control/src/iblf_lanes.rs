@@ -1,23 +1,24 @@
 //! The iBLF controller's first backstepping step (11), its `α̇` and the iBLF
 //! terms of §3.1, laid out across joints: four joints per four-lane vector
-//! (AVX2), up to eight joints per block, the `ln(1 + x)` series of the
-//! block's `2·8` arguments in one loop ([`series_sums_simd`]).
+//! (AVX2), up to eight joints per block, the `ln(1 + x)` parts of the
+//! block's `2·8` arguments four at a time ([`poly_parts_simd`]).
 //!
 //! Every lane performs exactly the operations, in exactly the order, of the
 //! per-joint path — [`JointTerms::new`](crate::iblf::JointTerms::new) and
 //! [`virtual_control_from_terms`](crate::virtual_control::virtual_control_from_terms)
 //! — so the results are theirs bit for bit (IEEE-754 `+ − × ÷` are correctly
-//! rounded whatever the register width; no FMA: Rust does not contract
-//! `a*b + c`). Arguments outside the series radius take the scalar `ln_1p`
+//! rounded whatever the register width; the polynomials' fused multiply-adds
+//! are `f64::mul_add` in the per-joint path, and Rust contracts no other
+//! `a*b + c`). Arguments outside the polynomials' radius take the scalar `ln_1p`
 //! branch of [`log1p_parts`] lane by lane. Unused lanes of the last vector
 //! carry a harmless joint (`x = 0`, `k_a = k_1 = 1`) whose results are
 //! dropped.
 
-use crate::iblf::{SERIES_RADIUS, log1p_parts, series_sums_simd};
+use crate::iblf::{SERIES_RADIUS, log1p_parts, poly_parts_simd};
 use pulp::bytemuck::{cast, cast_slice, cast_slice_mut};
 
 /// Joints per block of [`first_step_lanes`]: two four-lane vectors, so the
-/// block's `2·8` series arguments fill [`crate::iblf::SERIES_VECTORS`] vectors.
+/// block's `2·8` arguments of the `ln(1 + x)` parts fill four vectors.
 const BLOCK: usize = 8;
 
 /// Per-joint parameters padded to whole four-lane vectors (`⌈n/4⌉` of them;
@@ -89,6 +90,44 @@ pub(crate) fn first_step_lanes<S: pulp::Simd>(
     v1
 }
 
+/// Every joint's inputs are finite and inside the barrier: `|x_1i| < k_ai`
+/// and `|x_di| < k_ai` (false for NaN; `k_a` is finite), `x_2i`, `ẋ_di`,
+/// `ẍ_di` finite (`|v| < ∞`), four joints per vector (padding lanes are 0
+/// against `k_a = 1`, inside).
+#[inline(always)]
+pub(crate) fn inputs_inside_lanes<S: pulp::Simd>(
+    simd: S,
+    p: &LaneParams,
+    sig: &JointSignals<'_>,
+) -> bool {
+    let s = simd;
+    let inf = s.splat_f64s(f64::INFINITY);
+    let mut all = !0u64;
+    for j0 in (0..sig.x1.len()).step_by(4) {
+        let ka: S::f64s = cast(p.ka[j0 / 4]);
+        // (no closure around the `simd` calls, see `block`)
+        let m = s.and_m64s(
+            s.and_m64s(below(s, sig.x1, j0, ka), below(s, sig.xd, j0, ka)),
+            s.and_m64s(
+                below(s, sig.x2, j0, inf),
+                s.and_m64s(
+                    below(s, sig.xd_dot, j0, inf),
+                    below(s, sig.xd_ddot, j0, inf),
+                ),
+            ),
+        );
+        let l: [u64; 4] = cast(m);
+        all &= (l[0] & l[1]) & (l[2] & l[3]);
+    }
+    all != 0
+}
+
+/// `|v_j| < bound_j` for the lanes `j0 .. j0 + 4` of `v` (0 beyond its end).
+#[inline(always)]
+fn below<S: pulp::Simd>(simd: S, v: &[f64], j0: usize, bound: S::f64s) -> S::m64s {
+    simd.less_than_f64s(simd.abs_f64s(load::<S>(v, j0, 0.0)), bound)
+}
+
 /// Lanes `j0 .. j0 + 4` of `s` as a vector (`pad` beyond the end of `s`).
 #[inline(always)]
 fn load<S: pulp::Simd>(s: &[f64], j0: usize, pad: f64) -> S::f64s {
@@ -119,7 +158,7 @@ fn store<S: pulp::Simd>(s: &mut [f64], j0: usize, v: S::f64s) {
     }
 }
 
-/// One block of `m ≤ 4V` joints from `j0` (`V` vectors; `W = 2V` series
+/// One block of `m ≤ 4V` joints from `j0` (`V` vectors; `W = 2V` argument
 /// vectors: the `p = −e/a` of the block, then its `r = e/b`). Returns `v1`
 /// plus the block's `V1_i` in joint order.
 ///
@@ -155,55 +194,40 @@ fn block<S: pulp::Simd, const V: usize, const W: usize>(
         args[k] = s.mul_f64s(s.neg_f64s(e[k]), ia[k]);
         args[V + k] = s.mul_f64s(e[k], ib[k]);
     }
-    // series lanes: (x, 1) inside the radius, (0, 0) outside (ln_1p below)
+    // polynomial lanes: x inside the radius, 0 outside (ln_1p below)
     let radius = s.splat_f64s(SERIES_RADIUS);
-    let (mut xs, mut t0) = ([zero; W], [zero; W]);
-    let mut all_inside = true;
+    let mut xs = [zero; W];
+    let mut all_inside = !0u64;
     for w in 0..W {
         let inside = s.less_than_f64s(s.abs_f64s(args[w]), radius);
         xs[w] = s.select_f64s(inside, args[w], zero);
-        t0[w] = s.select_f64s(inside, one, zero);
-        let l: [f64; 4] = cast(t0[w]);
-        all_inside &= (l[0] + l[1]) + (l[2] + l[3]) == 4.0;
+        let l: [u64; 4] = cast(inside);
+        all_inside &= (l[0] & l[1]) & (l[2] & l[3]);
     }
     let [mut ell, hsum, mut phi] = if W == 2 && m <= 2 {
         // one or two joints: p and r share one vector, [p0, p1, r0, r1]
-        let half = |v: [S::f64s; W]| -> S::f64s {
-            let (p, r): ([f64; 4], [f64; 4]) = (cast(v[0]), cast(v[1]));
-            cast([p[0], p[1], r[0], r[1]])
-        };
-        let [l, hs, f] = series_sums_simd::<S, 1>(s, [half(xs)], [half(t0)]);
-        let split = |v: [S::f64s; 1]| -> [S::f64s; W] {
-            let a: [f64; 4] = cast(v[0]);
+        let (p, r): ([f64; 4], [f64; 4]) = (cast(xs[0]), cast(xs[1]));
+        let [l, hs, f] = poly_parts_simd(s, cast([p[0], p[1], r[0], r[1]]));
+        let split = |v: S::f64s| -> [S::f64s; W] {
+            let a: [f64; 4] = cast(v);
             let mut out = [zero; W];
             out[0] = cast([a[0], a[1], a[0], a[1]]);
             out[1] = cast([a[2], a[3], a[2], a[3]]);
             out
         };
         [split(l), split(hs), split(f)]
-    } else if W == 4 {
-        // two series of two vectors each: 2·(3 sums + t + −x) + 3 coefficient
-        // registers fit the 16 AVX2 registers (one series of four spills its
-        // sums to the stack and adds a store–load to every step of their
-        // chains); each vector's sums are the same either way (a lane stops
-        // with the largest |x| of its series, and extra terms < 1e-17 round
-        // away, see `series_sums_simd`)
-        let lo = series_sums_simd::<S, 2>(s, [xs[0], xs[1]], [t0[0], t0[1]]);
-        let hi = series_sums_simd::<S, 2>(s, [xs[2], xs[3]], [t0[2], t0[3]]);
+    } else {
         let mut out = [[zero; W]; 3];
-        for i in 0..3 {
-            out[i][..2].copy_from_slice(&lo[i]);
-            out[i][2..].copy_from_slice(&hi[i]);
+        for w in 0..W {
+            [out[0][w], out[1][w], out[2][w]] = poly_parts_simd(s, xs[w]);
         }
         out
-    } else {
-        series_sums_simd::<S, W>(s, xs, t0)
     };
     let mut h = [zero; W];
     for w in 0..W {
         h[w] = s.mul_f64s(s.mul_f64s(args[w], args[w]), hsum[w]);
     }
-    if !all_inside {
+    if all_inside == 0 {
         // lanes outside the radius (real joints only; padding is x = 0): ln_1p
         for w in 0..W {
             let live = m.saturating_sub(4 * (w % V)).min(4);
@@ -288,9 +312,9 @@ mod tests {
 
     /// The four-lane first step (AVX2, where the CPU has it) is the per-joint
     /// `JointTerms::new` + `virtual_control_from_terms` bit for bit, for
-    /// n = 1…19 (one and two joints sharing a series vector, partial and full
+    /// n = 1…19 (one and two joints sharing a polynomial vector, partial and full
     /// vectors, one to three blocks), with errors that put arguments inside
-    /// and outside the series radius (`ln_1p` lanes), `e = 0` and tiny errors.
+    /// and outside the polynomials' radius (`ln_1p` lanes), `e = 0` and tiny errors.
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn lanes_are_the_per_joint_terms_bit_for_bit() {
@@ -306,7 +330,7 @@ mod tests {
                     .iter()
                     .map(|k| k * rng.random_range(-0.95..0.95))
                     .collect();
-                // x1 inside the barrier; the error's size spans the series, the
+                // x1 inside the barrier; the error's size spans the polynomials, the
                 // ln_1p branch (|e| ≥ (k ∓ x_d)/4), tiny values and exact zeros
                 let x1: Vec<f64> = (0..n)
                     .map(|i| {

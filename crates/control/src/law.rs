@@ -6,7 +6,7 @@
 use crate::controller::{Controller, Diagnostics, InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
 use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart, NnState};
-use crate::validation::{check_step_inputs, check_tau};
+use crate::validation::{assert_step_lengths, check_step_finite, check_tau};
 use crate::virtual_control::virtual_control_plain;
 use nn::RbfNetwork;
 
@@ -132,6 +132,23 @@ pub(crate) trait Law {
     /// The first backstepping step and the feedback term: writes `e`, `z`, `α`,
     /// `α̇`, `τ2` and `V1` into `core().diag` (inside the barrier).
     fn first_step(&mut self, x1: &[f64], x2: &[f64], r: &Reference<'_>);
+
+    /// The input checks, then [`first_step`](Self::first_step): the first
+    /// non-finite input ([`StepError::NonFinite`]), then
+    /// [`check_barrier`](Self::check_barrier), with nothing modified on an
+    /// error. Lengths are checked by the caller. A law may override it to
+    /// fuse the checks into its first step (same errors, same order).
+    fn checked_first_step(
+        &mut self,
+        x1: &[f64],
+        x2: &[f64],
+        r: &Reference<'_>,
+    ) -> Result<(), StepError> {
+        check_step_finite(x1, x2, r)?;
+        self.check_barrier(x1, r)?;
+        self.first_step(x1, x2, r);
+        Ok(())
+    }
 }
 
 impl<C: Law> Controller for C {
@@ -154,9 +171,8 @@ impl<C: Law> Controller for C {
         r: &Reference<'_>,
         tau: &mut [f64],
     ) -> Result<(), StepError> {
-        check_step_inputs(self.dof(), x1, x2, r, tau)?;
-        self.check_barrier(x1, r)?;
-        self.first_step(x1, x2, r);
+        assert_step_lengths(self.dof(), x1, x2, r, tau);
+        self.checked_first_step(x1, x2, r)?;
         self.core_mut().network_step(x1, x2, tau)
     }
 

@@ -10,6 +10,7 @@ pub mod iblf;
 pub mod iblf_controller;
 mod iblf_lanes;
 mod law;
+mod log1p_poly;
 pub mod log_blf;
 pub mod network_part;
 pub mod tau2;

@@ -136,16 +136,17 @@ pub fn check_initial_state(x1_0: &[f64], ka: &[f64]) -> Result<(), ConfigError> 
     Ok(())
 }
 
-/// Step-input check shared by the controllers: lengths (assert — programmer
-/// error) and finiteness (typed).
+/// The step inputs' lengths, shared by the controllers: every slice has
+/// length `n` (assert — a programmer error, not user input).
 #[track_caller]
-pub(crate) fn check_step_inputs(
+#[inline]
+pub(crate) fn assert_step_lengths(
     n: usize,
     x1: &[f64],
     x2: &[f64],
     r: &Reference<'_>,
     tau: &[f64],
-) -> Result<(), StepError> {
+) {
     assert!(
         x1.len() == n
             && x2.len() == n
@@ -155,6 +156,16 @@ pub(crate) fn check_step_inputs(
             && tau.len() == n,
         "controller step: every slice must have length dof = {n}"
     );
+}
+
+/// The step inputs' finiteness, shared by the controllers: the first
+/// non-finite entry of `x1`, `x2`, `x_d`, `ẋ_d`, `ẍ_d` (in that order) as
+/// [`StepError::NonFinite`].
+pub(crate) fn check_step_finite(
+    x1: &[f64],
+    x2: &[f64],
+    r: &Reference<'_>,
+) -> Result<(), StepError> {
     let sig: [(&'static str, &[f64]); 5] = [
         ("x1", x1),
         ("x2", x2),
