@@ -267,6 +267,108 @@ fn step_outcomes_at_the_barrier_are_typed_never_nan() {
     ));
 }
 
+/// The iBLF checks its inputs inside the first step's pass (four joints per
+/// vector): for n = 1…9 (partial and whole vectors, two blocks), one bad
+/// entry at a time — NaN, ±∞ in any of the five signals, `x1` or `x_d` at,
+/// one ulp past or far past the barrier — the error is the one the rules
+/// give (the first non-finite entry in the order `x1, x2, x_d, ẋ_d, ẍ_d`,
+/// else the first joint at or past the barrier, `x1` before `x_d`), and the
+/// diagnostics of the last good step are left as they were.
+#[test]
+fn fused_input_checks_give_the_first_error_and_write_nothing() {
+    let names = ["x1", "x2", "xd", "xd_dot", "xd_ddot"];
+    for n in 1..=9usize {
+        let ka: Vec<f64> = (0..n).map(|i| 0.8 + 0.3 * i as f64).collect();
+        let p = IblfParams {
+            k1: vec![5.0; n],
+            k2: vec![3.0; n],
+            ka: ka.clone(),
+        };
+        let mut c = IblfController::dcrbf(p, &[-1.0, 1.0], 1.0, 2.0, 0.1).unwrap();
+        let good: [Vec<f64>; 5] = std::array::from_fn(|s| {
+            (0..n)
+                .map(|i| match s {
+                    0 => 0.3 * ka[i] * (i as f64 + 0.5).sin(),
+                    2 => 0.2 * ka[i] * (i as f64 + 1.5).cos(),
+                    _ => 0.4 * (s as f64 + i as f64).sin(),
+                })
+                .collect()
+        });
+        let mut tau = vec![0.0; n];
+        let step = |c: &mut IblfController<Dcrbf>, v: &[Vec<f64>; 5], tau: &mut [f64]| {
+            let r = Reference {
+                xd: &v[2],
+                xd_dot: &v[3],
+                xd_ddot: &v[4],
+            };
+            c.compute(&v[0], &v[1], &r, tau)
+        };
+        step(&mut c, &good, &mut tau).unwrap();
+        let before = c.diagnostics().clone();
+        for joint in 0..n {
+            for sig in 0..5 {
+                let mut bad_values = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+                if sig == 0 || sig == 2 {
+                    let k = ka[joint];
+                    bad_values.extend([k, -k, k.next_up(), -3.0 * k]);
+                }
+                for &bad in &bad_values {
+                    let mut v = good.clone();
+                    v[sig][joint] = bad;
+                    let want = if !bad.is_finite() {
+                        StepError::NonFinite {
+                            what: names[sig],
+                            joint,
+                        }
+                    } else if sig == 0 {
+                        StepError::BarrierReached {
+                            joint,
+                            x1: bad,
+                            ka: ka[joint],
+                        }
+                    } else {
+                        StepError::ReferenceOutsideBarrier {
+                            joint,
+                            xd: bad,
+                            ka: ka[joint],
+                        }
+                    };
+                    assert_eq!(
+                        step(&mut c, &v, &mut tau),
+                        Err(want),
+                        "n {n}, joint {joint}, {} = {bad}",
+                        names[sig]
+                    );
+                    assert_eq!(c.diagnostics(), &before, "n {n}: diagnostics written");
+                }
+            }
+        }
+        // two bad entries: the first in the rules' order wins
+        if n > 1 {
+            let mut v = good.clone();
+            v[2][0] = 2.0 * ka[0];
+            v[1][n - 1] = f64::NAN;
+            assert_eq!(
+                step(&mut c, &v, &mut tau),
+                Err(StepError::NonFinite {
+                    what: "x2",
+                    joint: n - 1
+                })
+            );
+            v[1][n - 1] = 0.0;
+            v[0][n - 1] = ka[n - 1];
+            assert_eq!(
+                step(&mut c, &v, &mut tau),
+                Err(StepError::ReferenceOutsideBarrier {
+                    joint: 0,
+                    xd: 2.0 * ka[0],
+                    ka: ka[0]
+                })
+            );
+        }
+    }
+}
+
 /// τ = τ1 + τ2 with τ1 = −ŴᵀS(Z), Z built independently here, for both layouts and an input scale.
 #[test]
 fn tau_is_tau1_plus_tau2_for_both_layouts() {
