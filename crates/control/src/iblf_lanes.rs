@@ -133,12 +133,14 @@ fn below<S: pulp::Simd>(simd: S, v: &[f64], j0: usize, bound: S::f64s) -> S::m64
 fn load<S: pulp::Simd>(s: &[f64], j0: usize, pad: f64) -> S::f64s {
     match s.get(j0..j0 + 4) {
         Some(c) => cast_slice::<f64, S::f64s>(c)[0],
-        None => {
-            // lane by lane (a `copy_from_slice` of a variable length is a
-            // `memcpy` call)
-            let at = |i: usize| s.get(j0 + i).copied().unwrap_or(pad);
-            cast([at(0), at(1), at(2), at(3)])
-        }
+        // the last one to three lanes by their count (a `copy_from_slice` of
+        // a variable length is a `memcpy` call)
+        None => cast(match *s.get(j0..).unwrap_or(&[]) {
+            [a] => [a, pad, pad, pad],
+            [a, b] => [a, b, pad, pad],
+            [a, b, c] => [a, b, c, pad],
+            _ => [pad; 4],
+        }),
     }
 }
 
@@ -149,10 +151,11 @@ fn store<S: pulp::Simd>(s: &mut [f64], j0: usize, v: S::f64s) {
         Some(c) => cast_slice_mut::<f64, S::f64s>(c)[0] = v,
         None => {
             let a: [f64; 4] = cast(v);
-            for (i, &ai) in a.iter().enumerate() {
-                if let Some(o) = s.get_mut(j0 + i) {
-                    *o = ai;
-                }
+            match s.get_mut(j0..) {
+                Some([x]) => *x = a[0],
+                Some([x, y]) => (*x, *y) = (a[0], a[1]),
+                Some([x, y, z]) => (*x, *y, *z) = (a[0], a[1], a[2]),
+                _ => {}
             }
         }
     }

@@ -41,6 +41,7 @@ impl Tau2Form {
 ///
 /// Panics (assert) on length mismatch.
 #[track_caller]
+#[inline]
 pub fn tau2(form: Tau2Form, g: &[f64], e: &[f64], z: &[f64], k2: &[f64], out: &mut [f64]) {
     let n = out.len();
     assert!(
