@@ -5,7 +5,7 @@
 
 use crate::controller::{Controller, Diagnostics, InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
-use crate::network_part::{AdaptScheme, D_PER_JOINT, NetworkPart, NnState};
+use crate::network_part::{AdaptScheme, D_PER_JOINT, InputSignals, NetworkPart, NnState};
 use crate::validation::{assert_step_lengths, check_step_finite, check_tau};
 use crate::virtual_control::virtual_control_plain;
 use nn::RbfNetwork;
@@ -75,17 +75,16 @@ impl<N: RbfNetwork> Core<N> {
         // is a `memcpy` call), and whether every τ_i is finite in the same pass
         let mut finite = true;
         if let Some(nn) = &mut self.nn {
-            nn.fill_input(
-                self.layout,
+            let sig = InputSignals {
+                layout: self.layout,
                 x1,
                 x2,
-                &d.e,
-                &d.z,
-                &d.alpha,
-                &d.alpha_dot,
-                &mut d.nn_input,
-            );
-            nn.eval(&d.nn_input, &d.z, &mut d.tau1, &mut d.weight_norms);
+                e: &d.e,
+                z: &d.z,
+                alpha: &d.alpha,
+                alpha_dot: &d.alpha_dot,
+            };
+            nn.eval(sig, &mut d.nn_input, &mut d.tau1, &mut d.weight_norms);
             for ((t, t2), t1) in tau.iter_mut().zip(&d.tau2).zip(&d.tau1) {
                 *t = t2 + t1;
                 finite &= t.is_finite();

@@ -316,10 +316,11 @@ fn fused_pair_simd<S: pulp::Simd>(
 /// path) then nests in this context, which measured ≈ 2–3 % off the n = 2
 /// step (one context switch fewer per step).
 struct FusedPass<'a, N> {
-    /// The network and its input `Z`: the regressor is evaluated first, in
-    /// the same AVX2 context (one dispatch for the network half of a step).
+    /// The network and its input `Z` (filled first, [`InputFill`]): the
+    /// regressor is evaluated first, in the same AVX2 context (one dispatch
+    /// for the network half of a step).
     network: &'a N,
-    zin: &'a [f64],
+    input: InputFill<'a>,
     w: &'a [f64],
     s: &'a mut [f64],
     z: &'a [f64],
@@ -341,7 +342,7 @@ impl<N: RbfNetwork> pulp::WithSimd for FusedPass<'_, N> {
     fn with_simd<S: pulp::Simd>(self, simd: S) {
         let Self {
             network,
-            zin,
+            input,
             w,
             s,
             z,
@@ -352,6 +353,7 @@ impl<N: RbfNetwork> pulp::WithSimd for FusedPass<'_, N> {
             tau1,
             norms,
         } = self;
+        let zin = input.fill(simd);
         network.regressor(zin, s);
         let s: &[f64] = s;
         let rows = s.len();
@@ -423,6 +425,76 @@ impl<N: RbfNetwork> pulp::WithSimd for FusedPass<'_, N> {
             *t = -dot;
             *nrm = sq.sqrt();
         }
+    }
+}
+
+/// The per-joint signals the network input `Z` is made of (length n each):
+/// `ξ_j = c ⊙ [a_j, b_j, α_j, α̇_j]` (eq. 65 / Fig. 2), `(a, b) = (x1, x2)`
+/// for [`InputLayout::State`] or `(e, z)` for [`InputLayout::Error`], `c`
+/// the per-dimension scale.
+pub(crate) struct InputSignals<'a> {
+    pub(crate) layout: InputLayout,
+    pub(crate) x1: &'a [f64],
+    pub(crate) x2: &'a [f64],
+    pub(crate) e: &'a [f64],
+    pub(crate) z: &'a [f64],
+    pub(crate) alpha: &'a [f64],
+    pub(crate) alpha_dot: &'a [f64],
+}
+
+/// [`InputSignals`] with the scale `c` (length 4n) and the output `Z`.
+struct InputFill<'a> {
+    sig: InputSignals<'a>,
+    scale: &'a [f64],
+    zin: &'a mut [f64],
+}
+
+impl<'a> InputFill<'a> {
+    /// Writes `Z` and returns it. With four-lane vectors each joint's `ξ_j`
+    /// is one vector store: the regressor reads `ξ_j` as one vector, and a
+    /// vector load of four separate scalar stores cannot be forwarded from
+    /// the store buffer (it waits for them to reach the cache, ≈ 8 % of the
+    /// n = 2 step in `perf`). The products are the same either way.
+    #[inline(always)]
+    fn fill<S: pulp::Simd>(self, simd: S) -> &'a [f64] {
+        use pulp::bytemuck::{cast, cast_slice, cast_slice_mut};
+        let Self {
+            sig:
+                InputSignals {
+                    layout,
+                    x1,
+                    x2,
+                    e,
+                    z,
+                    alpha,
+                    alpha_dot,
+                },
+            scale,
+            zin,
+        } = self;
+        let (a, b) = match layout {
+            InputLayout::State => (x1, x2),
+            InputLayout::Error => (e, z),
+        };
+        let n = zin.len() / D_PER_JOINT;
+        let (a, b, alpha, alpha_dot) = (&a[..n], &b[..n], &alpha[..n], &alpha_dot[..n]);
+        if S::F64_LANES == 4 && D_PER_JOINT == 4 {
+            let c: &[S::f64s] = cast_slice(&scale[..4 * n]);
+            let out: &mut [S::f64s] = cast_slice_mut(&mut zin[..4 * n]);
+            for (j, (o, &cj)) in out.iter_mut().zip(c).enumerate() {
+                let xi: S::f64s = cast([a[j], b[j], alpha[j], alpha_dot[j]]);
+                *o = simd.mul_f64s(cj, xi);
+            }
+        } else {
+            for j in 0..n {
+                let o = D_PER_JOINT * j;
+                zin[o] = scale[o] * a[j];
+                zin[o + 1] = scale[o + 1] * b[j];
+                zin[o + 2] = scale[o + 2] * alpha[j];
+                zin[o + 3] = scale[o + 3] * alpha_dot[j];
+            }
+        }
+        zin
     }
 }
 
@@ -501,48 +573,32 @@ impl<N: RbfNetwork> NnState<N> {
         Ok(())
     }
 
-    /// Fills `zin` (length 4n) from the per-joint signals, applying the scale.
-    #[allow(clippy::too_many_arguments)]
-    #[inline]
-    pub(crate) fn fill_input(
-        &self,
-        layout: InputLayout,
-        x1: &[f64],
-        x2: &[f64],
-        e: &[f64],
-        z: &[f64],
-        alpha: &[f64],
-        alpha_dot: &[f64],
-        zin: &mut [f64],
-    ) {
-        for j in 0..x1.len() {
-            let (a, b) = match layout {
-                InputLayout::State => (x1[j], x2[j]),
-                InputLayout::Error => (e[j], z[j]),
-            };
-            let o = D_PER_JOINT * j;
-            zin[o] = self.scale[o] * a;
-            zin[o + 1] = self.scale[o + 1] * b;
-            zin[o + 2] = self.scale[o + 2] * alpha[j];
-            zin[o + 3] = self.scale[o + 3] * alpha_dot[j];
-        }
-    }
-
-    /// Regressor at `zin`, `τ1 = −Ŵᵀ S` into `tau1`, `‖Ŵ_γ‖` into `norms`, in
+    /// Input `Z` into `zin` (from `sig`), regressor at `Z`, `τ1 = −Ŵᵀ S` into `tau1`, `‖Ŵ_γ‖` into `norms`, in
     /// one pass over `Ŵ`. When the ZOH factors of a previous
     /// [`adapt`](Self::adapt) are cached, the same pass writes the update
     /// `Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S z` with this `S` and `z`
     /// (the error `z` of the step, length n) into `next` and marks it
     /// `pending`; `adapt` at that `dt` then only swaps it in.
     #[inline]
-    pub(crate) fn eval(&mut self, zin: &[f64], z: &[f64], tau1: &mut [f64], norms: &mut [f64]) {
+    pub(crate) fn eval(
+        &mut self,
+        sig: InputSignals<'_>,
+        zin: &mut [f64],
+        tau1: &mut [f64],
+        norms: &mut [f64],
+    ) {
+        let z = sig.z;
         let rows = self.s.len();
         let w = self.part.weights.as_slice();
         assert_eq!(w.len(), rows * tau1.len(), "weights vs regressor");
         let speculate = self.scheme == AdaptScheme::ExactZoh && !self.zoh_dt.is_nan();
         let pass = FusedPass {
             network: &self.part.network,
-            zin,
+            input: InputFill {
+                sig,
+                scale: &self.scale,
+                zin,
+            },
             w,
             s: &mut self.s,
             z,
