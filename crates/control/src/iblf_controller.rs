@@ -367,11 +367,8 @@ impl<N: RbfNetwork> Law for IblfController<N> {
         if self.first_step_with(true, x1, x2, r) {
             return Ok(());
         }
-        crate::validation::check_step_finite(x1, x2, r)?;
-        self.check_barrier(x1, r)?;
-        // (not reached: the fused check fails only where these do)
-        self.first_step(x1, x2, r);
-        Ok(())
+        // the error (the fused check fails only where these do)
+        crate::law::checks_then_first_step(self, x1, x2, r)
     }
 }
 

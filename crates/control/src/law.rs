@@ -143,11 +143,22 @@ pub(crate) trait Law {
         x2: &[f64],
         r: &Reference<'_>,
     ) -> Result<(), StepError> {
-        check_step_finite(x1, x2, r)?;
-        self.check_barrier(x1, r)?;
-        self.first_step(x1, x2, r);
-        Ok(())
+        checks_then_first_step(self, x1, x2, r)
     }
+}
+
+/// [`Law::checked_first_step`]'s default: the per-joint checks (first
+/// non-finite input, then the barrier), then the first step.
+pub(crate) fn checks_then_first_step<L: Law + ?Sized>(
+    law: &mut L,
+    x1: &[f64],
+    x2: &[f64],
+    r: &Reference<'_>,
+) -> Result<(), StepError> {
+    check_step_finite(x1, x2, r)?;
+    law.check_barrier(x1, r)?;
+    law.first_step(x1, x2, r);
+    Ok(())
 }
 
 impl<C: Law> Controller for C {
