@@ -358,6 +358,12 @@ impl<N: RbfNetwork> pulp::WithSimd for FusedPass<'_, N> {
         let s: &[f64] = s;
         let rows = s.len();
         let cols = tau1.len();
+        if S::F64_LANES == 4
+            && (next.is_none() || q.iter().all(|q| matches!(q, LearningGain::Scalar(_))))
+        {
+            scalar_pass_simd(simd, w, s, z, col, next, tau1, norms);
+            return;
+        }
         let mut g = 0;
         while S::F64_LANES == 4 && g < cols {
             let r = g * rows..(g + 1) * rows;
@@ -424,6 +430,75 @@ impl<N: RbfNetwork> pulp::WithSimd for FusedPass<'_, N> {
             };
             *t = -dot;
             *nrm = sq.sqrt();
+        }
+    }
+}
+
+/// The four-lane column loop of [`FusedPass`] when every `Q_γ` is scalar
+/// (or nothing is updated): the columns two at a time
+/// ([`fused_pair_simd`]), the last one alone if `n` is odd
+/// ([`fused_column_simd`]), walked as chunks so that no column range is
+/// recomputed or bounds-checked per column. The same calls as the general
+/// loop, so the same bits.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn scalar_pass_simd<S: pulp::Simd>(
+    simd: S,
+    w: &[f64],
+    s: &[f64],
+    z: &[f64],
+    (decay, gain): (&[f64], &[f64]),
+    next: Option<&mut [f64]>,
+    tau1: &mut [f64],
+    norms: &mut [f64],
+) {
+    let rows = s.len();
+    let cols = tau1.len();
+    let (z, decay, gain, norms) = (
+        &z[..cols],
+        &decay[..cols],
+        &gain[..cols],
+        &mut norms[..cols],
+    );
+    let mut out = |g: usize, (dot, sq): (f64, f64)| {
+        tau1[g] = -dot;
+        norms[g] = sq.sqrt();
+    };
+    let f = |g: usize| (decay[g], gain[g] * z[g]);
+    let pairs = w[..cols * rows].chunks_exact(2 * rows);
+    let last = pairs.remainder();
+    match next {
+        Some(next) => {
+            let next = &mut next[..cols * rows];
+            let mut next_pairs = next.chunks_exact_mut(2 * rows);
+            for (k, (wp, np)) in pairs.zip(&mut next_pairs).enumerate() {
+                let (g0, g1) = (2 * k, 2 * k + 1);
+                let (w0, w1) = wp.split_at(rows);
+                let (n0, n1) = np.split_at_mut(rows);
+                let sums = fused_pair_simd(simd, [w0, w1], s, Some(([f(g0), f(g1)], [n0, n1])));
+                out(g0, sums[0]);
+                out(g1, sums[1]);
+            }
+            if !last.is_empty() {
+                let (d, kz) = f(cols - 1);
+                let update = Update::Scalar { d, kz };
+                let nx = next_pairs.into_remainder();
+                out(cols - 1, fused_column_simd(simd, last, s, update, Some(nx)));
+            }
+        }
+        None => {
+            for (k, wp) in pairs.enumerate() {
+                let (w0, w1) = wp.split_at(rows);
+                let sums = fused_pair_simd(simd, [w0, w1], s, None);
+                out(2 * k, sums[0]);
+                out(2 * k + 1, sums[1]);
+            }
+            if !last.is_empty() {
+                out(
+                    cols - 1,
+                    fused_column_simd(simd, last, s, Update::None, None),
+                );
+            }
         }
     }
 }
