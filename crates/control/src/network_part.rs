@@ -335,11 +335,62 @@ struct FusedPass<'a, N> {
     norms: &'a mut [f64],
 }
 
-impl<N: RbfNetwork> pulp::WithSimd for FusedPass<'_, N> {
+/// The dispatched operation of [`NnState::eval`]: only references (a few
+/// words), so that moving it through `pulp`'s dispatch into the AVX2
+/// function is cheap; the slices of [`FusedPass`] are taken inside.
+struct FusedOp<'a, 'b, N> {
+    st: &'a mut NnState<N>,
+    sig: &'a InputSignals<'b>,
+    zin: &'a mut [f64],
+    tau1: &'a mut [f64],
+    norms: &'a mut [f64],
+    speculate: bool,
+}
+
+impl<N: RbfNetwork> pulp::WithSimd for FusedOp<'_, '_, N> {
     type Output = ();
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, simd: S) {
+        let Self {
+            st,
+            sig,
+            zin,
+            tau1,
+            norms,
+            speculate,
+        } = self;
+        let NnState {
+            part,
+            scale,
+            s,
+            decay,
+            gain,
+            col_decay,
+            col_gain,
+            next,
+            ..
+        } = st;
+        FusedPass {
+            network: &part.network,
+            input: InputFill { sig, scale, zin },
+            w: part.weights.as_slice(),
+            s,
+            z: sig.z,
+            q: &part.law.q,
+            col: (col_decay, col_gain),
+            entry: (decay, gain),
+            next: speculate.then_some(next.as_mut_slice()),
+            tau1,
+            norms,
+        }
+        .run(simd);
+    }
+}
+
+impl<N: RbfNetwork> FusedPass<'_, N> {
+    #[inline(always)]
+    fn run<S: pulp::Simd>(self, simd: S) {
         let Self {
             network,
             input,
@@ -519,7 +570,7 @@ pub(crate) struct InputSignals<'a> {
 
 /// [`InputSignals`] with the scale `c` (length 4n) and the output `Z`.
 struct InputFill<'a> {
-    sig: InputSignals<'a>,
+    sig: &'a InputSignals<'a>,
     scale: &'a [f64],
     zin: &'a mut [f64],
 }
@@ -533,20 +584,16 @@ impl<'a> InputFill<'a> {
     #[inline(always)]
     fn fill<S: pulp::Simd>(self, simd: S) -> &'a [f64] {
         use pulp::bytemuck::{cast, cast_slice, cast_slice_mut};
-        let Self {
-            sig:
-                InputSignals {
-                    layout,
-                    x1,
-                    x2,
-                    e,
-                    z,
-                    alpha,
-                    alpha_dot,
-                },
-            scale,
-            zin,
-        } = self;
+        let Self { sig, scale, zin } = self;
+        let InputSignals {
+            layout,
+            x1,
+            x2,
+            e,
+            z,
+            alpha,
+            alpha_dot,
+        } = *sig;
         let (a, b) = match layout {
             InputLayout::State => (x1, x2),
             InputLayout::Error => (e, z),
@@ -662,29 +709,22 @@ impl<N: RbfNetwork> NnState<N> {
         tau1: &mut [f64],
         norms: &mut [f64],
     ) {
-        let z = sig.z;
         let rows = self.s.len();
-        let w = self.part.weights.as_slice();
-        assert_eq!(w.len(), rows * tau1.len(), "weights vs regressor");
+        assert_eq!(
+            self.part.weights.as_slice().len(),
+            rows * tau1.len(),
+            "weights vs regressor"
+        );
         let speculate = self.scheme == AdaptScheme::ExactZoh && !self.zoh_dt.is_nan();
-        let pass = FusedPass {
-            network: &self.part.network,
-            input: InputFill {
-                sig,
-                scale: &self.scale,
-                zin,
-            },
-            w,
-            s: &mut self.s,
-            z,
-            q: &self.part.law.q,
-            col: (&self.col_decay, &self.col_gain),
-            entry: (&self.decay, &self.gain),
-            next: speculate.then_some(self.next.as_mut_slice()),
+        let arch = self.arch;
+        arch.dispatch(FusedOp {
+            st: self,
+            sig: &sig,
+            zin,
             tau1,
             norms,
-        };
-        self.arch.dispatch(pass);
+            speculate,
+        });
         self.pending = speculate;
     }
 
