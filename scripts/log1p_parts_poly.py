@@ -29,6 +29,7 @@ Run from the repository root: `python3 scripts/log1p_parts_poly.py`
 
 import math
 import random
+import subprocess
 import sys
 from pathlib import Path
 
@@ -130,7 +131,10 @@ def main():
     for k in range(NUM_COEF):
         lines.append(f"    [{coef[0][k]!r}, {coef[1][k]!r}, {coef[2][k]!r}],")
     lines.append("];")
-    (root / "crates/control/src/log1p_poly.rs").write_text("\n".join(lines) + "\n")
+    rs = root / "crates/control/src/log1p_poly.rs"
+    rs.write_text("\n".join(lines) + "\n")
+    # the repository's formatting (rustfmt.toml), so that `cargo fmt --check` passes
+    subprocess.run(["rustfmt", "--edition", "2024", str(rs)], cwd=root, check=True)
 
     out = [
         "# x, ell, hs, phi: the 60-digit series (mpmath) rounded to f64;",
