@@ -318,38 +318,42 @@ impl JointTerms {
 mod tests {
     use super::*;
 
-    /// `log1p_parts` against the 60-digit series (mpmath, rounded to f64;
-    /// `scripts/log1p_parts_poly.py` writes the table) at 240 arguments
-    /// inside the polynomials' radius, `±0`, denormals, tiny and largest
-    /// arguments included: within 3 ulp each (the script measures ≤ 1.93 ulp
-    /// against the exact values; the Taylor sum of earlier versions reached
-    /// 4.9 ulp, so the bound is not loose).
+    /// The polynomials and `log1p_parts` against the 60-digit series
+    /// (mpmath, rounded to f64; `scripts/log1p_parts_poly.py` writes the
+    /// table) at 240 arguments inside the polynomials' radius, `±0`,
+    /// denormals, tiny and largest arguments included: `ℓ`, `h/x²`, `φ`
+    /// within 3 ulp each (the script measures ≤ 1.93 ulp against the exact
+    /// values; the Taylor sum of earlier versions reached 4.9 ulp, so the
+    /// bound is not loose), and `h` itself within 4 ulp of `x²` times the
+    /// table's `h/x²` wherever that product is a normal number.
     #[test]
     fn parts_match_the_60_digit_golden_values() {
         let table = include_str!("../tests/data/log1p_parts_golden.csv");
+        let ulps = |got: f64, want: f64| (got - want).abs() / (want.next_up() - want).abs();
         let mut rows = 0;
         for line in table.lines().filter(|l| !l.starts_with('#')) {
             let v: Vec<f64> = line.split(',').map(|t| t.trim().parse().unwrap()).collect();
             let [x, ell, hs, phi] = v[..] else {
                 panic!("row {line}")
             };
-            let (l, h, f) = log1p_parts(x);
-            let got = [l, if x == 0.0 { 0.5 } else { h / (x * x) }, f];
-            // h itself: x²·(h/x²), compare the factor where x² is normal
-            let want = [ell, hs, phi];
-            for k in 0..3 {
-                if k == 1 && (x * x) < f64::MIN_POSITIVE * 1e3 {
-                    assert_eq!(h, x * x * poly_parts(x)[1], "h at tiny x = {x:e}");
-                    continue;
-                }
-                let ulp = (want[k].next_up() - want[k]).abs();
-                let err = (got[k] - want[k]).abs() / ulp;
+            let p = poly_parts(x);
+            for (k, want) in [ell, hs, phi].into_iter().enumerate() {
+                let err = ulps(p[k], want);
                 assert!(
                     err <= 3.0,
-                    "part {k} at x = {x:e}: {} vs {} ({err} ulp)",
-                    got[k],
-                    want[k]
+                    "part {k} at x = {x:e}: {} vs {want} ({err} ulp)",
+                    p[k]
                 );
+            }
+            let (l, h, f) = log1p_parts(x);
+            assert!(
+                ulps(l, ell) <= 3.0 && ulps(f, phi) <= 3.0,
+                "ℓ, φ at x = {x:e}"
+            );
+            let h_want = x * x * hs;
+            if h_want >= f64::MIN_POSITIVE {
+                let err = ulps(h, h_want);
+                assert!(err <= 4.0, "h at x = {x:e}: {h} vs {h_want} ({err} ulp)");
             }
             rows += 1;
         }
