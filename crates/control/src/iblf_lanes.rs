@@ -116,10 +116,17 @@ pub(crate) fn inputs_inside_lanes<S: pulp::Simd>(
                 ),
             ),
         );
-        let l: [u64; 4] = cast(m);
-        all &= (l[0] & l[1]) & (l[2] & l[3]);
+        all &= lanes_all::<S>(m);
     }
     all != 0
+}
+
+/// All four lanes of the mask `m` as one word: all ones if every lane is
+/// set, else 0 in at least one bit position per unset lane (`!= 0` iff all).
+#[inline(always)]
+fn lanes_all<S: pulp::Simd>(m: S::m64s) -> u64 {
+    let l: [u64; 4] = cast(m);
+    (l[0] & l[1]) & (l[2] & l[3])
 }
 
 /// `|v_j| < bound_j` for the lanes `j0 .. j0 + 4` of `v` (0 beyond its end).
@@ -204,8 +211,7 @@ fn block<S: pulp::Simd, const V: usize, const W: usize>(
     for w in 0..W {
         let inside = s.less_than_f64s(s.abs_f64s(args[w]), radius);
         xs[w] = s.select_f64s(inside, args[w], zero);
-        let l: [u64; 4] = cast(inside);
-        all_inside &= (l[0] & l[1]) & (l[2] & l[3]);
+        all_inside &= lanes_all::<S>(inside);
     }
     let [mut ell, hsum, mut phi] = if W == 2 && m <= 2 {
         // one or two joints: p and r share one vector, [p0, p1, r0, r1]
