@@ -409,53 +409,32 @@ impl<N: RbfNetwork> FusedPass<'_, N> {
         let s: &[f64] = s;
         let rows = s.len();
         let cols = tau1.len();
-        if S::F64_LANES == 4
-            && (next.is_none() || q.iter().all(|q| matches!(q, LearningGain::Scalar(_))))
-        {
-            scalar_pass_simd(simd, w, s, z, col, next, tau1, norms);
-            return;
-        }
-        let mut g = 0;
-        while S::F64_LANES == 4 && g < cols {
-            let r = g * rows..(g + 1) * rows;
-            // two columns at a time where both have a scalar `Q_γ` (or no update)
-            let scalar = |g: usize| matches!(q[g], LearningGain::Scalar(_));
-            if g + 1 < cols && (next.is_none() || (scalar(g) && scalar(g + 1))) {
-                let w2 = [&w[r.clone()], &w[r.end..r.end + rows]];
-                let upd = next.as_deref_mut().map(|n| {
-                    let (n0, n1) = n[r.start..r.end + rows].split_at_mut(rows);
-                    let f = |g: usize| (col.0[g], col.1[g] * z[g]);
-                    ([f(g), f(g + 1)], [n0, n1])
-                });
-                let sums = fused_pair_simd(simd, w2, s, upd);
-                for (k, (dot, sq)) in sums.into_iter().enumerate() {
-                    tau1[g + k] = -dot;
-                    norms[g + k] = sq.sqrt();
-                }
-                g += 2;
-                continue;
-            }
-            let update = match next.is_some() {
-                false => Update::None,
-                true => match &q[g] {
-                    LearningGain::Scalar(_) => Update::Scalar {
-                        d: col.0[g],
-                        kz: col.1[g] * z[g],
-                    },
-                    LearningGain::Diagonal(_) => Update::Diagonal {
-                        d: &entry.0[r.clone()],
-                        k: &entry.1[r.clone()],
-                        z: z[g],
-                    },
-                },
-            };
-            let nx = next.as_deref_mut().map(|n| &mut n[r.clone()]);
-            let (dot, sq) = fused_column_simd(simd, &w[r], s, update, nx);
-            tau1[g] = -dot;
-            norms[g] = sq.sqrt();
-            g += 1;
-        }
         if S::F64_LANES == 4 {
+            let diagonal = q.iter().any(|q| matches!(q, LearningGain::Diagonal(_)));
+            match next {
+                // an update with a diagonal `Q_γ` somewhere: column by column
+                Some(next) if diagonal => {
+                    for g in 0..cols {
+                        let r = g * rows..(g + 1) * rows;
+                        let update = match &q[g] {
+                            LearningGain::Scalar(_) => Update::Scalar {
+                                d: col.0[g],
+                                kz: col.1[g] * z[g],
+                            },
+                            LearningGain::Diagonal(_) => Update::Diagonal {
+                                d: &entry.0[r.clone()],
+                                k: &entry.1[r.clone()],
+                                z: z[g],
+                            },
+                        };
+                        let wg = &w[r.clone()];
+                        let (dot, sq) = fused_column_simd(simd, wg, s, update, Some(&mut next[r]));
+                        tau1[g] = -dot;
+                        norms[g] = sq.sqrt();
+                    }
+                }
+                next => scalar_pass_simd(simd, w, s, z, col, next, tau1, norms),
+            }
             return;
         }
         for (g, (t, nrm)) in tau1.iter_mut().zip(norms.iter_mut()).enumerate() {
@@ -486,11 +465,11 @@ impl<N: RbfNetwork> FusedPass<'_, N> {
 }
 
 /// The four-lane column loop of [`FusedPass`] when every `Q_γ` is scalar
-/// (or nothing is updated): the columns two at a time
-/// ([`fused_pair_simd`]), the last one alone if `n` is odd
-/// ([`fused_column_simd`]), walked as chunks so that no column range is
-/// recomputed or bounds-checked per column. The same calls as the general
-/// loop, so the same bits.
+/// (or nothing is updated; with a diagonal `Q_γ` the pass goes column by
+/// column): the columns two at a time ([`fused_pair_simd`], each column's
+/// [`fused_column_simd`] bit for bit), the last one alone if `n` is odd,
+/// walked as chunks so that no column range is recomputed or
+/// bounds-checked per column.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn scalar_pass_simd<S: pulp::Simd>(
