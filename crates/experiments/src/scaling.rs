@@ -73,6 +73,7 @@ fn aba_ns(entries: &[Entry], n: usize) -> Option<f64> {
         .and_then(|e| e.plant_step_ns)
         .map(|t| t / 4.0)
 }
+
 /// Levels per input dimension (the paper's `{−1, 1}`).
 const LEVELS: [f64; 2] = [-1.0, 1.0];
 /// Inputs per joint, `ξ_j = [x1_j, x2_j, α_j, α̇_j]`.

@@ -24,13 +24,6 @@
 
 use std::time::Instant;
 
-/// The controller's wall-clock time (`compute` + `adapt`) is taken on every
-/// `STEP_TIMING_STRIDE`-th sample (`k = 0, 8, 16, …`), so that the two clock
-/// reads (≈ 50 ns on the machines of docs/performance.md, 1–2 % of a 7-DOF
-/// period) are not paid on every period; the median and 90th percentile of
-/// [`Metrics`](crate::Metrics)`::step_time_ns_*` are over those samples.
-pub const STEP_TIMING_STRIDE: usize = 8;
-
 use control::{Controller, InputLayout, Reference, StepError};
 
 use crate::build::{Law, NetworkSize};
@@ -44,6 +37,13 @@ use crate::plant::Plant;
 use crate::reference::SinusoidReference;
 use crate::scenario::Scenario;
 use crate::trace::{ApproximationSamples, Row, Trace};
+
+/// The controller's wall-clock time (`compute` + `adapt`) is taken on every
+/// `STEP_TIMING_STRIDE`-th sample (`k = 0, 8, 16, …`), so that the two clock
+/// reads (≈ 50 ns on the machines of docs/performance.md, 1–2 % of a 7-DOF
+/// period) are not paid on every period; the median and 90th percentile of
+/// [`Metrics`](crate::Metrics)`::step_time_ns_*` are over those samples.
+pub const STEP_TIMING_STRIDE: usize = 8;
 
 /// Everything a run produces.
 #[derive(Debug, Clone)]
