@@ -120,6 +120,15 @@ pub(crate) fn poly_parts_simd<S: pulp::Simd>(simd: S, x: S::f64s) -> [S::f64s; 3
     out
 }
 
+/// [`log1p_parts`] of every entry of `xs` into `out` (same length).
+#[inline(always)]
+pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)]) {
+    debug_assert_eq!(xs.len(), out.len());
+    for (o, &x) in out.iter_mut().zip(xs) {
+        *o = log1p_parts(x);
+    }
+}
+
 /// `∂ρ/∂e` from the parts at `p = −e/a`, `r = e/b` (`ia = 1/a`, `ib = 1/b`):
 /// `(k/2)[ℓ′(r)/b² − ℓ′(p)/a²] = (k/2)[2k x_d/(a²b²) + e(φ(r)/b³ + φ(p)/a³)]`,
 /// a sum of terms with the signs of `x_d` and `e` (no cancellation at small e).
@@ -267,23 +276,23 @@ impl JointTerms {
         Self::from_parts(e, xd, ka, (ia, ib), log1p_parts(p), log1p_parts(r))
     }
 
-    /// `(1/a, 1/b) = (1/(k_a − x_d), 1/(k_a + x_d))` (the four-lane first
-    /// step, `iblf_lanes`, does the same per lane).
+    /// `(1/a, 1/b) = (1/(k_a − x_d), 1/(k_a + x_d))`.
     #[inline(always)]
-    fn inverses(xd: f64, ka: f64) -> (f64, f64) {
+    pub(crate) fn inverses(xd: f64, ka: f64) -> (f64, f64) {
         (1.0 / (ka - xd), 1.0 / (ka + xd))
     }
 
     /// The arguments `(p, r) = (−e/a, e/b)` of the two `ln(1 + x)` parts.
     #[inline(always)]
-    fn arguments(e: f64, ia: f64, ib: f64) -> (f64, f64) {
+    pub(crate) fn arguments(e: f64, ia: f64, ib: f64) -> (f64, f64) {
         (-e * ia, e * ib)
     }
 
     /// [`new`](Self::new) from the inverses of [`inverses`](Self::inverses)
-    /// and the [`log1p_parts`] at the [`arguments`](Self::arguments).
+    /// and the [`log1p_parts`] at the [`arguments`](Self::arguments) (so a
+    /// controller can evaluate the parts of all joints in one batch).
     #[inline(always)]
-    fn from_parts(
+    pub(crate) fn from_parts(
         e: f64,
         xd: f64,
         ka: f64,
@@ -352,9 +361,10 @@ mod tests {
     }
 
     /// The four-lane polynomials (AVX2, where the CPU has it) are the scalar
-    /// ones bit for bit, lane by lane.
+    /// ones bit for bit, lane by lane, and `log1p_parts_batch` is
+    /// `log1p_parts` entry by entry.
     #[test]
-    fn lanes_are_the_scalar_parts_bit_for_bit() {
+    fn lanes_and_batch_are_the_scalar_parts_bit_for_bit() {
         use rand::{Rng, SeedableRng};
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
         let below = SERIES_RADIUS.next_down();
@@ -381,6 +391,9 @@ mod tests {
                     }
                 }
             }
+            let mut out = [(0.0, 0.0, 0.0); 4];
+            log1p_parts_batch(&xs, &mut out);
+            assert_eq!(out, xs.map(log1p_parts));
         }
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
-use crate::iblf::JointTerms;
+use crate::iblf::{JointTerms, log1p_parts_batch};
 use crate::iblf_lanes::{JointSignals, LaneParams, first_step_lanes, inputs_inside_lanes};
 use crate::law::{Core, Law};
 use crate::network_part::{AdaptScheme, NetworkPart};
@@ -59,6 +59,12 @@ pub struct IblfController<N: RbfNetwork> {
     tau2_form: Tau2Form,
     /// Barrier gains `g_i` of the last step (scratch for `τ2`).
     g: Vec<f64>,
+    /// Per joint `(1/(k_a − x_d), 1/(k_a + x_d))` of the last step (scratch).
+    inv: Vec<(f64, f64)>,
+    /// The `2n` arguments `(−e/a, e/b)` of the `ln(1 + x)` parts and the
+    /// parts themselves (scratch, joint-major).
+    args: Vec<f64>,
+    parts: Vec<(f64, f64, f64)>,
     /// `k_a`, `k_1` padded to four-lane vectors (for [`first_step_lanes`]).
     lanes: LaneParams,
     /// Instruction set of the first step, detected at construction.
@@ -69,9 +75,9 @@ pub struct IblfController<N: RbfNetwork> {
 /// The first step of all joints ([`Law::first_step`] without `τ2`) as a
 /// [`pulp::WithSimd`] operation, compiled for the baseline and for AVX2 and
 /// picked at run time: four-lane vectors across joints
-/// ([`first_step_lanes`]) where the CPU has them, else per joint
-/// ([`JointTerms::new`]). The same arithmetic either way, bit for bit.
-/// Returns `V1`.
+/// ([`first_step_lanes`]) where the CPU has them, else per joint with the
+/// `ln(1 + x)` parts of all joints in one batch ([`log1p_parts_batch`]).
+/// The same arithmetic either way, bit for bit. Returns `V1`.
 ///
 /// With `check`, it first checks in the same pass that every input is
 /// finite and inside the barrier (`|x_1i| < k_ai`, `|x_di| < k_ai`) and
@@ -81,6 +87,11 @@ struct FirstStep<'a, 'b> {
     check: bool,
     params: &'a IblfParams,
     lanes: &'a LaneParams,
+    /// Scratch of the per-joint path: `(1/a, 1/b)` per joint, the `2n`
+    /// arguments `(−e/a, e/b)` and their parts (joint-major).
+    inv: &'a mut [(f64, f64)],
+    args: &'a mut [f64],
+    parts: &'a mut [(f64, f64, f64)],
     sig: JointSignals<'b>,
 }
 
@@ -93,6 +104,9 @@ impl pulp::WithSimd for FirstStep<'_, '_> {
             check,
             params: p,
             lanes,
+            inv,
+            args,
+            parts,
             mut sig,
         } = self;
         if S::F64_LANES == 4 {
@@ -105,11 +119,20 @@ impl pulp::WithSimd for FirstStep<'_, '_> {
         if check && !(0..s.x1.len()).all(|i| inputs_inside(p.ka[i], s, i)) {
             return None;
         }
+        for i in 0..s.x1.len() {
+            let (ka, xd) = (p.ka[i], s.xd[i]);
+            let iv = JointTerms::inverses(xd, ka);
+            let (pa, ra) = JointTerms::arguments(s.x1[i] - xd, iv.0, iv.1);
+            inv[i] = iv;
+            args[2 * i] = pa;
+            args[2 * i + 1] = ra;
+        }
+        log1p_parts_batch(args, parts);
         let mut v1 = 0.0;
         for i in 0..s.x1.len() {
             let (ka, xd) = (p.ka[i], s.xd[i]);
             let e = s.x1[i] - xd;
-            let t = JointTerms::new(e, xd, ka);
+            let t = JointTerms::from_parts(e, xd, ka, inv[i], parts[2 * i], parts[2 * i + 1]);
             let vc = virtual_control_from_terms(
                 &t,
                 s.x1[i],
@@ -167,6 +190,9 @@ impl<N: RbfNetwork> IblfController<N> {
             params,
             tau2_form: tau2,
             g: vec![0.0; n],
+            inv: vec![(0.0, 0.0); n],
+            args: vec![0.0; 2 * n],
+            parts: vec![(0.0, 0.0, 0.0); 2 * n],
             lanes,
             arch: pulp::Arch::new(),
             core,
@@ -355,6 +381,9 @@ impl<N: RbfNetwork> IblfController<N> {
             check,
             params: &self.params,
             lanes: &self.lanes,
+            inv: &mut self.inv,
+            args: &mut self.args,
+            parts: &mut self.parts,
             sig: JointSignals {
                 x1,
                 x2,
@@ -385,7 +414,7 @@ mod tests {
     use rand::{Rng, SeedableRng};
 
     /// The first step's portable path (one-lane `pulp::Scalar`: per joint,
-    /// `JointTerms::new`) and its four-lane path (AVX2, where the CPU
+    /// with the batched series) and its four-lane path (AVX2, where the CPU
     /// has it) agree bit for bit, n = 1…10, errors on both sides of the
     /// series radius.
     #[test]
@@ -419,6 +448,11 @@ mod tests {
                 let lanes = LaneParams::new(&params.ka, &params.k1);
                 let run = |four: bool| {
                     let mut out = vec![vec![0.0; n]; 5];
+                    let (mut inv, mut args, mut parts) = (
+                        vec![(0.0, 0.0); n],
+                        vec![0.0; 2 * n],
+                        vec![(0.0, 0.0, 0.0); 2 * n],
+                    );
                     let [e, z, alpha, alpha_dot, g] = &mut out[..] else {
                         unreachable!()
                     };
@@ -426,6 +460,9 @@ mod tests {
                         check: true,
                         params: &params,
                         lanes: &lanes,
+                        inv: &mut inv,
+                        args: &mut args,
+                        parts: &mut parts,
                         sig: JointSignals {
                             x1: &x1,
                             x2: &x2,
