@@ -6,7 +6,6 @@ mod crba;
 mod data;
 mod energy;
 mod error;
-pub mod input;
 mod jacobian;
 mod kinematics;
 mod loader;
@@ -23,6 +22,10 @@ pub use crba::crba;
 pub use data::Data;
 pub use energy::{kinetic_energy, potential_energy};
 pub use error::ModelError;
+/// Bounded reads of user files (URDF, scenario and states files) and checked buffer
+/// sizes: the workspace's IO layer, [`neurobarrier_fileio::read`], re-exported under
+/// its historical path.
+pub use fileio::read as input;
 pub use jacobian::frame_jacobian;
 pub use kinematics::forward_kinematics;
 pub use model::{

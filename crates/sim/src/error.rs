@@ -216,6 +216,21 @@ pub enum ScenarioError {
     },
 }
 
+impl From<fileio::Error> for SimError {
+    /// The IO layer's write errors are this crate's [`SimError::Io`] and
+    /// [`SimError::Output`], with the same messages.
+    fn from(e: fileio::Error) -> Self {
+        match e {
+            fileio::Error::Io { path, error } => SimError::Io { path, error },
+            fileio::Error::Output { path, reason } => SimError::Output { path, reason },
+            other => SimError::Output {
+                path: PathBuf::new(),
+                reason: other.to_string(),
+            },
+        }
+    }
+}
+
 /// Failure while running a scenario or writing its outputs.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]

@@ -57,14 +57,14 @@ pub const DEFAULT_MAX_SWEEP_RUNS: u64 = 100_000;
 /// Reads a scenario file as UTF-8 text, refusing more than `limit` bytes
 /// ([`MAX_SCENARIO_BYTES`] for [`crate::Scenario::from_file`]) before it is
 /// all in memory, with the workspace's one bounded reader
-/// (`robot_model::input::read_to_string_limited`: a regular file is refused
+/// (`fileio::read::read_to_string_limited`: a regular file is refused
 /// from its size, a stream after `limit + 1` bytes).
 ///
 /// # Errors
 /// [`ScenarioError::TooLarge`] (size — `limit + 1` for a stream — and
 /// limit), [`ScenarioError::Io`] (unreadable, or not UTF-8).
 pub fn read_scenario_text(path: &Path, limit: u64) -> Result<String, ScenarioError> {
-    use robot_model::input::{InputError, read_to_string_limited};
+    use fileio::read::{InputError, read_to_string_limited};
     let source_name = path.display().to_string();
     read_to_string_limited(path, limit).map_err(|e| match e {
         InputError::TooLarge { size, limit, .. } => ScenarioError::TooLarge {

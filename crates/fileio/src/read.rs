@@ -80,7 +80,7 @@ pub enum InputError {
 /// [`InputError::TooLarge`], the size and the limit.
 ///
 /// ```
-/// use neurobarrier_robot_model::input::{InputError, read_to_string_limited};
+/// use neurobarrier_fileio::read::{InputError, read_to_string_limited};
 /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
 /// let e = read_to_string_limited("/dev/zero", 1024).unwrap_err();
 /// assert!(matches!(e, InputError::TooLarge { size: None, limit: 1024, .. }));
@@ -128,7 +128,7 @@ pub fn read_to_string_limited(path: impl AsRef<Path>, limit: u64) -> Result<Stri
 /// overflows `u64`. `what` names the buffer in the message. Call it before allocating.
 ///
 /// ```
-/// use neurobarrier_robot_model::input::{InputError, buffer_bytes};
+/// use neurobarrier_fileio::read::{InputError, buffer_bytes};
 /// // 4e9 states of 7 joints, 4 vectors of f64 each: 896 GB
 /// let e = buffer_bytes("states", &[4_000_000_000, 7, 4], 8, 1 << 30).unwrap_err();
 /// assert!(matches!(e, InputError::TooMuchMemory { bytes: Some(896_000_000_000), .. }));

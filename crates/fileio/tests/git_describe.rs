@@ -1,4 +1,4 @@
-//! `sim::output::git_commit` and `git_dirty`, the workspace's one git
+//! `fileio::provenance::git_commit` and `git_dirty`, the workspace's one git
 //! describe, inside and outside a repository.
 //!
 //! A test binary of its own: spawning `git` while another test thread drops
@@ -8,7 +8,7 @@
 
 use std::path::Path;
 
-use neurobarrier_sim::output::{git_commit, git_dirty};
+use neurobarrier_fileio::provenance::{git_commit, git_dirty};
 
 #[test]
 fn git_describe_inside_and_outside_a_repository() {
