@@ -3,8 +3,10 @@
 
 use crate::crba::crba_core;
 use crate::data::{Data, Workspace};
+use crate::error::ModelError;
 use crate::kinematics::world_joint;
 use crate::model::{LinkId, Model, ROOT};
+use crate::regular::{MIN_PIVOT, PIVOT_TOL};
 use crate::rnea::{rnea_core, wrench_at_world_origin};
 use crate::spatial::{Force, Motion};
 use nalgebra::{DMatrix, DVector, Vector6};
@@ -140,6 +142,57 @@ pub fn forward_dynamics_aba<'d>(
     );
     aba_core_world(model, &mut data.ws, q, v, tau, &[], &mut data.ddq);
     &data.ddq
+}
+
+/// Forward dynamics by the ABA, as [`forward_dynamics_aba`], refusing a state where the mass
+/// matrix is singular instead of returning non-finite accelerations.
+///
+/// `q`, `v`, `tau` (len nv). On success the result (rad/s² or m/s²) lands in
+/// [`Data::ddq`], bit for bit that of [`forward_dynamics_aba`]. The ABA's pivots are
+/// `D_i = S_iᵀ Iᴬ_i S_i` (the articulated inertia of joint i's subtree about its axis); the
+/// state is refused with [`ModelError::SingularMassMatrix`] (naming
+/// [`Model::source`](crate::Model::source), the joint with the highest index among those
+/// with a vanishing pivot, `D_i` and its scale `|S_i|ᵀ |Iᴬ_i| |S_i|`, and `q`) when
+/// `D_i ≤ 1e-12 · scale`, `D_i ≤ 1e-20` or `D_i` is not finite, and when an acceleration
+/// is not finite. The check costs O(nv) on top of the ABA and allocates nothing; only the
+/// error allocates. A model that passed [`check_regular`](crate::check_regular) can use
+/// the unchecked [`forward_dynamics`].
+///
+/// # Panics
+/// If a slice length differs from `model.nv()`.
+#[track_caller]
+pub fn try_forward_dynamics<'d>(
+    model: &Model,
+    data: &'d mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<&'d DVector<f64>, ModelError> {
+    data.check_args(
+        "try_forward_dynamics",
+        model,
+        [("q", q), ("v", v), ("tau", tau)],
+    );
+    aba_core_world(model, &mut data.ws, q, v, tau, &[], &mut data.ddq);
+    let ws = &data.ws;
+    // after the backward pass, ia[i] still holds joint i's articulated inertia (only the
+    // parents' entries are updated after i is done) and jcol[i] its axis S_i
+    for i in (0..model.nv()).rev() {
+        let d = 1.0 / ws.d_inv[i];
+        let s = ws.jcol[i].abs();
+        let scale = s.dot(&(ws.ia[i].abs() * s));
+        let regular = d.is_finite() && d > PIVOT_TOL * scale && d > MIN_PIVOT;
+        if !regular || !data.ddq[i].is_finite() {
+            return Err(ModelError::SingularMassMatrix {
+                file: model.source().to_owned(),
+                joint: model.joints()[i].name.clone(),
+                pivot: d,
+                scale,
+                q: q.to_vec(),
+            });
+        }
+    }
+    Ok(&data.ddq)
 }
 
 /// Forward dynamics with external wrenches acting on links, by the ABA:

@@ -210,8 +210,11 @@ pub enum ModelError {
         /// Principal moments (eigenvalues), ascending; NaN if the tensor is not finite.
         moments: [f64; 3],
     },
-    /// An inertia tensor has a negative principal moment (beyond a relative rounding
-    /// tolerance of 1e-6 of the largest), or its eigen-decomposition fails.
+    /// With [`LoadOptions::strict_inertia`](crate::LoadOptions::strict_inertia): an inertia
+    /// tensor has a negative principal moment beyond rounding
+    /// (`λ_min < −max(1e-9 · max |λ|, ε · m · 1 m²)`;
+    /// by default a [`LoadWarning`](crate::LoadWarning)). Always: its eigen-decomposition
+    /// fails (NaN moments).
     #[error(
         "{file}: link `{link}`: inertia tensor is not positive semi-definite (principal moments {moments:?} kg·m²)"
     )]
@@ -223,7 +226,9 @@ pub enum ModelError {
         /// Principal moments (eigenvalues), ascending; NaN if they could not be computed.
         moments: [f64; 3],
     },
-    /// A link has a zero mass but a non-zero inertia tensor, which no mass distribution has.
+    /// With [`LoadOptions::strict_inertia`](crate::LoadOptions::strict_inertia) (by default a
+    /// [`LoadWarning`](crate::LoadWarning)): a link has a zero mass but a non-zero inertia
+    /// tensor, which no mass distribution has.
     #[error(
         "{file}: link `{link}` has mass 0 kg but a non-zero inertia tensor (principal moments {moments:?} kg·m²)"
     )]
@@ -270,21 +275,27 @@ pub enum ModelError {
         /// 1-based line of the second occurrence.
         line: u32,
     },
-    /// The mass matrix at q = 0 is singular: a joint moves no inertia that the other joints
-    /// do not already move (a massless link between coaxial joints, a point mass on the
-    /// axis, …). Found as a vanishing pivot of M(0) = L D Lᵀ.
+    /// The mass matrix at the state `q` is singular: a joint moves no inertia that the other
+    /// joints do not already move (a massless link between coaxial joints, a point mass on
+    /// the axis, …). Not a load error (the loader warns:
+    /// [`LoadWarning::SingularMassMatrix`](crate::LoadWarning::SingularMassMatrix)); from
+    /// [`check_regular`](crate::check_regular) (a vanishing pivot of M(q) = L D Lᵀ, scale
+    /// M_ii) and [`try_forward_dynamics`](crate::try_forward_dynamics) (a vanishing
+    /// articulated-body pivot D_i = S_iᵀ Iᴬ_i S_i, scale |S_i|ᵀ |Iᴬ_i| |S_i|).
     #[error(
-        "{file}: joint `{joint}`: the mass matrix at q = 0 is singular (pivot {pivot:e} against diagonal M = {diagonal:e}); this joint moves no mass or inertia that the joints before it do not already move"
+        "{file}: joint `{joint}`: the mass matrix at q = {q:?} is singular (pivot {pivot:e} against its scale {scale:e}); this joint moves no mass or inertia that the other joints do not already move"
     )]
     SingularMassMatrix {
-        /// Source of the URDF.
+        /// Source of the model ([`Model::source`](crate::Model::source)).
         file: String,
-        /// The first joint (in model order) whose pivot vanishes.
+        /// The joint whose pivot vanishes.
         joint: String,
-        /// The pivot d_i of L D Lᵀ (kg·m², or kg for a prismatic joint).
+        /// The pivot (kg·m², or kg for a prismatic joint).
         pivot: f64,
-        /// The diagonal entry M_ii it is compared with.
-        diagonal: f64,
+        /// What the pivot is compared with (same unit).
+        scale: f64,
+        /// The state (rad or m, model order).
+        q: Vec<f64>,
     },
     /// The model has no moving joint, and the caller needs at least one degree of freedom
     /// (from [`Model::require_dof`](crate::Model::require_dof)).
@@ -295,8 +306,10 @@ pub enum ModelError {
         /// The robot's name.
         robot: String,
     },
-    /// The principal moments violate the triangle inequality `I_a + I_b ≥ I_c`, which every
-    /// physical mass distribution satisfies.
+    /// With [`LoadOptions::strict_inertia`](crate::LoadOptions::strict_inertia) (by default a
+    /// [`LoadWarning`](crate::LoadWarning)): the principal moments violate the triangle
+    /// inequality `I_a + I_b ≥ I_c` (relative tolerance 1e-6), which every physical mass
+    /// distribution satisfies.
     #[error(
         "{file}: link `{link}`: principal moments {moments:?} kg·m² violate the triangle inequality I_a + I_b ≥ I_c"
     )]
@@ -319,7 +332,10 @@ pub enum ModelError {
         /// The link.
         link: String,
     },
-    /// A massless subtree hangs on a moving joint: the mass matrix would be singular.
+    /// A massless subtree hangs on a moving joint: the mass matrix is singular. Not a load
+    /// error (the loader warns:
+    /// [`LoadWarning::MasslessJoint`](crate::LoadWarning::MasslessJoint)); from
+    /// [`check_regular`](crate::check_regular).
     #[error(
         "{file}: joint `{joint}` moves a subtree with no mass or inertia about its axis, so the mass matrix is singular"
     )]
@@ -341,17 +357,18 @@ pub enum ModelError {
         /// Its URDF type.
         kind: String,
     },
-    /// A mimic joint was not locked.
+    /// Mimic joints that are not locked: every one of them, in file order.
     #[error(
-        "{file}: joint `{joint}` mimics `{mimicked}`; mimic joints are not supported unless locked (LoadOptions::lock)"
+        "{file}: mimic joints are not supported unless locked, and {} {} not: {}; lock each (LoadOptions::lock) at a position within its limits",
+        mimics.len(),
+        if mimics.len() == 1 { "is" } else { "are" },
+        mimics.iter().map(|(j, m)| format!("`{j}` (mimics `{m}`)")).collect::<Vec<_>>().join(", ")
     )]
     UnlockedMimic {
         /// Source of the URDF.
         file: String,
-        /// The mimic joint.
-        joint: String,
-        /// The joint it follows.
-        mimicked: String,
+        /// Each unlocked mimic joint and the joint it follows, in file order.
+        mimics: Vec<(String, String)>,
     },
     /// A joint axis is zero or not finite.
     #[error("{file}: joint `{joint}` has axis {axis:?}, which cannot be normalised")]

@@ -12,11 +12,14 @@ mod kinematics;
 mod loader;
 mod model;
 mod nle;
+mod regular;
 mod rnea;
 pub mod spatial;
+mod warning;
 
 pub use aba::{
-    forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky, forward_dynamics_with_forces,
+    forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky,
+    forward_dynamics_with_forces, try_forward_dynamics,
 };
 pub use coriolis::coriolis_matrix;
 pub use crba::crba;
@@ -30,4 +33,6 @@ pub use model::{
     MAX_GRAVITY, MAX_INERTIA, MAX_LENGTH, MAX_MASS, Model, Payload,
 };
 pub use nle::{generalized_gravity, nonlinear_effects};
+pub use regular::check_regular;
 pub use rnea::{rnea, rnea_with_forces};
+pub use warning::LoadWarning;

@@ -2,6 +2,7 @@
 //! ([`LinkId`]) and the options it is loaded with ([`LoadOptions`], [`Payload`]).
 
 use crate::spatial::{Inertia, Se3};
+use crate::warning::LoadWarning;
 use nalgebra::Vector3;
 
 /// Options for [`Model::from_urdf_file`] / [`Model::from_urdf_str`].
@@ -14,20 +15,28 @@ pub struct LoadOptions {
     pub gravity: Vector3<f64>,
     /// Point masses added to links (a tool, a grasped object). Default: none.
     pub payloads: Vec<Payload>,
-    /// Require every link that hangs on a moving joint to have an `<inertial>` with a
-    /// positive mass and a positive definite tensor. Default `false`.
+    /// Refuse physically suspect inertias instead of warning about them. Default `false`.
     ///
-    /// By default the loader accepts what is physically valid, as real URDFs are written:
-    /// links without `<inertial>` or with 0 kg and a zero tensor anywhere (roots, frames,
-    /// massless intermediate links), point masses (a positive mass with a zero tensor), and
-    /// positive semi-definite tensors. It refuses only what makes the dynamics meaningless: a
-    /// joint whose subtree has no inertia about its axis
-    /// ([`ModelError::MasslessJoint`](crate::ModelError::MasslessJoint)) and any other
-    /// arrangement that makes M(0) singular
-    /// ([`ModelError::SingularMassMatrix`](crate::ModelError::SingularMassMatrix)). Set this
-    /// for hand-written URDFs, where a forgotten `<inertial>` (which urdf-rs reads as "no
-    /// mass") should be an error rather than a massless link. Frames (the root, links on
-    /// fixed or locked joints) follow the default rules either way.
+    /// By default the loader loads what Pinocchio loads, as real URDFs are written: links
+    /// without `<inertial>` or with 0 kg and a zero tensor anywhere (roots, frames, massless
+    /// intermediate links), point masses (a positive mass with a zero tensor), and tensors
+    /// that are positive semi-definite up to rounding (`λ_min ≥ −1e-9 · max |λ|`). Two
+    /// classes of tensor that no mass distribution has are loaded as written, each with a
+    /// [`LoadWarning`](crate::LoadWarning) in [`Model::warnings`]: a negative principal
+    /// moment beyond rounding, and principal moments that violate the triangle inequality
+    /// `I_a + I_b ≥ I_c` (relative tolerance 1e-6). A singular M(0) (a joint moving no
+    /// inertia) is not a load error either: it is a warning, and
+    /// [`check_regular`](crate::check_regular) refuses such a model before a simulation.
+    ///
+    /// With `strict_inertia`:
+    /// - on every link: a tensor that is not positive semi-definite
+    ///   ([`ModelError::InertiaNotPositiveSemidefinite`](crate::ModelError::InertiaNotPositiveSemidefinite))
+    ///   or violates the triangle inequality
+    ///   ([`ModelError::TriangleInequality`](crate::ModelError::TriangleInequality)) is refused;
+    /// - on every link that hangs on a moving joint: an `<inertial>` with a positive mass and
+    ///   a positive definite tensor is required (set this for hand-written URDFs, where a
+    ///   forgotten `<inertial>`, which urdf-rs reads as "no mass", should be an error rather
+    ///   than a massless link).
     pub strict_inertia: bool,
     /// Largest URDF accepted, in bytes. Default
     /// [`DEFAULT_MAX_INPUT_BYTES`](crate::input::DEFAULT_MAX_INPUT_BYTES) (64 MiB). A file
@@ -232,6 +241,10 @@ pub(crate) struct LinkEntry {
 #[derive(Clone, Debug)]
 pub struct Model {
     pub(crate) name: String,
+    /// Where the model was loaded from: the path, or `"<string>"`.
+    pub(crate) source: String,
+    /// What the loader accepted but found physically suspect.
+    pub(crate) warnings: Vec<LoadWarning>,
     pub(crate) bodies: Vec<Body>,
     pub(crate) joints: Vec<JointInfo>,
     pub(crate) links: Vec<LinkEntry>,
@@ -245,6 +258,21 @@ impl Model {
     /// The URDF `<robot name>`.
     pub fn name(&self) -> &str {
         &self.name
+    }
+
+    /// Where the model was loaded from: the path given to
+    /// [`Model::from_urdf_file`], or `"<string>"` for [`Model::from_urdf_str`]. Errors of
+    /// [`check_regular`](crate::check_regular) name it.
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// What the loader accepted but found physically suspect, in the order found: inertia
+    /// tensors that are not positive semi-definite or violate the triangle inequality (links
+    /// in file order), then a singular M(0) (see [`LoadWarning`]). Empty for a clean file.
+    /// The crate never prints them; the caller shows them to the user.
+    pub fn warnings(&self) -> &[LoadWarning] {
+        &self.warnings
     }
 
     /// Number of configuration variables (= [`Model::nv`]).

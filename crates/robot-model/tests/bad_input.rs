@@ -5,7 +5,10 @@
 mod common;
 
 use nalgebra::Vector3;
-use neurobarrier_robot_model::{LoadOptions, Model, ModelError, Payload};
+use neurobarrier_robot_model::{
+    Data, LoadOptions, LoadWarning, Model, ModelError, Payload, check_regular, crba, rnea,
+    try_forward_dynamics,
+};
 
 const INERTIAL: &str = r#"<inertial><origin xyz="0.1 0 0" rpy="0 0 0"/><mass value="1"/>
   <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>"#;
@@ -259,17 +262,19 @@ fn with_l3(inertial_xml: &str) -> String {
 #[test]
 fn invalid_masses() {
     // negative always; zero only with strict_inertia (by default a zero mass with a
-    // non-zero tensor is InertiaWithoutMass)
+    // non-zero tensor loads with an InertiaWithoutMass warning)
     let e = err(&with_l3(&inertial("-1.5", GOOD_I)));
     assert!(
         matches!(e, ModelError::InvalidMass { ref link, .. } if link == "l3"),
         "{e}"
     );
-    let e = err(&with_l3(&inertial("0", GOOD_I)));
+    let m = load(&with_l3(&inertial("0", GOOD_I))).unwrap();
     assert!(
-        matches!(e, ModelError::InertiaWithoutMass { ref link, .. } if link == "l3"),
-        "{e}"
+        matches!(m.warnings(), [LoadWarning::InertiaWithoutMass { link, moments }] if link == "l3" && moments[2] == 0.01),
+        "{:?}",
+        m.warnings()
     );
+    assert!(m.warnings()[0].to_string().contains("l3"));
     let strict = LoadOptions::default().strict_inertia(true);
     for m in ["0", "-1.5"] {
         let e = err_opts(&with_l3(&inertial(m, GOOD_I)), &strict);
@@ -295,12 +300,57 @@ fn inertia_not_positive_semidefinite() {
         ["-0.01", "0", "0", "0.01", "0", "0.01"],
         ["0.01", "0.02", "0", "0.01", "0", "0.01"],
     ] {
-        let e = err(&with_l3(&inertial("1", i)));
+        // by default: loaded as written, with a warning naming the link and its moments
+        let m = load(&with_l3(&inertial("1", i))).unwrap();
+        assert!(
+            matches!(m.warnings(), [LoadWarning::InertiaNotPositiveSemidefinite { link, moments, .. }] if link == "l3" && moments[0] < -0.009),
+            "{i:?}: {:?}",
+            m.warnings()
+        );
+        assert!(m.warnings()[0].to_string().contains("l3"));
+        // refused with strict_inertia
+        let e = err_opts(
+            &with_l3(&inertial("1", i)),
+            &LoadOptions::default().strict_inertia(true),
+        );
         assert!(
             matches!(e, ModelError::InertiaNotPositiveSemidefinite { ref link, .. } if link == "l3"),
             "{i:?}: {e}"
         );
     }
+}
+
+#[test]
+fn negative_moments_at_rounding_level_are_not_warned_about() {
+    // relative: a rod whose smallest moment is −1e-12 of the largest (rounding); absolute:
+    // a tensor that is zero up to 1e-30 noise on a 1 kg link
+    for i in [
+        ["-1e-14", "0", "0", "0.01", "0", "0.01"],
+        ["1e-30", "0", "0", "-1e-30", "0", "1e-30"],
+    ] {
+        let m = load(&with_l3(&inertial("1", i))).unwrap();
+        assert!(
+            !m.warnings()
+                .iter()
+                .any(|w| matches!(w, LoadWarning::InertiaNotPositiveSemidefinite { .. })),
+            "{i:?}: {:?}",
+            m.warnings()
+        );
+    }
+    // beyond rounding (1e-6 relative) it is a warning
+    let m = load(&with_l3(&inertial(
+        "1",
+        ["-1e-8", "0", "0", "0.01", "0", "0.01"],
+    )))
+    .unwrap();
+    assert!(
+        matches!(
+            m.warnings(),
+            [LoadWarning::InertiaNotPositiveSemidefinite { .. }]
+        ),
+        "{:?}",
+        m.warnings()
+    );
 }
 
 #[test]
@@ -330,10 +380,15 @@ fn absurd_inertia_magnitudes_are_errors_not_hangs() {
 
 #[test]
 fn triangle_inequality() {
-    let e = err(&with_l3(&inertial(
-        "1",
-        ["0.01", "0", "0", "0.01", "0", "0.03"],
-    )));
+    let bad = with_l3(&inertial("1", ["0.01", "0", "0", "0.01", "0", "0.03"]));
+    let m = load(&bad).unwrap();
+    assert!(
+        matches!(m.warnings(), [LoadWarning::TriangleInequality { link, moments, mass }] if link == "l3" && moments[2] == 0.03 && *mass == 1.0),
+        "{:?}",
+        m.warnings()
+    );
+    assert!(m.warnings()[0].to_string().contains("triangle"));
+    let e = err_opts(&bad, &LoadOptions::default().strict_inertia(true));
     assert!(
         matches!(e, ModelError::TriangleInequality { ref link, moments, .. } if link == "l3" && moments[2] == 0.03),
         "{e}"
@@ -436,24 +491,46 @@ fn missing_inertial_on_a_moving_link_is_refused_only_when_strict() {
     ));
 }
 
+/// Loads `xml` (it must load: a singular M is not a load error), checks that RNEA and CRBA
+/// give finite values at a random-ish state, and returns the model.
+fn load_singular(xml: &str) -> Model {
+    let m = load(xml).unwrap();
+    let n = m.nv();
+    let q: Vec<f64> = (0..n).map(|i| 0.3 + 0.1 * i as f64).collect();
+    let mut d = Data::new(&m);
+    assert!(rnea(&m, &mut d, &q, &q, &q).iter().all(|x| x.is_finite()));
+    assert!(crba(&m, &mut d, &q).iter().all(|x| x.is_finite()));
+    m
+}
+
 #[test]
-fn a_joint_that_moves_nothing_is_refused() {
+fn a_joint_that_moves_nothing_loads_with_a_warning_and_is_refused_by_check_regular() {
     let xml = chain(&[
         "<link name=\"l3\"/>".to_owned(),
         joint("j3", "revolute", "l2", "l3", LIMIT),
     ]);
-    let e = err(&xml);
-    assert!(
-        matches!(e, ModelError::MasslessJoint { ref joint, .. } if joint == "j3"),
-        "{e}"
-    );
     // a point mass exactly on the axis has no inertia about it either
     let on_axis = r#"<inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>"#;
-    let e = err(&with_l3(on_axis));
-    assert!(
-        matches!(e, ModelError::MasslessJoint { ref joint, .. } if joint == "j3"),
-        "{e}"
-    );
+    for xml in [xml, with_l3(on_axis)] {
+        let m = load_singular(&xml);
+        assert!(
+            matches!(m.warnings(), [LoadWarning::MasslessJoint { joint }] if joint == "j3"),
+            "{:?}",
+            m.warnings()
+        );
+        let zeros = vec![0.0; m.nv()];
+        let e = check_regular(&m, &zeros).unwrap_err();
+        assert!(
+            matches!(e, ModelError::MasslessJoint { ref joint, ref file } if joint == "j3" && file == "<string>"),
+            "{e}"
+        );
+        let mut d = Data::new(&m);
+        let e = try_forward_dynamics(&m, &mut d, &zeros, &zeros, &zeros).unwrap_err();
+        assert!(
+            matches!(e, ModelError::SingularMassMatrix { ref joint, .. } if joint == "j3"),
+            "{e}"
+        );
+    }
 }
 
 #[test]
@@ -467,12 +544,37 @@ fn a_massless_link_between_coaxial_joints_makes_m_singular() {
         link("l4"),
         r#"<joint name="j4" type="continuous"><parent link="l3"/><child link="l4"/><axis xyz="0 0 1"/></joint>"#.to_owned(),
     ]);
-    let e = err(&xml);
+    let m = load_singular(&xml);
     assert!(
-        matches!(e, ModelError::SingularMassMatrix { ref joint, .. } if joint == "j4"),
+        matches!(m.warnings(), [LoadWarning::SingularMassMatrix { joint, .. }] if joint == "j4"),
+        "{:?}",
+        m.warnings()
+    );
+    // singular at every state (the two joints stay coaxial), so check_regular refuses any q
+    let q = [0.4, -0.2, 0.7, 1.1];
+    let e = check_regular(&m, &q).unwrap_err();
+    assert!(
+        matches!(e, ModelError::SingularMassMatrix { ref joint, q: ref at, .. } if joint == "j4" && at == &q),
         "{e}"
     );
     assert!(e.to_string().contains("singular"), "{e}");
+    // forward dynamics names a joint of the coaxial pair (the ABA meets the pair leaf first)
+    let mut d = Data::new(&m);
+    let e = try_forward_dynamics(&m, &mut d, &q, &q, &q).unwrap_err();
+    assert!(
+        matches!(e, ModelError::SingularMassMatrix { ref joint, .. } if joint == "j3" || joint == "j4"),
+        "{e}"
+    );
+    // a regular model passes both, and try_forward_dynamics equals forward_dynamics
+    let good = load(&chain(&[])).unwrap();
+    let q = [0.4, -0.2];
+    assert!(check_regular(&good, &q).is_ok());
+    let mut d = Data::new(&good);
+    let checked = try_forward_dynamics(&good, &mut d, &q, &q, &q)
+        .unwrap()
+        .clone();
+    let plain = neurobarrier_robot_model::forward_dynamics(&good, &mut d, &q, &q, &q).clone();
+    assert_eq!(checked, plain);
 }
 
 #[test]
@@ -500,11 +602,46 @@ fn mimic_joints_must_be_locked() {
     ]);
     let e = err(&xml);
     assert!(
-        matches!(e, ModelError::UnlockedMimic { ref joint, ref mimicked, .. } if joint == "j3" && mimicked == "j2"),
+        matches!(e, ModelError::UnlockedMimic { ref mimics, .. } if mimics == &[("j3".to_owned(), "j2".to_owned())]),
         "{e}"
     );
     let m = Model::from_urdf_str(&xml, &LoadOptions::default().lock("j3", 0.1)).unwrap();
     assert_eq!(m.nv(), 2);
+    // one error lists every unlocked mimic joint, in file order
+    let two = chain(&[
+        link("l3"),
+        joint(
+            "j3",
+            "revolute",
+            "l2",
+            "l3",
+            &format!("{LIMIT}<mimic joint=\"j2\"/>"),
+        ),
+        link("l4"),
+        joint(
+            "j4",
+            "revolute",
+            "l3",
+            "l4",
+            &format!("{LIMIT}<mimic joint=\"j1\"/>"),
+        ),
+    ]);
+    let e = err(&two);
+    assert!(
+        matches!(e, ModelError::UnlockedMimic { ref mimics, .. } if mimics.len() == 2 && mimics[1].0 == "j4" && mimics[1].1 == "j1"),
+        "{e}"
+    );
+    let msg = e.to_string();
+    assert!(
+        msg.contains("`j3` (mimics `j2`)") && msg.contains("`j4` (mimics `j1`)"),
+        "{msg}"
+    );
+    // locking one leaves the other in the error
+    let e = err_opts(&two, &LoadOptions::default().lock("j3", 0.0));
+    assert!(
+        matches!(e, ModelError::UnlockedMimic { ref mimics, .. } if mimics.len() == 1 && mimics[0].0 == "j4"),
+        "{e}"
+    );
 }
 
 #[test]

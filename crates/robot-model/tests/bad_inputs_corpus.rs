@@ -1,8 +1,14 @@
 //! Runs the URDF regression corpus `tests/bad-inputs/urdf/`: every file, named
-//! `<ExpectedError>--<what>.urdf`, must be refused with that `ModelError` variant (for
-//! `NoDof`: load, then be refused by `Model::require_dof`), with a message naming the file.
+//! `<ExpectedError>--<what>.urdf`, must be refused with that `ModelError` variant, with a
+//! message naming the file. Some classes load by default, as Pinocchio loads them:
+//! - `NoDof`: load, then be refused by `Model::require_dof`;
+//! - the suspect-inertia classes (`InertiaNotPositiveSemidefinite`, `TriangleInequality`,
+//!   `InertiaWithoutMass`): load with a `LoadWarning` of the same name, and be refused with
+//!   `LoadOptions::strict_inertia`;
+//! - the singular-M classes (`MasslessJoint`, `SingularMassMatrix`): load with a
+//!   `LoadWarning` of the same name, and be refused by `check_regular` at q = 0.
 
-use neurobarrier_robot_model::{LoadOptions, Model, ModelError};
+use neurobarrier_robot_model::{LoadOptions, Model, ModelError, check_regular};
 use std::path::PathBuf;
 
 /// The variant name of an error, from its `Debug` form (`Variant { … }` or `Variant(…)`).
@@ -34,7 +40,36 @@ fn every_corpus_file_gives_its_expected_error_naming_the_file() {
         let (expected, _) = stem
             .split_once("--")
             .unwrap_or_else(|| panic!("{stem}: name must be <ExpectedError>--<what>.urdf"));
-        let result = Model::from_urdf_file(path, &LoadOptions::default());
+        let strict_class = matches!(
+            expected,
+            "InertiaNotPositiveSemidefinite" | "TriangleInequality" | "InertiaWithoutMass"
+        );
+        let singular_class = matches!(expected, "MasslessJoint" | "SingularMassMatrix");
+        if strict_class || singular_class {
+            match Model::from_urdf_file(path, &LoadOptions::default()) {
+                Ok(model) => {
+                    let warned = model
+                        .warnings()
+                        .iter()
+                        .any(|w| format!("{w:?}").starts_with(&format!("{expected} ")));
+                    if !warned {
+                        failures.push(format!(
+                            "{stem}: loaded without a {expected} warning: {:?}",
+                            model.warnings()
+                        ));
+                    }
+                }
+                Err(e) => failures.push(format!("{stem}: should load by default, got {e}")),
+            }
+        }
+        let result = if strict_class {
+            Model::from_urdf_file(path, &LoadOptions::default().strict_inertia(true))
+        } else if singular_class {
+            Model::from_urdf_file(path, &LoadOptions::default())
+                .and_then(|m| check_regular(&m, &vec![0.0; m.nv()]).map(|()| m))
+        } else {
+            Model::from_urdf_file(path, &LoadOptions::default())
+        };
         let error = match (expected, result) {
             ("NoDof", Ok(model)) => model.require_dof().expect_err("no moving joint"),
             ("NoDof", Err(e)) => {
@@ -49,7 +84,9 @@ fn every_corpus_file_gives_its_expected_error_naming_the_file() {
         };
         let got = variant(&error);
         let msg = error.to_string();
-        if got != expected {
+        // strict_inertia requires a positive mass on a moving link, which it checks first
+        let alias = strict_class && expected == "InertiaWithoutMass" && got == "InvalidMass";
+        if got != expected && !alias {
             failures.push(format!("{stem}: expected {expected}, got {got}: {msg}"));
         } else if expected != "NoDof"
             && !msg.contains(&*path.file_name().unwrap().to_string_lossy())

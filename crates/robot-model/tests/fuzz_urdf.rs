@@ -9,10 +9,12 @@
 //! - the loader never panics (a panic fails the proptest case);
 //! - it returns `Ok` or a typed [`ModelError`] whose message names the source (`<string>`);
 //! - on `Ok`, every dynamics output is finite: RNEA, CRBA, NLE, the frame Jacobian and
-//!   the energies at q = 0 and at a seeded random q, and forward dynamics at q = 0, where
-//!   the loader has certified M(0) positive definite. (At an arbitrary q a model can be
-//!   genuinely singular, e.g. a point mass swung onto a joint axis; that is physics, not a
-//!   loader fault, so FD is checked at q = 0 only.)
+//!   the energies at q = 0 and at a seeded random q, and forward dynamics at q = 0 when
+//!   `check_regular` certifies M(0) positive definite; when it does not (a singular M is a
+//!   load warning, not an error), `try_forward_dynamics` returns a typed error or finite
+//!   accelerations, never a panic. (At an arbitrary q a model can be genuinely singular,
+//!   e.g. a point mass swung onto a joint axis; that is physics, not a loader fault, so FD
+//!   is checked at q = 0 only.)
 //!
 //! Case count: `NEUROBARRIER_FUZZ_CASES` sets the total number of cases of this file
 //! (default 2 400, split evenly over the files; CI runs the default). For a long local run:
@@ -20,8 +22,8 @@
 //! fuzz_urdf -- --nocapture`. The test prints the number of cases it ran and how many loaded.
 
 use neurobarrier_robot_model::{
-    Data, LoadOptions, Model, ModelError, crba, forward_dynamics, frame_jacobian, kinetic_energy,
-    nonlinear_effects, potential_energy, rnea,
+    Data, LoadOptions, Model, ModelError, check_regular, crba, forward_dynamics, frame_jacobian,
+    kinetic_energy, nonlinear_effects, potential_energy, rnea, try_forward_dynamics,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
@@ -257,6 +259,12 @@ fn check_finite(model: &Model, q_rand: &[f64]) -> Result<(), TestCaseError> {
                 frame_jacobian(model, &mut data, q, id).as_slice(),
             )?;
         }
+    }
+    if check_regular(model, &zero).is_err() {
+        if let Ok(ddq) = try_forward_dynamics(model, &mut data, &zero, &v, &tau) {
+            finite("FD at q = 0 (checked)", ddq.as_slice())?;
+        }
+        return Ok(());
     }
     finite(
         "FD at q = 0",

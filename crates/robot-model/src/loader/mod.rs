@@ -128,6 +128,7 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
     } = graph;
 
     // --- inertias ------------------------------------------------------------------------------
+    let mut warnings = Vec::new();
     let mut root_inertia = Inertia::zero();
     let mut total_mass = 0.0;
     // adds an inertia given in link `l`'s frame to the body carrying `l` (or the root)
@@ -142,7 +143,11 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         let moving = parent_joint[l].is_some_and(|ji| matches!(roles[ji], Role::Moving { .. }));
         let strict = opts.strict_inertia && moving;
         let link = &robot.links[l];
-        if let Some(i) = physical::link_inertia(file, link, raw_links[l].has_inertial, strict)? {
+        let has_inertial = raw_links[l].has_inertial;
+        let strict_all = opts.strict_inertia;
+        if let Some(i) =
+            physical::link_inertia(file, link, has_inertial, strict_all, strict, &mut warnings)?
+        {
             total_mass += i.mass;
             attach(l, &i);
         }
@@ -162,8 +167,6 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         );
     }
 
-    physical::check_joints_move_mass(file, &bodies, &joints)?;
-
     let links = link_order
         .iter()
         .map(|&l| LinkEntry {
@@ -172,8 +175,10 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
             offset: link_offset[l],
         })
         .collect();
-    let model = Model {
+    let mut model = Model {
         name: robot.name.clone(),
+        source: file.to_owned(),
+        warnings: Vec::new(),
         bodies,
         joints,
         links,
@@ -181,6 +186,7 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
         gravity: g,
         total_mass,
     };
-    physical::check_mass_matrix_regular(file, &model)?;
+    warnings.extend(crate::regular::regularity_warnings(&model));
+    model.warnings = warnings;
     Ok(model)
 }

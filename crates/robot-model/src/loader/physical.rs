@@ -1,14 +1,14 @@
-//! Physical checks: masses and inertia tensors of links, joint limits, payloads, and the
-//! regularity of the mass matrix of the built model.
+//! Physical checks: masses and inertia tensors of links, joint limits and payloads. (The
+//! regularity of the built model's mass matrix is [`crate::check_regular`], which the
+//! loader calls at q = 0 for its warnings.)
 //!
 //! Uses [`super::scan`] (the raw joint limits).
 
 use super::scan::RawJoint;
 use crate::error::ModelError;
-use crate::model::{
-    Body, JointInfo, JointKind, MAX_LENGTH, MAX_MASS, Model, Motion1, Payload, ROOT,
-};
+use crate::model::{JointKind, MAX_LENGTH, MAX_MASS, Payload};
 use crate::spatial::{Inertia, rpy_to_matrix};
+use crate::warning::LoadWarning;
 use nalgebra::{Matrix3, Vector3};
 
 /// Relative tolerance of the triangle-inequality check (`I_a + I_b ≥ I_c (1 − tol)`).
@@ -28,22 +28,54 @@ fn principal_moments(i: &Matrix3<f64>) -> [f64; 3] {
     m
 }
 
-/// Relative tolerance below zero for the smallest principal moment (rounding in published
-/// tables): a moment ≥ −1e-6 · (largest moment) counts as zero.
-const PSD_TOL: f64 = 1e-6;
+/// Relative tolerance below zero for the smallest principal moment: a moment
+/// `λ_min ≥ −1e-9 · max |λ|` is rounding and counts as zero (as does one within the
+/// absolute floor [`MOMENT_FLOOR_PER_KG`] · m).
+///
+/// Why 1e-9: the symmetric eigen-solver is backward stable, so its moments are exact for a
+/// tensor within a few ε · ‖I‖ (ε = 2.2e-16) of the one written; a tensor that is exactly
+/// positive semi-definite but singular (a rod, the `[0, 0, 3e-6]` bases of anymal, go1 and
+/// hyq, which come out as `[−2.2e-22, 0, 3e-6]`, −7e-17 relative) thus shows a negative
+/// moment of order 1e-16 relative. 1e-9 leaves six orders of margin over that and still
+/// flags every negative moment that is in the data rather than in the arithmetic (tiago's
+/// antennas: −3.5e-8 against 9.1e-8, −0.39 relative).
+const PSD_TOL: f64 = 1e-9;
+
+/// A moment of this size per kilogram (kg·m² / kg) is rounding: ε · (1 m)², ε = 2.2e-16.
+///
+/// Why: a link of mass m moves, through any lever arm d of the order of a robot's size
+/// (1 m), an inertia m · d² into its parents' composites, whose rounding is ε · m · d².
+/// A moment below ε · m · (1 m)² is below that rounding, so numerically zero. It is the
+/// floor that the relative [`PSD_TOL`] lacks for tensors that are zero up to noise, as
+/// written in icub's URDF (`[−2.4e-35, 0, 2.4e-35]` kg·m² on the 1.34 kg head).
+const MOMENT_FLOOR_PER_KG: f64 = f64::EPSILON;
+
+/// What counts as zero for a principal moment of a link of `mass` kg with principal moments
+/// `moments` (kg·m²): `max(1e-9 · max |λ|, ε · m · 1 m²)`.
+fn moment_floor(mass: f64, moments: &[f64; 3]) -> f64 {
+    let largest = moments.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    (PSD_TOL * largest).max(MOMENT_FLOOR_PER_KG * mass)
+}
 
 /// Link inertia in the link frame, or `None` if massless. Validates mass and tensor.
 ///
-/// Default policy: no `<inertial>`, or 0 kg with a zero tensor, is massless; a positive mass
-/// needs a positive semi-definite tensor obeying the triangle inequality (a zero tensor is a
-/// point mass). `strict` (for links on moving joints with [`LoadOptions::strict_inertia`])
+/// Default policy: no `<inertial>`, or 0 kg with a zero tensor, is massless; a zero tensor
+/// with a positive mass is a point mass. A non-zero tensor with 0 kg, a tensor that is not
+/// positive semi-definite (beyond [`moment_floor`]) or one that violates the triangle
+/// inequality (beyond [`TRIANGLE_TOL`] and the floor) is
+/// kept as written with a [`LoadWarning`] pushed to `warnings`; `strict_inertia`
+/// ([`LoadOptions::strict_inertia`](crate::LoadOptions::strict_inertia), on every link)
+/// refuses it instead. `strict_moving` (that option, for a link on a moving joint) also
 /// requires an `<inertial>` with a positive mass and a positive definite tensor.
 pub(super) fn link_inertia(
     file: &str,
     link: &urdf_rs::Link,
     has_inertial: bool,
-    strict: bool,
+    strict_inertia: bool,
+    strict_moving: bool,
+    warnings: &mut Vec<LoadWarning>,
 ) -> Result<Option<Inertia>, ModelError> {
+    let strict = strict_moving;
     if !has_inertial {
         if strict {
             return Err(ModelError::MissingInertial {
@@ -72,32 +104,62 @@ pub(super) fn link_inertia(
         if zero_tensor {
             return Ok(None);
         }
-        return Err(ModelError::InertiaWithoutMass {
-            file: file.into(),
+        if strict_inertia {
+            return Err(ModelError::InertiaWithoutMass {
+                file: file.into(),
+                link: link.name.clone(),
+                moments: principal_moments(&tensor),
+            });
+        }
+        // kept as written (a rotational inertia without mass), as Pinocchio keeps it
+        warnings.push(LoadWarning::InertiaWithoutMass {
             link: link.name.clone(),
             moments: principal_moments(&tensor),
         });
     }
     let moments = principal_moments(&tensor);
     let [a, b, c] = moments;
-    if strict && !moments.iter().all(|m| m.is_finite() && *m > 0.0) {
+    let floor = moment_floor(mass, &moments);
+    let not_psd = || ModelError::InertiaNotPositiveSemidefinite {
+        file: file.into(),
+        link: link.name.clone(),
+        moments,
+    };
+    // a failed eigen-decomposition is an error either way: there are no moments to report
+    if !moments.iter().all(|m| m.is_finite()) {
+        return Err(not_psd());
+    }
+    let psd = a >= -floor;
+    if !psd {
+        if strict_inertia {
+            return Err(not_psd());
+        }
+        warnings.push(LoadWarning::InertiaNotPositiveSemidefinite {
+            link: link.name.clone(),
+            mass,
+            moments,
+        });
+    }
+    if strict && !moments.iter().all(|m| *m > 0.0) {
         return Err(ModelError::InertiaNotPositiveDefinite {
             file: file.into(),
             link: link.name.clone(),
             moments,
         });
     }
-    if !moments.iter().all(|m| m.is_finite()) || a < -PSD_TOL * c.abs() {
-        return Err(ModelError::InertiaNotPositiveSemidefinite {
-            file: file.into(),
+    // the triangle inequality is only meaningful for moments that are ≥ 0: a tensor that
+    // is not positive semi-definite has its own warning
+    if psd && a + b < c * (1.0 - TRIANGLE_TOL) - floor {
+        if strict_inertia {
+            return Err(ModelError::TriangleInequality {
+                file: file.into(),
+                link: link.name.clone(),
+                moments,
+            });
+        }
+        warnings.push(LoadWarning::TriangleInequality {
             link: link.name.clone(),
-            moments,
-        });
-    }
-    if a + b < c * (1.0 - TRIANGLE_TOL) {
-        return Err(ModelError::TriangleInequality {
-            file: file.into(),
-            link: link.name.clone(),
+            mass,
             moments,
         });
     }
@@ -108,80 +170,6 @@ pub(super) fn link_inertia(
         com,
         r * tensor * r.transpose(),
     )))
-}
-
-/// Relative pivot tolerance of [`check_mass_matrix_regular`]: a pivot `d_i ≤ 1e-12 · M_ii`
-/// (or ≤ [`MIN_PIVOT`]) counts as zero.
-const PIVOT_TOL: f64 = 1e-12;
-
-/// Absolute pivot floor of [`check_mass_matrix_regular`], kg·m² (kg for prismatic joints).
-const MIN_PIVOT: f64 = 1e-20;
-
-/// Stage 7: M(0) must be positive definite. Its L D Lᵀ factorisation (dense, in model
-/// order) names the first joint whose pivot vanishes; this catches every massless
-/// arrangement [`check_joints_move_mass`] cannot see, such as a massless link between two
-/// coaxial joints.
-pub(super) fn check_mass_matrix_regular(file: &str, model: &Model) -> Result<(), ModelError> {
-    let n = model.nv();
-    if n == 0 {
-        return Ok(());
-    }
-    let mut data = crate::Data::new(model);
-    let mut l = crate::crba(model, &mut data, &vec![0.0; n]).clone();
-    // in place: lower triangle becomes L (unit diagonal implied), diagonal becomes D
-    for i in 0..n {
-        let diagonal = l[(i, i)];
-        for k in 0..i {
-            let lik = l[(i, k)];
-            l[(i, i)] -= lik * lik * l[(k, k)];
-        }
-        let d = l[(i, i)];
-        if !(d.is_finite() && d > PIVOT_TOL * diagonal && d > MIN_PIVOT) {
-            return Err(ModelError::SingularMassMatrix {
-                file: file.to_owned(),
-                joint: model.joints[i].name.clone(),
-                pivot: d,
-                diagonal,
-            });
-        }
-        for r in i + 1..n {
-            let mut x = l[(r, i)];
-            for k in 0..i {
-                x -= l[(r, k)] * l[(i, k)] * l[(k, k)];
-            }
-            l[(r, i)] = x / d;
-        }
-    }
-    Ok(())
-}
-
-/// Stage 6: every moving joint must move something with inertia about its axis (mass along
-/// it, for a prismatic joint), else M(q) is singular. Composite inertias at q = 0.
-pub(super) fn check_joints_move_mass(
-    file: &str,
-    bodies: &[Body],
-    joints: &[JointInfo],
-) -> Result<(), ModelError> {
-    let mut composite: Vec<Inertia> = bodies.iter().map(|b| b.inertia).collect();
-    for i in (0..bodies.len()).rev() {
-        let resist = match bodies[i].motion {
-            Motion1::RevoluteZ => composite[i].i_o[(2, 2)],
-            Motion1::PrismaticZ => composite[i].mass,
-        };
-        if resist.is_nan() || resist <= 0.0 {
-            return Err(ModelError::MasslessJoint {
-                file: file.to_owned(),
-                joint: joints[i].name.clone(),
-            });
-        }
-        let p = bodies[i].parent;
-        if p != ROOT {
-            let c = composite[i].transformed(&bodies[i].x_tree);
-            composite[p].add_assign(&c);
-        }
-    }
-
-    Ok(())
 }
 
 /// A moving joint's `<limit>`: lower ≤ upper (not for continuous joints, whose position

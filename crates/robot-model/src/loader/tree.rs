@@ -138,6 +138,7 @@ pub(super) fn roles(
 ) -> Result<Vec<Role>, ModelError> {
     let err_file = || file.to_owned();
     let mut roles = Vec::with_capacity(robot.joints.len());
+    let mut mimics = Vec::new();
     for (ji, j) in robot.joints.iter().enumerate() {
         let kind = match j.joint_type {
             urdf_rs::JointType::Revolute => Some(JointKind::Revolute),
@@ -160,11 +161,8 @@ pub(super) fn roles(
         if let Some(m) = &j.mimic
             && locks[ji].is_none()
         {
-            return Err(ModelError::UnlockedMimic {
-                file: err_file(),
-                joint: j.name.clone(),
-                mimicked: m.joint.clone(),
-            });
+            // collected, so that one error names every unlocked mimic joint
+            mimics.push((j.name.clone(), m.joint.clone()));
         }
         // scaled by its largest component first, so huge finite axes normalise too
         let axis_raw = Vector3::from(j.axis.xyz.0);
@@ -197,6 +195,12 @@ pub(super) fn roles(
             }
             None => roles.push(Role::Moving { kind, axis, origin }),
         }
+    }
+    if !mimics.is_empty() {
+        return Err(ModelError::UnlockedMimic {
+            file: err_file(),
+            mimics,
+        });
     }
 
     Ok(roles)
