@@ -359,7 +359,7 @@ pub enum ModelError {
     },
     /// Mimic joints that are not locked: every one of them, in file order.
     #[error(
-        "{file}: mimic joints are not supported unless locked, and {} {} not: {}; lock each (LoadOptions::lock) at a position within its limits",
+        "{file}: mimic joints are not supported unless locked, and {} {} not: {}; lock each at a position within its limits (LoadOptions::lock in Rust, `lock=` in Python, `--lock joint=position` on the command line)",
         mimics.len(),
         if mimics.len() == 1 { "is" } else { "are" },
         mimics.iter().map(|(j, m)| format!("`{j}` (mimics `{m}`)")).collect::<Vec<_>>().join(", ")

@@ -939,3 +939,75 @@ fn a_model_without_moving_joints_loads_but_require_dof_refuses_it() {
     assert!(e.to_string().contains("no moving joint"), "{e}");
     assert_eq!(load(&chain(&[])).unwrap().require_dof().unwrap(), 2);
 }
+
+#[test]
+fn xacro_detection_reads_elements_not_text() {
+    let ns = "xmlns:xacro=\"http://www.ros.org/wiki/xacro\"";
+    // <xacro:…> inside a comment is not evidence, declared or not
+    for decl in ["", ns] {
+        let xml = chain(&["<!-- <xacro:macro name=\"leg\"> ${x} </xacro:macro> -->".to_owned()])
+            .replacen(
+                "<robot name=\"t\">",
+                &format!("<robot name=\"t\" {decl}>"),
+                1,
+            );
+        assert_eq!(load(&xml).unwrap().nv(), 2, "{decl}");
+    }
+    // an element in the namespace xmlns:xacro declares, whatever its URI
+    let odd = chain(&["<xacro:arg name=\"a\"/>".to_owned()]).replacen(
+        "<robot name=\"t\">",
+        "<robot name=\"t\" xmlns:xacro=\"urn:example:macros\">",
+        1,
+    );
+    let e = err(&odd);
+    assert!(
+        matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains("xacro:arg")),
+        "{e}"
+    );
+    // a xacro attribute, and the line of an undeclared prefix
+    let attr = chain(&[]).replacen("<robot name=\"t\">", &format!("<robot name=\"t\" {ns}>"), 1);
+    let attr = attr.replacen("<link name=\"l1\">", "<link name=\"l1\" xacro:if=\"1\">", 1);
+    let e = err(&attr);
+    assert!(
+        matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains("xacro:if")),
+        "{e}"
+    );
+    let e =
+        err("<robot name=\"t\">\n<link name=\"a\"/>\n<xacro:include filename=\"x\"/>\n</robot>");
+    assert!(
+        matches!(e, ModelError::Xacro { ref evidence, .. } if evidence.contains("line 3")),
+        "{e}"
+    );
+}
+
+#[test]
+fn geometry_is_not_validated_and_positions_are_kept() {
+    // a <mesh> and a <texture> without filename (urdf-rs: "missing field `filename`")
+    let visual = r#"<visual><geometry><mesh/></geometry><material name="m"><texture/></material></visual>
+  <collision><geometry><mesh/></geometry></collision>"#;
+    let xml = chain(&[]).replacen(
+        "<link name=\"l1\">",
+        &format!("<link name=\"l1\">{visual}"),
+        1,
+    );
+    let xml = xml.replacen(
+        "<robot name=\"t\">",
+        "<robot name=\"t\">\n<material name=\"skin\"><texture/></material>",
+        1,
+    );
+    let m = load(&xml).unwrap();
+    assert_eq!(m.nv(), 2);
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    // the same model as without geometry
+    let plain = load(&chain(&[])).unwrap();
+    let q = [0.3, -0.7];
+    let (mut a, mut b) = (Data::new(&m), Data::new(&plain));
+    assert_eq!(crba(&m, &mut a, &q), crba(&plain, &mut b, &q));
+    // the structure after a blanked multi-line <visual> is still read and checked
+    let broken = "<robot name=\"t\">\n<link name=\"a\"><visual><geometry><mesh/>\n</geometry>\n</visual></link><link name=\"b\"/>\n<joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"zz\"/></joint>\n</robot>";
+    let e = err(broken);
+    assert!(
+        matches!(e, ModelError::MissingLink { ref link, .. } if link == "zz"),
+        "{e}"
+    );
+}
