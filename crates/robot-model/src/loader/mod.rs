@@ -15,10 +15,13 @@
 //! | `mod.rs`     | the entry points and the stage order of [`load`]                     |
 //! | [`scan`]     | input limits (bytes, depth) and the strict roxmltree pre-scan         |
 //! | [`xacro`]    | xacro detection                                                      |
-//! | [`parse`]    | xacro check + pre-scan + urdf-rs, and their agreement                 |
-//! | [`physical`] | masses, inertia tensors, joint limits, payloads, regularity of M     |
+//! | [`parse`]    | pre-scan + urdf-rs (geometry blanked out), and their agreement        |
+//! | [`physical`] | masses, inertia tensors (and their warnings), joint limits, payloads |
 //! | [`locks`]    | the positions of [`LoadOptions::locks`], validated                   |
 //! | [`tree`]     | the link–joint graph, joint roles, the depth-first body build         |
+//!
+//! The regularity of M is not a loader stage: `mod.rs` asks [`crate::check_regular`]'s
+//! module for the warnings at q = 0 once the model is built.
 //!
 //! Siblings use each other in one direction only, so there is no import circle. An arrow
 //! reads "uses"; every module below `mod.rs` is used by it:
