@@ -1,12 +1,10 @@
 //! `compute`, `adapt` and `adaptive_derivative` allocate nothing after
-//! construction: a counting `#[global_allocator]` (counting on this thread only)
+//! construction: the counting `#[global_allocator]` of `neurobarrier-alloc-count`
+//! (counting on this thread only)
 //! around many steps of every controller, with nn's DCRBF (n = 2 and n = 7),
 //! both adaptation schemes, changing `dt`, and the error paths.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
-
+use alloc_count::{CountingAllocator, count_allocations as counted};
 use neurobarrier_control::{
     AdaptScheme, BacksteppingController, BacksteppingParams, Controller, IblfController,
     IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Reference,
@@ -14,43 +12,8 @@ use neurobarrier_control::{
 };
 use nn::{Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
 
-struct Counting;
-
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-// SAFETY: every call is forwarded unchanged to `System`; the wrapper only counts.
-#[allow(unsafe_code)]
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
 #[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn counted<R>(f: impl FnOnce() -> R) -> (R, usize) {
-    let before = ALLOCS.load(Ordering::Relaxed);
-    COUNTING.with(|c| c.set(true));
-    let r = f();
-    COUNTING.with(|c| c.set(false));
-    (r, ALLOCS.load(Ordering::Relaxed) - before)
-}
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 fn dcrbf(n: usize, diag_q: bool) -> NetworkPart<Dcrbf> {
     let net = Dcrbf::new(n, &GridSpec::uniform(4, &[-1.0, 1.0], 2f64.sqrt()), false).unwrap();

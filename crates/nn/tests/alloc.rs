@@ -1,62 +1,22 @@
 //! No per-step call allocates: regressor + output + gradient step (+ the
 //! derivative, `try_regressor`, the fast path, RLS update, `A`/`Aᵀ` products and
-//! the closed-form projection), for both networks, counted by a global allocator.
+//! the closed-form projection), for both networks, counted by the per-thread
+//! counting global allocator of `neurobarrier-alloc-count`.
 
-// A counting `GlobalAlloc` is unsafe by definition; this test file only.
-#![allow(unsafe_code)]
-
+use alloc_count::{CountingAllocator, count_allocations};
 use neurobarrier_nn::analysis::{Rls, anova_projection};
 use neurobarrier_nn::{
     CompressionMatrix, ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork,
     SigmaModification, Weights,
 };
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
-struct Counting;
-
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-thread_local! {
-    // Only allocations of the thread under test count: the test harness's own
-    // threads allocate concurrently (output capture, timing).
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-}
-
-fn note() {
-    if COUNTING.with(Cell::get) {
-        ALLOCS.fetch_add(1, Ordering::SeqCst);
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc_zeroed(layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        note();
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
-
+// Only allocations of the thread under test count: the test harness's own
+// threads allocate concurrently (output capture, timing).
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
-fn count<F: FnMut()>(mut f: F) -> usize {
-    let before = ALLOCS.load(Ordering::SeqCst);
-    COUNTING.with(|c| c.set(true));
-    f();
-    COUNTING.with(|c| c.set(false));
-    ALLOCS.load(Ordering::SeqCst) - before
+fn count<F: FnMut()>(f: F) -> usize {
+    count_allocations(f).1
 }
 
 fn step<N: RbfNetwork>(
@@ -76,8 +36,6 @@ fn step<N: RbfNetwork>(
     net.try_regressor(z, s).unwrap();
 }
 
-// One test function only: the counter is global, so parallel tests would
-// see each other's allocations.
 #[test]
 fn hot_paths_do_not_allocate() {
     let spec = GridSpec::uniform(4, &[-1.0, 1.0], 2f64.sqrt());

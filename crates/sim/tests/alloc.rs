@@ -2,38 +2,15 @@
 //! recorders), for every controller/network combination the paper uses and
 //! with both weight schemes, friction, payload-free and Fig. 6 sampling on;
 //! also the model-based references, the normalised input and measurement
-//! noise; and in `ExternalLoop::control`.
+//! noise; and in `ExternalLoop::control`. Counted by the per-thread counting
+//! allocator of `neurobarrier-alloc-count` (this thread's allocations only).
 
-use std::alloc::{GlobalAlloc, Layout, System};
+use alloc_count::{Counting, CountingAllocator, count_allocations};
 use std::path::Path;
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
-struct Counting;
-
-static COUNTING: AtomicBool = AtomicBool::new(false);
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
-
-#[allow(unsafe_code)]
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
-            ALLOCS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        if COUNTING.load(Ordering::Relaxed) {
-            ALLOCS.fetch_add(1, Ordering::Relaxed);
-        }
-        unsafe { System.realloc(p, l, n) }
-    }
-}
-
+// Counts the allocations of the measuring thread only, not the harness's.
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 fn scenario(edit: impl Fn(&mut toml::Table)) -> neurobarrier_sim::Scenario {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
@@ -65,10 +42,8 @@ fn model_based(t: &mut toml::Table, kind: &str) {
 #[test]
 fn stepping_allocates_nothing() {
     // The counter counts.
-    COUNTING.store(true, Ordering::SeqCst);
-    let probe = std::hint::black_box(vec![1u8; 16]);
-    COUNTING.store(false, Ordering::SeqCst);
-    assert!(ALLOCS.load(Ordering::SeqCst) >= 1);
+    let (probe, seen) = count_allocations(|| std::hint::black_box(vec![1u8; 16]));
+    assert!(seen >= 1);
     drop(probe);
     let cases: Vec<(&str, neurobarrier_sim::Scenario)> = vec![
         ("dcrbf zoh", scenario(|_| {})),
@@ -120,11 +95,7 @@ fn stepping_allocates_nothing() {
     ];
     for (name, s) in cases {
         let mut simu = neurobarrier_sim::Simulation::new(&s).unwrap();
-        ALLOCS.store(0, Ordering::SeqCst);
-        COUNTING.store(true, Ordering::SeqCst);
-        simu.run_to_end();
-        COUNTING.store(false, Ordering::SeqCst);
-        let n = ALLOCS.load(Ordering::SeqCst);
+        let ((), n) = count_allocations(|| simu.run_to_end());
         let out = simu.finish();
         assert!(
             out.metrics.samples > 400,
@@ -139,13 +110,12 @@ fn stepping_allocates_nothing() {
     let mut lp = neurobarrier_sim::ExternalLoop::new(&s).unwrap();
     let (q, v) = (s.x1_0().to_vec(), s.x2_0().to_vec());
     let mut calls = 0;
-    ALLOCS.store(0, Ordering::SeqCst);
-    COUNTING.store(true, Ordering::SeqCst);
+    let counting = Counting::arm();
     while let Ok(Some(_)) = lp.control(&q, &v) {
         calls += 1;
     }
-    COUNTING.store(false, Ordering::SeqCst);
-    let n = ALLOCS.load(Ordering::SeqCst);
+    let n = counting.count();
+    drop(counting);
     assert_eq!(lp.finish().outcome, neurobarrier_sim::Outcome::Completed);
     assert_eq!(calls, s.periods(), "control returned τ once per period");
     assert_eq!(n, 0, "external loop: {n} allocations in control");
