@@ -112,12 +112,16 @@ fn an_empty_window_is_absent_with_its_reason_not_zero() {
     assert!(m.absent[0].contains("max_abs_e_window") && m.absent[0].contains("0.2 s"));
     // Whole-run statistics exist and are finite.
     assert!(m.max_abs_e.iter().chain(&m.rms_e).all(|x| x.is_finite()));
-    let dir = std::env::temp_dir().join(format!("nb-absent-{}", std::process::id()));
+    let tmp = tempfile::Builder::new()
+        .prefix("nb-absent-")
+        .tempdir()
+        .unwrap();
+    let dir = tmp.path().join("out");
     sim::write_outputs(&dir, &s, &out).unwrap();
     let text = std::fs::read_to_string(dir.join("metrics.json")).unwrap();
     assert!(!text.contains("NaN"), "metrics.json carries NaN");
     let j: serde_json::Value = serde_json::from_str(&text).unwrap();
     assert!(j["max_abs_e_window"][0].is_null() && j["rms_e_window"][1].is_null());
     assert!(j["absent"][0].as_str().unwrap().contains("starts after"));
-    std::fs::remove_dir_all(&dir).unwrap();
+    tmp.close().unwrap();
 }

@@ -59,16 +59,23 @@ dt = 0.001
     )
 }
 
+/// A fresh directory of one test's own (a unique name, so no other test or
+/// process shares it), removed when the case drops.
 struct Case {
     dir: PathBuf,
+    _tmp: tempfile::TempDir,
 }
 
 impl Case {
     fn new(tag: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("nb-bad-{}-{tag}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        Self { dir }
+        let tmp = tempfile::Builder::new()
+            .prefix(&format!("nb-bad-{tag}-"))
+            .tempdir()
+            .unwrap();
+        Self {
+            dir: tmp.path().to_path_buf(),
+            _tmp: tmp,
+        }
     }
 
     /// Writes `text`, runs the load → run → write pipeline into `out/`.
@@ -92,12 +99,6 @@ impl Case {
             Err(e) => panic!("expected a ScenarioError, got {e}"),
             Ok(_) => panic!("bad scenario accepted"),
         }
-    }
-}
-
-impl Drop for Case {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.dir);
     }
 }
 

@@ -83,8 +83,13 @@ fn child(scenario: &Path, target: &Path, point: &str) -> std::process::Child {
 
 #[test]
 fn sigkill_at_every_point_leaves_the_old_or_the_new_set_whole() {
-    let root = std::env::temp_dir().join(format!("nb-kill-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&root);
+    // A directory of this test's own (a unique name: no other process's run
+    // of this test can remove or write into it).
+    let tmp = tempfile::Builder::new()
+        .prefix("nb-kill-")
+        .tempdir()
+        .unwrap();
+    let root = tmp.path().to_path_buf();
     std::fs::create_dir_all(root.join("outs")).unwrap();
     let old_s = scenario(&root, "old", 1, false);
     let new_s = scenario(&root, "new", 2, true);
@@ -154,5 +159,5 @@ fn sigkill_at_every_point_leaves_the_old_or_the_new_set_whole() {
         assert!(child(&new_s, &target, "none").wait().unwrap().success());
         assert_eq!(read_set(&target), new, "{point}: rerun");
     }
-    std::fs::remove_dir_all(&root).unwrap();
+    tmp.close().unwrap();
 }

@@ -366,8 +366,11 @@ mod tests {
     #[test]
     fn paper_and_joint_figures_render() {
         let (s, out) = short_run();
-        let dir = std::env::temp_dir().join(format!("xtask-figures-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        let tmp = tempfile::Builder::new()
+            .prefix("xtask-figures-")
+            .tempdir()
+            .unwrap();
+        let dir = tmp.path().to_path_buf();
         let figs = paper_figure(PaperFigure::Fig4, &out.trace, s.ka(), &label());
         let stems: Vec<_> = figs.iter().map(|(s, _)| s.clone()).collect();
         assert_eq!(
@@ -392,7 +395,7 @@ mod tests {
         assert_eq!(jf.panels.len(), 5);
         plot::render(&jf, &dir, "joint2").unwrap();
         assert_rendered(&dir, "joint2");
-        std::fs::remove_dir_all(&dir).unwrap();
+        tmp.close().unwrap();
     }
 
     #[test]
@@ -415,12 +418,15 @@ mod tests {
         );
         let e = fig6_eps(&w, &eps, nodes, &label());
         assert_eq!(e.panels[0].series.len(), 2);
-        let dir = std::env::temp_dir().join(format!("xtask-fig6-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
+        let tmp = tempfile::Builder::new()
+            .prefix("xtask-fig6-")
+            .tempdir()
+            .unwrap();
+        let dir = tmp.path().to_path_buf();
         plot::render(&f, &dir, "fig6").unwrap();
         plot::render(&e, &dir, "fig6_eps").unwrap();
         assert_rendered(&dir, "fig6");
         assert_rendered(&dir, "fig6_eps");
-        std::fs::remove_dir_all(&dir).unwrap();
+        tmp.close().unwrap();
     }
 }

@@ -823,7 +823,11 @@ mod tests {
     #[test]
     fn end_to_end_on_the_paper_scenario_writes_every_output() {
         let root = crate::models_dir().join("..");
-        let out = std::env::temp_dir().join(format!("nb-sweep-e2e-{}", std::process::id()));
+        let tmp = tempfile::Builder::new()
+            .prefix("nb-sweep-e2e-")
+            .tempdir()
+            .unwrap();
+        let out = tmp.path().join("sweep");
         let args = SweepOptions {
             scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
             seeds: 2,
@@ -867,13 +871,18 @@ mod tests {
             .filter(|n| n.starts_with('.') && n != sim::output::OUTPUT_MARKER)
             .collect();
         assert!(stray.is_empty(), "temporary files left: {stray:?}");
-        std::fs::remove_dir_all(&out).unwrap();
+        tmp.close().unwrap();
     }
 
     #[test]
     fn too_many_runs_and_seed_overflow_stop_before_any_run_or_output() {
         let root = crate::models_dir().join("..");
-        let out = std::env::temp_dir().join(format!("nb-sweep-big-{}", std::process::id()));
+        // Never created (the test asserts so): a path in a directory of its own.
+        let tmp = tempfile::Builder::new()
+            .prefix("nb-sweep-big-")
+            .tempdir()
+            .unwrap();
+        let out = tmp.path().join("sweep");
         let values = (0..1000)
             .map(|i| i.to_string())
             .collect::<Vec<_>>()
@@ -911,7 +920,11 @@ mod tests {
     #[test]
     fn a_bad_vary_stops_before_any_run_or_output() {
         let root = crate::models_dir().join("..");
-        let out = std::env::temp_dir().join(format!("nb-sweep-bad-{}", std::process::id()));
+        let tmp = tempfile::Builder::new()
+            .prefix("nb-sweep-bad-")
+            .tempdir()
+            .unwrap();
+        let out = tmp.path().join("sweep");
         let args = SweepOptions {
             scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
             seeds: 2,
@@ -982,7 +995,11 @@ mod tests {
     #[test]
     fn a_cancelled_sweep_resumes_to_the_uninterrupted_records() {
         let root = crate::models_dir().join("..");
-        let base = std::env::temp_dir().join(format!("nb-sweep-resume-{}", std::process::id()));
+        let tmp = tempfile::Builder::new()
+            .prefix("nb-sweep-resume-")
+            .tempdir()
+            .unwrap();
+        let base = tmp.path().to_path_buf();
         let args = |out: &str, seeds| SweepOptions {
             scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
             seeds,
@@ -1042,6 +1059,6 @@ mod tests {
         // Resuming a finished sweep reruns nothing.
         let again = sweep_with(&cut, &resume).unwrap();
         records_equal_but_timing(&again.records, &full.records);
-        std::fs::remove_dir_all(&base).unwrap();
+        tmp.close().unwrap();
     }
 }

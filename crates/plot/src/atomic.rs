@@ -43,24 +43,31 @@ mod tests {
 
     #[test]
     fn write_replaces_content_and_leaves_no_temp() {
-        let dir = std::env::temp_dir().join(format!("plot-atomic-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
+        // A directory of this test's own: the entry counts below see only it.
+        let tmp = tempfile::Builder::new()
+            .prefix("plot-atomic-")
+            .tempdir()
+            .unwrap();
+        let dir = tmp.path();
         let dest = dir.join("a.txt");
         write(&dest, b"first").unwrap();
         write(&dest, b"second").unwrap();
         assert_eq!(fs::read(&dest).unwrap(), b"second");
-        let names: Vec<_> = fs::read_dir(&dir)
+        let names: Vec<_> = fs::read_dir(dir)
             .unwrap()
             .map(|e| e.unwrap().file_name())
             .collect();
         assert_eq!(names.len(), 1, "only the destination remains: {names:?}");
-        fs::remove_dir_all(&dir).unwrap();
+        tmp.close().unwrap();
     }
 
     #[test]
     fn failing_producer_leaves_nothing() {
-        let dir = std::env::temp_dir().join(format!("plot-atomic-fail-{}", std::process::id()));
-        fs::create_dir_all(&dir).unwrap();
+        let tmp = tempfile::Builder::new()
+            .prefix("plot-atomic-fail-")
+            .tempdir()
+            .unwrap();
+        let dir = tmp.path();
         let dest = dir.join("b.png");
         let err = write_with(&dest, |tmp| {
             assert_eq!(tmp.extension().unwrap(), "png", "extension is kept");
@@ -69,10 +76,10 @@ mod tests {
         });
         assert!(err.is_err());
         assert_eq!(
-            fs::read_dir(&dir).unwrap().count(),
+            fs::read_dir(dir).unwrap().count(),
             0,
             "no temp, no destination"
         );
-        fs::remove_dir_all(&dir).unwrap();
+        tmp.close().unwrap();
     }
 }

@@ -1250,9 +1250,13 @@ mod tests {
 
     #[test]
     fn renders_png_and_svg() {
-        let dir = std::env::temp_dir().join(format!("xtask-plot-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let paths = render(&demo_figure(), &dir, "demo").unwrap();
+        // A directory of this test's own: the entry count below sees only it.
+        let tmp = tempfile::Builder::new()
+            .prefix("xtask-plot-")
+            .tempdir()
+            .unwrap();
+        let dir = tmp.path();
+        let paths = render(&demo_figure(), dir, "demo").unwrap();
         if let Some(keep) = std::env::var_os("XTASK_KEEP_PLOTS") {
             // Lets a developer look at the demo figure.
             render(&demo_figure(), Path::new(&keep), "demo").unwrap();
@@ -1272,8 +1276,8 @@ mod tests {
         // Markup is rendered as separate runs, never as literal braces.
         assert!(!svg.contains("_{"), "markup leaked into the SVG");
         // Only the two destinations remain (temporaries were renamed).
-        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
-        std::fs::remove_dir_all(&dir).unwrap();
+        assert_eq!(std::fs::read_dir(dir).unwrap().count(), 2);
+        tmp.close().unwrap();
     }
 
     #[test]

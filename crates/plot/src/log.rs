@@ -271,7 +271,11 @@ mod tests {
 
     #[test]
     fn writes_png_and_svg_with_the_shipped_font() {
-        let dir = std::env::temp_dir().join(format!("nb-plot-{}", std::process::id()));
+        let tmp = tempfile::Builder::new()
+            .prefix("nb-plot-")
+            .tempdir()
+            .unwrap();
+        let dir = tmp.path().join("plots");
         let panel = Panel {
             title: "t".into(),
             x_label: "n".into(),
@@ -300,6 +304,6 @@ mod tests {
         assert_eq!(&png[1..4], b"PNG");
         let svg = std::fs::read_to_string(dir.join("p.svg")).unwrap();
         assert!(svg.starts_with("<svg") && svg.contains("bytes"));
-        std::fs::remove_dir_all(&dir).unwrap();
+        tmp.close().unwrap();
     }
 }

@@ -157,17 +157,21 @@ pub fn buffer_bytes(
 mod tests {
     use super::*;
 
-    fn temp(name: &str, bytes: &[u8]) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("nb-input-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let p = dir.join(name);
+    /// `bytes` written to `name` in a fresh directory of the calling test's
+    /// own, removed when the returned `TempDir` drops.
+    fn temp(name: &str, bytes: &[u8]) -> (tempfile::TempDir, PathBuf) {
+        let dir = tempfile::Builder::new()
+            .prefix("nb-input-")
+            .tempdir()
+            .unwrap();
+        let p = dir.path().join(name);
         std::fs::write(&p, bytes).unwrap();
-        p
+        (dir, p)
     }
 
     #[test]
     fn reads_a_file_at_the_limit_and_refuses_one_byte_more() {
-        let p = temp("exact.txt", b"abcd");
+        let (_dir, p) = temp("exact.txt", b"abcd");
         assert_eq!(read_to_string_limited(&p, 4).unwrap(), "abcd");
         let e = read_to_string_limited(&p, 3).unwrap_err();
         assert!(matches!(
@@ -221,7 +225,7 @@ mod tests {
 
     #[test]
     fn invalid_utf8_names_the_offset_and_missing_files_the_path() {
-        let p = temp("bad.txt", b"ok\xffno");
+        let (_dir, p) = temp("bad.txt", b"ok\xffno");
         let e = read_to_string_limited(&p, 100).unwrap_err();
         assert!(matches!(e, InputError::NotUtf8 { offset: 2, .. }), "{e}");
         let missing = p.with_file_name("does-not-exist.txt");

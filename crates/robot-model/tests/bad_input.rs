@@ -124,13 +124,15 @@ fn missing_file_names_the_path() {
 
 #[test]
 fn file_errors_name_the_file() {
-    let dir = std::env::temp_dir().join(format!("robot-model-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("two_roots.urdf");
+    let dir = tempfile::Builder::new()
+        .prefix("robot-model-bad-")
+        .tempdir()
+        .unwrap();
+    let path = dir.path().join("two_roots.urdf");
     std::fs::write(&path, robot(&[link("a"), link("b")])).unwrap();
     let e = Model::from_urdf_file(&path, &LoadOptions::default()).unwrap_err();
     assert!(e.to_string().contains("two_roots.urdf"), "{e}");
-    std::fs::remove_dir_all(&dir).unwrap();
+    dir.close().unwrap();
 }
 
 #[test]

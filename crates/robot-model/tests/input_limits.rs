@@ -65,9 +65,12 @@ fn a_string_over_the_size_limit_is_refused_before_parsing() {
 
 #[test]
 fn a_file_over_the_size_limit_is_refused_with_its_size() {
-    let dir = std::env::temp_dir().join(format!("nb-limits-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("big.urdf");
+    // A fresh directory of this test's own (removed when `dir` drops).
+    let dir = tempfile::Builder::new()
+        .prefix("nb-limits-")
+        .tempdir()
+        .unwrap();
+    let path = dir.path().join("big.urdf");
     let xml = format!(
         "<robot name=\"r\">{}<link name=\"base\"/></robot>",
         " ".repeat(2000)

@@ -537,9 +537,11 @@ mod tests {
 
     #[test]
     fn bounded_read_refuses_long_and_endless_input() {
-        let dir = std::env::temp_dir().join(format!("nb-limits-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let p = dir.join("big.toml");
+        let dir = tempfile::Builder::new()
+            .prefix("nb-limits-")
+            .tempdir()
+            .unwrap();
+        let p = dir.path().join("big.toml");
         std::fs::write(&p, vec![b'#'; 101]).unwrap();
         match read_scenario_text(&p, 100) {
             Err(ScenarioError::TooLarge { bytes, limit, .. }) => {
@@ -558,6 +560,6 @@ mod tests {
             read_scenario_text(&p, 100),
             Err(ScenarioError::Io { .. })
         ));
-        std::fs::remove_dir_all(&dir).unwrap();
+        dir.close().unwrap();
     }
 }

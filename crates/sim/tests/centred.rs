@@ -309,12 +309,16 @@ fn outputs_carry_the_centre() {
     let s = shifted(0.7, true);
     let out = neurobarrier_sim::run(&s).unwrap();
     assert_eq!(out.outcome, Outcome::Completed);
-    let tmp = std::env::temp_dir().join(format!("sim-centred-{}", std::process::id()));
+    let dir = tempfile::Builder::new()
+        .prefix("sim-centred-")
+        .tempdir()
+        .unwrap();
+    let tmp = dir.path().join("out");
     neurobarrier_sim::write_outputs(&tmp, &s, &out).unwrap();
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(tmp.join("metrics.json")).unwrap()).unwrap();
     assert_eq!(json["barrier_centre"], serde_json::json!([0.7, 0.0]));
     let copy = std::fs::read_to_string(tmp.join("scenario.toml")).unwrap();
     assert!(copy.contains("# barrier centre c"), "{copy}");
-    std::fs::remove_dir_all(&tmp).unwrap();
+    dir.close().unwrap();
 }

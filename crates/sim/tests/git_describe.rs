@@ -12,11 +12,13 @@ use neurobarrier_sim::output::{git_commit, git_dirty};
 
 #[test]
 fn git_describe_inside_and_outside_a_repository() {
-    let outside = std::env::temp_dir().join(format!("nb-git-{}", std::process::id()));
-    std::fs::create_dir_all(&outside).unwrap();
-    assert_eq!(git_commit(&outside), None);
-    assert_eq!(git_dirty(&outside), None);
-    std::fs::remove_dir_all(&outside).unwrap();
+    let outside = tempfile::Builder::new()
+        .prefix("nb-git-")
+        .tempdir()
+        .unwrap();
+    assert_eq!(git_commit(outside.path()), None);
+    assert_eq!(git_dirty(outside.path()), None);
+    outside.close().unwrap();
     let here = Path::new(env!("CARGO_MANIFEST_DIR"));
     // Only in a checkout (`.git` is a directory, or a file in a worktree); a
     // packaged crate has none.
