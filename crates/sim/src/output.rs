@@ -522,6 +522,11 @@ impl Drop for StagedDir {
         if !self.committed {
             let _ = std::fs::remove_dir_all(&self.stage);
         }
+        // Unlock explicitly rather than by closing: an unlock frees the lock
+        // for every descriptor of the open file, so a child process forked by
+        // any thread meanwhile (e.g. `git` for the provenance) that has not
+        // exec'd yet cannot keep the target locked after this writer is done.
+        let _ = self._lock.unlock();
     }
 }
 
@@ -568,7 +573,9 @@ fn lock_and_recover(target: &Path, name: &str) -> Result<(PathBuf, File), SimErr
         .map_err(io_err(&lock_path))?;
     // A lock can look held for a moment after its writer let go: a child
     // process forked meanwhile (e.g. `git describe` for the provenance)
-    // shares the open file until it execs. Retry briefly before refusing.
+    // shares the open file until it execs. `StagedDir`'s drop unlocks
+    // explicitly, which frees the child's copy too; a writer that ended
+    // without it (killed) can still leave one. Retry briefly before refusing.
     let mut tries = 0;
     let locked = loop {
         match lock.try_lock() {
@@ -716,11 +723,13 @@ pub fn simulate_file(scenario: &Path, out_dir: &Path) -> Result<RunOutput, SimEr
 mod tests {
     use super::*;
 
-    fn tmp(tag: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("nb-out-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
+    /// A fresh, empty directory of the calling test's own (a unique name, so
+    /// no other test or process shares it), removed when it drops.
+    fn tmp(tag: &str) -> tempfile::TempDir {
+        tempfile::Builder::new()
+            .prefix(&format!("nb-out-{tag}-"))
+            .tempdir()
+            .unwrap()
     }
 
     /// The entries of `dir`, sorted.
@@ -752,7 +761,8 @@ mod tests {
 
     #[test]
     fn swap_replaces_the_whole_set_and_leaves_no_temporaries() {
-        let root = tmp("swap");
+        let root_dir = tmp("swap");
+        let root = root_dir.path();
         let target = root.join("out");
         let a = StagedDir::begin(&target).unwrap();
         a.write_file("old.csv", b"1").unwrap();
@@ -778,7 +788,8 @@ mod tests {
 
     #[test]
     fn refuses_what_it_must_not_replace() {
-        let root = tmp("refuse");
+        let root_dir = tmp("refuse");
+        let root = root_dir.path();
         let file = root.join("file");
         std::fs::write(&file, b"x").unwrap();
         let e = StagedDir::begin(&file).unwrap_err();
@@ -818,7 +829,8 @@ mod tests {
 
     #[test]
     fn orphans_are_restored_or_cleaned() {
-        let root = tmp("orphans");
+        let root_dir = tmp("orphans");
+        let root = root_dir.path();
         let target = root.join("out");
         // A killed writer between the two renames: target missing, backup
         // holds the old set, a complete-or-not stage lies beside it.
