@@ -1193,7 +1193,11 @@ mod tests {
 
     #[test]
     fn end_to_end_on_a_generated_chain_writes_every_output() {
-        let out = std::env::temp_dir().join(format!("nb-scaling-e2e-{}", std::process::id()));
+        let tmp = tempfile::Builder::new()
+            .prefix("nb-scaling-e2e-")
+            .tempdir()
+            .unwrap();
+        let out = tmp.path().join("scaling");
         let args = ScalingOptions {
             max_dof: 2,
             out: out.clone(),
@@ -1201,7 +1205,9 @@ mod tests {
             repetitions: 3,
             repetition_ms: 0.2,
             rtf_seconds: 0.02,
-            rtf_budget: 60.0,
+            // No wall-clock budget: the closed loop always runs (3 times),
+            // however slow a loaded machine makes the measured step.
+            rtf_budget: f64::INFINITY,
             urdf: None,
             generated_chain: true,
             normalise: true,
@@ -1226,6 +1232,6 @@ mod tests {
         for f in ["scaling.md", "scaling.png", "scaling.svg"] {
             assert!(out.join(f).is_file(), "{f}");
         }
-        std::fs::remove_dir_all(&out).unwrap();
+        tmp.close().unwrap();
     }
 }
