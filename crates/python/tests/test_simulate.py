@@ -117,11 +117,25 @@ def test_ctrl_c_interrupts_a_long_run(tmp_path):
     script = textwrap.dedent(
         f"""
         import sys
+        import threading
+        import time
         import neurobarrier as nb
         s = nb.load_scenario({str(PANDA)!r})
         s["duration"] = 100000.0
         s["output"]["trace_decimation"] = 100000
-        print("started", flush=True)
+        clock = time.pthread_getcpuclockid(threading.get_ident())
+
+        def announce():
+            # Once the main thread has spent 0.5 s of CPU time past this
+            # point it is stepping inside nb.simulate (nothing else is left
+            # before the call): CPU time, so a loaded machine cannot make the
+            # signal arrive early.
+            t0 = time.clock_gettime(clock)
+            while time.clock_gettime(clock) < t0 + 0.5:
+                time.sleep(0.01)
+            print("stepping", flush=True)
+
+        threading.Thread(target=announce, daemon=True).start()
         try:
             nb.simulate(s)
         except KeyboardInterrupt:
@@ -131,8 +145,9 @@ def test_ctrl_c_interrupts_a_long_run(tmp_path):
         """
     )
     p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    assert p.stdout.readline().strip() == "started"
-    time.sleep(1.0)  # let it enter the stepping loop
+    # Waits for the child's word that it is stepping, not for a wall-clock time.
+    line = p.stdout.readline().strip()
+    assert line == "stepping", (line, p.communicate(timeout=120))
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=120)
     assert p.returncode == 3, (out, err)
