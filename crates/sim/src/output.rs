@@ -762,7 +762,7 @@ mod tests {
     #[test]
     fn swap_replaces_the_whole_set_and_leaves_no_temporaries() {
         let root_dir = tmp("swap");
-        let root = root_dir.path();
+        let root = root_dir.path().to_path_buf();
         let target = root.join("out");
         let a = StagedDir::begin(&target).unwrap();
         a.write_file("old.csv", b"1").unwrap();
@@ -789,7 +789,7 @@ mod tests {
     #[test]
     fn refuses_what_it_must_not_replace() {
         let root_dir = tmp("refuse");
-        let root = root_dir.path();
+        let root = root_dir.path().to_path_buf();
         let file = root.join("file");
         std::fs::write(&file, b"x").unwrap();
         let e = StagedDir::begin(&file).unwrap_err();
@@ -830,7 +830,7 @@ mod tests {
     #[test]
     fn orphans_are_restored_or_cleaned() {
         let root_dir = tmp("orphans");
-        let root = root_dir.path();
+        let root = root_dir.path().to_path_buf();
         let target = root.join("out");
         // A killed writer between the two renames: target missing, backup
         // holds the old set, a complete-or-not stage lies beside it.
