@@ -1,6 +1,6 @@
 //! Atomic writes: the destination holds the old or the new bytes, never a
 //! mixture, and no temporary file survives a success or a failure. Each test
-//! works in its own folder (named by the test and the process id), so the
+//! works in its own folder (a fresh temporary directory each), so the
 //! tests can run in parallel.
 
 use std::fs;
@@ -9,11 +9,15 @@ use std::path::{Path, PathBuf};
 use neurobarrier_fileio::Error;
 use neurobarrier_fileio::atomic::{temp_path_for, write_atomic, write_with};
 
-fn fresh_dir(test: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("nb-fileio-{test}-{}", std::process::id()));
-    let _ = fs::remove_dir_all(&d);
-    fs::create_dir_all(&d).unwrap();
-    d
+/// A fresh, empty directory of the calling test's own (unique name), kept
+/// alive by the returned guard and removed when it drops.
+fn fresh_dir(test: &str) -> (tempfile::TempDir, PathBuf) {
+    let d = tempfile::Builder::new()
+        .prefix(&format!("nb-fileio-{test}-"))
+        .tempdir()
+        .unwrap();
+    let p = d.path().to_path_buf();
+    (d, p)
 }
 
 fn entries(dir: &Path) -> Vec<String> {
@@ -27,18 +31,17 @@ fn entries(dir: &Path) -> Vec<String> {
 
 #[test]
 fn write_replaces_content_and_leaves_no_temporary() {
-    let dir = fresh_dir("replace");
+    let (_guard, dir) = fresh_dir("replace");
     let dest = dir.join("a.txt");
     write_atomic(&dest, b"first").unwrap();
     write_atomic(&dest, b"second").unwrap();
     assert_eq!(fs::read(&dest).unwrap(), b"second");
     assert_eq!(entries(&dir), ["a.txt"]);
-    fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn a_failing_producer_leaves_neither_temporary_nor_destination() {
-    let dir = fresh_dir("producer");
+    let (_guard, dir) = fresh_dir("producer");
     let dest = dir.join("b.png");
     let err = write_with(&dest, |tmp| -> Result<(), Error> {
         assert_eq!(tmp.extension().unwrap(), "png", "the extension is kept");
@@ -51,12 +54,11 @@ fn a_failing_producer_leaves_neither_temporary_nor_destination() {
     });
     assert!(matches!(err, Err(Error::Output { .. })));
     assert!(entries(&dir).is_empty(), "{:?}", entries(&dir));
-    fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn a_failed_write_names_the_path_and_keeps_the_old_file() {
-    let dir = fresh_dir("fail");
+    let (_guard, dir) = fresh_dir("fail");
     let dest = dir.join("c.json");
     write_atomic(&dest, b"old").unwrap();
     // The destination's folder is missing: the temporary cannot be created.
@@ -72,7 +74,6 @@ fn a_failed_write_names_the_path_and_keeps_the_old_file() {
     assert!(write_atomic(&over_dir, b"x").is_err());
     assert_eq!(entries(&dir), ["c.json", "sub"]);
     assert_eq!(fs::read(&dest).unwrap(), b"old");
-    fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

@@ -6,9 +6,8 @@ use neurobarrier_fileio::read::{InputError, buffer_bytes, read_to_string_limited
 
 #[test]
 fn a_regular_file_over_the_limit_is_refused_with_its_size() {
-    let dir = std::env::temp_dir().join(format!("nb-fileio-read-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let p = dir.join("big.txt");
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("big.txt");
     std::fs::write(&p, vec![b'a'; 4097]).unwrap();
     let e = read_to_string_limited(&p, 4096).unwrap_err();
     assert!(
@@ -23,7 +22,6 @@ fn a_regular_file_over_the_limit_is_refused_with_its_size() {
         "{e}"
     );
     assert_eq!(read_to_string_limited(&p, 4097).unwrap().len(), 4097);
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
