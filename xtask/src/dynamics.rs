@@ -99,9 +99,15 @@ pub(crate) fn load_options(locks: &[(String, f64)], strict_inertia: bool) -> Loa
     opts
 }
 
-/// Loads a URDF file with the given options. `ModelError` already names the file.
+/// Loads a URDF file with the given options and prints its load warnings (physically
+/// suspect inertias, a singular M(0), …: `Model::warnings`) to stderr, one line each,
+/// prefixed with the file. `ModelError` already names the file.
 pub(crate) fn load_model(path: &Path, opts: &LoadOptions) -> anyhow::Result<Model> {
-    Ok(Model::from_urdf_file(path, opts)?)
+    let model = Model::from_urdf_file(path, opts)?;
+    for w in model.warnings() {
+        eprintln!("warning: {}: {w}", path.display());
+    }
+    Ok(model)
 }
 
 /// One input state, in the model's joint order.
@@ -253,9 +259,12 @@ pub(crate) fn evaluate(model: &Model, states: &[State]) -> anyhow::Result<Output
         let inverse_dynamics = robot_model::rnea(model, &mut data, &s.q, &s.qd, &s.qdd)
             .as_slice()
             .to_vec();
-        let forward_dynamics = robot_model::forward_dynamics(model, &mut data, &s.q, &s.qd, &s.tau)
-            .as_slice()
-            .to_vec();
+        // The checked ABA: a singular M at this state is refused naming the joint.
+        let forward_dynamics =
+            robot_model::try_forward_dynamics(model, &mut data, &s.q, &s.qd, &s.tau)
+                .map_err(|e| anyhow::anyhow!("state {index}: {e}"))?
+                .as_slice()
+                .to_vec();
         let result = StateOut {
             mass_matrix,
             nonlinear_effects,
