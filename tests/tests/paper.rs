@@ -222,7 +222,7 @@ fn fig6_delta_w_of_the_learned_weights_is_rounding_only() {
 /// numerically rank-deficient: the plain minimum-norm `W*` has entries of
 /// order 1e8 and fits no better. Both fits therefore use a truncated SVD with
 /// the relative cut-off `rcond = 1e-6` (the value `cargo xtask
-/// reproduce-paper` uses and reports, `FIG6_RCOND` in xtask); `ΔW` is then pure
+/// reproduce-paper` uses and reports, `APPROXIMATION_RCOND` in experiments); `ΔW` is then pure
 /// rounding, below the absolute 1e-9.
 #[test]
 fn fig6_least_squares_analysis() {
@@ -290,7 +290,7 @@ fn lemma_2_2_fails_on_the_paper_run() {
     let spec = nn::GridSpec::uniform(4, &[-1.0, 1.0], s.config().network.width.unwrap());
     let conv = nn::ConventionalRbf::new(2, &spec).unwrap();
     let dc = nn::Dcrbf::new(2, &spec, false).unwrap();
-    let st = experiments::fig6::regressor_stats(&conv, &dc, &f6.z).expect("stats");
+    let st = experiments::paper::approx_samples::regressor_stats(&conv, &dc, &f6.z).expect("stats");
     eprintln!("Lemma 2.2 on the rbf run: {st:?}");
     assert_eq!(st.samples, f6.len());
     assert!(

@@ -5,8 +5,8 @@
 //! ```
 //!
 //! Draws `--states` (default 1000, at least 1000) seeded random states
-//! ([`experiments::timing::random_states`]) and times the four algorithms on them
-//! ([`experiments::timing::bench_dynamics`]): after one untimed warm-up repetition over
+//! ([`experiments::scaling::bench::random_states`]) and times the four algorithms on them
+//! ([`experiments::scaling::bench::bench_dynamics`]): after one untimed warm-up repetition over
 //! every state, `--reps` (default 15) timed repetitions give `--reps` values of the mean
 //! time per call, and the command prints their median (and range) in ns per call for each
 //! algorithm.
@@ -18,7 +18,7 @@
 //! `cargo xtask` builds with `--release` (see `.cargo/config.toml`), so the times are those of
 //! optimised code.
 
-use experiments::timing::{Timing, bench_dynamics, random_states};
+use experiments::scaling::bench::{Timing, bench_dynamics, random_states};
 use serde::Serialize;
 
 use crate::dynamics::UrdfArgs;

@@ -7,14 +7,14 @@
 //!
 //! The workloads (`step`, `aba`, `loop` on `models/xia2019-2link/paper-dcrbf.toml`,
 //! n = 2, and `models/panda/panda-iblf-dcrbf.toml`, n = 7), the interleaved
-//! rounds and the medians are [`experiments::timing::bench_step`]'s; this
+//! rounds and the medians are [`experiments::scaling::bench::bench_step`]'s; this
 //! module parses the flags and prints.
 //!
 //! With `--json` the last line of stdout is
 //! `{"step_aba_n2":…,"step_aba_n7":…,"loop_aba_n2":…,"loop_aba_n7":…,"ns":{…}}`
 //! with `ns` holding the six medians (ns per call) keyed `step_n2`, `aba_n2`, …
 
-use experiments::timing::{BenchStep, BenchStepOptions, bench_step};
+use experiments::scaling::bench::{BenchStep, BenchStepOptions, bench_step};
 
 /// Arguments of `cargo xtask bench-step`.
 #[derive(clap::Args, Debug)]

@@ -44,7 +44,7 @@ pub fn run(s: &Scenario, bar: &ProgressBar) -> anyhow::Result<RunOutput> {
     let msg = if out.outcome.is_completed() {
         "done".to_owned()
     } else {
-        experiments::report::outcome_text(&out.metrics)
+        experiments::harness::format::outcome_text(&out.metrics)
     };
     bar.finish_with_message(msg);
     Ok(out)

@@ -8,8 +8,8 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Result, bail};
-use experiments::report::{self, num};
-use experiments::reproduce::RUNS;
+use experiments::harness::format::{num, outcome_text};
+use experiments::paper::reproduce::RUNS;
 use experiments::{ReproduceOptions, reproduce_paper};
 use indicatif::MultiProgress;
 
@@ -83,7 +83,7 @@ pub fn run(args: Args) -> Result<()> {
         if !d.out.outcome.is_completed() {
             bail!(
                 "run `{name}` did not complete: {}",
-                report::outcome_text(&d.out.metrics)
+                outcome_text(&d.out.metrics)
             );
         }
     }

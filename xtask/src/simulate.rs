@@ -17,8 +17,8 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, anyhow};
 use sim::Scenario;
 
-use experiments::figures::{RunLabel, joint_figure};
-use experiments::report::outcome_text;
+use experiments::harness::format::outcome_text;
+use experiments::paper::figures::{RunLabel, joint_figure};
 use experiments::summary::{describe, provenance_line, summary};
 
 /// Arguments of `simulate`.

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use sim::{Metrics, Scenario};
 
-use crate::report::{num, outcome_text, per_joint};
+use crate::harness::format::{num, outcome_text, per_joint};
 
 /// `DCRBF (32 nodes) + iBLF` style description of a run.
 pub fn describe(m: &Metrics) -> String {

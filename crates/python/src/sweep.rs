@@ -48,7 +48,7 @@ fn result_dict<'py>(py: Python<'py>, r: &SweepResult) -> PyResult<Bound<'py, PyD
     d.set_item(
         "journal",
         r.out
-            .join(::experiments::sweep_journal::JOURNAL)
+            .join(::experiments::sweep::journal::JOURNAL)
             .display()
             .to_string(),
     )?;

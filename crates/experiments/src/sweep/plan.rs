@@ -4,12 +4,12 @@
 //! plan serves every backend: the rayon loop of [`crate::sweep::sweep`], a
 //! Ray task (the Python package ships the plan's [`PlanSpec`] as JSON and a
 //! list of run indices to a worker) and a resumed sweep (its journal,
-//! [`crate::sweep_journal`], names runs by index).
+//! [`crate::sweep::journal`], names runs by index).
 //!
 //! **Run list.** Run `i` of a plan with `S` seeds per combination is
 //! combination `i / S` with seed `first_seed + i % S`; combination `c`
 //! indexes the varied values in mixed radix, first `vary` slowest (the order
-//! of [`crate::sweep_vary::combinations`]). This order is canonical: every
+//! of [`crate::sweep::vary::combinations`]). This order is canonical: every
 //! output lists runs in it, whatever order they finished in. The count
 //! `combinations × seeds` is computed with overflow checks and compared with
 //! the limit ([`sim::limits::sweep_runs`]) before any scenario is built; the
@@ -19,7 +19,7 @@
 //! values, seed, duration): the plan builds the combination's scenario from
 //! the same TOML document on every machine, and nothing of the backend, the
 //! batch or the worker enters the simulation. The one field that is not a
-//! result is [`crate::sweep::RunMetrics::real_time_factor`], a timing.
+//! result is [`crate::sweep::types::RunMetrics::real_time_factor`], a timing.
 //!
 //! **Memory.** A run keeps its metrics only; its trace is freed when the
 //! metrics are taken. A plan holds one lazily built scenario per
@@ -30,8 +30,8 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use crate::sweep::{RunMetrics, RunRecord, Status, SweepOptions};
-use crate::sweep_vary::{Segment, Vary, label, parse_vary, set};
+use crate::sweep::types::{RunMetrics, RunRecord, Status, SweepOptions};
+use crate::sweep::vary::{Segment, Vary, label, parse_vary, set};
 
 /// Everything a plan is made of, self-contained (the scenario's text, not
 /// its path), so that it can be sent to another process or machine as JSON.
@@ -400,7 +400,7 @@ mod tests {
     use super::*;
 
     fn spec(vary: &[&str], seeds: u64) -> PlanSpec {
-        let path = crate::models_dir().join("xia2019-2link/paper-dcrbf.toml");
+        let path = crate::harness::models_dir().join("xia2019-2link/paper-dcrbf.toml");
         PlanSpec::from_options(&SweepOptions {
             scenario: path,
             seeds,
@@ -419,7 +419,7 @@ mod tests {
             SweepPlan::new(spec(&["disturbance.noise_sigma=0,0.1,0.2", "seed=1,2"], 4)).unwrap();
         assert_eq!((p.combinations(), p.total()), (6, 24));
         // Same order as sweep_vary::combinations (first key slowest).
-        let all = crate::sweep_vary::combinations(p.varies());
+        let all = crate::sweep::vary::combinations(p.varies());
         for (c, v) in all.iter().enumerate() {
             assert_eq!(&p.combo_values(c), v);
         }

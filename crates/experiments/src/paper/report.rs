@@ -1,14 +1,15 @@
 //! `report.md` of `cargo xtask reproduce-paper`: the tables a reader checks
 //! (runs, per-joint details, bounds), every parameter the paper leaves
-//! unstated with the value used, the Fig. 6 analysis, the errata applied and
+//! unstated with the value used, the approximation-samples analysis (Fig. 6), the errata applied and
 //! the provenance. Built from data only; the tables come from
-//! [`crate::report`].
+//! [`crate::paper::metrics`].
 
 use sim::Scenario;
 use sim::config::{LayoutConfig, PerJoint, ScenarioConfig, Tau2Config, WeightScheme};
 
-use crate::fig6::Analysis;
-use crate::report::{self, RunRow, markdown_table, num, per_joint};
+use crate::harness::format::{markdown_table, num, per_joint};
+use crate::paper::approx_samples::Analysis;
+use crate::paper::metrics::{self, RunRow};
 
 /// One run as the report needs it.
 pub struct RunInfo<'a> {
@@ -24,7 +25,7 @@ pub struct RunInfo<'a> {
 pub struct Inputs<'a> {
     /// The runs, in report order.
     pub runs: Vec<RunInfo<'a>>,
-    /// The Fig. 6 analysis.
+    /// The approximation-samples analysis (Fig. 6).
     pub analysis: &'a Analysis,
     /// Figure stems written beside the report.
     pub figures: Vec<&'a str>,
@@ -95,7 +96,7 @@ pub const ERRATA: [&str; 16] = [
      σ_l ≤ m²‖f^{(l)}‖ only, so the tight bounds are |S′_i| ≤ m^{2(n−1)}‖S‖ and ‖S′‖ ≤ √n·m^{2(n−1)}‖S‖; \
      the lemma's ‖S′‖ ≤ n·m²·s holds at n = 2 and fails for n ≥ 3. A closed-form counter-example: ξ_1 on \
      the node (1, 1, 1, 1), ξ_2 = 0, Δ = √2 give max |S′_i|/‖S‖ = 4/(1 + e^{−4})² = 3.86 > √2 \
-     (`experiments::fig6::regressor_stats`, tested); on the `rbf` run's samples the report's Fig. 6 \
+     (`experiments::paper::approx_samples::regressor_stats`, tested); on the `rbf` run's samples the report's Fig. 6 \
      table gives the measured maximum (2.68 at the paper's seed). The set Ω_w of (3), and with it the \
      constants of the stability argument, must use the tight bound; no run depends on it.",
 ];
@@ -272,7 +273,7 @@ fn bounds_line(m: &sim::Metrics) -> String {
 
 /// How to read the DCRBF-vs-RBF rows: the regressor-scale effect, measured on
 /// the `rbf` run's samples, and where the fair comparison is.
-pub fn regressor_scale_reading(st: &crate::fig6::RegressorStats) -> String {
+pub fn regressor_scale_reading(st: &crate::paper::approx_samples::RegressorStats) -> String {
     format!(
         "Reading the DCRBF-vs-RBF rows: at equal Q and θ the DCRBF's regressor is larger, mean ‖S′(Z)‖²/‖S(Z)‖² \
          = {} on the `rbf` run's samples (S′ = AᵀS; at n = 2, m = 2 AAᵀ has eigenvalues 32, 16 and 0), so under \
@@ -397,7 +398,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
 
     r.push_str("## Runs\n\n");
     let rows: Vec<RunRow<'_>> = inp.runs.iter().map(|ri| ri.row.clone()).collect();
-    r.push_str(&report::main_table(&rows));
+    r.push_str(&metrics::main_table(&rows));
     r.push_str(
         "\nPer-joint values are given as joint 1 / joint 2. \"5–30 s\" is the window of the paper's Fig. 4(c)/5(c) \
          insets; errors are sampled at every controller period. The barrier margin is min over the run of \
@@ -421,7 +422,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
             "### `{}` — {}\n\n",
             ri.row.name, ri.row.description
         ));
-        r.push_str(&report::joint_table(ri.row.metrics));
+        r.push_str(&metrics::joint_table(ri.row.metrics));
         r.push('\n');
         r.push_str(&bounds_line(ri.row.metrics));
         r.push_str("\n\n");
@@ -475,14 +476,14 @@ pub fn render(inp: &Inputs<'_>) -> String {
         "From {} samples (Z, F(Z)) taken every {} controller periods along the `rbf` run, with F the true unknown \
          term of (47) computed from the plant model; conventional network N = {} nodes, DCRBF n·m⁴ = {} nodes, \
          same centres and width. Both least-squares fits (W* = φ†g and (φA)†g) use a truncated SVD that \
-         drops singular values below rcond·σ_max with rcond = {} (`FIG6_RCOND`): one trajectory makes φ \
+         drops singular values below rcond·σ_max with rcond = {} (`APPROXIMATION_RCOND`): one trajectory makes φ \
          numerically rank-deficient, and the plain pseudo-inverse returns weights of order 1e8 that fit no \
          better.\n\n",
         inp.analysis.samples,
         inp.analysis.stride,
         inp.analysis.nodes,
         inp.analysis.dc_nodes,
-        crate::fig6::FIG6_RCOND
+        crate::paper::approx_samples::APPROXIMATION_RCOND
     ));
     let frob = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -625,7 +626,7 @@ mod tests {
     /// The numbered items of the "Deviations from the printed paper" section
     /// of `docs/paper-figures.md`, each with its line breaks collapsed.
     fn doc_errata() -> Vec<String> {
-        let path = crate::models_dir().join("../docs/paper-figures.md");
+        let path = crate::harness::models_dir().join("../docs/paper-figures.md");
         let doc = std::fs::read_to_string(&path).expect("docs/paper-figures.md is readable");
         let start = doc
             .find("## Deviations from the printed paper\n")

@@ -337,7 +337,7 @@ mod tests {
 
     /// The paper's DCRBF scenario, shortened to 6 s.
     fn short_run() -> (sim::Scenario, sim::RunOutput) {
-        let path = crate::models_dir().join("xia2019-2link/paper-dcrbf.toml");
+        let path = crate::harness::models_dir().join("xia2019-2link/paper-dcrbf.toml");
         let text = std::fs::read_to_string(&path).unwrap();
         let mut v: toml::Value = toml::from_str(&text).unwrap();
         v.as_table_mut()

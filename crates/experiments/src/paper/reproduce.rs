@@ -8,15 +8,17 @@
 //! loaded configuration as a Rust value and validating it again with
 //! `sim::Scenario::from_config`. The runs go in parallel (rayon). Then:
 //!
-//! * the Fig. 6 analysis on the `(Z, F(Z))` samples of the `rbf` run
-//!   ([`crate::fig6`]);
+//! * the approximation-samples analysis (Fig. 6) on the `(Z, F(Z))` samples of the `rbf` run
+//!   ([`crate::paper::approx_samples`]);
 //! * `fig4a…f`, `fig5a…f`, `fig6`, `fig6_eps` and two ablation figures, PNG
 //!   and SVG (neurobarrier-plot);
 //! * `metrics.json` (the agreed shape), `provenance.json`, `report.md`;
 //! * `<run>/` per run through `sim::write_outputs`.
 //!
-//! Nothing is written unless every run could be set up and the analysis
-//! succeeded; every file is written atomically. No printing, no flags:
+//! The output folder is replaced as a whole
+//! ([`crate::harness::output`]): checked and locked before any run, the
+//! files written into a staging folder, swapped in at the end. Nothing
+//! changes unless every run could be set up and the analysis succeeded. No printing, no flags:
 //! progress goes through an optional callback, the result is returned.
 
 use std::path::{Path, PathBuf};
@@ -27,27 +29,47 @@ use rayon::prelude::*;
 use sim::config::{
     ControllerKind, LayoutConfig, NetworkConfig, NetworkKind, ScenarioConfig, Tau2Config,
 };
+use sim::output::StagedDir;
 use sim::{RunOutput, Scenario, Signal};
 
-use crate::fig6::Analysis;
-use crate::figures::{self, PaperFigure, RunLabel};
-use crate::report::{self, PaperMetrics, RunSummary, WeightAnalysisSummary};
+use crate::harness::{Progress, output, run_scenario};
+use crate::paper::approx_samples::Analysis;
+use crate::paper::figures::{self, PaperFigure, RunLabel};
+use crate::paper::metrics::{self, PaperMetrics, RunSummary, WeightAnalysisSummary};
 use crate::summary::{describe, provenance_line};
-use crate::{Progress, run_scenario};
 
-/// Options of [`reproduce_paper`].
-#[derive(Debug, Clone)]
+/// Options of [`reproduce_paper`]. [`Default`]: `out/reproduce-paper` and
+/// `models/xia2019-2link` (relative to the current directory: the
+/// workspace root), the files' seeds, one thread per core.
+#[derive(Debug, Clone, PartialEq)]
 pub struct ReproduceOptions {
-    /// Output directory (created if missing).
+    /// Output directory, replaced as a whole (created if missing). Default
+    /// `out/reproduce-paper` (the runner's, in the workspace root).
     pub out: PathBuf,
-    /// Directory with `paper-dcrbf.toml` and `paper-rbf.toml` (the
-    /// workspace's `models/xia2019-2link`).
+    /// Directory with `paper-dcrbf.toml` and `paper-rbf.toml`. Default
+    /// `models/xia2019-2link`.
     pub models: PathBuf,
     /// Use this noise seed for every run instead of the files' seeds.
+    /// Default `None`.
     pub seed: Option<u64>,
-    /// Worker threads for the runs; `None`: one per core.
+    /// Worker threads for the runs; `None` (the default): one per core.
     pub jobs: Option<usize>,
 }
+
+impl Default for ReproduceOptions {
+    fn default() -> Self {
+        Self {
+            out: PathBuf::from("out/reproduce-paper"),
+            models: PathBuf::from("models/xia2019-2link"),
+            seed: None,
+            jobs: None,
+        }
+    }
+}
+
+/// The top-level files of a reproduce-paper folder (for
+/// [`output::begin`]'s adoption of a folder an earlier version wrote).
+const LEGACY_FILES: [&str; 3] = ["metrics.json", "provenance.json", "report.md"];
 
 /// Which paper scenario a run starts from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -166,7 +188,7 @@ pub struct Done {
 pub struct Reproduction {
     /// The five runs, in [`RUNS`] order.
     pub runs: Vec<Done>,
-    /// The Fig. 6 analysis of the `rbf` run.
+    /// The approximation-samples analysis (Fig. 6) of the `rbf` run.
     pub analysis: Analysis,
     /// The report's main table (Markdown).
     pub table: String,
@@ -182,7 +204,7 @@ impl Reproduction {
     }
 }
 
-/// Runs the five scenarios, the Fig. 6 analysis, and writes every output
+/// Runs the five scenarios, the approximation-samples analysis (Fig. 6), and writes every output
 /// into `opts.out`. `progress(run, done, total)` is called from the worker
 /// threads as each run advances (controller periods).
 ///
@@ -197,6 +219,9 @@ pub fn reproduce_paper(
     let models = &opts.models;
     let dc = load_base(&models.join("paper-dcrbf.toml"))?;
     let rb = load_base(&models.join("paper-rbf.toml"))?;
+
+    // The output folder is checked (and locked) before any run.
+    let stage = output::begin(&opts.out, &LEGACY_FILES)?;
 
     // Build and validate every scenario before running any.
     let scenarios: Vec<(RunSpec, Scenario)> = RUNS
@@ -250,12 +275,13 @@ pub fn reproduce_paper(
         );
     }
 
-    // Fig. 6 analysis on the conventional RBF run.
+    // Approximation-samples analysis (Fig. 6) on the conventional RBF run.
     let rbf = find(&done, "rbf")?;
-    let analysis = crate::fig6::weight_analysis(&rbf.scenario, &rbf.out)?;
+    let analysis = crate::paper::approx_samples::weight_analysis(&rbf.scenario, &rbf.out)?;
 
-    write_all(&opts.out, &done, &analysis)?;
-    let table = report::main_table(&rows(&done));
+    write_all(&stage, &done, &analysis)?;
+    output::commit(stage)?;
+    let table = metrics::main_table(&rows(&done));
     Ok(Reproduction {
         runs: done,
         analysis,
@@ -269,9 +295,9 @@ fn find<'a>(done: &'a [Done], name: &str) -> Result<&'a Done> {
         .ok_or_else(|| anyhow!("run `{name}` missing"))
 }
 
-fn rows(done: &[Done]) -> Vec<report::RunRow<'_>> {
+fn rows(done: &[Done]) -> Vec<metrics::RunRow<'_>> {
     done.iter()
-        .map(|d| report::RunRow {
+        .map(|d| metrics::RunRow {
             name: d.spec.name,
             description: &d.description,
             metrics: &d.out.metrics,
@@ -396,7 +422,8 @@ fn ablation_tau2(done: &[Done]) -> Result<Figure> {
     .footer(provenance_line(&a.scenario)))
 }
 
-fn write_all(out_dir: &Path, done: &[Done], a: &Analysis) -> Result<()> {
+/// Writes every output into the stage (committed by the caller).
+fn write_all(stage: &StagedDir, done: &[Done], a: &Analysis) -> Result<()> {
     // Everything that can fail without touching the disk comes first.
     let metrics = PaperMetrics {
         runs: done
@@ -413,11 +440,11 @@ fn write_all(out_dir: &Path, done: &[Done], a: &Analysis) -> Result<()> {
     let metrics_json = serde_json::to_string_pretty(&metrics)?;
     let provenance = provenance_json(done)?;
     let figs = all_figures(done, a)?;
-    let report = crate::report_md::render(&crate::report_md::Inputs {
+    let report = crate::paper::report::render(&crate::paper::report::Inputs {
         runs: done
             .iter()
-            .map(|d| crate::report_md::RunInfo {
-                row: report::RunRow {
+            .map(|d| crate::paper::report::RunInfo {
+                row: metrics::RunRow {
                     name: d.spec.name,
                     description: &d.description,
                     metrics: &d.out.metrics,
@@ -430,17 +457,15 @@ fn write_all(out_dir: &Path, done: &[Done], a: &Analysis) -> Result<()> {
         figures: figs.iter().map(|(s, _)| s.as_str()).collect(),
     });
 
-    std::fs::create_dir_all(out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     for d in done {
-        sim::write_outputs(&out_dir.join(d.spec.name), &d.scenario, &d.out)
-            .map_err(|e| anyhow!("{e}"))?;
+        output::write_run(stage, d.spec.name, &d.scenario, &d.out)?;
     }
     for (stem, fig) in &figs {
-        plot::render(fig, out_dir, stem).with_context(|| format!("plotting {stem}"))?;
+        plot::render(fig, stage.path(), stem).with_context(|| format!("plotting {stem}"))?;
     }
-    plot::atomic::write(&out_dir.join("metrics.json"), metrics_json.as_bytes())?;
-    plot::atomic::write(&out_dir.join("provenance.json"), provenance.as_bytes())?;
-    plot::atomic::write(&out_dir.join("report.md"), report.as_bytes())?;
+    output::write_file(stage, "metrics.json", metrics_json.as_bytes())?;
+    output::write_file(stage, "provenance.json", provenance.as_bytes())?;
+    output::write_file(stage, "report.md", report.as_bytes())?;
     Ok(())
 }
 
@@ -473,7 +498,7 @@ mod tests {
     use super::*;
 
     fn scenario(spec: &RunSpec) -> Scenario {
-        let dir = crate::models_dir().join("xia2019-2link");
+        let dir = crate::harness::models_dir().join("xia2019-2link");
         let file = if spec.base == Base::Dcrbf {
             "paper-dcrbf.toml"
         } else {

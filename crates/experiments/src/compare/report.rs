@@ -5,15 +5,15 @@
 //! whole [`Comparison`] with provenance) and the figures (tracking error
 //! against torque effort per controller; minimum barrier margin per
 //! condition). Pure functions of the results except [`figures`], which
-//! writes through `plot::log::write_panels` (atomic).
+//! writes through `plot::log_axis::write_panels` (atomic).
 
 use std::path::Path;
 
 use anyhow::Result;
-use plot::log::{Panel, Series, write_panels};
+use plot::log_axis::{Panel, Series, write_panels};
 
-use crate::compare::{Comparison, Condition, ControllerId, Entry, Robot};
-use crate::report::{markdown_table, num, per_joint};
+use crate::compare::study::{Comparison, Condition, ControllerId, Entry, Robot};
+use crate::harness::format::{markdown_table, num, per_joint};
 
 fn robots(c: &Comparison) -> Vec<Robot> {
     c.durations.iter().map(|(r, _)| *r).collect()
@@ -144,11 +144,11 @@ pub fn conclusions(c: &Comparison) -> Vec<String> {
         }
     }
     {
-        use crate::compare::on_aggressive_edge;
+        use crate::compare::study::on_aggressive_edge;
         let tuned: Vec<&Entry> = c
             .entries
             .iter()
-            .filter(|e| crate::compare::grid(e.controller).len() > 1)
+            .filter(|e| crate::compare::study::grid(e.controller).len() > 1)
             .collect();
         let edge = tuned
             .iter()
@@ -313,7 +313,7 @@ pub fn markdown(c: &Comparison) -> String {
         num(c.effort_penalty)
     ));
     {
-        use crate::compare::{
+        use crate::compare::study::{
             CT_OMEGAS, K2_FACTORS, PD_FACTORS, Q_FACTORS, THETA_FACTORS, set_text,
         };
         s.push_str(&format!(
@@ -441,7 +441,7 @@ pub fn figures(dir: &Path, c: &Comparison) -> Result<()> {
                     series: effort,
                     hlines: Vec::new(),
                     integer_x: false,
-                    legend: plot::log::LegendCorner::LowerRight,
+                    legend: plot::log_axis::LegendCorner::LowerRight,
                 },
                 Panel {
                     title: format!("{}: min barrier margin per condition", r.name()),
@@ -451,7 +451,7 @@ pub fn figures(dir: &Path, c: &Comparison) -> Result<()> {
                     series: margin,
                     hlines: vec![(0.0, "barrier".into())],
                     integer_x: true,
-                    legend: plot::log::LegendCorner::UpperLeft,
+                    legend: plot::log_axis::LegendCorner::UpperLeft,
                 },
             ],
         )?;

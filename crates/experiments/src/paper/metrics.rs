@@ -6,6 +6,8 @@ use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 use sim::Metrics;
 
+use crate::harness::format::{markdown_table, num, outcome_text, per_joint};
+
 /// One run's entry in `metrics.json` (`runs.<name>`). Per-joint lists are in
 /// model joint order; errors in rad, torques in N·m, over the 5–30 s window
 /// where the name says so.
@@ -67,12 +69,12 @@ pub struct WeightAnalysisSummary {
     /// `‖φA·(φA)†g − g‖_F`: the direct DCRBF fit (N·m).
     pub residual_direct: f64,
     /// Lemma 2.2's bounds and the regressor scale on the same samples (erratum 16).
-    pub regressor: crate::fig6::RegressorStats,
+    pub regressor: crate::paper::approx_samples::RegressorStats,
 }
 
 impl WeightAnalysisSummary {
-    /// The summary of the Fig. 6 analysis.
-    pub fn from_analysis(a: &crate::fig6::Analysis) -> Self {
+    /// The summary of the approximation-samples analysis (Fig. 6).
+    pub fn from_analysis(a: &crate::paper::approx_samples::Analysis) -> Self {
         let w = &a.analysis;
         Self {
             max_abs_delta_w: w.max_abs_delta_w,
@@ -91,7 +93,7 @@ impl WeightAnalysisSummary {
 pub struct PaperMetrics {
     /// `(name, summary)` in report order.
     pub runs: Vec<(String, RunSummary)>,
-    /// The Fig. 6 analysis.
+    /// the approximation-samples analysis (Fig. 6).
     pub weight_analysis: WeightAnalysisSummary,
 }
 
@@ -116,58 +118,6 @@ impl Serialize for PaperMetrics {
     }
 }
 
-// --------------------------------------------------------------- numbers --
-
-/// A number for a table: 3 significant digits, positional between 1e−3 and
-/// 1e5, scientific (`1.23e-16`) outside; `—` for NaN, `∞` for infinities.
-pub fn num(x: f64) -> String {
-    if x.is_nan() {
-        return "—".into();
-    }
-    if x.is_infinite() {
-        return if x > 0.0 {
-            "∞".into()
-        } else {
-            "−∞".into()
-        };
-    }
-    if x == 0.0 {
-        return "0".into();
-    }
-    let a = x.abs();
-    if (1e-3..1e5).contains(&a) {
-        let digits = (2 - a.log10().floor() as i32).max(0) as usize;
-        format!("{x:.digits$}")
-    } else {
-        format!("{x:.2e}")
-    }
-}
-
-/// Per-joint values joined as `a / b / …`.
-pub fn per_joint(v: &[f64]) -> String {
-    if v.is_empty() {
-        return "—".into();
-    }
-    v.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" / ")
-}
-
-/// Escapes `|` for a Markdown table cell.
-fn cell(s: &str) -> String {
-    s.replace('|', "\\|")
-}
-
-/// A Markdown table; cells are escaped.
-pub fn markdown_table(headers: &[&str], rows: &[Vec<String>]) -> String {
-    let mut out = String::new();
-    let line = |cells: Vec<String>| format!("| {} |\n", cells.join(" | "));
-    out.push_str(&line(headers.iter().map(|h| cell(h)).collect()));
-    out.push_str(&line(headers.iter().map(|_| "---".to_owned()).collect()));
-    for r in rows {
-        out.push_str(&line(r.iter().map(|c| cell(c)).collect()));
-    }
-    out
-}
-
 /// What the report shows about one run.
 #[derive(Debug, Clone)]
 pub struct RunRow<'a> {
@@ -177,39 +127,6 @@ pub struct RunRow<'a> {
     pub description: &'a str,
     /// The run's metrics.
     pub metrics: &'a Metrics,
-}
-
-/// Short text of a run's outcome.
-pub fn outcome_text(m: &Metrics) -> String {
-    match &m.outcome {
-        sim::Outcome::Completed => "completed".into(),
-        sim::Outcome::BarrierReached { t, joint, x1, ka } => {
-            format!(
-                "stopped at t = {} s: joint {} at barrier (x1 = {}, k = {})",
-                num(*t),
-                joint + 1,
-                num(*x1),
-                num(*ka)
-            )
-        }
-        sim::Outcome::NonFinite { t, what, joint } => {
-            format!(
-                "stopped at t = {} s: non-finite {what} (joint {})",
-                num(*t),
-                joint + 1
-            )
-        }
-        sim::Outcome::ReferenceOutsideBarrier { t, joint, xd, ka } => {
-            format!(
-                "stopped at t = {} s: reference of joint {} outside barrier (x_d = {}, k_a = {})",
-                num(*t),
-                joint + 1,
-                num(*xd),
-                num(*ka)
-            )
-        }
-        sim::Outcome::PlantDiverged { t } => format!("plant diverged after t = {} s", num(*t)),
-    }
 }
 
 /// The report's main table: one row per run, per-joint values `j1 / j2`.
@@ -322,7 +239,7 @@ mod tests {
                 max_abs_mu: 2.0,
                 residual_projected: 5.0,
                 residual_direct: 4.0,
-                regressor: crate::fig6::RegressorStats {
+                regressor: crate::paper::approx_samples::RegressorStats {
                     samples: 10,
                     max_component_ratio: 2.5,
                     lemma_component_bound: 2f64.sqrt(),
@@ -394,32 +311,5 @@ mod tests {
         let reg = wa["regressor"].as_object().unwrap();
         assert_eq!(reg.len(), 8);
         assert!(reg["samples"].is_u64());
-    }
-
-    #[test]
-    fn numbers_are_formatted_for_reading() {
-        assert_eq!(num(0.0051234), "0.00512");
-        assert_eq!(num(12.345), "12.3");
-        assert_eq!(num(1234.4), "1234");
-        assert_eq!(num(3.2e-16), "3.20e-16");
-        assert_eq!(num(f64::NAN), "—");
-        assert_eq!(num(0.0), "0");
-        assert_eq!(per_joint(&[0.1, 0.25]), "0.100 / 0.250");
-    }
-
-    #[test]
-    fn tables_escape_pipes_and_have_one_line_per_row() {
-        let t = markdown_table(
-            &["a", "max |e|"],
-            &[vec!["1".into(), "2".into()], vec!["x|y".into(), "3".into()]],
-        );
-        let lines: Vec<_> = t.lines().collect();
-        assert_eq!(lines.len(), 4);
-        assert_eq!(lines[0], "| a | max \\|e\\| |");
-        assert_eq!(lines[1], "| --- | --- |");
-        assert_eq!(lines[3], "| x\\|y | 3 |");
-        // Every line has the same number of unescaped separators.
-        let seps = |l: &str| l.replace("\\|", "").matches('|').count();
-        assert!(lines.iter().all(|l| seps(l) == 3));
     }
 }

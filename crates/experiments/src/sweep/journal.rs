@@ -25,8 +25,8 @@ use std::io::{BufRead as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use crate::sweep::{RunRecord, SweepResult};
-use crate::sweep_plan::SweepPlan;
+use crate::sweep::plan::SweepPlan;
+use crate::sweep::types::{RunInfo, RunRecord, SweepResult};
 
 /// File name of the journal inside the output folder.
 pub const JOURNAL: &str = "journal.jsonl";
@@ -48,19 +48,6 @@ pub struct Interrupted {
     pub total: u64,
     /// The journal.
     pub journal: PathBuf,
-}
-
-/// How a set of runs was executed, for the summary's heading and
-/// `summary.json` (`backend`, `workers`, `wall_time_s`).
-#[derive(Debug, Clone, PartialEq)]
-pub struct RunInfo {
-    /// `local` (rayon) or `ray`.
-    pub backend: String,
-    /// Worker threads (local) or CPUs of the Ray cluster.
-    pub workers: usize,
-    /// Wall time of this session's runs (s); a resumed sweep counts only
-    /// the runs it ran.
-    pub wall_s: f64,
 }
 
 /// An open sweep: the locked output folder, its journal and the records.
@@ -202,7 +189,8 @@ impl SweepSession {
             .with_context(|| format!("syncing {}", self.journal_path.display()))?;
         let records: Vec<RunRecord> = self.records.into_values().collect();
         let dir = self.stage.path();
-        let (markdown, summaries) = crate::sweep::write_outputs(dir, &self.plan, &records, info)?;
+        let (markdown, summaries) =
+            crate::sweep::outputs::write_outputs(dir, &self.plan, &records, info)?;
         let kept = dir.join(JOURNAL);
         if std::fs::hard_link(&self.journal_path, &kept).is_err() {
             std::fs::copy(&self.journal_path, &kept)

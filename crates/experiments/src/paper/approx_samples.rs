@@ -1,11 +1,13 @@
-//! The Fig. 6 analysis: the weights the conventional RBF would need (`W* =
-//! φ†g`), their DCRBF image and the approximation error `ΔW` (eqs 37–46),
-//! computed by `nn::analysis` from the `(Z, F(Z))` samples a run collected.
+//! The approximation-samples analysis (the paper's Fig. 6): the weights the
+//! conventional RBF would need (`W* = φ†g`), their DCRBF image and the
+//! approximation error `ΔW` (eqs 37–46), computed by `nn::analysis` from the
+//! `(Z, F(Z))` approximation samples a run collected
+//! (`output.approximation_stride`). Formerly `experiments::fig6`.
 
 use anyhow::{Context, Result, anyhow};
 use sim::{RunOutput, Scenario};
 
-/// The Fig. 6 analysis and what it was computed from.
+/// The approximation-samples analysis (Fig. 6) and what it was computed from.
 #[derive(Debug)]
 pub struct Analysis {
     /// nn's result.
@@ -108,12 +110,13 @@ pub fn regressor_stats(
     })
 }
 
-/// Relative singular-value cut-off of the Fig. 6 least-squares fits
+/// Relative singular-value cut-off of the approximation-samples
+/// least-squares fits (Fig. 6; formerly `FIG6_RCOND`)
 /// (`nn::analysis::AnalysisOptions::rcond`). One trajectory's samples make
 /// `φ` numerically rank-deficient; the plain pseudo-inverse then returns a
 /// `W*` of order 1e8 that fits no better (residual 59.9 against 63.6 N·m on
 /// the paper's run), so singular values below `1e-6·σ_max` are dropped.
-pub const FIG6_RCOND: f64 = 1e-6;
+pub const APPROXIMATION_RCOND: f64 = 1e-6;
 
 /// The analysis of `out`'s samples with `s`'s grid (levels, width).
 ///
@@ -139,7 +142,7 @@ pub fn weight_analysis(s: &Scenario, out: &RunOutput) -> Result<Analysis> {
     let conv = nn::ConventionalRbf::new(n, &spec)?;
     let dc = nn::Dcrbf::new(n, &spec, false)?;
     let opts = nn::analysis::AnalysisOptions {
-        rcond: FIG6_RCOND,
+        rcond: APPROXIMATION_RCOND,
         ..Default::default()
     };
     let analysis = nn::analysis::weight_analysis_with(&conv, &dc, &f6.z, &f6.f, &opts)

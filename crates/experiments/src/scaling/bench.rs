@@ -1,8 +1,7 @@
-//! Timing helpers and the two timing studies behind `cargo xtask
+//! Seeded random dynamics states and the two timing studies behind `cargo xtask
 //! bench-dynamics` and `cargo xtask bench-step`, as library functions with
 //! typed options and results (the runner only parses flags and prints).
 //!
-//! * [`median`]: the workspace's one median (the scaling study uses it too).
 //! * [`random_states`] and [`bench_dynamics`]: RNEA, CRBA, forward dynamics
 //!   and NLE of a model over seeded random states.
 //! * [`bench_step`]: the control step and the closed loop against
@@ -26,25 +25,8 @@ use robot_model::{Data, JointKind, Model};
 use serde::Serialize;
 use sim::{Scenario, Simulation};
 
-/// Median of `v` (mean of the two middle values for even lengths); NaN if
-/// empty. Sorts `v` in place (`f64::total_cmp` order).
-pub fn median(v: &mut [f64]) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let m = v.len() / 2;
-    if v.len() % 2 == 1 {
-        v[m]
-    } else {
-        0.5 * (v[m - 1] + v[m])
-    }
-}
-
-/// Median of `xs` without reordering it: [`median`] on a copy.
-fn median_of(xs: &[f64]) -> f64 {
-    median(&mut xs.to_vec())
-}
+pub use crate::harness::timing::{Timing, median};
+use crate::harness::timing::{Workload, run_rounds};
 
 /// Random joint states, stored flat (`len × nv`, state-major) so one state is
 /// a contiguous slice of each vector.
@@ -128,39 +110,6 @@ pub fn random_states(model: &Model, n: usize, seed: u64) -> States {
     s
 }
 
-/// Timing of one workload: the mean ns per call of each timed repetition
-/// (or round), in the order they ran.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Timing {
-    /// Workload name (`rnea`, `crba`, `aba`, `nle`; or `step_n2`, `aba_n7`, …).
-    pub name: String,
-    /// ns per call, one value per repetition.
-    pub per_call_ns: Vec<f64>,
-}
-
-impl Timing {
-    /// Median over repetitions of the ns per call (NaN if none ran).
-    pub fn median(&self) -> f64 {
-        median_of(&self.per_call_ns)
-    }
-
-    /// Fastest repetition, ns per call (+∞ if none ran).
-    pub fn min(&self) -> f64 {
-        self.per_call_ns
-            .iter()
-            .copied()
-            .fold(f64::INFINITY, f64::min)
-    }
-
-    /// Slowest repetition, ns per call (−∞ if none ran).
-    pub fn max(&self) -> f64 {
-        self.per_call_ns
-            .iter()
-            .copied()
-            .fold(f64::NEG_INFINITY, f64::max)
-    }
-}
-
 /// Times `f(i)` over every state index `i < n`: one untimed warm-up
 /// repetition, then `reps` timed ones.
 fn time_each_state(name: &str, n: usize, reps: u32, mut f: impl FnMut(usize)) -> Timing {
@@ -229,15 +178,26 @@ const ABA_STATES: usize = 1000;
 /// Options of [`bench_step`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct BenchStepOptions {
-    /// Interleaved timing rounds; the median over rounds is reported. The
-    /// runner's default is 201 (at least 3).
+    /// Interleaved timing rounds; the median over rounds is reported.
+    /// Default 201 (the runner's; at least 3).
     pub rounds: u32,
-    /// Wall-clock target of one batch of one workload, ms (runner default
-    /// 0.5). Short batches mostly fit between two preemptions on a loaded
-    /// machine, so the median over many rounds is the unpreempted time.
+    /// Wall-clock target of one batch of one workload, ms. Default 0.5 (the
+    /// runner's). Short batches mostly fit between two preemptions on a
+    /// loaded machine, so the median over many rounds is the unpreempted time.
     pub round_ms: f64,
     /// Time only these workloads (`step_n2`, `aba_n7`, …); empty = all six.
+    /// Default empty.
     pub only: Vec<String>,
+}
+
+impl Default for BenchStepOptions {
+    fn default() -> Self {
+        Self {
+            rounds: 201,
+            round_ms: 0.5,
+            only: Vec::new(),
+        }
+    }
 }
 
 /// The medians and same-run ratios of [`bench_step`]; serialises as
@@ -293,45 +253,6 @@ fn step_states(s: &Scenario) -> Vec<StepState> {
         .collect()
 }
 
-/// A timed workload: `run(batch)` performs `batch` calls and returns the
-/// elapsed ns.
-struct Workload<'a> {
-    name: String,
-    batch: usize,
-    run: Box<dyn FnMut(usize) -> anyhow::Result<f64> + 'a>,
-    per_call_ns: Vec<f64>,
-}
-
-impl<'a> Workload<'a> {
-    fn new(name: String, run: impl FnMut(usize) -> anyhow::Result<f64> + 'a) -> Self {
-        Self {
-            name,
-            batch: 1,
-            run: Box::new(run),
-            per_call_ns: Vec::new(),
-        }
-    }
-
-    /// Warms up and sizes the batch to about `target_ns`.
-    fn calibrate(&mut self, target_ns: f64) -> anyhow::Result<()> {
-        let mut calls = 1usize;
-        let mut ns = (self.run)(calls)?;
-        while ns < 1e6 && calls < 1 << 16 {
-            calls *= 2;
-            ns = (self.run)(calls)?;
-        }
-        let per = ns / calls as f64;
-        self.batch = ((target_ns / per.max(1.0)).round() as usize).max(1);
-        Ok(())
-    }
-
-    fn round(&mut self) -> anyhow::Result<()> {
-        let ns = (self.run)(self.batch)?;
-        self.per_call_ns.push(ns / self.batch as f64);
-        Ok(())
-    }
-}
-
 /// Times the control step and the closed loop against robot-model's ABA on
 /// the [`BENCH_STEP_SCENARIOS`] (read from under `root`, the workspace root).
 /// For each `n` three workloads are timed:
@@ -373,29 +294,15 @@ pub fn bench_step(root: &Path, opts: &BenchStepOptions) -> anyhow::Result<BenchS
         workloads.push(loop_workload(*n, s)?);
     }
     if !opts.only.is_empty() {
-        workloads.retain(|w| opts.only.contains(&w.name));
+        workloads.retain(|w| opts.only.iter().any(|o| o == w.name()));
         ensure!(
             !workloads.is_empty(),
             "only {:?}: no such workload",
             opts.only
         );
     }
-    let target_ns = opts.round_ms * 1e6;
-    for w in &mut workloads {
-        w.calibrate(target_ns)?;
-    }
-    for _ in 0..opts.rounds {
-        for w in &mut workloads {
-            w.round()?;
-        }
-    }
-    let workloads: Vec<Timing> = workloads
-        .into_iter()
-        .map(|w| Timing {
-            name: w.name,
-            per_call_ns: w.per_call_ns,
-        })
-        .collect();
+    run_rounds(&mut workloads, opts.round_ms * 1e6, opts.rounds as usize)?;
+    let workloads: Vec<Timing> = workloads.into_iter().map(Workload::into_timing).collect();
     let ns: BTreeMap<String, f64> = workloads
         .iter()
         .map(|w| (w.name.clone(), w.median()))
@@ -493,27 +400,9 @@ mod tests {
     use robot_model::LoadOptions;
 
     #[test]
-    fn median_of_odd_and_even() {
-        assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
-        assert_eq!(median(&mut [4.0, 1.0, 3.0, 2.0]), 2.5);
-        assert_eq!(median(&mut [7.0]), 7.0);
-        assert!(median(&mut []).is_nan());
-    }
-
-    #[test]
-    fn timing_min_median_max() {
-        let t = Timing {
-            name: "x".into(),
-            per_call_ns: vec![5.0, 1.0, 3.0],
-        };
-        assert_eq!((t.min(), t.median(), t.max()), (1.0, 3.0, 5.0));
-        assert_eq!(t.per_call_ns, [5.0, 1.0, 3.0], "the order is kept");
-    }
-
-    #[test]
     fn states_respect_limits_and_are_deterministic() {
         let m = Model::from_urdf_file(
-            crate::models_dir().join("panda/panda.urdf"),
+            crate::harness::models_dir().join("panda/panda.urdf"),
             &LoadOptions::default(),
         )
         .expect("model loads");
@@ -558,7 +447,7 @@ mod tests {
 
     #[test]
     fn bench_step_filters_and_names_its_workloads() {
-        let root = crate::models_dir().join("..");
+        let root = crate::harness::models_dir().join("..");
         let opts = BenchStepOptions {
             rounds: 3,
             round_ms: 0.05,
