@@ -95,3 +95,65 @@ pub fn write_run(stage: &StagedDir, name: &str, s: &Scenario, out: &RunOutput) -
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A fresh folder of this test's own under the system temp dir.
+    fn scratch(name: &str) -> std::path::PathBuf {
+        let d = std::env::temp_dir().join(format!("nb-output-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn an_old_study_folder_is_adopted_and_then_replaced_as_a_whole() {
+        let root = scratch("adopt");
+        let out = root.join("paper");
+        std::fs::create_dir_all(out.join("dcrbf")).unwrap();
+        std::fs::write(out.join("dcrbf").join(OUTPUT_MARKER), b"x").unwrap();
+        for f in ["metrics.json", "report.md", "fig4a.png"] {
+            std::fs::write(out.join(f), b"old").unwrap();
+        }
+        // Not every signature file: left alone, and StagedDir refuses it
+        // (a subfolder means it is no legacy single-folder output).
+        assert!(!adopt_legacy(&out, &["metrics.json", "provenance.json"]).unwrap());
+        assert!(begin(&out, &[]).is_err());
+        // With them all it is marked, so the next run replaces it.
+        std::fs::write(out.join("provenance.json"), b"old").unwrap();
+        let stage = begin(&out, &["metrics.json", "provenance.json"]).unwrap();
+        write_file(&stage, "metrics.json", b"new").unwrap();
+        commit(stage).unwrap();
+        let mut names: Vec<String> = std::fs::read_dir(&out)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(
+            names,
+            [OUTPUT_MARKER, "metrics.json"],
+            "the old set is gone"
+        );
+        assert_eq!(std::fs::read(out.join("metrics.json")).unwrap(), b"new");
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn a_folder_with_foreign_content_is_never_adopted() {
+        let root = scratch("foreign");
+        let out = root.join("scaling");
+        std::fs::create_dir_all(out.join("notes")).unwrap();
+        std::fs::write(out.join("scaling.md"), b"x").unwrap();
+        std::fs::write(out.join("scaling.json"), b"x").unwrap();
+        // `notes/` carries no marker: someone else's folder.
+        assert!(!adopt_legacy(&out, &["scaling.md", "scaling.json"]).unwrap());
+        assert!(!out.join(OUTPUT_MARKER).exists());
+        assert!(begin(&out, &["scaling.md", "scaling.json"]).is_err());
+        assert!(out.join("notes").is_dir(), "nothing was removed");
+        // A missing folder is simply created on commit.
+        assert!(!adopt_legacy(&root.join("absent"), &["scaling.md"]).unwrap());
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+}
