@@ -1,5 +1,5 @@
 //! Axis ranges and ticks of a panel: the data extent with padding and the
-//! common `×10ⁿ` factor ([`Axes`]), "nice" tick steps and their labels
+//! common `×10ⁿ` factor (`Axes`), "nice" tick steps and their labels
 //! ([`tick_decimals`], [`format_tick`]), and the per-pixel min/max
 //! decimation of long series ([`decimate`]).
 

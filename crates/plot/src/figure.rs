@@ -1,6 +1,6 @@
 //! Time-series figures (the paper's Figs 4–6, the ablations, a run's joint
 //! figures): line plots with legends, barrier lines, an optional zoom inset,
-//! rendered to PNG and SVG ([`crate::render`]). The log-axis panels of
+//! rendered to PNG and SVG ([`crate::render`](mod@crate::render)). The log-axis panels of
 //! [`crate::log_axis`] share this module's font and [`palette`]. This module
 //! holds the figure description (the types) and the font.
 //!

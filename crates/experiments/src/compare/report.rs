@@ -1,4 +1,4 @@
-//! The outputs of the comparison study ([`crate::compare`]): `report.md`
+//! The outputs of the comparison study ([`crate::compare`](mod@crate::compare)): `report.md`
 //! (one table per robot and condition, the tuned parameters, the regressor
 //! scale and a conclusions section whose every sentence is chosen by
 //! comparing the measured values, [`conclusions`]), `metrics.json` (the

@@ -407,7 +407,7 @@ pub fn input_ranges(
     Ok(r)
 }
 
-/// Runs the study and returns its results (no files; [`compare`] writes
+/// Runs the study and returns its results (no files; [`crate::compare::compare`] writes
 /// them). `progress` is called as `(phase, runs done, runs in the phase)`.
 ///
 /// # Errors

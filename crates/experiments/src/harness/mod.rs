@@ -1,7 +1,7 @@
 //! What every study shares: running a scenario with progress reports
 //! ([`progress`]), the one calibrate-then-batch timing loop ([`timing`]),
 //! whole-folder output ([`output`]) and the text formatting of reports
-//! ([`format`]).
+//! ([`format`](mod@format)).
 
 pub mod format;
 pub mod output;

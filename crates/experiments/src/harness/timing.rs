@@ -6,7 +6,7 @@
 //! and records the mean ns per call. [`run_rounds`] interleaves the rounds
 //! of several workloads (a load change on a shared machine hits all
 //! alike); [`median_ns`] is the one-workload case. The scaling study
-//! ([`crate::scaling`]) and `bench-step` ([`crate::scaling::bench`]) both
+//! ([`crate::scaling`](mod@crate::scaling)) and `bench-step` ([`crate::scaling::bench`]) both
 //! time through here.
 //!
 //! Calibration: one call, then doubling batches until a batch lasts at

@@ -46,7 +46,7 @@
 //!
 //! Modules: [`types`] (options, results, sizes), [`chain`] (the plant and
 //! its controller), [`measure`] (one entry), [`report`] (the outputs) and
-//! [`bench`] (the `bench-dynamics` and `bench-step` timing studies).
+//! [`bench`](mod@bench) (the `bench-dynamics` and `bench-step` timing studies).
 
 use anyhow::{Context as _, bail};
 use robot_model::{LoadOptions, Model};

@@ -1,4 +1,4 @@
-//! The scaling study's outputs: `scaling.md` ([`markdown`]), the `--json`
+//! The scaling study's outputs: `scaling.md`, the `--json`
 //! line ([`json_line`]), the machine notes and `scaling.{png,svg}`.
 
 use plot::log_axis::{Panel, Series, write_panels};

@@ -1,5 +1,5 @@
 //! The sweep's outputs, from the records of every run in canonical order
-//! ([`write_outputs`]): `summary.md`, `summary.json` (per combination,
+//! (`write_outputs`): `summary.md`, `summary.json` (per combination,
 //! [`summarise`]), `runs.csv` (one row per run) and `sweep.{png,svg}`.
 
 use plot::log_axis::{Panel, Series, write_panels};
