@@ -332,7 +332,7 @@ fn unusable_output_folder_is_refused_before_the_run_and_old_set_is_kept() {
     }
     assert_eq!(std::fs::read(&file).unwrap(), b"keep");
     // A rerun into a used folder replaces the whole set: the first run's
-    // fig6_samples.csv does not survive beside a second run without it.
+    // approximation_samples.csv does not survive beside a second run without it.
     let dir = c.dir.join("out");
     let with_fig6 = replace(
         &template(),
@@ -341,7 +341,7 @@ fn unusable_output_folder_is_refused_before_the_run_and_old_set_is_kept() {
     );
     std::fs::write(&p, with_fig6).unwrap();
     sim::simulate_file(&p, &dir).unwrap();
-    assert!(dir.join("fig6_samples.csv").is_file());
+    assert!(dir.join("approximation_samples.csv").is_file());
     std::fs::write(&p, template()).unwrap();
     sim::simulate_file(&p, &dir).unwrap();
     let mut names: Vec<String> = std::fs::read_dir(&dir)

@@ -98,8 +98,8 @@ fn sigkill_at_every_point_leaves_the_old_or_the_new_set_whole() {
     let old = reference(&old_s, "ref-old");
     let new = reference(&new_s, "ref-new");
     assert_ne!(old.trace, new.trace);
-    assert!(new.names.contains(&"fig6_samples.csv".to_owned()));
-    assert!(!old.names.contains(&"fig6_samples.csv".to_owned()));
+    assert!(new.names.contains(&"approximation_samples.csv".to_owned()));
+    assert!(!old.names.contains(&"approximation_samples.csv".to_owned()));
 
     let target = root.join("outs/run");
     let points = [

@@ -228,7 +228,7 @@ fn fig6_delta_w_of_the_learned_weights_is_rounding_only() {
 fn fig6_least_squares_analysis() {
     let (s, out) = rbf();
     let f6 = out
-        .fig6
+        .approximation
         .as_ref()
         .expect("paper-rbf.toml collects Fig. 6 samples");
     assert_eq!(f6.input_dim, 8);
@@ -286,7 +286,7 @@ fn fig6_least_squares_analysis() {
 #[test]
 fn lemma_2_2_fails_on_the_paper_run() {
     let (s, out) = rbf();
-    let f6 = out.fig6.as_ref().expect("Fig. 6 samples");
+    let f6 = out.approximation.as_ref().expect("Fig. 6 samples");
     let spec = nn::GridSpec::uniform(4, &[-1.0, 1.0], s.config().network.width.unwrap());
     let conv = nn::ConventionalRbf::new(2, &spec).unwrap();
     let dc = nn::Dcrbf::new(2, &spec, false).unwrap();

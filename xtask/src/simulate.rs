@@ -4,7 +4,7 @@
 //! `sim::ScenarioError` whose message names the key and line, reported before
 //! anything is written), runs it with a progress bar, writes
 //! `sim::write_outputs` (`trace.csv`, `metrics.json`, `scenario.toml`, and
-//! `fig6_samples.csv` when asked) plus one figure per joint
+//! `approximation_samples.csv` when asked) plus one figure per joint
 //! (`joint<i>.png`/`.svg`: `x_1` against `x_d` with `±k_a` — `c ± k_a` for a
 //! centred barrier — `e`, `z`, `τ`,
 //! `‖Ŵ‖`) into `DIR` (default `out/<scenario stem>`), and prints a short
@@ -52,8 +52,8 @@ pub fn run(args: Args) -> Result<()> {
         .into_iter()
         .map(String::from)
         .collect::<Vec<_>>();
-    if out.fig6.is_some() {
-        written.push("fig6_samples.csv".into());
+    if out.approximation.is_some() {
+        written.push(sim::output::APPROXIMATION_FILE.into());
     }
     if !args.no_plots {
         let label = RunLabel {

@@ -930,7 +930,7 @@ fn measure_scale(
     s.seed = seed;
     let out = crate::run_scenario(&s, "regressor-scale", None)?;
     let samples = out
-        .fig6
+        .approximation
         .context("the regressor-scale run collected no samples")?;
     let rc = controller_config(base, ControllerId::IblfRbf, Tuning::IDENTITY, false, 1.0);
     let rbf = Scenario::from_config(rc, dir, "regressor-scale-rbf")?;

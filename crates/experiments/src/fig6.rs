@@ -123,7 +123,7 @@ pub const FIG6_RCOND: f64 = 1e-6;
 pub fn weight_analysis(s: &Scenario, out: &RunOutput) -> Result<Analysis> {
     use nn::RbfNetwork;
     let f6 = out
-        .fig6
+        .approximation
         .as_ref()
         .ok_or_else(|| anyhow!("the rbf run collected no Fig. 6 samples"))?;
     let nw = &s.config().network;

@@ -597,7 +597,7 @@ pub fn render(inp: &Inputs<'_>) -> String {
     r.push_str(
         "\nEach run's directory holds `trace.csv`, `metrics.json` (full metrics with provenance) and \
          `scenario.toml` (the exact scenario used, with a provenance header); `rbf/` also holds \
-         `fig6_samples.csv`. `provenance.json` beside this report collects the same per run.\n\n",
+         `approximation_samples.csv`. `provenance.json` beside this report collects the same per run.\n\n",
     );
 
     r.push_str("## Files\n\n");

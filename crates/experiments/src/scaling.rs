@@ -52,9 +52,9 @@ use robot_model::{Data, LoadOptions, Model};
 use serde::Serialize;
 use sim::config::WeightScheme;
 use sim::disturbance::Force;
-use sim::plant::Plant as SimPlant;
 use sim::reference::{Harmonic, SinusoidSum, Trig};
 use sim::run::LoopOptions;
+use sim::{Integrated, RigidBodyPlant};
 use sim::{Simulation, SinusoidReference};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -764,10 +764,14 @@ fn closed_loop<C: Controller>(
         trace_decimation: 1,
         metrics_window: [0.0, steps as f64 * DT],
         approximation_stride: None,
+        model_analysis: true,
         layout: InputLayout::State,
         bound_gains: None,
     };
-    let plant = SimPlant::new(Arc::clone(&chain.model), None, Force::zero(), None);
+    let plant = Integrated::new(
+        RigidBodyPlant::new(Arc::clone(&chain.model), None, Force::zero(), None),
+        DT,
+    )?;
     let mut sim = Simulation::from_parts(plant, Box::new(ctrl), reference, &xd, &xdd, opts)?;
     let t0 = Instant::now();
     sim.run_to_end();

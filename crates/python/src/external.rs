@@ -4,14 +4,18 @@
 //!
 //! `ExternalLoop(scenario)` wraps `sim::ExternalLoop`: the scenario's
 //! controller, reference, seeded disturbance noise, trace and metrics, with
-//! the plant's state passed in at each controller sample. `control(q, qd,
-//! out)` writes `τ` into a preallocated array (nothing allocated on the Rust
-//! side) and returns False once the run has ended; `finish()` returns the
-//! dict `simulate` returns (and writes the run's files with the same writer
-//! when `out_dir` is given). `plant_rollout(scenario, tau)` integrates the
-//! internal plant (robot-model ABA, the scenario's gravity, payloads and
-//! locks) with RK4 at the scenario's `dt`, each row of `tau` held for one
-//! step, with the GIL released.
+//! the plant's state passed in at each controller sample. `control(x1, x2,
+//! out)` (`x1 = q` rad, `x2 = q̇` rad/s, the controller's and the paper's
+//! naming) writes `τ` into a preallocated array (nothing allocated on the
+//! Rust side) and returns False once the run has ended; `finish()` returns
+//! the dict `simulate` returns (and writes the run's files with the same
+//! writer when `out_dir` is given). `ExternalLoop(scenario, analysis=False)`
+//! keeps no URDF model: the model-dependent analysis (`V2(0)`, `λ(M)`, the
+//! approximation samples) is then absent, with the reason in the metrics.
+//! `plant_rollout(scenario, tau)` advances the internal plant
+//! (`sim::Integrated<sim::RigidBodyPlant>`: robot-model ABA, the scenario's
+//! gravity, payloads and locks, sim's RK4 at the scenario's `dt`), each row
+//! of `tau` held for one step, with the GIL released.
 
 use std::path::PathBuf;
 use std::sync::{Mutex, MutexGuard};
@@ -22,9 +26,7 @@ use numpy::{PyArray2, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use sim::Scenario;
-use sim::integrator::Rk4;
-use sim::plant::Plant;
+use sim::{Integrated, Plant, RigidBodyPlant, Scenario};
 
 use crate::arrays::{read_vec, row_major_out, vec_out, write_out};
 use crate::errors::sim_error;
@@ -36,8 +38,8 @@ pub struct PyExternalLoop {
     scenario: Scenario,
     /// The loop (behind a mutex: a pyclass must be `Sync`; `None` after `finish`).
     inner: Mutex<Option<sim::ExternalLoop>>,
-    q: Vec<f64>,
-    qd: Vec<f64>,
+    x1: Vec<f64>,
+    x2: Vec<f64>,
     started: Option<Instant>,
 }
 
@@ -64,17 +66,26 @@ fn with<T>(inner: &Inner, f: impl FnOnce(&mut sim::ExternalLoop) -> T) -> PyResu
 impl PyExternalLoop {
     /// The loop of `scenario` (a path or a dict; relative paths in a dict
     /// are taken from `base_dir`, default the current directory).
+    /// `analysis=True` (default) keeps the scenario's URDF model for the
+    /// model-dependent analysis only (`V2(0)`, `λ(M)` of the bounds report,
+    /// the approximation samples' `F(Z)`, evaluated on your plant's states);
+    /// `analysis=False` keeps no model and those are absent (`None`), with
+    /// the reason in the metrics' `absent`.
     #[new]
-    #[pyo3(signature = (scenario, base_dir=None))]
-    fn new(scenario: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> PyResult<Self> {
+    #[pyo3(signature = (scenario, base_dir=None, analysis=true))]
+    fn new(
+        scenario: &Bound<'_, PyAny>,
+        base_dir: Option<PathBuf>,
+        analysis: bool,
+    ) -> PyResult<Self> {
         let s = scenario_of(scenario, base_dir)?;
-        let inner = sim::ExternalLoop::new(&s).map_err(|e| sim_error(&e))?;
+        let inner = sim::ExternalLoop::with_analysis(&s, analysis).map_err(|e| sim_error(&e))?;
         let n = s.dof();
         Ok(Self {
             scenario: s,
             inner: Mutex::new(Some(inner)),
-            q: vec![0.0; n],
-            qd: vec![0.0; n],
+            x1: vec![0.0; n],
+            x2: vec![0.0; n],
             started: None,
         })
     }
@@ -193,20 +204,21 @@ impl PyExternalLoop {
         Ok((f[0], f[1], f[2]))
     }
 
-    /// The controller sample at `time` from the plant's `q` (rad) and `qd`
-    /// (rad/s), float64 (n,): writes τ (N·m) into `out` (float64 (n,),
-    /// writeable) and returns True; returns False (out untouched) once the
-    /// run has ended — after the last sample, at a barrier refusal, or for a
-    /// non-finite state (outcome `plant_diverged`).
+    /// The controller sample at `time` from the plant's state `x1 = q` (rad)
+    /// and `x2 = q̇` (rad/s), float64 (n,) each: writes τ (N·m) into `out`
+    /// (float64 (n,), writeable) and returns True; returns False (out
+    /// untouched) once the run has ended — after the last sample, at a
+    /// barrier refusal, or for a non-finite state (outcome
+    /// `plant_diverged`). The old keyword names `q`, `qd` are not accepted.
     fn control(
         &mut self,
-        q: &Bound<'_, PyAny>,
-        qd: &Bound<'_, PyAny>,
+        x1: &Bound<'_, PyAny>,
+        x2: &Bound<'_, PyAny>,
         out: &Bound<'_, PyAny>,
     ) -> PyResult<bool> {
         // A non-finite state is the plant's divergence, an outcome: the
         // values reach the loop, which ends the run. Other errors raise.
-        for (obj, name, buf) in [(q, "q", &mut self.q), (qd, "qd", &mut self.qd)] {
+        for (obj, name, buf) in [(x1, "x1", &mut self.x1), (x2, "x2", &mut self.x2)] {
             if let Err(e) = read_vec(obj, name, buf)
                 && buf.iter().all(|x| x.is_finite())
             {
@@ -219,7 +231,7 @@ impl PyExternalLoop {
             return Err(finished());
         };
         match inner
-            .control(&self.q, &self.qd)
+            .control(&self.x1, &self.x2)
             .map_err(|e| sim_error(&e))?
         {
             Some(tau) => {
@@ -233,7 +245,7 @@ impl PyExternalLoop {
     /// Ends the loop and returns the dict `simulate` returns. The metrics'
     /// wall time is `wall_time_s` if given, else the time since the first
     /// `control` call. With `out_dir`, the run's files (trace.csv,
-    /// metrics.json, scenario.toml, fig6_samples.csv) replace that folder
+    /// metrics.json, scenario.toml, approximation_samples.csv) replace that folder
     /// as a whole, as `cargo xtask simulate` writes them.
     #[pyo3(signature = (wall_time_s=None, out_dir=None))]
     fn finish<'py>(
@@ -257,7 +269,8 @@ impl PyExternalLoop {
 }
 
 /// The internal plant's open loop: from `x1_0`, `x2_0` (default the
-/// scenario's), RK4 at the scenario's `dt` with row `k` of `tau` (float64
+/// scenario's), sim's RK4 at the scenario's `dt` (`sim::Integrated` of
+/// `sim::RigidBodyPlant`, the closed loop's plant) with row `k` of `tau` (float64
 /// (steps, n), N·m) held over `[k·dt, (k+1)·dt)`. Returns the states
 /// (steps + 1, 2n) `[q, q̇]`. The plant has the scenario's gravity, payloads
 /// and locks; its disturbance force (the deterministic part of `f(t)`: no
@@ -306,25 +319,20 @@ pub fn plant_rollout<'py>(
     if let Some(x) = x2_0 {
         read_vec(x, "x2_0", &mut y[n..])?;
     }
-    let mut plant = if disturbance {
+    let rigid = if disturbance {
         s.plant()
     } else {
-        Plant::new(s.model_arc(), None, sim::disturbance::Force::zero(), None)
+        RigidBodyPlant::new(s.model_arc(), None, sim::disturbance::Force::zero(), None)
     };
     let dt = s.dt();
+    let mut plant = Integrated::new(rigid, dt).map_err(|e| sim_error(&e))?;
+    plant.set_state(&y[..n], &y[n..]);
     let states = py.detach(|| {
-        let mut rk = Rk4::new(2 * n);
         let mut states = Vec::with_capacity((steps + 1) * 2 * n);
         states.extend_from_slice(&y);
         for k in 0..steps {
-            let tau = &taus[k * n..(k + 1) * n];
-            rk.step(
-                |t, y, dy| plant.derivative(t, y, tau, dy),
-                k as f64 * dt,
-                dt,
-                &mut y,
-            );
-            states.extend_from_slice(&y);
+            plant.advance(k as f64 * dt, dt, &taus[k * n..(k + 1) * n]);
+            states.extend_from_slice(plant.state());
         }
         states
     });

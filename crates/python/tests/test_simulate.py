@@ -137,3 +137,47 @@ def test_ctrl_c_interrupts_a_long_run(tmp_path):
     out, err = p.communicate(timeout=120)
     assert p.returncode == 3, (out, err)
     assert "interrupted" in out
+
+
+def test_plant_rollout_is_sims_rk4_of_the_aba_bit_for_bit():
+    # plant_rollout advances sim's Integrated<RigidBodyPlant>: the classical
+    # RK4 of the ABA, written here in numpy with the same operation order,
+    # gives the same bits (no disturbance: q̈ = ABA(q, q̇, τ)).
+    m = nb.Model.from_urdf(PAPER.parent / "xia2019-2link.urdf")
+    dt, steps = 1e-3, 300
+    rng = np.random.default_rng(7)
+    tau = rng.uniform(-5.0, 5.0, size=(steps, 2))
+    y = np.array([0.3, 1.9, -0.2, 0.4])
+    got = nb.plant_rollout(str(PAPER), tau, x1_0=y[:2], x2_0=y[2:])
+
+    def f(y, t):
+        return np.concatenate([y[2:], m.aba(y[:2], y[2:], t)])
+
+    ours = [y]
+    half, sixth = 0.5 * dt, dt / 6.0
+    for k in range(steps):
+        k1 = f(y, tau[k])
+        k2 = f(y + half * k1, tau[k])
+        k3 = f(y + half * k2, tau[k])
+        k4 = f(y + dt * k3, tau[k])
+        y = y + sixth * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
+        ours.append(y)
+    assert got.shape == (steps + 1, 4)
+    assert np.array_equal(got, np.array(ours))
+
+
+def test_external_loop_takes_x1_x2_and_can_keep_no_model():
+    s = str(PAPER)
+    for analysis in (True, False):
+        lp = nb.ExternalLoop(s, analysis=analysis)
+        tau = np.zeros(2)
+        assert lp.control(x1=lp.x1_0, x2=lp.x2_0, out=tau)
+        r = lp.finish()
+        m = r["metrics"]
+        absent = m["absent"]
+        if analysis:
+            assert not any("switched off" in a for a in absent)
+            assert m["bounds"]["v2_0"] > 0.0
+        else:
+            assert any("switched off" in a for a in absent), absent
+            assert m["bounds"]["v2_0"] is None

@@ -1,5 +1,6 @@
 #![doc = include_str!("../README.md")]
 
+pub mod analysis;
 pub mod build;
 pub mod config;
 pub mod disturbance;
@@ -13,6 +14,7 @@ pub mod model_based;
 pub mod output;
 pub mod plant;
 pub mod reference;
+pub mod rigid_body;
 pub mod run;
 pub mod scenario;
 pub mod trace;
@@ -23,7 +25,9 @@ pub use error::{ScenarioError, SimError};
 pub use external::ExternalLoop;
 pub use metrics::{BoundsReport, Metrics, Outcome, ultimate_bounds};
 pub use output::{Provenance, simulate_file, write_outputs};
+pub use plant::{Dynamics, Integrated, Plant, PlantModel};
 pub use reference::SinusoidReference;
+pub use rigid_body::RigidBodyPlant;
 pub use run::{RunOutput, Simulation, run};
 pub use scenario::Scenario;
 pub use trace::{ApproximationSamples, Signal, Trace};

@@ -1,6 +1,6 @@
 //! Writing a run to disk: `trace.csv`, `metrics.json`, `scenario.toml` (a
 //! copy of the scenario with a provenance header) and, when collected,
-//! `fig6_samples.csv`.
+//! `approximation_samples.csv`.
 //!
 //! An output folder is replaced as a whole ([`StagedDir`]): the new set is
 //! written into a fresh staging folder beside the target, then swapped in
@@ -627,9 +627,13 @@ fn recover_locked(target: &Path, parent: &Path, name: &str) -> Result<(), SimErr
     Ok(())
 }
 
+/// The file of the approximation samples `(Z, F(Z))` (the paper's Fig. 6)
+/// in a run's output folder (`fig6_samples.csv` before the rename).
+pub const APPROXIMATION_FILE: &str = "approximation_samples.csv";
+
 /// The files of a run's output set, serialised: `trace.csv`, `metrics.json`
 /// (metrics + provenance), `scenario.toml` (copy with provenance header)
-/// and, if collected, `fig6_samples.csv`.
+/// and, if collected, `approximation_samples.csv`.
 ///
 /// # Errors
 /// [`SimError::Serialize`].
@@ -660,10 +664,10 @@ pub fn output_files(
         ("metrics.json", json),
         ("scenario.toml", copy.into_bytes()),
     ];
-    if let Some(f6) = &out.fig6 {
+    if let Some(f6) = &out.approximation {
         let mut b = Vec::new();
-        f6.write_csv(&mut b).map_err(ser("fig6_samples.csv"))?;
-        files.push(("fig6_samples.csv", b));
+        f6.write_csv(&mut b).map_err(ser(APPROXIMATION_FILE))?;
+        files.push((APPROXIMATION_FILE, b));
     }
     Ok(files)
 }

@@ -1,204 +1,306 @@
-//! The plant of eqs (1)–(2): robot-model rigid-body dynamics plus the
-//! external disturbance `−Jᵀ(q) f(t)` and an optional friction-like torque,
+//! The plant interface of the closed loop: what [`Simulation`](crate::Simulation)
+//! needs from a plant, in two layers.
 //!
-//! `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ − Jᵀ(q) f(t) − τ_f(q̇)`,
+//! * [`Plant`] is what the loop calls: the dimension `n`, the state
+//!   `x1 = q` (rad) and `x2 = q̇` (rad/s) — the controller's and the paper's
+//!   naming —, a hook at each controller sample ([`Plant::sample`]: a plant
+//!   with a sampled disturbance draws it there), and
+//!   [`Plant::advance`]`(t, period, τ)`, which moves the state from `t` to
+//!   `t + period` with `τ` held. A plant that is not an ODE of ours — a
+//!   simulator with its own integrator, a robot, the caller of
+//!   [`ExternalLoop`](crate::ExternalLoop) ([`ExternalPlant`](crate::external::ExternalPlant)) —
+//!   implements this trait directly.
+//! * [`Dynamics`] is an ODE `ẏ = f(t, y, τ)` on `y = [x1; x2]`; wrapped in
+//!   [`Integrated`] it is a [`Plant`] integrated by sim's classical RK4
+//!   ([`Rk4`]) at a fixed step `dt`, `period/dt` steps per period. A user
+//!   who writes a derivative gets sim's integrator, its stage times and its
+//!   bits for free: [`RigidBodyPlant`](crate::RigidBodyPlant) is one, and
+//!   `Simulation::new` runs `Integrated<RigidBodyPlant>`.
 //!
-//! with `J` the world-aligned linear rows (3 × n) of the frame Jacobian of the
-//! disturbance link (robot-model's `frame_jacobian`, Pinocchio
-//! LOCAL_WORLD_ALIGNED) and `f` a world-frame force (N) applied at the link
-//! origin. The integrator's derivative passes it to the ABA as an external
-//! wrench instead of forming `Jᵀ f` (same equation, different rounding). For the 2-link arm
-//! (links along +x, joint axes −y, gravity −z), the paper's planar
-//! `f = [f_x, f_y]` with `y` vertical is world `[f_x, 0, f_z]`, and these rows
-//! are exactly eq. (64).
+//! Why two traits and an adapter rather than one trait with both a step and
+//! a derivative, or a blanket `impl<D: Dynamics> Plant for D`: the loop
+//! must not know how a plant is advanced (an external plant has no
+//! derivative to offer), while an ODE plant must not re-implement RK4 (its
+//! results would drift from the built-in plant's by rounding). A blanket
+//! impl cannot hold the state and the RK4 stages an ODE needs; the adapter
+//! owns them (allocated once in [`Integrated::new`]), so [`Plant::advance`]
+//! allocates nothing.
 //!
-//! The plant also computes the term the controller must learn, eq. (47):
-//! `F(Z) = −(Jᵀf + C(x1, x2) x2 + G(x1) + M(x1) α̇)` (plus `−τ_f` when friction
-//! is on) — used for the Fig. 6 samples; the controller never sees it.
+//! The model-dependent analysis (eq. 47's `F(Z)` for the approximation
+//! samples, `V2(0)`, `λ(M)` of the bounds report) is not part of advancing a
+//! plant: it asks the plant for a [`PlantModel`] through [`Plant::model`]
+//! only when it is switched on
+//! ([`LoopOptions::model_analysis`](crate::run::LoopOptions::model_analysis)).
+//! A plant without a model (the default `None`) still runs; its metrics
+//! name what the analysis could not compute.
 
-use std::sync::Arc;
+use crate::error::SimError;
+use crate::integrator::{Rk4, substeps};
 
-use nalgebra::Vector6;
-use robot_model::{Data, LinkId, Model};
+/// What the closed loop needs from a plant. States are joint coordinates:
+/// `x1 = q` (rad) and `x2 = q̇` (rad/s), each of length [`dof`](Plant::dof).
+/// Every method the loop calls per period must be allocation-free.
+pub trait Plant {
+    /// Number of joints `n`.
+    fn dof(&self) -> usize;
 
-use crate::disturbance::{Force, Friction};
+    /// `x1 = q` (rad, length n), the state at the time the plant was last
+    /// advanced to (or set at).
+    fn x1(&self) -> &[f64];
 
-/// Rigid-body plant with disturbance, preallocated (no allocation per step).
-#[derive(Debug)]
-pub struct Plant {
-    model: Arc<Model>,
-    data: Data,
-    n: usize,
-    link: Option<LinkId>,
-    force: Force,
-    friction: Option<Friction>,
-    tau_eff: Vec<f64>,
-    scratch: Vec<f64>,
-    /// `(t, f(t))` of the last force evaluation: RK4's two middle stages
-    /// share `t + h/2`, so the second reuses the first's sines. Cleared by
-    /// [`force_mut`](Self::force_mut) (the held noise may change).
-    last_force: Option<(f64, [f64; 3])>,
-}
+    /// `x2 = q̇` (rad/s, length n), at the same time as [`x1`](Plant::x1).
+    fn x2(&self) -> &[f64];
 
-impl Plant {
-    /// A plant on `model` with force `force` applied at `link` (None: no
-    /// external force) and optional friction.
-    pub fn new(
-        model: Arc<Model>,
-        link: Option<LinkId>,
-        force: Force,
-        friction: Option<Friction>,
-    ) -> Self {
-        let n = model.nv();
-        let data = Data::new(&model);
-        Self {
-            model,
-            data,
-            n,
-            link,
-            force,
-            friction,
-            tau_eff: vec![0.0; n],
-            scratch: vec![0.0; n],
-            last_force: None,
-        }
+    /// Sets the state (the initial state before a run; an external plant's
+    /// measured state at each sample). Both of length n; the caller checks
+    /// the lengths (the loop does before it calls).
+    fn set_state(&mut self, x1: &[f64], x2: &[f64]);
+
+    /// Called at each controller sample `t_k` (s) before the controller
+    /// sees the state: a plant with a sampled disturbance draws its noise
+    /// `d(t_k)` here, held until the next sample. Default: nothing.
+    fn sample(&mut self, t: f64) {
+        let _ = t;
     }
 
-    /// Number of joints `n`; the state `[q; q̇]` has length `2n`.
-    pub fn dof(&self) -> usize {
+    /// Checks, once before a run, that the plant can advance by `period`
+    /// (s). Default: any period. [`Integrated`] requires an integer
+    /// multiple (≥ 1) of its `dt`.
+    ///
+    /// # Errors
+    /// [`SimError::Option`] naming `controller_period`.
+    fn check_period(&self, period: f64) -> Result<(), SimError> {
+        let _ = period;
+        Ok(())
+    }
+
+    /// Advances the state from `t` to `t + period` (s) with the torque `tau`
+    /// (N·m, length n) held. Allocation-free. A state that becomes
+    /// non-finite is the loop's to detect (it ends the run as
+    /// [`Outcome::PlantDiverged`](crate::Outcome::PlantDiverged)).
+    fn advance(&mut self, t: f64, period: f64, tau: &[f64]);
+
+    /// The model the analysis observer evaluates (eq. 47's `F(Z)`, `M(q)`),
+    /// when the plant has one. Called only when the analysis is switched
+    /// on. Default: `None` (no model; the analysis is reported absent).
+    fn model(&mut self) -> Option<&mut dyn PlantModel> {
+        None
+    }
+}
+
+/// A plant given as an ODE on `y = [x1; x2]` (length 2n): sim's RK4
+/// integrates it when wrapped in [`Integrated`].
+pub trait Dynamics {
+    /// Number of joints `n`.
+    fn dof(&self) -> usize;
+
+    /// Writes `ẏ = [x2; q̈]` into `dy` (length 2n) for the state `y` (length
+    /// 2n) at time `t` (s) under the held torque `tau` (N·m, length n).
+    /// Called at the four RK4 stage times of every step; allocation-free.
+    fn derivative(&mut self, t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]);
+
+    /// As [`Plant::sample`]: at each controller sample `t_k` (s), e.g. to
+    /// draw a held noise. Default: nothing.
+    fn sample(&mut self, t: f64) {
+        let _ = t;
+    }
+
+    /// As [`Plant::model`]. Default: `None`.
+    fn model(&mut self) -> Option<&mut dyn PlantModel> {
+        None
+    }
+}
+
+/// The model-dependent quantities of the analysis observer. Both
+/// allocation-free; vectors of length n.
+pub trait PlantModel {
+    /// `M(q)` (kg·m², n × n, symmetric positive definite) at `q` (rad): for
+    /// `V2(0) = V1(0) + ½ z(0)ᵀ M(x1(0)) z(0)` (13) and `λ(M)` of the bounds
+    /// report (55), (60).
+    fn mass_matrix(&mut self, q: &[f64]) -> &nalgebra::DMatrix<f64>;
+
+    /// The unknown term of eq. (47) at time `t` (s), state `x1` (rad), `x2`
+    /// (rad/s) and the virtual control's derivative `alpha_dot` (rad/s²):
+    /// `F = −(Jᵀ f(t) + C(x1, x2) x2 + G(x1) + M(x1) α̇)` (N·m), plus the
+    /// model's other unmodelled torques (e.g. `−τ_f`), written to `out`.
+    fn unknown_term(&mut self, t: f64, x1: &[f64], x2: &[f64], alpha_dot: &[f64], out: &mut [f64]);
+}
+
+/// A [`Dynamics`] integrated by classical RK4 at the fixed step `dt`: a
+/// [`Plant`]. Over a period, `period/dt` steps at `t + s·dt`
+/// (`s = 0, 1, …`), `τ` held; this is the loop of every built-in run.
+#[derive(Debug, Clone)]
+pub struct Integrated<D> {
+    dynamics: D,
+    n: usize,
+    dt: f64,
+    /// `[x1; x2]`.
+    y: Vec<f64>,
+    rk: Rk4,
+}
+
+impl<D: Dynamics> Integrated<D> {
+    /// `dynamics` integrated at `dt` (s), from the state 0 (set it with
+    /// [`Plant::set_state`]; `Simulation` sets its initial state).
+    ///
+    /// # Errors
+    /// [`SimError::Option`] naming `dt` when it is not finite and > 0.
+    pub fn new(dynamics: D, dt: f64) -> Result<Self, SimError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(SimError::Option {
+                what: "dt",
+                value: dt.to_string(),
+                reason: "must be finite and > 0 s",
+            });
+        }
+        let n = dynamics.dof();
+        Ok(Self {
+            dynamics,
+            n,
+            dt,
+            y: vec![0.0; 2 * n],
+            rk: Rk4::new(2 * n),
+        })
+    }
+
+    /// The integration step `dt` (s).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// The state `y = [x1; x2]` (length 2n).
+    pub fn state(&self) -> &[f64] {
+        &self.y
+    }
+
+    /// The dynamics.
+    pub fn dynamics(&self) -> &D {
+        &self.dynamics
+    }
+
+    /// The dynamics, mutable.
+    pub fn dynamics_mut(&mut self) -> &mut D {
+        &mut self.dynamics
+    }
+
+    /// The dynamics, unwrapped.
+    pub fn into_dynamics(self) -> D {
+        self.dynamics
+    }
+
+    /// RK4 steps per `period`: `period/dt` when it is an integer ≥ 1, else
+    /// the nearest integer ≥ 1 ([`Plant::check_period`] rejects such a
+    /// period before a run).
+    fn steps(&self, period: f64) -> usize {
+        substeps(period, self.dt).unwrap_or_else(|| ((period / self.dt).round() as usize).max(1))
+    }
+}
+
+impl<D: Dynamics> Plant for Integrated<D> {
+    fn dof(&self) -> usize {
         self.n
     }
 
-    /// The model.
-    pub fn model(&self) -> &Model {
-        &self.model
+    fn x1(&self) -> &[f64] {
+        &self.y[..self.n]
     }
 
-    /// The disturbance force (mutable: the run draws its noise each sample).
-    pub fn force_mut(&mut self) -> &mut Force {
-        self.last_force = None;
-        &mut self.force
+    fn x2(&self) -> &[f64] {
+        &self.y[self.n..]
     }
 
-    /// The disturbance force.
-    pub fn force(&self) -> &Force {
-        &self.force
-    }
-
-    /// `out = Jᵀ(q) f` (N·m), `J` the world-aligned linear rows at the
-    /// disturbance link; zeros without a link.
-    pub fn jt_f(&mut self, q: &[f64], f: [f64; 3], out: &mut [f64]) {
-        match self.link {
-            None => out.fill(0.0),
-            Some(link) => {
-                let j = robot_model::frame_jacobian(&self.model, &mut self.data, q, link);
-                for (c, o) in out.iter_mut().enumerate() {
-                    *o = j[(0, c)] * f[0] + j[(1, c)] * f[1] + j[(2, c)] * f[2];
-                }
-            }
-        }
-    }
-
-    /// `ẏ` for state `y = [q; q̇]` (length 2n) under held torque `tau` at time
-    /// `t` (s): `q̇`, and `q̈` from forward dynamics with
-    /// `τ − Jᵀ f(t) − τ_f(q̇)`. The disturbance enters the ABA as the external
-    /// wrench `[−f; 0]` at the link origin (robot-model's
-    /// `forward_dynamics_with_forces`), one ABA per call with no Jacobian pass.
-    /// Allocation-free.
     #[track_caller]
-    pub fn derivative(&mut self, t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]) {
-        let n = self.n;
-        assert!(
-            y.len() == 2 * n && dy.len() == 2 * n && tau.len() == n,
-            "plant state sizes"
-        );
-        let (q, v) = y.split_at(n);
-        let (dq, dv) = dy.split_at_mut(n);
-        match &self.friction {
-            Some(fr) => {
-                fr.torque(v, &mut self.scratch);
-                // one loop (not two copies): the effective torque and q̇
-                for i in 0..n {
-                    self.tau_eff[i] = tau[i] - self.scratch[i];
-                    dq[i] = v[i];
-                }
-            }
-            None => {
-                self.tau_eff.copy_from_slice(tau);
-                dq.copy_from_slice(v);
-            }
-        }
-        let qdd = match self.link {
-            None => robot_model::forward_dynamics(&self.model, &mut self.data, q, v, &self.tau_eff),
-            Some(link) => {
-                // −Jᵀ f is the wrench w = [−f; 0] on the robot at the link origin
-                let f = match self.last_force {
-                    Some((tl, f)) if tl == t => f,
-                    _ => {
-                        let f = self.force.at(t);
-                        self.last_force = Some((t, f));
-                        f
-                    }
-                };
-                let w = Vector6::new(-f[0], -f[1], -f[2], 0.0, 0.0, 0.0);
-                robot_model::forward_dynamics_with_forces(
-                    &self.model,
-                    &mut self.data,
-                    q,
-                    v,
-                    &self.tau_eff,
-                    &[(link, w)],
-                )
-            }
-        };
-        dv.copy_from_slice(qdd.as_slice());
+    fn set_state(&mut self, x1: &[f64], x2: &[f64]) {
+        self.y[..self.n].copy_from_slice(x1);
+        self.y[self.n..].copy_from_slice(x2);
     }
 
-    /// The unknown term of eq. (47) at time `t`:
-    /// `F = −(Jᵀ f(t) + C(q, q̇) q̇ + G(q) + M(q) α̇ + τ_f(q̇))` (N·m, length n).
-    /// Allocation-free.
-    #[track_caller]
-    pub fn unknown_term(
-        &mut self,
-        t: f64,
-        q: &[f64],
-        v: &[f64],
-        alpha_dot: &[f64],
-        out: &mut [f64],
-    ) {
-        let n = self.n;
-        assert!(
-            q.len() == n && v.len() == n && alpha_dot.len() == n && out.len() == n,
-            "sizes"
-        );
-        let f = self.force.at(t);
-        self.jt_f(q, f, out);
-        let h = robot_model::nonlinear_effects(&self.model, &mut self.data, q, v);
-        for i in 0..n {
-            out[i] += h[i];
-        }
-        let m = robot_model::crba(&self.model, &mut self.data, q);
-        for i in 0..n {
-            let mut s = 0.0;
-            for j in 0..n {
-                s += m[(i, j)] * alpha_dot[j];
-            }
-            out[i] += s;
-        }
-        if let Some(fr) = &self.friction {
-            fr.torque(v, &mut self.scratch);
-            for (o, s) in out.iter_mut().zip(&self.scratch) {
-                *o += s;
-            }
-        }
-        for o in out.iter_mut() {
-            *o = -*o;
+    fn sample(&mut self, t: f64) {
+        self.dynamics.sample(t);
+    }
+
+    fn check_period(&self, period: f64) -> Result<(), SimError> {
+        match substeps(period, self.dt) {
+            Some(_) => Ok(()),
+            None => Err(SimError::Option {
+                what: "controller_period",
+                value: period.to_string(),
+                reason: "must be an integer multiple (≥ 1) of the plant's dt",
+            }),
         }
     }
 
-    /// `M(q)` (kg·m²), for post-run bounds; returns a reference into the
-    /// preallocated data.
-    pub fn mass_matrix(&mut self, q: &[f64]) -> &nalgebra::DMatrix<f64> {
-        robot_model::crba(&self.model, &mut self.data, q)
+    fn advance(&mut self, t: f64, period: f64, tau: &[f64]) {
+        let steps = self.steps(period);
+        let dynamics = &mut self.dynamics;
+        for s in 0..steps {
+            let ts = t + s as f64 * self.dt;
+            self.rk.step(
+                |tt, y, dy| dynamics.derivative(tt, y, tau, dy),
+                ts,
+                self.dt,
+                &mut self.y,
+            );
+        }
+    }
+
+    fn model(&mut self) -> Option<&mut dyn PlantModel> {
+        self.dynamics.model()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `q̈ = −ω² q + τ` per joint, no model.
+    struct Oscillator {
+        w: f64,
+    }
+
+    impl Dynamics for Oscillator {
+        fn dof(&self) -> usize {
+            1
+        }
+        fn derivative(&mut self, _t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = -self.w * self.w * y[0] + tau[0];
+        }
+    }
+
+    #[test]
+    fn integrated_oscillator_matches_closed_form() {
+        // q(0) = 1, q̇(0) = 0, τ = 0: q = cos ωt, q̇ = −ω sin ωt.
+        let w = 2.0;
+        let mut p = Integrated::new(Oscillator { w }, 1e-3).unwrap();
+        p.set_state(&[1.0], &[0.0]);
+        for k in 0..1000 {
+            // periods of 5 steps
+            p.advance(k as f64 * 5e-3, 5e-3, &[0.0]);
+        }
+        let t: f64 = 5.0;
+        assert!((p.x1()[0] - (w * t).cos()).abs() < 1e-10);
+        assert!((p.x2()[0] + w * (w * t).sin()).abs() < 1e-10);
+        assert!(p.model().is_none());
+    }
+
+    #[test]
+    fn held_torque_gives_the_static_offset() {
+        // τ = ω² q* held: the oscillation is about q* = τ/ω²; from rest at q*
+        // the state stays there.
+        let mut p = Integrated::new(Oscillator { w: 3.0 }, 1e-3).unwrap();
+        p.set_state(&[0.5], &[0.0]);
+        p.advance(0.0, 1.0, &[4.5]);
+        assert!((p.x1()[0] - 0.5).abs() < 1e-12 && p.x2()[0].abs() < 1e-12);
+    }
+
+    #[test]
+    fn period_and_step_are_checked() {
+        assert!(Integrated::new(Oscillator { w: 1.0 }, 0.0).is_err());
+        assert!(Integrated::new(Oscillator { w: 1.0 }, f64::NAN).is_err());
+        let p = Integrated::new(Oscillator { w: 1.0 }, 1e-3).unwrap();
+        assert!(p.check_period(4e-3).is_ok());
+        let e = p.check_period(1.5e-3).unwrap_err();
+        assert!(e.to_string().contains("controller_period"), "{e}");
     }
 }

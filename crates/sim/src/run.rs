@@ -1,40 +1,49 @@
-//! The closed loop: RK4 plant at `dt`, controller sampled every
-//! `controller_period` with zero-order hold of `τ`, weights advanced per the
-//! scenario's [`WeightScheme`]. [`Simulation`] separates setup (allocates)
-//! from stepping (allocation-free) from post-processing; [`run`] does all three.
+//! The closed loop: a [`Plant`] advanced over each controller period with
+//! zero-order hold of `τ` (the scenario's: RK4 of the URDF
+//! [`RigidBodyPlant`] at `dt`), the controller sampled every
+//! `controller_period`, weights advanced per the scenario's
+//! [`WeightScheme`]. [`Simulation`] separates setup (allocates) from
+//! stepping (allocation-free) from post-processing; [`run`] does all three.
 //!
-//! A [`Simulation`] runs any [`Controller`]: [`Simulation::from_parts`] takes a
-//! plant (with its disturbance), a boxed controller, a reference, the initial
-//! state and [`LoopOptions`]; [`Simulation::new`] is the scenario's way of
-//! building those parts (its controller from the validated
-//! [`ControllerSpec`](crate::build::ControllerSpec)).
+//! A [`Simulation`] runs any [`Controller`] on any [`Plant`]:
+//! [`Simulation::from_parts`] takes a plant (with its disturbance), a boxed
+//! controller, a reference, the initial state and [`LoopOptions`];
+//! [`Simulation::new`] is the scenario's way of building those parts (its
+//! controller from the validated
+//! [`ControllerSpec`](crate::build::ControllerSpec), its plant
+//! `Integrated<RigidBodyPlant>`), and [`Simulation::with_plant`] swaps the
+//! plant of a loop not yet stepped (a scenario's controller on your plant).
+//! The model-dependent analysis (`V2(0)`, `λ(M)`, the approximation samples'
+//! `F(Z)`) is an observer ([`crate::analysis`]) that asks the plant for its
+//! model only when [`LoopOptions::model_analysis`] is on.
 //!
 //! At controller sample `k` (`t_k = k·T_c`):
-//! 1. draw the noise `d(t_k)` (held until `t_{k+1}`);
+//! 1. [`Plant::sample`]: the plant draws its noise `d(t_k)` (held until `t_{k+1}`);
 //! 2. evaluate `x_d`, `ẋ_d`, `ẍ_d` at `t_k`; `compute` τ from `x(t_k)`
 //!    with the weights `Ŵ(t_k)` (this also holds `S(Z)` and `z`); with a
 //!    barrier centre `c` the controller is fed `x1 − c` and `x_d − c`
 //!    (`ẋ_d`, `ẍ_d`, `x2` as they are), and the barrier metrics use `x1 − c`;
-//! 3. record metrics / trace row / Fig. 6 sample for `t_k`;
+//! 3. record metrics / trace row / approximation sample (the observer) for `t_k`;
 //! 4. advance the weights to `t_{k+1}`: `zoh_exact` — control's `adapt(T_c)`,
 //!    the exact solution of (50) with `S`, `z` held; `rk4` — RK4 of
 //!    `adaptive_derivative` at the plant step;
-//! 5. integrate the plant from `t_k` to `t_{k+1}` with `substeps` RK4 steps of
-//!    `dt`, `τ` held, `f(t)` deterministic part evaluated at each stage.
+//! 5. [`Plant::advance`] from `t_k` to `t_{k+1}`, `τ` held (for
+//!    [`Integrated`]: `substeps` RK4 steps of `dt`, the deterministic part
+//!    of `f(t)` evaluated at each stage).
 
 use std::time::Instant;
 
 use control::{Controller, InputLayout, Reference, StepError};
 
+use crate::analysis::{Analysis, SampleView};
 use crate::build::{Law, NetworkSize};
 use crate::config::WeightScheme;
 use crate::error::{ScenarioError, SimError};
 use crate::integrator::Rk4;
-use crate::metrics::{
-    Accumulator, BoundsReport, Metrics, Outcome, absent_notes, omega_e, omega_z, present, rms,
-};
-use crate::plant::Plant;
+use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, absent_notes, present, rms};
+use crate::plant::{Integrated, Plant};
 use crate::reference::SinusoidReference;
+use crate::rigid_body::RigidBodyPlant;
 use crate::scenario::Scenario;
 use crate::trace::{ApproximationSamples, Row, Trace};
 
@@ -55,8 +64,9 @@ pub struct RunOutput {
     /// How the run ended (also in `metrics.outcome`).
     pub outcome: Outcome,
     /// The approximation samples `(Z, F(Z))` (the paper's Fig. 6) when
-    /// `output.approximation_samples = true`.
-    pub fig6: Option<ApproximationSamples>,
+    /// `output.approximation_samples = true` and the model-dependent
+    /// analysis ran (else `None`, with the reason in `metrics.absent`).
+    pub approximation: Option<ApproximationSamples>,
     /// Network size.
     pub network: NetworkSize,
     /// Final weights `Ŵ(T)`, column-major (`nodes × n`); empty without a network.
@@ -88,10 +98,12 @@ pub struct LoopOptions {
     /// Network label for `metrics.network` (`"dcrbf"`, `"rbf"`, `"none"` or
     /// any name of a custom controller's approximator).
     pub network: String,
-    /// Plant RK4 step (s), > 0.
+    /// The step (s), > 0, of the weights' RK4 under `WeightScheme::Rk4`;
+    /// the scenario's plant RK4 step (the plant's own step is the plant's:
+    /// [`Integrated::new`]).
     pub dt: f64,
-    /// Controller period (s): an integer multiple (≥ 1) of `dt`; `τ` is held
-    /// over it.
+    /// Controller period (s): an integer multiple (≥ 1) of `dt` (and
+    /// accepted by [`Plant::check_period`]); `τ` is held over it.
     pub controller_period: f64,
     /// Controller periods simulated (≥ 1); `periods + 1` samples.
     pub periods: usize,
@@ -111,9 +123,17 @@ pub struct LoopOptions {
     pub trace_decimation: usize,
     /// Metrics window `[t0, t1]` (s).
     pub metrics_window: [f64; 2],
-    /// Collect the Fig. 6 samples `(Z, F(Z))` every N-th controller sample
-    /// (≥ 1); `None`: do not collect.
+    /// Collect the approximation samples `(Z, F(Z))` (the paper's Fig. 6)
+    /// every N-th controller sample (≥ 1); `None`: do not collect. Needs
+    /// `model_analysis`.
     pub approximation_stride: Option<usize>,
+    /// Switch on the model-dependent analysis ([`crate::analysis`]): `V2(0)`,
+    /// `λ(M)` and the terms of the bounds report that need them, and the
+    /// approximation samples' `F(Z)` (eq. 47), from [`Plant::model`]. Off, or
+    /// on with a plant without a model: those are absent and
+    /// `Metrics::absent` says why; nothing else of the run changes.
+    /// `Simulation::new` switches it on.
+    pub model_analysis: bool,
     /// Which `Z` to record when the controller reports no network input.
     pub layout: InputLayout,
     /// Gains for the bounds report; `None` (a custom controller): the report
@@ -122,15 +142,19 @@ pub struct LoopOptions {
 }
 
 /// A prepared closed loop over any controller `C` (default: the boxed
-/// controller a scenario builds). Construction allocates everything;
+/// controller a scenario builds) and any plant `P` (default: the scenario's
+/// URDF plant under sim's RK4). Construction allocates everything;
 /// [`step`] and [`run_to_end`] allocate nothing; [`finish`] post-processes.
 ///
 /// [`step`]: Simulation::step
 /// [`run_to_end`]: Simulation::run_to_end
 /// [`finish`]: Simulation::finish
-pub struct Simulation<C: Controller + ?Sized = dyn Controller + Send> {
+pub struct Simulation<
+    C: Controller + ?Sized = dyn Controller + Send,
+    P: Plant = Integrated<RigidBodyPlant>,
+> {
     opts: LoopOptions,
-    plant: Plant,
+    plant: P,
     ctrl: Box<C>,
     reference: SinusoidReference,
     n: usize,
@@ -141,37 +165,35 @@ pub struct Simulation<C: Controller + ?Sized = dyn Controller + Send> {
     scheme: WeightScheme,
     /// `x1(0)` (rad), for the bounds report.
     x1_0: Vec<f64>,
+    /// `x2(0)` (rad/s), for [`Simulation::with_plant`].
+    x2_0: Vec<f64>,
     /// `q − c`, the controller's `x1`.
     x1c: Vec<f64>,
     /// `x_d − c`, the controller's `x_d`.
     xdc: Vec<f64>,
+    /// `[x1; x2]` at the current sample, copied from the plant.
     y: Vec<f64>,
     tau: Vec<f64>,
     xd: Vec<f64>,
     xd_dot: Vec<f64>,
     xd_ddot: Vec<f64>,
-    rk: Rk4,
     rk_w: Rk4,
     wbuf: Vec<f64>,
-    fbuf: Vec<f64>,
-    zbuf: Vec<f64>,
     k: usize,
     done: bool,
     trace: Trace,
     decimation: usize,
     acc: Accumulator,
-    fig6: Option<ApproximationSamples>,
-    stride: usize,
+    analysis: Analysis,
     step_ns: Vec<u64>,
     outcome: Outcome,
     v1_0: f64,
-    v2_0: f64,
     last_t: f64,
     wall: f64,
     size: NetworkSize,
 }
 
-impl<C: Controller + ?Sized> std::fmt::Debug for Simulation<C> {
+impl<C: Controller + ?Sized, P: Plant> std::fmt::Debug for Simulation<C, P> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("Simulation")
             .field("name", &self.opts.name)
@@ -182,7 +204,9 @@ impl<C: Controller + ?Sized> std::fmt::Debug for Simulation<C> {
 
 impl Simulation {
     /// Sets up the plant, controller, buffers and recorders for `s`; the
-    /// controller is built from [`Scenario::controller_spec`].
+    /// controller is built from [`Scenario::controller_spec`], the plant is
+    /// [`Scenario::plant`] under RK4 at [`Scenario::dt`], and the
+    /// model-dependent analysis is on.
     ///
     /// # Errors
     /// [`SimError::Scenario`] if the controller cannot be built (cannot
@@ -205,7 +229,7 @@ impl Simulation {
         } else {
             ctrl
         };
-        let plant = s.plant();
+        let plant = Integrated::new(s.plant(), s.dt())?;
         let opts = LoopOptions {
             name: s.name().to_owned(),
             joint_names: s.joint_names(),
@@ -224,6 +248,7 @@ impl Simulation {
                 .output
                 .approximation_samples
                 .then_some(cfg.output.approximation_stride),
+            model_analysis: true,
             layout: spec.layout,
             bound_gains: (!matches!(spec.law, Law::ModelBased(_))).then(|| BoundGains {
                 iblf: matches!(spec.law, Law::Iblf { .. }),
@@ -239,18 +264,19 @@ impl Simulation {
     }
 }
 
-impl<C: Controller + ?Sized> Simulation<C> {
+impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     /// A closed loop of `plant` (its disturbance included) and `ctrl`
-    /// tracking `reference` from `x1(0) = x1_0` (rad), `x2(0) = x2_0` (rad/s).
+    /// tracking `reference` from `x1(0) = x1_0` (rad), `x2(0) = x2_0` (rad/s)
+    /// (set into the plant with [`Plant::set_state`]).
     ///
     /// # Errors
     /// [`SimError::Dimension`] if the controller, reference, initial state or
     /// a per-joint option does not have the plant's `n`;
     /// [`SimError::Option`] for `dt ≤ 0`, a `controller_period` that is not
-    /// a multiple of `dt`, or `periods`, `trace_decimation` or `approximation_stride`
-    /// of 0.
+    /// a multiple of `dt` or that the plant refuses ([`Plant::check_period`]),
+    /// or `periods`, `trace_decimation` or `approximation_stride` of 0.
     pub fn from_parts(
-        plant: Plant,
+        mut plant: P,
         ctrl: Box<C>,
         reference: SinusoidReference,
         x1_0: &[f64],
@@ -295,6 +321,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
                 "must be an integer multiple (≥ 1) of dt",
             );
         };
+        plant.check_period(opts.controller_period)?;
         for (what, v) in [
             ("periods", opts.periods),
             ("trace_decimation", opts.trace_decimation),
@@ -310,10 +337,15 @@ impl<C: Controller + ?Sized> Simulation<C> {
         let periods = opts.periods;
         let decimation = opts.trace_decimation;
         let rows = periods / decimation + 2;
-        let stride = opts.approximation_stride.unwrap_or(1);
-        let fig6 = opts
-            .approximation_stride
-            .map(|_| ApproximationSamples::with_capacity(4 * n, n, periods / stride + 2));
+        let has_model = opts.model_analysis && plant.model().is_some();
+        let analysis = Analysis::new(
+            opts.model_analysis,
+            has_model,
+            n,
+            opts.approximation_stride,
+            periods,
+        );
+        plant.set_state(x1_0, x2_0);
         let mut y = vec![0.0; 2 * n];
         y[..n].copy_from_slice(x1_0);
         y[n..].copy_from_slice(x2_0);
@@ -329,6 +361,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
             periods,
             scheme: opts.weights,
             x1_0: x1_0.to_vec(),
+            x2_0: x2_0.to_vec(),
             x1c: vec![0.0; n],
             xdc: vec![0.0; n],
             y,
@@ -336,22 +369,17 @@ impl<C: Controller + ?Sized> Simulation<C> {
             xd: vec![0.0; n],
             xd_dot: vec![0.0; n],
             xd_ddot: vec![0.0; n],
-            rk: Rk4::new(2 * n),
             rk_w: Rk4::new(wlen),
             wbuf: vec![0.0; wlen],
-            fbuf: vec![0.0; n],
-            zbuf: vec![0.0; 4 * n],
             k: 0,
             done: false,
             trace: Trace::with_capacity(n, rows),
             decimation,
             acc: Accumulator::new(n, opts.metrics_window),
-            fig6,
-            stride,
+            analysis,
             step_ns: crate::trace::prefaulted(periods / STEP_TIMING_STRIDE + 2),
             outcome: Outcome::Completed,
             v1_0: f64::NAN,
-            v2_0: f64::NAN,
             last_t: 0.0,
             wall: 0.0,
             size: NetworkSize {
@@ -363,14 +391,67 @@ impl<C: Controller + ?Sized> Simulation<C> {
         })
     }
 
+    /// The same loop (controller, reference, initial state, options) on
+    /// `plant`, for a loop not yet stepped: a scenario's controller on your
+    /// plant is `Simulation::new(&s)?.with_plant(mine)`. The plant is set to
+    /// the initial state; the buffers are allocated again.
+    ///
+    /// # Errors
+    /// As [`from_parts`](Self::from_parts) for `plant`;
+    /// [`SimError::Option`] naming `plant` once the loop has been stepped.
+    pub fn with_plant<Q: Plant>(self, plant: Q) -> Result<Simulation<C, Q>, SimError> {
+        self.check_fresh()?;
+        Simulation::from_parts(
+            plant,
+            self.ctrl,
+            self.reference,
+            &self.x1_0,
+            &self.x2_0,
+            self.opts,
+        )
+    }
+
+    /// The same loop with its [`LoopOptions`] edited by `edit`, for a loop
+    /// not yet stepped (e.g. `|o| o.model_analysis = false`); the buffers
+    /// are allocated again.
+    ///
+    /// # Errors
+    /// As [`from_parts`](Self::from_parts) for the edited options;
+    /// [`SimError::Option`] naming `plant` once the loop has been stepped.
+    pub fn with_options(self, edit: impl FnOnce(&mut LoopOptions)) -> Result<Self, SimError> {
+        self.check_fresh()?;
+        let mut opts = self.opts;
+        edit(&mut opts);
+        Simulation::from_parts(
+            self.plant,
+            self.ctrl,
+            self.reference,
+            &self.x1_0,
+            &self.x2_0,
+            opts,
+        )
+    }
+
+    /// `Ok` for a loop not yet stepped.
+    fn check_fresh(&self) -> Result<(), SimError> {
+        if self.k != 0 || self.done {
+            return Err(SimError::Option {
+                what: "plant",
+                value: format!("after sample {}", self.k),
+                reason: "the loop's parts can only be replaced before the first step",
+            });
+        }
+        Ok(())
+    }
+
     /// True once the run has ended (completed or stopped).
     pub fn is_done(&self) -> bool {
         self.done
     }
 
-    /// Current plant state `[q; q̇]`.
-    pub fn state(&self) -> &[f64] {
-        &self.y
+    /// The plant's current state `(x1, x2) = (q, q̇)` (rad, rad/s).
+    pub fn state(&self) -> (&[f64], &[f64]) {
+        (self.plant.x1(), self.plant.x2())
     }
 
     /// The controller.
@@ -385,17 +466,9 @@ impl<C: Controller + ?Sized> Simulation<C> {
             return false;
         }
         let t = self.time();
-        let (plant, tau) = (&mut self.plant, &self.tau);
-        for s in 0..self.substeps {
-            let ts = t + s as f64 * self.dt;
-            self.rk.step(
-                |tt, y, dy| plant.derivative(tt, y, tau, dy),
-                ts,
-                self.dt,
-                &mut self.y,
-            );
-        }
-        if self.y.iter().any(|x| !x.is_finite()) {
+        self.plant.advance(t, self.period, &self.tau);
+        let p = &self.plant;
+        if p.x1().iter().chain(p.x2()).any(|x| !x.is_finite()) {
             self.outcome = Outcome::PlantDiverged { t };
             self.done = true;
             return false;
@@ -417,9 +490,11 @@ impl<C: Controller + ?Sized> Simulation<C> {
         let n = self.n;
         let k = self.k;
         let t = k as f64 * self.period;
-        self.plant.force_mut().sample_noise();
+        self.plant.sample(t);
         self.reference
             .eval_into(t, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
+        self.y[..n].copy_from_slice(self.plant.x1());
+        self.y[n..].copy_from_slice(self.plant.x2());
         let (q, v) = self.y.split_at(n);
         // The change of coordinates of a centred barrier: the controller sees
         // x1 − c and x_d − c (ẋ_d, ẍ_d, x2 unchanged). With c = 0 the
@@ -472,14 +547,23 @@ impl<C: Controller + ?Sized> Simulation<C> {
         self.last_t = t;
         if k == 0 {
             self.v1_0 = d.v1;
-            let m = self.plant.mass_matrix(q);
-            let mut s = 0.0;
-            for i in 0..n {
-                for j in 0..n {
-                    s += d.z[i] * m[(i, j)] * d.z[j];
-                }
+        }
+        if self.analysis.is_on() {
+            match self.plant.model() {
+                Some(model) => self.analysis.sample(
+                    model,
+                    &SampleView {
+                        k,
+                        t,
+                        x1c,
+                        x1: q,
+                        x2: v,
+                        d,
+                        layout: self.opts.layout,
+                    },
+                ),
+                None => self.analysis.lost_model(),
             }
-            self.v2_0 = d.v1 + 0.5 * s;
         }
         if k.is_multiple_of(self.decimation) || last {
             self.trace.push(Row {
@@ -497,33 +581,6 @@ impl<C: Controller + ?Sized> Simulation<C> {
                 ],
                 v1: d.v1,
             });
-        }
-        if let Some(f6) = &mut self.fig6
-            && k.is_multiple_of(self.stride)
-        {
-            if d.nn_input.len() == 4 * n {
-                self.zbuf.copy_from_slice(&d.nn_input);
-            } else {
-                let state = self.opts.layout == InputLayout::State;
-                for i in 0..n {
-                    let (a, b) = if state {
-                        (x1c[i], v[i])
-                    } else {
-                        (d.e[i], d.z[i])
-                    };
-                    self.zbuf[4 * i..4 * i + 4].copy_from_slice(&[
-                        a,
-                        b,
-                        d.alpha[i],
-                        d.alpha_dot[i],
-                    ]);
-                }
-            }
-            self.plant
-                .unknown_term(t, q, v, &d.alpha_dot, &mut self.fbuf);
-            f6.t.push(t);
-            f6.z.extend_from_slice(&self.zbuf);
-            f6.f.extend_from_slice(&self.fbuf);
         }
         if last {
             self.done = true;
@@ -547,8 +604,13 @@ impl<C: Controller + ?Sized> Simulation<C> {
     }
 
     /// The plant (its disturbance force included).
-    pub fn plant(&self) -> &Plant {
+    pub fn plant(&self) -> &P {
         &self.plant
+    }
+
+    /// The plant, mutable (e.g. to change a parameter between steps).
+    pub fn plant_mut(&mut self) -> &mut P {
+        &mut self.plant
     }
 
     /// `t_k = k·T_c` (s): the time of the next controller sample.
@@ -565,19 +627,18 @@ impl<C: Controller + ?Sized> Simulation<C> {
     /// at `t_k` from outside, or ends the run as
     /// [`Outcome::PlantDiverged`] at `t_{k−1}` if it is not finite.
     /// Returns false if the run has ended. Allocation-free.
-    pub(crate) fn set_external_state(&mut self, q: &[f64], v: &[f64]) -> bool {
+    pub(crate) fn set_external_state(&mut self, x1: &[f64], x2: &[f64]) -> bool {
         if self.done {
             return false;
         }
-        if q.iter().chain(v).any(|x| !x.is_finite()) {
+        if x1.iter().chain(x2).any(|x| !x.is_finite()) {
             self.outcome = Outcome::PlantDiverged {
                 t: self.k.saturating_sub(1) as f64 * self.period,
             };
             self.done = true;
             return false;
         }
-        self.y[..self.n].copy_from_slice(q);
-        self.y[self.n..].copy_from_slice(v);
+        self.plant.set_state(x1, x2);
         true
     }
 
@@ -599,6 +660,14 @@ impl<C: Controller + ?Sized> Simulation<C> {
         let bounds = self.bounds();
         let o = &self.opts;
         let acc = &self.acc;
+        let mut absent = absent_notes(
+            acc.samples,
+            acc.samples_window,
+            o.metrics_window,
+            self.last_t,
+            o.duration,
+        );
+        absent.extend(self.analysis.notes());
         let mut ns = self.step_ns.clone();
         ns.sort_unstable();
         let pct = |p: f64| {
@@ -620,13 +689,7 @@ impl<C: Controller + ?Sized> Simulation<C> {
             barrier_centre: o.centre.clone(),
             outcome: self.outcome.clone(),
             samples: acc.samples,
-            absent: absent_notes(
-                acc.samples,
-                acc.samples_window,
-                o.metrics_window,
-                simulated,
-                o.duration,
-            ),
+            absent,
             t_end: simulated,
             rms_e: rms(&acc.sum_e2, acc.samples),
             max_abs_e: present(&acc.max_e, acc.samples),
@@ -657,57 +720,26 @@ impl<C: Controller + ?Sized> Simulation<C> {
             final_weights: self.ctrl.adaptive_state().to_vec(),
             trace: std::mem::replace(&mut self.trace, Trace::with_capacity(0, 0)),
             metrics,
-            fig6: self.fig6.take(),
+            approximation: self.analysis.take_samples(),
             network: self.size,
         }
     }
 
     fn bounds(&mut self) -> BoundsReport {
-        let (mut lmin, mut lmax) = (f64::INFINITY, f64::NEG_INFINITY);
+        let model = if self.analysis.is_on() {
+            self.plant.model()
+        } else {
+            None
+        };
         let traced = (0..self.trace.len()).map(|r| self.trace.row(crate::trace::Signal::X1, r));
-        for q in std::iter::once(self.x1_0.as_slice()).chain(traced) {
-            let eig = self.plant.mass_matrix(q).symmetric_eigenvalues();
-            lmin = lmin.min(eig.min());
-            lmax = lmax.max(eig.max());
-        }
-        let (ka, kc1) = (&self.opts.ka, &self.opts.kc1);
-        let g = self.opts.bound_gains.as_ref();
-        let iblf = g.is_some_and(|g| g.iblf);
-        let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
-        let k1min = g.map(|g| min(&g.k1));
-        let t2 = g.map(|g| 2.0 * (min(&g.k2) - 1.0) / lmax);
-        let t3 = g.and_then(|g| g.sigma.as_ref()).map(|(q, theta)| {
-            theta
-                .iter()
-                .zip(q)
-                .map(|(th, q)| 2.0 * (th - 0.5 * th * th) * q)
-                .fold(f64::INFINITY, f64::min)
-        });
-        let inf = f64::INFINITY;
-        let p = iblf.then(|| {
-            k1min
-                .unwrap_or(inf)
-                .min(t2.unwrap_or(inf))
-                .min(t3.unwrap_or(inf))
-        });
-        let d = 2.0 * self.v2_0;
-        BoundsReport {
-            p,
-            p_terms: [k1min, t2, t3],
-            lambda_m_min: lmin,
-            lambda_m_max: lmax,
-            v1_0: self.v1_0,
-            v2_0: self.v2_0,
-            c: None,
-            omega_e_lower: if iblf {
-                omega_e(d, ka, kc1)
-            } else {
-                Vec::new()
-            },
-            omega_z_lower: iblf.then(|| omega_z(d, lmax)),
-            omega_e_sup: ka.iter().zip(kc1).map(|(a, c)| a - c).collect(),
-            note: "p uses max λ_max(M) over the trajectory; C (56) needs μ̄, η̄, ‖W_k*‖ which are unknown, and V3(0) needs W̃(0) = Ŵ(0) − W*, also unknown: omega_*_lower use C = 0, W̃(0) = 0 (D = 2V2(0)) and are lower bounds of the theorem's sets; omega_e_sup = k_a − k_c1 bounds (59) for any D. Use neurobarrier_sim::ultimate_bounds with estimates from the Fig. 6 analysis for labelled estimates.",
-        }
+        self.analysis.bounds(
+            model,
+            std::iter::once(self.x1_0.as_slice()).chain(traced),
+            &self.opts.ka,
+            &self.opts.kc1,
+            self.opts.bound_gains.as_ref(),
+            self.v1_0,
+        )
     }
 }
 

@@ -998,9 +998,9 @@ impl Scenario {
     /// The scenario's plant: its model, the force `f(t)` of
     /// [`Scenario::force`] (seed [`Scenario::seed`]) at
     /// [`Scenario::disturbance_link`], and its friction.
-    pub fn plant(&self) -> crate::plant::Plant {
+    pub fn plant(&self) -> crate::rigid_body::RigidBodyPlant {
         let link = self.disturbance_link().and_then(|l| self.model.link_id(l));
-        crate::plant::Plant::new(
+        crate::rigid_body::RigidBodyPlant::new(
             self.model_arc(),
             link,
             self.force(self.seed),

@@ -1,6 +1,6 @@
 //! No allocation in the per-step loop after setup (plant + controller +
 //! recorders), for every controller/network combination the paper uses and
-//! with both weight schemes, friction, payload-free and Fig. 6 sampling on;
+//! with both weight schemes, friction, payload-free and approximation sampling on;
 //! also the model-based references, the normalised input and measurement
 //! noise; and in `ExternalLoop::control`.
 

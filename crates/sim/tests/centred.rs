@@ -175,8 +175,11 @@ fn centred_run_equals_the_shifted_problem() {
         "margin",
     );
     assert_eq!(b.metrics.violations, 0);
-    // Fig. 6: Z is what the network saw (x1 − c), F(Z) the same physics.
-    let (fa, fb) = (a.fig6.as_ref().unwrap(), b.fig6.as_ref().unwrap());
+    // Approximation samples (Fig. 6): Z is what the network saw (x1 − c), F(Z) the same physics.
+    let (fa, fb) = (
+        a.approximation.as_ref().unwrap(),
+        b.approximation.as_ref().unwrap(),
+    );
     close(&fb.z, &fa.z, 1e-7, "Z");
     close(&fb.f, &fa.f, 1e-6, "F(Z)");
 }
@@ -188,7 +191,7 @@ fn controller_input_is_q_minus_c() {
     let c = s.barrier_centre().to_vec();
     let mut sim = Simulation::new(&s).unwrap();
     for _ in 0..50 {
-        let q: Vec<f64> = sim.state()[..2].to_vec();
+        let q: Vec<f64> = sim.state().0.to_vec();
         assert!(sim.step());
         let d = sim.controller().diagnostics();
         // the state layout: ξ_i = [x1_i, x2_i, α_i, α̇_i] with x1 = q − c.

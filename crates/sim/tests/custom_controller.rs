@@ -11,8 +11,8 @@ use std::sync::Arc;
 use control::{Controller, Diagnostics, Reference, StepError};
 use neurobarrier_sim::config::WeightScheme;
 use neurobarrier_sim::disturbance::Force;
-use neurobarrier_sim::plant::Plant;
 use neurobarrier_sim::run::LoopOptions;
+use neurobarrier_sim::{Integrated, RigidBodyPlant};
 use neurobarrier_sim::{Signal, SimError, Simulation, SinusoidReference};
 use robot_model::{Data, LoadOptions, Model};
 
@@ -100,6 +100,7 @@ fn options(n: usize) -> LoopOptions {
         trace_decimation: 1,
         metrics_window: [0.5, 2.0],
         approximation_stride: None,
+        model_analysis: true,
         layout: control::InputLayout::State,
         bound_gains: None,
     }
@@ -120,7 +121,11 @@ fn controller(model: &Arc<Model>) -> Box<ComputedTorque> {
 fn computed_torque_follows_the_closed_form_error_dynamics() {
     let model = model();
     let n = model.nv();
-    let plant = Plant::new(Arc::clone(&model), None, Force::zero(), None);
+    let plant = Integrated::new(
+        RigidBodyPlant::new(Arc::clone(&model), None, Force::zero(), None),
+        PERIOD,
+    )
+    .unwrap();
     // x_d(0) = [0, 2], ẋ_d(0) = [0.5, 0]: start off the reference.
     let e0 = [0.1, -0.2];
     let de0 = [-0.5, 0.0];
@@ -171,7 +176,11 @@ fn computed_torque_follows_the_closed_form_error_dynamics() {
 #[test]
 fn parts_of_another_size_are_a_typed_error() {
     let model = model();
-    let plant = Plant::new(Arc::clone(&model), None, Force::zero(), None);
+    let plant = Integrated::new(
+        RigidBodyPlant::new(Arc::clone(&model), None, Force::zero(), None),
+        PERIOD,
+    )
+    .unwrap();
     let mut opts = options(2);
     opts.ka = vec![1.1];
     let err = Simulation::from_parts(

@@ -1,6 +1,6 @@
 //! `ExternalLoop`: fed the internal plant's own RK4 states (integrated here,
-//! outside the loop, with a second `Plant` and `Rk4`), it reproduces
-//! `Simulation` bit for bit — trace, Fig. 6 samples, weights, metrics; a
+//! outside the loop, with a second `RigidBodyPlant` and `Rk4`), it reproduces
+//! `Simulation` bit for bit — trace, approximation samples, weights, metrics; a
 //! refused or non-finite state ends the run with the same outcomes as the
 //! internal loop. (`alloc.rs` shows that `control` allocates nothing.)
 
@@ -61,7 +61,7 @@ fn csv(out: &RunOutput) -> (Vec<u8>, Vec<u8>) {
     let mut a = Vec::new();
     out.trace.write_csv(&mut a).unwrap();
     let mut b = Vec::new();
-    if let Some(f) = &out.fig6 {
+    if let Some(f) = &out.approximation {
         f.write_csv(&mut b).unwrap();
     }
     (a, b)
@@ -90,7 +90,7 @@ fn assert_same(s: &Scenario) {
     let (ta, fa) = csv(&internal);
     let (tb, fb) = csv(&external);
     assert!(ta == tb, "traces differ");
-    assert!(fa == fb, "Fig. 6 samples differ");
+    assert!(fa == fb, "approximation samples differ");
     let bits = |w: &[f64]| w.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&external.final_weights), bits(&internal.final_weights));
     assert_eq!(metrics_json(&external), metrics_json(&internal));
@@ -98,7 +98,7 @@ fn assert_same(s: &Scenario) {
 
 #[test]
 fn reproduces_the_internal_loop_bit_for_bit() {
-    // The paper's scenario (disturbance with noise, Fig. 6 on), 2 s.
+    // The paper's scenario (disturbance with noise, approximation samples on), 2 s.
     assert_same(&scenario("xia2019-2link/paper-dcrbf.toml", 2.0, |_| {}));
     // The Panda: payload, friction, a centred barrier, 2 kHz, 0.5 s.
     assert_same(&scenario("panda/panda-iblf-dcrbf.toml", 0.5, |_| {}));
@@ -137,7 +137,7 @@ fn a_state_at_the_barrier_or_non_finite_ends_the_run() {
     assert!(matches!(
         lp.control(&[0.0], &[0.0, 0.0]),
         Err(SimError::Dimension {
-            what: "q",
+            what: "x1",
             expected: 2,
             got: 1,
             ..
@@ -169,4 +169,70 @@ fn force_is_the_plant_force_at_the_disturbance_link() {
     let lp = ExternalLoop::new(&quiet).unwrap();
     assert_eq!(lp.disturbance_link(), None);
     assert_eq!(lp.force(1.0), [0.0; 3]);
+}
+
+#[test]
+fn without_a_model_the_loop_records_everything_else() {
+    // ExternalLoop::with_analysis(s, false) holds no URDF plant: fed the same
+    // states as the internal loop, its trace, weights and model-free metrics
+    // are the internal run's bit for bit; the model-dependent quantities are
+    // absent and the metrics say why.
+    let s = scenario("xia2019-2link/paper-dcrbf.toml", 1.0, |_| {});
+    assert_eq!(s.substeps(), 1);
+    let internal = neurobarrier_sim::run(&s).unwrap();
+    let n = s.dof();
+    let mut lp = ExternalLoop::with_analysis(&s, false).unwrap();
+    assert!(lp.plant().disturbance_link().is_some());
+    assert_eq!(lp.disturbance_link(), Some("tool"));
+    let mut plant = s.plant();
+    let mut rk = Rk4::new(2 * n);
+    let mut y = [s.x1_0(), s.x2_0()].concat();
+    let mut tau = vec![0.0; n];
+    let mut k = 0usize;
+    loop {
+        plant.force_mut().sample_noise();
+        let Some(t) = lp.control(&y[..n], &y[n..]).unwrap() else {
+            break;
+        };
+        tau.copy_from_slice(t);
+        // the loop's force is the plant's, noise included
+        assert_eq!(lp.force(0.25 + k as f64), plant.force().at(0.25 + k as f64));
+        rk.step(
+            |tt, y, dy| plant.derivative(tt, y, &tau, dy),
+            k as f64 * s.dt(),
+            s.dt(),
+            &mut y,
+        );
+        k += 1;
+    }
+    let external = lp.finish();
+    assert!(external.approximation.is_none());
+    assert!(internal.approximation.is_some());
+    let (ta, _) = csv(&internal);
+    let (tb, _) = csv(&external);
+    assert!(ta == tb, "traces differ");
+    let (mi, me) = (&internal.metrics, &external.metrics);
+    assert_eq!(me.rms_e, mi.rms_e);
+    assert_eq!(me.max_abs_z, mi.max_abs_z);
+    assert_eq!(me.max_abs_tau, mi.max_abs_tau);
+    assert_eq!(me.min_barrier_margin, mi.min_barrier_margin);
+    assert_eq!(me.bounds.v1_0, mi.bounds.v1_0);
+    assert_eq!(me.bounds.p_terms[0], mi.bounds.p_terms[0]);
+    assert_eq!(me.bounds.p_terms[2], mi.bounds.p_terms[2]);
+    assert_eq!(me.bounds.omega_e_sup, mi.bounds.omega_e_sup);
+    // absent, not zero: V2(0), λ(M), p and the lower bounds need M(q)
+    assert!(mi.bounds.v2_0.is_finite() && mi.bounds.p.is_some());
+    assert!(me.bounds.v2_0.is_nan() && me.bounds.lambda_m_max.is_nan());
+    assert!(me.bounds.p.is_none() && me.bounds.p_terms[1].is_none());
+    assert!(me.bounds.omega_e_lower.is_empty() && me.bounds.omega_z_lower.is_none());
+    // the internal run's notes (a 1 s run: the default window [5, 30] s is
+    // empty), then the analysis's two
+    let extra = me
+        .absent
+        .strip_prefix(&mi.absent[..])
+        .expect("same notes first");
+    assert_eq!(extra.len(), 2, "{:?}", me.absent);
+    assert!(extra[0].contains("bounds.v2_0") && extra[0].contains("switched off"));
+    assert!(extra[1].contains("approximation samples"));
+    assert!(!mi.absent.iter().any(|a| a.contains("bounds")));
 }

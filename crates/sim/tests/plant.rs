@@ -6,9 +6,9 @@
 use std::path::Path;
 use std::sync::Arc;
 
+use neurobarrier_sim::RigidBodyPlant as Plant;
 use neurobarrier_sim::disturbance::{Force, Friction};
 use neurobarrier_sim::integrator::Rk4;
-use neurobarrier_sim::plant::Plant;
 use neurobarrier_sim::reference::{Harmonic, SinusoidSum, Trig};
 use rand::{Rng, SeedableRng};
 use robot_model::{LoadOptions, Model};
@@ -208,5 +208,57 @@ fn free_swing_conserves_energy_and_friction_dissipates_it() {
                 "friction must remove energy: {e0} → {prev}"
             );
         }
+    }
+}
+
+#[test]
+fn integrated_is_the_hand_written_rk4_loop_bit_for_bit() {
+    // `Integrated<RigidBodyPlant>` advanced one dt per held torque (what
+    // Python's plant_rollout does) and over periods of 4 dt (the closed
+    // loop's substeps) is the RK4 loop written out here on the same
+    // derivative, with the disturbance and friction on.
+    use neurobarrier_sim::{Integrated, Plant as _};
+    let m = model();
+    let tool = m.link_id("tool");
+    let fr = Friction {
+        viscous: vec![0.3, 0.1],
+        coulomb: vec![0.5, 0.2],
+        smoothing_velocity: 0.05,
+    };
+    let force = || {
+        let h = |a: f64| SinusoidSum {
+            offset: 0.5,
+            terms: vec![Harmonic {
+                amplitude: a,
+                omega: 1.0,
+                phase: 0.0,
+                kind: Trig::Cos,
+            }],
+        };
+        Force::new([h(2.0), h(0.0), h(1.0)], [false; 3], 0.0, true, 0)
+    };
+    let dt = 1e-3;
+    let mut reference = Plant::new(m.clone(), tool, force(), Some(fr.clone()));
+    let mut rk = Rk4::new(4);
+    let mut y = vec![0.1, 1.9, 0.3, -0.2];
+    let mut p = Integrated::new(Plant::new(m, tool, force(), Some(fr)), dt).unwrap();
+    p.set_state(&y[..2], &y[2..]);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    let mut t0 = 0.0;
+    for k in 0..200 {
+        let tau = [rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0)];
+        let substeps = if k % 2 == 0 { 1 } else { 4 };
+        for s in 0..substeps {
+            rk.step(
+                |t, y, dy| reference.derivative(t, y, &tau, dy),
+                t0 + s as f64 * dt,
+                dt,
+                &mut y,
+            );
+        }
+        p.advance(t0, substeps as f64 * dt, &tau);
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(p.state()), bits(&y), "step {k}");
+        t0 += substeps as f64 * dt;
     }
 }

@@ -371,8 +371,14 @@ class ExternalLoop:
     """
 
     def __init__(
-        self, scenario: Union[str, Dict[str, Any]], base_dir: Optional[str] = None
-    ) -> None: ...
+        self,
+        scenario: Union[str, Dict[str, Any]],
+        base_dir: Optional[str] = None,
+        analysis: bool = True,
+    ) -> None:
+        """``analysis=False`` keeps no URDF model: V2(0), λ(M), p, the lower
+        bounds and the approximation samples are absent (None), with the reason
+        in ``metrics["absent"]``."""
     @property
     def dof(self) -> int:
         """Number of joints n."""
@@ -413,8 +419,8 @@ class ExternalLoop:
     def force(self, t: float) -> Tuple[float, float, float]:
         """f(t) (N, world axes) with the noise held since the last sample; it acts
         on the robot as −f at the disturbance link's origin."""
-    def control(self, q: ArrayLike, qd: ArrayLike, out: Vector) -> bool:
-        """The sample at ``time`` from q (rad), qd (rad/s): writes τ (N·m) into
+    def control(self, x1: ArrayLike, x2: ArrayLike, out: Vector) -> bool:
+        """The sample at ``time`` from x1 = q (rad), x2 = q̇ (rad/s): writes τ (N·m) into
         ``out`` (float64 (n,)) and returns True, or returns False once the run
         has ended (last sample, barrier refusal, non-finite state)."""
     def finish(
@@ -430,5 +436,6 @@ def plant_rollout(
     disturbance: bool = False,
     base_dir: Optional[str] = None,
 ) -> Matrix:
-    """neurobarrier's plant under held torques: RK4 at the scenario's dt, row k of
+    """neurobarrier's plant under held torques: sim's RK4 (``sim::Integrated`` of the
+    ``RigidBodyPlant``) at the scenario's dt, row k of
     ``tau`` (steps, n) held over [k·dt, (k+1)·dt); returns the states (steps + 1, 2n)."""

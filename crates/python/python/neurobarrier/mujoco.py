@@ -358,7 +358,7 @@ def simulate_mujoco(
     Args:
         scenario, base_dir: as ``neurobarrier.simulate``.
         out_dir: if given, the run's files (trace.csv, metrics.json,
-            scenario.toml, fig6_samples.csv) replace this folder as a whole,
+            scenario.toml, approximation_samples.csv) replace this folder as a whole,
             as ``cargo xtask simulate`` writes them.
         **plant: ``build_model``'s options (``armature``, ``damping``,
             ``frictionloss``, ``urdf_dynamics``, ``enforce_limits``,

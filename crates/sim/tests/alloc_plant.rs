@@ -1,0 +1,152 @@
+//! No allocation per step through the plant interface: `Integrated` of a
+//! `Dynamics` (sim's RK4), a `Plant` implemented directly (a held-state
+//! plant advanced by closed form), the analysis observer on and off, and the
+//! model-free `ExternalLoop`. The counter is per thread (a const-initialised
+//! thread-local, which needs no allocation), so the harness's own threads
+//! and any other test are not counted.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::path::Path;
+
+use neurobarrier_sim::{Integrated, Plant, Simulation};
+
+struct Counting;
+
+thread_local! {
+    /// Counting on for this thread.
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    /// Allocations of this thread while counting.
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn note() {
+    // try_with: no panic during thread teardown
+    let _ = COUNTING.try_with(|c| {
+        if c.get() {
+            let _ = ALLOCS.try_with(|a| a.set(a.get() + 1));
+        }
+    });
+}
+
+/// Counts `f`'s allocations on this thread.
+fn counted<T>(f: impl FnOnce() -> T) -> (T, usize) {
+    ALLOCS.with(|a| a.set(0));
+    COUNTING.with(|c| c.set(true));
+    let r = f();
+    COUNTING.with(|c| c.set(false));
+    (r, ALLOCS.with(Cell::get))
+}
+
+#[allow(unsafe_code)]
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        note();
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        note();
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn scenario() -> neurobarrier_sim::Scenario {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
+    let text = std::fs::read_to_string(dir.join("paper-dcrbf.toml")).unwrap();
+    let mut t: toml::Table = text.parse().unwrap();
+    t.insert("duration".into(), 0.3.into());
+    neurobarrier_sim::Scenario::from_toml_value(t.into(), &dir, "alloc-plant").unwrap()
+}
+
+/// Decoupled unit masses under gravity-free held torque, advanced in closed
+/// form: `q += q̇ T + ½ τ T²`, `q̇ += τ T` (no model, no ODE).
+struct PointMasses {
+    y: Vec<f64>,
+    n: usize,
+}
+
+impl Plant for PointMasses {
+    fn dof(&self) -> usize {
+        self.n
+    }
+    fn x1(&self) -> &[f64] {
+        &self.y[..self.n]
+    }
+    fn x2(&self) -> &[f64] {
+        &self.y[self.n..]
+    }
+    fn set_state(&mut self, x1: &[f64], x2: &[f64]) {
+        self.y[..self.n].copy_from_slice(x1);
+        self.y[self.n..].copy_from_slice(x2);
+    }
+    fn advance(&mut self, _t: f64, period: f64, tau: &[f64]) {
+        let n = self.n;
+        for i in 0..n {
+            self.y[i] += self.y[n + i] * period + 0.5 * tau[i] * period * period;
+            self.y[n + i] += tau[i] * period;
+        }
+    }
+}
+
+/// Steps `sim` to its end with the counter on; returns the allocations.
+fn count<P: Plant>(sim: &mut Simulation<dyn control::Controller + Send, P>) -> usize {
+    let (steps, allocs) = counted(|| {
+        let mut steps = 0usize;
+        while sim.step() {
+            steps += 1;
+        }
+        steps
+    });
+    assert!(steps > 100, "{steps} steps");
+    allocs
+}
+
+#[test]
+fn stepping_through_the_plant_interface_allocates_nothing() {
+    // The counter counts.
+    let (probe, n) = counted(|| std::hint::black_box(vec![1u8; 16]));
+    assert!(n >= 1);
+    drop(probe);
+
+    let s = scenario();
+    // Integrated<RigidBodyPlant> through with_plant, the observer on
+    // (approximation samples every 10th sample) and off.
+    for on in [true, false] {
+        let plant = Integrated::new(s.plant(), s.dt()).unwrap();
+        let mut sim = Simulation::new(&s)
+            .unwrap()
+            .with_options(|o| o.model_analysis = on)
+            .unwrap()
+            .with_plant(plant)
+            .unwrap();
+        assert_eq!(count(&mut sim), 0, "Integrated, analysis {on}");
+        let out = sim.finish();
+        assert_eq!(out.approximation.is_some(), on);
+    }
+    // A Plant advanced in closed form, without a model.
+    let n = s.dof();
+    let plant = PointMasses {
+        y: vec![0.0; 2 * n],
+        n,
+    };
+    let mut sim = Simulation::new(&s).unwrap().with_plant(plant).unwrap();
+    assert_eq!(count(&mut sim), 0, "PointMasses");
+    // ExternalLoop without a model, fed a constant state.
+    let mut lp = neurobarrier_sim::ExternalLoop::with_analysis(&s, false).unwrap();
+    let (x1, x2) = (s.x1_0().to_vec(), s.x2_0().to_vec());
+    let (k, allocs) = counted(|| {
+        let mut k = 0usize;
+        while lp.control(&x1, &x2).unwrap().is_some() {
+            k += 1;
+        }
+        k
+    });
+    assert!(k > 100);
+    assert_eq!(allocs, 0, "ExternalLoop without model");
+}
