@@ -42,7 +42,7 @@ use crate::scenario::Scenario;
 /// its noise is drawn once, for both the caller and the model).
 #[derive(Debug)]
 enum Disturbance {
-    Force(Force),
+    Force(Box<Force>),
     Model(Box<RigidBodyPlant>),
 }
 
@@ -69,7 +69,7 @@ impl ExternalPlant {
             n,
             y: vec![0.0; 2 * n],
             link,
-            disturbance: Disturbance::Force(force),
+            disturbance: Disturbance::Force(Box::new(force)),
         }
     }
 

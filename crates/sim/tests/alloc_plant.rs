@@ -86,10 +86,10 @@ impl Plant for PointMasses {
         self.y[self.n..].copy_from_slice(x2);
     }
     fn advance(&mut self, _t: f64, period: f64, tau: &[f64]) {
-        let n = self.n;
-        for i in 0..n {
-            self.y[i] += self.y[n + i] * period + 0.5 * tau[i] * period * period;
-            self.y[n + i] += tau[i] * period;
+        let (q, v) = self.y.split_at_mut(self.n);
+        for ((q, v), t) in q.iter_mut().zip(v.iter_mut()).zip(tau) {
+            *q += *v * period + 0.5 * t * period * period;
+            *v += t * period;
         }
     }
 }
