@@ -103,8 +103,8 @@ pub fn check_size(
 }
 
 /// Bytes a run of `n` joints and `periods` controller periods preallocates:
-/// the trace (`periods/decimation + 2` rows of `9n + 2` f64), the Fig. 6
-/// samples when collected (`periods/stride + 2` rows of `4n + n + 1` f64),
+/// the trace (`periods/decimation + 2` rows of `9n + 2` f64), the
+/// approximation samples (the paper's Fig. 6) when collected (`periods/stride + 2` rows of `4n + n + 1` f64),
 /// and one `u64` step time per sample (`periods + 1`). Computed in checked
 /// `u64` arithmetic.
 ///
@@ -114,7 +114,7 @@ pub fn run_memory_bytes(
     n: usize,
     periods: usize,
     decimation: usize,
-    fig6_stride: Option<usize>,
+    approximation_stride: Option<usize>,
 ) -> Result<u64, &'static str> {
     let (n, p) = (n as u64, periods as u64);
     let rows = |per: usize| -> Option<u64> { (p / (per.max(1) as u64)).checked_add(2) };
@@ -122,11 +122,11 @@ pub fn run_memory_bytes(
         .and_then(|r| r.checked_mul(n.checked_mul(9)?.checked_add(2)?))
         .and_then(|c| c.checked_mul(8))
         .ok_or("trace")?;
-    let fig6 = match fig6_stride {
+    let approximation = match approximation_stride {
         Some(st) => rows(st)
             .and_then(|r| r.checked_mul(n.checked_mul(5)?.checked_add(1)?))
             .and_then(|c| c.checked_mul(8))
-            .ok_or("Fig. 6 samples")?,
+            .ok_or("approximation samples")?,
         None => 0,
     };
     let steps = p
@@ -134,7 +134,7 @@ pub fn run_memory_bytes(
         .and_then(|s| s.checked_mul(8))
         .ok_or("step times")?;
     trace
-        .checked_add(fig6)
+        .checked_add(approximation)
         .and_then(|b| b.checked_add(steps))
         .ok_or("total")
 }
