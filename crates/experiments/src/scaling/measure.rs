@@ -7,11 +7,10 @@ use anyhow::Context as _;
 use control::{Controller, InputLayout, Reference};
 use nn::{ConventionalRbf, Dcrbf, RbfNetwork};
 use robot_model::Data;
-use sim::Simulation;
 use sim::config::WeightScheme;
 use sim::disturbance::Force;
-use sim::plant::Plant as SimPlant;
 use sim::run::LoopOptions;
+use sim::{Integrated, RigidBodyPlant, Simulation};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -266,10 +265,14 @@ fn closed_loop<C: Controller>(
         trace_decimation: 1,
         metrics_window: [0.0, steps as f64 * DT],
         approximation_stride: None,
+        model_analysis: true,
         layout: InputLayout::State,
         bound_gains: None,
     };
-    let plant = SimPlant::new(Arc::clone(&chain.model), None, Force::zero(), None);
+    let plant = Integrated::new(
+        RigidBodyPlant::new(Arc::clone(&chain.model), None, Force::zero(), None),
+        DT,
+    )?;
     let mut sim = Simulation::from_parts(plant, Box::new(ctrl), reference, &xd, &xdd, opts)?;
     let t0 = Instant::now();
     sim.run_to_end();
