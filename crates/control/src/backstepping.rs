@@ -8,7 +8,7 @@
 use crate::controller::{InputLayout, Reference};
 use crate::error::ConfigError;
 use crate::law::{Core, Law, plain_first_step};
-use crate::network_part::{AdaptScheme, NetworkPart};
+use crate::network_part::NetworkPart;
 use crate::validation::check_k1_k2;
 use nn::RbfNetwork;
 
@@ -22,7 +22,8 @@ pub struct BacksteppingParams {
 }
 
 /// Backstepping controller without a barrier (module docs), optionally with a network.
-/// Implements [`Controller`](crate::Controller).
+/// Implements [`Controller`](crate::Controller); the builder methods
+/// (`with_adapt_scheme`, `with_input_scale`, …) are [`Law`](crate::law::Law)'s.
 #[derive(Debug, Clone)]
 pub struct BacksteppingController<N: RbfNetwork> {
     params: BacksteppingParams,
@@ -44,25 +45,6 @@ impl<N: RbfNetwork> BacksteppingController<N> {
         check_k1_k2(&params.k1, &params.k2, n)?;
         let core = Core::new(n, network, layout)?;
         Ok(Self { params, core })
-    }
-
-    /// Selects the discrete scheme of [`Controller::adapt`](crate::Controller::adapt) (default [`AdaptScheme::ExactZoh`]).
-    pub fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self {
-        self.core.set_adapt_scheme(scheme);
-        self
-    }
-
-    /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
-    /// (`scale` of length 4n, joint-major like `Z`, every `c_j` finite and
-    /// non-zero), as [`IblfController::with_input_scale`](crate::IblfController::with_input_scale).
-    /// Default: identity. Ignored without a network.
-    ///
-    /// # Errors
-    /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
-    /// [`ConfigError::NotPositive`] (zero entry).
-    pub fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError> {
-        self.core.set_input_scale(self.params.k1.len(), scale)?;
-        Ok(self)
     }
 
     /// The gains.

@@ -17,19 +17,35 @@ pub struct Reference<'a> {
 
 /// Which four quantities of joint `i` form the network input `ξ_i`;
 /// `Z = [ξ_1, …, ξ_n]` (joint-major, length `4n`).
+///
+/// Names (scenario TOML, Python, [`std::str::FromStr`]): `"state"`, `"error"`;
+/// the older paper-numbered spellings `"state_fig2"`, `"error_eq24"` are accepted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum InputLayout {
     /// The state: `ξ_i = [x_1i, x_2i, α_i, α̇_i]` — the paper's Fig. 2 and
     /// §3.2.3. The default (scenario TOML `"state"`).
     #[default]
+    #[cfg_attr(feature = "serde", serde(alias = "state_fig2"))]
     State,
     /// The errors: `ξ_i = [e_i, z_i, α_i, α̇_i]` — as written in the paper's
     /// eqs (24)–(26) (scenario TOML `"error"`).
+    #[cfg_attr(feature = "serde", serde(alias = "error_eq24"))]
     Error,
 }
 
 /// Quantities of the last successful [`Controller::compute`], per joint (length n)
 /// unless stated.
+///
+/// The common fields are those of every backstepping-type law (errors,
+/// virtual control, the two torque terms, `V1`); a law that is not of that
+/// form fills what applies (e.g. the model-based laws: `z = ė`, `α = ẋ_d`,
+/// `τ2 = τ`) and reports its own named quantities in
+/// [`extra`](Self::extra) / [`extra_names`](Self::extra_names).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Diagnostics {
     /// `e = x1 − x_d`, rad.
@@ -52,12 +68,28 @@ pub struct Diagnostics {
     pub weight_norms: Vec<f64>,
     /// The network input `Z` (after any input scaling), length `4n`; empty without a network.
     pub nn_input: Vec<f64>,
+    /// Names of the law's own per-joint quantities in
+    /// [`extra`](Self::extra) (e.g. an integral term `"w_hat"`); empty for
+    /// the built-in laws.
+    pub extra_names: &'static [&'static str],
+    /// The law's own quantities of the last step, name-major: quantity `k`
+    /// of [`extra_names`](Self::extra_names) for joint `i` at `k·n + i`
+    /// (length `names·n`), in the units the law documents.
+    pub extra: Vec<f64>,
 }
 
 impl Diagnostics {
     /// All-zero diagnostics for `n` joints and a network input of length `nn_dim`.
     pub fn zeros(n: usize, nn_dim: usize) -> Self {
+        Self::with_extra(n, nn_dim, &[])
+    }
+
+    /// As [`Diagnostics::zeros`], with a law's own per-joint quantities
+    /// `extra_names` (values 0).
+    pub fn with_extra(n: usize, nn_dim: usize, extra_names: &'static [&'static str]) -> Self {
         Self {
+            extra_names,
+            extra: vec![0.0; extra_names.len() * n],
             e: vec![0.0; n],
             z: vec![0.0; n],
             alpha: vec![0.0; n],
@@ -68,6 +100,21 @@ impl Diagnostics {
             weight_norms: vec![0.0; n],
             nn_input: vec![0.0; nn_dim],
         }
+    }
+
+    /// The law's own per-joint quantity `name` of the last step (length
+    /// n), if the law reports it.
+    pub fn extra(&self, name: &str) -> Option<&[f64]> {
+        let k = self.extra_names.iter().position(|n| *n == name)?;
+        let n = self.e.len();
+        self.extra.get(k * n..(k + 1) * n)
+    }
+
+    /// Mutable [`extra`](Self::extra) `name` (a law's first step writes it).
+    pub fn extra_mut(&mut self, name: &str) -> Option<&mut [f64]> {
+        let k = self.extra_names.iter().position(|n| *n == name)?;
+        let n = self.e.len();
+        self.extra.get_mut(k * n..(k + 1) * n)
     }
 }
 

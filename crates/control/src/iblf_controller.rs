@@ -6,7 +6,7 @@ use crate::error::{ConfigError, StepError};
 use crate::iblf::{JointTerms, log1p_parts_batch};
 use crate::iblf_lanes::{JointSignals, LaneParams, first_step_lanes, inputs_inside_lanes};
 use crate::law::{Core, Law};
-use crate::network_part::{AdaptScheme, NetworkPart};
+use crate::network_part::NetworkPart;
 use crate::tau2::{Tau2Form, tau2};
 use crate::validation::{check_finite, check_k1_k2, check_positive};
 use crate::virtual_control::virtual_control_from_terms;
@@ -43,7 +43,9 @@ impl IblfParams {
 /// The iBLF adaptive neural controller of §3, generic over the network
 /// (DCRBF or conventional RBF). With `network = None` it is the
 /// "network off" baseline (`τ1 = 0`).
-/// Implements [`Controller`](crate::Controller).
+/// Implements [`Controller`](crate::Controller); the builder methods
+/// (`with_adapt_scheme`, `with_input_scale`, `network_part`, …) are
+/// [`Law`](crate::law::Law)'s.
 ///
 /// Parameters ([`IblfParams`], [`Tau2Form`], [`InputLayout`]) are fixed at
 /// construction; the weights are the adaptive state; all buffers are
@@ -199,34 +201,6 @@ impl<N: RbfNetwork> IblfController<N> {
         })
     }
 
-    /// Selects the discrete scheme of [`Controller::adapt`](crate::Controller::adapt) (default [`AdaptScheme::ExactZoh`]).
-    pub fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self {
-        self.set_adapt_scheme(scheme);
-        self
-    }
-
-    /// Sets the discrete scheme of [`Controller::adapt`](crate::Controller::adapt).
-    pub fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
-        self.core.set_adapt_scheme(scheme);
-    }
-
-    /// The discrete adaptation scheme (`None` without a network).
-    pub fn adapt_scheme(&self) -> Option<AdaptScheme> {
-        self.core.nn.as_ref().map(|s| s.scheme)
-    }
-
-    /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
-    /// (`scale` of length 4n, joint-major like `Z`, every `c_j` finite and
-    /// non-zero). Default: identity (all ones). Ignored without a network.
-    ///
-    /// # Errors
-    /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
-    /// [`ConfigError::NotPositive`] (zero entry).
-    pub fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError> {
-        self.core.set_input_scale(self.params.ka.len(), scale)?;
-        Ok(self)
-    }
-
     /// The gains.
     pub fn params(&self) -> &IblfParams {
         &self.params
@@ -235,21 +209,6 @@ impl<N: RbfNetwork> IblfController<N> {
     /// The `τ2` form.
     pub fn tau2_form(&self) -> Tau2Form {
         self.tau2_form
-    }
-
-    /// The network input layout.
-    pub fn layout(&self) -> InputLayout {
-        self.core.layout()
-    }
-
-    /// The network part (structure, current weights, law), if any.
-    pub fn network_part(&self) -> Option<&NetworkPart<N>> {
-        self.core.nn.as_ref().map(|s| &s.part)
-    }
-
-    /// The held regressor `S(Z)` of the last compute (empty without a network).
-    pub fn regressor(&self) -> &[f64] {
-        self.core.nn.as_ref().map_or(&[], |s| &s.s)
     }
 }
 

@@ -1,7 +1,22 @@
-//! What the three controllers share, written once: the network half of a step,
-//! the adaptive state and the diagnostics ([`Core`]), and the one
-//! [`Controller`] implementation over the part that differs between the laws
-//! ([`Law`]: barrier check, `α` and `α̇`, `τ2`, `V1`).
+//! What every backstepping-type law shares, written once and public so that a
+//! crate outside control can add a law: the network half of a step, the
+//! adaptive state and the diagnostics ([`Core`]); the part that differs
+//! between the laws ([`Law`]: barrier check, `α` and `α̇`, `τ2`, `V1`); the
+//! one [`Controller`] implementation over every [`Law`]; and the builder
+//! methods every law gets from the trait ([`Law::with_adapt_scheme`],
+//! [`Law::with_input_scale`], …).
+//!
+//! # Adding a law
+//! A law is a type that holds a [`Core`] and implements [`Law`]:
+//! [`first_step`](Law::first_step) writes `e`, `z`, `α`, `α̇`, `τ2` and `V1`
+//! into [`Core::diagnostics_mut`] (and any law-specific quantities into
+//! [`Diagnostics::extra`]); the network term `τ1 = −Ŵᵀ S(Z)` (eq. 48) with
+//! the adaptive law (50), the input checks, the non-finite-torque handling and
+//! the [`Controller`] methods come from here. The law's own adaptive state
+//! (if any, beyond the network weights) is updated in
+//! [`Law::adapt_law`]. To build it from a [`crate::spec::ControllerSpec`] and
+//! by name from a scenario, implement [`crate::spec::MakeLaw`] and register a
+//! factory in a [`crate::registry::LawRegistry`].
 
 use crate::controller::{Controller, Diagnostics, InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
@@ -12,50 +27,121 @@ use nn::RbfNetwork;
 
 /// The law-independent state of a controller: input layout, optional network
 /// (structure, weights, law (50), scratch) and the diagnostics of the last step.
+///
+/// Built once by [`Core::new`] (allocates every buffer); nothing in a step
+/// allocates.
 #[derive(Debug, Clone)]
-pub(crate) struct Core<N> {
+pub struct Core<N> {
     layout: InputLayout,
+    /// The discrete scheme of [`Controller::adapt`], kept without a network
+    /// too (a law's own adaptive state may follow it).
+    scheme: AdaptScheme,
     pub(crate) nn: Option<NnState<N>>,
     pub(crate) diag: Diagnostics,
 }
 
 impl<N: RbfNetwork> Core<N> {
-    /// Checks the network part against `n` joints (as [`NnState::new`]) and
-    /// preallocates the diagnostics.
-    pub(crate) fn new(
+    /// The core of a law on `n` joints: checks the network part against `n`
+    /// (input dimension `4n`, weights `num_nodes × n`, one `Q_γ > 0` and
+    /// `θ_γ ∈ (0, √2)` (58) per joint, finite initial weights) and
+    /// preallocates the diagnostics. `network = None` switches `τ1` off.
+    ///
+    /// # Errors
+    /// [`ConfigError`] naming the quantity and the joint (output γ).
+    pub fn new(
         n: usize,
         network: Option<NetworkPart<N>>,
         layout: InputLayout,
+    ) -> Result<Self, ConfigError> {
+        Self::with_extra(n, network, layout, &[])
+    }
+
+    /// As [`Core::new`], with the names of the law's own diagnostics
+    /// ([`Diagnostics::extra_names`]; their values start at 0).
+    ///
+    /// # Errors
+    /// As [`Core::new`].
+    pub fn with_extra(
+        n: usize,
+        network: Option<NetworkPart<N>>,
+        layout: InputLayout,
+        extra: &'static [&'static str],
     ) -> Result<Self, ConfigError> {
         let nn = network.map(|p| NnState::new(p, n)).transpose()?;
         let nn_dim = if nn.is_some() { D_PER_JOINT * n } else { 0 };
         Ok(Self {
             layout,
+            scheme: nn.as_ref().map_or(AdaptScheme::default(), |s| s.scheme),
             nn,
-            diag: Diagnostics::zeros(n, nn_dim),
+            diag: Diagnostics::with_extra(n, nn_dim, extra),
         })
     }
 
     /// Number of joints n.
-    pub(crate) fn dof(&self) -> usize {
+    pub fn dof(&self) -> usize {
         self.diag.e.len()
     }
 
-    pub(crate) fn layout(&self) -> InputLayout {
+    /// The network input layout.
+    pub fn layout(&self) -> InputLayout {
         self.layout
     }
 
-    /// Sets the discrete scheme of [`Controller::adapt`] (no-op without a network).
-    pub(crate) fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
+    /// True when the law carries a network (`τ1 ≠ 0` in general).
+    pub fn has_network(&self) -> bool {
+        self.nn.is_some()
+    }
+
+    /// The diagnostics of the last step.
+    pub fn diagnostics(&self) -> &Diagnostics {
+        &self.diag
+    }
+
+    /// The diagnostics a law's [`Law::first_step`] writes (`e`, `z`, `α`,
+    /// `α̇`, `τ2`, `V1`, its [`extra`](Diagnostics::extra) values); the other
+    /// fields are the network half's.
+    pub fn diagnostics_mut(&mut self) -> &mut Diagnostics {
+        &mut self.diag
+    }
+
+    /// The network part (structure, current weights, law (50)), if any.
+    pub fn network_part(&self) -> Option<&NetworkPart<N>> {
+        self.nn.as_ref().map(|s| &s.part)
+    }
+
+    /// The held regressor `S(Z)` of the last compute (empty without a network).
+    pub fn regressor(&self) -> &[f64] {
+        self.nn.as_ref().map_or(&[], |s| &s.s)
+    }
+
+    /// The discrete adaptation scheme (`None` without a network).
+    pub fn adapt_scheme(&self) -> Option<AdaptScheme> {
+        self.nn.as_ref().map(|s| s.scheme)
+    }
+
+    /// The discrete scheme set for [`Controller::adapt`], with or without a
+    /// network (default [`AdaptScheme::ExactZoh`]).
+    pub fn scheme(&self) -> AdaptScheme {
+        self.scheme
+    }
+
+    /// Sets the discrete scheme of [`Controller::adapt`] (for the network
+    /// and for a law's own state that reads [`Core::scheme`]).
+    pub fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
+        self.scheme = scheme;
         if let Some(nn) = &mut self.nn {
             nn.scheme = scheme;
         }
     }
 
-    /// Sets the per-dimension input scale (length `4n`) of the network, or
-    /// only checks its length without one (the `with_input_scale` of every
-    /// controller).
-    pub(crate) fn set_input_scale(&mut self, n: usize, scale: &[f64]) -> Result<(), ConfigError> {
+    /// Sets the per-dimension input scale (length `4n`, every entry finite
+    /// and non-zero) of the network, or only checks its length without one.
+    ///
+    /// # Errors
+    /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
+    /// [`ConfigError::NotPositive`] (zero entry).
+    pub fn set_input_scale(&mut self, scale: &[f64]) -> Result<(), ConfigError> {
+        let n = self.dof();
         match &mut self.nn {
             Some(nn) => nn.set_scale(scale),
             None => crate::validation::check_len(
@@ -107,9 +193,15 @@ impl<N: RbfNetwork> Core<N> {
 }
 
 /// The part of a controller that differs between the laws. Every implementor
-/// is a [`Controller`] through the one implementation below.
-pub(crate) trait Law {
-    /// The network type.
+/// is a [`Controller`] through the one implementation below, and gets the
+/// builder methods (`with_adapt_scheme`, `with_input_scale`, …) from here.
+///
+/// Contract: [`first_step`](Self::first_step) and
+/// [`adapt_law`](Self::adapt_law) allocate nothing; inputs reach
+/// `first_step` finite, of length n and inside the barrier
+/// ([`check_barrier`](Self::check_barrier) passed).
+pub trait Law {
+    /// The network type ([`NoNetwork`](crate::NoNetwork) for none).
     type Net: RbfNetwork;
     /// [`Controller::name`] with a network.
     const NAME: &'static str;
@@ -119,6 +211,7 @@ pub(crate) trait Law {
     /// The shared state.
     fn core(&self) -> &Core<Self::Net>;
 
+    /// The shared state, mutable.
     fn core_mut(&mut self) -> &mut Core<Self::Net>;
 
     /// [`StepError::BarrierReached`] / [`StepError::ReferenceOutsideBarrier`]
@@ -145,11 +238,97 @@ pub(crate) trait Law {
     ) -> Result<(), StepError> {
         checks_then_first_step(self, x1, x2, r)
     }
+
+    /// Advances the law's own adaptive state ([`law_state`](Self::law_state))
+    /// over one controller period `dt ≥ 0` s with the last step's signals
+    /// held (zero-order hold); called by [`Controller::adapt`] after the
+    /// network's update. Allocates nothing. Default: no own state.
+    fn adapt_law(&mut self, _dt: f64) {}
+
+    /// The law's own adaptive state, for a law without a network (e.g. an
+    /// integral term): [`Controller::adaptive_state`] is the network's
+    /// weights when [`Core::has_network`], else this. A law with its own
+    /// state must refuse a network at construction. Default: empty.
+    fn law_state(&self) -> &[f64] {
+        &[]
+    }
+
+    /// Mutable [`law_state`](Self::law_state) (a simulator integrating it).
+    fn law_state_mut(&mut self) -> &mut [f64] {
+        &mut []
+    }
+
+    /// The time derivative of [`law_state`](Self::law_state) at state `w`
+    /// with the last step's signals held, into `out` (both of its length);
+    /// [`Controller::adaptive_derivative`] without a network. Default: none
+    /// (both slices empty).
+    fn law_derivative(&self, w: &[f64], out: &mut [f64]) {
+        assert!(
+            w.is_empty() && out.is_empty(),
+            "no network and no law state: adaptive length is 0"
+        );
+    }
+
+    /// Selects the discrete scheme of [`Controller::adapt`] (default
+    /// [`AdaptScheme::ExactZoh`]); no-op without a network.
+    fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self
+    where
+        Self: Sized,
+    {
+        self.core_mut().set_adapt_scheme(scheme);
+        self
+    }
+
+    /// Sets the discrete scheme of [`Controller::adapt`].
+    fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
+        self.core_mut().set_adapt_scheme(scheme);
+    }
+
+    /// The discrete adaptation scheme (`None` without a network).
+    fn adapt_scheme(&self) -> Option<AdaptScheme> {
+        self.core().adapt_scheme()
+    }
+
+    /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
+    /// (`scale` of length 4n, joint-major like `Z`, every `c_j` finite and
+    /// non-zero). Default: identity (all ones). Without a network only the
+    /// length is checked.
+    ///
+    /// # Errors
+    /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
+    /// [`ConfigError::NotPositive`] (zero entry).
+    fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError>
+    where
+        Self: Sized,
+    {
+        self.core_mut().set_input_scale(scale)?;
+        Ok(self)
+    }
+
+    /// The network input layout.
+    fn layout(&self) -> InputLayout {
+        self.core().layout()
+    }
+
+    /// The network part (structure, current weights, law), if any.
+    fn network_part(&self) -> Option<&NetworkPart<Self::Net>> {
+        self.core().network_part()
+    }
+
+    /// The held regressor `S(Z)` of the last compute (empty without a network).
+    fn regressor(&self) -> &[f64] {
+        self.core().regressor()
+    }
 }
 
 /// [`Law::checked_first_step`]'s default: the per-joint checks (first
-/// non-finite input, then the barrier), then the first step.
-pub(crate) fn checks_then_first_step<L: Law + ?Sized>(
+/// non-finite input, then the barrier), then the first step. Public so that
+/// a law overriding `checked_first_step` can fall back to it.
+///
+/// # Errors
+/// [`StepError::NonFinite`] for the first non-finite input, then
+/// [`Law::check_barrier`]'s error; nothing is modified on an error.
+pub fn checks_then_first_step<L: Law + ?Sized>(
     law: &mut L,
     x1: &[f64],
     x2: &[f64],
@@ -191,6 +370,7 @@ impl<C: Law> Controller for C {
         if let Some(nn) = &mut core.nn {
             nn.adapt(dt, &core.diag.z);
         }
+        self.adapt_law(dt);
     }
 
     fn adaptive_len(&self) -> usize {
@@ -198,13 +378,16 @@ impl<C: Law> Controller for C {
     }
 
     fn adaptive_state(&self) -> &[f64] {
-        self.core()
-            .nn
-            .as_ref()
-            .map_or(&[], |s| s.part.weights.as_slice())
+        match &self.core().nn {
+            Some(s) => s.part.weights.as_slice(),
+            None => self.law_state(),
+        }
     }
 
     fn adaptive_state_mut(&mut self) -> &mut [f64] {
+        if self.core().nn.is_none() {
+            return self.law_state_mut();
+        }
         match &mut self.core_mut().nn {
             Some(s) => {
                 // The caller may change Ŵ: the update `eval` prepared is stale.
@@ -219,12 +402,7 @@ impl<C: Law> Controller for C {
         let core = self.core();
         match &core.nn {
             Some(s) => s.derivative(w, &core.diag.z, out),
-            None => {
-                assert!(
-                    w.is_empty() && out.is_empty(),
-                    "no network: adaptive length is 0"
-                )
-            }
+            None => self.law_derivative(w, out),
         }
     }
 
@@ -236,9 +414,10 @@ impl<C: Law> Controller for C {
 /// [`Law::first_step`] of the two baselines, with the plain virtual control
 /// `α_i = ẋ_di − k_1i e_i`, `α̇_i = ẍ_di − k_1i ė_i`: per joint
 /// `(v_i, c_i) = joint(i, e_i)`, `V1 = Σ v_i` and `τ2_i = −c_i − k_2i z_i`
-/// (`c_i` the coupling term that cancels the cross term of `V̇1`).
+/// (`c_i` the coupling term that cancels the cross term of `V̇1`). All slices
+/// have length n; writes `e`, `z`, `α`, `α̇`, `τ2` and `v1` of `d`.
 #[inline]
-pub(crate) fn plain_first_step(
+pub fn plain_first_step(
     k1: &[f64],
     k2: &[f64],
     x1: &[f64],

@@ -9,10 +9,12 @@ pub mod error;
 pub mod iblf;
 pub mod iblf_controller;
 mod iblf_lanes;
-mod law;
+pub mod law;
 mod log1p_poly;
 pub mod log_blf;
 pub mod network_part;
+pub mod registry;
+pub mod spec;
 pub mod tau2;
 pub mod validation;
 pub mod virtual_control;
@@ -21,9 +23,15 @@ pub use backstepping::{BacksteppingController, BacksteppingParams};
 pub use controller::{Controller, Diagnostics, InputLayout, Reference};
 pub use error::{ConfigError, StepError};
 pub use iblf_controller::{DcrbfError, IblfController, IblfParams};
+pub use law::{Core, Law};
 pub use log_blf::{LogBlfController, LogBlfParams};
 pub use network_part::{AdaptScheme, NetworkPart, NoNetwork};
-pub use tau2::{DEFAULT_Z_THRESHOLD, Tau2Form};
+pub use registry::{LawArgs, LawError, LawInfo, LawParams, LawRegistry, ParamValue};
+pub use spec::{
+    BoxedController, ControllerSpec, CustomLaw, LawSpec, MakeLaw, Network, NetworkKind,
+    NetworkSize, NetworkSpec, ParseNameError,
+};
+pub use tau2::{DEFAULT_Z_THRESHOLD, Tau2Form, Tau2Kind};
 pub use validation::{check_assumption1, check_initial_state, check_reference};
 
 /// Inputs per joint of each sub-network, `ξ_i = [·, ·, α_i, α̇_i]` (Fig. 2,

@@ -19,7 +19,7 @@
 use crate::controller::{InputLayout, Reference};
 use crate::error::{ConfigError, StepError};
 use crate::law::{Core, Law, plain_first_step};
-use crate::network_part::{AdaptScheme, NetworkPart};
+use crate::network_part::NetworkPart;
 use crate::validation::{check_k1_k2, check_positive};
 use nn::RbfNetwork;
 
@@ -35,7 +35,8 @@ pub struct LogBlfParams {
 }
 
 /// Log-type BLF controller (He, Chen & Yin 2016 form; module docs), optionally with a network.
-/// Implements [`Controller`](crate::Controller).
+/// Implements [`Controller`](crate::Controller); the builder methods
+/// (`with_adapt_scheme`, `with_input_scale`, …) are [`Law`](crate::law::Law)'s.
 #[derive(Debug, Clone)]
 pub struct LogBlfController<N: RbfNetwork> {
     params: LogBlfParams,
@@ -61,25 +62,6 @@ impl<N: RbfNetwork> LogBlfController<N> {
         }
         let core = Core::new(n, network, layout)?;
         Ok(Self { params, core })
-    }
-
-    /// Selects the discrete scheme of [`Controller::adapt`](crate::Controller::adapt) (default [`AdaptScheme::ExactZoh`]).
-    pub fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self {
-        self.core.set_adapt_scheme(scheme);
-        self
-    }
-
-    /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
-    /// (`scale` of length 4n, joint-major like `Z`, every `c_j` finite and
-    /// non-zero), as [`IblfController::with_input_scale`](crate::IblfController::with_input_scale).
-    /// Default: identity. Ignored without a network.
-    ///
-    /// # Errors
-    /// [`ConfigError::Length`], [`ConfigError::NonFinite`] or
-    /// [`ConfigError::NotPositive`] (zero entry).
-    pub fn with_input_scale(mut self, scale: &[f64]) -> Result<Self, ConfigError> {
-        self.core.set_input_scale(self.params.kb.len(), scale)?;
-        Ok(self)
     }
 
     /// The gains.

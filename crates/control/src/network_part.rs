@@ -25,13 +25,20 @@ pub struct NetworkPart<N> {
 
 /// How [`Controller::adapt`](crate::Controller::adapt) advances the weights over
 /// one controller period `dt`, with `S` and `z` of the last compute held.
+/// Names ([`std::str::FromStr`], Python): `"zoh_exact"`, `"explicit_euler"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum AdaptScheme {
     /// Exact solution of the linear ODE `Ŵ̇ = Q(S z − θŴ)` with `S`, `z` held
     /// (zero-order hold), per diagonal entry `q` of `Q_γ`:
     /// `Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S z`. Unconditionally stable;
     /// the factors are cached while `dt` does not change. The default.
     #[default]
+    #[cfg_attr(feature = "serde", serde(rename = "zoh_exact"))]
     ExactZoh,
     /// Explicit Euler, `Ŵ⁺ = Ŵ + dt·Q(S z − θŴ)` (stable for `qθdt < 2`).
     ExplicitEuler,

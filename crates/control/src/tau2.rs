@@ -15,6 +15,11 @@ pub const DEFAULT_Z_THRESHOLD: f64 = 1e-9;
 
 /// Which form of `τ2` (15) the controller uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum Tau2Form {
     /// The paper's (15) with `(zᵀ)† = z/‖z‖²` for `‖z‖ > z_threshold` (rad/s),
     /// `0` otherwise. Use [`DEFAULT_Z_THRESHOLD`] unless there is a reason not
@@ -34,6 +39,38 @@ impl Tau2Form {
             z_threshold: DEFAULT_Z_THRESHOLD,
         }
     }
+
+    /// The form of `kind`; `z_threshold` (rad/s) is used by
+    /// [`Tau2Kind::MoorePenrose`] only.
+    pub const fn of(kind: Tau2Kind, z_threshold: f64) -> Self {
+        match kind {
+            Tau2Kind::MoorePenrose => Tau2Form::MoorePenrose { z_threshold },
+            Tau2Kind::Smooth => Tau2Form::Smooth,
+        }
+    }
+
+    /// Which of the two forms.
+    pub const fn kind(self) -> Tau2Kind {
+        match self {
+            Tau2Form::MoorePenrose { .. } => Tau2Kind::MoorePenrose,
+            Tau2Form::Smooth => Tau2Kind::Smooth,
+        }
+    }
+}
+
+/// The name of a [`Tau2Form`] without its threshold: scenario TOML and
+/// Python `tau2 = "moore_penrose" | "smooth"` ([`std::str::FromStr`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
+pub enum Tau2Kind {
+    /// The paper's eq. (15): `−(zᵀ)† Σ k_ai² e_i z_i/(k_ai² − x_1i²) − k2 z`.
+    MoorePenrose,
+    /// Per joint `−k_ai² e_i/(k_ai² − x_1i²) − k2_i z_i`: same `zᵀτ2`, smooth.
+    Smooth,
 }
 
 /// Writes `τ2` (N·m, length n) for barrier gains `g_i = k_ai²/(k_ai² − x_1i²)`,

@@ -7,6 +7,7 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+use neurobarrier_control::Law as _;
 use neurobarrier_control::{
     AdaptScheme, BacksteppingController, BacksteppingParams, Controller, IblfController,
     IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Reference,

@@ -8,6 +8,7 @@
 mod common;
 
 use common::Arm2;
+use neurobarrier_control::Law as _;
 use neurobarrier_control::{
     BacksteppingController, BacksteppingParams, Controller, IblfController, IblfParams,
     InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Reference, Tau2Form,

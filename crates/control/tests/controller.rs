@@ -8,6 +8,7 @@
 mod common;
 
 use common::TinyNet;
+use neurobarrier_control::Law as _;
 use neurobarrier_control::iblf::barrier_gain;
 use neurobarrier_control::virtual_control::virtual_control;
 use neurobarrier_control::{

@@ -11,6 +11,7 @@
 
 #![allow(clippy::needless_range_loop)]
 
+use neurobarrier_control::Law as _;
 use neurobarrier_control::{
     Controller, IblfController, IblfParams, InputLayout, NetworkPart, Reference, StepError,
     Tau2Form,
