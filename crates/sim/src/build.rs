@@ -1,48 +1,93 @@
-//! The typed description of a controller ([`ControllerSpec`]): law (iBLF,
-//! log-BLF, backstepping) × network (DCRBF, conventional RBF, none), gains,
-//! barrier and input layout. Scenario validation produces one
-//! ([`crate::Scenario::controller_spec`]); [`ControllerSpec::build`] reads
-//! only it and allocates the controller behind `Box<dyn Controller + Send>`,
-//! once per run. This module knows nothing about scenarios. The
-//! model-based references ([`Law::ModelBased`]) are built here too, on the
-//! nominal model they carry ([`crate::model_based`]).
+//! The glue between a scenario and control's one controller description
+//! ([`control::spec::ControllerSpec`], re-exported here): the law registry
+//! scenarios resolve `[controller] kind` through ([`registry`]: control's
+//! laws, the neurobarrier-laws crate's, and the model-based references of
+//! [`crate::model_based`], which need the robot model and so stay in sim),
+//! and the model-based laws' description ([`ModelBasedSpec`], a
+//! [`CustomLaw`]). Scenario validation produces the spec
+//! ([`crate::Scenario::controller_spec`]); its `build` allocates the
+//! controller, once per run.
 
-use control::{
-    AdaptScheme, BacksteppingController, BacksteppingParams, ConfigError, Controller,
-    IblfController, IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart,
-    NoNetwork, Tau2Form,
-};
-use nn::{ConventionalRbf, Dcrbf, LearningGain, RbfNetwork, SigmaModification, Weights};
+use std::sync::Arc;
+
+use control::ConfigError;
+use control::registry::{LawArgs, LawError, LawInfo, LawParams, LawRegistry, ParamValue};
+use control::spec::{BoxedController, CustomLaw};
+
+pub use control::spec::{ControllerSpec, LawSpec, Network, NetworkSize, NetworkSpec};
 
 use crate::model_based::{ModelBasedController, ModelBasedKind};
 
-/// Size of the network a controller carries.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-pub struct NetworkSize {
-    /// Regressor length (`n·m⁴` DCRBF, `m^{4n}` RBF, 0 none).
-    pub nodes: usize,
-    /// Adaptive weights, `nodes·n`.
-    pub weights: usize,
+/// What sim's factories read besides a law's keys: the robot models and the
+/// barrier centre (the model-based laws evaluate their model at `x1 + c`).
+#[derive(Debug, Clone)]
+pub struct LawContext {
+    /// The plant's model (URDF, locks, gravity and `robot.payloads`).
+    pub plant: Arc<robot_model::Model>,
+    /// The nominal model (without `robot.payloads`), when the scenario asks
+    /// for it (`[controller] model = "nominal"`).
+    pub nominal: Option<Arc<robot_model::Model>>,
+    /// Barrier centre `c` per joint (rad).
+    pub centre: Vec<f64>,
 }
 
-/// The control law and its law-specific setting.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Law {
-    /// The paper's integral-BLF backstepping (eqs 11, 48) with the τ2 form of
-    /// (15) or the smooth per-joint form (NOTES erratum 5).
-    Iblf {
-        /// The τ2 form.
-        tau2: Tau2Form,
-    },
-    /// Log-BLF of He, Chen & Yin (2016) with error barrier `k_b` (rad, per joint).
-    LogBlf {
-        /// `k_b` per joint (rad).
-        kb: Vec<f64>,
-    },
-    /// Plain backstepping, no barrier.
-    Backstepping,
-    /// A model-based reference on robot-model's dynamics (not the paper).
-    ModelBased(ModelBasedSpec),
+/// The registry scenarios are validated with.
+pub type SimRegistry = LawRegistry<LawContext>;
+
+/// control's laws (`iblf`, `log_blf`, `backstepping`), the laws crate's
+/// (`backstepping_leaky_integral`) and the model-based references
+/// (`computed_torque`, `pd_gravity`: keys `kp`, `kd` (> 0 per joint,
+/// required), `model` = `"plant"` (default) | `"nominal"`).
+pub fn registry() -> SimRegistry {
+    let mut r = LawRegistry::with_builtins();
+    laws::register(&mut r).expect("the laws crate's names are distinct from control's");
+    for kind in [ModelBasedKind::ComputedTorque, ModelBasedKind::PdGravity] {
+        let info = LawInfo {
+            uses_gains: false,
+            uses_network: false,
+            ..LawInfo::new(kind.key(), &["kp", "kd", "model"], kind.summary())
+        };
+        r.register(info, move |a, p| model_based_factory(kind, a, p))
+            .expect("the model-based names are distinct");
+    }
+    r
+}
+
+/// `kp`, `kd` (per joint, > 0, required) and `model`.
+fn model_based_factory(
+    kind: ModelBasedKind,
+    a: &LawArgs<'_, LawContext>,
+    p: &mut LawParams,
+) -> Result<LawSpec, LawError> {
+    let mut gain = |key: &str| -> Result<Vec<f64>, LawError> {
+        let v = p
+            .take_per_joint(key, a.n, false)?
+            .ok_or_else(|| p.missing(key, "a model-based [controller] needs `kp` and `kd`"))?;
+        match v.iter().position(|x| *x <= 0.0) {
+            Some(j) => Err(p.invalid(key, Some(j), v[j], "must be > 0")),
+            None => Ok(v),
+        }
+    };
+    let kp = gain("kp")?;
+    let kd = gain("kd")?;
+    let model = match p.take_text("model")?.as_deref() {
+        None | Some("plant") => Arc::clone(&a.context.plant),
+        Some("nominal") => a.context.nominal.clone().ok_or_else(|| LawError::Context {
+            law: kind.key().into(),
+            key: "model".into(),
+            message: "the nominal model was not loaded".into(),
+        })?,
+        Some(other) => {
+            return Err(p.invalid("model", None, other, "expected \"plant\" or \"nominal\""));
+        }
+    };
+    Ok(LawSpec::Custom(Arc::new(ModelBasedSpec {
+        kind,
+        kp,
+        kd,
+        centre: a.context.centre.clone(),
+        model,
+    })))
 }
 
 /// A model-based controller: law, diagonal gains and the model it uses.
@@ -50,15 +95,15 @@ pub enum Law {
 pub struct ModelBasedSpec {
     /// Computed torque or PD + gravity compensation.
     pub kind: ModelBasedKind,
-    /// `K_p` per joint, ≥ 0 (1/s² computed torque, N·m/rad PD + G).
+    /// `K_p` per joint, > 0 (1/s² computed torque, N·m/rad PD + G).
     pub kp: Vec<f64>,
-    /// `K_d` per joint, ≥ 0 (1/s computed torque, N·m·s/rad PD + G).
+    /// `K_d` per joint, > 0 (1/s computed torque, N·m·s/rad PD + G).
     pub kd: Vec<f64>,
     /// Barrier centre `c` per joint (rad): the controller is fed `x1 − c`
     /// and evaluates its model at `q = x1 + c`.
     pub centre: Vec<f64>,
     /// The controller's model (the plant's, or the nominal one).
-    pub model: std::sync::Arc<robot_model::Model>,
+    pub model: Arc<robot_model::Model>,
 }
 
 impl PartialEq for ModelBasedSpec {
@@ -68,192 +113,31 @@ impl PartialEq for ModelBasedSpec {
             && self.kp == other.kp
             && self.kd == other.kd
             && self.centre == other.centre
-            && std::sync::Arc::ptr_eq(&self.model, &other.model)
+            && Arc::ptr_eq(&self.model, &other.model)
     }
 }
 
-/// The network structure (its grid of centres; no node-sized storage).
-#[derive(Debug, Clone, PartialEq)]
-pub enum Network {
-    /// Dimension-compressed RBF, `n·m⁴` nodes (eq. 36).
-    Dcrbf(Dcrbf),
-    /// Conventional tensor-grid RBF, `m^{4n}` nodes (eq. 29).
-    Rbf(ConventionalRbf),
-}
-
-/// The adaptive part: network and σ-modification gains of (50).
-#[derive(Debug, Clone, PartialEq)]
-pub struct NetworkSpec {
-    /// The network structure.
-    pub network: Network,
-    /// `Q_γ = q_γ·I` per joint, > 0.
-    pub q: Vec<f64>,
-    /// `θ_γ` per joint, in (0, √2) (eq. 58).
-    pub theta: Vec<f64>,
-    /// Every initial weight `Ŵ(0)`.
-    pub initial_weight: f64,
-}
-
-/// Everything needed to build a controller, already checked: gains `k1`
-/// (1/s) and `k2` (N·m·s/rad) per joint, barrier `k_a` (rad, in the
-/// controller's coordinates), the law, the input layout and the network.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ControllerSpec {
-    /// The law.
-    pub law: Law,
-    /// `k1` per joint (1/s).
-    pub k1: Vec<f64>,
-    /// `k2` per joint (N·m·s/rad).
-    pub k2: Vec<f64>,
-    /// `k_a` per joint (rad).
-    pub ka: Vec<f64>,
-    /// Sub-network input layout.
-    pub layout: InputLayout,
-    /// Per-dimension input scale `c_j` of the network input (`Z_j = c_j
-    /// ξ_j`, length `4n`, joint-major); empty: identity (the paper).
-    pub input_scale: Vec<f64>,
-    /// The network; `None` switches `τ1` off.
-    pub network: Option<NetworkSpec>,
-}
-
-/// A one-node stand-in with the real input dimension: lets
-/// [`ControllerSpec::check`] run control's own validation of gains, `Q_γ`,
-/// `θ_γ` and `Ŵ(0)` without allocating the real network's weights.
-struct Probe {
-    dim: usize,
-}
-
-impl RbfNetwork for Probe {
-    fn input_dim(&self) -> usize {
-        self.dim
+impl CustomLaw for ModelBasedSpec {
+    fn kind(&self) -> &str {
+        self.kind.key()
     }
-    fn num_nodes(&self) -> usize {
-        1
+    fn uses_gains(&self) -> bool {
+        false
     }
-    fn regressor(&self, _z: &[f64], s: &mut [f64]) {
-        s.fill(0.0);
+    fn check(&self, _spec: &ControllerSpec) -> Result<(), ConfigError> {
+        checked(self).map(drop)
     }
-}
-
-impl ControllerSpec {
-    /// Number of joints `n`.
-    pub fn dof(&self) -> usize {
-        self.ka.len()
+    fn build(&self, _spec: &ControllerSpec) -> Result<BoxedController, ConfigError> {
+        Ok(Box::new(checked(self)?))
     }
-
-    /// `"dcrbf"`, `"rbf"` or `"none"` (the `network` field of metrics).
-    pub fn network_name(&self) -> &'static str {
-        match self.network.as_ref().map(|s| &s.network) {
-            Some(Network::Dcrbf(_)) => "dcrbf",
-            Some(Network::Rbf(_)) => "rbf",
-            None => "none",
-        }
-    }
-
-    /// Nodes and weights of the network.
-    pub fn size(&self) -> NetworkSize {
-        let nodes = match self.network.as_ref().map(|s| &s.network) {
-            Some(Network::Dcrbf(d)) => d.num_nodes(),
-            Some(Network::Rbf(r)) => r.num_nodes(),
-            None => 0,
-        };
-        NetworkSize {
-            nodes,
-            weights: nodes * self.dof(),
-        }
-    }
-
-    /// Runs control's validation on every setting with a one-node stand-in
-    /// network (cheap: nothing node-sized is allocated).
-    ///
-    /// # Errors
-    /// The [`ConfigError`] the real construction would return.
-    pub fn check(&self) -> Result<(), ConfigError> {
-        let probe = |s: &NetworkSpec| Probe {
-            dim: s.network_input_dim(),
-        };
-        if let Law::ModelBased(m) = &self.law {
-            return model_based(m).map(drop);
-        }
-        let part = self.network.as_ref().map(|s| self.part(s, probe(s)));
-        self.with_law(part).map(drop)
-    }
-
-    /// Builds the controller (allocates the weights and buffers; call once
-    /// per run). Weights use control's exact zero-order-hold update.
-    ///
-    /// # Errors
-    /// [`ConfigError`] (cannot happen after [`check`](Self::check) passed).
-    pub fn build(&self) -> Result<Box<dyn Controller + Send>, ConfigError> {
-        if let Law::ModelBased(m) = &self.law {
-            return Ok(Box::new(model_based(m)?));
-        }
-        match self.network.as_ref() {
-            None => self.with_law::<NoNetwork>(None),
-            Some(s) => match &s.network {
-                Network::Dcrbf(d) => self.with_law(Some(self.part(s, d.clone()))),
-                Network::Rbf(r) => self.with_law(Some(self.part(s, r.clone()))),
-            },
-        }
-    }
-
-    fn part<N: RbfNetwork>(&self, s: &NetworkSpec, network: N) -> NetworkPart<N> {
-        let nodes = network.num_nodes();
-        NetworkPart {
-            network,
-            weights: Weights::filled(nodes, self.dof(), s.initial_weight),
-            law: SigmaModification {
-                q: s.q.iter().map(|&q| LearningGain::Scalar(q)).collect(),
-                theta: s.theta.clone(),
-            },
-        }
-    }
-
-    fn with_law<N: RbfNetwork + Send + 'static>(
-        &self,
-        net: Option<NetworkPart<N>>,
-    ) -> Result<Box<dyn Controller + Send>, ConfigError> {
-        let (k1, k2, lay) = (self.k1.clone(), self.k2.clone(), self.layout);
-        let zoh = AdaptScheme::ExactZoh;
-        let identity;
-        let scale = if self.input_scale.is_empty() {
-            identity = vec![1.0; control::INPUTS_PER_JOINT * self.dof()];
-            &identity
-        } else {
-            &self.input_scale
-        };
-        Ok(match &self.law {
-            Law::Iblf { tau2 } => {
-                let p = IblfParams {
-                    k1,
-                    k2,
-                    ka: self.ka.clone(),
-                };
-                let c = IblfController::new(p, net, *tau2, lay)?;
-                Box::new(c.with_adapt_scheme(zoh).with_input_scale(scale)?)
-            }
-            Law::LogBlf { kb } => {
-                let p = LogBlfParams {
-                    k1,
-                    k2,
-                    kb: kb.clone(),
-                };
-                let c = LogBlfController::new(p, net, lay)?;
-                Box::new(c.with_adapt_scheme(zoh).with_input_scale(scale)?)
-            }
-            Law::Backstepping => {
-                let p = BacksteppingParams { k1, k2 };
-                let c = BacksteppingController::new(p, net, lay)?;
-                Box::new(c.with_adapt_scheme(zoh).with_input_scale(scale)?)
-            }
-            Law::ModelBased(m) => Box::new(model_based(m)?),
-        })
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
     }
 }
 
 /// The model-based controller of `m`, with control's [`ConfigError`] for a
 /// vector of the wrong length, a non-finite entry or a gain ≤ 0.
-fn model_based(m: &ModelBasedSpec) -> Result<ModelBasedController, ConfigError> {
+fn checked(m: &ModelBasedSpec) -> Result<ModelBasedController, ConfigError> {
     let n = m.model.nv();
     for (what, v, gain) in [
         ("kp", &m.kp, true),
@@ -291,11 +175,18 @@ fn model_based(m: &ModelBasedSpec) -> Result<ModelBasedController, ConfigError> 
     ))
 }
 
-impl NetworkSpec {
-    fn network_input_dim(&self) -> usize {
-        match &self.network {
-            Network::Dcrbf(d) => d.input_dim(),
-            Network::Rbf(r) => r.input_dim(),
-        }
-    }
+/// A TOML value of `[controller.params]` as a law parameter (integers as
+/// numbers); `None` for a table, a date or a list that is not all numbers.
+pub fn param_value(v: &toml::Value) -> Option<ParamValue> {
+    let num = |v: &toml::Value| match v {
+        toml::Value::Float(x) => Some(*x),
+        toml::Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    };
+    Some(match v {
+        toml::Value::Boolean(b) => ParamValue::Bool(*b),
+        toml::Value::String(s) => ParamValue::Text(s.clone()),
+        toml::Value::Array(a) => ParamValue::Numbers(a.iter().map(num).collect::<Option<_>>()?),
+        other => ParamValue::Number(num(other)?),
+    })
 }

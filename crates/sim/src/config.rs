@@ -101,9 +101,12 @@ pub struct InitialConfig {
     pub x2: Option<Vec<f64>>,
 }
 
-/// Controller law.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
+/// Controller law: the name of a law in the [`control::LawRegistry`] the
+/// scenario is validated with ([`crate::build::registry`] by default). The
+/// built-in names are variants; any other registered name is
+/// [`ControllerKind::Registered`] (resolved, or refused with the list of
+/// known names, at validation).
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub enum ControllerKind {
     /// The paper's integral-BLF backstepping (eqs 11, 48).
     Iblf,
@@ -118,15 +121,55 @@ pub enum ControllerKind {
     /// PD + gravity compensation on robot-model's dynamics (not the paper):
     /// `τ = −K_p e − K_d ė + G(q)`; needs `kp`, `kd`, no network.
     PdGravity,
+    /// Any other law, by its registered name (e.g. `"backstepping_leaky_integral"`
+    /// of the neurobarrier-laws crate).
+    Registered(String),
 }
 
 impl ControllerKind {
+    /// The law's name as written in the scenario (`"iblf"`, `"log_blf"`, …).
+    pub fn name(&self) -> &str {
+        match self {
+            ControllerKind::Iblf => "iblf",
+            ControllerKind::LogBlf => "log_blf",
+            ControllerKind::Backstepping => "backstepping",
+            ControllerKind::ComputedTorque => "computed_torque",
+            ControllerKind::PdGravity => "pd_gravity",
+            ControllerKind::Registered(s) => s,
+        }
+    }
+
+    /// The kind of `name` (a built-in variant when it is one).
+    pub fn from_name(name: &str) -> Self {
+        match name {
+            "iblf" => ControllerKind::Iblf,
+            "log_blf" => ControllerKind::LogBlf,
+            "backstepping" => ControllerKind::Backstepping,
+            "computed_torque" => ControllerKind::ComputedTorque,
+            "pd_gravity" => ControllerKind::PdGravity,
+            other => ControllerKind::Registered(other.to_owned()),
+        }
+    }
+
     /// True for the model-based references (`computed_torque`, `pd_gravity`).
-    pub fn is_model_based(self) -> bool {
+    pub fn is_model_based(&self) -> bool {
         matches!(
             self,
             ControllerKind::ComputedTorque | ControllerKind::PdGravity
         )
+    }
+}
+
+impl Serialize for ControllerKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> Deserialize<'de> for ControllerKind {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        Ok(ControllerKind::from_name(&name))
     }
 }
 
@@ -147,15 +190,9 @@ fn is_default_model(m: &ControllerModel) -> bool {
     *m == ControllerModel::Plant
 }
 
-/// τ2 form (NOTES erratum 5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Tau2Config {
-    /// The paper's eq. (15): `−(zᵀ)† Σ k_ai² e_i z_i/(k_ai² − x_1i²) − k2 z`.
-    MoorePenrose,
-    /// Per joint `−k_ai² e_i/(k_ai² − x_1i²) − k2_i z_i`: same `zᵀτ2`, smooth.
-    Smooth,
-}
+/// τ2 form (NOTES erratum 5): control's [`control::Tau2Kind`]
+/// (`moore_penrose` | `smooth`).
+pub use control::Tau2Kind as Tau2Config;
 
 /// `k_a` taken from the URDF's joint position limits.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -180,7 +217,8 @@ fn is_false(b: &bool) -> bool {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerConfig {
-    /// `iblf` | `log_blf` | `backstepping` | `computed_torque` | `pd_gravity`.
+    /// `iblf` | `log_blf` | `backstepping` | `computed_torque` | `pd_gravity`
+    /// | any law registered with the registry the scenario is validated with.
     pub kind: ControllerKind,
     /// `k1` (1/s), one per joint, > 0. Required by the paper's laws, not
     /// used (must be absent) by the model-based kinds.
@@ -224,38 +262,24 @@ pub struct ControllerConfig {
     /// form; default `control::DEFAULT_Z_THRESHOLD` (1e-9).
     #[serde(default)]
     pub tau2_z_threshold: Option<f64>,
+    /// Keys of a registered law that are not built in (e.g.
+    /// `[controller.params] q_i = 20.0`), passed to the law's factory;
+    /// default none. See `docs/scenario-format.md`.
+    #[serde(default, skip_serializing_if = "std::collections::BTreeMap::is_empty")]
+    pub params: std::collections::BTreeMap<String, toml::Value>,
 }
 
 fn default_tau2() -> Tau2Config {
     Tau2Config::MoorePenrose
 }
 
-/// Network kind.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum NetworkKind {
-    /// Dimension-compressed RBF, `n·m⁴` nodes (eq. 36).
-    Dcrbf,
-    /// Conventional tensor-grid RBF, `m^{4n}` nodes (eq. 29).
-    Rbf,
-    /// No network: `τ1 = 0`.
-    None,
-}
+/// Network kind: control's [`control::NetworkKind`] (`dcrbf` | `rbf` | `none`).
+pub use control::NetworkKind;
 
-/// Sub-network input layout (NOTES "Not given by the paper").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum LayoutConfig {
-    /// `ξ_i = [x_1i, x_2i, α_i, α̇_i]`: the state, as drawn in the paper's
-    /// Fig. 2 (default). TOML `"state"`; the old spelling `"state_fig2"` is
-    /// accepted.
-    #[serde(alias = "state_fig2")]
-    State,
-    /// `ξ_i = [e_i, z_i, α_i, α̇_i]`: the errors, as written in the paper's
-    /// eqs (24)–(26). TOML `"error"`; `"error_eq24"` is accepted.
-    #[serde(alias = "error_eq24")]
-    Error,
-}
+/// Sub-network input layout (NOTES "Not given by the paper"): control's
+/// [`control::InputLayout`], TOML `"state"` (default; `"state_fig2"`
+/// accepted) | `"error"` (`"error_eq24"` accepted).
+pub use control::InputLayout as LayoutConfig;
 
 /// A number given once for all joints or once per joint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -206,6 +206,17 @@ pub enum ScenarioError {
         /// Underlying error.
         error: control::ConfigError,
     },
+    /// `[controller] kind` names no law of the registry the scenario is
+    /// validated with.
+    #[error("{source_name}: `controller.kind` = {name:?}: unknown law; known laws: {}", known.join(", "))]
+    UnknownLaw {
+        /// Scenario path or name.
+        source_name: String,
+        /// The name given.
+        name: String,
+        /// The registered names.
+        known: Vec<String>,
+    },
     /// The nn crate rejects the network configuration (levels, width, size).
     #[error("{source_name}: network configuration: {error}")]
     Network {

@@ -33,6 +33,25 @@ pub enum ModelBasedKind {
 }
 
 impl ModelBasedKind {
+    /// `"computed_torque"` or `"pd_gravity"`: the scenario's
+    /// `[controller] kind` (the law's registry name).
+    pub fn key(self) -> &'static str {
+        match self {
+            ModelBasedKind::ComputedTorque => "computed_torque",
+            ModelBasedKind::PdGravity => "pd_gravity",
+        }
+    }
+
+    /// One line on the law (its registry summary).
+    pub fn summary(self) -> &'static str {
+        match self {
+            ModelBasedKind::ComputedTorque => {
+                "computed torque on the robot model: τ = M(q)(q̈_d − K_d ė − K_p e) + C q̇ + G"
+            }
+            ModelBasedKind::PdGravity => "PD + gravity compensation: τ = −K_p e − K_d ė + G(q)",
+        }
+    }
+
     /// `"computed-torque"` or `"pd-gravity"` (the controller's `name()`).
     pub fn name(self) -> &'static str {
         match self {
@@ -74,7 +93,7 @@ impl ModelBasedController {
     /// A controller of `kind` on the nominal `model` with diagonal gains
     /// `kp`, `kd` (> 0, one per joint) and barrier centre `centre` (rad,
     /// one per joint; zeros when the simulation does not centre). The
-    /// values are checked by [`crate::build::ControllerSpec::check`] (a
+    /// values are checked by [`control::ControllerSpec::check`] (a
     /// scenario's validation); here lengths must equal the model's `nv`.
     ///
     /// # Panics

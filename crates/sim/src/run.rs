@@ -26,7 +26,7 @@ use std::time::Instant;
 
 use control::{Controller, InputLayout, Reference, StepError};
 
-use crate::build::{Law, NetworkSize};
+use crate::build::NetworkSize;
 use crate::config::WeightScheme;
 use crate::error::{ScenarioError, SimError};
 use crate::integrator::Rk4;
@@ -225,8 +225,8 @@ impl Simulation {
                 .approximation_samples
                 .then_some(cfg.output.approximation_stride),
             layout: spec.layout,
-            bound_gains: (!matches!(spec.law, Law::ModelBased(_))).then(|| BoundGains {
-                iblf: matches!(spec.law, Law::Iblf { .. }),
+            bound_gains: spec.law.uses_gains().then(|| BoundGains {
+                iblf: spec.law.is_iblf(),
                 k1: spec.k1.clone(),
                 k2: spec.k2.clone(),
                 sigma: spec

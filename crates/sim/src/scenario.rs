@@ -13,20 +13,22 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use robot_model::{LoadOptions, Model, Payload};
+use robot_model::Model;
 
-use control::{InputLayout, Tau2Form};
-use nn::{ConventionalRbf, Dcrbf, GridSpec};
+use control::registry::LawError;
 
-use crate::build::{ControllerSpec, Law, ModelBasedSpec, Network, NetworkSpec};
-use crate::config::{
-    ControllerKind, ControllerModel, LayoutConfig, NetworkKind, PerJoint, ScenarioConfig,
-    Tau2Config,
-};
+use crate::build::{ControllerSpec, SimRegistry};
+use crate::config::{PerJoint, ScenarioConfig};
 use crate::disturbance::{Force, Friction};
 use crate::error::ScenarioError;
-use crate::model_based::ModelBasedKind;
 use crate::reference::{SinusoidReference, SinusoidSum};
+
+mod sections;
+use sections::{
+    check_memory, controller_spec, validate_barrier, validate_barrier_reach, validate_disturbance,
+    validate_gains, validate_initial, validate_integrator, validate_law_keys, validate_network,
+    validate_output, validate_reference, validate_robot,
+};
 
 /// A validated scenario, ready for [`crate::run()`].
 ///
@@ -111,11 +113,113 @@ fn classify(e: &toml::de::Error, text: Option<&str>, source_name: &str) -> Scena
     }
 }
 
+/// What every section validator reports errors with: the scenario's name
+/// and, once the model is loaded, its joint names (model order).
 struct Ctx<'a> {
     source: &'a str,
+    joints: Vec<String>,
 }
 
 impl Ctx<'_> {
+    /// `reason` prefixed with joint `i`'s name (when the model is loaded).
+    fn joint_reason(&self, i: usize, reason: &str) -> String {
+        match self.joints.get(i) {
+            Some(name) => format!("joint '{name}': {reason}"),
+            None => reason.to_owned(),
+        }
+    }
+
+    /// [`Ctx::invalid`] of joint `i`'s entry: the reason names the joint.
+    fn invalid_joint(
+        &self,
+        field: impl Into<String>,
+        i: usize,
+        value: impl std::fmt::Debug,
+        reason: &str,
+    ) -> ScenarioError {
+        self.invalid(field, value, self.joint_reason(i, reason))
+    }
+
+    fn model_error(&self, error: robot_model::ModelError) -> ScenarioError {
+        ScenarioError::Model {
+            source_name: self.source.to_owned(),
+            error: Box::new(error),
+        }
+    }
+
+    /// A registry error in scenario terms: the field is
+    /// `controller.<key>` (`controller.params.<key>` for a key given there),
+    /// per-joint values name the joint.
+    fn law_error(
+        &self,
+        e: LawError,
+        params: &std::collections::BTreeMap<String, toml::Value>,
+    ) -> ScenarioError {
+        let field = |key: &str| {
+            if params.contains_key(key) {
+                format!("controller.params.{key}")
+            } else {
+                format!("controller.{key}")
+            }
+        };
+        let reason = e.to_string();
+        match e {
+            LawError::Unknown { name, known } => ScenarioError::UnknownLaw {
+                source_name: self.source.to_owned(),
+                name,
+                known,
+            },
+            LawError::Length {
+                key, expected, got, ..
+            } => ScenarioError::Dimension {
+                source_name: self.source.to_owned(),
+                field: field(&key),
+                expected,
+                got,
+            },
+            LawError::Missing { key, reason, .. } => missing(self.source, &key, &reason),
+            LawError::Invalid {
+                key,
+                joint: Some(j),
+                value,
+                reason,
+                ..
+            } => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: format!("{}[{j}]", field(&key)),
+                value,
+                reason: self.joint_reason(j, &reason),
+            },
+            LawError::Config { error, .. } => ScenarioError::Control {
+                source_name: self.source.to_owned(),
+                error,
+            },
+            LawError::Invalid { key, value, .. } => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: field(&key),
+                value,
+                reason,
+            },
+            LawError::UnusedKey { key, .. }
+            | LawError::WrongType { key, .. }
+            | LawError::Name { key, .. }
+            | LawError::Context { key, .. } => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: field(&key),
+                value: params
+                    .get(&key)
+                    .map_or_else(|| "(as given)".to_owned(), |v| v.to_string()),
+                reason,
+            },
+            other => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: "controller.kind".into(),
+                value: String::new(),
+                reason: other.to_string(),
+            },
+        }
+    }
+
     fn invalid(
         &self,
         field: impl Into<String>,
@@ -150,6 +254,9 @@ impl Ctx<'_> {
 
     fn finite(&self, field: &str, v: &[f64]) -> Result<(), ScenarioError> {
         match v.iter().position(|x| !x.is_finite()) {
+            Some(i) if v.len() == self.joints.len() => {
+                Err(self.invalid_joint(format!("{field}[{i}]"), i, v[i], "must be finite"))
+            }
             Some(i) => Err(self.invalid(format!("{field}[{i}]"), v[i], "must be finite")),
             None => Ok(()),
         }
@@ -175,13 +282,25 @@ impl Scenario {
     /// [`ScenarioError`]: unknown keys and missing keys name the key and its
     /// `line:col`; every other variant names the field and value.
     pub fn from_file(path: &Path) -> Result<Scenario, ScenarioError> {
+        Self::from_file_with_laws(path, &crate::build::registry())
+    }
+
+    /// As [`Scenario::from_file`], resolving `[controller] kind` through
+    /// `laws` (e.g. [`crate::build::registry`] with a crate's own laws
+    /// registered).
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file`]; an unregistered kind is
+    /// [`ScenarioError::UnknownLaw`] listing the registered names.
+    pub fn from_file_with_laws(path: &Path, laws: &SimRegistry) -> Result<Scenario, ScenarioError> {
         let source_name = path.display().to_string();
         let text = crate::limits::read_scenario_text(path, crate::limits::MAX_SCENARIO_BYTES)?;
-        Self::from_toml_str(
+        Self::from_toml_str_with_laws(
             &text,
             path.parent().unwrap_or(Path::new(".")),
             &source_name,
             Some(path),
+            laws,
         )
     }
 
@@ -195,6 +314,21 @@ impl Scenario {
         base_dir: &Path,
         source_name: &str,
         source_path: Option<&Path>,
+    ) -> Result<Scenario, ScenarioError> {
+        let laws = crate::build::registry();
+        Self::from_toml_str_with_laws(text, base_dir, source_name, source_path, &laws)
+    }
+
+    /// As [`Scenario::from_toml_str`], with the law registry `laws`.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file_with_laws`].
+    pub fn from_toml_str_with_laws(
+        text: &str,
+        base_dir: &Path,
+        source_name: &str,
+        source_path: Option<&Path>,
+        laws: &SimRegistry,
     ) -> Result<Scenario, ScenarioError> {
         crate::limits::check_size(
             source_name,
@@ -213,7 +347,14 @@ impl Scenario {
         }
         let config: ScenarioConfig =
             toml::from_str(text).map_err(|e| classify(&e, Some(text), source_name))?;
-        Self::validate(config, text.to_owned(), base_dir, source_name, source_path)
+        Self::validate(
+            config,
+            text.to_owned(),
+            base_dir,
+            source_name,
+            source_path,
+            laws,
+        )
     }
 
     /// Builds a scenario from an already parsed TOML value (e.g. a file whose
@@ -229,7 +370,8 @@ impl Scenario {
     ) -> Result<Scenario, ScenarioError> {
         let text = as_toml(&v, source_name)?;
         let config: ScenarioConfig = v.try_into().map_err(|e| classify(&e, None, source_name))?;
-        Self::validate(config, text, base_dir, source_name, None)
+        let laws = crate::build::registry();
+        Self::validate(config, text, base_dir, source_name, None, &laws)
     }
 
     /// Validates a scenario given as a Rust value — the typed way to make a
@@ -245,8 +387,21 @@ impl Scenario {
         base_dir: &Path,
         source_name: &str,
     ) -> Result<Scenario, ScenarioError> {
+        Self::from_config_with_laws(config, base_dir, source_name, &crate::build::registry())
+    }
+
+    /// As [`Scenario::from_config`], with the law registry `laws`.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_config`].
+    pub fn from_config_with_laws(
+        config: ScenarioConfig,
+        base_dir: &Path,
+        source_name: &str,
+        laws: &SimRegistry,
+    ) -> Result<Scenario, ScenarioError> {
         let text = as_toml(&config, source_name)?;
-        Self::validate(config, text, base_dir, source_name, None)
+        Self::validate(config, text, base_dir, source_name, None, laws)
     }
 
     fn validate(
@@ -255,593 +410,36 @@ impl Scenario {
         base_dir: &Path,
         source_name: &str,
         source_path: Option<&Path>,
+        laws: &SimRegistry,
     ) -> Result<Scenario, ScenarioError> {
-        let cx = Ctx {
+        let mut cx = Ctx {
             source: source_name,
+            joints: Vec::new(),
         };
-        // Time and rates.
-        if !(config.duration.is_finite() && config.duration > 0.0) {
-            return Err(cx.invalid("duration", config.duration, "must be finite and > 0 s"));
-        }
-        let dt = config.integrator.dt;
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(cx.invalid("integrator.dt", dt, "must be finite and > 0 s"));
-        }
-        let controller_period = config.integrator.controller_period.unwrap_or(dt);
-        if !(controller_period.is_finite() && controller_period > 0.0) {
-            return Err(cx.invalid(
-                "integrator.controller_period",
-                controller_period,
-                "must be finite and > 0 s",
-            ));
-        }
-        let Some(substeps) = crate::integrator::substeps(controller_period, dt) else {
-            return Err(cx.invalid(
-                "integrator.controller_period",
-                controller_period,
-                format!("must be an integer multiple (≥ 1) of integrator.dt = {dt} s"),
-            ));
-        };
-        let periods_f = config.duration / controller_period;
-        if periods_f > 1e9 {
-            return Err(cx.invalid(
-                "duration",
-                config.duration,
-                "more than 1e9 controller periods",
-            ));
-        }
-        let periods = (periods_f + 1e-9).floor().max(1.0) as usize;
-        let out = &config.output;
-        if out.trace_decimation == 0 {
-            return Err(cx.invalid("output.trace_decimation", 0, "must be ≥ 1"));
-        }
-        if out.approximation_stride == 0 {
-            return Err(cx.invalid("output.approximation_stride", 0, "must be ≥ 1"));
-        }
-        let [w0, w1] = out.metrics_window;
-        if !(w0.is_finite() && w1.is_finite() && w0 <= w1) {
-            return Err(cx.invalid(
-                "output.metrics_window",
-                out.metrics_window,
-                "must be finite with t0 ≤ t1",
-            ));
-        }
+        let rates = validate_integrator(&cx, &config)?;
+        validate_output(&cx, &config.output)?;
         // Ranges of every number, the name, dt ≤ controller period ≤ duration.
         crate::limits::check_ranges(&config, source_name)?;
-
-        // Robot model.
-        let urdf_path = {
-            let p = PathBuf::from(&config.robot.urdf);
-            if p.is_absolute() { p } else { base_dir.join(p) }
-        };
-        if !urdf_path.is_file() {
-            return Err(ScenarioError::UrdfNotFound {
-                source_name: source_name.to_owned(),
-                path: urdf_path,
-            });
-        }
-        let mut opts = LoadOptions::default();
-        for l in &config.robot.locks {
-            if !l.position.is_finite() {
-                return Err(cx.invalid(
-                    format!("robot.locks[{}].position", l.joint),
-                    l.position,
-                    "must be finite",
-                ));
-            }
-            opts = opts.lock(&l.joint, l.position);
-        }
-        let mut nominal_opts = opts.clone();
-        for p in &config.robot.payloads {
-            opts = opts.payload(Payload {
-                link: p.link.clone(),
-                mass: p.mass,
-                com: p.com,
-            });
-        }
-        if let Some(g) = config.robot.gravity {
-            cx.finite("robot.gravity", &g)?;
-            opts = opts.gravity(nalgebra::Vector3::new(g[0], g[1], g[2]));
-            nominal_opts = nominal_opts.gravity(nalgebra::Vector3::new(g[0], g[1], g[2]));
-        }
-        let model_err = |error| ScenarioError::Model {
-            source_name: source_name.to_owned(),
-            error: Box::new(error),
-        };
-        let model = Arc::new(Model::from_urdf_file(&urdf_path, &opts).map_err(model_err)?);
+        let robot = validate_robot(&cx, &config.robot, base_dir)?;
+        let model = Arc::clone(&robot.model);
         let n = model.nv();
-        if n == 0 {
-            return Err(cx.invalid(
-                "robot.urdf",
-                &config.robot.urdf,
-                "the model has no moving joint",
-            ));
-        }
-        // The memory the run will preallocate, before it is allocated.
-        let fig6_stride = out
-            .approximation_samples
-            .then_some(out.approximation_stride);
-        let bytes = crate::limits::run_memory_bytes(n, periods, out.trace_decimation, fig6_stride)
-            .unwrap_or(u64::MAX);
-        if bytes > crate::limits::MAX_RUN_BYTES {
-            return Err(ScenarioError::TooLarge {
-                source_name: source_name.to_owned(),
-                what: format!(
-                    "the run's preallocated memory ({periods} controller periods, {n} joints: \
-                     trace every {} samples{}, step times)",
-                    out.trace_decimation,
-                    fig6_stride.map_or(String::new(), |s| format!(", Fig. 6 samples every {s}"))
-                ),
-                bytes,
-                limit: crate::limits::MAX_RUN_BYTES,
-            });
-        }
-
-        // Reference and initial state.
-        cx.dim("reference.joints", n, config.reference.joints.len())?;
-        for (i, j) in config.reference.joints.iter().enumerate() {
-            if !j.is_finite() {
-                return Err(cx.invalid(
-                    format!("reference.joints[{i}]"),
-                    j,
-                    "every number must be finite",
-                ));
-            }
-        }
-        let reference = SinusoidReference::new(config.reference.joints.clone());
-        cx.dim("initial.x1", n, config.initial.x1.len())?;
-        cx.finite("initial.x1", &config.initial.x1)?;
-        let x2_0 = match &config.initial.x2 {
-            Some(v) => {
-                cx.dim("initial.x2", n, v.len())?;
-                cx.finite("initial.x2", v)?;
-                v.clone()
-            }
-            None => vec![0.0; n],
-        };
-
-        // Gains and barrier.
+        cx.joints = model.joint_names().map(str::to_owned).collect();
+        check_memory(&cx, n, rates.periods, &config.output)?;
+        let reference = validate_reference(&cx, &config.reference, n)?;
+        let x2_0 = validate_initial(&cx, &config.initial, n)?;
         let c = &config.controller;
-        if c.kind.is_model_based() {
-            for (f, v) in [("controller.k1", &c.k1), ("controller.k2", &c.k2)] {
-                if !v.is_empty() {
-                    return Err(cx.invalid(
-                        f,
-                        v,
-                        "not used by a model-based kind (give `kp` and `kd`)",
-                    ));
-                }
-            }
-            for (f, v) in [("controller.kp", &c.kp), ("controller.kd", &c.kd)] {
-                let v = v.as_ref().ok_or_else(|| {
-                    missing(
-                        source_name,
-                        &f["controller.".len()..],
-                        "a model-based [controller] needs `kp` and `kd`",
-                    )
-                })?;
-                cx.dim(f, n, v.len())?;
-                cx.finite(f, v)?;
-                if let Some(i) = v.iter().position(|x| *x <= 0.0) {
-                    return Err(cx.invalid(format!("{f}[{i}]"), v[i], "must be > 0"));
-                }
-            }
-            if config.network.kind != NetworkKind::None {
-                return Err(cx.invalid(
-                    "network.kind",
-                    config.network.kind,
-                    "a model-based controller has no network: use kind = \"none\"",
-                ));
-            }
-        } else {
-            for (f, v) in [("controller.k1", &c.k1), ("controller.k2", &c.k2)] {
-                if v.is_empty() {
-                    return Err(missing(
-                        source_name,
-                        &f["controller.".len()..],
-                        "[controller] needs `k1` and `k2`",
-                    ));
-                }
-                cx.dim(f, n, v.len())?;
-                cx.finite(f, v)?;
-            }
-            for (f, v) in [("controller.kp", &c.kp), ("controller.kd", &c.kd)] {
-                if v.is_some() {
-                    return Err(cx.invalid(f, v, "only used by the model-based kinds"));
-                }
-            }
-            if c.model != ControllerModel::Plant {
-                return Err(cx.invalid(
-                    "controller.model",
-                    c.model,
-                    "only used by the model-based kinds",
-                ));
-            }
-        }
-        if c.barrier_centre.is_some() && c.k_a.is_none() {
-            return Err(cx.invalid(
-                "controller.barrier_centre",
-                &c.barrier_centre,
-                "goes with an explicit `k_a`; with `k_a_from_urdf_limits` use `centred = true`",
-            ));
-        }
-        let (ka, centre) = match (&c.k_a, &c.k_a_from_urdf_limits) {
-            (Some(ka), None) => {
-                cx.dim("controller.k_a", n, ka.len())?;
-                cx.finite("controller.k_a", ka)?;
-                let centre = match &c.barrier_centre {
-                    Some(cen) => {
-                        cx.dim("controller.barrier_centre", n, cen.len())?;
-                        cx.finite("controller.barrier_centre", cen)?;
-                        cen.clone()
-                    }
-                    None => vec![0.0; n],
-                };
-                (ka.clone(), centre)
-            }
-            (None, Some(lim)) => {
-                if !(lim.margin.is_finite() && lim.margin >= 0.0) {
-                    return Err(cx.invalid(
-                        "controller.k_a_from_urdf_limits.margin",
-                        lim.margin,
-                        "must be finite and ≥ 0 rad",
-                    ));
-                }
-                let mut ka = Vec::with_capacity(n);
-                let mut centre = Vec::with_capacity(n);
-                for j in model.joints() {
-                    let field = format!("controller.k_a_from_urdf_limits (joint `{}`)", j.name);
-                    let Some((lo, hi)) = j.limits.position else {
-                        return Err(cx.invalid(
-                            field,
-                            j.kind,
-                            "the URDF gives no position limits for this joint",
-                        ));
-                    };
-                    if lim.centred {
-                        let half = 0.5 * (hi - lo);
-                        let v = half - lim.margin;
-                        if !(v > 0.0 && v.is_finite()) {
-                            return Err(ScenarioError::CentredBarrierEmpty {
-                                source_name: source_name.to_owned(),
-                                joint: j.name.clone(),
-                                lower: lo,
-                                upper: hi,
-                                margin: lim.margin,
-                                ka: v,
-                            });
-                        }
-                        centre.push(0.5 * (lo + hi));
-                        ka.push(v);
-                        continue;
-                    }
-                    if !(lo < 0.0 && hi > 0.0) {
-                        return Err(cx.invalid(
-                            field,
-                            (lo, hi),
-                            "a barrier about 0 needs lower < 0 < upper \
-                             (`centred = true` centres it on the range)",
-                        ));
-                    }
-                    let v = (-lo).min(hi) - lim.margin;
-                    if v <= 0.0 {
-                        return Err(cx.invalid(
-                            field,
-                            (lo, hi),
-                            format!("margin {} leaves k_a = {v} ≤ 0", lim.margin),
-                        ));
-                    }
-                    ka.push(v);
-                    centre.push(0.0);
-                }
-                (ka, centre)
-            }
-            (Some(_), Some(_)) => {
-                return Err(cx.invalid(
-                    "controller.k_a",
-                    "both",
-                    "give either `k_a` or `k_a_from_urdf_limits`, not both",
-                ));
-            }
-            (None, None) => {
-                return Err(ScenarioError::MissingField {
-                    source_name: source_name.to_owned(),
-                    key: "k_a".into(),
-                    line: 0,
-                    col: 0,
-                    message: "[controller] needs `k_a` or `k_a_from_urdf_limits`".into(),
-                });
-            }
-        };
-        // Assumption 1 in the controller's coordinates: |x_d − c| ≤ k_c1,
-        // k_c1,i = |offset_i − c_i| + Σ|a| (exactly `reference.bound()` for c = 0).
-        let kc1 = reference.bound_about(&centre);
-        if let Err(error) = control::check_assumption1(&ka, &kc1) {
-            let joint = match &error {
-                control::ConfigError::Assumption1 { joint, .. } => *joint,
-                control::ConfigError::NotPositive { joint, .. } => *joint,
-                _ => 0,
-            };
-            return Err(ScenarioError::ReferenceOutsideBarrier {
-                source_name: source_name.to_owned(),
-                joint,
-                kc1: kc1[joint],
-                ka: ka[joint],
-                centre: centre[joint],
-                error,
-            });
-        }
-        let x1_rel: Vec<f64> = config
-            .initial
-            .x1
-            .iter()
-            .zip(&centre)
-            .map(|(x, c)| x - c)
-            .collect();
-        if let Err(error) = control::check_initial_state(&x1_rel, &ka) {
-            let joint = match &error {
-                control::ConfigError::InitialStateOutsideBarrier { joint, .. } => *joint,
-                _ => 0,
-            };
-            return Err(ScenarioError::InitialOutsideBarrier {
-                source_name: source_name.to_owned(),
-                joint,
-                x1: config.initial.x1[joint],
-                ka: ka[joint],
-                centre: centre[joint],
-                error,
-            });
-        }
-        let kb = match &c.k_b {
-            Some(kb) => {
-                cx.dim("controller.k_b", n, kb.len())?;
-                cx.finite("controller.k_b", kb)?;
-                kb.clone()
-            }
-            None => ka.iter().zip(&kc1).map(|(a, c)| a - c).collect(),
-        };
-        if c.k_b.is_some() && c.kind != ControllerKind::LogBlf {
-            return Err(cx.invalid("controller.k_b", &c.k_b, "only used by kind = \"log_blf\""));
-        }
-        if let Some(th) = c.tau2_z_threshold
-            && !(th.is_finite() && th >= 0.0)
-        {
-            return Err(cx.invalid(
-                "controller.tau2_z_threshold",
-                th,
-                "must be finite and ≥ 0 rad/s",
-            ));
-        }
+        let info = laws
+            .lookup(c.kind.name())
+            .map_err(|e| cx.law_error(e, &c.params))?;
+        validate_gains(&cx, c, info, config.network.kind, n)?;
+        let (ka, centre) = validate_barrier(&cx, c, &model)?;
+        let kc1 = validate_barrier_reach(&cx, &config, &reference, &ka, &centre)?;
+        let kb = validate_law_keys(&cx, c, n, &ka, &kc1)?;
+        let network_gains = validate_network(&cx, &config.network, n)?;
+        let friction = validate_disturbance(&cx, &config.disturbance, &model, n)?;
 
-        // Network.
-        let nw = &config.network;
-        let network_gains = if nw.kind == NetworkKind::None {
-            None
-        } else {
-            let levels = nw.levels.as_ref().ok_or_else(|| {
-                missing(
-                    source_name,
-                    "levels",
-                    "[network] needs `levels` unless kind = \"none\"",
-                )
-            })?;
-            if levels.is_empty() {
-                return Err(cx.invalid("network.levels", levels, "needs at least one level"));
-            }
-            cx.finite("network.levels", levels)?;
-            let width = nw.width.ok_or_else(|| {
-                missing(
-                    source_name,
-                    "width",
-                    "[network] needs `width` (Δ) unless kind = \"none\"",
-                )
-            })?;
-            if !(width.is_finite() && width > 0.0) {
-                return Err(cx.invalid("network.width", width, "must be finite and > 0"));
-            }
-            let q = nw.q.as_ref().ok_or_else(|| {
-                missing(
-                    source_name,
-                    "q",
-                    "[network] needs `q` (Q_γ) unless kind = \"none\"",
-                )
-            })?;
-            let theta = nw.theta.as_ref().ok_or_else(|| {
-                missing(
-                    source_name,
-                    "theta",
-                    "[network] needs `theta` (θ_γ) unless kind = \"none\"",
-                )
-            })?;
-            if !nw.initial_weight.is_finite() {
-                return Err(cx.invalid(
-                    "network.initial_weight",
-                    nw.initial_weight,
-                    "must be finite",
-                ));
-            }
-            Some((
-                levels.clone(),
-                width,
-                cx.per_joint("network.q", q, n)?,
-                cx.per_joint("network.theta", theta, n)?,
-            ))
-        };
-
-        // Disturbance.
-        let d = &config.disturbance;
-        if !(d.noise_sigma.is_finite() && d.noise_sigma >= 0.0) {
-            return Err(cx.invalid(
-                "disturbance.noise_sigma",
-                d.noise_sigma,
-                "must be finite and ≥ 0 N",
-            ));
-        }
-        let mut seen = [false; 3];
-        for f in &d.force {
-            let a = f.axis.index();
-            if seen[a] {
-                return Err(cx.invalid("disturbance.force.axis", f.axis, "each axis at most once"));
-            }
-            seen[a] = true;
-            let s = SinusoidSum {
-                offset: f.offset,
-                terms: f.terms.clone(),
-            };
-            if !s.is_finite() {
-                return Err(cx.invalid(
-                    format!("disturbance.force ({:?})", f.axis),
-                    s,
-                    "every number must be finite",
-                ));
-            }
-        }
-        if !d.force.is_empty() {
-            let link = d.link.as_ref().ok_or_else(|| {
-                missing(
-                    source_name,
-                    "link",
-                    "[disturbance] with `force` needs `link`",
-                )
-            })?;
-            if model.link_id(link).is_none() {
-                return Err(cx.invalid("disturbance.link", link, "no such link in the URDF"));
-            }
-        }
-        let friction = match &d.friction {
-            None => None,
-            Some(fc) => {
-                let zero = PerJoint::All(0.0);
-                let viscous = cx.per_joint(
-                    "disturbance.friction.viscous",
-                    fc.viscous.as_ref().unwrap_or(&zero),
-                    n,
-                )?;
-                let coulomb = cx.per_joint(
-                    "disturbance.friction.coulomb",
-                    fc.coulomb.as_ref().unwrap_or(&zero),
-                    n,
-                )?;
-                if let Some(i) = viscous.iter().chain(&coulomb).position(|v| *v < 0.0) {
-                    return Err(cx.invalid("disturbance.friction", i, "coefficients must be ≥ 0"));
-                }
-                let vs = fc.smoothing_velocity;
-                if !(vs.is_finite() && vs > 0.0) {
-                    return Err(cx.invalid(
-                        "disturbance.friction.smoothing_velocity",
-                        vs,
-                        "must be finite and > 0 rad/s",
-                    ));
-                }
-                Some(Friction {
-                    viscous,
-                    coulomb,
-                    smoothing_velocity: vs,
-                })
-            }
-        };
-
-        // The controller description; every control / nn configuration
-        // error surfaces now, without allocating the weights.
-        let net_err = |error| ScenarioError::Network {
-            source_name: source_name.to_owned(),
-            error,
-        };
-        let network = match network_gains {
-            None => None,
-            Some((levels, width, q, theta)) => {
-                let grid = GridSpec::uniform(control::INPUTS_PER_JOINT, &levels, width);
-                let network = match nw.kind {
-                    NetworkKind::Rbf => {
-                        Network::Rbf(ConventionalRbf::new(n, &grid).map_err(net_err)?)
-                    }
-                    _ => Network::Dcrbf(Dcrbf::new(n, &grid, nw.normalise).map_err(net_err)?),
-                };
-                Some(NetworkSpec {
-                    network,
-                    q,
-                    theta,
-                    initial_weight: nw.initial_weight,
-                })
-            }
-        };
-        let law = match c.kind {
-            ControllerKind::Iblf => Law::Iblf {
-                tau2: match c.tau2 {
-                    Tau2Config::MoorePenrose => Tau2Form::MoorePenrose {
-                        z_threshold: c.tau2_z_threshold.unwrap_or(control::DEFAULT_Z_THRESHOLD),
-                    },
-                    Tau2Config::Smooth => Tau2Form::Smooth,
-                },
-            },
-            ControllerKind::LogBlf => Law::LogBlf { kb: kb.clone() },
-            ControllerKind::Backstepping => Law::Backstepping,
-            ControllerKind::ComputedTorque | ControllerKind::PdGravity => {
-                let model = match c.model {
-                    ControllerModel::Plant => Arc::clone(&model),
-                    ControllerModel::Nominal => Arc::new(
-                        Model::from_urdf_file(&urdf_path, &nominal_opts).map_err(model_err)?,
-                    ),
-                };
-                Law::ModelBased(ModelBasedSpec {
-                    kind: if c.kind == ControllerKind::ComputedTorque {
-                        ModelBasedKind::ComputedTorque
-                    } else {
-                        ModelBasedKind::PdGravity
-                    },
-                    kp: c.kp.clone().unwrap_or_default(),
-                    kd: c.kd.clone().unwrap_or_default(),
-                    centre: centre.clone(),
-                    model,
-                })
-            }
-        };
-        if let Some(r) = &nw.input_range {
-            let per = control::INPUTS_PER_JOINT;
-            if !nw.input_normalisation {
-                return Err(cx.invalid(
-                    "network.input_range",
-                    r,
-                    "only used with input_normalisation = true",
-                ));
-            }
-            if r.len() != per && r.len() != per * n {
-                return Err(ScenarioError::Dimension {
-                    source_name: source_name.to_owned(),
-                    field: "network.input_range (4 or 4n)".into(),
-                    expected: per * n,
-                    got: r.len(),
-                });
-            }
-            if let Some(i) = r.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
-                return Err(cx.invalid(
-                    format!("network.input_range[{i}]"),
-                    r[i],
-                    "must be finite and > 0",
-                ));
-            }
-        }
-        let input_scale = if nw.input_normalisation && network.is_some() {
-            input_scale(&config, &ka, &c.k1)
-        } else {
-            Vec::new()
-        };
-        let controller = ControllerSpec {
-            law,
-            k1: c.k1.clone(),
-            k2: c.k2.clone(),
-            ka: ka.clone(),
-            layout: match nw.input_layout {
-                LayoutConfig::State => InputLayout::State,
-                LayoutConfig::Error => InputLayout::Error,
-            },
-            input_scale,
-            network,
-        };
-        controller.check().map_err(|error| ScenarioError::Control {
-            source_name: source_name.to_owned(),
-            error,
-        })?;
+        let barrier = (ka.as_slice(), kc1.as_slice(), centre.as_slice());
+        let controller = controller_spec(&cx, &config, laws, &robot, barrier, network_gains)?;
 
         let name = config
             .name
@@ -856,7 +454,7 @@ impl Scenario {
             source_path: source_path.map(Path::to_path_buf),
             source_text,
             base_dir: base_dir.to_path_buf(),
-            urdf_path,
+            urdf_path: robot.urdf_path,
             model,
             ka,
             centre,
@@ -866,10 +464,10 @@ impl Scenario {
             x2_0,
             friction,
             controller,
-            dt,
-            controller_period,
-            substeps,
-            periods,
+            dt: rates.dt,
+            controller_period: rates.controller_period,
+            substeps: rates.substeps,
+            periods: rates.periods,
         };
         Ok(scenario)
     }

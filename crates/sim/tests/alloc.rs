@@ -1,7 +1,8 @@
 //! No allocation in the per-step loop after setup (plant + controller +
 //! recorders), for every controller/network combination the paper uses and
 //! with both weight schemes, friction, payload-free and Fig. 6 sampling on;
-//! also the model-based references, the normalised input and measurement
+//! also the model-based references, the laws crate's leaky-integral law (a
+//! law added outside control), the normalised input and measurement
 //! noise; and in `ExternalLoop::control`.
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -62,6 +63,22 @@ fn model_based(t: &mut toml::Table, kind: &str) {
     t.insert("network".into(), n.into());
 }
 
+/// Switches the scenario to the laws crate's backstepping + leaky integral
+/// (no network), with the weight scheme `weights`.
+fn leaky(t: &mut toml::Table, weights: &str) {
+    let c = table(t, "controller");
+    c.insert("kind".into(), "backstepping_leaky_integral".into());
+    c.remove("tau2");
+    let mut p = toml::Table::new();
+    p.insert("q_i".into(), 50.0.into());
+    p.insert("theta_i".into(), 0.1.into());
+    c.insert("params".into(), p.into());
+    let mut n = toml::Table::new();
+    n.insert("kind".into(), "none".into());
+    t.insert("network".into(), n.into());
+    table(t, "integrator").insert("weights".into(), weights.into());
+}
+
 #[test]
 fn stepping_allocates_nothing() {
     // The counter counts.
@@ -117,6 +134,14 @@ fn stepping_allocates_nothing() {
             scenario(|t| model_based(t, "computed_torque")),
         ),
         ("pd + gravity", scenario(|t| model_based(t, "pd_gravity"))),
+        (
+            "leaky integral (laws crate), zoh",
+            scenario(|t| leaky(t, "zoh_exact")),
+        ),
+        (
+            "leaky integral (laws crate), rk4",
+            scenario(|t| leaky(t, "rk4")),
+        ),
     ];
     for (name, s) in cases {
         let mut simu = neurobarrier_sim::Simulation::new(&s).unwrap();

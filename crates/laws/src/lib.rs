@@ -1,0 +1,32 @@
+//! Control laws added outside `neurobarrier-control`, through its public
+//! [`control::Law`] trait and one [`control::LawRegistry`] registration each:
+//! the place a contributor adds a law (see docs/ARCHITECTURE.md, "Adding a
+//! law").
+//!
+//! * [`leaky_integral`]: backstepping with a leaky integral of `z`
+//!   (`"backstepping_leaky_integral"`), the integral action the DCRBF
+//!   reduces to with a constant regressor (docs/laws.md).
+//!
+//! [`register`] adds every law of this crate to a registry; sim's default
+//! registry and the Python bindings call it.
+
+pub mod leaky_integral;
+
+use control::{LawError, LawRegistry};
+
+/// Adds every law of this crate to `r` (one line per law).
+///
+/// # Errors
+/// [`LawError::Duplicate`] if a name is taken.
+pub fn register<C>(r: &mut LawRegistry<C>) -> Result<(), LawError> {
+    leaky_integral::register(r)?;
+    Ok(())
+}
+
+/// control's built-in laws and this crate's, for callers without a context
+/// (the Python bindings, tests).
+pub fn registry() -> LawRegistry<()> {
+    let mut r = LawRegistry::with_builtins();
+    register(&mut r).expect("the crate's law names are distinct from control's");
+    r
+}
