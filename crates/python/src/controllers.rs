@@ -6,16 +6,19 @@
 //! The base class `Controller` holds any of them behind the Rust `Controller`
 //! trait and has the methods; `IblfController`, `LogBlfController` and
 //! `BacksteppingController` are its subclasses with the constructors
-//! (`IblfController.dcrbf(...)` is the short one for the paper's case). `compute` copies the five inputs into preallocated buffers and runs
+//! (`IblfController.dcrbf(...)` is the short one for the paper's case);
+//! `controller(kind, ...)` builds any registered law by name (e.g. the laws
+//! crate's `backstepping_leaky_integral`). Every constructor describes the
+//! controller as a `control::ControllerSpec` and builds it there, as sim
+//! does. `compute` copies the five inputs into preallocated buffers and runs
 //! the Rust step, which allocates nothing; with `out=` the torque is written
 //! into the caller's array, so a step allocates nothing on the Rust side.
 
+use control::registry::{LawArgs, LawError, LawParams, ParamValue};
 use control::{
-    AdaptScheme, BacksteppingController, BacksteppingParams, Controller, IblfController,
-    IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Reference,
-    Tau2Form,
+    AdaptScheme, BoxedController, ControllerSpec, InputLayout, LawSpec, Network, NetworkSpec,
+    Reference, Tau2Form, Tau2Kind,
 };
-use nn::{ConventionalRbf, Dcrbf, LearningGain, RbfNetwork, SigmaModification, Weights};
 use numpy::{PyArray1, PyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -24,17 +27,13 @@ use pyo3::types::PyDict;
 use crate::arrays::{
     check_scalar, col_major_out, read_any_vec, read_matrix_col_major, read_vec, vec_out, write_out,
 };
-use crate::errors::{config_error, step_error};
+use crate::errors::{ConfigError, config_error, step_error};
 use crate::networks::{PyConventionalRbf, PyDcrbf};
-
-/// Any controller of this crate, thread-safe so that the Python object may
-/// move between threads.
-type DynController = Box<dyn Controller + Send + Sync>;
 
 /// A joint-space torque controller (see the module docs of `neurobarrier`).
 #[pyclass(name = "Controller", module = "neurobarrier._native", subclass)]
 pub struct PyController {
-    ctl: DynController,
+    ctl: BoxedController,
     /// `x1, x2, xd, xd_dot, xd_ddot`, each of length n.
     inputs: [Vec<f64>; 5],
     tau: Vec<f64>,
@@ -43,122 +42,87 @@ pub struct PyController {
     wbuf: Vec<f64>,
 }
 
-/// Which network a controller gets.
-enum Net {
-    None,
-    Dcrbf(Dcrbf),
-    Rbf(ConventionalRbf),
-}
-
-/// The adaptive law (50) and the options every controller shares.
-struct Options {
-    q: f64,
-    theta: f64,
-    initial_weight: f64,
-    layout: InputLayout,
-    scheme: AdaptScheme,
-}
-
-fn net_of(network: Option<&Bound<'_, PyAny>>) -> PyResult<Net> {
-    let Some(obj) = network else {
-        return Ok(Net::None);
+/// The network structure of the `network` argument: `None`, a `Dcrbf` or a
+/// `ConventionalRbf`.
+fn network_of(network: Option<&Bound<'_, PyAny>>) -> PyResult<Option<Network>> {
+    let Some(obj) = network.filter(|o| !o.is_none()) else {
+        return Ok(None);
     };
-    if obj.is_none() {
-        return Ok(Net::None);
-    }
     if let Ok(d) = obj.cast::<PyDcrbf>() {
-        return Ok(Net::Dcrbf(d.borrow().net.clone()));
+        return Ok(Some(Network::Dcrbf(d.borrow().net.clone())));
     }
     if let Ok(r) = obj.cast::<PyConventionalRbf>() {
-        return Ok(Net::Rbf(r.borrow().net.clone()));
+        return Ok(Some(Network::Rbf(r.borrow().net.clone())));
     }
     Err(PyValueError::new_err(
         "network: expected None, a Dcrbf or a ConventionalRbf",
     ))
 }
 
-fn part<N: RbfNetwork>(network: N, n: usize, o: &Options) -> NetworkPart<N> {
-    let nodes = network.num_nodes();
-    NetworkPart {
-        network,
-        weights: Weights::filled(nodes, n, o.initial_weight),
-        law: SigmaModification {
-            q: vec![LearningGain::Scalar(o.q); n],
-            theta: vec![o.theta; n],
-        },
-    }
+/// A setting's name parsed by control (`ValueError` naming the accepted ones).
+fn parse<T: std::str::FromStr<Err = control::ParseNameError>>(s: &str) -> PyResult<T> {
+    s.parse()
+        .map_err(|e: control::ParseNameError| PyValueError::new_err(e.to_string()))
 }
 
-/// Builds `$make(Option<NetworkPart<N>>)` for the network in `$net`, boxed.
-macro_rules! with_network {
-    ($net:expr, $n:expr, $opts:expr, $make:expr) => {{
-        let r: Result<DynController, control::ConfigError> = match $net {
-            Net::None => {
-                $make(None::<NetworkPart<NoNetwork>>).map(|c| Box::new(c) as DynController)
-            }
-            Net::Dcrbf(d) => $make(Some(part(d, $n, $opts))).map(|c| Box::new(c) as DynController),
-            Net::Rbf(r) => $make(Some(part(r, $n, $opts))).map(|c| Box::new(c) as DynController),
-        };
-        r.map_err(|e| config_error(&e))
-    }};
-}
-
-fn layout_of(s: &str) -> PyResult<InputLayout> {
-    match s {
-        // The scenario TOML's spellings; the older paper-numbered ones are aliases.
-        "state" | "state_fig2" => Ok(InputLayout::State),
-        "error" | "error_eq24" => Ok(InputLayout::Error),
-        _ => Err(PyValueError::new_err(format!(
-            "input_layout: expected \"state\" or \"error\", got {s:?}"
-        ))),
-    }
-}
-
-fn scheme_of(s: &str) -> PyResult<AdaptScheme> {
-    match s {
-        "zoh_exact" => Ok(AdaptScheme::ExactZoh),
-        "explicit_euler" => Ok(AdaptScheme::ExplicitEuler),
-        _ => Err(PyValueError::new_err(format!(
-            "adapt_scheme: expected \"zoh_exact\" or \"explicit_euler\", got {s:?}"
-        ))),
-    }
-}
-
-fn tau2_of(s: &str, z_threshold: f64) -> PyResult<Tau2Form> {
-    match s {
-        "moore_penrose" => Ok(Tau2Form::MoorePenrose { z_threshold }),
-        "smooth" => Ok(Tau2Form::Smooth),
-        _ => Err(PyValueError::new_err(format!(
-            "tau2: expected \"moore_penrose\" or \"smooth\", got {s:?}"
-        ))),
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
-fn options(
+/// What every controller constructor shares: the network with the adaptive
+/// law (50) (`Q = q·I`, `θ`, `Ŵ(0)` for every joint), the input layout and
+/// the adaptation scheme.
+struct Common<'a, 'py> {
+    network: Option<&'a Bound<'py, PyAny>>,
     q: f64,
     theta: f64,
     initial_weight: f64,
-    input_layout: &str,
-    adapt_scheme: &str,
-) -> PyResult<Options> {
-    check_scalar("q", q)?;
-    check_scalar("theta", theta)?;
-    check_scalar("initial_weight", initial_weight)?;
-    Ok(Options {
-        q,
-        theta,
-        initial_weight,
-        layout: layout_of(input_layout)?,
-        scheme: scheme_of(adapt_scheme)?,
-    })
+    input_layout: &'a str,
+    adapt_scheme: &'a str,
+}
+
+impl Common<'_, '_> {
+    /// The description of `law` with these settings on `n = ka.len()` joints.
+    fn spec(
+        &self,
+        law: LawSpec,
+        k1: Vec<f64>,
+        k2: Vec<f64>,
+        ka: Vec<f64>,
+    ) -> PyResult<ControllerSpec> {
+        check_scalar("q", self.q)?;
+        check_scalar("theta", self.theta)?;
+        check_scalar("initial_weight", self.initial_weight)?;
+        let layout: InputLayout = parse(self.input_layout)?;
+        let scheme: AdaptScheme = parse(self.adapt_scheme)?;
+        let n = ka.len();
+        let mut spec = ControllerSpec::new(law, k1, k2, ka);
+        spec.layout = layout;
+        spec.adapt_scheme = scheme;
+        spec.network = network_of(self.network)?.map(|network| NetworkSpec {
+            network,
+            q: vec![self.q; n],
+            theta: vec![self.theta; n],
+            initial_weight: self.initial_weight,
+        });
+        Ok(spec)
+    }
+}
+
+/// Builds `spec` (`ConfigError` for a bad gain or network).
+fn build(spec: &ControllerSpec) -> PyResult<PyController> {
+    let ctl = spec.build().map_err(|e| config_error(&e))?;
+    Ok(PyController::wrap(ctl))
+}
+
+/// No position barrier (backstepping, log-BLF): `k_a = ∞` sizes the
+/// description (`n`) and enforces nothing.
+fn no_barrier(n: usize) -> Vec<f64> {
+    vec![f64::INFINITY; n]
 }
 
 impl PyController {
-    fn wrap(ctl: DynController) -> Self {
+    fn wrap(ctl: BoxedController) -> Self {
         let n = ctl.dof();
         let wlen = ctl.adaptive_len();
         Self {
+            // a law's own state of n values (the leaky integral) reads as one node
             nodes: wlen.checked_div(n).unwrap_or(0),
             inputs: std::array::from_fn(|_| vec![0.0; n]),
             tau: vec![0.0; n],
@@ -174,28 +138,106 @@ fn iblf_controller(
     k1: &Bound<'_, PyAny>,
     k2: &Bound<'_, PyAny>,
     ka: &Bound<'_, PyAny>,
+    tau2: &str,
+    z_threshold: f64,
+    common: &Common<'_, '_>,
+) -> PyResult<PyController> {
+    let (k1, k2, ka) = (
+        read_any_vec(k1, "k1")?,
+        read_any_vec(k2, "k2")?,
+        read_any_vec(ka, "ka")?,
+    );
+    let tau2 = Tau2Form::of(parse::<Tau2Kind>(tau2)?, z_threshold);
+    build(&common.spec(LawSpec::Iblf { tau2 }, k1, k2, ka)?)
+}
+
+/// A `ParamValue` from a Python keyword value: bool, number, string or a
+/// sequence of numbers.
+fn param_value(key: &str, v: &Bound<'_, PyAny>) -> PyResult<ParamValue> {
+    if let Ok(b) = v.cast::<pyo3::types::PyBool>() {
+        return Ok(ParamValue::Bool(b.is_true()));
+    }
+    if let Ok(s) = v.extract::<String>() {
+        return Ok(ParamValue::Text(s));
+    }
+    if let Ok(x) = v.extract::<f64>() {
+        return Ok(ParamValue::Number(x));
+    }
+    read_any_vec(v, key).map(ParamValue::Numbers)
+}
+
+/// A registry error as `ConfigError` (the message names the law, key and joint).
+fn law_error(e: &LawError) -> PyErr {
+    ConfigError::new_err(e.to_string())
+}
+
+/// Any registered law by name (control's `iblf`, `log_blf`, `backstepping`
+/// and the laws crate's, e.g. `backstepping_leaky_integral`), with its own
+/// keys as keyword arguments — the same factories a scenario's
+/// `[controller] kind` and `[controller.params]` reach. `ka` (rad) is the
+/// barrier (give it also for a law without one: it sizes `n`), `kc1` the
+/// reference bound (rad, default 0; `log_blf`'s default `k_b = ka − kc1`);
+/// `network`, `q`, `theta`, `initial_weight`, `input_layout`,
+/// `adapt_scheme` as for `IblfController`.
+#[pyfunction]
+#[pyo3(signature = (kind, k1, k2, ka, network=None, *, q=10.0, theta=0.1, initial_weight=0.0,
+    input_layout="state", adapt_scheme="zoh_exact", kc1=None, **params))]
+#[allow(clippy::too_many_arguments)]
+pub fn controller(
+    py: Python<'_>,
+    kind: &str,
+    k1: &Bound<'_, PyAny>,
+    k2: &Bound<'_, PyAny>,
+    ka: &Bound<'_, PyAny>,
     network: Option<&Bound<'_, PyAny>>,
     q: f64,
     theta: f64,
     initial_weight: f64,
-    tau2: &str,
-    z_threshold: f64,
     input_layout: &str,
     adapt_scheme: &str,
-) -> PyResult<PyController> {
-    let params = IblfParams {
-        k1: read_any_vec(k1, "k1")?,
-        k2: read_any_vec(k2, "k2")?,
-        ka: read_any_vec(ka, "ka")?,
+    kc1: Option<&Bound<'_, PyAny>>,
+    params: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Py<PyController>> {
+    let (k1, k2, ka) = (
+        read_any_vec(k1, "k1")?,
+        read_any_vec(k2, "k2")?,
+        read_any_vec(ka, "ka")?,
+    );
+    let n = ka.len();
+    let kc1 = match kc1 {
+        Some(v) => read_any_vec(v, "kc1")?,
+        None => vec![0.0; n],
     };
-    let n = params.ka.len();
-    let form = tau2_of(tau2, z_threshold)?;
-    let o = options(q, theta, initial_weight, input_layout, adapt_scheme)?;
-    let ctl = with_network!(net_of(network)?, n, &o, |p| {
-        IblfController::new(params.clone(), p, form, o.layout)
-            .map(|c| c.with_adapt_scheme(o.scheme))
-    })?;
-    Ok(PyController::wrap(ctl))
+    if kc1.len() != n {
+        return Err(PyValueError::new_err(format!(
+            "kc1: expected {n} values (one per joint), got {}",
+            kc1.len()
+        )));
+    }
+    let mut p = LawParams::new(kind);
+    for (key, v) in params.into_iter().flatten() {
+        let key: String = key.extract()?;
+        p.insert(&key, param_value(&key, &v)?);
+    }
+    let registry = laws::registry();
+    let args = LawArgs {
+        n,
+        ka: &ka,
+        kc1: &kc1,
+        context: &(),
+    };
+    let law = registry
+        .resolve(kind, &args, p)
+        .map_err(|e| law_error(&e))?;
+    let common = Common {
+        network,
+        q,
+        theta,
+        initial_weight,
+        input_layout,
+        adapt_scheme,
+    };
+    Py::new(py, build(&common.spec(law, k1, k2, ka)?)?)
 }
 
 #[pymethods]
@@ -284,6 +326,12 @@ impl PyController {
         out.set_item("v1", d.v1)?;
         out.set_item("weight_norms", vec_out(py, &d.weight_norms))?;
         out.set_item("nn_input", vec_out(py, &d.nn_input))?;
+        // a law's own per-joint quantities, by name (e.g. "w_hat")
+        for name in d.extra_names {
+            if let Some(v) = d.extra(name) {
+                out.set_item(*name, vec_out(py, v))?;
+            }
+        }
         Ok(out)
     }
 
@@ -344,19 +392,15 @@ impl PyIblfController {
         input_layout: &str,
         adapt_scheme: &str,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let c = iblf_controller(
-            k1,
-            k2,
-            ka,
+        let common = Common {
             network,
             q,
             theta,
             initial_weight,
-            tau2,
-            z_threshold,
             input_layout,
             adapt_scheme,
-        )?;
+        };
+        let c = iblf_controller(k1, k2, ka, tau2, z_threshold, &common)?;
         Ok(PyClassInitializer::from(c).add_subclass(Self))
     }
 
@@ -382,19 +426,15 @@ impl PyIblfController {
     ) -> PyResult<Py<Self>> {
         let n = read_any_vec(ka, "ka")?.len();
         let net = Bound::new(py, PyDcrbf::build(n, levels, width, 4, normalise)?)?;
-        let c = iblf_controller(
-            k1,
-            k2,
-            ka,
-            Some(net.as_any()),
+        let common = Common {
+            network: Some(net.as_any()),
             q,
             theta,
             initial_weight,
-            tau2,
-            control::DEFAULT_Z_THRESHOLD,
-            "state",
-            "zoh_exact",
-        )?;
+            input_layout: "state",
+            adapt_scheme: "zoh_exact",
+        };
+        let c = iblf_controller(k1, k2, ka, tau2, control::DEFAULT_Z_THRESHOLD, &common)?;
         Py::new(py, PyClassInitializer::from(c).add_subclass(Self))
     }
 }
@@ -423,18 +463,22 @@ impl PyLogBlfController {
         input_layout: &str,
         adapt_scheme: &str,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let params = LogBlfParams {
-            k1: read_any_vec(k1, "k1")?,
-            k2: read_any_vec(k2, "k2")?,
-            kb: read_any_vec(kb, "kb")?,
+        let (k1, k2, kb) = (
+            read_any_vec(k1, "k1")?,
+            read_any_vec(k2, "k2")?,
+            read_any_vec(kb, "kb")?,
+        );
+        let common = Common {
+            network,
+            q,
+            theta,
+            initial_weight,
+            input_layout,
+            adapt_scheme,
         };
-        let n = params.kb.len();
-        let o = options(q, theta, initial_weight, input_layout, adapt_scheme)?;
-        let ctl = with_network!(net_of(network)?, n, &o, |p| {
-            LogBlfController::new(params.clone(), p, o.layout)
-                .map(|c| c.with_adapt_scheme(o.scheme))
-        })?;
-        Ok(PyClassInitializer::from(PyController::wrap(ctl)).add_subclass(Self))
+        let ka = no_barrier(kb.len());
+        let c = build(&common.spec(LawSpec::LogBlf { kb }, k1, k2, ka)?)?;
+        Ok(PyClassInitializer::from(c).add_subclass(Self))
     }
 }
 
@@ -460,16 +504,17 @@ impl PyBacksteppingController {
         input_layout: &str,
         adapt_scheme: &str,
     ) -> PyResult<PyClassInitializer<Self>> {
-        let params = BacksteppingParams {
-            k1: read_any_vec(k1, "k1")?,
-            k2: read_any_vec(k2, "k2")?,
+        let (k1, k2) = (read_any_vec(k1, "k1")?, read_any_vec(k2, "k2")?);
+        let common = Common {
+            network,
+            q,
+            theta,
+            initial_weight,
+            input_layout,
+            adapt_scheme,
         };
-        let n = params.k1.len();
-        let o = options(q, theta, initial_weight, input_layout, adapt_scheme)?;
-        let ctl = with_network!(net_of(network)?, n, &o, |p| {
-            BacksteppingController::new(params.clone(), p, o.layout)
-                .map(|c| c.with_adapt_scheme(o.scheme))
-        })?;
-        Ok(PyClassInitializer::from(PyController::wrap(ctl)).add_subclass(Self))
+        let ka = no_barrier(k1.len());
+        let c = build(&common.spec(LawSpec::Backstepping, k1, k2, ka)?)?;
+        Ok(PyClassInitializer::from(c).add_subclass(Self))
     }
 }

@@ -44,6 +44,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<controllers::PyIblfController>()?;
     m.add_class::<controllers::PyLogBlfController>()?;
     m.add_class::<controllers::PyBacksteppingController>()?;
+    m.add_function(wrap_pyfunction!(controllers::controller, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::load_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(experiments::reproduce_paper, m)?)?;

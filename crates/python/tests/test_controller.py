@@ -224,3 +224,40 @@ def test_paper_loop_in_python_tracks_inside_the_barrier():
         x1, x2 = x1 + dt * x2, x2 + dt * (tau - 3.0 * np.cos(x1))
         assert np.all(np.abs(x1) < KA)
     assert np.all(np.abs(c.diagnostics()["e"]) < 0.05)
+
+
+def test_leaky_integral_law_by_name_closed_form():
+    """The laws crate's backstepping + leaky integral through the registry:
+    tau = -e - k2 z - w, w' = q (z - theta w) with the exact ZOH update."""
+    q, theta, dt = 20.0, 0.05, 1e-3
+    c = nb.controller("backstepping_leaky_integral", K1, K2, KA, q_i=q, theta_i=theta)
+    assert c.name == "backstepping-leaky-integral"
+    assert c.weights.shape == (1, 2)  # the integral reads as one node per joint
+    x1, x2 = np.array([0.2, 1.0]), np.array([0.1, -0.3])
+    xd, xdd, xddd = np.array([0.1, 1.2]), np.array([0.4, 0.0]), np.array([0.0, -0.5])
+    e = x1 - xd
+    z = x2 - (xdd - np.array(K1) * e)
+    tau = c.compute(x1, x2, xd, xdd, xddd)
+    np.testing.assert_allclose(tau, -e - np.array(K2) * z, rtol=0, atol=1e-12)
+    c.adapt(dt)
+    w = z / theta * (1.0 - np.exp(-q * theta * dt))
+    np.testing.assert_allclose(c.weights[0], w, rtol=1e-14, atol=0)
+    tau = c.compute(x1, x2, xd, xdd, xddd)
+    np.testing.assert_allclose(tau, -e - np.array(K2) * z - w, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(c.diagnostics()["tau_i"], -w, rtol=0, atol=0)
+
+
+def test_controller_by_name_errors():
+    with pytest.raises(nb.ConfigError, match="known laws: iblf, log_blf, backstepping"):
+        nb.controller("lqr", K1, K2, KA)
+    with pytest.raises(nb.ConfigError, match="theta_i"):
+        nb.controller("backstepping_leaky_integral", K1, K2, KA, q_i=1.0)
+    with pytest.raises(nb.ConfigError, match=r"q_i`\[1\]"):
+        nb.controller("backstepping_leaky_integral", K1, K2, KA, q_i=[1.0, -1.0], theta_i=0.1)
+    with pytest.raises(nb.ConfigError, match="only used by kind = \"log_blf\""):
+        nb.controller("iblf", K1, K2, KA, k_b=[0.1, 0.1])
+    # the built-in laws by name equal their classes
+    a = nb.controller("backstepping", K1, K2, KA)
+    b = nb.BacksteppingController(K1, K2)
+    args = [np.array(v) for v in ([0.2, 1.0], [0.1, -0.3], [0.1, 1.2], [0.4, 0.0], [0.0, -0.5])]
+    np.testing.assert_array_equal(a.compute(*args), b.compute(*args))

@@ -285,6 +285,26 @@ class BacksteppingController(Controller):
         adapt_scheme: str = "zoh_exact",
     ) -> None: ...
 
+def controller(
+    kind: str,
+    k1: ArrayLike,
+    k2: ArrayLike,
+    ka: ArrayLike,
+    network: Optional[Union[Dcrbf, ConventionalRbf]] = None,
+    *,
+    q: float = 10.0,
+    theta: float = 0.1,
+    initial_weight: float = 0.0,
+    input_layout: str = "state",
+    adapt_scheme: str = "zoh_exact",
+    kc1: Optional[ArrayLike] = None,
+    **params: Any,
+) -> Controller:
+    """Any registered law by name ("iblf", "log_blf", "backstepping",
+    "backstepping_leaky_integral", ...) with its own keys as keyword
+    arguments (e.g. ``q_i``, ``theta_i``); raises ``ConfigError`` for an
+    unknown name (listing the known ones) or a bad key."""
+
 def simulate(
     scenario: Union[str, Dict[str, Any]], base_dir: Optional[str] = None
 ) -> Dict[str, Any]:
