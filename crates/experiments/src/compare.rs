@@ -902,7 +902,7 @@ fn parameters(c: &ScenarioConfig) -> String {
 /// If either scenario has no network of the expected kind, or as
 /// [`crate::fig6::regressor_stats`].
 pub fn regressor_ratio(dcrbf: &Scenario, rbf: &Scenario, z: &[f64]) -> Result<f64> {
-    use sim::build::Network;
+    use control::Network;
     let net = |s: &Scenario| {
         s.controller_spec()
             .network

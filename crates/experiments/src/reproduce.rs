@@ -509,7 +509,7 @@ mod tests {
                 assert_eq!(c.initial, dc.config().initial);
             }
         }
-        let kind = |i: usize| runs[i].config().controller.kind;
+        let kind = |i: usize| runs[i].config().controller.kind.clone();
         let net = |i: usize| runs[i].config().network.kind;
         assert_eq!(
             (kind(0), net(0), runs[0].config().controller.tau2),

@@ -45,9 +45,10 @@
 
 use anyhow::{Context as _, bail};
 use control::{
-    Controller, IblfController, IblfParams, InputLayout, NetworkPart, Reference, Tau2Form,
+    BoxedController, Controller, ControllerSpec, InputLayout, LawSpec, NetworkSpec, Reference,
+    Tau2Form,
 };
-use nn::{ConventionalRbf, Dcrbf, GridSpec, LearningGain, RbfNetwork, SigmaModification, Weights};
+use nn::{ConventionalRbf, Dcrbf, GridSpec, RbfNetwork};
 use robot_model::{Data, LoadOptions, Model};
 use serde::Serialize;
 use sim::config::WeightScheme;
@@ -492,64 +493,55 @@ impl Chain {
         }
     }
 
-    fn controller<N: RbfNetwork>(
+    /// The iBLF controller of the study on `network`, through control's
+    /// one builder; the weights' bytes are checked against `limit` first.
+    fn controller(
         &self,
-        network: N,
+        network: control::Network,
         limit: nn::size::SizeLimit,
-    ) -> anyhow::Result<IblfController<N>> {
+    ) -> anyhow::Result<BoxedController> {
         let n = self.n();
-        let rows = network.num_nodes();
-        let len = rows
+        let len = network
+            .num_nodes()
             .checked_mul(n)
             .context("weight count overflows usize")?;
-        let data = nn::size::try_zeroed_vec(len, limit, "weights")?;
-        let weights = Weights::from_col_major(rows, n, data).context("weight shape")?;
-        let law = SigmaModification {
-            q: vec![LearningGain::Scalar(10.0); n],
+        limit.check(|| "weights".into(), nn::size::checked_bytes(len as u128))?;
+        let law = LawSpec::Iblf {
+            tau2: Tau2Form::Smooth,
+        };
+        let mut spec = ControllerSpec::new(law, vec![10.0; n], self.k2.clone(), self.ka.clone());
+        spec.network = Some(NetworkSpec {
+            network,
+            q: vec![10.0; n],
             theta: vec![0.1; n],
-        };
-        let params = IblfParams {
-            k1: vec![10.0; n],
-            k2: self.k2.clone(),
-            ka: self.ka.clone(),
-        };
-        Ok(IblfController::new(
-            params,
-            Some(NetworkPart {
-                network,
-                weights,
-                law,
-            }),
-            Tau2Form::Smooth,
-            InputLayout::State,
-        )?)
+            initial_weight: 0.0,
+        });
+        Ok(spec.build()?)
     }
 }
 
 /// Times the control step, then runs the closed loop; fills `entry`.
-fn time_and_run<N: RbfNetwork + Clone>(
+fn time_and_run<N: RbfNetwork + Clone + Into<control::Network>>(
     args: &ScalingOptions,
     plant: &Chain,
     network: N,
     entry: &mut Entry,
 ) -> anyhow::Result<()> {
     let limit = nn::size::SizeLimit::new(u128::from(args.max_bytes));
-    let mut ctrl = plant.controller(network.clone(), limit)?;
+    let mut ctrl = plant.controller(network.clone().into(), limit)?;
     let step = median_step_ns(
-        &mut ctrl,
+        ctrl.as_mut(),
         plant,
         args.repetitions.max(3),
         args.repetition_ms * 1e6,
     )?;
     entry.step_ns = Some(step);
     let reps = args.repetitions.max(3);
-    if let Some(part) = ctrl.network_part() {
-        entry.regressor_ns = Some(median_regressor_ns(
-            &part.network,
-            reps,
-            args.repetition_ms * 1e6,
-        ));
-    }
+    entry.regressor_ns = Some(median_regressor_ns(
+        &network,
+        reps,
+        args.repetition_ms * 1e6,
+    ));
     entry.plant_step_ns = Some(median_plant_ns(plant, reps, args.repetition_ms * 1e6));
     // Closed loop: 4 plant evaluations + 1 control step per millisecond.
     let steps = (args.rtf_seconds / DT).round() as usize;
@@ -572,7 +564,7 @@ fn time_and_run<N: RbfNetwork + Clone>(
     };
     let mut rtfs = Vec::with_capacity(runs);
     for _ in 0..runs {
-        let ctrl = plant.controller(network.clone(), limit)?;
+        let ctrl = plant.controller(network.clone().into(), limit)?;
         match closed_loop(ctrl, plant, entry.network, steps) {
             Ok(wall) => rtfs.push(steps as f64 * DT / wall),
             Err(e) => {
@@ -586,7 +578,7 @@ fn time_and_run<N: RbfNetwork + Clone>(
 }
 
 /// Median ns of one `compute` + `adapt`, over `reps` batches of ~`target_ns`.
-fn median_step_ns<C: Controller>(
+fn median_step_ns<C: Controller + ?Sized>(
     ctrl: &mut C,
     plant: &Chain,
     reps: usize,
@@ -734,8 +726,8 @@ fn median_plant_ns(plant: &Chain, reps: usize, target_ns: f64) -> f64 {
 /// # Errors
 /// The loop cannot be set up, or it stops before the end (the outcome is
 /// named).
-fn closed_loop<C: Controller>(
-    ctrl: C,
+fn closed_loop(
+    ctrl: BoxedController,
     chain: &Chain,
     network: Network,
     steps: usize,
@@ -768,7 +760,7 @@ fn closed_loop<C: Controller>(
         bound_gains: None,
     };
     let plant = SimPlant::new(Arc::clone(&chain.model), None, Force::zero(), None);
-    let mut sim = Simulation::from_parts(plant, Box::new(ctrl), reference, &xd, &xdd, opts)?;
+    let mut sim = Simulation::from_parts(plant, ctrl, reference, &xd, &xdd, opts)?;
     let t0 = Instant::now();
     sim.run_to_end();
     let wall = t0.elapsed().as_secs_f64();
