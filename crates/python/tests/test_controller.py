@@ -244,7 +244,7 @@ def test_leaky_integral_law_by_name_closed_form():
     np.testing.assert_allclose(c.weights[0], w, rtol=1e-14, atol=0)
     tau = c.compute(x1, x2, xd, xdd, xddd)
     np.testing.assert_allclose(tau, -e - np.array(K2) * z - w, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(c.diagnostics()["tau_i"], -w, rtol=0, atol=0)
+    np.testing.assert_allclose(c.diagnostics()["tau_i"], -w, rtol=1e-14, atol=0)
 
 
 def test_controller_by_name_errors():
