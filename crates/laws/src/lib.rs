@@ -10,6 +10,10 @@
 //! [`register`] adds every law of this crate to a registry; sim's default
 //! registry and the Python bindings call it.
 
+// Per-joint laws index several parallel slices (x1, x2, x_d, gains) by joint;
+// index loops state that more plainly than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 pub mod leaky_integral;
 
 use control::{LawError, LawRegistry};
