@@ -90,10 +90,7 @@ const GENERATED: [&str; 1] = ["crates/control/src/log1p_poly.rs"];
 /// Hand-written files still over [`MAX_LINES`], each being split in issue
 /// 22 (relative to the workspace root). An entry that is no longer too long
 /// fails the test, so the list only shrinks.
-const KNOWN_LONG: [&str; 2] = [
-    "crates/control/src/network_part.rs",
-    "crates/sim/src/scenario.rs",
-];
+const KNOWN_LONG: [&str; 0] = [];
 
 /// The hand-written sources the size rule covers: every `.rs` file under
 /// `crates/` and `xtask/`, except those under a `tests/` or `benches/`

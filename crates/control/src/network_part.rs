@@ -2,8 +2,9 @@
 //! its weights (the adaptive state) and the adaptive law (50), plus the
 //! discrete update schemes.
 
-use crate::controller::InputLayout;
 use crate::error::ConfigError;
+use crate::network_input::InputFill;
+pub(crate) use crate::network_input::{D_PER_JOINT, InputSignals};
 use crate::validation::{check_finite, check_len, check_positive};
 use nn::{LearningGain, RbfNetwork, SigmaModification, Weights};
 
@@ -25,13 +26,20 @@ pub struct NetworkPart<N> {
 
 /// How [`Controller::adapt`](crate::Controller::adapt) advances the weights over
 /// one controller period `dt`, with `S` and `z` of the last compute held.
+/// Names ([`std::str::FromStr`], Python): `"zoh_exact"`, `"explicit_euler"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(rename_all = "snake_case")
+)]
 pub enum AdaptScheme {
     /// Exact solution of the linear ODE `Ŵ̇ = Q(S z − θŴ)` with `S`, `z` held
     /// (zero-order hold), per diagonal entry `q` of `Q_γ`:
     /// `Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S z`. Unconditionally stable;
     /// the factors are cached while `dt` does not change. The default.
     #[default]
+    #[cfg_attr(feature = "serde", serde(rename = "zoh_exact"))]
     ExactZoh,
     /// Explicit Euler, `Ŵ⁺ = Ŵ + dt·Q(S z − θŴ)` (stable for `qθdt < 2`).
     ExplicitEuler,
@@ -533,75 +541,6 @@ fn scalar_pass_simd<S: pulp::Simd>(
     }
 }
 
-/// The per-joint signals the network input `Z` is made of (length n each):
-/// `ξ_j = c ⊙ [a_j, b_j, α_j, α̇_j]` (eq. 65 / Fig. 2), `(a, b) = (x1, x2)`
-/// for [`InputLayout::State`] or `(e, z)` for [`InputLayout::Error`], `c`
-/// the per-dimension scale.
-pub(crate) struct InputSignals<'a> {
-    pub(crate) layout: InputLayout,
-    pub(crate) x1: &'a [f64],
-    pub(crate) x2: &'a [f64],
-    pub(crate) e: &'a [f64],
-    pub(crate) z: &'a [f64],
-    pub(crate) alpha: &'a [f64],
-    pub(crate) alpha_dot: &'a [f64],
-}
-
-/// [`InputSignals`] with the scale `c` (length 4n) and the output `Z`.
-struct InputFill<'a> {
-    sig: &'a InputSignals<'a>,
-    scale: &'a [f64],
-    zin: &'a mut [f64],
-}
-
-impl<'a> InputFill<'a> {
-    /// Writes `Z` and returns it. With four-lane vectors each joint's `ξ_j`
-    /// is one vector store: the regressor reads `ξ_j` as one vector, and a
-    /// vector load of four separate scalar stores cannot be forwarded from
-    /// the store buffer (it waits for them to reach the cache, ≈ 8 % of the
-    /// n = 2 step in `perf`). The products are the same either way.
-    #[inline(always)]
-    fn fill<S: pulp::Simd>(self, simd: S) -> &'a [f64] {
-        use pulp::bytemuck::{cast, cast_slice, cast_slice_mut};
-        let Self { sig, scale, zin } = self;
-        let InputSignals {
-            layout,
-            x1,
-            x2,
-            e,
-            z,
-            alpha,
-            alpha_dot,
-        } = *sig;
-        let (a, b) = match layout {
-            InputLayout::State => (x1, x2),
-            InputLayout::Error => (e, z),
-        };
-        let n = zin.len() / D_PER_JOINT;
-        let (a, b, alpha, alpha_dot) = (&a[..n], &b[..n], &alpha[..n], &alpha_dot[..n]);
-        if S::F64_LANES == 4 && D_PER_JOINT == 4 {
-            let c: &[S::f64s] = cast_slice(&scale[..4 * n]);
-            let out: &mut [S::f64s] = cast_slice_mut(&mut zin[..4 * n]);
-            for (j, (o, &cj)) in out.iter_mut().zip(c).enumerate() {
-                let xi: S::f64s = cast([a[j], b[j], alpha[j], alpha_dot[j]]);
-                *o = simd.mul_f64s(cj, xi);
-            }
-        } else {
-            for j in 0..n {
-                let o = D_PER_JOINT * j;
-                zin[o] = scale[o] * a[j];
-                zin[o + 1] = scale[o + 1] * b[j];
-                zin[o + 2] = scale[o + 2] * alpha[j];
-                zin[o + 3] = scale[o + 3] * alpha_dot[j];
-            }
-        }
-        zin
-    }
-}
-
-/// Input dimension per joint (`ξ_i` has 4 entries).
-pub(crate) const D_PER_JOINT: usize = crate::INPUTS_PER_JOINT;
-
 impl<N: RbfNetwork> NnState<N> {
     pub(crate) fn new(part: NetworkPart<N>, n: usize) -> Result<Self, ConfigError> {
         check_len(
@@ -810,89 +749,4 @@ impl<N: RbfNetwork> NnState<N> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The explicit four-lane pass (AVX2, where the CPU has it) gives the
-    /// portable pass's sums and updates bit for bit, for lengths with and
-    /// without a tail and all three kinds of update; the two-column pass
-    /// gives the one-column pass's, column by column.
-    #[test]
-    #[cfg(target_arch = "x86_64")]
-    fn simd_pass_is_the_portable_pass_bit_for_bit() {
-        let Some(v3) = pulp::x86::V3::try_new() else {
-            return;
-        };
-        // deterministic, irregular values of both signs and mixed magnitudes
-        let v = |i: usize, k: f64| (i as f64 * k).sin() * 10f64.powi((i % 7) as i32 - 3);
-        for len in [1, 3, 4, 5, 16, 31, 32, 113] {
-            let w: Vec<f64> = (0..len).map(|i| v(i, 1.3)).collect();
-            let s: Vec<f64> = (0..len).map(|i| v(i, 0.7).abs()).collect();
-            let d: Vec<f64> = (0..len).map(|i| 1.0 - 1e-3 * v(i, 2.1).abs()).collect();
-            let k: Vec<f64> = (0..len).map(|i| 1e-2 * v(i, 0.3).abs()).collect();
-            let (dc, kz, z) = (0.999, 0.37, -1.7);
-            let cases: [(Update<'_>, bool); 3] = [
-                (Update::None, false),
-                (Update::Scalar { d: dc, kz }, true),
-                (Update::Diagonal { d: &d, k: &k, z }, true),
-            ];
-            for (update, writes) in cases {
-                let (mut a, mut b) = (vec![0.0; len], vec![0.0; len]);
-                let wide = fused_column_simd(v3, &w, &s, update, writes.then_some(&mut a[..]));
-                let port = match update {
-                    Update::None => fused_column(&w, &s, (&s, &s), None, |_, _, _, _| 0.0),
-                    Update::Scalar { d, kz } => {
-                        let upd = |wi: f64, si: f64, _: f64, _: f64| d.mul_add(wi, kz * si);
-                        fused_column(&w, &s, (&s, &s), Some(&mut b), upd)
-                    }
-                    Update::Diagonal { d, k, z } => {
-                        let upd = |wi: f64, si: f64, d: f64, k: f64| d.mul_add(wi, k * z * si);
-                        fused_column(&w, &s, (d, k), Some(&mut b), upd)
-                    }
-                };
-                assert_eq!(wide.0.to_bits(), port.0.to_bits(), "dot, len {len}");
-                assert_eq!(wide.1.to_bits(), port.1.to_bits(), "norm², len {len}");
-                let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-                assert_eq!(bits(&a), bits(&b), "update, len {len}");
-            }
-            // two columns in one loop: each column's single-column pass, bit for bit
-            let w1: Vec<f64> = (0..len).map(|i| v(i, 0.9) - 0.3).collect();
-            let (dc1, kz1) = (0.998, -2.1);
-            for writes in [false, true] {
-                let (mut a0, mut a1) = (vec![0.0; len], vec![0.0; len]);
-                let upd = writes.then(|| ([(dc, kz), (dc1, kz1)], [&mut a0[..], &mut a1[..]]));
-                let pair = fused_pair_simd(v3, [&w, &w1], &s, upd);
-                let (mut b0, mut b1) = (vec![0.0; len], vec![0.0; len]);
-                let (u0, u1) = match writes {
-                    false => (Update::None, Update::None),
-                    true => (
-                        Update::Scalar { d: dc, kz },
-                        Update::Scalar { d: dc1, kz: kz1 },
-                    ),
-                };
-                let one = [
-                    fused_column_simd(v3, &w, &s, u0, writes.then_some(&mut b0[..])),
-                    fused_column_simd(v3, &w1, &s, u1, writes.then_some(&mut b1[..])),
-                ];
-                for k in 0..2 {
-                    assert_eq!(
-                        pair[k].0.to_bits(),
-                        one[k].0.to_bits(),
-                        "pair dot {k}, len {len}"
-                    );
-                    assert_eq!(
-                        pair[k].1.to_bits(),
-                        one[k].1.to_bits(),
-                        "pair norm² {k}, len {len}"
-                    );
-                }
-                let bits = |x: &[f64]| x.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-                assert_eq!(
-                    (bits(&a0), bits(&a1)),
-                    (bits(&b0), bits(&b1)),
-                    "pair update, len {len}"
-                );
-            }
-        }
-    }
-}
+mod tests;

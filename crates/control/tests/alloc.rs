@@ -5,6 +5,7 @@
 //! both adaptation schemes, changing `dt`, and the error paths.
 
 use alloc_count::{CountingAllocator, count_allocations as counted};
+use neurobarrier_control::Law as _;
 use neurobarrier_control::{
     AdaptScheme, BacksteppingController, BacksteppingParams, Controller, IblfController,
     IblfParams, InputLayout, LogBlfController, LogBlfParams, NetworkPart, NoNetwork, Reference,

@@ -22,8 +22,21 @@ use control::{Diagnostics, InputLayout};
 
 use crate::metrics::{BoundsReport, omega_e, omega_z};
 use crate::plant::PlantModel;
-use crate::run::BoundGains;
 use crate::trace::ApproximationSamples;
+
+/// The gains the run's bounds report (eqs 55–60) needs, when the controller
+/// is one of this workspace's laws.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundGains {
+    /// True for the iBLF law (the theorem's sets only apply to it).
+    pub iblf: bool,
+    /// `k1` per joint (1/s).
+    pub k1: Vec<f64>,
+    /// `k2` per joint (N·m·s/rad).
+    pub k2: Vec<f64>,
+    /// `(Q_γ, θ_γ)` per joint when a network adapts; `None` without one.
+    pub sigma: Option<(Vec<f64>, Vec<f64>)>,
+}
 
 /// Whether the analysis runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

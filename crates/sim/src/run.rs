@@ -35,8 +35,9 @@ use std::time::Instant;
 
 use control::{Controller, InputLayout, Reference, StepError};
 
+pub use crate::analysis::BoundGains;
 use crate::analysis::{Analysis, SampleView};
-use crate::build::{Law, NetworkSize};
+use crate::build::NetworkSize;
 use crate::config::WeightScheme;
 use crate::error::{ScenarioError, SimError};
 use crate::integrator::Rk4;
@@ -71,20 +72,6 @@ pub struct RunOutput {
     pub network: NetworkSize,
     /// Final weights `Ŵ(T)`, column-major (`nodes × n`); empty without a network.
     pub final_weights: Vec<f64>,
-}
-
-/// The gains the run's bounds report (eqs 55–60) needs, when the controller
-/// is one of this workspace's laws.
-#[derive(Debug, Clone, PartialEq)]
-pub struct BoundGains {
-    /// True for the iBLF law (the theorem's sets only apply to it).
-    pub iblf: bool,
-    /// `k1` per joint (1/s).
-    pub k1: Vec<f64>,
-    /// `k2` per joint (N·m·s/rad).
-    pub k2: Vec<f64>,
-    /// `(Q_γ, θ_γ)` per joint when a network adapts; `None` without one.
-    pub sigma: Option<(Vec<f64>, Vec<f64>)>,
 }
 
 /// Everything of a closed loop that is not the plant, the controller or the
@@ -250,8 +237,8 @@ impl Simulation {
                 .then_some(cfg.output.approximation_stride),
             model_analysis: true,
             layout: spec.layout,
-            bound_gains: (!matches!(spec.law, Law::ModelBased(_))).then(|| BoundGains {
-                iblf: matches!(spec.law, Law::Iblf { .. }),
+            bound_gains: spec.law.uses_gains().then(|| BoundGains {
+                iblf: spec.law.is_iblf(),
                 k1: spec.k1.clone(),
                 k2: spec.k2.clone(),
                 sigma: spec

@@ -4,8 +4,7 @@
 //! built for it.
 
 use anyhow::Context as _;
-use control::{IblfController, IblfParams, InputLayout, NetworkPart, Tau2Form};
-use nn::{LearningGain, RbfNetwork, SigmaModification, Weights};
+use control::{BoxedController, ControllerSpec, LawSpec, NetworkSpec, Tau2Form};
 use robot_model::{Data, LoadOptions, Model};
 use sim::SinusoidReference;
 use sim::reference::{Harmonic, SinusoidSum, Trig};
@@ -134,42 +133,34 @@ impl Chain {
         }
     }
 
-    /// The study's iBLF controller with `network` (zero weights, allocated
-    /// within `limit`) for this chain.
+    /// The study's iBLF controller with `network` (zero weights) for this
+    /// chain, through control's one builder; the weights' bytes are checked
+    /// against `limit` first.
     ///
     /// # Errors
     /// The weights do not fit `limit`, or the controller does not build.
-    pub fn controller<N: RbfNetwork>(
+    pub fn controller(
         &self,
-        network: N,
+        network: control::Network,
         limit: nn::size::SizeLimit,
-    ) -> anyhow::Result<IblfController<N>> {
+    ) -> anyhow::Result<BoxedController> {
         let n = self.n();
-        let rows = network.num_nodes();
-        let len = rows
+        let len = network
+            .num_nodes()
             .checked_mul(n)
             .context("weight count overflows usize")?;
-        let data = nn::size::try_zeroed_vec(len, limit, "weights")?;
-        let weights = Weights::from_col_major(rows, n, data).context("weight shape")?;
-        let law = SigmaModification {
-            q: vec![LearningGain::Scalar(10.0); n],
+        limit.check(|| "weights".into(), nn::size::checked_bytes(len as u128))?;
+        let law = LawSpec::Iblf {
+            tau2: Tau2Form::Smooth,
+        };
+        let mut spec = ControllerSpec::new(law, vec![10.0; n], self.k2.clone(), self.ka.clone());
+        spec.network = Some(NetworkSpec {
+            network,
+            q: vec![10.0; n],
             theta: vec![0.1; n],
-        };
-        let params = IblfParams {
-            k1: vec![10.0; n],
-            k2: self.k2.clone(),
-            ka: self.ka.clone(),
-        };
-        Ok(IblfController::new(
-            params,
-            Some(NetworkPart {
-                network,
-                weights,
-                law,
-            }),
-            Tau2Form::Smooth,
-            InputLayout::State,
-        )?)
+            initial_weight: 0.0,
+        });
+        Ok(spec.build()?)
     }
 }
 

@@ -4,7 +4,7 @@
 //! closed-loop real-time factor in sim's [`Simulation`].
 
 use anyhow::Context as _;
-use control::{Controller, InputLayout, Reference};
+use control::{BoxedController, Controller, InputLayout, Reference};
 use nn::{ConventionalRbf, Dcrbf, RbfNetwork};
 use robot_model::Data;
 use sim::config::WeightScheme;
@@ -71,29 +71,27 @@ pub fn measure(
 }
 
 /// Times the control step, then runs the closed loop; fills `entry`.
-fn time_and_run<N: RbfNetwork + Clone>(
+fn time_and_run<N: RbfNetwork + Clone + Into<control::Network>>(
     args: &ScalingOptions,
     plant: &Chain,
     network: N,
     entry: &mut Entry,
 ) -> anyhow::Result<()> {
     let limit = nn::size::SizeLimit::new(u128::from(args.max_bytes));
-    let mut ctrl = plant.controller(network.clone(), limit)?;
+    let mut ctrl = plant.controller(network.clone().into(), limit)?;
     let step = median_step_ns(
-        &mut ctrl,
+        ctrl.as_mut(),
         plant,
         args.repetitions.max(3),
         args.repetition_ms * 1e6,
     )?;
     entry.step_ns = Some(step);
     let reps = args.repetitions.max(3);
-    if let Some(part) = ctrl.network_part() {
-        entry.regressor_ns = Some(median_regressor_ns(
-            &part.network,
-            reps,
-            args.repetition_ms * 1e6,
-        )?);
-    }
+    entry.regressor_ns = Some(median_regressor_ns(
+        &network,
+        reps,
+        args.repetition_ms * 1e6,
+    )?);
     entry.plant_step_ns = Some(median_plant_ns(plant, reps, args.repetition_ms * 1e6)?);
     // Closed loop: 4 plant evaluations + 1 control step per millisecond.
     let steps = (args.rtf_seconds / DT).round() as usize;
@@ -116,7 +114,7 @@ fn time_and_run<N: RbfNetwork + Clone>(
     };
     let mut rtfs = Vec::with_capacity(runs);
     for _ in 0..runs {
-        let ctrl = plant.controller(network.clone(), limit)?;
+        let ctrl = plant.controller(network.clone().into(), limit)?;
         match closed_loop(ctrl, plant, entry.network, steps) {
             Ok(wall) => rtfs.push(steps as f64 * DT / wall),
             Err(e) => {
@@ -132,7 +130,7 @@ fn time_and_run<N: RbfNetwork + Clone>(
 /// Median ns of one `compute` + `adapt`, over `reps` batches of ~`target_ns`
 /// ([`median_ns`]), cycling through 64 in-barrier states along the
 /// reference with a small tracking error.
-fn median_step_ns<C: Controller>(
+fn median_step_ns<C: Controller + ?Sized>(
     ctrl: &mut C,
     plant: &Chain,
     reps: usize,
@@ -235,8 +233,8 @@ fn median_plant_ns(plant: &Chain, reps: usize, target_ns: f64) -> anyhow::Result
 /// # Errors
 /// The loop cannot be set up, or it stops before the end (the outcome is
 /// named).
-fn closed_loop<C: Controller>(
-    ctrl: C,
+fn closed_loop(
+    ctrl: BoxedController,
     chain: &Chain,
     network: Network,
     steps: usize,
@@ -273,7 +271,7 @@ fn closed_loop<C: Controller>(
         RigidBodyPlant::new(Arc::clone(&chain.model), None, Force::zero(), None),
         DT,
     )?;
-    let mut sim = Simulation::from_parts(plant, Box::new(ctrl), reference, &xd, &xdd, opts)?;
+    let mut sim = Simulation::from_parts(plant, ctrl, reference, &xd, &xdd, opts)?;
     let t0 = Instant::now();
     sim.run_to_end();
     let wall = t0.elapsed().as_secs_f64();

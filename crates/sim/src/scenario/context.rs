@@ -1,0 +1,223 @@
+//! What the scenario's section validators share: the error context
+//! ([`Ctx`]: the scenario's name and its joint names, so an error names the
+//! section path and the joint), the input scale of
+//! `network.input_normalisation`, and the missing-key error. Both
+//! `scenario` and `scenario::sections` use it; it uses neither, so the
+//! module imports go one way.
+
+use control::registry::LawError;
+
+use crate::config::{PerJoint, ScenarioConfig};
+use crate::error::ScenarioError;
+
+/// What every section validator reports errors with: the scenario's name
+/// and, once the model is loaded, its joint names (model order).
+pub(super) struct Ctx<'a> {
+    pub(super) source: &'a str,
+    pub(super) joints: Vec<String>,
+}
+
+impl Ctx<'_> {
+    /// `reason` prefixed with joint `i`'s name (when the model is loaded).
+    pub(super) fn joint_reason(&self, i: usize, reason: &str) -> String {
+        match self.joints.get(i) {
+            Some(name) => format!("joint '{name}': {reason}"),
+            None => reason.to_owned(),
+        }
+    }
+
+    /// [`Ctx::invalid`] of joint `i`'s entry: the reason names the joint.
+    pub(super) fn invalid_joint(
+        &self,
+        field: impl Into<String>,
+        i: usize,
+        value: impl std::fmt::Debug,
+        reason: &str,
+    ) -> ScenarioError {
+        self.invalid(field, value, self.joint_reason(i, reason))
+    }
+
+    pub(super) fn model_error(&self, error: robot_model::ModelError) -> ScenarioError {
+        ScenarioError::Model {
+            source_name: self.source.to_owned(),
+            error: Box::new(error),
+        }
+    }
+
+    /// A registry error in scenario terms: the field is
+    /// `controller.<key>` (`controller.params.<key>` for a key given there),
+    /// per-joint values name the joint.
+    pub(super) fn law_error(
+        &self,
+        e: LawError,
+        params: &std::collections::BTreeMap<String, toml::Value>,
+    ) -> ScenarioError {
+        let field = |key: &str| {
+            if params.contains_key(key) {
+                format!("controller.params.{key}")
+            } else {
+                format!("controller.{key}")
+            }
+        };
+        let reason = e.to_string();
+        match e {
+            LawError::Unknown { name, known } => ScenarioError::UnknownLaw {
+                source_name: self.source.to_owned(),
+                name,
+                known,
+            },
+            LawError::Length {
+                key, expected, got, ..
+            } => ScenarioError::Dimension {
+                source_name: self.source.to_owned(),
+                field: field(&key),
+                expected,
+                got,
+            },
+            LawError::Missing { key, reason, .. } => missing(self.source, &key, &reason),
+            LawError::Invalid {
+                key,
+                joint: Some(j),
+                value,
+                reason,
+                ..
+            } => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: format!("{}[{j}]", field(&key)),
+                value,
+                reason: self.joint_reason(j, &reason),
+            },
+            LawError::Config { error, .. } => ScenarioError::Control {
+                source_name: self.source.to_owned(),
+                error,
+            },
+            LawError::Invalid { key, value, .. } => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: field(&key),
+                value,
+                reason,
+            },
+            LawError::UnusedKey { key, .. }
+            | LawError::WrongType { key, .. }
+            | LawError::Name { key, .. }
+            | LawError::Context { key, .. } => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: field(&key),
+                value: params
+                    .get(&key)
+                    .map_or_else(|| "(as given)".to_owned(), |v| v.to_string()),
+                reason,
+            },
+            other => ScenarioError::Invalid {
+                source_name: self.source.to_owned(),
+                field: "controller.kind".into(),
+                value: String::new(),
+                reason: other.to_string(),
+            },
+        }
+    }
+
+    pub(super) fn invalid(
+        &self,
+        field: impl Into<String>,
+        value: impl std::fmt::Debug,
+        reason: impl Into<String>,
+    ) -> ScenarioError {
+        ScenarioError::Invalid {
+            source_name: self.source.to_owned(),
+            field: field.into(),
+            value: format!("{value:?}"),
+            reason: reason.into(),
+        }
+    }
+
+    pub(super) fn dim(
+        &self,
+        field: impl Into<String>,
+        expected: usize,
+        got: usize,
+    ) -> Result<(), ScenarioError> {
+        if expected == got {
+            Ok(())
+        } else {
+            Err(ScenarioError::Dimension {
+                source_name: self.source.to_owned(),
+                field: field.into(),
+                expected,
+                got,
+            })
+        }
+    }
+
+    pub(super) fn finite(&self, field: &str, v: &[f64]) -> Result<(), ScenarioError> {
+        match v.iter().position(|x| !x.is_finite()) {
+            Some(i) if v.len() == self.joints.len() => {
+                Err(self.invalid_joint(format!("{field}[{i}]"), i, v[i], "must be finite"))
+            }
+            Some(i) => Err(self.invalid(format!("{field}[{i}]"), v[i], "must be finite")),
+            None => Ok(()),
+        }
+    }
+
+    pub(super) fn per_joint(
+        &self,
+        field: &str,
+        v: &PerJoint,
+        n: usize,
+    ) -> Result<Vec<f64>, ScenarioError> {
+        let out = v.expand(n).ok_or_else(|| ScenarioError::Dimension {
+            source_name: self.source.to_owned(),
+            field: field.to_owned(),
+            expected: n,
+            got: v.written_len(),
+        })?;
+        self.finite(field, &out)?;
+        Ok(out)
+    }
+}
+
+/// The input scale of `network.input_normalisation`, length `4n`
+/// (joint-major `[x1, x2, α, α̇]`): `L / r` with `L = max |level|` and the
+/// ranges `r` of [`crate::config::NetworkConfig::input_normalisation`]:
+/// `network.input_range` (validated: 4 or `4n` values > 0), else from
+/// `k_a`, `k1` and the reference's analytic derivative bounds `Σ|a ω|`,
+/// `Σ|a ω²|`.
+pub(super) fn input_scale(config: &ScenarioConfig, ka: &[f64], k1: &[f64]) -> Vec<f64> {
+    let half = config
+        .network
+        .levels
+        .as_ref()
+        .map_or(1.0, |l| l.iter().fold(0.0_f64, |m, v| m.max(v.abs())));
+    let per = control::INPUTS_PER_JOINT;
+    if let Some(r) = &config.network.input_range {
+        return (0..per * ka.len()).map(|j| half / r[j % r.len()]).collect();
+    }
+    let mut out = Vec::with_capacity(per * ka.len());
+    for ((j, &ka), &k1) in config.reference.joints.iter().zip(ka).zip(k1) {
+        let v = j
+            .terms
+            .iter()
+            .map(|h| (h.amplitude * h.omega).abs())
+            .sum::<f64>();
+        let a = j
+            .terms
+            .iter()
+            .map(|h| (h.amplitude * h.omega * h.omega).abs())
+            .sum::<f64>();
+        let rv = v + k1 * ka;
+        let ra = a + k1 * rv;
+        out.extend([half / ka, half / rv, half / rv, half / ra]);
+    }
+    out
+}
+
+/// A missing-key error of `key` in the scenario `source_name`.
+pub(super) fn missing(source_name: &str, key: &str, message: &str) -> ScenarioError {
+    ScenarioError::MissingField {
+        source_name: source_name.to_owned(),
+        key: key.to_owned(),
+        line: 0,
+        col: 0,
+        message: message.to_owned(),
+    }
+}
