@@ -360,3 +360,37 @@ fn unusable_output_folder_is_refused_before_the_run_and_old_set_is_kept() {
         ]
     );
 }
+
+#[test]
+fn a_singular_mass_matrix_loads_as_a_model_but_is_refused_before_a_run() {
+    // Two coaxial joints with a massless link between them: M(q) is singular
+    // at every q. robot-model loads such a file (with a warning, as
+    // Pinocchio does); the simulator must refuse it before it runs, naming a
+    // joint, since the plant needs M⁻¹.
+    let bad = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("bad-inputs/urdf/SingularMassMatrix--massless-link-between-coaxial-joints.urdf")
+        .canonicalize()
+        .unwrap();
+    let model = robot_model::Model::from_urdf_file(&bad, &robot_model::LoadOptions::default())
+        .expect("a singular model loads");
+    assert!(
+        model
+            .warnings()
+            .iter()
+            .any(|w| w.to_string().contains("singular")),
+        "{:?}",
+        model.warnings()
+    );
+    let c = Case::new("singular");
+    let text = replace(&template(), &urdf(), &bad.display().to_string());
+    match c.reject(&text) {
+        ScenarioError::Model { error, .. } => {
+            let msg = error.to_string();
+            assert!(
+                msg.contains("j1") || msg.contains("j2"),
+                "the error names a joint: {msg}"
+            );
+        }
+        other => panic!("expected a model error, got {other:?}"),
+    }
+}

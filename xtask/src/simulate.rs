@@ -38,6 +38,10 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     // sim's messages already carry their sources' text: report them once.
     let s = Scenario::from_file(&args.scenario).map_err(|e| anyhow!("{e}"))?;
+    // The URDF loaded, with what is physically suspect in it said once.
+    for w in s.model().warnings() {
+        eprintln!("warning: {}: {w}", s.urdf_path().display());
+    }
     let out_dir = args
         .out
         .clone()

@@ -149,6 +149,9 @@ pub(super) fn validate_robot(
     if model.nv() == 0 {
         return Err(cx.invalid("robot.urdf", &robot.urdf, "the model has no moving joint"));
     }
+    // A singular M loads (with a warning, as in Pinocchio), but a run needs
+    // M⁻¹: refuse it here, at q = 0, naming the joint (robot-model's check).
+    robot_model::check_regular(&model, &vec![0.0; model.nv()]).map_err(|e| cx.model_error(e))?;
     Ok(Robot {
         urdf_path,
         model,
