@@ -107,11 +107,14 @@ impl PyModel {
     /// Loads a URDF file. `lock` maps joint names to the position (rad or m)
     /// they are fixed at; `gravity` is the world-frame gravity (m/s², default
     /// `[0, 0, -9.81]`); `strict_inertia` is `LoadOptions::strict_inertia`
-    /// (refuse massless moving links). Raises `ModelError` carrying the
-    /// loader's message.
+    /// (refuse physically suspect inertias — non-PSD, triangle-violating, a
+    /// tensor without mass — that load by default with a `ModelWarning`).
+    /// Raises `ModelError` carrying the loader's message; issues one
+    /// `ModelWarning` per load warning (`Model::warnings`).
     #[staticmethod]
     #[pyo3(signature = (path, lock=None, gravity=None, strict_inertia=false))]
     fn from_urdf(
+        py: Python<'_>,
         path: PathBuf,
         lock: Option<&Bound<'_, PyDict>>,
         gravity: Option<&Bound<'_, PyAny>>,
@@ -119,6 +122,7 @@ impl PyModel {
     ) -> PyResult<Self> {
         let opts = load_options(lock, gravity, strict_inertia)?;
         let model = Model::from_urdf_file(&path, &opts).map_err(|e| model_error(&e))?;
+        crate::errors::warn_model(py, &model)?;
         Ok(Self::wrap(model))
     }
 
@@ -126,6 +130,7 @@ impl PyModel {
     #[staticmethod]
     #[pyo3(signature = (text, lock=None, gravity=None, strict_inertia=false))]
     fn from_urdf_string(
+        py: Python<'_>,
         text: &str,
         lock: Option<&Bound<'_, PyDict>>,
         gravity: Option<&Bound<'_, PyAny>>,
@@ -133,6 +138,7 @@ impl PyModel {
     ) -> PyResult<Self> {
         let opts = load_options(lock, gravity, strict_inertia)?;
         let model = Model::from_urdf_str(text, &opts).map_err(|e| model_error(&e))?;
+        crate::errors::warn_model(py, &model)?;
         Ok(Self::wrap(model))
     }
 

@@ -75,11 +75,36 @@ pyo3::create_exception!(
     "A NaN or infinite input or result; attributes what (the quantity) and joint."
 );
 
+pyo3::create_exception!(
+    neurobarrier,
+    ModelWarning,
+    pyo3::exceptions::PyUserWarning,
+    "A URDF loaded but is physically suspect (a non-PSD or triangle-violating inertia, a \
+     tensor without mass, a singular M(0), ...): issued by warnings.warn once per finding, \
+     naming the link or joint; `strict_inertia=True` refuses the inertia classes instead."
+);
+
+/// Issues each of `model`'s load warnings as a Python `ModelWarning`
+/// (`warnings.warn`, attributed to the caller's line).
+///
+/// # Errors
+/// The warnings filter turned the warning into an exception (`-W error`).
+pub fn warn_model(py: Python<'_>, model: &robot_model::Model) -> PyResult<()> {
+    let category = py.get_type::<ModelWarning>();
+    for w in model.warnings() {
+        let text = std::ffi::CString::new(w.to_string().replace('\0', " "))
+            .unwrap_or_else(|_| c"(unprintable warning)".to_owned());
+        PyErr::warn(py, &category, &text, 1)?;
+    }
+    Ok(())
+}
+
 /// Adds the exception classes to the module.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("NeurobarrierError", py.get_type::<NeurobarrierError>())?;
     m.add("ModelError", py.get_type::<ModelError>())?;
+    m.add("ModelWarning", py.get_type::<ModelWarning>())?;
     m.add("ConfigError", py.get_type::<ConfigError>())?;
     m.add("ScenarioError", py.get_type::<ScenarioError>())?;
     m.add("SimulationError", py.get_type::<SimulationError>())?;

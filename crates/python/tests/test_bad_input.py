@@ -201,3 +201,34 @@ def test_fuzz_never_panics(model):
                 ctor(gains)
             except Exception:
                 pass
+
+
+BAD_URDF = ROOT / "tests" / "bad-inputs" / "urdf"
+
+
+@pytest.mark.parametrize(
+    "name, words",
+    [
+        ("TriangleInequality--moments-0.01-0.01-0.03.urdf", "triangle"),
+        ("InertiaNotPositiveSemidefinite--negative-moment.urdf", "positive"),
+    ],
+)
+def test_a_suspect_inertia_loads_with_a_model_warning_and_strict_refuses_it(name, words):
+    # Pinocchio loads these files; so do we, saying what is suspect, once per finding.
+    path = BAD_URDF / name
+    with pytest.warns(nb.ModelWarning) as record:
+        m = nb.Model.from_urdf(path)
+    assert m.nv >= 1
+    texts = [str(w.message) for w in record if issubclass(w.category, nb.ModelWarning)]
+    assert any(words in t.lower() for t in texts), texts
+    assert issubclass(nb.ModelWarning, UserWarning)
+    with pytest.raises(nb.ModelError):
+        nb.Model.from_urdf(path, strict_inertia=True)
+    # The same from a string.
+    with pytest.warns(nb.ModelWarning):
+        nb.Model.from_urdf_string(path.read_text())
+
+
+def test_a_clean_urdf_issues_no_model_warning(recwarn):
+    nb.Model.from_urdf(URDF)
+    assert not [w for w in recwarn if issubclass(w.category, nb.ModelWarning)]

@@ -25,6 +25,11 @@ class NeurobarrierError(ValueError):
 class ModelError(NeurobarrierError):
     """A URDF could not be loaded; the message is the loader's (file, joint, link, attribute)."""
 
+class ModelWarning(UserWarning):
+    """A URDF loaded but is physically suspect (non-PSD or triangle-violating inertia,
+    a tensor without mass, a singular M(0), ...); one ``warnings.warn`` per finding,
+    naming the link or joint. ``strict_inertia=True`` refuses the inertia classes."""
+
 class ConfigError(NeurobarrierError):
     """Invalid controller gains or network settings (quantity, joint, value)."""
 
@@ -73,8 +78,9 @@ class Model:
     ) -> "Model":
         """Loads a URDF file; ``lock`` fixes joints at positions (rad or m);
         ``gravity`` (3,) m/s² in the world frame, default [0, 0, -9.81];
-        ``strict_inertia`` refuses massless moving links (robot-model's
-        ``LoadOptions::strict_inertia``). Raises ``ModelError``."""
+        ``strict_inertia`` refuses physically suspect inertias that otherwise load
+        with a ``ModelWarning`` (robot-model's ``LoadOptions::strict_inertia``).
+        Raises ``ModelError``; issues one ``ModelWarning`` per load warning."""
     @staticmethod
     def from_urdf_string(
         text: str,
