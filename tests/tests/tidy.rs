@@ -78,6 +78,39 @@ fn no_ignored_or_should_panic_tests() {
     assert!(hits.is_empty(), "banned test attributes: {hits:#?}");
 }
 
+/// Every allocation test counts through the one per-thread counter
+/// (`crates/alloc-count`, issue 21): a file that installs a global allocator
+/// installs `alloc_count::CountingAllocator`, not a counter of its own (a
+/// process-wide counter counts other test threads' allocations).
+#[test]
+fn every_counting_allocator_is_the_shared_per_thread_one() {
+    // Built from pieces so that this file does not match itself.
+    let attr = concat!("#[", "global_allocator]");
+    let own = workspace_root().join("crates/alloc-count");
+    let mut seen = 0;
+    let mut copies = Vec::new();
+    for f in all_rust_files() {
+        let text = std::fs::read_to_string(&f).expect("readable source");
+        if !text.contains(attr) || f.starts_with(&own) {
+            continue;
+        }
+        seen += 1;
+        if !text.contains("CountingAllocator = CountingAllocator")
+            || text.contains(concat!("impl ", "GlobalAlloc"))
+        {
+            copies.push(f.display().to_string());
+        }
+    }
+    assert!(
+        seen >= 4,
+        "found {seen} allocation tests: is the walk broken?"
+    );
+    assert!(
+        copies.is_empty(),
+        "allocation tests with their own counter (use alloc_count::CountingAllocator): {copies:#?}"
+    );
+}
+
 // ------------------------------------------------------------ file sizes --
 
 /// Longest hand-written source file allowed, lines.

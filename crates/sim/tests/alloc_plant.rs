@@ -1,60 +1,18 @@
 //! No allocation per step through the plant interface: `Integrated` of a
 //! `Dynamics` (sim's RK4), a `Plant` implemented directly (a held-state
 //! plant advanced by closed form), the analysis observer on and off, and the
-//! model-free `ExternalLoop`. The counter is per thread (a const-initialised
-//! thread-local, which needs no allocation), so the harness's own threads
-//! and any other test are not counted.
+//! model-free `ExternalLoop`. Counted by the workspace's per-thread counting
+//! allocator (`neurobarrier-alloc-count`), so the harness's own threads and
+//! any other test are not counted.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::path::Path;
 
+use alloc_count::{CountingAllocator, count_allocations as counted};
 use neurobarrier_sim::{Integrated, Plant, Simulation};
 
-struct Counting;
-
-thread_local! {
-    /// Counting on for this thread.
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    /// Allocations of this thread while counting.
-    static ALLOCS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn note() {
-    // try_with: no panic during thread teardown
-    let _ = COUNTING.try_with(|c| {
-        if c.get() {
-            let _ = ALLOCS.try_with(|a| a.set(a.get() + 1));
-        }
-    });
-}
-
-/// Counts `f`'s allocations on this thread.
-fn counted<T>(f: impl FnOnce() -> T) -> (T, usize) {
-    ALLOCS.with(|a| a.set(0));
-    COUNTING.with(|c| c.set(true));
-    let r = f();
-    COUNTING.with(|c| c.set(false));
-    (r, ALLOCS.with(Cell::get))
-}
-
-#[allow(unsafe_code)]
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        note();
-        unsafe { System.realloc(p, l, n) }
-    }
-}
-
+// Counts the allocations of the measuring thread only, not the harness's.
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 fn scenario() -> neurobarrier_sim::Scenario {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
