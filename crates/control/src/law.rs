@@ -33,8 +33,9 @@ use nn::RbfNetwork;
 #[derive(Debug, Clone)]
 pub struct Core<N> {
     layout: InputLayout,
-    /// The discrete scheme of [`Controller::adapt`], kept without a network
-    /// too (a law's own adaptive state may follow it).
+    /// The discrete scheme of [`Controller::adapt`], for the network and a
+    /// law's own adaptive state alike (the only copy: the network's update
+    /// reads it from here).
     scheme: AdaptScheme,
     pub(crate) nn: Option<NnState<N>>,
     pub(crate) diag: Diagnostics,
@@ -71,7 +72,7 @@ impl<N: RbfNetwork> Core<N> {
         let nn_dim = if nn.is_some() { D_PER_JOINT * n } else { 0 };
         Ok(Self {
             layout,
-            scheme: nn.as_ref().map_or(AdaptScheme::default(), |s| s.scheme),
+            scheme: AdaptScheme::default(),
             nn,
             diag: Diagnostics::with_extra(n, nn_dim, extra),
         })
@@ -114,24 +115,16 @@ impl<N: RbfNetwork> Core<N> {
         self.nn.as_ref().map_or(&[], |s| &s.s)
     }
 
-    /// The discrete adaptation scheme (`None` without a network).
-    pub fn adapt_scheme(&self) -> Option<AdaptScheme> {
-        self.nn.as_ref().map(|s| s.scheme)
-    }
-
-    /// The discrete scheme set for [`Controller::adapt`], with or without a
+    /// The discrete scheme of [`Controller::adapt`], with or without a
     /// network (default [`AdaptScheme::ExactZoh`]).
-    pub fn scheme(&self) -> AdaptScheme {
+    pub fn adapt_scheme(&self) -> AdaptScheme {
         self.scheme
     }
 
     /// Sets the discrete scheme of [`Controller::adapt`] (for the network
-    /// and for a law's own state that reads [`Core::scheme`]).
+    /// and for a law's own state that reads [`Core::adapt_scheme`]).
     pub fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
         self.scheme = scheme;
-        if let Some(nn) = &mut self.nn {
-            nn.scheme = scheme;
-        }
     }
 
     /// Sets the per-dimension input scale (length `4n`, every entry finite
@@ -144,11 +137,7 @@ impl<N: RbfNetwork> Core<N> {
         let n = self.dof();
         match &mut self.nn {
             Some(nn) => nn.set_scale(scale),
-            None => crate::validation::check_len(
-                "input scale (4n)",
-                crate::network_part::D_PER_JOINT * n,
-                scale.len(),
-            ),
+            None => crate::validation::check_len("input scale (4n)", D_PER_JOINT * n, scale.len()),
         }
     }
 
@@ -170,7 +159,13 @@ impl<N: RbfNetwork> Core<N> {
                 alpha: &d.alpha,
                 alpha_dot: &d.alpha_dot,
             };
-            nn.eval(sig, &mut d.nn_input, &mut d.tau1, &mut d.weight_norms);
+            nn.eval(
+                self.scheme,
+                sig,
+                &mut d.nn_input,
+                &mut d.tau1,
+                &mut d.weight_norms,
+            );
             for ((t, t2), t1) in tau.iter_mut().zip(&d.tau2).zip(&d.tau1) {
                 *t = t2 + t1;
                 finite &= t.is_finite();
@@ -270,23 +265,14 @@ pub trait Law {
     }
 
     /// Selects the discrete scheme of [`Controller::adapt`] (default
-    /// [`AdaptScheme::ExactZoh`]); no-op without a network.
+    /// [`AdaptScheme::ExactZoh`]) for the network and the law's own state
+    /// ([`Core::set_adapt_scheme`]).
     fn with_adapt_scheme(mut self, scheme: AdaptScheme) -> Self
     where
         Self: Sized,
     {
         self.core_mut().set_adapt_scheme(scheme);
         self
-    }
-
-    /// Sets the discrete scheme of [`Controller::adapt`].
-    fn set_adapt_scheme(&mut self, scheme: AdaptScheme) {
-        self.core_mut().set_adapt_scheme(scheme);
-    }
-
-    /// The discrete adaptation scheme (`None` without a network).
-    fn adapt_scheme(&self) -> Option<AdaptScheme> {
-        self.core().adapt_scheme()
     }
 
     /// Per-dimension input scaling: the network sees `Z_j = c_j ξ_j`
@@ -303,11 +289,6 @@ pub trait Law {
     {
         self.core_mut().set_input_scale(scale)?;
         Ok(self)
-    }
-
-    /// The network input layout.
-    fn layout(&self) -> InputLayout {
-        self.core().layout()
     }
 
     /// The network part (structure, current weights, law), if any.
@@ -368,7 +349,7 @@ impl<C: Law> Controller for C {
     fn adapt(&mut self, dt: f64) {
         let core = self.core_mut();
         if let Some(nn) = &mut core.nn {
-            nn.adapt(dt, &core.diag.z);
+            nn.adapt(core.scheme, dt, &core.diag.z);
         }
         self.adapt_law(dt);
     }

@@ -61,11 +61,11 @@ impl RbfNetwork for NoNetwork {
 }
 
 /// Controller-side state of a network part: the part (structure, weights, law),
-/// the update scheme, the input scaling and scratch buffers.
+/// the input scaling and scratch buffers. The update scheme is the
+/// controller's ([`Core`](crate::law::Core) holds it; `eval` and `adapt` take it).
 #[derive(Debug, Clone)]
 pub(crate) struct NnState<N> {
     pub(crate) part: NetworkPart<N>,
-    pub(crate) scheme: AdaptScheme,
     /// Per-dimension input scale, length `4n` (identity by default).
     pub(crate) scale: Vec<f64>,
     /// Held regressor `S(Z)` of the last compute (scratch).
@@ -583,7 +583,6 @@ impl<N: RbfNetwork> NnState<N> {
         let nw = rows * n;
         Ok(Self {
             part,
-            scheme: AdaptScheme::default(),
             scale: vec![1.0; D_PER_JOINT * n],
             s: vec![0.0; rows],
             zoh_dt: f64::NAN,
@@ -618,10 +617,12 @@ impl<N: RbfNetwork> NnState<N> {
     /// [`adapt`](Self::adapt) are cached, the same pass writes the update
     /// `Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S z` with this `S` and `z`
     /// (the error `z` of the step, length n) into `next` and marks it
-    /// `pending`; `adapt` at that `dt` then only swaps it in.
+    /// `pending` (`scheme` [`AdaptScheme::ExactZoh`] only); `adapt` at that
+    /// `dt` then only swaps it in.
     #[inline]
     pub(crate) fn eval(
         &mut self,
+        scheme: AdaptScheme,
         sig: InputSignals<'_>,
         zin: &mut [f64],
         tau1: &mut [f64],
@@ -633,7 +634,7 @@ impl<N: RbfNetwork> NnState<N> {
             rows * tau1.len(),
             "weights vs regressor"
         );
-        let speculate = self.scheme == AdaptScheme::ExactZoh && !self.zoh_dt.is_nan();
+        let speculate = scheme == AdaptScheme::ExactZoh && !self.zoh_dt.is_nan();
         let arch = self.arch;
         arch.dispatch(FusedOp {
             st: self,
@@ -651,21 +652,21 @@ impl<N: RbfNetwork> NnState<N> {
         self.s.iter_mut().for_each(|v| *v = 0.0);
     }
 
-    /// One discrete step of (50) over `dt` with `S` (held) and `z`.
+    /// One discrete step of (50) by `scheme` over `dt` with `S` (held) and `z`.
     #[track_caller]
-    pub(crate) fn adapt(&mut self, dt: f64, z: &[f64]) {
+    pub(crate) fn adapt(&mut self, scheme: AdaptScheme, dt: f64, z: &[f64]) {
         assert!(
             dt.is_finite() && dt >= 0.0,
             "adapt: dt must be finite and >= 0, got {dt}"
         );
         let pending = std::mem::replace(&mut self.pending, false);
-        if pending && dt == self.zoh_dt && self.scheme == AdaptScheme::ExactZoh {
+        if pending && dt == self.zoh_dt && scheme == AdaptScheme::ExactZoh {
             // Computed by `eval` from these weights, this S and z, bit for bit
             // the update below.
             std::mem::swap(&mut self.part.weights, &mut self.next);
             return;
         }
-        match self.scheme {
+        match scheme {
             AdaptScheme::ExplicitEuler => {
                 let p = &mut self.part;
                 p.network

@@ -182,7 +182,7 @@ impl<N: RbfNetwork> Law for LeakyIntegralBackstepping<N> {
         }
     }
 
-    /// `ŵ` over `dt` with `z` held, by [`Core::scheme`].
+    /// `ŵ` over `dt` with `z` held, by [`Core::adapt_scheme`].
     fn adapt_law(&mut self, dt: f64) {
         assert!(
             dt.is_finite() && dt >= 0.0,
@@ -190,7 +190,7 @@ impl<N: RbfNetwork> Law for LeakyIntegralBackstepping<N> {
         );
         let p = &self.params;
         let z = &self.core.diagnostics().z;
-        match self.core.scheme() {
+        match self.core.adapt_scheme() {
             AdaptScheme::ExactZoh => {
                 if dt != self.zoh_dt {
                     for i in 0..self.w.len() {
