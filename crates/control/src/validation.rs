@@ -1,11 +1,16 @@
 //! Validation of settings (typed [`ConfigError`]s) and of step inputs (typed
 //! [`StepError`]s): Assumption 1 (6), the initial state, conditions (57)–(58).
+//! The per-value checks ([`check_finite`], [`check_positive`], [`check_len`],
+//! [`check_k1_k2`]) are public for laws written outside control.
 
 use crate::controller::Reference;
 use crate::error::{ConfigError, StepError};
 
 /// `Ok` if `v` is finite, else [`ConfigError::NonFinite`] naming `what` and `joint`.
-pub(crate) fn check_finite(what: &'static str, joint: usize, v: f64) -> Result<(), ConfigError> {
+///
+/// # Errors
+/// [`ConfigError::NonFinite`].
+pub fn check_finite(what: &'static str, joint: usize, v: f64) -> Result<(), ConfigError> {
     if v.is_finite() {
         Ok(())
     } else {
@@ -18,7 +23,11 @@ pub(crate) fn check_finite(what: &'static str, joint: usize, v: f64) -> Result<(
 }
 
 /// `Ok` if `v` is finite and `> 0`.
-pub(crate) fn check_positive(what: &'static str, joint: usize, v: f64) -> Result<(), ConfigError> {
+///
+/// # Errors
+/// [`ConfigError::NonFinite`], then [`ConfigError::NotPositive`], naming
+/// `what` and `joint`.
+pub fn check_positive(what: &'static str, joint: usize, v: f64) -> Result<(), ConfigError> {
     check_finite(what, joint, v)?;
     if v > 0.0 {
         Ok(())
@@ -31,11 +40,11 @@ pub(crate) fn check_positive(what: &'static str, joint: usize, v: f64) -> Result
     }
 }
 
-pub(crate) fn check_len(
-    what: &'static str,
-    expected: usize,
-    got: usize,
-) -> Result<(), ConfigError> {
+/// `Ok` if a slice of `what` has the `expected` length (`got`).
+///
+/// # Errors
+/// [`ConfigError::Length`].
+pub fn check_len(what: &'static str, expected: usize, got: usize) -> Result<(), ConfigError> {
     if expected == got {
         Ok(())
     } else {
@@ -48,7 +57,11 @@ pub(crate) fn check_len(
 }
 
 /// `k1_i > 0` and `k2_i > 1` (57) for every joint; lengths `n`.
-pub(crate) fn check_k1_k2(k1: &[f64], k2: &[f64], n: usize) -> Result<(), ConfigError> {
+///
+/// # Errors
+/// [`ConfigError::Length`], [`ConfigError::NonFinite`],
+/// [`ConfigError::NotPositive`] (`k1`) or [`ConfigError::K2NotAboveOne`].
+pub fn check_k1_k2(k1: &[f64], k2: &[f64], n: usize) -> Result<(), ConfigError> {
     check_len("k1", n, k1.len())?;
     check_len("k2", n, k2.len())?;
     for (i, &v) in k1.iter().enumerate() {

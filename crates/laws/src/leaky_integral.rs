@@ -33,6 +33,7 @@
 use control::law::{Core, Law, plain_first_step};
 use control::registry::{LawError, LawInfo, LawParams, LawRegistry};
 use control::spec::{ControllerSpec, LawSpec, MakeLaw};
+use control::validation::{check_finite, check_k1_k2, check_len, check_positive};
 use control::{AdaptScheme, BacksteppingParams, ConfigError, NetworkPart, Reference};
 use nn::RbfNetwork;
 
@@ -72,28 +73,11 @@ pub struct LeakyIntegralBackstepping<N> {
     core: Core<N>,
 }
 
-fn check_positive(what: &'static str, v: &[f64]) -> Result<(), ConfigError> {
-    for (joint, &value) in v.iter().enumerate() {
-        if !value.is_finite() {
-            return Err(ConfigError::NonFinite { what, joint, value });
-        }
-        if value <= 0.0 {
-            return Err(ConfigError::NotPositive { what, joint, value });
-        }
-    }
-    Ok(())
-}
-
-fn check_len(what: &'static str, n: usize, v: &[f64]) -> Result<(), ConfigError> {
-    if v.len() == n {
-        Ok(())
-    } else {
-        Err(ConfigError::Length {
-            what,
-            expected: n,
-            got: v.len(),
-        })
-    }
+/// Every entry of `v` finite and `> 0` (control's per-value check).
+fn check_all_positive(what: &'static str, v: &[f64]) -> Result<(), ConfigError> {
+    v.iter()
+        .enumerate()
+        .try_for_each(|(joint, &value)| check_positive(what, joint, value))
 }
 
 impl<N: RbfNetwork> LeakyIntegralBackstepping<N> {
@@ -109,12 +93,8 @@ impl<N: RbfNetwork> LeakyIntegralBackstepping<N> {
         layout: control::InputLayout,
     ) -> Result<Self, ConfigError> {
         let n = params.gains.k1.len();
-        // the gains' checks are BacksteppingController's own
-        control::BacksteppingController::<control::NoNetwork>::new(
-            params.gains.clone(),
-            None,
-            layout,
-        )?;
+        // the gains' checks are BacksteppingController's own (57)
+        check_k1_k2(&params.gains.k1, &params.gains.k2, n)?;
         if let Some(p) = &network {
             return Err(ConfigError::Length {
                 what: "network nodes (backstepping_leaky_integral has its own integral, no network)",
@@ -122,17 +102,13 @@ impl<N: RbfNetwork> LeakyIntegralBackstepping<N> {
                 got: p.network.num_nodes(),
             });
         }
-        check_len("q_i", n, &params.q)?;
-        check_len("theta_i", n, &params.theta)?;
-        check_len("initial_integral", n, &params.initial)?;
-        check_positive("q_i", &params.q)?;
-        check_positive("theta_i", &params.theta)?;
-        if let Some(joint) = params.initial.iter().position(|v| !v.is_finite()) {
-            return Err(ConfigError::NonFinite {
-                what: "initial_integral",
-                joint,
-                value: params.initial[joint],
-            });
+        check_len("q_i", n, params.q.len())?;
+        check_len("theta_i", n, params.theta.len())?;
+        check_len("initial_integral", n, params.initial.len())?;
+        check_all_positive("q_i", &params.q)?;
+        check_all_positive("theta_i", &params.theta)?;
+        for (joint, &value) in params.initial.iter().enumerate() {
+            check_finite("initial_integral", joint, value)?;
         }
         let core = Core::with_extra(n, None, layout, EXTRA)?;
         Ok(Self {
@@ -408,6 +384,45 @@ mod tests {
                 joint: 0,
                 ..
             })
+        ));
+        // the gains as BacksteppingController checks them (57), then lengths
+        // and the integral's own values, each naming its joint
+        let refused = |edit: &dyn Fn(&mut LeakyIntegralParams)| {
+            let mut p = law(1.0, 1.0).params().clone();
+            edit(&mut p);
+            LeakyIntegralBackstepping::<NoNetwork>::new(p, None, Default::default()).unwrap_err()
+        };
+        assert!(matches!(
+            refused(&|p| p.gains.k2[0] = 1.0),
+            ConfigError::K2NotAboveOne { joint: 0, .. }
+        ));
+        assert!(matches!(
+            refused(&|p| p.gains.k1[0] = -2.0),
+            ConfigError::NotPositive { what: "k1", joint: 0, value } if value == -2.0
+        ));
+        assert!(matches!(
+            refused(&|p| p.q.push(1.0)),
+            ConfigError::Length {
+                what: "q_i",
+                expected: 1,
+                got: 2
+            }
+        ));
+        assert!(matches!(
+            refused(&|p| p.q[0] = f64::INFINITY),
+            ConfigError::NonFinite {
+                what: "q_i",
+                joint: 0,
+                ..
+            }
+        ));
+        assert!(matches!(
+            refused(&|p| p.initial[0] = f64::NAN),
+            ConfigError::NonFinite {
+                what: "initial_integral",
+                joint: 0,
+                ..
+            }
         ));
         let mut r = LawRegistry::<()>::with_builtins();
         register(&mut r).unwrap();
