@@ -183,19 +183,9 @@ impl LawParams {
         self.entries.insert(key.to_owned(), value);
     }
 
-    /// The law these keys are for.
-    pub fn law(&self) -> &str {
-        &self.law
-    }
-
     /// The keys not taken yet.
     pub fn keys(&self) -> impl Iterator<Item = &str> {
         self.entries.keys().map(String::as_str)
-    }
-
-    /// True when no key is left.
-    pub fn is_empty(&self) -> bool {
-        self.entries.is_empty()
     }
 
     fn wrong(&self, key: &str, expected: &'static str, got: &ParamValue) -> LawError {
@@ -471,7 +461,7 @@ impl<C> LawRegistry<C> {
 
     /// What law `name` declares, if registered.
     pub fn info(&self, name: &str) -> Option<&LawInfo> {
-        self.entries.iter().map(|(i, _)| i).find(|i| i.name == name)
+        self.entry(name).map(|(i, _)| i)
     }
 
     /// [`LawError::Unknown`] unless `name` is registered.
@@ -479,10 +469,18 @@ impl<C> LawRegistry<C> {
     /// # Errors
     /// [`LawError::Unknown`], listing the known names.
     pub fn lookup(&self, name: &str) -> Result<&LawInfo, LawError> {
-        self.info(name).ok_or_else(|| LawError::Unknown {
+        self.info(name).ok_or_else(|| self.unknown(name))
+    }
+
+    fn entry(&self, name: &str) -> Option<&(LawInfo, Factory<C>)> {
+        self.entries.iter().find(|(i, _)| i.name == name)
+    }
+
+    fn unknown(&self, name: &str) -> LawError {
+        LawError::Unknown {
             name: name.to_owned(),
             known: self.names(),
-        })
+        }
     }
 
     /// The description of law `name` from its keys `params`: the factory
@@ -498,14 +496,8 @@ impl<C> LawRegistry<C> {
         args: &LawArgs<'_, C>,
         mut params: LawParams,
     ) -> Result<LawSpec, LawError> {
-        self.lookup(name)?;
-        let (_, factory) = self
-            .entries
-            .iter()
-            .find(|(i, _)| i.name == name)
-            .expect("looked up");
+        let (info, factory) = self.entry(name).ok_or_else(|| self.unknown(name))?;
         // a key the law does not declare is reported before its factory runs
-        let info = self.lookup(name)?;
         if let Some(key) = params.keys().find(|k| !info.keys.iter().any(|d| d == k)) {
             return Err(self.unused(name, key));
         }
