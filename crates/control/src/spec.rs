@@ -575,12 +575,12 @@ impl ControllerSpec {
         }
     }
 
-    /// The scheme, then the input scale (identity when empty).
+    /// The scheme, then the input scale (when empty, the identity every
+    /// [`crate::Core`] starts with is kept).
     fn finish<L: Law>(&self, law: L) -> Result<L, ConfigError> {
         let law = law.with_adapt_scheme(self.adapt_scheme);
         if self.input_scale.is_empty() {
-            let identity = vec![1.0; crate::INPUTS_PER_JOINT * self.dof()];
-            law.with_input_scale(&identity)
+            Ok(law)
         } else {
             law.with_input_scale(&self.input_scale)
         }
