@@ -133,7 +133,6 @@ impl PyController {
 }
 
 /// The iBLF controller (48): `τ = −Ŵᵀ S(Z) + τ2`, barrier `|x1_i| < ka_i`.
-#[allow(clippy::too_many_arguments)]
 fn iblf_controller(
     k1: &Bound<'_, PyAny>,
     k2: &Bound<'_, PyAny>,
