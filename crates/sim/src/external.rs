@@ -171,22 +171,23 @@ impl ExternalLoop {
     /// As [`new`](Self::new), with the model-dependent analysis on
     /// (`analysis = true`: the scenario's [`RigidBodyPlant`] is kept as its
     /// model) or off (no model is kept; `V2(0)`, `λ(M)` and the
-    /// approximation samples are absent, and the metrics say so).
-    /// (Setup goes through [`Simulation::new`], which builds the scenario's
-    /// plant; it is dropped before this returns.)
+    /// approximation samples are absent, and the metrics say so). The loop
+    /// is built once, on the external plant: no plant is integrated or
+    /// built only to be dropped.
     ///
     /// # Errors
     /// As [`Simulation::new`].
     pub fn with_analysis(s: &Scenario, analysis: bool) -> Result<Self, SimError> {
+        let (ctrl, mut opts) = Simulation::scenario_parts(s)?;
+        opts.model_analysis = analysis;
         let link = s.disturbance_link().map(str::to_owned);
         let plant = if analysis {
             ExternalPlant::with_model(link, s.plant())
         } else {
             ExternalPlant::new(s.dof(), link, s.force(s.seed))
         };
-        let sim = Simulation::new(s)?
-            .with_options(|o| o.model_analysis = analysis)?
-            .with_plant(plant)?;
+        let sim =
+            Simulation::from_parts(plant, ctrl, s.reference().clone(), s.x1_0(), s.x2_0(), opts)?;
         Ok(Self::from_simulation(sim))
     }
 }

@@ -199,6 +199,18 @@ impl Simulation {
     /// [`SimError::Scenario`] if the controller cannot be built (cannot
     /// happen for a scenario that validated, except when memory runs out).
     pub fn new(s: &Scenario) -> Result<Self, SimError> {
+        let (ctrl, opts) = Self::scenario_parts(s)?;
+        let plant = Integrated::new(s.plant(), s.dt())?;
+        Simulation::from_parts(plant, ctrl, s.reference().clone(), s.x1_0(), s.x2_0(), opts)
+    }
+
+    /// The scenario's controller (built from [`Scenario::controller_spec`],
+    /// wrapped in the measurement noise when the scenario has some) and its
+    /// [`LoopOptions`] (model analysis on): what [`new`](Self::new) and
+    /// [`ExternalLoop`](crate::ExternalLoop) put around their plants.
+    pub(crate) fn scenario_parts(
+        s: &Scenario,
+    ) -> Result<(Box<dyn Controller + Send>, LoopOptions), SimError> {
         let spec = s.controller_spec();
         let ctrl = spec.build().map_err(|error| ScenarioError::Control {
             source_name: s.source_name().to_owned(),
@@ -216,7 +228,6 @@ impl Simulation {
         } else {
             ctrl
         };
-        let plant = Integrated::new(s.plant(), s.dt())?;
         let opts = LoopOptions {
             name: s.name().to_owned(),
             joint_names: s.joint_names(),
@@ -247,7 +258,7 @@ impl Simulation {
                     .map(|n| (n.q.clone(), n.theta.clone())),
             }),
         };
-        Simulation::from_parts(plant, ctrl, s.reference().clone(), s.x1_0(), s.x2_0(), opts)
+        Ok((ctrl, opts))
     }
 }
 
