@@ -159,6 +159,19 @@ impl Ctx<'_> {
         }
     }
 
+    /// A list of one finite value per joint: `v` of length `n` (else
+    /// [`ScenarioError::Dimension`]), every entry finite (else
+    /// [`ScenarioError::Invalid`] naming `field[i]` and the joint).
+    pub(super) fn joint_values(
+        &self,
+        field: &str,
+        v: &[f64],
+        n: usize,
+    ) -> Result<(), ScenarioError> {
+        self.dim(field, n, v.len())?;
+        self.finite(field, v)
+    }
+
     pub(super) fn per_joint(
         &self,
         field: &str,

@@ -214,12 +214,10 @@ pub(super) fn validate_initial(
     init: &crate::config::InitialConfig,
     n: usize,
 ) -> Result<Vec<f64>, ScenarioError> {
-    cx.dim("initial.x1", n, init.x1.len())?;
-    cx.finite("initial.x1", &init.x1)?;
+    cx.joint_values("initial.x1", &init.x1, n)?;
     match &init.x2 {
         Some(v) => {
-            cx.dim("initial.x2", n, v.len())?;
-            cx.finite("initial.x2", v)?;
+            cx.joint_values("initial.x2", v, n)?;
             Ok(v.clone())
         }
         None => Ok(vec![0.0; n]),
@@ -247,8 +245,7 @@ pub(super) fn validate_gains(
                     "[controller] needs `k1` and `k2`",
                 ));
             }
-            cx.dim(f, n, v.len())?;
-            cx.finite(f, v)?;
+            cx.joint_values(f, v, n)?;
         }
     } else {
         for (f, v) in gains {
@@ -301,12 +298,10 @@ pub(super) fn validate_barrier(
     }
     match (&c.k_a, &c.k_a_from_urdf_limits) {
         (Some(ka), None) => {
-            cx.dim("controller.k_a", n, ka.len())?;
-            cx.finite("controller.k_a", ka)?;
+            cx.joint_values("controller.k_a", ka, n)?;
             let centre = match &c.barrier_centre {
                 Some(cen) => {
-                    cx.dim("controller.barrier_centre", n, cen.len())?;
-                    cx.finite("controller.barrier_centre", cen)?;
+                    cx.joint_values("controller.barrier_centre", cen, n)?;
                     cen.clone()
                 }
                 None => vec![0.0; n],
@@ -448,8 +443,7 @@ pub(super) fn validate_law_keys(
 ) -> Result<Vec<f64>, ScenarioError> {
     let kb = match &c.k_b {
         Some(kb) => {
-            cx.dim("controller.k_b", n, kb.len())?;
-            cx.finite("controller.k_b", kb)?;
+            cx.joint_values("controller.k_b", kb, n)?;
             kb.clone()
         }
         None => ka.iter().zip(kc1).map(|(a, c)| a - c).collect(),
