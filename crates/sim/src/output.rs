@@ -17,8 +17,9 @@ use crate::run::{RunOutput, run};
 use crate::scenario::Scenario;
 
 // The generic IO this module builds on lives in the IO layer, `neurobarrier-fileio`;
-// re-exported here so that `sim::output::…` keeps naming the whole output story.
-pub use fileio::atomic::{temp_path_for, write_atomic};
+// re-exported here so that `sim::output::…` keeps naming the whole output story
+// (each name is used through this path: by experiments, xtask, the tests or sim).
+pub use fileio::atomic::write_atomic;
 pub use fileio::provenance::{git_commit, git_dirty, utc_now};
 pub use fileio::staged::{
     CommitPhase, OUTPUT_MARKER, StagedDir, check_component, recover, sanitise_component,
