@@ -145,11 +145,8 @@ pub struct Simulation<
     ctrl: Box<C>,
     reference: SinusoidReference,
     n: usize,
-    dt: f64,
-    period: f64,
+    /// Plant steps `dt` per controller period (the weights' RK4 steps).
     substeps: usize,
-    periods: usize,
-    scheme: WeightScheme,
     /// `x1(0)` (rad), for the bounds report.
     x1_0: Vec<f64>,
     /// `x2(0)` (rad/s), for [`Simulation::with_plant`].
@@ -158,7 +155,8 @@ pub struct Simulation<
     x1c: Vec<f64>,
     /// `x_d − c`, the controller's `x_d`.
     xdc: Vec<f64>,
-    /// `[x1; x2]` at the current sample, copied from the plant.
+    /// `[x1; x2]` at the current sample, copied from the plant (the
+    /// observer borrows the plant mutably while it reads the state).
     y: Vec<f64>,
     tau: Vec<f64>,
     xd: Vec<f64>,
@@ -169,7 +167,6 @@ pub struct Simulation<
     k: usize,
     done: bool,
     trace: Trace,
-    decimation: usize,
     acc: Accumulator,
     analysis: Analysis,
     step_ns: Vec<u64>,
@@ -344,25 +341,18 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             periods,
         );
         plant.set_state(x1_0, x2_0);
-        let mut y = vec![0.0; 2 * n];
-        y[..n].copy_from_slice(x1_0);
-        y[n..].copy_from_slice(x2_0);
         let wlen = ctrl.adaptive_len();
         let nodes = wlen.checked_div(n).unwrap_or(0);
         Ok(Self {
             plant,
             reference,
             n,
-            dt: opts.dt,
-            period: opts.controller_period,
             substeps,
-            periods,
-            scheme: opts.weights,
             x1_0: x1_0.to_vec(),
             x2_0: x2_0.to_vec(),
             x1c: vec![0.0; n],
             xdc: vec![0.0; n],
-            y,
+            y: vec![0.0; 2 * n],
             tau: vec![0.0; n],
             xd: vec![0.0; n],
             xd_dot: vec![0.0; n],
@@ -372,7 +362,6 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             k: 0,
             done: false,
             trace: Trace::with_capacity(n, rows),
-            decimation,
             acc: Accumulator::new(n, opts.metrics_window),
             analysis,
             step_ns: crate::trace::prefaulted(periods / STEP_TIMING_STRIDE + 2),
@@ -464,7 +453,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             return false;
         }
         let t = self.time();
-        self.plant.advance(t, self.period, &self.tau);
+        self.plant.advance(t, self.opts.controller_period, &self.tau);
         let p = &self.plant;
         if p.x1().iter().chain(p.x2()).any(|x| !x.is_finite()) {
             self.outcome = Outcome::PlantDiverged { t };
@@ -487,7 +476,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         }
         let n = self.n;
         let k = self.k;
-        let t = k as f64 * self.period;
+        let t = k as f64 * self.opts.controller_period;
         self.plant.sample(t);
         self.reference
             .eval_into(t, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
@@ -533,9 +522,9 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.done = true;
             return false;
         }
-        let last = k == self.periods;
-        if !last && self.scheme == WeightScheme::ZohExact {
-            self.ctrl.adapt(self.period);
+        let last = k == self.opts.periods;
+        if !last && self.opts.weights == WeightScheme::ZohExact {
+            self.ctrl.adapt(self.opts.controller_period);
         }
         if let Some(clock) = clock {
             self.step_ns.push(clock.elapsed().as_nanos() as u64);
@@ -563,7 +552,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 None => self.analysis.lost_model(),
             }
         }
-        if k.is_multiple_of(self.decimation) || last {
+        if k.is_multiple_of(self.opts.trace_decimation) || last {
             self.trace.push(Row {
                 t,
                 signals: [
@@ -584,15 +573,15 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.done = true;
             return false;
         }
-        if self.scheme == WeightScheme::Rk4 && !self.wbuf.is_empty() {
+        if self.opts.weights == WeightScheme::Rk4 && !self.wbuf.is_empty() {
             self.wbuf.copy_from_slice(self.ctrl.adaptive_state());
             let ctrl = &self.ctrl;
             for s in 0..self.substeps {
-                let ts = t + s as f64 * self.dt;
+                let ts = t + s as f64 * self.opts.dt;
                 self.rk_w.step(
                     |_, w, dw| ctrl.adaptive_derivative(w, dw),
                     ts,
-                    self.dt,
+                    self.opts.dt,
                     &mut self.wbuf,
                 );
             }
@@ -613,7 +602,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
 
     /// `t_k = k·T_c` (s): the time of the next controller sample.
     pub fn time(&self) -> f64 {
-        self.k as f64 * self.period
+        self.k as f64 * self.opts.controller_period
     }
 
     /// The torque `τ` (N·m, length n) of the last sample, held until the next.
@@ -631,7 +620,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         }
         if x1.iter().chain(x2).any(|x| !x.is_finite()) {
             self.outcome = Outcome::PlantDiverged {
-                t: self.k.saturating_sub(1) as f64 * self.period,
+                t: self.k.saturating_sub(1) as f64 * self.opts.controller_period,
             };
             self.done = true;
             return false;
