@@ -62,8 +62,7 @@ dt = 0.001
 /// A fresh directory of one test's own (a unique name, so no other test or
 /// process shares it), removed when the case drops.
 struct Case {
-    dir: PathBuf,
-    _tmp: tempfile::TempDir,
+    tmp: tempfile::TempDir,
 }
 
 impl Case {
@@ -72,17 +71,19 @@ impl Case {
             .prefix(&format!("nb-bad-{tag}-"))
             .tempdir()
             .unwrap();
-        Self {
-            dir: tmp.path().to_path_buf(),
-            _tmp: tmp,
-        }
+        Self { tmp }
+    }
+
+    /// The case's directory.
+    fn dir(&self) -> &Path {
+        self.tmp.path()
     }
 
     /// Writes `text`, runs the load → run → write pipeline into `out/`.
     fn run(&self, text: &str) -> (Result<sim::RunOutput, SimError>, PathBuf) {
-        let p = self.dir.join("scenario.toml");
+        let p = self.dir().join("scenario.toml");
         std::fs::write(&p, text).unwrap();
-        let out = self.dir.join("out");
+        let out = self.dir().join("out");
         (sim::simulate_file(&p, &out), out)
     }
 
@@ -311,7 +312,7 @@ fn good_scenario_writes_every_file_with_provenance() {
     );
     // The scenario copy re-loads to the same configuration.
     let copy = sim::Scenario::from_file(&out.join("scenario.toml")).expect("copy re-loads");
-    let orig = sim::Scenario::from_file(&c.dir.join("scenario.toml")).unwrap();
+    let orig = sim::Scenario::from_file(&c.dir().join("scenario.toml")).unwrap();
     assert_eq!(copy.config(), orig.config());
     assert!(copy.source_text().starts_with("# Copy of the scenario"));
 }
@@ -319,10 +320,10 @@ fn good_scenario_writes_every_file_with_provenance() {
 #[test]
 fn unusable_output_folder_is_refused_before_the_run_and_old_set_is_kept() {
     let c = Case::new("blocked");
-    let p = c.dir.join("scenario.toml");
+    let p = c.dir().join("scenario.toml");
     std::fs::write(&p, template()).unwrap();
     // `--out` naming a regular file: refused before anything runs.
-    let file = c.dir.join("a-file");
+    let file = c.dir().join("a-file");
     std::fs::write(&file, b"keep").unwrap();
     match sim::simulate_file(&p, &file) {
         Err(SimError::Output { path, reason }) => {
@@ -334,7 +335,7 @@ fn unusable_output_folder_is_refused_before_the_run_and_old_set_is_kept() {
     assert_eq!(std::fs::read(&file).unwrap(), b"keep");
     // A rerun into a used folder replaces the whole set: the first run's
     // approximation_samples.csv does not survive beside a second run without it.
-    let dir = c.dir.join("out");
+    let dir = c.dir().join("out");
     let with_fig6 = replace(
         &template(),
         "dt = 0.001\n",

@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use neurobarrier_sim::integrator::Rk4;
-use neurobarrier_sim::{ExternalLoop, Outcome, RunOutput, Scenario, SimError};
+use neurobarrier_sim::{ExternalLoop, Outcome, RigidBodyPlant, RunOutput, Scenario, SimError};
 
 fn models() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models")
@@ -23,11 +23,15 @@ fn scenario(file: &str, duration: f64, edit: impl Fn(&mut toml::Table)) -> Scena
     Scenario::from_toml_value(t.into(), &dir, "external").unwrap()
 }
 
-/// Runs `s` through an `ExternalLoop`, integrating a second copy of the
-/// scenario's plant here with `substeps` RK4 steps of `dt` per period.
-fn external_run(s: &Scenario) -> RunOutput {
+/// Runs `s` through `lp`, integrating a second copy of the scenario's plant
+/// here with `substeps` RK4 steps of `dt` per period; `each(k, lp, plant)`
+/// runs after sample `k`'s `control`, before the plant is advanced.
+fn drive(
+    s: &Scenario,
+    mut lp: ExternalLoop,
+    mut each: impl FnMut(usize, &ExternalLoop, &RigidBodyPlant),
+) -> RunOutput {
     let n = s.dof();
-    let mut lp = ExternalLoop::new(s).unwrap();
     let mut plant = s.plant();
     let mut rk = Rk4::new(2 * n);
     let mut y = [s.x1_0(), s.x2_0()].concat();
@@ -41,6 +45,7 @@ fn external_run(s: &Scenario) -> RunOutput {
             break;
         };
         tau.copy_from_slice(t);
+        each(k, &lp, &plant);
         let t0 = k as f64 * s.controller_period();
         for j in 0..s.substeps() {
             let ts = t0 + j as f64 * s.dt();
@@ -55,6 +60,11 @@ fn external_run(s: &Scenario) -> RunOutput {
         assert_eq!(lp.time(), k as f64 * s.controller_period());
     }
     lp.finish()
+}
+
+/// `s` through `ExternalLoop::new` (the analysis on).
+fn external_run(s: &Scenario) -> RunOutput {
+    drive(s, ExternalLoop::new(s).unwrap(), |_, _, _| {})
 }
 
 fn csv(out: &RunOutput) -> (Vec<u8>, Vec<u8>) {
@@ -180,32 +190,13 @@ fn without_a_model_the_loop_records_everything_else() {
     let s = scenario("xia2019-2link/paper-dcrbf.toml", 1.0, |_| {});
     assert_eq!(s.substeps(), 1);
     let internal = neurobarrier_sim::run(&s).unwrap();
-    let n = s.dof();
-    let mut lp = ExternalLoop::with_analysis(&s, false).unwrap();
+    let lp = ExternalLoop::with_analysis(&s, false).unwrap();
     assert!(lp.plant().disturbance_link().is_some());
     assert_eq!(lp.disturbance_link(), Some("tool"));
-    let mut plant = s.plant();
-    let mut rk = Rk4::new(2 * n);
-    let mut y = [s.x1_0(), s.x2_0()].concat();
-    let mut tau = vec![0.0; n];
-    let mut k = 0usize;
-    loop {
-        plant.force_mut().sample_noise();
-        let Some(t) = lp.control(&y[..n], &y[n..]).unwrap() else {
-            break;
-        };
-        tau.copy_from_slice(t);
+    let external = drive(&s, lp, |k, lp, plant| {
         // the loop's force is the plant's, noise included
         assert_eq!(lp.force(0.25 + k as f64), plant.force().at(0.25 + k as f64));
-        rk.step(
-            |tt, y, dy| plant.derivative(tt, y, &tau, dy),
-            k as f64 * s.dt(),
-            s.dt(),
-            &mut y,
-        );
-        k += 1;
-    }
-    let external = lp.finish();
+    });
     assert!(external.approximation.is_none());
     assert!(internal.approximation.is_some());
     let (ta, _) = csv(&internal);

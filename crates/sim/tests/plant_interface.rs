@@ -5,6 +5,14 @@
 //! samples and weights bit for bit. The analysis observer switched off, or a
 //! plant without a model, changes the trace by nothing and reports what it
 //! could not compute.
+//!
+//! What the bit-for-bit comparison checks is the generic path — `Integrated`
+//! of a foreign `Dynamics`, `with_plant`, the `sample` and `model` hooks, the
+//! observer's calls — against the built-in one. `UserArm` writes eqs (1)–(2)
+//! and eq. (47) with the same floating-point operations, in the same order,
+//! as `RigidBodyPlant` (another order, e.g. RNEA for `h + M α̇`, would differ
+//! by rounding and the comparison could not be exact); the equations
+//! themselves are checked against independent sources in `tests/plant.rs`.
 
 use std::path::Path;
 use std::sync::Arc;
