@@ -21,25 +21,44 @@ pub fn write(dest: &Path, bytes: &[u8]) -> Result<()> {
 /// error the temporary file is deleted and `dest` is left untouched.
 ///
 /// # Errors
-/// `produce`'s error or the rename's, with the destination as context.
+/// `produce`'s error (its own context chain kept) or the rename's
+/// [`fileio::Error`], with the destination as context.
 pub fn write_with(dest: &Path, produce: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
-    fileio::atomic::write_with(dest, |tmp| produce(tmp).map_err(IoOrOther::Other))
-        .map_err(|e| match e {
-            IoOrOther::Io(e) => anyhow::Error::new(e),
-            IoOrOther::Other(e) => e,
+    fileio::atomic::write_with(dest, produce).with_context(|| format!("writing {}", dest.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_failing_producer_keeps_its_error_and_leaves_nothing() {
+        let tmp = tempfile::Builder::new()
+            .prefix("nb-plot-atomic-")
+            .tempdir()
+            .unwrap();
+        let dest = tmp.path().join("b.png");
+        let err = write_with(&dest, |t| {
+            std::fs::write(t, b"half")?;
+            Err(anyhow::anyhow!("encoder failed")).context("drawing panel 1")
         })
-        .with_context(|| format!("writing {}", dest.display()))
-}
-
-/// The producer's error or the IO layer's (the rename), kept apart so the
-/// producer's own context chain is not wrapped twice.
-enum IoOrOther {
-    Io(fileio::Error),
-    Other(anyhow::Error),
-}
-
-impl From<fileio::Error> for IoOrOther {
-    fn from(e: fileio::Error) -> Self {
-        IoOrOther::Io(e)
+        .unwrap_err();
+        let chain: Vec<String> = err.chain().map(ToString::to_string).collect();
+        assert_eq!(
+            chain,
+            [
+                format!("writing {}", dest.display()),
+                "drawing panel 1".to_owned(),
+                "encoder failed".to_owned()
+            ]
+        );
+        assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 0);
+        // A rename onto a non-empty folder fails: the IO layer's error, the
+        // destination as context, the temporary gone.
+        std::fs::create_dir(&dest).unwrap();
+        std::fs::write(dest.join("keep"), b"k").unwrap();
+        let err = write_with(&dest, |t| Ok(std::fs::write(t, b"png")?)).unwrap_err();
+        assert!(err.downcast_ref::<fileio::Error>().is_some(), "{err:#}");
+        assert_eq!(std::fs::read_dir(tmp.path()).unwrap().count(), 1);
     }
 }
