@@ -235,6 +235,7 @@ mod tests {
     fn median_of_odd_and_even_lengths() {
         assert_eq!(median(&mut [3.0, 1.0, 2.0]), 2.0);
         assert_eq!(median(&mut [4.0, 1.0, 3.0, 2.0]), 2.5);
+        assert_eq!(median(&mut [7.0]), 7.0);
         assert!(median(&mut []).is_nan());
         let xs = [5.0, 1.0, 4.0];
         assert_eq!(median_of(&xs), 4.0);
