@@ -401,30 +401,23 @@ fn plot(
         };
         let e = move |m: &RunMetrics| m.rms_e_window[j];
         let g = move |m: &RunMetrics| m.min_barrier_margin[j];
-        rms.push(Series {
-            label: format!("{jn}: runs"),
-            colour: j,
-            points: pts(&e),
-            hollow: true,
-        });
-        rms.push(Series {
-            label: format!("{jn}: mean"),
-            colour: j,
-            points: means(&e),
-            hollow: false,
-        });
-        margin.push(Series {
-            label: format!("{jn}: runs"),
-            colour: j,
-            points: pts(&g),
-            hollow: true,
-        });
-        margin.push(Series {
-            label: format!("{jn}: mean"),
-            colour: j,
-            points: means(&g),
-            hollow: false,
-        });
+        for (series, f) in [
+            (&mut rms, &e as &dyn Fn(&RunMetrics) -> f64),
+            (&mut margin, &g),
+        ] {
+            series.push(Series {
+                label: format!("{jn}: runs"),
+                colour: j,
+                points: pts(f),
+                hollow: true,
+            });
+            series.push(Series {
+                label: format!("{jn}: mean"),
+                colour: j,
+                points: means(f),
+                hollow: false,
+            });
+        }
     }
     let p1 = Panel {
         title: "RMS tracking error over the metrics window".into(),
