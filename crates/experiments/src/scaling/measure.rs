@@ -78,21 +78,12 @@ fn time_and_run<N: RbfNetwork + Clone + Into<control::Network>>(
     entry: &mut Entry,
 ) -> anyhow::Result<()> {
     let limit = nn::size::SizeLimit::new(u128::from(args.max_bytes));
+    let (reps, target_ns) = (args.repetitions.max(3), args.repetition_ms * 1e6);
     let mut ctrl = plant.controller(network.clone().into(), limit)?;
-    let step = median_step_ns(
-        ctrl.as_mut(),
-        plant,
-        args.repetitions.max(3),
-        args.repetition_ms * 1e6,
-    )?;
+    let step = median_step_ns(ctrl.as_mut(), plant, reps, target_ns)?;
     entry.step_ns = Some(step);
-    let reps = args.repetitions.max(3);
-    entry.regressor_ns = Some(median_regressor_ns(
-        &network,
-        reps,
-        args.repetition_ms * 1e6,
-    )?);
-    entry.plant_step_ns = Some(median_plant_ns(plant, reps, args.repetition_ms * 1e6)?);
+    entry.regressor_ns = Some(median_regressor_ns(&network, reps, target_ns)?);
+    entry.plant_step_ns = Some(median_plant_ns(plant, reps, target_ns)?);
     // Closed loop: 4 plant evaluations + 1 control step per millisecond.
     let steps = (args.rtf_seconds / DT).round() as usize;
     let estimate_s = steps as f64 * step * 1e-9;
