@@ -87,11 +87,6 @@ const MAX_LINES: usize = 800;
 /// workspace root).
 const GENERATED: [&str; 1] = ["crates/control/src/log1p_poly.rs"];
 
-/// Hand-written files still over [`MAX_LINES`], each being split in issue
-/// 22 (relative to the workspace root). An entry that is no longer too long
-/// fails the test, so the list only shrinks.
-const KNOWN_LONG: [&str; 0] = [];
-
 /// The hand-written sources the size rule covers: every `.rs` file under
 /// `crates/` and `xtask/`, except those under a `tests/` or `benches/`
 /// folder (integration tests and benchmarks) and the workspace's `tests`
@@ -127,21 +122,11 @@ fn no_hand_written_source_file_exceeds_800_lines() {
     let too_long: Vec<String> = files
         .iter()
         .filter(|(f, n)| *n > MAX_LINES && !GENERATED.contains(&f.as_str()))
-        .filter(|(f, _)| !KNOWN_LONG.contains(&f.as_str()))
         .map(|(f, n)| format!("{f}: {n} lines"))
         .collect();
     assert!(
         too_long.is_empty(),
         "source files over {MAX_LINES} lines (split them): {too_long:#?}"
-    );
-    let stale: Vec<&str> = KNOWN_LONG
-        .iter()
-        .copied()
-        .filter(|k| !files.iter().any(|(f, n)| f == k && *n > MAX_LINES))
-        .collect();
-    assert!(
-        stale.is_empty(),
-        "KNOWN_LONG entries that are no longer over {MAX_LINES} lines (remove them): {stale:?}"
     );
     for g in GENERATED {
         assert!(
@@ -209,7 +194,6 @@ fn tokenize(src: &str) -> Vec<Tok> {
     let mut i = 0;
     let is_id_start = |ch: char| ch == '_' || ch.is_alphabetic();
     let is_id = |ch: char| ch == '_' || ch.is_alphanumeric();
-    // Skips a (raw) string body starting at `c[i]` == '"' or 'r'/'#'.
     while i < n {
         let ch = c[i];
         if ch.is_whitespace() {
@@ -487,8 +471,7 @@ fn read_module(module: &[String], toks: &[Tok], sources: &mut BTreeMap<Vec<Strin
                     }
                     j += 2;
                 }
-                let dollar = i > 0 && toks[i - 1] == Tok::Punct('$');
-                if !preceded || dollar {
+                if !preceded {
                     sources.entry(cur.clone()).or_default().paths.push(path);
                 }
                 i = j;
@@ -726,10 +709,6 @@ fn absolute(
             if modules.contains(&child) {
                 m.to_vec()
             } else if let Some(imp) = src.imports.get(first) {
-                if imp.as_slice() == p {
-                    // The `use` itself (`use sim::x;` or a leaf of it).
-                    return None;
-                }
                 rest = &p[1..];
                 let mut a = absolute_import(m, imp, modules)?;
                 a.extend(rest.iter().cloned());
@@ -915,11 +894,6 @@ fn crate_sources(dir: &Path) -> Vec<(String, String)> {
         .collect()
 }
 
-/// Crates with a known import cycle, being untangled in issue 22 (the
-/// directory under the workspace root). A listed crate without a cycle
-/// fails the test, so the list only shrinks.
-const KNOWN_CYCLES: [&str; 0] = [];
-
 #[test]
 fn no_import_cycle_between_the_modules_of_any_crate() {
     let root = workspace_root();
@@ -933,7 +907,6 @@ fn no_import_cycle_between_the_modules_of_any_crate() {
     dirs.sort();
     assert!(dirs.len() >= 9, "found only {} crates", dirs.len());
     let mut failures = Vec::new();
-    let mut stale = Vec::new();
     for dir in &dirs {
         let rel = dir
             .strip_prefix(&root)
@@ -942,27 +915,13 @@ fn no_import_cycle_between_the_modules_of_any_crate() {
             .replace('\\', "/");
         let g = module_graph(&crate_sources(dir));
         assert!(!g.edges.is_empty(), "{rel}: no modules read");
-        let found = cycles(&g);
-        let known = KNOWN_CYCLES.contains(&rel.as_str());
-        for c in &found {
-            let text = format!("{rel}: {}", c.join(" → "));
-            if known {
-                eprintln!("known cycle (issue 22): {text}");
-            } else {
-                failures.push(text);
-            }
-        }
-        if known && found.is_empty() {
-            stale.push(rel);
+        for c in cycles(&g) {
+            failures.push(format!("{rel}: {}", c.join(" → ")));
         }
     }
     assert!(
         failures.is_empty(),
         "import cycles between modules (move the shared items into a module both use): {failures:#?}"
-    );
-    assert!(
-        stale.is_empty(),
-        "KNOWN_CYCLES entries without a cycle any more (remove them): {stale:?}"
     );
 }
 
