@@ -227,7 +227,8 @@ fn tokenize(src: &str) -> Vec<Tok> {
         } else if ch == '\'' {
             // A character literal or a lifetime / label.
             if c.get(i + 1) == Some(&'\\') {
-                i += 2;
+                // Past the escaped character (`'\''` ends at the second quote).
+                i += 3;
                 while i < n && c[i] != '\'' {
                     i += 1;
                 }
@@ -1096,6 +1097,61 @@ mod module_graph_tests {
             "a test module is dropped"
         );
         assert!(cycles(&g).is_empty());
+    }
+
+    #[test]
+    fn literals_and_nested_comments_hide_the_paths_in_them() {
+        // Rust's lexical rules: a raw string ends only at `"` plus its
+        // hashes, `\"` does not end a string, block comments nest, `'\''`,
+        // `'"'` and `b'\''` are one literal each, `'a` is a lifetime.
+        let src = r##"a r#"crate::x "quoted""# b "q\"crate::y" c
+            /* /* crate::z */ crate::w */ d '\'','"' e b'\'' f br"crate::v" g
+            c"crate::u" h &'a i 1.5e3 j::k"##;
+        let id = |s: &str| Tok::Ident(s.to_owned());
+        assert_eq!(
+            tokenize(src),
+            [
+                id("a"),
+                Tok::Lit,
+                id("b"),
+                Tok::Lit,
+                id("c"),
+                id("d"),
+                Tok::Lit,
+                Tok::Punct(','),
+                Tok::Lit,
+                id("e"),
+                Tok::Lit,
+                id("f"),
+                Tok::Lit,
+                id("g"),
+                Tok::Lit,
+                id("h"),
+                Tok::Punct('&'),
+                id("i"),
+                Tok::Lit,
+                id("j"),
+                Tok::PathSep,
+                id("k"),
+            ]
+        );
+    }
+
+    #[test]
+    fn macro_paths_are_edges_and_restricted_re_exports_are_a_facade() {
+        let g = graph(&[
+            (
+                "lib.rs",
+                "pub mod a;\npub mod b;\npub(crate) use b::h;\n",
+            ),
+            (
+                "a.rs",
+                "#[macro_export]\nmacro_rules! m { () => { $crate::b::h() }; }\n",
+            ),
+            ("b.rs", "pub fn h() {}\n"),
+        ]);
+        assert_eq!(edges(&g, "crate"), Vec::<String>::new());
+        assert_eq!(edges(&g, "crate::a"), ["crate::b"]);
     }
 
     #[test]
