@@ -184,35 +184,40 @@ pub fn paper_figure(
         .collect()
 }
 
-/// Weight index axis (1-based, as the paper numbers weights).
-fn index_axis(len: usize) -> Vec<f64> {
-    (1..=len).map(|k| k as f64).collect()
+/// One panel per output `γ` over the weight index (1-based, as the paper
+/// numbers weights), for a column-major `nodes × outputs` layout: `panel(γ,
+/// x, rows)` gives the y label and the series of output `γ` from the index
+/// axis `x` and the rows `rows` of its column.
+fn per_output_panels(
+    outputs: usize,
+    nodes: usize,
+    panel: impl Fn(usize, &[f64], std::ops::Range<usize>) -> (String, Vec<Series>),
+) -> Vec<Panel> {
+    let x: Vec<f64> = (1..=nodes).map(|k| k as f64).collect();
+    (0..outputs)
+        .map(|g| {
+            let (y_label, series) = panel(g, &x, g * nodes..(g + 1) * nodes);
+            Panel {
+                subtitle: Some(format!("γ = {}", g + 1)),
+                x_label: "weight index".into(),
+                y_label,
+                series,
+                x_range: Some((0.0, nodes as f64 + 1.0)),
+                ..Panel::default()
+            }
+        })
+        .collect()
 }
 
 /// Fig. 6: `ΔW_γ = W*_γ − A W*_{k,γ} − ε_γ` over the weight index, one panel
 /// per output `γ`. `delta_w` is column-major `nodes × outputs`.
 pub fn fig6(delta_w: &[f64], nodes: usize, label: &RunLabel) -> Figure {
     let outputs = delta_w.len() / nodes.max(1);
-    let x = index_axis(nodes);
-    let panels = (0..outputs)
-        .map(|g| {
-            let y = &delta_w[g * nodes..(g + 1) * nodes];
-            Panel {
-                subtitle: Some(format!("γ = {}", g + 1)),
-                x_label: "weight index".into(),
-                y_label: format!("ΔW_{{{}}}", g + 1),
-                series: vec![Series::points(
-                    &format!("ΔW_{{{}}}", g + 1),
-                    &x,
-                    y,
-                    colour(g),
-                    2.0,
-                )],
-                x_range: Some((0.0, nodes as f64 + 1.0)),
-                ..Panel::default()
-            }
-        })
-        .collect();
+    let panels = per_output_panels(outputs, nodes, |g, x, r| {
+        let name = format!("ΔW_{{{}}}", g + 1);
+        let series = vec![Series::points(&name, x, &delta_w[r], colour(g), 2.0)];
+        (name, series)
+    });
     Figure::new(
         "Fig. 6 — weight approximation error ΔW_γ = W*_γ − AW*_{k,γ} − ε_γ",
         panels,
@@ -228,35 +233,25 @@ pub fn fig6(delta_w: &[f64], nodes: usize, label: &RunLabel) -> Figure {
 /// the DCRBF cannot represent) beside `W*_γ`, per output `γ`.
 pub fn fig6_eps(w_star: &[f64], eps: &[f64], nodes: usize, label: &RunLabel) -> Figure {
     let outputs = eps.len() / nodes.max(1);
-    let x = index_axis(nodes);
-    let panels = (0..outputs)
-        .map(|g| {
-            let r = g * nodes..(g + 1) * nodes;
-            Panel {
-                subtitle: Some(format!("γ = {}", g + 1)),
-                x_label: "weight index".into(),
-                y_label: format!("W*_{{{0}}}, ε_{{{0}}} (N·m)", g + 1),
-                series: vec![
-                    Series::points(
-                        &format!("W*_{{{}}} = (φ^†g)_{{{}}}", g + 1, g + 1),
-                        &x,
-                        &w_star[r.clone()],
-                        palette::GREY,
-                        1.6,
-                    ),
-                    Series::points(
-                        &format!("ε_{{{0}}} = κW*_{{{0}}}", g + 1),
-                        &x,
-                        &eps[r],
-                        colour(g),
-                        2.0,
-                    ),
-                ],
-                x_range: Some((0.0, nodes as f64 + 1.0)),
-                ..Panel::default()
-            }
-        })
-        .collect();
+    let panels = per_output_panels(outputs, nodes, |g, x, r| {
+        let series = vec![
+            Series::points(
+                &format!("W*_{{{}}} = (φ^†g)_{{{}}}", g + 1, g + 1),
+                x,
+                &w_star[r.clone()],
+                palette::GREY,
+                1.6,
+            ),
+            Series::points(
+                &format!("ε_{{{0}}} = κW*_{{{0}}}", g + 1),
+                x,
+                &eps[r],
+                colour(g),
+                2.0,
+            ),
+        ];
+        (format!("W*_{{{0}}}, ε_{{{0}}} (N·m)", g + 1), series)
+    });
     Figure::new(
         "Fig. 6, companion — ε_γ = κW*_γ beside W*_γ = (φ^†g)_γ, κ = E − AA^†",
         panels,
