@@ -1140,10 +1140,7 @@ mod module_graph_tests {
     #[test]
     fn macro_paths_are_edges_and_restricted_re_exports_are_a_facade() {
         let g = graph(&[
-            (
-                "lib.rs",
-                "pub mod a;\npub mod b;\npub(crate) use b::h;\n",
-            ),
+            ("lib.rs", "pub mod a;\npub mod b;\npub(crate) use b::h;\n"),
             (
                 "a.rs",
                 "#[macro_export]\nmacro_rules! m { () => { $crate::b::h() }; }\n",
