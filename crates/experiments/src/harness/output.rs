@@ -10,8 +10,9 @@ use anyhow::{Result, anyhow};
 use sim::output::{OUTPUT_MARKER, StagedDir};
 use sim::{RunOutput, Scenario};
 
-/// The text of the [`OUTPUT_MARKER`] file this module writes.
-const MARKER_TEXT: &[u8] =
+/// The text of the [`OUTPUT_MARKER`] files the studies write (the same as
+/// [`StagedDir::begin`]'s).
+pub(crate) const MARKER_TEXT: &[u8] =
     b"written by neurobarrier; this folder is replaced as a whole by the next run into it\n";
 
 /// Begins replacing the folder `out` ([`StagedDir::begin`]), the error as

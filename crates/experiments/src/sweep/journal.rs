@@ -78,11 +78,8 @@ impl SweepSession {
         let marker = out.join(sim::output::OUTPUT_MARKER);
         if !marker.exists() {
             // The journal makes the folder non-empty: mark it as ours first.
-            sim::output::write_atomic(
-                &marker,
-                b"written by neurobarrier; this folder is replaced as a whole by the next run into it\n",
-            )
-            .map_err(|e| anyhow::anyhow!("{e}"))?;
+            sim::output::write_atomic(&marker, crate::harness::output::MARKER_TEXT)
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
         }
         let journal_path = out.join(JOURNAL);
         let records = if resume && journal_path.exists() {
