@@ -1,7 +1,10 @@
 //! House rules kept as tests ("tidy", after rust-analyzer): every Rust file
 //! in the workspace starts with a module doc (`//!`, or the crate doc pulled
-//! from the README), and no test is ignored or marked should-panic (a
-//! panic on user input is a bug here; expected failures are typed errors).
+//! from the README); no test is ignored or marked should-panic (a panic on
+//! user input is a bug here; expected failures are typed errors); no
+//! hand-written source file is over 800 lines; and no crate has an import
+//! cycle between its modules (read by a small module-graph reader, below,
+//! with tests of its own).
 
 use std::path::{Path, PathBuf};
 
