@@ -1,4 +1,5 @@
-//! The studies' one timing loop: calibrate a batch, then time batches.
+//! The studies' one calibrate-then-batch timing loop: calibrate a batch,
+//! then time batches.
 //!
 //! A [`Workload`] is something that can perform `batch` calls and say how
 //! long they took. [`Workload::calibrate`] warms it up and sizes its batch
@@ -7,7 +8,9 @@
 //! of several workloads (a load change on a shared machine hits all
 //! alike); [`median_ns`] is the one-workload case. The scaling study
 //! ([`crate::scaling`](mod@crate::scaling)) and `bench-step` ([`crate::scaling::bench`]) both
-//! time through here.
+//! time through here; `bench-dynamics` times fixed repetitions over a set
+//! of random states instead (one call per state, no batch to calibrate)
+//! and only shares [`Timing`].
 //!
 //! Calibration: one call, then doubling batches until a batch lasts at
 //! least [`CALIBRATION_NS`] (or [`MAX_CALIBRATION_CALLS`] calls); the batch

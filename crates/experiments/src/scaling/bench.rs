@@ -25,7 +25,7 @@ use robot_model::{Data, JointKind, Model};
 use serde::Serialize;
 use sim::{Scenario, Simulation};
 
-pub use crate::harness::timing::{Timing, median};
+pub use crate::harness::timing::Timing;
 use crate::harness::timing::{Workload, run_rounds};
 
 /// Random joint states, stored flat (`len × nv`, state-major) so one state is
