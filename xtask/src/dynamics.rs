@@ -99,15 +99,21 @@ pub(crate) fn load_options(locks: &[(String, f64)], strict_inertia: bool) -> Loa
     opts
 }
 
-/// Loads a URDF file with the given options and prints its load warnings (physically
-/// suspect inertias, a singular M(0), …: `Model::warnings`) to stderr, one line each,
-/// prefixed with the file. `ModelError` already names the file.
+/// Loads a URDF file with the given options and prints its load warnings
+/// ([`print_load_warnings`]). `ModelError` already names the file.
 pub(crate) fn load_model(path: &Path, opts: &LoadOptions) -> anyhow::Result<Model> {
     let model = Model::from_urdf_file(path, opts)?;
+    print_load_warnings(path, &model);
+    Ok(model)
+}
+
+/// Prints the load warnings of `model`, loaded from the URDF `path`
+/// (physically suspect inertias, a singular M(0), …: `Model::warnings`), to
+/// stderr, one line each, prefixed with the file.
+pub(crate) fn print_load_warnings(path: &Path, model: &Model) {
     for w in model.warnings() {
         eprintln!("warning: {}: {w}", path.display());
     }
-    Ok(model)
 }
 
 /// One input state, in the model's joint order.

@@ -39,9 +39,7 @@ pub fn run(args: Args) -> Result<()> {
     // sim's messages already carry their sources' text: report them once.
     let s = Scenario::from_file(&args.scenario).map_err(|e| anyhow!("{e}"))?;
     // The URDF loaded, with what is physically suspect in it said once.
-    for w in s.model().warnings() {
-        eprintln!("warning: {}: {w}", s.urdf_path().display());
-    }
+    crate::dynamics::print_load_warnings(s.urdf_path(), s.model());
     let out_dir = args
         .out
         .clone()
