@@ -1,7 +1,10 @@
 //! House rules kept as tests ("tidy", after rust-analyzer): every Rust file
 //! in the workspace starts with a module doc (`//!`, or the crate doc pulled
-//! from the README), and no test is ignored or marked should-panic (a
-//! panic on user input is a bug here; expected failures are typed errors).
+//! from the README); no test is ignored or marked should-panic (a panic on
+//! user input is a bug here; expected failures are typed errors); no
+//! hand-written source file is over 800 lines; and no crate has an import
+//! cycle between its modules (read by a small module-graph reader, below,
+//! with tests of its own).
 
 use std::path::{Path, PathBuf};
 
@@ -120,11 +123,6 @@ const MAX_LINES: usize = 800;
 /// workspace root).
 const GENERATED: [&str; 1] = ["crates/control/src/log1p_poly.rs"];
 
-/// Hand-written files still over [`MAX_LINES`], each being split in issue
-/// 22 (relative to the workspace root). An entry that is no longer too long
-/// fails the test, so the list only shrinks.
-const KNOWN_LONG: [&str; 0] = [];
-
 /// The hand-written sources the size rule covers: every `.rs` file under
 /// `crates/` and `xtask/`, except those under a `tests/` or `benches/`
 /// folder (integration tests and benchmarks) and the workspace's `tests`
@@ -160,21 +158,11 @@ fn no_hand_written_source_file_exceeds_800_lines() {
     let too_long: Vec<String> = files
         .iter()
         .filter(|(f, n)| *n > MAX_LINES && !GENERATED.contains(&f.as_str()))
-        .filter(|(f, _)| !KNOWN_LONG.contains(&f.as_str()))
         .map(|(f, n)| format!("{f}: {n} lines"))
         .collect();
     assert!(
         too_long.is_empty(),
         "source files over {MAX_LINES} lines (split them): {too_long:#?}"
-    );
-    let stale: Vec<&str> = KNOWN_LONG
-        .iter()
-        .copied()
-        .filter(|k| !files.iter().any(|(f, n)| f == k && *n > MAX_LINES))
-        .collect();
-    assert!(
-        stale.is_empty(),
-        "KNOWN_LONG entries that are no longer over {MAX_LINES} lines (remove them): {stale:?}"
     );
     for g in GENERATED {
         assert!(
@@ -242,7 +230,6 @@ fn tokenize(src: &str) -> Vec<Tok> {
     let mut i = 0;
     let is_id_start = |ch: char| ch == '_' || ch.is_alphabetic();
     let is_id = |ch: char| ch == '_' || ch.is_alphanumeric();
-    // Skips a (raw) string body starting at `c[i]` == '"' or 'r'/'#'.
     while i < n {
         let ch = c[i];
         if ch.is_whitespace() {
@@ -276,7 +263,8 @@ fn tokenize(src: &str) -> Vec<Tok> {
         } else if ch == '\'' {
             // A character literal or a lifetime / label.
             if c.get(i + 1) == Some(&'\\') {
-                i += 2;
+                // Past the escaped character (`'\''` ends at the second quote).
+                i += 3;
                 while i < n && c[i] != '\'' {
                     i += 1;
                 }
@@ -520,8 +508,7 @@ fn read_module(module: &[String], toks: &[Tok], sources: &mut BTreeMap<Vec<Strin
                     }
                     j += 2;
                 }
-                let dollar = i > 0 && toks[i - 1] == Tok::Punct('$');
-                if !preceded || dollar {
+                if !preceded {
                     sources.entry(cur.clone()).or_default().paths.push(path);
                 }
                 i = j;
@@ -759,10 +746,6 @@ fn absolute(
             if modules.contains(&child) {
                 m.to_vec()
             } else if let Some(imp) = src.imports.get(first) {
-                if imp.as_slice() == p {
-                    // The `use` itself (`use sim::x;` or a leaf of it).
-                    return None;
-                }
                 rest = &p[1..];
                 let mut a = absolute_import(m, imp, modules)?;
                 a.extend(rest.iter().cloned());
@@ -948,11 +931,6 @@ fn crate_sources(dir: &Path) -> Vec<(String, String)> {
         .collect()
 }
 
-/// Crates with a known import cycle, being untangled in issue 22 (the
-/// directory under the workspace root). A listed crate without a cycle
-/// fails the test, so the list only shrinks.
-const KNOWN_CYCLES: [&str; 0] = [];
-
 #[test]
 fn no_import_cycle_between_the_modules_of_any_crate() {
     let root = workspace_root();
@@ -966,7 +944,6 @@ fn no_import_cycle_between_the_modules_of_any_crate() {
     dirs.sort();
     assert!(dirs.len() >= 9, "found only {} crates", dirs.len());
     let mut failures = Vec::new();
-    let mut stale = Vec::new();
     for dir in &dirs {
         let rel = dir
             .strip_prefix(&root)
@@ -975,27 +952,13 @@ fn no_import_cycle_between_the_modules_of_any_crate() {
             .replace('\\', "/");
         let g = module_graph(&crate_sources(dir));
         assert!(!g.edges.is_empty(), "{rel}: no modules read");
-        let found = cycles(&g);
-        let known = KNOWN_CYCLES.contains(&rel.as_str());
-        for c in &found {
-            let text = format!("{rel}: {}", c.join(" → "));
-            if known {
-                eprintln!("known cycle (issue 22): {text}");
-            } else {
-                failures.push(text);
-            }
-        }
-        if known && found.is_empty() {
-            stale.push(rel);
+        for c in cycles(&g) {
+            failures.push(format!("{rel}: {}", c.join(" → ")));
         }
     }
     assert!(
         failures.is_empty(),
         "import cycles between modules (move the shared items into a module both use): {failures:#?}"
-    );
-    assert!(
-        stale.is_empty(),
-        "KNOWN_CYCLES entries without a cycle any more (remove them): {stale:?}"
     );
 }
 
@@ -1170,6 +1133,58 @@ mod module_graph_tests {
             "a test module is dropped"
         );
         assert!(cycles(&g).is_empty());
+    }
+
+    #[test]
+    fn literals_and_nested_comments_hide_the_paths_in_them() {
+        // Rust's lexical rules: a raw string ends only at `"` plus its
+        // hashes, `\"` does not end a string, block comments nest, `'\''`,
+        // `'"'` and `b'\''` are one literal each, `'a` is a lifetime.
+        let src = r##"a r#"crate::x "quoted""# b "q\"crate::y" c
+            /* /* crate::z */ crate::w */ d '\'','"' e b'\'' f br"crate::v" g
+            c"crate::u" h &'a i 1.5e3 j::k"##;
+        let id = |s: &str| Tok::Ident(s.to_owned());
+        assert_eq!(
+            tokenize(src),
+            [
+                id("a"),
+                Tok::Lit,
+                id("b"),
+                Tok::Lit,
+                id("c"),
+                id("d"),
+                Tok::Lit,
+                Tok::Punct(','),
+                Tok::Lit,
+                id("e"),
+                Tok::Lit,
+                id("f"),
+                Tok::Lit,
+                id("g"),
+                Tok::Lit,
+                id("h"),
+                Tok::Punct('&'),
+                id("i"),
+                Tok::Lit,
+                id("j"),
+                Tok::PathSep,
+                id("k"),
+            ]
+        );
+    }
+
+    #[test]
+    fn macro_paths_are_edges_and_restricted_re_exports_are_a_facade() {
+        let g = graph(&[
+            ("lib.rs", "pub mod a;\npub mod b;\npub(crate) use b::h;\n"),
+            (
+                "a.rs",
+                "#[macro_export]\nmacro_rules! m { () => { $crate::b::h() }; }\n",
+            ),
+            ("b.rs", "pub fn h() {}\n"),
+        ]);
+        assert_eq!(edges(&g, "crate"), Vec::<String>::new());
+        assert_eq!(edges(&g, "crate::a"), ["crate::b"]);
     }
 
     #[test]
