@@ -253,11 +253,19 @@ def tolist(a):
     return np.asarray(a, dtype=float).tolist()
 
 
-def run_case(name, urdf_rel, locks, frame, seed):
-    path = ROOT / urdf_rel
-    raw = path.read_bytes()
-    root, dfs_order, jinfo, masses, links, children = urdf_facts(path)
+def reduced_model(name, path, locks, dfs_order):
+    """Pinocchio's fixed-base model of the URDF at `path` with gravity GRAVITY,
+    reduced by pinocchio.buildReducedModel at the lock positions (the locked
+    joints vanish from q; their links keep their mass, as in robot-model's
+    LoadOptions::lock). Returns (model, data, names, pin_names, perm, ix):
+    robot-model's joint order `names` (`dfs_order` without the locked joints),
+    Pinocchio's `pin_names`, and the permutation between them.
 
+    Every joint here has nv = 1, so joint k of robot-model's order is
+    velocity index perm[k] of Pinocchio's (ix = np.ix_(perm, perm) for
+    matrices). Pinocchio (urdfdom) visits a link's children sorted by joint
+    NAME, robot-model in FILE order; they differ for Baxter (right arm first
+    in the file, `left_*` first by name)."""
     full = pin.buildModelFromUrdf(str(path))
     full.gravity.linear = np.array(GRAVITY)
     lock_names = [j for j, _ in locks]
@@ -277,14 +285,19 @@ def run_case(name, urdf_rel, locks, frame, seed):
     names = [j for j in dfs_order if j not in lock_names]
     if sorted(pin_names) != sorted(names):
         sys.exit(f"{name}: Pinocchio joints {pin_names} != URDF moving joints {names}")
-    nv = model.nv
-    # Every joint here has nv = 1, so joint k of robot-model's order is
-    # velocity index perm[k] of Pinocchio's. Pinocchio (urdfdom) visits a
-    # link's children sorted by joint NAME, robot-model in FILE order; they
-    # differ for Baxter (right arm first in the file, `left_*` first by name).
     assert all(model.joints[i].nv == 1 for i in range(1, model.njoints)), name
     perm = np.array([model.joints[model.getJointId(j)].idx_v for j in names])
     ix = np.ix_(perm, perm)
+    return model, data, names, pin_names, perm, ix
+
+
+def run_case(name, urdf_rel, locks, frame, seed):
+    path = ROOT / urdf_rel
+    raw = path.read_bytes()
+    root, dfs_order, jinfo, masses, links, children = urdf_facts(path)
+
+    model, data, names, pin_names, perm, ix = reduced_model(name, path, locks, dfs_order)
+    nv = model.nv
 
     fid = model.getFrameId(frame, pin.BODY)
     assert fid < len(model.frames), f"{name}: no body frame {frame}"

@@ -11,8 +11,9 @@ Regenerate (from the workspace root):
     target/pyvenv/bin/python scripts/pinocchio_golden_erd.py
 
 The format is that of scripts/pinocchio_golden.py (whose helpers this script imports:
-the URDF's depth-first joint order, its limits, the (cos, sin) form of continuous joints,
-FNV-1a of the file), restricted to what issue 25 asks: at N_STATES seeded random states of
+the URDF's depth-first joint order, its limits, the locked Pinocchio model and its
+permutation into that order, the (cos, sin) form of continuous joints, FNV-1a of the
+file), restricted to what issue 25 asks: at N_STATES seeded random states of
 the fixed-base model (pinocchio.buildModelFromUrdf without a root joint), with q within the
 position limits ([-pi, pi] where a joint has none), v within +-velocity limit (+-2 where
 none or 0), a in [-3, 3], tau within +-effort/4 (+-10 where none or 0):
@@ -91,29 +92,8 @@ def run_case(name, urdf_rel, lock_mimics, singular, seed):
     _root, dfs_order, jinfo, _masses, _links, _children = base.urdf_facts(path)
     locks = mimic_locks(path) if lock_mimics else []
 
-    full = pin.buildModelFromUrdf(str(path))
-    full.gravity.linear = np.array(GRAVITY)
-    lock_names = [j for j, _ in locks]
-    if locks:
-        q_ref = pin.neutral(full)
-        for jname, pos in locks:
-            jid = full.getJointId(jname)
-            assert full.joints[jid].nq == 1, jname
-            q_ref[full.joints[jid].idx_q] = pos
-        model = pin.buildReducedModel(full, [full.getJointId(j) for j in lock_names], q_ref)
-    else:
-        model = full
-    model.gravity.linear = np.array(GRAVITY)
-    data = model.createData()
-
-    pin_names = [model.names[i] for i in range(1, model.njoints)]
-    names = [j for j in dfs_order if j not in lock_names]
-    if sorted(pin_names) != sorted(names):
-        sys.exit(f"{name}: Pinocchio joints {pin_names} != URDF moving joints {names}")
-    assert all(model.joints[i].nv == 1 for i in range(1, model.njoints)), name
+    model, data, names, pin_names, perm, ix = base.reduced_model(name, path, locks, dfs_order)
     nv = model.nv
-    perm = np.array([model.joints[model.getJointId(j)].idx_v for j in names])
-    ix = np.ix_(perm, perm)
 
     rng = np.random.default_rng(seed)
     lims = []
