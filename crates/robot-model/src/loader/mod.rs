@@ -144,13 +144,14 @@ fn load(xml: &str, file: &str, opts: &LoadOptions) -> Result<Model, ModelError> 
     };
     for l in 0..robot.links.len() {
         let moving = parent_joint[l].is_some_and(|ji| matches!(roles[ji], Role::Moving { .. }));
-        let strict = opts.strict_inertia && moving;
-        let link = &robot.links[l];
-        let has_inertial = raw_links[l].has_inertial;
-        let strict_all = opts.strict_inertia;
-        if let Some(i) =
-            physical::link_inertia(file, link, has_inertial, strict_all, strict, &mut warnings)?
-        {
+        if let Some(i) = physical::link_inertia(
+            file,
+            &robot.links[l],
+            raw_links[l].has_inertial,
+            opts.strict_inertia,
+            opts.strict_inertia && moving,
+            &mut warnings,
+        )? {
             total_mass += i.mass;
             attach(l, &i);
         }

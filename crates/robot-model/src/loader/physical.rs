@@ -75,9 +75,8 @@ pub(super) fn link_inertia(
     strict_moving: bool,
     warnings: &mut Vec<LoadWarning>,
 ) -> Result<Option<Inertia>, ModelError> {
-    let strict = strict_moving;
     if !has_inertial {
-        if strict {
+        if strict_moving {
             return Err(ModelError::MissingInertial {
                 file: file.into(),
                 link: link.name.clone(),
@@ -96,28 +95,27 @@ pub(super) fn link_inertia(
         link: link.name.clone(),
         mass,
     };
-    if !(mass.is_finite() && mass >= 0.0) || (strict && mass <= 0.0) {
+    if !(mass.is_finite() && mass >= 0.0) || (strict_moving && mass <= 0.0) {
         return Err(invalid_mass());
     }
-    let zero_tensor = tensor.iter().all(|x| *x == 0.0);
+    if mass == 0.0 && tensor.iter().all(|x| *x == 0.0) {
+        return Ok(None);
+    }
+    let moments = principal_moments(&tensor);
     if mass == 0.0 {
-        if zero_tensor {
-            return Ok(None);
-        }
         if strict_inertia {
             return Err(ModelError::InertiaWithoutMass {
                 file: file.into(),
                 link: link.name.clone(),
-                moments: principal_moments(&tensor),
+                moments,
             });
         }
         // kept as written (a rotational inertia without mass), as Pinocchio keeps it
         warnings.push(LoadWarning::InertiaWithoutMass {
             link: link.name.clone(),
-            moments: principal_moments(&tensor),
+            moments,
         });
     }
-    let moments = principal_moments(&tensor);
     let [a, b, c] = moments;
     let floor = moment_floor(mass, &moments);
     let not_psd = || ModelError::InertiaNotPositiveSemidefinite {
@@ -140,7 +138,7 @@ pub(super) fn link_inertia(
             moments,
         });
     }
-    if strict && !moments.iter().all(|m| *m > 0.0) {
+    if strict_moving && !moments.iter().all(|m| *m > 0.0) {
         return Err(ModelError::InertiaNotPositiveDefinite {
             file: file.into(),
             link: link.name.clone(),
