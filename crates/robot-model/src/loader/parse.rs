@@ -6,9 +6,9 @@
 //!
 //! urdf-rs deserialises `<visual>`, `<collision>` and `<material>` strictly (a `<mesh>` or
 //! `<texture>` without `filename` is refused), although the dynamics never read geometry or
-//! appearance. So urdf-rs gets the document with those elements blanked out ([`without_geometry`]): each is replaced by
-//! spaces, newlines kept, so every line and column urdf-rs reports is still the line and
-//! column of the file.
+//! appearance. So urdf-rs gets the document with those elements blanked out
+//! ([`without_geometry`]): each is replaced by spaces, newlines kept, so every line and
+//! column urdf-rs reports is still the line and column of the file.
 //!
 //! Uses [`super::scan`] and [`super::xacro`].
 
@@ -121,12 +121,9 @@ fn without_geometry(xml: &str, root: &roxmltree::Node) -> String {
     });
     let materials = root.children().filter(|c| c.has_tag_name("material"));
     for element in geometry.chain(materials) {
-        {
-            let geometry = element;
-            for b in &mut bytes[geometry.range()] {
-                if *b != b'\n' && *b != b'\r' {
-                    *b = b' ';
-                }
+        for b in &mut bytes[element.range()] {
+            if *b != b'\n' && *b != b'\r' {
+                *b = b' ';
             }
         }
     }
