@@ -17,13 +17,15 @@
 //! counts the links welded to the root (a constant, stored in each file as
 //! `potential_energy_root_links`), so the comparison adds that constant.
 
-use std::path::{Path, PathBuf};
+mod common;
 
+use common::{fnv1a64, workspace_root};
 use neurobarrier_robot_model::{
     Data, LoadOptions, Model, coriolis_matrix, crba, forward_dynamics, forward_kinematics,
     frame_jacobian, generalized_gravity, kinetic_energy, nonlinear_effects, potential_energy, rnea,
 };
 use serde::Deserialize;
+use std::path::{Path, PathBuf};
 
 const REL_TOL: f64 = 1e-10;
 
@@ -62,19 +64,8 @@ struct GoldenState {
     frame_rotation: Vec<Vec<f64>>,
 }
 
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
 fn data_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data")
-}
-
-/// FNV-1a, 64 bit: the script stores it so a URDF edited after generation is caught here.
-fn fnv1a64(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
 }
 
 /// Collects every mismatch of one case, so a failure shows them all at once.

@@ -11,13 +11,15 @@
 //! Tolerance: every quantity must agree to 1e-10 relative to its largest entry,
 //! `max|ours − pinocchio| ≤ 1e-10 · max(max|pinocchio|, 1e-3)`, as in `pinocchio_golden.rs`.
 
-use std::path::{Path, PathBuf};
+mod common;
 
+use common::{fnv1a64, workspace_root};
 use neurobarrier_robot_model::{
     Data, LoadOptions, LoadWarning, Model, ModelError, check_regular, crba, forward_dynamics,
     generalized_gravity, nonlinear_effects, rnea, try_forward_dynamics,
 };
 use serde::Deserialize;
+use std::path::{Path, PathBuf};
 
 const REL_TOL: f64 = 1e-10;
 
@@ -48,21 +50,10 @@ struct GoldenState {
     forward_dynamics: Option<Vec<f64>>,
 }
 
-fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
 fn vendor(rel: &str) -> PathBuf {
     workspace_root()
         .join("models/vendor/example-robot-data")
         .join(rel)
-}
-
-/// FNV-1a, 64 bit (the script stores it, so a URDF edited after generation is caught).
-fn fnv1a64(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
-    })
 }
 
 /// `max|ours − reference| / max(max|reference|, 1e-3)`.

@@ -1,10 +1,24 @@
-//! Shared helpers of the integration tests: the in-crate test robots and seeded random states.
+//! Shared helpers of the integration tests: the in-crate test robots, seeded random states,
+//! and what the Pinocchio golden tests share (the workspace root, the URDF checksum).
 #![allow(dead_code)]
 
 use neurobarrier_robot_model::{LoadOptions, Model};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// The workspace root (the golden files name their URDFs relative to it).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// FNV-1a, 64 bit: the golden scripts (`scripts/pinocchio_golden*.py`) store it for their
+/// URDF, so a URDF edited after generation is caught.
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
 
 /// Path of a test URDF in tests/urdf/.
 pub fn urdf_path(name: &str) -> PathBuf {
