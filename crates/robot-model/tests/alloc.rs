@@ -10,6 +10,7 @@ use neurobarrier_robot_model::{
     Data, coriolis_matrix, crba, forward_dynamics, forward_dynamics_aba, forward_dynamics_cholesky,
     forward_dynamics_with_forces, forward_kinematics, frame_jacobian, generalized_gravity,
     kinetic_energy, nonlinear_effects, potential_energy, rnea, rnea_with_forces,
+    try_forward_dynamics,
 };
 
 // Counts the allocations of the measuring thread only (the harness runs the
@@ -53,6 +54,9 @@ fn no_algorithm_allocates_after_data_new() {
             sink += forward_dynamics_aba(&model, &mut data, &q, &v, &a)[0];
             sink += forward_dynamics_with_forces(&model, &mut data, &q, &v, &a, &fext)[0];
             sink += forward_dynamics_cholesky(&model, &mut data, &q, &v, &a)[0];
+            // its checks allocate nothing; only an error would (these models are regular)
+            sink +=
+                try_forward_dynamics(&model, &mut data, &q, &v, &a).expect("a regular model")[0];
             sink += kinetic_energy(&model, &mut data, &q, &v);
             sink += potential_energy(&model, &mut data, &q);
         }
