@@ -31,6 +31,13 @@ pub fn temp_path_for(dest: &Path) -> PathBuf {
     dest.with_file_name(format!(".{name}.{}.{n}.tmp{ext}", std::process::id()))
 }
 
+/// Creates (or truncates) `path`, writes `bytes` and syncs the file to disk.
+pub(crate) fn write_synced(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let mut f = std::fs::File::create(path)?;
+    f.write_all(bytes)?;
+    f.sync_all()
+}
+
 /// Writes `bytes` to `dest` atomically: a temporary file beside it
 /// ([`temp_path_for`]), written and synced, then renamed over `dest`. On
 /// failure the temporary file is removed and `dest` is untouched.
@@ -39,11 +46,7 @@ pub fn temp_path_for(dest: &Path) -> PathBuf {
 /// [`Error::Io`] naming the path that failed.
 pub fn write_atomic(dest: &Path, bytes: &[u8]) -> Result<(), Error> {
     let tmp = temp_path_for(dest);
-    let res = std::fs::File::create(&tmp)
-        .and_then(|mut f| {
-            f.write_all(bytes)?;
-            f.sync_all()
-        })
+    let res = write_synced(&tmp, bytes)
         .map_err(|error| Error::Io {
             path: tmp.clone(),
             error,

@@ -15,10 +15,10 @@
 
 use std::ffi::OsStr;
 use std::fs::File;
-use std::io::Write;
 use std::path::{Component, Path, PathBuf};
 use std::sync::atomic::Ordering;
 
+use crate::atomic::write_synced;
 use crate::{Error, TEMP_COUNTER, io_err};
 
 /// Marker file every output folder written by [`StagedDir`] carries; a
@@ -248,12 +248,7 @@ impl StagedDir {
             check_component(name).map_err(|r| output_err(&self.stage.join(name), r))?;
         }
         let p = self.stage.join(name);
-        File::create(&p)
-            .and_then(|mut f| {
-                f.write_all(bytes)?;
-                f.sync_all()
-            })
-            .map_err(io_err(&p))
+        write_synced(&p, bytes).map_err(io_err(&p))
     }
 
     /// Swaps the staging folder in: see [`StagedDir::commit_observed`].
