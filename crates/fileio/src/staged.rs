@@ -232,11 +232,6 @@ impl StagedDir {
         &self.stage
     }
 
-    /// The folder this stage will replace.
-    pub fn target(&self) -> &Path {
-        &self.target
-    }
-
     /// Writes `bytes` to `name` in the staging folder and syncs it. `name`
     /// must be one component ([`check_component`], hidden names allowed
     /// only for [`OUTPUT_MARKER`]).
