@@ -20,19 +20,23 @@ pub struct LoadOptions {
     /// By default the loader loads what Pinocchio loads, as real URDFs are written: links
     /// without `<inertial>` or with 0 kg and a zero tensor anywhere (roots, frames, massless
     /// intermediate links), point masses (a positive mass with a zero tensor), and tensors
-    /// that are positive semi-definite up to rounding (`λ_min ≥ −1e-9 · max |λ|`). Two
-    /// classes of tensor that no mass distribution has are loaded as written, each with a
+    /// that are positive semi-definite up to rounding
+    /// (`λ_min ≥ −max(1e-9 · max |λ|, ε · m · 1 m²)`). Three classes of inertia that no mass
+    /// distribution has are loaded as written, each with a
     /// [`LoadWarning`](crate::LoadWarning) in [`Model::warnings`]: a negative principal
-    /// moment beyond rounding, and principal moments that violate the triangle inequality
-    /// `I_a + I_b ≥ I_c` (relative tolerance 1e-6). A singular M(0) (a joint moving no
-    /// inertia) is not a load error either: it is a warning, and
-    /// [`check_regular`](crate::check_regular) refuses such a model before a simulation.
+    /// moment beyond rounding, principal moments that violate the triangle inequality
+    /// `I_a + I_b ≥ I_c` (relative tolerance 1e-6), and a non-zero tensor with 0 kg. A
+    /// singular M(0) (a joint moving no inertia) is not a load error either: it is a
+    /// warning, and [`check_regular`](crate::check_regular) refuses such a model before a
+    /// simulation.
     ///
     /// With `strict_inertia`:
     /// - on every link: a tensor that is not positive semi-definite
-    ///   ([`ModelError::InertiaNotPositiveSemidefinite`](crate::ModelError::InertiaNotPositiveSemidefinite))
-    ///   or violates the triangle inequality
-    ///   ([`ModelError::TriangleInequality`](crate::ModelError::TriangleInequality)) is refused;
+    ///   ([`ModelError::InertiaNotPositiveSemidefinite`](crate::ModelError::InertiaNotPositiveSemidefinite)),
+    ///   violates the triangle inequality
+    ///   ([`ModelError::TriangleInequality`](crate::ModelError::TriangleInequality)) or is
+    ///   non-zero with 0 kg
+    ///   ([`ModelError::InertiaWithoutMass`](crate::ModelError::InertiaWithoutMass)) is refused;
     /// - on every link that hangs on a moving joint: an `<inertial>` with a positive mass and
     ///   a positive definite tensor is required (set this for hand-written URDFs, where a
     ///   forgotten `<inertial>`, which urdf-rs reads as "no mass", should be an error rather
@@ -268,8 +272,9 @@ impl Model {
     }
 
     /// What the loader accepted but found physically suspect, in the order found: inertia
-    /// tensors that are not positive semi-definite or violate the triangle inequality (links
-    /// in file order), then a singular M(0) (see [`LoadWarning`]). Empty for a clean file.
+    /// tensors that are non-zero with 0 kg, not positive semi-definite or violate the
+    /// triangle inequality (links in file order), then a singular M(0) (see
+    /// [`LoadWarning`]). Empty for a clean file.
     /// The crate never prints them; the caller shows them to the user.
     pub fn warnings(&self) -> &[LoadWarning] {
         &self.warnings

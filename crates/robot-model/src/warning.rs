@@ -15,8 +15,8 @@ use std::fmt;
 #[non_exhaustive]
 pub enum LoadWarning {
     /// The inertia tensor (about the centre of mass) has a negative principal moment beyond
-    /// rounding: `λ_min < −max(1e-9 · max |λ|, ε · m · 1 m²)`. No mass distribution has such a tensor (Pinocchio
-    /// loads it as written; so do we). Refused under `strict_inertia` as
+    /// rounding: `λ_min < −max(1e-9 · max |λ|, ε · m · 1 m²)`. No mass distribution has such
+    /// a tensor (Pinocchio loads it as written; so do we). Refused under `strict_inertia` as
     /// [`ModelError::InertiaNotPositiveSemidefinite`](crate::ModelError::InertiaNotPositiveSemidefinite).
     InertiaNotPositiveSemidefinite {
         /// The link.
