@@ -1,6 +1,7 @@
-//! The bounded read refuses a FIFO-like stream after `limit + 1` bytes and
-//! a regular file over the limit before reading it; buffer sizes overflow
-//! into an error. (The unit tests in `read.rs` cover the messages.)
+//! Through the public API: the bounded read refuses a regular file over the
+//! limit from its size and reads one at the limit; buffer sizes overflow into
+//! an error. (The unit tests in `read.rs` cover a stream, `/dev/zero`, refused
+//! after `limit + 1` bytes, and the messages.)
 
 use neurobarrier_fileio::read::{InputError, buffer_bytes, read_to_string_limited};
 
