@@ -286,6 +286,20 @@ fn invalid_masses() {
         );
         assert!(e.to_string().contains("l3"));
     }
+    // on a welded link (no moving-link requirement) strict_inertia refuses 0 kg with a
+    // non-zero tensor as what it is, InertiaWithoutMass
+    let welded = chain(&[
+        link_with("l3", &inertial("0", GOOD_I)),
+        joint("j3", "fixed", "l2", "l3", ""),
+    ]);
+    assert!(
+        matches!(load(&welded).unwrap().warnings(), [LoadWarning::InertiaWithoutMass { link, .. }] if link == "l3")
+    );
+    let e = err_opts(&welded, &strict);
+    assert!(
+        matches!(e, ModelError::InertiaWithoutMass { ref link, moments, .. } if link == "l3" && moments[2] == 0.01),
+        "{e}"
+    );
     for m in ["nan", "inf", "2kg"] {
         let e = err(&with_l3(&inertial(m, GOOD_I)));
         assert!(
