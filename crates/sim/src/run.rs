@@ -453,7 +453,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             return false;
         }
         let t = self.time();
-        self.plant.advance(t, self.opts.controller_period, &self.tau);
+        self.plant
+            .advance(t, self.opts.controller_period, &self.tau);
         let p = &self.plant;
         if p.x1().iter().chain(p.x2()).any(|x| !x.is_finite()) {
             self.outcome = Outcome::PlantDiverged { t };
