@@ -212,3 +212,65 @@ pub(crate) fn guard(body: impl FnOnce() -> NbStatus, on_panic: impl FnOnce()) ->
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_caught_panic_is_the_panic_code_with_its_message() {
+        let mut poisoned = false;
+        let s = guard(|| panic!("boom at joint 3"), || poisoned = true);
+        assert_eq!(s, NbStatus::Panic);
+        assert!(poisoned);
+        let m = last_message_string();
+        assert!(m.starts_with("NB_STATUS_PANIC: "), "{m}");
+        assert!(m.contains("boom at joint 3"), "{m}");
+    }
+
+    #[test]
+    fn a_long_message_is_cut_at_a_character_boundary() {
+        // 'é' is two bytes: an odd budget forces a cut inside one.
+        let long = "é".repeat(NB_MESSAGE_CAPACITY);
+        fail(NbStatus::Scenario, format_args!("{long}"));
+        let m = last_message_string();
+        assert!(m.len() <= NB_MESSAGE_CAPACITY - 1, "{} bytes", m.len());
+        assert!(m.ends_with('…'), "ends with an ellipsis");
+        assert!(m.starts_with("NB_STATUS_SCENARIO: é"));
+        // The C string is NUL-terminated right after the text.
+        let c = unsafe_free_c_message();
+        assert_eq!(c, m);
+    }
+
+    /// The NUL-terminated message behind `last_message()`, read as C would.
+    fn unsafe_free_c_message() -> String {
+        let p = last_message();
+        // SAFETY: `last_message` returns this thread's NUL-terminated buffer.
+        unsafe { std::ffi::CStr::from_ptr(p) }
+            .to_string_lossy()
+            .into_owned()
+    }
+
+    #[test]
+    fn every_code_has_its_c_name() {
+        for s in [
+            NbStatus::Ok,
+            NbStatus::NullPointer,
+            NbStatus::Length,
+            NbStatus::NonFinite,
+            NbStatus::Barrier,
+            NbStatus::ReferenceOutsideBarrier,
+            NbStatus::InvalidArgument,
+            NbStatus::NoSample,
+            NbStatus::Utf8,
+            NbStatus::Scenario,
+            NbStatus::Config,
+            NbStatus::Panic,
+        ] {
+            assert_eq!(s.c_name().to_str(), Ok(s.name()));
+            let p = crate::nb_status_name(s as i32);
+            // SAFETY: a static NUL-terminated string.
+            assert_eq!(unsafe { std::ffi::CStr::from_ptr(p) }, s.c_name());
+        }
+    }
+}
