@@ -114,8 +114,8 @@ impl NbController {
     /// # Errors
     /// As [`Self::from_toml`].
     pub fn from_path(path: &Path) -> Result<Self, NbStatus> {
-        let s = Scenario::from_file(path)
-            .map_err(|e| fail(NbStatus::Scenario, format_args!("{e}")))?;
+        let s =
+            Scenario::from_file(path).map_err(|e| fail(NbStatus::Scenario, format_args!("{e}")))?;
         Self::from_scenario(&s)
     }
 

@@ -27,7 +27,10 @@ fn step_adapt_and_their_errors_allocate_nothing() {
         // SAFETY: a NUL-terminated path and a writable out pointer.
         count_allocations(|| unsafe { nb_controller_create_from_path(path.as_ptr(), &mut ctrl) });
     assert_eq!(status, NbStatus::Ok, "{}", last_message_string());
-    assert!(created > 0, "creation must allocate: the counter is not armed");
+    assert!(
+        created > 0,
+        "creation must allocate: the counter is not armed"
+    );
 
     // SAFETY: `ctrl` is the live handle created above.
     let n = unsafe { nb_controller_dof(ctrl) };
@@ -90,9 +93,18 @@ fn step_adapt_and_their_errors_allocate_nothing() {
                 // SAFETY: live handle, writable out pointers of the stated lengths;
                 // the deliberately wrong calls pass NULL or a wrong length.
                 unsafe {
-                    assert_eq!(nb_controller_diagnostics(ctrl, diag.as_mut_ptr()), NbStatus::Ok);
-                    assert_eq!(nb_controller_get_weights(ctrl, w.as_mut_ptr(), wlen), NbStatus::Ok);
-                    assert_eq!(nb_controller_set_weights(ctrl, w.as_ptr(), wlen), NbStatus::Ok);
+                    assert_eq!(
+                        nb_controller_diagnostics(ctrl, diag.as_mut_ptr()),
+                        NbStatus::Ok
+                    );
+                    assert_eq!(
+                        nb_controller_get_weights(ctrl, w.as_mut_ptr(), wlen),
+                        NbStatus::Ok
+                    );
+                    assert_eq!(
+                        nb_controller_set_weights(ctrl, w.as_ptr(), wlen),
+                        NbStatus::Ok
+                    );
                     assert_eq!(
                         nb_controller_set_weights(ctrl, bad_w.as_ptr(), wlen),
                         NbStatus::NonFinite

@@ -10,7 +10,8 @@
 //!   `ControllerSpec::build`, the same states) to the last bit, and refuses
 //!   the same three injected samples with the documented codes;
 //! * bad input: `tests/c/bad_input.c` checks every error path's code;
-//! * clean: both C programs under `valgrind --error-exitcode=1 --leak-check=full`.
+//! * clean: both C programs under `valgrind --error-exitcode=1 --leak-check=full`;
+//! * the README's C++ example and a C++20 `std::span` use compile.
 //!
 //! Without a C compiler (or valgrind, or pkg-config) a test prints why it
 //! skipped — unless the environment variable `CI` is set, when a missing
@@ -101,7 +102,10 @@ fn c_flags(tmp: &Path) -> Vec<String> {
         std::fs::read_to_string(manifest().join("neurobarrier.pc.in")).expect("neurobarrier.pc.in");
     let pc = template
         .replace("@LIBDIR@", &lib.display().to_string())
-        .replace("@INCLUDEDIR@", &manifest().join("include").display().to_string())
+        .replace(
+            "@INCLUDEDIR@",
+            &manifest().join("include").display().to_string(),
+        )
         .replace("@VERSION@", env!("CARGO_PKG_VERSION"));
     std::fs::write(tmp.join("neurobarrier.pc"), pc).expect("write neurobarrier.pc");
     let mut flags: Vec<String> = if require("pkg-config", "pkg-config file").is_some() {
@@ -150,12 +154,27 @@ fn build_cpp(tmp: &Path) -> PathBuf {
     let src = manifest().join("tests/cpp/wrapper.cpp");
     run(
         Command::new(cxx())
-            .args(["-std=c++17", "-fno-exceptions", "-Wall", "-Wextra", "-Werror", "-O1"])
+            .args([
+                "-std=c++17",
+                "-fno-exceptions",
+                "-Wall",
+                "-Wextra",
+                "-Werror",
+                "-O1",
+            ])
             .arg(format!("-I{}", manifest().join("include").display()))
             .arg(&src)
             .arg(lib_dir().join("libneurobarrier_capi.a"))
             // rustc --print native-static-libs for this target
-            .args(["-lgcc_s", "-lutil", "-lrt", "-lpthread", "-lm", "-ldl", "-lc"])
+            .args([
+                "-lgcc_s",
+                "-lutil",
+                "-lrt",
+                "-lpthread",
+                "-lm",
+                "-ldl",
+                "-lc",
+            ])
             .arg("-o")
             .arg(&exe),
         &format!("compiling {}", src.display()),
@@ -204,7 +223,10 @@ struct Results {
 /// The Rust run: sim's scenario → control's builder, the barrier centre's
 /// change of coordinates, `compute`, `adapt(T_c)` after each good step.
 fn rust_reference(s: &Scenario, xs: &[[Vec<f64>; 5]]) -> Results {
-    let mut c = s.controller_spec().build().expect("paper controller builds");
+    let mut c = s
+        .controller_spec()
+        .build()
+        .expect("paper controller builds");
     let n = s.dof();
     let centre = s.barrier_centre();
     let mut tau = vec![0.0; n];
@@ -284,7 +306,10 @@ fn compare_with_rust(exe: &Path, tmp: &Path, k: usize) {
     let (input, output) = (tmp.join("states.bin"), tmp.join("results.bin"));
     write_states(&input, n, &xs);
     run(
-        Command::new(exe).arg(scenario_path()).arg(&input).arg(&output),
+        Command::new(exe)
+            .arg(scenario_path())
+            .arg(&input)
+            .arg(&output),
         &format!("{}", exe.display()),
     );
     let got = read_results(&output, n, k);
@@ -305,7 +330,10 @@ fn compare_with_rust(exe: &Path, tmp: &Path, k: usize) {
         "the weights learnt something (else the comparison is weak)"
     );
     for (j, (g, w)) in got.samples.iter().zip(&want.samples).enumerate() {
-        assert_eq!(g, w, "sample {j}: (status, tau bits, V1 bits) differ from Rust");
+        assert_eq!(
+            g, w,
+            "sample {j}: (status, tau bits, V1 bits) differ from Rust"
+        );
     }
     assert_eq!(got.weights, want.weights, "final weights differ from Rust");
 }
@@ -345,6 +373,26 @@ fn cpp20_span_converts() {
 }
 
 #[test]
+fn readme_cpp_example_compiles() {
+    let Some(()) = require(&cxx(), "readme_cpp_example_compiles") else {
+        return;
+    };
+    let readme = std::fs::read_to_string(manifest().join("README.md")).expect("README.md");
+    let start = readme.find("```cpp\n").expect("a ```cpp block in README.md") + 7;
+    let len = readme[start..].find("```").expect("closing fence");
+    let tmp = tempfile::tempdir().expect("temp dir");
+    let src = tmp.path().join("readme.cpp");
+    std::fs::write(&src, &readme[start..start + len]).expect("write readme.cpp");
+    run(
+        Command::new(cxx())
+            .args(["-std=c++17", "-fno-exceptions", "-fsyntax-only", "-Wall", "-Werror"])
+            .arg(format!("-I{}", manifest().join("include").display()))
+            .arg(&src),
+        "compiling the README's C++ example",
+    );
+}
+
+#[test]
 fn c_bad_input_returns_documented_codes() {
     let Some(()) = require(&cc(), "c_bad_input_returns_documented_codes") else {
         return;
@@ -375,11 +423,17 @@ fn c_programs_are_valgrind_clean() {
         c
     };
     let bad = build_c("bad_input", tmp.path());
-    run(valgrind().arg(&bad).arg(scenario_path()), "valgrind bad_input");
+    run(
+        valgrind().arg(&bad).arg(scenario_path()),
+        "valgrind bad_input",
+    );
     let replay = build_c("replay", tmp.path());
     let s = Scenario::from_file(&scenario_path()).expect("paper scenario");
     let xs = states(&s, 1100);
-    let (input, output) = (tmp.path().join("states.bin"), tmp.path().join("results.bin"));
+    let (input, output) = (
+        tmp.path().join("states.bin"),
+        tmp.path().join("results.bin"),
+    );
     write_states(&input, s.dof(), &xs);
     run(
         valgrind()

@@ -13,7 +13,9 @@ use neurobarrier_capi::*;
 use sim::Scenario;
 
 fn model(rel: &str) -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models").join(rel)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../models")
+        .join(rel)
 }
 
 /// Creates from the file's text with its directory as `base_dir`.
@@ -69,7 +71,8 @@ fn centred_panda_steps_on_q_minus_c_bit_for_bit() {
     let (mut ta, mut tb, mut tr) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let mut reported = (vec![0.0; n], vec![0.0; n]);
     // SAFETY: live handle, `n` writable doubles each.
-    let st = unsafe { nb_controller_barrier(a, reported.0.as_mut_ptr(), reported.1.as_mut_ptr(), n) };
+    let st =
+        unsafe { nb_controller_barrier(a, reported.0.as_mut_ptr(), reported.1.as_mut_ptr(), n) };
     assert_eq!(st, NbStatus::Ok);
     assert_eq!((reported.0.as_slice(), reported.1.as_slice()), (ka, c));
     for k in 0..200 {
@@ -78,10 +81,19 @@ fn centred_panda_steps_on_q_minus_c_bit_for_bit() {
         let mut xdd = vec![0.0; n];
         let mut xddd = vec![0.0; n];
         s.reference().eval_into(t, &mut xd, &mut xdd, &mut xddd);
-        let q: Vec<f64> = (0..n).map(|i| xd[i] + 0.02 * (3.0 * t + i as f64).sin()).collect();
-        let dq: Vec<f64> = (0..n).map(|i| xdd[i] + 0.06 * (3.0 * t + i as f64).cos()).collect();
+        let q: Vec<f64> = (0..n)
+            .map(|i| xd[i] + 0.02 * (3.0 * t + i as f64).sin())
+            .collect();
+        let dq: Vec<f64> = (0..n)
+            .map(|i| xdd[i] + 0.06 * (3.0 * t + i as f64).cos())
+            .collect();
         let x = [&q[..], &dq, &xd, &xdd, &xddd];
-        assert_eq!(step(a, &x, &mut ta), NbStatus::Ok, "{}", last_message_string());
+        assert_eq!(
+            step(a, &x, &mut ta),
+            NbStatus::Ok,
+            "{}",
+            last_message_string()
+        );
         assert_eq!(step(b, &x, &mut tb), NbStatus::Ok);
         let x1: Vec<f64> = (0..n).map(|i| q[i] - c[i]).collect();
         let xdc: Vec<f64> = (0..n).map(|i| xd[i] - c[i]).collect();
@@ -90,7 +102,8 @@ fn centred_panda_steps_on_q_minus_c_bit_for_bit() {
             xd_dot: &xdd,
             xd_ddot: &xddd,
         };
-        rust.compute(&x1, &dq, &r, &mut tr).expect("inside the barrier");
+        rust.compute(&x1, &dq, &r, &mut tr)
+            .expect("inside the barrier");
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&ta), bits(&tr), "sample {k}: text-created vs Rust");
         assert_eq!(bits(&tb), bits(&tr), "sample {k}: path-created vs Rust");
@@ -110,7 +123,11 @@ fn centred_panda_steps_on_q_minus_c_bit_for_bit() {
     let xd = c.to_vec();
     let x = [&q[..], &zeros, &xd, &zeros, &zeros];
     assert_eq!(step(a, &x, &mut ta), NbStatus::Barrier);
-    assert!(last_message_string().contains("joint 3"), "{}", last_message_string());
+    assert!(
+        last_message_string().contains("joint 3"),
+        "{}",
+        last_message_string()
+    );
     // SAFETY: live handles, not used again.
     unsafe {
         nb_controller_destroy(a);
@@ -123,18 +140,36 @@ fn leaky_integral_law_reports_its_own_quantities() {
     let c = from_path("xia2019-2link/leaky-integral.toml");
     // SAFETY: live handle; the names are valid while it lives.
     let (law, names) = unsafe {
-        let law = CStr::from_ptr(nb_controller_law(c)).to_str().expect("UTF-8").to_owned();
+        let law = CStr::from_ptr(nb_controller_law(c))
+            .to_str()
+            .expect("UTF-8")
+            .to_owned();
         let names: Vec<String> = (0..2)
-            .map(|k| CStr::from_ptr(nb_controller_extra_name(c, k)).to_string_lossy().into_owned())
+            .map(|k| {
+                CStr::from_ptr(nb_controller_extra_name(c, k))
+                    .to_string_lossy()
+                    .into_owned()
+            })
             .collect();
         assert!(nb_controller_extra_name(c, 2).is_null());
         (law, names)
     };
     assert_eq!(law, "backstepping_leaky_integral");
     assert_eq!(names, ["w_hat", "tau_i"]);
-    let x = [&[0.1, 1.9][..], &[0.0, 0.0], &[0.0, 2.0], &[0.5, 0.0], &[0.0, -0.5]];
+    let x = [
+        &[0.1, 1.9][..],
+        &[0.0, 0.0],
+        &[0.0, 2.0],
+        &[0.5, 0.0],
+        &[0.0, -0.5],
+    ];
     let mut tau = [0.0; 2];
-    assert_eq!(step(c, &x, &mut tau), NbStatus::Ok, "{}", last_message_string());
+    assert_eq!(
+        step(c, &x, &mut tau),
+        NbStatus::Ok,
+        "{}",
+        last_message_string()
+    );
     let mut d = std::mem::MaybeUninit::<NbDiagnostics>::uninit();
     // SAFETY: live handle, writable out; the views live until the next step.
     let d = unsafe {
@@ -148,7 +183,10 @@ fn leaky_integral_law_reports_its_own_quantities() {
     assert!(extra.iter().all(|x| x.is_finite()));
     // SAFETY: `tau1`, `tau2` have n entries.
     let (t1, t2) = unsafe {
-        (std::slice::from_raw_parts(d.tau1, 2), std::slice::from_raw_parts(d.tau2, 2))
+        (
+            std::slice::from_raw_parts(d.tau1, 2),
+            std::slice::from_raw_parts(d.tau2, 2),
+        )
     };
     for i in 0..2 {
         assert!((t1[i] + t2[i] - tau[i]).abs() <= 1e-12 * (1.0 + tau[i].abs()));
