@@ -234,7 +234,7 @@ mod tests {
         let long = "é".repeat(NB_MESSAGE_CAPACITY);
         fail(NbStatus::Scenario, format_args!("{long}"));
         let m = last_message_string();
-        assert!(m.len() <= NB_MESSAGE_CAPACITY - 1, "{} bytes", m.len());
+        assert!(m.len() < NB_MESSAGE_CAPACITY, "{} bytes", m.len());
         assert!(m.ends_with('…'), "ends with an ellipsis");
         assert!(m.starts_with("NB_STATUS_SCENARIO: é"));
         // The C string is NUL-terminated right after the text.
