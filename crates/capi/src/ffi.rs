@@ -104,6 +104,24 @@ unsafe fn handle<'a>(ctrl: *mut NbController) -> Result<&'a mut NbController, Nb
     Ok(c)
 }
 
+/// The controller behind a handle, shared (`Err` for NULL or a poisoned one).
+///
+/// # Safety
+/// `ctrl` is NULL or a live handle from `nb_controller_create_*`.
+unsafe fn handle_ref<'a>(ctrl: *const NbController) -> Result<&'a NbController, NbStatus> {
+    // SAFETY: NULL or a live handle by the contract; only read.
+    let Some(c) = (unsafe { ctrl.as_ref() }) else {
+        return Err(fail(NbStatus::NullPointer, format_args!("ctrl is NULL")));
+    };
+    if c.poisoned {
+        return Err(fail(
+            NbStatus::Panic,
+            format_args!("the controller is poisoned by an earlier panic; reset or destroy it"),
+        ));
+    }
+    Ok(c)
+}
+
 /// `Result<(), NbStatus>` as the status.
 fn code(r: Result<(), NbStatus>) -> NbStatus {
     r.err().unwrap_or(NbStatus::Ok)
@@ -386,12 +404,11 @@ pub unsafe extern "C" fn nb_controller_diagnostics(
     ctrl: *const NbController,
     out: *mut NbDiagnostics,
 ) -> NbStatus {
-    let ctrl = ctrl.cast_mut();
     guard(
         || {
             // SAFETY: NULL or a live handle by the contract (only read here).
-            let c = match unsafe { handle(ctrl) } {
-                Ok(c) => &*c,
+            let c = match unsafe { handle_ref(ctrl) } {
+                Ok(c) => c,
                 Err(s) => return s,
             };
             if out.is_null() {
@@ -510,8 +527,8 @@ pub unsafe extern "C" fn nb_controller_barrier(
     guard(
         || {
             // SAFETY: NULL or a live handle by the contract (only read).
-            let c = match unsafe { handle(ctrl.cast_mut()) } {
-                Ok(c) => &*c,
+            let c = match unsafe { handle_ref(ctrl) } {
+                Ok(c) => c,
                 Err(s) => return s,
             };
             if n != c.dof() {
@@ -563,8 +580,8 @@ pub unsafe extern "C" fn nb_controller_get_weights(
     guard(
         || {
             // SAFETY: NULL or a live handle by the contract (only read).
-            let c = match unsafe { handle(ctrl.cast_mut()) } {
-                Ok(c) => &*c,
+            let c = match unsafe { handle_ref(ctrl) } {
+                Ok(c) => c,
                 Err(s) => return s,
             };
             // SAFETY: NULL or `len` doubles by the contract (checked first as input).

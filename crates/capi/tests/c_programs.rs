@@ -378,14 +378,23 @@ fn readme_cpp_example_compiles() {
         return;
     };
     let readme = std::fs::read_to_string(manifest().join("README.md")).expect("README.md");
-    let start = readme.find("```cpp\n").expect("a ```cpp block in README.md") + 7;
+    let start = readme
+        .find("```cpp\n")
+        .expect("a ```cpp block in README.md")
+        + 7;
     let len = readme[start..].find("```").expect("closing fence");
     let tmp = tempfile::tempdir().expect("temp dir");
     let src = tmp.path().join("readme.cpp");
     std::fs::write(&src, &readme[start..start + len]).expect("write readme.cpp");
     run(
         Command::new(cxx())
-            .args(["-std=c++17", "-fno-exceptions", "-fsyntax-only", "-Wall", "-Werror"])
+            .args([
+                "-std=c++17",
+                "-fno-exceptions",
+                "-fsyntax-only",
+                "-Wall",
+                "-Werror",
+            ])
             .arg(format!("-I{}", manifest().join("include").display()))
             .arg(&src),
         "compiling the README's C++ example",
