@@ -8,12 +8,20 @@
 
 use clap::{Parser, Subcommand};
 
+/// The counting allocator (it forwards to the system allocator): the
+/// rehearsal (`rt-loop`) arms it on its timed threads to check that their
+/// loops allocate nothing. Unarmed threads pay one thread-local read per
+/// allocation.
+#[global_allocator]
+static GLOBAL: alloc_count::CountingAllocator = alloc_count::CountingAllocator;
+
 mod bench_dynamics;
 mod bench_step;
 mod compare;
 mod dynamics;
 mod progress;
 mod reproduce;
+mod rt_loop;
 mod scaling;
 mod simulate;
 mod sweep;
@@ -45,6 +53,8 @@ enum Command {
     Sweep(sweep::Args),
     /// The controller comparison study: controllers × conditions × seeds (docs/compare.md).
     Compare(compare::Args),
+    /// The real-time rehearsal: the controller at 1 kHz wall-clock against the plant in a thread (docs/rt-loop.md).
+    RtLoop(rt_loop::Args),
     /// Every test: cargo test --workspace, then the Python wheel and its pytest suite.
     Test(test_cmd::Args),
 }
@@ -60,6 +70,7 @@ fn main() -> std::process::ExitCode {
         Command::Scaling(a) => scaling::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::RtLoop(a) => rt_loop::run(a),
         Command::Test(a) => test_cmd::run_tests(a),
     };
     match result {

@@ -154,3 +154,11 @@ pub fn count_allocations<R>(f: impl FnOnce() -> R) -> (R, usize) {
 pub fn is_armed() -> bool {
     ARMED.try_with(Cell::get).unwrap_or(0) > 0
 }
+
+/// Whether the binary's `#[global_allocator]` is a [`CountingAllocator`]
+/// (it has been called at least once, which any program does before
+/// `main`). A tool that reports an allocation count checks this first:
+/// without it every count would be 0.
+pub fn is_installed() -> bool {
+    INSTALLED.load(Ordering::Relaxed)
+}
