@@ -166,6 +166,9 @@ pub struct PlantResult {
     pub late_wakes: u64,
     /// Allocation calls of the plant thread during its loop (must be 0).
     pub allocations: usize,
+    /// Times the plant thread was preempted during its loop
+    /// ([`sys::involuntary_switches`]).
+    pub involuntary_switches: u64,
     /// Why the plant stopped early (a non-finite state), if it did.
     pub diverged: Option<String>,
 }
@@ -210,6 +213,13 @@ pub struct RunResult {
     pub max_abs_error_rad: f64,
     /// Allocation calls of the control thread during its loop (must be 0).
     pub allocations: usize,
+    /// Times the control thread was preempted during its loop
+    /// ([`sys::involuntary_switches`]).
+    pub involuntary_switches: u64,
+    /// CPU time stolen by the hypervisor from this machine's CPUs during
+    /// the run, s (summed over CPUs; [`sys::steal_seconds`]); `None` when
+    /// the kernel does not report it.
+    pub host_steal_s: Option<f64>,
     /// `"completed"`, or why the controller stopped the run.
     pub outcome: String,
     /// The plant thread.
@@ -278,6 +288,7 @@ struct ControlOut {
     retries: u64,
     max_err: f64,
     allocations: usize,
+    switches: u64,
     error: Option<StepError>,
 }
 
@@ -336,6 +347,7 @@ pub fn run_once(s: &Scenario, o: &RtOptions, load: usize) -> Result<RunResult, R
     // The load is started from this (normal-priority) thread so that it
     // inherits normal scheduling; dropping it on any path stops it.
     let load = Load::start(load).map_err(|e| RtError::Thread(format!("load thread: {e}")))?;
+    let steal0 = sys::steal_seconds();
     let o2 = o.clone();
     let st = start.clone();
     let ch = std::thread::Builder::new()
@@ -371,6 +383,7 @@ pub fn run_once(s: &Scenario, o: &RtOptions, load: usize) -> Result<RunResult, R
         start.stop.store(true, Ordering::Release);
     }
     let p = ph.join();
+    let steal = sys::steal_seconds().zip(steal0).map(|(b, a)| b - a);
     let load_threads = load.threads();
     let load_sweeps = load.stop();
     let c = c.map_err(|_| RtError::Thread("the control thread panicked".into()))?;
@@ -399,6 +412,8 @@ pub fn run_once(s: &Scenario, o: &RtOptions, load: usize) -> Result<RunResult, R
         exchange_retries: c.retries + p.retries,
         max_abs_error_rad: c.max_err,
         allocations: c.allocations,
+        involuntary_switches: c.switches,
+        host_steal_s: steal,
         outcome,
         plant: p.result,
     })
@@ -429,6 +444,7 @@ fn control_loop(mut c: ControlSide, o: &RtOptions, cycles: usize, start: &Start)
         retries: 0,
         max_err: 0.0,
         allocations: 0,
+        switches: 0,
         error: None,
     };
     let (period, phase, spin, budget) =
@@ -436,6 +452,7 @@ fn control_loop(mut c: ControlSide, o: &RtOptions, cycles: usize, start: &Start)
     let Some(t0) = start.wait() else {
         return out;
     };
+    let switches = sys::involuntary_switches();
     let guard = Counting::arm();
     let mut k = 0usize;
     while k < cycles && !start.stop.load(Ordering::Acquire) {
@@ -493,6 +510,7 @@ fn control_loop(mut c: ControlSide, o: &RtOptions, cycles: usize, start: &Start)
     }
     out.allocations = guard.count();
     drop(guard);
+    out.switches = sys::involuntary_switches() - switches;
     if out.error.is_some() {
         start.stop.store(true, Ordering::Release);
     }
@@ -523,6 +541,7 @@ fn plant_loop(mut p: PlantSide, o: &RtOptions, cycles: usize, start: &Start) -> 
     let mut diverged = None;
     let (period, spin) = (ns(o.period_s), ns(o.spin_s));
     let t0 = start.wait();
+    let switches = sys::involuntary_switches();
     let guard = Counting::arm();
     let mut j = 0u64;
     let t0 = t0.unwrap_or(0);
@@ -565,6 +584,7 @@ fn plant_loop(mut p: PlantSide, o: &RtOptions, cycles: usize, start: &Start) -> 
     let end = sys::now_ns();
     let allocations = guard.count();
     drop(guard);
+    let switches = sys::involuntary_switches() - switches;
     let wall = (end.saturating_sub(t0)) as f64 * 1e-9;
     let sim_time = j as f64 * o.period_s;
     PlantOut {
@@ -576,6 +596,7 @@ fn plant_loop(mut p: PlantSide, o: &RtOptions, cycles: usize, start: &Start) -> 
             step: Summary::of(step.samples()),
             late_wakes,
             allocations,
+            involuntary_switches: switches,
             diverged: diverged.map(|j| {
                 format!(
                     "non-finite state at t = {} s (period {j})",

@@ -173,8 +173,8 @@ pub fn markdown(r: &Report) -> String {
     m.push_str("\n## Cycles, misses, scheduling, allocations\n\n");
     m.push_str(
         "| run | priority (control / plant) | cycles run / scheduled | skipped | deadline misses (1 period) | \
-         budget misses | stale states | stale τ | plant RTF | plant late wakes | max abs e (rad) | allocations (control / plant) | outcome |\n\
-         |---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n",
+         budget misses | stale states | stale τ | plant RTF | plant late wakes | preemptions (control / plant) | host steal (s) | max abs e (rad) | allocations (control / plant) | outcome |\n\
+         |---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n",
     );
     let prio = |p: &crate::sys::Priority| {
         if p.is_fifo() {
@@ -187,7 +187,7 @@ pub fn markdown(r: &Report) -> String {
         let x = &run.result;
         let _ = writeln!(
             m,
-            "| {} | {} / {} | {} / {} | {} | {} | {} (> {:.0} µs) | {} | {} | {:.6} | {} | {:.2e} | {} / {} | {} |",
+            "| {} | {} / {} | {} / {} | {} | {} | {} (> {:.0} µs) | {} | {} | {:.6} | {} | {} / {} | {} | {:.2e} | {} / {} | {} |",
             run.label,
             prio(&x.priority),
             prio(&x.plant.priority),
@@ -201,6 +201,9 @@ pub fn markdown(r: &Report) -> String {
             x.stale_taus,
             x.plant.real_time_factor,
             x.plant.late_wakes,
+            x.involuntary_switches,
+            x.plant.involuntary_switches,
+            x.host_steal_s.map_or("–".to_owned(), |s| format!("{s:.2}")),
             x.max_abs_error_rad,
             x.allocations,
             x.plant.allocations,
@@ -237,7 +240,9 @@ pub fn markdown(r: &Report) -> String {
         "\nDefinitions (docs/rt-loop.md): step latency = wake-up to publication of τ; \
          jitter = actual minus scheduled wake-up; deadline miss = a step that ended after the \
          next cycle's scheduled wake-up, or a skipped cycle; stale τ = a plant period \
-         integrated under a torque older than the previous state's.\n",
+         integrated under a torque older than the previous state's; preemptions = involuntary context switches \
+         of the timed thread; host steal = CPU time the hypervisor gave to other guests during \
+         the run (a vCPU that is not running delays every thread on it, whatever its priority).\n",
     );
     m
 }

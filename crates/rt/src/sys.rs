@@ -178,6 +178,35 @@ pub fn prefault_stack<const BYTES: usize>() {
     black_box(&mut buf);
 }
 
+/// Involuntary context switches of the calling thread so far
+/// (`getrusage(RUSAGE_THREAD).ru_nivcsw`): how often it was preempted while
+/// runnable. A `SCHED_FIFO` thread is preempted only by higher real-time
+/// priorities and the kernel's own per-CPU threads; under normal priority
+/// every time slice another thread takes counts. Allocation-free; 0 if the
+/// call fails.
+pub fn involuntary_switches() -> u64 {
+    // SAFETY: `rusage` is plain old data, valid when zeroed.
+    let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
+    // SAFETY: `ru` is a valid, writable `rusage`; RUSAGE_THREAD concerns
+    // the calling thread only.
+    let rc = unsafe { libc::getrusage(libc::RUSAGE_THREAD, &mut ru) };
+    if rc == 0 { ru.ru_nivcsw as u64 } else { 0 }
+}
+
+/// CPU time the hypervisor gave to other guests ("steal", summed over all
+/// CPUs, `/proc/stat`), s since boot; `None` when unreadable (not Linux,
+/// or no steal accounting). On a virtual machine, steal during a run is
+/// time a vCPU of ours was not running at all, whatever its priority.
+pub fn steal_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/stat").ok()?;
+    let line = stat.lines().find(|l| l.starts_with("cpu "))?;
+    // cpu user nice system idle iowait irq softirq steal …
+    let steal: u64 = line.split_whitespace().nth(8)?.parse().ok()?;
+    // SAFETY: sysconf takes a constant and touches no memory of ours.
+    let hz = unsafe { libc::sysconf(libc::_SC_CLK_TCK) };
+    (hz > 0).then(|| steal as f64 / hz as f64)
+}
+
 /// The host's name (`/proc/sys/kernel/hostname`), kernel release
 /// (`/proc/sys/kernel/osrelease`) and CPU model (`/proc/cpuinfo`), each
 /// `"unknown"` when unreadable, and the number of CPUs available.

@@ -91,6 +91,9 @@ fn a_short_two_link_run_without_and_with_load_writes_a_valid_report() {
         }
         // the loop is closed: the tracking error stays inside the barrier
         assert!(x.max_abs_error_rad.is_finite() && x.max_abs_error_rad < ka_min);
+        if let Some(steal) = x.host_steal_s {
+            assert!(steal >= 0.0 && steal.is_finite());
+        }
         // FIFO obtained, or the refusal is stated
         for p in [&x.priority, &x.plant.priority] {
             assert_eq!(p.is_fifo(), p.refused.is_none(), "{p:?}");
