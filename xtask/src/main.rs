@@ -6,6 +6,7 @@
 //! on optimised code because the `xtask` alias in `.cargo/config.toml` builds
 //! with `--release`.
 
+use alloc_count::CountingAllocator;
 use clap::{Parser, Subcommand};
 
 /// The counting allocator (it forwards to the system allocator): the
@@ -13,7 +14,7 @@ use clap::{Parser, Subcommand};
 /// loops allocate nothing. Unarmed threads pay one thread-local read per
 /// allocation.
 #[global_allocator]
-static GLOBAL: alloc_count::CountingAllocator = alloc_count::CountingAllocator;
+static GLOBAL: CountingAllocator = CountingAllocator;
 
 mod bench_dynamics;
 mod bench_step;

@@ -30,7 +30,7 @@ pub enum RtError {
     /// allocator, so the loop's allocations cannot be checked.
     #[error(
         "the allocation check needs neurobarrier-alloc-count's CountingAllocator as the \
-         binary's #[global_allocator] (cargo xtask rt-loop installs it)"
+         binary's global allocator (cargo xtask rt-loop installs it)"
     )]
     NoCountingAllocator,
     /// A thread could not be spawned or panicked.
