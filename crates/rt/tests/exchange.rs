@@ -11,59 +11,70 @@ fn value(stamp: u64, i: usize) -> f64 {
     stamp as f64 * (i as f64 + 1.0) + 0.25 * i as f64
 }
 
-fn check_concurrent(len: usize, writes: u64) {
+/// A writer publishes messages 1, 2, 3, … for as long as the reader is
+/// reading (`reads` consistent reads through both `try_read` and `read`),
+/// so the two overlap in time however the threads are scheduled; every
+/// consistent read must hold one message whole.
+fn check_concurrent(len: usize, reads: u64) {
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, Ordering};
     let (mut tx, rx) = channel(len);
+    let done = Arc::new(AtomicBool::new(false));
+    let d = done.clone();
     let writer = std::thread::spawn(move || {
         let mut msg = vec![0.0; len];
-        for s in 1..=writes {
+        let mut s = 0u64;
+        while !d.load(Ordering::Relaxed) {
+            s += 1;
             for (i, m) in msg.iter_mut().enumerate() {
                 *m = value(s, i);
             }
             tx.publish(s, &msg);
         }
+        s
     });
     let mut out = vec![0.0; len];
-    let (mut last, mut reads, mut torn_attempts) = (0u64, 0u64, 0u64);
-    while last < writes {
-        // raw attempts: a failed attempt is allowed (it is retried), a
-        // successful one must be consistent
+    let (mut last, mut ok, mut overlapped) = (0u64, 0u64, 0u64);
+    let check = |stamp: u64, out: &[f64], last: u64| {
+        assert!(stamp >= last, "stamp went back: {stamp} after {last}");
+        if stamp > 0 {
+            for (i, o) in out.iter().enumerate() {
+                assert_eq!(
+                    *o,
+                    value(stamp, i),
+                    "torn message at value {i} of stamp {stamp}"
+                );
+            }
+        }
+    };
+    while ok < reads {
+        // a raw attempt may fail (it overlapped a write); a success must be whole
         match rx.try_read(&mut out) {
-            None => torn_attempts += 1,
+            None => overlapped += 1,
             Some((stamp, n)) => {
-                assert!(stamp >= last, "stamp went back: {stamp} after {last}");
+                check(stamp, &out, last);
                 assert_eq!(n, stamp, "one write per stamp");
-                if stamp > 0 {
-                    for (i, o) in out.iter().enumerate() {
-                        assert_eq!(
-                            *o,
-                            value(stamp, i),
-                            "torn message at value {i} of stamp {stamp}"
-                        );
-                    }
-                }
                 last = stamp;
-                reads += 1;
+                ok += 1;
             }
         }
         let r = rx.read(&mut out);
-        if r.stamp > 0 {
-            for (i, o) in out.iter().enumerate() {
-                assert_eq!(*o, value(r.stamp, i), "torn message from read()");
-            }
-        }
-        assert!(r.stamp >= last);
+        check(r.stamp, &out, last);
+        overlapped += u64::from(r.retries);
         last = r.stamp;
+        ok += 1;
     }
-    writer.join().unwrap();
-    assert!(reads > 0);
-    let _ = torn_attempts;
+    done.store(true, Ordering::Relaxed);
+    let written = writer.join().unwrap();
+    assert!(last <= written);
+    let _ = overlapped;
 }
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
     #[test]
-    fn a_reader_never_sees_a_torn_message(len in 1usize..48, writes in 1_000u64..20_000) {
-        check_concurrent(len, writes);
+    fn a_reader_never_sees_a_torn_message(len in 1usize..48, reads in 1_000u64..20_000) {
+        check_concurrent(len, reads);
     }
 }
 
