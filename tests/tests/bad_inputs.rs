@@ -74,15 +74,18 @@ fn every_bad_scenario_gets_its_typed_error() {
 }
 
 #[test]
-fn endless_input_is_refused_at_the_size_limit() {
-    // /dev/zero: read until the limit + 1 byte, then refused.
+fn endless_input_is_refused_unread() {
+    // /dev/zero: a device, refused before it is opened.
     #[cfg(unix)]
     match Scenario::from_file(Path::new("/dev/zero")) {
-        Err(ScenarioError::TooLarge { bytes, limit, .. }) => {
-            assert_eq!(limit, sim::limits::MAX_SCENARIO_BYTES);
-            assert_eq!(bytes, limit + 1);
+        Err(e @ ScenarioError::Io { .. }) => {
+            let msg = e.to_string();
+            assert!(
+                msg.contains("/dev/zero") && msg.contains("a character device"),
+                "{msg}"
+            );
         }
-        other => panic!("expected TooLarge, got {other:?}"),
+        other => panic!("expected Io (not a regular file), got {other:?}"),
     }
     // A directory is an I/O error naming it, not a panic.
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("bad-inputs");

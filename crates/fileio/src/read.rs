@@ -1,9 +1,11 @@
 //! Bounded reading of input files (URDF, scenario and states files).
 //!
 //! [`read_to_string_limited`] is the one place where the workspace turns a user-given path
-//! into text. It refuses a file larger than a byte limit *before* reading it when the size is
-//! known (a regular file), and otherwise reads at most `limit + 1` bytes, so `/dev/zero`, a
-//! FIFO or a growing file can never make it read without bound. [`buffer_bytes`] sizes a
+//! into text. It refuses anything but a regular file (a FIFO, a device, a socket, a
+//! directory) *before* opening it, since opening a FIFO without a writer blocks forever and
+//! a device such as `/dev/zero` never ends; it refuses a file larger than a byte limit before
+//! reading it, and reads at most `limit + 1` bytes even from a file that reports a wrong
+//! size (procfs) or grows while it is read. [`buffer_bytes`] sizes a
 //! buffer a command is about to allocate (states, traces, samples) with overflow checks, so
 //! an absurd count is refused with the bytes it would need instead of aborting on allocation.
 //! The limits themselves are documented in `docs/limits.md`.
@@ -43,8 +45,9 @@ pub enum InputError {
     TooLarge {
         /// The path as given.
         path: PathBuf,
-        /// The size in bytes when known before reading (a regular file); `None` when the
-        /// reader stopped after `limit + 1` bytes of a stream (a device, a FIFO).
+        /// The size in bytes from the file's metadata, before reading; `None` when the
+        /// metadata said less (procfs reports 0, a file may grow) and the reader stopped
+        /// after `limit + 1` bytes.
         size: Option<u64>,
         /// The limit in bytes.
         limit: u64,
@@ -62,6 +65,17 @@ pub enum InputError {
         /// The limit in bytes.
         limit: u64,
     },
+    /// The path names something other than a regular file (after following
+    /// symbolic links): a FIFO, a character or block device, a socket or a
+    /// directory. It is refused before it is opened, so a FIFO without a
+    /// writer cannot block the caller.
+    #[error("{}: {kind}, not a regular file (refused without opening it)", path.display())]
+    NotAFile {
+        /// The path as given.
+        path: PathBuf,
+        /// What it is instead, e.g. "a FIFO (named pipe)".
+        kind: &'static str,
+    },
     /// The file is not valid UTF-8.
     #[error("{}: not valid UTF-8 text (first invalid byte at offset {offset})", path.display())]
     NotUtf8 {
@@ -74,16 +88,18 @@ pub enum InputError {
 
 /// Reads the UTF-8 text file at `path`, refusing it if it holds more than `limit` bytes.
 ///
-/// A regular file's size is checked from its metadata before any byte is read; any other
-/// file (device, FIFO, procfs) is read through `take(limit + 1)`, so at most `limit + 1`
-/// bytes are ever read and held. Errors name the path and, for
-/// [`InputError::TooLarge`], the size and the limit.
+/// Only a regular file is read (symbolic links are followed): a FIFO, a device, a socket
+/// or a directory is refused from its metadata before it is opened
+/// ([`InputError::NotAFile`]). The file's size is checked before any byte is read, and the
+/// read goes through `take(limit + 1)`, so at most `limit + 1` bytes are ever read and held
+/// even where the size was wrong. Errors name the path and, for [`InputError::TooLarge`],
+/// the size and the limit.
 ///
 /// ```
 /// use neurobarrier_fileio::read::{InputError, read_to_string_limited};
 /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
 /// let e = read_to_string_limited("/dev/zero", 1024).unwrap_err();
-/// assert!(matches!(e, InputError::TooLarge { size: None, limit: 1024, .. }));
+/// assert!(matches!(e, InputError::NotAFile { kind: "a character device", .. }));
 /// # Ok(()) }
 /// ```
 pub fn read_to_string_limited(path: impl AsRef<Path>, limit: u64) -> Result<String, InputError> {
@@ -92,28 +108,29 @@ pub fn read_to_string_limited(path: impl AsRef<Path>, limit: u64) -> Result<Stri
         path: path.to_path_buf(),
         error,
     };
+    // stat first: opening a FIFO without a writer would block, a device never ends
+    check_regular(path, &std::fs::metadata(path).map_err(io)?)?;
     let file = std::fs::File::open(path).map_err(io)?;
+    // and again on what was opened, in case the path was replaced in between
     let meta = file.metadata().map_err(io)?;
-    if meta.is_file() && meta.len() > limit {
+    check_regular(path, &meta)?;
+    if meta.len() > limit {
         return Err(InputError::TooLarge {
             path: path.to_path_buf(),
             size: Some(meta.len()),
             limit,
         });
     }
-    let mut bytes = Vec::new();
-    if meta.is_file() {
-        // the size is known and within the limit: one allocation
-        bytes.reserve(usize::try_from(meta.len()).unwrap_or(0));
-    }
+    // the size is known and within the limit: one allocation
+    let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
     file.take(limit.saturating_add(1))
         .read_to_end(&mut bytes)
         .map_err(io)?;
     if bytes.len() as u64 > limit {
         return Err(InputError::TooLarge {
             path: path.to_path_buf(),
-            // a regular file that grew while being read reports what was read
-            size: meta.is_file().then_some(bytes.len() as u64),
+            // a file that grew while being read (or reported 0, as procfs does)
+            size: None,
             limit,
         });
     }
@@ -121,6 +138,46 @@ pub fn read_to_string_limited(path: impl AsRef<Path>, limit: u64) -> Result<Stri
         path: path.to_path_buf(),
         offset: e.utf8_error().valid_up_to(),
     })
+}
+
+/// `Err(NotAFile)` unless `meta` (of `path`) is a regular file.
+fn check_regular(path: &Path, meta: &std::fs::Metadata) -> Result<(), InputError> {
+    if meta.is_file() {
+        return Ok(());
+    }
+    let ft = meta.file_type();
+    let kind = if ft.is_dir() {
+        "a directory"
+    } else {
+        unix_kind(&ft).unwrap_or("not a regular file")
+    };
+    Err(InputError::NotAFile {
+        path: path.to_path_buf(),
+        kind,
+    })
+}
+
+/// The kind of a special file on Unix.
+#[cfg(unix)]
+fn unix_kind(ft: &std::fs::FileType) -> Option<&'static str> {
+    use std::os::unix::fs::FileTypeExt;
+    if ft.is_fifo() {
+        Some("a FIFO (named pipe)")
+    } else if ft.is_char_device() {
+        Some("a character device")
+    } else if ft.is_block_device() {
+        Some("a block device")
+    } else if ft.is_socket() {
+        Some("a socket")
+    } else {
+        None
+    }
+}
+
+/// The kind of a special file elsewhere: not known by name.
+#[cfg(not(unix))]
+fn unix_kind(_: &std::fs::FileType) -> Option<&'static str> {
+    None
 }
 
 /// The size in bytes of a buffer of `factors.iter().product()` elements of `elem_bytes`
@@ -190,19 +247,104 @@ mod tests {
     }
 
     #[test]
-    fn dev_zero_stops_after_limit_plus_one_bytes() {
+    fn a_device_a_directory_and_a_symlink_to_a_device_are_refused_unopened() {
+        let dir = tempfile::tempdir().unwrap();
+        let e = read_to_string_limited(dir.path(), 10).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                InputError::NotAFile {
+                    kind: "a directory",
+                    ..
+                }
+            ),
+            "{e}"
+        );
         if !Path::new("/dev/zero").exists() {
+            eprintln!("skipped the /dev/zero case: this system has no /dev/zero");
             return;
         }
         let e = read_to_string_limited("/dev/zero", 10).unwrap_err();
-        assert!(matches!(
-            e,
-            InputError::TooLarge {
-                size: None,
-                limit: 10,
-                ..
+        assert!(
+            matches!(
+                e,
+                InputError::NotAFile {
+                    kind: "a character device",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("/dev/zero"), "{e}");
+        #[cfg(unix)]
+        {
+            let link = dir.path().join("journal.jsonl");
+            std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+            let e = read_to_string_limited(&link, 10).unwrap_err();
+            assert!(
+                matches!(
+                    e,
+                    InputError::NotAFile {
+                        kind: "a character device",
+                        ..
+                    }
+                ),
+                "{e}"
+            );
+            assert!(e.to_string().contains("journal.jsonl"), "{e}");
+        }
+    }
+
+    /// A FIFO with no writer: `File::open` would block forever; the read is
+    /// refused from the metadata instead (a hang here fails the suite).
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_without_a_writer_is_refused_without_blocking() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("robot.urdf");
+        match std::process::Command::new("mkfifo").arg(&fifo).status() {
+            Ok(s) if s.success() => {}
+            other => {
+                eprintln!("skipped: mkfifo is not available here ({other:?})");
+                return;
             }
-        ));
+        }
+        let e = read_to_string_limited(&fifo, 10).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                InputError::NotAFile {
+                    kind: "a FIFO (named pipe)",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("robot.urdf"), "{e}");
+    }
+
+    /// A procfs file reports size 0 and is read through the `limit + 1` bound.
+    #[test]
+    fn a_file_whose_size_is_wrong_is_still_bounded() {
+        let p = Path::new("/proc/self/status");
+        if !p.exists() {
+            eprintln!("skipped: no procfs here");
+            return;
+        }
+        let text = read_to_string_limited(p, 1 << 20).unwrap();
+        assert!(text.contains("Name:"), "{text}");
+        let e = read_to_string_limited(p, 10).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                InputError::TooLarge {
+                    size: None,
+                    limit: 10,
+                    ..
+                }
+            ),
+            "{e}"
+        );
         assert!(e.to_string().contains("at least 11"), "{e}");
     }
 

@@ -1,7 +1,8 @@
 //! Through the public API: the bounded read refuses a regular file over the
 //! limit from its size and reads one at the limit; buffer sizes overflow into
-//! an error. (The unit tests in `read.rs` cover a stream, `/dev/zero`, refused
-//! after `limit + 1` bytes, and the messages.)
+//! an error. (The unit tests in `read.rs` cover what is refused unopened — a
+//! FIFO, `/dev/zero`, a directory, a symlink to a device —, a procfs file
+//! bounded at `limit + 1` bytes, and the messages.)
 
 use neurobarrier_fileio::read::{InputError, buffer_bytes, read_to_string_limited};
 

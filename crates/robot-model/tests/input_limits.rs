@@ -87,18 +87,18 @@ fn a_file_over_the_size_limit_is_refused_with_its_size() {
 }
 
 #[test]
-fn dev_zero_as_a_urdf_is_refused_after_a_bounded_read() {
+fn dev_zero_as_a_urdf_is_refused_unread() {
     if !std::path::Path::new("/dev/zero").exists() {
+        eprintln!("skipped: this system has no /dev/zero");
         return;
     }
-    // the default 64 MiB limit: at most 64 MiB + 1 byte is read, then refused
+    // a device is refused from its metadata, before it is opened
     let e = Model::from_urdf_file("/dev/zero", &LoadOptions::default()).unwrap_err();
     assert!(
         matches!(
             e,
-            ModelError::Input(InputError::TooLarge {
-                size: None,
-                limit: 67_108_864,
+            ModelError::Input(InputError::NotAFile {
+                kind: "a character device",
                 ..
             })
         ),

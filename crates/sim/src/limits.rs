@@ -11,8 +11,9 @@ use crate::config::{PerJoint, ScenarioConfig};
 use crate::error::ScenarioError;
 use crate::reference::SinusoidSum;
 
-/// Largest scenario file read (bytes): 64 MiB. A longer input (or an
-/// endless one, `/dev/zero`) is refused after reading this much plus one byte.
+/// Largest scenario file read (bytes): 64 MiB. A longer file is refused from
+/// its size (one that grows, after reading this much plus one byte); a
+/// device such as `/dev/zero` or a FIFO is refused before it is opened.
 pub const MAX_SCENARIO_BYTES: u64 = 64 << 20;
 
 /// Largest memory (bytes) a run may preallocate for its trace, Fig. 6
@@ -54,15 +55,41 @@ pub const MAX_TERMS: usize = 1000;
 /// Default largest number of runs of a sweep (`--max-runs` overrides it).
 pub const DEFAULT_MAX_SWEEP_RUNS: u64 = 100_000;
 
+/// Most worker threads a sweep may ask for: 1024. A thread costs a stack
+/// (2 MiB reserved, by rayon's default) and the runs are CPU-bound, so more
+/// threads than cores only add memory; a larger `jobs` is refused before
+/// the sweep opens its folder, not after the operating system runs out of
+/// threads.
+pub const MAX_SWEEP_JOBS: usize = 1024;
+
+/// Checks a sweep's `jobs` (worker threads): at least 1, at most
+/// [`MAX_SWEEP_JOBS`].
+///
+/// # Errors
+/// A message naming `jobs`, its value and the bound.
+pub fn check_jobs(jobs: usize) -> Result<(), String> {
+    if jobs == 0 {
+        Err("jobs = 0: a sweep needs at least 1 worker thread".to_owned())
+    } else if jobs > MAX_SWEEP_JOBS {
+        Err(format!(
+            "jobs = {jobs} is more than the limit of {MAX_SWEEP_JOBS} worker threads (a sweep is CPU-bound: one per core is the default)"
+        ))
+    } else {
+        Ok(())
+    }
+}
+
 /// Reads a scenario file as UTF-8 text, refusing more than `limit` bytes
 /// ([`MAX_SCENARIO_BYTES`] for [`crate::Scenario::from_file`]) before it is
 /// all in memory, with the workspace's one bounded reader
-/// (`fileio::read::read_to_string_limited`: a regular file is refused
-/// from its size, a stream after `limit + 1` bytes).
+/// (`fileio::read::read_to_string_limited`: a FIFO, a device or a directory
+/// is refused unopened, a file from its size, one that grows after
+/// `limit + 1` bytes).
 ///
 /// # Errors
-/// [`ScenarioError::TooLarge`] (size — `limit + 1` for a stream — and
-/// limit), [`ScenarioError::Io`] (unreadable, or not UTF-8).
+/// [`ScenarioError::TooLarge`] (size — `limit + 1` for a growing file — and
+/// limit), [`ScenarioError::Io`] (unreadable, not a regular file, or not
+/// UTF-8).
 pub fn read_scenario_text(path: &Path, limit: u64) -> Result<String, ScenarioError> {
     use fileio::read::{InputError, read_to_string_limited};
     let source_name = path.display().to_string();
@@ -551,10 +578,12 @@ mod tests {
         }
         assert_eq!(read_scenario_text(&p, 101).unwrap().len(), 101);
         #[cfg(unix)]
-        assert!(matches!(
-            read_scenario_text(Path::new("/dev/zero"), 1 << 20),
-            Err(ScenarioError::TooLarge { .. })
-        ));
+        match read_scenario_text(Path::new("/dev/zero"), 1 << 20) {
+            Err(e @ ScenarioError::Io { .. }) => {
+                assert!(e.to_string().contains("not a regular file"), "{e}")
+            }
+            other => panic!("{other:?}"),
+        }
         std::fs::write(&p, [0xff, 0xfe]).unwrap();
         assert!(matches!(
             read_scenario_text(&p, 100),

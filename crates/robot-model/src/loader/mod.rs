@@ -60,7 +60,8 @@ impl Model {
     ///
     /// Refuses xacro (by extension or content). Errors name the path. The file is read
     /// through [`read_to_string_limited`] with [`LoadOptions::max_file_bytes`], so a huge
-    /// file or a device such as `/dev/zero` is refused without being read whole.
+    /// file is refused without being read, and a device such as `/dev/zero` or a FIFO
+    /// without being opened.
     pub fn from_urdf_file(path: impl AsRef<Path>, opts: &LoadOptions) -> Result<Model, ModelError> {
         let path = path.as_ref();
         let file = path.display().to_string();
