@@ -239,6 +239,8 @@ pub fn reproduce_paper(
     let pool = {
         let mut b = rayon::ThreadPoolBuilder::new();
         if let Some(j) = opts.jobs {
+            // 0 means one (as before); past the bound is refused, named
+            sim::limits::check_jobs(j.max(1)).map_err(|e| anyhow!("reproduce-paper: {e}"))?;
             b = b.num_threads(j.max(1));
         }
         b.build().context("starting the worker threads")?

@@ -115,6 +115,9 @@ pub fn sweep(
 /// As [`sweep`]; [`crate::sweep::journal::Interrupted`] when cancelled; a
 /// journal of another plan with `resume`.
 pub fn sweep_with(args: &SweepOptions, ctl: &SweepControl<'_>) -> anyhow::Result<SweepResult> {
+    if let Some(j) = ctl.jobs {
+        sim::limits::check_jobs(j).map_err(|e| anyhow::anyhow!("sweep: {e}"))?;
+    }
     let plan = Arc::new(SweepPlan::new(PlanSpec::from_options(args)?)?);
     // Validate every combination before running anything.
     plan.validate_all()?;
