@@ -103,8 +103,10 @@ pub enum StepError {
         /// Barrier (rad).
         ka: f64,
     },
-    /// An input (`what` = "x1", "x2", "xd", "xd_dot", "xd_ddot") or a
-    /// result ("tau", e.g. after non-finite weights) is NaN or infinite.
+    /// An input (`what` = "x1", "x2", "xd", "xd_dot", "xd_ddot"), a signal
+    /// of the first step that overflowed from finite inputs ("e", "z",
+    /// "alpha", "alpha_dot": the network input must be finite) or a result
+    /// ("tau", e.g. after non-finite weights) is NaN or infinite.
     #[error("non-finite {what} at joint {joint}")]
     NonFinite {
         /// Which quantity.

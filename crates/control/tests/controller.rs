@@ -744,3 +744,41 @@ fn first_step_is_the_per_joint_terms_bit_for_bit() {
         assert_eq!(d.v1.to_bits(), v1.to_bits(), "V1, n = {n}");
     }
 }
+
+/// Finite inputs whose first step overflows — `|x2| = 1e308` makes `α̇`
+/// infinite — are refused with a typed error naming the signal, before the
+/// network input `Z` (which nn's regressor asserts finite) is formed, and
+/// leave nothing held: a later `adapt` leaves the weights (zero at the
+/// start) where they were, where a held `S(Z)` with the overflowed `z`
+/// would make them non-finite.
+#[test]
+fn a_first_step_that_overflows_is_refused_before_the_network() {
+    let p = IblfParams {
+        k1: vec![35.0, 6.0],
+        k2: vec![65.0, 15.0],
+        ka: vec![1.1, 2.1],
+    };
+    let mut c = IblfController::dcrbf(p, &[-1.0, 1.0], 2f64.sqrt(), 50.0, 0.01).unwrap();
+    let zero = [0.0; 2];
+    let r = Reference {
+        xd: &zero,
+        xd_dot: &zero,
+        xd_ddot: &zero,
+    };
+    let mut tau = [0.0; 2];
+    // a good step first, so that S(Z) and z are held
+    c.compute(&[0.3, 0.2], &[0.1, -0.1], &r, &mut tau).unwrap();
+    let w0 = c.adaptive_state().to_vec();
+    match c.compute(&[0.3, 0.2], &[1e308, 1e308], &r, &mut tau) {
+        Err(StepError::NonFinite { what, .. }) => {
+            assert!(["e", "z", "alpha", "alpha_dot"].contains(&what), "{what}")
+        }
+        other => panic!("expected NonFinite on a first-step signal, got {other:?}"),
+    }
+    c.adapt(1e-3);
+    assert_eq!(
+        c.adaptive_state(),
+        &w0[..],
+        "adapt moved the weights after a refused step"
+    );
+}
