@@ -81,11 +81,56 @@ fn backticked(message: &str, prefix: &str) -> Option<String> {
 
 /// Turns a toml deserialisation error into a typed [`ScenarioError`].
 fn classify(e: &toml::de::Error, text: Option<&str>, source_name: &str) -> ScenarioError {
-    let message = e.message().trim().to_owned();
+    classify_at(e, text, source_name, true)
+}
+
+/// The dotted key (`controller.k1`) whose value starts on the line of byte
+/// `offset` in the TOML `text`: the key before that line's `=`, under the
+/// last `[table]` header above it. `None` where the line holds no `key =`.
+pub(crate) fn key_path_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let start = text[..offset].rfind('\n').map_or(0, |p| p + 1);
+    let line = &text[start..];
+    let line = &line[..line.find('\n').unwrap_or(line.len())];
+    let key = line.split_once('=')?.0.trim();
+    if key.is_empty() || key.starts_with('[') {
+        return None;
+    }
+    let header = text[..start].lines().rev().find_map(|l| {
+        let l = l.trim();
+        l.starts_with('[').then(|| {
+            l.trim_start_matches('[')
+                .trim_end_matches(']')
+                .trim()
+                .to_owned()
+        })
+    });
+    Some(match header {
+        Some(h) if !h.is_empty() => format!("{h}.{key}"),
+        _ => key.to_owned(),
+    })
+}
+
+/// As [`classify`]; a value of the wrong type is named by its key path
+/// (found in `text`), and `lines` says whether `text` is the user's (its
+/// line and column are shown) or generated from a value (they are not).
+fn classify_at(
+    e: &toml::de::Error,
+    text: Option<&str>,
+    source_name: &str,
+    lines: bool,
+) -> ScenarioError {
+    let mut message = e.message().trim().to_owned();
     let (line, col) = match (text, e.span()) {
-        (Some(t), Some(span)) => line_col(t, span.start),
+        (Some(t), Some(span)) if lines => line_col(t, span.start),
         _ => (0, 0),
     };
+    if let (Some(t), Some(span)) = (text, e.span())
+        && !message.contains("field `")
+        && let Some(key) = key_path_at(t, span.start)
+    {
+        message = format!("`{key}`: {message}");
+    }
     let source_name = source_name.to_owned();
     if let Some(key) = backticked(&message, "unknown field `") {
         ScenarioError::UnknownKey {
@@ -197,8 +242,10 @@ impl Scenario {
     }
 
     /// Builds a scenario from an already parsed TOML value (e.g. a file whose
-    /// keys a sweep has overridden). Errors carry no line numbers (a
-    /// `toml::Value` has no spans) but still name the key.
+    /// keys a sweep has overridden, or a Python dict). Errors carry no line
+    /// numbers (a `toml::Value` has no spans) but still name the key: an
+    /// unknown or missing key by its name, a value of the wrong type by its
+    /// dotted path (`` `controller.k1`: invalid type … ``).
     ///
     /// # Errors
     /// As [`Scenario::from_file`].
@@ -208,7 +255,14 @@ impl Scenario {
         source_name: &str,
     ) -> Result<Scenario, ScenarioError> {
         let text = as_toml(&v, source_name)?;
-        let config: ScenarioConfig = v.try_into().map_err(|e| classify(&e, None, source_name))?;
+        let config: ScenarioConfig = v.try_into().map_err(|e| {
+            // the value has no spans: the same error from its TOML text has
+            // one, which names the key (under the name the user wrote)
+            match toml::from_str::<ScenarioConfig>(&text) {
+                Err(e2) => classify_at(&e2, Some(&text), source_name, false),
+                Ok(_) => classify(&e, None, source_name),
+            }
+        })?;
         let laws = crate::build::registry();
         Self::validate(config, text, base_dir, source_name, None, &laws)
     }
@@ -492,4 +546,42 @@ fn default_name(source_path: Option<&Path>, source_name: &str) -> String {
     Path::new(source_name)
         .file_stem()
         .map_or_else(|| safe(source_name), |s| safe(&s.to_string_lossy()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_key_path_is_found_under_its_table() {
+        let text = "name = \"x\"\n[controller]\nk1 = [1.0, \"x\"]\n\n[robot]\nurdf = 3\n";
+        let at = |needle: &str| key_path_at(text, text.find(needle).unwrap());
+        assert_eq!(at("\"x\"]").as_deref(), Some("controller.k1"));
+        assert_eq!(at("3\n").as_deref(), Some("robot.urdf"));
+        assert_eq!(at("\"x\"\n").as_deref(), Some("name"));
+        assert_eq!(at("[robot]"), None);
+    }
+
+    #[test]
+    fn a_dict_value_of_the_wrong_type_is_named_by_its_key_written_as_given() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../models/xia2019-2link/paper-dcrbf.toml");
+        let mut t: toml::Table = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+        let ctl = t
+            .get_mut("controller")
+            .and_then(toml::Value::as_table_mut)
+            .unwrap();
+        ctl.insert("k1".into(), toml::Value::String("x".into()));
+        let dir = path.parent().unwrap();
+        let e = Scenario::from_toml_value(t.into(), dir, "<dict>").unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            matches!(e, ScenarioError::BadValue { line: 0, .. }),
+            "{e:?}"
+        );
+        assert!(
+            msg.contains("`controller.k1`") && msg.contains("invalid type"),
+            "{msg}"
+        );
+    }
 }
