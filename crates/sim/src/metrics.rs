@@ -164,6 +164,30 @@ pub(crate) fn present(v: &[f64], count: u64) -> Vec<f64> {
     }
 }
 
+/// The minimum barrier margins, NaN (absent) for a joint that had no
+/// sample with a finite position (its running minimum is still the start
+/// value +∞: the plant diverged, or no sample was taken), with the note that
+/// says so for [`Metrics::absent`]; `names` are the joints' names.
+pub(crate) fn margin_or_absent(min_margin: &[f64], names: &[String]) -> (Vec<f64>, Option<String>) {
+    let missing: Vec<&str> = min_margin
+        .iter()
+        .zip(names)
+        .filter(|(m, _)| m.is_infinite())
+        .map(|(_, n)| n.as_str())
+        .collect();
+    let margins = min_margin
+        .iter()
+        .map(|&m| if m.is_infinite() { f64::NAN } else { m })
+        .collect();
+    let note = (!missing.is_empty()).then(|| {
+        format!(
+            "min_barrier_margin: absent for joint(s) {}: no sample had a finite position (see outcome)",
+            missing.join(", ")
+        )
+    });
+    (margins, note)
+}
+
 /// Why statistics of a run are absent or cover less than asked: one line
 /// per group (`Metrics::absent`). `window` is the scenario's metrics window,
 /// `t_end` the time of the last accepted sample, `duration` the scenario's.
@@ -403,6 +427,23 @@ mod tests {
         // |x1| ≥ 1 at e = −1 and e = 2.
         assert_eq!(acc.violations, 2);
         assert_eq!(acc.min_margin, vec![-1.0]);
+    }
+
+    #[test]
+    fn a_margin_without_a_finite_sample_is_absent_with_a_reason() {
+        let names = vec!["j1".to_owned(), "j2".to_owned()];
+        // j1 saw a finite position, j2 only NaN ones (min(∞, NaN) = ∞)
+        let (m, note) = margin_or_absent(&[0.25, f64::INFINITY], &names);
+        assert_eq!(m[0], 0.25);
+        assert!(m[1].is_nan());
+        let note = note.expect("a reason");
+        assert!(
+            note.starts_with("min_barrier_margin") && note.contains("j2") && !note.contains("j1"),
+            "{note}"
+        );
+        let (m, note) = margin_or_absent(&[0.25, -0.5], &names);
+        assert_eq!(m, vec![0.25, -0.5]);
+        assert!(note.is_none());
     }
 
     #[test]

@@ -41,7 +41,9 @@ use crate::build::NetworkSize;
 use crate::config::WeightScheme;
 use crate::error::{ScenarioError, SimError};
 use crate::integrator::Rk4;
-use crate::metrics::{Accumulator, BoundsReport, Metrics, Outcome, absent_notes, present, rms};
+use crate::metrics::{
+    Accumulator, BoundsReport, Metrics, Outcome, absent_notes, margin_or_absent, present, rms,
+};
 use crate::plant::{Integrated, Plant};
 use crate::reference::SinusoidReference;
 use crate::rigid_body::RigidBodyPlant;
@@ -656,6 +658,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             o.duration,
         );
         absent.extend(self.analysis.notes());
+        let (min_barrier_margin, margin_note) = margin_or_absent(&acc.min_margin, &o.joint_names);
+        absent.extend(margin_note);
         let mut ns = self.step_ns.clone();
         ns.sort_unstable();
         let pct = |p: f64| {
@@ -689,7 +693,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             max_abs_e_window: present(&acc.max_e_w, acc.samples_window),
             rms_z_window: rms(&acc.sum_z2_w, acc.samples_window),
             max_abs_z_window: present(&acc.max_z_w, acc.samples_window),
-            min_barrier_margin: acc.min_margin.clone(),
+            min_barrier_margin,
             violations_per_joint: acc.violations_joint.clone(),
             violations: acc.violations,
             max_abs_tau: present(&acc.max_tau, acc.samples),
