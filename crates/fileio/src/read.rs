@@ -140,6 +140,23 @@ pub fn read_to_string_limited(path: impl AsRef<Path>, limit: u64) -> Result<Stri
     })
 }
 
+/// Refuses `path` unless it is a regular file (symbolic links followed),
+/// from its metadata and without opening it: for a reader other than
+/// [`read_to_string_limited`] (a journal read line by line) that must not
+/// block on a FIFO or read a device without end.
+///
+/// # Errors
+/// [`InputError::NotAFile`], or [`InputError::Io`] when the metadata cannot
+/// be read (e.g. the path does not exist).
+pub fn check_regular_file(path: impl AsRef<Path>) -> Result<(), InputError> {
+    let path = path.as_ref();
+    let meta = std::fs::metadata(path).map_err(|error| InputError::Io {
+        path: path.to_path_buf(),
+        error,
+    })?;
+    check_regular(path, &meta)
+}
+
 /// `Err(NotAFile)` unless `meta` (of `path`) is a regular file.
 fn check_regular(path: &Path, meta: &std::fs::Metadata) -> Result<(), InputError> {
     if meta.is_file() {

@@ -21,7 +21,7 @@
 
 use anyhow::{Context as _, bail};
 use std::collections::BTreeMap;
-use std::io::{BufRead as _, Write as _};
+use std::io::{BufRead as _, Read as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -207,8 +207,14 @@ impl SweepSession {
 /// Reads a journal of `plan`: the header must name the plan's hash; every
 /// complete line is a record of the plan; a last line without its newline
 /// (a driver killed mid-write) is dropped and cut off the file.
+/// Longest line a journal may hold: 1 MiB (a record of a 1024-joint run is
+/// about 100 KiB).
+const MAX_JOURNAL_LINE_BYTES: u64 = 1 << 20;
+
 fn read_journal(plan: &SweepPlan, path: &Path) -> anyhow::Result<BTreeMap<u64, RunRecord>> {
     let shown = path.display();
+    // a FIFO or a device (a symlink to /dev/zero) is refused unopened
+    fileio::read::check_regular_file(path)?;
     let file = std::fs::File::open(path).with_context(|| format!("opening {shown}"))?;
     let mut reader = std::io::BufReader::new(file);
     let mut records = BTreeMap::new();
@@ -216,9 +222,16 @@ fn read_journal(plan: &SweepPlan, path: &Path) -> anyhow::Result<BTreeMap<u64, R
     let mut good_len = 0u64;
     for n in 1.. {
         line.clear();
-        let k = reader
+        // one line is bounded: a record is well under 1 MiB
+        let k = (&mut reader)
+            .take(MAX_JOURNAL_LINE_BYTES + 1)
             .read_line(&mut line)
             .with_context(|| format!("reading {shown}"))?;
+        if k as u64 > MAX_JOURNAL_LINE_BYTES {
+            bail!(
+                "{shown}: line {n} is longer than {MAX_JOURNAL_LINE_BYTES} bytes: not a journal written by a sweep"
+            );
+        }
         if k == 0 || !line.ends_with('\n') {
             break;
         }
@@ -241,6 +254,13 @@ fn read_journal(plan: &SweepPlan, path: &Path) -> anyhow::Result<BTreeMap<u64, R
         } else {
             let r: RunRecord = serde_json::from_str(&line)
                 .with_context(|| format!("{shown}: line {n} is not a run record"))?;
+            if let Some(field) = r.unexplained_null() {
+                bail!(
+                    "{shown}: line {n} (combination {}, seed {}) has a null {field} but no recorded reason (its message is empty): the journal was edited or is corrupt; remove the line to rerun that run, or start afresh without --resume (resume=False)",
+                    r.combo,
+                    r.seed
+                );
+            }
             let i = plan.index_of(r.combo, r.seed).with_context(|| {
                 format!(
                     "{shown}: line {n} (combination {}, seed {}) is not a run of this sweep",

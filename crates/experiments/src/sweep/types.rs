@@ -78,6 +78,31 @@ pub struct RunRecord {
     pub metrics: Option<RunMetrics>,
 }
 
+impl RunRecord {
+    /// The first of the run's metrics that is null (NaN) while the record
+    /// gives no reason (an empty `message`), e.g. `"min_barrier_margin[1]"`;
+    /// `None` when every null is explained or there is none. A sweep always
+    /// writes the reason (the absent notes of a completed run, the outcome
+    /// of a stopped one); `real_time_factor`, a timing, is not checked.
+    pub fn unexplained_null(&self) -> Option<String> {
+        let m = self.metrics.as_ref()?;
+        if !self.message.trim().is_empty() {
+            return None;
+        }
+        [
+            ("rms_e_window", &m.rms_e_window),
+            ("max_abs_e_window", &m.max_abs_e_window),
+            ("min_barrier_margin", &m.min_barrier_margin),
+        ]
+        .into_iter()
+        .find_map(|(name, v)| {
+            v.iter()
+                .position(|x| x.is_nan())
+                .map(|i| format!("{name}[{i}]"))
+        })
+    }
+}
+
 /// How a run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
