@@ -42,6 +42,8 @@ const REQUIRED: &[&str] = &[
     "maturin>=1.16,<2",
     "numpy",
     "pytest",
+    // the property-based fuzz suite of the Python boundary (issue 29)
+    "hypothesis",
     "mujoco>=3.3",
     "ray>=2.40",
 ];
@@ -103,7 +105,7 @@ pub fn run_tests(args: Args) -> Result<()> {
     };
     run(
         &mut pip(REQUIRED),
-        "pip install maturin numpy pytest mujoco ray",
+        "pip install maturin numpy pytest hypothesis mujoco ray",
     )?;
     if !args.no_optional {
         for p in OPTIONAL {

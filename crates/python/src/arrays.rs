@@ -13,6 +13,12 @@ use numpy::{
 };
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::{PyByteArray, PyBytes, PyString};
+
+/// Most entries read from a plain Python sequence (not a NumPy array) for
+/// one argument: 1 048 576. A sequence is iterated, never sized by its
+/// `__len__` (which may lie), and refused at the first entry past this.
+pub const MAX_SEQUENCE_LEN: usize = 1 << 20;
 
 /// `ValueError("{name}: expected {expected}, got {got}")`.
 fn shape_error(name: &str, expected: &str, got: &str) -> PyErr {
@@ -37,7 +43,7 @@ pub fn check_finite(name: &str, v: &[f64]) -> PyResult<()> {
     match v.iter().position(|x| !x.is_finite()) {
         None => Ok(()),
         Some(i) => Err(PyValueError::new_err(format!(
-            "{name}[{i}] is not finite ({})",
+            "{name}[{i}] is not finite ({:e})",
             v[i]
         ))),
     }
@@ -48,8 +54,61 @@ pub fn check_scalar(name: &str, x: f64) -> PyResult<()> {
     if x.is_finite() {
         Ok(())
     } else {
-        Err(PyValueError::new_err(format!("{name} is not finite ({x})")))
+        Err(PyValueError::new_err(format!(
+            "{name} is not finite ({x:e})"
+        )))
     }
+}
+
+/// The floats of a list, tuple or other iterable `obj` (not a NumPy array),
+/// at most `max` of them: the sequence is iterated, never sized by its
+/// `__len__`, so a length that lies cannot size an allocation. An entry
+/// that is not a float raises `ValueError` naming `name[i]`, with the
+/// entry's own exception (e.g. from its `__float__`) as the cause.
+pub fn read_floats(obj: &Bound<'_, PyAny>, name: &str, max: usize) -> PyResult<Vec<f64>> {
+    let (v, more) = floats_upto(obj, name, max)?;
+    if more {
+        return Err(PyValueError::new_err(format!(
+            "{name}: more than {max} entries (the limit for a sequence argument)"
+        )));
+    }
+    Ok(v)
+}
+
+/// The first `max` floats of `obj` (as [`read_floats`]) and whether it
+/// has more.
+fn floats_upto(obj: &Bound<'_, PyAny>, name: &str, max: usize) -> PyResult<(Vec<f64>, bool)> {
+    let py = obj.py();
+    let not_a_sequence = || {
+        PyValueError::new_err(format!(
+            "{name}: expected a float64 array or a sequence of floats, got {}",
+            type_name(obj)
+        ))
+    };
+    if obj.is_instance_of::<PyString>()
+        || obj.is_instance_of::<PyBytes>()
+        || obj.is_instance_of::<PyByteArray>()
+    {
+        return Err(not_a_sequence());
+    }
+    let iter = obj.try_iter().map_err(|_| not_a_sequence())?;
+    let mut v = Vec::new();
+    for (i, x) in iter.enumerate() {
+        if i >= max {
+            return Ok((v, true));
+        }
+        let x = x?;
+        let f: f64 = x.extract().map_err(|cause| {
+            let e = PyValueError::new_err(format!(
+                "{name}[{i}]: expected a float, got {}",
+                type_name(&x)
+            ));
+            e.set_cause(py, Some(cause));
+            e
+        })?;
+        v.push(f);
+    }
+    Ok((v, false))
 }
 
 /// Returns the array if `obj` is a NumPy array of dtype float64 and `shape`;
@@ -92,13 +151,14 @@ pub fn read_vec(obj: &Bound<'_, PyAny>, name: &str, dst: &mut [f64]) -> PyResult
             }
         }
     } else {
-        let v: Vec<f64> = obj.extract().map_err(|_| {
-            shape_error(
+        let (v, more) = floats_upto(obj, name, n)?;
+        if more {
+            return Err(shape_error(
                 name,
                 &format!("a float64 array of shape ({n},)"),
-                &type_name(obj),
-            )
-        })?;
+                &format!("a sequence of more than {n} entries"),
+            ));
+        }
         if v.len() != n {
             return Err(shape_error(
                 name,
@@ -119,8 +179,7 @@ pub fn read_any_vec(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
         read_vec(obj, name, &mut v)?;
         v
     } else {
-        obj.extract()
-            .map_err(|_| shape_error(name, "a sequence of floats", &type_name(obj)))?
+        read_floats(obj, name, MAX_SEQUENCE_LEN)?
     };
     check_finite(name, &v)?;
     Ok(v)
@@ -146,9 +205,10 @@ pub fn read_matrix_col_major(
     check_finite(name, dst)
 }
 
-/// Writes `src` into the `out` array (float64, shape `(src.len(),)`, writeable).
-pub fn write_out<'py>(out: &Bound<'py, PyAny>, src: &[f64]) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let n = src.len();
+/// Checks that `out` can take a result of length `n`: a float64 array of
+/// shape `(n,)` that is writeable and not borrowed. Call it before the call
+/// changes any state, so that a bad `out` refuses the call whole.
+pub fn check_out<'py>(out: &Bound<'py, PyAny>, n: usize) -> PyResult<Bound<'py, PyArray1<f64>>> {
     if f64_array(out, "out", &[n])?.is_none() {
         return Err(shape_error(
             "out",
@@ -157,14 +217,24 @@ pub fn write_out<'py>(out: &Bound<'py, PyAny>, src: &[f64]) -> PyResult<Bound<'p
         ));
     }
     let arr = out.cast::<PyArray1<f64>>()?;
-    let mut rw = arr
+    // a read-write borrow taken and released: the array is writeable now
+    drop(
+        arr.try_readwrite()
+            .map_err(|e| PyValueError::new_err(format!("out: the array is not writeable ({e})")))?,
+    );
+    Ok(arr.clone())
+}
+
+/// Writes `src` into `out`, checked by [`check_out`] for `src.len()`.
+pub fn write_out<'py>(out: &Bound<'py, PyArray1<f64>>, src: &[f64]) -> PyResult<()> {
+    let mut rw = out
         .try_readwrite()
         .map_err(|e| PyValueError::new_err(format!("out: the array is not writeable ({e})")))?;
     let mut view = rw.as_array_mut();
     for (d, s) in view.iter_mut().zip(src) {
         *d = *s;
     }
-    Ok(arr.clone())
+    Ok(())
 }
 
 /// A new float64 vector.

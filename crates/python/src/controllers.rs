@@ -25,7 +25,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::arrays::{
-    check_scalar, col_major_out, read_any_vec, read_matrix_col_major, read_vec, vec_out, write_out,
+    check_out, check_scalar, col_major_out, read_any_vec, read_matrix_col_major, read_vec, vec_out,
+    write_out,
 };
 use crate::errors::{ConfigError, config_error, step_error};
 use crate::networks::{PyConventionalRbf, PyDcrbf};
@@ -214,7 +215,10 @@ pub fn controller(
         )));
     }
     let mut p = LawParams::new(kind);
-    for (key, v) in params.into_iter().flatten() {
+    // a snapshot of the items: a value's __float__ may change the dict
+    let items = params.map(|p| p.items());
+    for item in items.iter().flat_map(|l| l.iter()) {
+        let (key, v): (Bound<'_, PyAny>, Bound<'_, PyAny>) = item.extract()?;
         let key: String = key.extract()?;
         p.insert(&key, param_value(&key, &v)?);
     }
@@ -277,6 +281,8 @@ impl PyController {
         xd_ddot: &Bound<'py, PyAny>,
         out: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        // `out` first: a refused call changes nothing (no S(Z), z held)
+        let out = out.map(|o| check_out(o, self.tau.len())).transpose()?;
         let [b1, b2, bd, bdd, bddd] = &mut self.inputs;
         read_vec(x1, "x1", b1)?;
         read_vec(x2, "x2", b2)?;
@@ -292,7 +298,10 @@ impl PyController {
             .compute(b1, b2, &r, &mut self.tau)
             .map_err(|e| step_error(py, &e))?;
         match out {
-            Some(o) => write_out(o, &self.tau),
+            Some(o) => {
+                write_out(&o, &self.tau)?;
+                Ok(o)
+            }
             None => Ok(vec_out(py, &self.tau)),
         }
     }

@@ -37,12 +37,19 @@ fn load_options(
 ) -> PyResult<LoadOptions> {
     let mut opts = LoadOptions::default().strict_inertia(strict_inertia);
     if let Some(lock) = lock {
-        for (k, v) in lock.iter() {
+        // a snapshot of the items: a value's __float__ may change the dict
+        for item in lock.items().iter() {
+            let (k, v): (Bound<'_, PyAny>, Bound<'_, PyAny>) = item.extract()?;
             let joint: String = k
                 .extract()
                 .map_err(|_| PyValueError::new_err("lock: keys must be joint names (str)"))?;
-            let pos: f64 = v.extract().map_err(|_| {
-                PyValueError::new_err(format!("lock[{joint:?}]: expected a position (float)"))
+            let pos: f64 = v.extract().map_err(|cause| {
+                let e = PyValueError::new_err(format!(
+                    "lock[{:?}]: expected a position (float)",
+                    crate::errors::capped(&joint)
+                ));
+                e.set_cause(v.py(), Some(cause));
+                e
             })?;
             opts = opts.lock(&joint, pos);
         }
@@ -53,6 +60,32 @@ fn load_options(
         opts = opts.gravity(nalgebra::Vector3::new(v[0], v[1], v[2]));
     }
     Ok(opts)
+}
+
+/// Refuses a result with a NaN or infinite entry computed from finite
+/// inputs (they were checked on the way in): `NonFiniteError` (attributes
+/// `what` = `"result"`, `joint` = the entry) naming the call, the entry,
+/// the input of largest magnitude and why — f64 overflows in the products
+/// of the algorithm (`v·v` past about 1.3e154, `M·a` past about 1e308).
+fn finite_result(call: &str, result: &[f64], inputs: &[(&str, &[f64])]) -> PyResult<()> {
+    let Some(i) = result.iter().position(|x| !x.is_finite()) else {
+        return Ok(());
+    };
+    let (name, k, x) = inputs
+        .iter()
+        .flat_map(|(name, v)| v.iter().enumerate().map(move |(k, x)| (*name, k, *x)))
+        .max_by(|a, b| a.2.abs().total_cmp(&b.2.abs()))
+        .unwrap_or(("-", 0, 0.0));
+    let err = crate::errors::NonFiniteError::new_err(format!(
+        "{call}: the result is not finite (entry {i} is {:e}) although every input is finite: the inputs overflow f64 inside the algorithm (largest input {name}[{k}] = {x:e}; velocities past about 1.3e154 overflow v·v, accelerations or torques past about 1e308 overflow M·a)",
+        result[i]
+    ));
+    Python::attach(|py| {
+        let value = err.value(py);
+        value.setattr("what", "result")?;
+        value.setattr("joint", i)
+    })?;
+    Err(err)
 }
 
 impl PyModel {
@@ -247,6 +280,11 @@ impl PyModel {
         read_vec(v, "v", &mut self.v)?;
         read_vec(a, "a", &mut self.a)?;
         let t = robot_model::rnea(&self.model, &mut self.data, &self.q, &self.v, &self.a);
+        finite_result(
+            "rnea",
+            t.as_slice(),
+            &[("q", &self.q), ("v", &self.v), ("a", &self.a)],
+        )?;
         Ok(vec_out(py, t.as_slice()))
     }
 
@@ -258,6 +296,7 @@ impl PyModel {
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         read_vec(q, "q", &mut self.q)?;
         let m = robot_model::crba(&self.model, &mut self.data, &self.q);
+        finite_result("crba", m.as_slice(), &[("q", &self.q)])?;
         Self::matrix(py, m)
     }
 
@@ -271,6 +310,11 @@ impl PyModel {
         read_vec(q, "q", &mut self.q)?;
         read_vec(v, "v", &mut self.v)?;
         let h = robot_model::nonlinear_effects(&self.model, &mut self.data, &self.q, &self.v);
+        finite_result(
+            "nonlinear_effects",
+            h.as_slice(),
+            &[("q", &self.q), ("v", &self.v)],
+        )?;
         Ok(vec_out(py, h.as_slice()))
     }
 
@@ -304,6 +348,11 @@ impl PyModel {
         read_vec(q, "q", &mut self.q)?;
         read_vec(v, "v", &mut self.v)?;
         let c = robot_model::coriolis_matrix(&self.model, &mut self.data, &self.q, &self.v);
+        finite_result(
+            "coriolis_matrix",
+            c.as_slice(),
+            &[("q", &self.q), ("v", &self.v)],
+        )?;
         Self::matrix(py, c)
     }
 
@@ -320,6 +369,11 @@ impl PyModel {
         read_vec(tau, "tau", &mut self.a)?;
         let dd =
             robot_model::forward_dynamics(&self.model, &mut self.data, &self.q, &self.v, &self.a);
+        finite_result(
+            "aba",
+            dd.as_slice(),
+            &[("q", &self.q), ("v", &self.v), ("tau", &self.a)],
+        )?;
         Ok(vec_out(py, dd.as_slice()))
     }
 
@@ -379,12 +433,9 @@ impl PyModel {
     fn kinetic_energy(&mut self, q: &Bound<'_, PyAny>, v: &Bound<'_, PyAny>) -> PyResult<f64> {
         read_vec(q, "q", &mut self.q)?;
         read_vec(v, "v", &mut self.v)?;
-        Ok(robot_model::kinetic_energy(
-            &self.model,
-            &mut self.data,
-            &self.q,
-            &self.v,
-        ))
+        let t = robot_model::kinetic_energy(&self.model, &mut self.data, &self.q, &self.v);
+        finite_result("kinetic_energy", &[t], &[("q", &self.q), ("v", &self.v)])?;
+        Ok(t)
     }
 
     /// Potential energy `−Σ mᵢ gᵀ cᵢ` over every link (J).

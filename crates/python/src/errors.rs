@@ -15,7 +15,12 @@
 //! ```
 //!
 //! Every message is the Rust error's `Display`, which names the file, field,
-//! joint and value at fault.
+//! joint and value at fault, passed through [`tidy`]: a number written with
+//! more than 17 digits (a Rust `{}` of 1e300 has 301) is rewritten in
+//! exponent form, and any run of more than [`MAX_ECHO_CHARS`] characters
+//! without a space (an echoed input: a path, a value, a key) is cut to its
+//! start and end with its length stated, so a message never echoes a
+//! megabyte of input.
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -118,33 +123,83 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     Ok(())
 }
 
+/// Longest run of characters without a space that a message echoes: 200.
+pub const MAX_ECHO_CHARS: usize = 200;
+
+/// `s` if it has at most [`MAX_ECHO_CHARS`] characters, else its first 120
+/// and last 40 characters around `… (N characters) …`.
+pub fn capped(s: &str) -> String {
+    let n = s.chars().count();
+    if n <= MAX_ECHO_CHARS {
+        return s.to_owned();
+    }
+    let head: String = s.chars().take(120).collect();
+    let tail: String = s.chars().skip(n - 40).collect();
+    format!("{head}… ({n} characters) …{tail}")
+}
+
+/// A message as Python shows it: each run of digits longer than 17 (with
+/// its sign, point and fraction) in exponent form, then each
+/// space-free run over [`MAX_ECHO_CHARS`] characters [`capped`].
+pub fn tidy(msg: &str) -> String {
+    let mut out = String::with_capacity(msg.len().min(4096));
+    let mut chars = msg.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        if c.is_ascii_digit() {
+            let mut end = i + 1;
+            while let Some(&(j, d)) = chars.peek() {
+                if d.is_ascii_digit() || d == '.' {
+                    end = j + 1;
+                    chars.next();
+                } else {
+                    break;
+                }
+            }
+            let num = &msg[i..end];
+            let digits = num.bytes().filter(u8::is_ascii_digit).count();
+            match num.parse::<f64>() {
+                Ok(x) if digits > 17 => out.push_str(&format!("{x:e}")),
+                _ => out.push_str(num),
+            }
+        } else {
+            out.push(c);
+        }
+    }
+    out.split(' ').map(capped).collect::<Vec<_>>().join(" ")
+}
+
 /// A URDF error as `ModelError`.
 pub fn model_error(e: &robot_model::ModelError) -> PyErr {
-    ModelError::new_err(e.to_string())
+    ModelError::new_err(tidy(&e.to_string()))
 }
 
 /// A controller configuration error as `ConfigError`.
 pub fn config_error(e: &control::ConfigError) -> PyErr {
-    ConfigError::new_err(e.to_string())
+    ConfigError::new_err(tidy(&e.to_string()))
 }
 
 /// A network construction error as `ConfigError`.
 pub fn nn_error(e: &nn::NnError) -> PyErr {
-    ConfigError::new_err(e.to_string())
+    ConfigError::new_err(tidy(&e.to_string()))
+}
+
+/// A scenario error as `ScenarioError`.
+pub fn scenario_error(e: &sim::ScenarioError) -> PyErr {
+    ScenarioError::new_err(tidy(&e.to_string()))
 }
 
 /// A simulation error: `ScenarioError` for a bad scenario, `SimulationError` otherwise.
 pub fn sim_error(e: &sim::SimError) -> PyErr {
     match e {
-        sim::SimError::Scenario(s) => ScenarioError::new_err(s.to_string()),
-        other => SimulationError::new_err(other.to_string()),
+        sim::SimError::Scenario(s) => scenario_error(s),
+        other => SimulationError::new_err(tidy(&other.to_string())),
     }
 }
 
 /// A refused control step as the matching `StepError` subclass, with its
 /// fields as attributes.
 pub fn step_error(py: Python<'_>, e: &control::StepError) -> PyErr {
-    let msg = e.to_string();
+    let msg = tidy(&e.to_string());
     let err = match e {
         control::StepError::BarrierReached { .. } => BarrierReached::new_err(msg),
         control::StepError::ReferenceOutsideBarrier { .. } => ReferenceOutsideBarrier::new_err(msg),

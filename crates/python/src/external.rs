@@ -28,7 +28,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use sim::{Integrated, Plant, RigidBodyPlant, Scenario};
 
-use crate::arrays::{read_vec, row_major_out, vec_out, write_out};
+use crate::arrays::{check_out, read_vec, row_major_out, vec_out, write_out};
 use crate::errors::sim_error;
 use crate::simulate::{result_dict, scenario_of};
 
@@ -41,6 +41,9 @@ pub struct PyExternalLoop {
     x1: Vec<f64>,
     x2: Vec<f64>,
     started: Option<Instant>,
+    /// `control` calls that reached the loop (a sample taken, or the end
+    /// of the run reported); `finish` needs at least one.
+    reached: usize,
 }
 
 type Inner = Mutex<Option<sim::ExternalLoop>>;
@@ -87,6 +90,7 @@ impl PyExternalLoop {
             x1: vec![0.0; n],
             x2: vec![0.0; n],
             started: None,
+            reached: 0,
         })
     }
 
@@ -216,6 +220,8 @@ impl PyExternalLoop {
         x2: &Bound<'_, PyAny>,
         out: &Bound<'_, PyAny>,
     ) -> PyResult<bool> {
+        // `out` first: a refused call leaves the loop where it was
+        let out = check_out(out, self.scenario.dof())?;
         // A non-finite state is the plant's divergence, an outcome: the
         // values reach the loop, which ends the run. Other errors raise.
         for (obj, name, buf) in [(x1, "x1", &mut self.x1), (x2, "x2", &mut self.x2)] {
@@ -230,12 +236,13 @@ impl PyExternalLoop {
         let Some(inner) = g.as_mut() else {
             return Err(finished());
         };
-        match inner
+        let step = inner
             .control(&self.x1, &self.x2)
-            .map_err(|e| sim_error(&e))?
-        {
+            .map_err(|e| sim_error(&e))?;
+        self.reached += 1;
+        match step {
             Some(tau) => {
-                write_out(out, tau)?;
+                write_out(&out, tau)?;
                 Ok(true)
             }
             None => Ok(false),
@@ -246,7 +253,9 @@ impl PyExternalLoop {
     /// wall time is `wall_time_s` if given, else the time since the first
     /// `control` call. With `out_dir`, the run's files (trace.csv,
     /// metrics.json, scenario.toml, approximation_samples.csv) replace that folder
-    /// as a whole, as `cargo xtask simulate` writes them.
+    /// as a whole, as `cargo xtask simulate` writes them. Before any
+    /// `control` call has reached the loop it raises `SimulationError` and
+    /// keeps the loop (there is no sample to report).
     #[pyo3(signature = (wall_time_s=None, out_dir=None))]
     fn finish<'py>(
         &mut self,
@@ -254,6 +263,11 @@ impl PyExternalLoop {
         wall_time_s: Option<f64>,
         out_dir: Option<PathBuf>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        if self.reached == 0 && lock(&self.inner).is_some() {
+            return Err(crate::errors::SimulationError::new_err(
+                "finish: no control() call has taken a sample yet, so there is nothing to report; the loop is kept, call control() first",
+            ));
+        }
         let Some(inner) = lock(&self.inner).take() else {
             return Err(finished());
         };
@@ -336,5 +350,15 @@ pub fn plant_rollout<'py>(
         }
         states
     });
+    // finite torques that drive the state past f64's range: said, not returned as NaN
+    if let Some(i) = states.iter().position(|x| !x.is_finite()) {
+        let k = i / (2 * n);
+        let largest = taus.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+        return Err(crate::errors::SimulationError::new_err(format!(
+            "plant_rollout: the state became non-finite at step {k} (t = {:e} s, state entry {}) although every torque is finite: the plant diverged past f64's range (largest |tau| = {largest:e} N·m)",
+            k as f64 * dt,
+            i % (2 * n)
+        )));
+    }
     row_major_out(py, steps + 1, 2 * n, states)
 }

@@ -18,8 +18,19 @@ use crate::errors::nn_error;
 /// The paper's Gaussian width, `Δ = √2` (`Δ² = 2`).
 const SQRT_2: f64 = std::f64::consts::SQRT_2;
 
+/// Most inputs per (sub-)network a Python call may ask for: 1024 (the
+/// paper uses 4; with two levels a grid of more than about 100 inputs is
+/// already refused for its size). Checked before the grid's level lists are
+/// allocated.
+pub const MAX_DIMS: usize = 1024;
+
 /// `dims` inputs on the grid `levels` (default the paper's `(-1, 1)`), width `Δ`.
 fn spec(levels: Option<&Bound<'_, PyAny>>, width: f64, dims: usize) -> PyResult<GridSpec> {
+    if dims == 0 || dims > MAX_DIMS {
+        return Err(crate::errors::ConfigError::new_err(crate::errors::tidy(
+            &format!("dims = {dims}: expected 1 to {MAX_DIMS} inputs per network"),
+        )));
+    }
     let levels = match levels {
         Some(l) => read_any_vec(l, "levels")?,
         None => vec![-1.0, 1.0],
@@ -36,7 +47,17 @@ fn regressor_of<N: RbfNetwork>(
 ) -> PyResult<()> {
     read_vec(z, "z", zbuf)?;
     net.try_regressor(zbuf, s)
-        .map_err(|e| PyValueError::new_err(format!("z: {e}")))
+        .map_err(|e| PyValueError::new_err(format!("z: {e}")))?;
+    if let Some(i) = s.iter().position(|x| !x.is_finite()) {
+        // the normalised regressor divides by Σ exp(−‖Z − c‖²/Δ²): 0 once
+        // every Gaussian underflows (‖Z − c‖²/Δ² past about 745)
+        let largest = zbuf.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        return Err(crate::errors::NonFiniteError::new_err(format!(
+            "regressor: entry {i} is not finite ({:e}) for a finite z (largest |z| = {largest:e}): z is so far from every centre that each Gaussian underflows to 0 (‖z − c‖²/Δ² past about 745) and the normalisation divides 0 by 0",
+            s[i]
+        )));
+    }
+    Ok(())
 }
 
 /// `Ŵᵀ S(z)` for weights of shape `(num_nodes, outputs)`.
@@ -49,15 +70,22 @@ fn output_of<'py, N: RbfNetwork>(
     s: &mut [f64],
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let rows = net.num_nodes();
-    let cols = weights
-        .getattr("shape")
-        .ok()
-        .and_then(|sh| sh.extract::<Vec<usize>>().ok())
-        .and_then(|sh| match sh.as_slice() {
-            [_, cols] => Some(*cols),
-            _ => None,
-        })
-        .unwrap_or(1);
+    // the column count of a real NumPy array only (an object's `.shape`
+    // may claim anything), bounded before the copy is allocated
+    let cols = match weights.cast::<numpy::PyUntypedArray>() {
+        Ok(a) => match numpy::PyUntypedArrayMethods::shape(a) {
+            [_, cols] => *cols,
+            _ => 1,
+        },
+        Err(_) => 1,
+    };
+    robot_model::input::buffer_bytes(
+        "weights",
+        &[rows as u64, cols as u64],
+        8,
+        robot_model::input::DEFAULT_MAX_BUFFER_BYTES,
+    )
+    .map_err(|e| PyValueError::new_err(format!("weights: {e}")))?;
     let mut w = vec![0.0; rows * cols];
     read_matrix_col_major(weights, "weights", rows, cols, &mut w)?;
     regressor_of(net, z, zbuf, s)?;

@@ -20,59 +20,168 @@ use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use sim::{RunOutput, Scenario, Signal, Simulation};
 
 use crate::arrays::{col_major_out, row_major_out, vec_out};
-use crate::errors::{ScenarioError, sim_error};
+use crate::errors::{ScenarioError, scenario_error, sim_error};
 
 /// Controller periods stepped between two signal checks: about 2–20 ms of
 /// work for the shipped scenarios, so Ctrl-C answers promptly.
 const CHUNK: usize = 2000;
 
-/// A Python value (from a scenario dict) as a TOML value; `path` names it in errors.
+/// Deepest nesting of dicts and lists in a scenario dict: 32 levels (a
+/// scenario has 3). Deeper is refused before the recursion could exhaust
+/// the stack.
+pub const MAX_SCENARIO_DEPTH: usize = 32;
+
+/// Most values (dict entries, list items, scalars) in one scenario dict:
+/// 1 048 576.
+pub const MAX_SCENARIO_VALUES: usize = 1 << 20;
+
+/// The state of one bounded conversion of a scenario dict: the containers
+/// on the current path (for cycles) and the values seen so far.
+struct Convert {
+    /// `id()` of each dict or list from the root to the current value.
+    path_ids: Vec<usize>,
+    /// Values converted so far.
+    values: usize,
+}
+
+/// A Python value (from a scenario dict) as a TOML value; `path` names it
+/// (`controller.k1[0]`) in errors. The conversion is bounded: nesting
+/// deeper than [`MAX_SCENARIO_DEPTH`], more than [`MAX_SCENARIO_VALUES`]
+/// values and a container that contains itself are refused with a
+/// `ScenarioError` naming the path; a value of an unsupported type (also a
+/// `tolist()` whose result again needs `tolist()`) with a `TypeError`. A dict is read from a snapshot of its items, so a value's
+/// `__float__` that changes the dict cannot break the iteration; an
+/// entry's own exception is kept as the cause.
 fn to_toml(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
-    if obj.is_instance_of::<PyBool>() {
-        return Ok(toml::Value::Boolean(obj.extract()?));
+    let mut c = Convert {
+        path_ids: Vec::new(),
+        values: 0,
+    };
+    c.value(obj, path, true)
+}
+
+/// `path` for messages: the root is `<dict>`.
+fn shown(path: &str) -> &str {
+    if path.is_empty() { "<dict>" } else { path }
+}
+
+impl Convert {
+    fn value(&mut self, obj: &Bound<'_, PyAny>, path: &str, tolist: bool) -> PyResult<toml::Value> {
+        self.values += 1;
+        if self.values > MAX_SCENARIO_VALUES {
+            return Err(ScenarioError::new_err(format!(
+                "scenario {}: more than {MAX_SCENARIO_VALUES} values in the dict (the limit)",
+                shown(path)
+            )));
+        }
+        let py = obj.py();
+        let typed = |what: &'static str| {
+            move |cause: PyErr| {
+                let e = ScenarioError::new_err(format!(
+                    "scenario {}: {what} ({})",
+                    shown(path),
+                    crate::errors::capped(&cause.to_string())
+                ));
+                e.set_cause(py, Some(cause));
+                e
+            }
+        };
+        if obj.is_instance_of::<PyBool>() {
+            return Ok(toml::Value::Boolean(obj.extract()?));
+        }
+        if obj.is_instance_of::<PyInt>() {
+            let i: i64 = obj.extract().map_err(|_| {
+                ScenarioError::new_err(format!(
+                    "scenario {}: integer out of the 64-bit range",
+                    shown(path)
+                ))
+            })?;
+            return Ok(toml::Value::Integer(i));
+        }
+        if obj.is_instance_of::<PyFloat>() {
+            return Ok(toml::Value::Float(
+                obj.extract().map_err(typed("expected a float"))?,
+            ));
+        }
+        if obj.is_instance_of::<PyString>() {
+            return Ok(toml::Value::String(obj.extract()?));
+        }
+        let is_dict = obj.cast::<PyDict>().is_ok();
+        let is_list = obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>();
+        if is_dict || is_list {
+            let id = obj.as_ptr() as usize;
+            if self.path_ids.contains(&id) {
+                return Err(ScenarioError::new_err(format!(
+                    "scenario {}: the {} contains itself",
+                    shown(path),
+                    if is_dict { "dict" } else { "list" }
+                )));
+            }
+            if self.path_ids.len() >= MAX_SCENARIO_DEPTH {
+                return Err(ScenarioError::new_err(format!(
+                    "scenario {}: nested deeper than {MAX_SCENARIO_DEPTH} levels (the limit)",
+                    shown(path)
+                )));
+            }
+            self.path_ids.push(id);
+            let v = if let Ok(d) = obj.cast::<PyDict>() {
+                self.table(d, path)
+            } else {
+                self.array(obj, path)
+            };
+            self.path_ids.pop();
+            return v;
+        }
+        if tolist && obj.hasattr("tolist")? {
+            // A NumPy array or scalar: its Python equivalent, converted once
+            // (a `tolist()` that returns itself, or another such object, is refused).
+            let plain = obj
+                .call_method0("tolist")
+                .map_err(typed("tolist() failed"))?;
+            return self.value(&plain, path, false);
+        }
+        Err(PyTypeError::new_err(format!(
+            "scenario {}: unsupported value of type {}{}",
+            shown(path),
+            obj.get_type().name()?,
+            if tolist {
+                ""
+            } else {
+                " (returned by tolist())"
+            }
+        )))
     }
-    if obj.is_instance_of::<PyInt>() {
-        let i: i64 = obj.extract().map_err(|_| {
-            PyValueError::new_err(format!("scenario {path}: integer out of the 64-bit range"))
-        })?;
-        return Ok(toml::Value::Integer(i));
-    }
-    if obj.is_instance_of::<PyFloat>() {
-        return Ok(toml::Value::Float(obj.extract()?));
-    }
-    if obj.is_instance_of::<PyString>() {
-        return Ok(toml::Value::String(obj.extract()?));
-    }
-    if let Ok(d) = obj.cast::<PyDict>() {
+
+    fn table(&mut self, d: &Bound<'_, PyDict>, path: &str) -> PyResult<toml::Value> {
         let mut t = toml::Table::new();
-        for (k, v) in d.iter() {
+        // a snapshot: a value's __float__ or __eq__ may change the dict
+        for item in d.items().iter() {
+            let (k, v): (Bound<'_, PyAny>, Bound<'_, PyAny>) = item.extract()?;
             let key: String = k.extract().map_err(|_| {
-                PyValueError::new_err(format!("scenario {path}: keys must be str, got {k}"))
+                ScenarioError::new_err(format!(
+                    "scenario {}: keys must be str, got {}",
+                    shown(path),
+                    crate::errors::capped(&k.repr().map_or_else(|_| "?".into(), |r| r.to_string()))
+                ))
             })?;
             let sub = if path.is_empty() {
                 key.clone()
             } else {
                 format!("{path}.{key}")
             };
-            t.insert(key, to_toml(&v, &sub)?);
+            let value = self.value(&v, &sub, true)?;
+            t.insert(key, value);
         }
-        return Ok(toml::Value::Table(t));
+        Ok(toml::Value::Table(t))
     }
-    if obj.is_instance_of::<PyList>() || obj.is_instance_of::<PyTuple>() {
+
+    fn array(&mut self, obj: &Bound<'_, PyAny>, path: &str) -> PyResult<toml::Value> {
         let mut a = Vec::new();
         for (i, v) in obj.try_iter()?.enumerate() {
-            a.push(to_toml(&v?, &format!("{path}[{i}]"))?);
+            a.push(self.value(&v?, &format!("{path}[{i}]"), true)?);
         }
-        return Ok(toml::Value::Array(a));
+        Ok(toml::Value::Array(a))
     }
-    if obj.hasattr("tolist")? {
-        // A NumPy array or scalar: its Python equivalent.
-        return to_toml(&obj.call_method0("tolist")?, path);
-    }
-    Err(PyTypeError::new_err(format!(
-        "scenario {path}: unsupported value of type {}",
-        obj.get_type().name()?
-    )))
 }
 
 /// A TOML value as a Python object.
@@ -149,13 +258,12 @@ pub(crate) fn scenario_of(obj: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> 
                 PyValueError::new_err(format!("base_dir: cannot read the current directory: {e}"))
             })?,
         };
-        return Scenario::from_toml_value(value, &base, "<dict>")
-            .map_err(|e| ScenarioError::new_err(e.to_string()));
+        return Scenario::from_toml_value(value, &base, "<dict>").map_err(|e| scenario_error(&e));
     }
     let path: PathBuf = obj.extract().map_err(|_| {
         PyTypeError::new_err("scenario: expected a path (str or os.PathLike) or a dict")
     })?;
-    Scenario::from_file(&path).map_err(|e| ScenarioError::new_err(e.to_string()))
+    Scenario::from_file(&path).map_err(|e| scenario_error(&e))
 }
 
 /// Reads a scenario TOML file into a dict of the same shape, with
@@ -164,7 +272,7 @@ pub(crate) fn scenario_of(obj: &Bound<'_, PyAny>, base_dir: Option<PathBuf>) -> 
 #[pyfunction]
 pub fn load_scenario<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyAny>> {
     let text = sim::limits::read_scenario_text(&path, sim::limits::MAX_SCENARIO_BYTES)
-        .map_err(|e| ScenarioError::new_err(e.to_string()))?;
+        .map_err(|e| scenario_error(&e))?;
     let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| {
         ScenarioError::new_err(format!("{}: {}", path.display(), e.message().trim()))
     })?;

@@ -105,8 +105,9 @@ pub fn sweep<'py>(
     jobs: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    if jobs == Some(0) {
-        return Err(NeurobarrierError::new_err("sweep: jobs must be at least 1"));
+    if let Some(j) = jobs {
+        sim::limits::check_jobs(j)
+            .map_err(|e| NeurobarrierError::new_err(format!("sweep: {e}")))?;
     }
     let opts = options(scenario, seeds, vary, first_seed, duration, out, max_runs);
     let cancel = AtomicBool::new(false);

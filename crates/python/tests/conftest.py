@@ -32,3 +32,28 @@ def cargo_xtask():
         )
 
     return run
+
+
+def _chain(e):
+    """`e` and the exceptions it was raised from or during."""
+    seen = []
+    while e is not None and e not in seen:
+        seen.append(e)
+        e = e.__cause__ or e.__context__
+    return seen
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """Fails any test through which a pyo3 PanicException (a Rust panic that
+    reached Python) passed: raised, or kept as the cause or context of
+    another exception. A panic is a bug at the Python boundary whatever the
+    test expected (issue 29), so the report says so first."""
+    outcome = yield
+    report = outcome.get_result()
+    if call.excinfo is None:
+        return
+    panics = [e for e in _chain(call.excinfo.value) if type(e).__name__ == "PanicException"]
+    if panics:
+        report.outcome = "failed"
+        report.longrepr = f"a Rust panic reached Python (PanicException: {panics[0]})\n\n{report.longrepr}"

@@ -25,6 +25,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import socket
 import sys
 import time
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
@@ -39,6 +40,10 @@ DEFAULT_MAX_RUNS = 100_000
 #: docs/sweeps.md) is paid once per batch; batches are capped so that a
 #: retried batch redoes little work and the progress stays live.
 MAX_AUTO_BATCH = 16
+
+#: Seconds a Ray cluster's address is given to accept a TCP connection
+#: before ``backend="ray"`` gives up (Ray itself retries for minutes).
+RAY_CONNECT_TIMEOUT_S = 10.0
 
 #: Ray tasks kept in flight per cluster CPU (the driver submits more as
 #: batches finish, so its memory does not grow with the sweep).
@@ -205,8 +210,46 @@ def sweep(
         raise ValueError(f"batch_size must be at least 1, not {batch_size}")
     if max_retries < 0:
         raise ValueError(f"max_retries must be at least 0, not {max_retries}")
+    if address is None:
+        address = os.environ.get("RAY_ADDRESS") or None
+    if address is not None:
+        # before the session opens the folder: an unreachable cluster changes nothing
+        check_ray_address(address, RAY_CONNECT_TIMEOUT_S)
     session = _native.SweepSession(path, seeds, specs, first_seed, duration, outp, max_runs, resume)
     return _run_on_ray(session, address, batch_size, max_retries, progress)
+
+
+def check_ray_address(address: str, timeout_s: float) -> None:
+    """Refuses a Ray ``address`` that cannot be resolved or that accepts no
+    TCP connection within ``timeout_s`` seconds, with an error naming it.
+
+    ``"HOST:PORT"`` (a cluster's GCS) and ``"ray://HOST:PORT"`` (Ray Client)
+    are checked; ``"auto"`` and ``"local"`` are Ray's own and pass. Raises
+    ``ValueError`` for an address of another shape and ``ConnectionError``
+    (with the socket error as the cause) for one that does not answer.
+    """
+    if not isinstance(address, str):
+        raise TypeError(f"address: expected a str such as 'HOST:PORT', got {type(address).__name__}")
+    if address in ("auto", "local"):
+        return
+    shown = address if len(address) <= 200 else address[:120] + f"… ({len(address)} characters)"
+    rest = address[len("ray://"):] if address.startswith("ray://") else address
+    host, sep, port = rest.rpartition(":")
+    if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise ValueError(f"address={shown!r}: expected 'HOST:PORT' or 'ray://HOST:PORT' (e.g. '127.0.0.1:6379')")
+    host = host.strip("[]")
+    try:
+        socket.getaddrinfo(host, int(port), type=socket.SOCK_STREAM)
+    except (socket.gaierror, UnicodeError) as e:
+        raise ConnectionError(f"backend='ray': address={shown!r}: the host cannot be resolved ({e})") from e
+    try:
+        with socket.create_connection((host, int(port)), timeout=timeout_s):
+            pass
+    except OSError as e:
+        raise ConnectionError(
+            f"backend='ray': nothing accepted a connection at address={shown!r} within {timeout_s:g} s ({e}); "
+            "start the cluster with `ray start --head` and pass its HOST:PORT, or leave address unset for a local Ray"
+        ) from e
 
 
 def _ray_batch(plan_json: str, plan_hash: str, indices: List[int], batch: int, kill: Optional[Tuple[str, int]]) -> List[str]:
@@ -239,8 +282,6 @@ def _run_on_ray(session: Any, address: Optional[str], batch_size: Optional[int],
         raise ImportError("backend='ray' needs the ray package: pip install 'ray>=2.40'") from e
     started = False
     try:
-        if address is None:
-            address = os.environ.get("RAY_ADDRESS") or None
         if not ray.is_initialized():
             ray.init(address=address, log_to_driver=False) if address else ray.init(log_to_driver=False)
             started = address is None
