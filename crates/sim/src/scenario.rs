@@ -84,6 +84,44 @@ fn classify(e: &toml::de::Error, text: Option<&str>, source_name: &str) -> Scena
     classify_at(e, text, source_name, true)
 }
 
+/// Keys the scenario format renamed, `(current, old)` dotted paths; the old
+/// names are still accepted (serde aliases in [`crate::config`]).
+const RENAMED: &[(&str, &str)] = &[
+    ("output.approximation_samples", "output.fig6_samples"),
+    ("output.approximation_stride", "output.fig6_stride"),
+];
+
+/// Whether the dotted `path` is a key of `table`.
+fn has_key(table: &toml::Table, path: &str) -> bool {
+    let mut t = table;
+    let mut parts = path.split('.').peekable();
+    while let Some(p) = parts.next() {
+        match t.get(p) {
+            Some(_) if parts.peek().is_none() => return true,
+            Some(toml::Value::Table(sub)) => t = sub,
+            _ => return false,
+        }
+    }
+    false
+}
+
+/// `e` with a renamed key named as the user wrote it: an `Invalid` error
+/// on `output.approximation_stride` of a scenario that wrote the old
+/// `output.fig6_stride` names `output.fig6_stride`, and its reason says
+/// what the key is called now.
+fn as_written(mut e: ScenarioError, table: &toml::Table) -> ScenarioError {
+    if let ScenarioError::Invalid { field, reason, .. } = &mut e {
+        for (new, old) in RENAMED {
+            if field == new && has_key(table, old) && !has_key(table, new) {
+                *field = (*old).to_owned();
+                reason.push_str(&format!(" (`{old}` is the old name of `{new}`)"));
+                break;
+            }
+        }
+    }
+    e
+}
+
 /// The dotted key (`controller.k1`) whose value starts on the line of byte
 /// `offset` in the TOML `text`: the key before that line's `=`, under the
 /// last `[table]` header above it. `None` where the line holds no `key =`.
@@ -220,15 +258,18 @@ impl Scenario {
             text.len(),
             crate::limits::MAX_SCENARIO_BYTES,
         )?;
-        if let Err(e) = text.parse::<toml::Table>() {
-            let (line, col) = e.span().map_or((0, 0), |s| line_col(text, s.start));
-            return Err(ScenarioError::Syntax {
-                source_name: source_name.to_owned(),
-                line,
-                col,
-                message: e.message().trim().to_owned(),
-            });
-        }
+        let table = match text.parse::<toml::Table>() {
+            Ok(t) => t,
+            Err(e) => {
+                let (line, col) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+                return Err(ScenarioError::Syntax {
+                    source_name: source_name.to_owned(),
+                    line,
+                    col,
+                    message: e.message().trim().to_owned(),
+                });
+            }
+        };
         let config: ScenarioConfig =
             toml::from_str(text).map_err(|e| classify(&e, Some(text), source_name))?;
         Self::validate(
@@ -239,6 +280,7 @@ impl Scenario {
             source_path,
             laws,
         )
+        .map_err(|e| as_written(e, &table))
     }
 
     /// Builds a scenario from an already parsed TOML value (e.g. a file whose
@@ -255,6 +297,7 @@ impl Scenario {
         source_name: &str,
     ) -> Result<Scenario, ScenarioError> {
         let text = as_toml(&v, source_name)?;
+        let table = v.as_table().cloned().unwrap_or_default();
         let config: ScenarioConfig = v.try_into().map_err(|e| {
             // the value has no spans: the same error from its TOML text has
             // one, which names the key (under the name the user wrote)
@@ -265,6 +308,7 @@ impl Scenario {
         })?;
         let laws = crate::build::registry();
         Self::validate(config, text, base_dir, source_name, None, &laws)
+            .map_err(|e| as_written(e, &table))
     }
 
     /// Validates a scenario given as a Rust value — the typed way to make a
@@ -583,5 +627,34 @@ mod tests {
             msg.contains("`controller.k1`") && msg.contains("invalid type"),
             "{msg}"
         );
+    }
+
+    #[test]
+    fn a_renamed_key_is_reported_under_the_name_written() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../models/xia2019-2link/paper-dcrbf.toml");
+        // the paper's file still writes the old names
+        let text = std::fs::read_to_string(&path).unwrap().replacen(
+            "fig6_stride = 10",
+            "fig6_stride = 0",
+            1,
+        );
+        assert!(text.contains("fig6_stride = 0") && !text.contains("approximation_stride"));
+        let dir = path.parent().unwrap();
+        for r in [
+            Scenario::from_toml_str(&text, dir, "s.toml", None),
+            Scenario::from_toml_value(toml::Value::Table(text.parse().unwrap()), dir, "<dict>"),
+        ] {
+            match r {
+                Err(ScenarioError::Invalid { field, reason, .. }) => {
+                    assert_eq!(field, "output.fig6_stride");
+                    assert!(
+                        reason.contains("old name of `output.approximation_stride`"),
+                        "{reason}"
+                    );
+                }
+                other => panic!("{other:?}"),
+            }
+        }
     }
 }
