@@ -432,6 +432,38 @@ def huge_float_is_printed_in_exponent_form():
         raise
 
 
+@case("message", "TypeError", r"^scenario: expected a path \(str or os\.PathLike\), got int")
+def fspath_error_names_the_argument():
+    import neurobarrier as nb
+
+    nb.sweep(123, 1)
+
+
+@case("message", "TypeError", r"^out: expected a path .*got Broken \(no path today\)")
+def fspath_raising_its_own_error_names_the_argument():
+    import neurobarrier as nb
+
+    class Broken:
+        def __fspath__(self):
+            raise RuntimeError("no path today")
+
+    try:
+        nb.sweep(PAPER, 1, out=Broken())
+    except TypeError as e:
+        assert isinstance(e.__cause__, RuntimeError), repr(e.__cause__)
+        raise
+
+
+@case("message", "ScenarioError", r"`output\.fig6_stride` = 0: must be ≥ 1 \(`output\.fig6_stride` is the old name of `output\.approximation_stride`\)")
+def a_renamed_key_is_reported_as_written():
+    import neurobarrier as nb
+
+    d = scenario()
+    assert "fig6_stride" in d["output"], d["output"]  # the paper's file writes the old name
+    d["output"]["fig6_stride"] = 0
+    nb.simulate(d)
+
+
 def run(name: str) -> dict:
     """Runs case `name`; the result as a JSON-able dict."""
     fn = CASES[name][3]

@@ -39,6 +39,7 @@ from typing import Any, Dict, Mapping, Optional, Union
 import numpy as np
 
 from . import _native
+from ._paths import fspath
 from ._native import (
     BacksteppingController,
     BarrierReached,
@@ -148,8 +149,8 @@ def simulate(
     stops at a barrier is an outcome, not an exception.
     """
     if not isinstance(scenario, Mapping):
-        scenario = os.fspath(scenario)
+        scenario = fspath(scenario, "scenario")
     elif not isinstance(scenario, dict):
         scenario = dict(scenario)
-    raw = _native.simulate(scenario, None if base_dir is None else os.fspath(base_dir))
+    raw = _native.simulate(scenario, None if base_dir is None else fspath(base_dir, "base_dir"))
     return SimulationResult(**raw)

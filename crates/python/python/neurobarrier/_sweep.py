@@ -31,6 +31,7 @@ import time
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 from . import _native
+from ._paths import fspath
 
 #: Default largest number of runs (``sim::limits::DEFAULT_MAX_SWEEP_RUNS``).
 DEFAULT_MAX_RUNS = 100_000
@@ -190,8 +191,8 @@ def sweep(
             retries (the finished runs are journaled: resume).
     """
     specs = vary_specs(vary)
-    path = os.fspath(scenario)
-    outp = None if out is None else os.fspath(out)
+    path = fspath(scenario, "scenario")
+    outp = None if out is None else fspath(out, "out")
     if backend not in ("local", "ray"):
         raise ValueError(f"backend: expected 'local' or 'ray', not {backend!r}")
     if backend == "local":

@@ -73,6 +73,7 @@ except ImportError as _e:  # pragma: no cover - exercised only without mujoco
     ) from _e
 
 from . import SimulationResult, _native
+from ._paths import fspath
 
 __all__ = [
     "UNMODELLED",
@@ -229,10 +230,10 @@ def _lock(spec: Any, joint: str, position: float) -> None:
 
 def _loop(scenario: Scenario, base_dir: Optional[Union[str, "os.PathLike[str]"]]) -> Any:
     if not isinstance(scenario, Mapping):
-        scenario = os.fspath(scenario)
+        scenario = fspath(scenario, "scenario")
     elif not isinstance(scenario, dict):
         scenario = dict(scenario)
-    return _native.ExternalLoop(scenario, None if base_dir is None else os.fspath(base_dir))
+    return _native.ExternalLoop(scenario, None if base_dir is None else fspath(base_dir, "base_dir"))
 
 
 def build_model(
@@ -389,7 +390,7 @@ def simulate_mujoco(
             mujoco.mj_step(m, d)
         k += 1
     wall = time.perf_counter() - clock
-    raw = lp.finish(wall, None if out_dir is None else os.fspath(out_dir))
+    raw = lp.finish(wall, None if out_dir is None else fspath(out_dir, "out_dir"))
     return SimulationResult(**raw)
 
 
@@ -446,9 +447,9 @@ def compare_open_loop(
     if tau.ndim != 2 or tau.shape[1] != n:
         raise ValueError(f"tau: expected shape (steps, {n}), got {tau.shape}")
     ours = _native.plant_rollout(
-        scenario if isinstance(scenario, Mapping) else os.fspath(scenario),
+        scenario if isinstance(scenario, Mapping) else fspath(scenario, "scenario"),
         tau,
-        base_dir=None if base_dir is None else os.fspath(base_dir),
+        base_dir=None if base_dir is None else fspath(base_dir, "base_dir"),
     )
     d = mp.data(q0, v0)
     theirs = np.empty_like(ours)
