@@ -10,6 +10,7 @@ use crate::error::ConfigError;
 use crate::law::{Core, Law, plain_first_step};
 use crate::network_part::NetworkPart;
 use crate::validation::check_k1_k2;
+use alloc::vec::Vec;
 use nn::RbfNetwork;
 
 /// Gains of plain backstepping, per joint (length n each), no defaults.

@@ -2,6 +2,7 @@
 //! its inputs ([`Reference`]) and its per-step record ([`Diagnostics`]).
 
 use crate::error::StepError;
+use alloc::{vec, vec::Vec};
 
 /// Desired trajectory at one instant, per joint (length n each): `x_d` (rad),
 /// `ẋ_d` (rad/s), `ẍ_d` (rad/s²).
@@ -18,7 +19,7 @@ pub struct Reference<'a> {
 /// Which four quantities of joint `i` form the network input `ξ_i`;
 /// `Z = [ξ_1, …, ξ_n]` (joint-major, length `4n`).
 ///
-/// Names (scenario TOML, Python, [`std::str::FromStr`]): `"state"`, `"error"`;
+/// Names (scenario TOML, Python, [`core::str::FromStr`]): `"state"`, `"error"`;
 /// the older paper-numbered spellings `"state_fig2"`, `"error_eq24"` are accepted.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(

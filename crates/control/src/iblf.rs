@@ -32,6 +32,8 @@
 //! evaluated from fixed polynomials of degree 19 (near-minimax, within 2 ulp;
 //! `scripts/log1p_parts_poly.py`); elsewhere from `ln_1p`.
 
+use lanes::math;
+
 /// `|x|` below which `h`, `ℓ`, `φ` use their polynomials instead of `ln_1p`.
 pub const SERIES_RADIUS: f64 = 0.25;
 
@@ -51,7 +53,7 @@ pub(crate) fn log1p_parts(x: f64) -> (f64, f64, f64) {
         let [ell, hs, phi] = poly_parts(x);
         (ell, x * x * hs, phi)
     } else {
-        let l = x.ln_1p();
+        let l = math::ln_1p(x);
         let ell = l / x;
         let dl = (1.0 / (1.0 + x) - ell) / x;
         (ell, x - l, (dl + 0.5) / x)
@@ -81,13 +83,13 @@ pub(crate) fn poly_parts(x: f64) -> [f64; 3] {
         for (k, qk) in q.iter_mut().enumerate() {
             let mut acc = C[16 + k][i];
             for m in (0..4).rev() {
-                acc = acc.mul_add(x4, C[4 * m + k][i]);
+                acc = math::mul_add(acc, x4, C[4 * m + k][i]);
             }
             *qk = acc;
         }
-        let lo = x.mul_add(q[1], q[0]);
-        let hi = x.mul_add(q[3], q[2]);
-        *o = x2.mul_add(hi, lo);
+        let lo = math::mul_add(x, q[1], q[0]);
+        let hi = math::mul_add(x, q[3], q[2]);
+        *o = math::mul_add(x2, hi, lo);
     }
     out
 }
@@ -194,7 +196,7 @@ pub fn atanh_over_u(u: f64) -> f64 {
         let u2 = u * u;
         1.0 + u2 * (1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (1.0 / 7.0 + u2 / 9.0)))
     } else {
-        u.atanh() / u
+        math::atanh(u) / u
     }
 }
 
@@ -219,7 +221,7 @@ pub fn rho(e: f64, xd: f64, ka: f64) -> f64 {
 #[inline]
 pub fn rho_printed(e: f64, xd: f64, ka: f64) -> f64 {
     let x1 = e + xd;
-    ka / (2.0 * e) * (((ka + x1) * (ka - xd)) / ((ka - x1) * (ka + xd))).ln()
+    ka / (2.0 * e) * math::ln(((ka + x1) * (ka - xd)) / ((ka - x1) * (ka + xd)))
 }
 
 /// The limit (22): `lim_{e→0} ρ = k²/(k² − x_d²)` (Property 4).

@@ -10,6 +10,7 @@ use crate::network_part::NetworkPart;
 use crate::tau2::{Tau2Form, tau2};
 use crate::validation::{check_finite, check_k1_k2, check_positive};
 use crate::virtual_control::virtual_control_from_terms;
+use alloc::{vec, vec::Vec};
 use nn::RbfNetwork;
 
 /// Gains of the iBLF law, per joint (length n each). No defaults: every value
@@ -196,9 +197,21 @@ impl<N: RbfNetwork> IblfController<N> {
             args: vec![0.0; 2 * n],
             parts: vec![(0.0, 0.0, 0.0); 2 * n],
             lanes,
-            arch: pulp::Arch::new(),
+            arch: crate::detected_arch(),
             core,
         })
+    }
+
+    /// Runs every later step on the portable kernels: the first step (the
+    /// barrier terms of all joints, per joint instead of four joints per
+    /// AVX2 register) and the network half ([`Core::use_portable_kernels`]).
+    /// The same bits as the AVX2 path (tested); the no_std build always runs
+    /// this path. Allocation-free.
+    ///
+    /// [`Core::use_portable_kernels`]: crate::Core::use_portable_kernels
+    pub fn use_portable_kernels(&mut self) {
+        self.arch = pulp::Arch::Scalar;
+        self.core.use_portable_kernels();
     }
 
     /// The gains.

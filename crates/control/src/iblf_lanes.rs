@@ -15,6 +15,7 @@
 //! dropped.
 
 use crate::iblf::{SERIES_RADIUS, log1p_parts, poly_parts_simd};
+use alloc::vec::Vec;
 use pulp::bytemuck::{cast, cast_slice, cast_slice_mut};
 
 /// Joints per block of [`first_step_lanes`]: two four-lane vectors, so the

@@ -1,7 +1,10 @@
 #![doc = include_str!("../README.md")]
+#![cfg_attr(not(feature = "std"), no_std)]
 // Per-joint laws index several parallel slices (x1, x2, x_d, gains) by joint;
 // index loops state that more plainly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
+
+extern crate alloc;
 
 pub mod backstepping;
 pub mod controller;
@@ -34,6 +37,22 @@ pub use spec::{
 };
 pub use tau2::{DEFAULT_Z_THRESHOLD, Tau2Form, Tau2Kind};
 pub use validation::{check_assumption1, check_initial_state, check_reference};
+
+/// The instruction set of the step's kernels, chosen once per controller at
+/// construction: with the `std` feature AVX2 where the CPU has it (std's
+/// run-time detection), else the portable baseline; without `std` always the
+/// portable baseline ([`pulp::Arch::Scalar`]), whose results are the same bit
+/// for bit (see [`IblfController::use_portable_kernels`]).
+pub(crate) fn detected_arch() -> pulp::Arch {
+    #[cfg(feature = "std")]
+    {
+        pulp::Arch::new()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        pulp::Arch::Scalar
+    }
+}
 
 /// Inputs per joint of each sub-network, `ξ_i = [·, ·, α_i, α̇_i]` (Fig. 2,
 /// eqs 24–26): the network input `Z` has length `INPUTS_PER_JOINT · n`.

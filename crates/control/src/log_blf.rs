@@ -21,6 +21,8 @@ use crate::error::{ConfigError, StepError};
 use crate::law::{Core, Law, plain_first_step};
 use crate::network_part::NetworkPart;
 use crate::validation::{check_k1_k2, check_positive};
+use alloc::vec::Vec;
+use lanes::math;
 use nn::RbfNetwork;
 
 /// Gains of the log-BLF baseline, per joint (length n each), no defaults.
@@ -104,7 +106,7 @@ impl<N: RbfNetwork> Law for LogBlfController<N> {
         let p = &self.params;
         plain_first_step(&p.k1, &p.k2, x1, x2, r, &mut self.core.diag, |i, e| {
             let kb = p.kb[i];
-            let v = -0.5 * (-(e * e) / (kb * kb)).ln_1p();
+            let v = -0.5 * math::ln_1p(-(e * e) / (kb * kb));
             (v, e / ((kb - e) * (kb + e)))
         });
     }

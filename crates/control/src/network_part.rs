@@ -6,6 +6,8 @@ use crate::error::ConfigError;
 use crate::network_input::InputFill;
 pub(crate) use crate::network_input::{D_PER_JOINT, InputSignals};
 use crate::validation::{check_finite, check_len, check_positive};
+use alloc::{vec, vec::Vec};
+use lanes::math;
 use nn::{LearningGain, RbfNetwork, SigmaModification, Weights};
 
 /// A network with its weights and adaptive law, handed to a controller.
@@ -26,7 +28,7 @@ pub struct NetworkPart<N> {
 
 /// How [`Controller::adapt`](crate::Controller::adapt) advances the weights over
 /// one controller period `dt`, with `S` and `z` of the last compute held.
-/// Names ([`std::str::FromStr`], Python): `"zoh_exact"`, `"explicit_euler"`.
+/// Names ([`core::str::FromStr`], Python): `"zoh_exact"`, `"explicit_euler"`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(
     feature = "serde",
@@ -85,7 +87,8 @@ pub(crate) struct NnState<N> {
     /// over `zoh_dt`: [`adapt`](Self::adapt) at that `dt` swaps it in.
     pub(crate) pending: bool,
     /// The instruction set of the fused pass, detected once at construction
-    /// (AVX2 where the CPU has it, else the baseline).
+    /// (AVX2 where the CPU has it and the `std` feature is on, else the
+    /// baseline; [`crate::Core::use_portable_kernels`]).
     arch: pulp::Arch,
 }
 
@@ -120,8 +123,8 @@ fn fused_column(
         for (((nc, wc), sc), (ac, bc)) in n4.iter_mut().zip(w4).zip(s4).zip(a4.iter().zip(b4)) {
             for k in 0..4 {
                 nc[k] = upd(wc[k], sc[k], ac[k], bc[k]);
-                dot[k] = wc[k].mul_add(sc[k], dot[k]);
-                sq[k] = wc[k].mul_add(wc[k], sq[k]);
+                dot[k] = math::mul_add(wc[k], sc[k], dot[k]);
+                sq[k] = math::mul_add(wc[k], wc[k], sq[k]);
             }
         }
         for ((o, (&wi, &si)), (&ai, &bi)) in
@@ -132,8 +135,8 @@ fn fused_column(
     } else {
         for (wc, sc) in w4.iter().zip(s4) {
             for k in 0..4 {
-                dot[k] = wc[k].mul_add(sc[k], dot[k]);
-                sq[k] = wc[k].mul_add(wc[k], sq[k]);
+                dot[k] = math::mul_add(wc[k], sc[k], dot[k]);
+                sq[k] = math::mul_add(wc[k], wc[k], sq[k]);
             }
         }
     }
@@ -150,8 +153,8 @@ fn fused_column(
 fn tail_sums(wt: &[f64], st: &[f64]) -> (f64, f64) {
     let (mut d, mut q) = (0.0f64, 0.0f64);
     for (&x, &y) in wt.iter().zip(st) {
-        d = x.mul_add(y, d);
-        q = x.mul_add(x, q);
+        d = math::mul_add(x, y, d);
+        q = math::mul_add(x, x, q);
     }
     (d, q)
 }
@@ -205,7 +208,7 @@ fn fused_column_simd<S: pulp::Simd>(
                 sums(wi, si);
             }
             for i in main..len {
-                next[i] = d.mul_add(w[i], kz * s[i]);
+                next[i] = math::mul_add(d, w[i], kz * s[i]);
             }
         }
         (Update::Diagonal { d, k, z }, Some(next)) => {
@@ -222,7 +225,7 @@ fn fused_column_simd<S: pulp::Simd>(
                 sums(wi, si);
             }
             for i in main..len {
-                next[i] = d[i].mul_add(w[i], k[i] * z * s[i]);
+                next[i] = math::mul_add(d[i], w[i], k[i] * z * s[i]);
             }
         }
         _ => {
@@ -241,8 +244,8 @@ fn fused_column_simd<S: pulp::Simd>(
 fn lane_sums<S: pulp::Simd>(dot: S::f64s, sq: S::f64s, wt: &[f64], st: &[f64]) -> (f64, f64) {
     use pulp::bytemuck::cast_slice;
     let (d4, q4): (&[f64], &[f64]) = (
-        cast_slice(std::slice::from_ref(&dot)),
-        cast_slice(std::slice::from_ref(&sq)),
+        cast_slice(core::slice::from_ref(&dot)),
+        cast_slice(core::slice::from_ref(&sq)),
     );
     let (tail_dot, tail_sq) = tail_sums(wt, st);
     (
@@ -296,8 +299,8 @@ fn fused_pair_simd<S: pulp::Simd>(
                 sq1 = simd.mul_add_f64s(b, b, sq1);
             }
             for i in main..len {
-                n0[i] = d0.mul_add(w0[i], kz0 * s[i]);
-                n1[i] = d1.mul_add(w1[i], kz1 * s[i]);
+                n0[i] = math::mul_add(d0, w0[i], kz0 * s[i]);
+                n1[i] = math::mul_add(d1, w1[i], kz1 * s[i]);
             }
         }
         None => {
@@ -438,7 +441,7 @@ impl<N: RbfNetwork> FusedPass<'_, N> {
                         let wg = &w[r.clone()];
                         let (dot, sq) = fused_column_simd(simd, wg, s, update, Some(&mut next[r]));
                         tau1[g] = -dot;
-                        norms[g] = sq.sqrt();
+                        norms[g] = math::sqrt(sq);
                     }
                 }
                 next => scalar_pass_simd(simd, w, s, z, col, next, tau1, norms),
@@ -455,19 +458,22 @@ impl<N: RbfNetwork> FusedPass<'_, N> {
                     match &q[g] {
                         LearningGain::Scalar(_) => {
                             let (d, kz) = (col.0[g], col.1[g] * zg);
-                            let upd = |wi: f64, si: f64, _: f64, _: f64| d.mul_add(wi, kz * si);
+                            let upd =
+                                |wi: f64, si: f64, _: f64, _: f64| math::mul_add(d, wi, kz * si);
                             fused_column(wg, s, (s, s), Some(&mut next[r]), upd)
                         }
                         LearningGain::Diagonal(_) => {
                             let factors = (&entry.0[r.clone()], &entry.1[r.clone()]);
-                            let upd = |wi: f64, si: f64, d: f64, k: f64| d.mul_add(wi, k * zg * si);
+                            let upd = |wi: f64, si: f64, d: f64, k: f64| {
+                                math::mul_add(d, wi, k * zg * si)
+                            };
                             fused_column(wg, s, factors, Some(&mut next[r]), upd)
                         }
                     }
                 }
             };
             *t = -dot;
-            *nrm = sq.sqrt();
+            *nrm = math::sqrt(sq);
         }
     }
 }
@@ -500,7 +506,7 @@ fn scalar_pass_simd<S: pulp::Simd>(
     );
     let mut out = |g: usize, (dot, sq): (f64, f64)| {
         tau1[g] = -dot;
-        norms[g] = sq.sqrt();
+        norms[g] = math::sqrt(sq);
     };
     let f = |g: usize| (decay[g], gain[g] * z[g]);
     let pairs = w[..cols * rows].chunks_exact(2 * rows);
@@ -570,7 +576,7 @@ impl<N: RbfNetwork> NnState<N> {
         }
         for (g, &th) in part.law.theta.iter().enumerate() {
             check_finite("theta", g, th)?;
-            if !(th > 0.0 && th < std::f64::consts::SQRT_2) {
+            if !(th > 0.0 && th < core::f64::consts::SQRT_2) {
                 return Err(ConfigError::ThetaOutOfRange {
                     joint: g,
                     value: th,
@@ -592,7 +598,7 @@ impl<N: RbfNetwork> NnState<N> {
             col_gain: vec![0.0; n],
             next: Weights::zeros(rows, n),
             pending: false,
-            arch: pulp::Arch::new(),
+            arch: crate::detected_arch(),
         })
     }
 
@@ -647,6 +653,11 @@ impl<N: RbfNetwork> NnState<N> {
         self.pending = speculate;
     }
 
+    /// From now on the fused pass runs on the portable kernels.
+    pub(crate) fn use_portable_kernels(&mut self) {
+        self.arch = pulp::Arch::Scalar;
+    }
+
     pub(crate) fn clear_held(&mut self) {
         self.pending = false;
         self.s.iter_mut().for_each(|v| *v = 0.0);
@@ -659,11 +670,11 @@ impl<N: RbfNetwork> NnState<N> {
             dt.is_finite() && dt >= 0.0,
             "adapt: dt must be finite and >= 0, got {dt}"
         );
-        let pending = std::mem::replace(&mut self.pending, false);
+        let pending = core::mem::replace(&mut self.pending, false);
         if pending && dt == self.zoh_dt && scheme == AdaptScheme::ExactZoh {
             // Computed by `eval` from these weights, this S and z, bit for bit
             // the update below.
-            std::mem::swap(&mut self.part.weights, &mut self.next);
+            core::mem::swap(&mut self.part.weights, &mut self.next);
             return;
         }
         match scheme {
@@ -682,8 +693,8 @@ impl<N: RbfNetwork> NnState<N> {
                         match &law.q[g] {
                             LearningGain::Scalar(q) => {
                                 let x = q * th * dt;
-                                self.col_decay[g] = (-x).exp();
-                                self.col_gain[g] = -(-x).exp_m1() / th;
+                                self.col_decay[g] = math::exp(-x);
+                                self.col_gain[g] = -math::exp_m1(-x) / th;
                             }
                             LearningGain::Diagonal(qd) => {
                                 for ((d, k), q) in self.decay[r.clone()]
@@ -692,8 +703,8 @@ impl<N: RbfNetwork> NnState<N> {
                                     .zip(qd)
                                 {
                                     let x = q * th * dt;
-                                    *d = (-x).exp();
-                                    *k = -(-x).exp_m1() / th;
+                                    *d = math::exp(-x);
+                                    *k = -math::exp_m1(-x) / th;
                                 }
                             }
                         }
@@ -707,7 +718,7 @@ impl<N: RbfNetwork> NnState<N> {
                         LearningGain::Scalar(_) => {
                             let (d, kz) = (self.col_decay[g], self.col_gain[g] * zg);
                             for (wi, si) in w[r].iter_mut().zip(&self.s) {
-                                *wi = d.mul_add(*wi, kz * si);
+                                *wi = math::mul_add(d, *wi, kz * si);
                             }
                         }
                         LearningGain::Diagonal(_) => {
@@ -717,7 +728,7 @@ impl<N: RbfNetwork> NnState<N> {
                                 .zip(&self.decay[r.clone()])
                                 .zip(&self.gain[r])
                             {
-                                *wi = d.mul_add(*wi, k * zg * si);
+                                *wi = math::mul_add(*d, *wi, k * zg * si);
                             }
                         }
                     }

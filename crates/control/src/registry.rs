@@ -7,8 +7,9 @@
 //! caller's laws need beyond the description (sim's model-based laws: the
 //! robot model); control's laws ignore it.
 
-use std::collections::BTreeMap;
-use std::fmt;
+use alloc::collections::BTreeMap;
+use alloc::{borrow::ToOwned, boxed::Box, format, string::String, vec, vec::Vec};
+use core::fmt;
 
 use crate::error::ConfigError;
 use crate::spec::{LawSpec, ParseNameError};
@@ -287,11 +288,11 @@ impl LawParams {
         }
     }
 
-    /// A name parsed by `T`'s [`std::str::FromStr`], if given.
+    /// A name parsed by `T`'s [`core::str::FromStr`], if given.
     ///
     /// # Errors
     /// [`LawError::WrongType`] or [`LawError::Name`] (lists the accepted names).
-    pub fn take_name<T: std::str::FromStr<Err = ParseNameError>>(
+    pub fn take_name<T: core::str::FromStr<Err = ParseNameError>>(
         &mut self,
         key: &str,
     ) -> Result<Option<T>, LawError> {

@@ -10,7 +10,7 @@
 //!
 //! The string names of the settings (`"state"`, `"error"`, `"zoh_exact"`,
 //! `"moore_penrose"`, `"dcrbf"`, …) are parsed here once
-//! ([`std::str::FromStr`] on [`InputLayout`], [`AdaptScheme`], [`Tau2Kind`],
+//! ([`core::str::FromStr`] on [`InputLayout`], [`AdaptScheme`], [`Tau2Kind`],
 //! [`NetworkKind`]; serde with the `serde` feature uses the same names).
 //!
 //! A law outside control is described by [`LawSpec::Custom`]: a
@@ -18,9 +18,10 @@
 //! backstepping-type law ([`Law`]) [`LawSpec::of`] wraps a [`MakeLaw`], and
 //! the network handling, adaptation scheme and input scale come from here.
 
-use std::fmt;
-use std::str::FromStr;
-use std::sync::Arc;
+use alloc::sync::Arc;
+use alloc::{borrow::ToOwned, boxed::Box, format, string::String, vec::Vec};
+use core::fmt;
+use core::str::FromStr;
 
 use nn::{ConventionalRbf, Dcrbf, LearningGain, RbfNetwork, SigmaModification, Weights};
 
@@ -268,8 +269,8 @@ pub trait CustomLaw: fmt::Debug + Send + Sync + 'static {
     /// [`ConfigError`] for an invalid setting.
     fn build(&self, spec: &ControllerSpec) -> Result<BoxedController, ConfigError>;
 
-    /// The description as [`std::any::Any`] (to read a law's own settings back).
-    fn as_any(&self) -> &dyn std::any::Any;
+    /// The description as [`core::any::Any`] (to read a law's own settings back).
+    fn as_any(&self) -> &dyn core::any::Any;
 }
 
 /// How a backstepping-type law ([`Law`]) is made from a [`ControllerSpec`]
@@ -316,7 +317,7 @@ impl<M: MakeLaw> CustomLaw for MadeLaw<M> {
     fn build(&self, spec: &ControllerSpec) -> Result<BoxedController, ConfigError> {
         spec.build_with(&self.0)
     }
-    fn as_any(&self) -> &dyn std::any::Any {
+    fn as_any(&self) -> &dyn core::any::Any {
         &self.0
     }
 }
@@ -663,6 +664,7 @@ mod serde_network {
     //! [`Network`] as its grid: `{kind, n_joints, levels, width, delta_width,
     //! normalise}`, rebuilt (and validated) by nn when read.
     use super::Network;
+    use alloc::{format, vec::Vec};
     use nn::{ConventionalRbf, Dcrbf, GridSpec, WidthConvention};
     use serde::{Deserialize, Deserializer, Serialize, Serializer};
 

@@ -10,6 +10,8 @@
 //!   `zᵀτ2 = −Σ g_i e_i z_i − zᵀk2 z`, hence the same Lyapunov derivative
 //!   (14)–(16), and smooth (erratum 5).
 
+use lanes::math;
+
 /// Default `z_threshold` of [`Tau2Form::MoorePenrose`] (rad/s): `1e−9`.
 pub const DEFAULT_Z_THRESHOLD: f64 = 1e-9;
 
@@ -59,7 +61,7 @@ impl Tau2Form {
 }
 
 /// The name of a [`Tau2Form`] without its threshold: scenario TOML and
-/// Python `tau2 = "moore_penrose" | "smooth"` ([`std::str::FromStr`]).
+/// Python `tau2 = "moore_penrose" | "smooth"` ([`core::str::FromStr`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(
     feature = "serde",
@@ -98,7 +100,7 @@ pub fn tau2(form: Tau2Form, g: &[f64], e: &[f64], z: &[f64], k2: &[f64], out: &m
                 zz += z[i] * z[i];
                 cross += g[i] * e[i] * z[i];
             }
-            let c = if zz.sqrt() > z_threshold {
+            let c = if math::sqrt(zz) > z_threshold {
                 cross / zz
             } else {
                 0.0

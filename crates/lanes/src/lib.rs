@@ -1,10 +1,13 @@
 #![doc = include_str!("../README.md")]
+#![cfg_attr(not(feature = "std"), no_std)]
+
+pub mod math;
 
 /// Lanes per call of the `*_lanes` functions.
 pub const LANES: usize = 4;
 
 /// `log2(e)`.
-const LOG2E: f64 = std::f64::consts::LOG2_E;
+const LOG2E: f64 = core::f64::consts::LOG2_E;
 /// `ln 2` split as in fdlibm: the high part has 21 trailing zero bits, so
 /// `k·LN2_HI` is exact for `|k| < 2^21`.
 const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
@@ -77,7 +80,7 @@ struct Portable;
 macro_rules! lanewise {
     ($a:expr, $b:expr, |$x:ident, $y:ident| $e:expr) => {{
         let (a, b) = ($a, $b);
-        std::array::from_fn(|l| {
+        core::array::from_fn(|l| {
             let ($x, $y) = (a[l], b[l]);
             $e
         })
@@ -105,7 +108,7 @@ impl Ops for Portable {
     }
     #[inline(always)]
     fn fma(self, a: [f64; 4], b: [f64; 4], c: [f64; 4]) -> [f64; 4] {
-        std::array::from_fn(|l| a[l].mul_add(b[l], c[l]))
+        core::array::from_fn(|l| math::mul_add(a[l], b[l], c[l]))
     }
     #[inline(always)]
     fn div(self, a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
@@ -133,7 +136,7 @@ impl Ops for Portable {
     }
     #[inline(always)]
     fn select(self, m: [bool; 4], a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
-        std::array::from_fn(|l| if m[l] { a[l] } else { b[l] })
+        core::array::from_fn(|l| if m[l] { a[l] } else { b[l] })
     }
     #[inline(always)]
     fn abs(self, a: [f64; 4]) -> [f64; 4] {
@@ -157,7 +160,7 @@ impl Ops for Portable {
     }
     #[inline(always)]
     fn load_partial(self, x: &[f64]) -> [f64; 4] {
-        std::array::from_fn(|l| x.get(l).copied().unwrap_or(0.0))
+        core::array::from_fn(|l| x.get(l).copied().unwrap_or(0.0))
     }
     #[inline(always)]
     fn store_partial(self, out: &mut [f64], v: [f64; 4]) {
@@ -334,10 +337,10 @@ fn tanh_v<O: Ops>(o: O, x: O::V) -> O::V {
 ///
 /// The same bits on every CPU: every lane is one fixed sequence of IEEE
 /// additions, multiplications and fused multiply-adds (`a·b + c` rounded
-/// once: `vfmadd` in the AVX2 kernels of [`exp_in_place`], [`f64::mul_add`]
-/// here, which is the hardware instruction where the target has it and
-/// libm's correctly rounded `fma` otherwise — slow, but only CPUs without
-/// AVX2 run this path in a loop).
+/// once: `vfmadd` in the AVX2 kernels of [`exp_in_place`], [`math::mul_add`]
+/// here, which is the hardware instruction where the target has it and a
+/// correctly rounded software `fma` otherwise — slow, but only CPUs without
+/// AVX2, and the no_std build, run this path in a loop).
 #[inline]
 pub fn exp_lanes(x: [f64; 4]) -> [f64; 4] {
     exp_v(Portable, x)
@@ -433,10 +436,10 @@ fn in_place<O: Ops>(o: O, xs: &mut [f64], kind: Kind) {
 /// so the kernel is compiled inside [`V3::vectorize`](pulp::x86::V3)'s
 /// target-feature context (a closure handed to it would be compiled, and
 /// called, as baseline code).
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
 struct InPlace<'a>(pulp::x86::V3, &'a mut [f64], Kind);
 
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
 impl pulp::NullaryFnOnce for InPlace<'_> {
     type Output = ();
 
@@ -447,8 +450,10 @@ impl pulp::NullaryFnOnce for InPlace<'_> {
     }
 }
 
+/// The AVX2 kernels where the CPU has them (std only: the run-time
+/// detection is std's), else the portable ones; the same bits either way.
 fn dispatch(xs: &mut [f64], kind: Kind) {
-    #[cfg(target_arch = "x86_64")]
+    #[cfg(all(feature = "std", target_arch = "x86_64"))]
     if let Some(v3) = pulp::x86::V3::try_new() {
         return v3.vectorize(InPlace(v3, xs, kind));
     }
@@ -456,8 +461,9 @@ fn dispatch(xs: &mut [f64], kind: Kind) {
 }
 
 /// `x ← e^x` for every entry of `xs` ([`exp_lanes`], four at a time), in
-/// AVX2 registers where the CPU has them (detected at run time; the same
-/// bits either way). Allocation-free.
+/// AVX2 registers where the CPU has them (detected at run time with the
+/// `std` feature; without it always the portable kernels; the same bits
+/// either way). Allocation-free.
 pub fn exp_in_place(xs: &mut [f64]) {
     dispatch(xs, Kind::Exp);
 }
@@ -497,6 +503,6 @@ mod tests {
     fn split_constant_is_ln2() {
         // LN2_HI has 21 trailing zero bits, and the sum is ln 2 to < 1 ulp
         assert_eq!(LN2_HI.to_bits() & ((1 << 21) - 1), 0);
-        assert!((LN2_HI + LN2_LO - std::f64::consts::LN_2).abs() <= f64::EPSILON * 0.5);
+        assert!((LN2_HI + LN2_LO - core::f64::consts::LN_2).abs() <= f64::EPSILON * 0.5);
     }
 }

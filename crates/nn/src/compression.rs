@@ -13,6 +13,8 @@
 
 use crate::size::{self, SizeLimit};
 use crate::{ConventionalRbf, Dcrbf, NnError};
+use alloc::{format, vec, vec::Vec};
+#[cfg(feature = "analysis")]
 use faer::Mat;
 
 /// The compression matrix `A` in implicit sparse form: one list of `n` column
@@ -142,6 +144,8 @@ impl CompressionMatrix {
     }
 
     /// Dense `A` (faer `Mat`, `N × n·p`), checked against `limit` (`N·n·p·8` bytes).
+    /// With the `analysis` feature (default).
+    #[cfg(feature = "analysis")]
     pub fn to_dense(&self, limit: SizeLimit) -> Result<Mat<f64>, NnError> {
         let count = (self.rows as u128) * self.cols() as u128;
         limit.check(

@@ -3,6 +3,7 @@
 use crate::grid::Grid;
 use crate::size::{self, SizeLimit};
 use crate::{GridSpec, MAX_JOINTS, NnError, RbfNetwork};
+use alloc::{format, string::ToString, vec::Vec};
 
 /// Conventional RBF network `F(Z) = Wᵀ S(Z)` (eq. 23) over `Z ∈ ℝ^{d·n}`.
 ///
@@ -127,7 +128,7 @@ impl ConventionalRbf {
         for (t, &x) in z.iter().enumerate() {
             let lv = self.grid.levels(t % d);
             for l in (0..lv.len()).rev() {
-                let g = (-(x - lv[l]) * (x - lv[l]) * inv).exp();
+                let g = lanes::math::exp(-(x - lv[l]) * (x - lv[l]) * inv);
                 if l == 0 {
                     for v in &mut s[..sz] {
                         *v *= g;
@@ -181,7 +182,7 @@ impl RbfNetwork for ConventionalRbf {
                 let diff = z[t] - c;
                 r2 += diff * diff;
             }
-            *sk = (-r2 * inv).exp();
+            *sk = lanes::math::exp(-r2 * inv);
             for t in 0..dn {
                 digits[t] += 1;
                 if digits[t] < counts[t] {

@@ -3,6 +3,7 @@
 use crate::grid::Grid;
 use crate::size::{self, SizeLimit};
 use crate::{GridSpec, MAX_DIMS_PER_JOINT, MAX_JOINTS, NnError, RbfNetwork};
+use alloc::{format, string::ToString, vec::Vec};
 
 /// Dimension-compressed RBF network, output `W_kᵀ S'(Z)` (eq. 34).
 ///
@@ -151,7 +152,7 @@ impl RbfNetwork for Dcrbf {
     fn regressor(&self, z: &[f64], s: &mut [f64]) {
         crate::network::assert_input(self, z, s);
         let (d, p, n) = (self.grid.dims(), self.grid.nodes_per_joint(), self.n_joints);
-        #[cfg(target_arch = "x86_64")]
+        #[cfg(all(feature = "std", target_arch = "x86_64"))]
         if d == 4
             && self.grid.is_two_level()
             && let Some(simd) = pulp::x86::V3::try_new()
@@ -231,7 +232,7 @@ fn scale_blocks(s: &mut [f64], sums: &[f64], p: usize) {
 /// portable path ([`Grid::two_level_exponents`], `exp`,
 /// [`Grid::two_level_expand`], the prefix/suffix scale) in the same order,
 /// so the result is the same bit for bit (tested in this module).
-#[cfg(target_arch = "x86_64")]
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
 mod avx2 {
     use crate::MAX_JOINTS;
     use crate::grid::Grid;

@@ -1,5 +1,7 @@
 //! The crate's one error type, [`NnError`].
 
+use alloc::string::String;
+
 /// Everything that can go wrong when building a network, sizing its storage,
 /// or running the least-squares analysis.
 ///

@@ -12,6 +12,7 @@
 //! `f_c(ξ) = exp(−‖ξ − δ_c‖² / Δ²)`.
 
 use crate::{MAX_DIMS_PER_JOINT, NnError};
+use alloc::{format, vec, vec::Vec};
 
 /// How [`GridSpec::width`] enters the Gaussian.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -451,7 +452,7 @@ fn expand<const M: usize, const N: usize>(src: &[f64; M], (e0, e1): (f64, f64)) 
 pub fn gaussian(x: &[f64], c: &[f64], den: f64) -> f64 {
     assert_eq!(x.len(), c.len(), "gaussian: x and c lengths");
     let r2: f64 = x.iter().zip(c).map(|(a, b)| (a - b) * (a - b)).sum();
-    (-r2 / den).exp()
+    lanes::math::exp(-r2 / den)
 }
 
 #[cfg(test)]

@@ -1,5 +1,9 @@
 #![doc = include_str!("../README.md")]
+#![cfg_attr(not(feature = "std"), no_std)]
 
+extern crate alloc;
+
+#[cfg(feature = "analysis")]
 pub mod analysis;
 pub mod compression;
 pub mod conventional;

@@ -8,6 +8,7 @@
 
 use crate::NnError;
 use crate::size::SizeLimit;
+use alloc::{format, vec, vec::Vec};
 
 /// Weight matrix `Ŵ` of a network, `num_nodes × num_outputs`, stored
 /// column-major: column `γ` is `Ŵ_γ` (eq. 28 for the conventional RBF,
@@ -106,7 +107,7 @@ impl Weights {
 
     /// Euclidean norm of column `γ`, `‖Ŵ_γ‖` (the quantity of Figs 4f/5f).
     pub fn column_norm(&self, gamma: usize) -> f64 {
-        self.column(gamma).iter().map(|w| w * w).sum::<f64>().sqrt()
+        lanes::math::sqrt(self.column(gamma).iter().map(|w| w * w).sum::<f64>())
     }
 
     /// `y = Ŵᵀ s` (eqs 23, 34): `y_γ = Σ_i Ŵ_{iγ} s_i`.

@@ -15,6 +15,7 @@
 //! constructors when a machine has the memory.
 
 use crate::NnError;
+use alloc::{format, string::String, string::ToString, vec::Vec};
 
 /// Default per-object limit: 1 GiB (`2³⁰` bytes).
 pub const DEFAULT_MAX_BYTES: u128 = 1 << 30;
