@@ -49,11 +49,17 @@ pub const ATANH_SERIES_RADIUS: f64 = 1e-2;
 /// [`poly_parts`] (within 2 ulp); outside it: from `ln_1p`.
 #[inline]
 pub(crate) fn log1p_parts(x: f64) -> (f64, f64, f64) {
+    log1p_parts_with(x, math::ln_1p)
+}
+
+/// [`log1p_parts`] with `ln_1p` for `ln(1 + x)` outside the polynomials.
+#[inline(always)]
+fn log1p_parts_with(x: f64, ln_1p: impl Fn(f64) -> f64) -> (f64, f64, f64) {
     if x.abs() < SERIES_RADIUS {
         let [ell, hs, phi] = poly_parts(x);
         (ell, x * x * hs, phi)
     } else {
-        let l = math::ln_1p(x);
+        let l = ln_1p(x);
         let ell = l / x;
         let dl = (1.0 / (1.0 + x) - ell) / x;
         (ell, x - l, (dl + 0.5) / x)
@@ -124,10 +130,19 @@ pub(crate) fn poly_parts_simd<S: pulp::Simd>(simd: S, x: S::f64s) -> [S::f64s; 3
 
 /// [`log1p_parts`] of every entry of `xs` into `out` (same length).
 #[inline(always)]
-pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)]) {
+///
+/// With `libm`, `ln(1 + x)` outside the polynomials is `libm::log1p` in the
+/// std build too (the no_std build's function: [`crate::IblfController::use_portable_path`]).
+pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)], libm: bool) {
     debug_assert_eq!(xs.len(), out.len());
-    for (o, &x) in out.iter_mut().zip(xs) {
-        *o = log1p_parts(x);
+    if libm {
+        for (o, &x) in out.iter_mut().zip(xs) {
+            *o = log1p_parts_with(x, libm::log1p);
+        }
+    } else {
+        for (o, &x) in out.iter_mut().zip(xs) {
+            *o = log1p_parts(x);
+        }
     }
 }
 
@@ -394,8 +409,11 @@ mod tests {
                 }
             }
             let mut out = [(0.0, 0.0, 0.0); 4];
-            log1p_parts_batch(&xs, &mut out);
+            log1p_parts_batch(&xs, &mut out, false);
             assert_eq!(out, xs.map(log1p_parts));
+            // with libm: the same parts but for ln(1 + x), which is libm's
+            log1p_parts_batch(&xs, &mut out, true);
+            assert_eq!(out, xs.map(|x| log1p_parts_with(x, libm::log1p)));
         }
     }
 }

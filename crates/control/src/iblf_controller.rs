@@ -72,6 +72,8 @@ pub struct IblfController<N: RbfNetwork> {
     lanes: LaneParams,
     /// Instruction set of the first step, detected at construction.
     arch: pulp::Arch,
+    /// `ln(1 + x)` from `libm` ([`IblfController::use_portable_path`]).
+    libm: bool,
     core: Core<N>,
 }
 
@@ -95,6 +97,9 @@ struct FirstStep<'a, 'b> {
     inv: &'a mut [(f64, f64)],
     args: &'a mut [f64],
     parts: &'a mut [(f64, f64, f64)],
+    /// `ln(1 + x)` of the per-joint path from `libm` (the no_std build's)
+    /// instead of std's ([`IblfController::use_portable_path`]).
+    libm: bool,
     sig: JointSignals<'b>,
 }
 
@@ -110,6 +115,7 @@ impl pulp::WithSimd for FirstStep<'_, '_> {
             inv,
             args,
             parts,
+            libm,
             mut sig,
         } = self;
         if S::F64_LANES == 4 {
@@ -130,7 +136,7 @@ impl pulp::WithSimd for FirstStep<'_, '_> {
             args[2 * i] = pa;
             args[2 * i + 1] = ra;
         }
-        log1p_parts_batch(args, parts);
+        log1p_parts_batch(args, parts, libm);
         let mut v1 = 0.0;
         for i in 0..s.x1.len() {
             let (ka, xd) = (p.ka[i], s.xd[i]);
@@ -198,20 +204,30 @@ impl<N: RbfNetwork> IblfController<N> {
             parts: vec![(0.0, 0.0, 0.0); 2 * n],
             lanes,
             arch: crate::detected_arch(),
+            libm: false,
             core,
         })
     }
 
-    /// Runs every later step on the portable kernels: the first step (the
-    /// barrier terms of all joints, per joint instead of four joints per
-    /// AVX2 register) and the network half ([`Core::use_portable_kernels`]).
-    /// The same bits as the AVX2 path (tested); the no_std build always runs
-    /// this path. Allocation-free.
+    /// Runs every later step on the no_std build's arithmetic: the portable
+    /// kernels (the barrier terms per joint instead of four joints per AVX2
+    /// register, the network half as [`Core::use_portable_path`]) and
+    /// `libm`'s `log1p`, `exp`, `expm1` instead of std's (glibc's on Linux).
     ///
-    /// [`Core::use_portable_kernels`]: crate::Core::use_portable_kernels
-    pub fn use_portable_kernels(&mut self) {
+    /// The kernels alone would not change a bit (the AVX2 and portable ones
+    /// are the same arithmetic, tested), but glibc and `libm` round some
+    /// arguments differently (on x86-64 with glibc 2.4x, measured on random
+    /// arguments: `log1p` on about 0.04 %, `exp` on about 10 %, last bit only),
+    /// so this is what makes a std build reproduce a no_std (embedded) build
+    /// of the controller bit for bit (tests/tests/nostd.rs on the paper's
+    /// controller). The default path is unchanged by it; a CPU without AVX2
+    /// runs the portable kernels with std's functions. Allocation-free.
+    ///
+    /// [`Core::use_portable_path`]: crate::Core::use_portable_path
+    pub fn use_portable_path(&mut self) {
         self.arch = pulp::Arch::Scalar;
-        self.core.use_portable_kernels();
+        self.libm = true;
+        self.core.use_portable_path();
     }
 
     /// The gains.
@@ -356,6 +372,7 @@ impl<N: RbfNetwork> IblfController<N> {
             inv: &mut self.inv,
             args: &mut self.args,
             parts: &mut self.parts,
+            libm: self.libm,
             sig: JointSignals {
                 x1,
                 x2,
@@ -435,6 +452,7 @@ mod tests {
                         inv: &mut inv,
                         args: &mut args,
                         parts: &mut parts,
+                        libm: false,
                         sig: JointSignals {
                             x1: &x1,
                             x2: &x2,

@@ -115,18 +115,19 @@ impl<N: RbfNetwork> Core<N> {
         self.nn.as_ref().map_or(&[], |s| &s.s)
     }
 
-    /// Runs the network half of every later step (input, regressor
-    /// combination `τ1 = −ŴᵀS`, `‖Ŵ_γ‖` and the fused ZOH update) on the
-    /// portable kernels (one `f64` per operation, [`pulp::Arch::Scalar`])
-    /// instead of the AVX2 ones detected at construction: the same
-    /// arithmetic in the same order, so the same bits (what the no_std build,
-    /// which has no run-time detection, always runs). For tests that compare
-    /// the two, and for timing the portable path on an AVX2 machine. nn's own
-    /// regressor kernels keep their dispatch (bit-identical as well, tested
-    /// in nn). Allocation-free.
-    pub fn use_portable_kernels(&mut self) {
+    /// Runs the network half of every later step on the no_std build's
+    /// arithmetic: the portable kernels (one `f64` per operation,
+    /// [`pulp::Arch::Scalar`]) for the input, `τ1 = −ŴᵀS`, `‖Ŵ_γ‖` and the
+    /// fused ZOH update, instead of the AVX2 ones detected at construction
+    /// (the same arithmetic in the same order: the same bits), and `libm`'s
+    /// `exp`, `expm1` for the ZOH factors of (50) instead of std's (which
+    /// round some arguments differently; see
+    /// [`IblfController::use_portable_path`](crate::IblfController::use_portable_path)).
+    /// nn's regressor keeps its own functions and dispatch (the two-level
+    /// DCRBF's `exp` is lanes', the same bits everywhere). Allocation-free.
+    pub fn use_portable_path(&mut self) {
         if let Some(nn) = &mut self.nn {
-            nn.use_portable_kernels();
+            nn.use_portable_path();
         }
     }
 

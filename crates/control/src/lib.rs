@@ -42,7 +42,7 @@ pub use validation::{check_assumption1, check_initial_state, check_reference};
 /// construction: with the `std` feature AVX2 where the CPU has it (std's
 /// run-time detection), else the portable baseline; without `std` always the
 /// portable baseline ([`pulp::Arch::Scalar`]), whose results are the same bit
-/// for bit (see [`IblfController::use_portable_kernels`]).
+/// for bit (see [`IblfController::use_portable_path`]).
 pub(crate) fn detected_arch() -> pulp::Arch {
     #[cfg(feature = "std")]
     {

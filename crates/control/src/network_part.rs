@@ -88,8 +88,10 @@ pub(crate) struct NnState<N> {
     pub(crate) pending: bool,
     /// The instruction set of the fused pass, detected once at construction
     /// (AVX2 where the CPU has it and the `std` feature is on, else the
-    /// baseline; [`crate::Core::use_portable_kernels`]).
+    /// baseline; [`crate::Core::use_portable_path`]).
     arch: pulp::Arch,
+    /// The ZOH factors from `libm` instead of std ([`crate::Core::use_portable_path`]).
+    libm: bool,
 }
 
 /// `(Σ w_i s_i, Σ w_i²)` over one column, four partial sums each
@@ -599,6 +601,7 @@ impl<N: RbfNetwork> NnState<N> {
             next: Weights::zeros(rows, n),
             pending: false,
             arch: crate::detected_arch(),
+            libm: false,
         })
     }
 
@@ -653,9 +656,13 @@ impl<N: RbfNetwork> NnState<N> {
         self.pending = speculate;
     }
 
-    /// From now on the fused pass runs on the portable kernels.
-    pub(crate) fn use_portable_kernels(&mut self) {
+    /// From now on the fused pass runs on the portable kernels and the ZOH
+    /// factors come from `libm` (recomputed at the next `adapt`).
+    pub(crate) fn use_portable_path(&mut self) {
         self.arch = pulp::Arch::Scalar;
+        self.libm = true;
+        self.zoh_dt = f64::NAN;
+        self.pending = false;
     }
 
     pub(crate) fn clear_held(&mut self) {
@@ -693,8 +700,9 @@ impl<N: RbfNetwork> NnState<N> {
                         match &law.q[g] {
                             LearningGain::Scalar(q) => {
                                 let x = q * th * dt;
-                                self.col_decay[g] = math::exp(-x);
-                                self.col_gain[g] = -math::exp_m1(-x) / th;
+                                let (d, m1) = zoh_factors(-x, self.libm);
+                                self.col_decay[g] = d;
+                                self.col_gain[g] = -m1 / th;
                             }
                             LearningGain::Diagonal(qd) => {
                                 for ((d, k), q) in self.decay[r.clone()]
@@ -703,8 +711,9 @@ impl<N: RbfNetwork> NnState<N> {
                                     .zip(qd)
                                 {
                                     let x = q * th * dt;
-                                    *d = math::exp(-x);
-                                    *k = -math::exp_m1(-x) / th;
+                                    let (e, m1) = zoh_factors(-x, self.libm);
+                                    *d = e;
+                                    *k = -m1 / th;
                                 }
                             }
                         }
@@ -757,6 +766,16 @@ impl<N: RbfNetwork> NnState<N> {
                 *o = q.at(i) * (si * zg - th * wi);
             }
         }
+    }
+}
+
+/// `(e^x, e^x − 1)`, from `libm` or from std (the same functions without std).
+#[inline]
+fn zoh_factors(x: f64, libm: bool) -> (f64, f64) {
+    if libm {
+        (libm::exp(x), libm::expm1(x))
+    } else {
+        (math::exp(x), math::exp_m1(x))
     }
 }
 
