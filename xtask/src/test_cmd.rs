@@ -1,6 +1,8 @@
 //! `cargo xtask test`: every test of the project, Rust and Python, in one command.
 //!
-//! 1. `cargo test --workspace --locked` (the Rust-only path, which needs no Python);
+//! 1. `cargo test --workspace --locked` (the Rust-only path, which needs no Python;
+//!    its `tests/nostd.rs` also builds and runs the `#![no_std]` program
+//!    `tests/nostd-consumer`, its own workspace, into `target/tmp/nostd-consumer`);
 //! 2. a virtualenv at `target/python-venv` (`python3 -m venv`, made once and reused) with
 //!    maturin, numpy, pytest, MuJoCo (`mujoco`, the independent plant) and Ray (`ray`, the
 //!    distributed sweep engine) from PyPI, plus matplotlib and Pinocchio (`pin`) when they
