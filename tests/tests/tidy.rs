@@ -90,11 +90,14 @@ fn every_counting_allocator_is_the_shared_per_thread_one() {
     // Built from pieces so that this file does not match itself.
     let attr = concat!("#[", "global_allocator]");
     let own = workspace_root().join("crates/alloc-count");
+    // The no_std program's allocator is its heap, not a test's counter: there
+    // is no `System` to wrap and no thread-local without std.
+    let nostd = workspace_root().join("tests/nostd-consumer");
     let mut seen = 0;
     let mut copies = Vec::new();
     for f in all_rust_files() {
         let text = std::fs::read_to_string(&f).expect("readable source");
-        if !text.contains(attr) || f.starts_with(&own) {
+        if !text.contains(attr) || f.starts_with(&own) || f.starts_with(&nostd) {
             continue;
         }
         seen += 1;
