@@ -32,6 +32,8 @@
 //! evaluated from fixed polynomials of degree 19 (near-minimax, within 2 ulp;
 //! `scripts/log1p_parts_poly.py`); elsewhere from `ln_1p`.
 
+use lanes::math;
+
 /// `|x|` below which `h`, `ℓ`, `φ` use their polynomials instead of `ln_1p`.
 pub const SERIES_RADIUS: f64 = 0.25;
 
@@ -47,11 +49,17 @@ pub const ATANH_SERIES_RADIUS: f64 = 1e-2;
 /// [`poly_parts`] (within 2 ulp); outside it: from `ln_1p`.
 #[inline]
 pub(crate) fn log1p_parts(x: f64) -> (f64, f64, f64) {
+    log1p_parts_with(x, math::ln_1p)
+}
+
+/// [`log1p_parts`] with `ln_1p` for `ln(1 + x)` outside the polynomials.
+#[inline(always)]
+fn log1p_parts_with(x: f64, ln_1p: impl Fn(f64) -> f64) -> (f64, f64, f64) {
     if x.abs() < SERIES_RADIUS {
         let [ell, hs, phi] = poly_parts(x);
         (ell, x * x * hs, phi)
     } else {
-        let l = x.ln_1p();
+        let l = ln_1p(x);
         let ell = l / x;
         let dl = (1.0 / (1.0 + x) - ell) / x;
         (ell, x - l, (dl + 0.5) / x)
@@ -81,13 +89,13 @@ pub(crate) fn poly_parts(x: f64) -> [f64; 3] {
         for (k, qk) in q.iter_mut().enumerate() {
             let mut acc = C[16 + k][i];
             for m in (0..4).rev() {
-                acc = acc.mul_add(x4, C[4 * m + k][i]);
+                acc = math::mul_add(acc, x4, C[4 * m + k][i]);
             }
             *qk = acc;
         }
-        let lo = x.mul_add(q[1], q[0]);
-        let hi = x.mul_add(q[3], q[2]);
-        *o = x2.mul_add(hi, lo);
+        let lo = math::mul_add(x, q[1], q[0]);
+        let hi = math::mul_add(x, q[3], q[2]);
+        *o = math::mul_add(x2, hi, lo);
     }
     out
 }
@@ -122,10 +130,19 @@ pub(crate) fn poly_parts_simd<S: pulp::Simd>(simd: S, x: S::f64s) -> [S::f64s; 3
 
 /// [`log1p_parts`] of every entry of `xs` into `out` (same length).
 #[inline(always)]
-pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)]) {
+///
+/// With `libm`, `ln(1 + x)` outside the polynomials is `libm::log1p` in the
+/// std build too (the no_std build's function: [`crate::IblfController::use_portable_path`]).
+pub(crate) fn log1p_parts_batch(xs: &[f64], out: &mut [(f64, f64, f64)], libm: bool) {
     debug_assert_eq!(xs.len(), out.len());
-    for (o, &x) in out.iter_mut().zip(xs) {
-        *o = log1p_parts(x);
+    if libm {
+        for (o, &x) in out.iter_mut().zip(xs) {
+            *o = log1p_parts_with(x, libm::log1p);
+        }
+    } else {
+        for (o, &x) in out.iter_mut().zip(xs) {
+            *o = log1p_parts(x);
+        }
     }
 }
 
@@ -194,7 +211,7 @@ pub fn atanh_over_u(u: f64) -> f64 {
         let u2 = u * u;
         1.0 + u2 * (1.0 / 3.0 + u2 * (1.0 / 5.0 + u2 * (1.0 / 7.0 + u2 / 9.0)))
     } else {
-        u.atanh() / u
+        math::atanh(u) / u
     }
 }
 
@@ -219,7 +236,7 @@ pub fn rho(e: f64, xd: f64, ka: f64) -> f64 {
 #[inline]
 pub fn rho_printed(e: f64, xd: f64, ka: f64) -> f64 {
     let x1 = e + xd;
-    ka / (2.0 * e) * (((ka + x1) * (ka - xd)) / ((ka - x1) * (ka + xd))).ln()
+    ka / (2.0 * e) * math::ln(((ka + x1) * (ka - xd)) / ((ka - x1) * (ka + xd)))
 }
 
 /// The limit (22): `lim_{e→0} ρ = k²/(k² − x_d²)` (Property 4).
@@ -392,8 +409,11 @@ mod tests {
                 }
             }
             let mut out = [(0.0, 0.0, 0.0); 4];
-            log1p_parts_batch(&xs, &mut out);
+            log1p_parts_batch(&xs, &mut out, false);
             assert_eq!(out, xs.map(log1p_parts));
+            // with libm: the same parts but for ln(1 + x), which is libm's
+            log1p_parts_batch(&xs, &mut out, true);
+            assert_eq!(out, xs.map(|x| log1p_parts_with(x, libm::log1p)));
         }
     }
 }

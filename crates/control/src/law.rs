@@ -115,6 +115,22 @@ impl<N: RbfNetwork> Core<N> {
         self.nn.as_ref().map_or(&[], |s| &s.s)
     }
 
+    /// Runs the network half of every later step on the no_std build's
+    /// arithmetic: the portable kernels (one `f64` per operation,
+    /// [`pulp::Arch::Scalar`]) for the input, `τ1 = −ŴᵀS`, `‖Ŵ_γ‖` and the
+    /// fused ZOH update, instead of the AVX2 ones detected at construction
+    /// (the same arithmetic in the same order: the same bits), and `libm`'s
+    /// `exp`, `expm1` for the ZOH factors of (50) instead of std's (which
+    /// round some arguments differently; see
+    /// [`IblfController::use_portable_path`](crate::IblfController::use_portable_path)).
+    /// nn's regressor keeps its own functions and dispatch (the two-level
+    /// DCRBF's `exp` is lanes', the same bits everywhere). Allocation-free.
+    pub fn use_portable_path(&mut self) {
+        if let Some(nn) = &mut self.nn {
+            nn.use_portable_path();
+        }
+    }
+
     /// The discrete scheme of [`Controller::adapt`], with or without a
     /// network (default [`AdaptScheme::ExactZoh`]).
     pub fn adapt_scheme(&self) -> AdaptScheme {
