@@ -170,7 +170,14 @@ impl<N: RbfNetwork> Core<N> {
             // makes α̇ infinite): refused before they reach the network's
             // input Z, which must be finite (nn's regressor asserts it);
             // as for a non-finite τ below, nothing is left for `adapt`
-            if let Err(err) = check_signals_finite(&d.e, &d.z, &d.alpha, &d.alpha_dot) {
+            // (e, z, α, α̇ form the network input, eq. (38))
+            let sig = [
+                ("e", &d.e[..]),
+                ("z", &d.z[..]),
+                ("alpha", &d.alpha[..]),
+                ("alpha_dot", &d.alpha_dot[..]),
+            ];
+            if let Err(err) = crate::validation::check_signals_finite(sig) {
                 nn.clear_held();
                 d.z.iter_mut().for_each(|v| *v = 0.0);
                 return Err(err);
@@ -210,35 +217,6 @@ impl<N: RbfNetwork> Core<N> {
         }
         Ok(())
     }
-}
-
-/// `Err(NonFinite)` at the first non-finite entry of the first step's
-/// signals `e`, `z`, `α`, `α̇` (in that order), which form the network input
-/// (eq. (38)); one branch-free pass when all are finite.
-fn check_signals_finite(
-    e: &[f64],
-    z: &[f64],
-    alpha: &[f64],
-    alpha_dot: &[f64],
-) -> Result<(), StepError> {
-    let sig: [(&'static str, &[f64]); 4] = [
-        ("e", e),
-        ("z", z),
-        ("alpha", alpha),
-        ("alpha_dot", alpha_dot),
-    ];
-    let finite = sig.iter().fold(true, |ok, (_, v)| {
-        v.iter().fold(ok, |ok, x| ok & x.is_finite())
-    });
-    if finite {
-        return Ok(());
-    }
-    for (what, v) in sig {
-        if let Some(joint) = v.iter().position(|x| !x.is_finite()) {
-            return Err(StepError::NonFinite { what, joint });
-        }
-    }
-    Ok(())
 }
 
 /// The part of a controller that differs between the laws. Every implementor

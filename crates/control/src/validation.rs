@@ -179,13 +179,20 @@ pub(crate) fn check_step_finite(
     x2: &[f64],
     r: &Reference<'_>,
 ) -> Result<(), StepError> {
-    let sig: [(&'static str, &[f64]); 5] = [
+    check_signals_finite([
         ("x1", x1),
         ("x2", x2),
         ("xd", r.xd),
         ("xd_dot", r.xd_dot),
         ("xd_ddot", r.xd_ddot),
-    ];
+    ])
+}
+
+/// The first non-finite entry of the named signals `sig`, in their order,
+/// as [`StepError::NonFinite`] (`what` = the name, `joint` = the index).
+pub(crate) fn check_signals_finite<const N: usize>(
+    sig: [(&'static str, &[f64]); N],
+) -> Result<(), StepError> {
     // one branch-free pass for the common case, then the search for the
     // first non-finite entry only if there is one
     let finite = sig.iter().fold(true, |ok, (_, v)| {
