@@ -195,6 +195,31 @@ pub unsafe extern "C" fn nb_controller_create_from_toml(
     base_dir: *const c_char,
     out: *mut *mut NbController,
 ) -> NbStatus {
+    let make = || {
+        // SAFETY: NUL-terminated strings by the contract.
+        let text = unsafe { str_arg(toml, "toml") }?;
+        let dir = if base_dir.is_null() {
+            "."
+        } else {
+            // SAFETY: as above.
+            unsafe { str_arg(base_dir, "base_dir") }?
+        };
+        NbController::from_toml(text, Path::new(dir))
+    };
+    // SAFETY: `out` is NULL or writable by the contract.
+    unsafe { create_into(out, make) }
+}
+
+/// The creation entry points' shared part, inside [`guard`]: refuses a NULL
+/// `out`, sets `*out` to NULL, then to the boxed controller `make` returns
+/// (its error status otherwise).
+///
+/// # Safety
+/// `out` is NULL or writable.
+unsafe fn create_into(
+    out: *mut *mut NbController,
+    make: impl FnOnce() -> Result<NbController, NbStatus>,
+) -> NbStatus {
     guard(
         || {
             if out.is_null() {
@@ -202,21 +227,7 @@ pub unsafe extern "C" fn nb_controller_create_from_toml(
             }
             // SAFETY: `out` is non-NULL and writable by the contract.
             unsafe { out.write(std::ptr::null_mut()) };
-            // SAFETY: NUL-terminated strings by the contract.
-            let text = match unsafe { str_arg(toml, "toml") } {
-                Ok(t) => t,
-                Err(s) => return s,
-            };
-            let dir = if base_dir.is_null() {
-                "."
-            } else {
-                // SAFETY: as above.
-                match unsafe { str_arg(base_dir, "base_dir") } {
-                    Ok(d) => d,
-                    Err(s) => return s,
-                }
-            };
-            match NbController::from_toml(text, Path::new(dir)) {
+            match make() {
                 Ok(c) => {
                     // SAFETY: `out` is non-NULL and writable.
                     unsafe { out.write(Box::into_raw(Box::new(c))) };
@@ -239,29 +250,13 @@ pub unsafe extern "C" fn nb_controller_create_from_path(
     path: *const c_char,
     out: *mut *mut NbController,
 ) -> NbStatus {
-    guard(
-        || {
-            if out.is_null() {
-                return fail(NbStatus::NullPointer, format_args!("out is NULL"));
-            }
-            // SAFETY: `out` is non-NULL and writable by the contract.
-            unsafe { out.write(std::ptr::null_mut()) };
-            // SAFETY: NUL-terminated by the contract.
-            let p = match unsafe { str_arg(path, "path") } {
-                Ok(p) => p,
-                Err(s) => return s,
-            };
-            match NbController::from_path(Path::new(p)) {
-                Ok(c) => {
-                    // SAFETY: `out` is non-NULL and writable.
-                    unsafe { out.write(Box::into_raw(Box::new(c))) };
-                    NbStatus::Ok
-                }
-                Err(s) => s,
-            }
-        },
-        || {},
-    )
+    let make = || {
+        // SAFETY: NUL-terminated by the contract.
+        let p = unsafe { str_arg(path, "path") }?;
+        NbController::from_path(Path::new(p))
+    };
+    // SAFETY: `out` is NULL or writable by the contract.
+    unsafe { create_into(out, make) }
 }
 
 /// Frees a controller (NULL: no-op). The handle is invalid afterwards.
