@@ -1,5 +1,7 @@
 //! Typed errors: [`ConfigError`] at construction / validation time, [`StepError`]
-//! as the typed outcome of one control step.
+//! as the typed outcome of one control step. Values are printed in Rust's
+//! `Debug` form, which switches to exponent notation for large and small
+//! magnitudes (`1e300`, not the 301 digits of `Display`).
 
 /// A controller or check was given inconsistent or out-of-range settings.
 ///
@@ -18,7 +20,7 @@ pub enum ConfigError {
         got: usize,
     },
     /// A gain that must be strictly positive is not (`k1`, `k_a`, `k_b`, `Q_γ`, `k_c1 ≥ 0`).
-    #[error("{what} of joint {joint} must be > 0, got {value}")]
+    #[error("{what} of joint {joint} must be > 0, got {value:?}")]
     NotPositive {
         /// Which gain.
         what: &'static str,
@@ -28,7 +30,7 @@ pub enum ConfigError {
         value: f64,
     },
     /// Condition (57), `λ_min(2(k2 − I)) > 0`, i.e. `k2_i > 1` for diagonal `k2`.
-    #[error("k2 of joint {joint} must be > 1 (condition 57), got {value}")]
+    #[error("k2 of joint {joint} must be > 1 (condition 57), got {value:?}")]
     K2NotAboveOne {
         /// Joint index.
         joint: usize,
@@ -36,7 +38,7 @@ pub enum ConfigError {
         value: f64,
     },
     /// Condition (58), `0 < θ_γ < √2`.
-    #[error("theta of output {joint} must lie in (0, sqrt 2) (condition 58), got {value}")]
+    #[error("theta of output {joint} must lie in (0, sqrt 2) (condition 58), got {value:?}")]
     ThetaOutOfRange {
         /// Output (joint) index γ.
         joint: usize,
@@ -44,7 +46,7 @@ pub enum ConfigError {
         value: f64,
     },
     /// A setting is NaN or infinite.
-    #[error("{what} of joint {joint} is not finite: {value}")]
+    #[error("{what} of joint {joint} is not finite: {value:?}")]
     NonFinite {
         /// Which quantity.
         what: &'static str,
@@ -54,7 +56,7 @@ pub enum ConfigError {
         value: f64,
     },
     /// Assumption 1 (6) violated: `k_c1i < k_ai` fails.
-    #[error("assumption 1 (eq 6): joint {joint} needs k_c1 = {kc1} < k_a = {ka}")]
+    #[error("assumption 1 (eq 6): joint {joint} needs k_c1 = {kc1:?} < k_a = {ka:?}")]
     Assumption1 {
         /// Joint index.
         joint: usize,
@@ -64,7 +66,7 @@ pub enum ConfigError {
         ka: f64,
     },
     /// A reference sample exceeds its stated bound: `|x_di| > k_c1i` (Assumption 1, eq 6).
-    #[error("assumption 1 (eq 6): reference of joint {joint} is {xd}, beyond k_c1 = {kc1}")]
+    #[error("assumption 1 (eq 6): reference of joint {joint} is {xd:?}, beyond k_c1 = {kc1:?}")]
     ReferenceBeyondBound {
         /// Joint index.
         joint: usize,
@@ -74,7 +76,7 @@ pub enum ConfigError {
         kc1: f64,
     },
     /// The initial position is at or beyond the barrier: `|x_1i(0)| ≥ k_ai`.
-    #[error("initial state of joint {joint}: |x1(0)| = |{x1}| must be < k_a = {ka}")]
+    #[error("initial state of joint {joint}: |x1(0)| = |{x1:?}| must be < k_a = {ka:?}")]
     InitialStateOutsideBarrier {
         /// Joint index.
         joint: usize,
@@ -94,7 +96,7 @@ pub enum StepError {
     /// iBLF (7) is undefined there. For the log-type BLF the barrier is on
     /// the error and `ka` holds the position barrier `x_di ± k_bi` on the
     /// side that was crossed (see [`crate::LogBlfController`]).
-    #[error("joint {joint} reached its barrier: x1 = {x1}, k_a = {ka}")]
+    #[error("joint {joint} reached its barrier: x1 = {x1:?}, k_a = {ka:?}")]
     BarrierReached {
         /// Joint index.
         joint: usize,
@@ -116,7 +118,7 @@ pub enum StepError {
     },
     /// The reference itself is at or past the barrier, `|x_di| ≥ k_ai`
     /// (Assumption 1 violated at run time); ρ (9) is undefined there.
-    #[error("reference of joint {joint} is at or past the barrier: xd = {xd}, k_a = {ka}")]
+    #[error("reference of joint {joint} is at or past the barrier: xd = {xd:?}, k_a = {ka:?}")]
     ReferenceOutsideBarrier {
         /// Joint index.
         joint: usize,

@@ -782,3 +782,22 @@ fn a_first_step_that_overflows_is_refused_before_the_network() {
         "adapt moved the weights after a refused step"
     );
 }
+
+/// Values in messages are in exponent form at large magnitudes: `1e300`,
+/// not the 301 digits `Display` would print (issue 29).
+#[test]
+fn huge_values_print_in_exponent_form() {
+    let p = IblfParams {
+        k1: vec![-1e300, 6.0],
+        k2: vec![65.0, 15.0],
+        ka: vec![1.1, 2.1],
+    };
+    let msg = IblfController::dcrbf(p, &[-1.0, 1.0], 2f64.sqrt(), 50.0, 0.01)
+        .err()
+        .expect("k1 < 0 is refused")
+        .to_string();
+    assert!(
+        msg.contains("-1e300") && !msg.contains("0000000000"),
+        "{msg}"
+    );
+}

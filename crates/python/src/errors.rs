@@ -17,7 +17,8 @@
 //! Every message is the Rust error's `Display`, which names the file, field,
 //! joint and value at fault, passed through [`tidy`]: a number written with
 //! more than 17 digits (a Rust `{}` of 1e300 has 301) is rewritten in
-//! exponent form, and any run of more than [`MAX_ECHO_CHARS`] characters
+//! exponent form (control's and sim's messages already print values in
+//! `Debug` form; this catches the crates' other `Display` sites), and any run of more than [`MAX_ECHO_CHARS`] characters
 //! without a space (an echoed input: a path, a value, a key) is cut to its
 //! start and end with its length stated, so a message never echoes a
 //! megabyte of input.
