@@ -792,10 +792,10 @@ fn huge_values_print_in_exponent_form() {
         k2: vec![65.0, 15.0],
         ka: vec![1.1, 2.1],
     };
-    let msg = IblfController::dcrbf(p, &[-1.0, 1.0], 2f64.sqrt(), 50.0, 0.01)
-        .err()
-        .expect("k1 < 0 is refused")
-        .to_string();
+    let Err(e) = IblfController::dcrbf(p, &[-1.0, 1.0], 2f64.sqrt(), 50.0, 0.01) else {
+        panic!("k1 < 0 was accepted");
+    };
+    let msg = e.to_string();
     assert!(
         msg.contains("-1e300") && !msg.contains("0000000000"),
         "{msg}"
