@@ -143,6 +143,16 @@ fn f64_array<'py>(
 /// tuple is converted).
 pub fn read_vec(obj: &Bound<'_, PyAny>, name: &str, dst: &mut [f64]) -> PyResult<()> {
     let n = dst.len();
+    // the common case first: a 1-D float64 array of the right length is
+    // recognised by one type check (f64_array's dtype and shape checks are
+    // for the refusal's message)
+    if let Ok(arr) = obj.cast::<PyArray1<f64>>()
+        && arr.len() == n
+        && let Ok(v) = arr.to_vec()
+    {
+        dst.copy_from_slice(&v);
+        return check_finite(name, dst);
+    }
     if let Some(arr) = f64_array(obj, name, &[n])? {
         let arr = arr.cast::<PyArray1<f64>>()?;
         // a contiguous array is copied under the GIL without registering a

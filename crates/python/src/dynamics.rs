@@ -28,6 +28,13 @@ pub struct PyModel {
     q: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
+    /// `6 × nv` row-major scratch for `frame_jacobian`'s result (copied into
+    /// the NumPy array; kept so a call allocates nothing of its own).
+    rows: Vec<f64>,
+    /// The last frame name `frame_jacobian` resolved and its link: a loop
+    /// that passes the same `str` object skips the name search (a Python
+    /// `str` is immutable, so the identity check is exact).
+    last_frame: Option<(Py<pyo3::types::PyString>, LinkId)>,
 }
 
 fn load_options(
@@ -98,6 +105,8 @@ impl PyModel {
             q: vec![0.0; n],
             v: vec![0.0; n],
             a: vec![0.0; n],
+            rows: vec![0.0; 6 * n],
+            last_frame: None,
         }
     }
 
@@ -125,8 +134,7 @@ impl PyModel {
             let n = self.model.num_links();
             return usize::try_from(id)
                 .ok()
-                .filter(|&i| i < n)
-                .and_then(|i| self.model.link_id(self.model.link_names().nth(i)?))
+                .and_then(|i| self.model.link_at(i))
                 .ok_or_else(|| {
                     PyValueError::new_err(format!(
                         "frame: id {id} is out of range: the frame ids are 0..{n} (the indices of link_names)"
@@ -557,20 +565,30 @@ impl PyModel {
         frame: &Bound<'py, PyAny>,
         reference_frame: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let link = self.link(frame)?;
+        let link = match &self.last_frame {
+            Some((name, id)) if frame.is(name) => *id,
+            _ => {
+                let id = self.link(frame)?;
+                self.last_frame = frame
+                    .cast::<pyo3::types::PyString>()
+                    .ok()
+                    .map(|s| (s.clone().unbind(), id));
+                id
+            }
+        };
         let rf = reference_frame_of(reference_frame)?;
         read_vec(q, "q", &mut self.q)?;
         let j = robot_model::frame_jacobian_in(&self.model, &mut self.data, &self.q, link, rf);
-        // row-major into one C-ordered NumPy array (row_major_out copies
-        // into a NumPy allocation, with no registered borrow)
+        // row-major through the kept scratch into one C-ordered NumPy array
+        // (row_major_out copies into a NumPy allocation, with no registered
+        // borrow)
         let n = j.ncols();
-        let mut rows = Vec::with_capacity(6 * n);
-        for r in 0..6 {
-            for c in 0..n {
-                rows.push(j[(r, c)]);
+        for (r, row) in self.rows.chunks_exact_mut(n.max(1)).take(6).enumerate() {
+            for (c, x) in row.iter_mut().enumerate() {
+                *x = j[(r, c)];
             }
         }
-        row_major_out(py, 6, n, &rows)
+        row_major_out(py, 6, n, &self.rows)
     }
 
     /// Kinetic energy `½ vᵀ M(q) v` (J).
@@ -623,6 +641,11 @@ fn reference_frame_of(obj: Option<&Bound<'_, PyAny>>) -> PyResult<ReferenceFrame
     let Some(obj) = obj else {
         return Ok(ReferenceFrame::LocalWorldAligned);
     };
+    if let Ok(s) = obj.cast::<pyo3::types::PyString>()
+        && let Ok(name) = s.to_cow()
+    {
+        return reference_frame_named(&name);
+    }
     let name: String = match obj.extract::<String>() {
         Ok(s) => s,
         Err(_) => obj
@@ -635,13 +658,28 @@ fn reference_frame_of(obj: Option<&Bound<'_, PyAny>>) -> PyResult<ReferenceFrame
                 ))
             })?,
     };
+    reference_frame_named(&name)
+}
+
+/// `"LOCAL"`, `"WORLD"` or `"LOCAL_WORLD_ALIGNED"` (any case) as a
+/// [`ReferenceFrame`].
+fn reference_frame_named(name: &str) -> PyResult<ReferenceFrame> {
+    let exact = match name {
+        "LOCAL" => Some(ReferenceFrame::Local),
+        "WORLD" => Some(ReferenceFrame::World),
+        "LOCAL_WORLD_ALIGNED" => Some(ReferenceFrame::LocalWorldAligned),
+        _ => None,
+    };
+    if let Some(f) = exact {
+        return Ok(f);
+    }
     match name.to_ascii_uppercase().as_str() {
         "LOCAL" => Ok(ReferenceFrame::Local),
         "WORLD" => Ok(ReferenceFrame::World),
         "LOCAL_WORLD_ALIGNED" => Ok(ReferenceFrame::LocalWorldAligned),
         _ => Err(PyValueError::new_err(format!(
             "reference_frame: {:?} is not one of \"LOCAL\", \"WORLD\", \"LOCAL_WORLD_ALIGNED\"",
-            crate::errors::capped(&name)
+            crate::errors::capped(name)
         ))),
     }
 }

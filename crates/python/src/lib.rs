@@ -1,5 +1,5 @@
 //! `neurobarrier._native`: the Python extension module of the `neurobarrier`
-//! package (pyo3, stable ABI for CPython ≥ 3.9, NumPy arrays in and out).
+//! package (pyo3, stable ABI for CPython ≥ 3.10, NumPy arrays in and out).
 //!
 //! It binds the workspace crates without adding numerics of its own:
 //! [`dynamics`] (robot-model: `Model`), [`networks`] (nn: `Dcrbf`,

@@ -163,6 +163,36 @@ def test_frame_ids_and_bad_frames():
         m.frame_jacobian(q, 0, "GLOBAL")
 
 
+def test_frame_jacobian_name_cache_follows_the_frame():
+    """`frame_jacobian` remembers the last frame name it resolved (by object
+    identity); alternating names, equal strings that are other objects, ids
+    and a bad name in between must each give that frame's own Jacobian, the
+    one `frame_placement`'s finite difference gives (independent of the
+    cache: its origin velocity is the Jacobian's linear rows)."""
+    m = load(MODELS / "panda" / "panda.urdf")
+    rng = np.random.default_rng(11)
+    q = rng.uniform(-1, 1, m.nv)
+    names = [m.link_names[-1], m.link_names[3], m.link_names[-1]]
+    h = 1e-6
+
+    def fd_linear(link):
+        cols = []
+        for i in range(m.nv):
+            e = np.zeros(m.nv)
+            e[i] = h
+            cols.append((m.frame_placement(q + e, link)[:3, 3] - m.frame_placement(q - e, link)[:3, 3]) / (2 * h))
+        return np.array(cols).T
+
+    expected = {n: fd_linear(n) for n in set(names)}
+    for name in names + ["".join(list(names[1])), names[0]]:
+        J = m.frame_jacobian(q, name)
+        np.testing.assert_allclose(J[:3], expected[name], atol=1e-8)
+        assert np.array_equal(J, m.frame_jacobian(q, m.link_names.index(name)))
+        with pytest.raises(ValueError, match="no link named"):
+            m.frame_jacobian(q, name + "_typo")
+        assert np.array_equal(m.frame_jacobian(q, name), J)
+
+
 def test_potential_energy_in_pinocchios_convention():
     urdf = VENDOR / "GEN3-7DOF-VISION_ARM_URDF_V12.urdf"
     m = load(urdf)

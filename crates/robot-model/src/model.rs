@@ -433,6 +433,12 @@ impl Model {
         self.links.iter().position(|l| l.name == name).map(LinkId)
     }
 
+    /// The link at position `index` of [`Model::link_names`] (Pinocchio's
+    /// frame id is another numbering; `None` when `index ≥ num_links`).
+    pub fn link_at(&self, index: usize) -> Option<LinkId> {
+        (index < self.links.len()).then_some(LinkId(index))
+    }
+
     /// Names of all URDF links, in the order of [`LinkId::index`] (depth-first).
     pub fn link_names(&self) -> impl Iterator<Item = &str> {
         self.links.iter().map(|l| l.name.as_str())
