@@ -6,7 +6,8 @@
 //! 2. a virtualenv at `target/python-venv` (`python3 -m venv`, made once and reused) with
 //!    maturin, numpy, pytest, MuJoCo (`mujoco`, the independent plant), Ray (`ray`, the
 //!    distributed sweep engine), auditwheel (the wheel's tag check), Pinocchio (`pin`) and
-//!    `example-robot-data` from PyPI, plus matplotlib when it installs (optional: the tests
+//!    `example-robot-data` and Gymnasium (`gymnasium`, the environment checker of
+//!    `neurobarrier.gym`) from PyPI, plus matplotlib when it installs (optional: the tests
 //!    that need it skip, saying so, without it);
 //! 3. the wheel of `crates/python`, built by maturin with the release profile into this
 //!    workspace's `target/` (the same directory and profile as the `cargo xtask` runner, so
@@ -55,6 +56,8 @@ const REQUIRED: &[&str] = &[
     // Pinocchio-convention helpers and the corpus test (issue 25)
     "pin",
     "example-robot-data",
+    // neurobarrier.gym: the Gymnasium environments and their env checker (issue 27)
+    "gymnasium>=1.0",
 ];
 /// Packages some tests use when present (the plot of the paper example); each is
 /// installed on its own and may fail.

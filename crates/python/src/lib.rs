@@ -8,7 +8,8 @@
 //! (`reproduce_paper`, `compare`, `scaling`), [`sweep`] (the sweep engine's local
 //! backend, and the driver and worker halves of the Ray backend),
 //! [`external`] (`ExternalLoop`, `plant_rollout`: a plant stepped in Python,
-//! e.g. MuJoCo) and [`errors`] (the exception hierarchy). The pure-Python package in
+//! e.g. MuJoCo), [`gym`] (`Env`, `VecEnv`: the environment of
+//! `neurobarrier.gym`) and [`errors`] (the exception hierarchy). The pure-Python package in
 //! `python/neurobarrier/` re-exports everything and holds the type stubs.
 //!
 //! Nothing here panics on user input: every argument is validated (dtype,
@@ -29,6 +30,7 @@ pub mod dynamics;
 pub mod errors;
 pub mod experiments;
 pub mod external;
+pub mod gym;
 pub mod networks;
 pub mod simulate;
 pub mod sweep;
@@ -57,6 +59,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(experiments::scaling, m)?)?;
     m.add_class::<external::PyExternalLoop>()?;
     m.add_function(wrap_pyfunction!(external::plant_rollout, m)?)?;
+    m.add_class::<gym::PyEnv>()?;
+    m.add_class::<gym::PyVecEnv>()?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

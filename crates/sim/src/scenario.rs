@@ -603,6 +603,16 @@ impl Scenario {
             .collect()
     }
 
+    /// The URDF's effort limit per joint (N·m or N; `None` where the URDF
+    /// gives none), model order.
+    pub fn effort_limits(&self) -> Vec<Option<f64>> {
+        self.model
+            .joints()
+            .iter()
+            .map(|j| j.limits.effort.filter(|v| v.is_finite() && *v > 0.0))
+            .collect()
+    }
+
     /// The URDF link the disturbance force acts on: `disturbance.link` when
     /// the scenario has a `[[disturbance.force]]` table, else `None`.
     pub fn disturbance_link(&self) -> Option<&str> {

@@ -530,3 +530,73 @@ def plant_rollout(
     """neurobarrier's plant under held torques: sim's RK4 (``sim::Integrated`` of the
     ``RigidBodyPlant``) at the scenario's dt, row k of
     ``tau`` (steps, n) held over [k·dt, (k+1)·dt); returns the states (steps + 1, 2n)."""
+
+class Env:
+    """A scenario's closed loop stepped by an agent, one controller period per
+    step (the native half of ``neurobarrier.gym.NeuroBarrierEnv``)."""
+
+    def __init__(
+        self,
+        scenario: Union[str, Dict[str, Any]],
+        action: str = "torque",
+        proximity: float = 0.1,
+        base_dir: Optional[str] = None,
+    ) -> None:
+        """``action``: ``"torque"`` or ``"residual"`` (added to the scenario's
+        controller); ``proximity``: the cost's band as a fraction of ``k_a``."""
+    @property
+    def dof(self) -> int:
+        """Number of joints n."""
+    @property
+    def episode_steps(self) -> int:
+        """Steps per episode (duration / controller period)."""
+    @property
+    def period(self) -> float:
+        """The controller period (s) one step advances."""
+    @property
+    def ka(self) -> np.ndarray:
+        """``k_a`` per joint (rad), shape ``(n,)``."""
+    @property
+    def effort_limits(self) -> np.ndarray:
+        """The URDF's effort limits (N·m or N; NaN where none), shape ``(n,)``."""
+    @property
+    def observation(self) -> np.ndarray:
+        """``[q, q̇, x_d, ẋ_d, margin]``, shape ``(5n,)``."""
+    def reset(self, seed: Optional[int] = None) -> np.ndarray:
+        """A new episode (noise seed ``seed``); returns the observation."""
+    def step(self, action: np.ndarray) -> Tuple[np.ndarray, float, float, bool, bool, bool]:
+        """``(observation, reward, cost, terminated, truncated, violation)``."""
+
+class VecEnv:
+    """``num_envs`` environments of one scenario stepped in one call (GIL
+    released, threads; ``NEXT_STEP`` autoreset)."""
+
+    def __init__(
+        self,
+        scenario: Union[str, Dict[str, Any]],
+        num_envs: int,
+        action: str = "torque",
+        proximity: float = 0.1,
+        base_dir: Optional[str] = None,
+    ) -> None: ...
+    @property
+    def num_envs(self) -> int:
+        """Number of environments."""
+    @property
+    def dof(self) -> int:
+        """Number of joints n."""
+    @property
+    def episode_steps(self) -> int:
+        """Steps per episode."""
+    @property
+    def ka(self) -> np.ndarray:
+        """``k_a`` per joint (rad), shape ``(n,)``."""
+    @property
+    def effort_limits(self) -> np.ndarray:
+        """The URDF's effort limits (N·m or N; NaN where none), shape ``(n,)``."""
+    def reset(self, seed: Optional[int] = None) -> np.ndarray:
+        """Resets every environment (environment i: seed + i); ``(num_envs, 5n)``."""
+    def step(
+        self, actions: np.ndarray
+    ) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(observations (B, 5n), rewards, costs, terminated, truncated, violation)``."""
