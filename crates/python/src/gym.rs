@@ -21,7 +21,7 @@ use crate::arrays::{read_vec, row_major_out, vec_out};
 use crate::errors::sim_error;
 use crate::simulate::scenario_of;
 
-fn options(action: &str, proximity: f64) -> PyResult<EnvOptions> {
+fn options(action: &str, proximity: f64, init_noise: f64) -> PyResult<EnvOptions> {
     let action = ActionMode::parse(action).ok_or_else(|| {
         PyValueError::new_err(format!(
             "action: {:?} is not \"torque\" or \"residual\"",
@@ -33,7 +33,16 @@ fn options(action: &str, proximity: f64) -> PyResult<EnvOptions> {
             "proximity: {proximity} is not in (0, 1] (a fraction of k_a)"
         )));
     }
-    Ok(EnvOptions { action, proximity })
+    if !(init_noise >= 0.0 && init_noise.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "init_noise: {init_noise} is not finite and ≥ 0 (rad)"
+        )));
+    }
+    Ok(EnvOptions {
+        action,
+        proximity,
+        init_noise,
+    })
 }
 
 /// The URDF's effort limit per joint (N·m or N; NaN where none).
@@ -49,7 +58,8 @@ fn effort(s: &Scenario) -> Vec<f64> {
 type StepResult<'py> = (Bound<'py, PyArray1<f64>>, f64, f64, bool, bool, bool);
 
 /// One environment: `Env(scenario, action="torque", proximity=0.1,
-/// base_dir=None)`; `scenario` a path or a dict (as `simulate`).
+/// init_noise=0.0, base_dir=None)`; `scenario` a path or a dict (as
+/// `simulate`).
 #[pyclass(name = "Env", module = "neurobarrier._native")]
 pub struct PyEnv {
     /// Behind a mutex only because a pyclass must be `Sync` (the methods
@@ -73,14 +83,15 @@ fn inner_mut<T>(m: &mut Mutex<T>) -> &mut T {
 #[pymethods]
 impl PyEnv {
     #[new]
-    #[pyo3(signature = (scenario, action="torque", proximity=0.1, base_dir=None))]
+    #[pyo3(signature = (scenario, action="torque", proximity=0.1, init_noise=0.0, base_dir=None))]
     fn new(
         scenario: &Bound<'_, PyAny>,
         action: &str,
         proximity: f64,
+        init_noise: f64,
         base_dir: Option<std::path::PathBuf>,
     ) -> PyResult<Self> {
-        let o = options(action, proximity)?;
+        let o = options(action, proximity, init_noise)?;
         let s = scenario_of(scenario, base_dir)?;
         let env = Env::new(&s, o).map_err(|e| sim_error(&e))?;
         Ok(Self {
@@ -126,17 +137,46 @@ impl PyEnv {
         vec_out(py, inner(&self.env).observation())
     }
 
-    /// Starts an episode (noise seed `seed`, default the scenario's);
-    /// returns the observation.
-    #[pyo3(signature = (seed=None))]
+    /// Starts an episode (noise seed `seed`, default the scenario's) from
+    /// the scenario's initial state perturbed by `init_noise`, or from `x1`
+    /// (rad) and `x2` (rad/s, default zeros) when `x1` is given; returns the
+    /// observation.
+    #[pyo3(signature = (seed=None, x1=None, x2=None))]
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
         seed: Option<u64>,
+        x1: Option<&Bound<'py, PyAny>>,
+        x2: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let o = inner_mut(&mut self.env)
-            .reset(seed)
-            .map_err(|e| sim_error(&e))?;
+        let env = inner_mut(&mut self.env);
+        let n = env.dof();
+        let o = match (x1, x2) {
+            (None, None) => env.reset(seed),
+            (None, Some(_)) => {
+                return Err(PyValueError::new_err(
+                    "x2: give x1 with it (the initial position, rad)",
+                ));
+            }
+            (Some(x1), x2) => {
+                let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+                read_vec(x1, "x1", &mut a)?;
+                if let Some(x2) = x2 {
+                    read_vec(x2, "x2", &mut b)?;
+                }
+                match env.reset_to(seed, Some((&a, &b))) {
+                    Err(sim::SimError::Option {
+                        what,
+                        value,
+                        reason,
+                    }) => {
+                        return Err(PyValueError::new_err(format!("{what}: {value} {reason}")));
+                    }
+                    other => other,
+                }
+            }
+        }
+        .map_err(|e| sim_error(&e))?;
         Ok(vec_out(py, o))
     }
 
@@ -168,7 +208,7 @@ impl PyEnv {
 
 /// `num_envs` environments of one scenario stepped together:
 /// `VecEnv(scenario, num_envs, action="torque", proximity=0.1,
-/// base_dir=None)`.
+/// init_noise=0.0, base_dir=None)`.
 #[pyclass(name = "VecEnv", module = "neurobarrier._native")]
 pub struct PyVecEnv {
     /// Behind a mutex only because a pyclass must be `Sync`.
@@ -196,12 +236,13 @@ impl PyVecEnv {
 #[pymethods]
 impl PyVecEnv {
     #[new]
-    #[pyo3(signature = (scenario, num_envs, action="torque", proximity=0.1, base_dir=None))]
+    #[pyo3(signature = (scenario, num_envs, action="torque", proximity=0.1, init_noise=0.0, base_dir=None))]
     fn new(
         scenario: &Bound<'_, PyAny>,
         num_envs: usize,
         action: &str,
         proximity: f64,
+        init_noise: f64,
         base_dir: Option<std::path::PathBuf>,
     ) -> PyResult<Self> {
         if num_envs == 0 || num_envs > 1 << 20 {
@@ -209,7 +250,7 @@ impl PyVecEnv {
                 "num_envs: {num_envs} is not in 1..=1048576"
             )));
         }
-        let o = options(action, proximity)?;
+        let o = options(action, proximity, init_noise)?;
         let s = scenario_of(scenario, base_dir)?;
         let first = Env::new(&s, o).map_err(|e| sim_error(&e))?;
         let n = first.dof();

@@ -47,7 +47,8 @@ def test_a_zero_residual_reproduces_simulate():
     d = short_scenario(0.2)
     run = nb.simulate(d)
     env = nbgym.NeuroBarrierEnv(d, action="residual")
-    obs, _ = env.reset()
+    # the scenario's own seed: its disturbance noise d(t) is seeded
+    obs, _ = env.reset(seed=d["seed"])
     t = run.trace["t"]
     x1 = run.trace["x1"]
     qs = [obs[:2].copy()]
@@ -149,3 +150,43 @@ def test_vector_env_equals_single_envs_and_autoresets():
     assert not term.any() and not trunc.any() and (r == 0).all()
     x0 = np.array(d["initial"]["x1"])
     np.testing.assert_array_equal(obs[:, :2], np.tile(x0, (B, 1)))
+
+
+def test_initial_state_noise_is_seeded_and_stays_inside():
+    d = short_scenario(0.05)
+    env = nbgym.NeuroBarrierEnv(d, action="residual", init_noise=0.3)
+    x0 = np.array(d["initial"]["x1"])
+    ka = env.ka
+    starts = []
+    for s in range(20):
+        obs, info = env.reset(seed=s)
+        assert info["seed"] == s
+        starts.append(obs[:2].copy())
+        assert np.all(np.abs(obs[:2] - x0) <= 0.3 + 1e-15)
+        assert np.all(obs[8:10] >= 0.1 * ka - 1e-12), "kept 10 % of k_a inside the barrier"
+    starts = np.array(starts)
+    assert len({tuple(s) for s in starts}) == 20, "each seed its own start"
+    again = np.array([env.reset(seed=s)[0][:2] for s in range(20)])
+    np.testing.assert_array_equal(starts, again)
+    # an unseeded sequence after a seeded reset repeats too
+    env.reset(seed=99)
+    seq1 = [env.reset()[0][:2].copy() for _ in range(3)]
+    env.reset(seed=99)
+    seq2 = [env.reset()[0][:2].copy() for _ in range(3)]
+    np.testing.assert_array_equal(seq1, seq2)
+    with pytest.raises(ValueError, match="init_noise"):
+        nbgym.NeuroBarrierEnv(d, init_noise=-0.1)
+
+
+def test_reset_options_give_the_initial_state():
+    d = short_scenario(0.05)
+    env = nbgym.NeuroBarrierEnv(d)
+    obs, _ = env.reset(seed=0, options={"x1": [0.1, 0.2], "x2": [0.5, -0.5]})
+    np.testing.assert_array_equal(obs[:4], [0.1, 0.2, 0.5, -0.5])
+    np.testing.assert_allclose(obs[8:10], env.ka - np.abs([0.1, 0.2]), rtol=0, atol=1e-15)
+    with pytest.raises(ValueError, match=r"x1_0: .*joint 0.*inside the barrier"):
+        env.reset(options={"x1": [env.ka[0] + 0.01, 0.0]})
+    with pytest.raises(ValueError, match="x1"):
+        env.reset(options={"x1": [0.0]})
+    with pytest.raises(ValueError, match="reset options"):
+        env.reset(options={"q0": [0.0, 0.0]})

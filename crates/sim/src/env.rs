@@ -78,6 +78,11 @@ pub struct EnvOptions {
     /// cost ramps from 0 at a margin of `proximity·k_a` to 1 at the
     /// barrier. In (0, 1].
     pub proximity: f64,
+    /// Half-width (rad) of a uniform perturbation of each joint's initial
+    /// position at every [`Env::reset`], drawn from the episode's seed
+    /// (ChaCha8) and kept at least 10 % of `k_a` inside the barrier; 0
+    /// (the default) starts every episode at the scenario's state. ≥ 0.
+    pub init_noise: f64,
 }
 
 impl Default for EnvOptions {
@@ -85,6 +90,7 @@ impl Default for EnvOptions {
         Self {
             action: ActionMode::Torque,
             proximity: 0.1,
+            init_noise: 0.0,
         }
     }
 }
@@ -247,7 +253,9 @@ impl std::fmt::Debug for Env {
 fn build(
     s: &Scenario,
     action: ActionMode,
+    x0: Option<(&[f64], &[f64])>,
 ) -> Result<Simulation<Injected, Integrated<RigidBodyPlant>>, SimError> {
+    let (x1_0, x2_0) = x0.unwrap_or((s.x1_0(), s.x2_0()));
     let (ctrl, opts) = Simulation::scenario_parts(s)?;
     let n = s.dof();
     let inner = match action {
@@ -272,8 +280,8 @@ fn build(
         plant,
         Box::new(injected),
         s.reference().clone(),
-        s.x1_0(),
-        s.x2_0(),
+        x1_0,
+        x2_0,
         opts,
     )?
     .with_scenario_devices(s)
@@ -293,7 +301,14 @@ impl Env {
                 reason: "must lie in (0, 1] (a fraction of k_a)",
             });
         }
-        let sim = build(s, opts.action)?;
+        if !(opts.init_noise >= 0.0 && opts.init_noise.is_finite()) {
+            return Err(SimError::Option {
+                what: "init_noise",
+                value: format!("{:?}", opts.init_noise),
+                reason: "must be finite and ≥ 0 (rad)",
+            });
+        }
+        let sim = build(s, opts.action, None)?;
         let n = s.dof();
         let period = s.controller_period();
         let mut env = Self {
@@ -364,17 +379,80 @@ impl Env {
         self.ended
     }
 
-    /// Starts a new episode from the scenario's initial state, with noise
-    /// seed `seed` (`None`: the scenario's own seed). Allocates (the loop
-    /// is rebuilt).
+    /// Starts a new episode from the scenario's initial state (perturbed by
+    /// [`EnvOptions::init_noise`]), with noise seed `seed` (`None`: the
+    /// scenario's own seed). Allocates (the loop is rebuilt).
     ///
     /// # Errors
     /// Those of building the scenario's loop.
     pub fn reset(&mut self, seed: Option<u64>) -> Result<&[f64], SimError> {
-        if let Some(seed) = seed {
-            self.scenario.seed = seed;
+        if self.opts.init_noise == 0.0 {
+            return self.reset_to(seed, None);
         }
-        self.sim = build(&self.scenario, self.opts.action)?;
+        use rand::{Rng, SeedableRng};
+        let seed = seed.unwrap_or(self.scenario.seed);
+        // a stream of its own, apart from the scenario's noise streams
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ 0x6e62_2d65_6e76_2d78);
+        let w = self.opts.init_noise;
+        let x1: Vec<f64> = (0..self.n)
+            .map(|j| {
+                let (c, ka) = (self.centre[j], self.ka[j]);
+                let x = self.scenario.x1_0()[j] + rng.random_range(-w..=w);
+                x.clamp(c - 0.9 * ka, c + 0.9 * ka)
+            })
+            .collect();
+        let x2 = self.scenario.x2_0().to_vec();
+        self.reset_to(Some(seed), Some((&x1, &x2)))
+    }
+
+    /// As [`Env::reset`], from the initial state `x0 = (x1(0), x2(0))`
+    /// (rad, rad/s, length n each) instead of the scenario's.
+    ///
+    /// # Errors
+    /// [`SimError::Dimension`] for a state of the wrong length;
+    /// [`SimError::Option`] for a non-finite entry or a position at or past
+    /// its barrier (`|x1_i − c_i| ≥ k_a,i`), naming the joint; those of
+    /// building the loop. On an error the environment is unchanged.
+    pub fn reset_to(
+        &mut self,
+        seed: Option<u64>,
+        x0: Option<(&[f64], &[f64])>,
+    ) -> Result<&[f64], SimError> {
+        if let Some((x1, x2)) = x0 {
+            for (what, x) in [("x1_0", x1), ("x2_0", x2)] {
+                if x.len() != self.n {
+                    return Err(SimError::Dimension {
+                        what,
+                        expected: self.n,
+                        got: x.len(),
+                        n: self.n,
+                    });
+                }
+                if let Some(j) = x.iter().position(|v| !v.is_finite()) {
+                    return Err(SimError::Option {
+                        what,
+                        value: format!("{:?} at joint {j}", x[j]),
+                        reason: "must be finite",
+                    });
+                }
+            }
+            if let Some(j) = (0..self.n).find(|&j| (x1[j] - self.centre[j]).abs() >= self.ka[j]) {
+                return Err(SimError::Option {
+                    what: "x1_0",
+                    value: format!(
+                        "{:?} at joint {j} (k_a = {:?}, centre {:?})",
+                        x1[j], self.ka[j], self.centre[j]
+                    ),
+                    reason: "must lie strictly inside the barrier",
+                });
+            }
+        }
+        let mut scenario = self.scenario.clone();
+        if let Some(seed) = seed {
+            scenario.seed = seed;
+        }
+        self.sim = build(&scenario, self.opts.action, x0)?;
+        self.scenario = scenario;
         self.k = 0;
         self.ended = false;
         self.observe();

@@ -213,3 +213,70 @@ fn a_step_allocates_nothing() {
         assert_eq!(count, 0, "{mode:?}: {count} allocations in 200 steps");
     }
 }
+
+#[test]
+fn reset_to_a_state_and_its_refusals() {
+    let s = scenario(0.1, |_| {});
+    let mut env = Env::new(&s, opts(ActionMode::Residual)).unwrap();
+    let ka = s.ka().to_vec();
+    let o = env.reset_to(Some(1), Some((&[0.1, -0.2], &[0.3, 0.4]))).unwrap();
+    assert_eq!(&o[..4], &[0.1, -0.2, 0.3, 0.4]);
+    assert_eq!(o[8], ka[0] - 0.1);
+    for (x1, what) in [
+        (vec![ka[0], 0.0], "x1_0"),
+        (vec![0.0, f64::INFINITY], "x1_0"),
+    ] {
+        match env.reset_to(None, Some((&x1, &[0.0, 0.0]))) {
+            Err(SimError::Option { what: w, value, .. }) => {
+                assert_eq!(w, what);
+                assert!(value.contains("joint"), "{value}");
+            }
+            other => panic!("{x1:?}: {other:?}"),
+        }
+    }
+    assert!(matches!(
+        env.reset_to(None, Some((&[0.0], &[0.0, 0.0]))),
+        Err(SimError::Dimension { what: "x1_0", .. })
+    ));
+    // a refused reset leaves the episode as it was
+    assert_eq!(env.observation()[0], 0.1);
+}
+
+#[test]
+fn initial_noise_is_seeded_bounded_and_inside_the_barrier() {
+    let s = scenario(0.1, |_| {});
+    let o = EnvOptions {
+        init_noise: 0.5,
+        ..opts(ActionMode::Residual)
+    };
+    let mut env = Env::new(&s, o).unwrap();
+    let (x0, ka) = (s.x1_0().to_vec(), s.ka().to_vec());
+    let mut seen = Vec::new();
+    for seed in 0..50 {
+        let q = env.reset(Some(seed)).unwrap()[..2].to_vec();
+        for j in 0..2 {
+            assert!((q[j] - x0[j]).abs() <= 0.5 + 1e-15);
+            assert!(q[j].abs() <= 0.9 * ka[j] + 1e-15);
+        }
+        seen.push(q);
+    }
+    let again: Vec<Vec<f64>> = (0..50)
+        .map(|seed| env.reset(Some(seed)).unwrap()[..2].to_vec())
+        .collect();
+    assert_eq!(seen, again);
+    // the draws spread over the band: both signs of the perturbation occur
+    assert!(seen.iter().any(|q| q[0] > x0[0] + 0.1) && seen.iter().any(|q| q[0] < x0[0] - 0.1));
+    assert!(matches!(
+        Env::new(
+            &s,
+            EnvOptions {
+                init_noise: f64::NAN,
+                ..EnvOptions::default()
+            }
+        ),
+        Err(SimError::Option {
+            what: "init_noise",
+            ..
+        })
+    ));
+}

@@ -540,10 +540,13 @@ class Env:
         scenario: Union[str, Dict[str, Any]],
         action: str = "torque",
         proximity: float = 0.1,
+        init_noise: float = 0.0,
         base_dir: Optional[str] = None,
     ) -> None:
         """``action``: ``"torque"`` or ``"residual"`` (added to the scenario's
-        controller); ``proximity``: the cost's band as a fraction of ``k_a``."""
+        controller); ``proximity``: the cost's band as a fraction of ``k_a``;
+        ``init_noise``: half-width (rad) of the initial position's uniform
+        perturbation at each reset."""
     @property
     def dof(self) -> int:
         """Number of joints n."""
@@ -562,8 +565,10 @@ class Env:
     @property
     def observation(self) -> np.ndarray:
         """``[q, q̇, x_d, ẋ_d, margin]``, shape ``(5n,)``."""
-    def reset(self, seed: Optional[int] = None) -> np.ndarray:
-        """A new episode (noise seed ``seed``); returns the observation."""
+    def reset(
+        self, seed: Optional[int] = None, x1: Optional[np.ndarray] = None, x2: Optional[np.ndarray] = None
+    ) -> np.ndarray:
+        """A new episode (noise seed ``seed``; from ``x1``, ``x2`` when given); returns the observation."""
     def step(self, action: np.ndarray) -> Tuple[np.ndarray, float, float, bool, bool, bool]:
         """``(observation, reward, cost, terminated, truncated, violation)``."""
 
@@ -577,6 +582,7 @@ class VecEnv:
         num_envs: int,
         action: str = "torque",
         proximity: float = 0.1,
+        init_noise: float = 0.0,
         base_dir: Optional[str] = None,
     ) -> None: ...
     @property

@@ -100,8 +100,15 @@ class NeuroBarrierEnv(gymnasium.Env):
 
     ``scenario``: a shipped name, a TOML path or a dict; ``action``:
     ``"torque"`` or ``"residual"``; ``proximity``: the cost's band as a
-    fraction of ``k_a`` (0, 1]; ``action_limit``: the action space's bound
-    (N·m, one or per joint; default the URDF's effort limits).
+    fraction of ``k_a`` (0, 1]; ``init_noise``: half-width (rad) of a
+    uniform perturbation of the initial position at every reset (kept 10 %
+    of ``k_a`` inside the barrier; default 0); ``action_limit``: the action
+    space's bound (N·m, one or per joint; default the URDF's effort limits).
+
+    ``reset(seed=s)`` seeds the episode (noise and initial perturbation);
+    ``reset()`` without a seed draws the next episode's seed from the
+    environment's generator, so a seeded sequence of episodes repeats;
+    ``reset(options={"x1": ..., "x2": ...})`` starts from a given state.
     """
 
     metadata = {"render_modes": []}
@@ -112,11 +119,12 @@ class NeuroBarrierEnv(gymnasium.Env):
         action: str = "torque",
         proximity: float = 0.1,
         action_limit: Any = None,
+        init_noise: float = 0.0,
         render_mode: Optional[str] = None,
     ) -> None:
         if render_mode is not None:
             raise ValueError(f"render_mode: {render_mode!r}: this environment does not render")
-        self._env = _native.Env(_scenario(scenario), action, proximity)
+        self._env = _native.Env(_scenario(scenario), action, proximity, init_noise)
         n = self._env.dof
         self.n = n
         self.ka = self._env.ka
@@ -127,13 +135,22 @@ class NeuroBarrierEnv(gymnasium.Env):
         self.period = self._env.period
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None):
+        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
+            raise ValueError(f"seed: {seed!r}: give a non-negative int")
         super().reset(seed=seed)
-        if options:
-            raise ValueError(f"options: {sorted(options)}: this environment takes no reset options")
-        if seed is not None and seed < 0:
-            raise ValueError(f"seed: {seed} is negative")
-        obs = self._env.reset(seed)
-        return obs, {}
+        options = dict(options or {})
+        unknown = sorted(set(options) - {"x1", "x2"})
+        if unknown:
+            raise ValueError(f"options: {unknown}: the reset options are 'x1' (rad) and 'x2' (rad/s)")
+        episode_seed = int(seed) if seed is not None else int(self.np_random.integers(0, 2**63))
+        if "x1" in options:
+            obs = self._env.reset(episode_seed, np.asarray(options["x1"], dtype=np.float64),
+                                  None if options.get("x2") is None else np.asarray(options["x2"], dtype=np.float64))
+        elif "x2" in options:
+            raise ValueError("options: 'x2' needs 'x1' (the initial position, rad)")
+        else:
+            obs = self._env.reset(episode_seed)
+        return obs, {"seed": episode_seed}
 
     def safety_step(self, action: Any) -> Tuple[np.ndarray, float, float, bool, bool, Dict[str, Any]]:
         """Safety-Gymnasium's step: ``(obs, reward, cost, terminated, truncated, info)``."""
@@ -161,11 +178,12 @@ class NeuroBarrierVectorEnv(VectorEnv):
         action: str = "torque",
         proximity: float = 0.1,
         action_limit: Any = None,
+        init_noise: float = 0.0,
         render_mode: Optional[str] = None,
     ) -> None:
         if render_mode is not None:
             raise ValueError(f"render_mode: {render_mode!r}: this environment does not render")
-        self._env = _native.VecEnv(_scenario(scenario), int(num_envs), action, proximity)
+        self._env = _native.VecEnv(_scenario(scenario), int(num_envs), action, proximity, init_noise)
         n = self._env.dof
         self.n = n
         self.num_envs = self._env.num_envs
