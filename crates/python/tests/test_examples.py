@@ -1,6 +1,7 @@
 """examples/python/*.py run to completion (short durations), and the README's
 Python session runs as written."""
 
+import json
 import os
 import pathlib
 import re
@@ -30,6 +31,8 @@ def test_example_runs_to_completion(path, tmp_path):
     env = {"NEUROBARRIER_EXAMPLE_DURATION": "1.0", "NEUROBARRIER_EXAMPLE_SEEDS": "1"}
     if path.name == "sweep_ray.py":
         pytest.importorskip("ray", reason="sweep_ray.py needs ray (cargo xtask test installs it)")
+    if path.name == "gym_baselines.py":
+        pytest.importorskip("gymnasium", reason="gym_baselines.py needs gymnasium (cargo xtask test installs it)")
     # run a copy, from a folder outside the repository: an example needs only
     # the installed package (its models are neurobarrier.models)
     copy = tmp_path / path.name
@@ -47,6 +50,13 @@ def test_example_runs_to_completion(path, tmp_path):
         assert "outcome: 74 runs" in r.stdout, r.stdout
         table = (tmp_path / "laws_under_limits.md").read_text().splitlines()
         assert len(table) == 2 + 74
+    elif path.name == "gym_baselines.py":
+        # 4 controllers x 2 tasks on the 2-link arm, 2 x 2 on the Panda
+        assert "gym baselines: 12 rows" in r.stdout, r.stdout
+        rows = json.loads((tmp_path / "gym-baselines.json").read_text())["rows"]
+        assert len(rows) == 12
+        for row in rows:
+            assert 0 <= row["failure_rate"] <= 1 and row["cvar20_rmse"] >= row["average_rmse"] > 0, row
     elif path.name != "plant_loop.py":
         assert "outcome: completed" in r.stdout, r.stdout
     if path.name == "paper_run.py":
