@@ -11,8 +11,10 @@ installed, the UR10 of that collection): the median time per state of
 
 Both libraries get the same states (Pinocchio's in its own order and (cos, sin)
 form, through ``neurobarrier.pinocchio.Layout``, converted before timing).
-Reported in µs per state, medians of ``--repeats`` runs; the ratios are
-what to compare (the machine's load moves both sides).
+Reported in µs per state, medians of ``--repeats`` rounds in which the two
+libraries (and the batched call) run one after the other, so a change of the
+machine's load falls on both; the loop ratio is the median of the rounds'
+ratios, and the ratios are what to compare.
 
     python crates/python/bench/vs_pinocchio.py [--states 2000] [--repeats 7] [--json FILE]
 """
@@ -75,19 +77,44 @@ def main():
         fid = pm.getFrameId(link)
         lwa = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
         res = {"robot": name, "nv": m.nv, "states": N}
-        res["rnea_loop"] = median_us(lambda: [m.rnea(Q[k], V[k], A[k]) for k in range(N)], N, a.repeats)
-        res["pin_rnea_loop"] = median_us(lambda: [pin.rnea(pm, pd, Qp[k], Vp[k], Ap[k]) for k in range(N)], N, a.repeats)
-        res["rnea_batch"] = median_us(lambda: m.rnea(Q, V, A), N, a.repeats)
-        res["crba_loop"] = median_us(lambda: [m.crba(Q[k]) for k in range(N)], N, a.repeats)
-        res["pin_crba_loop"] = median_us(lambda: [pin.crba(pm, pd, Qp[k]) for k in range(N)], N, a.repeats)
-        res["crba_batch"] = median_us(lambda: m.crba(Q), N, a.repeats)
-        res["aba_loop"] = median_us(lambda: [m.aba(Q[k], V[k], A[k]) for k in range(N)], N, a.repeats)
-        res["pin_aba_loop"] = median_us(lambda: [pin.aba(pm, pd, Qp[k], Vp[k], Ap[k]) for k in range(N)], N, a.repeats)
-        res["aba_batch"] = median_us(lambda: m.aba(Q, V, A), N, a.repeats)
-        res["jacobian_loop"] = median_us(lambda: [m.frame_jacobian(Q[k], link) for k in range(N)], N, a.repeats)
-        res["pin_jacobian_loop"] = median_us(
-            lambda: [pin.computeFrameJacobian(pm, pd, Qp[k], fid, lwa) for k in range(N)], N, a.repeats
-        )
+        calls = {
+            "rnea": (
+                lambda: [m.rnea(Q[k], V[k], A[k]) for k in range(N)],
+                lambda: [pin.rnea(pm, pd, Qp[k], Vp[k], Ap[k]) for k in range(N)],
+                lambda: m.rnea(Q, V, A),
+            ),
+            "crba": (
+                lambda: [m.crba(Q[k]) for k in range(N)],
+                lambda: [pin.crba(pm, pd, Qp[k]) for k in range(N)],
+                lambda: m.crba(Q),
+            ),
+            "aba": (
+                lambda: [m.aba(Q[k], V[k], A[k]) for k in range(N)],
+                lambda: [pin.aba(pm, pd, Qp[k], Vp[k], Ap[k]) for k in range(N)],
+                lambda: m.aba(Q, V, A),
+            ),
+            "jacobian": (
+                lambda: [m.frame_jacobian(Q[k], link) for k in range(N)],
+                lambda: [pin.computeFrameJacobian(pm, pd, Qp[k], fid, lwa) for k in range(N)],
+                None,
+            ),
+        }
+        for call, (ours, theirs, batch) in calls.items():
+            # interleaved rounds (ours, Pinocchio's, batched), so that a change
+            # of the machine's load falls on both sides; the ratio is the
+            # median of the rounds' ratios
+            t_o, t_p, t_b, ratios = [], [], [], []
+            for _ in range(a.repeats):
+                t_o.append(median_us(ours, N, 1))
+                t_p.append(median_us(theirs, N, 1))
+                ratios.append(t_p[-1] / t_o[-1])
+                if batch is not None:
+                    t_b.append(median_us(batch, N, 1))
+            res[f"{call}_loop"] = statistics.median(t_o)
+            res[f"pin_{call}_loop"] = statistics.median(t_p)
+            res[f"{call}_loop_ratio"] = statistics.median(ratios)
+            if batch is not None:
+                res[f"{call}_batch"] = statistics.median(t_b)
         rows.append(res)
     head = "| robot | nv | call | neurobarrier loop (µs) | neurobarrier batched (µs) | Pinocchio loop (µs) | loop ratio | batched ratio |"
     print(head)
@@ -98,8 +125,12 @@ def main():
             b = r.get(f"{call}_batch")
             bt = f"{b:.3f}" if b is not None else "—"
             br = f"{p / b:.1f}×" if b is not None else "—"
-            print(f"| {r['robot']} | {r['nv']} | {call} | {ours:.3f} | {bt} | {p:.3f} | {p / ours:.2f}× | {br} |")
-    print(f"(ratios: Pinocchio's time over neurobarrier's, > 1 = neurobarrier faster; {a.states} states, median of {a.repeats} runs)")
+            lr = r[f"{call}_loop_ratio"]
+            print(f"| {r['robot']} | {r['nv']} | {call} | {ours:.3f} | {bt} | {p:.3f} | {lr:.2f}× | {br} |")
+    print(
+        f"(ratios: Pinocchio's time over neurobarrier's, > 1 = neurobarrier faster; {a.states} states; "
+        f"medians of {a.repeats} interleaved rounds, the loop ratio the median of the rounds' ratios)"
+    )
     if a.json:
         pathlib.Path(a.json).write_text(json.dumps(rows, indent=2) + "\n")
 
