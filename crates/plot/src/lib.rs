@@ -6,6 +6,7 @@ pub mod figure;
 pub mod log_axis;
 pub mod render;
 pub mod rich;
+pub mod study;
 mod style;
 
 pub use axes::{decimate, format_tick, tick_decimals};

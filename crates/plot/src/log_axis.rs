@@ -88,14 +88,14 @@ impl LegendCorner {
 
 /// The marker shapes, cycled by a series' colour index.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Shape {
+pub(crate) enum Shape {
     Circle,
     Triangle,
     Square,
     Diamond,
 }
 
-fn shape(i: usize) -> Shape {
+pub(crate) fn shape(i: usize) -> Shape {
     [
         Shape::Circle,
         Shape::Triangle,
@@ -107,7 +107,7 @@ fn shape(i: usize) -> Shape {
 /// The closed outline of a marker of `shape`, `size` px from its centre, in
 /// pixel offsets from the centre (composed with [`EmptyElement`] at a data
 /// point, plotters' marker idiom).
-fn marker_path(shape: Shape, size: i32) -> Vec<(i32, i32)> {
+pub(crate) fn marker_path(shape: Shape, size: i32) -> Vec<(i32, i32)> {
     let s = size;
     match shape {
         Shape::Circle => (0..=16)
@@ -132,7 +132,7 @@ fn marker_path(shape: Shape, size: i32) -> Vec<(i32, i32)> {
 }
 
 /// [`marker_path`] moved to pixel `(x, y)` (for legends, drawn in pixels).
-fn marker_at(shape: Shape, size: i32, (x, y): (i32, i32)) -> Vec<(i32, i32)> {
+pub(crate) fn marker_at(shape: Shape, size: i32, (x, y): (i32, i32)) -> Vec<(i32, i32)> {
     marker_path(shape, size)
         .into_iter()
         .map(|(dx, dy)| (x + dx, y + dy))
