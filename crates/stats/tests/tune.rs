@@ -187,7 +187,10 @@ fn never_picks_an_unstable_point_even_where_it_would_be_lower() {
         .fold(f64::INFINITY, f64::min);
     // Some unstable point had a lower raw J than the chosen one.
     assert!(unstable_min < r.best_j, "{unstable_min} vs {}", r.best_j);
-    assert!((r.best[0] - 4.0).abs() < 0.05, "best {:?}", r.best);
+    // On the stability wall a → 4, and along it b → 1 (the compass polish
+    // keeps Nelder–Mead's collapsed simplex from stalling there).
+    assert!((r.best[0] - 4.0).abs() < 1e-3, "best {:?}", r.best);
+    assert!(r.best[1].ln().abs() < 1e-3, "best {:?}", r.best);
     assert!(r.best_j.is_finite());
     let n_unstable = r.history.iter().filter(|(_, e)| e.is_unstable()).count();
     assert_eq!(n_unstable, r.unstable);
@@ -308,6 +311,15 @@ fn bad_input_gets_typed_errors_naming_the_parameter() {
             ..
         })
     ));
+    let mut b = Budget::new(50);
+    b.polish_step = 0.5;
+    assert!(matches!(
+        tune(&space, b, None, f),
+        Err(TuneError::InvalidBudget {
+            field: "polish_step",
+            ..
+        })
+    ));
     assert_eq!(
         tune(&space, Budget::new(50), Some(&[1.0]), f),
         Err(TuneError::StartDimension {
@@ -325,4 +337,24 @@ fn bad_input_gets_typed_errors_naming_the_parameter() {
         )),
         Err(TuneError::NonFiniteObjective { .. })
     ));
+}
+
+#[test]
+fn a_converged_run_restarts_as_often_as_the_budget_says() {
+    let space = SearchSpace::new(vec![Param::new("a", 0.1, 10.0), Param::new("b", 0.1, 10.0)]);
+    let f = shifted_quadratic(&[0.7, 3.0], &[1.0, 1.0]);
+    let mut budget = Budget::new(1000);
+    budget.polish_step = 0.0;
+    budget.restarts = 0;
+    let once = tune(&space, budget, None, &f).unwrap();
+    assert_eq!(once.runs, 1);
+    budget.restarts = 2;
+    let more = tune(&space, budget, None, &f).unwrap();
+    // A restart that improves nothing ends the search, so 2 or 3 runs.
+    assert!(more.runs == 2 || more.runs == 3, "{}", more.runs);
+    // The first run's history is a prefix of the restarted search's, so the
+    // restarts never lose the point found first.
+    assert_eq!(more.history[..once.history.len()], once.history[..]);
+    assert!(more.best_j <= once.best_j);
+    assert!(more.evaluations > once.evaluations);
 }
