@@ -93,6 +93,12 @@ pub enum WilcoxonMethod {
 /// [`WilcoxonMethod::Auto`] uses the exact distribution (scipy's choice).
 pub const WILCOXON_EXACT_MAX: usize = 50;
 
+/// The largest number of non-zero differences [`WilcoxonMethod::Exact`]
+/// accepts (its null distribution has `n(n+1)/2 + 1` terms and costs
+/// `O(n³)`; beyond this the normal approximation is exact to far better
+/// than any p-value needs).
+pub const WILCOXON_EXACT_LIMIT: usize = 1000;
+
 /// The result of a Wilcoxon signed-rank test.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Wilcoxon {
@@ -125,7 +131,9 @@ pub struct Wilcoxon {
 /// groups of size `t`; with `continuity`, `|W⁺ − mean|` shrinks by ½.
 ///
 /// # Errors
-/// Unequal lengths, non-finite values, every difference zero.
+/// Unequal lengths, non-finite values, every difference zero, more than
+/// [`WILCOXON_EXACT_LIMIT`] non-zero differences with
+/// [`WilcoxonMethod::Exact`].
 pub fn wilcoxon(
     x: &[f64],
     y: &[f64],
@@ -169,6 +177,13 @@ pub fn wilcoxon(
         WilcoxonMethod::Auto => n <= WILCOXON_EXACT_MAX && !has_ties && zeros == 0,
     };
     let statistic = w_plus.min(w_minus);
+    if exact && n > WILCOXON_EXACT_LIMIT {
+        return Err(StatsError::InvalidParameter {
+            name: "n (non-zero differences) for the exact Wilcoxon test",
+            value: n as f64,
+            reason: "must be at most WILCOXON_EXACT_LIMIT = 1000; use WilcoxonMethod::Normal",
+        });
+    }
     if exact {
         let counts = signed_rank_counts(n);
         let total: f64 = counts.iter().sum();
@@ -207,7 +222,8 @@ pub fn wilcoxon(
 }
 
 /// The number of subsets of `{1, …, n}` with each sum `0..=n(n+1)/2` (the
-/// null distribution of `W⁺` times `2ⁿ`), exact in `f64` for `n ≤ 52`.
+/// null distribution of `W⁺` times `2ⁿ`): exact in `f64` for `n ≤ 52`, to
+/// rounding (relative 1e-16 per term) beyond.
 fn signed_rank_counts(n: usize) -> Vec<f64> {
     let max = n * (n + 1) / 2;
     let mut c = vec![0.0; max + 1];

@@ -468,6 +468,15 @@ fn bad_input_gets_typed_errors() {
         wilcoxon(&[1.0, 2.0], &[1.0, 2.0], WilcoxonMethod::Auto, true),
         Err(StatsError::AllZero)
     ));
+    let big: Vec<f64> = (0..1200).map(|k| f64::from(k) + 0.5).collect();
+    let zero = vec![0.0; 1200];
+    assert!(matches!(
+        wilcoxon(&big, &zero, WilcoxonMethod::Exact, false),
+        Err(StatsError::InvalidParameter { .. })
+    ));
+    // The same data by the normal approximation: every difference positive.
+    let w = wilcoxon(&big, &zero, WilcoxonMethod::Auto, false).unwrap();
+    assert!(!w.exact && w.statistic == 0.0 && w.p < 1e-100);
     assert!(matches!(
         tost_paired(&[1.0, 2.0, 4.0], &[0.0, 1.0, 2.0], -0.1, 0.05),
         Err(StatsError::InvalidParameter { name: "margin", .. })
