@@ -228,6 +228,32 @@ fn small_multiples_share_one_legend() {
         grid.size(),
         (3 * 520 + neurobarrier_plot::study::LEGEND_PX, 40 + 2 * 400)
     );
+    // A long label widens the legend strip so that it is not cut.
+    let mut long = grid.clone();
+    if let StudyPanel::Intervals(p) = &mut long.panels[0] {
+        p.series[0].label = "iBLF + DCRBF, saturation-aware, tuned on 10 scenarios".to_owned();
+    }
+    let label = "iBLF + DCRBF, saturation-aware, tuned on 10 scenarios";
+    let (w, _) = long.size();
+    assert!(w > 3 * 520 + neurobarrier_plot::study::LEGEND_PX, "{w}");
+    // The label's text starts in the strip and, at DejaVu Sans 12 px
+    // (≈ 6.6 px per character on average), ends inside the figure.
+    let svg = svg_string(&long).unwrap();
+    let at = svg.find(label).unwrap();
+    let tag = &svg[svg[..at].rfind("<text").unwrap()..at];
+    let x: f64 = tag
+        .split("x=\"")
+        .nth(1)
+        .unwrap()
+        .split('"')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(
+        x >= 3.0 * 520.0 && x + 6.6 * label.chars().count() as f64 <= f64::from(w),
+        "x {x}, w {w}"
+    );
     let svg = svg_string(&grid).unwrap();
     // Each label once in the legend (and nowhere else).
     assert_eq!(svg.matches(">\nDCRBF\n<").count(), 1);

@@ -43,7 +43,8 @@ impl Grid {
     }
 }
 
-/// Width (px) of the shared legend strip.
+/// Least width (px) of the shared legend strip; it widens for long labels
+/// (7 px per character beyond the first 26).
 pub const LEGEND_PX: u32 = 220;
 const TITLE_PX: u32 = 40;
 const FOOTER_PX: u32 = 24;
@@ -55,11 +56,25 @@ impl Grid {
         (cols.min(self.panels.len().max(1)), rows)
     }
 
+    /// The width of the legend strip: [`LEGEND_PX`], or more for labels
+    /// longer than 26 characters.
+    fn legend_width(&self) -> u32 {
+        let longest = legend_entries(self)
+            .iter()
+            .map(|e| match e {
+                Entry::Series(l, _) => l.chars().count(),
+                Entry::Stopped | Entry::Unstable => 8,
+            })
+            .max()
+            .unwrap_or(0) as u32;
+        LEGEND_PX.max(40 + 7 * longest)
+    }
+
     /// The figure's size in px.
     pub fn size(&self) -> (u32, u32) {
         let (cols, rows) = self.layout();
         (
-            cols as u32 * self.panel_size.0 + LEGEND_PX,
+            cols as u32 * self.panel_size.0 + self.legend_width(),
             TITLE_PX
                 + rows as u32 * self.panel_size.1
                 + if self.footer.is_some() { FOOTER_PX } else { 0 },
@@ -151,7 +166,7 @@ where
     let title_font = (FONT, 20).into_font().color(&BLACK);
     root.draw(&Text::new(
         grid.title.clone(),
-        ((w - LEGEND_PX) as i32 / 2, (TITLE_PX / 2) as i32),
+        ((w - grid.legend_width()) as i32 / 2, (TITLE_PX / 2) as i32),
         title_font.pos(Pos::new(HPos::Center, VPos::Center)),
     ))
     .map_err(err)?;
@@ -167,9 +182,10 @@ where
             StudyPanel::Fronts(p) => draw_fronts(&area, p)?,
         }
     }
-    let legend = root
-        .clone()
-        .shrink((cols as u32 * pw, TITLE_PX), (LEGEND_PX, h - TITLE_PX));
+    let legend = root.clone().shrink(
+        (cols as u32 * pw, TITLE_PX),
+        (grid.legend_width(), h - TITLE_PX),
+    );
     draw_legend(&legend, &legend_entries(grid))?;
     if let Some(footer) = &grid.footer {
         let font = (FONT, 11).into_font().color(&palette::GREY);

@@ -43,8 +43,8 @@
 //!
 //! # The bracket check
 //!
-//! When a run ends (converged or out of budget), the best point is compared
-//! with the current box: if its `u_i` is within `edge_tolerance` of 0 or 1
+//! When a run has converged (and been polished) with budget left for a new
+//! simplex, the best point is compared with the current box: if its `u_i` is within `edge_tolerance` of 0 or 1
 //! (log distance relative to the box's log width) on a side that is not a
 //! hard limit, that side widens by the box's log width (`lo → lo²/hi`, or
 //! `hi → hi²/lo`), stopping at the hard limit if there is one, the widening is
@@ -52,7 +52,9 @@
 //! in the new box. This repeats up to `max_widenings` times in total, and
 //! while the budget allows a new simplex. The sides the best point still
 //! touches at the end, hard or not, are listed in [`TuneReport::on_edge`]: a
-//! bracketed optimum has it empty.
+//! bracketed optimum has it empty. An edge beyond which every run is
+//! unstable still widens once: the best point then lies inside the wider
+//! box, bracketed by the stability boundary rather than by the box.
 //!
 //! The tuner is sequential and deterministic: the same space, budget, start
 //! and (deterministic) objective give the same report, bit for bit. The
