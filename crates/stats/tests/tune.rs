@@ -358,3 +358,46 @@ fn a_converged_run_restarts_as_often_as_the_budget_says() {
     assert!(more.best_j <= once.best_j);
     assert!(more.evaluations > once.evaluations);
 }
+
+#[test]
+fn an_edge_with_only_unstable_runs_beyond_widens_once_and_brackets() {
+    // J falls with a all the way to the box edge 10, and every a > 10 is
+    // unstable: the edge widens once, the wider box finds only unstable
+    // runs, and the best point (a = 10) is then inside the box. (The second
+    // run's simplex collapses onto a = 10 below f64 resolution with an
+    // unstable vertex, so its J spread never shrinks: the stall guard ends
+    // it instead of looping over cached points.)
+    let space = SearchSpace::new(vec![Param::new("a", 0.1, 10.0), Param::new("b", 0.1, 10.0)]);
+    let raw = shifted_quadratic(&[300.0, 2.0], &[1.0, 1.0]);
+    let r = tune(&space, Budget::new(400), None, |p| {
+        if p[0] > 10.0 {
+            Evaluation::Unstable("a beyond 10".into())
+        } else {
+            raw(p)
+        }
+    })
+    .unwrap();
+    assert_eq!(r.widenings.len(), 1, "{:?}", r.widenings);
+    assert_eq!(
+        (r.widenings[0].side, r.widenings[0].to),
+        (Side::Upper, 1000.0)
+    );
+    assert!(r.on_edge.is_empty(), "{:?}", r.on_edge);
+    assert_eq!(r.best[0], 10.0);
+    assert!((r.best[1] / 2.0).ln().abs() < 1e-3, "{:?}", r.best);
+    assert!(r.unstable > 0);
+}
+
+#[test]
+fn a_collapsed_simplex_ends_the_run_even_with_zero_tolerances() {
+    // Constant J with both tolerances 0: the spread test never fires, and
+    // the simplex collapses onto cached points; the run must still end, long
+    // before the budget.
+    let space = SearchSpace::new(vec![Param::new("a", 0.1, 10.0), Param::new("b", 0.1, 10.0)]);
+    let mut budget = Budget::new(100_000);
+    budget.j_abs_tolerance = 0.0;
+    budget.j_rel_tolerance = 0.0;
+    let r = tune(&space, budget, None, |_| Evaluation::Finite(1.0)).unwrap();
+    assert!(r.evaluations < 2_000, "{}", r.evaluations);
+    assert_eq!(r.best_j, 1.0);
+}

@@ -79,7 +79,16 @@ enum Abort {
     Budget,
     #[error("objective failed")]
     Objective,
+    /// [`STALL_LIMIT`] cache hits in a row: the simplex has collapsed (below
+    /// the resolution of `f64`) and Nelder–Mead only revisits known points.
+    #[error("simplex stalled")]
+    Stalled,
 }
+
+/// Consecutive cache hits after which a Nelder–Mead run counts as converged:
+/// its simplex has collapsed and it can only revisit known points (its
+/// standard-deviation test never fires while a vertex is unstable).
+const STALL_LIMIT: usize = 500;
 
 /// The penalty Nelder–Mead sees for an unstable point (finite, above every
 /// finite `J`); never reported.
@@ -99,6 +108,8 @@ struct Evaluator<F> {
     /// Index into `history` of the best finite evaluation.
     best: Option<usize>,
     error: Option<TuneError>,
+    /// Cache hits since the last new evaluation (or reset).
+    hits: usize,
 }
 
 impl<F: FnMut(&[f64]) -> Evaluation> Evaluator<F> {
@@ -107,8 +118,13 @@ impl<F: FnMut(&[f64]) -> Evaluation> Evaluator<F> {
     fn eval(&mut self, p: Vec<f64>) -> Result<f64, Abort> {
         let key: Vec<u64> = p.iter().map(|x| x.to_bits()).collect();
         if let Some(&k) = self.cache.get(&key) {
+            self.hits += 1;
+            if self.hits > STALL_LIMIT {
+                return Err(Abort::Stalled);
+            }
             return Ok(self.history[k].1.j());
         }
+        self.hits = 0;
         if self.error.is_some() {
             return Err(Abort::Objective);
         }
@@ -269,6 +285,7 @@ pub fn tune(
         unstable: 0,
         best: None,
         error: None,
+        hits: 0,
     });
     let mut widenings = Vec::new();
     let mut runs = 0;
@@ -278,6 +295,7 @@ pub fn tune(
         // unwraps the cost) only ever hits the cache.
         let j_before = evaluator.borrow().best_j().unwrap_or(f64::INFINITY);
         let simplex = initial_simplex(&start_u);
+        evaluator.borrow_mut().hits = 0;
         let mut complete = true;
         for u in &simplex {
             if evaluator.borrow_mut().eval(bx.point(u)).is_err() {
@@ -301,6 +319,7 @@ pub fn tune(
             evaluator: &evaluator,
             bx: &bx,
         };
+        evaluator.borrow_mut().hits = 0;
         let result = Executor::new(problem, solver).run();
         if let Some(e) = evaluator.borrow_mut().error.take() {
             return Err(e);
@@ -309,6 +328,7 @@ pub fn tune(
             Ok(_) => false,
             Err(e) => match e.downcast_ref::<Abort>() {
                 Some(Abort::Budget) => true,
+                Some(Abort::Stalled) => false,
                 Some(Abort::Objective) => {
                     return Err(TuneError::Optimiser(
                         "the objective aborted without an error".into(),
@@ -324,8 +344,9 @@ pub fn tune(
                 .best
                 .map(|b| evaluator.borrow().history[b].0.clone());
             if let Some(from) = from {
+                evaluator.borrow_mut().hits = 0;
                 match polish(&evaluator, &bx, &bx.unit(&from), budget.polish_step) {
-                    Ok(()) => {}
+                    Ok(()) | Err(Abort::Stalled) => {}
                     Err(Abort::Budget) => spent = true,
                     Err(Abort::Objective) => {
                         let e = evaluator.borrow_mut().error.take();
