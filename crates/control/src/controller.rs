@@ -189,4 +189,14 @@ pub trait Controller {
     fn observe_applied(&mut self, applied: &[f64]) {
         let _ = applied;
     }
+
+    /// The time `t` (s, from the run's start) of the next
+    /// [`compute`](Self::compute): a simulator calls it before every
+    /// compute. Laws with time-varying bounds
+    /// ([`BarrierController`](crate::barrier::BarrierController)) evaluate
+    /// their bounds at it; the others ignore it (the default).
+    /// Allocates nothing.
+    fn set_time(&mut self, t: f64) {
+        let _ = t;
+    }
 }

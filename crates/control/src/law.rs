@@ -278,6 +278,12 @@ pub trait Law {
         let _ = applied;
     }
 
+    /// [`Controller::set_time`]: the time (s) of the next compute.
+    /// Default: ignored.
+    fn set_time(&mut self, t: f64) {
+        let _ = t;
+    }
+
     /// The law's own adaptive state, for a law without a network (e.g. an
     /// integral term): [`Controller::adaptive_state`] is the network's
     /// weights when [`Core::has_network`], else this. A law with its own
@@ -431,6 +437,10 @@ impl<C: Law> Controller for C {
 
     fn observe_applied(&mut self, applied: &[f64]) {
         Law::observe_applied(self, applied);
+    }
+
+    fn set_time(&mut self, t: f64) {
+        Law::set_time(self, t);
     }
 }
 

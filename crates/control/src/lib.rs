@@ -7,6 +7,7 @@
 extern crate alloc;
 
 pub mod backstepping;
+pub mod barrier;
 pub mod controller;
 pub mod error;
 pub mod iblf;
@@ -24,6 +25,7 @@ pub mod validation;
 pub mod virtual_control;
 
 pub use backstepping::{BacksteppingController, BacksteppingParams};
+pub use barrier::{Barrier, BarrierController, BarrierError, BarrierLaw, FormKind, Profile};
 pub use controller::{Controller, Diagnostics, InputLayout, Reference};
 pub use error::{ConfigError, StepError};
 pub use iblf_controller::{DcrbfError, IblfController, IblfParams};

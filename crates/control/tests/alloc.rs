@@ -64,6 +64,7 @@ fn exercise<C: Controller>(c: &mut C, n: usize) -> usize {
                 xd_dot: &xdd,
                 xd_ddot: &xddd,
             };
+            c.set_time(t);
             c.compute(&x1, &x2, &r, &mut tau).unwrap();
             c.adapt(if step % 100 == 0 { 2e-3 } else { 1e-3 });
             w.copy_from_slice(c.adaptive_state());
@@ -87,8 +88,83 @@ fn constant(n: usize) -> NetworkPart<ConstantRegressor> {
     }
 }
 
+/// Issue 28's barrier law, every form, moving bounds (sinusoid, funnel,
+/// piecewise blend and a user closure), with a DCRBF and without.
+fn barrier_forms(n: usize) {
+    use neurobarrier_control::barrier::{
+        Barrier, BarrierController, BarrierParams, BoundSample, Curve, FormKind, Profile,
+    };
+    let profile = |i: usize, on_error: bool| -> Profile {
+        if on_error {
+            return Profile::Curves {
+                lower: Curve::Funnel {
+                    start: -0.5,
+                    end: -0.05,
+                    rate: 1.0,
+                },
+                upper: Curve::Funnel {
+                    start: 0.6,
+                    end: 0.05,
+                    rate: 2.0,
+                },
+            };
+        }
+        match i % 3 {
+            0 => Profile::Curves {
+                lower: Curve::Sinusoid {
+                    offset: -1.5,
+                    amplitude: 0.2,
+                    omega: 1.0,
+                    phase: 0.0,
+                },
+                upper: Curve::Funnel {
+                    start: 1.9,
+                    end: 1.2,
+                    rate: 0.5,
+                },
+            },
+            1 => Profile::Curves {
+                lower: Curve::Piecewise {
+                    times: vec![0.1, 0.3],
+                    values: vec![-1.9, -1.2, -1.5],
+                    blend: 0.1,
+                },
+                upper: Curve::Constant { value: 1.5 },
+            },
+            _ => Profile::custom(|t: f64| BoundSample {
+                lower: (-1.6 + 0.1 * t, 0.1, 0.0),
+                upper: (1.7 - 0.1 * t * t, -0.2 * t, -0.2),
+            }),
+        }
+    };
+    for form in [FormKind::Iblf, FormKind::Log, FormKind::Tan, FormKind::Ppc] {
+        let on_error = form == FormKind::Ppc;
+        let params = BarrierParams {
+            k1: vec![5.0; n],
+            k2: vec![10.0; n],
+            barrier: Barrier::new((0..n).map(|i| profile(i, on_error)).collect()).unwrap(),
+            form,
+            on_error,
+            tau2: Tau2Form::paper(),
+        };
+        let mut c =
+            BarrierController::new(params.clone(), Some(dcrbf(n, false)), InputLayout::State)
+                .unwrap();
+        assert_eq!(exercise(&mut c, n), 0, "barrier {form:?} n = {n}");
+        let mut off =
+            BarrierController::<NoNetwork>::new(params, None, InputLayout::Error).unwrap();
+        assert_eq!(
+            exercise(&mut off, n),
+            0,
+            "barrier {form:?} no network n = {n}"
+        );
+    }
+}
+
 #[test]
 fn per_step_paths_do_not_allocate() {
+    barrier_forms(2);
+    barrier_forms(7);
     for n in [2usize, 7] {
         let ka = vec![2.0; n];
         let p = IblfParams {
