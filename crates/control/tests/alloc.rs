@@ -146,6 +146,7 @@ fn barrier_forms(n: usize) {
             form,
             on_error,
             tau2: Tau2Form::paper(),
+            weight: 1.0,
         };
         let mut c =
             BarrierController::new(params.clone(), Some(dcrbf(n, false)), InputLayout::State)

@@ -310,6 +310,7 @@ fn symmetric_constant_case_reproduces_todays_laws_bit_for_bit() {
             form: FormKind::Iblf,
             on_error: false,
             tau2,
+            weight: 1.0,
         };
         let new = spec(LawSpec::Custom(Arc::new(law)), ka.clone())
             .build()
@@ -340,6 +341,7 @@ fn symmetric_constant_case_reproduces_todays_laws_bit_for_bit() {
             form: FormKind::Log,
             on_error: true,
             tau2: Tau2Form::Smooth,
+            weight: 1.0,
         },
         None,
         InputLayout::State,
@@ -409,6 +411,7 @@ fn every_form_keeps_the_arm_inside_moving_bounds() {
                 form,
                 on_error,
                 tau2: Tau2Form::Smooth,
+                weight: 1.0,
             },
             None,
             InputLayout::State,
@@ -448,6 +451,7 @@ fn run_time_barrier_failures_are_typed() {
             form: FormKind::Log,
             on_error: false,
             tau2: Tau2Form::Smooth,
+            weight: 1.0,
         },
         None,
         InputLayout::State,
@@ -492,6 +496,7 @@ fn run_time_barrier_failures_are_typed() {
             form: FormKind::Tan,
             on_error: false,
             tau2: Tau2Form::Smooth,
+            weight: 1.0,
         },
         None,
         InputLayout::State,

@@ -50,6 +50,11 @@ pub struct ScenarioConfig {
     /// measures the plant's state exactly, up to the measurement noise).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sensing: Option<SensingConfig>,
+    /// `[barrier]`: moving per-joint bounds and the barrier form (issue
+    /// 28, [`crate::barrier`]); default none (the constant `k_a` of
+    /// `[controller]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub barrier: Option<crate::barrier::BarrierConfig>,
 }
 
 /// `[robot]`.

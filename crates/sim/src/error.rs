@@ -33,6 +33,18 @@ fn joint_label(i: usize, name: Option<&str>) -> String {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ScenarioError {
+    /// The `[barrier]` bounds fail before the run (crossing, non-finite,
+    /// the initial state or the reference outside), naming the joint by its
+    /// URDF name and the time.
+    #[error("{source_name}: [barrier] joint {joint_name}: {error}")]
+    Barrier {
+        /// Scenario path or name.
+        source_name: String,
+        /// The joint's URDF name.
+        joint_name: String,
+        /// control's error (joint index, time, values).
+        error: control::BarrierError,
+    },
     /// The scenario file could not be read.
     #[error("{source_name}: cannot read scenario: {error}")]
     Io {

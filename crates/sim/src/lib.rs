@@ -2,6 +2,7 @@
 
 pub mod actuator;
 pub mod analysis;
+pub mod barrier;
 pub mod build;
 pub mod computed_torque_integral;
 pub mod config;

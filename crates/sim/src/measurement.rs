@@ -70,6 +70,9 @@ impl<C: Controller + ?Sized> Controller for NoisyMeasurement<C> {
     fn adapt(&mut self, dt: f64) {
         self.inner.adapt(dt);
     }
+    fn set_time(&mut self, t: f64) {
+        self.inner.set_time(t);
+    }
     fn adaptive_len(&self) -> usize {
         self.inner.adaptive_len()
     }

@@ -428,6 +428,11 @@ pub struct Metrics {
     /// without `[sensing]` (the controller's error is the true one, up to
     /// the measurement noise).
     pub sensing: Option<SensingMetrics>,
+    /// The moving bounds of a `[barrier]` section (issue 28): form, margin
+    /// ratio, samples outside; absent (not written) otherwise, and then
+    /// `min_barrier_margin` and the violations are against `c ± k_a`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub moving_barrier: Option<crate::barrier::MovingBarrierMetrics>,
 }
 
 /// What the actuator did over the run's accepted samples (N·m, s; per-joint

@@ -205,6 +205,8 @@ pub struct Simulation<
     dev: DeviceAccumulator,
     /// The law's velocity gain for `max_lambda_dt`, or why there is none.
     velocity_gain: Result<VelocityGain, String>,
+    /// The moving bounds of a `[barrier]` section, if any.
+    pub(crate) moving: Option<crate::barrier::MovingBarrier>,
 }
 
 impl<C: Controller + ?Sized, P: Plant> std::fmt::Debug for Simulation<C, P> {
@@ -336,6 +338,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             x1t: vec![0.0; n],
             dev: DeviceAccumulator::new(n, opts.metrics_window, Vec::new()),
             velocity_gain: Err(crate::stability::NO_GAIN.to_owned()),
+            moving: None,
             ctrl,
             opts,
         })
@@ -360,7 +363,10 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.opts,
         )?;
         sim.velocity_gain = self.velocity_gain;
-        Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)
+        let moving = self.moving;
+        let mut sim = Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)?;
+        sim.moving = moving;
+        Ok(sim)
     }
 
     /// The same loop with its [`LoopOptions`] edited by `edit`, for a loop
@@ -393,7 +399,10 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 reason: "cannot change under an actuator or sensing chain built for the old period",
             });
         }
-        Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)
+        let moving = self.moving;
+        let mut sim = Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)?;
+        sim.moving = moving;
+        Ok(sim)
     }
 
     /// `Ok` for a loop not yet stepped.
@@ -481,7 +490,9 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         let x1c = &self.x1c;
         let violations_before = self.acc.violations;
         // the barrier is on the true position
-        if sensed {
+        if let Some(m) = &mut self.moving {
+            m.sample(t, q, &self.xd, &mut self.acc);
+        } else if sensed {
             for (i, c) in self.opts.centre.iter().enumerate() {
                 self.x1t[i] = q[i] - c;
             }
@@ -495,6 +506,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             xd_ddot: &self.xd_ddot,
         };
         let clock = k.is_multiple_of(STEP_TIMING_STRIDE).then(Instant::now);
+        self.ctrl.set_time(t);
         let res = self.ctrl.compute(x1c, vm, &r, &mut self.tau);
         if let Err(e) = res {
             self.outcome = match e {
@@ -753,6 +765,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 .map(|a| self.dev.actuator_metrics(a, o.controller_period)),
             velocity_limits: self.dev.velocity_metrics(),
             sensing: self.sensing.as_ref().map(|s| self.dev.sensing_metrics(s)),
+            moving_barrier: self.moving.as_ref().map(|m| m.metrics()),
         };
         RunOutput {
             outcome: self.outcome.clone(),

@@ -65,6 +65,7 @@ pub struct Scenario {
     periods: usize,
     actuator: Option<crate::actuator::ActuatorSpec>,
     sensing: Option<crate::sensing::SensingSpec>,
+    moving_barrier: Option<crate::barrier::MovingBarrierSpec>,
 }
 
 /// 1-based (line, column) of byte `offset` in `text`.
@@ -433,7 +434,18 @@ impl Scenario {
             .transpose()?;
 
         let barrier = (ka.as_slice(), kc1.as_slice(), centre.as_slice());
-        let controller = controller_spec(&cx, &config, laws, &robot, barrier, network_gains)?;
+        let mut controller = controller_spec(&cx, &config, laws, &robot, barrier, network_gains)?;
+        let moving_barrier = match &config.barrier {
+            None => None,
+            Some(b) => Some(moving_barrier(
+                &cx,
+                b,
+                &mut controller,
+                (&ka, &centre),
+                (&reference, &config.initial.x1),
+                (rates.controller_period, rates.periods),
+            )?),
+        };
 
         let name = config
             .name
@@ -464,6 +476,7 @@ impl Scenario {
             periods: rates.periods,
             actuator,
             sensing,
+            moving_barrier,
         };
         Ok(scenario)
     }
@@ -554,6 +567,10 @@ impl Scenario {
     /// `θ_γ` per joint (empty without a network).
     pub fn theta(&self) -> &[f64] {
         self.controller.network.as_ref().map_or(&[], |s| &s.theta)
+    }
+    /// The validated `[barrier]` (moving bounds and form), if the scenario has one.
+    pub fn moving_barrier(&self) -> Option<&crate::barrier::MovingBarrierSpec> {
+        self.moving_barrier.as_ref()
     }
     /// The validated controller description; [`ControllerSpec::build`]
     /// allocates the controller from it.
@@ -737,4 +754,64 @@ mod tests {
             }
         }
     }
+}
+
+/// `[barrier]`: resolves the bounds, checks them on the run's sample grid
+/// before the run, and replaces the law of `controller` (which must be the
+/// iBLF: its `k1`, `k2`, `tau2` and network are kept) by control's
+/// [`control::BarrierLaw`].
+fn moving_barrier(
+    cx: &Ctx<'_>,
+    b: &crate::barrier::BarrierConfig,
+    controller: &mut ControllerSpec,
+    (ka, centre): (&[f64], &[f64]),
+    (reference, x1_0): (&SinusoidReference, &[f64]),
+    (period, periods): (f64, usize),
+) -> Result<crate::barrier::MovingBarrierSpec, ScenarioError> {
+    let control::LawSpec::Iblf { tau2 } = controller.law else {
+        return Err(ScenarioError::Invalid {
+            source_name: cx.source.to_owned(),
+            field: "controller.kind".into(),
+            value: controller.law.kind().to_owned(),
+            reason: "a [barrier] section needs kind = \"iblf\" (its k1, k2, tau2 and network \
+                     are used with the barrier form of [barrier] form)"
+                .into(),
+        });
+    };
+    let spec =
+        crate::barrier::resolve(b, &cx.joints, ka, centre).map_err(|e| ScenarioError::Invalid {
+            source_name: cx.source.to_owned(),
+            field: e.field,
+            value: e.value,
+            reason: e.reason,
+        })?;
+    crate::barrier::check_before_run(&spec, reference, x1_0, period, periods).map_err(|error| {
+        let joint = match &error {
+            control::BarrierError::Crossed { joint, .. }
+            | control::BarrierError::NonFinite { joint, .. }
+            | control::BarrierError::Profile { joint, .. }
+            | control::BarrierError::Outside { joint, .. }
+            | control::BarrierError::VelocityInfeasible { joint, .. } => *joint,
+            _ => 0,
+        };
+        ScenarioError::Barrier {
+            source_name: cx.source.to_owned(),
+            joint_name: cx.joints.get(joint).cloned().unwrap_or_default(),
+            error,
+        }
+    })?;
+    let law = control::BarrierLaw {
+        barrier: spec.controller.clone(),
+        form: spec.form,
+        on_error: spec.on_error,
+        tau2,
+        weight: spec.weight,
+    };
+    controller.law = control::LawSpec::Custom(Arc::new(law));
+    controller.check().map_err(|error| ScenarioError::Control {
+        source_name: cx.source.to_owned(),
+        joint: None,
+        error,
+    })?;
+    Ok(spec)
 }

@@ -219,6 +219,7 @@ fn assert_same_metrics(a: &Metrics, b: &Metrics) {
         actuator,
         velocity_limits,
         sensing,
+        moving_barrier,
     } = a;
     assert!(*scenario == b.scenario && *controller == b.controller && *network == b.network);
     assert!(*nodes == b.nodes && *weights == b.weights && *joints == b.joints);
@@ -233,6 +234,7 @@ fn assert_same_metrics(a: &Metrics, b: &Metrics) {
     assert!(*violations_per_joint == b.violations_per_joint && *violations == b.violations);
     assert!(*max_abs_tau == b.max_abs_tau, "tau");
     assert!(*actuator == b.actuator && *sensing == b.sensing, "devices");
+    assert!(*moving_barrier == b.moving_barrier, "moving barrier");
     assert!(*velocity_limits == b.velocity_limits, "velocity limits");
     assert!(*max_lambda_dt == b.max_lambda_dt && *velocity_gain == b.velocity_gain);
     // Every field of the bounds report is finite or None on this run, so

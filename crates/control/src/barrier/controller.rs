@@ -41,6 +41,12 @@ pub struct BarrierParams {
     /// `τ2` (15): [`Tau2Form::MoorePenrose`] with `Σ c_i z_i` or per joint
     /// `−c_i − k2_i z_i` ([`Tau2Form::Smooth`]).
     pub tau2: Tau2Form,
+    /// Weight `γ > 0` of the barrier in `V2 = γ V1 + ½ zᵀMz` (default 1,
+    /// the paper's): the coupling in `τ2` is `γ c_i` and `V̇2` keeps its
+    /// sign structure for any `γ`. A small `γ` softens the stiffness
+    /// `γ ∂c/∂e` of a narrow barrier (a funnel of 1e−3 rad has
+    /// `∂c/∂e ≈ 1/ρ²`), which a sampled loop needs below `≈ (2/T)² M`.
+    pub weight: f64,
 }
 
 /// The law of [`BarrierParams`] (module docs), optionally with a network.
@@ -74,6 +80,7 @@ impl<N: RbfNetwork> BarrierController<N> {
         check_k1_k2(&params.k1, &params.k2, n)?;
         crate::validation::check_len("barrier profiles", n, params.barrier.dof())?;
         crate::iblf_controller::check_tau2_form(params.tau2)?;
+        crate::validation::check_positive("barrier weight", 0, params.weight)?;
         let core = Core::new(n, network, layout)?;
         let zero = BoundSample::default();
         let input = JointInput {
@@ -231,9 +238,9 @@ impl<N: RbfNetwork> BarrierController<N> {
             d.alpha[i] = o.alpha;
             d.alpha_dot[i] = o.alpha_dot;
             d.z[i] = j.x2 - o.alpha;
-            self.coupling[i] = o.coupling;
+            self.coupling[i] = self.params.weight * o.coupling;
         }
-        d.v1 = v1;
+        d.v1 = self.params.weight * v1;
         tau2(
             self.params.tau2,
             &self.coupling,
@@ -303,13 +310,15 @@ pub struct BarrierLaw {
     pub on_error: bool,
     /// The `τ2` form.
     pub tau2: Tau2Form,
+    /// [`BarrierParams::weight`] (1 for the paper's law).
+    pub weight: f64,
 }
 
 impl BarrierLaw {
     /// `Some(k_a)` when this is the paper's case: iBLF, position bounds,
     /// constant symmetric on every joint.
     pub fn paper_barrier(&self) -> Option<Vec<f64>> {
-        if self.form == FormKind::Iblf && !self.on_error {
+        if self.form == FormKind::Iblf && !self.on_error && self.weight == 1.0 {
             self.barrier.as_symmetric_constant()
         } else {
             None
@@ -332,6 +341,7 @@ impl MakeLaw for BarrierLaw {
             form: self.form,
             on_error: self.on_error,
             tau2: self.tau2,
+            weight: self.weight,
         };
         BarrierController::new(p, network, spec.layout)
     }

@@ -107,6 +107,10 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     pub fn with_scenario_devices(mut self, s: &Scenario) -> Result<Self, SimError> {
         self.check_fresh()?;
         self.velocity_gain = crate::stability::velocity_gain(s.controller_spec());
+        self.moving = s
+            .moving_barrier()
+            .cloned()
+            .map(crate::barrier::MovingBarrier::new);
         let (n, period) = (self.n, self.opts.controller_period);
         let mut sim = self.with_velocity_limits(s.velocity_limits())?;
         if let Some(a) = s.actuator() {
