@@ -16,6 +16,7 @@ use clap::{Parser, Subcommand};
 #[global_allocator]
 static GLOBAL: CountingAllocator = CountingAllocator;
 
+mod barriers;
 mod bench_dynamics;
 mod bench_step;
 mod compare;
@@ -56,6 +57,8 @@ enum Command {
     Compare(compare::Args),
     /// The real-time rehearsal: the controller at 1 kHz wall-clock against the plant in a thread (docs/rt-loop.md).
     RtLoop(rt_loop::Args),
+    /// Issue 28: figures of the moving-barrier scenarios and the table of all barrier forms.
+    Barriers(barriers::Args),
     /// Every test: cargo test --workspace, then the Python wheel and its pytest suite.
     Test(test_cmd::Args),
 }
@@ -73,6 +76,7 @@ fn main() -> std::process::ExitCode {
         Command::Compare(a) => compare::run(a),
         Command::RtLoop(a) => rt_loop::run(a),
         Command::Test(a) => test_cmd::run_tests(a),
+        Command::Barriers(a) => barriers::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -326,6 +326,51 @@ fn trace_dict<'py>(py: Python<'py>, out: &RunOutput) -> PyResult<Bound<'py, PyDi
     Ok(d)
 }
 
+/// A Python callable as a bound function of one joint (issue 28):
+/// `f(t)` returns `(k_l, dk_l/dt, d²k_l/dt², k_u, dk_u/dt, d²k_u/dt²)`
+/// (six floats, rad, rad/s, rad/s²). Called once per control step with
+/// the GIL taken (the step itself runs with it released); an exception
+/// raised inside is kept in `raised` and re-raised by `simulate` as it is.
+struct PyBoundFn {
+    func: Py<PyAny>,
+    joint: String,
+    raised: std::sync::Arc<std::sync::Mutex<Option<PyErr>>>,
+}
+
+impl control::barrier::BoundFn for PyBoundFn {
+    fn bounds(
+        &self,
+        t: f64,
+    ) -> Result<control::barrier::BoundSample, control::barrier::BoundFnError> {
+        Python::attach(|py| {
+            let r = self
+                .func
+                .call1(py, (t,))
+                .and_then(|v| v.extract::<(f64, f64, f64, f64, f64, f64)>(py));
+            match r {
+                Ok((l, dl, ddl, u, du, ddu)) => Ok(control::barrier::BoundSample {
+                    lower: (l, dl, ddl),
+                    upper: (u, du, ddu),
+                }),
+                Err(e) => {
+                    let msg = format!("barrier_fn[{:?}] at t = {t}: {e}", self.joint);
+                    if let Ok(mut slot) = self.raised.lock()
+                        && slot.is_none()
+                    {
+                        *slot = Some(e);
+                    }
+                    Err(control::barrier::BoundFnError(msg))
+                }
+            }
+        })
+    }
+}
+
+/// The exception a bound function raised, if any (taken out of the slot).
+fn raised(slot: &std::sync::Mutex<Option<PyErr>>) -> Option<PyErr> {
+    slot.lock().ok().and_then(|mut s| s.take())
+}
+
 /// Runs a scenario (a path or a dict, relative paths in a dict taken from
 /// `base_dir`, default the current directory) and returns a dict:
 /// `trace` (`t` (rows,), s; `x1`, `xd`, `x2`, `alpha`, `alpha_dot`, `e`, `z`,
@@ -334,15 +379,49 @@ fn trace_dict<'py>(py: Python<'py>, out: &RunOutput) -> PyResult<Bound<'py, PyDi
 /// (rows, n)), `metrics`, `outcome`, `final_weights` (nodes, n) and
 /// `network` (`nodes`, `weights`).
 #[pyfunction]
-#[pyo3(signature = (scenario, base_dir=None))]
+///
+/// `barrier_fn`: a dict `{joint name: f}` of bound functions (issue 28) for
+/// a scenario with a `[barrier]` section: `f(t)` returns the six floats
+/// `(k_l, k̇_l, k̈_l, k_u, k̇_u, k̈_u)` of that joint at `t` (s), in absolute
+/// joint coordinates (or of the error with `on = "error"`); it replaces the
+/// joint's bounds of the section. It is checked on the sample grid before
+/// the run and called once per control step; an exception raised inside it
+/// propagates out of `simulate` unchanged.
+#[pyo3(signature = (scenario, base_dir=None, barrier_fn=None))]
 pub fn simulate<'py>(
     py: Python<'py>,
     scenario: &Bound<'py, PyAny>,
     base_dir: Option<PathBuf>,
+    barrier_fn: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let s = scenario_of(scenario, base_dir)?;
+    let mut s = scenario_of(scenario, base_dir)?;
+    let slot = std::sync::Arc::new(std::sync::Mutex::new(None));
+    if let Some(fns) = barrier_fn {
+        for (k, f) in fns.iter() {
+            let joint: String = k
+                .extract()
+                .map_err(|_| PyTypeError::new_err("barrier_fn: keys must be joint names (str)"))?;
+            if !f.is_callable() {
+                return Err(PyTypeError::new_err(format!(
+                    "barrier_fn[{joint:?}]: expected a callable f(t) -> 6 floats"
+                )));
+            }
+            let bf = PyBoundFn {
+                func: f.clone().unbind(),
+                joint: joint.clone(),
+                raised: std::sync::Arc::clone(&slot),
+            };
+            s = match s.with_barrier_profile(&joint, control::barrier::Profile::custom(bf)) {
+                Ok(s) => s,
+                Err(e) => return Err(raised(&slot).unwrap_or_else(|| scenario_error(&e))),
+            };
+        }
+    }
     let mut sim = Simulation::new(&s).map_err(|e| sim_error(&e))?;
     let wall = step_to_end(py, &mut sim)?;
+    if let Some(e) = raised(&slot) {
+        return Err(e);
+    }
     let mut out = sim.finish();
     // As `cargo xtask simulate`: the wall time of the stepping loop.
     out.metrics.set_wall_time(wall);

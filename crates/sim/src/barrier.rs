@@ -31,6 +31,12 @@ pub struct BarrierConfig {
     /// (control's `BarrierParams::weight`).
     #[serde(default = "one")]
     pub weight: f64,
+    /// Velocity bounds `k_c` (rad/s, one per joint, > 0): before the run
+    /// `sup|α_i| < k_c,i` over the bounds and the run is checked
+    /// (`BarrierError::VelocityInfeasible` otherwise), and the metrics
+    /// count the samples with `|q̇_i| ≥ k_c,i`; default none.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<Vec<f64>>,
 }
 
 fn one() -> f64 {
@@ -200,6 +206,8 @@ pub struct MovingBarrierSpec {
     pub controller: Barrier,
     /// The barrier's weight `γ`.
     pub weight: f64,
+    /// Velocity bounds `k_c` (rad/s) per joint, if given.
+    pub velocity: Option<Vec<f64>>,
 }
 
 impl MovingBarrierSpec {
@@ -261,6 +269,22 @@ pub(crate) fn resolve(
         ));
     }
     let n = joints.len();
+    if let Some(kc) = &cfg.velocity {
+        if kc.len() != n {
+            return Err(field_err(
+                "barrier.velocity".into(),
+                kc,
+                &format!("needs one value per joint ({n})"),
+            ));
+        }
+        if let Some(j) = kc.iter().position(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(field_err(
+                format!("barrier.velocity[{j}] ({})", joints[j]),
+                kc[j],
+                "must be finite and > 0 rad/s",
+            ));
+        }
+    }
     let mut abs: Vec<Option<Profile>> = vec![None; n];
     let mut ctl: Vec<Option<Profile>> = vec![None; n];
     for (k, jc) in cfg.joints.iter().enumerate() {
@@ -317,6 +341,7 @@ pub(crate) fn resolve(
         absolute: Barrier::new(a).map_err(wrap)?,
         controller: Barrier::new(c).map_err(wrap)?,
         weight: cfg.weight,
+        velocity: cfg.velocity.clone(),
     })
 }
 
@@ -379,6 +404,7 @@ pub(crate) struct MovingBarrier {
     pub(crate) bounds: Vec<(f64, f64)>,
     pub(crate) min_margin_ratio: Vec<f64>,
     pub(crate) outside: Vec<u64>,
+    pub(crate) velocity_outside: Vec<u64>,
     pub(crate) failure: Option<BarrierError>,
 }
 
@@ -390,6 +416,7 @@ impl MovingBarrier {
             bounds: vec![(0.0, 0.0); n],
             min_margin_ratio: vec![f64::INFINITY; n],
             outside: vec![0; n],
+            velocity_outside: vec![0; n],
             failure: None,
         }
     }
@@ -402,10 +429,17 @@ impl MovingBarrier {
     pub(crate) fn sample(
         &mut self,
         t: f64,
-        q: &[f64],
+        (q, v): (&[f64], &[f64]),
         xd: &[f64],
         acc: &mut crate::metrics::Accumulator,
     ) {
+        if let Some(kc) = &self.spec.velocity {
+            for (i, k) in kc.iter().enumerate() {
+                if v[i].abs() >= *k {
+                    self.velocity_outside[i] += 1;
+                }
+            }
+        }
         if let Err(e) = MovingBarrierSpec::position_bounds(
             &mut self.spec.absolute,
             self.spec.on_error,
@@ -446,6 +480,11 @@ impl MovingBarrier {
             .to_owned(),
             min_margin_ratio: self.min_margin_ratio.clone(),
             samples_outside: self.outside.clone(),
+            velocity_samples_outside: self
+                .spec
+                .velocity
+                .as_ref()
+                .map(|_| self.velocity_outside.clone()),
             failure: self.failure.as_ref().map(ToString::to_string),
         }
     }
@@ -467,6 +506,10 @@ pub struct MovingBarrierMetrics {
     /// Samples with `q` at or past a bound, per joint (for `on = "error"`:
     /// `e` outside the funnel).
     pub samples_outside: Vec<u64>,
+    /// With `[barrier] velocity`: samples with `|q̇_i| ≥ k_c,i` per joint
+    /// (the feasibility check `sup|α| < k_c` passed before the run; `z` is
+    /// not barrier-bounded, docs/barriers.md); `None` without it.
+    pub velocity_samples_outside: Option<Vec<u64>>,
     /// The first failure of the bounds at run time, if any.
     pub failure: Option<String>,
 }

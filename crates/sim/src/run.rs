@@ -491,7 +491,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         let violations_before = self.acc.violations;
         // the barrier is on the true position
         if let Some(m) = &mut self.moving {
-            m.sample(t, q, &self.xd, &mut self.acc);
+            m.sample(t, (q, v), &self.xd, &mut self.acc);
         } else if sensed {
             for (i, c) in self.opts.centre.iter().enumerate() {
                 self.x1t[i] = q[i] - c;

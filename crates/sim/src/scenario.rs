@@ -568,6 +568,88 @@ impl Scenario {
     pub fn theta(&self) -> &[f64] {
         self.controller.network.as_ref().map_or(&[], |s| &s.theta)
     }
+    /// The scenario with joint `joint`'s bounds given by `profile` (absolute
+    /// joint coordinates, or the error with `on = "error"`), e.g. a Python
+    /// callable: the `[barrier]` section must exist (it gives the form);
+    /// the bounds are checked on the sample grid again, as at load.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`] naming `barrier` (no section) or the
+    /// joint (unknown name); [`ScenarioError::Barrier`] as at load (a
+    /// user function's error message included).
+    pub fn with_barrier_profile(
+        mut self,
+        joint: &str,
+        profile: control::barrier::Profile,
+    ) -> Result<Scenario, ScenarioError> {
+        let invalid = |field: &str, value: &str, reason: String| ScenarioError::Invalid {
+            source_name: self.source_name.clone(),
+            field: field.to_owned(),
+            value: value.to_owned(),
+            reason,
+        };
+        let names = self.joint_names();
+        let Some(j) = names.iter().position(|n| n == joint) else {
+            return Err(invalid(
+                "barrier.joints",
+                joint,
+                format!("no such joint; the model's joints: {}", names.join(", ")),
+            ));
+        };
+        let Some(spec) = self.moving_barrier.as_mut() else {
+            return Err(invalid(
+                "barrier",
+                joint,
+                "a bound function needs a [barrier] section (it gives the form)".into(),
+            ));
+        };
+        let shift = if spec.on_error { 0.0 } else { self.centre[j] };
+        let ctl = profile.shifted(shift);
+        let to_err = |error| ScenarioError::Barrier {
+            source_name: self.source_name.clone(),
+            joint_name: joint.to_owned(),
+            error,
+        };
+        spec.absolute.set_profile(j, profile).map_err(to_err)?;
+        spec.controller.set_profile(j, ctl).map_err(to_err)?;
+        crate::barrier::check_before_run(
+            spec,
+            &self.reference,
+            &self.x1_0,
+            self.controller_period,
+            self.periods,
+        )
+        .map_err(|error| {
+            let jn = match &error {
+                control::BarrierError::Crossed { joint, .. }
+                | control::BarrierError::NonFinite { joint, .. }
+                | control::BarrierError::Profile { joint, .. }
+                | control::BarrierError::Outside { joint, .. } => names[*joint].clone(),
+                _ => joint.to_owned(),
+            };
+            ScenarioError::Barrier {
+                source_name: self.source_name.clone(),
+                joint_name: jn,
+                error,
+            }
+        })?;
+        let law = match self.controller.law.custom::<control::BarrierLaw>() {
+            Some(l) => control::BarrierLaw {
+                barrier: spec.controller.clone(),
+                ..l.clone()
+            },
+            None => {
+                return Err(invalid(
+                    "barrier",
+                    joint,
+                    "the controller is not the barrier law".into(),
+                ));
+            }
+        };
+        self.controller.law = control::LawSpec::Custom(Arc::new(law));
+        Ok(self)
+    }
+
     /// The validated `[barrier]` (moving bounds and form), if the scenario has one.
     pub fn moving_barrier(&self) -> Option<&crate::barrier::MovingBarrierSpec> {
         self.moving_barrier.as_ref()
@@ -800,6 +882,47 @@ fn moving_barrier(
             error,
         }
     })?;
+    if let Some(kc) = &spec.velocity {
+        // sup|α| over the bounds on (at most 2001 times of) the sample grid
+        let stride = periods.div_ceil(2000).max(1);
+        let times = (0..=periods)
+            .step_by(stride)
+            .map(|k| k as f64 * period)
+            .collect::<Vec<_>>();
+        // the controller's coordinates: its bounds and x_d − c
+        let mut b = spec.controller.clone();
+        let refr = |t: f64, xd: &mut [f64], v: &mut [f64], a: &mut [f64]| {
+            reference.eval_into(t, xd, v, a);
+            if !spec.on_error {
+                for (x, ci) in xd.iter_mut().zip(centre) {
+                    *x -= ci;
+                }
+            }
+        };
+        control::barrier::velocity_feasibility(
+            spec.form,
+            &mut b,
+            spec.on_error,
+            &controller.k1,
+            Some(kc),
+            times,
+            refr,
+        )
+        .map_err(|error| {
+            let j = match &error {
+                control::BarrierError::VelocityInfeasible { joint, .. }
+                | control::BarrierError::Crossed { joint, .. }
+                | control::BarrierError::NonFinite { joint, .. }
+                | control::BarrierError::Profile { joint, .. } => *joint,
+                _ => 0,
+            };
+            ScenarioError::Barrier {
+                source_name: cx.source.to_owned(),
+                joint_name: cx.joints.get(j).cloned().unwrap_or_default(),
+                error,
+            }
+        })?;
+    }
     let law = control::BarrierLaw {
         barrier: spec.controller.clone(),
         form: spec.form,

@@ -251,3 +251,42 @@ fn shipped_files_in_full() {
         );
     }
 }
+
+/// `[barrier] velocity`: a bound above `sup|α|` (with margin) is accepted
+/// and counted; one below it is `VelocityInfeasible` naming the joint and
+/// both values, before the run.
+#[test]
+fn velocity_bounds_are_checked_for_feasibility_before_the_run() {
+    let base = text("xia2019-2link/asymmetric-narrowing.toml");
+    let with = |kc: &str| {
+        let t = base.replace(
+            "on = \"position\"               # the bounds are on q (rad)",
+            &format!("on = \"position\"\nvelocity = {kc}"),
+        );
+        from_text(&t, "xia2019-2link")
+    };
+    // |ẋ_d| ≤ 0.5 and 1.0 rad/s; α adds k1·e over the band: joint1 k1 = 35
+    // over a band up to 1.6 rad from x_d gives sup|α| of tens of rad/s
+    let e = with("[1.0, 100.0]").unwrap_err();
+    match &e {
+        ScenarioError::Barrier {
+            joint_name,
+            error: control::BarrierError::VelocityInfeasible { alpha_sup, kc, .. },
+            ..
+        } => {
+            assert_eq!(joint_name, "joint1");
+            assert!(*alpha_sup >= *kc && *kc == 1.0, "{e}");
+        }
+        other => panic!("{other}"),
+    }
+    let s = with("[200.0, 200.0]").unwrap();
+    let mut c = s.config().clone();
+    c.duration = 2.0;
+    c.output.metrics_window = [0.0, 2.0];
+    let s = Scenario::from_config(c, &models().join("xia2019-2link"), "v").unwrap();
+    let out = assert_inside(&s);
+    let mb = out.metrics.moving_barrier.unwrap();
+    assert_eq!(mb.velocity_samples_outside, Some(vec![0, 0]));
+    let e = with("[1.0]").unwrap_err();
+    assert!(e.to_string().contains("barrier.velocity"), "{e}");
+}

@@ -15,6 +15,7 @@ pub mod controller;
 pub mod dual;
 pub mod forms;
 pub mod profile;
+pub mod velocity;
 
 pub use controller::{BarrierController, BarrierLaw, BarrierParams};
 pub use forms::{
@@ -22,6 +23,7 @@ pub use forms::{
     TanBlf,
 };
 pub use profile::{Barrier, BoundFn, BoundFnError, BoundSample, Curve, Jet, Profile, smoothstep5};
+pub use velocity::velocity_feasibility;
 
 /// Why a barrier is unusable, naming the joint (0-based) and the time (s).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

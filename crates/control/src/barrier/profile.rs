@@ -173,6 +173,55 @@ impl Curve {
     }
 }
 
+/// A user function shifted by `−c` ([`Profile::shifted`]).
+struct Shifted {
+    inner: Arc<dyn BoundFn>,
+    c: f64,
+}
+
+impl BoundFn for Shifted {
+    fn bounds(&self, t: f64) -> Result<BoundSample, BoundFnError> {
+        let mut s = self.inner.bounds(t)?;
+        s.lower.0 -= self.c;
+        s.upper.0 -= self.c;
+        Ok(s)
+    }
+}
+
+impl Curve {
+    /// The curve minus the constant `c` (rad).
+    pub fn shifted(&self, c: f64) -> Self {
+        match self.clone() {
+            Curve::Constant { value } => Curve::Constant { value: value - c },
+            Curve::Sinusoid {
+                offset,
+                amplitude,
+                omega,
+                phase,
+            } => Curve::Sinusoid {
+                offset: offset - c,
+                amplitude,
+                omega,
+                phase,
+            },
+            Curve::Funnel { start, end, rate } => Curve::Funnel {
+                start: start - c,
+                end: end - c,
+                rate,
+            },
+            Curve::Piecewise {
+                times,
+                values,
+                blend,
+            } => Curve::Piecewise {
+                times,
+                values: values.into_iter().map(|v| v - c).collect(),
+                blend,
+            },
+        }
+    }
+}
+
 /// Quintic smoothstep `s(τ) = τ³(10 − 15τ + 6τ²)` on `[0, 1]` and its two
 /// derivatives: `s(0) = 0`, `s(1) = 1`, `s′ = s″ = 0` at both ends (C²).
 #[inline]
@@ -277,6 +326,22 @@ impl Profile {
         Profile::Custom(Arc::new(f))
     }
 
+    /// The same bounds shifted by `−c` (rad): `(k_l − c, k_u − c)`, the
+    /// coordinates of a barrier centred at `c`. Curves are shifted in
+    /// their parameters (exact); a user function is wrapped.
+    pub fn shifted(&self, c: f64) -> Self {
+        match self {
+            Profile::Curves { lower, upper } => Profile::Curves {
+                lower: lower.shifted(c),
+                upper: upper.shifted(c),
+            },
+            Profile::Custom(f) => Profile::Custom(Arc::new(Shifted {
+                inner: Arc::clone(f),
+                c,
+            })),
+        }
+    }
+
     /// `Some(k)` when this is the constant symmetric `(−k, k)`.
     pub fn as_symmetric_constant(&self) -> Option<f64> {
         match self {
@@ -344,6 +409,26 @@ impl Barrier {
     /// The profiles.
     pub fn profiles(&self) -> &[Profile] {
         &self.profiles
+    }
+
+    /// Replaces joint `j`'s profile.
+    ///
+    /// # Errors
+    /// [`BarrierError::Length`] for `j ≥ n`; [`BarrierError::Profile`] for
+    /// an invalid curve.
+    pub fn set_profile(&mut self, j: usize, p: Profile) -> Result<(), BarrierError> {
+        if j >= self.profiles.len() {
+            return Err(BarrierError::Length {
+                expected: self.profiles.len(),
+                got: j + 1,
+            });
+        }
+        if let Profile::Curves { lower, upper } = &p {
+            lower.validate(j)?;
+            upper.validate(j)?;
+        }
+        self.profiles[j] = p;
+        Ok(())
     }
 
     /// `Some(k_a)` when every joint is constant symmetric (the paper's barrier).
@@ -505,8 +590,9 @@ mod tests {
                 upper,
             }) => {
                 assert_eq!(joint, 1);
-                // upper = −1 + 2e^{−t} = −0.5 at t = ln(4/3) = 0.2877
-                assert!((0.28..0.30).contains(&t), "t = {t}");
+                // upper = −1 + 2e^{−t} reaches lower = −0.5 at t = ln 4 = 1.386;
+                // the first grid time at or after it is 1.39
+                assert!((1.386..1.395).contains(&t), "t = {t}");
                 assert!(lower >= upper);
             }
             other => panic!("{other:?}"),

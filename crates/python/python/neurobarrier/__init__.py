@@ -147,6 +147,7 @@ class SimulationResult:
 def simulate(
     scenario: Union[str, "os.PathLike[str]", Mapping[str, Any]],
     base_dir: Optional[Union[str, "os.PathLike[str]"]] = None,
+    barrier_fn: Optional[Mapping[str, Any]] = None,
 ) -> SimulationResult:
     """Runs one closed-loop scenario and returns its trace, metrics and outcome.
 
@@ -157,6 +158,14 @@ def simulate(
         base_dir: directory that relative paths in a dict (the URDF) are taken
             from; default the current directory. Ignored for a file, whose own
             directory is used.
+        barrier_fn: for a scenario with a ``[barrier]`` section (issue 28,
+            docs/barriers.md), ``{joint name: f}``: ``f(t)`` returns the six
+            floats ``(k_l, dk_l/dt, d2k_l/dt2, k_u, dk_u/dt, d2k_u/dt2)`` of
+            that joint's bounds at ``t`` (s; rad, rad/s, rad/s^2; absolute
+            joint coordinates, or of the error with ``on = "error"``),
+            replacing the section's bounds of that joint. Checked on the
+            sample grid before the run, then called once per control step;
+            an exception raised inside ``f`` propagates unchanged.
 
     The simulation releases the GIL while it steps (other threads run in
     parallel) and checks for Ctrl-C every 2000 controller periods. A run that
@@ -166,7 +175,11 @@ def simulate(
         scenario = fspath(scenario, "scenario")
     elif not isinstance(scenario, dict):
         scenario = dict(scenario)
-    raw = _native.simulate(scenario, None if base_dir is None else fspath(base_dir, "base_dir"))
+    if barrier_fn is not None and not isinstance(barrier_fn, dict):
+        barrier_fn = dict(barrier_fn)
+    raw = _native.simulate(
+        scenario, None if base_dir is None else fspath(base_dir, "base_dir"), barrier_fn
+    )
     return SimulationResult(**raw)
 
 

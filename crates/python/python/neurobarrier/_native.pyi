@@ -367,7 +367,9 @@ def controller(
     unknown name (listing the known ones) or a bad key."""
 
 def simulate(
-    scenario: Union[str, Dict[str, Any]], base_dir: Optional[str] = None
+    scenario: Union[str, Dict[str, Any]],
+    base_dir: Optional[str] = None,
+    barrier_fn: Optional[Dict[str, Any]] = None,
 ) -> Dict[str, Any]:
     """Runs a scenario; see ``neurobarrier.simulate`` (which wraps the dict in SimulationResult)."""
 
