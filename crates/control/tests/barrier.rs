@@ -116,7 +116,7 @@ fn traj(form: FormKind) -> impl Strategy<Value = Traj> {
                 // the iBLF's bounds are on the position: the reference must be
                 // inside; the others: error bounds (or position bounds
                 // around the reference)
-                let on_error = on_error && form != FormKind::Iblf || form == FormKind::Ppc;
+                let on_error = on_error && form != FormKind::Iblf;
                 let (lo, hi) = if on_error { (0.0, 0.0) } else { (xd, xd) };
                 let room = if frac > 0.0 { bu - au } else { bl - al };
                 Traj {

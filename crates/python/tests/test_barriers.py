@@ -76,6 +76,17 @@ def test_crossing_bounds_from_a_callable_are_a_typed_error_naming_joint_and_time
         nb.simulate(narrowing(), barrier_fn={"joint1": band})
 
 
-def test_a_wrong_return_shape_is_the_python_error():
-    with pytest.raises(TypeError):
+def test_a_wrong_return_is_the_conversion_error_itself():
+    with pytest.raises(ValueError, match="length 6"):
         nb.simulate(narrowing(), barrier_fn={"joint1": lambda t: (1.0, 2.0)})
+    with pytest.raises(TypeError):
+        nb.simulate(narrowing(), barrier_fn={"joint1": lambda t: "wide"})
+
+
+def test_barrier_fn_needs_callables_and_a_barrier_section():
+    with pytest.raises(TypeError, match="callable"):
+        nb.simulate(narrowing(), barrier_fn={"joint1": 1.0})
+    d = narrowing()
+    del d["barrier"]
+    with pytest.raises(nb.ScenarioError, match="barrier"):
+        nb.simulate(d, barrier_fn={"joint1": lambda t: (-1.2, 0, 0, 1.2, 0, 0)})

@@ -382,7 +382,8 @@ pub(crate) fn check_before_run(
                     });
                 }
             }
-            if !spec.on_error && !(lower.0 < xd[i] && xd[i] < upper.0) {
+            let inside = lower.0 < xd[i] && xd[i] < upper.0;
+            if !(spec.on_error || inside) {
                 return Err(BarrierError::Outside {
                     joint: i,
                     t,

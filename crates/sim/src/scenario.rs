@@ -771,73 +771,6 @@ fn default_name(source_path: Option<&Path>, source_name: &str) -> String {
         .map_or_else(|| safe(source_name), |s| safe(&s.to_string_lossy()))
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_key_path_is_found_under_its_table() {
-        let text = "name = \"x\"\n[controller]\nk1 = [1.0, \"x\"]\n\n[robot]\nurdf = 3\n";
-        let at = |needle: &str| key_path_at(text, text.find(needle).unwrap());
-        assert_eq!(at("\"x\"]").as_deref(), Some("controller.k1"));
-        assert_eq!(at("3\n").as_deref(), Some("robot.urdf"));
-        assert_eq!(at("\"x\"\n").as_deref(), Some("name"));
-        assert_eq!(at("[robot]"), None);
-    }
-
-    #[test]
-    fn a_dict_value_of_the_wrong_type_is_named_by_its_key_written_as_given() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../models/xia2019-2link/paper-dcrbf.toml");
-        let mut t: toml::Table = std::fs::read_to_string(&path).unwrap().parse().unwrap();
-        let ctl = t
-            .get_mut("controller")
-            .and_then(toml::Value::as_table_mut)
-            .unwrap();
-        ctl.insert("k1".into(), toml::Value::String("x".into()));
-        let dir = path.parent().unwrap();
-        let e = Scenario::from_toml_value(t.into(), dir, "<dict>").unwrap_err();
-        let msg = e.to_string();
-        assert!(
-            matches!(e, ScenarioError::BadValue { line: 0, .. }),
-            "{e:?}"
-        );
-        assert!(
-            msg.contains("`controller.k1`") && msg.contains("invalid type"),
-            "{msg}"
-        );
-    }
-
-    #[test]
-    fn a_renamed_key_is_reported_under_the_name_written() {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../../models/xia2019-2link/paper-dcrbf.toml");
-        // the paper's file still writes the old names
-        let text = std::fs::read_to_string(&path).unwrap().replacen(
-            "fig6_stride = 10",
-            "fig6_stride = 0",
-            1,
-        );
-        assert!(text.contains("fig6_stride = 0") && !text.contains("approximation_stride"));
-        let dir = path.parent().unwrap();
-        for r in [
-            Scenario::from_toml_str(&text, dir, "s.toml", None),
-            Scenario::from_toml_value(toml::Value::Table(text.parse().unwrap()), dir, "<dict>"),
-        ] {
-            match r {
-                Err(ScenarioError::Invalid { field, reason, .. }) => {
-                    assert_eq!(field, "output.fig6_stride");
-                    assert!(
-                        reason.contains("old name of `output.approximation_stride`"),
-                        "{reason}"
-                    );
-                }
-                other => panic!("{other:?}"),
-            }
-        }
-    }
-}
-
 /// `[barrier]`: resolves the bounds, checks them on the run's sample grid
 /// before the run, and replaces the law of `controller` (which must be the
 /// iBLF: its `k1`, `k2`, `tau2` and network are kept) by control's
@@ -937,4 +870,71 @@ fn moving_barrier(
         error,
     })?;
     Ok(spec)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_key_path_is_found_under_its_table() {
+        let text = "name = \"x\"\n[controller]\nk1 = [1.0, \"x\"]\n\n[robot]\nurdf = 3\n";
+        let at = |needle: &str| key_path_at(text, text.find(needle).unwrap());
+        assert_eq!(at("\"x\"]").as_deref(), Some("controller.k1"));
+        assert_eq!(at("3\n").as_deref(), Some("robot.urdf"));
+        assert_eq!(at("\"x\"\n").as_deref(), Some("name"));
+        assert_eq!(at("[robot]"), None);
+    }
+
+    #[test]
+    fn a_dict_value_of_the_wrong_type_is_named_by_its_key_written_as_given() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../models/xia2019-2link/paper-dcrbf.toml");
+        let mut t: toml::Table = std::fs::read_to_string(&path).unwrap().parse().unwrap();
+        let ctl = t
+            .get_mut("controller")
+            .and_then(toml::Value::as_table_mut)
+            .unwrap();
+        ctl.insert("k1".into(), toml::Value::String("x".into()));
+        let dir = path.parent().unwrap();
+        let e = Scenario::from_toml_value(t.into(), dir, "<dict>").unwrap_err();
+        let msg = e.to_string();
+        assert!(
+            matches!(e, ScenarioError::BadValue { line: 0, .. }),
+            "{e:?}"
+        );
+        assert!(
+            msg.contains("`controller.k1`") && msg.contains("invalid type"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn a_renamed_key_is_reported_under_the_name_written() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../models/xia2019-2link/paper-dcrbf.toml");
+        // the paper's file still writes the old names
+        let text = std::fs::read_to_string(&path).unwrap().replacen(
+            "fig6_stride = 10",
+            "fig6_stride = 0",
+            1,
+        );
+        assert!(text.contains("fig6_stride = 0") && !text.contains("approximation_stride"));
+        let dir = path.parent().unwrap();
+        for r in [
+            Scenario::from_toml_str(&text, dir, "s.toml", None),
+            Scenario::from_toml_value(toml::Value::Table(text.parse().unwrap()), dir, "<dict>"),
+        ] {
+            match r {
+                Err(ScenarioError::Invalid { field, reason, .. }) => {
+                    assert_eq!(field, "output.fig6_stride");
+                    assert!(
+                        reason.contains("old name of `output.approximation_stride`"),
+                        "{reason}"
+                    );
+                }
+                other => panic!("{other:?}"),
+            }
+        }
+    }
 }

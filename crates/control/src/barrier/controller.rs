@@ -129,8 +129,9 @@ impl<N: RbfNetwork> BarrierController<N> {
 
     /// Evaluates the bounds at the current time and fills the per-joint
     /// inputs; a barrier failure is kept in `last_error` and mapped to a
-    /// [`StepError`] (non-finite → `NonFinite { what: "barrier" }`, crossing
-    /// or a failing user function → `BarrierReached` at the joint).
+    /// [`StepError`] (non-finite → `NonFinite { what: "barrier" }`, a failing
+    /// user function → `NonFinite { what: "barrier function" }`, crossing →
+    /// `BarrierReached` at the joint with `ka = k_l`).
     fn prepare(&mut self, x1: &[f64], x2: &[f64], r: &Reference<'_>) -> Result<(), StepError> {
         let p = &mut self.params;
         let samples = match p.barrier.eval(self.t) {
@@ -146,13 +147,10 @@ impl<N: RbfNetwork> BarrierController<N> {
                         x1: x1[*joint],
                         ka: *lower,
                     },
-                    BarrierError::Profile { joint, .. } | BarrierError::Outside { joint, .. } => {
-                        StepError::BarrierReached {
-                            joint: *joint,
-                            x1: x1[*joint],
-                            ka: f64::NAN,
-                        }
-                    }
+                    BarrierError::Profile { joint, .. } => StepError::NonFinite {
+                        what: "barrier function",
+                        joint: *joint,
+                    },
                     _ => StepError::NonFinite {
                         what: "barrier",
                         joint: 0,

@@ -183,7 +183,7 @@ mod tests {
             let (e, d) = eta(x);
             assert!((d - fd(|y| eta(y).0, x)).abs() < 1e-8, "η′({x}): {d}");
             if x.abs() > 1e-2 {
-                let want = (x - (x as f64).ln_1p()) / (x * x);
+                let want = (x - x.ln_1p()) / (x * x);
                 assert!((e - want).abs() < 1e-12 * want.abs(), "η({x})");
             }
             let (_, d) = sinc(x);

@@ -113,7 +113,8 @@ pub fn velocity_feasibility(
     }
     if let Some(kc) = kc {
         for i in 0..n {
-            if !(sup[i] < kc[i]) {
+            // NaN (a non-finite α) is infeasible too
+            if sup[i].is_nan() || sup[i] >= kc[i] {
                 return Err(BarrierError::VelocityInfeasible {
                     joint: i,
                     t: at[i],
