@@ -8,7 +8,7 @@
 //! performance run the error `e` against the funnel `±ρ(t)`), then runs
 //! every barrier form on the asymmetric-narrowing scenario and prints the
 //! table (RMS e, min margin to the nearer moving bound, violations, max |τ|)
-//! as Markdown.
+//! as Markdown. Fails unless every shipped run completes with 0 violations.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -45,6 +45,14 @@ pub fn run(args: Args) -> Result<()> {
             "{path}: {:?}, violations {}, min margin {:?} rad",
             out.outcome, m.violations, m.min_barrier_margin
         );
+        // the closed-loop claim of the shipped files, at full length
+        if !matches!(out.outcome, sim::Outcome::Completed) || m.violations != 0 {
+            anyhow::bail!(
+                "{path}: expected a completed run with 0 violations, got {:?} with {}",
+                out.outcome,
+                m.violations
+            );
+        }
         let fig = figure(&s, &out)?;
         let files = plot::render(&fig, &args.out, &format!("barrier-{}", s.name()))?;
         for f in files {

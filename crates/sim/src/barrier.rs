@@ -426,13 +426,14 @@ impl MovingBarrier {
     /// the margin to the nearer bound of `q` into `min_margin` (rad, the
     /// metric `min_barrier_margin`) and of `margin/width` into
     /// `min_margin_ratio`, and the violations (`q` at or past a bound) into
-    /// the accumulator's counts, as [`crate::metrics`] does for `k_a`.
+    /// `(per joint, samples)`, the metrics' counts for `k_a`.
     pub(crate) fn sample(
         &mut self,
         t: f64,
         (q, v): (&[f64], &[f64]),
         xd: &[f64],
-        acc: &mut crate::metrics::Accumulator,
+        min_margin: &mut [f64],
+        (violations_joint, violations): (&mut [u64], &mut u64),
     ) {
         if let Some(kc) = &self.spec.velocity {
             for (i, k) in kc.iter().enumerate() {
@@ -457,16 +458,16 @@ impl MovingBarrier {
         let mut any = false;
         for (i, &(lo, hi)) in self.bounds.iter().enumerate() {
             let m = (q[i] - lo).min(hi - q[i]);
-            acc.min_margin[i] = acc.min_margin[i].min(m);
+            min_margin[i] = min_margin[i].min(m);
             self.min_margin_ratio[i] = self.min_margin_ratio[i].min(m / (hi - lo));
             if m <= 0.0 {
-                acc.violations_joint[i] += 1;
+                violations_joint[i] += 1;
                 self.outside[i] += 1;
                 any = true;
             }
         }
         if any {
-            acc.violations += 1;
+            *violations += 1;
         }
     }
 

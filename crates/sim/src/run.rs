@@ -363,10 +363,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.opts,
         )?;
         sim.velocity_gain = self.velocity_gain;
-        let moving = self.moving;
-        let mut sim = Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)?;
-        sim.moving = moving;
-        Ok(sim)
+        let (act, sens) = (self.actuator, self.sensing);
+        Self::carry_devices((act, sens, self.dev.vel_limits, self.moving), sim)
     }
 
     /// The same loop with its [`LoopOptions`] edited by `edit`, for a loop
@@ -399,22 +397,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 reason: "cannot change under an actuator or sensing chain built for the old period",
             });
         }
-        let moving = self.moving;
-        let mut sim = Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)?;
-        sim.moving = moving;
-        Ok(sim)
-    }
-
-    /// `Ok` for a loop not yet stepped.
-    fn check_fresh(&self) -> Result<(), SimError> {
-        if self.k != 0 || self.done {
-            return Err(SimError::Option {
-                what: "plant",
-                value: format!("after sample {}", self.k),
-                reason: "the loop's parts can only be replaced before the first step",
-            });
-        }
-        Ok(())
+        let (act, sens) = (self.actuator, self.sensing);
+        Self::carry_devices((act, sens, self.dev.vel_limits, self.moving), sim)
     }
 
     /// True once the run has ended (completed or stopped).
@@ -491,7 +475,9 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         let violations_before = self.acc.violations;
         // the barrier is on the true position
         if let Some(m) = &mut self.moving {
-            m.sample(t, (q, v), &self.xd, &mut self.acc);
+            let a = &mut self.acc;
+            let counts = (&mut a.violations_joint[..], &mut a.violations);
+            m.sample(t, (q, v), &self.xd, &mut a.min_margin, counts);
         } else if sensed {
             for (i, c) in self.opts.centre.iter().enumerate() {
                 self.x1t[i] = q[i] - c;

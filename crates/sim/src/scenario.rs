@@ -23,6 +23,7 @@ use crate::reference::{SinusoidReference, SinusoidSum};
 
 mod context;
 mod devices;
+mod moving;
 mod sections;
 use context::Ctx;
 pub(crate) use context::name_joints;
@@ -437,7 +438,7 @@ impl Scenario {
         let mut controller = controller_spec(&cx, &config, laws, &robot, barrier, network_gains)?;
         let moving_barrier = match &config.barrier {
             None => None,
-            Some(b) => Some(moving_barrier(
+            Some(b) => Some(moving::moving_barrier(
                 &cx,
                 b,
                 &mut controller,
@@ -582,71 +583,18 @@ impl Scenario {
         joint: &str,
         profile: control::barrier::Profile,
     ) -> Result<Scenario, ScenarioError> {
-        let invalid = |field: &str, value: &str, reason: String| ScenarioError::Invalid {
-            source_name: self.source_name.clone(),
-            field: field.to_owned(),
-            value: value.to_owned(),
-            reason,
-        };
         let names = self.joint_names();
-        let Some(j) = names.iter().position(|n| n == joint) else {
-            return Err(invalid(
-                "barrier.joints",
-                joint,
-                format!("no such joint; the model's joints: {}", names.join(", ")),
-            ));
+        let run = moving::Run {
+            source: &self.source_name,
+            names: &names,
+            centre: &self.centre,
+            reference: &self.reference,
+            x1_0: &self.x1_0,
+            period: self.controller_period,
+            periods: self.periods,
         };
-        let Some(spec) = self.moving_barrier.as_mut() else {
-            return Err(invalid(
-                "barrier",
-                joint,
-                "a bound function needs a [barrier] section (it gives the form)".into(),
-            ));
-        };
-        let shift = if spec.on_error { 0.0 } else { self.centre[j] };
-        let ctl = profile.shifted(shift);
-        let to_err = |error| ScenarioError::Barrier {
-            source_name: self.source_name.clone(),
-            joint_name: joint.to_owned(),
-            error,
-        };
-        spec.absolute.set_profile(j, profile).map_err(to_err)?;
-        spec.controller.set_profile(j, ctl).map_err(to_err)?;
-        crate::barrier::check_before_run(
-            spec,
-            &self.reference,
-            &self.x1_0,
-            self.controller_period,
-            self.periods,
-        )
-        .map_err(|error| {
-            let jn = match &error {
-                control::BarrierError::Crossed { joint, .. }
-                | control::BarrierError::NonFinite { joint, .. }
-                | control::BarrierError::Profile { joint, .. }
-                | control::BarrierError::Outside { joint, .. } => names[*joint].clone(),
-                _ => joint.to_owned(),
-            };
-            ScenarioError::Barrier {
-                source_name: self.source_name.clone(),
-                joint_name: jn,
-                error,
-            }
-        })?;
-        let law = match self.controller.law.custom::<control::BarrierLaw>() {
-            Some(l) => control::BarrierLaw {
-                barrier: spec.controller.clone(),
-                ..l.clone()
-            },
-            None => {
-                return Err(invalid(
-                    "barrier",
-                    joint,
-                    "the controller is not the barrier law".into(),
-                ));
-            }
-        };
-        self.controller.law = control::LawSpec::Custom(Arc::new(law));
+        let spec = self.moving_barrier.as_mut();
+        moving::replace_profile(&run, spec, &mut self.controller, joint, profile)?;
         Ok(self)
     }
 
@@ -769,107 +717,6 @@ fn default_name(source_path: Option<&Path>, source_name: &str) -> String {
     Path::new(source_name)
         .file_stem()
         .map_or_else(|| safe(source_name), |s| safe(&s.to_string_lossy()))
-}
-
-/// `[barrier]`: resolves the bounds, checks them on the run's sample grid
-/// before the run, and replaces the law of `controller` (which must be the
-/// iBLF: its `k1`, `k2`, `tau2` and network are kept) by control's
-/// [`control::BarrierLaw`].
-fn moving_barrier(
-    cx: &Ctx<'_>,
-    b: &crate::barrier::BarrierConfig,
-    controller: &mut ControllerSpec,
-    (ka, centre): (&[f64], &[f64]),
-    (reference, x1_0): (&SinusoidReference, &[f64]),
-    (period, periods): (f64, usize),
-) -> Result<crate::barrier::MovingBarrierSpec, ScenarioError> {
-    let control::LawSpec::Iblf { tau2 } = controller.law else {
-        return Err(ScenarioError::Invalid {
-            source_name: cx.source.to_owned(),
-            field: "controller.kind".into(),
-            value: controller.law.kind().to_owned(),
-            reason: "a [barrier] section needs kind = \"iblf\" (its k1, k2, tau2 and network \
-                     are used with the barrier form of [barrier] form)"
-                .into(),
-        });
-    };
-    let spec =
-        crate::barrier::resolve(b, &cx.joints, ka, centre).map_err(|e| ScenarioError::Invalid {
-            source_name: cx.source.to_owned(),
-            field: e.field,
-            value: e.value,
-            reason: e.reason,
-        })?;
-    crate::barrier::check_before_run(&spec, reference, x1_0, period, periods).map_err(|error| {
-        let joint = match &error {
-            control::BarrierError::Crossed { joint, .. }
-            | control::BarrierError::NonFinite { joint, .. }
-            | control::BarrierError::Profile { joint, .. }
-            | control::BarrierError::Outside { joint, .. }
-            | control::BarrierError::VelocityInfeasible { joint, .. } => *joint,
-            _ => 0,
-        };
-        ScenarioError::Barrier {
-            source_name: cx.source.to_owned(),
-            joint_name: cx.joints.get(joint).cloned().unwrap_or_default(),
-            error,
-        }
-    })?;
-    if let Some(kc) = &spec.velocity {
-        // sup|α| over the bounds on (at most 2001 times of) the sample grid
-        let stride = periods.div_ceil(2000).max(1);
-        let times = (0..=periods)
-            .step_by(stride)
-            .map(|k| k as f64 * period)
-            .collect::<Vec<_>>();
-        // the controller's coordinates: its bounds and x_d − c
-        let mut b = spec.controller.clone();
-        let refr = |t: f64, xd: &mut [f64], v: &mut [f64], a: &mut [f64]| {
-            reference.eval_into(t, xd, v, a);
-            if !spec.on_error {
-                for (x, ci) in xd.iter_mut().zip(centre) {
-                    *x -= ci;
-                }
-            }
-        };
-        control::barrier::velocity_feasibility(
-            spec.form,
-            &mut b,
-            spec.on_error,
-            &controller.k1,
-            Some(kc),
-            times,
-            refr,
-        )
-        .map_err(|error| {
-            let j = match &error {
-                control::BarrierError::VelocityInfeasible { joint, .. }
-                | control::BarrierError::Crossed { joint, .. }
-                | control::BarrierError::NonFinite { joint, .. }
-                | control::BarrierError::Profile { joint, .. } => *joint,
-                _ => 0,
-            };
-            ScenarioError::Barrier {
-                source_name: cx.source.to_owned(),
-                joint_name: cx.joints.get(j).cloned().unwrap_or_default(),
-                error,
-            }
-        })?;
-    }
-    let law = control::BarrierLaw {
-        barrier: spec.controller.clone(),
-        form: spec.form,
-        on_error: spec.on_error,
-        tau2,
-        weight: spec.weight,
-    };
-    controller.law = control::LawSpec::Custom(Arc::new(law));
-    controller.check().map_err(|error| ScenarioError::Control {
-        source_name: cx.source.to_owned(),
-        joint: None,
-        error,
-    })?;
-    Ok(spec)
 }
 
 #[cfg(test)]

@@ -5,7 +5,8 @@
 //! checked on the trace against the funnel evaluated independently here);
 //! bad bounds are typed errors naming the joint (by URDF name), the time
 //! and the key, before the run. Durations are shortened for the debug
-//! build; `cargo xtask simulate` runs the files in full.
+//! build; `cargo xtask barriers` runs the files in full and fails on any
+//! violation or early stop.
 
 use std::path::{Path, PathBuf};
 
@@ -225,31 +226,6 @@ fn bad_bounds_are_typed_errors_naming_joint_time_and_key() {
     // a funnel rate ≤ 0 names the joint
     let e = narrowing_with("", ("end = -1.05, rate = 0.2", "end = -1.05, rate = 0.0")).unwrap_err();
     assert!(e.to_string().contains("rate"), "{e}");
-}
-
-/// The shipped files at their full durations (30 s, 30 s, 20 s): run with
-/// `cargo test --release -p neurobarrier-sim --test moving_barrier -- --ignored`.
-#[test]
-#[ignore = "full-length runs; minutes in a debug build"]
-fn shipped_files_in_full() {
-    for rel in [
-        "xia2019-2link/asymmetric-narrowing.toml",
-        "xia2019-2link/prescribed-performance.toml",
-        "panda/panda-workspace-band.toml",
-    ] {
-        let s = load(rel, None);
-        let out = assert_inside(&s);
-        let m = &out.metrics;
-        println!(
-            "{rel}: t_end {} s, violations {}, min margin {:?} rad, ratio {:?}, rms e {:?}, max |tau| {:?}",
-            m.t_end,
-            m.violations,
-            m.min_barrier_margin,
-            m.moving_barrier.as_ref().unwrap().min_margin_ratio,
-            m.rms_e,
-            m.max_abs_tau
-        );
-    }
 }
 
 /// `[barrier] velocity`: a bound above `sup|α|` (with margin) is accepted

@@ -94,6 +94,18 @@ impl Simulation {
 }
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
+    /// `Ok` for a loop not yet stepped.
+    pub(super) fn check_fresh(&self) -> Result<(), SimError> {
+        if self.k != 0 || self.done {
+            return Err(SimError::Option {
+                what: "plant",
+                value: format!("after sample {}", self.k),
+                reason: "the loop's parts can only be replaced before the first step",
+            });
+        }
+        Ok(())
+    }
+
     /// The scenario's `[actuator]`, `[sensing]`, URDF velocity limits and
     /// its law's velocity gain (for `max_lambda_dt`:
     /// [`crate::stability::velocity_gain`]) on this loop (not yet stepped):
@@ -200,12 +212,16 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
 
     /// The devices of `self` moved onto `sim` (for the rebuilding methods).
     pub(super) fn carry_devices<Q: Plant>(
-        actuator: Option<Actuator>,
-        sensing: Option<Sensing>,
-        vel: Vec<Option<f64>>,
+        (actuator, sensing, vel, moving): (
+            Option<Actuator>,
+            Option<Sensing>,
+            Vec<Option<f64>>,
+            Option<crate::barrier::MovingBarrier>,
+        ),
         sim: Simulation<C, Q>,
     ) -> Result<Simulation<C, Q>, SimError> {
         let mut sim = sim.with_velocity_limits(vel)?;
+        sim.moving = moving;
         if let Some(a) = actuator {
             sim = sim.with_actuator(a)?;
         }
