@@ -205,6 +205,8 @@ pub struct Simulation<
     dev: DeviceAccumulator,
     /// The law's velocity gain for `max_lambda_dt`, or why there is none.
     velocity_gain: Result<VelocityGain, String>,
+    /// The moving bounds of a `[barrier]` section, if any.
+    pub(crate) moving: Option<crate::barrier::MovingBarrier>,
 }
 
 impl<C: Controller + ?Sized, P: Plant> std::fmt::Debug for Simulation<C, P> {
@@ -336,6 +338,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             x1t: vec![0.0; n],
             dev: DeviceAccumulator::new(n, opts.metrics_window, Vec::new()),
             velocity_gain: Err(crate::stability::NO_GAIN.to_owned()),
+            moving: None,
             ctrl,
             opts,
         })
@@ -360,7 +363,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.opts,
         )?;
         sim.velocity_gain = self.velocity_gain;
-        Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)
+        let (act, sens) = (self.actuator, self.sensing);
+        Self::carry_devices((act, sens, self.dev.vel_limits, self.moving), sim)
     }
 
     /// The same loop with its [`LoopOptions`] edited by `edit`, for a loop
@@ -393,19 +397,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 reason: "cannot change under an actuator or sensing chain built for the old period",
             });
         }
-        Self::carry_devices(self.actuator, self.sensing, self.dev.vel_limits, sim)
-    }
-
-    /// `Ok` for a loop not yet stepped.
-    fn check_fresh(&self) -> Result<(), SimError> {
-        if self.k != 0 || self.done {
-            return Err(SimError::Option {
-                what: "plant",
-                value: format!("after sample {}", self.k),
-                reason: "the loop's parts can only be replaced before the first step",
-            });
-        }
-        Ok(())
+        let (act, sens) = (self.actuator, self.sensing);
+        Self::carry_devices((act, sens, self.dev.vel_limits, self.moving), sim)
     }
 
     /// True once the run has ended (completed or stopped).
@@ -493,7 +486,11 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         let x1c = &self.x1c;
         let violations_before = self.acc.violations;
         // the barrier is on the true position
-        if sensed {
+        if let Some(m) = &mut self.moving {
+            let a = &mut self.acc;
+            let counts = (&mut a.violations_joint[..], &mut a.violations);
+            m.sample(t, (q, v), &self.xd, &mut a.min_margin, counts);
+        } else if sensed {
             for (i, c) in self.opts.centre.iter().enumerate() {
                 self.x1t[i] = q[i] - c;
             }
@@ -507,6 +504,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             xd_ddot: &self.xd_ddot,
         };
         let clock = k.is_multiple_of(STEP_TIMING_STRIDE).then(Instant::now);
+        self.ctrl.set_time(t);
         let res = self.ctrl.compute(x1c, vm, &r, &mut self.tau);
         if let Err(e) = res {
             self.outcome = match e {
@@ -765,6 +763,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 .map(|a| self.dev.actuator_metrics(a, o.controller_period)),
             velocity_limits: self.dev.velocity_metrics(),
             sensing: self.sensing.as_ref().map(|s| self.dev.sensing_metrics(s)),
+            moving_barrier: self.moving.as_ref().map(|m| m.metrics()),
         };
         RunOutput {
             outcome: self.outcome.clone(),

@@ -23,6 +23,7 @@ use crate::reference::{SinusoidReference, SinusoidSum};
 
 mod context;
 mod devices;
+mod moving;
 mod sections;
 use context::Ctx;
 pub(crate) use context::name_joints;
@@ -65,6 +66,7 @@ pub struct Scenario {
     periods: usize,
     actuator: Option<crate::actuator::ActuatorSpec>,
     sensing: Option<crate::sensing::SensingSpec>,
+    moving_barrier: Option<crate::barrier::MovingBarrierSpec>,
 }
 
 /// 1-based (line, column) of byte `offset` in `text`.
@@ -433,7 +435,18 @@ impl Scenario {
             .transpose()?;
 
         let barrier = (ka.as_slice(), kc1.as_slice(), centre.as_slice());
-        let controller = controller_spec(&cx, &config, laws, &robot, barrier, network_gains)?;
+        let mut controller = controller_spec(&cx, &config, laws, &robot, barrier, network_gains)?;
+        let moving_barrier = match &config.barrier {
+            None => None,
+            Some(b) => Some(moving::moving_barrier(
+                &cx,
+                b,
+                &mut controller,
+                (&ka, &centre),
+                (&reference, &config.initial.x1),
+                (rates.controller_period, rates.periods),
+            )?),
+        };
 
         let name = config
             .name
@@ -464,6 +477,7 @@ impl Scenario {
             periods: rates.periods,
             actuator,
             sensing,
+            moving_barrier,
         };
         Ok(scenario)
     }
@@ -554,6 +568,39 @@ impl Scenario {
     /// `θ_γ` per joint (empty without a network).
     pub fn theta(&self) -> &[f64] {
         self.controller.network.as_ref().map_or(&[], |s| &s.theta)
+    }
+    /// The scenario with joint `joint`'s bounds given by `profile` (absolute
+    /// joint coordinates, or the error with `on = "error"`), e.g. a Python
+    /// callable: the `[barrier]` section must exist (it gives the form);
+    /// the bounds are checked on the sample grid again, as at load.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`] naming `barrier` (no section) or the
+    /// joint (unknown name); [`ScenarioError::Barrier`] as at load (a
+    /// user function's error message included).
+    pub fn with_barrier_profile(
+        mut self,
+        joint: &str,
+        profile: control::barrier::Profile,
+    ) -> Result<Scenario, ScenarioError> {
+        let names = self.joint_names();
+        let run = moving::Run {
+            source: &self.source_name,
+            names: &names,
+            centre: &self.centre,
+            reference: &self.reference,
+            x1_0: &self.x1_0,
+            period: self.controller_period,
+            periods: self.periods,
+        };
+        let spec = self.moving_barrier.as_mut();
+        moving::replace_profile(&run, spec, &mut self.controller, joint, profile)?;
+        Ok(self)
+    }
+
+    /// The validated `[barrier]` (moving bounds and form), if the scenario has one.
+    pub fn moving_barrier(&self) -> Option<&crate::barrier::MovingBarrierSpec> {
+        self.moving_barrier.as_ref()
     }
     /// The validated controller description; [`ControllerSpec::build`]
     /// allocates the controller from it.
