@@ -14,7 +14,8 @@
 //! Per step `k` (time `t_k = k·T_c`, `T_c` the controller period):
 //! - **observation** (length `5n`): `[q, q̇, x_d, ẋ_d, m]` at `t_{k+1}`, with
 //!   the barrier margin `m_i = k_a,i − |q_i − c_i|` (rad; `c` the barrier
-//!   centre, negative past the barrier);
+//!   centre, negative past the barrier), or, with a `[barrier]` section's
+//!   moving bounds, `m_i = min(q_i − k_l,i(t), k_u,i(t) − q_i)`;
 //! - **reward** `r = −Σ_i e_i² ` with `e = q − x_d` at `t_{k+1}` (rad²): the
 //!   tracking error's square, the quadratic cost of safe-control-gym's
 //!   tracking tasks;
@@ -22,6 +23,7 @@
 //!   ramp from 0 at a margin of `p·k_a` (`p` = [`EnvOptions::proximity`],
 //!   default 0.1, "within 10 % of the barrier") to 1 at the barrier, plus 1
 //!   per joint past it (Safety-Gymnasium: a non-negative cost per step);
+//!   with moving bounds, half their width at `t` takes the place of `k_a`;
 //! - **terminated** when a joint reaches its barrier (`m_i ≤ 0`), the
 //!   controller refuses the sample, or the state stops being finite;
 //!   **truncated** after the scenario's `duration / T_c` steps. A state
@@ -217,6 +219,12 @@ impl Controller for Injected {
             c.observe_applied(applied);
         }
     }
+
+    fn set_time(&mut self, t: f64) {
+        if let Some(c) = &mut self.inner {
+            c.set_time(t);
+        }
+    }
 }
 
 /// A scenario's closed loop stepped by an agent (module doc).
@@ -231,6 +239,14 @@ pub struct Env {
     k: usize,
     ka: Vec<f64>,
     centre: Vec<f64>,
+    /// A `[barrier]` section's moving bounds in absolute coordinates, and
+    /// whether they bound the error (shifted by `x_d`).
+    moving: Option<(control::barrier::Barrier, bool)>,
+    /// The bounds `(k_l, k_u)` (rad) at the observation's time.
+    bounds: Vec<(f64, f64)>,
+    /// Half the bounds' width (rad): the cost's scale (`k_a` for a constant
+    /// symmetric barrier).
+    half: Vec<f64>,
     obs: Vec<f64>,
     xd: Vec<f64>,
     xd_dot: Vec<f64>,
@@ -321,6 +337,9 @@ impl Env {
             steps: s.periods(),
             k: 0,
             ka: s.ka().to_vec(),
+            moving: s.moving_barrier().map(|m| (m.absolute.clone(), m.on_error)),
+            bounds: vec![(0.0, 0.0); n],
+            half: s.ka().to_vec(),
             centre: s.barrier_centre().to_vec(),
             obs: vec![0.0; 5 * n],
             xd: vec![0.0; n],
@@ -436,12 +455,17 @@ impl Env {
                     });
                 }
             }
-            if let Some(j) = (0..self.n).find(|&j| (x1[j] - self.centre[j]).abs() >= self.ka[j]) {
+            self.reference
+                .eval_into(0.0, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
+            self.bounds_at(0.0);
+            if let Some(j) =
+                (0..self.n).find(|&j| !(x1[j] > self.bounds[j].0 && x1[j] < self.bounds[j].1))
+            {
                 return Err(SimError::Option {
                     what: "x1_0",
                     value: format!(
-                        "{:?} at joint {j} (k_a = {:?}, centre {:?})",
-                        x1[j], self.ka[j], self.centre[j]
+                        "{:?} at joint {j} (bounds ({:?}, {:?}) rad at t = 0)",
+                        x1[j], self.bounds[j].0, self.bounds[j].1
                     ),
                     reason: "must lie strictly inside the barrier",
                 });
@@ -504,10 +528,10 @@ impl Env {
         let (q, rest) = self.obs.split_at(n);
         let xd = &rest[n..2 * n];
         let m = &rest[3 * n..];
-        for (i, (&mi, &ka)) in m.iter().zip(&self.ka).enumerate() {
+        for (i, (&mi, &half)) in m.iter().zip(&self.half).enumerate() {
             let e = q[i] - xd[i];
             tr.reward -= e * e;
-            let ramp = 1.0 - mi / (self.opts.proximity * ka);
+            let ramp = 1.0 - mi / (self.opts.proximity * half);
             tr.cost += ramp.clamp(0.0, 1.0);
             if mi <= 0.0 {
                 tr.cost += 1.0;
@@ -549,8 +573,46 @@ impl Env {
         o.copy_from_slice(&self.xd);
         let (o, m) = rest.split_at_mut(n);
         o.copy_from_slice(&self.xd_dot);
-        for i in 0..n {
-            m[i] = self.ka[i] - (q[i] - self.centre[i]).abs();
+        if self.moving.is_none() {
+            for i in 0..n {
+                m[i] = self.ka[i] - (q[i] - self.centre[i]).abs();
+            }
+            return;
+        }
+        self.bounds_at(t);
+        let (q, _) = self.sim.state();
+        let m = &mut self.obs[4 * n..];
+        for (i, &(lo, hi)) in self.bounds.iter().enumerate() {
+            m[i] = (q[i] - lo).min(hi - q[i]);
+        }
+    }
+
+    /// The bounds and half-widths at `t` (with `x_d(t)` in `self.xd`): the
+    /// moving ones of a `[barrier]` section, else `c ± k_a`. A moving bound
+    /// that cannot be evaluated (its function failed) reads NaN, which ends
+    /// the episode as a non-finite state. Allocation-free.
+    fn bounds_at(&mut self, t: f64) {
+        match &mut self.moving {
+            None => {
+                for (i, b) in self.bounds.iter_mut().enumerate() {
+                    *b = (self.centre[i] - self.ka[i], self.centre[i] + self.ka[i]);
+                }
+            }
+            Some((barrier, on_error)) => {
+                let ok = crate::barrier::MovingBarrierSpec::position_bounds(
+                    barrier,
+                    *on_error,
+                    t,
+                    &self.xd,
+                    &mut self.bounds,
+                );
+                if ok.is_err() {
+                    self.bounds.fill((f64::NAN, f64::NAN));
+                }
+                for (h, &(lo, hi)) in self.half.iter_mut().zip(&self.bounds) {
+                    *h = 0.5 * (hi - lo);
+                }
+            }
         }
     }
 }

@@ -416,18 +416,6 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         self.ctrl.as_ref()
     }
 
-    /// The controller, mutable (e.g. to set an externally chosen action
-    /// between steps, as [`crate::env::Env`] does).
-    pub fn controller_mut(&mut self) -> &mut C {
-        self.ctrl.as_mut()
-    }
-
-    /// How the run stands: [`Outcome::Completed`] until it stops, then why
-    /// it stopped.
-    pub fn outcome(&self) -> &Outcome {
-        &self.outcome
-    }
-
     /// One controller period (sample, record, adapt, integrate). Returns
     /// false once the run has ended. Allocation-free.
     pub fn step(&mut self) -> bool {

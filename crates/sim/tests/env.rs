@@ -219,7 +219,9 @@ fn reset_to_a_state_and_its_refusals() {
     let s = scenario(0.1, |_| {});
     let mut env = Env::new(&s, opts(ActionMode::Residual)).unwrap();
     let ka = s.ka().to_vec();
-    let o = env.reset_to(Some(1), Some((&[0.1, -0.2], &[0.3, 0.4]))).unwrap();
+    let o = env
+        .reset_to(Some(1), Some((&[0.1, -0.2], &[0.3, 0.4])))
+        .unwrap();
     assert_eq!(&o[..4], &[0.1, -0.2, 0.3, 0.4]);
     assert_eq!(o[8], ka[0] - 0.1);
     for (x1, what) in [
@@ -279,4 +281,47 @@ fn initial_noise_is_seeded_bounded_and_inside_the_barrier() {
             ..
         })
     ));
+}
+
+#[test]
+fn margins_follow_a_moving_barrier_as_the_run_measures_it() {
+    // models/xia2019-2link/asymmetric-narrowing.toml: asymmetric bounds that
+    // narrow in time. The observation's margins are min(q − k_l(t), k_u(t) − q);
+    // their minimum over the episode (with the initial observation) is the
+    // run's own `min_barrier_margin`, bit for bit (the same samples, the same
+    // formula in sim::barrier)
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
+    let text = std::fs::read_to_string(dir.join("asymmetric-narrowing.toml")).unwrap();
+    let mut t: toml::Table = text.parse().unwrap();
+    t.insert("duration".into(), 2.0.into());
+    let s = Scenario::from_toml_value(t.into(), &dir, "env-moving").unwrap();
+    assert!(s.moving_barrier().is_some());
+    let mut env = Env::new(&s, opts(ActionMode::Residual)).unwrap();
+    let n = env.dof();
+    let mut min = env.observation()[4 * n..].to_vec();
+    let zero = vec![0.0; n];
+    loop {
+        let tr = env.step(&zero).unwrap();
+        assert!(!tr.violation);
+        for (m, o) in min.iter_mut().zip(&env.observation()[4 * n..]) {
+            *m = m.min(*o);
+        }
+        if tr.truncated || tr.terminated {
+            assert!(tr.truncated);
+            break;
+        }
+    }
+    let mut sim = Simulation::new(&s).unwrap();
+    sim.run_to_end();
+    let out = sim.finish();
+    let run_min: Vec<f64> = out.metrics.min_barrier_margin.clone();
+    for i in 0..n {
+        assert_eq!(
+            min[i].to_bits(),
+            run_min[i].to_bits(),
+            "joint {i}: {} vs {}",
+            min[i],
+            run_min[i]
+        );
+    }
 }

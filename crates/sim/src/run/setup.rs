@@ -94,6 +94,18 @@ impl Simulation {
 }
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
+    /// The controller, mutable (e.g. to set an externally chosen action
+    /// between steps, as [`crate::env::Env`] does).
+    pub fn controller_mut(&mut self) -> &mut C {
+        self.ctrl.as_mut()
+    }
+
+    /// How the run stands: [`Outcome::Completed`](crate::metrics::Outcome::Completed) until it stops, then why
+    /// it stopped.
+    pub fn outcome(&self) -> &crate::metrics::Outcome {
+        &self.outcome
+    }
+
     /// `Ok` for a loop not yet stepped.
     pub(super) fn check_fresh(&self) -> Result<(), SimError> {
         if self.k != 0 || self.done {
