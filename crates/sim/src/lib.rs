@@ -30,7 +30,10 @@ pub use build::NetworkSize;
 pub use config::ScenarioConfig;
 pub use error::{ScenarioError, SimError};
 pub use external::ExternalLoop;
-pub use metrics::{BoundsReport, Metrics, Outcome, ultimate_bounds};
+pub use metrics::{
+    BoundsReport, EffortMetrics, Metrics, NEAR_BARRIER_FRACTION, Outcome, ProximityMetrics,
+    TransientMetrics, ultimate_bounds,
+};
 pub use output::{Provenance, simulate_file, write_outputs};
 pub use plant::{Dynamics, Integrated, Plant, PlantModel};
 pub use reference::SinusoidReference;

@@ -124,6 +124,15 @@ pub trait PlantModel {
     /// `F = −(Jᵀ f(t) + C(x1, x2) x2 + G(x1) + M(x1) α̇)` (N·m), plus the
     /// model's other unmodelled torques (e.g. `−τ_f`), written to `out`.
     fn unknown_term(&mut self, t: f64, x1: &[f64], x2: &[f64], alpha_dot: &[f64], out: &mut [f64]);
+
+    /// The gravity torque `G(q)` (N·m) at `q` (rad), written to `out`, for
+    /// the effort metric `∫‖τ − G(q)‖² dt`
+    /// ([`crate::metrics::EffortMetrics`]); returns false (and leaves `out`)
+    /// when the model does not provide it (the default).
+    fn gravity(&mut self, q: &[f64], out: &mut [f64]) -> bool {
+        let _ = (q, out);
+        false
+    }
 }
 
 /// A [`Dynamics`] integrated by classical RK4 at the fixed step `dt`: a

@@ -238,4 +238,12 @@ impl PlantModel for RigidBodyPlant {
     fn unknown_term(&mut self, t: f64, x1: &[f64], x2: &[f64], alpha_dot: &[f64], out: &mut [f64]) {
         RigidBodyPlant::unknown_term(self, t, x1, x2, alpha_dot, out);
     }
+
+    /// robot-model's `generalized_gravity` on the plant's model (payload
+    /// included, no friction or disturbance).
+    fn gravity(&mut self, q: &[f64], out: &mut [f64]) -> bool {
+        let g = robot_model::generalized_gravity(&self.model, &mut self.data, q);
+        out.copy_from_slice(g.as_slice());
+        true
+    }
 }

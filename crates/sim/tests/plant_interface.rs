@@ -100,6 +100,14 @@ impl PlantModel for UserArm {
         robot_model::crba(&self.model, &mut self.data, q)
     }
 
+    /// `G(q)`: RNEA at zero velocity and acceleration.
+    fn gravity(&mut self, q: &[f64], out: &mut [f64]) -> bool {
+        let zero = vec![0.0; q.len()];
+        let g = robot_model::rnea(&self.model, &mut self.data, q, &zero, &zero);
+        out.copy_from_slice(g.as_slice());
+        true
+    }
+
     /// `F = −(Jᵀ f + h(q, q̇) + M(q) α̇ + τ_f(q̇))`, eq. (47).
     fn unknown_term(&mut self, t: f64, q: &[f64], v: &[f64], ad: &[f64], out: &mut [f64]) {
         let n = q.len();
@@ -209,6 +217,9 @@ fn assert_same_metrics(a: &Metrics, b: &Metrics) {
         violations_per_joint,
         violations,
         max_abs_tau,
+        effort,
+        barrier_proximity,
+        transient,
         bounds,
         max_lambda_dt,
         velocity_gain,
@@ -232,6 +243,8 @@ fn assert_same_metrics(a: &Metrics, b: &Metrics) {
     assert!(*min_barrier_margin == b.min_barrier_margin, "margin");
     assert!(*violations_per_joint == b.violations_per_joint && *violations == b.violations);
     assert!(*max_abs_tau == b.max_abs_tau, "tau");
+    assert!(*effort == b.effort, "effort {effort:?}\n{:?}", b.effort);
+    assert!(*barrier_proximity == b.barrier_proximity && *transient == b.transient);
     assert!(*actuator == b.actuator && *sensing == b.sensing, "devices");
     assert!(*velocity_limits == b.velocity_limits, "velocity limits");
     assert!(*max_lambda_dt == b.max_lambda_dt && *velocity_gain == b.velocity_gain);
