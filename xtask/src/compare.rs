@@ -1,6 +1,8 @@
-//! `cargo xtask compare [--out DIR]`: the controller comparison study
-//! (`experiments::compare::compare`, design in docs/compare.md) with the
-//! library's defaults; prints the report and where it was written.
+//! `cargo xtask compare [--out DIR] [--quick]`: the controller comparison
+//! study (`experiments::compare::compare`, design in docs/compare.md): the
+//! full study by default, `--quick` the CI configuration
+//! (`experiments::compare::Sizes::quick`); prints the report and where it
+//! was written.
 
 use std::path::PathBuf;
 
@@ -12,16 +14,31 @@ pub struct Args {
     /// Output directory for report.md, metrics.json and the figures.
     #[arg(long, default_value = "out/compare")]
     pub out: PathBuf,
+    /// The quick configuration (few scenarios, short runs; CI).
+    #[arg(long)]
+    pub quick: bool,
+    /// Re-render report.md, summary.json and the figures of the study in
+    /// --out from its metrics.json, without running anything.
+    #[arg(long)]
+    pub render_only: bool,
 }
 
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let models = crate::reproduce::workspace_root().join("models");
-    let opts = CompareOptions::new(args.out, models);
+    if args.render_only {
+        print!("{}", experiments::compare::render(&args.out, &models)?);
+        return Ok(());
+    }
+    let opts = if args.quick {
+        CompareOptions::quick(args.out, models)
+    } else {
+        CompareOptions::new(args.out, models)
+    };
     let last = std::sync::Mutex::new(String::new());
     let progress = |phase: &str, done: u64, total: u64| {
         let step = (total / 10).max(1);
-        if done.is_multiple_of(step) || done == total {
+        if total == 0 || done.is_multiple_of(step) || done == total {
             let line = format!("compare: {phase} {done}/{total}");
             if let Ok(mut l) = last.lock()
                 && *l != line
@@ -35,8 +52,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     print!("{}", r.markdown);
     eprintln!(
         "compare: {} runs in {:.0} s; wrote {}/{{report.md,metrics.json,compare-*.png,svg}}",
-        r.comparison.runs,
-        r.comparison.wall_s,
+        r.study.runs,
+        r.study.wall_s,
         r.out.display()
     );
     Ok(())

@@ -1,200 +1,265 @@
-//! The comparison study on reduced configurations (short runs, one or two
-//! seeds): determinism, the barrier stress, low gains, computed torque as
-//! the harness check, and the separation of training and held-out seeds.
-//! The assertions state what the reduced runs measure; the full study's
-//! numbers are in `out/compare/report.md` (docs/compare.md).
+//! The comparison study (issue 24) on reduced configurations: the sampled
+//! scenarios (inside the barrier, disjoint training and held-out sets,
+//! deterministic), the stability screen, the impulsive plant, the effort
+//! metric on a run, determinism of the study, and the `--quick` study end
+//! to end (what CI runs: `cargo xtask compare --quick` is the same call).
 
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 
-use neurobarrier_experiments::compare::{
-    CompareOptions, Comparison, Condition, ControllerId, Robot, SeedSets, run_study, tune,
-};
+use neurobarrier_experiments::compare::design::{CompareOptions, Condition, Law, Robot};
+use neurobarrier_experiments::compare::run::run_study;
+use neurobarrier_experiments::compare::scenarios::sample;
+use neurobarrier_experiments::compare::simulate::{Pulsed, RunSetup, simulate};
+use neurobarrier_experiments::compare::{analysis, compare, conclusions, report};
 
 fn models() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models")
 }
 
-fn opts(conditions: &[Condition], controllers: &[ControllerId], duration: f64) -> CompareOptions {
-    let mut o = CompareOptions::new(PathBuf::from("unused"), models());
+fn base(robot: Robot) -> sim::Scenario {
+    sim::Scenario::from_file(&models().join(robot.base_file())).unwrap()
+}
+
+#[test]
+fn sampled_references_lie_inside_the_barrier_and_the_sets_are_disjoint() {
+    let dir = tempfile::tempdir().unwrap();
+    for robot in Robot::ALL {
+        let b = base(robot);
+        let sets = sample(robot, b.config(), b.base_dir(), 24, 10, 30, dir.path()).unwrap();
+        let training = sets.training();
+        assert_eq!(training.variants().len(), 10);
+        assert_eq!(sets.held_out().len(), 30);
+        let (ka, c) = (b.ka(), b.barrier_centre());
+        for v in training.variants().iter().chain(sets.held_out()) {
+            for (i, j) in v.control.reference.joints.iter().enumerate() {
+                let bound = (j.offset - c[i]).abs()
+                    + j.terms.iter().map(|h| h.amplitude.abs()).sum::<f64>();
+                assert!(
+                    bound < ka[i],
+                    "{} scenario {} joint {i}: {bound} ≥ {}",
+                    robot.name(),
+                    v.index,
+                    ka[i]
+                );
+                assert!((v.control.initial.x1[i] - c[i]).abs() < ka[i]);
+            }
+            // the draws are inside the stated intervals
+            assert!(v.draw.link_mass.iter().all(|f| (0.7..=1.3).contains(f)));
+            assert!(v.draw.link_inertia.iter().all(|f| (0.7..=1.3).contains(f)));
+            assert!(v.draw.amplitude.iter().all(|f| (0.5..=1.0).contains(f)));
+            assert!((0.5..=1.5).contains(&v.draw.disturbance));
+            // the controller's model has the nominal payload, the plant the sampled one
+            let tool = |cfg: &sim::config::ScenarioConfig| {
+                cfg.robot.payloads.iter().map(|p| p.mass).sum::<f64>()
+            };
+            assert!((tool(&v.plant) - v.draw.payload_kg).abs() < 1e-12);
+            assert!((tool(&v.control) - sets.distribution.nominal_payload).abs() < 1e-12);
+        }
+        // no held-out scenario equals a training one
+        for h in sets.held_out() {
+            for t in training.variants() {
+                assert!(h.seed != t.seed && h.draw != t.draw);
+            }
+        }
+        // the plant's URDF is the nominal one scaled: its total mass differs
+        let p = sim::Scenario::from_config(sets.held_out()[0].plant.clone(), b.base_dir(), "p")
+            .unwrap();
+        let n = sim::Scenario::from_config(sets.held_out()[0].control.clone(), b.base_dir(), "n")
+            .unwrap();
+        let extra = sets.held_out()[0].draw.payload_kg - sets.distribution.nominal_payload;
+        assert!((p.model().total_mass() - n.model().total_mass() - extra).abs() > 1e-6);
+    }
+}
+
+#[test]
+fn sampling_is_deterministic_for_a_seed() {
+    let (d1, d2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let b = base(Robot::TwoLink);
+    let a = sample(Robot::TwoLink, b.config(), b.base_dir(), 7, 3, 4, d1.path()).unwrap();
+    let c = sample(Robot::TwoLink, b.config(), b.base_dir(), 7, 3, 4, d2.path()).unwrap();
+    let other = sample(Robot::TwoLink, b.config(), b.base_dir(), 8, 3, 4, d2.path()).unwrap();
+    for (x, y) in a.held_out().iter().zip(c.held_out()) {
+        assert_eq!(x.draw, y.draw);
+        assert_eq!(x.seed, y.seed);
+    }
+    assert_ne!(a.held_out()[0].draw, other.held_out()[0].draw);
+}
+
+fn setup(d: f64) -> RunSetup {
+    RunSetup {
+        duration: d,
+        window_start: d / 3.0,
+        period: None,
+        delay: 0,
+    }
+}
+
+#[test]
+fn the_stability_screen_rejects_a_sampled_instability_and_passes_a_stable_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let b = base(Robot::TwoLink);
+    let sets = sample(
+        Robot::TwoLink,
+        b.config(),
+        b.base_dir(),
+        24,
+        1,
+        1,
+        dir.path(),
+    )
+    .unwrap();
+    let v = &sets.held_out()[0];
+    let (ka, c) = (b.ka(), b.barrier_centre());
+    let ok = simulate(
+        v,
+        Condition::Nominal,
+        Law::ComputedTorque,
+        &[30.0],
+        &setup(3.0),
+        ka,
+        c,
+    )
+    .unwrap();
+    assert!(ok.completed && ok.unstable.is_none(), "{ok:?}");
+    assert!(ok.rms_e < 0.05 && ok.effort_g > 0.0 && ok.effort_dot > 0.0);
+    // K_d = 2ω = 1000 1/s at T = 5 ms: T·K_d = 5 > 2, the sampled loop diverges
+    let slow = RunSetup {
+        period: Some(5e-3),
+        ..setup(3.0)
+    };
+    let bad = simulate(
+        v,
+        Condition::Nominal,
+        Law::ComputedTorque,
+        &[500.0],
+        &slow,
+        ka,
+        c,
+    )
+    .unwrap();
+    assert!(bad.unstable.is_some(), "{bad:?}");
+    // the actuator-limited condition reports saturation
+    let lim = simulate(
+        v,
+        Condition::ActuatorLimits,
+        Law::IblfDcrbf,
+        &[4.0, 1.0],
+        &setup(3.0),
+        ka,
+        c,
+    )
+    .unwrap();
+    assert!(lim.peak_tau > 0.0 && lim.saturated > 0.0, "{lim:?}");
+}
+
+/// A double integrator `q̈ = τ` (one joint).
+struct Unit;
+
+impl sim::Dynamics for Unit {
+    fn dof(&self) -> usize {
+        1
+    }
+    fn derivative(&mut self, _t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]) {
+        dy[0] = y[1];
+        dy[1] = tau[0];
+    }
+}
+
+#[test]
+fn a_pulse_adds_its_torque_only_inside_its_window() {
+    use sim::Dynamics as _;
+    let w = neurobarrier_experiments::compare::design::IMPULSE_WIDTH;
+    let mut p = Pulsed::new(Unit, vec![(1.0, vec![3.0])]);
+    let mut dy = [0.0; 2];
+    for (t, expect) in [
+        (0.99, 0.5),
+        (1.0, 3.5),
+        (1.0 + 0.5 * w, 3.5),
+        (1.0 + w, 0.5),
+    ] {
+        p.derivative(t, &[0.0, 0.0], &[0.5], &mut dy);
+        assert_eq!(dy[1], expect, "t = {t}");
+    }
+}
+
+fn tiny(out: PathBuf) -> CompareOptions {
+    let mut o = CompareOptions::quick(out, models());
     o.robots = vec![Robot::TwoLink];
-    o.conditions = conditions.to_vec();
-    o.controllers = controllers.to_vec();
-    o.seeds = SeedSets::new(vec![1], vec![11]).unwrap();
-    o.duration_two_link = duration;
-    o.window_start = (duration / 3.0).min(5.0);
+    o.conditions = vec![Condition::Nominal, Condition::Stress];
+    o.laws = vec![
+        Law::IblfDcrbf,
+        Law::LeakyIntegral,
+        Law::BacksteppingDcrbf,
+        Law::ComputedTorque,
+    ];
+    o.sizes.duration_two_link = 3.0;
+    o.sweeps = false;
     o
 }
 
-fn rms(c: &Comparison, k: Condition, id: ControllerId) -> Vec<f64> {
-    c.entry(Robot::TwoLink, k, id)
-        .unwrap()
-        .aggregate
-        .rms_e
-        .clone()
-}
-
 #[test]
-fn the_metrics_are_deterministic_for_a_fixed_seed_set() {
-    let o = opts(
-        &[Condition::MeasurementNoise],
-        &[ControllerId::IblfDcrbf, ControllerId::PdGravity],
-        1.0,
-    );
-    let (a, b) = (run_study(&o, None).unwrap(), run_study(&o, None).unwrap());
-    assert_eq!(a.entries.len(), 2);
-    for (x, y) in a.entries.iter().zip(&b.entries) {
-        assert_eq!(x.tuning, y.tuning);
-        assert_eq!(x.training_objective, y.training_objective);
-        for (r, s) in x.runs.iter().zip(&y.runs) {
-            assert_eq!(
-                (&r.rms_e, &r.max_abs_e, &r.max_abs_tau, r.int_tau2),
-                (&s.rms_e, &s.max_abs_e, &s.max_abs_tau, s.int_tau2)
-            );
-        }
+fn the_study_is_deterministic_for_fixed_seeds() {
+    let (d1, d2) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let a = run_study(&tiny(d1.path().into()), &d1.path().join("u"), None).unwrap();
+    let b = run_study(&tiny(d2.path().into()), &d2.path().join("u"), None).unwrap();
+    let strip = |s: &neurobarrier_experiments::compare::Study| {
+        let mut v = serde_json::to_value(s).unwrap();
+        v.as_object_mut().unwrap().remove("wall_s");
+        v
+    };
+    assert_eq!(strip(&a), strip(&b));
+    // every tuned law was evaluated within its budget and reports its edges
+    for t in &a.tuned {
+        assert!(t.evaluations <= a.sizes.budget && t.j.is_finite(), "{t:?}");
+    }
+    // the paired comparisons pair the same scenarios
+    let pairs = analysis::compare_pairs(&a, Law::IblfDcrbf, 0.1);
+    assert!(pairs.iter().all(|p| p.n <= a.sizes.held_out));
+    let sums = report::summaries(&a);
+    let c = conclusions::conclude(&a, &sums, &pairs);
+    assert!(!c.dcrbf_vs_baselines.is_empty() && !c.barrier.is_empty());
+    for l in c.lines() {
+        assert!(
+            l.contains("95 % BCa"),
+            "a conclusion without its interval: {l}"
+        );
     }
 }
 
 #[test]
-fn under_barrier_stress_backstepping_crosses_and_the_barrier_laws_do_not() {
-    let ids = [
-        ControllerId::BacksteppingDcrbf,
-        ControllerId::IblfDcrbf,
-        ControllerId::IblfNone,
-        ControllerId::LogBlfDcrbf,
-    ];
-    let c = run_study(&opts(&[Condition::BarrierStress], &ids, 6.0), None).unwrap();
-    let v = |id| {
-        c.entry(Robot::TwoLink, Condition::BarrierStress, id)
-            .unwrap()
-            .aggregate
-            .violations
-    };
-    let entry = |id| {
-        c.entry(Robot::TwoLink, Condition::BarrierStress, id)
-            .unwrap()
-    };
-    // Plain backstepping + DCRBF crosses k_a and keeps running past it.
-    assert!(v(ControllerId::BacksteppingDcrbf) > 0);
-    let margin = |id| {
-        entry(id)
-            .aggregate
-            .min_margin
-            .iter()
-            .copied()
-            .fold(f64::INFINITY, f64::min)
-    };
-    assert!(margin(ControllerId::BacksteppingDcrbf) < 0.0);
-    // Both iBLF variants complete with 0 violations.
-    for id in [ControllerId::IblfDcrbf, ControllerId::IblfNone] {
-        assert_eq!(v(id), 0, "{}", id.name());
-        assert_eq!(entry(id).aggregate.stopped, 0, "{}", id.name());
-        assert!(margin(id) > 0.0, "{}", id.name());
+fn the_quick_study_runs_and_writes_its_outputs() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("compare");
+    let r = compare(&CompareOptions::quick(out.clone(), models()), None).unwrap();
+    for f in [
+        "report.md",
+        "metrics.json",
+        "summary.json",
+        "compare-2-link-error.png",
+        "compare-panda-pareto.svg",
+    ] {
+        assert!(out.join(f).is_file(), "{f} missing");
     }
-    // Measured: the sampled log-BLF reaches its *error* barrier k_b = k_a − k_c1
-    // early in the transient and the run is refused there (one refused sample,
-    // counted as a violation), while |x1| stays well inside k_a.
-    let log = entry(ControllerId::LogBlfDcrbf);
-    assert!(log.aggregate.violations <= 1);
-    assert!(margin(ControllerId::LogBlfDcrbf) > 0.1);
+    let md = &r.markdown;
     assert!(
-        log.aggregate.stopped == 0
-            || log
-                .runs
-                .iter()
-                .all(|r| r.outcome.starts_with("BarrierReached")),
-        "{:?}",
-        log.runs
+        md.contains("Tuned cells on an edge:") && md.contains("## Conclusions"),
+        "{md}"
     );
-}
-
-#[test]
-fn at_low_gains_the_tuned_dcrbf_tracks_better_than_no_network() {
-    let c = run_study(
-        &opts(
-            &[Condition::LowGains],
-            &[ControllerId::IblfDcrbf, ControllerId::IblfNone],
-            15.0,
-        ),
-        None,
-    )
-    .unwrap();
-    let d = rms(&c, Condition::LowGains, ControllerId::IblfDcrbf);
-    let n = rms(&c, Condition::LowGains, ControllerId::IblfNone);
-    for j in 0..2 {
-        assert!(
-            d[j] < n[j],
-            "joint {j}: DCRBF {} vs no network {}",
-            d[j],
-            n[j]
-        );
-    }
-}
-
-#[test]
-fn computed_torque_with_the_exact_model_tracks_best_without_mismatch() {
-    let ids = [
-        ControllerId::IblfDcrbf,
-        ControllerId::IblfNone,
-        ControllerId::BacksteppingDcrbf,
-        ControllerId::PdGravity,
-        ControllerId::ComputedTorque,
-    ];
-    let k = Condition::PaperGains;
-    let c = run_study(&opts(&[k], &ids, 6.0), None).unwrap();
-    let ct = rms(&c, k, ControllerId::ComputedTorque);
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    for id in &ids[..4] {
-        let other = rms(&c, k, *id);
-        assert!(
-            mean(&ct) < mean(&other),
-            "{}: {other:?} vs computed torque {ct:?}",
-            id.name()
-        );
-    }
-}
-
-#[test]
-fn tuning_never_reads_the_held_out_seeds() {
-    // Disjoint by construction: an overlap is refused.
-    assert!(SeedSets::new(vec![1, 2], vec![2, 3]).is_err());
-    let sets = SeedSets::new(vec![1, 2], vec![101, 102]).unwrap();
-    // The tuner only receives the training set; record what it evaluates.
-    let seen = Mutex::new(Vec::new());
-    let (best, means) = tune(3, &sets.training(), |p, seed| {
-        seen.lock().unwrap().push(seed);
-        (p as f64 - 1.0).abs() + seed as f64 * 1e-3
-    });
-    assert_eq!(best, 1);
-    assert_eq!(means.len(), 3);
-    let seen = seen.into_inner().unwrap();
-    assert_eq!(seen.len(), 6);
-    assert!(seen.iter().all(|s| [1, 2].contains(s)));
-    assert!(seen.iter().all(|s| !sets.held_out().contains(s)));
-}
-
-/// The edge test the report's "did not bracket the optimum" sentence uses:
-/// each grid's first point (the paper's values, or the mildest gain) is not
-/// on the aggressive edge, its last (most aggressive) point is, and an
-/// untuned controller never is.
-#[test]
-fn the_aggressive_edge_of_each_grid_is_recognised() {
-    use neurobarrier_experiments::compare::{grid, on_aggressive_edge};
-    for id in ControllerId::ALL {
-        let g = grid(id);
-        if g.len() == 1 {
-            assert!(!on_aggressive_edge(id, &g[0]), "{}", id.name());
-            continue;
-        }
-        // Exactly the points with an extreme factor are on the edge, and
-        // some point is and some is not.
-        let on: Vec<bool> = g.iter().map(|t| on_aggressive_edge(id, t)).collect();
-        assert!(
-            on.iter().any(|&x| x) && on.iter().any(|&x| !x),
-            "{}: {on:?}",
-            id.name()
-        );
-        assert!(on_aggressive_edge(id, g.last().unwrap()), "{}", id.name());
-        assert!(!on_aggressive_edge(id, &g[0]), "{}", id.name());
-    }
+    // re-rendering from metrics.json gives the same report
+    let again = neurobarrier_experiments::compare::render(&out, &models()).unwrap();
+    assert_eq!(&again, md);
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert!(s["readme"].as_array().is_some_and(|a| a.len() > 1));
+    // every law ran in every condition on both robots
+    let expect: usize = Robot::ALL
+        .iter()
+        .map(|r| Law::ALL.iter().filter(|l| l.runs_on(*r)).count() * Condition::ALL.len())
+        .sum();
+    assert_eq!(r.study.cells.len(), expect);
+    assert!(
+        !r.study.frontier.is_empty()
+            && !r.study.model_error.is_empty()
+            && !r.study.pareto.is_empty()
+    );
 }

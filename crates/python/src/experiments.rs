@@ -118,14 +118,7 @@ pub fn scaling<'py>(
 
 /// The condition's key in `compare(conditions=[...])`: its `metrics.json` name.
 fn condition_key(c: Condition) -> &'static str {
-    match c {
-        Condition::PaperGains => "paper_gains",
-        Condition::LowGains => "low_gains",
-        Condition::Mismatch => "mismatch",
-        Condition::BarrierStress => "barrier_stress",
-        Condition::Incommensurate => "incommensurate",
-        Condition::MeasurementNoise => "measurement_noise",
-    }
+    c.key()
 }
 
 /// The entries of `names` looked up in `all` by `key`; an unknown name is a
@@ -152,12 +145,11 @@ fn pick<T: Copy>(
 }
 
 /// The controller comparison study, as `cargo xtask compare` (same defaults,
-/// docs/compare.md): every controller tuned on training seeds and measured on
-/// held-out seeds, on the robots `robots` (`"2-link"`, `"panda"`; default
-/// both) under the conditions `conditions` (`"paper_gains"`, `"low_gains"`,
-/// `"mismatch"`, `"barrier_stress"`, `"incommensurate"`,
-/// `"measurement_noise"`; default all), runs of `duration_two_link` (s,
-/// default 30) and `duration_panda` (s, default 20). `models` is the models
+/// docs/compare.md): every law tuned on training scenarios and measured on
+/// held-out scenarios, on the robots `robots` (`"2-link"`, `"panda"`; default
+/// both) under the conditions `conditions` (`"nominal"`, `"near_barrier"`,
+/// `"impulsive"`, `"actuator_limits"`, `"stress"`; default all), runs of
+/// `duration_two_link` (s, default 12) and `duration_panda` (s, default 8). `models` is the models
 /// directory holding `xia2019-2link/` and `panda/` (the Python wrapper passes
 /// the shipped models by default). Writes `report.md`, `metrics.json` and the
 /// figures into `out`, replaced as a whole. Returns `{"out", "markdown",
@@ -184,9 +176,13 @@ pub fn compare<'py>(
         (
             "duration_two_link",
             duration_two_link,
-            &mut opts.duration_two_link,
+            &mut opts.sizes.duration_two_link,
         ),
-        ("duration_panda", duration_panda, &mut opts.duration_panda),
+        (
+            "duration_panda",
+            duration_panda,
+            &mut opts.sizes.duration_panda,
+        ),
     ] {
         if let Some(v) = value {
             if !(v.is_finite() && v > opts.window_start) {

@@ -1,32 +1,17 @@
-//! The controller comparison study (`cargo xtask compare`, issue 13;
-//! design in `docs/compare.md`): controllers × conditions × noise seeds on
-//! the paper's 2-link arm and the 7-DOF Panda, every learning parameter
-//! tuned by a small stated grid on *training* seeds for one objective, the
-//! results reported on *held-out* seeds.
+//! The controller comparison study (`cargo xtask compare`, issues 13 and
+//! 24; design in `docs/compare.md`): every law of [`Law`] on the paper's
+//! 2-link arm and the 7-DOF Panda, on scenarios drawn from a stated
+//! distribution ([`scenarios`]), tuned by the stats crate's bracketing
+//! Nelder–Mead on *training* scenarios, and measured on *held-out*
+//! scenarios under every [`Condition`], with bootstrap intervals, paired
+//! tests with Holm's correction and TOST ([`analysis`]), Pareto fronts,
+//! a sampling-rate and delay frontier and a model-error sweep ([`run`]).
 //!
-//! * Controllers ([`ControllerId`]): iBLF + DCRBF, iBLF + conventional RBF
-//!   (2-link only: `2^{4n}` nodes do not fit for the Panda), both with and
-//!   without input normalisation (`network.input_normalisation`), the
-//!   regressor-scale-matched RBF (paper gains only; scale from
-//!   [`crate::paper::approx_samples::regressor_stats`]), iBLF without a network,
-//!   log-BLF + DCRBF, plain backstepping + DCRBF, and the model-based
-//!   references computed torque and PD + gravity compensation
-//!   ([`sim::model_based`]).
-//! * Conditions ([`Condition`]): the paper's gains, low gains, a 30 %
-//!   payload mismatch, the barrier stress, an incommensurate disturbance,
-//!   measurement noise.
-//! * Tuning ([`tune`]): the grid of [`grid`] on [`TrainingSeeds`] for
-//!   `J = mean_i RMS e_i + λ ∫ Σ τ_i² dt` ([`CompareOptions::effort_penalty`]);
-//!   [`TrainingSeeds`] can only be taken from a [`SeedSets`], whose two sets
-//!   are disjoint by construction, so tuning cannot read a held-out seed.
-//!
-//! Every run goes through [`crate::harness::run_scenario`] (a scenario built with
-//! [`sim::Scenario::from_config`]); the runs of one phase are spread over
-//! rayon's pool. [`compare`] writes `report.md`, `metrics.json` and the
-//! figures ([`crate::compare::report`]) into one [`sim::output::StagedDir`].
-//!
-//! Modules: [`study`] (the design and the result types), [`run`] (the
-//! runs and the tuning), [`report`] (`report.md`, `metrics.json`, figures).
+//! Modules: [`design`] (robots, laws, conditions, sizes, options),
+//! [`scenarios`] (the distribution and the sampler), [`simulate`] (one
+//! run and the stability screen), [`run`] (the phases), [`analysis`] (the
+//! statistics), [`report`] (`report.md`, `metrics.json`, figures) and
+//! [`conclusions`] (the generated answers).
 
 use std::path::PathBuf;
 
@@ -34,19 +19,51 @@ use anyhow::Result;
 
 use crate::harness::{Progress, output};
 
+pub mod analysis;
+pub mod conclusions;
+pub mod design;
 pub mod report;
 pub mod run;
-pub mod study;
+pub mod scenarios;
+pub mod simulate;
 
-pub use run::{
-    aggregate, condition_config, controller_config, input_ranges, measure, regressor_ratio,
-    run_study, tune,
-};
-pub use study::{
-    Aggregate, CT_OMEGAS, CompareOptions, Comparison, Condition, ControllerId, Entry, K2_FACTORS,
-    PD_FACTORS, Q_FACTORS, RegressorScale, Robot, RunResult, SeedSets, THETA_FACTORS,
-    TrainingSeeds, Tuning, grid, on_aggressive_edge, set_text,
-};
+/// `f64` fields that may be NaN: `metrics.json` writes NaN as `null`
+/// (serde_json), and reading back turns `null` into NaN again.
+pub(crate) mod nan {
+    use serde::{Deserialize, Deserializer};
+
+    /// `null` → NaN, a number → itself.
+    pub fn de<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+        Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+    }
+}
+
+pub use design::{CompareOptions, Condition, Law, Robot, Sizes};
+pub use run::{Study, run_study};
+pub use scenarios::{Distribution, ScenarioSets, TrainingScenarios, Variant};
+
+/// Re-renders `report.md`, `summary.json` and the figures of a study
+/// already written to `dir` from its `metrics.json` (no simulation):
+/// the same outputs a run writes, from the same results.
+///
+/// # Errors
+/// If `metrics.json` cannot be read or parsed, or an output cannot be written.
+pub fn render(dir: &std::path::Path, models_dir: &std::path::Path) -> Result<String> {
+    use anyhow::Context as _;
+    let path = dir.join("metrics.json");
+    let text =
+        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+    let study: Study = serde_json::from_value(v["study"].clone())
+        .with_context(|| format!("{}: `study` is not a study's results", path.display()))?;
+    let markdown = report::markdown(&study);
+    plot::atomic::write(&dir.join("report.md"), markdown.as_bytes())?;
+    let summary = report::summary_json(&study, models_dir)?;
+    plot::atomic::write(&dir.join("summary.json"), summary.as_bytes())?;
+    report::figures(dir, &study)?;
+    Ok(markdown)
+}
 
 /// What [`compare`] ran and wrote.
 #[derive(Debug, Clone)]
@@ -56,27 +73,31 @@ pub struct CompareResult {
     /// `report.md`'s text.
     pub markdown: String,
     /// The results.
-    pub comparison: Comparison,
+    pub study: Study,
 }
 
 /// Runs the study ([`run_study`]) and writes `report.md`, `metrics.json`
-/// (with provenance) and the figures `compare-<robot>.{png,svg}` into
+/// (with provenance), `summary.json` (what the README's block is checked
+/// against), the figures and the plants' URDFs (`urdf/`) into
 /// `opts.out`, replaced as a whole ([`sim::output::StagedDir`]).
 ///
 /// # Errors
 /// As [`run_study`], or if an output cannot be written.
 pub fn compare(opts: &CompareOptions, progress: Option<Progress<'_>>) -> Result<CompareResult> {
     let stage = output::begin(&opts.out, &[])?;
-    let comparison = run_study(opts, progress)?;
-    let markdown = report::markdown(&comparison);
+    let urdf = stage.path().join("urdf");
+    let study = run_study(opts, &urdf, progress)?;
+    let markdown = report::markdown(&study);
     output::write_file(&stage, "report.md", markdown.as_bytes())?;
-    let json = report::metrics_json(&comparison, &opts.models_dir)?;
+    let json = report::metrics_json(&study, &opts.models_dir)?;
     output::write_file(&stage, "metrics.json", json.as_bytes())?;
-    report::figures(stage.path(), &comparison)?;
+    let summary = report::summary_json(&study, &opts.models_dir)?;
+    output::write_file(&stage, "summary.json", summary.as_bytes())?;
+    report::figures(stage.path(), &study)?;
     output::commit(stage)?;
     Ok(CompareResult {
         out: opts.out.clone(),
         markdown,
-        comparison,
+        study,
     })
 }

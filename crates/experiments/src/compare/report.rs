@@ -1,368 +1,349 @@
-//! The outputs of the comparison study ([`crate::compare`](mod@crate::compare)): `report.md`
-//! (one table per robot and condition, the tuned parameters, the regressor
-//! scale and a conclusions section whose every sentence is chosen by
-//! comparing the measured values, [`conclusions`]), `metrics.json` (the
-//! whole [`Comparison`] with provenance) and the figures (tracking error
-//! against torque effort per controller; minimum barrier margin per
-//! condition). Pure functions of the results except [`figures`], which
-//! writes through `plot::log_axis::write_panels` (atomic).
+//! The outputs of the comparison study: `report.md` (the design, the
+//! tuning, per robot and condition the summaries with intervals, the paired
+//! comparisons, the Pareto hypervolumes, the frontier, the model-error
+//! sweep and the generated conclusions), `metrics.json` (the whole
+//! [`Study`] plus the summaries, pairs and conclusions, with provenance)
+//! and the figures. Pure functions of the results except [`figures`].
 
+use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::Result;
-use plot::log_axis::{Panel, Series, write_panels};
+use plot::log_axis::{LegendCorner, Panel, Series, write_panels};
 
-use crate::compare::study::{Comparison, Condition, ControllerId, Entry, Robot};
-use crate::harness::format::{markdown_table, num, per_joint};
+use crate::compare::analysis::{Ci, Pair, Summary, compare_pairs, summarise};
+use crate::compare::conclusions::{Conclusions, conclude};
+use crate::compare::design::{Condition, Law, Robot};
+use crate::compare::run::Study;
+use crate::harness::format::{markdown_table, num};
 
-fn robots(c: &Comparison) -> Vec<Robot> {
-    c.durations.iter().map(|(r, _)| *r).collect()
+/// `mean [lo, hi]`.
+pub fn ci_text(c: &Ci) -> String {
+    if !c.mean.is_finite() {
+        return "—".into();
+    }
+    format!("{} [{}, {}]", num(c.mean), num(c.lo), num(c.hi))
 }
 
-fn conditions(c: &Comparison, r: Robot) -> Vec<Condition> {
-    let mut v: Vec<Condition> = Vec::new();
-    for e in c.entries.iter().filter(|e| e.robot == r) {
-        if !v.contains(&e.condition) {
-            v.push(e.condition);
+/// The robots of the study, in order.
+pub fn robots(s: &Study) -> Vec<Robot> {
+    let mut v = Vec::new();
+    for c in &s.cells {
+        if !v.contains(&c.robot) {
+            v.push(c.robot);
         }
     }
     v
 }
 
-fn entries(c: &Comparison, r: Robot, k: Condition) -> Vec<&Entry> {
-    c.entries
-        .iter()
-        .filter(|e| e.robot == r && e.condition == k)
-        .collect()
+/// The conditions of `r`, in order.
+pub fn conditions(s: &Study, r: Robot) -> Vec<Condition> {
+    let mut v = Vec::new();
+    for c in s.cells.iter().filter(|c| c.robot == r) {
+        if !v.contains(&c.condition) {
+            v.push(c.condition);
+        }
+    }
+    v
 }
 
-/// The table of one robot in one condition (held-out seeds).
-pub fn condition_table(c: &Comparison, r: Robot, k: Condition) -> String {
-    let rows: Vec<Vec<String>> = entries(c, r, k)
+/// Every cell's summary.
+pub fn summaries(s: &Study) -> Vec<Summary> {
+    s.cells.iter().map(summarise).collect()
+}
+
+fn summary_table(sums: &[&Summary]) -> String {
+    let rows: Vec<Vec<String>> = sums
         .iter()
-        .map(|e| {
-            let a = &e.aggregate;
-            let stopped = if a.stopped > 0 {
-                format!(" ({} of {} stopped)", a.stopped, a.runs)
+        .map(|m| {
+            let name = if m.unstable > 0 {
+                format!(
+                    "{} (**{} of {} unstable**, {} stopped)",
+                    m.law.name(),
+                    m.unstable,
+                    m.runs,
+                    m.stopped
+                )
             } else {
-                String::new()
+                m.law.name().into()
             };
             vec![
-                format!("{}{stopped}", e.controller.name()),
-                per_joint(&a.rms_e),
-                per_joint(&a.max_abs_e),
-                a.violations.to_string(),
-                per_joint(&a.min_margin),
-                per_joint(&a.max_abs_tau),
-                num(a.int_tau2),
-                num(a.step_ns / 1e3),
-                num(a.objective),
+                name,
+                ci_text(&m.rms_e),
+                ci_text(&m.rms_e_transient),
+                ci_text(&m.effort_g),
+                ci_text(&m.effort_dot),
+                ci_text(&m.peak_tau),
+                num(m.min_margin_ratio),
+                ci_text(&m.near_barrier_s),
+                format!("{} ({} runs)", m.violations, m.runs_violating),
+                ci_text(&m.saturated),
             ]
         })
         .collect();
     markdown_table(
         &[
-            "controller",
-            "RMS e (rad)",
-            "max |e| (rad)",
+            "law",
+            "RMS e steady (rad)",
+            "RMS e 0–t0 (rad)",
+            "∫‖τ−G‖² dt",
+            "∫‖τ̇‖² dt",
+            "peak |τ| (N·m)",
+            "min margin/k_a",
+            "near barrier (s)",
             "violations",
-            "min margin (rad)",
-            "max |τ| (N·m)",
-            "∫Στ² dt (N²m²s)",
-            "step (µs, median)",
-            "J",
+            "saturated",
         ],
         &rows,
     )
 }
 
-/// The tuned parameters of every entry, with the training objective of
-/// every grid point.
-pub fn tuning_table(c: &Comparison) -> String {
-    let rows: Vec<Vec<String>> = c
-        .entries
+fn pair_table(pairs: &[&Pair]) -> String {
+    let rows: Vec<Vec<String>> = pairs
         .iter()
-        .map(|e| {
+        .map(|p| {
             vec![
-                e.robot.name().into(),
-                e.condition.name().into(),
-                e.controller.name().into(),
-                e.parameters.clone(),
-                if e.training_objective.is_empty() {
-                    "not tuned".into()
+                p.law.name().into(),
+                p.n.to_string(),
+                ci_text(&p.difference),
+                format!("{:+.1} %", 100.0 * p.relative),
+                num(p.p),
+                num(p.p_holm),
+                format!(
+                    "{} (p = {}, ±{})",
+                    if p.equivalent {
+                        "equivalent"
+                    } else {
+                        "not shown"
+                    },
+                    num(p.p_tost),
+                    num(p.margin)
+                ),
+            ]
+        })
+        .collect();
+    markdown_table(
+        &[
+            "law (x) − iBLF + DCRBF (y)",
+            "paired n",
+            "mean x − y (rad) [95 % BCa]",
+            "relative",
+            "Wilcoxon p",
+            "Holm p",
+            "TOST",
+        ],
+        &rows,
+    )
+}
+
+/// `report.md`.
+pub fn markdown(s: &Study) -> String {
+    let sums = summaries(s);
+    let pairs = compare_pairs(s, Law::IblfDcrbf, s.tost_margin);
+    let concl = conclude(s, &sums, &pairs);
+    let mut o = String::new();
+    let sz = &s.sizes;
+    let _ = writeln!(o, "# Controller comparison (issue 24)\n");
+    let _ = writeln!(
+        o,
+        "Every number below is measured on the **held-out** scenarios ({} per robot, drawn from the distribution of docs/compare.md, one noise seed each), except the tuning table's J (training scenarios, {} per robot). Runs: {} s (2-link), {} s (Panda); steady window [{}, end] s, transient window [0, {}) s. {} simulations in {:.0} s on {} threads.\n",
+        sz.held_out,
+        sz.training,
+        sz.duration_two_link,
+        sz.duration_panda,
+        s.window_start,
+        s.window_start,
+        s.runs,
+        s.wall_s,
+        s.threads
+    );
+    let _ = writeln!(o, "## Conclusions (generated from the statistics)\n");
+    for line in concl.lines() {
+        let _ = writeln!(o, "- {line}");
+    }
+    let _ = writeln!(o);
+    let _ = writeln!(o, "## Tuning\n");
+    let on_edge: usize = s.tuned.iter().filter(|t| !t.on_edge.is_empty()).count();
+    let widenings: usize = s.tuned.iter().map(|t| t.widenings.len()).sum();
+    let _ = writeln!(
+        o,
+        "Every law: the stats crate's Nelder–Mead on log-scaled parameters, {} evaluations of J = mean over the training scenarios of ½(RMS e steady + RMS e transient) (mean over joints), nominal condition; a point where any training run stops, diverges (mean RMS e > 0.5 rad) or has |e| growing at the end is unstable (J = ∞, never chosen). **Tuned cells on an edge: {on_edge} of {}. Widenings: {widenings}.**\n",
+        sz.budget,
+        s.tuned.len()
+    );
+    let rows: Vec<Vec<String>> = s
+        .tuned
+        .iter()
+        .map(|t| {
+            vec![
+                t.robot.name().into(),
+                t.law.name().into(),
+                t.names
+                    .iter()
+                    .zip(&t.best)
+                    .map(|(n, v)| format!("{n} = {}", num(*v)))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                num(t.j),
+                format!("{} ({} unstable)", t.evaluations, t.unstable),
+                if t.widenings.is_empty() {
+                    "none".into()
                 } else {
-                    e.training_objective
-                        .iter()
-                        .map(|x| num(*x))
-                        .collect::<Vec<_>>()
-                        .join(", ")
+                    t.widenings.join("; ")
+                },
+                if t.on_edge.is_empty() {
+                    "inside".into()
+                } else {
+                    t.on_edge.join("; ")
                 },
             ]
         })
         .collect();
-    markdown_table(
+    o.push_str(&markdown_table(
         &[
             "robot",
-            "condition",
-            "controller",
-            "chosen parameters",
-            "training J per grid point",
+            "law",
+            "chosen",
+            "training J (rad)",
+            "evaluations",
+            "widenings",
+            "edge",
         ],
         &rows,
-    )
-}
-
-fn rms(e: &Entry) -> f64 {
-    if e.aggregate.stopped > 0 {
-        f64::INFINITY
-    } else {
-        e.aggregate.mean_rms_e()
-    }
-}
-
-/// The conclusions, one sentence per finding, each chosen by comparing the
-/// measured values of `c` (so the text cannot drift from the numbers).
-pub fn conclusions(c: &Comparison) -> Vec<String> {
-    let mut out = Vec::new();
-    let get = |r, k, id| c.entry(r, k, id);
-    for r in robots(c) {
-        for k in conditions(c, r) {
-            let es = entries(c, r, k);
-            if let Some(best) = es
+    ));
+    for r in robots(s) {
+        for c in conditions(s, r) {
+            let _ = writeln!(o, "\n## {} — {}\n", r.name(), c.name());
+            let cs: Vec<&Summary> = sums
                 .iter()
-                .filter(|e| rms(e).is_finite())
-                .min_by(|a, b| rms(a).total_cmp(&rms(b)))
-            {
-                out.push(format!(
-                    "{} / {}: the lowest mean RMS e is {}'s, {} rad.",
-                    r.name(),
-                    k.name(),
-                    best.controller.name(),
-                    num(rms(best))
-                ));
+                .filter(|m| m.robot == r && m.condition == c)
+                .collect();
+            o.push_str(&summary_table(&cs));
+            let ps: Vec<&Pair> = pairs
+                .iter()
+                .filter(|p| p.robot == r && p.condition == c)
+                .collect();
+            if !ps.is_empty() {
+                let _ = writeln!(
+                    o,
+                    "\nPaired against iBLF + DCRBF on the same scenarios (steady RMS e; Holm within this table; TOST margin ±{} % of iBLF + DCRBF's mean):\n",
+                    100.0 * s.tost_margin
+                );
+                o.push_str(&pair_table(&ps));
             }
         }
     }
-    {
-        use crate::compare::study::on_aggressive_edge;
-        let tuned: Vec<&Entry> = c
-            .entries
+    if !s.pareto.is_empty() {
+        let _ = writeln!(
+            o,
+            "\n## Pareto fronts\n\nEach law's main gain (the first tuned parameter) times {:?} of its tuned value, on the first {} held-out scenarios; error = ½(steady + transient RMS e), effort = ∫‖τ − G(q)‖² dt. Hypervolume in (log10 error, log10 effort) against a reference point common to the robot and condition (larger is better); points with an unstable run are excluded.\n",
+            sz.pareto_factors, sz.sweep_scenarios
+        );
+        let rows: Vec<Vec<String>> = s
+            .pareto
             .iter()
-            .filter(|e| crate::compare::study::grid(e.controller).len() > 1)
+            .map(|p| {
+                vec![
+                    p.robot.name().into(),
+                    p.condition.key().into(),
+                    p.law.name().into(),
+                    num(p.hypervolume),
+                    format!("{} of {}", p.front.len(), p.points.len()),
+                    p.points.iter().filter(|q| q.unstable).count().to_string(),
+                ]
+            })
             .collect();
-        let edge = tuned
+        o.push_str(&markdown_table(
+            &[
+                "robot",
+                "condition",
+                "law",
+                "hypervolume",
+                "front points",
+                "unstable points",
+            ],
+            &rows,
+        ));
+    }
+    if !s.frontier.is_empty() {
+        let _ = writeln!(
+            o,
+            "\n## Sampling-rate and delay frontier\n\nLargest controller period on the 0.5 ms grid in [0.5, 10] ms, and largest measurement delay (samples at the scenario's period, [0, 64]), at which the law at its tuned point completes, passes the stability screen and has 0 violations on two held-out scenarios (bisection, monotonicity assumed).\n"
+        );
+        let rows: Vec<Vec<String>> = s
+            .frontier
             .iter()
-            .filter(|e| on_aggressive_edge(e.controller, &e.tuning))
-            .count();
-        if edge > 0 {
-            out.push(format!(
-                "In {edge} of {} tuned (robot, condition, controller) cells the chosen point lies on the grid's \
-                 aggressive edge (largest Q or k2, smallest θ, or largest model-based gain): there the grid did not \
-                 bracket the optimum, and the tuned rows are what this grid reaches, not the best each law can do.",
-                tuned.len()
-            ));
-        }
-    }
-    let r = Robot::TwoLink;
-    let pg = Condition::PaperGains;
-    if let (Some(d), Some(b)) = (
-        get(r, pg, ControllerId::IblfDcrbf),
-        get(r, pg, ControllerId::IblfRbf),
-    ) {
-        out.push(format!(
-            "2-link, paper gains: the tuned DCRBF's mean RMS e ({} rad) is {} the tuned conventional RBF's ({} rad).",
-            num(rms(d)),
-            cmp_word(rms(d), rms(b)),
-            num(rms(b))
+            .map(|f| {
+                vec![
+                    f.robot.name().into(),
+                    f.law.name().into(),
+                    f.max_period_ms.map_or("< 0.5".into(), num),
+                    f.max_delay.map_or("none".into(), |d| d.to_string()),
+                ]
+            })
+            .collect();
+        o.push_str(&markdown_table(
+            &["robot", "law", "max period (ms)", "max delay (samples)"],
+            &rows,
         ));
     }
-    if let (Some(d), Some(m), Some(s)) = (
-        get(r, pg, ControllerId::IblfDcrbfPaper),
-        get(r, pg, ControllerId::IblfRbfMatched),
-        c.regressor_scale.as_ref(),
-    ) {
-        let verdict = if rms(d) < 0.9 * rms(m) {
-            "the DCRBF still beats the conventional RBF by more than 10 %"
-        } else {
-            "the DCRBF does not beat the conventional RBF (less than 10 % apart or worse)"
-        };
-        out.push(format!(
-            "At the paper's Q, θ, with the RBF's gain scaled by the measured regressor scale ‖S′‖²/‖S‖² = {} (Q × r, θ / r), its mean RMS e is {} rad against the DCRBF's {} rad: {verdict} once the regressor scale is matched.",
-            num(s.ratio),
-            num(rms(m)),
-            num(rms(d))
-        ));
-    }
-    for r in robots(c) {
-        for k in [Condition::PaperGains, Condition::LowGains] {
-            if let (Some(d), Some(n)) = (
-                get(r, k, ControllerId::IblfDcrbf),
-                get(r, k, ControllerId::IblfNone),
-            ) {
-                let joints = d
-                    .aggregate
-                    .rms_e
+    if !s.model_error.is_empty() {
+        let _ = writeln!(
+            o,
+            "\n## Model-error sweep\n\nPlant only: an extra payload (fraction of the arm's mass, at the tool) and every link's mass and inertia scaled; the model-based laws keep the nominal model; computed torque's ω retuned at each point on the training scenarios ({} evaluations). Mean steady RMS e [95 % BCa] over the first {} held-out scenarios.\n",
+            sz.ct_budget, sz.sweep_scenarios
+        );
+        let rows: Vec<Vec<String>> = s
+            .model_error
+            .iter()
+            .map(|m| {
+                let st: Vec<f64> = m
+                    .runs
                     .iter()
-                    .zip(&n.aggregate.rms_e)
-                    .filter(|(a, b)| a < b)
-                    .count();
-                out.push(format!(
-                    "{} / {}: the tuned DCRBF's RMS e is below the tuned no-network iBLF's on {} of {} joints (mean {} vs {} rad).",
-                    r.name(),
-                    k.name(),
-                    joints,
-                    d.aggregate.rms_e.len(),
-                    num(rms(d)),
-                    num(rms(n))
-                ));
-            }
-        }
-        let k = Condition::BarrierStress;
-        let es = entries(c, r, k);
-        if !es.is_empty() {
-            let margin = |e: &Entry| {
-                e.aggregate
-                    .min_margin
-                    .iter()
-                    .copied()
-                    .fold(f64::INFINITY, f64::min)
-            };
-            let names = |f: &dyn Fn(&Entry) -> bool| {
-                let v: Vec<&str> = es
-                    .iter()
-                    .filter(|e| f(e))
-                    .map(|e| e.controller.name())
+                    .filter(|r| r.unstable.is_none())
+                    .map(|r| r.rms_e)
                     .collect();
-                if v.is_empty() {
-                    "none".to_owned()
-                } else {
-                    v.join(", ")
-                }
-            };
-            let crossed = names(&|e| margin(e) <= 0.0);
-            let refused = names(&|e| e.aggregate.stopped > 0);
-            let iblf_ok = es
-                .iter()
-                .filter(|e| e.controller.has_barrier() && e.controller != ControllerId::LogBlfDcrbf)
-                .all(|e| e.aggregate.violations == 0 && e.aggregate.stopped == 0);
-            out.push(format!(
-                "{} / barrier stress: the position crossed k_a under {crossed}; runs stopped by a controller's barrier refusal: {refused}; every iBLF variant {}.",
-                r.name(),
-                if iblf_ok {
-                    "completed with 0 violations"
-                } else {
-                    "did not complete inside the barrier"
-                }
-            ));
-        }
-        let k = Condition::Mismatch;
-        if let (Some(ct), Some(d)) = (
-            get(r, k, ControllerId::ComputedTorque),
-            get(r, k, ControllerId::IblfDcrbf),
-        ) {
-            out.push(format!(
-                "{} / 30 % payload mismatch: computed torque on the nominal model reaches a mean RMS e of {} rad, {} the adaptive iBLF + DCRBF's {} rad.",
-                r.name(),
-                num(rms(ct)),
-                cmp_word(rms(ct), rms(d)),
-                num(rms(d))
-            ));
-        }
-    }
-    out
-}
-
-fn cmp_word(a: f64, b: f64) -> &'static str {
-    if a < b {
-        "below"
-    } else if a > b {
-        "above"
-    } else {
-        "equal to"
-    }
-}
-
-/// `report.md`.
-pub fn markdown(c: &Comparison) -> String {
-    let mut s = String::from("# Controller comparison study\n\n");
-    s.push_str(
-        "Generated by `cargo xtask compare` (design: docs/compare.md). Every number below is \
-         measured on the **held-out** seeds; the learning parameters were chosen on the \
-         training seeds only.\n\n",
-    );
-    let dur: Vec<String> = c
-        .durations
-        .iter()
-        .map(|(r, d)| format!("{} {} s", r.name(), num(*d)))
-        .collect();
-    s.push_str(&format!(
-        "- Sizes: {} simulations in {} s wall time on {} threads; durations {}; metrics window from {} s to the end.\n",
-        c.runs,
-        num(c.wall_s),
-        c.threads,
-        dur.join(", "),
-        num(c.window_start)
-    ));
-    s.push_str(&format!(
-        "- Seeds: training {:?}, held out {:?} (disjoint).\n",
-        c.seeds.training().seeds(),
-        c.seeds.held_out()
-    ));
-    s.push_str(&format!(
-        "- Objective: J = mean over joints of RMS e (window) + λ ∫Σ τ² dt with λ = {} rad/(N²·m²·s); a run that stops early has J = ∞.\n",
-        num(c.effort_penalty)
-    ));
-    {
-        use crate::compare::study::{
-            CT_OMEGAS, K2_FACTORS, PD_FACTORS, Q_FACTORS, THETA_FACTORS, set_text,
-        };
-        s.push_str(&format!(
-            "- Grid (training seeds): network controllers Q × {} × θ × {}; laws without a network k2 × {}; \
-             computed torque ω ∈ {} rad/s (Kp = ω², Kd = 2ω); PD + gravity f·(Kp, Kd) = f·(k1·k2, k2), \
-             f ∈ {}; the matched RBF and the paper's DCRBF are not tuned.\n",
-            set_text(&Q_FACTORS),
-            set_text(&THETA_FACTORS),
-            set_text(&K2_FACTORS),
-            set_text(&CT_OMEGAS),
-            set_text(&PD_FACTORS)
+                let un = m.runs.len() - st.len();
+                vec![
+                    m.robot.name().into(),
+                    num(m.payload),
+                    num(m.inertia),
+                    m.law.name().into(),
+                    m.params
+                        .iter()
+                        .map(|x| num(*x))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    ci_text(&Ci::of(&st)),
+                    un.to_string(),
+                ]
+            })
+            .collect();
+        o.push_str(&markdown_table(
+            &[
+                "robot",
+                "payload",
+                "inertia",
+                "law",
+                "parameters",
+                "RMS e (rad)",
+                "unstable",
+            ],
+            &rows,
         ));
     }
-    if let Some(r) = &c.regressor_scale {
-        s.push_str(&format!(
-            "- Regressor scale (2-link, paper settings): ‖S′‖²/‖S‖² = {} over {} samples of the iBLF + DCRBF run (training seed {}); the matched RBF uses Q × {} and θ / {}.\n",
-            num(r.ratio),
-            r.samples,
-            r.seed,
-            num(r.ratio),
-            num(r.ratio)
-        ));
-    }
-    s.push_str(
-        "\nColumns: RMS e is the mean over seeds per joint (j1 / j2 / …) over the window; max |e|, \
-         min margin (k_a − |x1 − c|) and max |τ| are extremes over the whole runs and seeds; \
-         violations count samples at or past k_a summed over seeds; ∫Στ² dt and the median step \
-         time are means over seeds.\n\n## Conclusions\n\n",
-    );
-    for line in conclusions(c) {
-        s.push_str(&format!("- {line}\n"));
-    }
-    for r in robots(c) {
-        for k in conditions(c, r) {
-            s.push_str(&format!("\n## {} — {}\n\n", r.name(), k.name()));
-            s.push_str(&condition_table(c, r, k));
-        }
-    }
-    s.push_str("\n## Tuned parameters\n\n");
-    s.push_str(&tuning_table(c));
-    s
+    o
 }
 
-/// `metrics.json`: the whole comparison plus provenance (command, version,
-/// git commit and dirty state of `models_dir`'s repository, time).
+/// `metrics.json`: provenance, the study, the summaries, the pairs and the
+/// conclusions.
 ///
 /// # Errors
 /// If serialisation fails.
-pub fn metrics_json(c: &Comparison, models_dir: &Path) -> Result<String> {
+pub fn metrics_json(s: &Study, models_dir: &Path) -> Result<String> {
+    let sums = summaries(s);
+    let pairs = compare_pairs(s, Law::IblfDcrbf, s.tost_margin);
+    let concl: Conclusions = conclude(s, &sums, &pairs);
     let v = serde_json::json!({
         "provenance": {
             "command": "cargo xtask compare",
@@ -371,90 +352,244 @@ pub fn metrics_json(c: &Comparison, models_dir: &Path) -> Result<String> {
             "git_dirty": sim::output::git_dirty(models_dir),
             "written_utc": sim::output::utc_now(),
         },
-        "comparison": c,
+        "study": s,
+        "summaries": sums,
+        "pairs": pairs,
+        "conclusions": concl,
     });
     Ok(serde_json::to_string_pretty(&v)? + "\n")
 }
 
-/// The figures `compare-<robot>.{png,svg}`: left, mean RMS e against mean
-/// ∫Στ² dt, one series per controller (one point per condition); right,
-/// the minimum barrier margin (min over joints) per condition index.
+/// The law's fixed colour and marker index (plot's 14-entry palette).
+fn colour(l: Law) -> usize {
+    Law::ALL.iter().position(|x| *x == l).unwrap_or(0)
+}
+
+/// The figures: `compare-<robot>-error.{png,svg}` (small multiples, one
+/// panel per condition: each law's mean steady RMS e and its interval ends
+/// as open markers at its own x, no lines across laws or conditions;
+/// unstable cells drawn at the top in their own "unstable" series),
+/// `compare-<robot>-pareto.{png,svg}` (per condition, each law's sweep:
+/// error against log10 effort, the sweep joined in gain order; unstable
+/// points excluded and counted in the legend).
 ///
 /// # Errors
 /// If a file cannot be written.
-pub fn figures(dir: &Path, c: &Comparison) -> Result<()> {
-    for r in robots(c) {
-        let conds = conditions(c, r);
-        let mut effort = Vec::new();
-        let mut margin = Vec::new();
-        for (i, id) in ControllerId::ALL.iter().enumerate() {
-            let es: Vec<&Entry> = c
-                .entries
+pub fn figures(dir: &Path, s: &Study) -> Result<()> {
+    let sums = summaries(s);
+    for r in robots(s) {
+        let mut panels = Vec::new();
+        for c in conditions(s, r) {
+            let cs: Vec<&Summary> = sums
                 .iter()
-                .filter(|e| e.robot == r && e.controller == *id)
+                .filter(|m| m.robot == r && m.condition == c)
                 .collect();
-            if es.is_empty() {
-                continue;
+            let top = cs
+                .iter()
+                .map(|m| m.rms_e.hi)
+                .filter(|x| x.is_finite())
+                .fold(1e-6, f64::max)
+                * 3.0;
+            let mut series = Vec::new();
+            let mut unstable = Vec::new();
+            for (i, m) in cs.iter().enumerate() {
+                let x = i as f64 + 1.0;
+                if m.unstable > 0 {
+                    unstable.push((x, top));
+                }
+                if m.rms_e.mean.is_finite() {
+                    series.push(Series {
+                        label: m.law.name().into(),
+                        colour: colour(m.law),
+                        points: vec![(x, m.rms_e.mean), (x, m.rms_e.lo), (x, m.rms_e.hi)],
+                        hollow: true,
+                    });
+                }
             }
-            effort.push(Series {
-                label: id.name().into(),
-                colour: i,
-                points: es
-                    .iter()
-                    .map(|e| (e.aggregate.int_tau2, e.aggregate.mean_rms_e()))
-                    .collect(),
-                hollow: true,
-            });
-            margin.push(Series {
-                label: id.name().into(),
-                colour: i,
-                points: es
-                    .iter()
-                    .filter_map(|e| {
-                        let k = conds.iter().position(|k| *k == e.condition)?;
-                        let m = e
-                            .aggregate
-                            .min_margin
-                            .iter()
-                            .copied()
-                            .fold(f64::INFINITY, f64::min);
-                        Some((k as f64, m))
-                    })
-                    .collect(),
-                hollow: false,
+            if !unstable.is_empty() {
+                series.push(Series {
+                    label: "≥ 1 run unstable (drawn at top)".into(),
+                    colour: 13,
+                    points: unstable,
+                    hollow: true,
+                });
+            }
+            panels.push(Panel {
+                title: format!("{} — {}: mean and 95 % interval", r.name(), c.name()),
+                x_label: "law (legend order)".into(),
+                y_label: "steady RMS e (rad)".into(),
+                log_y: true,
+                series,
+                hlines: Vec::new(),
+                integer_x: true,
+                legend: LegendCorner::Outside,
             });
         }
-        let names: Vec<String> = conds
-            .iter()
-            .enumerate()
-            .map(|(i, k)| format!("{i} {}", k.short_name()))
-            .collect();
-        write_panels(
-            dir,
-            &format!("compare-{}", r.name()),
-            &[
-                Panel {
-                    title: format!("{}: tracking vs torque effort (held-out mean)", r.name()),
-                    x_label: "∫Στ² dt (N²·m²·s)".into(),
-                    y_label: "mean RMS e (rad)".into(),
-                    log_y: true,
-                    series: effort,
-                    hlines: Vec::new(),
-                    integer_x: false,
-                    legend: plot::log_axis::LegendCorner::LowerRight,
-                },
-                Panel {
-                    title: format!("{}: min barrier margin per condition", r.name()),
-                    x_label: format!("condition ({})", names.join(", ")),
-                    y_label: "min k_a − |x1 − c| (rad)".into(),
-                    log_y: false,
-                    series: margin,
-                    hlines: vec![(0.0, "barrier".into())],
-                    integer_x: true,
-                    legend: plot::log_axis::LegendCorner::UpperLeft,
-                },
-            ],
-        )?;
+        write_panels(dir, &format!("compare-{}-error", r.name()), &panels)?;
+        let mut panels = Vec::new();
+        for c in Condition::ALL {
+            let ls: Vec<_> = s
+                .pareto
+                .iter()
+                .filter(|p| p.robot == r && p.condition == c)
+                .collect();
+            if ls.is_empty() {
+                continue;
+            }
+            let series = ls
+                .iter()
+                .map(|p| {
+                    let un = p.points.iter().filter(|q| q.unstable).count();
+                    Series {
+                        label: if un > 0 {
+                            format!("{} ({un} unstable)", p.law.name())
+                        } else {
+                            p.law.name().into()
+                        },
+                        colour: colour(p.law),
+                        points: p
+                            .points
+                            .iter()
+                            .filter(|q| !q.unstable && q.effort > 0.0)
+                            .map(|q| (q.effort.log10(), q.error))
+                            .collect(),
+                        hollow: false,
+                    }
+                })
+                .collect();
+            panels.push(Panel {
+                title: format!(
+                    "{} — {}: error against effort (main-gain sweep)",
+                    r.name(),
+                    c.name()
+                ),
+                x_label: "log10 ∫‖τ − G(q)‖² dt (N²·m²·s)".into(),
+                y_label: "½(steady + transient RMS e) (rad)".into(),
+                log_y: true,
+                series,
+                hlines: Vec::new(),
+                integer_x: false,
+                legend: LegendCorner::Outside,
+            });
+        }
+        if !panels.is_empty() {
+            write_panels(dir, &format!("compare-{}-pareto", r.name()), &panels)?;
+        }
     }
     Ok(())
+}
+
+/// The README's generated summary of the study: one line per sentence,
+/// from the study's own statistics (the README's block between
+/// `<!-- compare-summary:begin -->` and `<!-- compare-summary:end -->` is
+/// these lines, checked by `crates/experiments/tests/readme_summary.rs`
+/// against the committed `docs/compare-summary.json`).
+pub fn readme_lines(s: &Study, c: &Conclusions) -> Vec<String> {
+    let on_edge = s.tuned.iter().filter(|t| !t.on_edge.is_empty()).count();
+    let widenings: usize = s.tuned.iter().map(|t| t.widenings.len()).sum();
+    let mut v = vec![format!(
+        "The study tuned {} laws × robots on {} training scenarios each ({} evaluations per law), {on_edge} tuned cells on an edge, {widenings} widenings; it measured them on {} held-out scenarios per robot under {} conditions ({} simulations, {:.0} min on {} threads).",
+        s.tuned.len(),
+        s.sizes.training,
+        s.sizes.budget,
+        s.sizes.held_out,
+        {
+            let mut k: Vec<Condition> = Vec::new();
+            for x in &s.cells {
+                if !k.contains(&x.condition) {
+                    k.push(x.condition);
+                }
+            }
+            k.len()
+        },
+        s.runs,
+        s.wall_s / 60.0,
+        s.threads
+    )];
+    for cl in &c.dcrbf_vs_baselines {
+        if cl.condition == Condition::Nominal {
+            v.push(cl.text.clone());
+        }
+    }
+    for cl in &c.barrier {
+        if cl.condition == Condition::Stress || cl.text.starts_with("log-BLF") {
+            v.push(cl.text.clone());
+        }
+    }
+    for cl in &c.model_based {
+        if cl.condition == Condition::Nominal && cl.text.starts_with("best model-based") {
+            v.push(cl.text.clone());
+        }
+    }
+    for r in robots(s) {
+        let (mut ct, mut nn, mut none) = (Vec::new(), Vec::new(), Vec::new());
+        for cl in c
+            .model_based
+            .iter()
+            .filter(|x| x.robot == r && x.text.contains("model error"))
+        {
+            let at = cl
+                .text
+                .split_once("model error (")
+                .and_then(|(_, t)| t.split_once(')'))
+                .map_or(String::new(), |(a, _)| a.to_owned());
+            if cl
+                .text
+                .contains("computed torque (ω retuned) tracks better")
+            {
+                ct.push(at);
+            } else if cl.text.contains("iBLF + DCRBF tracks better") {
+                nn.push(at);
+            } else {
+                none.push(at);
+            }
+        }
+        if ct.len() + nn.len() + none.len() > 0 {
+            let list = |x: &[String]| {
+                if x.is_empty() {
+                    "none".to_owned()
+                } else {
+                    x.join("; ")
+                }
+            };
+            v.push(format!(
+                "{}, model-error sweep (paired 95 % BCa intervals of CT − DCRBF steady RMS e): computed torque with ω retuned tracks better at [{}], iBLF + DCRBF at [{}], no difference shown at [{}].",
+                r.name(),
+                list(&ct),
+                list(&nn),
+                list(&none)
+            ));
+        }
+    }
+    v
+}
+
+/// `summary.json`: the small record of the study the README's block is
+/// checked against (provenance, sizes, tuning outcome, conclusions, the
+/// README lines).
+///
+/// # Errors
+/// If serialisation fails.
+pub fn summary_json(s: &Study, models_dir: &Path) -> Result<String> {
+    let sums = summaries(s);
+    let pairs = compare_pairs(s, Law::IblfDcrbf, s.tost_margin);
+    let concl = conclude(s, &sums, &pairs);
+    let v = serde_json::json!({
+        "provenance": {
+            "command": "cargo xtask compare",
+            "git_commit": sim::output::git_commit(models_dir),
+            "git_dirty": sim::output::git_dirty(models_dir),
+            "written_utc": sim::output::utc_now(),
+        },
+        "sizes": s.sizes,
+        "runs": s.runs,
+        "wall_s": s.wall_s,
+        "threads": s.threads,
+        "tuned_cells": s.tuned.len(),
+        "tuned_cells_on_edge": s.tuned.iter().filter(|t| !t.on_edge.is_empty()).count(),
+        "widenings": s.tuned.iter().map(|t| t.widenings.len()).sum::<usize>(),
+        "conclusions": concl.lines(),
+        "readme": readme_lines(s, &concl),
+    });
+    Ok(serde_json::to_string_pretty(&v)? + "\n")
 }

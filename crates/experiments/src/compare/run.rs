@@ -1,582 +1,731 @@
-//! Running the comparison study ([`run_study`]): each robot's base scenario
-//! in each condition ([`condition_config`]) with each controller
-//! ([`controller_config`]), the tuning on training seeds ([`tune`]), the
-//! regressor-scale match and the input ranges, and the held-out runs.
+//! Running the study ([`run_study`]): per robot, the scenario sets
+//! ([`crate::compare::scenarios::sample`]); every law tuned with the stats
+//! crate's tuner on the training scenarios only ([`tune_law`]); every law ×
+//! condition on the held-out scenarios; the Pareto sweep of each law's main
+//! gain, the sampling-rate and delay frontier ([`frontier`]) and the
+//! model-error sweep ([`model_error`]). Runs of one phase are spread over
+//! rayon's pool; the tuner is sequential per law, and the laws are tuned in
+//! parallel.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::Instant;
 
-use anyhow::{Context as _, Result, bail};
+use anyhow::{Context as _, Result};
 use rayon::prelude::*;
-use sim::config::{
-    ControllerKind, ControllerModel, NetworkKind, PayloadConfig, ScenarioConfig, Tau2Config,
-};
-use sim::{Scenario, Signal};
+use serde::{Deserialize, Serialize};
+use sim::config::PayloadConfig;
+use stats::{Budget, Evaluation, Param, SearchSpace};
 
-use crate::compare::study::{
-    Aggregate, CompareOptions, Comparison, Condition, ControllerId, Entry, RegressorScale, Robot,
-    RunResult, TrainingSeeds, Tuning, grid, mean,
+use crate::compare::design::{CompareOptions, Condition, Law, Robot, Sizes};
+use crate::compare::scenarios::{
+    Distribution, ScenarioSets, TrainingScenarios, Variant, sample, scale_inertials,
 };
+use crate::compare::simulate::{RunMetrics, RunSetup, objective, simulate};
 use crate::harness::Progress;
 
-/// The base scenario of `robot` (its file's config and directory).
-fn base(models: &Path, robot: Robot) -> Result<(ScenarioConfig, PathBuf)> {
-    let path = match robot {
-        Robot::TwoLink => models.join("xia2019-2link/paper-dcrbf.toml"),
-        Robot::Panda => models.join("panda/panda-iblf-dcrbf.toml"),
-    };
-    let s = Scenario::from_file(&path).with_context(|| format!("loading {}", path.display()))?;
-    Ok((s.config().clone(), s.base_dir().to_path_buf()))
+/// One law's tuning on one robot.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Tuned {
+    /// Robot.
+    pub robot: Robot,
+    /// Law.
+    pub law: Law,
+    /// Parameter names ([`Law::space`]).
+    pub names: Vec<String>,
+    /// The chosen point.
+    pub best: Vec<f64>,
+    /// `J` there on the training scenarios (rad; *training*, not held out).
+    #[serde(deserialize_with = "crate::compare::nan::de")]
+    pub j: f64,
+    /// Distinct evaluations.
+    pub evaluations: usize,
+    /// Evaluations the stability screen rejected.
+    pub unstable: usize,
+    /// Every widening, as text (`param side from → to`).
+    pub widenings: Vec<String>,
+    /// Box edges the chosen point still touches (empty: bracketed).
+    pub on_edge: Vec<String>,
+    /// The final box per parameter.
+    pub final_box: Vec<(f64, f64)>,
 }
 
-/// The base scenario of `robot` in `condition` (iBLF + DCRBF, before the
-/// controller is chosen).
-///
-/// # Errors
-/// If a base file cannot be read.
-pub fn condition_config(
-    models: &Path,
-    robot: Robot,
-    condition: Condition,
-    duration: f64,
-    window_start: f64,
-) -> Result<(ScenarioConfig, PathBuf)> {
-    let (mut c, dir) = base(models, robot)?;
-    let n = c.initial.x1.len();
-    let low = |c: &mut ScenarioConfig| match robot {
-        Robot::TwoLink => {
-            c.controller.k1 = vec![5.0, 3.0];
-            c.controller.k2 = vec![10.0, 5.0];
-        }
-        Robot::Panda => {
-            c.controller.k1.iter_mut().for_each(|k| *k /= 4.0);
-            c.controller
-                .k2
-                .iter_mut()
-                .for_each(|k| *k = (*k / 4.0).max(1.5));
-        }
-    };
-    match condition {
-        Condition::PaperGains => {}
-        Condition::LowGains => low(&mut c),
-        Condition::Mismatch => {
-            let model = sim::Scenario::from_config(c.clone(), &dir, "mass")?;
-            let mass = 0.3 * model.model().total_mass();
-            c.robot.payloads.push(PayloadConfig {
-                link: robot.tool_link().into(),
-                mass,
-                com: [0.0; 3],
-            });
-        }
-        Condition::BarrierStress => match robot {
-            Robot::TwoLink => {
-                let file = models.join("xia2019-2link/barrier-disturbance.toml");
-                let s = Scenario::from_file(&file)
-                    .with_context(|| format!("loading {}", file.display()))?;
-                let b = s.config();
-                c.reference = b.reference.clone();
-                c.initial = b.initial.clone();
-                c.controller.k1 = b.controller.k1.clone();
-                c.controller.k2 = b.controller.k2.clone();
-                c.controller.k_a = b.controller.k_a.clone();
-                c.controller.tau2 = Tau2Config::Smooth;
-                c.disturbance = b.disturbance.clone();
-            }
-            Robot::Panda => {
-                low(&mut c);
-                let z = c
-                    .disturbance
-                    .force
-                    .iter_mut()
-                    .find(|f| f.axis == sim::config::Axis::Z);
-                if let Some(z) = z {
-                    z.offset = 30.0;
-                }
-            }
-        },
-        Condition::Incommensurate => {
-            for f in &mut c.disturbance.force {
-                for h in &mut f.terms {
-                    if h.omega == 1.0 {
-                        h.omega = std::f64::consts::SQRT_2;
-                    }
-                }
-            }
-        }
-        Condition::MeasurementNoise => {
-            c.disturbance.measurement_noise_x1 = 1e-4;
-            c.disturbance.measurement_noise_x2 = 1e-2;
-        }
-    }
-    c.duration = duration;
-    c.output.metrics_window = [window_start.min(duration), duration];
-    c.output.trace_decimation = 1;
-    c.output.approximation_samples = false;
-    debug_assert_eq!(c.initial.x1.len(), n);
-    Ok((c, dir))
+/// One law × condition on one robot, over the held-out scenarios (in
+/// scenario order, so cells pair up).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Cell {
+    /// Robot.
+    pub robot: Robot,
+    /// Condition.
+    pub condition: Condition,
+    /// Law.
+    pub law: Law,
+    /// One run per held-out scenario.
+    pub runs: Vec<RunMetrics>,
 }
 
-/// The scenario of controller `k` at grid point `t` on a condition's base
-/// `c`. The model-based references' gains ([`Tuning::gain`]): computed
-/// torque `K_p = ω²`, `K_d = 2ω` (critically damped); PD + gravity `f` times
-/// `K_p = k1 k2`, `K_d = k2` (the linear part of backstepping's `−k2 (ė +
-/// k1 e)`). In the mismatch condition they use the nominal model. `matched_ratio` is `r` of [`ControllerId::IblfRbfMatched`].
-pub fn controller_config(
-    c: &ScenarioConfig,
-    k: ControllerId,
-    t: Tuning,
-    mismatch: bool,
-    matched_ratio: f64,
-) -> ScenarioConfig {
-    let mut c = c.clone();
-    let nw = &mut c.network;
-    let scale = |p: &mut Option<sim::config::PerJoint>, f: f64| {
-        if let Some(p) = p {
-            match p {
-                sim::config::PerJoint::All(v) => *v *= f,
-                sim::config::PerJoint::Each(v) => v.iter_mut().for_each(|x| *x *= f),
-            }
-        }
-    };
-    scale(&mut nw.q, t.q_factor);
-    scale(&mut nw.theta, t.theta_factor);
-    c.controller.k2.iter_mut().for_each(|x| *x *= t.k2_factor);
-    nw.input_normalisation = k.is_normalised();
-    if !nw.input_normalisation {
-        nw.input_range = None;
-    }
-    if k.is_rbf() {
-        nw.kind = NetworkKind::Rbf;
-        // The conventional RBF has no normalised variant of its regressor.
-        nw.normalise = false;
-    }
-    if k == ControllerId::IblfRbfMatched {
-        scale(&mut nw.q, matched_ratio);
-        scale(&mut nw.theta, 1.0 / matched_ratio);
-    }
-    match k {
-        ControllerId::LogBlfDcrbf => c.controller.kind = ControllerKind::LogBlf,
-        ControllerId::BacksteppingDcrbf => c.controller.kind = ControllerKind::Backstepping,
-        ControllerId::BacksteppingNone => {
-            c.controller.kind = ControllerKind::Backstepping;
-            c.network.kind = NetworkKind::None;
-        }
-        ControllerId::IblfNone => nw.kind = NetworkKind::None,
-        ControllerId::ComputedTorque | ControllerId::PdGravity => {
-            let (k1, k2) = (c.controller.k1.clone(), c.controller.k2.clone());
-            let ct = k == ControllerId::ComputedTorque;
-            c.controller.kind = if ct {
-                ControllerKind::ComputedTorque
-            } else {
-                ControllerKind::PdGravity
-            };
-            let (w, f) = (t.gain, t.gain);
-            c.controller.kp = Some(if ct {
-                vec![w * w; k1.len()]
-            } else {
-                k1.iter().zip(&k2).map(|(a, b)| f * a * b).collect()
-            });
-            c.controller.kd = Some(if ct {
-                vec![2.0 * w; k1.len()]
-            } else {
-                k2.iter().map(|b| f * b).collect()
-            });
-            c.controller.k1.clear();
-            c.controller.k2.clear();
-            c.controller.model = if mismatch {
-                ControllerModel::Nominal
-            } else {
-                ControllerModel::Plant
-            };
-            c.network.kind = NetworkKind::None;
-        }
-        _ => {}
-    }
-    if !matches!(c.controller.kind, ControllerKind::Iblf) {
-        c.controller.tau2 = Tau2Config::MoorePenrose;
-        c.controller.tau2_z_threshold = None;
-    }
-    c
+/// One point of a law's Pareto sweep.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ParetoPoint {
+    /// Factor on the tuned main gain.
+    pub factor: f64,
+    /// Mean over the sweep's scenarios of the objective (rad); NaN if unstable.
+    #[serde(deserialize_with = "crate::compare::nan::de")]
+    pub error: f64,
+    /// Mean of `∫‖τ − G‖² dt` (N²·m²·s); NaN if unstable.
+    #[serde(deserialize_with = "crate::compare::nan::de")]
+    pub effort: f64,
+    /// Whether some run was unstable, or the gain is beyond what the
+    /// simulator accepts (drawn as such, not on the front).
+    pub unstable: bool,
 }
 
-/// Runs one scenario and measures it.
-///
-/// # Errors
-/// If the scenario does not validate or cannot be set up.
-pub fn measure(
-    config: &ScenarioConfig,
-    dir: &Path,
-    name: &str,
-    seed: u64,
-    penalty: f64,
-) -> Result<RunResult> {
-    let mut s = Scenario::from_config(config.clone(), dir, name)
-        .with_context(|| format!("the study's scenario {name} is invalid"))?;
-    s.seed = seed;
-    let out = crate::harness::run_scenario(&s, name, None)?;
-    let m = &out.metrics;
-    let tau = out.trace.raw(Signal::Tau);
-    let int_tau2 = tau.iter().map(|x| x * x).sum::<f64>() * s.controller_period();
-    let completed = out.outcome.is_completed();
-    let rms_e = if m.samples_window == 0 {
-        vec![f64::NAN; m.rms_e.len()]
-    } else {
-        m.rms_e_window.clone()
-    };
-    let objective = if completed {
-        mean(&rms_e) + penalty * int_tau2
-    } else {
-        f64::INFINITY
-    };
-    Ok(RunResult {
-        seed,
-        completed,
-        outcome: format!("{:?}", out.outcome),
-        rms_e,
-        max_abs_e: m.max_abs_e.clone(),
-        violations: m.violations,
-        min_margin: m.min_barrier_margin.clone(),
-        max_abs_tau: m.max_abs_tau.clone(),
-        int_tau2,
-        step_ns: m.step_time_ns_median,
-        objective,
-    })
+/// A law's Pareto sweep in one condition.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ParetoLaw {
+    /// Robot.
+    pub robot: Robot,
+    /// Condition.
+    pub condition: Condition,
+    /// Law.
+    pub law: Law,
+    /// The sweep's points, in factor order.
+    pub points: Vec<ParetoPoint>,
+    /// Indices of the non-dominated stable points.
+    pub front: Vec<usize>,
+    /// 2-D hypervolume of the front in `(log10 error, log10 effort)` against
+    /// the robot and condition's common reference point (larger is better).
+    #[serde(deserialize_with = "crate::compare::nan::de")]
+    pub hypervolume: f64,
 }
 
-/// The aggregate of runs over seeds.
-pub fn aggregate(runs: &[RunResult]) -> Aggregate {
-    let n = runs.first().map_or(0, |r| r.rms_e.len());
-    let per = |f: &dyn Fn(&RunResult) -> &Vec<f64>, pick: fn(f64, f64) -> f64, init: f64| {
-        (0..n)
-            .map(|j| runs.iter().map(|r| f(r)[j]).fold(init, pick))
-            .collect::<Vec<_>>()
-    };
-    let k = runs.len().max(1) as f64;
-    Aggregate {
-        runs: runs.len(),
-        stopped: runs.iter().filter(|r| !r.completed).count(),
-        rms_e: (0..n)
-            .map(|j| runs.iter().map(|r| r.rms_e[j]).sum::<f64>() / k)
-            .collect(),
-        max_abs_e: per(&|r| &r.max_abs_e, f64::max, 0.0),
-        violations: runs.iter().map(|r| r.violations).sum(),
-        min_margin: per(&|r| &r.min_margin, f64::min, f64::INFINITY),
-        max_abs_tau: per(&|r| &r.max_abs_tau, f64::max, 0.0),
-        int_tau2: runs.iter().map(|r| r.int_tau2).sum::<f64>() / k,
-        step_ns: runs.iter().map(|r| r.step_ns).sum::<f64>() / k,
-        objective: runs.iter().map(|r| r.objective).sum::<f64>() / k,
-    }
+/// A law's sampling-rate and delay frontier on one robot.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Frontier {
+    /// Robot.
+    pub robot: Robot,
+    /// Law.
+    pub law: Law,
+    /// Largest controller period (ms) in `[0.5, 10]` on the 0.5 ms grid at
+    /// which every sweep scenario completes, passes the stability screen
+    /// and stays inside the barrier; `None` if not even 0.5 ms does.
+    pub max_period_ms: Option<f64>,
+    /// Largest measurement delay (samples at the scenario's period) in
+    /// `[0, 64]` with the same test; `None` if not even 0 does.
+    pub max_delay: Option<usize>,
 }
 
-/// One tuning problem: a controller's grid on a condition.
-struct Problem {
-    robot: Robot,
-    condition: Condition,
-    controller: ControllerId,
-    base: ScenarioConfig,
-    dir: PathBuf,
+/// One law at one model-error point.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ModelErrorCell {
+    /// Robot.
+    pub robot: Robot,
+    /// Extra payload as a fraction of the arm's mass (plant only).
+    pub payload: f64,
+    /// Factor on every link's mass and inertia (plant only).
+    pub inertia: f64,
+    /// Law.
+    pub law: Law,
+    /// Parameters used (computed torque's `ω` retuned at this point).
+    pub params: Vec<f64>,
+    /// One run per sweep scenario.
+    pub runs: Vec<RunMetrics>,
 }
 
-/// The grid index with the smallest mean training objective (the first on
-/// ties; stopped runs count +∞), and every point's mean objective.
-///
-/// `evaluate(point, seed)` runs grid point `point` with `seed`; [`tune`]
-/// calls it with the training seeds only.
-pub fn tune(
-    points: usize,
-    training: &TrainingSeeds,
-    evaluate: impl Fn(usize, u64) -> f64 + Sync,
-) -> (usize, Vec<f64>) {
-    let jobs: Vec<(usize, u64)> = (0..points)
-        .flat_map(|p| training.seeds().iter().map(move |&s| (p, s)))
-        .collect();
-    let values: Vec<f64> = jobs.par_iter().map(|&(p, s)| evaluate(p, s)).collect();
-    let k = training.seeds().len();
-    let means: Vec<f64> = values.chunks(k).map(mean).collect();
-    let mut best = 0;
-    for (i, m) in means.iter().enumerate() {
-        if *m < means[best] {
-            best = i;
-        }
-    }
-    (best, means)
+/// Everything the study measured.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Study {
+    /// The sizes.
+    pub sizes: Sizes,
+    /// Steady-window start (s).
+    pub window_start: f64,
+    /// Relative TOST margin.
+    pub tost_margin: f64,
+    /// Seed of the scenario streams.
+    pub seed: u64,
+    /// The distribution per robot.
+    pub distributions: Vec<(Robot, Distribution)>,
+    /// Tunings.
+    pub tuned: Vec<Tuned>,
+    /// Held-out cells.
+    pub cells: Vec<Cell>,
+    /// Pareto sweeps.
+    pub pareto: Vec<ParetoLaw>,
+    /// Frontiers.
+    pub frontier: Vec<Frontier>,
+    /// Model-error sweep.
+    pub model_error: Vec<ModelErrorCell>,
+    /// Simulations run.
+    pub runs: u64,
+    /// Wall time (s).
+    pub wall_s: f64,
+    /// rayon threads.
+    pub threads: usize,
 }
 
-fn parameters(c: &ScenarioConfig) -> String {
-    let pj = |p: &Option<sim::config::PerJoint>| match p {
-        Some(sim::config::PerJoint::All(v)) => crate::harness::format::num(*v),
-        Some(sim::config::PerJoint::Each(v)) => crate::harness::format::per_joint(v),
-        None => "—".into(),
-    };
-    let ct = &c.controller;
-    if ct.kind.is_model_based() {
-        let v =
-            |o: &Option<Vec<f64>>| crate::harness::format::per_joint(o.as_deref().unwrap_or(&[]));
-        return format!("Kp = {}, Kd = {}", v(&ct.kp), v(&ct.kd));
-    }
-    let mut s = format!(
-        "k1 = {}, k2 = {}",
-        crate::harness::format::per_joint(&ct.k1),
-        crate::harness::format::per_joint(&ct.k2)
-    );
-    if c.network.kind != NetworkKind::None {
-        s.push_str(&format!(
-            ", Q = {}, θ = {}",
-            pj(&c.network.q),
-            pj(&c.network.theta)
-        ));
-    }
-    s
-}
-
-/// The regressor scale of the DCRBF (`dcrbf`) against the conventional RBF
-/// (`rbf`) of two validated scenarios over the samples `z` (rows of `4n`):
-/// [`crate::paper::approx_samples::regressor_stats`]'s mean of `‖S′(Z)‖²/‖S(Z)‖²`.
-///
-/// # Errors
-/// If either scenario has no network of the expected kind, or as
-/// [`crate::paper::approx_samples::regressor_stats`].
-pub fn regressor_ratio(dcrbf: &Scenario, rbf: &Scenario, z: &[f64]) -> Result<f64> {
-    use control::Network;
-    let net = |s: &Scenario| {
-        s.controller_spec()
-            .network
-            .as_ref()
-            .map(|n| n.network.clone())
-    };
-    let (Some(Network::Dcrbf(d)), Some(Network::Rbf(r))) = (net(dcrbf), net(rbf)) else {
-        bail!("the regressor scale needs a DCRBF and a conventional RBF scenario");
-    };
-    Ok(crate::paper::approx_samples::regressor_stats(&r, &d, z)?.mean_scale)
-}
-
-/// Measures the 2-link regressor scale at the paper's settings on the
-/// first training seed: the iBLF + DCRBF run's network inputs `Z` fed to
-/// both networks.
-fn measure_scale(
-    base: &ScenarioConfig,
-    dir: &Path,
-    training: &TrainingSeeds,
-) -> Result<RegressorScale> {
-    let seed = training.seeds()[0];
-    let mut c = controller_config(base, ControllerId::IblfDcrbf, Tuning::IDENTITY, false, 1.0);
-    c.output.approximation_samples = true;
-    let mut s = Scenario::from_config(c.clone(), dir, "regressor-scale-dcrbf")?;
-    s.seed = seed;
-    let out = crate::harness::run_scenario(&s, "regressor-scale", None)?;
-    let samples = out
-        .approximation
-        .context("the regressor-scale run collected no samples")?;
-    let rc = controller_config(base, ControllerId::IblfRbf, Tuning::IDENTITY, false, 1.0);
-    let rbf = Scenario::from_config(rc, dir, "regressor-scale-rbf")?;
-    let ratio = regressor_ratio(&s, &rbf, &samples.z)?;
-    Ok(RegressorScale {
-        ratio,
-        samples: samples.len(),
-        seed,
-    })
-}
-
-/// The range `r` of every network input (`4n`, joint-major `[x1 − c, x2,
-/// α, α̇]`, rad, rad/s, rad/s, rad/s²): the max absolute value on the iBLF +
-/// DCRBF run of `base` with the first training seed (at least 1e-6).
-///
-/// # Errors
-/// If the scenario does not validate.
-pub fn input_ranges(
-    base: &ScenarioConfig,
-    dir: &Path,
-    training: &TrainingSeeds,
-) -> Result<Vec<f64>> {
-    let c = controller_config(base, ControllerId::IblfDcrbf, Tuning::IDENTITY, false, 1.0);
-    let mut s = Scenario::from_config(c, dir, "input-range-pilot")?;
-    s.seed = training.seeds()[0];
-    let out = crate::harness::run_scenario(&s, "input-range-pilot", None)?;
-    let n = s.dof();
-    let centre = s.barrier_centre();
-    let sigs = [Signal::X1, Signal::X2, Signal::Alpha, Signal::AlphaDot];
-    let mut r = vec![1e-6_f64; 4 * n];
-    for (k, sig) in sigs.iter().enumerate() {
-        for row in out.trace.raw(*sig).chunks_exact(n) {
-            for (j, v) in row.iter().enumerate() {
-                let v = if k == 0 { v - centre[j] } else { *v };
-                r[4 * j + k] = r[4 * j + k].max(v.abs());
-            }
-        }
-    }
-    Ok(r)
-}
-
-/// Runs the study and returns its results (no files; [`crate::compare::compare`] writes
-/// them). `progress` is called as `(phase, runs done, runs in the phase)`.
-///
-/// # Errors
-/// If a base scenario cannot be read or a study scenario does not validate.
-pub fn run_study(opts: &CompareOptions, progress: Option<Progress<'_>>) -> Result<Comparison> {
-    let t0 = Instant::now();
-    let training = opts.seeds.training();
-    let penalty = opts.effort_penalty;
-    let mut problems: Vec<Problem> = Vec::new();
-    for &robot in &opts.robots {
-        for &condition in &opts.conditions {
-            let (base, dir) = condition_config(
-                &opts.models_dir,
-                robot,
-                condition,
-                opts.duration(robot),
-                opts.window_start,
-            )?;
-            for &controller in &opts.controllers {
-                if controller.runs_in(robot, condition) {
-                    problems.push(Problem {
-                        robot,
-                        condition,
-                        controller,
-                        base: base.clone(),
-                        dir: dir.clone(),
-                    });
-                }
-            }
-        }
-    }
-    // The input ranges of the normalised variants: measured on a pilot run
-    // of iBLF + DCRBF (first training seed) in the same condition.
-    let mut pilots: Vec<(Robot, Condition, Vec<f64>)> = Vec::new();
-    let mut runs = 0usize;
-    for p in problems.iter_mut().filter(|p| p.controller.is_normalised()) {
-        let known = pilots
+impl Study {
+    /// The cell of `(robot, condition, law)`.
+    pub fn cell(&self, r: Robot, c: Condition, l: Law) -> Option<&Cell> {
+        self.cells
             .iter()
-            .find(|(r, c, _)| *r == p.robot && *c == p.condition)
-            .map(|(_, _, v)| v.clone());
-        let ranges = match known {
-            Some(v) => v,
-            None => {
-                runs += 1;
-                let v = input_ranges(&p.base, &p.dir, &training)?;
-                pilots.push((p.robot, p.condition, v.clone()));
-                v
-            }
-        };
-        p.base.network.input_range = Some(ranges);
+            .find(|x| x.robot == r && x.condition == c && x.law == l)
     }
-    // Validate every scenario before anything runs.
-    for p in &problems {
-        let c = controller_config(
-            &p.base,
-            p.controller,
-            grid(p.controller)[0],
-            p.condition.has_mismatch(),
-            1.0,
-        );
-        Scenario::from_config(c, &p.dir, "check").with_context(|| {
-            format!(
-                "{} / {} / {}",
-                p.robot.name(),
-                p.condition.name(),
-                p.controller.name()
-            )
-        })?;
+
+    /// The tuning of `(robot, law)`.
+    pub fn tuning(&self, r: Robot, l: Law) -> Option<&Tuned> {
+        self.tuned.iter().find(|x| x.robot == r && x.law == l)
     }
-    let counter = std::sync::atomic::AtomicU64::new(0);
-    // 1. The regressor scale (training seed).
-    let regressor_scale = match problems
-        .iter()
-        .find(|p| p.controller == ControllerId::IblfRbfMatched)
-    {
-        Some(p) => {
-            runs += 1;
-            Some(measure_scale(&p.base, &p.dir, &training)?)
+}
+
+/// A robot's scenario sets and barrier.
+pub(crate) struct RobotSetup {
+    pub(crate) robot: Robot,
+    pub(crate) sets: ScenarioSets,
+    pub(crate) ka: Vec<f64>,
+    pub(crate) centre: Vec<f64>,
+    pub(crate) arm_mass: f64,
+}
+
+/// Loads `robot`'s base scenario and samples its sets.
+pub(crate) fn robot_setup(
+    opts: &CompareOptions,
+    robot: Robot,
+    urdf_dir: &Path,
+) -> Result<RobotSetup> {
+    let path = opts.models_dir.join(robot.base_file());
+    let s =
+        sim::Scenario::from_file(&path).with_context(|| format!("loading {}", path.display()))?;
+    let sz = &opts.sizes;
+    let sets = sample(
+        robot,
+        s.config(),
+        s.base_dir(),
+        opts.seed,
+        sz.training,
+        sz.held_out,
+        urdf_dir,
+    )?;
+    Ok(RobotSetup {
+        robot,
+        sets,
+        ka: s.ka().to_vec(),
+        centre: s.barrier_centre().to_vec(),
+        arm_mass: s.model().total_mass(),
+    })
+}
+
+struct Counter<'a> {
+    n: AtomicU64,
+    total: u64,
+    phase: &'static str,
+    progress: Option<Progress<'a>>,
+}
+
+impl Counter<'_> {
+    fn tick(&self) {
+        let k = self.n.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(p) = self.progress {
+            p(self.phase, k, self.total);
         }
-        None => None,
-    };
-    let ratio = regressor_scale.as_ref().map_or(1.0, |r| r.ratio);
-    // 2. Tuning on the training seeds.
-    let tune_total: u64 = problems
-        .iter()
-        .map(|p| (grid(p.controller).len() * training.seeds().len()) as u64)
-        .filter(|&k| k > training.seeds().len() as u64)
-        .sum();
-    let mut chosen = Vec::with_capacity(problems.len());
-    for p in &problems {
-        let points = grid(p.controller);
-        if points.len() == 1 {
-            chosen.push((points[0], Vec::new()));
-            continue;
-        }
-        let mismatch = p.condition.has_mismatch();
-        let (best, means) = tune(points.len(), &training, |i, seed| {
-            let c = controller_config(&p.base, p.controller, points[i], mismatch, ratio);
-            let j =
-                measure(&c, &p.dir, "tuning", seed, penalty).map_or(f64::INFINITY, |r| r.objective);
-            let k = counter.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            if let Some(cb) = progress {
-                cb("tuning", k, tune_total);
-            }
-            j
-        });
-        runs += points.len() * training.seeds().len();
-        chosen.push((points[best], means));
     }
-    // 3. The held-out runs.
-    counter.store(0, std::sync::atomic::Ordering::Relaxed);
-    let held = opts.seeds.held_out();
-    let jobs: Vec<(usize, u64)> = (0..problems.len())
-        .flat_map(|i| held.iter().map(move |&s| (i, s)))
-        .collect();
-    let total = jobs.len() as u64;
-    let results: Vec<Result<RunResult>> = jobs
+}
+
+/// Runs `law` at `p` on `variants` under `cond` in parallel.
+fn run_all(
+    rs: &RobotSetup,
+    variants: &[Variant],
+    cond: Condition,
+    law: Law,
+    p: &[f64],
+    setup: &RunSetup,
+    counter: Option<&Counter<'_>>,
+) -> Result<Vec<RunMetrics>> {
+    variants
         .par_iter()
-        .map(|&(i, seed)| {
-            let p = &problems[i];
-            let c = controller_config(
-                &p.base,
-                p.controller,
-                chosen[i].0,
-                p.condition.has_mismatch(),
-                ratio,
-            );
-            let r = measure(&c, &p.dir, "held-out", seed, penalty);
-            let k = counter.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-            if let Some(cb) = progress {
-                cb("held-out", k, total);
+        .map(|v| {
+            let r = simulate(v, cond, law, p, setup, &rs.ka, &rs.centre);
+            if let Some(c) = counter {
+                c.tick();
             }
             r
         })
+        .collect()
+}
+
+/// The tuner's evaluation of one point: unstable if any training run is,
+/// else the mean objective.
+fn evaluate(runs: Result<Vec<RunMetrics>>) -> Evaluation {
+    match runs {
+        Err(e) => Evaluation::Unstable(format!("the scenario failed: {e:#}")),
+        Ok(runs) => match runs.iter().find_map(|r| r.unstable.clone()) {
+            Some(why) => Evaluation::Unstable(why),
+            None => {
+                let j = runs.iter().map(objective).sum::<f64>() / runs.len().max(1) as f64;
+                if j.is_finite() {
+                    Evaluation::Finite(j)
+                } else {
+                    Evaluation::Unstable("non-finite objective".into())
+                }
+            }
+        },
+    }
+}
+
+/// Tunes `law` on the training scenarios (the only scenarios this function
+/// can be given), nominal condition, `budget` evaluations; `space`
+/// overrides [`Law::space`] (the model-error sweep's `ω`).
+///
+/// # Errors
+/// If the tuner fails (every point unstable, bad space).
+#[allow(clippy::too_many_arguments)]
+fn tune_law(
+    rs: &RobotSetup,
+    training: &TrainingScenarios,
+    law: Law,
+    budget: usize,
+    setup: &RunSetup,
+    fixed: &[f64],
+    counter: Option<&Counter<'_>>,
+    edit: &(dyn Fn(&Variant) -> Variant + Sync),
+) -> Result<Tuned> {
+    let spec = law.space();
+    let tuned_dims = spec.len() - fixed.len();
+    let params: Vec<Param> = spec[..tuned_dims]
+        .iter()
+        .map(|(name, lo, hi, _)| {
+            let p = Param::new(*name, *lo, *hi).with_hard_lo(lo * 1e-3);
+            match *name {
+                "kappa" => p.with_hard_hi(1.9),
+                // sim bounds K_p = ω² by 1e6
+                "omega" => p.with_hard_hi(999.0),
+                _ => p,
+            }
+        })
         .collect();
-    runs += jobs.len();
-    let mut results = results.into_iter();
-    let mut entries = Vec::with_capacity(problems.len());
-    for (p, (tuning, training_objective)) in problems.iter().zip(chosen) {
-        let rs = (0..held.len())
-            .map(|_| results.next().context("missing run")?)
-            .collect::<Result<Vec<_>>>()?;
-        let c = controller_config(
-            &p.base,
-            p.controller,
-            tuning,
-            p.condition.has_mismatch(),
-            ratio,
-        );
-        entries.push(Entry {
-            robot: p.robot,
-            condition: p.condition,
-            controller: p.controller,
-            tuning,
-            parameters: parameters(&c),
-            training_objective,
-            aggregate: aggregate(&rs),
-            runs: rs,
+    let start: Vec<f64> = spec[..tuned_dims].iter().map(|s| s.3).collect();
+    let space = SearchSpace::new(params);
+    let variants: Vec<Variant> = training.variants().iter().map(edit).collect();
+    let report = stats::tune(&space, Budget::new(budget), Some(&start), |p| {
+        let mut full = p.to_vec();
+        full.extend_from_slice(fixed);
+        evaluate(run_all(
+            rs,
+            &variants,
+            Condition::Nominal,
+            law,
+            &full,
+            setup,
+            counter,
+        ))
+    })
+    .with_context(|| format!("{}: tuning {}", rs.robot.name(), law.name()))?;
+    let mut best = report.best.clone();
+    best.extend_from_slice(fixed);
+    Ok(Tuned {
+        robot: rs.robot,
+        law,
+        names: spec.iter().map(|s| s.0.to_owned()).collect(),
+        best,
+        j: report.best_j,
+        evaluations: report.evaluations,
+        unstable: report.unstable,
+        widenings: report
+            .widenings
+            .iter()
+            .map(|w| format!("{} {:?}: {:.4} → {:.4}", w.param, w.side, w.from, w.to))
+            .collect(),
+        on_edge: report
+            .on_edge
+            .iter()
+            .map(|e| {
+                format!(
+                    "{} {:?} at {:.4}{}",
+                    e.param,
+                    e.side,
+                    e.edge,
+                    if e.hard { " (hard limit)" } else { "" }
+                )
+            })
+            .collect(),
+        final_box: report.final_box,
+    })
+}
+
+fn setup(opts: &CompareOptions, r: Robot) -> RunSetup {
+    RunSetup {
+        duration: opts.sizes.duration(r),
+        window_start: opts.window_start,
+        period: None,
+        delay: 0,
+    }
+}
+
+/// Whether every run passes: completed, stable, inside the barrier.
+fn passes(runs: &Result<Vec<RunMetrics>>) -> bool {
+    runs.as_ref()
+        .is_ok_and(|v| v.iter().all(|r| r.unstable.is_none() && r.violations == 0))
+}
+
+/// The largest `k` in `[lo, hi]` with `ok(k)`, by bisection assuming `ok`
+/// is monotone (true up to a threshold); `None` if `ok(lo)` is false;
+/// `steps` bounds the evaluations after the two ends.
+fn bisect(lo: usize, hi: usize, steps: usize, ok: impl Fn(usize) -> bool) -> Option<usize> {
+    if !ok(lo) {
+        return None;
+    }
+    if ok(hi) {
+        return Some(hi);
+    }
+    let (mut a, mut b) = (lo, hi);
+    for _ in 0..steps {
+        if b - a <= 1 {
+            break;
+        }
+        let m = (a + b) / 2;
+        if ok(m) {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    Some(a)
+}
+
+/// The frontier of `law` at `p` on `variants` (module docs of [`Frontier`]).
+fn frontier(
+    rs: &RobotSetup,
+    variants: &[Variant],
+    law: Law,
+    p: &[f64],
+    base: &RunSetup,
+    steps: usize,
+    counter: &Counter<'_>,
+) -> Frontier {
+    let period = bisect(1, 20, steps, |k| {
+        let s = RunSetup {
+            period: Some(0.5e-3 * k as f64),
+            ..*base
+        };
+        passes(&run_all(
+            rs,
+            variants,
+            Condition::Nominal,
+            law,
+            p,
+            &s,
+            Some(counter),
+        ))
+    });
+    let delay = bisect(0, 64, steps, |d| {
+        let s = RunSetup { delay: d, ..*base };
+        passes(&run_all(
+            rs,
+            variants,
+            Condition::Nominal,
+            law,
+            p,
+            &s,
+            Some(counter),
+        ))
+    });
+    Frontier {
+        robot: rs.robot,
+        law,
+        max_period_ms: period.map(|k| 0.5 * k as f64),
+        max_delay: delay,
+    }
+}
+
+/// A variant whose plant has an extra payload `frac ×` the arm's mass at
+/// the tool and every link's mass and inertia times `inertia`.
+fn model_error_variant(
+    v: &Variant,
+    frac: f64,
+    inertia: f64,
+    arm_mass: f64,
+    urdf_dir: &Path,
+) -> Result<Variant> {
+    let mut v = v.clone();
+    if frac > 0.0 {
+        v.plant.robot.payloads.push(PayloadConfig {
+            link: v.robot.tool_link().into(),
+            mass: frac * arm_mass,
+            com: [0.0; 3],
         });
     }
-    Ok(Comparison {
-        seeds: opts.seeds.clone(),
-        effort_penalty: penalty,
-        durations: opts.robots.iter().map(|&r| (r, opts.duration(r))).collect(),
+    if inertia != 1.0 {
+        let src = v.dir.join(&v.plant.robot.urdf);
+        let text =
+            std::fs::read_to_string(&src).with_context(|| format!("reading {}", src.display()))?;
+        let k = text.matches("<inertial").count();
+        let (scaled, _) = scale_inertials(&text, &vec![inertia; k], &vec![inertia; k])
+            .map_err(|m| anyhow::anyhow!("{}: {m}", src.display()))?;
+        let path = urdf_dir.join(format!(
+            "{}-held-out-{}-inertia-{inertia}.urdf",
+            v.robot.name(),
+            v.index
+        ));
+        std::fs::write(&path, scaled).with_context(|| format!("writing {}", path.display()))?;
+        v.plant.robot.urdf = path.display().to_string();
+    }
+    Ok(v)
+}
+
+/// Training scenarios computed torque's `ω` is retuned on at each
+/// model-error point (the first ones).
+pub const CT_RETUNE_SCENARIOS: usize = 5;
+
+/// The model-error sweep of one robot: every law at its tuned point,
+/// computed torque (and computed torque + integral) with `ω` retuned on
+/// the training scenarios with the same plant error.
+#[allow(clippy::too_many_arguments)]
+fn model_error(
+    rs: &RobotSetup,
+    tuned: &[Tuned],
+    laws: &[Law],
+    sizes: &Sizes,
+    base: &RunSetup,
+    urdf_dir: &Path,
+    counter: &Counter<'_>,
+) -> Result<Vec<ModelErrorCell>> {
+    let held: Vec<Variant> =
+        rs.sets.held_out()[..sizes.sweep_scenarios.min(rs.sets.held_out().len())].to_vec();
+    let mut out = Vec::new();
+    for &(frac, inertia) in &sizes.model_error_points {
+        let dir = urdf_dir.join(format!("model-error-{frac}-{inertia}"));
+        std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+        let vs: Vec<Variant> = held
+            .iter()
+            .map(|v| model_error_variant(v, frac, inertia, rs.arm_mass, &dir))
+            .collect::<Result<_>>()?;
+        let training = rs.sets.training().first(CT_RETUNE_SCENARIOS);
+        let train_dir = dir.join("training");
+        std::fs::create_dir_all(&train_dir)
+            .with_context(|| format!("creating {}", train_dir.display()))?;
+        let edit = |v: &Variant| {
+            model_error_variant(v, frac, inertia, rs.arm_mass, &train_dir)
+                .unwrap_or_else(|_| v.clone())
+        };
+        for &law in laws.iter().filter(|l| l.runs_on(rs.robot)) {
+            let Some(t) = tuned.iter().find(|t| t.robot == rs.robot && t.law == law) else {
+                continue;
+            };
+            let params = if law == Law::ComputedTorque {
+                match tune_law(
+                    rs,
+                    &training,
+                    law,
+                    sizes.ct_budget,
+                    base,
+                    &[],
+                    Some(counter),
+                    &edit,
+                ) {
+                    Ok(t) => t.best,
+                    Err(_) => t.best.clone(),
+                }
+            } else {
+                t.best.clone()
+            };
+            let runs = run_all(
+                rs,
+                &vs,
+                Condition::Nominal,
+                law,
+                &params,
+                base,
+                Some(counter),
+            )?;
+            out.push(ModelErrorCell {
+                robot: rs.robot,
+                payload: frac,
+                inertia,
+                law,
+                params,
+                runs,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The Pareto sweep of `law` around its tuned point in `cond`.
+fn pareto(
+    rs: &RobotSetup,
+    variants: &[Variant],
+    cond: Condition,
+    t: &Tuned,
+    factors: &[f64],
+    base: &RunSetup,
+    counter: &Counter<'_>,
+) -> ParetoLaw {
+    let mut points = Vec::new();
+    for &f in factors {
+        let mut p = t.best.clone();
+        p[0] *= f;
+        // a gain the simulator refuses (computed torque's K_p = ω² ≤ 1e6)
+        // is a point that cannot be run: drawn as unstable
+        let runs = run_all(rs, variants, cond, t.law, &p, base, Some(counter)).unwrap_or_default();
+        let unstable = runs.is_empty() || runs.iter().any(|r| r.unstable.is_some());
+        let k = runs.len().max(1) as f64;
+        let (e, w) = if unstable {
+            (f64::NAN, f64::NAN)
+        } else {
+            (
+                runs.iter().map(objective).sum::<f64>() / k,
+                runs.iter().map(|r| r.effort_g).sum::<f64>() / k,
+            )
+        };
+        points.push(ParetoPoint {
+            factor: f,
+            error: e,
+            effort: w,
+            unstable,
+        });
+    }
+    ParetoLaw {
+        robot: rs.robot,
+        condition: cond,
+        law: t.law,
+        points,
+        front: Vec::new(),
+        hypervolume: f64::NAN,
+    }
+}
+
+/// Runs the study (no files but the plants' URDFs in `urdf_dir`).
+/// `progress` is called as `(phase, runs done, runs in the phase)`.
+///
+/// # Errors
+/// If a base scenario cannot be read, a scenario set cannot be sampled, a
+/// study scenario does not validate, or a tuning fails.
+pub fn run_study(
+    opts: &CompareOptions,
+    urdf_dir: &Path,
+    progress: Option<Progress<'_>>,
+) -> Result<Study> {
+    let t0 = Instant::now();
+    let sz = &opts.sizes;
+    let mut study = Study {
+        sizes: sz.clone(),
         window_start: opts.window_start,
-        regressor_scale,
-        entries,
-        runs,
-        wall_s: t0.elapsed().as_secs_f64(),
+        tost_margin: opts.tost_margin,
+        seed: opts.seed,
+        distributions: Vec::new(),
+        tuned: Vec::new(),
+        cells: Vec::new(),
+        pareto: Vec::new(),
+        frontier: Vec::new(),
+        model_error: Vec::new(),
+        runs: 0,
+        wall_s: 0.0,
         threads: rayon::current_num_threads(),
-    })
+    };
+    let mut total_runs = 0u64;
+    for &robot in &opts.robots {
+        let rs = robot_setup(opts, robot, urdf_dir)?;
+        study
+            .distributions
+            .push((robot, rs.sets.distribution.clone()));
+        let base = setup(opts, robot);
+        let laws: Vec<Law> = opts
+            .laws
+            .iter()
+            .copied()
+            .filter(|l| l.runs_on(robot))
+            .collect();
+        // 1. tuning (training scenarios only)
+        let training = rs.sets.training();
+        let c = Counter {
+            n: AtomicU64::new(0),
+            total: (laws.len() * sz.budget * sz.training) as u64,
+            phase: "tuning",
+            progress,
+        };
+        let same = |v: &Variant| v.clone();
+        let tuned: Vec<Tuned> = laws
+            .par_iter()
+            .map(|&l| tune_law(&rs, &training, l, sz.budget, &base, &[], Some(&c), &same))
+            .collect::<Result<_>>()?;
+        total_runs += c.n.load(Ordering::Relaxed);
+        // 2. held-out cells
+        let held = rs.sets.held_out();
+        let c = Counter {
+            n: AtomicU64::new(0),
+            total: (laws.len() * opts.conditions.len() * held.len()) as u64,
+            phase: "held-out",
+            progress,
+        };
+        for &cond in &opts.conditions {
+            for t in &tuned {
+                let runs = run_all(&rs, held, cond, t.law, &t.best, &base, Some(&c))?;
+                study.cells.push(Cell {
+                    robot,
+                    condition: cond,
+                    law: t.law,
+                    runs,
+                });
+            }
+        }
+        total_runs += c.n.load(Ordering::Relaxed);
+        if opts.sweeps {
+            let sweep = &held[..sz.sweep_scenarios.min(held.len())];
+            // 3. Pareto fronts (Sizes::pareto_conditions)
+            let pc: Vec<Condition> = opts
+                .conditions
+                .iter()
+                .copied()
+                .filter(|c| sz.pareto_conditions.contains(c))
+                .collect();
+            let c = Counter {
+                n: AtomicU64::new(0),
+                total: (pc.len() * tuned.len() * sz.pareto_factors.len() * sweep.len()) as u64,
+                phase: "pareto",
+                progress,
+            };
+            for &cond in &pc {
+                for t in &tuned {
+                    study
+                        .pareto
+                        .push(pareto(&rs, sweep, cond, t, &sz.pareto_factors, &base, &c));
+                }
+            }
+            total_runs += c.n.load(Ordering::Relaxed);
+            // 4. frontier (two scenarios)
+            let fr = &held[..2.min(held.len())];
+            let c = Counter {
+                n: AtomicU64::new(0),
+                total: (tuned.len() * fr.len() * 2 * (sz.frontier_steps + 2)) as u64,
+                phase: "frontier (at most)",
+                progress,
+            };
+            let fronts: Vec<Frontier> = tuned
+                .par_iter()
+                .map(|t| frontier(&rs, fr, t.law, &t.best, &base, sz.frontier_steps, &c))
+                .collect();
+            total_runs += c.n.load(Ordering::Relaxed);
+            study.frontier.extend(fronts);
+            // 5. model error
+            let points = sz.model_error_points.len();
+            let c = Counter {
+                n: AtomicU64::new(0),
+                total: (points
+                    * (laws.len() * sz.sweep_scenarios.min(held.len())
+                        + sz.ct_budget * CT_RETUNE_SCENARIOS.min(sz.training)))
+                    as u64,
+                phase: "model error (at most)",
+                progress,
+            };
+            let me_laws: Vec<Law> = laws.clone();
+            study
+                .model_error
+                .extend(model_error(&rs, &tuned, &me_laws, sz, &base, urdf_dir, &c)?);
+            total_runs += c.n.load(Ordering::Relaxed);
+        }
+        study.tuned.extend(tuned);
+    }
+    crate::compare::analysis::fill_pareto(&mut study.pareto);
+    study.runs = total_runs;
+    study.wall_s = t0.elapsed().as_secs_f64();
+    Ok(study)
 }
