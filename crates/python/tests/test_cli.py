@@ -139,8 +139,8 @@ def test_dynamics_bad_states_are_named(tmp_path):
 
 
 def test_compare_refuses_an_unknown_condition_listing_the_valid_ones(tmp_path):
-    with pytest.raises(ValueError, match="barrier_stress"):
-        nb.compare(tmp_path / "c", conditions=["barrier-stres"])
+    with pytest.raises(ValueError, match="near_barrier"):
+        nb.compare(tmp_path / "c", conditions=["near-barier"])
     with pytest.raises(ValueError, match="2-link"):
         nb.compare(tmp_path / "c", robots=["ur5"])
     with pytest.raises(ValueError, match="duration_two_link"):

@@ -202,8 +202,6 @@ pub struct Simulation<
     /// True `q − c` (rad) for the barrier metrics when the controller's
     /// `x1c` is a sensed one.
     x1t: Vec<f64>,
-    /// `G(q_k)` of the plant's model for the effort metric.
-    gravity: Vec<f64>,
     dev: DeviceAccumulator,
     /// The law's velocity gain for `max_lambda_dt`, or why there is none.
     velocity_gain: Result<VelocityGain, String>,
@@ -336,7 +334,6 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             actuator: None,
             sensing: None,
             x1t: vec![0.0; n],
-            gravity: vec![0.0; n],
             dev: DeviceAccumulator::new(n, opts.metrics_window, Vec::new()),
             velocity_gain: Err(crate::stability::NO_GAIN.to_owned()),
             ctrl,
@@ -537,15 +534,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         }
         let d = self.ctrl.diagnostics();
         self.acc.sample(t, &d.e, &d.z, &self.tau);
-        let has_g = self
-            .plant
-            .model()
-            .is_some_and(|m| m.gravity(q, &mut self.gravity));
-        self.acc.effort(
-            &self.tau,
-            has_g.then_some(self.gravity.as_slice()),
-            self.opts.controller_period,
-        );
+        let period = self.opts.controller_period;
+        self.acc.effort(&self.tau, self.plant.model(), q, period);
         self.dev.state(t, v, q, &self.xd);
         if let Some(a) = &self.actuator {
             self.dev

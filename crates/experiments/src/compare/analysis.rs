@@ -17,8 +17,9 @@ use stats::pareto::{Point, hypervolume, pareto_front};
 use stats::tests::{WilcoxonMethod, holm, tost_paired, wilcoxon};
 
 use crate::compare::design::{Condition, Law, Robot};
-use crate::compare::run::{Cell, ParetoLaw, Study};
+use crate::compare::results::{Cell, ParetoLaw, ParetoPoint, Study};
 use crate::compare::simulate::RunMetrics;
+use crate::harness::format::num;
 
 /// The bootstrap's settings: 4000 resamples, 95 %, BCa, seed 24.
 pub const BOOTSTRAP: Bootstrap = Bootstrap {
@@ -94,6 +95,14 @@ impl Ci {
     pub fn above_zero(&self) -> bool {
         self.lo > 0.0
     }
+}
+
+/// `mean [lo, hi]`.
+pub fn ci_text(c: &Ci) -> String {
+    if !c.mean.is_finite() {
+        return "—".into();
+    }
+    format!("{} [{}, {}]", num(c.mean), num(c.lo), num(c.hi))
 }
 
 /// A cell's summary over its held-out scenarios.
@@ -269,9 +278,7 @@ pub fn compare_pairs(study: &Study, reference: Law, margin: f64) -> Vec<Pair> {
 /// the reference point `(max + 0.1, max + 0.1)` over every stable point of
 /// the same robot and condition (a common reference, so the values compare).
 pub fn fill_pareto(pareto: &mut [ParetoLaw]) {
-    let log = |p: &crate::compare::run::ParetoPoint| {
-        Point::new(p.error.log10(), p.effort.max(1e-300).log10())
-    };
+    let log = |p: &ParetoPoint| Point::new(p.error.log10(), p.effort.max(1e-300).log10());
     let mut groups: Vec<(Robot, Condition)> = Vec::new();
     for p in pareto.iter() {
         if !groups.contains(&(p.robot, p.condition)) {

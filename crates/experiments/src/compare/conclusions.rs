@@ -9,10 +9,9 @@
 use serde::Serialize;
 use stats::ci::bootstrap_paired_difference;
 
-use crate::compare::analysis::{BOOTSTRAP, Ci, Pair, Summary};
+use crate::compare::analysis::{BOOTSTRAP, Ci, Pair, Summary, ci_text};
 use crate::compare::design::{Condition, Law, Robot};
-use crate::compare::report::ci_text;
-use crate::compare::run::Study;
+use crate::compare::results::Study;
 use crate::harness::format::num;
 
 /// The verdict of one paired comparison.

@@ -22,24 +22,16 @@ use crate::harness::{Progress, output};
 pub mod analysis;
 pub mod conclusions;
 pub mod design;
+pub mod nan;
 pub mod report;
+pub mod results;
 pub mod run;
 pub mod scenarios;
 pub mod simulate;
 
-/// `f64` fields that may be NaN: `metrics.json` writes NaN as `null`
-/// (serde_json), and reading back turns `null` into NaN again.
-pub(crate) mod nan {
-    use serde::{Deserialize, Deserializer};
-
-    /// `null` → NaN, a number → itself.
-    pub fn de<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
-    }
-}
-
 pub use design::{CompareOptions, Condition, Law, Robot, Sizes};
-pub use run::{Study, run_study};
+pub use results::Study;
+pub use run::run_study;
 pub use scenarios::{Distribution, ScenarioSets, TrainingScenarios, Variant};
 
 /// Re-renders `report.md`, `summary.json` and the figures of a study

@@ -11,19 +11,11 @@ use std::path::Path;
 use anyhow::Result;
 use plot::log_axis::{LegendCorner, Panel, Series, write_panels};
 
-use crate::compare::analysis::{Ci, Pair, Summary, compare_pairs, summarise};
+use crate::compare::analysis::{Ci, Pair, Summary, ci_text, compare_pairs, summarise};
 use crate::compare::conclusions::{Conclusions, conclude};
 use crate::compare::design::{Condition, Law, Robot};
-use crate::compare::run::Study;
+use crate::compare::results::Study;
 use crate::harness::format::{markdown_table, num};
-
-/// `mean [lo, hi]`.
-pub fn ci_text(c: &Ci) -> String {
-    if !c.mean.is_finite() {
-        return "—".into();
-    }
-    format!("{} [{}, {}]", num(c.mean), num(c.lo), num(c.hi))
-}
 
 /// The robots of the study, in order.
 pub fn robots(s: &Study) -> Vec<Robot> {

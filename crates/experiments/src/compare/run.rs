@@ -13,169 +13,18 @@ use std::time::Instant;
 
 use anyhow::{Context as _, Result};
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use sim::config::PayloadConfig;
 use stats::{Budget, Evaluation, Param, SearchSpace};
 
 use crate::compare::design::{CompareOptions, Condition, Law, Robot, Sizes};
+use crate::compare::results::{
+    Cell, Frontier, ModelErrorCell, ParetoLaw, ParetoPoint, Study, Tuned,
+};
 use crate::compare::scenarios::{
-    Distribution, ScenarioSets, TrainingScenarios, Variant, sample, scale_inertials,
+    ScenarioSets, TrainingScenarios, Variant, sample, scale_inertials,
 };
 use crate::compare::simulate::{RunMetrics, RunSetup, objective, simulate};
 use crate::harness::Progress;
-
-/// One law's tuning on one robot.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Tuned {
-    /// Robot.
-    pub robot: Robot,
-    /// Law.
-    pub law: Law,
-    /// Parameter names ([`Law::space`]).
-    pub names: Vec<String>,
-    /// The chosen point.
-    pub best: Vec<f64>,
-    /// `J` there on the training scenarios (rad; *training*, not held out).
-    #[serde(deserialize_with = "crate::compare::nan::de")]
-    pub j: f64,
-    /// Distinct evaluations.
-    pub evaluations: usize,
-    /// Evaluations the stability screen rejected.
-    pub unstable: usize,
-    /// Every widening, as text (`param side from → to`).
-    pub widenings: Vec<String>,
-    /// Box edges the chosen point still touches (empty: bracketed).
-    pub on_edge: Vec<String>,
-    /// The final box per parameter.
-    pub final_box: Vec<(f64, f64)>,
-}
-
-/// One law × condition on one robot, over the held-out scenarios (in
-/// scenario order, so cells pair up).
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Cell {
-    /// Robot.
-    pub robot: Robot,
-    /// Condition.
-    pub condition: Condition,
-    /// Law.
-    pub law: Law,
-    /// One run per held-out scenario.
-    pub runs: Vec<RunMetrics>,
-}
-
-/// One point of a law's Pareto sweep.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct ParetoPoint {
-    /// Factor on the tuned main gain.
-    pub factor: f64,
-    /// Mean over the sweep's scenarios of the objective (rad); NaN if unstable.
-    #[serde(deserialize_with = "crate::compare::nan::de")]
-    pub error: f64,
-    /// Mean of `∫‖τ − G‖² dt` (N²·m²·s); NaN if unstable.
-    #[serde(deserialize_with = "crate::compare::nan::de")]
-    pub effort: f64,
-    /// Whether some run was unstable, or the gain is beyond what the
-    /// simulator accepts (drawn as such, not on the front).
-    pub unstable: bool,
-}
-
-/// A law's Pareto sweep in one condition.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct ParetoLaw {
-    /// Robot.
-    pub robot: Robot,
-    /// Condition.
-    pub condition: Condition,
-    /// Law.
-    pub law: Law,
-    /// The sweep's points, in factor order.
-    pub points: Vec<ParetoPoint>,
-    /// Indices of the non-dominated stable points.
-    pub front: Vec<usize>,
-    /// 2-D hypervolume of the front in `(log10 error, log10 effort)` against
-    /// the robot and condition's common reference point (larger is better).
-    #[serde(deserialize_with = "crate::compare::nan::de")]
-    pub hypervolume: f64,
-}
-
-/// A law's sampling-rate and delay frontier on one robot.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Frontier {
-    /// Robot.
-    pub robot: Robot,
-    /// Law.
-    pub law: Law,
-    /// Largest controller period (ms) in `[0.5, 10]` on the 0.5 ms grid at
-    /// which every sweep scenario completes, passes the stability screen
-    /// and stays inside the barrier; `None` if not even 0.5 ms does.
-    pub max_period_ms: Option<f64>,
-    /// Largest measurement delay (samples at the scenario's period) in
-    /// `[0, 64]` with the same test; `None` if not even 0 does.
-    pub max_delay: Option<usize>,
-}
-
-/// One law at one model-error point.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct ModelErrorCell {
-    /// Robot.
-    pub robot: Robot,
-    /// Extra payload as a fraction of the arm's mass (plant only).
-    pub payload: f64,
-    /// Factor on every link's mass and inertia (plant only).
-    pub inertia: f64,
-    /// Law.
-    pub law: Law,
-    /// Parameters used (computed torque's `ω` retuned at this point).
-    pub params: Vec<f64>,
-    /// One run per sweep scenario.
-    pub runs: Vec<RunMetrics>,
-}
-
-/// Everything the study measured.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct Study {
-    /// The sizes.
-    pub sizes: Sizes,
-    /// Steady-window start (s).
-    pub window_start: f64,
-    /// Relative TOST margin.
-    pub tost_margin: f64,
-    /// Seed of the scenario streams.
-    pub seed: u64,
-    /// The distribution per robot.
-    pub distributions: Vec<(Robot, Distribution)>,
-    /// Tunings.
-    pub tuned: Vec<Tuned>,
-    /// Held-out cells.
-    pub cells: Vec<Cell>,
-    /// Pareto sweeps.
-    pub pareto: Vec<ParetoLaw>,
-    /// Frontiers.
-    pub frontier: Vec<Frontier>,
-    /// Model-error sweep.
-    pub model_error: Vec<ModelErrorCell>,
-    /// Simulations run.
-    pub runs: u64,
-    /// Wall time (s).
-    pub wall_s: f64,
-    /// rayon threads.
-    pub threads: usize,
-}
-
-impl Study {
-    /// The cell of `(robot, condition, law)`.
-    pub fn cell(&self, r: Robot, c: Condition, l: Law) -> Option<&Cell> {
-        self.cells
-            .iter()
-            .find(|x| x.robot == r && x.condition == c && x.law == l)
-    }
-
-    /// The tuning of `(robot, law)`.
-    pub fn tuning(&self, r: Robot, l: Law) -> Option<&Tuned> {
-        self.tuned.iter().find(|x| x.robot == r && x.law == l)
-    }
-}
 
 /// A robot's scenario sets and barrier.
 pub(crate) struct RobotSetup {

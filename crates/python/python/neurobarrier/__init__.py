@@ -207,8 +207,8 @@ def compare(
     duration_panda: Optional[float] = None,
 ) -> Dict[str, Any]:
     """The controller comparison study, as ``cargo xtask compare``
-    (docs/compare.md): every controller tuned on training seeds, measured on
-    held-out seeds.
+    (docs/compare.md): every law tuned on training scenarios drawn from a
+    stated distribution, measured on held-out scenarios.
 
     Args:
         out: the output folder, replaced as a whole (``report.md``,
@@ -216,11 +216,10 @@ def compare(
         models: the models folder (holding ``xia2019-2link/`` and ``panda/``);
             default the shipped ``neurobarrier.models``.
         robots: any of ``"2-link"``, ``"panda"``; default both.
-        conditions: any of ``"paper_gains"``, ``"low_gains"``, ``"mismatch"``,
-            ``"barrier_stress"``, ``"incommensurate"``, ``"measurement_noise"``;
-            default all six.
+        conditions: any of ``"nominal"``, ``"near_barrier"``, ``"impulsive"``,
+            ``"actuator_limits"``, ``"stress"``; default all five.
         duration_two_link, duration_panda: simulated time per run (s); default
-            30 and 20. Must exceed the metrics window's start (5 s).
+            12 and 8. Must exceed the metrics window's start (5 s).
 
     Returns ``{"out", "markdown", "metrics"}``. An unknown robot or condition
     raises ``ValueError`` listing the valid names.
