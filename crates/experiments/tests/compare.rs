@@ -235,7 +235,7 @@ fn the_quick_study_runs_and_writes_its_outputs() {
         "report.md",
         "metrics.json",
         "summary.json",
-        "compare-2-link-error.png",
+        "compare-2-link-metrics.png",
         "compare-panda-pareto.svg",
     ] {
         assert!(out.join(f).is_file(), "{f} missing");

@@ -9,7 +9,10 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use anyhow::Result;
-use plot::log_axis::{LegendCorner, Panel, Series, write_panels};
+use plot::study::{
+    FrontPanel, FrontPoint, FrontSeries, Grid, Interval, IntervalPanel, IntervalSeries,
+    Orientation, Status, StudyPanel, write_grid,
+};
 
 use crate::compare::analysis::{Ci, Pair, Summary, ci_text, compare_pairs, summarise};
 use crate::compare::conclusions::{Conclusions, conclude};
@@ -352,72 +355,102 @@ pub fn metrics_json(s: &Study, models_dir: &Path) -> Result<String> {
     Ok(serde_json::to_string_pretty(&v)? + "\n")
 }
 
-/// The law's fixed colour and marker index (plot's 14-entry palette).
+/// The law's fixed colour and marker index (plot's 14-entry palette):
+/// the same in every panel and figure.
 fn colour(l: Law) -> usize {
     Law::ALL.iter().position(|x| *x == l).unwrap_or(0)
 }
 
-/// The figures: `compare-<robot>-error.{png,svg}` (small multiples, one
-/// panel per condition: each law's mean steady RMS e and its interval ends
-/// as open markers at its own x, no lines across laws or conditions;
-/// unstable cells drawn at the top in their own "unstable" series),
-/// `compare-<robot>-pareto.{png,svg}` (per condition, each law's sweep:
-/// error against log10 effort, the sweep joined in gain order; unstable
-/// points excluded and counted in the legend).
+/// The status a cell is drawn with: every run stopped → stopped (hollow);
+/// some run unstable → unstable (a cross, at the stable runs' mean).
+fn status(m: &Summary) -> Status {
+    if m.stopped == m.runs {
+        Status::Stopped
+    } else if m.unstable > 0 {
+        Status::Unstable
+    } else {
+        Status::Completed
+    }
+}
+
+/// The figures (plot's study module):
+/// `compare-<robot>-metrics.{png,svg}`, small multiples of interval bars,
+/// one panel per metric (steady and transient RMS e, `∫‖τ − G‖²`, peak
+/// `|τ|`, time near the barrier, saturated fraction), the conditions as
+/// categories and one colour + marker per law (dodged, no line across
+/// conditions; unstable cells as crosses, all-stopped cells hollow); and
+/// `compare-<robot>-pareto.{png,svg}`, one panel per swept condition, each
+/// law's main-gain sweep as error against effort with its non-dominated
+/// staircase (unstable points left out and counted in the legend).
 ///
 /// # Errors
 /// If a file cannot be written.
 pub fn figures(dir: &Path, s: &Study) -> Result<()> {
     let sums = summaries(s);
     for r in robots(s) {
+        let conds = conditions(s, r);
+        let categories: Vec<String> = conds.iter().map(|c| c.key().replace('_', " ")).collect();
+        type Pick = fn(&Summary) -> Ci;
+        let metrics: [(&str, bool, Pick); 6] = [
+            ("steady RMS e (rad)", true, |m| m.rms_e),
+            ("transient RMS e, 0–t0 (rad)", true, |m| m.rms_e_transient),
+            ("∫‖τ − G(q)‖² dt (N²·m²·s)", true, |m| {
+                m.effort_g
+            }),
+            ("peak |τ| (N·m)", true, |m| m.peak_tau),
+            ("time within 10 % of the barrier (s)", false, |m| {
+                m.near_barrier_s
+            }),
+            ("saturated fraction", false, |m| m.saturated),
+        ];
         let mut panels = Vec::new();
-        for c in conditions(s, r) {
-            let cs: Vec<&Summary> = sums
-                .iter()
-                .filter(|m| m.robot == r && m.condition == c)
-                .collect();
-            let top = cs
-                .iter()
-                .map(|m| m.rms_e.hi)
-                .filter(|x| x.is_finite())
-                .fold(1e-6, f64::max)
-                * 3.0;
+        for (label, log, pick) in metrics {
             let mut series = Vec::new();
-            let mut unstable = Vec::new();
-            for (i, m) in cs.iter().enumerate() {
-                let x = i as f64 + 1.0;
-                if m.unstable > 0 {
-                    unstable.push((x, top));
-                }
-                if m.rms_e.mean.is_finite() {
-                    series.push(Series {
-                        label: m.law.name().into(),
-                        colour: colour(m.law),
-                        points: vec![(x, m.rms_e.mean), (x, m.rms_e.lo), (x, m.rms_e.hi)],
-                        hollow: true,
+            for l in Law::ALL {
+                let values: Vec<Interval> = conds
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(k, c)| {
+                        let m = sums
+                            .iter()
+                            .find(|m| m.robot == r && m.condition == *c && m.law == l)?;
+                        let v = pick(m);
+                        let (lo, hi) = if status(m) == Status::Completed {
+                            (v.lo, v.hi)
+                        } else {
+                            (f64::NAN, f64::NAN)
+                        };
+                        let finite = v.mean.is_finite() && (!log || v.mean > 0.0);
+                        finite.then(|| Interval::new(k, v.mean, lo, hi).with_status(status(m)))
+                    })
+                    .collect();
+                if !values.is_empty() {
+                    series.push(IntervalSeries {
+                        label: l.name().into(),
+                        colour: colour(l),
+                        values,
                     });
                 }
             }
-            if !unstable.is_empty() {
-                series.push(Series {
-                    label: "≥ 1 run unstable (drawn at top)".into(),
-                    colour: 13,
-                    points: unstable,
-                    hollow: true,
-                });
-            }
-            panels.push(Panel {
-                title: format!("{} — {}: mean and 95 % interval", r.name(), c.name()),
-                x_label: "law (legend order)".into(),
-                y_label: "steady RMS e (rad)".into(),
-                log_y: true,
+            panels.push(StudyPanel::Intervals(IntervalPanel {
+                title: format!("{label}: mean, 95 % BCa"),
+                categories: categories.clone(),
+                value_label: label.into(),
+                log_value: log,
+                orientation: Orientation::Vertical,
                 series,
-                hlines: Vec::new(),
-                integer_x: true,
-                legend: LegendCorner::Outside,
-            });
+                reference_lines: Vec::new(),
+            }));
         }
-        write_panels(dir, &format!("compare-{}-error", r.name()), &panels)?;
+        let grid = Grid::new(
+            format!(
+                "{}: held-out scenarios per condition (cross: some run unstable; hollow: every run stopped)",
+                r.name()
+            ),
+            3,
+            panels,
+        );
+        write_grid(dir, &format!("compare-{}-metrics", r.name()), &grid)?;
         let mut panels = Vec::new();
         for c in Condition::ALL {
             let ls: Vec<_> = s
@@ -432,7 +465,7 @@ pub fn figures(dir: &Path, s: &Study) -> Result<()> {
                 .iter()
                 .map(|p| {
                     let un = p.points.iter().filter(|q| q.unstable).count();
-                    Series {
+                    FrontSeries {
                         label: if un > 0 {
                             format!("{} ({un} unstable)", p.law.name())
                         } else {
@@ -442,30 +475,24 @@ pub fn figures(dir: &Path, s: &Study) -> Result<()> {
                         points: p
                             .points
                             .iter()
-                            .filter(|q| !q.unstable && q.effort > 0.0)
-                            .map(|q| (q.effort.log10(), q.error))
+                            .filter(|q| !q.unstable && q.error > 0.0 && q.effort > 0.0)
+                            .map(|q| FrontPoint::new(q.error, q.effort))
                             .collect(),
-                        hollow: false,
                     }
                 })
                 .collect();
-            panels.push(Panel {
-                title: format!(
-                    "{} — {}: error against effort (main-gain sweep)",
-                    r.name(),
-                    c.name()
-                ),
-                x_label: "log10 ∫‖τ − G(q)‖² dt (N²·m²·s)".into(),
-                y_label: "½(steady + transient RMS e) (rad)".into(),
+            panels.push(StudyPanel::Fronts(FrontPanel {
+                title: format!("{}: main-gain sweep", c.name()),
+                x_label: "½(steady + transient RMS e) (rad)".into(),
+                y_label: "∫‖τ − G(q)‖² dt (N²·m²·s)".into(),
+                log_x: true,
                 log_y: true,
                 series,
-                hlines: Vec::new(),
-                integer_x: false,
-                legend: LegendCorner::Outside,
-            });
+            }));
         }
         if !panels.is_empty() {
-            write_panels(dir, &format!("compare-{}-pareto", r.name()), &panels)?;
+            let grid = Grid::new(format!("{}: error against effort", r.name()), 2, panels);
+            write_grid(dir, &format!("compare-{}-pareto", r.name()), &grid)?;
         }
     }
     Ok(())
