@@ -308,18 +308,19 @@ impl Law {
     /// `K_i = κ ω³` (hard limit `κ ≤ 1.9`, Routh–Hurwitz `K_p K_d > K_i` is `κ < 2`); `ω` has the hard limit 999 rad/s (sim bounds `K_p` by 1e6).
     pub fn space(self) -> Vec<(&'static str, f64, f64, f64)> {
         match self {
-            Law::IblfNone => vec![("k2 factor", 0.5, 4.0, 1.0)],
-            Law::ComputedTorque => vec![("omega", 10.0, 100.0, 30.0)],
-            Law::CtIntegral => vec![("omega", 10.0, 100.0, 30.0), ("kappa", 0.05, 1.0, 0.3)],
-            Law::PdGravity => vec![("gain factor", 0.5, 4.0, 1.0)],
+            Law::IblfNone => vec![("k2 factor", 0.5, 16.0, 1.0)],
+            Law::ComputedTorque => vec![("omega", 10.0, 300.0, 30.0)],
+            Law::CtIntegral => vec![("omega", 10.0, 300.0, 30.0), ("kappa", 0.02, 1.0, 0.3)],
+            Law::PdGravity => vec![("gain factor", 0.5, 16.0, 1.0)],
             Law::SlotineLi => vec![
-                ("kd factor", 0.5, 4.0, 1.0),
-                ("gamma factor", 0.1, 10.0, 1.0),
+                ("kd factor", 0.5, 16.0, 1.0),
+                ("gamma factor", 0.1, 30.0, 1.0),
             ],
-            Law::LeakyIntegral => {
-                vec![("k2 factor", 0.5, 4.0, 1.0), ("q_i factor", 0.1, 10.0, 1.0)]
-            }
-            _ => vec![("k2 factor", 0.5, 4.0, 1.0), ("Q factor", 0.1, 10.0, 1.0)],
+            Law::LeakyIntegral => vec![
+                ("k2 factor", 0.5, 16.0, 1.0),
+                ("q_i factor", 0.1, 30.0, 1.0),
+            ],
+            _ => vec![("k2 factor", 0.5, 16.0, 1.0), ("Q factor", 0.1, 30.0, 1.0)],
         }
     }
 
@@ -475,7 +476,7 @@ impl Sizes {
         Self {
             training: 10,
             held_out: 30,
-            budget: 12,
+            budget: 40,
             duration_two_link: 12.0,
             duration_panda: 8.0,
             pareto_factors: vec![0.25, 0.5, 1.0, 2.0, 4.0],

@@ -120,6 +120,19 @@ fn evaluate(runs: Result<Vec<RunMetrics>>) -> Evaluation {
     }
 }
 
+/// The tuner's settings for every law: `evaluations` distinct points,
+/// up to 8 widenings, convergence when the simplex's spread of `J` is below
+/// 0.1 % of the best (the objective's scenario-to-scenario noise is far
+/// larger), a compass polish down to 2 % of the box's log width.
+pub fn study_budget(evaluations: usize) -> Budget {
+    Budget {
+        max_widenings: 8,
+        j_rel_tolerance: 1e-3,
+        polish_step: 0.02,
+        ..Budget::new(evaluations)
+    }
+}
+
 /// Tunes `law` on the training scenarios (the only scenarios this function
 /// can be given), nominal condition, `budget` evaluations; `space`
 /// overrides [`Law::space`] (the model-error sweep's `ω`).
@@ -154,7 +167,7 @@ fn tune_law(
     let start: Vec<f64> = spec[..tuned_dims].iter().map(|s| s.3).collect();
     let space = SearchSpace::new(params);
     let variants: Vec<Variant> = training.variants().iter().map(edit).collect();
-    let report = stats::tune(&space, Budget::new(budget), Some(&start), |p| {
+    let report = stats::tune(&space, study_budget(budget), Some(&start), |p| {
         let mut full = p.to_vec();
         full.extend_from_slice(fixed);
         evaluate(run_all(
