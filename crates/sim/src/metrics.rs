@@ -4,6 +4,13 @@
 
 use serde::Serialize;
 
+mod bounds;
+mod study;
+
+pub use bounds::{BoundsReport, ultimate_bounds};
+pub(crate) use bounds::{omega_e, omega_z};
+pub use study::{EffortMetrics, NEAR_BARRIER_FRACTION, ProximityMetrics, TransientMetrics};
+
 /// How a run ended.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
@@ -95,6 +102,28 @@ pub(crate) struct Accumulator {
     pub(crate) violations_joint: Vec<u64>,
     pub(crate) violations: u64,
     pub(crate) max_tau: Vec<f64>,
+    /// min over samples and joints of `(k_ai − |x_1i − c_i|)/k_ai`.
+    pub(crate) min_margin_ratio: f64,
+    /// Samples (barrier checks) with some joint within
+    /// [`NEAR_BARRIER_FRACTION`] of its barrier.
+    pub(crate) near_barrier: u64,
+    /// Barrier checks counted.
+    pub(crate) barrier_samples: u64,
+    /// Transient window `[0, window[0])`: samples, `Σ e²`, max `|e|`.
+    pub(crate) samples_transient: u64,
+    pub(crate) sum_e2_t: Vec<f64>,
+    pub(crate) max_e_t: Vec<f64>,
+    /// `Σ_k ‖τ_k‖² T`, `Σ_k ‖τ_k − G(q_k)‖² T`, `Σ_k ‖(τ_k − τ_{k−1})/T‖² T`.
+    pub(crate) int_tau2: f64,
+    pub(crate) int_tau_g2: f64,
+    pub(crate) int_tau_dot2: f64,
+    /// False once a sample had no gravity (the plant has no model).
+    pub(crate) gravity_known: bool,
+    /// `τ` of the previous accepted sample (for `τ̇`); `None` before the first.
+    pub(crate) prev_tau: Vec<f64>,
+    pub(crate) has_prev_tau: bool,
+    /// `G(q_k)` of the plant's model (buffer).
+    pub(crate) gravity: Vec<f64>,
 }
 
 impl Accumulator {
@@ -117,6 +146,19 @@ impl Accumulator {
             violations_joint: vec![0; n],
             violations: 0,
             max_tau: z(),
+            min_margin_ratio: f64::INFINITY,
+            near_barrier: 0,
+            barrier_samples: 0,
+            samples_transient: 0,
+            sum_e2_t: z(),
+            max_e_t: z(),
+            int_tau2: 0.0,
+            int_tau_g2: 0.0,
+            int_tau_dot2: 0.0,
+            gravity_known: true,
+            prev_tau: z(),
+            has_prev_tau: false,
+            gravity: z(),
         }
     }
 
@@ -124,13 +166,23 @@ impl Accumulator {
     /// barrier centre, `x1 − c`.
     pub(crate) fn barrier(&mut self, x1: &[f64], ka: &[f64]) {
         let mut any = false;
+        let mut near = false;
         for i in 0..self.n {
             let m = ka[i] - x1[i].abs();
             self.min_margin[i] = self.min_margin[i].min(m);
+            let ratio = m / ka[i];
+            self.min_margin_ratio = self.min_margin_ratio.min(ratio);
+            if ratio < NEAR_BARRIER_FRACTION {
+                near = true;
+            }
             if m <= 0.0 {
                 self.violations_joint[i] += 1;
                 any = true;
             }
+        }
+        self.barrier_samples += 1;
+        if near {
+            self.near_barrier += 1;
         }
         if any {
             self.violations += 1;
@@ -154,8 +206,16 @@ impl Accumulator {
         if inw {
             self.samples_window += 1;
         }
+        let intr = t < self.window[0];
+        if intr {
+            self.samples_transient += 1;
+        }
         for i in 0..self.n {
             let (ae, az) = (e[i].abs(), z[i].abs());
+            if intr {
+                self.sum_e2_t[i] += e[i] * e[i];
+                self.max_e_t[i] = self.max_e_t[i].max(ae);
+            }
             self.sum_e2[i] += e[i] * e[i];
             self.sum_z2[i] += z[i] * z[i];
             self.max_e[i] = self.max_e[i].max(ae);
@@ -259,78 +319,6 @@ pub(crate) fn rms(sum: &[f64], count: u64) -> Vec<f64> {
         .collect()
 }
 
-/// What Theorem 3.1's ultimate bounds (59)–(60) need and what of them this
-/// run can compute.
-///
-/// `p` (55) is computable: `k1`, `k2`, `θ`, `Q` are the scenario's and
-/// `λ_max(M)` is bounded by its maximum over the trajectory (eigenvalues of
-/// the plant's `M(x1)` at every trace row and at `t = 0`). `C` (56) is **not**:
-/// it needs `μ̄`, `η̄` and `‖W_k*‖`, which are unknown (estimates can be had
-/// from the Fig. 6 analysis; feed them to [`ultimate_bounds`]). `V3(0)` needs
-/// `W̃(0) = Ŵ(0) − W*`, also unknown; `V2(0)` is computed.
-///
-/// What is reported as `omega_*_lower` is the bound with `C = 0` and
-/// `W̃(0) = 0`, i.e. `D = 2V2(0)`: the smallest set the theorem could
-/// possibly assert, not the set it does assert. `omega_e_sup = k_a − k_c1` is
-/// the supremum of (59) over all `D`, a bound that holds whatever `C` is.
-/// (60) is evaluated as printed, with `λ_max(M)`; `½ zᵀMz ≤ V3` would give
-/// `λ_min(M)` instead — both are reported via `lambda_m_min/max`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct BoundsReport {
-    /// `p` of (55) with `λ_max(M)` over the trajectory; `None` for laws other than iBLF.
-    pub p: Option<f64>,
-    /// The three candidates of (55): `min k1`, `λ_min(2(k2 − I))/λ_max(M)`,
-    /// `min_γ 2(θ_γ − θ_γ²/2)/λ_max(Q_γ⁻¹)` (None without a network).
-    pub p_terms: [Option<f64>; 3],
-    /// min over the trajectory of `λ_min(M(x1))` (kg·m²).
-    pub lambda_m_min: f64,
-    /// max over the trajectory of `λ_max(M(x1))` (kg·m²).
-    pub lambda_m_max: f64,
-    /// `V1(0)` (7).
-    pub v1_0: f64,
-    /// `V2(0) = V1(0) + ½ z(0)ᵀ M(x1(0)) z(0)` (13).
-    pub v2_0: f64,
-    /// `C` (56): not computable (μ̄, η̄, W* unknown); always `None` here.
-    pub c: Option<f64>,
-    /// (59) with `D = 2V2(0)` (C = 0, W̃(0) = 0): a lower bound of the theorem's set, rad.
-    pub omega_e_lower: Vec<f64>,
-    /// (60) with `D = 2V2(0)`, as printed (λ_max): a lower bound of the theorem's set, rad/s.
-    pub omega_z_lower: Option<f64>,
-    /// `k_a − k_c1`: (59) for any `D` lies below this (rad).
-    pub omega_e_sup: Vec<f64>,
-    /// Plain-language note on what was and was not computed.
-    pub note: &'static str,
-}
-
-/// The bound sets of (59)–(60) for given `p`, `V3(0)` and `C`:
-/// `D = 2(V3(0) + C/p)`,
-/// `|e_i| ≤ √((k_ai − k_c1i)²(1 − e^{−D}))`, `‖z‖ ≤ √(D/λ_max(M))` (as printed).
-/// Returns `(Ω_e per joint, Ω_z)`.
-pub fn ultimate_bounds(
-    p: f64,
-    v3_0: f64,
-    c: f64,
-    ka: &[f64],
-    kc1: &[f64],
-    lambda_max_m: f64,
-) -> (Vec<f64>, f64) {
-    let d = 2.0 * (v3_0 + c / p);
-    (omega_e(d, ka, kc1), omega_z(d, lambda_max_m))
-}
-
-/// (59) for a given `D`: `|e_i| ≤ √((k_ai − k_c1i)²(1 − e^{−D}))`, per joint.
-pub(crate) fn omega_e(d: f64, ka: &[f64], kc1: &[f64]) -> Vec<f64> {
-    ka.iter()
-        .zip(kc1)
-        .map(|(a, c)| ((a - c) * (a - c) * (1.0 - (-d).exp())).sqrt())
-        .collect()
-}
-
-/// (60) for a given `D`, as printed: `‖z‖ ≤ √(D/λ_max(M))`.
-pub(crate) fn omega_z(d: f64, lambda_max_m: f64) -> f64 {
-    (d / lambda_max_m).sqrt()
-}
-
 /// Metrics of a run (per-joint vectors have length n; rad, rad/s, N·m).
 /// Errors are statistics over every controller sample, not only the traced
 /// ones. Written to `metrics.json` (with provenance).
@@ -392,6 +380,12 @@ pub struct Metrics {
     pub violations: u64,
     /// max `|τ_i|` (N·m).
     pub max_abs_tau: Vec<f64>,
+    /// Effort of the commanded torque (`∫‖τ‖²`, `∫‖τ − G‖²`, `∫‖τ̇‖²`).
+    pub effort: EffortMetrics,
+    /// Barrier proximity (margin / `k_a`, time near the barrier).
+    pub barrier_proximity: ProximityMetrics,
+    /// The error over the transient window before `window`.
+    pub transient: TransientMetrics,
     /// Theorem 3.1's bounds, as far as computable.
     pub bounds: BoundsReport,
     /// The largest `T·λ_max(M(q)⁻¹K(q))` over `x1(0)`, the trace rows and
@@ -752,13 +746,5 @@ mod tests {
         assert!(n[0].contains("cover [5, 20] s"), "{n:?}");
         assert!(absent_notes(30001, 25001, [5.0, 30.0], 30.0, 30.0).is_empty());
         assert_eq!(absent_notes(0, 0, [0.0, 1.0], 0.0, 1.0).len(), 2);
-    }
-
-    #[test]
-    fn ultimate_bounds_formula() {
-        let (e, z) = ultimate_bounds(2.0, 0.5, 1.0, &[1.1], &[1.0], 4.0);
-        let d: f64 = 2.0 * (0.5 + 0.5);
-        assert!((e[0] - (0.01 * (1.0 - (-d).exp())).sqrt()).abs() < 1e-15);
-        assert!((z - (d / 4.0).sqrt()).abs() < 1e-15);
     }
 }

@@ -532,6 +532,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         }
         let d = self.ctrl.diagnostics();
         self.acc.sample(t, &d.e, &d.z, &self.tau);
+        let period = self.opts.controller_period;
+        self.acc.effort(&self.tau, self.plant.model(), q, period);
         self.dev.state(t, v, q, &self.xd);
         if let Some(a) = &self.actuator {
             self.dev
@@ -734,6 +736,9 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             violations_per_joint: acc.violations_joint.clone(),
             violations: acc.violations,
             max_abs_tau: present(&acc.max_tau, acc.samples),
+            effort: acc.effort_metrics(),
+            barrier_proximity: acc.proximity_metrics(o.controller_period),
+            transient: acc.transient_metrics(),
             bounds,
             max_lambda_dt,
             velocity_gain,
