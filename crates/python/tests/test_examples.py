@@ -84,3 +84,16 @@ def test_readme_session_runs_as_written(tmp_path):
     r = run(["-c", code], cwd=tmp_path)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "completed" in r.stdout
+
+
+def test_readme_gym_example_runs_as_written(tmp_path):
+    pytest.importorskip("gymnasium", reason="the Gymnasium example needs gymnasium (cargo xtask test installs it)")
+    text = (ROOT / "README.md").read_text().split("\n## Python", 1)[1]
+    blocks = [b for b in re.findall(r"```python\n(.*?)```", text, flags=re.S) if "neurobarrier.gym" in b]
+    assert len(blocks) == 1, "the README's Python section has one Gymnasium example"
+    code = blocks[0]
+    lines = [ln for ln in code.splitlines() if ln.strip()]
+    assert len(lines) <= 10, f"the README's Gymnasium example has {len(lines)} lines"
+    r = run(["-c", code], cwd=tmp_path)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "(64, 10)" in r.stdout, r.stdout
