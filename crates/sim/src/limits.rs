@@ -28,6 +28,13 @@ pub const MIN_DT: f64 = 1e-9;
 /// initial weight.
 pub const MAX_GAIN: f64 = 1e6;
 
+/// Largest magnitude of a PD gain of the model-based laws (`controller.kp`,
+/// `controller.kd`): 1e8. A sanity bound, not a physical one: computed
+/// torque's `K_p = ω²` reaches 1e6 at `ω` = 1000 rad/s, which a stiff arm
+/// sampled fast still tolerates, so a tuner must be able to go past it and
+/// meet the sampled-stability wall (ω up to 1e4 rad/s) rather than this bound.
+pub const MAX_PD_GAIN: f64 = 1e8;
+
 /// Largest magnitude of a force value (N): offsets, amplitudes, noise σ.
 pub const MAX_FORCE: f64 = 1e6;
 
@@ -434,7 +441,7 @@ pub fn check_ranges(c: &ScenarioConfig, source: &str) -> Result<(), ScenarioErro
     k.sym("controller.k2", &ct.k2, MAX_GAIN, "N·m·s/rad")?;
     for (f, v) in [("controller.kp", &ct.kp), ("controller.kd", &ct.kd)] {
         if let Some(v) = v {
-            k.list(f, v, 0.0, MAX_GAIN, "")?;
+            k.list(f, v, 0.0, MAX_PD_GAIN, "")?;
         }
     }
     k.range(
