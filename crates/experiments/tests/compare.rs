@@ -262,4 +262,101 @@ fn the_quick_study_runs_and_writes_its_outputs() {
             && !r.study.model_error.is_empty()
             && !r.study.pareto.is_empty()
     );
+    // the frontier is measured at the base gains, on scenarios that pass there
+    for f in &r.study.frontier {
+        assert_eq!(f.params, f.law.base_point(), "{f:?}");
+        assert!(f.scenarios.len() <= 2 && (f.scenarios.is_empty() || f.max_delay.is_some()));
+    }
+    the_conclusions_state_only_plausible_numbers(&r.study);
+}
+
+/// Every number in a generated sentence, in order: a maximal
+/// `[-]digits[.digits][e[-]digits]` not glued to a preceding letter, digit
+/// or `_` (so `2-link` gives 2, `Q1` and `k_a` nothing).
+fn numbers(text: &str) -> Vec<f64> {
+    let c: Vec<char> = text.chars().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < c.len() {
+        let glued = i > 0 && (c[i - 1].is_alphanumeric() || c[i - 1] == '_' || c[i - 1] == '.');
+        let neg = (c[i] == '-' || c[i] == '−') && c.get(i + 1).is_some_and(char::is_ascii_digit);
+        if glued || !(c[i].is_ascii_digit() || neg) {
+            i += 1;
+            continue;
+        }
+        let mut t = String::new();
+        if neg {
+            t.push('-');
+            i += 1;
+        }
+        while i < c.len() && (c[i].is_ascii_digit() || c[i] == '.') {
+            t.push(c[i]);
+            i += 1;
+        }
+        if i + 1 < c.len()
+            && c[i] == 'e'
+            && (c[i + 1].is_ascii_digit() || (c[i + 1] == '-' && c.get(i + 2).is_some_and(char::is_ascii_digit)))
+        {
+            t.push('e');
+            i += 1;
+            if c[i] == '-' {
+                t.push('-');
+                i += 1;
+            }
+            while i < c.len() && c[i].is_ascii_digit() {
+                t.push(c[i]);
+                i += 1;
+            }
+        }
+        out.push(t.trim_end_matches('.').parse::<f64>().unwrap_or(f64::NAN));
+    }
+    out
+}
+
+#[test]
+fn numbers_are_read_from_sentences() {
+    let v = numbers("2-link, Q1: x − y = -0.00129 [-1.36e-3, 2.99e127] rad (n = 29), p = 4.10e-8, k_a 62 %.");
+    assert_eq!(v, vec![2.0, -0.00129, -1.36e-3, 2.99e127, 29.0, 4.10e-8, 62.0]);
+}
+
+/// Issue 24's rule for generated conclusions, on the quick study: every
+/// sentence names its test and its 95 % interval (or says why none is
+/// made), states its pairs, and every number in it is finite and
+/// physically plausible: |x| < 1e6 (rad-valued errors, p-values, counts,
+/// percentages), and a difference of min margin / k_a between two stable
+/// runs within [-1, 1] (each ratio is at most 1, and a stable run does not
+/// cross the barrier by k_a).
+fn the_conclusions_state_only_plausible_numbers(s: &neurobarrier_experiments::compare::Study) {
+    let sums = report::summaries(s);
+    let pairs = analysis::compare_pairs(s, Law::IblfDcrbf, s.tost_margin);
+    let c = conclusions::conclude(s, &sums, &pairs);
+    let lines = c.lines();
+    assert!(lines.len() > 10, "{lines:?}");
+    for l in &lines {
+        for bad in ["NaN", "∞", "—"] {
+            assert!(!l.contains(bad), "{bad} in a conclusion: {l}");
+        }
+        assert!(
+            !l.split(|c: char| !c.is_alphanumeric()).any(|w| w == "inf"),
+            "inf in a conclusion: {l}"
+        );
+        assert!(l.contains("95 % BCa"), "a conclusion without its interval: {l}");
+        assert!(
+            l.contains("Wilcoxon") || l.contains("paired"),
+            "a conclusion without its test: {l}"
+        );
+        if !l.contains("not compared") {
+            assert!(l.contains("n = "), "a conclusion without its n: {l}");
+        }
+        for x in numbers(l) {
+            assert!(x.is_finite() && x.abs() < 1e6, "implausible {x} in: {l}");
+        }
+        if let Some((_, rest)) = l.split_once("min margin/k_a iBLF − backstepping ") {
+            let m = numbers(rest);
+            assert!(m.len() >= 3, "{l}");
+            for x in &m[..3] {
+                assert!((-1.0..=1.0).contains(x), "margin/k_a difference {x} in: {l}");
+            }
+        }
+    }
 }

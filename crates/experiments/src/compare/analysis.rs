@@ -130,15 +130,20 @@ pub struct Summary {
     pub effort_dot: Ci,
     /// Peak `|τ|` (N·m), stable runs.
     pub peak_tau: Ci,
-    /// min over every run (stable or not, completed part) of margin / `k_a`.
+    /// min over the stable runs of margin / `k_a` (a run that stopped,
+    /// diverged or grew is left out: its margin is that of a failure, not
+    /// of the law; NaN when no run is stable).
     pub min_margin_ratio: f64,
-    /// Mean time within 10 % of the barrier (s), every run.
+    /// Mean time within 10 % of the barrier (s), stable runs.
     pub near_barrier_s: Ci,
-    /// Total violation samples, every run.
+    /// Total violation samples, every run (an unstable run's included).
     pub violations: u64,
-    /// Runs with some violation.
+    /// Runs with some violation, every run (an unstable run's included).
     pub runs_violating: usize,
-    /// Mean saturated fraction, every run.
+    /// Stable runs with some violation: a barrier crossing of a law that
+    /// kept control, not the end of a run that diverged.
+    pub stable_runs_violating: usize,
+    /// Mean saturated fraction, stable runs.
     pub saturated: Ci,
 }
 
@@ -150,7 +155,6 @@ fn stable(runs: &[RunMetrics]) -> Vec<&RunMetrics> {
 pub fn summarise(c: &Cell) -> Summary {
     let s = stable(&c.runs);
     let of = |f: fn(&RunMetrics) -> f64| Ci::of(&s.iter().map(|r| f(r)).collect::<Vec<_>>());
-    let all = |f: fn(&RunMetrics) -> f64| Ci::of(&c.runs.iter().map(f).collect::<Vec<_>>());
     Summary {
         robot: c.robot,
         condition: c.condition,
@@ -163,18 +167,26 @@ pub fn summarise(c: &Cell) -> Summary {
         effort_g: of(|r| r.effort_g),
         effort_dot: of(|r| r.effort_dot),
         peak_tau: of(|r| r.peak_tau),
-        min_margin_ratio: c
-            .runs
-            .iter()
-            .map(|r| r.margin_ratio)
-            .filter(|x| x.is_finite())
-            .fold(f64::INFINITY, f64::min),
-        near_barrier_s: all(|r| r.near_barrier_s),
+        min_margin_ratio: {
+            let m = s
+                .iter()
+                .map(|r| r.margin_ratio)
+                .filter(|x| x.is_finite())
+                .fold(f64::INFINITY, f64::min);
+            if m.is_finite() { m } else { f64::NAN }
+        },
+        near_barrier_s: of(|r| r.near_barrier_s),
         violations: c.runs.iter().map(|r| r.violations).sum(),
         runs_violating: c.runs.iter().filter(|r| r.violations > 0).count(),
-        saturated: all(|r| r.saturated),
+        stable_runs_violating: s.iter().filter(|r| r.violations > 0).count(),
+        saturated: of(|r| r.saturated),
     }
 }
+
+/// Fewest pairs (scenarios where both runs passed the stability screen)
+/// a paired comparison is made on; with fewer, its sentence says so and
+/// states no number.
+pub const MIN_PAIRS: usize = 3;
 
 /// A paired comparison of `law` against `reference` on the same scenarios.
 #[derive(Debug, Clone, Serialize)]
@@ -187,8 +199,10 @@ pub struct Pair {
     pub reference: Law,
     /// The compared law (`x`).
     pub law: Law,
-    /// Scenarios where both passed the stability screen.
+    /// Scenarios where both passed the stability screen (the pairs).
     pub n: usize,
+    /// Scenarios dropped because either run stopped, diverged or grew.
+    pub dropped: usize,
     /// Mean of `x − y` of the steady RMS e (rad) with its paired BCa 95 % interval.
     pub difference: Ci,
     /// The reference's mean steady RMS e over the paired scenarios (rad).
@@ -235,8 +249,29 @@ pub fn compare_pairs(study: &Study, reference: Law, margin: f64) -> Vec<Pair> {
                 }
             }
             let n = x.len();
-            let ym = y.iter().sum::<f64>() / n.max(1) as f64;
-            let xm = x.iter().sum::<f64>() / n.max(1) as f64;
+            let dropped = c.runs.len().min(refc.runs.len()) - n;
+            if n < MIN_PAIRS {
+                // too few pairs for an interval or a test: no numbers
+                family.push(Pair {
+                    robot,
+                    condition: cond,
+                    reference,
+                    law: c.law,
+                    n,
+                    dropped,
+                    difference: Ci::of(&[]),
+                    reference_mean: f64::NAN,
+                    relative: f64::NAN,
+                    p: f64::NAN,
+                    p_holm: f64::NAN,
+                    margin: f64::NAN,
+                    p_tost: f64::NAN,
+                    equivalent: false,
+                });
+                continue;
+            }
+            let ym = y.iter().sum::<f64>() / n as f64;
+            let xm = x.iter().sum::<f64>() / n as f64;
             let d: Vec<f64> = x.iter().zip(&y).map(|(a, b)| a - b).collect();
             let difference = Ci::from_interval(bootstrap_paired_difference(&x, &y, &BOOTSTRAP), &d);
             let p = wilcoxon(&x, &y, WilcoxonMethod::Auto, true).map_or(f64::NAN, |w| w.p);
@@ -249,6 +284,7 @@ pub fn compare_pairs(study: &Study, reference: Law, margin: f64) -> Vec<Pair> {
                 reference,
                 law: c.law,
                 n,
+                dropped,
                 difference,
                 reference_mean: ym,
                 relative: xm / ym - 1.0,

@@ -9,7 +9,7 @@
 use serde::Serialize;
 use stats::ci::bootstrap_paired_difference;
 
-use crate::compare::analysis::{BOOTSTRAP, Ci, Pair, Summary, ci_text};
+use crate::compare::analysis::{BOOTSTRAP, Ci, MIN_PAIRS, Pair, Summary, ci_text};
 use crate::compare::design::{Condition, Law, Robot};
 use crate::compare::results::Study;
 use crate::harness::format::num;
@@ -87,14 +87,27 @@ impl Conclusions {
 }
 
 /// The sentence of a paired comparison of `p.law` against `p.reference`.
+/// Only runs that passed the stability screen on both sides are paired;
+/// the sentence states the pairs `n` and how many scenarios were dropped,
+/// and with fewer than [`MIN_PAIRS`] pairs it states no number.
 pub fn pair_sentence(p: &Pair) -> String {
     let head = format!("{}, {}:", p.robot.name(), p.condition.name());
+    if p.n < MIN_PAIRS {
+        return format!(
+            "{head} {} and {} are not compared: only {} scenarios completed stably on both sides, {} dropped as stopped, diverged or growing (a paired 95 % BCa interval and a Wilcoxon signed-rank test need at least {MIN_PAIRS} pairs).",
+            p.law.name(),
+            p.reference.name(),
+            p.n,
+            p.dropped
+        );
+    }
     let stats = format!(
-        "paired difference of steady RMS e {} − {} = {} rad (95 % BCa, n = {}), Wilcoxon signed-rank Holm p = {}",
+        "paired difference of steady RMS e {} − {} = {} rad (95 % BCa, n = {} pairs{}), Wilcoxon signed-rank Holm p = {}",
         p.law.name(),
         p.reference.name(),
         ci_text(&p.difference),
         p.n,
+        dropped_text(p.dropped),
         num(p.p_holm)
     );
     match verdict(p) {
@@ -128,6 +141,15 @@ pub fn pair_sentence(p: &Pair) -> String {
     }
 }
 
+/// `, k dropped as unstable on either side` (empty for 0).
+fn dropped_text(k: usize) -> String {
+    if k == 0 {
+        String::new()
+    } else {
+        format!(", {k} dropped as unstable on either side")
+    }
+}
+
 fn find(pairs: &[Pair], r: Robot, c: Condition, l: Law) -> Option<&Pair> {
     pairs
         .iter()
@@ -145,55 +167,83 @@ fn keys(sums: &[Summary]) -> Vec<(Robot, Condition)> {
 }
 
 /// Q2 for one robot and condition: iBLF + DCRBF against backstepping +
-/// DCRBF (the same network without a barrier): the paired difference of
-/// the fraction of runs with a violation and of the min margin / k_a.
+/// DCRBF (the same network without a barrier), paired over the scenarios
+/// where both runs passed the stability screen (a stopped or diverged
+/// run's margin is that of the failure): the paired difference of the
+/// fraction of runs with a violation and of the min margin / k_a; the
+/// unstable runs of each law are counted beside.
 fn barrier_claim(s: &Study, r: Robot, c: Condition) -> Option<Claim> {
     let a = s.cell(r, c, Law::IblfDcrbf)?;
     let b = s.cell(r, c, Law::BacksteppingDcrbf)?;
-    let ind = |runs: &[crate::compare::simulate::RunMetrics]| -> Vec<f64> {
-        runs.iter()
-            .map(|x| f64::from(u8::from(x.violations > 0)))
-            .collect()
-    };
-    let (va, vb) = (ind(&a.runs), ind(&b.runs));
-    let dv: Vec<f64> = vb.iter().zip(&va).map(|(x, y)| x - y).collect();
-    let viol = ci_from(bootstrap_paired_difference(&vb, &va, &BOOTSTRAP), &dv);
-    let (mut ma, mut mb) = (Vec::new(), Vec::new());
+    let total = a.runs.len().min(b.runs.len());
+    let (mut va, mut vb, mut ma, mut mb) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (x, y) in a.runs.iter().zip(&b.runs) {
-        if x.margin_ratio.is_finite() && y.margin_ratio.is_finite() {
+        if x.unstable.is_none()
+            && y.unstable.is_none()
+            && x.margin_ratio.is_finite()
+            && y.margin_ratio.is_finite()
+        {
+            va.push(f64::from(u8::from(x.violations > 0)));
+            vb.push(f64::from(u8::from(y.violations > 0)));
             ma.push(x.margin_ratio);
             mb.push(y.margin_ratio);
         }
     }
-    let dm: Vec<f64> = ma.iter().zip(&mb).map(|(x, y)| x - y).collect();
-    let marg = ci_from(bootstrap_paired_difference(&ma, &mb, &BOOTSTRAP), &dm);
-    let n = a.runs.len();
-    let (ka, kb) = (
-        va.iter().filter(|x| **x > 0.0).count(),
-        vb.iter().filter(|x| **x > 0.0).count(),
-    );
+    let n = ma.len();
+    let unstable = |runs: &[crate::compare::simulate::RunMetrics]| {
+        runs.iter().filter(|m| m.unstable.is_some()).count()
+    };
+    let (ua, ub) = (unstable(&a.runs), unstable(&b.runs));
     let head = format!("{}, {}:", r.name(), c.name());
     let violators: Vec<String> = s
         .cells
         .iter()
         .filter(|x| x.robot == r && x.condition == c)
         .filter_map(|x| {
-            let k = x.runs.iter().filter(|m| m.violations > 0).count();
+            let k = x
+                .runs
+                .iter()
+                .filter(|m| m.unstable.is_none() && m.violations > 0)
+                .count();
             (k > 0).then(|| format!("{} {k} of {}", x.law.name(), x.runs.len()))
         })
         .collect();
     let others = if violators.is_empty() {
-        "no law violates the constraint in any run".to_owned()
+        "no stable run of any law violates the constraint".to_owned()
     } else {
-        format!("laws with violating runs: {}", violators.join(", "))
+        format!(
+            "laws with stable runs that violate: {}",
+            violators.join(", ")
+        )
     };
+    let screened = format!(
+        "runs screened unstable (stopped, diverged or growing): backstepping + DCRBF {ub} of {total}, iBLF + DCRBF {ua} of {total}"
+    );
+    if n < MIN_PAIRS {
+        return Some(Claim {
+            robot: r,
+            condition: c,
+            text: format!(
+                "{head} the barrier's effect is not compared: only {n} scenarios completed stably on both sides, {} dropped (a paired 95 % BCa interval needs at least {MIN_PAIRS} pairs); {screened}; {others}.",
+                total - n
+            ),
+            verdict: None,
+        });
+    }
+    let dv: Vec<f64> = vb.iter().zip(&va).map(|(x, y)| x - y).collect();
+    let viol = ci_from(bootstrap_paired_difference(&vb, &va, &BOOTSTRAP), &dv);
+    let dm: Vec<f64> = ma.iter().zip(&mb).map(|(x, y)| x - y).collect();
+    let marg = ci_from(bootstrap_paired_difference(&ma, &mb, &BOOTSTRAP), &dm);
+    let (ka, kb) = (
+        va.iter().filter(|x| **x > 0.0).count(),
+        vb.iter().filter(|x| **x > 0.0).count(),
+    );
     let facts = format!(
-        "runs with a violation: backstepping + DCRBF {kb} of {n}, iBLF + DCRBF {ka} of {n}, paired difference of the violating fraction {} (95 % BCa); min margin/k_a iBLF − backstepping {} (95 % BCa, n = {})",
+        "over the {n} scenarios both completed stably ({} dropped): runs with a violation backstepping + DCRBF {kb}, iBLF + DCRBF {ka}, paired difference of the violating fraction backstepping − iBLF {} (95 % BCa, n = {n} pairs); min margin/k_a iBLF − backstepping {} (95 % BCa, n = {n} pairs); {screened}; {others}",
+        total - n,
         ci_text(&viol),
         ci_text(&marg),
-        ma.len()
     );
-    let facts = format!("{facts}; {others}");
     let text = if viol.above_zero() {
         format!(
             "{head} the barrier matters: without it the same network violates the constraint in more runs ({facts})."
@@ -267,7 +317,22 @@ fn crossover(s: &Study, r: Robot) -> Vec<Claim> {
         }
         let d: Vec<f64> = x.iter().zip(&y).map(|(a, b)| a - b).collect();
         let ci = ci_from(bootstrap_paired_difference(&x, &y, &BOOTSTRAP), &d);
-        let unstable = ct.runs.len() - x.len();
+        let unstable = ct.runs.len().min(nn.runs.len()) - x.len();
+        if x.len() < MIN_PAIRS {
+            out.push(Claim {
+                robot: r,
+                condition: Condition::Nominal,
+                text: format!(
+                    "{}, model error (payload {} × arm mass, inertia × {}): computed torque (ω retuned) and iBLF + DCRBF are not compared: only {} scenarios completed stably on both sides, {unstable} dropped (a paired 95 % BCa interval needs at least {MIN_PAIRS} pairs).",
+                    r.name(),
+                    num(pl),
+                    num(inr),
+                    x.len()
+                ),
+                verdict: None,
+            });
+            continue;
+        }
         let what = if ci.below_zero() {
             "computed torque (ω retuned) tracks better than iBLF + DCRBF"
         } else if ci.above_zero() {
@@ -279,17 +344,13 @@ fn crossover(s: &Study, r: Robot) -> Vec<Claim> {
             robot: r,
             condition: Condition::Nominal,
             text: format!(
-                "{}, model error (payload {} × arm mass, inertia × {}): {what}: paired difference of steady RMS e CT − DCRBF {} rad (95 % BCa, n = {}{}).",
+                "{}, model error (payload {} × arm mass, inertia × {}): {what}: paired difference of steady RMS e CT − DCRBF {} rad (95 % BCa, n = {} pairs{}).",
                 r.name(),
                 num(pl),
                 num(inr),
                 ci_text(&ci),
                 x.len(),
-                if unstable > 0 {
-                    format!("; {unstable} pairs excluded as unstable")
-                } else {
-                    String::new()
-                }
+                dropped_text(unstable)
             ),
             verdict: None,
         });
@@ -336,7 +397,7 @@ pub fn conclude(s: &Study, sums: &[Summary], pairs: &[Pair]) -> Conclusions {
         ]
         .into_iter()
         .filter_map(|l| find(pairs, r, c, l))
-        .filter(|p| p.n > 0)
+        .filter(|p| p.n >= MIN_PAIRS)
         .min_by(|a, b| a.difference.mean.total_cmp(&b.difference.mean));
         if let Some(p) = best {
             q3.push(Claim {
