@@ -95,6 +95,17 @@ pub enum Condition {
     Stress,
 }
 
+/// Largest computed-torque `ω` the tuner may reach (rad/s): `ω² ≤`
+/// `sim::limits::MAX_PD_GAIN` (1e8), so the sampled-stability wall, not
+/// the simulator's sanity bound, brackets it.
+pub const OMEGA_HARD_MAX: f64 = 9999.0;
+/// Smallest `κ` (`K_i = κω³`) the tuner may reach: the integral's pole is
+/// near `−κω`, so at `ω ≤ 1e3` rad/s its time constant exceeds 100 s, longer
+/// than any run: integral action is off.
+pub const KAPPA_HARD_MIN: f64 = 1e-5;
+/// Largest `κ`: Routh–Hurwitz `K_p K_d > K_i` is `κ < 2`.
+pub const KAPPA_HARD_MAX: f64 = 1.9;
+
 /// Times of the impulsive condition's pulses (s).
 pub const IMPULSE_TIMES: [f64; 3] = [2.0, 6.0, 9.0];
 /// Width of each pulse (s).
@@ -304,26 +315,63 @@ impl Law {
     /// The tuned parameters, `(name, lo, hi, start)` of the initial search
     /// box (log scale) and the start point; the first is the law's *main
     /// gain* (the Pareto sweep's). Factors multiply the base scenario's
-    /// value; `ω` is absolute (rad/s, `K_p = ω²`, `K_d = 2ω`); `κ` sets
-    /// `K_i = κ ω³` (hard limit `κ ≤ 1.9`, Routh–Hurwitz `K_p K_d > K_i` is `κ < 2`); `ω` has the hard limit 999 rad/s (sim bounds `K_p` by 1e6).
+    /// value; `ω` is absolute (rad/s, `K_p = ω²`, `K_d = 2ω`, hard limit
+    /// [`OMEGA_HARD_MAX`]); `κ` sets `K_i = κ ω³` (hard limits
+    /// [`KAPPA_HARD_MIN`] and `κ ≤` [`KAPPA_HARD_MAX`]: Routh–Hurwitz
+    /// `K_p K_d > K_i` is `κ < 2`). The adaptation gains (`Q`, `q_i`, `γ`)
+    /// start at 3 × the shipped value in a box reaching 300 ×: the full
+    /// study of commit 4949505e left the Panda's `Q` and `q_i` on the upper
+    /// edge of `[0.1, 30]` with the budget spent.
     pub fn space(self) -> Vec<(&'static str, f64, f64, f64)> {
         match self {
             Law::IblfNone => vec![("k2 factor", 0.5, 16.0, 1.0)],
             Law::ComputedTorque => vec![("omega", 10.0, 300.0, 30.0)],
-            Law::CtIntegral => vec![("omega", 10.0, 300.0, 30.0), ("kappa", 0.02, 1.0, 0.3)],
+            Law::CtIntegral => vec![("omega", 10.0, 300.0, 30.0), ("kappa", 1e-3, 1.0, 0.1)],
             Law::PdGravity => vec![("gain factor", 0.5, 16.0, 1.0)],
             Law::SlotineLi => vec![
                 ("kd factor", 0.5, 16.0, 1.0),
-                ("gamma factor", 0.1, 30.0, 1.0),
+                ("gamma factor", 0.3, 300.0, 3.0),
             ],
             Law::LeakyIntegral => vec![
                 ("k2 factor", 0.5, 16.0, 1.0),
-                ("q_i factor", 0.1, 30.0, 1.0),
+                ("q_i factor", 0.3, 300.0, 3.0),
             ],
-            _ => vec![("k2 factor", 0.5, 16.0, 1.0), ("Q factor", 0.1, 30.0, 1.0)],
+            _ => vec![("k2 factor", 0.5, 16.0, 1.0), ("Q factor", 0.3, 300.0, 3.0)],
         }
     }
 
+    /// The law's *base* (shipped) point in [`Law::space`]'s order: every
+    /// factor 1 (the base scenario's gains), computed torque's `ω = 30`
+    /// rad/s and `κ = 0.3` (no shipped value: the centre of the original
+    /// box). The sampling-rate and delay frontier is measured here.
+    pub fn base_point(self) -> Vec<f64> {
+        self.space()
+            .iter()
+            .map(|(name, ..)| match *name {
+                "omega" => 30.0,
+                "kappa" => 0.3,
+                _ => 1.0,
+            })
+            .collect()
+    }
+
+    /// Why the tuner may not widen past `param`'s hard limit on the lower
+    /// (`lower = true`) or upper side: the text the report prints beside a
+    /// cell whose chosen point sits on it.
+    pub fn hard_limit_reason(self, param: &str, lower: bool) -> String {
+        match (param, lower) {
+            ("omega", false) => format!(
+                "sim bounds K_p = ω² by {:e} (MAX_PD_GAIN)",
+                sim::limits::MAX_PD_GAIN
+            ),
+            ("kappa", false) => "Routh–Hurwitz: K_i < K_p K_d is κ < 2".into(),
+            ("kappa", true) => format!(
+                "integral off is optimal: hard edge at the law's degenerate case (κ → 0 is computed torque; at κ = {KAPPA_HARD_MIN:e} the integral's time constant 1/(κω) exceeds the run at every ω ≤ 1e3 rad/s)"
+            ),
+            (_, true) => "1e-3 × the initial box's lower edge (a gain → 0 turns the term off)".into(),
+            (_, false) => "no hard upper limit".into(),
+        }
+    }
     /// The scenario of this law with parameters `p` (in [`Law::space`]'s
     /// order) on a variant's controller configuration `base` (the robot's
     /// iBLF + DCRBF scenario). The model-based laws use `controller.model =
@@ -476,7 +524,7 @@ impl Sizes {
         Self {
             training: 10,
             held_out: 30,
-            budget: 40,
+            budget: 48,
             duration_two_link: 12.0,
             duration_panda: 8.0,
             pareto_factors: vec![0.25, 0.5, 1.0, 2.0, 4.0],

@@ -71,7 +71,10 @@ fn summary_table(sums: &[&Summary]) -> String {
                 ci_text(&m.peak_tau),
                 num(m.min_margin_ratio),
                 ci_text(&m.near_barrier_s),
-                format!("{} ({} runs)", m.violations, m.runs_violating),
+                format!(
+                    "{} ({} runs, {} of them stable)",
+                    m.violations, m.runs_violating, m.stable_runs_violating
+                ),
                 ci_text(&m.saturated),
             ]
         })
@@ -99,7 +102,7 @@ fn pair_table(pairs: &[&Pair]) -> String {
         .map(|p| {
             vec![
                 p.law.name().into(),
-                p.n.to_string(),
+                format!("{} ({} dropped)", p.n, p.dropped),
                 ci_text(&p.difference),
                 format!("{:+.1} %", 100.0 * p.relative),
                 num(p.p),
@@ -158,14 +161,19 @@ pub fn markdown(s: &Study) -> String {
     }
     let _ = writeln!(o);
     let _ = writeln!(o, "## Tuning\n");
-    let on_edge: usize = s.tuned.iter().filter(|t| !t.on_edge.is_empty()).count();
+    let (on_edge, soft) = edge_counts(s);
     let widenings: usize = s.tuned.iter().map(|t| t.widenings.len()).sum();
     let _ = writeln!(
         o,
-        "Every law: the stats crate's Nelder–Mead on log-scaled parameters, {} evaluations of J = mean over the training scenarios of ½(RMS e steady + RMS e transient) (mean over joints), nominal condition; a point where any training run stops, diverges (mean RMS e > 0.5 rad) or has |e| growing at the end is unstable (J = ∞, never chosen). **Tuned cells on an edge: {on_edge} of {}. Widenings: {widenings}.**\n",
+        "Every law: the stats crate's Nelder–Mead on log-scaled parameters, {} evaluations of J = mean over the training scenarios of ½(RMS e steady + RMS e transient) (mean over joints), nominal condition; a point where any training run stops, diverges (mean RMS e > 0.5 rad) or has |e| growing at the end is unstable (J = ∞, never chosen). **Tuned cells on an edge: {on_edge} of {} ({soft} on a soft edge, {} on a hard limit). Widenings: {widenings}.**\n",
         sz.budget,
-        s.tuned.len()
+        s.tuned.len(),
+        on_edge - soft
     );
+    for e in edge_list(s) {
+        let _ = writeln!(o, "- on an edge: {e}");
+    }
+    let _ = writeln!(o);
     let rows: Vec<Vec<String>> = s
         .tuned
         .iter()
@@ -263,22 +271,48 @@ pub fn markdown(s: &Study) -> String {
     if !s.frontier.is_empty() {
         let _ = writeln!(
             o,
-            "\n## Sampling-rate and delay frontier\n\nLargest controller period on the 0.5 ms grid in [0.5, 10] ms, and largest measurement delay (samples at the scenario's period, [0, 64]), at which the law at its tuned point completes, passes the stability screen and has 0 violations on two held-out scenarios (bisection, monotonicity assumed).\n"
+            "\n## Sampling-rate and delay frontier\n\nEach law at its *base (shipped) gains* (every factor 1; computed torque ω = 30 rad/s, κ = 0.3), not at its tuned point (a law tuned to the sampled-stability wall has no margin by construction). Its scenarios: the first {} of the sweep's held-out scenarios on which it passes at the base period without delay (the others are listed as failing at the base period). Largest controller period on the 0.5 ms grid in [0.5, 10] ms, and largest measurement delay (samples at the scenario's period, [0, 64]), at which it completes, passes the stability screen and has 0 violations on every one of them (bisection, monotonicity assumed).\n",
+            crate::compare::run::FRONTIER_SCENARIOS
         );
         let rows: Vec<Vec<String>> = s
             .frontier
             .iter()
             .map(|f| {
+                let list = |v: &[usize]| {
+                    if v.is_empty() {
+                        "none".to_owned()
+                    } else {
+                        v.iter().map(usize::to_string).collect::<Vec<_>>().join(", ")
+                    }
+                };
+                let none = f.scenarios.is_empty();
                 vec![
                     f.robot.name().into(),
                     f.law.name().into(),
-                    f.max_period_ms.map_or("< 0.5".into(), num),
-                    f.max_delay.map_or("none".into(), |d| d.to_string()),
+                    if none {
+                        "— (fails at the base period)".into()
+                    } else {
+                        f.max_period_ms.map_or("< 0.5".into(), num)
+                    },
+                    if none {
+                        "—".into()
+                    } else {
+                        f.max_delay.map_or("none".into(), |d| d.to_string())
+                    },
+                    list(&f.scenarios),
+                    list(&f.failed_at_base),
                 ]
             })
             .collect();
         o.push_str(&markdown_table(
-            &["robot", "law", "max period (ms)", "max delay (samples)"],
+            &[
+                "robot",
+                "law",
+                "max period (ms)",
+                "max delay (samples)",
+                "scenarios",
+                "failing at the base period",
+            ],
             &rows,
         ));
     }
@@ -498,16 +532,47 @@ pub fn figures(dir: &Path, s: &Study) -> Result<()> {
     Ok(())
 }
 
+/// `(cells on an edge, cells on a soft edge)`: a cell touching any edge
+/// of its final box, and one touching an edge that is not a hard limit
+/// (an optimum the tuner did not bracket).
+pub fn edge_counts(s: &Study) -> (usize, usize) {
+    (
+        s.tuned.iter().filter(|t| !t.on_edge.is_empty()).count(),
+        s.tuned.iter().filter(|t| t.soft_edges > 0).count(),
+    )
+}
+
+/// Every tuned cell on an edge, `robot law: edge (why)`.
+pub fn edge_list(s: &Study) -> Vec<String> {
+    s.tuned
+        .iter()
+        .filter(|t| !t.on_edge.is_empty())
+        .map(|t| format!("{} {}: {}", t.robot.name(), t.law.name(), t.on_edge.join("; ")))
+        .collect()
+}
+
 /// The README's generated summary of the study: one line per sentence,
 /// from the study's own statistics (the README's block between
 /// `<!-- compare-summary:begin -->` and `<!-- compare-summary:end -->` is
 /// these lines, checked by `crates/experiments/tests/readme_summary.rs`
 /// against the committed `docs/compare-summary.json`).
 pub fn readme_lines(s: &Study, c: &Conclusions) -> Vec<String> {
-    let on_edge = s.tuned.iter().filter(|t| !t.on_edge.is_empty()).count();
+    let (on_edge, soft) = edge_counts(s);
     let widenings: usize = s.tuned.iter().map(|t| t.widenings.len()).sum();
+    let edges = if on_edge == 0 {
+        String::new()
+    } else {
+        format!(
+            " ({soft} on a soft edge; on a hard limit: {})",
+            edge_list(s)
+                .into_iter()
+                .filter(|e| !e.contains("soft edge"))
+                .collect::<Vec<_>>()
+                .join("; ")
+        )
+    };
     let mut v = vec![format!(
-        "The study tuned {} laws × robots on {} training scenarios each ({} evaluations per law), {on_edge} tuned cells on an edge, {widenings} widenings; it measured them on {} held-out scenarios per robot under {} conditions ({} simulations, {:.0} min on {} threads).",
+        "The study tuned {} laws × robots on {} training scenarios each ({} evaluations per law), {on_edge} tuned cells on an edge{edges}, {widenings} widenings; it measured them on {} held-out scenarios per robot under {} conditions ({} simulations, {:.0} min on {} threads).",
         s.tuned.len(),
         s.sizes.training,
         s.sizes.budget,
@@ -605,7 +670,9 @@ pub fn summary_json(s: &Study, models_dir: &Path) -> Result<String> {
         "wall_s": s.wall_s,
         "threads": s.threads,
         "tuned_cells": s.tuned.len(),
-        "tuned_cells_on_edge": s.tuned.iter().filter(|t| !t.on_edge.is_empty()).count(),
+        "tuned_cells_on_edge": edge_counts(s).0,
+        "tuned_cells_on_soft_edge": edge_counts(s).1,
+        "edges": edge_list(s),
         "widenings": s.tuned.iter().map(|t| t.widenings.len()).sum::<usize>(),
         "conclusions": concl.lines(),
         "readme": readme_lines(s, &concl),

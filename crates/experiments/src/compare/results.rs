@@ -29,8 +29,13 @@ pub struct Tuned {
     pub unstable: usize,
     /// Every widening, as text (`param side from → to`).
     pub widenings: Vec<String>,
-    /// Box edges the chosen point still touches (empty: bracketed).
+    /// Box edges the chosen point still touches (empty: bracketed), each
+    /// saying whether it is a hard limit (and why) or a soft edge.
     pub on_edge: Vec<String>,
+    /// How many of `on_edge` are soft edges (the box could have widened
+    /// but the budget or the widenings ran out): an unbracketed optimum.
+    #[serde(default)]
+    pub soft_edges: usize,
     /// The final box per parameter.
     pub final_box: Vec<(f64, f64)>,
 }
@@ -91,9 +96,24 @@ pub struct Frontier {
     pub robot: Robot,
     /// Law.
     pub law: Law,
+    /// The gains it is measured at: the law's base (shipped) point
+    /// ([`Law::base_point`]), not the tuned one (a law tuned to the
+    /// sampled-stability wall has no margin in period or delay by
+    /// construction).
+    #[serde(default)]
+    pub params: Vec<f64>,
+    /// Held-out scenario indices the frontier is measured on: the first
+    /// sweep scenarios that pass at the base period without delay.
+    #[serde(default)]
+    pub scenarios: Vec<usize>,
+    /// Sweep scenarios screened out because the law fails on them at the
+    /// base period without delay (unstable or a violation).
+    #[serde(default)]
+    pub failed_at_base: Vec<usize>,
     /// Largest controller period (ms) in `[0.5, 10]` on the 0.5 ms grid at
-    /// which every sweep scenario completes, passes the stability screen
-    /// and stays inside the barrier; `None` if not even 0.5 ms does.
+    /// which every frontier scenario completes, passes the stability screen
+    /// and stays inside the barrier; `None` if not even 0.5 ms does or no
+    /// scenario passes at the base period.
     pub max_period_ms: Option<f64>,
     /// Largest measurement delay (samples at the scenario's period) in
     /// `[0, 64]` with the same test; `None` if not even 0 does.

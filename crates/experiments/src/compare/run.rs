@@ -16,7 +16,9 @@ use rayon::prelude::*;
 use sim::config::PayloadConfig;
 use stats::{Budget, Evaluation, Param, SearchSpace};
 
-use crate::compare::design::{CompareOptions, Condition, Law, Robot, Sizes};
+use crate::compare::design::{
+    CompareOptions, Condition, KAPPA_HARD_MAX, KAPPA_HARD_MIN, Law, OMEGA_HARD_MAX, Robot, Sizes,
+};
 use crate::compare::results::{
     Cell, Frontier, ModelErrorCell, ParetoLaw, ParetoPoint, Study, Tuned,
 };
@@ -155,12 +157,12 @@ fn tune_law(
     let params: Vec<Param> = spec[..tuned_dims]
         .iter()
         .map(|(name, lo, hi, _)| {
-            let p = Param::new(*name, *lo, *hi).with_hard_lo(lo * 1e-3);
+            let p = Param::new(*name, *lo, *hi);
             match *name {
-                "kappa" => p.with_hard_hi(1.9),
-                // sim bounds K_p = ω² by 1e6
-                "omega" => p.with_hard_hi(999.0),
-                _ => p,
+                "kappa" => p.with_hard_lo(KAPPA_HARD_MIN).with_hard_hi(KAPPA_HARD_MAX),
+                // sim bounds K_p = ω² by MAX_PD_GAIN (1e8)
+                "omega" => p.with_hard_lo(lo * 1e-3).with_hard_hi(OMEGA_HARD_MAX),
+                _ => p.with_hard_lo(lo * 1e-3),
             }
         })
         .collect();
@@ -200,15 +202,18 @@ fn tune_law(
             .on_edge
             .iter()
             .map(|e| {
-                format!(
-                    "{} {:?} at {:.4}{}",
-                    e.param,
-                    e.side,
-                    e.edge,
-                    if e.hard { " (hard limit)" } else { "" }
-                )
+                let why = if e.hard {
+                    format!(
+                        " (hard limit: {})",
+                        law.hard_limit_reason(&e.param, e.side == stats::Side::Lower)
+                    )
+                } else {
+                    " (soft edge: not bracketed within the budget)".to_owned()
+                };
+                format!("{} {:?} at {:.4}{why}", e.param, e.side, e.edge)
             })
             .collect(),
+        soft_edges: report.on_edge.iter().filter(|e| !e.hard).count(),
         final_box: report.final_box,
     })
 }
@@ -253,46 +258,84 @@ fn bisect(lo: usize, hi: usize, steps: usize, ok: impl Fn(usize) -> bool) -> Opt
     Some(a)
 }
 
-/// The frontier of `law` at `p` on `variants` (module docs of [`Frontier`]).
+/// Scenarios of the frontier per law: the first ones that pass at the
+/// base period without delay.
+pub const FRONTIER_SCENARIOS: usize = 2;
+
+/// The frontier of `law` at its base (shipped) gains [`Law::base_point`]
+/// (module docs of [`Frontier`]): of `candidates`, the first
+/// [`FRONTIER_SCENARIOS`] that pass at the base period and no delay are
+/// the frontier's scenarios; the largest period in 0.5–10 ms and the
+/// largest delay (samples) at which every one of them still passes.
 fn frontier(
     rs: &RobotSetup,
-    variants: &[Variant],
+    candidates: &[Variant],
     law: Law,
-    p: &[f64],
     base: &RunSetup,
     steps: usize,
     counter: &Counter<'_>,
 ) -> Frontier {
-    let period = bisect(1, 20, steps, |k| {
-        let s = RunSetup {
-            period: Some(0.5e-3 * k as f64),
-            ..*base
-        };
-        passes(&run_all(
+    let p = law.base_point();
+    let mut chosen: Vec<Variant> = Vec::new();
+    let mut failed_at_base = Vec::new();
+    for v in candidates {
+        if chosen.len() >= FRONTIER_SCENARIOS {
+            break;
+        }
+        let one = std::slice::from_ref(v);
+        if passes(&run_all(
             rs,
-            variants,
+            one,
             Condition::Nominal,
             law,
-            p,
-            &s,
+            &p,
+            base,
             Some(counter),
-        ))
-    });
-    let delay = bisect(0, 64, steps, |d| {
-        let s = RunSetup { delay: d, ..*base };
-        passes(&run_all(
-            rs,
-            variants,
-            Condition::Nominal,
-            law,
-            p,
-            &s,
-            Some(counter),
-        ))
-    });
+        )) {
+            chosen.push(v.clone());
+        } else {
+            failed_at_base.push(v.index);
+        }
+    }
+    let scenarios: Vec<usize> = chosen.iter().map(|v| v.index).collect();
+    let (period, delay) = if chosen.is_empty() {
+        (None, None)
+    } else {
+        let period = bisect(1, 20, steps, |k| {
+            let s = RunSetup {
+                period: Some(0.5e-3 * k as f64),
+                ..*base
+            };
+            passes(&run_all(
+                rs,
+                &chosen,
+                Condition::Nominal,
+                law,
+                &p,
+                &s,
+                Some(counter),
+            ))
+        });
+        let delay = bisect(0, 64, steps, |d| {
+            let s = RunSetup { delay: d, ..*base };
+            passes(&run_all(
+                rs,
+                &chosen,
+                Condition::Nominal,
+                law,
+                &p,
+                &s,
+                Some(counter),
+            ))
+        });
+        (period, delay)
+    };
     Frontier {
         robot: rs.robot,
         law,
+        params: p,
+        scenarios,
+        failed_at_base,
         max_period_ms: period.map(|k| 0.5 * k as f64),
         max_delay: delay,
     }
@@ -553,17 +596,18 @@ pub fn run_study(
                 }
             }
             total_runs += c.n.load(Ordering::Relaxed);
-            // 4. frontier (two scenarios)
-            let fr = &held[..2.min(held.len())];
+            // 4. frontier (base gains, scenarios passing at the base period)
             let c = Counter {
                 n: AtomicU64::new(0),
-                total: (tuned.len() * fr.len() * 2 * (sz.frontier_steps + 2)) as u64,
+                total: (tuned.len()
+                    * (sweep.len() + FRONTIER_SCENARIOS * 2 * (sz.frontier_steps + 2)))
+                    as u64,
                 phase: "frontier (at most)",
                 progress,
             };
             let fronts: Vec<Frontier> = tuned
                 .par_iter()
-                .map(|t| frontier(&rs, fr, t.law, &t.best, &base, sz.frontier_steps, &c))
+                .map(|t| frontier(&rs, sweep, t.law, &base, sz.frontier_steps, &c))
                 .collect();
             total_runs += c.n.load(Ordering::Relaxed);
             study.frontier.extend(fronts);
