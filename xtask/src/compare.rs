@@ -26,6 +26,11 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let models = crate::reproduce::workspace_root().join("models");
+    // the study writes the sampled plants' URDFs under `--out` and their
+    // scenarios name them by path, resolved against `models/`: a relative
+    // `--out` (the default `out/compare`) must be made absolute first
+    let out = std::path::absolute(&args.out)?;
+    let args = Args { out, ..args };
     if args.render_only {
         print!("{}", experiments::compare::render(&args.out, &models)?);
         return Ok(());

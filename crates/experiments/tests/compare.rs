@@ -295,7 +295,8 @@ fn numbers(text: &str) -> Vec<f64> {
         }
         if i + 1 < c.len()
             && c[i] == 'e'
-            && (c[i + 1].is_ascii_digit() || (c[i + 1] == '-' && c.get(i + 2).is_some_and(char::is_ascii_digit)))
+            && (c[i + 1].is_ascii_digit()
+                || (c[i + 1] == '-' && c.get(i + 2).is_some_and(char::is_ascii_digit)))
         {
             t.push('e');
             i += 1;
@@ -315,8 +316,13 @@ fn numbers(text: &str) -> Vec<f64> {
 
 #[test]
 fn numbers_are_read_from_sentences() {
-    let v = numbers("2-link, Q1: x − y = -0.00129 [-1.36e-3, 2.99e127] rad (n = 29), p = 4.10e-8, k_a 62 %.");
-    assert_eq!(v, vec![2.0, -0.00129, -1.36e-3, 2.99e127, 29.0, 4.10e-8, 62.0]);
+    let v = numbers(
+        "2-link, Q1: x − y = -0.00129 [-1.36e-3, 2.99e127] rad (n = 29), p = 4.10e-8, k_a 62 %.",
+    );
+    assert_eq!(
+        v,
+        vec![2.0, -0.00129, -1.36e-3, 2.99e127, 29.0, 4.10e-8, 62.0]
+    );
 }
 
 /// Issue 24's rule for generated conclusions, on the quick study: every
@@ -340,7 +346,10 @@ fn the_conclusions_state_only_plausible_numbers(s: &neurobarrier_experiments::co
             !l.split(|c: char| !c.is_alphanumeric()).any(|w| w == "inf"),
             "inf in a conclusion: {l}"
         );
-        assert!(l.contains("95 % BCa"), "a conclusion without its interval: {l}");
+        assert!(
+            l.contains("95 % BCa"),
+            "a conclusion without its interval: {l}"
+        );
         assert!(
             l.contains("Wilcoxon") || l.contains("paired"),
             "a conclusion without its test: {l}"
@@ -355,7 +364,10 @@ fn the_conclusions_state_only_plausible_numbers(s: &neurobarrier_experiments::co
             let m = numbers(rest);
             assert!(m.len() >= 3, "{l}");
             for x in &m[..3] {
-                assert!((-1.0..=1.0).contains(x), "margin/k_a difference {x} in: {l}");
+                assert!(
+                    (-1.0..=1.0).contains(x),
+                    "margin/k_a difference {x} in: {l}"
+                );
             }
         }
     }

@@ -368,7 +368,9 @@ impl Law {
             ("kappa", true) => format!(
                 "integral off is optimal: hard edge at the law's degenerate case (κ → 0 is computed torque; at κ = {KAPPA_HARD_MIN:e} the integral's time constant 1/(κω) exceeds the run at every ω ≤ 1e3 rad/s)"
             ),
-            (_, true) => "1e-3 × the initial box's lower edge (a gain → 0 turns the term off)".into(),
+            (_, true) => {
+                "1e-3 × the initial box's lower edge (a gain → 0 turns the term off)".into()
+            }
             (_, false) => "no hard upper limit".into(),
         }
     }

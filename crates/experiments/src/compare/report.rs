@@ -282,7 +282,10 @@ pub fn markdown(s: &Study) -> String {
                     if v.is_empty() {
                         "none".to_owned()
                     } else {
-                        v.iter().map(usize::to_string).collect::<Vec<_>>().join(", ")
+                        v.iter()
+                            .map(usize::to_string)
+                            .collect::<Vec<_>>()
+                            .join(", ")
                     }
                 };
                 let none = f.scenarios.is_empty();
@@ -547,7 +550,14 @@ pub fn edge_list(s: &Study) -> Vec<String> {
     s.tuned
         .iter()
         .filter(|t| !t.on_edge.is_empty())
-        .map(|t| format!("{} {}: {}", t.robot.name(), t.law.name(), t.on_edge.join("; ")))
+        .map(|t| {
+            format!(
+                "{} {}: {}",
+                t.robot.name(),
+                t.law.name(),
+                t.on_edge.join("; ")
+            )
+        })
         .collect()
 }
 
@@ -606,7 +616,8 @@ pub fn readme_lines(s: &Study, c: &Conclusions) -> Vec<String> {
         }
     }
     for r in robots(s) {
-        let (mut ct, mut nn, mut none) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut ct, mut nn, mut none, mut skipped) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         for cl in c
             .model_based
             .iter()
@@ -624,11 +635,13 @@ pub fn readme_lines(s: &Study, c: &Conclusions) -> Vec<String> {
                 ct.push(at);
             } else if cl.text.contains("iBLF + DCRBF tracks better") {
                 nn.push(at);
+            } else if cl.text.contains("not compared") {
+                skipped.push(at);
             } else {
                 none.push(at);
             }
         }
-        if ct.len() + nn.len() + none.len() > 0 {
+        if ct.len() + nn.len() + none.len() + skipped.len() > 0 {
             let list = |x: &[String]| {
                 if x.is_empty() {
                     "none".to_owned()
@@ -637,11 +650,13 @@ pub fn readme_lines(s: &Study, c: &Conclusions) -> Vec<String> {
                 }
             };
             v.push(format!(
-                "{}, model-error sweep (paired 95 % BCa intervals of CT − DCRBF steady RMS e): computed torque with ω retuned tracks better at [{}], iBLF + DCRBF at [{}], no difference shown at [{}].",
+                "{}, model-error sweep (paired 95 % BCa intervals of CT − DCRBF steady RMS e over the scenarios both completed stably): computed torque with ω retuned tracks better at [{}], iBLF + DCRBF at [{}], no difference shown at [{}], not compared (fewer than {} stable pairs) at [{}].",
                 r.name(),
                 list(&ct),
                 list(&nn),
-                list(&none)
+                list(&none),
+                crate::compare::analysis::MIN_PAIRS,
+                list(&skipped)
             ));
         }
     }
