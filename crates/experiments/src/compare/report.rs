@@ -572,13 +572,21 @@ pub fn readme_lines(s: &Study, c: &Conclusions) -> Vec<String> {
     let edges = if on_edge == 0 {
         String::new()
     } else {
+        let (soft_l, hard_l): (Vec<String>, Vec<String>) = edge_list(s)
+            .into_iter()
+            .partition(|e| e.contains("soft edge"));
+        let list = |v: &[String]| {
+            if v.is_empty() {
+                String::new()
+            } else {
+                format!(": {}", v.join("; "))
+            }
+        };
         format!(
-            " ({soft} on a soft edge; on a hard limit: {})",
-            edge_list(s)
-                .into_iter()
-                .filter(|e| !e.contains("soft edge"))
-                .collect::<Vec<_>>()
-                .join("; ")
+            " ({soft} on a soft edge{}; {} on a hard limit{})",
+            list(&soft_l),
+            on_edge - soft,
+            list(&hard_l)
         )
     };
     let mut v = vec![format!(
