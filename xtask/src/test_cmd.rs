@@ -115,9 +115,15 @@ pub fn run_tests(args: Args) -> Result<()> {
         .args(pkgs);
         c
     };
+    // the step's label names the packages from the list itself (without
+    // their version bounds), so it cannot fall out of date
+    let names: Vec<&str> = REQUIRED
+        .iter()
+        .map(|p| p.split(['>', '<', '=', '!', '~']).next().unwrap_or(p))
+        .collect();
     run(
         &mut pip(REQUIRED),
-        "pip install maturin numpy pytest hypothesis mujoco ray auditwheel pin example-robot-data",
+        &format!("pip install {}", names.join(" ")),
     )?;
     if !args.no_optional {
         for p in OPTIONAL {
