@@ -28,21 +28,26 @@ fn options(action: &str, proximity: f64, init_noise: f64) -> PyResult<EnvOptions
             crate::errors::capped(action)
         ))
     })?;
-    if !(proximity > 0.0 && proximity <= 1.0) {
-        return Err(PyValueError::new_err(format!(
-            "proximity: {proximity} is not in (0, 1] (a fraction of k_a)"
-        )));
-    }
-    if !(init_noise >= 0.0 && init_noise.is_finite()) {
-        return Err(PyValueError::new_err(format!(
-            "init_noise: {init_noise} is not finite and ≥ 0 (rad)"
-        )));
-    }
     Ok(EnvOptions {
         action,
         proximity,
         init_noise,
     })
+}
+
+/// A `sim::Env` error as a Python exception: the environment's own
+/// argument checks (`proximity`, `init_noise`, `x1_0`, `x2_0`, `action`:
+/// `SimError::Option`, made in `sim::env`, the one place they are checked)
+/// are `ValueError`s; everything else as [`sim_error`].
+fn env_error(e: &sim::SimError) -> PyErr {
+    match e {
+        sim::SimError::Option {
+            what: what @ ("proximity" | "init_noise" | "x1_0" | "x2_0" | "action"),
+            value,
+            reason,
+        } => PyValueError::new_err(format!("{what}: {value} {reason}")),
+        other => sim_error(other),
+    }
 }
 
 /// The URDF's effort limit per joint (N·m or N; NaN where none).
@@ -93,7 +98,7 @@ impl PyEnv {
     ) -> PyResult<Self> {
         let o = options(action, proximity, init_noise)?;
         let s = scenario_of(scenario, base_dir)?;
-        let env = Env::new(&s, o).map_err(|e| sim_error(&e))?;
+        let env = Env::new(&s, o).map_err(|e| env_error(&e))?;
         Ok(Self {
             action: vec![0.0; env.dof()],
             effort: effort(&s),
@@ -164,19 +169,10 @@ impl PyEnv {
                 if let Some(x2) = x2 {
                     read_vec(x2, "x2", &mut b)?;
                 }
-                match env.reset_to(seed, Some((&a, &b))) {
-                    Err(sim::SimError::Option {
-                        what,
-                        value,
-                        reason,
-                    }) => {
-                        return Err(PyValueError::new_err(format!("{what}: {value} {reason}")));
-                    }
-                    other => other,
-                }
+                env.reset_to(seed, Some((&a, &b)))
             }
         }
-        .map_err(|e| sim_error(&e))?;
+        .map_err(|e| env_error(&e))?;
         Ok(vec_out(py, o))
     }
 
@@ -252,7 +248,7 @@ impl PyVecEnv {
         }
         let o = options(action, proximity, init_noise)?;
         let s = scenario_of(scenario, base_dir)?;
-        let first = Env::new(&s, o).map_err(|e| sim_error(&e))?;
+        let first = Env::new(&s, o).map_err(|e| env_error(&e))?;
         let n = first.dof();
         let mut envs = Vec::new();
         envs.try_reserve_exact(num_envs).map_err(|_| {
@@ -262,7 +258,7 @@ impl PyVecEnv {
         })?;
         envs.push(first);
         for _ in 1..num_envs {
-            envs.push(Env::new(&s, o).map_err(|e| sim_error(&e))?);
+            envs.push(Env::new(&s, o).map_err(|e| env_error(&e))?);
         }
         let mut v = Self {
             seeds: vec![s.seed; num_envs],
@@ -365,7 +361,16 @@ impl PyVecEnv {
                 "actions: entry ({i}, {j}) is {x}: actions must be finite (N·m)"
             )));
         }
-        let flat: Vec<f64> = a.iter().copied().collect();
+        // a C-contiguous array (the Python wrapper passes one) is read in
+        // place; any other layout is copied once
+        let copied: Vec<f64>;
+        let flat: &[f64] = match actions.as_slice() {
+            Ok(v) => v,
+            Err(_) => {
+                copied = a.iter().copied().collect();
+                &copied
+            }
+        };
         let stride = b as u64;
         let envs = inner_mut(&mut self.envs);
         let res = py.detach(|| {
