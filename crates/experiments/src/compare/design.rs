@@ -319,24 +319,35 @@ impl Law {
     /// [`OMEGA_HARD_MAX`]); `κ` sets `K_i = κ ω³` (hard limits
     /// [`KAPPA_HARD_MIN`] and `κ ≤` [`KAPPA_HARD_MAX`]: Routh–Hurwitz
     /// `K_p K_d > K_i` is `κ < 2`). The adaptation gains (`Q`, `q_i`, `γ`)
-    /// start at 3 × the shipped value in a box reaching 300 ×: the full
-    /// study of commit 4949505e left the Panda's `Q` and `q_i` on the upper
-    /// edge of `[0.1, 30]` with the budget spent.
+    /// start at 3 × the shipped value in a box reaching 3000 ×, and `ω` at
+    /// 100 rad/s in `[10, 3000]`: each box reaches past the sampled loop's
+    /// stability wall (on the Panda, iBLF + DCRBF at `Q` × 1000 stops at its
+    /// barrier within 20 ms for every `k2` factor in `[1, 16]`; on the 2-link
+    /// arm computed torque diverges at `ω = 1000`), so the optimum is
+    /// bracketed by the wall without a widening. The study of commit
+    /// 19a02d1c, whose boxes ended at 300 × and `ω = 300`, left five Panda
+    /// `Q` cells on the upper edge with the 48 evaluations spent; `κ` starts
+    /// at 0.01 in `[1e-4, 1]` (that study's 2-link `κ` stopped on the lower
+    /// edge 1e-3 of `[1e-3, 1]`, while `J` at `ω = 300` is lowest near
+    /// `κ = 0.01`).
     pub fn space(self) -> Vec<(&'static str, f64, f64, f64)> {
         match self {
             Law::IblfNone => vec![("k2 factor", 0.5, 16.0, 1.0)],
-            Law::ComputedTorque => vec![("omega", 10.0, 300.0, 30.0)],
-            Law::CtIntegral => vec![("omega", 10.0, 300.0, 30.0), ("kappa", 1e-3, 1.0, 0.1)],
+            Law::ComputedTorque => vec![("omega", 10.0, 3000.0, 100.0)],
+            Law::CtIntegral => vec![("omega", 10.0, 3000.0, 100.0), ("kappa", 1e-4, 1.0, 0.01)],
             Law::PdGravity => vec![("gain factor", 0.5, 16.0, 1.0)],
             Law::SlotineLi => vec![
                 ("kd factor", 0.5, 16.0, 1.0),
-                ("gamma factor", 0.3, 300.0, 3.0),
+                ("gamma factor", 0.3, 3000.0, 3.0),
             ],
             Law::LeakyIntegral => vec![
                 ("k2 factor", 0.5, 16.0, 1.0),
-                ("q_i factor", 0.3, 300.0, 3.0),
+                ("q_i factor", 0.3, 3000.0, 3.0),
             ],
-            _ => vec![("k2 factor", 0.5, 16.0, 1.0), ("Q factor", 0.3, 300.0, 3.0)],
+            _ => vec![
+                ("k2 factor", 0.5, 16.0, 1.0),
+                ("Q factor", 0.3, 3000.0, 3.0),
+            ],
         }
     }
 
