@@ -8,6 +8,7 @@ extern crate alloc;
 
 pub mod backstepping;
 pub mod barrier;
+pub mod batch;
 pub mod controller;
 pub mod error;
 pub mod iblf;

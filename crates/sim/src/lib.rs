@@ -3,6 +3,7 @@
 pub mod actuator;
 pub mod analysis;
 pub mod barrier;
+pub mod batch;
 pub mod build;
 pub mod computed_torque_integral;
 pub mod config;
