@@ -219,6 +219,26 @@ pub struct Pair {
     pub p_tost: f64,
     /// True when TOST shows equivalence at 5 %.
     pub equivalent: bool,
+    /// Median over the paired scenarios of each run's peak `|τ|` (N·m, the
+    /// largest over joints and time): `[law, reference]`. The objective is
+    /// error-only (effort is traded on the Pareto fronts), so a sentence
+    /// that one law tracks better states what torque it took.
+    #[serde(default)]
+    pub peak_tau: [f64; 2],
+}
+
+/// The median of `v` (NaN when empty).
+fn median(v: &mut [f64]) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        0.5 * (v[m - 1] + v[m])
+    }
 }
 
 /// Paired comparisons against `reference` of every other law in each robot
@@ -242,12 +262,16 @@ pub fn compare_pairs(study: &Study, reference: Law, margin: f64) -> Vec<Pair> {
             .filter(|c| c.robot == robot && c.condition == cond && c.law != reference)
         {
             let (mut x, mut y) = (Vec::new(), Vec::new());
+            let (mut tx, mut ty) = (Vec::new(), Vec::new());
             for (a, b) in c.runs.iter().zip(&refc.runs) {
                 if a.unstable.is_none() && b.unstable.is_none() {
                     x.push(a.rms_e);
                     y.push(b.rms_e);
+                    tx.push(a.peak_tau);
+                    ty.push(b.peak_tau);
                 }
             }
+            let peak_tau = [median(&mut tx), median(&mut ty)];
             let n = x.len();
             let dropped = c.runs.len().min(refc.runs.len()) - n;
             if n < MIN_PAIRS {
@@ -267,6 +291,7 @@ pub fn compare_pairs(study: &Study, reference: Law, margin: f64) -> Vec<Pair> {
                     margin: f64::NAN,
                     p_tost: f64::NAN,
                     equivalent: false,
+                    peak_tau,
                 });
                 continue;
             }
@@ -293,6 +318,7 @@ pub fn compare_pairs(study: &Study, reference: Law, margin: f64) -> Vec<Pair> {
                 margin: m,
                 p_tost,
                 equivalent,
+                peak_tau,
             });
         }
         let ps: Vec<f64> = family

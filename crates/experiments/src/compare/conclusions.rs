@@ -94,7 +94,7 @@ pub fn pair_sentence(p: &Pair) -> String {
     let head = format!("{}, {}:", p.robot.name(), p.condition.name());
     if p.n < MIN_PAIRS {
         return format!(
-            "{head} {} and {} are not compared: only {} scenarios completed stably on both sides, {} dropped as stopped, diverged or growing (a paired 95 % BCa interval and a Wilcoxon signed-rank test need at least {MIN_PAIRS} pairs).",
+            "{head} {} and {} are not compared: only {} scenarios completed stably on both sides, {} dropped as stopped, diverged, lost or growing (a paired 95 % BCa interval and a Wilcoxon signed-rank test need at least {MIN_PAIRS} pairs).",
             p.law.name(),
             p.reference.name(),
             p.n,
@@ -102,26 +102,28 @@ pub fn pair_sentence(p: &Pair) -> String {
         );
     }
     let stats = format!(
-        "paired difference of steady RMS e {} − {} = {} rad (95 % BCa, n = {} pairs{}), Wilcoxon signed-rank Holm p = {}",
+        "paired difference of steady RMS e {} − {} = {} rad (95 % BCa, n = {} pairs{}), Wilcoxon signed-rank Holm p = {}; median peak |τ| {} N·m against {} N·m",
         p.law.name(),
         p.reference.name(),
         ci_text(&p.difference),
         p.n,
         dropped_text(p.dropped),
-        num(p.p_holm)
+        num(p.p_holm),
+        num(p.peak_tau[0]),
+        num(p.peak_tau[1])
     );
     match verdict(p) {
         Verdict::ReferenceBetter => format!(
-            "{head} {} tracks better than {} by {:.0} % ({stats}).",
+            "{head} {} tracks better than {} by {} % ({stats}).",
             p.reference.name(),
             p.law.name(),
-            100.0 * p.relative / (1.0 + p.relative)
+            percent(100.0 * p.relative / (1.0 + p.relative))
         ),
         Verdict::OtherBetter => format!(
-            "{head} {} tracks better than {} by {:.0} % ({stats}).",
+            "{head} {} tracks better than {} by {} % ({stats}).",
             p.law.name(),
             p.reference.name(),
-            -100.0 * p.relative
+            percent(-100.0 * p.relative)
         ),
         Verdict::Equivalent => format!(
             "{head} {} and {} track alike: TOST equivalence within ±{} rad (±{:.0} % of the reference's mean), p = {} ({stats}).",
@@ -138,6 +140,16 @@ pub fn pair_sentence(p: &Pair) -> String {
             num(p.margin),
             num(p.p_tost)
         ),
+    }
+}
+
+/// A percentage for a sentence: whole percent from 1 % up, two significant
+/// digits below (a significant difference of 0.4 % must not read "0 %").
+fn percent(x: f64) -> String {
+    if x.abs() >= 1.0 {
+        format!("{x:.0}")
+    } else {
+        num(x)
     }
 }
 
@@ -217,7 +229,7 @@ fn barrier_claim(s: &Study, r: Robot, c: Condition) -> Option<Claim> {
         )
     };
     let screened = format!(
-        "runs screened unstable (stopped, diverged or growing): backstepping + DCRBF {ub} of {total}, iBLF + DCRBF {ua} of {total}"
+        "runs screened unstable (stopped, diverged, lost or growing): backstepping + DCRBF {ub} of {total}, iBLF + DCRBF {ua} of {total}"
     );
     if n < MIN_PAIRS {
         return Some(Claim {

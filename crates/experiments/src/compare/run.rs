@@ -135,6 +135,21 @@ pub fn study_budget(evaluations: usize) -> Budget {
     }
 }
 
+/// The condition whose runs of the training scenarios must also pass the
+/// stability screen for a point to be admissible in the tuning (its `J`
+/// stays the nominal one). Without it the error-only objective drives every
+/// law's gains onto the nominal sampled-stability wall: the study of
+/// 19a02d1c with that tuning lost 30 of 30 held-out Panda runs near the
+/// barrier for every iBLF, backstepping and adaptive law (joint 7 reached
+/// its barrier within 40 ms, `T·λ_max(M⁻¹K)` past 2), while iBLF + DCRBF
+/// at `k2` × 2, `Q` × 30 and PD + gravity at gain × 4 pass near the barrier
+/// on every training scenario. The screen runs for every point whose
+/// nominal `J` is below the best admissible `J` so far (only such a point
+/// can be chosen; a worse one keeps its nominal evaluation), so the chosen
+/// point has always passed it and its cost is a fraction of a second
+/// evaluation per point.
+pub const ROBUST_SCREEN: Condition = Condition::NearBarrier;
+
 /// Tunes `law` on the training scenarios (the only scenarios this function
 /// can be given), nominal condition, `budget` evaluations; `space`
 /// overrides [`Law::space`] (the model-error sweep's `ω`).
@@ -169,18 +184,27 @@ fn tune_law(
     let start: Vec<f64> = spec[..tuned_dims].iter().map(|s| s.3).collect();
     let space = SearchSpace::new(params);
     let variants: Vec<Variant> = training.variants().iter().map(edit).collect();
+    // the best admissible J so far: only a point that would improve on it
+    // can be chosen, so only such a point needs the robust screen
+    let mut best_admissible = f64::INFINITY;
     let report = stats::tune(&space, study_budget(budget), Some(&start), |p| {
         let mut full = p.to_vec();
         full.extend_from_slice(fixed);
-        evaluate(run_all(
-            rs,
-            &variants,
-            Condition::Nominal,
-            law,
-            &full,
-            setup,
-            counter,
-        ))
+        let run = |cond| evaluate(run_all(rs, &variants, cond, law, &full, setup, counter));
+        match run(Condition::Nominal) {
+            // admissible only if the same gains also pass the screen with
+            // the references moved within 5 % of k_a (`ROBUST_SCREEN`)
+            Evaluation::Finite(j) if j < best_admissible => match run(ROBUST_SCREEN) {
+                Evaluation::Finite(_) => {
+                    best_admissible = j;
+                    Evaluation::Finite(j)
+                }
+                Evaluation::Unstable(why) => {
+                    Evaluation::Unstable(format!("{}: {why}", ROBUST_SCREEN.name()))
+                }
+            },
+            other => other,
+        }
     })
     .with_context(|| format!("{}: tuning {}", rs.robot.name(), law.name()))?;
     let mut best = report.best.clone();
@@ -543,8 +567,8 @@ pub fn run_study(
         let training = rs.sets.training();
         let c = Counter {
             n: AtomicU64::new(0),
-            total: (laws.len() * sz.budget * sz.training) as u64,
-            phase: "tuning",
+            total: (2 * laws.len() * sz.budget * sz.training) as u64,
+            phase: "tuning (at most)",
             progress,
         };
         let same = |v: &Variant| v.clone();

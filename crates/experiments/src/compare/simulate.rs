@@ -262,6 +262,15 @@ pub fn simulate(
     ))
 }
 
+/// A run whose min margin / `k_a` falls below this counts as lost in the
+/// stability screen even when it completed and settled: some joint went
+/// past its barrier by more than the barrier's own half-width (for the
+/// study's barriers, well outside the joint's range), so it was not under
+/// control whatever its steady error (the study of 19a02d1c counted a 2-link
+/// backstepping + DCRBF run with min margin/k_a = −1.09, 283 violating
+/// samples and a 2.9e5 N·m peak as stable).
+pub const LOST_MARGIN: f64 = -1.0;
+
 /// Errors above this (rad, mean over joints) count as diverged in the
 /// stability screen even when the run completed.
 fn robot_scale(_r: Robot) -> f64 {
@@ -274,10 +283,15 @@ fn measure(out: &sim::RunOutput, window: [f64; 2], diverged: f64) -> RunMetrics 
     let max = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let completed = out.outcome.is_completed();
     let rms_e = mean(&m.rms_e_window);
+    let margin_ratio = m.barrier_proximity.min_margin_ratio;
     let unstable = if !completed {
         Some(format!("stopped: {:?}", out.outcome))
     } else if !rms_e.is_finite() || rms_e > diverged {
         Some(format!("diverged: mean RMS e {rms_e:.3e} rad"))
+    } else if margin_ratio < LOST_MARGIN {
+        Some(format!(
+            "lost: a joint left its barrier by more than its half-width k_a (min margin/k_a = {margin_ratio:.3})"
+        ))
     } else {
         growing(out, window)
     };
@@ -290,7 +304,7 @@ fn measure(out: &sim::RunOutput, window: [f64; 2], diverged: f64) -> RunMetrics 
         effort_g: m.effort.int_tau_minus_gravity2.unwrap_or(f64::NAN),
         effort_dot: m.effort.int_tau_dot2,
         peak_tau: max(&m.max_abs_tau),
-        margin_ratio: m.barrier_proximity.min_margin_ratio,
+        margin_ratio,
         near_barrier_s: m.barrier_proximity.near_barrier_s,
         violations: m.violations,
         saturated: m.actuator.as_ref().map_or(0.0, |a| a.saturated_fraction),
