@@ -122,8 +122,6 @@ pub(crate) struct Accumulator {
     /// `τ` of the previous accepted sample (for `τ̇`); `None` before the first.
     pub(crate) prev_tau: Vec<f64>,
     pub(crate) has_prev_tau: bool,
-    /// `G(q_k)` of the plant's model (buffer).
-    pub(crate) gravity: Vec<f64>,
 }
 
 impl Accumulator {
@@ -158,7 +156,6 @@ impl Accumulator {
             gravity_known: true,
             prev_tau: z(),
             has_prev_tau: false,
-            gravity: z(),
         }
     }
 

@@ -44,28 +44,25 @@
 
 use std::time::Instant;
 
-use control::{Controller, InputLayout, Reference, StepError};
+use control::{Controller, InputLayout, Reference};
 
 use crate::actuator::Actuator;
 pub use crate::analysis::BoundGains;
-use crate::analysis::{Analysis, SampleView};
 use crate::build::NetworkSize;
 use crate::config::WeightScheme;
 use crate::error::SimError;
 use crate::integrator::Rk4;
-use crate::metrics::{
-    Accumulator, BoundsReport, DeviceAccumulator, Metrics, Outcome, absent_notes, margin_or_absent,
-    present, rms,
-};
+use crate::metrics::{Metrics, Outcome};
 use crate::plant::{Integrated, Plant};
 use crate::reference::SinusoidReference;
 use crate::rigid_body::RigidBodyPlant;
 use crate::scenario::Scenario;
 use crate::sensing::Sensing;
-use crate::stability::VelocityGain;
-use crate::trace::{ApproximationSamples, Row, Trace};
+use crate::trace::{ApproximationSamples, Trace};
+use record::{End, Recorder};
 
 mod indicator;
+pub(crate) mod record;
 mod setup;
 
 /// The controller's wall-clock time (`compute` + `adapt`) is taken on every
@@ -167,8 +164,6 @@ pub struct Simulation<
     n: usize,
     /// Plant steps `dt` per controller period (the weights' RK4 steps).
     substeps: usize,
-    /// `x1(0)` (rad), for the bounds report.
-    x1_0: Vec<f64>,
     /// `x2(0)` (rad/s), for [`Simulation::with_plant`].
     x2_0: Vec<f64>,
     /// `q − c`, the controller's `x1`.
@@ -186,25 +181,13 @@ pub struct Simulation<
     wbuf: Vec<f64>,
     k: usize,
     done: bool,
-    trace: Trace,
-    acc: Accumulator,
-    analysis: Analysis,
-    step_ns: Vec<u64>,
-    outcome: Outcome,
-    v1_0: f64,
-    last_t: f64,
-    wall: f64,
-    size: NetworkSize,
-    /// Trace rows preallocated (for the optional signals).
-    rows: usize,
+    /// The run's recorders (metrics, trace, analysis, outcome; `x1(0)`).
+    rec: Recorder,
     actuator: Option<Actuator>,
     sensing: Option<Sensing>,
     /// True `q − c` (rad) for the barrier metrics when the controller's
     /// `x1c` is a sensed one.
     x1t: Vec<f64>,
-    dev: DeviceAccumulator,
-    /// The law's velocity gain for `max_lambda_dt`, or why there is none.
-    velocity_gain: Result<VelocityGain, String>,
     /// The moving bounds of a `[barrier]` section, if any.
     pub(crate) moving: Option<crate::barrier::MovingBarrier>,
 }
@@ -288,26 +271,15 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 return bad(what, "0".into(), "must be ≥ 1");
             }
         }
-        let periods = opts.periods;
-        let decimation = opts.trace_decimation;
-        let rows = periods / decimation + 2;
-        let has_model = opts.model_analysis && plant.model().is_some();
-        let analysis = Analysis::new(
-            opts.model_analysis,
-            has_model,
-            n,
-            opts.approximation_stride,
-            periods,
-        );
+        let has_model = plant.model().is_some();
         plant.set_state(x1_0, x2_0);
         let wlen = ctrl.adaptive_len();
-        let nodes = wlen.checked_div(n).unwrap_or(0);
+        let rec = Recorder::new(n, &opts, has_model, x1_0, wlen);
         Ok(Self {
             plant,
             reference,
             n,
             substeps,
-            x1_0: x1_0.to_vec(),
             x2_0: x2_0.to_vec(),
             x1c: vec![0.0; n],
             xdc: vec![0.0; n],
@@ -320,24 +292,10 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             wbuf: vec![0.0; wlen],
             k: 0,
             done: false,
-            trace: Trace::with_capacity(n, rows),
-            acc: Accumulator::new(n, opts.metrics_window),
-            analysis,
-            step_ns: crate::trace::prefaulted(periods / STEP_TIMING_STRIDE + 2),
-            outcome: Outcome::Completed,
-            v1_0: f64::NAN,
-            last_t: 0.0,
-            wall: 0.0,
-            size: NetworkSize {
-                nodes,
-                weights: wlen,
-            },
-            rows,
+            rec,
             actuator: None,
             sensing: None,
             x1t: vec![0.0; n],
-            dev: DeviceAccumulator::new(n, opts.metrics_window, Vec::new()),
-            velocity_gain: Err(crate::stability::NO_GAIN.to_owned()),
             moving: None,
             ctrl,
             opts,
@@ -358,13 +316,13 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             plant,
             self.ctrl,
             self.reference,
-            &self.x1_0,
+            &self.rec.x1_0,
             &self.x2_0,
             self.opts,
         )?;
-        sim.velocity_gain = self.velocity_gain;
+        sim.rec.velocity_gain = self.rec.velocity_gain;
         let (act, sens) = (self.actuator, self.sensing);
-        Self::carry_devices((act, sens, self.dev.vel_limits, self.moving), sim)
+        Self::carry_devices((act, sens, self.rec.dev.vel_limits, self.moving), sim)
     }
 
     /// The same loop with its [`LoopOptions`] edited by `edit`, for a loop
@@ -384,11 +342,11 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.plant,
             self.ctrl,
             self.reference,
-            &self.x1_0,
+            &self.rec.x1_0,
             &self.x2_0,
             opts,
         )?;
-        sim.velocity_gain = self.velocity_gain;
+        sim.rec.velocity_gain = self.rec.velocity_gain;
         // devices are built for one period: refuse to change it under them
         if (self.actuator.is_some() || self.sensing.is_some()) && period != old_period {
             return Err(SimError::Option {
@@ -398,7 +356,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             });
         }
         let (act, sens) = (self.actuator, self.sensing);
-        Self::carry_devices((act, sens, self.dev.vel_limits, self.moving), sim)
+        Self::carry_devices((act, sens, self.rec.dev.vel_limits, self.moving), sim)
     }
 
     /// True once the run has ended (completed or stopped).
@@ -430,7 +388,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         self.plant.advance(t, self.opts.controller_period, tau);
         let p = &self.plant;
         if p.x1().iter().chain(p.x2()).any(|x| !x.is_finite()) {
-            self.outcome = Outcome::PlantDiverged { t };
+            self.rec.diverged(t);
             self.done = true;
             return false;
         }
@@ -472,19 +430,20 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.xdc[i] = self.xd[i] - c;
         }
         let x1c = &self.x1c;
-        let violations_before = self.acc.violations;
+        let rec = &mut self.rec;
+        let violations_before = rec.acc.violations;
         // the barrier is on the true position
         if let Some(m) = &mut self.moving {
-            let a = &mut self.acc;
+            let a = &mut rec.acc;
             let counts = (&mut a.violations_joint[..], &mut a.violations);
             m.sample(t, (q, v), &self.xd, &mut a.min_margin, counts);
         } else if sensed {
             for (i, c) in self.opts.centre.iter().enumerate() {
                 self.x1t[i] = q[i] - c;
             }
-            self.acc.barrier(&self.x1t, &self.opts.ka);
+            rec.acc.barrier(&self.x1t, &self.opts.ka);
         } else {
-            self.acc.barrier(x1c, &self.opts.ka);
+            rec.acc.barrier(x1c, &self.opts.ka);
         }
         let r = Reference {
             xd: &self.xdc,
@@ -495,24 +454,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         self.ctrl.set_time(t);
         let res = self.ctrl.compute(x1c, vm, &r, &mut self.tau);
         if let Err(e) = res {
-            self.outcome = match e {
-                StepError::BarrierReached { joint, x1, ka } => {
-                    Outcome::BarrierReached { t, joint, x1, ka }
-                }
-                StepError::NonFinite { what, joint } => Outcome::NonFinite {
-                    t,
-                    what: what.to_owned(),
-                    joint,
-                },
-                StepError::ReferenceOutsideBarrier { joint, xd, ka } => {
-                    Outcome::ReferenceOutsideBarrier { t, joint, xd, ka }
-                }
-            };
-            if let StepError::BarrierReached { joint, .. } = e {
-                // A refused sample counts as a violation (already counted if
-                // |x1| ≥ k_a; the log-BLF refuses on |e| ≥ k_b first).
-                self.acc.count_refusal(joint, violations_before);
-            }
+            rec.refused(t, e, violations_before);
             self.done = true;
             return false;
         }
@@ -528,62 +470,26 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             self.ctrl.adapt(self.opts.controller_period);
         }
         if let Some(clock) = clock {
-            self.step_ns.push(clock.elapsed().as_nanos() as u64);
+            rec.timed(clock.elapsed().as_nanos() as u64);
         }
-        let d = self.ctrl.diagnostics();
-        self.acc.sample(t, &d.e, &d.z, &self.tau);
-        let period = self.opts.controller_period;
-        self.acc.effort(&self.tau, self.plant.model(), q, period);
-        self.dev.state(t, v, q, &self.xd);
-        if let Some(a) = &self.actuator {
-            self.dev
-                .actuator(&self.tau, a.delivered(), a.saturated(), a.rate_limited());
-        }
-        self.last_t = t;
-        if k == 0 {
-            self.v1_0 = d.v1;
-        }
-        if self.analysis.is_on() {
-            match self.plant.model() {
-                Some(model) => self.analysis.sample(
-                    model,
-                    &SampleView {
-                        k,
-                        t,
-                        x1c,
-                        x1: q,
-                        x2: v,
-                        d,
-                        layout: self.opts.layout,
-                    },
-                ),
-                None => self.analysis.lost_model(),
-            }
-        }
-        if k.is_multiple_of(self.opts.trace_decimation) || last {
-            self.trace.push(Row {
-                t,
-                signals: [
-                    q,
-                    &self.xd,
-                    v,
-                    &d.alpha,
-                    &d.alpha_dot,
-                    &d.e,
-                    &d.z,
-                    &self.tau,
-                    &d.weight_norms,
-                ],
-                v1: d.v1,
-            });
-            if let Some(a) = &self.actuator {
-                self.trace.push_extra("tau_delivered", a.delivered());
-            }
-            if sensed {
-                self.trace.push_extra("x1_measured", qm);
-                self.trace.push_extra("x2_measured", vm);
-            }
-        }
+        let has_gravity = self
+            .plant
+            .model()
+            .is_some_and(|m| m.gravity(q, rec.gravity_buf()));
+        let sample = record::Accepted {
+            k,
+            t,
+            q,
+            v,
+            x1c,
+            xd: &self.xd,
+            tau: &self.tau,
+            d: self.ctrl.diagnostics(),
+            actuator: self.actuator.as_ref(),
+            measured: sensed.then_some((qm, vm)),
+            last,
+        };
+        rec.accepted(&self.opts, &sample, has_gravity, self.plant.model());
         if last {
             self.done = true;
             return false;
@@ -655,9 +561,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             return false;
         }
         if x1.iter().chain(x2).any(|x| !x.is_finite()) {
-            self.outcome = Outcome::PlantDiverged {
-                t: self.k.saturating_sub(1) as f64 * self.opts.controller_period,
-            };
+            let t = self.k.saturating_sub(1) as f64 * self.opts.controller_period;
+            self.rec.diverged(t);
             self.done = true;
             return false;
         }
@@ -675,114 +580,24 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     pub fn run_to_end(&mut self) {
         let clock = Instant::now();
         while self.step() {}
-        self.wall += clock.elapsed().as_secs_f64();
+        self.rec.wall += clock.elapsed().as_secs_f64();
     }
 
     /// Post-processes into a [`RunOutput`] (allocates; call once at the end).
     pub fn finish(mut self) -> RunOutput {
-        let bounds = self.bounds();
-        let o = &self.opts;
-        let acc = &self.acc;
-        let mut absent = absent_notes(
-            acc.samples,
-            acc.samples_window,
-            o.metrics_window,
-            self.last_t,
-            o.duration,
-        );
-        absent.extend(self.analysis.notes());
-        let (min_barrier_margin, margin_note) = margin_or_absent(&acc.min_margin, &o.joint_names);
-        absent.extend(margin_note);
-        let mut ns = self.step_ns.clone();
-        ns.sort_unstable();
-        let pct = |p: f64| {
-            if ns.is_empty() {
-                f64::NAN
-            } else {
-                ns[((ns.len() - 1) as f64 * p).round() as usize] as f64
-            }
-        };
-        let simulated = self.last_t;
-        let (max_lambda_dt, velocity_gain, note) = self.stability();
-        absent.extend(note);
-        let o = &self.opts;
-        let acc = &self.acc;
-        let outcome = self.outcome.clone().classify(max_lambda_dt, &o.joint_names);
-        self.outcome = outcome;
-        let metrics = Metrics {
-            scenario: o.name.clone(),
-            controller: self.ctrl.name().to_owned(),
-            network: o.network.clone(),
-            nodes: self.size.nodes,
-            weights: self.size.weights,
-            joints: o.joint_names.clone(),
-            ka: o.ka.clone(),
-            barrier_centre: o.centre.clone(),
-            outcome: self.outcome.clone(),
-            samples: acc.samples,
-            absent,
-            t_end: simulated,
-            rms_e: rms(&acc.sum_e2, acc.samples),
-            max_abs_e: present(&acc.max_e, acc.samples),
-            rms_z: rms(&acc.sum_z2, acc.samples),
-            max_abs_z: present(&acc.max_z, acc.samples),
-            window: o.metrics_window,
-            samples_window: acc.samples_window,
-            rms_e_window: rms(&acc.sum_e2_w, acc.samples_window),
-            max_abs_e_window: present(&acc.max_e_w, acc.samples_window),
-            rms_z_window: rms(&acc.sum_z2_w, acc.samples_window),
-            max_abs_z_window: present(&acc.max_z_w, acc.samples_window),
-            min_barrier_margin,
-            violations_per_joint: acc.violations_joint.clone(),
-            violations: acc.violations,
-            max_abs_tau: present(&acc.max_tau, acc.samples),
-            effort: acc.effort_metrics(),
-            barrier_proximity: acc.proximity_metrics(o.controller_period),
-            transient: acc.transient_metrics(),
-            bounds,
-            max_lambda_dt,
-            velocity_gain,
-            step_time_ns_median: pct(0.5),
-            step_time_ns_p90: pct(0.9),
-            wall_time_s: self.wall,
-            real_time_factor: if self.wall > 0.0 {
-                simulated / self.wall
-            } else {
-                f64::NAN
-            },
-            actuator: self
-                .actuator
-                .as_ref()
-                .map(|a| self.dev.actuator_metrics(a, o.controller_period)),
-            velocity_limits: self.dev.velocity_metrics(),
-            sensing: self.sensing.as_ref().map(|s| self.dev.sensing_metrics(s)),
-            moving_barrier: self.moving.as_ref().map(|m| m.metrics()),
-        };
-        RunOutput {
-            outcome: self.outcome.clone(),
+        // where the run stopped (the stability indicator visits it)
+        let stop_q = self.plant.x1().to_vec();
+        let t = self.time();
+        let end = End {
+            controller: self.ctrl.name(),
             final_weights: self.ctrl.adaptive_state().to_vec(),
-            trace: std::mem::replace(&mut self.trace, Trace::with_capacity(0, 0)),
-            metrics,
-            approximation: self.analysis.take_samples(),
-            network: self.size,
-        }
-    }
-
-    fn bounds(&mut self) -> BoundsReport {
-        let model = if self.analysis.is_on() {
-            self.plant.model()
-        } else {
-            None
+            model: self.plant.model(),
+            stop: (&stop_q, t),
+            actuator: self.actuator.as_ref(),
+            sensing: self.sensing.as_ref(),
+            moving: self.moving.as_ref(),
         };
-        let traced = (0..self.trace.len()).map(|r| self.trace.row(crate::trace::Signal::X1, r));
-        self.analysis.bounds(
-            model,
-            std::iter::once(self.x1_0.as_slice()).chain(traced),
-            &self.opts.ka,
-            &self.opts.kc1,
-            self.opts.bound_gains.as_ref(),
-            self.v1_0,
-        )
+        self.rec.finish(&self.opts, end)
     }
 }
 

@@ -1,8 +1,15 @@
 //! The batched engine (issue 27): runs of one scenario structure stepped in
 //! lockstep, [`LANES`](control::batch::LANES) runs per group laid out as
 //! structure of arrays over the runs. [`plant`] holds the plant side
-//! ([`LanePlant`]); the controller side is `control::batch`.
+//! ([`LanePlant`]); the controller side is `control::batch`; [`run`] the
+//! loop ([`BatchSimulation`]) that steps them and records every run as the
+//! single-run engine does.
 
 pub mod plant;
+pub mod run;
 
 pub use plant::{LanePlant, PerLanePlant};
+pub use run::{
+    BatchError, BatchSimulation, Structure, fallback_reason, group_controller, group_plant,
+    run_batch,
+};

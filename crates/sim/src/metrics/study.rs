@@ -6,7 +6,6 @@
 use serde::Serialize;
 
 use super::{Accumulator, present, rms};
-use crate::plant::PlantModel;
 
 /// A joint is *near* its barrier when its margin `k_a − |x_1 − c|` is below
 /// this fraction of `k_a` (10 %): [`ProximityMetrics::near_barrier_s`].
@@ -59,22 +58,6 @@ pub struct TransientMetrics {
 }
 
 impl Accumulator {
-    /// [`effort_with`](Self::effort_with) with the gravity of the plant's
-    /// `model` at the true `q` (none when the plant has no model or the
-    /// model does not give it).
-    pub(crate) fn effort(
-        &mut self,
-        tau: &[f64],
-        model: Option<&mut dyn PlantModel>,
-        q: &[f64],
-        period: f64,
-    ) {
-        let mut g = std::mem::take(&mut self.gravity);
-        let has = model.is_some_and(|m| m.gravity(q, &mut g));
-        self.effort_with(tau, has.then_some(g.as_slice()), period);
-        self.gravity = g;
-    }
-
     /// Effort bookkeeping for one accepted sample's commanded torque `tau`
     /// (N·m), held over the controller period `period` (s), with the
     /// plant's gravity torque `gravity = G(q_k)` (N·m) when its model gives

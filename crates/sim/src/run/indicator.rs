@@ -1,12 +1,14 @@
 //! The stability indicator of a loop ([`crate::stability`]): the law's
 //! velocity gain `K` it is computed with, and `max_lambda_dt` over the
-//! recorded states, in post-processing ([`Simulation::finish`]).
+//! recorded states, in post-processing ([`Simulation::finish`] and the
+//! batched engine's finish, through the run's recorder).
 
 use control::Controller;
 
-use super::Simulation;
+use super::record::Recorder;
+use super::{LoopOptions, Simulation};
 use crate::error::SimError;
-use crate::plant::Plant;
+use crate::plant::{Plant, PlantModel};
 use crate::stability::{Scan, VelocityGain, VelocityGainReport};
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
@@ -37,27 +39,32 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 });
             }
         }
-        self.velocity_gain = Ok(gain);
+        self.rec.velocity_gain = Ok(gain);
         Ok(self)
     }
+}
 
+impl Recorder {
     /// `max_lambda_dt`, its gain report, and why it is absent: the
     /// indicator of [`crate::stability`] over `x1(0)`, the trace rows and
     /// the state where the run stopped (post-processing; allocates).
+    ///
+    /// `model` is the plant's (`None` when the analysis did not run);
+    /// `stop` the plant's `q` (rad) and the time (s) of the sample where
+    /// the run stopped, visited when the run did not complete.
     pub(super) fn stability(
-        &mut self,
+        &self,
+        o: &LoopOptions,
+        model: Option<&mut dyn PlantModel>,
+        (stop_q, stop_t): (&[f64], f64),
     ) -> (Option<f64>, Option<VelocityGainReport>, Option<String>) {
         let gain = match &self.velocity_gain {
             Ok(g) => g.clone(),
             Err(why) => return (None, None, Some(why.clone())),
         };
-        let model = if self.analysis.is_on() {
-            self.plant.model()
-        } else {
-            None
-        };
+        let model = model.filter(|_| self.analysis.is_on());
         let Some(model) = model else {
-            let why = if self.opts.model_analysis {
+            let why = if o.model_analysis {
                 "max_lambda_dt, velocity_gain: absent, the plant has no model (Plant::model)"
             } else {
                 "max_lambda_dt, velocity_gain: absent, the model-dependent analysis is switched \
@@ -65,7 +72,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             };
             return (None, None, Some(why.to_owned()));
         };
-        let period = self.opts.controller_period;
+        let period = o.controller_period;
         let mut scan = Scan::new(gain);
         scan.visit(model.mass_matrix(&self.x1_0), &self.x1_0, 0.0);
         for r in 0..self.trace.len() {
@@ -74,15 +81,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             scan.visit(model.mass_matrix(q), q, t);
         }
         // where the run stopped: the plant's state at the refused sample
-        if !self.outcome.is_completed() {
-            let q = self.plant.x1().to_vec();
-            if q.iter().all(|x| x.is_finite()) {
-                let t = self.time();
-                // the plant was borrowed above: ask for the model again
-                if let Some(model) = self.plant.model() {
-                    scan.visit(model.mass_matrix(&q), &q, t);
-                }
-            }
+        if !self.outcome.is_completed() && stop_q.iter().all(|x| x.is_finite()) {
+            scan.visit(model.mass_matrix(stop_q), stop_q, stop_t);
         }
         match scan.report(period) {
             Some(rep) => (Some(rep.lambda_max * period), Some(rep), None),

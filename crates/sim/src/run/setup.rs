@@ -103,7 +103,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     /// How the run stands: [`Outcome::Completed`](crate::metrics::Outcome::Completed) until it stops, then why
     /// it stopped.
     pub fn outcome(&self) -> &crate::metrics::Outcome {
-        &self.outcome
+        &self.rec.outcome
     }
 
     /// `Ok` for a loop not yet stepped.
@@ -130,7 +130,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     /// [`with_sensing`](Self::with_sensing) (not for a validated scenario).
     pub fn with_scenario_devices(mut self, s: &Scenario) -> Result<Self, SimError> {
         self.check_fresh()?;
-        self.velocity_gain = crate::stability::velocity_gain(s.controller_spec());
+        self.rec.velocity_gain = crate::stability::velocity_gain(s.controller_spec());
         self.moving = s
             .moving_barrier()
             .cloned()
@@ -158,7 +158,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         self.check_fresh()?;
         self.check_device("actuator", a.dof(), a.period())?;
         if self.actuator.is_none() {
-            self.trace.add_extra("tau_delivered", self.rows);
+            self.rec.trace.add_extra("tau_delivered", self.rec.rows);
         }
         self.actuator = Some(a);
         Ok(self)
@@ -175,8 +175,8 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         self.check_fresh()?;
         self.check_device("sensing", s.dof(), self.opts.controller_period)?;
         if self.sensing.is_none() {
-            self.trace.add_extra("x1_measured", self.rows);
-            self.trace.add_extra("x2_measured", self.rows);
+            self.rec.trace.add_extra("x1_measured", self.rec.rows);
+            self.rec.trace.add_extra("x2_measured", self.rec.rows);
         }
         self.sensing = Some(s);
         Ok(self)
@@ -199,7 +199,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
                 n: self.n,
             });
         }
-        self.dev = DeviceAccumulator::new(self.n, self.opts.metrics_window, limits);
+        self.rec.dev = DeviceAccumulator::new(self.n, self.opts.metrics_window, limits);
         Ok(self)
     }
 

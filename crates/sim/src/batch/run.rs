@@ -1,0 +1,706 @@
+//! [`BatchSimulation`]: B scenarios of one structure run in lockstep, in
+//! groups of [`LANES`] (the last group padded with inactive lanes), each
+//! group one [`LanePlant`] and one [`LaneController`]; one [`RunOutput`] per
+//! scenario, the same type and content as [`crate::run`] gives it.
+//!
+//! # One sample of a group
+//! At `t_k = k·T_c` (the same `k` for every lane of a group), for every
+//! active lane: the plant's held noise ([`LanePlant::sample`]), the lane's
+//! reference, `x1 − c` and `x_d − c` and the barrier metrics; then the
+//! group's [`LaneController::compute`]; a lane whose sample is refused ends
+//! with the single-run engine's outcome; the accepted lanes are told the
+//! applied torque, adapt over `T_c` (not at their last sample), and each
+//! records its sample through the single-run engine's recorder
+//! (`run::record`: accumulators, effort with the group plant's `G(q)`, the
+//! model-dependent observer, trace rows); the lanes still running are
+//! advanced over `T_c` ([`LanePlant::advance`]) and a lane whose state is no
+//! longer finite ends as [`Outcome::PlantDiverged`](crate::Outcome). A lane
+//! that ends is masked out; the others go on. Nothing allocates once built.
+//!
+//! # What a batch shares, and what runs alone
+//! The batched runs must share a [`Structure`]: the number and names of the
+//! joints, the law (the controller's name) and its number of adaptive
+//! weights, the network label, `dt` and the controller period (the lanes
+//! of a group are sampled at the same times). Gains, barriers and centres,
+//! seeds, references, initial states, payloads and link parameters,
+//! disturbances, durations, metrics windows and trace decimations differ
+//! freely. Scenarios that differ in structure are refused with
+//! [`BatchError::Structure`] naming the scenario and the field.
+//!
+//! Scenarios with a feature the batch loop does not cover run on the
+//! single-run engine ([`Simulation`]) inside the same batch, their outputs
+//! in their place ([`fallback_reason`] says which and why): an
+//! `[actuator]`, a `[sensing]` chain, a moving `[barrier]`, RK4 weights
+//! (`integrator.weights = "rk4"`) and the approximation samples
+//! (`output.approximation_samples`, eq. 47's `F(Z)` evaluated with the
+//! plant's disturbance state). They take no part in the structure check.
+//!
+//! # Where the implementations are chosen
+//! [`group_plant`] and [`group_controller`] build a group's plant and
+//! controller from its four scenarios; they are the one place where the
+//! lane types are chosen (today [`PerLanePlant`] over the scenarios'
+//! `Integrated<RigidBodyPlant>` and [`PerLane`] over their controllers,
+//! which give every lane its single run's results bit for bit).
+//!
+//! # What is not per run
+//! The controller's wall-clock time of a timed sample
+//! (`metrics.step_time_ns_*`) is the group's `compute` + `adapt` time
+//! divided by the group's accepted lanes at that sample, and
+//! `metrics.wall_time_s` is the group's stepping time divided by its runs:
+//! a run's share of the lockstep work.
+
+use std::time::Instant;
+
+use control::batch::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask, PerLane};
+use control::{Controller, Diagnostics, StepError};
+
+use super::plant::{LanePlant, PerLanePlant};
+use crate::config::WeightScheme;
+use crate::error::SimError;
+use crate::plant::{Dynamics, Integrated};
+use crate::reference::SinusoidReference;
+use crate::rigid_body::RigidBodyPlant;
+use crate::run::record::{Accepted, End, Recorder};
+use crate::run::{LoopOptions, RunOutput, STEP_TIMING_STRIDE, Simulation};
+use crate::scenario::Scenario;
+
+/// Why a batch cannot be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum BatchError {
+    /// No scenario was given.
+    #[error("a batch needs at least one scenario")]
+    Empty,
+    /// Scenario `index` does not share the batch's structure (that of
+    /// scenario `first`, the first batched one).
+    #[error(
+        "scenario {index} ({name}): {what} is {got}, but the batch's structure (scenario {first}) has {expected}: runs batched together must share their structure"
+    )]
+    Structure {
+        /// Index of the scenario in the slice given.
+        index: usize,
+        /// Its name.
+        name: String,
+        /// The field that differs (e.g. `dt`, `law`, `joints`).
+        what: &'static str,
+        /// The batch's value.
+        expected: String,
+        /// This scenario's value.
+        got: String,
+        /// Index of the scenario that set the batch's structure.
+        first: usize,
+    },
+    /// Scenario `index` could not be set up.
+    #[error("scenario {index} ({name}): {source}")]
+    Sim {
+        /// Index of the scenario in the slice given.
+        index: usize,
+        /// Its name.
+        name: String,
+        /// The setup error.
+        #[source]
+        source: SimError,
+    },
+}
+
+/// What the runs of one batch share (see the module doc). Times in s.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Structure {
+    /// Joint names, model order (their number is `n`).
+    pub joints: Vec<String>,
+    /// The controller's name ([`Controller::name`]).
+    pub law: &'static str,
+    /// The network label (`"dcrbf"`, `"rbf"`, `"none"`, …).
+    pub network: String,
+    /// Adaptive weights per run ([`Controller::adaptive_len`]).
+    pub weights: usize,
+    /// The plant's RK4 step `dt` (s).
+    pub dt: f64,
+    /// The controller period `T_c` (s).
+    pub controller_period: f64,
+}
+
+impl Structure {
+    /// The structure of scenario `s`, or `None` when it runs on the
+    /// single-run engine ([`fallback_reason`]). Builds its controller.
+    ///
+    /// # Errors
+    /// [`SimError`] if the controller cannot be built.
+    pub fn of(s: &Scenario) -> Result<Option<Self>, SimError> {
+        if fallback_reason(s).is_some() {
+            return Ok(None);
+        }
+        let (ctrl, opts) = Simulation::scenario_parts(s)?;
+        Ok(Some(Self::from_parts(ctrl.as_ref(), &opts)))
+    }
+
+    fn from_parts(ctrl: &(dyn Controller + Send), o: &LoopOptions) -> Self {
+        Self {
+            joints: o.joint_names.clone(),
+            law: ctrl.name(),
+            network: o.network.clone(),
+            weights: ctrl.adaptive_len(),
+            dt: o.dt,
+            controller_period: o.controller_period,
+        }
+    }
+
+    /// The first field in which `other` differs: `(what, self's, other's)`.
+    fn difference(&self, other: &Self) -> Option<(&'static str, String, String)> {
+        let d = |what, a: &dyn std::fmt::Debug, b: &dyn std::fmt::Debug| {
+            Some((what, format!("{a:?}"), format!("{b:?}")))
+        };
+        if self.joints != other.joints {
+            d("joints", &self.joints, &other.joints)
+        } else if self.law != other.law {
+            d("law", &self.law, &other.law)
+        } else if self.network != other.network {
+            d("network", &self.network, &other.network)
+        } else if self.weights != other.weights {
+            d("adaptive weights", &self.weights, &other.weights)
+        } else if self.dt != other.dt {
+            d("dt", &self.dt, &other.dt)
+        } else if self.controller_period != other.controller_period {
+            d(
+                "controller_period",
+                &self.controller_period,
+                &other.controller_period,
+            )
+        } else {
+            None
+        }
+    }
+}
+
+/// Why scenario `s` runs on the single-run engine inside a batch (the
+/// feature the batch loop does not cover), or `None` when it is batched.
+pub fn fallback_reason(s: &Scenario) -> Option<&'static str> {
+    let cfg = s.config();
+    if s.actuator().is_some() {
+        Some("an [actuator] model")
+    } else if s.sensing().is_some() {
+        Some("a [sensing] chain")
+    } else if s.moving_barrier().is_some() {
+        Some("a moving [barrier]")
+    } else if cfg.integrator.weights == WeightScheme::Rk4 {
+        Some("RK4 weights (integrator.weights = \"rk4\")")
+    } else if cfg.output.approximation_samples {
+        Some("approximation samples (output.approximation_samples)")
+    } else {
+        None
+    }
+}
+
+/// The plant of one group, from its [`LANES`] scenarios (the padding lanes
+/// of a last group repeat one of its scenarios): the one place where the
+/// batch's [`LanePlant`] is chosen. Lane `l` holds `scenarios[l]`'s plant
+/// under RK4 at its `dt`; the states are set by the caller.
+///
+/// # Errors
+/// [`SimError`] if a plant cannot be integrated at the scenario's `dt`.
+pub fn group_plant(scenarios: [&Scenario; LANES]) -> Result<Box<dyn LanePlant + Send>, SimError> {
+    let mut plants = Vec::with_capacity(LANES);
+    for s in scenarios {
+        plants.push(Integrated::new(s.plant(), s.dt())?);
+    }
+    let plants: [Integrated<RigidBodyPlant>; LANES] = plants
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("LANES plants were built"));
+    Ok(Box::new(PerLanePlant::new(plants)))
+}
+
+/// The controller of one group, from its [`LANES`] scenarios and the
+/// controllers the single-run engine builds for them (`ctrls[l]` for
+/// `scenarios[l]`, [`Simulation`]'s own: the law of the validated spec,
+/// with the measurement noise when the scenario has some): the one place
+/// where the batch's [`LaneController`] is chosen.
+pub fn group_controller(
+    scenarios: [&Scenario; LANES],
+    ctrls: [Box<dyn Controller + Send>; LANES],
+) -> Box<dyn LaneController + Send> {
+    let _ = scenarios;
+    Box::new(PerLane::new(ctrls))
+}
+
+/// One lane's run: its options, reference, recorders, the plant model the
+/// observer evaluates, and its per-sample buffers.
+struct Run {
+    opts: LoopOptions,
+    reference: SinusoidReference,
+    rec: Recorder,
+    /// The scenario's plant, for its model only (`M(q)` of the observer,
+    /// the bounds report and the stability indicator); never stepped.
+    model: RigidBodyPlant,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    x1c: Vec<f64>,
+    xd: Vec<f64>,
+    xd_dot: Vec<f64>,
+    xd_ddot: Vec<f64>,
+    tau: Vec<f64>,
+    diag: Diagnostics,
+    /// `violations` before this sample's barrier metrics.
+    violations_before: u64,
+    /// The sample where the run stopped and its `q` (rad).
+    stop_k: usize,
+    stop_q: Vec<f64>,
+}
+
+/// A group of up to [`LANES`] runs stepped in lockstep.
+struct Group {
+    plant: Box<dyn LanePlant + Send>,
+    ctrl: Box<dyn LaneController + Send>,
+    /// Lane `l` runs `runs[l]` (fewer than `LANES` in a padded group).
+    runs: Vec<Run>,
+    active: Mask,
+    k: usize,
+    period: f64,
+    /// Structure-of-arrays signals, per joint and lane.
+    q: Vec<Lanes>,
+    x1c: Vec<Lanes>,
+    xdc: Vec<Lanes>,
+    xd_dot: Vec<Lanes>,
+    xd_ddot: Vec<Lanes>,
+    tau: Vec<Lanes>,
+    gravity: Vec<Lanes>,
+    status: [Result<(), StepError>; LANES],
+    wall: f64,
+}
+
+/// Where scenario `i`'s run is.
+enum Slot {
+    /// Lane `lane` of group `group`.
+    Lane { group: usize, lane: usize },
+    /// The single-run engine, `singles[i]`.
+    Single(usize),
+}
+
+/// B scenarios stepped in lockstep groups of [`LANES`] (module doc).
+/// [`new`](Self::new) allocates everything; [`run_to_end`](Self::run_to_end)
+/// allocates nothing; [`finish`](Self::finish) post-processes.
+pub struct BatchSimulation {
+    groups: Vec<Group>,
+    singles: Vec<Simulation>,
+    slots: Vec<Slot>,
+}
+
+impl std::fmt::Debug for BatchSimulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("BatchSimulation")
+            .field("runs", &self.slots.len())
+            .field("groups", &self.groups.len())
+            .field("singles", &self.singles.len())
+            .finish()
+    }
+}
+
+impl BatchSimulation {
+    /// Sets up the runs of `scenarios` (B ≥ 1): the batched ones in groups
+    /// of [`LANES`] in their order, the others ([`fallback_reason`]) on the
+    /// single-run engine.
+    ///
+    /// # Errors
+    /// [`BatchError::Empty`] for no scenario; [`BatchError::Structure`] if
+    /// a batched scenario does not share the first batched one's
+    /// [`Structure`]; [`BatchError::Sim`] if one cannot be set up.
+    pub fn new(scenarios: &[Scenario]) -> Result<Self, BatchError> {
+        if scenarios.is_empty() {
+            return Err(BatchError::Empty);
+        }
+        let sim_err = |index: usize| {
+            let name = scenarios[index].name().to_owned();
+            move |source| BatchError::Sim {
+                index,
+                name,
+                source,
+            }
+        };
+        let mut slots = Vec::with_capacity(scenarios.len());
+        let mut singles = Vec::new();
+        let mut lanes: Vec<usize> = Vec::new();
+        let mut parts = Vec::new();
+        let mut first: Option<(usize, Structure)> = None;
+        for (i, s) in scenarios.iter().enumerate() {
+            if fallback_reason(s).is_some() {
+                slots.push(Slot::Single(singles.len()));
+                singles.push(Simulation::new(s).map_err(sim_err(i))?);
+                continue;
+            }
+            let (ctrl, opts) = Simulation::scenario_parts(s).map_err(sim_err(i))?;
+            let st = Structure::from_parts(ctrl.as_ref(), &opts);
+            match &first {
+                None => first = Some((i, st)),
+                Some((f, base)) => {
+                    if let Some((what, expected, got)) = base.difference(&st) {
+                        return Err(BatchError::Structure {
+                            index: i,
+                            name: s.name().to_owned(),
+                            what,
+                            expected,
+                            got,
+                            first: *f,
+                        });
+                    }
+                }
+            }
+            slots.push(Slot::Lane {
+                group: lanes.len() / LANES,
+                lane: lanes.len() % LANES,
+            });
+            lanes.push(i);
+            parts.push((ctrl, opts));
+        }
+        let mut groups = Vec::with_capacity(lanes.len().div_ceil(LANES));
+        let mut parts = parts.into_iter();
+        for chunk in lanes.chunks(LANES) {
+            let members = parts.by_ref().take(chunk.len()).collect();
+            groups.push(Group::new(scenarios, chunk, members).map_err(|(j, e)| sim_err(j)(e))?);
+        }
+        Ok(Self {
+            groups,
+            singles,
+            slots,
+        })
+    }
+
+    /// Number of runs B.
+    pub fn len(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// Always false: a batch has at least one run.
+    pub fn is_empty(&self) -> bool {
+        self.slots.is_empty()
+    }
+
+    /// Number of lockstep groups (`⌈batched runs / LANES⌉`).
+    pub fn groups(&self) -> usize {
+        self.groups.len()
+    }
+
+    /// Number of runs on the single-run engine ([`fallback_reason`]).
+    pub fn singles(&self) -> usize {
+        self.singles.len()
+    }
+
+    /// Steps every run until it ends: each group in lockstep until all its
+    /// lanes have ended, then each single run. Allocation-free.
+    pub fn run_to_end(&mut self) {
+        for g in &mut self.groups {
+            g.run_to_end();
+        }
+        for s in &mut self.singles {
+            s.run_to_end();
+        }
+    }
+
+    /// Post-processes into one [`RunOutput`] per scenario, in the order
+    /// given (allocates; call once at the end).
+    pub fn finish(self) -> Vec<RunOutput> {
+        let mut lanes: Vec<Vec<Option<RunOutput>>> = self
+            .groups
+            .into_iter()
+            .map(|g| g.finish().into_iter().map(Some).collect())
+            .collect();
+        let mut singles: Vec<Option<RunOutput>> =
+            self.singles.into_iter().map(|s| Some(s.finish())).collect();
+        self.slots
+            .iter()
+            .map(|slot| {
+                let out = match *slot {
+                    Slot::Lane { group, lane } => lanes[group][lane].take(),
+                    Slot::Single(i) => singles[i].take(),
+                };
+                out.unwrap_or_else(|| unreachable!("every slot holds one run"))
+            })
+            .collect()
+    }
+}
+
+/// Runs `scenarios` batched ([`BatchSimulation`]) from start to end: one
+/// [`RunOutput`] per scenario, in order.
+///
+/// # Errors
+/// As [`BatchSimulation::new`]. A run that hits a barrier or diverges is not
+/// an error: see [`RunOutput::outcome`].
+pub fn run_batch(scenarios: &[Scenario]) -> Result<Vec<RunOutput>, BatchError> {
+    let mut b = BatchSimulation::new(scenarios)?;
+    b.run_to_end();
+    Ok(b.finish())
+}
+
+impl Group {
+    /// The group of `scenarios[chunk[l]]` (1 to `LANES` of them) with the
+    /// single-run engine's controllers and options `members`.
+    fn new(
+        scenarios: &[Scenario],
+        chunk: &[usize],
+        members: Vec<(Box<dyn Controller + Send>, LoopOptions)>,
+    ) -> Result<Self, (usize, SimError)> {
+        let pad = chunk[0];
+        let lane_of = |l: usize| chunk.get(l).copied().unwrap_or(pad);
+        let group: [&Scenario; LANES] = std::array::from_fn(|l| &scenarios[lane_of(l)]);
+        let mut runs = Vec::with_capacity(chunk.len());
+        let mut ctrls = Vec::with_capacity(LANES);
+        for (&index, (ctrl, opts)) in chunk.iter().zip(members) {
+            let s = &scenarios[index];
+            let mut model = s.plant();
+            let has_model = Dynamics::model(&mut model).is_some();
+            let mut rec = Recorder::new(s.dof(), &opts, has_model, s.x1_0(), ctrl.adaptive_len());
+            rec.velocity_gain = crate::stability::velocity_gain(s.controller_spec());
+            rec.dev = crate::metrics::DeviceAccumulator::new(
+                s.dof(),
+                opts.metrics_window,
+                s.velocity_limits(),
+            );
+            runs.push(Run::new(s, opts, rec, model, ctrl.as_ref()));
+            ctrls.push(ctrl);
+        }
+        // padding lanes: the first run's scenario again, never active
+        while ctrls.len() < LANES {
+            let (ctrl, _) = Simulation::scenario_parts(&scenarios[pad]).map_err(|e| (pad, e))?;
+            ctrls.push(ctrl);
+        }
+        let ctrls: [Box<dyn Controller + Send>; LANES] = ctrls
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("LANES controllers were built"));
+        let mut plant = group_plant(group).map_err(|e| (pad, e))?;
+        let period = runs[0].opts.controller_period;
+        plant.check_period(period).map_err(|e| (pad, e))?;
+        for (l, s) in group.iter().enumerate() {
+            plant.set_state(l, s.x1_0(), s.x2_0());
+        }
+        let ctrl = group_controller(group, ctrls);
+        let n = plant.dof();
+        let soa = || vec![[0.0; LANES]; n];
+        let mut active = [false; LANES];
+        active[..runs.len()].fill(true);
+        Ok(Self {
+            plant,
+            ctrl,
+            runs,
+            active,
+            k: 0,
+            period,
+            q: soa(),
+            x1c: soa(),
+            xdc: soa(),
+            xd_dot: soa(),
+            xd_ddot: soa(),
+            tau: soa(),
+            gravity: soa(),
+            status: [Ok(()); LANES],
+            wall: 0.0,
+        })
+    }
+
+    fn run_to_end(&mut self) {
+        let clock = Instant::now();
+        while self.step() {}
+        self.wall += clock.elapsed().as_secs_f64();
+    }
+
+    /// One controller period of every active lane (module doc). Returns
+    /// false once every lane has ended. Allocation-free.
+    fn step(&mut self) -> bool {
+        let (k, period) = (self.k, self.period);
+        let t = k as f64 * period;
+        let active = self.active;
+        if !active.contains(&true) {
+            return false;
+        }
+        self.plant.sample(active, t);
+        self.gather(active, t);
+        let r = LaneReference {
+            xd: &self.xdc,
+            xd_dot: &self.xd_dot,
+            xd_ddot: &self.xd_ddot,
+        };
+        let clock = k.is_multiple_of(STEP_TIMING_STRIDE).then(Instant::now);
+        self.ctrl.set_time(t);
+        let x2 = self.plant.x2();
+        self.ctrl
+            .compute(active, &self.x1c, x2, &r, &mut self.tau, &mut self.status);
+        let mut ok = active;
+        for (l, run) in self.runs.iter_mut().enumerate() {
+            if let (true, Err(e)) = (active[l], self.status[l]) {
+                run.rec.refused(t, e, run.violations_before);
+                run.stop(k, None);
+                ok[l] = false;
+            }
+        }
+        self.ctrl.observe_applied(ok, &self.tau);
+        let mut adapt = ok;
+        for (l, run) in self.runs.iter().enumerate() {
+            adapt[l] &= k != run.opts.periods;
+        }
+        // every batched run has the zero-order-hold weights (fallback_reason)
+        self.ctrl.adapt(adapt, period);
+        if let Some(clock) = clock {
+            let accepted = ok.iter().filter(|&&a| a).count().max(1) as u64;
+            let ns = clock.elapsed().as_nanos() as u64 / accepted;
+            for (l, run) in self.runs.iter_mut().enumerate() {
+                if ok[l] {
+                    run.rec.timed(ns);
+                }
+            }
+        }
+        let has_gravity = self.plant.gravity(ok, &self.q, &mut self.gravity);
+        let diag = self.ctrl.diagnostics();
+        for (l, run) in self.runs.iter_mut().enumerate() {
+            if !ok[l] {
+                continue;
+            }
+            run.scatter(l, &self.tau, &self.gravity, diag);
+            let last = k == run.opts.periods;
+            let sample = Accepted {
+                k,
+                t,
+                q: &run.q,
+                v: &run.v,
+                x1c: &run.x1c,
+                xd: &run.xd,
+                tau: &run.tau,
+                d: &run.diag,
+                actuator: None,
+                measured: None,
+                last,
+            };
+            run.rec.accepted(
+                &run.opts,
+                &sample,
+                has_gravity,
+                Dynamics::model(&mut run.model),
+            );
+            if last {
+                ok[l] = false;
+            }
+        }
+        self.plant.advance(ok, t, period, &self.tau);
+        let (x1, x2) = (self.plant.x1(), self.plant.x2());
+        for (l, run) in self.runs.iter_mut().enumerate() {
+            if ok[l] && x1.iter().chain(x2).any(|x| !x[l].is_finite()) {
+                run.rec.diverged(t);
+                run.stop(k, Some((x1, l)));
+                ok[l] = false;
+            }
+        }
+        self.active = ok;
+        self.k += 1;
+        ok.contains(&true)
+    }
+
+    /// Every active lane's state, reference and barrier metrics at `t`:
+    /// into the runs' buffers and the structure-of-arrays inputs.
+    fn gather(&mut self, active: Mask, t: f64) {
+        let (x1, x2) = (self.plant.x1(), self.plant.x2());
+        for (l, run) in self.runs.iter_mut().enumerate() {
+            if !active[l] {
+                continue;
+            }
+            run.reference
+                .eval_into(t, &mut run.xd, &mut run.xd_dot, &mut run.xd_ddot);
+            for (i, c) in run.opts.centre.iter().enumerate() {
+                let q = x1[i][l];
+                run.q[i] = q;
+                run.v[i] = x2[i][l];
+                self.q[i][l] = q;
+                // the change of coordinates of a centred barrier (exact for c = 0)
+                run.x1c[i] = q - c;
+                self.x1c[i][l] = run.x1c[i];
+                self.xdc[i][l] = run.xd[i] - c;
+                self.xd_dot[i][l] = run.xd_dot[i];
+                self.xd_ddot[i][l] = run.xd_ddot[i];
+            }
+            run.violations_before = run.rec.acc.violations;
+            run.rec.acc.barrier(&run.x1c, &run.opts.ka);
+        }
+    }
+
+    fn finish(self) -> Vec<RunOutput> {
+        let share = self.wall / self.runs.len() as f64;
+        let (ctrl, period) = (self.ctrl, self.period);
+        self.runs
+            .into_iter()
+            .enumerate()
+            .map(|(l, mut run)| {
+                let mut w = vec![0.0; ctrl.adaptive_len()];
+                ctrl.adaptive_state(l, &mut w);
+                run.rec.wall = share;
+                let end = End {
+                    controller: ctrl.name(),
+                    final_weights: w,
+                    model: Dynamics::model(&mut run.model),
+                    stop: (&run.stop_q, run.stop_k as f64 * period),
+                    actuator: None,
+                    sensing: None,
+                    moving: None,
+                };
+                run.rec.finish(&run.opts, end)
+            })
+            .collect()
+    }
+}
+
+impl Run {
+    fn new(
+        s: &Scenario,
+        opts: LoopOptions,
+        rec: Recorder,
+        model: RigidBodyPlant,
+        ctrl: &(dyn Controller + Send),
+    ) -> Self {
+        let n = s.dof();
+        let z = || vec![0.0; n];
+        Self {
+            opts,
+            reference: s.reference().clone(),
+            rec,
+            model,
+            q: z(),
+            v: z(),
+            x1c: z(),
+            xd: z(),
+            xd_dot: z(),
+            xd_ddot: z(),
+            tau: z(),
+            diag: ctrl.diagnostics().clone(),
+            violations_before: 0,
+            stop_k: 0,
+            stop_q: z(),
+        }
+    }
+
+    /// Lane `l`'s torque, gravity and diagnostics into the run's buffers.
+    fn scatter(&mut self, l: usize, tau: &[Lanes], gravity: &[Lanes], d: &LaneDiagnostics) {
+        let put = |dst: &mut [f64], src: &[Lanes]| {
+            for (x, s) in dst.iter_mut().zip(src) {
+                *x = s[l];
+            }
+        };
+        put(&mut self.tau, tau);
+        put(self.rec.gravity_buf(), gravity);
+        let o = &mut self.diag;
+        put(&mut o.e, &d.e);
+        put(&mut o.z, &d.z);
+        put(&mut o.alpha, &d.alpha);
+        put(&mut o.alpha_dot, &d.alpha_dot);
+        put(&mut o.tau1, &d.tau1);
+        put(&mut o.tau2, &d.tau2);
+        put(&mut o.weight_norms, &d.weight_norms);
+        o.v1 = d.v1[l];
+    }
+
+    /// The run stopped at sample `k`, its `q` the sample's (`None`) or
+    /// lane `l` of the plant's `x1` (`Some((x1, l))`).
+    fn stop(&mut self, k: usize, x1: Option<(&[Lanes], usize)>) {
+        self.stop_k = k;
+        match x1 {
+            None => self.stop_q.copy_from_slice(&self.q),
+            Some((x1, l)) => {
+                for (q, x) in self.stop_q.iter_mut().zip(x1) {
+                    *q = x[l];
+                }
+            }
+        }
+    }
+}
