@@ -17,6 +17,7 @@ use clap::{Parser, Subcommand};
 static GLOBAL: CountingAllocator = CountingAllocator;
 
 mod barriers;
+mod bench_batch;
 mod bench_dynamics;
 mod bench_step;
 mod compare;
@@ -49,6 +50,8 @@ enum Command {
     BenchDynamics(bench_dynamics::Args),
     /// Time the DCRBF step and the closed loop against robot-model's ABA (same-run ratios).
     BenchStep(bench_step::Args),
+    /// Runs/s of the batched engine against the single-run one, and the batched plant against MuJoCo (issue 27).
+    BenchBatch(bench_batch::Args),
     /// Nodes, memory and step time of DCRBF vs conventional RBF for n = 1..=N joints.
     Scaling(scaling::Args),
     /// Monte Carlo over noise seeds and scenario values, in parallel.
@@ -71,6 +74,7 @@ fn main() -> std::process::ExitCode {
         Command::Dynamics(a) => dynamics::run(a),
         Command::BenchDynamics(a) => bench_dynamics::run(a),
         Command::BenchStep(a) => bench_step::run(a),
+        Command::BenchBatch(a) => bench_batch::run(a),
         Command::Scaling(a) => scaling::run(a),
         Command::Sweep(a) => sweep::run(a),
         Command::Compare(a) => compare::run(a),

@@ -1,4 +1,4 @@
-//! `cargo xtask sweep SCENARIO.toml --seeds N [--vary key=v1,v2,…]… [--out DIR] [--resume]`:
+//! `cargo xtask sweep SCENARIO.toml --seeds N [--vary key=v1,v2,…]… [--out DIR] [--resume] [--engine batched|single]`:
 //! `experiments::sweep::sweep_with` (the local, rayon backend) with a progress
 //! bar; prints `summary.md`. Every finished run is in the output folder's
 //! journal as soon as it ends, so after Ctrl-C (or a kill) `--resume` runs
@@ -43,6 +43,11 @@ pub struct Args {
     /// Worker threads; default one per core.
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// `batched` (default): the runs that share a structure step in
+    /// lockstep groups of 4 (`sim::batch::BatchSimulation`); `single`: one
+    /// run at a time (`sim::run`). The records are the same.
+    #[arg(long, default_value = "batched", value_name = "batched|single")]
+    pub engine: experiments::sweep::Engine,
 }
 
 /// Runs the command.
@@ -55,6 +60,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         duration: args.duration,
         out: args.out,
         max_runs: args.max_runs,
+        engine: args.engine,
     };
     let resume = args.resume;
     let jobs = args.jobs;

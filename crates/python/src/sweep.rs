@@ -73,6 +73,7 @@ fn options(
         duration,
         out,
         max_runs,
+        engine: experiments::sweep::Engine::default(),
     }
 }
 

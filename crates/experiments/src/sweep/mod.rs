@@ -7,7 +7,11 @@
 //! before anything runs, with the scenario parser's message. Each
 //! combination then runs with seeds `s₀, s₀+1, …, s₀+N−1` (`s₀` = the file's
 //! `seed` unless `first_seed` is given), all runs in parallel with rayon,
-//! with an optional progress callback. A run whose setup fails or that
+//! with an optional progress callback. By default ([`Engine::Batched`]) each
+//! rayon task takes [`control::batch::LANES`] runs and steps those that
+//! share a structure in lockstep ([`sim::batch::BatchSimulation`]);
+//! [`Engine::Single`] runs each on the single-run engine. The records are
+//! the same either way (tested). A run whose setup fails or that
 //! panics is recorded with its seed, values and message, and never aborts the
 //! sweep; a run that stops at a barrier (or diverges) is recorded with its
 //! outcome and counted in the violations.
@@ -63,7 +67,9 @@ pub mod vary;
 pub use journal::{Interrupted, SweepSession};
 pub use outputs::summarise;
 pub use plan::{PlanSpec, SweepPlan};
-pub use types::{ComboSummary, RunInfo, RunMetrics, RunRecord, Status, SweepOptions, SweepResult};
+pub use types::{
+    ComboSummary, Engine, RunInfo, RunMetrics, RunRecord, Status, SweepOptions, SweepResult,
+};
 
 /// What a caller may add to a [`sweep`]: resume from the journal, a
 /// cancellation flag, progress, the worker threads. The default is a plain
@@ -131,21 +137,32 @@ pub fn sweep_with(args: &SweepOptions, ctl: &SweepControl<'_>) -> anyhow::Result
     let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let stop = AtomicBool::new(false);
     let t0 = Instant::now();
+    // A batched sweep hands a group of LANES runs to each task (they share
+    // a structure unless a varied key changes it: SweepPlan::run_batch);
+    // the single engine one run.
+    let chunk = match plan.spec().engine {
+        Engine::Batched => control::batch::LANES,
+        Engine::Single => 1,
+    };
     let work = || {
-        pending.par_iter().for_each(|&i| {
+        pending.par_chunks(chunk).for_each(|runs| {
             let cancelled = ctl.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
             if cancelled || stop.load(Ordering::Relaxed) {
                 return;
             }
-            let res = plan.run(i).and_then(|r| lock(&session).record(r));
+            let res = plan.run_batch(runs).and_then(|records| {
+                for r in records {
+                    lock(&session).record(r)?;
+                    let k = finished.fetch_add(1, Ordering::Relaxed) + 1;
+                    if let Some(p) = ctl.progress {
+                        p("sweep", k, total);
+                    }
+                }
+                Ok(())
+            });
             if let Err(e) = res {
                 stop.store(true, Ordering::Relaxed);
                 lock(&failure).get_or_insert(e);
-                return;
-            }
-            let k = finished.fetch_add(1, Ordering::Relaxed) + 1;
-            if let Some(p) = ctl.progress {
-                p("sweep", k, total);
             }
         });
     };
@@ -296,6 +313,7 @@ mod tests {
             duration: Some(0.5),
             out: Some(out.clone()),
             max_runs: sim::limits::DEFAULT_MAX_SWEEP_RUNS,
+            engine: Engine::Batched,
         };
         sweep(&args, None).unwrap();
         let j: serde_json::Value =
@@ -357,6 +375,7 @@ mod tests {
             duration: Some(0.5),
             out: Some(out.clone()),
             max_runs,
+            engine: Engine::Batched,
         };
         // 1000 × 1000 values × 1000 seeds = 10⁹ runs.
         let e = format!(
@@ -392,6 +411,7 @@ mod tests {
             duration: Some(0.5),
             out: Some(out.clone()),
             max_runs: sim::limits::DEFAULT_MAX_SWEEP_RUNS,
+            engine: Engine::Batched,
         };
         let e = format!("{:#}", sweep(&args, None).unwrap_err());
         assert!(
@@ -413,6 +433,56 @@ mod tests {
             assert_eq!(bits(&mx.min_barrier_margin), bits(&my.min_barrier_margin));
             assert_eq!(mx.violations, my.violations);
         }
+    }
+
+    #[test]
+    fn the_batched_and_single_engines_give_equal_records() {
+        // The paper scenario's quick sweep (0.5 s, 3 seeds × 2 noise levels,
+        // a window inside the run) plus keys that change the structure
+        // (network kind: two batches) and leave it to the single-run
+        // fallback (RK4 weights), and a barrier pulled in so that some runs
+        // stop: every record equals the single engine's bit for bit.
+        let root = crate::harness::models_dir().join("..");
+        let base_tmp = tempfile::Builder::new()
+            .prefix("nb-sweep-engines-")
+            .tempdir()
+            .unwrap();
+        let args = |out: &str, engine| SweepOptions {
+            scenario: root.join("models/xia2019-2link/paper-dcrbf.toml"),
+            seeds: 3,
+            first_seed: Some(40),
+            vary: vec![
+                "disturbance.noise_sigma=0.1,2.0".into(),
+                "network.kind=dcrbf,rbf".into(),
+                "integrator.weights=zoh_exact,rk4".into(),
+                "controller.k_a=[1.1, 2.1],[1.1, 2.0005]".into(),
+                "output.metrics_window=[0.0, 0.5]".into(),
+            ],
+            duration: Some(0.5),
+            out: Some(base_tmp.path().join(out)),
+            max_runs: 1000,
+            engine,
+        };
+        let batched = sweep(&args("batched", Engine::Batched), None).unwrap();
+        let single = sweep(&args("single", Engine::Single), None).unwrap();
+        assert_eq!(batched.records.len(), 48);
+        records_equal_but_timing(&batched.records, &single.records);
+        let stopped = single
+            .records
+            .iter()
+            .filter(|r| r.status == Status::Stopped)
+            .count();
+        assert!(stopped > 0 && stopped < 48, "{stopped} runs stopped");
+        // the single-engine plan runs the same indices to the same records
+        let plan = SweepPlan::new(PlanSpec::from_options(&args("x", Engine::Batched)).unwrap())
+            .unwrap();
+        // combination 0 is batched, the RK4-weights ones run alone
+        assert_eq!(sim::batch::fallback_reason(plan.scenario(0).unwrap()), None);
+        assert!(sim::batch::fallback_reason(plan.scenario(1).unwrap()).is_some());
+        let idx = [7, 0, 13, 2, 46];
+        let b = plan.run_batch(&idx).unwrap();
+        let s: Vec<RunRecord> = idx.iter().map(|&i| plan.run(i).unwrap()).collect();
+        records_equal_but_timing(&b, &s);
     }
 
     #[test]
@@ -470,6 +540,7 @@ mod tests {
             duration: Some(0.2),
             out: Some(base.join(out)),
             max_runs: 100,
+            engine: Engine::Batched,
         };
         let full = sweep(&args("full", 3), None).unwrap();
         let cancel = AtomicBool::new(false);
@@ -478,7 +549,13 @@ mod tests {
                 cancel.store(true, Ordering::Relaxed);
             }
         };
-        let cut = args("cut", 3);
+        // Cancellation is checked per task: one run per task on the single
+        // engine (a batched task holds LANES runs). The resumed records equal
+        // the full sweep's, which ran batched.
+        let cut = SweepOptions {
+            engine: Engine::Single,
+            ..args("cut", 3)
+        };
         let e = sweep_with(
             &cut,
             &SweepControl {

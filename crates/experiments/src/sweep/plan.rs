@@ -30,7 +30,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use crate::sweep::types::{RunMetrics, RunRecord, Status, SweepOptions};
+use crate::sweep::types::{Engine, RunMetrics, RunRecord, Status, SweepOptions};
 use crate::sweep::vary::{Segment, Vary, label, parse_vary, set};
 
 /// Everything a plan is made of, self-contained (the scenario's text, not
@@ -55,6 +55,11 @@ pub struct PlanSpec {
     pub duration: Option<f64>,
     /// Largest number of runs accepted (see [`SweepOptions::max_runs`]).
     pub max_runs: u64,
+    /// The engine of [`SweepPlan::run_batch`] (see [`SweepOptions::engine`];
+    /// absent in JSON: batched). Not part of the hash: the records do not
+    /// depend on it.
+    #[serde(default)]
+    pub engine: Engine,
 }
 
 impl PlanSpec {
@@ -84,6 +89,7 @@ impl PlanSpec {
             vary: args.vary.clone(),
             duration: args.duration,
             max_runs: args.max_runs,
+            engine: args.engine,
         })
     }
 }
@@ -335,22 +341,87 @@ impl SweepPlan {
         Ok(run_one(self.scenario(c)?, c, seed))
     }
 
-    /// Runs the given runs one after the other, in the given order.
+    /// Runs the given runs and returns their records in the given order:
+    /// with [`Engine::Single`] one after the other ([`SweepPlan::run`]);
+    /// with [`Engine::Batched`] (the default) the runs that share a
+    /// [`sim::batch::Structure`] go through [`sim::batch::BatchSimulation`]
+    /// together (lockstep groups of [`control::batch::LANES`]), the others
+    /// one at a time. The records are the same either way (`real_time_factor`
+    /// is the run's share of its group's time); a batch that cannot be set
+    /// up or that panics is rerun one run at a time, so that each run gets
+    /// its own record.
     ///
     /// # Errors
     /// As [`SweepPlan::run`], for the first index that fails.
     pub fn run_batch(&self, indices: &[u64]) -> anyhow::Result<Vec<RunRecord>> {
-        indices.iter().map(|&i| self.run(i)).collect()
+        match self.spec.engine {
+            Engine::Single => indices.iter().map(|&i| self.run(i)).collect(),
+            Engine::Batched => self.run_batched(indices),
+        }
+    }
+
+    fn run_batched(&self, indices: &[u64]) -> anyhow::Result<Vec<RunRecord>> {
+        let mut runs = Vec::with_capacity(indices.len());
+        for &index in indices {
+            let (c, seed) = self.run_at(index).with_context(|| {
+                format!("run {index} is not in this sweep of {} runs", self.total)
+            })?;
+            let mut s = self.scenario(c)?.clone();
+            s.seed = seed;
+            runs.push((c, seed, s));
+        }
+        // the runs by structure, in order of first appearance; `None`: alone
+        let mut groups: Vec<(Option<sim::batch::Structure>, Vec<usize>)> = Vec::new();
+        for (pos, (_, _, s)) in runs.iter().enumerate() {
+            let key = sim::batch::Structure::of(s).ok().flatten();
+            match groups.iter_mut().find(|(k, _)| key.is_some() && *k == key) {
+                Some((_, members)) => members.push(pos),
+                None => groups.push((key, vec![pos])),
+            }
+        }
+        let mut records: Vec<Option<RunRecord>> = vec![None; runs.len()];
+        for (key, members) in groups {
+            let batch: Vec<sim::Scenario> = members.iter().map(|&p| runs[p].2.clone()).collect();
+            let outs = key.and_then(|_| {
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    sim::batch::run_batch(&batch)
+                }))
+                .ok()
+                .and_then(Result::ok)
+            });
+            for (k, &p) in members.iter().enumerate() {
+                let (c, seed, s) = &runs[p];
+                records[p] = Some(match &outs {
+                    Some(outs) => record(*c, *seed, Ok(Ok(&outs[k]))),
+                    None => run_one(s, *c, *seed),
+                });
+            }
+        }
+        Ok(records.into_iter().flatten().collect())
     }
 }
 
-/// One simulation; never panics out, never returns an error.
+/// One simulation on the single-run engine; never panics out, never
+/// returns an error.
 fn run_one(s: &sim::Scenario, combo: usize, seed: u64) -> RunRecord {
     let mut s = s.clone();
     s.seed = seed;
     let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
         sim::run(&s).map_err(|e| e.to_string())
     }));
+    match result {
+        Ok(Ok(out)) => record(combo, seed, Ok(Ok(&out))),
+        Ok(Err(e)) => record(combo, seed, Ok(Err(e))),
+        Err(p) => record(combo, seed, Err(p)),
+    }
+}
+
+/// The record of a run's output, setup error or panic.
+fn record(
+    combo: usize,
+    seed: u64,
+    result: Result<Result<&sim::RunOutput, String>, Box<dyn std::any::Any + Send>>,
+) -> RunRecord {
     let (status, message, metrics) = match result {
         Ok(Ok(out)) => {
             let m = &out.metrics;
@@ -409,6 +480,7 @@ mod tests {
             duration: Some(0.2),
             out: None,
             max_runs: 1000,
+            engine: Engine::Batched,
         })
         .unwrap()
     }

@@ -32,6 +32,36 @@ pub struct SweepOptions {
     /// Largest number of runs (combinations × seeds) accepted. Default (and
     /// the runner's) [`sim::limits::DEFAULT_MAX_SWEEP_RUNS`].
     pub max_runs: u64,
+    /// The engine the runs go through; default [`Engine::Batched`]. The
+    /// records are the same with either (only `real_time_factor`, a
+    /// timing, differs), so it is not part of the plan's hash.
+    pub engine: Engine,
+}
+
+/// Which simulation engine runs a sweep's runs.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Engine {
+    /// [`sim::batch::BatchSimulation`]: the runs of a batch that share a
+    /// structure ([`sim::batch::Structure`]) step in lockstep groups of
+    /// [`control::batch::LANES`]; the others, and the runs whose scenario
+    /// has a feature the batched loop does not cover
+    /// ([`sim::batch::fallback_reason`]), run one at a time.
+    #[default]
+    Batched,
+    /// [`sim::run`] for every run, one at a time.
+    Single,
+}
+
+impl std::str::FromStr for Engine {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "batched" => Ok(Self::Batched),
+            "single" => Ok(Self::Single),
+            _ => Err(format!("engine {s:?}: expected \"batched\" or \"single\"")),
+        }
+    }
 }
 
 impl Default for SweepOptions {
@@ -44,6 +74,7 @@ impl Default for SweepOptions {
             duration: None,
             out: None,
             max_runs: sim::limits::DEFAULT_MAX_SWEEP_RUNS,
+            engine: Engine::Batched,
         }
     }
 }

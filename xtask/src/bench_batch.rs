@@ -1,0 +1,510 @@
+//! `cargo xtask bench-batch`: the batched engine against the single-run
+//! engine, and the batched plant against MuJoCo's `rollout`, measured in one
+//! process on one core (issue 27's targets).
+//!
+//! ```text
+//! cargo xtask bench-batch [--json] [--quick] [--runs B] [--rounds R] [--out FILE]
+//! ```
+//!
+//! **Closed loop, runs/s per core.** For the 2-link arm
+//! (`models/xia2019-2link/paper-dcrbf.toml`, 30 s; `--quick` 2 s) and the
+//! Panda (`models/panda/panda-iblf-dcrbf.toml`, 20 s; `--quick` 1 s), B
+//! scenarios (default 16) that differ in seed and payload: each round times
+//! `sim::run` on every scenario one after the other, then
+//! `sim::batch::run_batch` on all B (the order alternates between rounds);
+//! the medians over the rounds give the runs/s of each engine and their
+//! ratio. Everything runs on this thread (no rayon), so the figures are per
+//! core. The first round also checks that the batched records equal the
+//! single runs' (outcome, samples, RMS error, final weights), reported as
+//! `records_equal`. The approximation samples are switched off (as in
+//! sweeps: they would send every run to the single-run fallback).
+//!
+//! **Open loop, plant steps/s per core.** The batched plant the engine uses
+//! (`sim::batch::group_plant`, whatever `LanePlant` it returns) on B lanes
+//! (⌈B/4⌉ groups) of the Panda scenario, advanced from the scenario's
+//! initial state over `--plant-steps` RK4 steps of its `dt` under the
+//! torque `τ_i(t) = 2 sin(2t + i)` N·m (joint `i`), all lanes active; one
+//! step is one RK4 step of one run. MuJoCo's `rollout` is measured by
+//! `crates/sim/bench/mujoco_rollout.py --urdf PATH --dt DT --steps N --runs
+//! B --seed S` (JSON on stdout) with `target/python-venv/bin/python` (made by
+//! `cargo xtask test`); without the script, the interpreter or `mujoco`,
+//! MuJoCo is reported as skipped with the reason (never an error).
+//!
+//! The report (JSON, with provenance: git commit, version, UTC date, the
+//! load average before and after) is written atomically to `--out`
+//! (default `out/bench-batch.json`); with `--json` it is also the last line
+//! of stdout.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use anyhow::Context as _;
+use control::batch::{LANES, Mask};
+use serde::Serialize;
+use serde_json::Value;
+use sim::Scenario;
+
+/// Arguments of `cargo xtask bench-batch`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Print the report as JSON on the last line of stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Short runs (2-link 2 s, Panda 1 s), 3 rounds, 20 000 plant steps.
+    #[arg(long)]
+    pub quick: bool,
+    /// Runs per engine and arm (B ≥ 1).
+    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    pub runs: u32,
+    /// Timing rounds (the median is reported); default 5, 3 with `--quick`.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    pub rounds: Option<u32>,
+    /// RK4 steps per lane of the open-loop plant measurement; default
+    /// 200 000, 20 000 with `--quick`.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
+    pub plant_steps: Option<u64>,
+    /// Where the JSON report is written (atomically).
+    #[arg(long, default_value = "out/bench-batch.json")]
+    pub out: PathBuf,
+}
+
+/// One arm's closed-loop figures.
+#[derive(Debug, Serialize)]
+struct Loop {
+    scenario: String,
+    duration_s: f64,
+    runs: usize,
+    rounds: u32,
+    single_runs_per_s: f64,
+    batched_runs_per_s: f64,
+    /// Batched / single runs/s (medians).
+    ratio: f64,
+    single_runs_per_s_rounds: Vec<f64>,
+    batched_runs_per_s_rounds: Vec<f64>,
+    /// Batched records equal the single runs' (first round).
+    records_equal: bool,
+}
+
+/// The open-loop plant figures.
+#[derive(Debug, Serialize)]
+struct PlantBench {
+    scenario: String,
+    urdf: String,
+    dt: f64,
+    lanes: usize,
+    steps_per_lane: u64,
+    batched_steps_per_s: f64,
+    batched_steps_per_s_rounds: Vec<f64>,
+    mujoco: Value,
+    /// Batched / MuJoCo steps/s, when MuJoCo was measured.
+    ratio_vs_mujoco: Option<f64>,
+}
+
+#[derive(Debug, Serialize)]
+struct Provenance {
+    git_commit: Option<String>,
+    git_dirty: Option<bool>,
+    neurobarrier_version: &'static str,
+    written_utc: Option<String>,
+    /// `/proc/loadavg`'s 1, 5 and 15 min load averages, before and after.
+    load_average_before: Option<[f64; 3]>,
+    load_average_after: Option<[f64; 3]>,
+    threads: usize,
+    lanes: usize,
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    provenance: Provenance,
+    two_link: Loop,
+    panda: Loop,
+    plant_panda: PlantBench,
+    /// Issue 27's targets.
+    targets: Value,
+}
+
+/// Runs the command.
+pub fn run(args: Args) -> anyhow::Result<()> {
+    let root = crate::reproduce::workspace_root();
+    let load_before = load_average();
+    let rounds = args.rounds.unwrap_or(if args.quick { 3 } else { 5 });
+    let b = args.runs as usize;
+    let (d2, d7) = if args.quick { (2.0, 1.0) } else { (30.0, 20.0) };
+    let steps = args
+        .plant_steps
+        .unwrap_or(if args.quick { 20_000 } else { 200_000 });
+    let two = scenarios(&root, "xia2019-2link", "paper-dcrbf.toml", d2, b)?;
+    let panda = scenarios(&root, "panda", "panda-iblf-dcrbf.toml", d7, b)?;
+    println!("bench-batch: {b} runs per engine, {rounds} rounds, one thread");
+    let two_link = closed_loop(&two, rounds)?;
+    print_loop("2-link", &two_link);
+    let panda_loop = closed_loop(&panda, rounds)?;
+    print_loop("panda", &panda_loop);
+    let plant = open_loop(&root, &panda[0], b, steps, rounds)?;
+    println!(
+        "plant (panda, open loop): batched {:.0} RK4 steps/s per core over {} lanes; MuJoCo: {}",
+        plant.batched_steps_per_s,
+        plant.lanes,
+        match plant.ratio_vs_mujoco {
+            Some(r) => format!("ratio {r:.2} (target ≥ 1)"),
+            None => plant.mujoco["reason"]
+                .as_str()
+                .unwrap_or("not measured")
+                .to_owned(),
+        }
+    );
+    let report = Report {
+        provenance: Provenance {
+            git_commit: sim::output::git_commit(&root),
+            git_dirty: sim::output::git_dirty(&root),
+            neurobarrier_version: env!("CARGO_PKG_VERSION"),
+            written_utc: sim::output::utc_now(),
+            load_average_before: load_before,
+            load_average_after: load_average(),
+            threads: 1,
+            lanes: LANES,
+        },
+        targets: serde_json::json!({
+            "batched_over_single_2link": {"target": 3.0, "measured": two_link.ratio},
+            "batched_over_single_panda": {"target": 2.5, "measured": panda_loop.ratio},
+            "plant_over_mujoco_panda": {"target": 1.0, "measured": plant.ratio_vs_mujoco},
+        }),
+        two_link,
+        panda: panda_loop,
+        plant_panda: plant,
+    };
+    let text = serde_json::to_string(&report)?;
+    let out = if args.out.is_absolute() {
+        args.out.clone()
+    } else {
+        std::env::current_dir()?.join(&args.out)
+    };
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    sim::output::write_atomic(&out, format!("{text}\n").as_bytes())
+        .with_context(|| format!("writing {}", out.display()))?;
+    println!("report: {}", out.display());
+    if args.json {
+        println!("{text}");
+    }
+    Ok(())
+}
+
+/// `b` scenarios of `models/<model>/<file>` for `duration` s, without the
+/// approximation samples, differing in seed and payload (run `i`: seed
+/// `base + i`; a point mass of `0.1·(i mod 5)` kg on the last link, or the
+/// scenario's first payload's mass plus that).
+fn scenarios(
+    root: &Path,
+    model: &str,
+    file: &str,
+    duration: f64,
+    b: usize,
+) -> anyhow::Result<Vec<Scenario>> {
+    let dir = root.join("models").join(model);
+    let path = dir.join(file);
+    let text = std::fs::read_to_string(&path).with_context(|| format!("{}", path.display()))?;
+    let base: toml::Table = text.parse()?;
+    (0..b)
+        .map(|i| {
+            let mut t = base.clone();
+            t.insert("duration".into(), duration.into());
+            let seed = t.get("seed").and_then(toml::Value::as_integer).unwrap_or(0);
+            t.insert("seed".into(), (seed + i as i64).into());
+            if let Some(o) = t.get_mut("output").and_then(toml::Value::as_table_mut) {
+                o.remove("fig6_samples");
+                o.insert("approximation_samples".into(), false.into());
+            }
+            let extra = 0.1 * (i % 5) as f64;
+            let robot = t
+                .get_mut("robot")
+                .and_then(toml::Value::as_table_mut)
+                .context("the scenario has no [robot]")?;
+            match robot
+                .get_mut("payloads")
+                .and_then(toml::Value::as_array_mut)
+            {
+                Some(p) if !p.is_empty() => {
+                    if let Some(p0) = p[0].as_table_mut() {
+                        let m = p0.get("mass").and_then(toml::Value::as_float).unwrap_or(0.0);
+                        p0.insert("mass".into(), (m + extra).into());
+                    }
+                }
+                _ => {
+                    let mut p = toml::Table::new();
+                    p.insert("link".into(), "link2".into());
+                    p.insert("mass".into(), extra.into());
+                    robot.insert("payloads".into(), toml::Value::Array(vec![p.into()]));
+                }
+            }
+            Scenario::from_toml_value(t.into(), &dir, &path.display().to_string())
+                .map_err(|e| anyhow::anyhow!("{e}"))
+        })
+        .collect()
+}
+
+fn median(v: &[f64]) -> f64 {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let m = s.len() / 2;
+    if s.len() % 2 == 1 {
+        s[m]
+    } else {
+        0.5 * (s[m - 1] + s[m])
+    }
+}
+
+fn closed_loop(scenarios: &[Scenario], rounds: u32) -> anyhow::Result<Loop> {
+    let b = scenarios.len();
+    let (mut single, mut batched) = (Vec::new(), Vec::new());
+    let mut equal = true;
+    for r in 0..rounds {
+        let time_single = || -> anyhow::Result<(f64, Vec<sim::RunOutput>)> {
+            let t0 = Instant::now();
+            let outs = scenarios
+                .iter()
+                .map(sim::run)
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| anyhow::anyhow!("{e}"))?;
+            Ok((t0.elapsed().as_secs_f64(), outs))
+        };
+        let time_batched = || -> anyhow::Result<(f64, Vec<sim::RunOutput>)> {
+            let t0 = Instant::now();
+            let outs = sim::batch::run_batch(scenarios)?;
+            Ok((t0.elapsed().as_secs_f64(), outs))
+        };
+        let ((ts, so), (tb, bo)) = if r % 2 == 0 {
+            let s = time_single()?;
+            (s, time_batched()?)
+        } else {
+            let bt = time_batched()?;
+            (time_single()?, bt)
+        };
+        if r == 0 {
+            equal = so.iter().zip(&bo).all(|(s, b)| {
+                s.outcome == b.outcome
+                    && s.metrics.samples == b.metrics.samples
+                    && bits(&s.metrics.rms_e) == bits(&b.metrics.rms_e)
+                    && bits(&s.final_weights) == bits(&b.final_weights)
+            });
+        }
+        single.push(b as f64 / ts);
+        batched.push(b as f64 / tb);
+    }
+    let (s, bt) = (median(&single), median(&batched));
+    Ok(Loop {
+        scenario: scenarios[0].name().to_owned(),
+        duration_s: scenarios[0].config().duration,
+        runs: b,
+        rounds,
+        single_runs_per_s: s,
+        batched_runs_per_s: bt,
+        ratio: bt / s,
+        single_runs_per_s_rounds: single,
+        batched_runs_per_s_rounds: batched,
+        records_equal: equal,
+    })
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+fn print_loop(arm: &str, l: &Loop) {
+    println!(
+        "{arm:<7} {:>5.1} s × {}: single {:8.2} runs/s, batched {:8.2} runs/s, ratio {:.2}{}",
+        l.duration_s,
+        l.runs,
+        l.single_runs_per_s,
+        l.batched_runs_per_s,
+        l.ratio,
+        if l.records_equal {
+            ""
+        } else {
+            " (RECORDS DIFFER)"
+        }
+    );
+}
+
+/// The open-loop plant steps/s of [`sim::batch::group_plant`] on `b` lanes
+/// of `s`, and MuJoCo's on the same URDF and `dt`.
+fn open_loop(
+    root: &Path,
+    s: &Scenario,
+    b: usize,
+    steps: u64,
+    rounds: u32,
+) -> anyhow::Result<PlantBench> {
+    let dt = s.dt();
+    let n = s.dof();
+    let groups = b.div_ceil(LANES);
+    let mut per_round = Vec::new();
+    for _ in 0..rounds {
+        let mut plants = (0..groups)
+            .map(|_| {
+                let mut p = sim::batch::group_plant([s; LANES])?;
+                for l in 0..LANES {
+                    p.set_state(l, s.x1_0(), s.x2_0());
+                }
+                Ok(p)
+            })
+            .collect::<Result<Vec<_>, sim::SimError>>()?;
+        let mut tau = vec![[0.0; LANES]; n];
+        let active: Mask = [true; LANES];
+        let t0 = Instant::now();
+        for k in 0..steps {
+            let t = k as f64 * dt;
+            for (i, x) in tau.iter_mut().enumerate() {
+                *x = [2.0 * (2.0 * t + i as f64).sin(); LANES];
+            }
+            for p in &mut plants {
+                p.advance(active, t, dt, &tau);
+            }
+        }
+        let secs = t0.elapsed().as_secs_f64();
+        let finite = plants
+            .iter()
+            .all(|p| p.x1().iter().chain(p.x2()).flatten().all(|x| x.is_finite()));
+        anyhow::ensure!(finite, "the open-loop plant diverged");
+        per_round.push((groups * LANES) as f64 * steps as f64 / secs);
+    }
+    let batched = median(&per_round);
+    let mujoco = mujoco_rollout(root, s.urdf_path(), dt, steps, b);
+    let ratio = mujoco
+        .get("steps_per_s")
+        .and_then(Value::as_f64)
+        .filter(|m| *m > 0.0)
+        .map(|m| batched / m);
+    Ok(PlantBench {
+        scenario: s.name().to_owned(),
+        urdf: s.urdf_path().display().to_string(),
+        dt,
+        lanes: groups * LANES,
+        steps_per_lane: steps,
+        batched_steps_per_s: batched,
+        batched_steps_per_s_rounds: per_round,
+        mujoco,
+        ratio_vs_mujoco: ratio,
+    })
+}
+
+/// MuJoCo's rollout through `crates/sim/bench/mujoco_rollout.py`: its JSON
+/// with `"status": "measured"` and `steps_per_s` (RK4 steps of one run per
+/// second, from the script's own figure), or `{"status": "skipped",
+/// "reason": …}`.
+fn mujoco_rollout(root: &Path, urdf: &Path, dt: f64, steps: u64, runs: usize) -> Value {
+    let skipped = |reason: String| serde_json::json!({"status": "skipped", "reason": reason});
+    let script = root.join("crates/sim/bench/mujoco_rollout.py");
+    if !script.is_file() {
+        return skipped(format!("script not found: {}", script.display()));
+    }
+    let python = root.join("target/python-venv/bin/python");
+    if !python.is_file() {
+        return skipped(format!(
+            "no interpreter at {} (made by `cargo xtask test`)",
+            python.display()
+        ));
+    }
+    match Command::new(&python).args(["-c", "import mujoco"]).output() {
+        Ok(o) if o.status.success() => {}
+        Ok(o) => {
+            let err = String::from_utf8_lossy(&o.stderr);
+            let last = err.lines().last().unwrap_or("import failed").to_owned();
+            return skipped(format!("{} cannot import mujoco: {last}", python.display()));
+        }
+        Err(e) => return skipped(format!("{} cannot be started: {e}", python.display())),
+    }
+    let out = Command::new(&python)
+        .arg(&script)
+        .arg("--urdf")
+        .arg(urdf)
+        .args(["--dt", &format!("{dt:?}")])
+        .args(["--steps", &steps.to_string()])
+        .args(["--runs", &runs.to_string()])
+        .args(["--seed", "1"])
+        .output();
+    let out = match out {
+        Ok(o) if o.status.success() => o,
+        Ok(o) => {
+            let err = String::from_utf8_lossy(&o.stderr);
+            return skipped(format!(
+                "{} failed ({}): {}",
+                script.display(),
+                o.status,
+                err.lines().last().unwrap_or("")
+            ));
+        }
+        Err(e) => return skipped(format!("{} cannot be started: {e}", script.display())),
+    };
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let parsed = stdout
+        .lines()
+        .rev()
+        .find_map(|l| serde_json::from_str::<Value>(l.trim()).ok());
+    let Some(v) = parsed else {
+        return skipped(format!("{} printed no JSON line", script.display()));
+    };
+    // the script's figure of RK4 steps of one run per second, by any of
+    // the names it may use
+    let rate = ["steps_per_s", "plant_steps_per_s", "steps_per_second"]
+        .iter()
+        .find_map(|k| v.get(*k).and_then(Value::as_f64));
+    let mut m = serde_json::json!({"status": "measured", "output": v});
+    match rate {
+        Some(r) => m["steps_per_s"] = r.into(),
+        None => {
+            m["status"] = "skipped".into();
+            m["reason"] = "the script's JSON has no steps_per_s".into();
+        }
+    }
+    m
+}
+
+/// `/proc/loadavg`'s three load averages, where there is one.
+fn load_average() -> Option<[f64; 3]> {
+    let text = std::fs::read_to_string("/proc/loadavg").ok()?;
+    let mut it = text.split_whitespace().map(str::parse::<f64>);
+    Some([it.next()?.ok()?, it.next()?.ok()?, it.next()?.ok()?])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn median_of_odd_and_even_counts() {
+        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
+        assert_eq!(median(&[4.0, 1.0, 3.0, 2.0]), 2.5);
+    }
+
+    #[test]
+    fn a_missing_script_is_a_skip_not_an_error() {
+        let root = no_script_root();
+        let v = mujoco_rollout(&root, Path::new("x.urdf"), 0.001, 10, 4);
+        assert_eq!(v["status"], "skipped");
+        assert!(
+            v["reason"]
+                .as_str()
+                .unwrap()
+                .starts_with("script not found"),
+            "{v}"
+        );
+    }
+
+    fn no_script_root() -> PathBuf {
+        // a directory that holds no crates/sim/bench
+        crate::reproduce::workspace_root().join("models")
+    }
+
+    #[test]
+    fn the_scenarios_differ_in_seed_and_payload() {
+        let root = crate::reproduce::workspace_root();
+        let s = scenarios(&root, "xia2019-2link", "paper-dcrbf.toml", 0.1, 6).unwrap();
+        assert_eq!(s.len(), 6);
+        assert_eq!(s[1].seed, s[0].seed + 1);
+        assert!(s.iter().all(|x| !x.config().output.approximation_samples));
+        assert_ne!(s[1].config().robot.payloads, s[0].config().robot.payloads);
+    }
+}
