@@ -228,7 +228,10 @@ fn scenarios(
             {
                 Some(p) if !p.is_empty() => {
                     if let Some(p0) = p[0].as_table_mut() {
-                        let m = p0.get("mass").and_then(toml::Value::as_float).unwrap_or(0.0);
+                        let m = p0
+                            .get("mass")
+                            .and_then(toml::Value::as_float)
+                            .unwrap_or(0.0);
                         p0.insert("mass".into(), (m + extra).into());
                     }
                 }

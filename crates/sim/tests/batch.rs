@@ -67,7 +67,7 @@ fn two_link(i: usize, duration: f64) -> Scenario {
         c.insert("k2".into(), floats(&[60.0 + 2.0 * f, 14.0 + 0.5 * f]));
         let init = table(t, "initial");
         init.insert("x1".into(), floats(&[0.02 * f, 2.0 - 0.01 * f]));
-        if i % 3 != 0 {
+        if !i.is_multiple_of(3) {
             let mut p = toml::Table::new();
             p.insert("link".into(), "link2".into());
             p.insert("mass".into(), (0.2 * f).into());

@@ -474,8 +474,8 @@ mod tests {
             .count();
         assert!(stopped > 0 && stopped < 48, "{stopped} runs stopped");
         // the single-engine plan runs the same indices to the same records
-        let plan = SweepPlan::new(PlanSpec::from_options(&args("x", Engine::Batched)).unwrap())
-            .unwrap();
+        let plan =
+            SweepPlan::new(PlanSpec::from_options(&args("x", Engine::Batched)).unwrap()).unwrap();
         // combination 0 is batched, the RK4-weights ones run alone
         assert_eq!(sim::batch::fallback_reason(plan.scenario(0).unwrap()), None);
         assert!(sim::batch::fallback_reason(plan.scenario(1).unwrap()).is_some());

@@ -98,8 +98,18 @@ pub enum BatchError {
         name: String,
         /// The setup error.
         #[source]
-        source: SimError,
+        source: Box<SimError>,
     },
+}
+
+impl BatchError {
+    fn sim(scenarios: &[Scenario], index: usize, source: SimError) -> Self {
+        Self::Sim {
+            index,
+            name: scenarios[index].name().to_owned(),
+            source: Box::new(source),
+        }
+    }
 }
 
 /// What the runs of one batch share (see the module doc). Times in s.
@@ -208,16 +218,17 @@ pub fn group_plant(scenarios: [&Scenario; LANES]) -> Result<Box<dyn LanePlant + 
     Ok(Box::new(PerLanePlant::new(plants)))
 }
 
-/// The controller of one group, from its [`LANES`] scenarios and the
-/// controllers the single-run engine builds for them (`ctrls[l]` for
-/// `scenarios[l]`, [`Simulation`]'s own: the law of the validated spec,
-/// with the measurement noise when the scenario has some): the one place
-/// where the batch's [`LaneController`] is chosen.
+/// The controller of one group, from its [`LANES`] scenarios (lane `l`'s
+/// validated spec is `scenarios[l].controller_spec()`) and the controllers
+/// the single-run engine builds for them (`ctrls[l]` for `scenarios[l]`,
+/// [`Simulation`]'s own: the law of the spec, wrapped in the measurement
+/// noise when the scenario has some): the one place where the batch's
+/// [`LaneController`] is chosen. Today every group runs its four
+/// controllers through [`PerLane`], which needs only `ctrls`.
 pub fn group_controller(
-    scenarios: [&Scenario; LANES],
+    _scenarios: [&Scenario; LANES],
     ctrls: [Box<dyn Controller + Send>; LANES],
 ) -> Box<dyn LaneController + Send> {
-    let _ = scenarios;
     Box::new(PerLane::new(ctrls))
 }
 
@@ -306,14 +317,7 @@ impl BatchSimulation {
         if scenarios.is_empty() {
             return Err(BatchError::Empty);
         }
-        let sim_err = |index: usize| {
-            let name = scenarios[index].name().to_owned();
-            move |source| BatchError::Sim {
-                index,
-                name,
-                source,
-            }
-        };
+        let sim_err = |index: usize| move |e| BatchError::sim(scenarios, index, e);
         let mut slots = Vec::with_capacity(scenarios.len());
         let mut singles = Vec::new();
         let mut lanes: Vec<usize> = Vec::new();
@@ -353,7 +357,7 @@ impl BatchSimulation {
         let mut parts = parts.into_iter();
         for chunk in lanes.chunks(LANES) {
             let members = parts.by_ref().take(chunk.len()).collect();
-            groups.push(Group::new(scenarios, chunk, members).map_err(|(j, e)| sim_err(j)(e))?);
+            groups.push(Group::new(scenarios, chunk, members)?);
         }
         Ok(Self {
             groups,
@@ -435,7 +439,7 @@ impl Group {
         scenarios: &[Scenario],
         chunk: &[usize],
         members: Vec<(Box<dyn Controller + Send>, LoopOptions)>,
-    ) -> Result<Self, (usize, SimError)> {
+    ) -> Result<Self, BatchError> {
         let pad = chunk[0];
         let lane_of = |l: usize| chunk.get(l).copied().unwrap_or(pad);
         let group: [&Scenario; LANES] = std::array::from_fn(|l| &scenarios[lane_of(l)]);
@@ -457,15 +461,18 @@ impl Group {
         }
         // padding lanes: the first run's scenario again, never active
         while ctrls.len() < LANES {
-            let (ctrl, _) = Simulation::scenario_parts(&scenarios[pad]).map_err(|e| (pad, e))?;
+            let (ctrl, _) = Simulation::scenario_parts(&scenarios[pad])
+                .map_err(|e| BatchError::sim(scenarios, pad, e))?;
             ctrls.push(ctrl);
         }
         let ctrls: [Box<dyn Controller + Send>; LANES] = ctrls
             .try_into()
             .unwrap_or_else(|_| unreachable!("LANES controllers were built"));
-        let mut plant = group_plant(group).map_err(|e| (pad, e))?;
+        let mut plant = group_plant(group).map_err(|e| BatchError::sim(scenarios, pad, e))?;
         let period = runs[0].opts.controller_period;
-        plant.check_period(period).map_err(|e| (pad, e))?;
+        plant
+            .check_period(period)
+            .map_err(|e| BatchError::sim(scenarios, pad, e))?;
         for (l, s) in group.iter().enumerate() {
             plant.set_state(l, s.x1_0(), s.x2_0());
         }
