@@ -51,7 +51,7 @@ pub struct Args {
     /// Print the report as JSON on the last line of stdout.
     #[arg(long)]
     pub json: bool,
-    /// Short runs (2-link 2 s, Panda 1 s), 3 rounds, 20 000 plant steps.
+    /// Short runs (2-link 2 s, Panda 1 s), 3 rounds, 5 000 plant steps.
     #[arg(long)]
     pub quick: bool,
     /// Runs per engine and arm (B ≥ 1).
@@ -61,7 +61,7 @@ pub struct Args {
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1000))]
     pub rounds: Option<u32>,
     /// RK4 steps per lane of the open-loop plant measurement; default
-    /// 200 000, 20 000 with `--quick`.
+    /// 20 000 (10 s of the Panda at its 0.5 ms), 5 000 with `--quick`.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
     pub plant_steps: Option<u64>,
     /// Where the JSON report is written (atomically).
@@ -133,7 +133,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     let (d2, d7) = if args.quick { (2.0, 1.0) } else { (30.0, 20.0) };
     let steps = args
         .plant_steps
-        .unwrap_or(if args.quick { 20_000 } else { 200_000 });
+        .unwrap_or(if args.quick { 5_000 } else { 20_000 });
     let two = scenarios(&root, "xia2019-2link", "paper-dcrbf.toml", d2, b)?;
     let panda = scenarios(&root, "panda", "panda-iblf-dcrbf.toml", d7, b)?;
     println!("bench-batch: {b} runs per engine, {rounds} rounds, one thread");

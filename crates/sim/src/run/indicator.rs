@@ -5,8 +5,9 @@
 
 use control::Controller;
 
+use super::Simulation;
+use super::options::LoopOptions;
 use super::record::Recorder;
-use super::{LoopOptions, Simulation};
 use crate::error::SimError;
 use crate::plant::{Plant, PlantModel};
 use crate::stability::{Scan, VelocityGain, VelocityGainReport};

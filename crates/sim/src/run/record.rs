@@ -10,7 +10,7 @@
 
 use control::{Diagnostics, StepError};
 
-use super::{LoopOptions, RunOutput, STEP_TIMING_STRIDE};
+use super::options::{LoopOptions, RunOutput, STEP_TIMING_STRIDE};
 use crate::actuator::Actuator;
 use crate::analysis::{Analysis, SampleView};
 use crate::barrier::MovingBarrier;
