@@ -476,9 +476,9 @@ mod tests {
         // the single-engine plan runs the same indices to the same records
         let plan =
             SweepPlan::new(PlanSpec::from_options(&args("x", Engine::Batched)).unwrap()).unwrap();
-        // combination 0 is batched, the RK4-weights ones run alone
+        // combination 0 is batched, 2 (the first with RK4 weights) runs alone
         assert_eq!(sim::batch::fallback_reason(plan.scenario(0).unwrap()), None);
-        assert!(sim::batch::fallback_reason(plan.scenario(1).unwrap()).is_some());
+        assert!(sim::batch::fallback_reason(plan.scenario(2).unwrap()).is_some());
         let idx = [7, 0, 13, 2, 46];
         let b = plan.run_batch(&idx).unwrap();
         let s: Vec<RunRecord> = idx.iter().map(|&i| plan.run(i).unwrap()).collect();
