@@ -25,6 +25,9 @@ use alloc::vec::Vec;
 use crate::controller::{Controller, Reference};
 use crate::error::StepError;
 
+mod iblf;
+pub use iblf::{IblfLanes, LaneBuildError};
+
 /// Runs per group (one AVX2 register of `f64`).
 pub const LANES: usize = 4;
 
