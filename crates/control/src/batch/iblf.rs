@@ -53,6 +53,7 @@ use alloc::vec::Vec;
 
 use lanes::math;
 use nn::RbfNetwork;
+use pulp::bytemuck::cast;
 
 use super::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask};
 use crate::controller::{InputLayout, Reference};
@@ -98,64 +99,202 @@ pub enum LaneBuildError {
 }
 
 // ---------------------------------------------------------------------------
-// Four-lane arithmetic: one IEEE operation per lane, `#[inline(always)]` so
-// that inside the dispatched AVX2 context each is one vector instruction.
+// Four-lane arithmetic, written once for plain arrays (any CPU) and once for
+// four-lane registers (`pulp`'s AVX2 `Simd`): every operation is one IEEE
+// operation per lane (or an exact bit manipulation), so both give the same bits.
 
-#[inline(always)]
-fn splat(x: f64) -> Lanes {
-    [x; LANES]
+/// The operations the lane kernels are written in.
+trait Ops: Copy {
+    type V: Copy;
+    type M: Copy;
+    fn load(self, x: Lanes) -> Self::V;
+    fn store(self, v: Self::V) -> Lanes;
+    fn splat(self, x: f64) -> Self::V;
+    fn add(self, a: Self::V, b: Self::V) -> Self::V;
+    fn sub(self, a: Self::V, b: Self::V) -> Self::V;
+    fn mul(self, a: Self::V, b: Self::V) -> Self::V;
+    fn div(self, a: Self::V, b: Self::V) -> Self::V;
+    fn neg(self, a: Self::V) -> Self::V;
+    /// `a·b + c` rounded once.
+    fn fma(self, a: Self::V, b: Self::V, c: Self::V) -> Self::V;
+    fn sqrt(self, a: Self::V) -> Self::V;
+    /// `m ? a : b` per lane.
+    fn select(self, m: Self::M, a: Self::V, b: Self::V) -> Self::V;
+    /// `|a| < b` per lane (false for NaN).
+    fn abs_lt(self, a: Self::V, b: Self::V) -> Self::M;
+    fn lt(self, a: Self::V, b: Self::V) -> Self::M;
+    fn le(self, a: Self::V, b: Self::V) -> Self::M;
+    fn and(self, a: Self::M, b: Self::M) -> Self::M;
+    fn mask(self, m: Mask) -> Self::M;
+    fn unmask(self, m: Self::M) -> Mask;
 }
 
-#[inline(always)]
-fn add(a: Lanes, b: Lanes) -> Lanes {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]
+/// Plain arrays, lane by lane (the portable path).
+#[derive(Clone, Copy)]
+struct Portable;
+
+impl Ops for Portable {
+    type V = Lanes;
+    type M = Mask;
+    #[inline(always)]
+    fn load(self, x: Lanes) -> Lanes {
+        x
+    }
+    #[inline(always)]
+    fn store(self, v: Lanes) -> Lanes {
+        v
+    }
+    #[inline(always)]
+    fn splat(self, x: f64) -> Lanes {
+        [x; LANES]
+    }
+    #[inline(always)]
+    fn add(self, a: Lanes, b: Lanes) -> Lanes {
+        core::array::from_fn(|l| a[l] + b[l])
+    }
+    #[inline(always)]
+    fn sub(self, a: Lanes, b: Lanes) -> Lanes {
+        core::array::from_fn(|l| a[l] - b[l])
+    }
+    #[inline(always)]
+    fn mul(self, a: Lanes, b: Lanes) -> Lanes {
+        core::array::from_fn(|l| a[l] * b[l])
+    }
+    #[inline(always)]
+    fn div(self, a: Lanes, b: Lanes) -> Lanes {
+        core::array::from_fn(|l| a[l] / b[l])
+    }
+    #[inline(always)]
+    fn neg(self, a: Lanes) -> Lanes {
+        core::array::from_fn(|l| -a[l])
+    }
+    #[inline(always)]
+    fn fma(self, a: Lanes, b: Lanes, c: Lanes) -> Lanes {
+        core::array::from_fn(|l| math::mul_add(a[l], b[l], c[l]))
+    }
+    #[inline(always)]
+    fn sqrt(self, a: Lanes) -> Lanes {
+        core::array::from_fn(|l| math::sqrt(a[l]))
+    }
+    #[inline(always)]
+    fn select(self, m: Mask, a: Lanes, b: Lanes) -> Lanes {
+        core::array::from_fn(|l| if m[l] { a[l] } else { b[l] })
+    }
+    #[inline(always)]
+    fn abs_lt(self, a: Lanes, b: Lanes) -> Mask {
+        core::array::from_fn(|l| a[l].abs() < b[l])
+    }
+    #[inline(always)]
+    fn lt(self, a: Lanes, b: Lanes) -> Mask {
+        core::array::from_fn(|l| a[l] < b[l])
+    }
+    #[inline(always)]
+    fn le(self, a: Lanes, b: Lanes) -> Mask {
+        core::array::from_fn(|l| a[l] <= b[l])
+    }
+    #[inline(always)]
+    fn and(self, a: Mask, b: Mask) -> Mask {
+        core::array::from_fn(|l| a[l] & b[l])
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask) -> Mask {
+        m
+    }
+    #[inline(always)]
+    fn unmask(self, m: Mask) -> Mask {
+        m
+    }
 }
 
-#[inline(always)]
-fn sub(a: Lanes, b: Lanes) -> Lanes {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
+/// Four-lane registers of a `pulp` SIMD context with `F64_LANES == 4`
+/// (AVX2): one instruction per operation.
+#[derive(Clone, Copy)]
+struct Wide<S>(S);
+
+impl<S: pulp::Simd> Ops for Wide<S> {
+    type V = S::f64s;
+    type M = S::m64s;
+    #[inline(always)]
+    fn load(self, x: Lanes) -> S::f64s {
+        cast(x)
+    }
+    #[inline(always)]
+    fn store(self, v: S::f64s) -> Lanes {
+        cast(v)
+    }
+    #[inline(always)]
+    fn splat(self, x: f64) -> S::f64s {
+        self.0.splat_f64s(x)
+    }
+    #[inline(always)]
+    fn add(self, a: S::f64s, b: S::f64s) -> S::f64s {
+        self.0.add_f64s(a, b)
+    }
+    #[inline(always)]
+    fn sub(self, a: S::f64s, b: S::f64s) -> S::f64s {
+        self.0.sub_f64s(a, b)
+    }
+    #[inline(always)]
+    fn mul(self, a: S::f64s, b: S::f64s) -> S::f64s {
+        self.0.mul_f64s(a, b)
+    }
+    #[inline(always)]
+    fn div(self, a: S::f64s, b: S::f64s) -> S::f64s {
+        self.0.div_f64s(a, b)
+    }
+    #[inline(always)]
+    fn neg(self, a: S::f64s) -> S::f64s {
+        self.0.neg_f64s(a)
+    }
+    #[inline(always)]
+    fn fma(self, a: S::f64s, b: S::f64s, c: S::f64s) -> S::f64s {
+        self.0.mul_add_f64s(a, b, c)
+    }
+    #[inline(always)]
+    fn sqrt(self, a: S::f64s) -> S::f64s {
+        self.0.sqrt_f64s(a)
+    }
+    #[inline(always)]
+    fn select(self, m: S::m64s, a: S::f64s, b: S::f64s) -> S::f64s {
+        self.0.select_f64s(m, a, b)
+    }
+    #[inline(always)]
+    fn abs_lt(self, a: S::f64s, b: S::f64s) -> S::m64s {
+        self.0.less_than_f64s(self.0.abs_f64s(a), b)
+    }
+    #[inline(always)]
+    fn lt(self, a: S::f64s, b: S::f64s) -> S::m64s {
+        self.0.less_than_f64s(a, b)
+    }
+    #[inline(always)]
+    fn le(self, a: S::f64s, b: S::f64s) -> S::m64s {
+        self.0.less_than_or_equal_f64s(a, b)
+    }
+    #[inline(always)]
+    fn and(self, a: S::m64s, b: S::m64s) -> S::m64s {
+        self.0.and_m64s(a, b)
+    }
+    #[inline(always)]
+    fn mask(self, m: Mask) -> S::m64s {
+        let v: Lanes = m.map(|b| if b { 1.0 } else { 0.0 });
+        self.0.less_than_f64s(self.0.splat_f64s(0.5), cast(v))
+    }
+    #[inline(always)]
+    fn unmask(self, m: S::m64s) -> Mask {
+        let v: [u64; 4] = cast(m);
+        v.map(|x| x != 0)
+    }
 }
 
-#[inline(always)]
-fn mul(a: Lanes, b: Lanes) -> Lanes {
-    [a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]]
-}
-
-#[inline(always)]
-fn div(a: Lanes, b: Lanes) -> Lanes {
-    [a[0] / b[0], a[1] / b[1], a[2] / b[2], a[3] / b[3]]
-}
-
-#[inline(always)]
-fn neg(a: Lanes) -> Lanes {
-    [-a[0], -a[1], -a[2], -a[3]]
-}
-
-/// `a·b + c` rounded once per lane.
-#[inline(always)]
-fn fma(a: Lanes, b: Lanes, c: Lanes) -> Lanes {
-    [
-        math::mul_add(a[0], b[0], c[0]),
-        math::mul_add(a[1], b[1], c[1]),
-        math::mul_add(a[2], b[2], c[2]),
-        math::mul_add(a[3], b[3], c[3]),
-    ]
-}
-
-/// `m ? a : b` per lane.
+/// `m ? a : b` per lane of plain arrays.
 #[inline(always)]
 fn select(m: Mask, a: Lanes, b: Lanes) -> Lanes {
-    [
-        if m[0] { a[0] } else { b[0] },
-        if m[1] { a[1] } else { b[1] },
-        if m[2] { a[2] } else { b[2] },
-        if m[3] { a[3] } else { b[3] },
-    ]
+    Portable.select(m, a, b)
 }
 
 #[inline(always)]
 fn and(a: Mask, b: Mask) -> Mask {
-    [a[0] & b[0], a[1] & b[1], a[2] & b[2], a[3] & b[3]]
+    Portable.and(a, b)
 }
 
 #[inline(always)]
@@ -166,39 +305,34 @@ fn all(m: Mask) -> bool {
 /// `|v| < bound` per lane (false for NaN).
 #[inline(always)]
 fn abs_below(v: Lanes, bound: Lanes) -> Mask {
-    [
-        v[0].abs() < bound[0],
-        v[1].abs() < bound[1],
-        v[2].abs() < bound[2],
-        v[3].abs() < bound[3],
-    ]
+    Portable.abs_lt(v, bound)
 }
 
 #[inline(always)]
 fn finite(v: Lanes) -> Mask {
-    abs_below(v, splat(f64::INFINITY))
+    abs_below(v, [f64::INFINITY; LANES])
 }
 
 /// `[ℓ(x), h(x)/x², φ(x)]` of four lanes from the degree-19 polynomials:
 /// `crate::iblf`'s `poly_parts` per lane, the same fused steps in the same order.
 #[inline(always)]
-fn poly_parts4(x: Lanes) -> [Lanes; 3] {
+fn poly_parts4<O: Ops>(o: O, x: O::V) -> [O::V; 3] {
     use crate::log1p_poly::LOG1P_POLY as C;
-    let x2 = mul(x, x);
-    let x4 = mul(x2, x2);
+    let x2 = o.mul(x, x);
+    let x4 = o.mul(x2, x2);
     let mut out = [x; 3];
-    for (i, o) in out.iter_mut().enumerate() {
+    for (i, out_i) in out.iter_mut().enumerate() {
         let mut q = [x; 4];
         for (k, qk) in q.iter_mut().enumerate() {
-            let mut acc = splat(C[16 + k][i]);
+            let mut acc = o.splat(C[16 + k][i]);
             for m in (0..4).rev() {
-                acc = fma(acc, x4, splat(C[4 * m + k][i]));
+                acc = o.fma(acc, x4, o.splat(C[4 * m + k][i]));
             }
             *qk = acc;
         }
-        let lo = fma(x, q[1], q[0]);
-        let hi = fma(x, q[3], q[2]);
-        *o = fma(x2, hi, lo);
+        let lo = o.fma(x, q[1], q[0]);
+        let hi = o.fma(x, q[3], q[2]);
+        *out_i = o.fma(x2, hi, lo);
     }
     out
 }
@@ -206,19 +340,22 @@ fn poly_parts4(x: Lanes) -> [Lanes; 3] {
 /// `(ℓ, h, φ)` of [`log1p_parts`] for four lanes: the polynomials where
 /// `|x| <` [`SERIES_RADIUS`], `ln_1p` lane by lane elsewhere.
 #[inline(always)]
-fn log1p_parts4(x: Lanes) -> [Lanes; 3] {
-    let inside = abs_below(x, splat(SERIES_RADIUS));
-    let xs = select(inside, x, splat(0.0));
-    let [mut ell, hs, mut phi] = poly_parts4(xs);
-    let mut h = mul(mul(x, x), hs);
-    if !all(inside) {
-        for l in 0..LANES {
-            if !inside[l] {
-                (ell[l], h[l], phi[l]) = log1p_parts(x[l]);
-            }
+fn log1p_parts4<O: Ops>(o: O, x: O::V) -> [O::V; 3] {
+    let inside = o.abs_lt(x, o.splat(SERIES_RADIUS));
+    let xs = o.select(inside, x, o.splat(0.0));
+    let [ell, hs, phi] = poly_parts4(o, xs);
+    let h = o.mul(o.mul(x, x), hs);
+    let m = o.unmask(inside);
+    if all(m) {
+        return [ell, h, phi];
+    }
+    let (xl, mut el, mut hl, mut fl) = (o.store(x), o.store(ell), o.store(h), o.store(phi));
+    for l in 0..LANES {
+        if !m[l] {
+            (el[l], hl[l], fl[l]) = log1p_parts(xl[l]);
         }
     }
-    [ell, h, phi]
+    [o.load(el), o.load(hl), o.load(fl)]
 }
 
 // ---------------------------------------------------------------------------
@@ -268,6 +405,12 @@ struct LaneNet {
     /// ZOH factors `e^{−qθdt}`, `(1 − e^{−qθdt})/θ` per column and lane.
     decay: Vec<Lanes>,
     gain: Vec<Lanes>,
+    /// `Ŵ⁺` of the ZOH update at `zoh_dt` with the held `S′`, `z`, written
+    /// by the compute pass while it reads `Ŵ` for `τ1` (as the single run's
+    /// fused pass); valid while `pending`.
+    next: Vec<Lanes>,
+    /// `next` is the update of the current weights over `zoh_dt` for every lane.
+    pending: bool,
     /// One lane's `Z` and `S′` for nn's own regressor.
     z_lane: Vec<f64>,
     s_lane: Vec<f64>,
@@ -402,6 +545,8 @@ impl IblfLanes {
                 zoh_dt: f64::NAN,
                 decay: vec![[0.0; LANES]; n],
                 gain: vec![[0.0; LANES]; n],
+                next: vec![[0.0; LANES]; rows * n],
+                pending: false,
                 z_lane: vec![0.0; 4 * n],
                 s_lane: vec![0.0; rows],
             }
@@ -501,6 +646,7 @@ impl IblfLanes {
 struct Step<'a, 'b> {
     n: usize,
     tau2: Tau2Form,
+    scheme: AdaptScheme,
     layout: InputLayout,
     k1: &'a [Lanes],
     k2: &'a [Lanes],
@@ -528,17 +674,22 @@ impl pulp::WithSimd for Step<'_, '_> {
     type Output = StepOut;
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _simd: S) -> StepOut {
-        self.run()
+    fn with_simd<S: pulp::Simd>(self, simd: S) -> StepOut {
+        if S::F64_LANES == 4 {
+            self.run(Wide(simd))
+        } else {
+            self.run(Portable)
+        }
     }
 }
 
 impl Step<'_, '_> {
     #[inline(always)]
-    fn run(self) -> StepOut {
+    fn run<O: Ops>(self, o: O) -> StepOut {
         let Self {
             n,
             tau2,
+            scheme,
             layout,
             k1,
             k2,
@@ -554,128 +705,133 @@ impl Step<'_, '_> {
         } = self;
         // Lanes that failed the checks (or are inactive) compute on harmless
         // inputs (x = 0 inside every barrier); their results are dropped.
-        let safe = |v: Lanes| select(ok_in, v, splat(0.0));
-        let zero = splat(0.0);
-        let one = splat(1.0);
-        let half = splat(0.5);
-        let two = splat(2.0);
-        let neg_two = splat(-2.0);
+        let okm = o.mask(ok_in);
+        let zero = o.splat(0.0);
+        let one = o.splat(1.0);
+        let half = o.splat(0.5);
+        let two = o.splat(2.0);
+        let neg_two = o.splat(-2.0);
+        let inf = o.splat(f64::INFINITY);
         let mut v1 = zero;
-        let mut sig_ok = ok_in;
+        let mut sig = okm;
         for i in 0..n {
-            let (ka, k1) = (ka[i], k1[i]);
-            let (x1i, xd) = (safe(x1[i]), safe(r.xd[i]));
+            let (ka, k1) = (o.load(ka[i]), o.load(k1[i]));
+            let (x1i, xd) = (safe(o, okm, x1[i]), safe(o, okm, r.xd[i]));
             // JointTerms::inverses / arguments: 1/(k − x_d), 1/(k + x_d); p = −e/a, r = e/b
-            let a = sub(ka, xd);
-            let b = add(ka, xd);
-            let ia = div(one, a);
-            let ib = div(one, b);
-            let e = sub(x1i, xd);
-            let [lp, hp, phi_p] = log1p_parts4(mul(neg(e), ia));
-            let [lr, hr, phi_r] = log1p_parts4(mul(e, ib));
+            let a = o.sub(ka, xd);
+            let b = o.add(ka, xd);
+            let ia = o.div(one, a);
+            let ib = o.div(one, b);
+            let e = o.sub(x1i, xd);
+            let [lp, hp, phi_p] = log1p_parts4(o, o.mul(o.neg(e), ia));
+            let [lr, hr, phi_r] = log1p_parts4(o, o.mul(e, ib));
             // JointTerms::from_parts
-            let hk = mul(half, ka);
-            let x1e = add(e, xd);
-            let kk = mul(ka, ka);
-            let gi = div(kk, mul(sub(ka, x1e), add(ka, x1e)));
-            let v1i = mul(hk, add(mul(a, hp), mul(b, hr)));
-            let rho = mul(hk, add(mul(lp, ia), mul(lr, ib)));
-            let (ia2, ib2) = (mul(ia, ia), mul(ib, ib));
-            let lead = mul(mul(mul(mul(two, ka), xd), ia2), ib2);
-            let tail = add(mul(mul(phi_r, ib2), ib), mul(mul(phi_p, ia2), ia));
-            let drho_de = mul(hk, add(lead, mul(e, tail)));
-            let e2xd = add(e, mul(two, xd));
-            let drho_dxd = mul(mul(mul(e2xd, gi), ia), ib);
+            let hk = o.mul(half, ka);
+            let x1e = o.add(e, xd);
+            let kk = o.mul(ka, ka);
+            let gi = o.div(kk, o.mul(o.sub(ka, x1e), o.add(ka, x1e)));
+            let v1i = o.mul(hk, o.add(o.mul(a, hp), o.mul(b, hr)));
+            let rho = o.mul(hk, o.add(o.mul(lp, ia), o.mul(lr, ib)));
+            let (ia2, ib2) = (o.mul(ia, ia), o.mul(ib, ib));
+            let lead = o.mul(o.mul(o.mul(o.mul(two, ka), xd), ia2), ib2);
+            let tail = o.add(o.mul(o.mul(phi_r, ib2), ib), o.mul(o.mul(phi_p, ia2), ia));
+            let drho_de = o.mul(hk, o.add(lead, o.mul(e, tail)));
+            let e2xd = o.add(e, o.mul(two, xd));
+            let drho_dxd = o.mul(o.mul(o.mul(e2xd, gi), ia), ib);
             // virtual_control_from_terms (11) and α̇
-            let x2i = safe(x2[i]);
-            let xd_dot = safe(r.xd_dot[i]);
-            let xd_ddot = safe(r.xd_ddot[i]);
-            let e_dot = sub(x2i, xd_dot);
-            let q = div(mul(sub(ka, x1i), add(ka, x1i)), kk);
-            let q_dot = div(mul(mul(neg_two, x1i), x2i), kk);
-            let rho_dot = add(mul(drho_de, e_dot), mul(drho_dxd, xd_dot));
-            let nk1 = neg(k1);
-            let alpha = add(mul(nk1, e), mul(mul(q, xd_dot), rho));
-            let alpha_dot = add(
-                add(mul(nk1, e_dot), mul(mul(xd_ddot, q), rho)),
-                mul(xd_dot, add(mul(q_dot, rho), mul(q, rho_dot))),
+            let x2i = safe(o, okm, x2[i]);
+            let xd_dot = safe(o, okm, r.xd_dot[i]);
+            let xd_ddot = safe(o, okm, r.xd_ddot[i]);
+            let e_dot = o.sub(x2i, xd_dot);
+            let q = o.div(o.mul(o.sub(ka, x1i), o.add(ka, x1i)), kk);
+            let q_dot = o.div(o.mul(o.mul(neg_two, x1i), x2i), kk);
+            let rho_dot = o.add(o.mul(drho_de, e_dot), o.mul(drho_dxd, xd_dot));
+            let nk1 = o.neg(k1);
+            let alpha = o.add(o.mul(nk1, e), o.mul(o.mul(q, xd_dot), rho));
+            let alpha_dot = o.add(
+                o.add(o.mul(nk1, e_dot), o.mul(o.mul(xd_ddot, q), rho)),
+                o.mul(xd_dot, o.add(o.mul(q_dot, rho), o.mul(q, rho_dot))),
             );
-            let z = sub(x2i, alpha);
-            v1 = add(v1, v1i);
-            d.e[i] = e;
-            d.alpha[i] = alpha;
-            d.alpha_dot[i] = alpha_dot;
-            d.z[i] = z;
-            g[i] = gi;
+            let z = o.sub(x2i, alpha);
+            v1 = o.add(v1, v1i);
+            d.e[i] = o.store(e);
+            d.alpha[i] = o.store(alpha);
+            d.alpha_dot[i] = o.store(alpha_dot);
+            d.z[i] = o.store(z);
+            g[i] = o.store(gi);
             if net.is_some() {
-                let f = and(
-                    and(finite(e), finite(z)),
-                    and(finite(alpha), finite(alpha_dot)),
+                let f = o.and(
+                    o.and(o.abs_lt(e, inf), o.abs_lt(z, inf)),
+                    o.and(o.abs_lt(alpha, inf), o.abs_lt(alpha_dot, inf)),
                 );
-                sig_ok = and(sig_ok, f);
+                sig = o.and(sig, f);
             }
         }
-        d.v1 = v1;
+        d.v1 = o.store(v1);
         // τ2 (15) or the smooth form (erratum 5)
         match tau2 {
             Tau2Form::Smooth => {
                 for i in 0..n {
-                    d.tau2[i] = sub(mul(neg(g[i]), d.e[i]), mul(k2[i], d.z[i]));
+                    let (gi, e, z) = (o.load(g[i]), o.load(d.e[i]), o.load(d.z[i]));
+                    d.tau2[i] = o.store(o.sub(o.mul(o.neg(gi), e), o.mul(o.load(k2[i]), z)));
                 }
             }
             Tau2Form::MoorePenrose { z_threshold } => {
                 let (mut zz, mut cross) = (zero, zero);
                 for i in 0..n {
-                    zz = add(zz, mul(d.z[i], d.z[i]));
-                    cross = add(cross, mul(mul(g[i], d.e[i]), d.z[i]));
+                    let (gi, e, z) = (o.load(g[i]), o.load(d.e[i]), o.load(d.z[i]));
+                    zz = o.add(zz, o.mul(z, z));
+                    cross = o.add(cross, o.mul(o.mul(gi, e), z));
                 }
-                let q = div(cross, zz);
-                let c: Lanes = core::array::from_fn(|l| {
-                    if math::sqrt(zz[l]) > z_threshold {
-                        q[l]
-                    } else {
-                        0.0
-                    }
-                });
+                let big = o.lt(o.splat(z_threshold), o.sqrt(zz));
+                let c = o.select(big, o.div(cross, zz), zero);
                 for i in 0..n {
-                    d.tau2[i] = sub(mul(neg(c), d.z[i]), mul(k2[i], d.z[i]));
+                    let z = o.load(d.z[i]);
+                    d.tau2[i] = o.store(o.sub(o.mul(o.neg(c), z), o.mul(o.load(k2[i]), z)));
                 }
             }
         }
-        let mut tau_ok = sig_ok;
+        let mut tau_ok = sig;
         match net {
             None => {
                 for i in 0..n {
-                    tau[i] = select(ok_in, d.tau2[i], tau[i]);
-                    tau_ok = and(tau_ok, finite(d.tau2[i]));
+                    let t = o.load(d.tau2[i]);
+                    tau[i] = o.store(o.select(okm, t, o.load(tau[i])));
+                    tau_ok = o.and(tau_ok, o.abs_lt(t, inf));
                 }
             }
             Some(nn) => {
-                network_step(nn, layout, n, x1, x2, d, sig_ok);
+                network_step(o, nn, scheme, layout, n, x1, x2, d, sig);
                 for i in 0..n {
-                    let t = add(d.tau2[i], d.tau1[i]);
-                    tau[i] = select(sig_ok, t, tau[i]);
-                    tau_ok = and(tau_ok, finite(t));
+                    let t = o.add(o.load(d.tau2[i]), o.load(d.tau1[i]));
+                    tau[i] = o.store(o.select(sig, t, o.load(tau[i])));
+                    tau_ok = o.and(tau_ok, o.abs_lt(t, inf));
                 }
             }
         }
-        StepOut { sig_ok, tau_ok }
+        StepOut {
+            sig_ok: o.unmask(sig),
+            tau_ok: o.unmask(tau_ok),
+        }
     }
 }
 
 /// Input `Z`, regressor `S′(Z)` into `nn.s_new`, `τ1 = −Ŵᵀ S′` and `‖Ŵ_γ‖`
-/// into `d` for the lanes of `sig_ok` (the others compute on zeros).
+/// into `d` for the lanes of `sig` (the others compute on zeros).
 #[inline(always)]
-fn network_step(
+#[allow(clippy::too_many_arguments)]
+fn network_step<O: Ops>(
+    o: O,
     nn: &mut LaneNet,
+    scheme: AdaptScheme,
     layout: InputLayout,
     n: usize,
     x1: &[Lanes],
     x2: &[Lanes],
     d: &mut LaneDiagnostics,
-    sig_ok: Mask,
+    sig: O::M,
 ) {
-    let safe = |v: Lanes| select(sig_ok, v, splat(0.0));
+    let zero = o.splat(0.0);
     // Z (eq. 65 / Fig. 2): ξ_j = c ⊙ [a_j, b_j, α_j, α̇_j]
     for j in 0..n {
         let (a, b) = match layout {
@@ -684,12 +840,14 @@ fn network_step(
         };
         let xi = [a, b, d.alpha[j], d.alpha_dot[j]];
         for k in 0..4 {
-            nn.zin[4 * j + k] = mul(nn.scale[4 * j + k], safe(xi[k]));
+            let v = o.select(sig, o.load(xi[k]), zero);
+            nn.zin[4 * j + k] = o.store(o.mul(o.load(nn.scale[4 * j + k]), v));
         }
     }
     let rows = nn.rows;
     match &nn.two_level {
         Some(t) => two_level_regressor(
+            o,
             t,
             n,
             &nn.zin,
@@ -699,8 +857,9 @@ fn network_step(
             &mut nn.s_new,
         ),
         None => {
+            let sig = o.unmask(sig);
             for l in 0..LANES {
-                if !sig_ok[l] {
+                if !sig[l] {
                     continue;
                 }
                 gather(&nn.zin, l, &mut nn.z_lane);
@@ -709,35 +868,61 @@ fn network_step(
                     Network::Rbf(x) => x.regressor(&nn.z_lane, &mut nn.s_lane),
                     Network::Constant(x) => x.regressor(&nn.z_lane, &mut nn.s_lane),
                 }
-                for (o, v) in nn.s_new.iter_mut().zip(&nn.s_lane) {
-                    o[l] = *v;
+                for (out, v) in nn.s_new.iter_mut().zip(&nn.s_lane) {
+                    out[l] = *v;
                 }
             }
         }
     }
     // τ1 = −Ŵ_γᵀ S′ and ‖Ŵ_γ‖: four partial sums per lane (entries 4j + k in
     // sum k), then ((p0 + p1) + (p2 + p3)) + tail, as the single run
+    // With the ZOH factors cached, the same pass writes the update
+    // Ŵ⁺ = e^{−qθdt} Ŵ + (1 − e^{−qθdt})/θ · S′ z of (50) with this step's
+    // S′ and z (bit for bit `adapt`'s), so `adapt` at that dt only swaps it in.
+    let speculate = scheme == AdaptScheme::ExactZoh && !nn.zoh_dt.is_nan();
     let main = rows - rows % 4;
     let s = &nn.s_new[..rows];
     for gc in 0..n {
         let w = &nn.w[gc * rows..(gc + 1) * rows];
-        let zero = splat(0.0);
         let (mut dot, mut sq) = ([zero; 4], [zero; 4]);
-        for (wc, sc) in w[..main].chunks_exact(4).zip(s[..main].chunks_exact(4)) {
-            for k in 0..4 {
-                dot[k] = fma(wc[k], sc[k], dot[k]);
-                sq[k] = fma(wc[k], wc[k], sq[k]);
+        if speculate {
+            let dcy = o.load(nn.decay[gc]);
+            let kz = o.mul(o.load(nn.gain[gc]), o.load(d.z[gc]));
+            let next = &mut nn.next[gc * rows..(gc + 1) * rows];
+            for ((wc, sc), nc) in w[..main]
+                .chunks_exact(4)
+                .zip(s[..main].chunks_exact(4))
+                .zip(next[..main].chunks_exact_mut(4))
+            {
+                for k in 0..4 {
+                    let (wk, sk) = (o.load(wc[k]), o.load(sc[k]));
+                    nc[k] = o.store(o.fma(dcy, wk, o.mul(kz, sk)));
+                    dot[k] = o.fma(wk, sk, dot[k]);
+                    sq[k] = o.fma(wk, wk, sq[k]);
+                }
+            }
+            for ((wi, si), ni) in w[main..].iter().zip(&s[main..]).zip(&mut next[main..]) {
+                *ni = o.store(o.fma(dcy, o.load(*wi), o.mul(kz, o.load(*si))));
+            }
+        } else {
+            for (wc, sc) in w[..main].chunks_exact(4).zip(s[..main].chunks_exact(4)) {
+                for k in 0..4 {
+                    let (wk, sk) = (o.load(wc[k]), o.load(sc[k]));
+                    dot[k] = o.fma(wk, sk, dot[k]);
+                    sq[k] = o.fma(wk, wk, sq[k]);
+                }
             }
         }
         let (mut td, mut tq) = (zero, zero);
         for (wi, si) in w[main..].iter().zip(&s[main..]) {
-            td = fma(*wi, *si, td);
-            tq = fma(*wi, *wi, tq);
+            let (wi, si) = (o.load(*wi), o.load(*si));
+            td = o.fma(wi, si, td);
+            tq = o.fma(wi, wi, tq);
         }
-        let dsum = add(add(add(dot[0], dot[1]), add(dot[2], dot[3])), td);
-        let qsum = add(add(add(sq[0], sq[1]), add(sq[2], sq[3])), tq);
-        d.tau1[gc] = neg(dsum);
-        d.weight_norms[gc] = core::array::from_fn(|l| math::sqrt(qsum[l]));
+        let dsum = o.add(o.add(o.add(dot[0], dot[1]), o.add(dot[2], dot[3])), td);
+        let qsum = o.add(o.add(o.add(sq[0], sq[1]), o.add(sq[2], sq[3])), tq);
+        d.tau1[gc] = o.store(o.neg(dsum));
+        d.weight_norms[gc] = o.store(o.sqrt(qsum));
     }
 }
 
@@ -749,7 +934,9 @@ fn network_step(
 /// expansion `((e_0·e_1)·e_2)·e_3` (first dimension fastest), and without
 /// normalisation block `j` times `Π_{l≠j} σ_l` from prefix/suffix products.
 #[inline(always)]
-fn two_level_regressor(
+#[allow(clippy::too_many_arguments)]
+fn two_level_regressor<O: Ops>(
+    o: O,
     t: &TwoLevel,
     n: usize,
     zin: &[Lanes],
@@ -758,67 +945,83 @@ fn two_level_regressor(
     suffix: &mut [Lanes],
     s: &mut [Lanes],
 ) {
-    let inv = splat(t.inv);
-    let r = |j: usize, i: usize| -> (Lanes, Lanes) {
-        let x = zin[4 * j + i];
-        let (c0, c1) = t.c[i];
-        let (d0, d1) = (sub(x, splat(c0)), sub(x, splat(c1)));
-        (mul(mul(d0, d0), inv), mul(mul(d1, d1), inv))
-    };
+    let inv = o.splat(t.inv);
     for j in 0..n {
         for i in 0..4 {
-            let (r0, r1) = r(j, i);
+            let (r0, r1) = sq_dist(o, t, inv, zin[4 * j + i], i);
             if t.normalise {
-                let m: Mask = core::array::from_fn(|l| r0[l] <= r1[l]);
-                exps[4 * j + i] = select(m, neg(sub(r1, r0)), neg(sub(r0, r1)));
+                let m = o.le(r0, r1);
+                exps[4 * j + i] = o.store(o.select(m, o.neg(o.sub(r1, r0)), o.neg(o.sub(r0, r1))));
             } else {
-                exps[8 * j + 2 * i] = neg(r0);
-                exps[8 * j + 2 * i + 1] = neg(r1);
+                exps[8 * j + 2 * i] = o.store(o.neg(r0));
+                exps[8 * j + 2 * i + 1] = o.store(o.neg(r1));
             }
         }
     }
     lanes::exp_in_place(exps.as_flattened_mut());
-    let one = splat(1.0);
+    let one = o.splat(1.0);
     for j in 0..n {
         let mut f = [(one, one); 4];
         let mut sigma = one;
         for (i, fi) in f.iter_mut().enumerate() {
             *fi = if t.normalise {
-                let (r0, r1) = r(j, i);
-                let m: Mask = core::array::from_fn(|l| r0[l] <= r1[l]);
-                let x = exps[4 * j + i];
-                let (e0, e1) = (select(m, one, x), select(m, x, one));
-                let scale = div(one, add(e0, e1));
-                (mul(e0, scale), mul(e1, scale))
+                let (r0, r1) = sq_dist(o, t, inv, zin[4 * j + i], i);
+                let m = o.le(r0, r1);
+                let x = o.load(exps[4 * j + i]);
+                let (e0, e1) = (o.select(m, one, x), o.select(m, x, one));
+                let scale = o.div(one, o.add(e0, e1));
+                (o.mul(e0, scale), o.mul(e1, scale))
             } else {
-                let (e0, e1) = (exps[8 * j + 2 * i], exps[8 * j + 2 * i + 1]);
-                sigma = mul(sigma, add(e0, e1));
+                let (e0, e1) = (o.load(exps[8 * j + 2 * i]), o.load(exps[8 * j + 2 * i + 1]));
+                sigma = o.mul(sigma, o.add(e0, e1));
                 (e0, e1)
             };
         }
-        sums[j] = sigma;
+        sums[j] = o.store(sigma);
         let pick = |i: usize, c: usize| if c == 0 { f[i].0 } else { f[i].1 };
+        let ab = [
+            o.mul(pick(0, 0), pick(1, 0)),
+            o.mul(pick(0, 1), pick(1, 0)),
+            o.mul(pick(0, 0), pick(1, 1)),
+            o.mul(pick(0, 1), pick(1, 1)),
+        ];
         let block = &mut s[16 * j..16 * (j + 1)];
-        for (c, o) in block.iter_mut().enumerate() {
-            let ab = mul(pick(0, c & 1), pick(1, (c >> 1) & 1));
-            *o = mul(mul(ab, pick(2, (c >> 2) & 1)), pick(3, c >> 3));
+        for (c, out) in block.iter_mut().enumerate() {
+            *out = o.store(o.mul(o.mul(ab[c & 3], pick(2, (c >> 2) & 1)), pick(3, c >> 3)));
         }
     }
     if !t.normalise {
         // suffix[j] = Π_{l>j} σ_l; the prefix product runs alongside
-        suffix[n - 1] = one;
+        suffix[n - 1] = o.store(one);
         for j in (0..n - 1).rev() {
-            suffix[j] = mul(suffix[j + 1], sums[j + 1]);
+            suffix[j] = o.store(o.mul(o.load(suffix[j + 1]), o.load(sums[j + 1])));
         }
         let mut prefix = one;
         for j in 0..n {
-            let scale = mul(prefix, suffix[j]);
+            let scale = o.mul(prefix, o.load(suffix[j]));
             for v in &mut s[16 * j..16 * (j + 1)] {
-                *v = mul(*v, scale);
+                *v = o.store(o.mul(o.load(*v), scale));
             }
-            prefix = mul(prefix, sums[j]);
+            prefix = o.mul(prefix, o.load(sums[j]));
         }
     }
+}
+
+/// The squared distances `((ξ_i − c_0)²/Δ², (ξ_i − c_1)²/Δ²)` of input
+/// dimension `i` (a function, not a closure: a closure would not inherit the
+/// AVX2 context of the dispatch, and its intrinsics would not inline).
+#[inline(always)]
+fn sq_dist<O: Ops>(o: O, t: &TwoLevel, inv: O::V, x: Lanes, i: usize) -> (O::V, O::V) {
+    let x = o.load(x);
+    let (c0, c1) = t.c[i];
+    let (d0, d1) = (o.sub(x, o.splat(c0)), o.sub(x, o.splat(c1)));
+    (o.mul(o.mul(d0, d0), inv), o.mul(o.mul(d1, d1), inv))
+}
+
+/// `v` where `m`, else 0.
+#[inline(always)]
+fn safe<O: Ops>(o: O, m: O::M, v: Lanes) -> O::V {
+    o.select(m, o.load(v), o.splat(0.0))
 }
 
 /// [`LaneController::adapt`]'s update of (50) as one dispatched pass.
@@ -834,7 +1037,18 @@ impl pulp::WithSimd for Adapt<'_> {
     type Output = ();
 
     #[inline(always)]
-    fn with_simd<S: pulp::Simd>(self, _simd: S) {
+    fn with_simd<S: pulp::Simd>(self, simd: S) {
+        if S::F64_LANES == 4 {
+            self.run(Wide(simd));
+        } else {
+            self.run(Portable);
+        }
+    }
+}
+
+impl Adapt<'_> {
+    #[inline(always)]
+    fn run<O: Ops>(self, o: O) {
         let Self {
             nn,
             scheme,
@@ -843,6 +1057,21 @@ impl pulp::WithSimd for Adapt<'_> {
             active,
         } = self;
         let rows = nn.rows;
+        let every = all(active);
+        let on = o.mask(active);
+        let pending = core::mem::replace(&mut nn.pending, false);
+        if pending && dt == nn.zoh_dt && scheme == AdaptScheme::ExactZoh {
+            // computed by the compute pass from these weights and the held
+            // S′, z of every lane: bit for bit the update below
+            if every {
+                core::mem::swap(&mut nn.w, &mut nn.next);
+            } else {
+                for (wi, ni) in nn.w.iter_mut().zip(&nn.next) {
+                    *wi = o.store(o.select(on, o.load(*ni), o.load(*wi)));
+                }
+            }
+            return;
+        }
         match scheme {
             AdaptScheme::ExactZoh => {
                 if dt != nn.zoh_dt {
@@ -857,20 +1086,26 @@ impl pulp::WithSimd for Adapt<'_> {
                     nn.zoh_dt = dt;
                 }
                 for gc in 0..z.len() {
-                    let (dcy, kz) = (nn.decay[gc], mul(nn.gain[gc], z[gc]));
+                    let dcy = o.load(nn.decay[gc]);
+                    let kz = o.mul(o.load(nn.gain[gc]), o.load(z[gc]));
                     let w = &mut nn.w[gc * rows..(gc + 1) * rows];
                     for (wi, si) in w.iter_mut().zip(&nn.s) {
-                        *wi = select(active, fma(dcy, *wi, mul(kz, *si)), *wi);
+                        let old = o.load(*wi);
+                        let upd = o.fma(dcy, old, o.mul(kz, o.load(*si)));
+                        *wi = o.store(if every { upd } else { o.select(on, upd, old) });
                     }
                 }
             }
             AdaptScheme::ExplicitEuler => {
                 for gc in 0..z.len() {
-                    let (k, th, e) = (mul(splat(dt), nn.q[gc]), nn.theta[gc], z[gc]);
+                    let k = o.mul(o.splat(dt), o.load(nn.q[gc]));
+                    let (th, e) = (o.load(nn.theta[gc]), o.load(z[gc]));
                     let w = &mut nn.w[gc * rows..(gc + 1) * rows];
                     for (wi, si) in w.iter_mut().zip(&nn.s) {
-                        let upd = add(*wi, mul(k, sub(mul(*si, e), mul(th, *wi))));
-                        *wi = select(active, upd, *wi);
+                        let old = o.load(*wi);
+                        let upd =
+                            o.add(old, o.mul(k, o.sub(o.mul(o.load(*si), e), o.mul(th, old))));
+                        *wi = o.store(if every { upd } else { o.select(on, upd, old) });
                     }
                 }
             }
@@ -938,12 +1173,16 @@ impl LaneController for IblfLanes {
                 ok_in[l] = status[l].is_ok();
             }
         }
+        if let Some(nn) = &mut self.net {
+            nn.pending = false;
+        }
         if !ok_in.iter().any(|&b| b) {
             return;
         }
         let out = self.arch.dispatch(Step {
             n,
             tau2: self.tau2,
+            scheme: self.scheme,
             layout: self.layout,
             k1: &self.k1,
             k2: &self.k2,
@@ -958,6 +1197,10 @@ impl LaneController for IblfLanes {
             ok_in,
         });
         let StepOut { sig_ok, tau_ok } = out;
+        if let Some(nn) = &mut self.net {
+            // the speculated update holds only if every lane's S′, z are this step's
+            nn.pending = all(tau_ok) && self.scheme == AdaptScheme::ExactZoh && !nn.zoh_dt.is_nan();
+        }
         // the errors of the lanes whose signals or torque are not finite,
         // from the step's own values (as the single run, before z is zeroed)
         for l in 0..LANES {
@@ -988,7 +1231,7 @@ impl LaneController for IblfLanes {
         // the state: e, α, α̇, τ2, V1 of every checked lane; z, S′ zeroed
         // where a signal or τ is not finite (so adaptation only decays)
         let nx = &mut self.next;
-        let zero = splat(0.0);
+        let zero = [0.0; LANES];
         for zi in &mut nx.z {
             *zi = select(tau_ok, *zi, zero);
         }
@@ -1069,6 +1312,8 @@ impl IblfLanes {
         for (o, &v) in nn.w.iter_mut().zip(w) {
             o[lane] = v;
         }
+        // the caller changed Ŵ: the update the compute pass prepared is stale
+        nn.pending = false;
         Ok(())
     }
 }
