@@ -5,7 +5,7 @@
 //! DCRBF of 112 nodes, smooth τ2), exact ZOH, dt = 1 ms. Setup outside the
 //! timed closure; the four lanes differ in gains, barriers, Q, θ and states.
 
-use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, criterion_group};
 use neurobarrier_control::batch::{IblfLanes, LANES, LaneController, LaneReference, Lanes};
 use neurobarrier_control::{
     AdaptScheme, BoxedController, ControllerSpec, InputLayout, LawSpec, NetworkSpec, Reference,
@@ -116,5 +116,81 @@ fn bench(cr: &mut Criterion) {
     g.finish();
 }
 
+/// The ratio of four single-run steps to one group step measured
+/// interleaved (rounds of 2000 steps of each, alternating, 60 rounds; the
+/// fastest round of each), which a loaded machine perturbs far less than
+/// criterion's separate runs; printed as `ratio n = …`.
+fn interleaved() {
+    use std::time::Instant;
+    let dt = 1e-3;
+    for (n, normalise, tau2) in [(2, false, Tau2Form::paper()), (7, true, Tau2Form::Smooth)] {
+        let specs: Vec<ControllerSpec> = (0..LANES).map(|l| spec(n, l, normalise, tau2)).collect();
+        let [x1, x2, xd, xdd, xddd] = inputs(n);
+        let mut lanes = IblfLanes::new([&specs[0], &specs[1], &specs[2], &specs[3]]).unwrap();
+        let mut single: Vec<BoxedController> = specs.iter().map(|s| s.build().unwrap()).collect();
+        let col = |v: &[Lanes], l: usize| -> Vec<f64> { v.iter().map(|x| x[l]).collect() };
+        let per: Vec<[Vec<f64>; 5]> = (0..LANES)
+            .map(|l| {
+                [
+                    col(&x1, l),
+                    col(&x2, l),
+                    col(&xd, l),
+                    col(&xdd, l),
+                    col(&xddd, l),
+                ]
+            })
+            .collect();
+        let (mut tau, mut st, mut ts) = (vec![[0.0; LANES]; n], [Ok(()); LANES], vec![0.0; n]);
+        let (mut best_l, mut best_s) = (f64::INFINITY, f64::INFINITY);
+        let steps = 2000;
+        for _ in 0..60 {
+            let t0 = Instant::now();
+            for _ in 0..steps {
+                let r = LaneReference {
+                    xd: &xd,
+                    xd_dot: &xdd,
+                    xd_ddot: &xddd,
+                };
+                lanes.compute(
+                    [true; LANES],
+                    black_box(&x1),
+                    black_box(&x2),
+                    &r,
+                    &mut tau,
+                    &mut st,
+                );
+                lanes.adapt([true; LANES], dt);
+                black_box(&tau);
+            }
+            best_l = best_l.min(t0.elapsed().as_secs_f64() / steps as f64);
+            let t0 = Instant::now();
+            for _ in 0..steps {
+                for (c, [a, v, p, pd, pdd]) in single.iter_mut().zip(&per) {
+                    let r = Reference {
+                        xd: p,
+                        xd_dot: pd,
+                        xd_ddot: pdd,
+                    };
+                    c.compute(black_box(a), black_box(v), &r, &mut ts).unwrap();
+                    c.adapt(dt);
+                    black_box(&ts);
+                }
+            }
+            best_s = best_s.min(t0.elapsed().as_secs_f64() / steps as f64);
+        }
+        println!(
+            "ratio n = {n}: group step {:.0} ns, 4 single-run steps {:.0} ns, ratio {:.2}",
+            best_l * 1e9,
+            best_s * 1e9,
+            best_s / best_l
+        );
+    }
+}
+
 criterion_group!(benches, bench);
-criterion_main!(benches);
+
+fn main() {
+    interleaved();
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}

@@ -226,7 +226,20 @@ impl Rig {
 /// disturbance of 1e4 N·m from sample `kick` on (if any), which drives it
 /// across its barrier.
 fn closed_loop(specs: &[ControllerSpec], samples: usize, kick: Option<usize>) -> Rig {
+    closed_loop_on(specs, samples, kick, false)
+}
+
+/// [`closed_loop`], on the portable kernels if `portable`.
+fn closed_loop_on(
+    specs: &[ControllerSpec],
+    samples: usize,
+    kick: Option<usize>,
+    portable: bool,
+) -> Rig {
     let mut rig = Rig::new(specs);
+    if portable {
+        rig.batch.use_portable_kernels();
+    }
     let dt = 1e-3;
     for k in 0..samples {
         let mut dist = [0.0; LANES];
@@ -283,6 +296,27 @@ fn dcrbf_lanes_equal_single_runs_bit_for_bit() {
             w.iter().any(|&x| (x - 0.01).abs() > 1e-6),
             "weights adapted"
         );
+    }
+}
+
+/// The portable kernels (plain arrays, the path of a CPU without AVX2)
+/// give the same bits as the single runs too (which take AVX2 where the CPU
+/// has it): n = 2 printed DCRBF with τ2 of (15), n = 7 normalised, smooth.
+#[test]
+fn portable_kernels_equal_single_runs_bit_for_bit() {
+    for (n, normalise, tau2) in [(2, false, Tau2Form::paper()), (7, true, Tau2Form::Smooth)] {
+        let s = specs(
+            n,
+            tau2,
+            Net::Dcrbf {
+                levels: TWO,
+                normalise,
+            },
+            AdaptScheme::ExactZoh,
+            InputLayout::State,
+        );
+        let rig = closed_loop_on(&s, 1000, None, true);
+        assert_eq!(rig.ended, [None; LANES], "n = {n}: no lane ends");
     }
 }
 
@@ -669,4 +703,51 @@ fn construction_errors_name_the_lane_and_the_setting() {
         build(&s),
         Err(LaneBuildError::Config { lane: 0, .. })
     ));
+}
+
+/// A finite velocity so large that the first step overflows (`α̇` from
+/// `|x2| = 1e308`): the single run's `NonFinite` naming the signal, the
+/// lane's held `S′`, `z` zeroed (its next `adapt` equal to the single
+/// run's), the other lanes on, bit for bit.
+#[test]
+fn an_overflowing_first_step_errors_alone() {
+    let n = 2;
+    let s = specs(
+        n,
+        Tau2Form::paper(),
+        Net::Dcrbf {
+            levels: TWO,
+            normalise: false,
+        },
+        AdaptScheme::ExactZoh,
+        InputLayout::State,
+    );
+    let mut rig = Rig::new(&s);
+    for k in 0..3 {
+        rig.step(k, 1e-3, &s, [0.0; LANES]);
+    }
+    rig.qd[0][1] = 1e308;
+    for k in 3..6 {
+        rig.step(k, 1e-3, &s, [0.0; LANES]);
+    }
+    match rig.ended[1] {
+        Some((3, StepError::NonFinite { what, .. })) => {
+            assert!(["e", "z", "alpha", "alpha_dot"].contains(&what), "{what}")
+        }
+        other => panic!("lane 1: {other:?}"),
+    }
+    assert_eq!([rig.ended[0], rig.ended[2], rig.ended[3]], [None; 3]);
+    assert!(rig.batch.diagnostics().z.iter().all(|z| z[1] == 0.0));
+    let mut reg = vec![1.0; 32];
+    rig.batch.regressor(1, &mut reg);
+    assert!(reg.iter().all(|&x| x == 0.0));
+    rig.batch.adapt([false, true, false, false], 1e-3);
+    rig.single[1].adapt(1e-3);
+    let mut w = vec![0.0; rig.batch.adaptive_len()];
+    rig.batch.adaptive_state(1, &mut w);
+    assert!(
+        w.iter()
+            .zip(rig.single[1].adaptive_state())
+            .all(|(a, b)| bits(*a, *b))
+    );
 }

@@ -293,24 +293,8 @@ fn select(m: Mask, a: Lanes, b: Lanes) -> Lanes {
 }
 
 #[inline(always)]
-fn and(a: Mask, b: Mask) -> Mask {
-    Portable.and(a, b)
-}
-
-#[inline(always)]
 fn all(m: Mask) -> bool {
     m[0] & m[1] & m[2] & m[3]
-}
-
-/// `|v| < bound` per lane (false for NaN).
-#[inline(always)]
-fn abs_below(v: Lanes, bound: Lanes) -> Mask {
-    Portable.abs_lt(v, bound)
-}
-
-#[inline(always)]
-fn finite(v: Lanes) -> Mask {
-    abs_below(v, [f64::INFINITY; LANES])
 }
 
 /// `[ℓ(x), h(x)/x², φ(x)]` of four lanes from the degree-19 polynomials:
@@ -568,6 +552,17 @@ impl IblfLanes {
         })
     }
 
+    /// Runs every later step on the portable kernels (plain four-lane
+    /// arrays, one `f64` per operation: the path of a CPU without AVX2 and of
+    /// the no_std build) instead of the AVX2 ones detected at construction:
+    /// the same operations in the same order, so the same bits (tested).
+    /// The elementary functions stay std's (`ln_1p` outside the series,
+    /// `exp`, `exp_m1` of the ZOH factors), as the single run's default path.
+    /// Allocation-free.
+    pub fn use_portable_kernels(&mut self) {
+        self.arch = pulp::Arch::Scalar;
+    }
+
     /// The τ2 form (15) of every lane.
     pub fn tau2_form(&self) -> Tau2Form {
         self.tau2
@@ -658,12 +653,15 @@ struct Step<'a, 'b> {
     g: &'a mut [Lanes],
     net: Option<&'a mut LaneNet>,
     tau: &'a mut [Lanes],
-    /// The lanes whose inputs passed the checks.
-    ok_in: Mask,
+    /// The active lanes.
+    active: Mask,
 }
 
 /// What [`Step`] found per lane.
 struct StepOut {
+    /// Active, with every input finite and inside the barrier (the single
+    /// run's fused check: `|x1| < k_a`, `|x_d| < k_a`, `x2`, `ẋ_d`, `ẍ_d` finite).
+    ok_in: Mask,
     /// First-step signals `e, z, α, α̇` finite (always with no network).
     sig_ok: Mask,
     /// `τ` finite.
@@ -701,17 +699,29 @@ impl Step<'_, '_> {
             g,
             net,
             tau,
-            ok_in,
+            active,
         } = self;
+        let zero = o.splat(0.0);
+        let inf = o.splat(f64::INFINITY);
+        let mut okm = o.mask(active);
+        for i in 0..n {
+            let ka = o.load(ka[i]);
+            let inside = o.and(o.abs_lt(o.load(x1[i]), ka), o.abs_lt(o.load(r.xd[i]), ka));
+            let fin = o.and(
+                o.abs_lt(o.load(x2[i]), inf),
+                o.and(
+                    o.abs_lt(o.load(r.xd_dot[i]), inf),
+                    o.abs_lt(o.load(r.xd_ddot[i]), inf),
+                ),
+            );
+            okm = o.and(okm, o.and(inside, fin));
+        }
         // Lanes that failed the checks (or are inactive) compute on harmless
         // inputs (x = 0 inside every barrier); their results are dropped.
-        let okm = o.mask(ok_in);
-        let zero = o.splat(0.0);
         let one = o.splat(1.0);
         let half = o.splat(0.5);
         let two = o.splat(2.0);
         let neg_two = o.splat(-2.0);
-        let inf = o.splat(f64::INFINITY);
         let mut v1 = zero;
         let mut sig = okm;
         for i in 0..n {
@@ -810,6 +820,7 @@ impl Step<'_, '_> {
             }
         }
         StepOut {
+            ok_in: o.unmask(okm),
             sig_ok: o.unmask(sig),
             tau_ok: o.unmask(tau_ok),
         }
@@ -1154,30 +1165,9 @@ impl LaneController for IblfLanes {
                 && tau.len() == n,
             "compute: every slice must have length n = {n}"
         );
-        // the single run's fused input check, per lane
-        let mut ok_in = active;
-        for i in 0..n {
-            let ka = self.ka[i];
-            let inside = and(abs_below(x1[i], ka), abs_below(r.xd[i], ka));
-            let fin = and(
-                finite(x2[i]),
-                and(finite(r.xd_dot[i]), finite(r.xd_ddot[i])),
-            );
-            ok_in = and(ok_in, and(inside, fin));
-        }
         *status = [Ok(()); LANES];
-        for l in 0..LANES {
-            if active[l] && !ok_in[l] {
-                status[l] = self.lane_input_error(l, x1, x2, r);
-                // (Ok cannot happen: the per-joint checks fail where the fused one does)
-                ok_in[l] = status[l].is_ok();
-            }
-        }
         if let Some(nn) = &mut self.net {
             nn.pending = false;
-        }
-        if !ok_in.iter().any(|&b| b) {
-            return;
         }
         let out = self.arch.dispatch(Step {
             n,
@@ -1194,9 +1184,21 @@ impl LaneController for IblfLanes {
             g: &mut self.g,
             net: self.net.as_mut(),
             tau,
-            ok_in,
+            active,
         });
-        let StepOut { sig_ok, tau_ok } = out;
+        let StepOut {
+            ok_in,
+            sig_ok,
+            tau_ok,
+        } = out;
+        // the typed errors of the lanes the fused check refused (the per-joint
+        // checks fail where the fused one does)
+        for l in 0..LANES {
+            if active[l] && !ok_in[l] {
+                status[l] = self.lane_input_error(l, x1, x2, r);
+                debug_assert!(status[l].is_err());
+            }
+        }
         if let Some(nn) = &mut self.net {
             // the speculated update holds only if every lane's S′, z are this step's
             nn.pending = all(tau_ok) && self.scheme == AdaptScheme::ExactZoh && !nn.zoh_dt.is_nan();
@@ -1264,6 +1266,13 @@ impl LaneController for IblfLanes {
             "adapt: dt must be finite and >= 0, got {dt}"
         );
         if let Some(nn) = &mut self.net {
+            if nn.pending && dt == nn.zoh_dt && all(active) && self.scheme == AdaptScheme::ExactZoh
+            {
+                // the compute pass's update (see `Adapt`), without a dispatch
+                nn.pending = false;
+                core::mem::swap(&mut nn.w, &mut nn.next);
+                return;
+            }
             self.arch.dispatch(Adapt {
                 nn,
                 scheme: self.scheme,
