@@ -9,9 +9,7 @@
 
 use alloc_count::{CountingAllocator, count_allocations as counted};
 use neurobarrier_control::batch::{IblfLanes, LANES, LaneController, LaneReference, Lanes};
-use neurobarrier_control::{
-    AdaptScheme, ControllerSpec, InputLayout, LawSpec, Network, NetworkSpec, Tau2Form,
-};
+use neurobarrier_control::{AdaptScheme, ControllerSpec, LawSpec, Network, NetworkSpec, Tau2Form};
 use nn::{ConventionalRbf, Dcrbf, GridSpec};
 
 #[global_allocator]

@@ -7,6 +7,9 @@
 //! across its barrier mid-run errors alone; input errors, non-finite
 //! torques and masks; the construction errors.
 
+// Per-joint, per-lane index loops state the layout more plainly than zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use neurobarrier_control::batch::{
     IblfLanes, LANES, LaneBuildError, LaneController, LaneReference, Lanes, Mask,
 };
