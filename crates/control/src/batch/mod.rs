@@ -26,6 +26,8 @@ use crate::controller::{Controller, Reference};
 use crate::error::StepError;
 
 mod iblf;
+mod lane_kernels;
+mod lane_ops;
 pub use iblf::{IblfLanes, LaneBuildError};
 
 /// Runs per group (one AVX2 register of `f64`).
