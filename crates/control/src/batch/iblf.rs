@@ -37,6 +37,14 @@
 //! tests/batch_iblf.rs checks it against four single-run controllers in a
 //! closed loop, every output and weight bit for bit.
 //!
+//! The step is one `pulp` dispatch (AVX2 where the CPU has it, chosen at
+//! construction; [`IblfLanes::use_portable_kernels`] forces the portable
+//! arrays, the same bits): the kernels are in `lane_kernels.rs`, the
+//! four-lane arithmetic in `lane_ops.rs`. The single run is itself four
+//! lanes wide across joints and network rows, so a group step costs about
+//! 0.43 (n = 2) to 0.58 (n = 7) of four single-run steps (benches/batch.rs),
+//! not one quarter.
+//!
 //! # Errors and masks
 //!
 //! An inactive lane (mask `false`) is never read into the state or
