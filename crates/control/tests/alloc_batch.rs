@@ -4,7 +4,8 @@
 //! group steps (`compute` + `adapt`, `adaptive_state`, `diagnostics`) with
 //! the two-level DCRBF (n = 2 and 7, printed and normalised), a three-level
 //! grid and the conventional RBF (nn's regressor lane by lane), no network,
-//! both adaptation schemes, a changing `dt`, masks and the error paths
+//! the iBLF and the log-BLF laws, both adaptation schemes, a changing
+//! `dt`, masks and the error paths
 //! (a lane at its barrier, a NaN input).
 
 use alloc_count::{CountingAllocator, count_allocations as counted};
@@ -117,11 +118,15 @@ fn group_steps_do_not_allocate() {
                     .collect();
                 let mut c = IblfLanes::new([&specs[0], &specs[1], &specs[2], &specs[3]]).unwrap();
                 let kind = net.as_ref().map(Network::kind);
-                assert_eq!(
-                    exercise(&mut c, n),
-                    0,
-                    "n = {n} {kind:?} {tau2:?} {scheme:?}"
-                );
+                let what = format!("n = {n} {kind:?} {tau2:?} {scheme:?}");
+                assert_eq!(exercise(&mut c, n), 0, "iBLF {what}");
+                // the log-BLF baseline on the same network
+                let mut specs = specs;
+                for s in &mut specs {
+                    s.law = LawSpec::LogBlf { kb: vec![1.0; n] };
+                }
+                let mut c = IblfLanes::new([&specs[0], &specs[1], &specs[2], &specs[3]]).unwrap();
+                assert_eq!(exercise(&mut c, n), 0, "log-BLF {what}");
             }
         }
     }

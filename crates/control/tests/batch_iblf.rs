@@ -5,7 +5,8 @@
 //! `Q`/`θ`, initial weights, input scales and states; every torque,
 //! diagnostic, weight and error compared bit for bit. Also: a lane pushed
 //! across its barrier mid-run errors alone; input errors, non-finite
-//! torques and masks; the construction errors.
+//! torques and masks; the construction errors; the log-BLF baseline the
+//! same way.
 
 // Per-joint, per-lane index loops state the layout more plainly than zipped iterators.
 #![allow(clippy::needless_range_loop)]
@@ -270,6 +271,23 @@ fn specs(
 
 const TWO: &[f64] = &[-1.0, 1.0];
 
+/// The four lanes of the paper's controller: printed DCRBF, τ2 of (15), exact ZOH.
+fn paper_specs(n: usize) -> Vec<ControllerSpec> {
+    specs(
+        n,
+        Tau2Form::paper(),
+        DCRBF2,
+        AdaptScheme::ExactZoh,
+        InputLayout::State,
+    )
+}
+
+/// The paper's printed DCRBF (levels {−1, 1}).
+const DCRBF2: Net = Net::Dcrbf {
+    levels: TWO,
+    normalise: false,
+};
+
 /// The paper's 2-link controller (32 DCRBF nodes, τ2 of (15), exact ZOH)
 /// and the Panda's (7 joints, 112 nodes, normalised, smooth τ2): 3000
 /// samples, all four lanes bit for bit, none ending.
@@ -342,10 +360,7 @@ fn other_structures_equal_single_runs_bit_for_bit() {
             InputLayout::State,
         ),
         (
-            Net::Dcrbf {
-                levels: TWO,
-                normalise: false,
-            },
+            DCRBF2,
             Tau2Form::Smooth,
             AdaptScheme::ExplicitEuler,
             InputLayout::Error,
@@ -378,21 +393,59 @@ fn other_structures_equal_single_runs_bit_for_bit() {
     }
 }
 
+/// The four lanes as the log-BLF baseline (error barrier `k_b` per joint
+/// and lane, wide enough for the initial errors).
+fn log_blf(mut specs: Vec<ControllerSpec>) -> Vec<ControllerSpec> {
+    for (l, s) in specs.iter_mut().enumerate() {
+        s.law = LawSpec::LogBlf {
+            kb: (0..s.dof())
+                .map(|i| 0.9 + 0.1 * l as f64 + 0.05 * i as f64)
+                .collect(),
+        };
+    }
+    specs
+}
+
+/// The log-BLF baseline across lanes, with the DCRBF (n = 2 and 7), the
+/// conventional RBF and no network; and a lane pushed across its error
+/// barrier ending alone with the single run's `BarrierReached` (its `ka`
+/// the crossed side `x_d ± k_b`).
+#[test]
+fn log_blf_lanes_equal_single_runs_bit_for_bit() {
+    for (n, net) in [(2, DCRBF2), (7, DCRBF2), (2, Net::Rbf), (2, Net::None)] {
+        let s = log_blf(specs(
+            n,
+            Tau2Form::paper(),
+            net,
+            AdaptScheme::ExactZoh,
+            InputLayout::State,
+        ));
+        let rig = closed_loop(&s, 1500, None);
+        assert_eq!(rig.ended, [None; LANES], "n = {n} {net:?}: no lane ends");
+        assert_eq!(rig.batch.name(), rig.single[0].name());
+    }
+    let s = log_blf(specs(
+        2,
+        Tau2Form::paper(),
+        DCRBF2,
+        AdaptScheme::ExactZoh,
+        InputLayout::State,
+    ));
+    let rig = closed_loop(&s, 1500, Some(1000));
+    assert_eq!([rig.ended[0], rig.ended[1], rig.ended[3]], [None; 3]);
+    assert!(
+        matches!(rig.ended[2], Some((_, StepError::BarrierReached { .. }))),
+        "{:?}",
+        rig.ended[2]
+    );
+}
+
 /// A lane driven across its barrier mid-run ends alone with the single
 /// run's `BarrierReached` (same joint, same values); the other three go on
 /// to the end, still bit for bit.
 #[test]
 fn a_lane_crossing_its_barrier_ends_alone() {
-    let s = specs(
-        2,
-        Tau2Form::paper(),
-        Net::Dcrbf {
-            levels: TWO,
-            normalise: false,
-        },
-        AdaptScheme::ExactZoh,
-        InputLayout::State,
-    );
+    let s = paper_specs(2);
     let rig = closed_loop(&s, 2500, Some(1200));
     for l in [0, 1, 3] {
         assert_eq!(rig.ended[l], None, "lane {l} goes on");
@@ -410,16 +463,7 @@ fn a_lane_crossing_its_barrier_ends_alone() {
 #[test]
 fn input_errors_per_lane_modify_nothing() {
     let n = 2;
-    let s = specs(
-        n,
-        Tau2Form::paper(),
-        Net::Dcrbf {
-            levels: TWO,
-            normalise: false,
-        },
-        AdaptScheme::ExactZoh,
-        InputLayout::State,
-    );
+    let s = paper_specs(n);
     let mut rig = Rig::new(&s);
     rig.step(0, 1e-3, &s, [0.0; LANES]);
     let before = rig.batch.diagnostics().clone();
@@ -633,10 +677,7 @@ fn inactive_lanes_are_untouched() {
 /// Groups the type cannot step are refused with the lane and the reason.
 #[test]
 fn construction_errors_name_the_lane_and_the_setting() {
-    let net = Net::Dcrbf {
-        levels: TWO,
-        normalise: false,
-    };
+    let net = DCRBF2;
     let base = specs(
         2,
         Tau2Form::paper(),
@@ -701,6 +742,15 @@ fn construction_errors_name_the_lane_and_the_setting() {
         })
     ));
     let mut s = base.clone();
+    s[3].law = LawSpec::LogBlf { kb: vec![1.0; 2] };
+    assert_eq!(
+        build(&s),
+        Err(LaneBuildError::Mismatch {
+            lane: 3,
+            what: "law"
+        })
+    );
+    let mut s = base.clone();
     s[0].k2[1] = 0.5;
     assert!(matches!(
         build(&s),
@@ -715,16 +765,7 @@ fn construction_errors_name_the_lane_and_the_setting() {
 #[test]
 fn an_overflowing_first_step_errors_alone() {
     let n = 2;
-    let s = specs(
-        n,
-        Tau2Form::paper(),
-        Net::Dcrbf {
-            levels: TWO,
-            normalise: false,
-        },
-        AdaptScheme::ExactZoh,
-        InputLayout::State,
-    );
+    let s = paper_specs(n);
     let mut rig = Rig::new(&s);
     for k in 0..3 {
         rig.step(k, 1e-3, &s, [0.0; LANES]);

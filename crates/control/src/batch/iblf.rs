@@ -37,6 +37,10 @@
 //! tests/batch_iblf.rs checks it against four single-run controllers in a
 //! closed loop, every output and weight bit for bit.
 //!
+//! The log-BLF baseline ([`LogBlfController`](crate::LogBlfController),
+//! He, Chen & Yin 2016) is covered the same way: `law::plain_first_step`
+//! with its barrier terms per lane (`ln_1p` lane by lane), the same network half.
+//!
 //! The step is one `pulp` dispatch (AVX2 where the CPU has it, chosen at
 //! construction; [`IblfLanes::use_portable_kernels`] forces the portable
 //! arrays, the same bits): the kernels are in `lane_kernels.rs`, the
@@ -74,9 +78,11 @@ use crate::validation::{check_signals_finite, check_step_finite, check_tau};
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum LaneBuildError {
-    /// Lane `lane`'s law is not the iBLF (48) (e.g. `"log_blf"`,
-    /// `"backstepping"` or a custom law): [`IblfLanes`] covers only the iBLF.
-    #[error("lane {lane}: law {kind:?} is not the iBLF law this lane-parallel controller covers")]
+    /// Lane `lane`'s law is neither the iBLF (48) nor the log-BLF baseline
+    /// (e.g. `"backstepping"` or a custom law).
+    #[error(
+        "lane {lane}: law {kind:?} is not one this lane-parallel controller covers (iblf, log_blf)"
+    )]
     UnsupportedLaw {
         /// Lane index (0..4).
         lane: usize,
@@ -84,7 +90,7 @@ pub enum LaneBuildError {
         kind: String,
     },
     /// Lane `lane` does not share the group's structure in `what`
-    /// (`"number of joints"`, `"tau2 form"`, `"input layout"`,
+    /// (`"number of joints"`, `"law"`, `"tau2 form"`, `"input layout"`,
     /// `"adapt scheme"`, `"network"`): lane 0's setting is the group's.
     #[error("lane {lane}: {what} differs from lane 0's (a lane group shares its structure)")]
     Mismatch {
@@ -108,7 +114,9 @@ pub enum LaneBuildError {
 /// barrier `k_a` (rad), `Q_γ`, `θ_γ` and initial weights of (50), input
 /// scale; shared structure: `n`, the τ2 form (15), the input layout
 /// (Fig. 2 / eq. 24), the network (kind, grid, width, normalisation) and
-/// the adaptation scheme. Lane `l`'s results are those of
+/// the adaptation scheme. The same type runs the log-BLF baseline
+/// ([`LogBlfController`](crate::LogBlfController): per-lane error barrier
+/// `k_b`, rad) when the specs say [`LawSpec::LogBlf`]. Lane `l`'s results are those of
 /// `specs[l].build()` bit for bit. Allocation-free after construction.
 #[derive(Debug, Clone)]
 pub struct IblfLanes {
@@ -119,6 +127,8 @@ pub struct IblfLanes {
     k1: Vec<Lanes>,
     k2: Vec<Lanes>,
     ka: Vec<Lanes>,
+    /// The log-BLF baseline's error barrier `k_b` (rad; `None`: the iBLF).
+    kb: Option<Vec<Lanes>>,
     net: Option<LaneNet>,
     diag: LaneDiagnostics,
     /// The diagnostics of the step being computed (swapped or blended into `diag`).
@@ -134,16 +144,22 @@ impl IblfLanes {
     /// The group of the four specs, lane `l` from `specs[l]`.
     ///
     /// # Errors
-    /// [`LaneBuildError::UnsupportedLaw`] if a law is not
-    /// [`LawSpec::Iblf`]; [`LaneBuildError::Config`] if a spec fails
-    /// [`ControllerSpec::check`]; [`LaneBuildError::Mismatch`] if a lane's
-    /// number of joints, τ2 form, input layout, adaptation scheme or
-    /// network structure differs from lane 0's.
+    /// [`LaneBuildError::UnsupportedLaw`] if a law is neither
+    /// [`LawSpec::Iblf`] nor [`LawSpec::LogBlf`]; [`LaneBuildError::Config`]
+    /// if a spec fails [`ControllerSpec::check`]; [`LaneBuildError::Mismatch`]
+    /// if a lane's number of joints, law, τ2 form, input layout, adaptation
+    /// scheme or network structure differs from lane 0's.
     pub fn new(specs: [&ControllerSpec; LANES]) -> Result<Self, LaneBuildError> {
         let s0 = specs[0];
-        let mut tau2 = Tau2Form::paper();
+        // the iBLF with its τ2 form, or the log-BLF baseline (None)
+        let law = |s: &ControllerSpec| match s.law {
+            LawSpec::Iblf { tau2 } => Some(Some(tau2)),
+            LawSpec::LogBlf { .. } => Some(None),
+            _ => None,
+        };
+        let mut tau2 = None;
         for (lane, s) in specs.iter().enumerate() {
-            let LawSpec::Iblf { tau2: t } = s.law else {
+            let Some(t) = law(s) else {
                 return Err(LaneBuildError::UnsupportedLaw {
                     lane,
                     kind: s.law.kind().to_string(),
@@ -157,6 +173,9 @@ impl IblfLanes {
             let mismatch = |what| Err(LaneBuildError::Mismatch { lane, what });
             if s.dof() != s0.dof() {
                 return mismatch("number of joints");
+            }
+            if t.is_some() != tau2.is_some() {
+                return mismatch("law");
             }
             if t != tau2 {
                 return mismatch("tau2 form");
@@ -233,9 +252,18 @@ impl IblfLanes {
         });
         Ok(Self {
             n,
-            tau2,
+            tau2: tau2.unwrap_or(Tau2Form::paper()),
             layout: s0.layout,
             scheme: s0.adapt_scheme,
+            kb: tau2.is_none().then(|| {
+                per_lane(
+                    &|s, i| match &s.law {
+                        LawSpec::LogBlf { kb } => kb[i],
+                        _ => unreachable!("every lane is the log-BLF (checked above)"),
+                    },
+                    n,
+                )
+            }),
             k1: per_lane(&|s, i| s.k1[i], n),
             k2: per_lane(&|s, i| s.k2[i], n),
             ka: per_lane(&|s, i| s.ka[i], n),
@@ -259,7 +287,8 @@ impl IblfLanes {
         self.arch = pulp::Arch::Scalar;
     }
 
-    /// The τ2 form (15) of every lane.
+    /// The τ2 form (15) of every lane (the iBLF; [`Tau2Form::paper`],
+    /// unused, for the log-BLF).
     pub fn tau2_form(&self) -> Tau2Form {
         self.tau2
     }
@@ -311,6 +340,20 @@ impl IblfLanes {
             xd_ddot: e,
         };
         check_step_finite(a, b, &rf)?;
+        if let Some(kb) = &self.kb {
+            // crate::log_blf's barrier on the error, ka = x_d ± k_b on the side crossed
+            for i in 0..n {
+                let (e, kb) = (a[i] - c[i], kb[i][l]);
+                if e.abs() >= kb {
+                    return Err(StepError::BarrierReached {
+                        joint: i,
+                        x1: a[i],
+                        ka: c[i] + kb.copysign(e),
+                    });
+                }
+            }
+            return Ok(());
+        }
         for i in 0..n {
             let ka = self.ka[i][l];
             if a[i].abs() >= ka {
@@ -338,10 +381,11 @@ impl LaneController for IblfLanes {
     }
 
     fn name(&self) -> &'static str {
-        if self.net.is_some() {
-            "iblf"
-        } else {
-            "iblf-no-nn"
+        match (self.kb.is_some(), self.net.is_some()) {
+            (false, true) => "iblf",
+            (false, false) => "iblf-no-nn",
+            (true, true) => "log-blf",
+            (true, false) => "log-blf-no-nn",
         }
     }
 
@@ -373,6 +417,7 @@ impl LaneController for IblfLanes {
         let out = self.arch.dispatch(Step {
             n,
             tau2: self.tau2,
+            kb: self.kb.as_deref(),
             scheme: self.scheme,
             layout: self.layout,
             k1: &self.k1,

@@ -85,6 +85,9 @@ pub(super) fn gather(v: &[Lanes], l: usize, out: &mut [f64]) {
 pub(super) struct Step<'a, 'b> {
     pub(super) n: usize,
     pub(super) tau2: Tau2Form,
+    /// The log-BLF baseline's error barrier `k_b` (rad) per joint and lane
+    /// (`None`: the iBLF, with `tau2`).
+    pub(super) kb: Option<&'a [Lanes]>,
     pub(super) scheme: AdaptScheme,
     pub(super) layout: InputLayout,
     pub(super) k1: &'a [Lanes],
@@ -131,6 +134,7 @@ impl Step<'_, '_> {
         let Self {
             n,
             tau2,
+            kb,
             scheme,
             layout,
             k1,
@@ -149,8 +153,14 @@ impl Step<'_, '_> {
         let inf = o.splat(f64::INFINITY);
         let mut okm = o.mask(active);
         for i in 0..n {
-            let ka = o.load(ka[i]);
-            let inside = o.and(o.abs_lt(o.load(x1[i]), ka), o.abs_lt(o.load(r.xd[i]), ka));
+            let inside = match kb {
+                // the log-BLF: |x1 − x_d| < k_b (false for NaN)
+                Some(kb) => o.abs_lt(o.sub(o.load(x1[i]), o.load(r.xd[i])), o.load(kb[i])),
+                None => {
+                    let ka = o.load(ka[i]);
+                    o.and(o.abs_lt(o.load(x1[i]), ka), o.abs_lt(o.load(r.xd[i]), ka))
+                }
+            };
             let fin = o.and(
                 o.abs_lt(o.load(x2[i]), inf),
                 o.and(
@@ -168,80 +178,116 @@ impl Step<'_, '_> {
         let neg_two = o.splat(-2.0);
         let mut v1 = zero;
         let mut sig = okm;
-        for i in 0..n {
-            let (ka, k1) = (o.load(ka[i]), o.load(k1[i]));
-            let (x1i, xd) = (safe(o, okm, x1[i]), safe(o, okm, r.xd[i]));
-            // JointTerms::inverses / arguments: 1/(k − x_d), 1/(k + x_d); p = −e/a, r = e/b
-            let a = o.sub(ka, xd);
-            let b = o.add(ka, xd);
-            let ia = o.div(one, a);
-            let ib = o.div(one, b);
-            let e = o.sub(x1i, xd);
-            let [lp, hp, phi_p] = log1p_parts4(o, o.mul(o.neg(e), ia));
-            let [lr, hr, phi_r] = log1p_parts4(o, o.mul(e, ib));
-            // JointTerms::from_parts
-            let hk = o.mul(half, ka);
-            let x1e = o.add(e, xd);
-            let kk = o.mul(ka, ka);
-            let gi = o.div(kk, o.mul(o.sub(ka, x1e), o.add(ka, x1e)));
-            let v1i = o.mul(hk, o.add(o.mul(a, hp), o.mul(b, hr)));
-            let rho = o.mul(hk, o.add(o.mul(lp, ia), o.mul(lr, ib)));
-            let (ia2, ib2) = (o.mul(ia, ia), o.mul(ib, ib));
-            let lead = o.mul(o.mul(o.mul(o.mul(two, ka), xd), ia2), ib2);
-            let tail = o.add(o.mul(o.mul(phi_r, ib2), ib), o.mul(o.mul(phi_p, ia2), ia));
-            let drho_de = o.mul(hk, o.add(lead, o.mul(e, tail)));
-            let e2xd = o.add(e, o.mul(two, xd));
-            let drho_dxd = o.mul(o.mul(o.mul(e2xd, gi), ia), ib);
-            // virtual_control_from_terms (11) and α̇
-            let x2i = safe(o, okm, x2[i]);
-            let xd_dot = safe(o, okm, r.xd_dot[i]);
-            let xd_ddot = safe(o, okm, r.xd_ddot[i]);
-            let e_dot = o.sub(x2i, xd_dot);
-            let q = o.div(o.mul(o.sub(ka, x1i), o.add(ka, x1i)), kk);
-            let q_dot = o.div(o.mul(o.mul(neg_two, x1i), x2i), kk);
-            let rho_dot = o.add(o.mul(drho_de, e_dot), o.mul(drho_dxd, xd_dot));
-            let nk1 = o.neg(k1);
-            let alpha = o.add(o.mul(nk1, e), o.mul(o.mul(q, xd_dot), rho));
-            let alpha_dot = o.add(
-                o.add(o.mul(nk1, e_dot), o.mul(o.mul(xd_ddot, q), rho)),
-                o.mul(xd_dot, o.add(o.mul(q_dot, rho), o.mul(q, rho_dot))),
-            );
-            let z = o.sub(x2i, alpha);
-            v1 = o.add(v1, v1i);
-            d.e[i] = o.store(e);
-            d.alpha[i] = o.store(alpha);
-            d.alpha_dot[i] = o.store(alpha_dot);
-            d.z[i] = o.store(z);
-            g[i] = o.store(gi);
-            if net.is_some() {
-                let f = o.and(
-                    o.and(o.abs_lt(e, inf), o.abs_lt(z, inf)),
-                    o.and(o.abs_lt(alpha, inf), o.abs_lt(alpha_dot, inf)),
+        if let Some(kb) = kb {
+            // the log-BLF baseline (He, Chen & Yin 2016; crate::log_blf):
+            // `law::plain_first_step` with V1_i = −½ ln(1 − e²/k_b²) and the
+            // coupling e/(k_b² − e²), per lane
+            let neg_half = o.splat(-0.5);
+            for i in 0..n {
+                let (k1, kb) = (o.load(k1[i]), o.load(kb[i]));
+                let (x1i, xd) = (safe(o, okm, x1[i]), safe(o, okm, r.xd[i]));
+                let x2i = safe(o, okm, x2[i]);
+                let xd_dot = safe(o, okm, r.xd_dot[i]);
+                let xd_ddot = safe(o, okm, r.xd_ddot[i]);
+                let e = o.sub(x1i, xd);
+                let alpha = o.sub(xd_dot, o.mul(k1, e));
+                let alpha_dot = o.sub(xd_ddot, o.mul(k1, o.sub(x2i, xd_dot)));
+                let z = o.sub(x2i, alpha);
+                let arg = o.store(o.div(o.neg(o.mul(e, e)), o.mul(kb, kb)));
+                let l = o.load(arg.map(math::ln_1p));
+                let v = o.mul(neg_half, l);
+                let c = o.div(e, o.mul(o.sub(kb, e), o.add(kb, e)));
+                v1 = o.add(v1, v);
+                d.e[i] = o.store(e);
+                d.alpha[i] = o.store(alpha);
+                d.alpha_dot[i] = o.store(alpha_dot);
+                d.z[i] = o.store(z);
+                d.tau2[i] = o.store(o.sub(o.neg(c), o.mul(o.load(k2[i]), z)));
+                if net.is_some() {
+                    let f = o.and(
+                        o.and(o.abs_lt(e, inf), o.abs_lt(z, inf)),
+                        o.and(o.abs_lt(alpha, inf), o.abs_lt(alpha_dot, inf)),
+                    );
+                    sig = o.and(sig, f);
+                }
+            }
+            d.v1 = o.store(v1);
+        } else {
+            for i in 0..n {
+                let (ka, k1) = (o.load(ka[i]), o.load(k1[i]));
+                let (x1i, xd) = (safe(o, okm, x1[i]), safe(o, okm, r.xd[i]));
+                // JointTerms::inverses / arguments: 1/(k − x_d), 1/(k + x_d); p = −e/a, r = e/b
+                let a = o.sub(ka, xd);
+                let b = o.add(ka, xd);
+                let ia = o.div(one, a);
+                let ib = o.div(one, b);
+                let e = o.sub(x1i, xd);
+                let [lp, hp, phi_p] = log1p_parts4(o, o.mul(o.neg(e), ia));
+                let [lr, hr, phi_r] = log1p_parts4(o, o.mul(e, ib));
+                // JointTerms::from_parts
+                let hk = o.mul(half, ka);
+                let x1e = o.add(e, xd);
+                let kk = o.mul(ka, ka);
+                let gi = o.div(kk, o.mul(o.sub(ka, x1e), o.add(ka, x1e)));
+                let v1i = o.mul(hk, o.add(o.mul(a, hp), o.mul(b, hr)));
+                let rho = o.mul(hk, o.add(o.mul(lp, ia), o.mul(lr, ib)));
+                let (ia2, ib2) = (o.mul(ia, ia), o.mul(ib, ib));
+                let lead = o.mul(o.mul(o.mul(o.mul(two, ka), xd), ia2), ib2);
+                let tail = o.add(o.mul(o.mul(phi_r, ib2), ib), o.mul(o.mul(phi_p, ia2), ia));
+                let drho_de = o.mul(hk, o.add(lead, o.mul(e, tail)));
+                let e2xd = o.add(e, o.mul(two, xd));
+                let drho_dxd = o.mul(o.mul(o.mul(e2xd, gi), ia), ib);
+                // virtual_control_from_terms (11) and α̇
+                let x2i = safe(o, okm, x2[i]);
+                let xd_dot = safe(o, okm, r.xd_dot[i]);
+                let xd_ddot = safe(o, okm, r.xd_ddot[i]);
+                let e_dot = o.sub(x2i, xd_dot);
+                let q = o.div(o.mul(o.sub(ka, x1i), o.add(ka, x1i)), kk);
+                let q_dot = o.div(o.mul(o.mul(neg_two, x1i), x2i), kk);
+                let rho_dot = o.add(o.mul(drho_de, e_dot), o.mul(drho_dxd, xd_dot));
+                let nk1 = o.neg(k1);
+                let alpha = o.add(o.mul(nk1, e), o.mul(o.mul(q, xd_dot), rho));
+                let alpha_dot = o.add(
+                    o.add(o.mul(nk1, e_dot), o.mul(o.mul(xd_ddot, q), rho)),
+                    o.mul(xd_dot, o.add(o.mul(q_dot, rho), o.mul(q, rho_dot))),
                 );
-                sig = o.and(sig, f);
-            }
-        }
-        d.v1 = o.store(v1);
-        // τ2 (15) or the smooth form (erratum 5)
-        match tau2 {
-            Tau2Form::Smooth => {
-                for i in 0..n {
-                    let (gi, e, z) = (o.load(g[i]), o.load(d.e[i]), o.load(d.z[i]));
-                    d.tau2[i] = o.store(o.sub(o.mul(o.neg(gi), e), o.mul(o.load(k2[i]), z)));
+                let z = o.sub(x2i, alpha);
+                v1 = o.add(v1, v1i);
+                d.e[i] = o.store(e);
+                d.alpha[i] = o.store(alpha);
+                d.alpha_dot[i] = o.store(alpha_dot);
+                d.z[i] = o.store(z);
+                g[i] = o.store(gi);
+                if net.is_some() {
+                    let f = o.and(
+                        o.and(o.abs_lt(e, inf), o.abs_lt(z, inf)),
+                        o.and(o.abs_lt(alpha, inf), o.abs_lt(alpha_dot, inf)),
+                    );
+                    sig = o.and(sig, f);
                 }
             }
-            Tau2Form::MoorePenrose { z_threshold } => {
-                let (mut zz, mut cross) = (zero, zero);
-                for i in 0..n {
-                    let (gi, e, z) = (o.load(g[i]), o.load(d.e[i]), o.load(d.z[i]));
-                    zz = o.add(zz, o.mul(z, z));
-                    cross = o.add(cross, o.mul(o.mul(gi, e), z));
+            d.v1 = o.store(v1);
+            // τ2 (15) or the smooth form (erratum 5)
+            match tau2 {
+                Tau2Form::Smooth => {
+                    for i in 0..n {
+                        let (gi, e, z) = (o.load(g[i]), o.load(d.e[i]), o.load(d.z[i]));
+                        d.tau2[i] = o.store(o.sub(o.mul(o.neg(gi), e), o.mul(o.load(k2[i]), z)));
+                    }
                 }
-                let big = o.lt(o.splat(z_threshold), o.sqrt(zz));
-                let c = o.select(big, o.div(cross, zz), zero);
-                for i in 0..n {
-                    let z = o.load(d.z[i]);
-                    d.tau2[i] = o.store(o.sub(o.mul(o.neg(c), z), o.mul(o.load(k2[i]), z)));
+                Tau2Form::MoorePenrose { z_threshold } => {
+                    let (mut zz, mut cross) = (zero, zero);
+                    for i in 0..n {
+                        let (gi, e, z) = (o.load(g[i]), o.load(d.e[i]), o.load(d.z[i]));
+                        zz = o.add(zz, o.mul(z, z));
+                        cross = o.add(cross, o.mul(o.mul(gi, e), z));
+                    }
+                    let big = o.lt(o.splat(z_threshold), o.sqrt(zz));
+                    let c = o.select(big, o.div(cross, zz), zero);
+                    for i in 0..n {
+                        let z = o.load(d.z[i]);
+                        d.tau2[i] = o.store(o.sub(o.mul(o.neg(c), z), o.mul(o.load(k2[i]), z)));
+                    }
                 }
             }
         }
