@@ -8,6 +8,7 @@ mod energy;
 mod error;
 mod jacobian;
 mod kinematics;
+pub mod lanes;
 mod loader;
 mod mimic;
 mod model;
@@ -33,6 +34,7 @@ pub use error::ModelError;
 pub use fileio::read as input;
 pub use jacobian::{ReferenceFrame, frame_jacobian, frame_jacobian_in};
 pub use kinematics::forward_kinematics;
+pub use lanes::{Backend, LaneData, LaneModel, LaneModelError, aba_lanes, gravity_lanes};
 pub use model::{
     DEFAULT_MAX_DOF, DEFAULT_MAX_XML_DEPTH, JointInfo, JointKind, JointLimits, LinkId, LoadOptions,
     MAX_GRAVITY, MAX_INERTIA, MAX_LENGTH, MAX_MASS, MimicJoint, Model, Payload,

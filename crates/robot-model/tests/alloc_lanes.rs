@@ -1,0 +1,60 @@
+//! Proves that the lane-parallel ABA and gravity allocate nothing once `LaneData` exists,
+//! with both kernels (AVX2 where the CPU has it, and the portable one): the counting global
+//! allocator of `neurobarrier-alloc-count` counts this thread's allocations.
+
+mod common;
+
+use alloc_count::{Counting, CountingAllocator};
+use neurobarrier_robot_model::lanes::Lanes;
+use neurobarrier_robot_model::{
+    Backend, LaneData, LaneModel, LoadOptions, Model, aba_lanes, gravity_lanes,
+};
+
+#[global_allocator]
+static GLOBAL: CountingAllocator = CountingAllocator;
+
+#[test]
+fn the_counter_sees_allocations() {
+    let counting = Counting::arm();
+    let v: Vec<u64> = std::hint::black_box(Vec::with_capacity(16));
+    assert!(v.capacity() >= 16);
+    assert_eq!(counting.count(), 1, "Vec::with_capacity is one allocation");
+}
+
+#[test]
+fn lane_kernels_allocate_nothing_after_lane_data_new() {
+    let panda = Model::from_urdf_file(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/panda/panda.urdf"),
+        &LoadOptions::default(),
+    )
+    .unwrap();
+    let two = common::two_link();
+    for model in [panda, two] {
+        let n = model.nv();
+        let lm = LaneModel::new([&model; 4]).unwrap();
+        let link = model.link_at(model.num_links() - 1).unwrap();
+        let mut r = common::rng(3);
+        let x = |r: &mut _| -> Vec<Lanes> {
+            let v = common::random_vec(r, 4 * n, 1.0);
+            (0..n)
+                .map(|i| std::array::from_fn(|l| v[4 * i + l]))
+                .collect()
+        };
+        let (q, v, tau) = (x(&mut r), x(&mut r), x(&mut r));
+        let f = [[1.0; 4], [-2.0; 4], [3.0; 4]];
+        for backend in [Backend::Auto, Backend::Portable] {
+            let mut data = LaneData::with_backend(&lm, backend);
+            let counting = Counting::arm();
+            let mut sink = 0.0;
+            for _ in 0..3 {
+                sink += aba_lanes(&lm, &mut data, &q, &v, &tau, Some((link, &f)))[0][0];
+                sink += aba_lanes(&lm, &mut data, &q, &v, &tau, None)[0][1];
+                sink += gravity_lanes(&lm, &mut data, &q)[0][2];
+            }
+            let allocations = counting.count();
+            drop(counting);
+            assert!(sink.is_finite());
+            assert_eq!(allocations, 0, "{backend:?}: {allocations} allocations");
+        }
+    }
+}
