@@ -93,6 +93,23 @@ impl RigidBodyPlant {
         &self.force
     }
 
+    /// The link the disturbance force acts on (`None`: no external force).
+    pub fn link(&self) -> Option<LinkId> {
+        self.link
+    }
+
+    /// The friction-like torque, if on.
+    pub fn friction(&self) -> Option<&Friction> {
+        self.friction.as_ref()
+    }
+
+    /// The pieces [`new`](Self::new) took: the model, the disturbance link, the force (with
+    /// its generator and held noise as they are now) and the friction; e.g. for
+    /// [`LaneRigidBodyPlant::from_plants`](crate::batch::LaneRigidBodyPlant::from_plants).
+    pub fn into_parts(self) -> (Arc<Model>, Option<LinkId>, Force, Option<Friction>) {
+        (self.model, self.link, self.force, self.friction)
+    }
+
     /// `out = Jᵀ(q) f` (N·m), `J` the world-aligned linear rows at the
     /// disturbance link; zeros without a link.
     pub fn jt_f(&mut self, q: &[f64], f: [f64; 3], out: &mut [f64]) {

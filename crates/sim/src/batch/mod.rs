@@ -4,5 +4,7 @@
 //! ([`LanePlant`]); the controller side is `control::batch`.
 
 pub mod plant;
+pub mod rigid_lanes;
 
 pub use plant::{LanePlant, PerLanePlant};
+pub use rigid_lanes::{LanePlantError, LaneRigidBodyPlant};

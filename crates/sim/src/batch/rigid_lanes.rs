@@ -1,0 +1,391 @@
+//! [`LaneRigidBodyPlant`]: four [`RigidBodyPlant`]s of one structure integrated by RK4 in
+//! lockstep, their dynamics evaluated by robot-model's lane-parallel ABA
+//! ([`robot_model::aba_lanes`]), so that a group of four runs' plant step costs about one
+//! run's. The lane-parallel `Integrated<RigidBodyPlant>`.
+//!
+//! Per lane it integrates the plant of eqs (1)–(2),
+//! `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ − Jᵀ(q) f(t) − τ_f(q̇)`, exactly as
+//! [`Integrated`](crate::Integrated)`<`[`RigidBodyPlant`]`>` does: the same classical RK4
+//! stages and stage times at the step `dt`, `period/dt` steps per period with `τ` held, the
+//! disturbance `f(t)` of each lane's own [`Force`] (its held noise drawn at
+//! [`LanePlant::sample`], the value at `t + h/2` shared by the two middle stages) entering
+//! the ABA as the wrench `[−f; 0]` at the disturbance link's origin, and each lane's own
+//! [`Friction`] (`b ⊙ q̇ + c ⊙ tanh(q̇/v_s)`, the same `tanh` bits). Only the ABA's operation
+//! order differs from the single-run plant, so a lane equals
+//! `PerLanePlant<Integrated<RigidBodyPlant>>` to rounding, not bit for bit:
+//! `tests/batch_plant.rs` checks the states over 2000 steps of 1 ms of a closed loop on the
+//! 2-link arm and the Panda (with per-lane payloads, forces, noise and friction).
+//!
+//! An inactive lane's state is never written (its derivative is evaluated with the others,
+//! in the same registers, and discarded).
+
+use std::sync::Arc;
+
+use control::batch::{LANES, Lanes, Mask};
+use robot_model::lanes::{LaneData, LaneModel, LaneModelError, aba_lanes, gravity_lanes};
+use robot_model::{LinkId, Model};
+
+use crate::batch::plant::LanePlant;
+use crate::disturbance::{Force, Friction};
+use crate::error::SimError;
+use crate::integrator::substeps;
+use crate::rigid_body::RigidBodyPlant;
+
+/// Why four plants cannot be one [`LaneRigidBodyPlant`].
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LanePlantError {
+    /// The four models do not share a structure (or one has mimic joints).
+    #[error(transparent)]
+    Model(#[from] LaneModelError),
+    /// Two lanes apply their disturbance force at different links.
+    #[error(
+        "lane plants: lane {lane} applies its disturbance force at link {got}, lane {first_lane} at {expected}"
+    )]
+    Link {
+        /// The first lane with a link.
+        first_lane: usize,
+        /// Its link name.
+        expected: String,
+        /// The lane that differs.
+        lane: usize,
+        /// That lane's link name.
+        got: String,
+    },
+    /// A lane's friction has coefficient vectors of another length than n.
+    #[error(
+        "lane plants: lane {lane}'s friction has {got} {what} coefficients, the plant has n = {n} joints"
+    )]
+    Friction {
+        /// The lane.
+        lane: usize,
+        /// `viscous` or `coulomb`.
+        what: &'static str,
+        /// Its length.
+        got: usize,
+        /// The plant's n.
+        n: usize,
+    },
+    /// The integration step is not finite and > 0.
+    #[error("lane plants: dt = {0} s must be finite and > 0")]
+    Dt(f64),
+}
+
+/// The friction of the lanes, per joint and lane; a lane without friction has `on = false`.
+#[derive(Debug, Clone)]
+struct LaneFriction {
+    viscous: Vec<Lanes>,
+    coulomb: Vec<Lanes>,
+    /// `1 / v_s` (s/rad), computed as the single-run `Friction::torque` does.
+    inv_vs: Lanes,
+    on: Mask,
+}
+
+/// The parts of one lane's plant: its model, the link its disturbance force acts on (`None`:
+/// none), the force and the friction (as [`RigidBodyPlant::new`] takes them).
+pub type LaneParts = (Arc<Model>, Option<LinkId>, Force, Option<Friction>);
+
+/// Four rigid-body plants of one structure (the same URDF tree; masses, inertias, payloads,
+/// placements, forces, noise seeds and friction per lane), integrated by RK4 at `dt` in
+/// lockstep: the lane-parallel [`Integrated`](crate::Integrated)`<`[`RigidBodyPlant`]`>`.
+/// State per joint and lane, `x1` (rad) and `x2` (rad/s). Allocation-free after
+/// construction.
+#[derive(Debug)]
+pub struct LaneRigidBodyPlant {
+    models: [Arc<Model>; LANES],
+    lane_model: LaneModel,
+    data: LaneData,
+    n: usize,
+    dt: f64,
+    /// The disturbance link (shared), `None` when no lane has one.
+    link: Option<LinkId>,
+    /// Which lanes have a disturbance link (the others get `f = 0`).
+    has_force: Mask,
+    forces: [Force; LANES],
+    friction: Option<LaneFriction>,
+    /// `[x1; x2]`, per joint and lane (2n).
+    y: Vec<Lanes>,
+    /// RK4 stages (2n each) and the stage state.
+    k: [Vec<Lanes>; 4],
+    tmp: Vec<Lanes>,
+    /// `τ − τ_f(q̇)` (n).
+    tau_eff: Vec<Lanes>,
+    /// `(t, −f(t))` of the last force evaluation, cleared at each sample.
+    last_force: Option<(f64, [Lanes; 3])>,
+}
+
+impl LaneRigidBodyPlant {
+    /// The lane-parallel plant of four single-run plants (lane `l` from `plants[l]`: its
+    /// model, disturbance link, force with its generator state, friction), integrated at
+    /// `dt` (s), the step [`Scenario::dt`](crate::Scenario::dt) gives their
+    /// `Integrated` plants. The state starts at 0 (set it with [`LanePlant::set_state`]).
+    ///
+    /// # Errors
+    /// [`LanePlantError`] when the models differ in structure
+    /// ([`LaneModelError`], also for mimic joints), the disturbance links differ, a
+    /// friction has the wrong length, or `dt` is not finite and > 0.
+    pub fn from_plants(plants: [RigidBodyPlant; LANES], dt: f64) -> Result<Self, LanePlantError> {
+        Self::from_parts(plants.map(RigidBodyPlant::into_parts), dt)
+    }
+
+    /// As [`from_plants`](Self::from_plants), from each lane's [`LaneParts`]. Lanes without
+    /// a disturbance link (`None`) feel no force; the others must name the same link.
+    ///
+    /// # Errors
+    /// As [`from_plants`](Self::from_plants).
+    pub fn from_parts(parts: [LaneParts; LANES], dt: f64) -> Result<Self, LanePlantError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(LanePlantError::Dt(dt));
+        }
+        let [p0, p1, p2, p3] = parts;
+        let models = [p0.0, p1.0, p2.0, p3.0];
+        let links = [p0.1, p1.1, p2.1, p3.1];
+        let forces = [p0.2, p1.2, p2.2, p3.2];
+        let frictions = [p0.3, p1.3, p2.3, p3.3];
+        let lane_model = LaneModel::new(std::array::from_fn(|l| &*models[l]))?;
+        let n = lane_model.nv();
+        let mut link: Option<(usize, LinkId)> = None;
+        for (lane, lk) in links.iter().enumerate() {
+            if let Some(lk) = *lk {
+                match link {
+                    None => link = Some((lane, lk)),
+                    Some((first, l0)) if l0 != lk => {
+                        return Err(LanePlantError::Link {
+                            first_lane: first,
+                            expected: models[first].link_name(l0).to_owned(),
+                            lane,
+                            got: models[lane].link_name(lk).to_owned(),
+                        });
+                    }
+                    Some(_) => {}
+                }
+            }
+        }
+        for (lane, f) in frictions.iter().enumerate() {
+            if let Some(f) = f {
+                for (what, got) in [("viscous", f.viscous.len()), ("coulomb", f.coulomb.len())] {
+                    if got != n {
+                        return Err(LanePlantError::Friction { lane, what, got, n });
+                    }
+                }
+            }
+        }
+        let friction = frictions.iter().any(Option::is_some).then(|| {
+            let get = |l: usize, i: usize, c: bool| {
+                frictions[l]
+                    .as_ref()
+                    .map_or(0.0, |f| if c { f.coulomb[i] } else { f.viscous[i] })
+            };
+            LaneFriction {
+                viscous: (0..n)
+                    .map(|i| std::array::from_fn(|l| get(l, i, false)))
+                    .collect(),
+                coulomb: (0..n)
+                    .map(|i| std::array::from_fn(|l| get(l, i, true)))
+                    .collect(),
+                inv_vs: std::array::from_fn(|l| {
+                    frictions[l]
+                        .as_ref()
+                        .map_or(0.0, |f| 1.0 / f.smoothing_velocity)
+                }),
+                on: std::array::from_fn(|l| frictions[l].is_some()),
+            }
+        });
+        let data = LaneData::new(&lane_model);
+        let z = vec![[0.0; LANES]; 2 * n];
+        Ok(Self {
+            models,
+            lane_model,
+            data,
+            n,
+            dt,
+            link: link.map(|(_, l)| l),
+            has_force: links.map(|l| l.is_some()),
+            forces,
+            friction,
+            y: z.clone(),
+            k: [z.clone(), z.clone(), z.clone(), z.clone()],
+            tmp: z,
+            tau_eff: vec![[0.0; LANES]; n],
+            last_force: None,
+        })
+    }
+
+    /// The integration step `dt` (s).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Lane `lane`'s model.
+    pub fn model(&self, lane: usize) -> &Model {
+        &self.models[lane]
+    }
+
+    /// The packed models the lane ABA runs on.
+    pub fn lane_model(&self) -> &LaneModel {
+        &self.lane_model
+    }
+
+    /// Lane `lane`'s disturbance force.
+    pub fn force(&self, lane: usize) -> &Force {
+        &self.forces[lane]
+    }
+
+    /// Lane `lane`'s disturbance force, mutable (clears the cached force value).
+    pub fn force_mut(&mut self, lane: usize) -> &mut Force {
+        self.last_force = None;
+        &mut self.forces[lane]
+    }
+
+    /// `−f(t)` per axis and lane (N, world axes), cached for the repeated stage time.
+    fn neg_force(&mut self, t: f64) -> [Lanes; 3] {
+        if let Some((tl, f)) = self.last_force
+            && tl == t
+        {
+            return f;
+        }
+        let mut f = [[0.0; LANES]; 3];
+        for (l, force) in self.forces.iter().enumerate() {
+            if self.has_force[l] {
+                let v = force.at(t);
+                for a in 0..3 {
+                    f[a][l] = -v[a];
+                }
+            }
+        }
+        self.last_force = Some((t, f));
+        f
+    }
+
+    /// `ẏ = [q̇; q̈]` for the stage state `y` (2n) at time `t` into stage `k` (the
+    /// single-run `RigidBodyPlant::derivative` per lane).
+    fn derivative(&mut self, t: f64, from_tmp: bool, k: usize, tau: &[Lanes]) {
+        let n = self.n;
+        let f = self.link.map(|_| self.neg_force(t));
+        let y = if from_tmp { &self.tmp } else { &self.y };
+        let (q, v) = y.split_at(n);
+        match &self.friction {
+            Some(fr) => {
+                for i in 0..n {
+                    let arg: Lanes = std::array::from_fn(|l| v[i][l] * fr.inv_vs[l]);
+                    let th = lanes::tanh_lanes(arg);
+                    for l in 0..LANES {
+                        self.tau_eff[i][l] = if fr.on[l] {
+                            tau[i][l] - (fr.viscous[i][l] * v[i][l] + fr.coulomb[i][l] * th[l])
+                        } else {
+                            tau[i][l]
+                        };
+                    }
+                }
+            }
+            None => self.tau_eff.copy_from_slice(tau),
+        }
+        let fext = self.link.zip(f.as_ref());
+        let qdd = aba_lanes(&self.lane_model, &mut self.data, q, v, &self.tau_eff, fext);
+        let dy = &mut self.k[k];
+        dy[..n].copy_from_slice(v);
+        dy[n..].copy_from_slice(qdd);
+    }
+
+    /// `tmp = y + h·k_k`.
+    fn stage_state(&mut self, k: usize, h: f64) {
+        for ((t, y), kk) in self.tmp.iter_mut().zip(&self.y).zip(&self.k[k]) {
+            *t = std::array::from_fn(|l| y[l] + h * kk[l]);
+        }
+    }
+
+    /// One RK4 step from `t` by `h` of the active lanes (`Rk4::step`'s arithmetic).
+    fn rk4_step(&mut self, active: Mask, t: f64, h: f64, tau: &[Lanes]) {
+        let half = 0.5 * h;
+        self.derivative(t, false, 0, tau);
+        self.stage_state(0, half);
+        self.derivative(t + half, true, 1, tau);
+        self.stage_state(1, half);
+        self.derivative(t + half, true, 2, tau);
+        self.stage_state(2, h);
+        self.derivative(t + h, true, 3, tau);
+        let sixth = h / 6.0;
+        let [k1, k2, k3, k4] = &self.k;
+        for (i, y) in self.y.iter_mut().enumerate() {
+            for l in 0..LANES {
+                if active[l] {
+                    y[l] += sixth * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l]);
+                }
+            }
+        }
+    }
+}
+
+impl LanePlant for LaneRigidBodyPlant {
+    fn dof(&self) -> usize {
+        self.n
+    }
+
+    fn x1(&self) -> &[Lanes] {
+        &self.y[..self.n]
+    }
+
+    fn x2(&self) -> &[Lanes] {
+        &self.y[self.n..]
+    }
+
+    #[track_caller]
+    fn set_state(&mut self, lane: usize, x1: &[f64], x2: &[f64]) {
+        let n = self.n;
+        assert!(
+            x1.len() == n && x2.len() == n,
+            "lane plant state sizes (n = {n})"
+        );
+        for i in 0..n {
+            self.y[i][lane] = x1[i];
+            self.y[n + i][lane] = x2[i];
+        }
+    }
+
+    /// Draws each active lane's held disturbance noise (`RigidBodyPlant`'s sample).
+    fn sample(&mut self, active: Mask, _t: f64) {
+        self.last_force = None;
+        for (f, on) in self.forces.iter_mut().zip(active) {
+            if on {
+                f.sample_noise();
+            }
+        }
+    }
+
+    fn check_period(&self, period: f64) -> Result<(), SimError> {
+        match substeps(period, self.dt) {
+            Some(_) => Ok(()),
+            None => Err(SimError::Option {
+                what: "controller_period",
+                value: period.to_string(),
+                reason: "must be an integer multiple (≥ 1) of the plant's dt",
+            }),
+        }
+    }
+
+    #[track_caller]
+    fn advance(&mut self, active: Mask, t: f64, period: f64, tau: &[Lanes]) {
+        assert!(tau.len() == self.n, "lane plant torque size");
+        if !active.iter().any(|&a| a) {
+            return;
+        }
+        let steps = substeps(period, self.dt)
+            .unwrap_or_else(|| ((period / self.dt).round() as usize).max(1));
+        for s in 0..steps {
+            let ts = t + s as f64 * self.dt;
+            self.rk4_step(active, ts, self.dt, tau);
+        }
+    }
+
+    /// robot-model's lane-parallel gravity on each lane's model (payload included).
+    fn gravity(&mut self, active: Mask, q: &[Lanes], out: &mut [Lanes]) -> bool {
+        let g = gravity_lanes(&self.lane_model, &mut self.data, q);
+        for (o, g) in out.iter_mut().zip(g) {
+            for l in 0..LANES {
+                if active[l] {
+                    o[l] = g[l];
+                }
+            }
+        }
+        true
+    }
+}
