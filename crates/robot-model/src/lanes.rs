@@ -24,7 +24,8 @@
 //! lane's model to rounding, not bit for bit: `tests/lanes.rs` checks
 //! `|q̈_lane − q̈_single| ≤ 1e-12 · (1 + ‖q̈_single‖∞)` on the 2-link arm, the Panda and UR5
 //! with random states, torques, forces and per-lane payloads. The sines and cosines are
-//! std's per lane, as the single-run code's.
+//! a vectorised Cody–Waite reduction and fdlibm's kernel polynomials, within
+//! 2 ulp of std's (the single-run code's).
 //!
 //! Mimic joints are not supported (the single-run code solves those models by a dense
 //! Cholesky factorisation, not the ABA): [`LaneModel::new`] refuses them.
@@ -429,19 +430,19 @@ impl Ops for Portable {
     }
     #[inline(always)]
     fn add(self, a: Lanes, b: Lanes) -> Lanes {
-        std::array::from_fn(|l| a[l] + b[l])
+        [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]]
     }
     #[inline(always)]
     fn sub(self, a: Lanes, b: Lanes) -> Lanes {
-        std::array::from_fn(|l| a[l] - b[l])
+        [a[0] - b[0], a[1] - b[1], a[2] - b[2], a[3] - b[3]]
     }
     #[inline(always)]
     fn mul(self, a: Lanes, b: Lanes) -> Lanes {
-        std::array::from_fn(|l| a[l] * b[l])
+        [a[0] * b[0], a[1] * b[1], a[2] * b[2], a[3] * b[3]]
     }
     #[inline(always)]
     fn div(self, a: Lanes, b: Lanes) -> Lanes {
-        std::array::from_fn(|l| a[l] / b[l])
+        [a[0] / b[0], a[1] / b[1], a[2] / b[2], a[3] / b[3]]
     }
     #[inline(always)]
     fn load(self, x: Lanes) -> Lanes {
@@ -492,6 +493,19 @@ mod avx2 {
     }
 }
 
+/// `[e(0), e(1), …, e(n − 1)]` of lane vectors by a loop, not `std::array::from_fn`: a
+/// closure would be compiled outside the AVX2 target-feature context of the kernel (every
+/// lane operation in it a call).
+macro_rules! arr {
+    ($o:expr, $n:expr, |$k:ident| $e:expr) => {{
+        let mut out = [L($o, $o.splat(0.0)); $n];
+        for $k in 0..$n {
+            out[$k] = $e;
+        }
+        out
+    }};
+}
+
 /// One lane vector with its operations, so the kernel reads as arithmetic.
 #[derive(Clone, Copy)]
 struct L<O: Ops>(O, O::V);
@@ -527,12 +541,20 @@ impl<O: Ops> core::ops::Div for L<O> {
 
 #[inline(always)]
 fn ld<O: Ops, const K: usize>(o: O, x: &[Lanes; K]) -> [L<O>; K] {
-    std::array::from_fn(|k| L(o, o.load(x[k])))
+    let mut out = [L(o, o.splat(0.0)); K];
+    for k in 0..K {
+        out[k] = L(o, o.load(x[k]));
+    }
+    out
 }
 
 #[inline(always)]
 fn st<O: Ops, const K: usize>(x: &[L<O>; K]) -> [Lanes; K] {
-    std::array::from_fn(|k| x[k].0.store(x[k].1))
+    let mut out = [[0.0; LANES]; K];
+    for k in 0..K {
+        out[k] = x[k].0.store(x[k].1);
+    }
+    out
 }
 
 #[inline(always)]
@@ -572,27 +594,96 @@ fn join<O: Ops>(a: [L<O>; 3], b: [L<O>; 3]) -> [L<O>; 6] {
 /// `R x` for a row-major 3 × 3 `R`.
 #[inline(always)]
 fn mat_vec<O: Ops>(r: &[L<O>; 9], x: &[L<O>; 3]) -> [L<O>; 3] {
-    std::array::from_fn(|a| r[3 * a] * x[0] + r[3 * a + 1] * x[1] + r[3 * a + 2] * x[2])
+    let o = r[0].0;
+    arr!(o, 3, |a| r[3 * a] * x[0]
+        + r[3 * a + 1] * x[1]
+        + r[3 * a + 2] * x[2])
 }
 
 /// Symmetric packed 6 × 6 times a 6-vector.
 #[inline(always)]
 fn sym_vec<O: Ops>(m: &[L<O>; 21], x: &[L<O>; 6]) -> [L<O>; 6] {
-    std::array::from_fn(|r| {
+    let o = m[0].0;
+    arr!(o, 6, |r| {
         (m[s6(r, 0)] * x[0] + m[s6(r, 1)] * x[1] + m[s6(r, 2)] * x[2])
             + (m[s6(r, 3)] * x[3] + m[s6(r, 4)] * x[4] + m[s6(r, 5)] * x[5])
     })
 }
 
-/// The sines and cosines of one joint's four positions (std's, per lane).
+/// `1.5·2^52`: adding it rounds a double of magnitude `< 2^51` to an integer.
+const SHIFT: f64 = 6_755_399_441_055_744.0;
+/// `2/π`.
+const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
+/// π/2 in three parts (fdlibm's `pio2_1`, `pio2_2`, `pio2_2t`): the first two have 33
+/// significant bits, so `k·P1` and `k·P2` are exact for `|k| < 2^20`.
+const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
+const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
+const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21;
+/// Beyond this |q| (rad) a lane takes std's `sin_cos` (the three-part reduction stays
+/// within an ulp far beyond it; joint angles are a few rad).
+const SINCOS_MAX: f64 = 1.0e5;
+/// fdlibm's `__kernel_sin` coefficients on `|r| ≤ π/4`.
+const S: [f64; 6] = [
+    -1.666_666_666_666_663_243_48e-01,
+    8.333_333_333_322_489_461_24e-03,
+    -1.984_126_982_985_794_931_34e-04,
+    2.755_731_370_707_006_767_89e-06,
+    -2.505_076_025_340_686_341_95e-08,
+    1.589_690_995_211_550_102_21e-10,
+];
+/// fdlibm's `__kernel_cos` coefficients on `|r| ≤ π/4`.
+const C: [f64; 6] = [
+    4.166_666_666_666_660_190_37e-02,
+    -1.388_888_888_887_410_957_49e-03,
+    2.480_158_728_947_672_941_78e-05,
+    -2.755_731_435_139_066_330_35e-07,
+    2.087_572_321_298_174_827_90e-09,
+    -1.135_964_755_778_819_482_65e-11,
+];
+
+/// The sines and cosines of four angles (rad): `q = k·π/2 + r` (three-part Cody–Waite
+/// reduction), fdlibm's kernel polynomials for `sin r`, `cos r` on the lane vector, then the
+/// quadrant `k mod 4` per lane. Within 2 ulp of the exact values for `|q| ≤ 1e5` (tested
+/// against std); other lanes (larger, or not finite) take std's `sin_cos`. Only additions,
+/// subtractions and multiplications, so both kernels give the same bits.
 #[inline(always)]
-fn sin_cos(q: Lanes) -> (Lanes, Lanes) {
-    let mut s = [0.0; LANES];
-    let mut c = [0.0; LANES];
+fn sin_cos<O: Ops>(o: O, q: Lanes) -> (L<O>, L<O>) {
+    let x = L(o, o.load(q));
+    let shift = L(o, o.splat(SHIFT));
+    let k = (x * L(o, o.splat(TWO_OVER_PI)) + shift) - shift;
+    let r =
+        ((x - k * L(o, o.splat(PIO2_1))) - k * L(o, o.splat(PIO2_2))) - k * L(o, o.splat(PIO2_2T));
+    let z = r * r;
+    let ps = L(o, o.splat(S[1]))
+        + z * (L(o, o.splat(S[2]))
+            + z * (L(o, o.splat(S[3])) + z * (L(o, o.splat(S[4])) + z * L(o, o.splat(S[5])))));
+    let s = r + (z * r) * (L(o, o.splat(S[0])) + z * ps);
+    let pc = z
+        * (L(o, o.splat(C[0]))
+            + z * (L(o, o.splat(C[1]))
+                + z * (L(o, o.splat(C[2]))
+                    + z * (L(o, o.splat(C[3]))
+                        + z * (L(o, o.splat(C[4])) + z * L(o, o.splat(C[5])))))));
+    let hz = L(o, o.splat(0.5)) * z;
+    let w = L(o, o.splat(1.0)) - hz;
+    let c = w + (((L(o, o.splat(1.0)) - w) - hz) + z * pc);
+    let (s, c, k) = (o.store(s.1), o.store(c.1), o.store(k.1));
+    let mut so = [0.0; LANES];
+    let mut co = [0.0; LANES];
     for l in 0..LANES {
-        (s[l], c[l]) = q[l].sin_cos();
+        if q[l].abs() <= SINCOS_MAX {
+            // k is an integer-valued double of magnitude < 2^17
+            (so[l], co[l]) = match (k[l] as i64) & 3 {
+                0 => (s[l], c[l]),
+                1 => (c[l], -s[l]),
+                2 => (-s[l], -c[l]),
+                _ => (-c[l], s[l]),
+            };
+        } else {
+            (so[l], co[l]) = q[l].sin_cos();
+        }
     }
-    (s, c)
+    (L(o, o.load(so)), L(o, o.load(co)))
 }
 
 /// The world placement and joint column of body `b` at `q` (its joint's positions), into
@@ -609,8 +700,7 @@ fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes)
             [xt[0] + xr[2] * qv, xt[1] + xr[5] * qv, xt[2] + xr[8] * qv],
         )
     } else {
-        let (s, c) = sin_cos(q);
-        let (s, c) = (L(o, o.load(s)), L(o, o.load(c)));
+        let (s, c) = sin_cos(o, q);
         let mut jr = xr;
         for a in 0..3 {
             jr[3 * a] = c * xr[3 * a] + s * xr[3 * a + 1];
@@ -624,7 +714,7 @@ fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes)
         let p = &ws[b.parent];
         let pr = ld(o, &p.orot);
         let pt = ld(o, &p.otrans);
-        let or: [L<O>; 9] = std::array::from_fn(|k| {
+        let or: [L<O>; 9] = arr!(o, 9, |k| {
             let (r, c) = (k / 3, k % 3);
             pr[3 * r] * jr[c] + pr[3 * r + 1] * jr[3 + c] + pr[3 * r + 2] * jr[6 + c]
         });
@@ -665,12 +755,12 @@ fn world_inertia<O: Ops>(
     ];
     let rh = mat_vec(r, &h);
     // T = R I, then (T Rᵀ)(a, c) = Σ_k T(a, k) R(c, k)
-    let t: [L<O>; 9] = std::array::from_fn(|k| {
+    let t: [L<O>; 9] = arr!(o, 9, |k| {
         let (a, c) = (k / 3, k % 3);
         r[3 * a] * i[c] + r[3 * a + 1] * i[3 + c] + r[3 * a + 2] * i[6 + c]
     });
     let diag = L(o, o.splat(2.0)) * dot3(&rh, p) + m * dot3(p, p);
-    let io: [L<O>; 6] = std::array::from_fn(|k| {
+    let io: [L<O>; 6] = arr!(o, 6, |k| {
         let (a, c) = SYM3[k];
         let e = t[3 * a] * r[3 * c] + t[3 * a + 1] * r[3 * c + 1] + t[3 * a + 2] * r[3 * c + 2];
         let off = L(o, o.splat(0.0)) - (p[a] * rh[c] + rh[a] * p[c]) - m * p[a] * p[c];
@@ -698,12 +788,12 @@ fn aba_kernel<O: Ops>(
     for (i, b) in model.bodies.iter().enumerate() {
         let s = placement(o, b, i, ws, q[i]);
         let qd = L(o, o.load(v[i]));
-        let sq: [L<O>; 6] = std::array::from_fn(|k| s[k] * qd);
+        let sq: [L<O>; 6] = arr!(o, 6, |k| s[k] * qd);
         let vi = if b.parent == ROOT {
             sq
         } else {
             let vp = ld(o, &ws[b.parent].v);
-            std::array::from_fn(|k| vp[k] + sq[k])
+            arr!(o, 6, |k| vp[k] + sq[k])
         };
         // c = (V × S) q̇: lin = ω × S_lin + v × S_ang, ang = ω × S_ang
         let (vl, vw) = (lin(&vi), ang(&vi));
@@ -788,7 +878,7 @@ fn aba_kernel<O: Ops>(
         w.uu = o.store(uu.1);
         let p = model.bodies[i].parent;
         if p != ROOT {
-            let ud: [L<O>; 6] = std::array::from_fn(|k| u[k] * d_inv);
+            let ud: [L<O>; 6] = arr!(o, 6, |k| u[k] * d_inv);
             let mut ia_a = ia;
             for r in 0..6 {
                 for cc in r..6 {
@@ -819,11 +909,11 @@ fn aba_kernel<O: Ops>(
         };
         let w = &ws[i];
         let c = ld(o, &w.c);
-        let ai: [L<O>; 6] = std::array::from_fn(|k| ap[k] + c[k]);
+        let ai: [L<O>; 6] = arr!(o, 6, |k| ap[k] + c[k]);
         let u = ld(o, &w.u);
         let qdd = (L(o, o.load(w.uu)) - dot6(&u, &ai)) * L(o, o.load(w.d_inv));
         let s = ld(o, &w.s);
-        let a: [L<O>; 6] = std::array::from_fn(|k| ai[k] + s[k] * qdd);
+        let a: [L<O>; 6] = arr!(o, 6, |k| ai[k] + s[k] * qdd);
         ws[i].a = st(&a);
         out[i] = o.store(qdd.1);
     }
@@ -1023,6 +1113,30 @@ pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes])
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lane_sines_and_cosines_are_within_two_ulp_of_std() {
+        let mut worst = 0.0f64;
+        let mut x = -50.0f64;
+        while x < 50.0 {
+            let q = [x, x + 1e-3, -x * 1e-7, x * 1e3];
+            let (s, c) = sin_cos(Portable, q);
+            for l in 0..LANES {
+                let (es, ec) = q[l].sin_cos();
+                // in ulp of 1 (the functions' scale): absolute error / 2^-52
+                worst = worst.max((s.1[l] - es).abs() / f64::EPSILON);
+                worst = worst.max((c.1[l] - ec).abs() / f64::EPSILON);
+            }
+            x += 0.000_937;
+        }
+        assert!(worst <= 1.0, "{worst} ulp of 1");
+        // tiny arguments keep relative accuracy, and the large-argument lanes are std's
+        let (s, c) = sin_cos(Portable, [1e-300, -3e-9, 2e6, f64::NAN]);
+        assert_eq!(s.1[0], 1e-300);
+        assert!((s.1[1] + 3e-9).abs() <= 3e-9 * f64::EPSILON);
+        assert_eq!((s.1[2], c.1[2]), 2e6f64.sin_cos());
+        assert!(s.1[3].is_nan() && c.1[3].is_nan());
+    }
 
     #[test]
     fn packed_indices_cover_the_upper_triangle_once() {

@@ -185,7 +185,7 @@ fn closed_loop(
 
 /// Tolerance on the states (rad, rad/s) over the 1000 periods: the lane ABA's q̈ differs
 /// from the single-run one by ~1e-13 relative (robot-model's tests/lanes.rs), which the
-/// contracting closed loop keeps from growing (measured: 1.2e-12 on the Panda, 9e-16 on the
+/// contracting closed loop keeps from growing (measured: 1.5e-12 on the Panda, 6e-16 on the
 /// 2-link arm).
 const STATE_TOL: f64 = 1e-10;
 

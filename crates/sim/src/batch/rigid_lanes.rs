@@ -265,12 +265,19 @@ impl LaneRigidBodyPlant {
         let (q, v) = y.split_at(n);
         match &self.friction {
             Some(fr) => {
-                for i in 0..n {
-                    let arg: Lanes = std::array::from_fn(|l| v[i][l] * fr.inv_vs[l]);
-                    let th = lanes::tanh_lanes(arg);
+                // tanh(q̇ / v_s) of every joint and lane in one call (AVX2 where the CPU
+                // has it; the same bits as the single-run Friction::torque's)
+                for (t, vi) in self.tau_eff.iter_mut().zip(v) {
                     for l in 0..LANES {
+                        t[l] = vi[l] * fr.inv_vs[l];
+                    }
+                }
+                lanes::tanh_in_place(self.tau_eff.as_flattened_mut());
+                for i in 0..n {
+                    for l in 0..LANES {
+                        let th = self.tau_eff[i][l];
                         self.tau_eff[i][l] = if fr.on[l] {
-                            tau[i][l] - (fr.viscous[i][l] * v[i][l] + fr.coulomb[i][l] * th[l])
+                            tau[i][l] - (fr.viscous[i][l] * v[i][l] + fr.coulomb[i][l] * th)
                         } else {
                             tau[i][l]
                         };
