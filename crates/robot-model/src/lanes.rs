@@ -62,13 +62,11 @@ pub enum LaneModelError {
     },
     /// A joint's parent differs.
     #[error(
-        "lane models: joint {joint} of lane {lane} ({file}) has parent {got}, in lane 0 ({first}) {expected}"
+        "lane models: joint {joint} of lane {lane} ({file}) has parent {got}, in lane 0 {expected}"
     )]
     Parent {
         /// The lane that differs from lane 0.
         lane: usize,
-        /// Lane 0's model source.
-        first: String,
         /// Lane `lane`'s model source.
         file: String,
         /// The joint (lane 0's URDF name).
@@ -209,11 +207,9 @@ impl LaneModel {
             }
             for (b, (b0, bl)) in m0.bodies.iter().zip(&m.bodies).enumerate() {
                 if b0.parent != bl.parent {
-                    let (first, file) = err_files();
                     return Err(LaneModelError::Parent {
                         lane,
-                        first,
-                        file,
+                        file: m.source().to_owned(),
                         joint: joint_name(m0, b),
                         expected: joint_name(m0, b0.parent),
                         got: joint_name(m, bl.parent),
@@ -616,29 +612,29 @@ const SHIFT: f64 = 6_755_399_441_055_744.0;
 const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
 /// π/2 in three parts (fdlibm's `pio2_1`, `pio2_2`, `pio2_2t`): the first two have 33
 /// significant bits, so `k·P1` and `k·P2` are exact for `|k| < 2^20`.
-const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
-const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
-const PIO2_2T: f64 = 2.022_266_248_795_950_631_54e-21;
+const PIO2_1: f64 = 1.5707963267341256;
+const PIO2_2: f64 = 6.077100506303966e-11;
+const PIO2_2T: f64 = 2.0222662487959506e-21;
 /// Beyond this |q| (rad) a lane takes std's `sin_cos` (the three-part reduction stays
 /// within an ulp far beyond it; joint angles are a few rad).
-const SINCOS_MAX: f64 = 1.0e5;
+const SINCOS_MAX: f64 = 100000.0;
 /// fdlibm's `__kernel_sin` coefficients on `|r| ≤ π/4`.
 const S: [f64; 6] = [
-    -1.666_666_666_666_663_243_48e-01,
-    8.333_333_333_322_489_461_24e-03,
-    -1.984_126_982_985_794_931_34e-04,
-    2.755_731_370_707_006_767_89e-06,
-    -2.505_076_025_340_686_341_95e-08,
-    1.589_690_995_211_550_102_21e-10,
+    -0.16666666666666632,
+    0.00833333333332249,
+    -0.0001984126982985795,
+    2.7557313707070068e-06,
+    -2.5050760253406863e-08,
+    1.58969099521155e-10,
 ];
 /// fdlibm's `__kernel_cos` coefficients on `|r| ≤ π/4`.
 const C: [f64; 6] = [
-    4.166_666_666_666_660_190_37e-02,
-    -1.388_888_888_887_410_957_49e-03,
-    2.480_158_728_947_672_941_78e-05,
-    -2.755_731_435_139_066_330_35e-07,
-    2.087_572_321_298_174_827_90e-09,
-    -1.135_964_755_778_819_482_65e-11,
+    0.0416666666666666,
+    -0.001388888888887411,
+    2.480158728947673e-05,
+    -2.7557314351390663e-07,
+    2.087572321298175e-09,
+    -1.1359647557788195e-11,
 ];
 
 /// The sines and cosines of four angles (rad): `q = k·π/2 + r` (three-part Cody–Waite
@@ -1011,10 +1007,10 @@ impl pulp::NullaryFnOnce for Avx2Call<'_> {
 
 fn dispatch(backend: Backend, call: Call<'_>) {
     #[cfg(target_arch = "x86_64")]
-    if backend == Backend::Auto {
-        if let Some(v3) = pulp::x86::V3::try_new() {
-            return v3.vectorize(Avx2Call(v3, call));
-        }
+    if backend == Backend::Auto
+        && let Some(v3) = pulp::x86::V3::try_new()
+    {
+        return v3.vectorize(Avx2Call(v3, call));
     }
     let _ = backend;
     call.run(Portable);
@@ -1121,8 +1117,8 @@ mod tests {
         while x < 50.0 {
             let q = [x, x + 1e-3, -x * 1e-7, x * 1e3];
             let (s, c) = sin_cos(Portable, q);
-            for l in 0..LANES {
-                let (es, ec) = q[l].sin_cos();
+            for (l, ql) in q.iter().enumerate() {
+                let (es, ec) = ql.sin_cos();
                 // in ulp of 1 (the functions' scale): absolute error / 2^-52
                 worst = worst.max((s.1[l] - es).abs() / f64::EPSILON);
                 worst = worst.max((c.1[l] - ec).abs() / f64::EPSILON);

@@ -77,7 +77,7 @@ fn force(l: usize) -> Force {
         ],
         [true, false, true],
         0.5,
-        l % 2 == 0,
+        l.is_multiple_of(2),
         7 + l as u64,
     )
 }
