@@ -1,0 +1,280 @@
+//! The kernels of [`crate::lanes`], generic over the lane operations: the world
+//! placements and joint columns, the world inertias, the world-frame ABA
+//! (`aba_core_world` on four lanes) and `G(q)`.
+
+use super::layout::{BodyLanes, BodyWs, LaneModel, Lanes, SYM3, p6};
+use super::ops::{L, Ops, ang, cross, dot3, dot6, join, ld, lin, mat_vec, sin_cos, st, sym_vec};
+use crate::model::ROOT;
+
+/// The world placement and joint column of body `b` at `q` (its joint's positions), into
+/// `ws[i]`; returns `S` (world frame).
+#[inline(always)]
+fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes) -> [L<O>; 6] {
+    let xr = ld(o, &b.xrot);
+    let xt = ld(o, &b.xtrans);
+    // the joint placement X_tree · Rz(q) or X_tree · Tz(q)
+    let (jr, jt) = if b.prismatic {
+        let qv = L(o, o.load(q));
+        (
+            xr,
+            [xt[0] + xr[2] * qv, xt[1] + xr[5] * qv, xt[2] + xr[8] * qv],
+        )
+    } else {
+        let (s, c) = sin_cos(o, q);
+        let mut jr = xr;
+        for a in 0..3 {
+            jr[3 * a] = c * xr[3 * a] + s * xr[3 * a + 1];
+            jr[3 * a + 1] = c * xr[3 * a + 1] - s * xr[3 * a];
+        }
+        (jr, xt)
+    };
+    let (or, ot) = if b.parent == ROOT {
+        (jr, jt)
+    } else {
+        let p = &ws[b.parent];
+        let pr = ld(o, &p.orot);
+        let pt = ld(o, &p.otrans);
+        let or: [L<O>; 9] = arr!(o, 9, |k| {
+            let (r, c) = (k / 3, k % 3);
+            pr[3 * r] * jr[c] + pr[3 * r + 1] * jr[3 + c] + pr[3 * r + 2] * jr[6 + c]
+        });
+        let rt = mat_vec(&pr, &jt);
+        (or, [rt[0] + pt[0], rt[1] + pt[1], rt[2] + pt[2]])
+    };
+    let z = [or[2], or[5], or[8]];
+    let s = if b.prismatic {
+        let zero = L(o, o.splat(0.0));
+        join(z, [zero; 3])
+    } else {
+        join(cross(&ot, &z), z)
+    };
+    let w = &mut ws[i];
+    w.orot = st(&or);
+    w.otrans = st(&ot);
+    w.s = st(&s);
+    s
+}
+
+/// The world inertia of body `b` placed at `(R, p)` = `ws.orot`, `ws.otrans`:
+/// `(m, h' = R h + m p, I' = R I Rᵀ − (p h_rᵀ + h_r pᵀ) + (2 h_r·p + m |p|²) 1 − m p pᵀ)`
+/// (as `Inertia::transformed`), `I'` as the six entries of [`SYM3`].
+#[inline(always)]
+fn world_inertia<O: Ops>(
+    o: O,
+    b: &BodyLanes,
+    r: &[L<O>; 9],
+    p: &[L<O>; 3],
+) -> (L<O>, [L<O>; 3], [L<O>; 6]) {
+    let m = L(o, o.load(b.mass));
+    let h = ld(o, &b.h);
+    let i6 = ld(o, &b.io);
+    let i = [
+        i6[0], i6[1], i6[2], //
+        i6[1], i6[3], i6[4], //
+        i6[2], i6[4], i6[5],
+    ];
+    let rh = mat_vec(r, &h);
+    // T = R I, then (T Rᵀ)(a, c) = Σ_k T(a, k) R(c, k)
+    let t: [L<O>; 9] = arr!(o, 9, |k| {
+        let (a, c) = (k / 3, k % 3);
+        r[3 * a] * i[c] + r[3 * a + 1] * i[3 + c] + r[3 * a + 2] * i[6 + c]
+    });
+    let diag = L(o, o.splat(2.0)) * dot3(&rh, p) + m * dot3(p, p);
+    let io: [L<O>; 6] = arr!(o, 6, |k| {
+        let (a, c) = SYM3[k];
+        let e = t[3 * a] * r[3 * c] + t[3 * a + 1] * r[3 * c + 1] + t[3 * a + 2] * r[3 * c + 2];
+        let off = L(o, o.splat(0.0)) - (p[a] * rh[c] + rh[a] * p[c]) - m * p[a] * p[c];
+        if a == c { e + off + diag } else { e + off }
+    });
+    let hw = [rh[0] + p[0] * m, rh[1] + p[1] * m, rh[2] + p[2] * m];
+    (m, hw, io)
+}
+
+/// The world-frame ABA of `aba_core_world` on four lanes.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn aba_kernel<O: Ops>(
+    o: O,
+    model: &LaneModel,
+    ws: &mut [BodyWs],
+    q: &[Lanes],
+    v: &[Lanes],
+    tau: &[Lanes],
+    fext: Option<(usize, &[Lanes; 3])>,
+    out: &mut [Lanes],
+) {
+    let n = model.bodies.len();
+    let zero = L(o, o.splat(0.0));
+    for (i, b) in model.bodies.iter().enumerate() {
+        let s = placement(o, b, i, ws, q[i]);
+        let qd = L(o, o.load(v[i]));
+        let sq: [L<O>; 6] = arr!(o, 6, |k| s[k] * qd);
+        let vi = if b.parent == ROOT {
+            sq
+        } else {
+            let vp = ld(o, &ws[b.parent].v);
+            arr!(o, 6, |k| vp[k] + sq[k])
+        };
+        // c = (V × S) q̇: lin = ω × S_lin + v × S_ang, ang = ω × S_ang
+        let (vl, vw) = (lin(&vi), ang(&vi));
+        let (sl, sw) = (lin(&s), ang(&s));
+        let cl = {
+            let a = cross(&vw, &sl);
+            let bb = cross(&vl, &sw);
+            [a[0] + bb[0], a[1] + bb[1], a[2] + bb[2]]
+        };
+        let cw = cross(&vw, &sw);
+        let c = join(
+            [cl[0] * qd, cl[1] * qd, cl[2] * qd],
+            [cw[0] * qd, cw[1] * qd, cw[2] * qd],
+        );
+        let w = &ws[i];
+        let (m, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
+        // momentum Y V: lin = m v − h × ω, ang = I ω + h × v
+        let hw = cross(&h, &vw);
+        let hv = cross(&h, &vl);
+        let fl = [vl[0] * m - hw[0], vl[1] * m - hw[1], vl[2] * m - hw[2]];
+        let iw = [
+            io[0] * vw[0] + io[1] * vw[1] + io[2] * vw[2],
+            io[1] * vw[0] + io[3] * vw[1] + io[4] * vw[2],
+            io[2] * vw[0] + io[4] * vw[1] + io[5] * vw[2],
+        ];
+        let fa = [iw[0] + hv[0], iw[1] + hv[1], iw[2] + hv[2]];
+        // bias p = V ×* (Y V): lin = ω × f_lin, ang = ω × f_ang + v × f_lin
+        let pl = cross(&vw, &fl);
+        let pa1 = cross(&vw, &fa);
+        let pa2 = cross(&vl, &fl);
+        let pa = join(pl, [pa1[0] + pa2[0], pa1[1] + pa2[1], pa1[2] + pa2[2]]);
+        // Y as a packed 6×6: [[m 1, −[h]×], [[h]×, I]]
+        let mut ia = [zero; 21];
+        ia[p6(0, 0)] = m;
+        ia[p6(1, 1)] = m;
+        ia[p6(2, 2)] = m;
+        ia[p6(0, 4)] = h[2];
+        ia[p6(0, 5)] = zero - h[1];
+        ia[p6(1, 3)] = zero - h[2];
+        ia[p6(1, 5)] = h[0];
+        ia[p6(2, 3)] = h[1];
+        ia[p6(2, 4)] = zero - h[0];
+        for (k, &(r, cc)) in SYM3.iter().enumerate() {
+            ia[p6(3 + r, 3 + cc)] = io[k];
+        }
+        let w = &mut ws[i];
+        w.v = st(&vi);
+        w.c = st(&c);
+        w.pa = st(&pa);
+        w.ia = st(&ia);
+    }
+    if let Some((link, f)) = fext {
+        let (b, off) = &model.links[link];
+        if *b != ROOT {
+            let w = &mut ws[*b];
+            let r = ld(o, &w.orot);
+            let t = ld(o, &w.otrans);
+            let ro = mat_vec(&r, &ld(o, off));
+            let origin = [ro[0] + t[0], ro[1] + t[1], ro[2] + t[2]];
+            let f = ld(o, f);
+            let n = cross(&origin, &f);
+            let mut pa = ld(o, &w.pa);
+            for a in 0..3 {
+                pa[a] = pa[a] - f[a];
+                pa[3 + a] = pa[3 + a] - n[a];
+            }
+            w.pa = st(&pa);
+        }
+    }
+    for i in (0..n).rev() {
+        let w = &ws[i];
+        let ia = ld(o, &w.ia);
+        let s = ld(o, &w.s);
+        let pa = ld(o, &w.pa);
+        let u = sym_vec(&ia, &s);
+        let d_inv = L(o, o.splat(1.0)) / dot6(&s, &u);
+        let uu = L(o, o.load(tau[i])) - dot6(&s, &pa);
+        let c = ld(o, &w.c);
+        let w = &mut ws[i];
+        w.u = st(&u);
+        w.d_inv = o.store(d_inv.1);
+        w.uu = o.store(uu.1);
+        let p = model.bodies[i].parent;
+        if p != ROOT {
+            let ud: [L<O>; 6] = arr!(o, 6, |k| u[k] * d_inv);
+            let mut ia_a = ia;
+            for r in 0..6 {
+                for cc in r..6 {
+                    ia_a[p6(r, cc)] = ia[p6(r, cc)] - ud[r] * u[cc];
+                }
+            }
+            let ic = sym_vec(&ia_a, &c);
+            let ud_u = uu * d_inv;
+            let wp = &mut ws[p];
+            let mut iap = ld(o, &wp.ia);
+            for k in 0..21 {
+                iap[k] = iap[k] + ia_a[k];
+            }
+            let mut pap = ld(o, &wp.pa);
+            for k in 0..6 {
+                pap[k] = pap[k] + (pa[k] + ic[k] + u[k] * ud_u);
+            }
+            wp.ia = st(&iap);
+            wp.pa = st(&pap);
+        }
+    }
+    for (i, b) in model.bodies.iter().enumerate() {
+        let ap: [L<O>; 6] = if b.parent == ROOT {
+            let g = ld(o, &model.gravity);
+            [zero - g[0], zero - g[1], zero - g[2], zero, zero, zero]
+        } else {
+            ld(o, &ws[b.parent].a)
+        };
+        let w = &ws[i];
+        let c = ld(o, &w.c);
+        let ai: [L<O>; 6] = arr!(o, 6, |k| ap[k] + c[k]);
+        let u = ld(o, &w.u);
+        let qdd = (L(o, o.load(w.uu)) - dot6(&u, &ai)) * L(o, o.load(w.d_inv));
+        let s = ld(o, &w.s);
+        let a: [L<O>; 6] = arr!(o, 6, |k| ai[k] + s[k] * qdd);
+        ws[i].a = st(&a);
+        out[i] = o.store(qdd.1);
+    }
+}
+
+/// `G(q)` per lane: the world-frame RNEA at `q̇ = q̈ = 0`, where every body accelerates by
+/// `a₀ = [−g; 0]`, so body i's force is `[m a₀; h' × a₀]` (`h'` its world first moment),
+/// accumulated towards the root, and `G_i = S_iᵀ f_i`.
+#[inline(always)]
+pub(super) fn gravity_kernel<O: Ops>(
+    o: O,
+    model: &LaneModel,
+    ws: &mut [BodyWs],
+    q: &[Lanes],
+    out: &mut [Lanes],
+) {
+    let zero = L(o, o.splat(0.0));
+    let g = ld(o, &model.gravity);
+    let a0 = [zero - g[0], zero - g[1], zero - g[2]];
+    for (i, b) in model.bodies.iter().enumerate() {
+        placement(o, b, i, ws, q[i]);
+        let w = &ws[i];
+        let r = ld(o, &w.orot);
+        let p = ld(o, &w.otrans);
+        let m = L(o, o.load(b.mass));
+        let rh = mat_vec(&r, &ld(o, &b.h));
+        let h = [rh[0] + p[0] * m, rh[1] + p[1] * m, rh[2] + p[2] * m];
+        let f = join([a0[0] * m, a0[1] * m, a0[2] * m], cross(&h, &a0));
+        ws[i].pa = st(&f);
+    }
+    for i in (0..model.bodies.len()).rev() {
+        let w = &ws[i];
+        let f = ld(o, &w.pa);
+        out[i] = o.store(dot6(&ld(o, &w.s), &f).1);
+        let p = model.bodies[i].parent;
+        if p != ROOT {
+            let mut fp = ld(o, &ws[p].pa);
+            for k in 0..6 {
+                fp[k] = fp[k] + f[k];
+            }
+            ws[p].pa = st(&fp);
+        }
+    }
+}

@@ -1,0 +1,481 @@
+//! Forward dynamics and gravity of four independent states at once, one per lane, on four
+//! models of one structure (issue 27's batched engine): [`LaneModel`], [`LaneData`],
+//! [`aba_lanes`], [`gravity_lanes`].
+//!
+//! # Layout
+//!
+//! Every quantity is stored per lane, `x[i][l]` being joint `i` of lane `l` ([`Lanes`], one
+//! AVX2 register of `f64`). The four models must share their structure — the same moving
+//! bodies in the same order, the same parents, the same kind of motion (revolute or
+//! prismatic) and the same links welded to the same bodies ([`LaneModel::new`] checks it and
+//! names what differs); every numeric parameter is per lane: the body inertias (mass, centre
+//! of mass, rotational inertia, hence payloads and scaled links), the joint placements (hence
+//! the joint axes, which the model folds into the placements), the link offsets and gravity.
+//!
+//! # Algorithm and accuracy
+//!
+//! [`aba_lanes`] is the world-coordinate articulated-body algorithm of
+//! `forward_dynamics_with_forces` (crates/robot-model/src/aba.rs) written once over a small
+//! set of lane operations (add, sub, mul, div, one IEEE operation per lane, no fused
+//! multiply-add) and run in AVX2 registers through [`pulp`] where the CPU has them, else on
+//! plain arrays; both paths give the same bits ([`Backend`]). The symmetric 6 × 6 articulated
+//! inertias are stored as their 21 upper-triangle entries. The operation order differs from
+//! nalgebra's, so a lane agrees with the single-run `forward_dynamics_with_forces` on that
+//! lane's model to rounding, not bit for bit: `tests/lanes.rs` checks
+//! `|q̈_lane − q̈_single| ≤ 1e-12 · (1 + ‖q̈_single‖∞)` on the 2-link arm, the Panda and UR5
+//! with random states, torques, forces and per-lane payloads. The sines and cosines are
+//! a vectorised Cody–Waite reduction and fdlibm's kernel polynomials, within 2⁻⁵²
+//! (absolute) of std's, which the single-run code calls.
+//!
+//! Mimic joints are not supported (the single-run code solves those models by a dense
+//! Cholesky factorisation, not the ABA): [`LaneModel::new`] refuses them.
+//!
+//! Everything allocates only in [`LaneModel::new`] and [`LaneData::new`].
+
+use crate::model::{LinkId, Model, Motion1, ROOT};
+use layout::{BodyLanes, BodyWs, SYM3};
+use ops::Ops;
+
+mod layout;
+#[macro_use]
+mod ops;
+mod kernel;
+
+pub use layout::{LANES, LaneModel, Lanes};
+
+/// Why four models cannot share a [`LaneModel`]: the first difference found between lane 0
+/// and lane `lane`, naming both models' sources ([`Model::source`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LaneModelError {
+    /// The models have different numbers of moving bodies.
+    #[error(
+        "lane models: lane {lane} ({file}) has {got} moving joints, lane 0 ({first}) has {expected}"
+    )]
+    BodyCount {
+        /// The lane that differs from lane 0.
+        lane: usize,
+        /// Lane 0's model source.
+        first: String,
+        /// Lane `lane`'s model source.
+        file: String,
+        /// Lane 0's count.
+        expected: usize,
+        /// Lane `lane`'s count.
+        got: usize,
+    },
+    /// A joint's parent differs.
+    #[error(
+        "lane models: joint {joint} of lane {lane} ({file}) has parent {got}, in lane 0 {expected}"
+    )]
+    Parent {
+        /// The lane that differs from lane 0.
+        lane: usize,
+        /// Lane `lane`'s model source.
+        file: String,
+        /// The joint (lane 0's URDF name).
+        joint: String,
+        /// Lane 0's parent joint name, or `world`.
+        expected: String,
+        /// Lane `lane`'s parent joint name, or `world`.
+        got: String,
+    },
+    /// A joint is revolute in one model and prismatic in the other.
+    #[error(
+        "lane models: joint {joint} of lane {lane} ({file}) is {got}, in lane 0 ({first}) {expected}"
+    )]
+    JointKind {
+        /// The lane that differs from lane 0.
+        lane: usize,
+        /// Lane 0's model source.
+        first: String,
+        /// Lane `lane`'s model source.
+        file: String,
+        /// The joint (lane 0's URDF name).
+        joint: String,
+        /// `revolute` or `prismatic` (continuous joints are revolute).
+        expected: &'static str,
+        /// `revolute` or `prismatic`.
+        got: &'static str,
+    },
+    /// The models have different links, or a link is welded to another body.
+    #[error(
+        "lane models: lane {lane} ({file}) differs from lane 0 ({first}) at link {link}: {what}"
+    )]
+    Link {
+        /// The lane that differs from lane 0.
+        lane: usize,
+        /// Lane 0's model source.
+        first: String,
+        /// Lane `lane`'s model source.
+        file: String,
+        /// The link (lane 0's name, or the index when the counts differ).
+        link: String,
+        /// What differs.
+        what: String,
+    },
+    /// A model has mimic joints, which the lane ABA does not support (their forward
+    /// dynamics is a dense Cholesky solve, not the ABA).
+    #[error(
+        "lane models: lane {lane} ({file}) has mimic joints ({joints}), which the lane-parallel ABA does not support; lock them (LoadOptions::lock) or use the single-run forward dynamics"
+    )]
+    Mimic {
+        /// The lane with mimic joints.
+        lane: usize,
+        /// Its model source.
+        file: String,
+        /// The followers' names, comma-separated.
+        joints: String,
+    },
+}
+
+fn kind_name(m: Motion1) -> &'static str {
+    match m {
+        Motion1::RevoluteZ => "revolute",
+        Motion1::PrismaticZ => "prismatic",
+    }
+}
+
+fn joint_name(model: &Model, b: usize) -> String {
+    if b == ROOT {
+        "world".to_owned()
+    } else {
+        model.body_joint_name(b).to_owned()
+    }
+}
+
+impl LaneModel {
+    /// Packs four models, lane `l` from `models[l]`. The models may be the same one (then
+    /// every lane has the same parameters).
+    ///
+    /// # Errors
+    /// [`LaneModelError`] naming the first lane and joint (or link) where the structure
+    /// differs from lane 0's, or the first lane with mimic joints.
+    pub fn new(models: [&Model; LANES]) -> Result<Self, LaneModelError> {
+        let m0 = models[0];
+        for (lane, m) in models.iter().enumerate() {
+            if m.has_mimic() {
+                return Err(LaneModelError::Mimic {
+                    lane,
+                    file: m.source().to_owned(),
+                    joints: m
+                        .mimic_joints()
+                        .iter()
+                        .map(|j| j.name.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                });
+            }
+        }
+        for (lane, m) in models.iter().enumerate().skip(1) {
+            let err_files = || (m0.source().to_owned(), m.source().to_owned());
+            if m.bodies.len() != m0.bodies.len() {
+                let (first, file) = err_files();
+                return Err(LaneModelError::BodyCount {
+                    lane,
+                    first,
+                    file,
+                    expected: m0.bodies.len(),
+                    got: m.bodies.len(),
+                });
+            }
+            for (b, (b0, bl)) in m0.bodies.iter().zip(&m.bodies).enumerate() {
+                if b0.parent != bl.parent {
+                    return Err(LaneModelError::Parent {
+                        lane,
+                        file: m.source().to_owned(),
+                        joint: joint_name(m0, b),
+                        expected: joint_name(m0, b0.parent),
+                        got: joint_name(m, bl.parent),
+                    });
+                }
+                if b0.motion != bl.motion {
+                    let (first, file) = err_files();
+                    return Err(LaneModelError::JointKind {
+                        lane,
+                        first,
+                        file,
+                        joint: joint_name(m0, b),
+                        expected: kind_name(b0.motion),
+                        got: kind_name(bl.motion),
+                    });
+                }
+            }
+            if m.links.len() != m0.links.len() {
+                let (first, file) = err_files();
+                return Err(LaneModelError::Link {
+                    lane,
+                    first,
+                    file,
+                    link: format!("#{}", m0.links.len().min(m.links.len())),
+                    what: format!("{} links, lane 0 has {}", m.links.len(), m0.links.len()),
+                });
+            }
+            for (l0, ll) in m0.links.iter().zip(&m.links) {
+                if l0.body != ll.body {
+                    let (first, file) = err_files();
+                    return Err(LaneModelError::Link {
+                        lane,
+                        first,
+                        file,
+                        link: l0.name.clone(),
+                        what: format!(
+                            "welded to the body of joint {}, in lane 0 to {}",
+                            joint_name(m, ll.body),
+                            joint_name(m0, l0.body)
+                        ),
+                    });
+                }
+            }
+        }
+        let lanes = |f: &dyn Fn(&Model) -> f64| -> Lanes { std::array::from_fn(|l| f(models[l])) };
+        let bodies = (0..m0.bodies.len())
+            .map(|b| {
+                let b0 = &m0.bodies[b];
+                BodyLanes {
+                    parent: b0.parent,
+                    prismatic: b0.motion == Motion1::PrismaticZ,
+                    xrot: std::array::from_fn(|k| {
+                        lanes(&|m| m.bodies[b].x_tree.rot[(k / 3, k % 3)])
+                    }),
+                    xtrans: std::array::from_fn(|k| lanes(&|m| m.bodies[b].x_tree.trans[k])),
+                    mass: lanes(&|m| m.bodies[b].inertia.mass),
+                    h: std::array::from_fn(|k| lanes(&|m| m.bodies[b].inertia.h[k])),
+                    io: std::array::from_fn(|k| {
+                        let (r, c) = SYM3[k];
+                        lanes(&|m| m.bodies[b].inertia.i_o[(r, c)])
+                    }),
+                }
+            })
+            .collect();
+        let links = (0..m0.links.len())
+            .map(|k| {
+                (
+                    m0.links[k].body,
+                    std::array::from_fn(|a| lanes(&|m| m.links[k].offset.trans[a])),
+                )
+            })
+            .collect();
+        Ok(Self {
+            bodies,
+            links,
+            gravity: std::array::from_fn(|a| lanes(&|m| m.gravity[a])),
+        })
+    }
+
+    /// Number of degrees of freedom (every lane).
+    pub fn nv(&self) -> usize {
+        self.bodies.len()
+    }
+
+    /// Number of URDF links (every lane); a [`LinkId`] of any lane's model addresses the
+    /// same link in every lane.
+    pub fn num_links(&self) -> usize {
+        self.links.len()
+    }
+}
+
+/// Which kernels [`aba_lanes`] and [`gravity_lanes`] run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Backend {
+    /// AVX2 registers (through [`pulp`]'s run-time detection) where the CPU has them, else
+    /// [`Backend::Portable`]. The default.
+    #[default]
+    Auto,
+    /// Plain four-lane arrays on any CPU: the same bits as the AVX2 kernels (every lane is
+    /// the same sequence of IEEE additions, subtractions, multiplications and divisions).
+    Portable,
+}
+
+/// The results and scratch of [`aba_lanes`] and [`gravity_lanes`] for one [`LaneModel`],
+/// sized once.
+#[derive(Clone, Debug)]
+pub struct LaneData {
+    ws: Vec<BodyWs>,
+    ddq: Vec<Lanes>,
+    g: Vec<Lanes>,
+    backend: Backend,
+}
+
+impl LaneData {
+    /// Buffers for `model`, with [`Backend::Auto`].
+    pub fn new(model: &LaneModel) -> Self {
+        Self::with_backend(model, Backend::Auto)
+    }
+
+    /// Buffers for `model`, running the kernels of `backend`.
+    pub fn with_backend(model: &LaneModel, backend: Backend) -> Self {
+        let n = model.nv();
+        Self {
+            ws: vec![BodyWs::default(); n],
+            ddq: vec![[0.0; LANES]; n],
+            g: vec![[0.0; LANES]; n],
+            backend,
+        }
+    }
+
+    /// The backend the kernels run.
+    pub fn backend(&self) -> Backend {
+        self.backend
+    }
+
+    /// The last [`aba_lanes`] result `q̈` (rad/s² or m/s², per joint and lane).
+    pub fn ddq(&self) -> &[Lanes] {
+        &self.ddq
+    }
+
+    /// The last [`gravity_lanes`] result `G(q)` (N·m or N, per joint and lane).
+    pub fn gravity_torque(&self) -> &[Lanes] {
+        &self.g
+    }
+}
+
+/// One kernel call, as a [`pulp::NullaryFnOnce`] so that the kernel is compiled inside
+/// `V3::vectorize`'s target-feature context (a closure would be compiled as baseline code).
+enum Call<'a> {
+    Aba {
+        model: &'a LaneModel,
+        ws: &'a mut [BodyWs],
+        q: &'a [Lanes],
+        v: &'a [Lanes],
+        tau: &'a [Lanes],
+        fext: Option<(usize, &'a [Lanes; 3])>,
+        out: &'a mut [Lanes],
+    },
+    Gravity {
+        model: &'a LaneModel,
+        ws: &'a mut [BodyWs],
+        q: &'a [Lanes],
+        out: &'a mut [Lanes],
+    },
+}
+
+impl Call<'_> {
+    #[inline(always)]
+    fn run<O: Ops>(self, o: O) {
+        match self {
+            Call::Aba {
+                model,
+                ws,
+                q,
+                v,
+                tau,
+                fext,
+                out,
+            } => kernel::aba_kernel(o, model, ws, q, v, tau, fext, out),
+            Call::Gravity { model, ws, q, out } => kernel::gravity_kernel(o, model, ws, q, out),
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+struct Avx2Call<'a>(pulp::x86::V3, Call<'a>);
+
+#[cfg(target_arch = "x86_64")]
+impl pulp::NullaryFnOnce for Avx2Call<'_> {
+    type Output = ();
+    #[inline(always)]
+    fn call(self) {
+        self.1.run(self.0);
+    }
+}
+
+fn dispatch(backend: Backend, call: Call<'_>) {
+    #[cfg(target_arch = "x86_64")]
+    if backend == Backend::Auto
+        && let Some(v3) = pulp::x86::V3::try_new()
+    {
+        return v3.vectorize(Avx2Call(v3, call));
+    }
+    let _ = backend;
+    call.run(ops::Portable);
+}
+
+#[track_caller]
+fn check_len(what: &str, x: &[Lanes], n: usize) {
+    assert!(
+        x.len() == n,
+        "aba_lanes: {what} has length {}, the lane model has nv = {n}",
+        x.len()
+    );
+}
+
+/// Forward dynamics of four states at once, lane `l` on lane `l`'s model:
+/// `q̈ = M(q)⁻¹ (τ + J_kᵀ w − C(q, q̇) q̇ − g(q))`, the lane-parallel
+/// [`forward_dynamics_with_forces`](crate::forward_dynamics_with_forces) (world-frame ABA).
+///
+/// `q` (rad or m), `v` (rad/s or m/s), `tau` (N·m or N): per joint and lane, length nv.
+/// `fext`: an optional force `f` (N, world axes, per lane) exerted **on** the robot at the
+/// origin of a link's frame, i.e. the wrench `w = [f; 0]` of
+/// `forward_dynamics_with_forces(…, &[(link, w)])` (the plant's disturbance `−Jᵀ f(t)` is
+/// `fext = −f`); a link welded to the root does nothing. Returns `q̈` (rad/s² or m/s², per
+/// joint and lane), also in [`LaneData::ddq`]. Allocation-free. Lanes never mix: a lane
+/// holding NaN leaves the others unaffected.
+///
+/// # Panics
+/// If a slice length differs from the model's nv, or the link index is not below
+/// [`LaneModel::num_links`].
+#[track_caller]
+pub fn aba_lanes<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    q: &[Lanes],
+    v: &[Lanes],
+    tau: &[Lanes],
+    fext: Option<(LinkId, &[Lanes; 3])>,
+) -> &'d [Lanes] {
+    let n = model.nv();
+    check_len("q", q, n);
+    check_len("v", v, n);
+    check_len("tau", tau, n);
+    assert!(data.ws.len() == n, "aba_lanes: data of another model");
+    let fext = fext.map(|(link, f)| {
+        assert!(
+            link.0 < model.links.len(),
+            "aba_lanes: link #{} of a model with {} links",
+            link.0,
+            model.links.len()
+        );
+        (link.0, f)
+    });
+    let LaneData {
+        ws, ddq, backend, ..
+    } = data;
+    dispatch(
+        *backend,
+        Call::Aba {
+            model,
+            ws,
+            q,
+            v,
+            tau,
+            fext,
+            out: ddq,
+        },
+    );
+    &data.ddq
+}
+
+/// The generalized gravity `G(q)` (N·m or N, per joint and lane) of four configurations
+/// `q` (rad or m, per joint and lane, length nv), lane `l` on lane `l`'s model: the
+/// lane-parallel [`generalized_gravity`](crate::generalized_gravity), for the effort metric.
+/// Also in [`LaneData::gravity_torque`]. Allocation-free.
+///
+/// # Panics
+/// If `q`'s length differs from the model's nv.
+#[track_caller]
+pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
+    let n = model.nv();
+    check_len("q", q, n);
+    assert!(data.ws.len() == n, "gravity_lanes: data of another model");
+    let LaneData { ws, g, backend, .. } = data;
+    dispatch(
+        *backend,
+        Call::Gravity {
+            model,
+            ws,
+            q,
+            out: g,
+        },
+    );
+    &data.g
+}
