@@ -6,9 +6,11 @@
 //! single-run engine does.
 
 pub mod plant;
+pub mod rigid_lanes;
 pub mod run;
 
 pub use plant::{LanePlant, PerLanePlant};
+pub use rigid_lanes::{LanePlantError, LaneRigidBodyPlant};
 pub use run::{
     BatchError, BatchSimulation, Structure, fallback_reason, group_controller, group_plant,
     run_batch,
