@@ -92,3 +92,100 @@ impl<C: Controller + ?Sized> Controller for NoisyMeasurement<C> {
         self.inner.observe_applied(applied);
     }
 }
+
+/// [`NoisyMeasurement`] for a group of [`LANES`](control::batch::LANES)
+/// runs: wraps a [`LaneController`](control::batch::LaneController) and
+/// feeds each active lane `x1 + n1`, `x2 + n2` drawn from that lane's own
+/// stream, in the single run's order (every joint of `x1`, then every joint
+/// of `x2`, once per compute of an active lane), so lane `l` sees the bits
+/// the single-run [`NoisyMeasurement`] of its scenario feeds its
+/// controller. A lane with both σ = 0 draws nothing (the single run has no
+/// wrapper then).
+pub struct NoisyLanes {
+    /// Per lane: `(σ1, σ2, stream)`, `None` for a lane without noise.
+    lanes: [Option<(f64, f64, ChaCha8Rng)>; control::batch::LANES],
+    x1: Vec<control::batch::Lanes>,
+    x2: Vec<control::batch::Lanes>,
+    inner: Box<dyn control::batch::LaneController + Send>,
+}
+
+impl NoisyLanes {
+    /// Wraps `inner`; `noise[l] = (σ1, σ2, seed)` of lane `l` (rad, rad/s,
+    /// the scenario's seed; [`SEED_OFFSET`] is added as in
+    /// [`NoisyMeasurement::new`]).
+    pub fn new(
+        inner: Box<dyn control::batch::LaneController + Send>,
+        noise: [(f64, f64, u64); control::batch::LANES],
+    ) -> Self {
+        let n = inner.dof();
+        let lanes = noise.map(|(s1, s2, seed)| {
+            (s1 > 0.0 || s2 > 0.0).then(|| {
+                (
+                    s1,
+                    s2,
+                    ChaCha8Rng::seed_from_u64(seed.wrapping_add(SEED_OFFSET)),
+                )
+            })
+        });
+        Self {
+            lanes,
+            x1: vec![[0.0; control::batch::LANES]; n],
+            x2: vec![[0.0; control::batch::LANES]; n],
+            inner,
+        }
+    }
+}
+
+impl control::batch::LaneController for NoisyLanes {
+    fn dof(&self) -> usize {
+        self.inner.dof()
+    }
+    fn name(&self) -> &'static str {
+        self.inner.name()
+    }
+    fn compute(
+        &mut self,
+        active: control::batch::Mask,
+        x1: &[control::batch::Lanes],
+        x2: &[control::batch::Lanes],
+        r: &control::batch::LaneReference<'_>,
+        tau: &mut [control::batch::Lanes],
+        status: &mut [Result<(), StepError>; control::batch::LANES],
+    ) {
+        self.x1.copy_from_slice(x1);
+        self.x2.copy_from_slice(x2);
+        for (l, lane) in self.lanes.iter_mut().enumerate() {
+            let Some((s1, s2, rng)) = lane.as_mut().filter(|_| active[l]) else {
+                continue;
+            };
+            for (o, x) in self.x1.iter_mut().zip(x1) {
+                let d: f64 = StandardNormal.sample(rng);
+                o[l] = x[l] + *s1 * d;
+            }
+            for (o, x) in self.x2.iter_mut().zip(x2) {
+                let d: f64 = StandardNormal.sample(rng);
+                o[l] = x[l] + *s2 * d;
+            }
+        }
+        self.inner
+            .compute(active, &self.x1, &self.x2, r, tau, status);
+    }
+    fn observe_applied(&mut self, active: control::batch::Mask, applied: &[control::batch::Lanes]) {
+        self.inner.observe_applied(active, applied);
+    }
+    fn adapt(&mut self, active: control::batch::Mask, dt: f64) {
+        self.inner.adapt(active, dt);
+    }
+    fn set_time(&mut self, t: f64) {
+        self.inner.set_time(t);
+    }
+    fn diagnostics(&self) -> &control::batch::LaneDiagnostics {
+        self.inner.diagnostics()
+    }
+    fn adaptive_len(&self) -> usize {
+        self.inner.adaptive_len()
+    }
+    fn adaptive_state(&self, lane: usize, out: &mut [f64]) {
+        self.inner.adaptive_state(lane, out);
+    }
+}

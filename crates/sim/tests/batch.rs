@@ -16,12 +16,18 @@ use std::path::Path;
 use neurobarrier_sim::batch::{BatchError, BatchSimulation, Structure, fallback_reason, run_batch};
 use neurobarrier_sim::{Outcome, RunOutput, Scenario, Signal, run};
 
-/// Tolerance of the trace's signals (every column, every row).
-const TOL_TRACE: f64 = 0.0;
+/// Tolerance of the trace's signals (every column, every row), as
+/// `|a − b| ≤ tol·(1 + |b|)`. The batch's controller (`IblfLanes`) and
+/// measurement noise are bit for bit the single run's; its plant
+/// (`LaneRigidBodyPlant`) is not: the lane ABA sums in another order than
+/// nalgebra's (≤ 2e-13 relative per call in robot-model's tests/lanes.rs),
+/// and over these runs (1.5 s on the 2-link arm, 0.5 s on the Panda) every
+/// number agrees within 1e-12 (and not within 0).
+const TOL_TRACE: f64 = 1e-12;
 /// Tolerance of every number of the metrics (outcome included).
-const TOL_METRICS: f64 = 0.0;
+const TOL_METRICS: f64 = 1e-12;
 /// Tolerance of the final weights `Ŵ(T)`.
-const TOL_WEIGHTS: f64 = 0.0;
+const TOL_WEIGHTS: f64 = 1e-12;
 
 /// The metrics that are wall-clock measurements, not results.
 const TIMING: [&str; 4] = [

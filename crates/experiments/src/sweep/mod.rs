@@ -435,13 +435,46 @@ mod tests {
         }
     }
 
+    /// As [`records_equal_but_timing`] within `|a − b| ≤ tol·(1 + |b|)`
+    /// (the batch's lane-parallel plant sums in another order than the
+    /// single run's nalgebra ABA; `sim`'s tests/batch.rs states the
+    /// tolerance).
+    fn records_close(a: &[RunRecord], b: &[RunRecord], tol: f64) {
+        assert_eq!(a.len(), b.len());
+        let close = |what: &str, x: &[f64], y: &[f64]| {
+            assert_eq!(x.len(), y.len());
+            for (p, q) in x.iter().zip(y) {
+                let ok =
+                    p == q || (p.is_nan() && q.is_nan()) || (p - q).abs() <= tol * (1.0 + q.abs());
+                assert!(ok, "{what}: batched {p:?}, single {q:?}");
+            }
+        };
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!((x.combo, x.seed, x.status), (y.combo, y.seed, y.status));
+            let (mx, my) = (x.metrics.as_ref().unwrap(), y.metrics.as_ref().unwrap());
+            close("rms_e_window", &mx.rms_e_window, &my.rms_e_window);
+            close(
+                "max_abs_e_window",
+                &mx.max_abs_e_window,
+                &my.max_abs_e_window,
+            );
+            close(
+                "min_barrier_margin",
+                &mx.min_barrier_margin,
+                &my.min_barrier_margin,
+            );
+            assert_eq!(mx.violations, my.violations);
+        }
+    }
+
     #[test]
     fn the_batched_and_single_engines_give_equal_records() {
         // The paper scenario's quick sweep (0.5 s, 3 seeds × 2 noise levels,
         // a window inside the run) plus keys that change the structure
         // (network kind: two batches) and leave it to the single-run
         // fallback (RK4 weights), and a barrier pulled in so that some runs
-        // stop: every record equals the single engine's bit for bit.
+        // stop: every record equals the single engine's within 1e-12 (the
+        // lane-parallel plant's rounding; the statuses and counts exactly).
         let root = crate::harness::models_dir().join("..");
         let base_tmp = tempfile::Builder::new()
             .prefix("nb-sweep-engines-")
@@ -466,7 +499,7 @@ mod tests {
         let batched = sweep(&args("batched", Engine::Batched), None).unwrap();
         let single = sweep(&args("single", Engine::Single), None).unwrap();
         assert_eq!(batched.records.len(), 48);
-        records_equal_but_timing(&batched.records, &single.records);
+        records_close(&batched.records, &single.records, 1e-12);
         let stopped = single
             .records
             .iter()
@@ -482,7 +515,7 @@ mod tests {
         let idx = [7, 0, 13, 2, 46];
         let b = plan.run_batch(&idx).unwrap();
         let s: Vec<RunRecord> = idx.iter().map(|&i| plan.run(i).unwrap()).collect();
-        records_equal_but_timing(&b, &s);
+        records_close(&b, &s, 1e-12);
     }
 
     #[test]

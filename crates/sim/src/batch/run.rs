@@ -55,8 +55,10 @@ use control::batch::{LANES, LaneController, LaneDiagnostics, LaneReference, Lane
 use control::{Controller, Diagnostics, StepError};
 
 use super::plant::{LanePlant, PerLanePlant};
+use super::rigid_lanes::LaneRigidBodyPlant;
 use crate::config::WeightScheme;
 use crate::error::SimError;
+use crate::measurement::NoisyLanes;
 use crate::plant::{Dynamics, Integrated};
 use crate::reference::SinusoidReference;
 use crate::rigid_body::RigidBodyPlant;
@@ -203,11 +205,23 @@ pub fn fallback_reason(s: &Scenario) -> Option<&'static str> {
 /// The plant of one group, from its [`LANES`] scenarios (the padding lanes
 /// of a last group repeat one of its scenarios): the one place where the
 /// batch's [`LanePlant`] is chosen. Lane `l` holds `scenarios[l]`'s plant
-/// under RK4 at its `dt`; the states are set by the caller.
+/// under RK4 at its `dt`; the states are set by the caller. The plant is
+/// the lane-parallel [`LaneRigidBodyPlant`] (its states equal the
+/// single-run plants' within the tolerance crates/sim/tests/batch.rs
+/// states: the lane ABA's operation order differs from nalgebra's), or
+/// [`PerLanePlant`] over the single-run plants when the four cannot share
+/// it ([`LanePlantError`](super::LanePlantError): models of another
+/// structure, mimic joints, disturbances on different links).
 ///
 /// # Errors
 /// [`SimError`] if a plant cannot be integrated at the scenario's `dt`.
 pub fn group_plant(scenarios: [&Scenario; LANES]) -> Result<Box<dyn LanePlant + Send>, SimError> {
+    let dt = scenarios[0].dt();
+    if scenarios.iter().all(|s| s.dt() == dt)
+        && let Ok(p) = LaneRigidBodyPlant::from_plants(scenarios.map(Scenario::plant), dt)
+    {
+        return Ok(Box::new(p));
+    }
     let mut plants = Vec::with_capacity(LANES);
     for s in scenarios {
         plants.push(Integrated::new(s.plant(), s.dt())?);
@@ -223,13 +237,32 @@ pub fn group_plant(scenarios: [&Scenario; LANES]) -> Result<Box<dyn LanePlant + 
 /// the single-run engine builds for them (`ctrls[l]` for `scenarios[l]`,
 /// [`Simulation`]'s own: the law of the spec, wrapped in the measurement
 /// noise when the scenario has some): the one place where the batch's
-/// [`LaneController`] is chosen. Today every group runs its four
-/// controllers through [`PerLane`], which needs only `ctrls`.
+/// [`LaneController`] is chosen. The iBLF and log-BLF laws with a network
+/// or none run lane-parallel ([`control::batch::IblfLanes`], bit for bit
+/// each lane's single-run controller), under [`NoisyLanes`] when a lane has
+/// measurement noise (the same draws as the single run's
+/// [`NoisyMeasurement`](crate::measurement::NoisyMeasurement)); every other
+/// group (another law, or specs that do not share the structure
+/// [`control::batch::LaneBuildError`] names) runs its four controllers
+/// through [`PerLane`].
 pub fn group_controller(
-    _scenarios: [&Scenario; LANES],
+    scenarios: [&Scenario; LANES],
     ctrls: [Box<dyn Controller + Send>; LANES],
 ) -> Box<dyn LaneController + Send> {
-    Box::new(PerLane::new(ctrls))
+    match control::batch::IblfLanes::new(scenarios.map(Scenario::controller_spec)) {
+        Ok(lanes) => {
+            let noise = scenarios.map(|s| {
+                let d = &s.config().disturbance;
+                (d.measurement_noise_x1, d.measurement_noise_x2, s.seed)
+            });
+            if noise.iter().any(|(a, b, _)| *a > 0.0 || *b > 0.0) {
+                Box::new(NoisyLanes::new(Box::new(lanes), noise))
+            } else {
+                Box::new(lanes)
+            }
+        }
+        Err(_) => Box::new(PerLane::new(ctrls)),
+    }
 }
 
 /// One lane's run: its options, reference, recorders, the plant model the
