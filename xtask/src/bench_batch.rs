@@ -14,9 +14,10 @@
 //! `sim::batch::run_batch` on all B (the order alternates between rounds);
 //! the medians over the rounds give the runs/s of each engine and their
 //! ratio. Everything runs on this thread (no rayon), so the figures are per
-//! core. The first round also checks that the batched records equal the
-//! single runs' (outcome, samples, RMS error, final weights), reported as
-//! `records_equal`. The approximation samples are switched off (as in
+//! core. The first round also checks that the batched records agree with
+//! the single runs' (the same outcomes and samples; RMS error and final
+//! weights within `RECORD_TOL`), reported as `records_agree` with the
+//! largest difference `records_max_diff`. The approximation samples are switched off (as in
 //! sweeps: they would send every run to the single-run fallback).
 //!
 //! **Open loop, plant steps/s per core.** The batched plant the engine uses
@@ -82,9 +83,18 @@ struct Loop {
     ratio: f64,
     single_runs_per_s_rounds: Vec<f64>,
     batched_runs_per_s_rounds: Vec<f64>,
-    /// Batched records equal the single runs' (first round).
-    records_equal: bool,
+    /// The batched records agree with the single runs' (first round): the
+    /// same outcomes and sample counts, and every steady RMS e and final
+    /// weight within [`RECORD_TOL`]`·(1 + |single|)`.
+    records_agree: bool,
+    /// The largest `|batched − single| / (1 + |single|)` over those numbers
+    /// (0 when bit for bit).
+    records_max_diff: f64,
 }
+
+/// The agreement the first round checks: the lane-parallel plant sums in
+/// another order than the single run's ABA (sim's tests/batch.rs).
+const RECORD_TOL: f64 = 1e-9;
 
 /// The open-loop plant figures.
 #[derive(Debug, Serialize)]
@@ -263,6 +273,7 @@ fn closed_loop(scenarios: &[Scenario], rounds: u32) -> anyhow::Result<Loop> {
     let b = scenarios.len();
     let (mut single, mut batched) = (Vec::new(), Vec::new());
     let mut equal = true;
+    let mut max_diff = 0.0;
     for r in 0..rounds {
         let time_single = || -> anyhow::Result<(f64, Vec<sim::RunOutput>)> {
             let t0 = Instant::now();
@@ -286,12 +297,21 @@ fn closed_loop(scenarios: &[Scenario], rounds: u32) -> anyhow::Result<Loop> {
             (time_single()?, bt)
         };
         if r == 0 {
-            equal = so.iter().zip(&bo).all(|(s, b)| {
-                s.outcome == b.outcome
-                    && s.metrics.samples == b.metrics.samples
-                    && bits(&s.metrics.rms_e) == bits(&b.metrics.rms_e)
-                    && bits(&s.final_weights) == bits(&b.final_weights)
-            });
+            let mut diff = 0.0f64;
+            let mut same = true;
+            for (s, b) in so.iter().zip(&bo) {
+                same &= s.outcome == b.outcome && s.metrics.samples == b.metrics.samples;
+                let pairs = (s.metrics.rms_e.iter().zip(&b.metrics.rms_e))
+                    .chain(s.final_weights.iter().zip(&b.final_weights));
+                for (x, y) in pairs {
+                    let d = if x == y { 0.0 } else { (y - x).abs() / (1.0 + x.abs()) };
+                    diff = diff.max(if d.is_nan() { f64::INFINITY } else { d });
+                }
+                same &= s.metrics.rms_e.len() == b.metrics.rms_e.len()
+                    && s.final_weights.len() == b.final_weights.len();
+            }
+            max_diff = diff;
+            equal = same && diff <= RECORD_TOL;
         }
         single.push(b as f64 / ts);
         batched.push(b as f64 / tb);
@@ -307,12 +327,9 @@ fn closed_loop(scenarios: &[Scenario], rounds: u32) -> anyhow::Result<Loop> {
         ratio: bt / s,
         single_runs_per_s_rounds: single,
         batched_runs_per_s_rounds: batched,
-        records_equal: equal,
+        records_agree: equal,
+        records_max_diff: max_diff,
     })
-}
-
-fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
 }
 
 fn print_loop(arm: &str, l: &Loop) {
@@ -323,10 +340,10 @@ fn print_loop(arm: &str, l: &Loop) {
         l.single_runs_per_s,
         l.batched_runs_per_s,
         l.ratio,
-        if l.records_equal {
-            ""
+        if l.records_agree {
+            format!(", records agree within {:.1e}", l.records_max_diff)
         } else {
-            " (RECORDS DIFFER)"
+            format!(" (RECORDS DIFFER: {:.1e})", l.records_max_diff)
         }
     );
 }
