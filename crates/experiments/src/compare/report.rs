@@ -165,7 +165,7 @@ pub fn markdown(s: &Study) -> String {
     let widenings: usize = s.tuned.iter().map(|t| t.widenings.len()).sum();
     let _ = writeln!(
         o,
-        "Every law: the stats crate's Nelder–Mead on log-scaled parameters, {} evaluations of J = mean over the training scenarios of ½(RMS e steady + RMS e transient) (mean over joints), nominal condition; a point where any training run stops, diverges (mean RMS e > 0.5 rad) or has |e| growing at the end is unstable (J = ∞, never chosen). **Tuned cells on an edge: {on_edge} of {} ({soft} on a soft edge, {} on a hard limit). Widenings: {widenings}.**\n",
+        "Every law: the stats crate's Nelder–Mead on log-scaled parameters, {} evaluations of J = mean over the training scenarios of ½(RMS e steady + RMS e transient) (mean over joints), nominal condition; a point where any training run stops, diverges (mean RMS e > 0.5 rad), is lost (min margin/k_a < −1) or has |e| growing at the end is unstable (J = ∞, never chosen), and a point that would be chosen must pass the same screen with the training references moved within 5 % of k_a. **Tuned cells on an edge: {on_edge} of {} ({soft} on a soft edge, {} on a hard limit). Widenings: {widenings}.**\n",
         sz.budget,
         s.tuned.len(),
         on_edge - soft
