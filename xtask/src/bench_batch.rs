@@ -304,7 +304,11 @@ fn closed_loop(scenarios: &[Scenario], rounds: u32) -> anyhow::Result<Loop> {
                 let pairs = (s.metrics.rms_e.iter().zip(&b.metrics.rms_e))
                     .chain(s.final_weights.iter().zip(&b.final_weights));
                 for (x, y) in pairs {
-                    let d = if x == y { 0.0 } else { (y - x).abs() / (1.0 + x.abs()) };
+                    let d = if x == y {
+                        0.0
+                    } else {
+                        (y - x).abs() / (1.0 + x.abs())
+                    };
                     diff = diff.max(if d.is_nan() { f64::INFINITY } else { d });
                 }
                 same &= s.metrics.rms_e.len() == b.metrics.rms_e.len()
