@@ -42,6 +42,7 @@ use std::time::Instant;
 
 use anyhow::Context as _;
 use control::batch::{LANES, Mask};
+use experiments::harness::timing::median_of;
 use serde::Serialize;
 use serde_json::Value;
 use sim::Scenario;
@@ -258,17 +259,6 @@ fn scenarios(
         .collect()
 }
 
-fn median(v: &[f64]) -> f64 {
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    let m = s.len() / 2;
-    if s.len() % 2 == 1 {
-        s[m]
-    } else {
-        0.5 * (s[m - 1] + s[m])
-    }
-}
-
 fn closed_loop(scenarios: &[Scenario], rounds: u32) -> anyhow::Result<Loop> {
     let b = scenarios.len();
     let (mut single, mut batched) = (Vec::new(), Vec::new());
@@ -320,7 +310,7 @@ fn closed_loop(scenarios: &[Scenario], rounds: u32) -> anyhow::Result<Loop> {
         single.push(b as f64 / ts);
         batched.push(b as f64 / tb);
     }
-    let (s, bt) = (median(&single), median(&batched));
+    let (s, bt) = (median_of(&single), median_of(&batched));
     Ok(Loop {
         scenario: scenarios[0].name().to_owned(),
         duration_s: scenarios[0].config().duration,
@@ -394,7 +384,7 @@ fn open_loop(
         anyhow::ensure!(finite, "the open-loop plant diverged");
         per_round.push((groups * LANES) as f64 * steps as f64 / secs);
     }
-    let batched = median(&per_round);
+    let batched = median_of(&per_round);
     let mujoco = mujoco_rollout(root, s.urdf_path(), dt, steps, b);
     let ratio = mujoco
         .get("steps_per_s")
@@ -496,12 +486,6 @@ fn load_average() -> Option<[f64; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn median_of_odd_and_even_counts() {
-        assert_eq!(median(&[3.0, 1.0, 2.0]), 2.0);
-        assert_eq!(median(&[4.0, 1.0, 3.0, 2.0]), 2.5);
-    }
 
     #[test]
     fn a_missing_script_is_a_skip_not_an_error() {

@@ -78,6 +78,13 @@ pub fn substeps(period: f64, dt: f64) -> Option<usize> {
     (k >= 1.0 && (ratio - k).abs() <= 1e-9 * ratio.max(1.0)).then_some(k as usize)
 }
 
+/// RK4 steps a plant takes per `period` (s) at `dt` (s): [`substeps`] when
+/// `period` is an integer multiple of `dt`, else the nearest integer ≥ 1
+/// (`Plant::check_period` rejects such a period before a run).
+pub fn steps_per_period(period: f64, dt: f64) -> usize {
+    substeps(period, dt).unwrap_or_else(|| ((period / dt).round() as usize).max(1))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

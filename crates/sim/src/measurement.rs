@@ -16,6 +16,17 @@ use rand_distr::{Distribution, StandardNormal};
 /// force noise `d(t)` drawn from the scenario's own seed).
 pub const SEED_OFFSET: u64 = 0x006d_6561_7375_7265;
 
+/// The noise stream of a scenario's `seed` (offset by [`SEED_OFFSET`]).
+fn stream(seed: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed.wrapping_add(SEED_OFFSET))
+}
+
+/// `x + σ·d` with the next standard normal `d` of `rng`: one measured value.
+fn noisy(rng: &mut ChaCha8Rng, sigma: f64, x: f64) -> f64 {
+    let d: f64 = StandardNormal.sample(rng);
+    x + sigma * d
+}
+
 /// A controller whose position and velocity inputs carry Gaussian noise.
 pub struct NoisyMeasurement<C: ?Sized> {
     sigma_x1: f64,
@@ -35,7 +46,7 @@ impl<C: Controller + ?Sized> NoisyMeasurement<C> {
         Self {
             sigma_x1,
             sigma_x2,
-            rng: ChaCha8Rng::seed_from_u64(seed.wrapping_add(SEED_OFFSET)),
+            rng: stream(seed),
             x1: vec![0.0; n],
             x2: vec![0.0; n],
             inner,
@@ -58,12 +69,10 @@ impl<C: Controller + ?Sized> Controller for NoisyMeasurement<C> {
         tau: &mut [f64],
     ) -> Result<(), StepError> {
         for (o, x) in self.x1.iter_mut().zip(x1) {
-            let d: f64 = StandardNormal.sample(&mut self.rng);
-            *o = x + self.sigma_x1 * d;
+            *o = noisy(&mut self.rng, self.sigma_x1, *x);
         }
         for (o, x) in self.x2.iter_mut().zip(x2) {
-            let d: f64 = StandardNormal.sample(&mut self.rng);
-            *o = x + self.sigma_x2 * d;
+            *o = noisy(&mut self.rng, self.sigma_x2, *x);
         }
         self.inner.compute(&self.x1, &self.x2, r, tau)
     }
@@ -118,15 +127,8 @@ impl NoisyLanes {
         noise: [(f64, f64, u64); control::batch::LANES],
     ) -> Self {
         let n = inner.dof();
-        let lanes = noise.map(|(s1, s2, seed)| {
-            (s1 > 0.0 || s2 > 0.0).then(|| {
-                (
-                    s1,
-                    s2,
-                    ChaCha8Rng::seed_from_u64(seed.wrapping_add(SEED_OFFSET)),
-                )
-            })
-        });
+        let lanes =
+            noise.map(|(s1, s2, seed)| (s1 > 0.0 || s2 > 0.0).then(|| (s1, s2, stream(seed))));
         Self {
             lanes,
             x1: vec![[0.0; control::batch::LANES]; n],
@@ -159,12 +161,10 @@ impl control::batch::LaneController for NoisyLanes {
                 continue;
             };
             for (o, x) in self.x1.iter_mut().zip(x1) {
-                let d: f64 = StandardNormal.sample(rng);
-                o[l] = x[l] + *s1 * d;
+                o[l] = noisy(rng, *s1, x[l]);
             }
             for (o, x) in self.x2.iter_mut().zip(x2) {
-                let d: f64 = StandardNormal.sample(rng);
-                o[l] = x[l] + *s2 * d;
+                o[l] = noisy(rng, *s2, x[l]);
             }
         }
         self.inner

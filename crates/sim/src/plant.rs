@@ -35,7 +35,7 @@
 //! name what the analysis could not compute.
 
 use crate::error::SimError;
-use crate::integrator::{Rk4, substeps};
+use crate::integrator::{Rk4, steps_per_period, substeps};
 
 /// What the closed loop needs from a plant. States are joint coordinates:
 /// `x1 = q` (rad) and `x2 = q̇` (rad/s), each of length [`dof`](Plant::dof).
@@ -197,11 +197,9 @@ impl<D: Dynamics> Integrated<D> {
         self.dynamics
     }
 
-    /// RK4 steps per `period`: `period/dt` when it is an integer ≥ 1, else
-    /// the nearest integer ≥ 1 ([`Plant::check_period`] rejects such a
-    /// period before a run).
+    /// RK4 steps per `period` ([`steps_per_period`]).
     fn steps(&self, period: f64) -> usize {
-        substeps(period, self.dt).unwrap_or_else(|| ((period / self.dt).round() as usize).max(1))
+        steps_per_period(period, self.dt)
     }
 }
 

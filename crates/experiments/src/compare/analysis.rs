@@ -20,6 +20,7 @@ use crate::compare::design::{Condition, Law, Robot};
 use crate::compare::results::{Cell, ParetoLaw, ParetoPoint, Study};
 use crate::compare::simulate::RunMetrics;
 use crate::harness::format::num;
+use crate::harness::timing::median;
 
 /// The bootstrap's settings: 4000 resamples, 95 %, BCa, seed 24.
 pub const BOOTSTRAP: Bootstrap = Bootstrap {
@@ -225,20 +226,6 @@ pub struct Pair {
     /// that one law tracks better states what torque it took.
     #[serde(default)]
     pub peak_tau: [f64; 2],
-}
-
-/// The median of `v` (NaN when empty).
-fn median(v: &mut [f64]) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let m = v.len() / 2;
-    if v.len() % 2 == 1 {
-        v[m]
-    } else {
-        0.5 * (v[m - 1] + v[m])
-    }
 }
 
 /// Paired comparisons against `reference` of every other law in each robot

@@ -28,7 +28,7 @@ use robot_model::{LinkId, Model};
 use crate::batch::plant::LanePlant;
 use crate::disturbance::{Force, Friction};
 use crate::error::SimError;
-use crate::integrator::substeps;
+use crate::integrator::{steps_per_period, substeps};
 use crate::rigid_body::RigidBodyPlant;
 
 /// Why four plants cannot be one [`LaneRigidBodyPlant`].
@@ -375,8 +375,7 @@ impl LanePlant for LaneRigidBodyPlant {
         if !active.iter().any(|&a| a) {
             return;
         }
-        let steps = substeps(period, self.dt)
-            .unwrap_or_else(|| ((period / self.dt).round() as usize).max(1));
+        let steps = steps_per_period(period, self.dt);
         for s in 0..steps {
             let ts = t + s as f64 * self.dt;
             self.rk4_step(active, ts, self.dt, tau);
