@@ -321,9 +321,10 @@ impl Law {
     /// `K_p K_d > K_i` is `κ < 2`). The adaptation gains (`Q`, `q_i`, `γ`)
     /// start at 3 × the shipped value in a box reaching 3000 ×, and `ω` at
     /// 100 rad/s in `[10, 3000]`: each box reaches past the sampled loop's
-    /// stability wall (on the Panda, iBLF + DCRBF at `Q` × 1000 stops at its
-    /// barrier within 20 ms for every `k2` factor in `[1, 16]`; on the 2-link
-    /// arm computed torque diverges at `ω = 1000`), so the optimum is
+    /// stability wall (a one-off probe of the training scenarios: on the
+    /// Panda, iBLF + DCRBF at `Q` × 1000 stopped at its barrier within 20 ms
+    /// at each `k2` factor probed, 1 to 16; on the 2-link arm computed
+    /// torque + integral diverged at `ω = 1000`), so the optimum is
     /// bracketed by the wall without a widening. The study of commit
     /// 19a02d1c, whose boxes ended at 300 × and `ω = 300`, left five Panda
     /// `Q` cells on the upper edge with the 48 evaluations spent; `κ` starts

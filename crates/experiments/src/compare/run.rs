@@ -141,9 +141,9 @@ pub fn study_budget(evaluations: usize) -> Budget {
 /// law's gains onto the nominal sampled-stability wall: the study of
 /// 19a02d1c with that tuning lost 30 of 30 held-out Panda runs near the
 /// barrier for every iBLF, backstepping and adaptive law (joint 7 reached
-/// its barrier within 40 ms, `T·λ_max(M⁻¹K)` past 2), while iBLF + DCRBF
-/// at `k2` × 2, `Q` × 30 and PD + gravity at gain × 4 pass near the barrier
-/// on every training scenario. The screen runs for every point whose
+/// its barrier within 40 ms, `T·λ_max(M⁻¹K)` past 2), while in a one-off
+/// probe iBLF + DCRBF at `k2` × 2, `Q` × 30 and PD + gravity at gain × 4
+/// passed near the barrier on every training scenario. The screen runs for every point whose
 /// nominal `J` is below the best admissible `J` so far (only such a point
 /// can be chosen; a worse one keeps its nominal evaluation), so the chosen
 /// point has always passed it and its cost is a fraction of a second
