@@ -199,30 +199,21 @@ impl Analysis {
         notes
     }
 
-    /// The bounds report (55)–(60) (see [`BoundsReport`]): `λ(M)` over the
-    /// positions `x1s` (`x1(0)` and every trace row) when `model` is given
-    /// and the analysis ran, with the loop's `k_a`, `k_c1`, gains and
-    /// `V1(0)`. Allocates (post-processing).
-    pub(crate) fn bounds<'a>(
+    /// The bounds report (55)–(60) (see [`BoundsReport`]) from `range`,
+    /// `(λ_min, λ_max)` of `M(x1)` (kg·m²) over `x1(0)` and every trace row
+    /// (`None` when the plant has no model or the analysis did not run),
+    /// with the loop's `k_a`, `k_c1`, gains and `V1(0)`.
+    pub(crate) fn bounds(
         &self,
-        model: Option<&mut dyn PlantModel>,
-        x1s: impl Iterator<Item = &'a [f64]>,
+        range: Option<(f64, f64)>,
         ka: &[f64],
         kc1: &[f64],
         gains: Option<&BoundGains>,
         v1_0: f64,
     ) -> BoundsReport {
-        let model = model.filter(|_| self.is_on());
-        let has_model = model.is_some();
-        let (mut lmin, mut lmax) = (f64::NAN, f64::NAN);
-        if let Some(model) = model {
-            (lmin, lmax) = (f64::INFINITY, f64::NEG_INFINITY);
-            for q in x1s {
-                let eig = model.mass_matrix(q).symmetric_eigenvalues();
-                lmin = lmin.min(eig.min());
-                lmax = lmax.max(eig.max());
-            }
-        }
+        let range = range.filter(|_| self.is_on());
+        let has_model = range.is_some();
+        let (lmin, lmax) = range.unwrap_or((f64::NAN, f64::NAN));
         let iblf = gains.is_some_and(|g| g.iblf);
         let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
         let k1min = gains.map(|g| min(&g.k1));

@@ -25,6 +25,7 @@ pub mod run;
 pub mod scenario;
 pub mod sensing;
 pub mod slotine_li;
+mod spectrum;
 pub mod stability;
 pub mod trace;
 

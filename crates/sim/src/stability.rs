@@ -50,6 +50,7 @@ use crate::build::{
     CT_INTEGRAL, ComputedTorqueIntegralSpec, ModelBasedSpec, SLOTINE_LI, SlotineLiSpec,
 };
 use crate::model_based::ModelBasedKind;
+use crate::spectrum::gain_below;
 
 /// The threshold of `T·λ_max(M⁻¹K)` above which a sampled velocity
 /// feedback is unstable (module doc): 2.
@@ -176,6 +177,13 @@ pub(crate) struct Scan {
     pub(crate) best: Option<(f64, f64)>,
     /// States where `M` was not positive definite or `λ` not finite.
     pub(crate) failed: usize,
+    /// Skip the states that provably cannot raise `best`
+    /// ([`crate::spectrum`]; the result is the exhaustive scan's).
+    certify: bool,
+    /// The certificate's work matrix (n × n).
+    buf: DMatrix<f64>,
+    /// States solved (the rest were skipped by the certificate).
+    pub(crate) solved: usize,
 }
 
 impl Scan {
@@ -191,6 +199,18 @@ impl Scan {
             k: DMatrix::zeros(n, n),
             best: None,
             failed: 0,
+            certify: true,
+            buf: DMatrix::zeros(n, n),
+            solved: 0,
+        }
+    }
+
+    /// As [`Scan::new`], solving every state (the reference of the tests).
+    #[cfg(test)]
+    pub(crate) fn exhaustive(gain: VelocityGain) -> Self {
+        Self {
+            certify: false,
+            ..Self::new(gain)
         }
     }
 
@@ -219,6 +239,15 @@ impl Scan {
                 }
             }
         }
+        if let (true, Some((best, _))) = (self.certify, self.best) {
+            let k = &self.k;
+            if (0..n).all(|i| (0..i).all(|j| k[(i, j)] == k[(j, i)]))
+                && gain_below(m, k, best, &mut self.buf)
+            {
+                return;
+            }
+        }
+        self.solved += 1;
         match lambda_max(m, &self.k) {
             Some(l) => {
                 if self.best.is_none_or(|(b, _)| l > b) {

@@ -10,6 +10,7 @@ use super::options::LoopOptions;
 use super::record::Recorder;
 use crate::error::SimError;
 use crate::plant::{Plant, PlantModel};
+use crate::spectrum::SpectrumRange;
 use crate::stability::{Scan, VelocityGain, VelocityGainReport};
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
@@ -46,46 +47,68 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
 }
 
 impl Recorder {
-    /// `max_lambda_dt`, its gain report, and why it is absent: the
-    /// indicator of [`crate::stability`] over `x1(0)`, the trace rows and
-    /// the state where the run stopped (post-processing; allocates).
+    /// The model's pass over the recorded states (post-processing;
+    /// allocates): `(λ_min, λ_max)` of `M(q)` over `x1(0)` and the trace
+    /// rows for the bounds report (`None` without a model or the analysis),
+    /// and `max_lambda_dt`, its gain report and why it is absent: the
+    /// indicator of [`crate::stability`] over the same states and the state
+    /// where the run stopped. Each state's `M(q)` is computed once.
     ///
     /// `model` is the plant's (`None` when the analysis did not run);
     /// `stop` the plant's `q` (rad) and the time (s) of the sample where
     /// the run stopped, visited when the run did not complete.
-    pub(super) fn stability(
+    #[allow(clippy::type_complexity)]
+    pub(super) fn model_pass(
         &self,
         o: &LoopOptions,
         model: Option<&mut dyn PlantModel>,
         (stop_q, stop_t): (&[f64], f64),
-    ) -> (Option<f64>, Option<VelocityGainReport>, Option<String>) {
-        let gain = match &self.velocity_gain {
-            Ok(g) => g.clone(),
-            Err(why) => return (None, None, Some(why.clone())),
-        };
+    ) -> (
+        Option<(f64, f64)>,
+        (Option<f64>, Option<VelocityGainReport>, Option<String>),
+    ) {
         let model = model.filter(|_| self.analysis.is_on());
         let Some(model) = model else {
-            let why = if o.model_analysis {
-                "max_lambda_dt, velocity_gain: absent, the plant has no model (Plant::model)"
-            } else {
-                "max_lambda_dt, velocity_gain: absent, the model-dependent analysis is switched \
-                 off (LoopOptions::model_analysis = false)"
+            let why = match &self.velocity_gain {
+                Err(why) => why.clone(),
+                Ok(_) if o.model_analysis => {
+                    "max_lambda_dt, velocity_gain: absent, the plant has no model (Plant::model)"
+                        .to_owned()
+                }
+                Ok(_) => "max_lambda_dt, velocity_gain: absent, the model-dependent analysis is \
+                          switched off (LoopOptions::model_analysis = false)"
+                    .to_owned(),
             };
-            return (None, None, Some(why.to_owned()));
+            return (None, (None, None, Some(why)));
         };
-        let period = o.controller_period;
-        let mut scan = Scan::new(gain);
-        scan.visit(model.mass_matrix(&self.x1_0), &self.x1_0, 0.0);
-        for r in 0..self.trace.len() {
-            let q = self.trace.row(crate::trace::Signal::X1, r);
-            let t = self.trace.t[r];
-            scan.visit(model.mass_matrix(q), q, t);
+        let mut scan = self
+            .velocity_gain
+            .as_ref()
+            .ok()
+            .map(|g| Scan::new(g.clone()));
+        let mut range = SpectrumRange::new();
+        let states = std::iter::once((self.x1_0.as_slice(), 0.0)).chain(
+            (0..self.trace.len())
+                .map(|r| (self.trace.row(crate::trace::Signal::X1, r), self.trace.t[r])),
+        );
+        for (q, t) in states {
+            let m = model.mass_matrix(q);
+            range.visit(m);
+            if let Some(scan) = &mut scan {
+                scan.visit(m, q, t);
+            }
         }
+        let range = Some(range.range());
+        let Some(mut scan) = scan else {
+            let why = self.velocity_gain.as_ref().err().cloned();
+            return (range, (None, None, why));
+        };
         // where the run stopped: the plant's state at the refused sample
         if !self.outcome.is_completed() && stop_q.iter().all(|x| x.is_finite()) {
             scan.visit(model.mass_matrix(stop_q), stop_q, stop_t);
         }
-        match scan.report(period) {
+        let period = o.controller_period;
+        let indicator = match scan.report(period) {
             Some(rep) => (Some(rep.lambda_max * period), Some(rep), None),
             None => (
                 None,
@@ -96,6 +119,7 @@ impl Recorder {
                     scan.failed
                 )),
             ),
-        }
+        };
+        (range, indicator)
     }
 }

@@ -245,11 +245,10 @@ impl Recorder {
         if !self.analysis.is_on() {
             end.model = None;
         }
-        let reborrow: Option<&mut dyn PlantModel> = match &mut end.model {
-            Some(m) => Some(&mut **m),
-            None => None,
-        };
-        let bounds = self.bounds(o, reborrow);
+        // one pass over the recorded states: λ(M) for the bounds report and
+        // the stability indicator share each state's M(q)
+        let (range, (max_lambda_dt, velocity_gain, note)) = self.model_pass(o, end.model, end.stop);
+        let bounds = self.bounds(o, range);
         let acc = &self.acc;
         let mut absent = absent_notes(
             acc.samples,
@@ -271,7 +270,6 @@ impl Recorder {
             }
         };
         let simulated = self.last_t;
-        let (max_lambda_dt, velocity_gain, note) = self.stability(o, end.model, end.stop);
         absent.extend(note);
         let acc = &self.acc;
         let outcome = self.outcome.clone().classify(max_lambda_dt, &o.joint_names);
@@ -333,15 +331,8 @@ impl Recorder {
         }
     }
 
-    fn bounds(&self, o: &LoopOptions, model: Option<&mut dyn PlantModel>) -> BoundsReport {
-        let traced = (0..self.trace.len()).map(|r| self.trace.row(crate::trace::Signal::X1, r));
-        self.analysis.bounds(
-            model,
-            std::iter::once(self.x1_0.as_slice()).chain(traced),
-            &o.ka,
-            &o.kc1,
-            o.bound_gains.as_ref(),
-            self.v1_0,
-        )
+    fn bounds(&self, o: &LoopOptions, range: Option<(f64, f64)>) -> BoundsReport {
+        self.analysis
+            .bounds(range, &o.ka, &o.kc1, o.bound_gains.as_ref(), self.v1_0)
     }
 }

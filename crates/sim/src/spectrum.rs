@@ -1,0 +1,338 @@
+//! Certified pruning of the post-processing's eigenvalue problems: the
+//! bounds report's `λ_min(M)`, `λ_max(M)` and the stability indicator's
+//! `λ_max(M⁻¹K)` are running extremes over every recorded state, and a
+//! state whose eigenvalues provably cannot move the extreme need not be
+//! solved.
+//!
+//! **The certificate.** A Cholesky factorisation that runs to completion
+//! proves a symmetric matrix positive definite, at a fraction of the cost
+//! of its eigenvalues. With `lo`, `hi` the extremes of `λ(M)` so far and
+//! `t = tr M ≥ ‖M‖₂`: if `M − (lo + s t) I` and `(hi − s t) I − M` both
+//! factor, every eigenvalue of `M` lies strictly inside `(lo, hi)` and the
+//! state is skipped. For the indicator, with `b = best·(1 − s)`: if
+//! `b M − K` and `b M + K` both factor (`K` symmetric), every generalised
+//! eigenvalue of `K v = λ M v` has `|λ| < best`, so `λ_max(M⁻¹K) < best`
+//! and the state cannot raise the running maximum. Otherwise the state is
+//! solved exactly as before. Only states within the slack of an extreme
+//! (near-ties) and the states that set a new extreme are solved.
+//!
+//! **Exactness.** The result is the one the exhaustive loop gives, bit for
+//! bit: a skipped state's computed value could only have changed a running
+//! `min`/`max` (or the `>` of the indicator's running maximum) if it lay at
+//! or beyond the extreme, and the certificate excludes that with the
+//! relative slack `s` = [`SLACK`] (1e-7). A Cholesky factorisation that
+//! completes in floating point factors `H + E` with `‖E‖ ≲ n·ε·‖H‖`, and
+//! the eigenvalue solvers err by `n·ε·‖M‖` (and `n·ε·κ(M)` relative for
+//! `λ_max(M⁻¹K)`, the margin being `s·best·λ_min(M)` against rounding of
+//! order `n·ε·(best‖M‖ + ‖K‖) ≤ 2n·ε·best·‖M‖`): the slack exceeds both
+//! by more than two orders of magnitude for `κ(M) < 10⁶` (the arms here:
+//! `κ(M)` of order 10²–10³). Non-finite matrices never certify (the
+//! factorisation fails). Unit tests compare the pruned trackers with the
+//! exhaustive loop on trajectories of the 2-link arm and the Panda.
+
+use nalgebra::DMatrix;
+
+/// The relative slack of every certificate (module doc).
+pub(crate) const SLACK: f64 = 1e-7;
+
+/// Whether the lower triangle of `h` (n × n) is positive definite: an
+/// in-place Cholesky factorisation (destroys `h`) that completes with
+/// positive, finite pivots.
+pub(crate) fn factors(h: &mut DMatrix<f64>) -> bool {
+    let n = h.nrows();
+    for j in 0..n {
+        let mut d = h[(j, j)];
+        for k in 0..j {
+            d -= h[(j, k)] * h[(j, k)];
+        }
+        if !(d > 0.0 && d.is_finite()) {
+            return false;
+        }
+        let d = d.sqrt();
+        h[(j, j)] = d;
+        for i in j + 1..n {
+            let mut s = h[(i, j)];
+            for k in 0..j {
+                s -= h[(i, k)] * h[(j, k)];
+            }
+            h[(i, j)] = s / d;
+        }
+    }
+    true
+}
+
+/// `λ_min` and `λ_max` of a symmetric `M` over a sequence of states, as the
+/// exhaustive `min`/`max` over `M.symmetric_eigenvalues()` gives them, with
+/// the states that cannot change them skipped (module doc).
+#[derive(Debug)]
+pub(crate) struct SpectrumRange {
+    lo: f64,
+    hi: f64,
+    buf: DMatrix<f64>,
+    /// Solve every state (the reference the tests compare with).
+    exhaustive: bool,
+    /// States solved.
+    pub(crate) solved: usize,
+    /// States visited.
+    pub(crate) visited: usize,
+}
+
+impl SpectrumRange {
+    /// No state yet: `(+∞, −∞)`.
+    pub(crate) fn new() -> Self {
+        Self {
+            lo: f64::INFINITY,
+            hi: f64::NEG_INFINITY,
+            buf: DMatrix::zeros(0, 0),
+            exhaustive: false,
+            solved: 0,
+            visited: 0,
+        }
+    }
+
+    /// As [`SpectrumRange::new`], solving every state.
+    #[cfg(test)]
+    pub(crate) fn exhaustive() -> Self {
+        Self {
+            exhaustive: true,
+            ..Self::new()
+        }
+    }
+
+    /// Whether every eigenvalue of `m` lies strictly inside `(lo, hi)`.
+    fn inside(&mut self, m: &DMatrix<f64>) -> bool {
+        if self.exhaustive || !(self.lo.is_finite() && self.hi.is_finite()) {
+            return false;
+        }
+        let n = m.nrows();
+        let t: f64 = (0..n).map(|i| m[(i, i)].abs()).sum();
+        let (a, b) = (self.lo + SLACK * t, self.hi - SLACK * t);
+        if self.buf.shape() != m.shape() {
+            self.buf = DMatrix::zeros(n, n);
+        }
+        self.buf.copy_from(m);
+        for i in 0..n {
+            self.buf[(i, i)] -= a;
+        }
+        if !factors(&mut self.buf) {
+            return false;
+        }
+        self.buf.copy_from(m);
+        self.buf.neg_mut();
+        for i in 0..n {
+            self.buf[(i, i)] += b;
+        }
+        factors(&mut self.buf)
+    }
+
+    /// One state's `M` (n × n, symmetric).
+    pub(crate) fn visit(&mut self, m: &DMatrix<f64>) {
+        self.visited += 1;
+        if self.inside(m) {
+            return;
+        }
+        let eig = m.symmetric_eigenvalues();
+        self.lo = self.lo.min(eig.min());
+        self.hi = self.hi.max(eig.max());
+        self.solved += 1;
+    }
+
+    /// `(λ_min, λ_max)` over the states visited (kg·m²).
+    pub(crate) fn range(&self) -> (f64, f64) {
+        (self.lo, self.hi)
+    }
+}
+
+/// Whether `λ_max(M⁻¹K) < best` (1/s) provably, as the solver would
+/// compute it, for `M` positive definite and `K` symmetric (module doc);
+/// `buf` is an n × n work matrix.
+pub(crate) fn gain_below(
+    m: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    best: f64,
+    buf: &mut DMatrix<f64>,
+) -> bool {
+    if !(best.is_finite() && best > 0.0) || buf.shape() != m.shape() {
+        return false;
+    }
+    let b = best * (1.0 - SLACK);
+    let n = m.nrows();
+    for sign in [-1.0, 1.0] {
+        for j in 0..n {
+            for i in j..n {
+                buf[(i, j)] = b * m[(i, j)] + sign * k[(i, j)];
+            }
+        }
+        if !factors(buf) {
+            return false;
+        }
+    }
+    true
+}
+
+#[cfg(test)]
+mod tests {
+    use std::path::PathBuf;
+    use std::sync::Arc;
+
+    use rand::{Rng, SeedableRng};
+    use robot_model::{Data, LoadOptions, Model};
+
+    use super::*;
+    use crate::stability::{Scan, VelocityGain};
+
+    fn model(rel: &str) -> Model {
+        let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("../../models")
+            .join(rel);
+        Model::from_urdf_file(&p, &LoadOptions::default()).unwrap()
+    }
+
+    /// `M(q)` along a smooth multi-sine trajectory of `rows` states, one
+    /// every `dt` s (as trace rows), with a few jumps (restarts of a run).
+    fn trajectory(m: &Model, rows: usize, dt: f64, seed: u64) -> Vec<DMatrix<f64>> {
+        let n = m.nv();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let amp: Vec<f64> = (0..n).map(|_| rng.random_range(0.2..1.2)).collect();
+        let w: Vec<f64> = (0..n).map(|_| rng.random_range(0.5..3.0)).collect();
+        let ph: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..6.3)).collect();
+        let mut data = Data::new(m);
+        let mut q = vec![0.0; n];
+        (0..rows)
+            .map(|r| {
+                // a jump every 1500 rows
+                let t = r as f64 * dt + (r / 1500) as f64 * 7.3;
+                for i in 0..n {
+                    q[i] = amp[i] * (w[i] * t + ph[i]).sin();
+                }
+                robot_model::crba(m, &mut data, &q).clone()
+            })
+            .collect()
+    }
+
+    fn range_matches_the_exhaustive_loop(rel: &str, dt: f64) -> (usize, usize) {
+        let m = model(rel);
+        let ms = trajectory(&m, 6000, dt, 7);
+        let (mut pruned, mut all) = (SpectrumRange::new(), SpectrumRange::exhaustive());
+        for x in &ms {
+            pruned.visit(x);
+            all.visit(x);
+        }
+        // the definition, written out
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for x in &ms {
+            let e = x.symmetric_eigenvalues();
+            lo = lo.min(e.min());
+            hi = hi.max(e.max());
+        }
+        assert_eq!(all.range(), (lo, hi));
+        assert_eq!(pruned.range().0.to_bits(), lo.to_bits(), "{rel}: λ_min");
+        assert_eq!(pruned.range().1.to_bits(), hi.to_bits(), "{rel}: λ_max");
+        (pruned.solved, pruned.visited)
+    }
+
+    #[test]
+    fn the_pruned_mass_matrix_range_is_the_exhaustive_one_bit_for_bit() {
+        let (s2, v2) = range_matches_the_exhaustive_loop("xia2019-2link/xia2019-2link.urdf", 0.01);
+        let (s7, v7) = range_matches_the_exhaustive_loop("panda/panda.urdf", 0.001);
+        // the certificate is what saves the work: most smooth rows skip
+        // the certificate is what saves the work: on these smooth
+        // trajectories most states are certified (6000 each; measured 65
+        // and 1739 solved)
+        assert!(s2 * 10 < v2, "2-link: {s2} of {v2} solved");
+        assert!(s7 * 2 < v7, "panda: {s7} of {v7} solved");
+    }
+
+    fn scan_matches_the_exhaustive_scan(rel: &str, dt: f64, k: f64) -> (usize, usize) {
+        let m = model(rel);
+        let n = m.nv();
+        let ms = trajectory(&m, 6000, dt, 11);
+        // a non-uniform diagonal gain, as k2 is per joint
+        let gain = || VelocityGain {
+            form: "diag(k2)".into(),
+            direct: (0..n).map(|i| k * (1.0 + 0.3 * i as f64)).collect(),
+            scaled: None,
+        };
+        let (mut pruned, mut all) = (Scan::new(gain()), Scan::exhaustive(gain()));
+        let q = vec![0.0; n];
+        for (r, x) in ms.iter().enumerate() {
+            pruned.visit(x, &q, r as f64 * dt);
+            all.visit(x, &q, r as f64 * dt);
+        }
+        let (a, b) = (pruned.best.unwrap(), all.best.unwrap());
+        assert_eq!(a.0.to_bits(), b.0.to_bits(), "{rel}: λ_max");
+        assert_eq!(a.1.to_bits(), b.1.to_bits(), "{rel}: its time");
+        assert_eq!(pruned.failed, all.failed);
+        assert_eq!(all.solved, ms.len());
+        (pruned.solved, ms.len())
+    }
+
+    #[test]
+    fn the_pruned_stability_scan_is_the_exhaustive_one_bit_for_bit() {
+        let (s2, v2) =
+            scan_matches_the_exhaustive_scan("xia2019-2link/xia2019-2link.urdf", 0.01, 50.0);
+        let (s7, v7) = scan_matches_the_exhaustive_scan("panda/panda.urdf", 0.001, 20.0);
+        assert!(s2 * 2 < v2, "2-link: {s2} of {v2} solved");
+        assert!(s7 * 4 < v7, "panda: {s7} of {v7} solved");
+    }
+
+    #[test]
+    fn a_non_symmetric_gain_is_never_certified_and_a_state_dependent_one_is_exact() {
+        let m = Arc::new(model("xia2019-2link/xia2019-2link.urdf"));
+        let mut ms = trajectory(&m, 600, 0.01, 3);
+        ms[150].fill(f64::NAN);
+        let gain = |v: [f64; 2]| VelocityGain {
+            form: "M̂(q)·diag(kd)".into(),
+            direct: vec![0.0; 2],
+            scaled: Some((Arc::clone(&m), v.to_vec())),
+        };
+        let q = [0.1, -0.2];
+        // M̂·diag(30, 45) is not symmetric: the complex-eigenvalue path,
+        // never certified; M̂·diag(30, 30) is: certified, and exact
+        for (v, all_solved) in [([30.0, 45.0], true), ([30.0, 30.0], false)] {
+            let (mut scan, mut all) = (Scan::new(gain(v)), Scan::exhaustive(gain(v)));
+            for (r, x) in ms.iter().enumerate() {
+                scan.visit(x, &q, r as f64);
+                all.visit(x, &q, r as f64);
+            }
+            assert_eq!(
+                scan.solved == all.solved,
+                all_solved,
+                "{v:?}: {}",
+                scan.solved
+            );
+            assert_eq!(scan.failed, 1, "the NaN state");
+            assert_eq!(all.failed, 1);
+            let (a, b) = (scan.best.unwrap(), all.best.unwrap());
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits())
+            );
+        }
+        // a NaN state never certifies, and f64::min/max pass over its NaN
+        // eigenvalues as in the exhaustive loop
+        let (mut range, mut all) = (SpectrumRange::new(), SpectrumRange::exhaustive());
+        for x in &ms {
+            range.visit(x);
+            all.visit(x);
+        }
+        assert_eq!(range.range(), all.range());
+        assert!(range.range().0.is_finite());
+    }
+
+    #[test]
+    fn the_factorisation_decides_definiteness() {
+        let mut a = DMatrix::from_row_slice(2, 2, &[2.0, 9.0, 1.0, 3.0]);
+        assert!(
+            factors(&mut a),
+            "[[2, 1], [1, 3]] (lower triangle) is definite"
+        );
+        let mut b = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 2.0, 1.0]);
+        assert!(!factors(&mut b), "[[1, 2], [2, 1]] has eigenvalue −1");
+        let mut c = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, f64::NAN]);
+        assert!(!factors(&mut c));
+        // semidefinite is not definite
+        let mut d = DMatrix::from_row_slice(2, 2, &[1.0, 1.0, 1.0, 1.0]);
+        assert!(!factors(&mut d));
+    }
+}
