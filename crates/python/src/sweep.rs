@@ -64,8 +64,12 @@ fn options(
     duration: Option<f64>,
     out: Option<PathBuf>,
     max_runs: u64,
-) -> SweepOptions {
-    SweepOptions {
+    engine: &str,
+) -> PyResult<SweepOptions> {
+    let engine = engine
+        .parse::<experiments::sweep::Engine>()
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("engine: {e}")))?;
+    Ok(SweepOptions {
         scenario,
         seeds,
         first_seed,
@@ -73,8 +77,8 @@ fn options(
         duration,
         out,
         max_runs,
-        engine: experiments::sweep::Engine::default(),
-    }
+        engine,
+    })
 }
 
 /// A Monte Carlo sweep of one scenario file on this machine (rayon), as
@@ -91,7 +95,7 @@ fn options(
 /// `{"out", "markdown", "summaries", "records", "wall_s", "journal"}`; a run
 /// that stops at a barrier is a record with its status, not an exception.
 #[pyfunction]
-#[pyo3(signature = (scenario, seeds, vary=Vec::new(), first_seed=None, duration=None, out=None, max_runs=sim::limits::DEFAULT_MAX_SWEEP_RUNS, resume=false, jobs=None, progress=None))]
+#[pyo3(signature = (scenario, seeds, vary=Vec::new(), first_seed=None, duration=None, out=None, max_runs=sim::limits::DEFAULT_MAX_SWEEP_RUNS, resume=false, jobs=None, progress=None, engine="batched"))]
 #[allow(clippy::too_many_arguments)]
 pub fn sweep<'py>(
     py: Python<'py>,
@@ -105,12 +109,15 @@ pub fn sweep<'py>(
     resume: bool,
     jobs: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
+    engine: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     if let Some(j) = jobs {
         sim::limits::check_jobs(j)
             .map_err(|e| NeurobarrierError::new_err(format!("sweep: {e}")))?;
     }
-    let opts = options(scenario, seeds, vary, first_seed, duration, out, max_runs);
+    let opts = options(
+        scenario, seeds, vary, first_seed, duration, out, max_runs, engine,
+    )?;
     let cancel = AtomicBool::new(false);
     let done = AtomicU64::new(0);
     let total = AtomicU64::new(0);
@@ -201,7 +208,7 @@ impl PySweepSession {
 #[pymethods]
 impl PySweepSession {
     #[new]
-    #[pyo3(signature = (scenario, seeds, vary=Vec::new(), first_seed=None, duration=None, out=None, max_runs=sim::limits::DEFAULT_MAX_SWEEP_RUNS, resume=false))]
+    #[pyo3(signature = (scenario, seeds, vary=Vec::new(), first_seed=None, duration=None, out=None, max_runs=sim::limits::DEFAULT_MAX_SWEEP_RUNS, resume=false, engine="batched"))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -213,8 +220,11 @@ impl PySweepSession {
         out: Option<PathBuf>,
         max_runs: u64,
         resume: bool,
+        engine: &str,
     ) -> PyResult<Self> {
-        let opts = options(scenario, seeds, vary, first_seed, duration, out, max_runs);
+        let opts = options(
+            scenario, seeds, vary, first_seed, duration, out, max_runs, engine,
+        )?;
         let (plan, session) = py
             .detach(|| -> anyhow::Result<_> {
                 let spec = PlanSpec::from_options(&opts)?;

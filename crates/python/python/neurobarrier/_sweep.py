@@ -150,6 +150,7 @@ def sweep(
     resume: bool = False,
     jobs: Optional[int] = None,
     progress: Progress = False,
+    engine: str = "batched",
 ) -> Dict[str, Any]:
     """A Monte Carlo sweep of one scenario file: every combination of the
     ``vary`` values times ``seeds`` noise seeds, as ``cargo xtask sweep``.
@@ -177,6 +178,11 @@ def sweep(
             a callable ``progress(done, total)``, or ``False``. A callable (or
             Ctrl-C) that raises stops the sweep: no new run starts, finished
             runs stay in the journal, and the exception propagates.
+        engine: ``"batched"`` (default: the runs that share a structure step
+            four at a time in the batched engine, on either backend; a Ray
+            task runs its batch so) or ``"single"`` (one run at a time, the
+            single-run engine). The records are the same within 1e-12
+            (docs/sweeps.md); the plan's hash does not depend on it.
 
     Returns:
         ``{"out", "markdown", "summaries", "records", "wall_s", "journal"}``:
@@ -193,6 +199,8 @@ def sweep(
     specs = vary_specs(vary)
     path = fspath(scenario, "scenario")
     outp = None if out is None else fspath(out, "out")
+    if engine not in ("batched", "single"):
+        raise ValueError(f"engine: expected 'batched' or 'single', not {engine!r}")
     if backend not in ("local", "ray"):
         raise ValueError(f"backend: expected 'local' or 'ray', not {backend!r}")
     if backend == "local":
@@ -201,7 +209,7 @@ def sweep(
         bar = _Bar(0, 0, "sweep") if progress is True else None
         cb = bar if bar is not None else (progress if callable(progress) else None)
         try:
-            return _native.sweep(path, seeds, specs, first_seed, duration, outp, max_runs, resume, jobs, cb)
+            return _native.sweep(path, seeds, specs, first_seed, duration, outp, max_runs, resume, jobs, cb, engine)
         finally:
             if bar is not None:
                 bar.close()
@@ -216,7 +224,7 @@ def sweep(
     if address is not None:
         # before the session opens the folder: an unreachable cluster changes nothing
         check_ray_address(address, RAY_CONNECT_TIMEOUT_S)
-    session = _native.SweepSession(path, seeds, specs, first_seed, duration, outp, max_runs, resume)
+    session = _native.SweepSession(path, seeds, specs, first_seed, duration, outp, max_runs, resume, engine)
     return _run_on_ray(session, address, batch_size, max_retries, progress)
 
 
