@@ -14,7 +14,10 @@
 //! eigenvalue of `K v = λ M v` has `|λ| < best`, so `λ_max(M⁻¹K) < best`
 //! and the state cannot raise the running maximum. Otherwise the state is
 //! solved exactly as before. Only states within the slack of an extreme
-//! (near-ties) and the states that set a new extreme are solved.
+//! (near-ties) and the states that set a new extreme are solved; the pass
+//! visits every sixteenth state first ([`visiting_order`]), so that the
+//! extremes are nearly final before most states are met (on the unit
+//! tests' trajectories 13 to 159 of 6000 states are solved).
 //!
 //! **Exactness.** The result is the one the exhaustive loop gives, bit for
 //! bit: a skipped state's computed value could only have changed a running
@@ -34,6 +37,22 @@ use nalgebra::DMatrix;
 
 /// The relative slack of every certificate (module doc).
 pub(crate) const SLACK: f64 = 1e-7;
+
+/// The stride of [`visiting_order`].
+const STRIDE: usize = 16;
+
+/// The order in which a pass visits `len` recorded states: every
+/// [`STRIDE`]-th state first, then the rest. The first sweep, a sixteenth of
+/// the states spread over the whole run, finds extremes close to the final
+/// ones, so that the second certifies nearly every state; an in-order pass
+/// solves every state of the opening transient, where the extremes grow.
+/// Both trackers give the in-order result whatever the order (min/max, and
+/// the scan's tie rule).
+pub(crate) fn visiting_order(len: usize) -> impl Iterator<Item = usize> {
+    (0..len)
+        .step_by(STRIDE)
+        .chain((0..len).filter(|i| i % STRIDE != 0))
+}
 
 /// Whether the lower triangle of `h` (n × n) is positive definite: an
 /// in-place Cholesky factorisation (destroys `h`) that completes with
@@ -144,20 +163,23 @@ impl SpectrumRange {
 }
 
 /// Whether `λ_max(M⁻¹K) < best` (1/s) provably, as the solver would
-/// compute it, for `M` positive definite and `K` symmetric (module doc);
-/// `buf` is an n × n work matrix.
+/// compute it, for `K` symmetric (module doc); `buf` is an n × n work
+/// matrix. `psd`: `K` is known positive semidefinite, so `b M + K` is
+/// definite whenever `b M − K` is and only the latter is factored.
 pub(crate) fn gain_below(
     m: &DMatrix<f64>,
     k: &DMatrix<f64>,
     best: f64,
     buf: &mut DMatrix<f64>,
+    psd: bool,
 ) -> bool {
     if !(best.is_finite() && best > 0.0) || buf.shape() != m.shape() {
         return false;
     }
     let b = best * (1.0 - SLACK);
     let n = m.nrows();
-    for sign in [-1.0, 1.0] {
+    let signs: &[f64] = if psd { &[-1.0] } else { &[-1.0, 1.0] };
+    for &sign in signs {
         for j in 0..n {
             for i in j..n {
                 buf[(i, j)] = b * m[(i, j)] + sign * k[(i, j)];
@@ -215,8 +237,10 @@ mod tests {
         let ms = trajectory(&m, 6000, dt, 7);
         let (mut pruned, mut all) = (SpectrumRange::new(), SpectrumRange::exhaustive());
         for x in &ms {
-            pruned.visit(x);
             all.visit(x);
+        }
+        for r in visiting_order(ms.len()) {
+            pruned.visit(&ms[r]);
         }
         // the definition, written out
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -235,12 +259,11 @@ mod tests {
     fn the_pruned_mass_matrix_range_is_the_exhaustive_one_bit_for_bit() {
         let (s2, v2) = range_matches_the_exhaustive_loop("xia2019-2link/xia2019-2link.urdf", 0.01);
         let (s7, v7) = range_matches_the_exhaustive_loop("panda/panda.urdf", 0.001);
-        // the certificate is what saves the work: most smooth rows skip
+        // measured: 35 and 159 of 6000 solved
         // the certificate is what saves the work: on these smooth
-        // trajectories most states are certified (6000 each; measured 65
-        // and 1739 solved)
-        assert!(s2 * 10 < v2, "2-link: {s2} of {v2} solved");
-        assert!(s7 * 2 < v7, "panda: {s7} of {v7} solved");
+        // trajectories nearly every state is certified
+        assert!(s2 * 20 < v2, "2-link: {s2} of {v2} solved");
+        assert!(s7 * 20 < v7, "panda: {s7} of {v7} solved");
     }
 
     fn scan_matches_the_exhaustive_scan(rel: &str, dt: f64, k: f64) -> (usize, usize) {
@@ -256,8 +279,11 @@ mod tests {
         let (mut pruned, mut all) = (Scan::new(gain()), Scan::exhaustive(gain()));
         let q = vec![0.0; n];
         for (r, x) in ms.iter().enumerate() {
-            pruned.visit(x, &q, r as f64 * dt);
-            all.visit(x, &q, r as f64 * dt);
+            all.visit(x, &q, r as f64 * dt, r);
+        }
+        // the pruned scan visits out of order, as the model pass does
+        for r in visiting_order(ms.len()) {
+            pruned.visit(&ms[r], &q, r as f64 * dt, r);
         }
         let (a, b) = (pruned.best.unwrap(), all.best.unwrap());
         assert_eq!(a.0.to_bits(), b.0.to_bits(), "{rel}: λ_max");
@@ -272,8 +298,37 @@ mod tests {
         let (s2, v2) =
             scan_matches_the_exhaustive_scan("xia2019-2link/xia2019-2link.urdf", 0.01, 50.0);
         let (s7, v7) = scan_matches_the_exhaustive_scan("panda/panda.urdf", 0.001, 20.0);
-        assert!(s2 * 2 < v2, "2-link: {s2} of {v2} solved");
-        assert!(s7 * 4 < v7, "panda: {s7} of {v7} solved");
+        // measured: 13 and 45 of 6000 solved
+        assert!(s2 * 20 < v2, "2-link: {s2} of {v2} solved");
+        assert!(s7 * 20 < v7, "panda: {s7} of {v7} solved");
+    }
+
+    #[test]
+    fn of_equal_maxima_out_of_order_the_earliest_is_kept() {
+        // a run that holds still: the same state at rows 3, 16 and 40
+        let m = model("xia2019-2link/xia2019-2link.urdf");
+        let mut ms = trajectory(&m, 64, 0.01, 5);
+        let top = DMatrix::from_row_slice(2, 2, &[0.05, 0.0, 0.0, 0.05]);
+        for r in [3, 16, 40] {
+            ms[r] = top.clone();
+        }
+        let gain = || VelocityGain {
+            form: "diag(k2)".into(),
+            direct: vec![40.0, 40.0],
+            scaled: None,
+        };
+        let (mut pruned, mut all) = (Scan::new(gain()), Scan::exhaustive(gain()));
+        let q = [0.0, 0.0];
+        for (r, x) in ms.iter().enumerate() {
+            all.visit(x, &q, r as f64, r);
+        }
+        for r in visiting_order(ms.len()) {
+            pruned.visit(&ms[r], &q, r as f64, r);
+        }
+        // λ_max(M⁻¹K) = 40/0.05 = 800 1/s, first reached at row 3
+        let b = all.best.unwrap();
+        assert!((b.0 - 800.0).abs() < 1e-9 && b.1 == 3.0, "{b:?}");
+        assert_eq!(pruned.best, all.best);
     }
 
     #[test]
@@ -292,8 +347,10 @@ mod tests {
         for (v, all_solved) in [([30.0, 45.0], true), ([30.0, 30.0], false)] {
             let (mut scan, mut all) = (Scan::new(gain(v)), Scan::exhaustive(gain(v)));
             for (r, x) in ms.iter().enumerate() {
-                scan.visit(x, &q, r as f64);
-                all.visit(x, &q, r as f64);
+                all.visit(x, &q, r as f64, r);
+            }
+            for r in visiting_order(ms.len()) {
+                scan.visit(&ms[r], &q, r as f64, r);
             }
             assert_eq!(
                 scan.solved == all.solved,

@@ -175,6 +175,13 @@ pub(crate) struct Scan {
     k: DMatrix<f64>,
     /// Largest `λ_max` (1/s) so far, and the time (s) of its state.
     pub(crate) best: Option<(f64, f64)>,
+    /// The position of that state in the run's order (the states may be
+    /// visited out of order: of equal maxima the earliest is kept, as an
+    /// in-order scan keeps the first).
+    best_order: usize,
+    /// `K` is a constant diagonal with non-negative entries, so
+    /// `b M + K` is definite whenever `b M − K` is.
+    psd_diagonal: bool,
     /// States where `M` was not positive definite or `λ` not finite.
     pub(crate) failed: usize,
     /// Skip the states that provably cannot raise `best`
@@ -193,11 +200,15 @@ impl Scan {
             .scaled
             .as_ref()
             .map(|(model, _)| robot_model::Data::new(model));
+        let psd_diagonal =
+            gain.scaled.is_none() && gain.direct.iter().all(|k| k.is_finite() && *k >= 0.0);
         Self {
             gain,
             data,
             k: DMatrix::zeros(n, n),
             best: None,
+            best_order: 0,
+            psd_diagonal,
             failed: 0,
             certify: true,
             buf: DMatrix::zeros(n, n),
@@ -220,8 +231,9 @@ impl Scan {
     }
 
     /// One state: `M = M(q)` of the plant, `q` (rad) the joint positions at
-    /// time `t` (s).
-    pub(crate) fn visit(&mut self, m: &DMatrix<f64>, q: &[f64], t: f64) {
+    /// time `t` (s), `order` its position in the run's sequence of states
+    /// (the result does not depend on the order of the visits).
+    pub(crate) fn visit(&mut self, m: &DMatrix<f64>, q: &[f64], t: f64, order: usize) {
         let n = self.dof();
         if m.nrows() != n || q.len() != n || q.iter().any(|x| !x.is_finite()) {
             self.failed += 1;
@@ -242,7 +254,7 @@ impl Scan {
         if let (true, Some((best, _))) = (self.certify, self.best) {
             let k = &self.k;
             if (0..n).all(|i| (0..i).all(|j| k[(i, j)] == k[(j, i)]))
-                && gain_below(m, k, best, &mut self.buf)
+                && gain_below(m, k, best, &mut self.buf, self.psd_diagonal)
             {
                 return;
             }
@@ -250,8 +262,12 @@ impl Scan {
         self.solved += 1;
         match lambda_max(m, &self.k) {
             Some(l) => {
-                if self.best.is_none_or(|(b, _)| l > b) {
+                if self
+                    .best
+                    .is_none_or(|(b, _)| l > b || (l == b && order < self.best_order))
+                {
                     self.best = Some((l, t));
+                    self.best_order = order;
                 }
             }
             None => self.failed += 1,

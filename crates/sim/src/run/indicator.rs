@@ -10,7 +10,7 @@ use super::options::LoopOptions;
 use super::record::Recorder;
 use crate::error::SimError;
 use crate::plant::{Plant, PlantModel};
-use crate::spectrum::SpectrumRange;
+use crate::spectrum::{SpectrumRange, visiting_order};
 use crate::stability::{Scan, VelocityGain, VelocityGainReport};
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
@@ -87,17 +87,21 @@ impl Recorder {
             .ok()
             .map(|g| Scan::new(g.clone()));
         let mut range = SpectrumRange::new();
-        let states = std::iter::once((self.x1_0.as_slice(), 0.0)).chain(
-            (0..self.trace.len())
-                .map(|r| (self.trace.row(crate::trace::Signal::X1, r), self.trace.t[r])),
-        );
-        for (q, t) in states {
+        let states: Vec<(&[f64], f64)> = std::iter::once((self.x1_0.as_slice(), 0.0))
+            .chain(
+                (0..self.trace.len())
+                    .map(|r| (self.trace.row(crate::trace::Signal::X1, r), self.trace.t[r])),
+            )
+            .collect();
+        for i in visiting_order(states.len()) {
+            let (q, t) = states[i];
             let m = model.mass_matrix(q);
             range.visit(m);
             if let Some(scan) = &mut scan {
-                scan.visit(m, q, t);
+                scan.visit(m, q, t, i);
             }
         }
+        let last = states.len();
         let range = Some(range.range());
         let Some(mut scan) = scan else {
             let why = self.velocity_gain.as_ref().err().cloned();
@@ -105,7 +109,7 @@ impl Recorder {
         };
         // where the run stopped: the plant's state at the refused sample
         if !self.outcome.is_completed() && stop_q.iter().all(|x| x.is_finite()) {
-            scan.visit(model.mass_matrix(stop_q), stop_q, stop_t);
+            scan.visit(model.mass_matrix(stop_q), stop_q, stop_t, last);
         }
         let period = o.controller_period;
         let indicator = match scan.report(period) {
