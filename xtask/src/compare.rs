@@ -1,8 +1,9 @@
-//! `cargo xtask compare [--out DIR] [--quick]`: the controller comparison
-//! study (`experiments::compare::compare`, design in docs/compare.md): the
-//! full study by default, `--quick` the CI configuration
-//! (`experiments::compare::Sizes::quick`); prints the report and where it
-//! was written.
+//! `cargo xtask compare [--out DIR] [--quick] [--engine batched|single]`:
+//! the controller comparison study (`experiments::compare::compare`, design
+//! in docs/compare.md): the full study by default, `--quick` the CI
+//! configuration (`experiments::compare::Sizes::quick`), on the batched
+//! engine by default (`--engine single`: one run at a time, the same
+//! metrics); prints the report and where it was written.
 
 use std::path::PathBuf;
 
@@ -21,6 +22,12 @@ pub struct Args {
     /// --out from its metrics.json, without running anything.
     #[arg(long)]
     pub render_only: bool,
+    /// The simulation engine: `batched` steps the runs of one evaluation in
+    /// lockstep groups of 4 (the runs with an actuator or a sensing delay
+    /// on the single-run engine inside their batch); `single` runs one run
+    /// per task. The metrics are the same.
+    #[arg(long, default_value = "batched", value_name = "batched|single")]
+    pub engine: experiments::sweep::Engine,
 }
 
 /// Runs the command.
@@ -35,11 +42,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         print!("{}", experiments::compare::render(&args.out, &models)?);
         return Ok(());
     }
-    let opts = if args.quick {
+    let mut opts = if args.quick {
         CompareOptions::quick(args.out, models)
     } else {
         CompareOptions::new(args.out, models)
     };
+    opts.engine = args.engine;
     let last = std::sync::Mutex::new(String::new());
     let progress = |phase: &str, done: u64, total: u64| {
         let step = (total / 10).max(1);

@@ -444,6 +444,21 @@ fn default_vs() -> f64 {
     0.01
 }
 
+/// One `[[disturbance.pulse]]` entry: a rectangular joint-torque pulse
+/// added to the applied torque for `start ≤ t < start + width`
+/// ([`crate::disturbance::TorquePulse`]). Several pulses may overlap: their
+/// torques add.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PulseConfig {
+    /// Start time (s), finite and ≥ 0.
+    pub start: f64,
+    /// Width (s), finite and > 0.
+    pub width: f64,
+    /// Torque (N·m), scalar (every joint) or one per joint, finite.
+    pub torque: PerJoint,
+}
+
 /// `[disturbance]`.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -463,6 +478,9 @@ pub struct DisturbanceConfig {
     /// Joint friction-like torque; default none.
     #[serde(default)]
     pub friction: Option<FrictionConfig>,
+    /// Joint-torque pulses (`[[disturbance.pulse]]`); default none.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pulse: Vec<PulseConfig>,
     /// Standard deviation (rad) of Gaussian noise on the position the
     /// controller measures (not the plant's), ≥ 0; default 0
     /// ([`crate::measurement`]).

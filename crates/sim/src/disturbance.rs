@@ -11,6 +11,13 @@
 //! reproducible bit for bit from its seed. `shared = true` (the paper's
 //! printed `f = [2cos t + 0.5 + d(t), sin t + 1 + d(t)]`) draws one `d(t)`
 //! and adds it to every noisy axis; `shared = false` draws one per axis.
+//!
+//! A [`Force`] also carries the scenario's joint-torque pulses
+//! ([`TorquePulse`], `[[disturbance.pulse]]`): rectangular pulses added to
+//! the applied torque inside their window, evaluated at each RK4 stage time
+//! by both the single-run [`RigidBodyPlant`](crate::rigid_body::RigidBodyPlant)
+//! and the lane plant ([`crate::batch::LaneRigidBodyPlant`]), so both
+//! engines run them with the same arithmetic.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -18,7 +25,32 @@ use rand_distr::{Distribution, StandardNormal};
 
 use crate::reference::SinusoidSum;
 
-/// Deterministic part plus held noise of a world-frame force `f(t)` (N).
+/// A rectangular joint-torque pulse: `τ_p = torque` (N·m, one per joint,
+/// model order) for `start ≤ t < start + width` (s), zero elsewhere; added
+/// to the applied torque before the friction is subtracted (the plant feels
+/// `τ + Σ τ_p − τ_f(q̇)`). The window's end is computed as `start + width`
+/// in f64 at every evaluation, so a stage time exactly at the end is
+/// outside.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TorquePulse {
+    /// Start time (s), finite and ≥ 0.
+    pub start: f64,
+    /// Width (s), finite and > 0.
+    pub width: f64,
+    /// Torque per joint (N·m), finite, length n.
+    pub torque: Vec<f64>,
+}
+
+impl TorquePulse {
+    /// True when `t` (s) is inside `[start, start + width)`.
+    #[inline]
+    pub fn active(&self, t: f64) -> bool {
+        t >= self.start && t < self.start + self.width
+    }
+}
+
+/// Deterministic part plus held noise of a world-frame force `f(t)` (N),
+/// and the joint-torque pulses of the same `[disturbance]` section.
 #[derive(Debug, Clone)]
 pub struct Force {
     axes: [SinusoidSum; 3],
@@ -27,6 +59,7 @@ pub struct Force {
     shared: bool,
     rng: ChaCha8Rng,
     held: [f64; 3],
+    pulses: Vec<TorquePulse>,
 }
 
 impl Force {
@@ -48,7 +81,41 @@ impl Force {
             shared,
             rng: ChaCha8Rng::seed_from_u64(seed),
             held: [0.0; 3],
+            pulses: Vec::new(),
         }
+    }
+
+    /// The same force with the joint-torque pulses `pulses` (replacing any
+    /// it had), in the order they are added at a time where several are
+    /// active. Their torques must have the plant's `n` entries
+    /// ([`add_pulses`](Self::add_pulses) panics otherwise); a scenario's
+    /// `[[disturbance.pulse]]` list is validated for that.
+    pub fn with_pulses(mut self, pulses: Vec<TorquePulse>) -> Self {
+        self.pulses = pulses;
+        self
+    }
+
+    /// The joint-torque pulses (empty: none).
+    pub fn pulses(&self) -> &[TorquePulse] {
+        &self.pulses
+    }
+
+    /// Adds every pulse active at `t` (s) to `tau` (N·m, length n), in
+    /// order; returns whether one was. Allocation-free.
+    #[inline]
+    #[track_caller]
+    pub fn add_pulses(&self, t: f64, tau: &mut [f64]) -> bool {
+        let mut any = false;
+        for p in &self.pulses {
+            if p.active(t) {
+                assert!(p.torque.len() == tau.len(), "pulse torque sizes");
+                for (x, d) in tau.iter_mut().zip(&p.torque) {
+                    *x += d;
+                }
+                any = true;
+            }
+        }
+        any
     }
 
     /// A force that is identically zero.
@@ -89,7 +156,8 @@ impl Force {
         std::array::from_fn(|a| self.axes[a].value(t) + self.held[a])
     }
 
-    /// True when the force is identically zero (no terms, no offset, no noise).
+    /// True when the world-frame force is identically zero (no terms, no
+    /// offset, no noise); the torque pulses are not part of this test.
     pub fn is_zero(&self) -> bool {
         self.axes
             .iter()
@@ -225,6 +293,35 @@ mod tests {
             differs |= a.held_noise() != c.held_noise();
         }
         assert!(differs);
+    }
+
+    #[test]
+    fn pulses_add_inside_their_window_in_order() {
+        let f = Force::zero().with_pulses(vec![
+            TorquePulse {
+                start: 1.0,
+                width: 0.5,
+                torque: vec![3.0, -1.0],
+            },
+            TorquePulse {
+                start: 1.25,
+                width: 1.0,
+                torque: vec![0.25, 2.0],
+            },
+        ]);
+        for (t, expect, any) in [
+            (0.999, [0.5, 0.5], false),
+            (1.0, [3.5, -0.5], true),
+            (1.25, [3.75, 1.5], true),
+            (1.5, [0.75, 2.5], true),
+            (2.25, [0.5, 0.5], false),
+        ] {
+            let mut tau = [0.5, 0.5];
+            assert_eq!(f.add_pulses(t, &mut tau), any, "t = {t}");
+            assert_eq!(tau, expect, "t = {t}");
+        }
+        // the world force stays zero
+        assert!(f.is_zero() && f.at(1.2) == [0.0; 3]);
     }
 
     #[test]

@@ -176,8 +176,19 @@ impl ExternalLoop {
     /// built only to be dropped.
     ///
     /// # Errors
-    /// As [`Simulation::new`].
+    /// As [`Simulation::new`]; [`SimError::Option`] naming
+    /// `disturbance.pulse` for a scenario with torque pulses (the external
+    /// plant would not feel them).
     pub fn with_analysis(s: &Scenario, analysis: bool) -> Result<Self, SimError> {
+        // the caller integrates the plant and applies only f(t): joint
+        // torque pulses would be silently lost
+        if let Some(p) = s.pulses().first() {
+            return Err(SimError::Option {
+                what: "disturbance.pulse",
+                value: format!("{} pulse(s), the first at {} s", s.pulses().len(), p.start),
+                reason: "torque pulses act inside sim's own plants only; an external plant must add them itself",
+            });
+        }
         let (ctrl, mut opts) = Simulation::scenario_parts(s)?;
         opts.model_analysis = analysis;
         let link = s.disturbance_link().map(str::to_owned);

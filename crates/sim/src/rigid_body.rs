@@ -1,12 +1,14 @@
 //! [`RigidBodyPlant`], the URDF plant of eqs (1)–(2): robot-model rigid-body dynamics plus the
 //! external disturbance `−Jᵀ(q) f(t)` and an optional friction-like torque,
 //!
-//! `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ − Jᵀ(q) f(t) − τ_f(q̇)`,
+//! `M(q) q̈ + C(q, q̇) q̇ + G(q) = τ + τ_p(t) − Jᵀ(q) f(t) − τ_f(q̇)`,
 //!
 //! with `J` the world-aligned linear rows (3 × n) of the frame Jacobian of the
 //! disturbance link (robot-model's `frame_jacobian`, Pinocchio
 //! LOCAL_WORLD_ALIGNED) and `f` a world-frame force (N) applied at the link
-//! origin. The integrator's derivative passes it to the ABA as an external
+//! origin, and `τ_p(t)` the sum of the force's joint-torque pulses active at
+//! `t` ([`TorquePulse`](crate::disturbance::TorquePulse), zero without
+//! `[[disturbance.pulse]]`). The integrator's derivative passes it to the ABA as an external
 //! wrench instead of forming `Jᵀ f` (same equation, different rounding). For the 2-link arm
 //! (links along +x, joint axes −y, gravity −z), the paper's planar
 //! `f = [f_x, f_y]` with `y` vertical is world `[f_x, 0, f_z]`, and these rows
@@ -14,7 +16,7 @@
 //!
 //! The plant also computes the term the controller must learn, eq. (47):
 //! `F(Z) = −(Jᵀf + C(x1, x2) x2 + G(x1) + M(x1) α̇)` (plus `−τ_f` when friction
-//! is on) — used for the approximation samples (the paper's Fig. 6) and
+//! is on, `+τ_p` inside a pulse) — used for the approximation samples (the paper's Fig. 6) and
 //! `M(q)` for `V2(0)` and the bounds report; the controller never sees them.
 //!
 //! It is a [`Dynamics`] (sim's RK4 integrates it through
@@ -42,6 +44,8 @@ pub struct RigidBodyPlant {
     friction: Option<Friction>,
     tau_eff: Vec<f64>,
     scratch: Vec<f64>,
+    /// `τ + τ_p(t)` (N·m) when the force has pulses.
+    tau_pulsed: Vec<f64>,
     /// `(t, f(t))` of the last force evaluation: RK4's two middle stages
     /// share `t + h/2`, so the second reuses the first's sines. Cleared by
     /// [`force_mut`](Self::force_mut) (the held noise may change).
@@ -68,6 +72,7 @@ impl RigidBodyPlant {
             friction,
             tau_eff: vec![0.0; n],
             scratch: vec![0.0; n],
+            tau_pulsed: vec![0.0; n],
             last_force: None,
         }
     }
@@ -126,7 +131,8 @@ impl RigidBodyPlant {
 
     /// `ẏ` for state `y = [q; q̇]` (length 2n) under held torque `tau` at time
     /// `t` (s): `q̇`, and `q̈` from forward dynamics with
-    /// `τ − Jᵀ f(t) − τ_f(q̇)`. The disturbance enters the ABA as the external
+    /// `τ + τ_p(t) − Jᵀ f(t) − τ_f(q̇)` (the pulses added to `τ` first, in
+    /// their order). The disturbance enters the ABA as the external
     /// wrench `[−f; 0]` at the link origin (robot-model's
     /// `forward_dynamics_with_forces`), one ABA per call with no Jacobian pass.
     /// Allocation-free.
@@ -139,6 +145,14 @@ impl RigidBodyPlant {
         );
         let (q, v) = y.split_at(n);
         let (dq, dv) = dy.split_at_mut(n);
+        // the torque pulses active at t (none: τ as given, not a copy)
+        let tau = if self.force.pulses().is_empty() {
+            tau
+        } else {
+            self.tau_pulsed.copy_from_slice(tau);
+            self.force.add_pulses(t, &mut self.tau_pulsed);
+            &self.tau_pulsed[..]
+        };
         match &self.friction {
             Some(fr) => {
                 fr.torque(v, &mut self.scratch);
@@ -180,7 +194,8 @@ impl RigidBodyPlant {
     }
 
     /// The unknown term of eq. (47) at time `t`:
-    /// `F = −(Jᵀ f(t) + C(q, q̇) q̇ + G(q) + M(q) α̇ + τ_f(q̇))` (N·m, length n).
+    /// `F = −(Jᵀ f(t) + C(q, q̇) q̇ + G(q) + M(q) α̇ + τ_f(q̇) − τ_p(t))` (N·m,
+    /// length n).
     /// Allocation-free.
     #[track_caller]
     pub fn unknown_term(
@@ -214,6 +229,13 @@ impl RigidBodyPlant {
             fr.torque(v, &mut self.scratch);
             for (o, s) in out.iter_mut().zip(&self.scratch) {
                 *o += s;
+            }
+        }
+        if !self.force.pulses().is_empty() {
+            self.scratch.fill(0.0);
+            self.force.add_pulses(t, &mut self.scratch);
+            for (o, s) in out.iter_mut().zip(&self.scratch) {
+                *o -= s;
             }
         }
         for o in out.iter_mut() {

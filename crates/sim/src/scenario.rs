@@ -31,7 +31,7 @@ pub use devices::{MAX_COUNTS_PER_REV, MAX_TIME_CONSTANT, MAX_TORQUE_LIMIT, MAX_T
 use sections::{
     check_memory, controller_spec, validate_barrier, validate_barrier_reach, validate_disturbance,
     validate_gains, validate_initial, validate_integrator, validate_law_keys, validate_network,
-    validate_output, validate_reference, validate_robot,
+    validate_output, validate_pulses, validate_reference, validate_robot,
 };
 
 /// A validated scenario, ready for [`crate::run()`].
@@ -59,6 +59,8 @@ pub struct Scenario {
     x1_0: Vec<f64>,
     x2_0: Vec<f64>,
     friction: Option<Friction>,
+    /// The validated `[[disturbance.pulse]]` list.
+    pulses: Vec<crate::disturbance::TorquePulse>,
     controller: ControllerSpec,
     dt: f64,
     controller_period: f64,
@@ -423,6 +425,7 @@ impl Scenario {
         let kb = validate_law_keys(&cx, c, n, &ka, &kc1)?;
         let network_gains = validate_network(&cx, &config.network, n)?;
         let friction = validate_disturbance(&cx, &config.disturbance, &model, n)?;
+        let pulses = validate_pulses(&cx, &config.disturbance.pulse, n)?;
         let actuator = config
             .actuator
             .as_ref()
@@ -470,6 +473,7 @@ impl Scenario {
             reference,
             x2_0,
             friction,
+            pulses,
             controller,
             dt: rates.dt,
             controller_period: rates.controller_period,
@@ -680,7 +684,8 @@ impl Scenario {
         )
     }
 
-    /// The external force `f(t)` with this scenario's settings and the given seed.
+    /// The external force `f(t)` with this scenario's settings and the given
+    /// seed, carrying its joint-torque pulses ([`Scenario::pulses`]).
     pub fn force(&self, seed: u64) -> Force {
         let d = &self.config.disturbance;
         let mut axes: [SinusoidSum; 3] = Default::default();
@@ -693,6 +698,13 @@ impl Scenario {
             noisy[f.axis.index()] = f.noise;
         }
         Force::new(axes, noisy, d.noise_sigma, d.noise_shared, seed)
+            .with_pulses(self.pulses.clone())
+    }
+
+    /// The validated joint-torque pulses of `[[disturbance.pulse]]` (empty:
+    /// none), torques expanded to one per joint (N·m), in file order.
+    pub fn pulses(&self) -> &[crate::disturbance::TorquePulse] {
+        &self.pulses
     }
 }
 

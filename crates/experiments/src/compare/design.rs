@@ -7,6 +7,7 @@
 
 use std::path::PathBuf;
 
+use crate::sweep::Engine;
 use serde::{Deserialize, Serialize};
 use sim::config::{
     ActuatorConfig, ControllerKind, ControllerModel, NetworkKind, PerJoint, ScenarioConfig,
@@ -602,6 +603,14 @@ pub struct CompareOptions {
     /// Whether to run the Pareto sweep, the frontier and the model-error
     /// sweep (default true).
     pub sweeps: bool,
+    /// The simulation engine of every run (`cargo xtask compare --engine`):
+    /// [`Engine::Batched`] (default) steps the runs of one evaluation in
+    /// lockstep groups of `control::batch::LANES` (one rayon task per
+    /// group), the runs with an actuator or a sensing delay on the
+    /// single-run engine inside their batch; [`Engine::Single`] runs each
+    /// on the single-run engine (one task per run). The metrics are the
+    /// same (docs/compare.md, "Engines").
+    pub engine: Engine,
 }
 
 impl Default for CompareOptions {
@@ -624,6 +633,7 @@ impl CompareOptions {
             window_start: 5.0,
             tost_margin: 0.1,
             sweeps: true,
+            engine: Engine::Batched,
         }
     }
 

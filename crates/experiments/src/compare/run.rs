@@ -5,7 +5,11 @@
 //! gain, the sampling-rate and delay frontier ([`frontier`]) and the
 //! model-error sweep ([`model_error`]). Runs of one phase are spread over
 //! rayon's pool; the tuner is sequential per law, and the laws are tuned in
-//! parallel.
+//! parallel. The runs of one evaluation (one law at one point on a set of
+//! scenarios) go to the engine of [`CompareOptions::engine`]: batched (the
+//! default) in groups of [`LANES`], one rayon task per group
+//! ([`simulate_batch`]), or one task per run on the single-run engine
+//! ([`simulate`]); the metrics are the same.
 
 use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -25,8 +29,10 @@ use crate::compare::results::{
 use crate::compare::scenarios::{
     ScenarioSets, TrainingScenarios, Variant, sample, scale_inertials,
 };
-use crate::compare::simulate::{RunMetrics, RunSetup, objective, simulate};
+use crate::compare::simulate::{RunMetrics, RunSetup, objective, simulate, simulate_batch};
 use crate::harness::Progress;
+use crate::sweep::Engine;
+use control::batch::LANES;
 
 /// A robot's scenario sets and barrier.
 pub(crate) struct RobotSetup {
@@ -35,6 +41,8 @@ pub(crate) struct RobotSetup {
     pub(crate) ka: Vec<f64>,
     pub(crate) centre: Vec<f64>,
     pub(crate) arm_mass: f64,
+    /// The engine of every run ([`CompareOptions::engine`]).
+    pub(crate) engine: Engine,
 }
 
 /// Loads `robot`'s base scenario and samples its sets.
@@ -62,6 +70,7 @@ pub(crate) fn robot_setup(
         ka: s.ka().to_vec(),
         centre: s.barrier_centre().to_vec(),
         arm_mass: s.model().total_mass(),
+        engine: opts.engine,
     })
 }
 
@@ -73,15 +82,22 @@ struct Counter<'a> {
 }
 
 impl Counter<'_> {
-    fn tick(&self) {
-        let k = self.n.fetch_add(1, Ordering::Relaxed) + 1;
-        if let Some(p) = self.progress {
-            p(self.phase, k, self.total);
+    /// `runs` more runs done (one progress call per run).
+    fn tick(&self, runs: usize) {
+        for _ in 0..runs {
+            let k = self.n.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(p) = self.progress {
+                p(self.phase, k, self.total);
+            }
         }
     }
 }
 
-/// Runs `law` at `p` on `variants` under `cond` in parallel.
+/// Runs `law` at `p` on `variants` under `cond` in parallel, on the
+/// engine of `rs`: batched, one rayon task per group of [`LANES`]
+/// consecutive variants; single, one task per variant. The counter ticks
+/// once per run (a group's runs when the group ends), failed runs
+/// included.
 fn run_all(
     rs: &RobotSetup,
     variants: &[Variant],
@@ -91,16 +107,32 @@ fn run_all(
     setup: &RunSetup,
     counter: Option<&Counter<'_>>,
 ) -> Result<Vec<RunMetrics>> {
-    variants
-        .par_iter()
-        .map(|v| {
-            let r = simulate(v, cond, law, p, setup, &rs.ka, &rs.centre);
-            if let Some(c) = counter {
-                c.tick();
-            }
-            r
-        })
-        .collect()
+    let tick = |runs| {
+        if let Some(c) = counter {
+            c.tick(runs);
+        }
+    };
+    match rs.engine {
+        Engine::Single => variants
+            .par_iter()
+            .map(|v| {
+                let r = simulate(v, cond, law, p, setup, &rs.ka, &rs.centre);
+                tick(1);
+                r
+            })
+            .collect(),
+        Engine::Batched => {
+            let groups: Vec<Vec<RunMetrics>> = variants
+                .par_chunks(LANES)
+                .map(|g| {
+                    let r = simulate_batch(g, cond, law, p, setup, &rs.ka, &rs.centre);
+                    tick(g.len());
+                    r
+                })
+                .collect::<Result<_>>()?;
+            Ok(groups.into_iter().flatten().collect())
+        }
+    }
 }
 
 /// The tuner's evaluation of one point: unstable if any training run is,

@@ -2,14 +2,21 @@
 //! ([`crate::compare::scenarios::Variant`]) under a condition
 //! ([`crate::compare::design::Condition`]), the controller built from the
 //! variant's controller configuration and the plant from its plant
-//! configuration ([`simulate`]); what it measured ([`RunMetrics`]); and the
-//! stability screen ([`RunMetrics::unstable`]).
+//! configuration ([`run_scenarios`], [`simulate`]); the runs of one
+//! evaluation on the batched engine ([`simulate_batch`]); what a run
+//! measured ([`RunMetrics`]); and the stability screen
+//! ([`RunMetrics::unstable`]).
+//!
+//! The impulsive conditions' torque pulses are the plant scenario's
+//! `[[disturbance.pulse]]` list (sim's `TorquePulse`, added to the applied
+//! torque at every RK4 stage by the single-run plant and the lane plant
+//! alike), so both engines run every condition.
 
 use anyhow::{Context as _, Result};
 use serde::{Deserialize, Serialize};
-use sim::config::{ScenarioConfig, SensingConfig};
+use sim::config::{PerJoint, PulseConfig, ScenarioConfig, SensingConfig};
 use sim::plant::Integrated;
-use sim::{Dynamics, PlantModel, Scenario, Signal, Simulation};
+use sim::{RunOutput, Scenario, Signal, SimError, Simulation};
 
 use crate::compare::design::{Condition, IMPULSE_TIMES, IMPULSE_WIDTH, Law, Robot};
 use crate::compare::scenarios::Variant;
@@ -71,55 +78,6 @@ pub struct RunMetrics {
 /// RMS `e` (rad).
 pub(crate) fn objective(m: &RunMetrics) -> f64 {
     0.5 * (m.rms_e + m.rms_e_transient)
-}
-
-/// A plant with joint-torque pulses added to the commanded torque: at each
-/// of [`IMPULSE_TIMES`], for [`IMPULSE_WIDTH`] s, `τ_i += s_i P_i`, `P` the
-/// robot's pulse and `s_i` the sign of the reference's `x_d,i − c_i` at the
-/// pulse's start (toward the nearer barrier; +1 at the centre).
-#[derive(Debug)]
-pub struct Pulsed<D> {
-    inner: D,
-    pulses: Vec<(f64, Vec<f64>)>,
-    buf: Vec<f64>,
-}
-
-impl<D: Dynamics> Pulsed<D> {
-    /// `inner` with `pulses` `(start time, joint torques)`.
-    pub fn new(inner: D, pulses: Vec<(f64, Vec<f64>)>) -> Self {
-        let n = inner.dof();
-        Self {
-            inner,
-            pulses,
-            buf: vec![0.0; n],
-        }
-    }
-}
-
-impl<D: Dynamics> Dynamics for Pulsed<D> {
-    fn dof(&self) -> usize {
-        self.inner.dof()
-    }
-
-    fn derivative(&mut self, t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]) {
-        self.buf.copy_from_slice(tau);
-        for (t0, p) in &self.pulses {
-            if t >= *t0 && t < t0 + IMPULSE_WIDTH {
-                for (b, p) in self.buf.iter_mut().zip(p) {
-                    *b += p;
-                }
-            }
-        }
-        self.inner.derivative(t, y, &self.buf, dy);
-    }
-
-    fn sample(&mut self, t: f64) {
-        self.inner.sample(t);
-    }
-
-    fn model(&mut self) -> Option<&mut dyn PlantModel> {
-        self.inner.model()
-    }
 }
 
 /// The stability screen's growth test: the RMS of `e` over the last
@@ -199,8 +157,87 @@ fn configs(
     (control, plant)
 }
 
-/// Runs `law` with parameters `p` on variant `v` under `cond`; `ka` and
-/// `centre` are the robot's barrier.
+/// The study's label of a run (robot / condition / law / scenario), for
+/// error contexts.
+fn label(v: &Variant, cond: Condition, law: Law) -> String {
+    format!(
+        "{} / {} / {} / scenario {}",
+        v.robot.name(),
+        cond.key(),
+        law.key(),
+        v.index
+    )
+}
+
+/// The torque pulses of an impulsive condition: at each of
+/// [`IMPULSE_TIMES`], for [`IMPULSE_WIDTH`] s, `τ_i += s_i P_i`, `P` the
+/// robot's pulse (N·m) and `s_i` the sign of the control scenario's
+/// reference `x_d,i − c_i` at the pulse's start (toward the nearer barrier;
+/// +1 at the centre).
+fn pulses(cs: &Scenario, robot: Robot, centre: &[f64]) -> Vec<PulseConfig> {
+    let n = cs.dof();
+    let amp = robot.pulse(n);
+    IMPULSE_TIMES
+        .iter()
+        .map(|&t0| {
+            let mut xd = vec![0.0; n];
+            let (mut d1, mut d2) = (vec![0.0; n], vec![0.0; n]);
+            cs.reference().eval_into(t0, &mut xd, &mut d1, &mut d2);
+            let torque = amp
+                .iter()
+                .zip(xd.iter().zip(centre))
+                .map(|(a, (x, c))| if x - c < 0.0 { -a } else { *a })
+                .collect();
+            PulseConfig {
+                start: t0,
+                width: IMPULSE_WIDTH,
+                torque: PerJoint::Each(torque),
+            }
+        })
+        .collect()
+}
+
+/// The validated control and plant scenarios of `law` with parameters `p`
+/// on variant `v` under `cond` (`ka`, `centre` the robot's barrier): the
+/// controller's (law, gains, nominal model, sensing delay) and the true
+/// robot's (sampled payload and inertias, disturbance, the condition's
+/// torque pulses), both with the variant's seed.
+///
+/// # Errors
+/// If a configuration does not validate (a bug of the study's design).
+#[allow(clippy::too_many_arguments)]
+pub fn run_scenarios(
+    v: &Variant,
+    cond: Condition,
+    law: Law,
+    p: &[f64],
+    setup: &RunSetup,
+    ka: &[f64],
+    centre: &[f64],
+) -> Result<(Scenario, Scenario)> {
+    let (control, mut plant) = configs(v, cond, law, p, setup, ka, centre);
+    let what = || label(v, cond, law);
+    let mut cs = Scenario::from_config(control, &v.dir, "study").with_context(what)?;
+    cs.seed = v.seed;
+    if cond.impulsive() {
+        plant.disturbance.pulse = pulses(&cs, v.robot, centre);
+    }
+    let mut ps = Scenario::from_config(plant, &v.dir, "study-plant").with_context(what)?;
+    ps.seed = v.seed;
+    Ok((cs, ps))
+}
+
+/// One run on the single-run engine: `control`'s loop on `plant`'s plant
+/// (`Simulation::new(control)?.with_plant(…)`).
+fn run_single(control: &Scenario, plant: &Scenario) -> Result<RunOutput, SimError> {
+    let p = Integrated::new(plant.plant(), control.dt())?;
+    let mut sim = Simulation::new(control)?.with_plant(p)?;
+    sim.run_to_end();
+    Ok(sim.finish())
+}
+
+/// Runs `law` with parameters `p` on variant `v` under `cond` on the
+/// single-run engine; `ka` and `centre` are the robot's barrier.
 ///
 /// # Errors
 /// If a configuration does not validate or the loop cannot be built (a
@@ -215,51 +252,75 @@ pub fn simulate(
     ka: &[f64],
     centre: &[f64],
 ) -> Result<RunMetrics> {
-    let (control, plant) = configs(v, cond, law, p, setup, ka, centre);
-    let what = || {
-        format!(
-            "{} / {} / {} / scenario {}",
-            v.robot.name(),
-            cond.key(),
-            law.key(),
-            v.index
-        )
-    };
-    let mut cs = Scenario::from_config(control, &v.dir, "study").with_context(what)?;
-    cs.seed = v.seed;
-    let mut ps = Scenario::from_config(plant, &v.dir, "study-plant").with_context(what)?;
-    ps.seed = v.seed;
-    let pulses = if cond.impulsive() {
-        let amp = v.robot.pulse(cs.dof());
-        IMPULSE_TIMES
-            .iter()
-            .map(|&t0| {
-                let mut xd = vec![0.0; cs.dof()];
-                let (mut d1, mut d2) = (vec![0.0; cs.dof()], vec![0.0; cs.dof()]);
-                cs.reference().eval_into(t0, &mut xd, &mut d1, &mut d2);
-                let p = amp
-                    .iter()
-                    .zip(xd.iter().zip(centre))
-                    .map(|(a, (x, c))| if x - c < 0.0 { -a } else { *a })
-                    .collect();
-                (t0, p)
-            })
-            .collect()
-    } else {
-        Vec::new()
-    };
-    let plant = Integrated::new(Pulsed::new(ps.plant(), pulses), cs.dt()).with_context(what)?;
-    let mut sim = Simulation::new(&cs)
-        .with_context(what)?
-        .with_plant(plant)
-        .with_context(what)?;
-    while sim.step() {}
-    let out = sim.finish();
+    let (cs, ps) = run_scenarios(v, cond, law, p, setup, ka, centre)?;
+    let out = run_single(&cs, &ps).with_context(|| label(v, cond, law))?;
     Ok(measure(
         &out,
         [setup.window_start, setup.duration],
         robot_scale(v.robot),
     ))
+}
+
+/// Runs `law` with parameters `p` on every variant of `vs` under `cond` on
+/// the batched engine, one [`RunMetrics`] per variant in order, equal to
+/// [`simulate`]'s per variant (crates/experiments/tests/compare.rs checks
+/// it): one `sim::batch::BatchSimulation::with_plants` over the runs'
+/// control and plant scenarios, the runs that share a structure (the same
+/// law on the same robot at the same rates: every run of an evaluation)
+/// stepped in lockstep groups of `LANES`, those with a feature the batch
+/// does not cover (`sim::batch::fallback_reason`: the actuator limits of
+/// the limit and stress conditions, the sensing delay of the frontier) on
+/// the single-run engine inside it. Runs that do not share a structure
+/// (not made by the study today) run one at a time.
+///
+/// # Errors
+/// As [`simulate`], for the first run that fails.
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_batch(
+    vs: &[Variant],
+    cond: Condition,
+    law: Law,
+    p: &[f64],
+    setup: &RunSetup,
+    ka: &[f64],
+    centre: &[f64],
+) -> Result<Vec<RunMetrics>> {
+    if vs.is_empty() {
+        return Ok(Vec::new());
+    }
+    let (control, plants): (Vec<Scenario>, Vec<Scenario>) = vs
+        .iter()
+        .map(|v| run_scenarios(v, cond, law, p, setup, ka, centre))
+        .collect::<Result<Vec<_>>>()?
+        .into_iter()
+        .unzip();
+    let outs = match sim::batch::run_batch_with_plants(&control, &plants) {
+        Ok(outs) => outs,
+        Err(sim::batch::BatchError::Structure { .. }) => control
+            .iter()
+            .zip(&plants)
+            .zip(vs)
+            .map(|((cs, ps), v)| run_single(cs, ps).with_context(|| label(v, cond, law)))
+            .collect::<Result<_>>()?,
+        Err(e) => {
+            let index = match &e {
+                sim::batch::BatchError::Sim { index, .. } => *index,
+                _ => 0,
+            };
+            return Err(e).with_context(|| label(&vs[index], cond, law));
+        }
+    };
+    Ok(outs
+        .iter()
+        .zip(vs)
+        .map(|(out, v)| {
+            measure(
+                out,
+                [setup.window_start, setup.duration],
+                robot_scale(v.robot),
+            )
+        })
+        .collect())
 }
 
 /// A run whose min margin / `k_a` falls below this counts as lost in the

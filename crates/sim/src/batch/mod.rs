@@ -13,5 +13,5 @@ pub use plant::{LanePlant, PerLanePlant};
 pub use rigid_lanes::{LanePlantError, LaneRigidBodyPlant};
 pub use run::{
     BatchError, BatchSimulation, Structure, fallback_reason, group_controller, group_plant,
-    run_batch,
+    group_plant_at, run_batch, run_batch_with_plants,
 };

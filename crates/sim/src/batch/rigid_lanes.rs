@@ -10,7 +10,8 @@
 //! disturbance `f(t)` of each lane's own [`Force`] (its held noise drawn at
 //! [`LanePlant::sample`], the value at `t + h/2` shared by the two middle stages) entering
 //! the ABA as the wrench `[−f; 0]` at the disturbance link's origin, and each lane's own
-//! [`Friction`] (`b ⊙ q̇ + c ⊙ tanh(q̇/v_s)`, the same `tanh` bits). Only the ABA's operation
+//! [`Friction`] (`b ⊙ q̇ + c ⊙ tanh(q̇/v_s)`, the same `tanh` bits), after the lane's
+//! torque pulses active at the stage time ([`Force::pulses`]) are added to `τ`. Only the ABA's operation
 //! order differs from the single-run plant, so a lane equals
 //! `PerLanePlant<Integrated<RigidBodyPlant>>` to rounding, not bit for bit:
 //! `tests/batch_plant.rs` checks the states over 2000 steps of 1 ms of a closed loop on the
@@ -65,6 +66,20 @@ pub enum LanePlantError {
         /// The plant's n.
         n: usize,
     },
+    /// A lane's torque pulse has another number of joint torques than n.
+    #[error(
+        "lane plants: lane {lane}'s torque pulse {pulse} has {got} joint torques, the plant has n = {n} joints"
+    )]
+    Pulse {
+        /// The lane.
+        lane: usize,
+        /// The pulse's index in the lane's force.
+        pulse: usize,
+        /// Its length.
+        got: usize,
+        /// The plant's n.
+        n: usize,
+    },
     /// The integration step is not finite and > 0.
     #[error("lane plants: dt = {0} s must be finite and > 0")]
     Dt(f64),
@@ -109,6 +124,9 @@ pub struct LaneRigidBodyPlant {
     tmp: Vec<Lanes>,
     /// `τ − τ_f(q̇)` (n).
     tau_eff: Vec<Lanes>,
+    /// `τ + τ_p(t)` (n) when some lane's force has torque pulses (`pulsed`).
+    tau_pulsed: Vec<Lanes>,
+    pulsed: bool,
     /// `(t, −f(t))` of the last force evaluation, cleared at each sample.
     last_force: Option<(f64, [Lanes; 3])>,
 }
@@ -169,6 +187,23 @@ impl LaneRigidBodyPlant {
                 }
             }
         }
+        for (lane, f) in forces.iter().enumerate() {
+            if let Some((pulse, p)) = f
+                .pulses()
+                .iter()
+                .enumerate()
+                .find(|(_, p)| p.torque.len() != n)
+            {
+                let got = p.torque.len();
+                return Err(LanePlantError::Pulse {
+                    lane,
+                    pulse,
+                    got,
+                    n,
+                });
+            }
+        }
+        let pulsed = forces.iter().any(|f| !f.pulses().is_empty());
         let friction = frictions.iter().any(Option::is_some).then(|| {
             let get = |l: usize, i: usize, c: bool| {
                 frictions[l]
@@ -206,6 +241,8 @@ impl LaneRigidBodyPlant {
             k: [z.clone(), z.clone(), z.clone(), z.clone()],
             tmp: z,
             tau_eff: vec![[0.0; LANES]; n],
+            tau_pulsed: vec![[0.0; LANES]; n],
+            pulsed,
             last_force: None,
         })
     }
@@ -263,6 +300,21 @@ impl LaneRigidBodyPlant {
         let f = self.link.map(|_| self.neg_force(t));
         let y = if from_tmp { &self.tmp } else { &self.y };
         let (q, v) = y.split_at(n);
+        // each lane's torque pulses active at t, added to τ in their order
+        // (the single-run RigidBodyPlant::derivative's arithmetic)
+        let tau = if self.pulsed {
+            self.tau_pulsed.copy_from_slice(tau);
+            for (l, force) in self.forces.iter().enumerate() {
+                for p in force.pulses().iter().filter(|p| p.active(t)) {
+                    for (x, d) in self.tau_pulsed.iter_mut().zip(&p.torque) {
+                        x[l] += d;
+                    }
+                }
+            }
+            &self.tau_pulsed[..]
+        } else {
+            tau
+        };
         match &self.friction {
             Some(fr) => {
                 // tanh(q̇ / v_s) of every joint and lane in one call (AVX2 where the CPU

@@ -35,6 +35,21 @@
 //! (`output.approximation_samples`, eq. 47's `F(Z)` evaluated with the
 //! plant's disturbance state). They take no part in the structure check.
 //!
+//! # A plant of its own
+//! [`BatchSimulation::with_plants`] pairs each control scenario with a
+//! plant scenario, as [`Simulation::new`]`(&control)?.`[`with_plant`](Simulation::with_plant)`(`
+//! [`Integrated::new`]`(plant.plant(), control.dt())?)` does for one run:
+//! the controller (with its measurement noise), the reference, the initial
+//! state, the timing (`dt`, `T_c`, duration), the metrics window, the
+//! trace, the velocity-gain scan and the velocity limits come from the
+//! control scenario (what the controller believes); the integrated plant
+//! (model, payloads, disturbance force with the plant scenario's seed,
+//! friction, torque pulses) and the model the observer, the effort's
+//! `G(q)`, the bounds report and the stability indicator evaluate come
+//! from the plant scenario (the true robot). The fallback and the
+//! structure are the control scenario's; a control scenario that falls
+//! back runs that same single-run pairing.
+//!
 //! # Where the implementations are chosen
 //! [`group_plant`] and [`group_controller`] build a group's plant and
 //! controller from its four scenarios; they are the one place where the
@@ -72,6 +87,15 @@ pub enum BatchError {
     /// No scenario was given.
     #[error("a batch needs at least one scenario")]
     Empty,
+    /// [`BatchSimulation::with_plants`] was given another number of plant
+    /// scenarios than of control scenarios.
+    #[error("a batch of {control} control scenarios needs {control} plant scenarios, got {plants}")]
+    Plants {
+        /// Number of control scenarios.
+        control: usize,
+        /// Number of plant scenarios.
+        plants: usize,
+    },
     /// Scenario `index` does not share the batch's structure (that of
     /// scenario `first`, the first batched one).
     #[error(
@@ -217,14 +241,37 @@ pub fn fallback_reason(s: &Scenario) -> Option<&'static str> {
 /// [`SimError`] if a plant cannot be integrated at the scenario's `dt`.
 pub fn group_plant(scenarios: [&Scenario; LANES]) -> Result<Box<dyn LanePlant + Send>, SimError> {
     let dt = scenarios[0].dt();
-    if scenarios.iter().all(|s| s.dt() == dt)
-        && let Ok(p) = LaneRigidBodyPlant::from_plants(scenarios.map(Scenario::plant), dt)
-    {
+    if scenarios.iter().all(|s| s.dt() == dt) {
+        group_plant_at(scenarios, dt)
+    } else {
+        per_lane_plant(scenarios.map(|s| (s, s.dt())))
+    }
+}
+
+/// As [`group_plant`], every lane's plant integrated at the step `dt` (s)
+/// whatever its scenario's (the plant scenarios of
+/// [`BatchSimulation::with_plants`] run at their control scenarios' `dt`,
+/// as `Integrated::new(plant.plant(), control.dt())` does for one run).
+///
+/// # Errors
+/// [`SimError`] if a plant cannot be integrated at `dt`.
+pub fn group_plant_at(
+    scenarios: [&Scenario; LANES],
+    dt: f64,
+) -> Result<Box<dyn LanePlant + Send>, SimError> {
+    if let Ok(p) = LaneRigidBodyPlant::from_plants(scenarios.map(Scenario::plant), dt) {
         return Ok(Box::new(p));
     }
+    per_lane_plant(scenarios.map(|s| (s, dt)))
+}
+
+/// [`PerLanePlant`] over lane `l`'s `Integrated<RigidBodyPlant>` at its step.
+fn per_lane_plant(
+    scenarios: [(&Scenario, f64); LANES],
+) -> Result<Box<dyn LanePlant + Send>, SimError> {
     let mut plants = Vec::with_capacity(LANES);
-    for s in scenarios {
-        plants.push(Integrated::new(s.plant(), s.dt())?);
+    for (s, dt) in scenarios {
+        plants.push(Integrated::new(s.plant(), dt)?);
     }
     let plants: [Integrated<RigidBodyPlant>; LANES] = plants
         .try_into()
@@ -347,6 +394,31 @@ impl BatchSimulation {
     /// a batched scenario does not share the first batched one's
     /// [`Structure`]; [`BatchError::Sim`] if one cannot be set up.
     pub fn new(scenarios: &[Scenario]) -> Result<Self, BatchError> {
+        Self::build(scenarios, scenarios)
+    }
+
+    /// Sets up the runs of the control scenarios `control` (B ≥ 1), run `i`
+    /// on the plant of `plants[i]` (module doc, "A plant of its own"): the
+    /// batched ones in groups of [`LANES`], the others
+    /// ([`fallback_reason`] of the control scenario) on the single-run
+    /// engine as `Simulation::new(&control[i])?.with_plant(…)`.
+    /// `with_plants(s, s)` is [`new`](Self::new)`(s)`.
+    ///
+    /// # Errors
+    /// As [`new`](Self::new); [`BatchError::Plants`] if the slices differ
+    /// in length; [`BatchError::Sim`] naming the plant scenario if its plant
+    /// cannot be integrated at the control scenario's `dt`.
+    pub fn with_plants(control: &[Scenario], plants: &[Scenario]) -> Result<Self, BatchError> {
+        if control.len() != plants.len() {
+            return Err(BatchError::Plants {
+                control: control.len(),
+                plants: plants.len(),
+            });
+        }
+        Self::build(control, plants)
+    }
+
+    fn build(scenarios: &[Scenario], plants: &[Scenario]) -> Result<Self, BatchError> {
         if scenarios.is_empty() {
             return Err(BatchError::Empty);
         }
@@ -359,7 +431,15 @@ impl BatchSimulation {
         for (i, s) in scenarios.iter().enumerate() {
             if fallback_reason(s).is_some() {
                 slots.push(Slot::Single(singles.len()));
-                singles.push(Simulation::new(s).map_err(sim_err(i))?);
+                let sim = Simulation::new(s).map_err(sim_err(i))?;
+                let sim = if std::ptr::eq(s, &plants[i]) {
+                    sim
+                } else {
+                    let plant_err = |e| BatchError::sim(plants, i, e);
+                    let plant = Integrated::new(plants[i].plant(), s.dt()).map_err(plant_err)?;
+                    sim.with_plant(plant).map_err(sim_err(i))?
+                };
+                singles.push(sim);
                 continue;
             }
             let (ctrl, opts) = Simulation::scenario_parts(s).map_err(sim_err(i))?;
@@ -390,7 +470,7 @@ impl BatchSimulation {
         let mut parts = parts.into_iter();
         for chunk in lanes.chunks(LANES) {
             let members = parts.by_ref().take(chunk.len()).collect();
-            groups.push(Group::new(scenarios, chunk, members)?);
+            groups.push(Group::new((scenarios, plants), chunk, members)?);
         }
         Ok(Self {
             groups,
@@ -465,22 +545,39 @@ pub fn run_batch(scenarios: &[Scenario]) -> Result<Vec<RunOutput>, BatchError> {
     Ok(b.finish())
 }
 
+/// Runs the control scenarios `control`, run `i` on the plant of
+/// `plants[i]` ([`BatchSimulation::with_plants`]), from start to end: one
+/// [`RunOutput`] per control scenario, in order.
+///
+/// # Errors
+/// As [`BatchSimulation::with_plants`].
+pub fn run_batch_with_plants(
+    control: &[Scenario],
+    plants: &[Scenario],
+) -> Result<Vec<RunOutput>, BatchError> {
+    let mut b = BatchSimulation::with_plants(control, plants)?;
+    b.run_to_end();
+    Ok(b.finish())
+}
+
 impl Group {
-    /// The group of `scenarios[chunk[l]]` (1 to `LANES` of them) with the
+    /// The group of the control scenarios `scenarios[chunk[l]]` (1 to
+    /// `LANES` of them) on the plants of `plants[chunk[l]]`, with the
     /// single-run engine's controllers and options `members`.
     fn new(
-        scenarios: &[Scenario],
+        (scenarios, plants): (&[Scenario], &[Scenario]),
         chunk: &[usize],
         members: Vec<(Box<dyn Controller + Send>, LoopOptions)>,
     ) -> Result<Self, BatchError> {
         let pad = chunk[0];
         let lane_of = |l: usize| chunk.get(l).copied().unwrap_or(pad);
         let group: [&Scenario; LANES] = std::array::from_fn(|l| &scenarios[lane_of(l)]);
+        let plant_group: [&Scenario; LANES] = std::array::from_fn(|l| &plants[lane_of(l)]);
         let mut runs = Vec::with_capacity(chunk.len());
         let mut ctrls = Vec::with_capacity(LANES);
         for (&index, (ctrl, opts)) in chunk.iter().zip(members) {
             let s = &scenarios[index];
-            let mut model = s.plant();
+            let mut model = plants[index].plant();
             let has_model = Dynamics::model(&mut model).is_some();
             let mut rec = Recorder::new(s.dof(), &opts, has_model, s.x1_0(), ctrl.adaptive_len());
             rec.velocity_gain = crate::stability::velocity_gain(s.controller_spec());
@@ -501,7 +598,9 @@ impl Group {
         let ctrls: [Box<dyn Controller + Send>; LANES] = ctrls
             .try_into()
             .unwrap_or_else(|_| unreachable!("LANES controllers were built"));
-        let mut plant = group_plant(group).map_err(|e| BatchError::sim(scenarios, pad, e))?;
+        let dt = runs[0].opts.dt;
+        let mut plant =
+            group_plant_at(plant_group, dt).map_err(|e| BatchError::sim(plants, pad, e))?;
         let period = runs[0].opts.controller_period;
         plant
             .check_period(period)

@@ -17,7 +17,7 @@ use crate::build::{ControllerSpec, LawContext, Network, NetworkSpec, SimRegistry
 use crate::config::{
     ControllerKind, ControllerModel, NetworkKind, PerJoint, ScenarioConfig, Tau2Config,
 };
-use crate::disturbance::Friction;
+use crate::disturbance::{Friction, TorquePulse};
 use crate::error::ScenarioError;
 use crate::reference::{SinusoidReference, SinusoidSum};
 
@@ -564,6 +564,35 @@ pub(super) fn validate_disturbance(
         .as_ref()
         .map(|fc| validate_friction(cx, fc, n))
         .transpose()
+}
+
+/// `[[disturbance.pulse]]`: each pulse's `start` finite and ≥ 0 s, `width`
+/// finite and > 0 s, `torque` finite, scalar or one per joint; errors name
+/// the pulse by its index (`disturbance.pulse[2].width`).
+pub(super) fn validate_pulses(
+    cx: &Ctx<'_>,
+    pulses: &[crate::config::PulseConfig],
+    n: usize,
+) -> Result<Vec<TorquePulse>, ScenarioError> {
+    pulses
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let field = |f: &str| format!("disturbance.pulse[{k}].{f}");
+            if !(p.start.is_finite() && p.start >= 0.0) {
+                return Err(cx.invalid(field("start"), p.start, "must be finite and ≥ 0 s"));
+            }
+            if !(p.width.is_finite() && p.width > 0.0) {
+                return Err(cx.invalid(field("width"), p.width, "must be finite and > 0 s"));
+            }
+            let torque = cx.per_joint(&field("torque"), &p.torque, n)?;
+            Ok(TorquePulse {
+                start: p.start,
+                width: p.width,
+                torque,
+            })
+        })
+        .collect()
 }
 
 /// `[disturbance.friction]`: `b`, `c` ≥ 0 (scalar or per joint), `v_s` > 0.
