@@ -1,16 +1,21 @@
 //! The comparison study (issue 24) on reduced configurations: the sampled
 //! scenarios (inside the barrier, disjoint training and held-out sets,
-//! deterministic), the stability screen, the impulsive plant, the effort
-//! metric on a run, determinism of the study, and the `--quick` study end
-//! to end (what CI runs: `cargo xtask compare --quick` is the same call).
+//! deterministic), the stability screen, the impulsive plant's pulses, the
+//! effort metric on a run, the batched engine against the single-run one
+//! (every law, the impulsive and model-error conditions), determinism of
+//! the study on both engines, and the `--quick` study end to end (what CI
+//! runs: `cargo xtask compare --quick` is the same call).
 
 use std::path::{Path, PathBuf};
 
 use neurobarrier_experiments::compare::design::{CompareOptions, Condition, Law, Robot};
-use neurobarrier_experiments::compare::run::run_study;
+use neurobarrier_experiments::compare::run::{model_error_variant, run_study};
 use neurobarrier_experiments::compare::scenarios::sample;
-use neurobarrier_experiments::compare::simulate::{Pulsed, RunSetup, simulate};
+use neurobarrier_experiments::compare::simulate::{
+    RunMetrics, RunSetup, run_scenarios, simulate, simulate_batch,
+};
 use neurobarrier_experiments::compare::{analysis, compare, conclusions, report};
+use neurobarrier_experiments::sweep::Engine;
 
 fn models() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models")
@@ -152,33 +157,172 @@ fn the_stability_screen_rejects_a_sampled_instability_and_passes_a_stable_run() 
     assert!(lim.peak_tau > 0.0 && lim.saturated > 0.0, "{lim:?}");
 }
 
-/// A double integrator `q̈ = τ` (one joint).
-struct Unit;
-
-impl sim::Dynamics for Unit {
-    fn dof(&self) -> usize {
-        1
-    }
-    fn derivative(&mut self, _t: f64, y: &[f64], tau: &[f64], dy: &mut [f64]) {
-        dy[0] = y[1];
-        dy[1] = tau[0];
+#[test]
+fn the_impulsive_plant_carries_the_pulses_and_the_controller_does_not() {
+    use neurobarrier_experiments::compare::design::{IMPULSE_TIMES, IMPULSE_WIDTH};
+    let dir = tempfile::tempdir().unwrap();
+    let b = base(Robot::TwoLink);
+    let sets = sample(
+        Robot::TwoLink,
+        b.config(),
+        b.base_dir(),
+        24,
+        1,
+        3,
+        dir.path(),
+    )
+    .unwrap();
+    let (ka, c) = (b.ka(), b.barrier_centre());
+    for v in sets.held_out() {
+        let law = Law::IblfDcrbf;
+        let p = law.base_point();
+        let (cs, ps) = run_scenarios(v, Condition::Impulsive, law, &p, &setup(3.0), ka, c).unwrap();
+        assert!(cs.pulses().is_empty());
+        assert_eq!(ps.pulses().len(), IMPULSE_TIMES.len());
+        for (pulse, t0) in ps.pulses().iter().zip(IMPULSE_TIMES) {
+            assert_eq!((pulse.start, pulse.width), (t0, IMPULSE_WIDTH));
+            // 20 and 5 N·m toward the nearer barrier: the sign of x_d − c at t0
+            let (mut xd, mut d1, mut d2) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+            cs.reference().eval_into(t0, &mut xd, &mut d1, &mut d2);
+            for (i, amp) in [20.0, 5.0].into_iter().enumerate() {
+                let sign = if xd[i] - c[i] < 0.0 { -1.0 } else { 1.0 };
+                assert_eq!(
+                    pulse.torque[i],
+                    sign * amp,
+                    "scenario {} t0 {t0} joint {i}",
+                    v.index
+                );
+            }
+        }
+        let (_, nominal) =
+            run_scenarios(v, Condition::Nominal, law, &p, &setup(3.0), ka, c).unwrap();
+        assert!(nominal.pulses().is_empty());
     }
 }
 
-#[test]
-fn a_pulse_adds_its_torque_only_inside_its_window() {
-    use sim::Dynamics as _;
-    let w = neurobarrier_experiments::compare::design::IMPULSE_WIDTH;
-    let mut p = Pulsed::new(Unit, vec![(1.0, vec![3.0])]);
-    let mut dy = [0.0; 2];
-    for (t, expect) in [
-        (0.99, 0.5),
-        (1.0, 3.5),
-        (1.0 + 0.5 * w, 3.5),
-        (1.0 + w, 0.5),
+/// Relative agreement `|a − b| ≤ tol·(1 + |b|)` of two runs' metrics (NaN
+/// only against NaN), the outcome's kind and the stability verdict; returns
+/// the largest `|a − b| / (1 + |b|)`.
+fn same_metrics(what: &str, a: &RunMetrics, b: &RunMetrics, tol: f64) -> f64 {
+    let kind = |o: &str| {
+        o.split(|c: char| !c.is_alphanumeric())
+            .next()
+            .unwrap_or("")
+            .to_owned()
+    };
+    assert_eq!(a.completed, b.completed, "{what}: completed");
+    assert_eq!(
+        kind(&a.outcome),
+        kind(&b.outcome),
+        "{what}: {} vs {}",
+        a.outcome,
+        b.outcome
+    );
+    assert_eq!(
+        a.unstable.is_some(),
+        b.unstable.is_some(),
+        "{what}: {:?} vs {:?}",
+        a.unstable,
+        b.unstable
+    );
+    assert_eq!(a.violations, b.violations, "{what}: violations");
+    let mut worst = 0.0_f64;
+    for (name, x, y) in [
+        ("rms_e", a.rms_e, b.rms_e),
+        ("rms_e_transient", a.rms_e_transient, b.rms_e_transient),
+        ("effort_g", a.effort_g, b.effort_g),
+        ("effort_dot", a.effort_dot, b.effort_dot),
+        ("peak_tau", a.peak_tau, b.peak_tau),
+        ("margin_ratio", a.margin_ratio, b.margin_ratio),
+        ("near_barrier_s", a.near_barrier_s, b.near_barrier_s),
+        ("saturated", a.saturated, b.saturated),
     ] {
-        p.derivative(t, &[0.0, 0.0], &[0.5], &mut dy);
-        assert_eq!(dy[1], expect, "t = {t}");
+        let ok = x == y || (x.is_nan() && y.is_nan()) || (x - y).abs() <= tol * (1.0 + y.abs());
+        assert!(ok, "{what}: {name} batched {x:e}, single {y:e}");
+        if x.is_finite() && y.is_finite() {
+            worst = worst.max((x - y).abs() / (1.0 + y.abs()));
+        }
+    }
+    worst
+}
+
+/// The batched engine's metrics equal the single-run engine's, run by run,
+/// within 1e-9 relative (the lane plant's ABA rounds differently from
+/// nalgebra's, ≤ 1e-12 relative per state over sim's tests/batch.rs runs;
+/// the metrics are sums over thousands of samples of those states, so 1e-9
+/// leaves three orders of margin while staying far below the 3 significant
+/// digits the report prints): both robots, every law at its shipped gains,
+/// on the quick study's held-out scenarios (4, so one full group of
+/// lanes), under the nominal, impulsive and stress conditions (stress:
+/// actuator limits, so those runs take the single-run fallback inside the
+/// batch), with a model error (payload = the arm's mass, inertias × 1.3),
+/// and with the frontier's loop edits (2 ms period; a 2-sample sensing
+/// delay, the fallback again).
+#[test]
+fn the_batched_engine_gives_the_single_engine_metrics() {
+    const TOL: f64 = 1e-9;
+    let dir = tempfile::tempdir().unwrap();
+    for robot in Robot::ALL {
+        let b = base(robot);
+        let sets = sample(robot, b.config(), b.base_dir(), 24, 2, 4, dir.path()).unwrap();
+        let (ka, c) = (b.ka(), b.barrier_centre());
+        let arm = b.model().total_mass();
+        let duration = if robot == Robot::TwoLink { 3.0 } else { 1.5 };
+        let held = sets.held_out();
+        let me_dir = dir.path().join(format!("{}-model-error", robot.name()));
+        std::fs::create_dir_all(&me_dir).unwrap();
+        let erred: Vec<_> = held
+            .iter()
+            .map(|v| model_error_variant(v, 1.0, 1.3, arm, &me_dir).unwrap())
+            .collect();
+        let plain = setup(duration);
+        let period = RunSetup {
+            period: Some(2e-3),
+            ..plain
+        };
+        let delay = RunSetup { delay: 2, ..plain };
+        let cases = [
+            ("nominal", Condition::Nominal, held, plain),
+            ("impulsive", Condition::Impulsive, held, plain),
+            ("stress", Condition::Stress, held, plain),
+            ("model error", Condition::Nominal, &erred[..], plain),
+            (
+                "model error impulsive",
+                Condition::Impulsive,
+                &erred[..],
+                plain,
+            ),
+            ("period 2 ms", Condition::Impulsive, &held[..2], period),
+            ("delay 2", Condition::Nominal, &held[..2], delay),
+        ];
+        let (mut compared, mut worst) = (0, 0.0_f64);
+        for law in Law::ALL.into_iter().filter(|l| l.runs_on(robot)) {
+            let p = law.base_point();
+            for (name, cond, vs, s) in &cases {
+                let single: Vec<RunMetrics> = vs
+                    .iter()
+                    .map(|v| simulate(v, *cond, law, &p, s, ka, c))
+                    .collect::<Result<_, _>>()
+                    .unwrap();
+                let batched = simulate_batch(vs, *cond, law, &p, s, ka, c).unwrap();
+                assert_eq!(batched.len(), single.len());
+                for ((a, e), v) in batched.iter().zip(&single).zip(vs.iter()) {
+                    let what = format!(
+                        "{} / {name} / {} / scenario {}",
+                        robot.name(),
+                        law.key(),
+                        v.index
+                    );
+                    worst = worst.max(same_metrics(&what, a, e, TOL));
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 100, "{compared} runs compared");
+        eprintln!(
+            "{}: {compared} runs, largest relative metric difference {worst:.2e}",
+            robot.name()
+        );
     }
 }
 
@@ -208,6 +352,27 @@ fn the_study_is_deterministic_for_fixed_seeds() {
         v
     };
     assert_eq!(strip(&a), strip(&b));
+    // the single-run engine tunes to the same points and measures the same
+    // held-out runs (the tuner's choices could only differ at a tie of J
+    // within the engines' 1e-12 rounding)
+    let d3 = tempfile::tempdir().unwrap();
+    let mut o = tiny(d3.path().into());
+    o.engine = Engine::Single;
+    let s = run_study(&o, &d3.path().join("u"), None).unwrap();
+    assert_eq!(s.tuned.len(), a.tuned.len());
+    for (x, y) in a.tuned.iter().zip(&s.tuned) {
+        assert_eq!((x.law, x.evaluations), (y.law, y.evaluations));
+        for (p, q) in x.best.iter().zip(&y.best) {
+            assert!((p - q).abs() <= 1e-9 * q.abs(), "{:?}: {p} vs {q}", x.law);
+        }
+    }
+    assert_eq!(s.cells.len(), a.cells.len());
+    for (x, y) in a.cells.iter().zip(&s.cells) {
+        for (k, (r, q)) in x.runs.iter().zip(&y.runs).enumerate() {
+            let what = format!("{:?} / {:?} / run {k}", x.condition, x.law);
+            same_metrics(&what, r, q, 1e-9);
+        }
+    }
     // every tuned law was evaluated within its budget and reports its edges
     for t in &a.tuned {
         assert!(t.evaluations <= a.sizes.budget && t.j.is_finite(), "{t:?}");

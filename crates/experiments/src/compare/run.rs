@@ -397,9 +397,15 @@ fn frontier(
     }
 }
 
-/// A variant whose plant has an extra payload `frac ×` the arm's mass at
-/// the tool and every link's mass and inertia times `inertia`.
-fn model_error_variant(
+/// A variant whose plant has an extra payload `frac ×` the arm's mass
+/// `arm_mass` (kg) at the tool and every link's mass and inertia times
+/// `inertia` (the scaled URDF written into `urdf_dir`); the controller's
+/// configuration is unchanged.
+///
+/// # Errors
+/// If the variant's URDF cannot be read or scaled, or the scaled one
+/// cannot be written.
+pub fn model_error_variant(
     v: &Variant,
     frac: f64,
     inertia: f64,
