@@ -202,7 +202,11 @@ fn the_impulsive_plant_carries_the_pulses_and_the_controller_does_not() {
 
 /// Relative agreement `|a − b| ≤ tol·(1 + |b|)` of two runs' metrics (NaN
 /// only against NaN), the outcome's kind and the stability verdict; returns
-/// the largest `|a − b| / (1 + |b|)`.
+/// the largest `|a − b| / (1 + |b|)` (NaN when not compared). A run that diverged (its state went
+/// non-finite: a sampled instability) agrees in outcome and verdict only:
+/// its metrics grow exponentially from the rounding difference (1e130 N²·m²/s
+/// and up in the quick study) and agree to no digit, on any two plants
+/// that round differently.
 fn same_metrics(what: &str, a: &RunMetrics, b: &RunMetrics, tol: f64) -> f64 {
     let kind = |o: &str| {
         o.split(|c: char| !c.is_alphanumeric())
@@ -227,6 +231,9 @@ fn same_metrics(what: &str, a: &RunMetrics, b: &RunMetrics, tol: f64) -> f64 {
     );
     assert_eq!(a.violations, b.violations, "{what}: violations");
     let mut worst = 0.0_f64;
+    if kind(&b.outcome) == "Diverged" {
+        return f64::NAN;
+    }
     for (name, x, y) in [
         ("rms_e", a.rms_e, b.rms_e),
         ("rms_e_transient", a.rms_e_transient, b.rms_e_transient),
@@ -313,14 +320,18 @@ fn the_batched_engine_gives_the_single_engine_metrics() {
                         law.key(),
                         v.index
                     );
-                    worst = worst.max(same_metrics(&what, a, e, TOL));
-                    compared += 1;
+                    let d = same_metrics(&what, a, e, TOL);
+                    if !d.is_nan() {
+                        worst = worst.max(d);
+                        compared += 1;
+                    }
                 }
             }
         }
-        assert!(compared > 100, "{compared} runs compared");
+        // nearly every run is bounded at the shipped gains
+        assert!(compared > 240, "{compared} runs compared");
         eprintln!(
-            "{}: {compared} runs, largest relative metric difference {worst:.2e}",
+            "{}: {compared} bounded runs, largest relative metric difference {worst:.2e}",
             robot.name()
         );
     }

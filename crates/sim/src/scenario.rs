@@ -17,21 +17,23 @@ use robot_model::Model;
 
 use crate::build::{ControllerSpec, SimRegistry};
 use crate::config::ScenarioConfig;
-use crate::disturbance::{Force, Friction};
+use crate::disturbance::Friction;
 use crate::error::ScenarioError;
-use crate::reference::{SinusoidReference, SinusoidSum};
+use crate::reference::SinusoidReference;
 
 mod context;
 mod devices;
+mod disturbance;
 mod moving;
 mod sections;
 use context::Ctx;
 pub(crate) use context::name_joints;
 pub use devices::{MAX_COUNTS_PER_REV, MAX_TIME_CONSTANT, MAX_TORQUE_LIMIT, MAX_TORQUE_RATE};
+use disturbance::{validate_disturbance, validate_pulses};
 use sections::{
-    check_memory, controller_spec, validate_barrier, validate_barrier_reach, validate_disturbance,
-    validate_gains, validate_initial, validate_integrator, validate_law_keys, validate_network,
-    validate_output, validate_pulses, validate_reference, validate_robot,
+    check_memory, controller_spec, validate_barrier, validate_barrier_reach, validate_gains,
+    validate_initial, validate_integrator, validate_law_keys, validate_network, validate_output,
+    validate_reference, validate_robot,
 };
 
 /// A validated scenario, ready for [`crate::run()`].
@@ -686,23 +688,12 @@ impl Scenario {
 
     /// The external force `f(t)` with this scenario's settings and the given
     /// seed, carrying its joint-torque pulses ([`Scenario::pulses`]).
-    pub fn force(&self, seed: u64) -> Force {
-        let d = &self.config.disturbance;
-        let mut axes: [SinusoidSum; 3] = Default::default();
-        let mut noisy = [false; 3];
-        for f in &d.force {
-            axes[f.axis.index()] = SinusoidSum {
-                offset: f.offset,
-                terms: f.terms.clone(),
-            };
-            noisy[f.axis.index()] = f.noise;
-        }
-        Force::new(axes, noisy, d.noise_sigma, d.noise_shared, seed)
-            .with_pulses(self.pulses.clone())
+    pub fn force(&self, seed: u64) -> crate::disturbance::Force {
+        disturbance::force(&self.config.disturbance, &self.pulses, seed)
     }
 
-    /// The validated joint-torque pulses of `[[disturbance.pulse]]` (empty:
-    /// none), torques expanded to one per joint (N·m), in file order.
+    /// The validated `[[disturbance.pulse]]` list (empty: none), torques
+    /// one per joint (N·m), in file order.
     pub fn pulses(&self) -> &[crate::disturbance::TorquePulse] {
         &self.pulses
     }

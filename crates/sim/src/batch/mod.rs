@@ -5,6 +5,7 @@
 //! loop ([`BatchSimulation`]) that steps them and records every run as the
 //! single-run engine does.
 
+mod factory;
 pub mod plant;
 pub mod rigid_lanes;
 pub mod run;
