@@ -5,6 +5,7 @@
 //! loop ([`BatchSimulation`]) that steps them and records every run as the
 //! single-run engine does.
 
+mod factory;
 pub mod plant;
 pub mod rigid_lanes;
 pub mod run;
@@ -13,5 +14,5 @@ pub use plant::{LanePlant, PerLanePlant};
 pub use rigid_lanes::{LanePlantError, LaneRigidBodyPlant};
 pub use run::{
     BatchError, BatchSimulation, Structure, fallback_reason, group_controller, group_plant,
-    run_batch,
+    group_plant_at, run_batch, run_batch_with_plants,
 };

@@ -35,12 +35,30 @@
 //! (`output.approximation_samples`, eq. 47's `F(Z)` evaluated with the
 //! plant's disturbance state). They take no part in the structure check.
 //!
+//! # A plant of its own
+//! [`BatchSimulation::with_plants`] pairs each control scenario with a
+//! plant scenario, as [`Simulation::new`]`(&control)?.`[`with_plant`](Simulation::with_plant)`(`
+//! [`Integrated::new`]`(plant.plant(), control.dt())?)` does for one run:
+//! the controller (with its measurement noise), the reference, the initial
+//! state, the timing (`dt`, `T_c`, duration), the metrics window, the
+//! trace, the velocity-gain scan and the velocity limits come from the
+//! control scenario (what the controller believes); the integrated plant
+//! (model, payloads, disturbance force with the plant scenario's seed,
+//! friction, torque pulses) and the model the observer, the effort's
+//! `G(q)`, the bounds report and the stability indicator evaluate come
+//! from the plant scenario (the true robot). The fallback and the
+//! structure are the control scenario's; a control scenario that falls
+//! back runs that same single-run pairing.
+//!
 //! # Where the implementations are chosen
-//! [`group_plant`] and [`group_controller`] build a group's plant and
-//! controller from its four scenarios; they are the one place where the
-//! lane types are chosen (today [`PerLanePlant`] over the scenarios'
-//! `Integrated<RigidBodyPlant>` and [`PerLane`] over their controllers,
-//! which give every lane its single run's results bit for bit).
+//! [`group_plant`] and [`group_controller`] (`batch/factory.rs`) build a
+//! group's plant and controller from its four scenarios; they are the one
+//! place where the lane types are chosen:
+//! [`LaneRigidBodyPlant`](super::LaneRigidBodyPlant) and
+//! [`IblfLanes`](control::batch::IblfLanes) where the group allows, else
+//! [`PerLanePlant`](super::PerLanePlant) over the scenarios'
+//! `Integrated<RigidBodyPlant>` and [`PerLane`](control::batch::PerLane)
+//! over their controllers.
 //!
 //! # What is not per run
 //! The controller's wall-clock time of a timed sample
@@ -51,14 +69,13 @@
 
 use std::time::Instant;
 
-use control::batch::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask, PerLane};
+use control::batch::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask};
 use control::{Controller, Diagnostics, StepError};
 
-use super::plant::{LanePlant, PerLanePlant};
-use super::rigid_lanes::LaneRigidBodyPlant;
+pub use super::factory::{group_controller, group_plant, group_plant_at};
+use super::plant::LanePlant;
 use crate::config::WeightScheme;
 use crate::error::SimError;
-use crate::measurement::NoisyLanes;
 use crate::plant::{Dynamics, Integrated};
 use crate::reference::SinusoidReference;
 use crate::rigid_body::RigidBodyPlant;
@@ -72,6 +89,15 @@ pub enum BatchError {
     /// No scenario was given.
     #[error("a batch needs at least one scenario")]
     Empty,
+    /// [`BatchSimulation::with_plants`] was given another number of plant
+    /// scenarios than of control scenarios.
+    #[error("a batch of {control} control scenarios needs {control} plant scenarios, got {plants}")]
+    Plants {
+        /// Number of control scenarios.
+        control: usize,
+        /// Number of plant scenarios.
+        plants: usize,
+    },
     /// Scenario `index` does not share the batch's structure (that of
     /// scenario `first`, the first batched one).
     #[error(
@@ -202,69 +228,6 @@ pub fn fallback_reason(s: &Scenario) -> Option<&'static str> {
     }
 }
 
-/// The plant of one group, from its [`LANES`] scenarios (the padding lanes
-/// of a last group repeat one of its scenarios): the one place where the
-/// batch's [`LanePlant`] is chosen. Lane `l` holds `scenarios[l]`'s plant
-/// under RK4 at its `dt`; the states are set by the caller. The plant is
-/// the lane-parallel [`LaneRigidBodyPlant`] (its states equal the
-/// single-run plants' within the tolerance crates/sim/tests/batch.rs
-/// states: the lane ABA's operation order differs from nalgebra's), or
-/// [`PerLanePlant`] over the single-run plants when the four cannot share
-/// it ([`LanePlantError`](super::LanePlantError): models of another
-/// structure, mimic joints, disturbances on different links).
-///
-/// # Errors
-/// [`SimError`] if a plant cannot be integrated at the scenario's `dt`.
-pub fn group_plant(scenarios: [&Scenario; LANES]) -> Result<Box<dyn LanePlant + Send>, SimError> {
-    let dt = scenarios[0].dt();
-    if scenarios.iter().all(|s| s.dt() == dt)
-        && let Ok(p) = LaneRigidBodyPlant::from_plants(scenarios.map(Scenario::plant), dt)
-    {
-        return Ok(Box::new(p));
-    }
-    let mut plants = Vec::with_capacity(LANES);
-    for s in scenarios {
-        plants.push(Integrated::new(s.plant(), s.dt())?);
-    }
-    let plants: [Integrated<RigidBodyPlant>; LANES] = plants
-        .try_into()
-        .unwrap_or_else(|_| unreachable!("LANES plants were built"));
-    Ok(Box::new(PerLanePlant::new(plants)))
-}
-
-/// The controller of one group, from its [`LANES`] scenarios (lane `l`'s
-/// validated spec is `scenarios[l].controller_spec()`) and the controllers
-/// the single-run engine builds for them (`ctrls[l]` for `scenarios[l]`,
-/// [`Simulation`]'s own: the law of the spec, wrapped in the measurement
-/// noise when the scenario has some): the one place where the batch's
-/// [`LaneController`] is chosen. The iBLF and log-BLF laws with a network
-/// or none run lane-parallel ([`control::batch::IblfLanes`], bit for bit
-/// each lane's single-run controller), under [`NoisyLanes`] when a lane has
-/// measurement noise (the same draws as the single run's
-/// [`NoisyMeasurement`](crate::measurement::NoisyMeasurement)); every other
-/// group (another law, or specs that do not share the structure
-/// [`control::batch::LaneBuildError`] names) runs its four controllers
-/// through [`PerLane`].
-pub fn group_controller(
-    scenarios: [&Scenario; LANES],
-    ctrls: [Box<dyn Controller + Send>; LANES],
-) -> Box<dyn LaneController + Send> {
-    match control::batch::IblfLanes::new(scenarios.map(Scenario::controller_spec)) {
-        Ok(lanes) => {
-            let noise = scenarios.map(|s| {
-                let d = &s.config().disturbance;
-                (d.measurement_noise_x1, d.measurement_noise_x2, s.seed)
-            });
-            if noise.iter().any(|(a, b, _)| *a > 0.0 || *b > 0.0) {
-                Box::new(NoisyLanes::new(Box::new(lanes), noise))
-            } else {
-                Box::new(lanes)
-            }
-        }
-        Err(_) => Box::new(PerLane::new(ctrls)),
-    }
-}
-
 /// One lane's run: its options, reference, recorders, the plant model the
 /// observer evaluates, and its per-sample buffers.
 struct Run {
@@ -347,6 +310,31 @@ impl BatchSimulation {
     /// a batched scenario does not share the first batched one's
     /// [`Structure`]; [`BatchError::Sim`] if one cannot be set up.
     pub fn new(scenarios: &[Scenario]) -> Result<Self, BatchError> {
+        Self::build(scenarios, scenarios)
+    }
+
+    /// Sets up the runs of the control scenarios `control` (B ≥ 1), run `i`
+    /// on the plant of `plants[i]` (module doc, "A plant of its own"): the
+    /// batched ones in groups of [`LANES`], the others
+    /// ([`fallback_reason`] of the control scenario) on the single-run
+    /// engine as `Simulation::new(&control[i])?.with_plant(…)`.
+    /// `with_plants(s, s)` is [`new`](Self::new)`(s)`.
+    ///
+    /// # Errors
+    /// As [`new`](Self::new); [`BatchError::Plants`] if the slices differ
+    /// in length; [`BatchError::Sim`] naming the plant scenario if its plant
+    /// cannot be integrated at the control scenario's `dt`.
+    pub fn with_plants(control: &[Scenario], plants: &[Scenario]) -> Result<Self, BatchError> {
+        if control.len() != plants.len() {
+            return Err(BatchError::Plants {
+                control: control.len(),
+                plants: plants.len(),
+            });
+        }
+        Self::build(control, plants)
+    }
+
+    fn build(scenarios: &[Scenario], plants: &[Scenario]) -> Result<Self, BatchError> {
         if scenarios.is_empty() {
             return Err(BatchError::Empty);
         }
@@ -359,7 +347,15 @@ impl BatchSimulation {
         for (i, s) in scenarios.iter().enumerate() {
             if fallback_reason(s).is_some() {
                 slots.push(Slot::Single(singles.len()));
-                singles.push(Simulation::new(s).map_err(sim_err(i))?);
+                let sim = Simulation::new(s).map_err(sim_err(i))?;
+                let sim = if std::ptr::eq(s, &plants[i]) {
+                    sim
+                } else {
+                    let plant_err = |e| BatchError::sim(plants, i, e);
+                    let plant = Integrated::new(plants[i].plant(), s.dt()).map_err(plant_err)?;
+                    sim.with_plant(plant).map_err(sim_err(i))?
+                };
+                singles.push(sim);
                 continue;
             }
             let (ctrl, opts) = Simulation::scenario_parts(s).map_err(sim_err(i))?;
@@ -390,7 +386,7 @@ impl BatchSimulation {
         let mut parts = parts.into_iter();
         for chunk in lanes.chunks(LANES) {
             let members = parts.by_ref().take(chunk.len()).collect();
-            groups.push(Group::new(scenarios, chunk, members)?);
+            groups.push(Group::new((scenarios, plants), chunk, members)?);
         }
         Ok(Self {
             groups,
@@ -465,22 +461,39 @@ pub fn run_batch(scenarios: &[Scenario]) -> Result<Vec<RunOutput>, BatchError> {
     Ok(b.finish())
 }
 
+/// Runs the control scenarios `control`, run `i` on the plant of
+/// `plants[i]` ([`BatchSimulation::with_plants`]), from start to end: one
+/// [`RunOutput`] per control scenario, in order.
+///
+/// # Errors
+/// As [`BatchSimulation::with_plants`].
+pub fn run_batch_with_plants(
+    control: &[Scenario],
+    plants: &[Scenario],
+) -> Result<Vec<RunOutput>, BatchError> {
+    let mut b = BatchSimulation::with_plants(control, plants)?;
+    b.run_to_end();
+    Ok(b.finish())
+}
+
 impl Group {
-    /// The group of `scenarios[chunk[l]]` (1 to `LANES` of them) with the
+    /// The group of the control scenarios `scenarios[chunk[l]]` (1 to
+    /// `LANES` of them) on the plants of `plants[chunk[l]]`, with the
     /// single-run engine's controllers and options `members`.
     fn new(
-        scenarios: &[Scenario],
+        (scenarios, plants): (&[Scenario], &[Scenario]),
         chunk: &[usize],
         members: Vec<(Box<dyn Controller + Send>, LoopOptions)>,
     ) -> Result<Self, BatchError> {
         let pad = chunk[0];
         let lane_of = |l: usize| chunk.get(l).copied().unwrap_or(pad);
         let group: [&Scenario; LANES] = std::array::from_fn(|l| &scenarios[lane_of(l)]);
+        let plant_group: [&Scenario; LANES] = std::array::from_fn(|l| &plants[lane_of(l)]);
         let mut runs = Vec::with_capacity(chunk.len());
         let mut ctrls = Vec::with_capacity(LANES);
         for (&index, (ctrl, opts)) in chunk.iter().zip(members) {
             let s = &scenarios[index];
-            let mut model = s.plant();
+            let mut model = plants[index].plant();
             let has_model = Dynamics::model(&mut model).is_some();
             let mut rec = Recorder::new(s.dof(), &opts, has_model, s.x1_0(), ctrl.adaptive_len());
             rec.velocity_gain = crate::stability::velocity_gain(s.controller_spec());
@@ -501,7 +514,9 @@ impl Group {
         let ctrls: [Box<dyn Controller + Send>; LANES] = ctrls
             .try_into()
             .unwrap_or_else(|_| unreachable!("LANES controllers were built"));
-        let mut plant = group_plant(group).map_err(|e| BatchError::sim(scenarios, pad, e))?;
+        let dt = runs[0].opts.dt;
+        let mut plant =
+            group_plant_at(plant_group, dt).map_err(|e| BatchError::sim(plants, pad, e))?;
         let period = runs[0].opts.controller_period;
         plant
             .check_period(period)
