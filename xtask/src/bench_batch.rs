@@ -31,6 +31,19 @@
 //! `cargo xtask test`); without the script, the interpreter or `mujoco`,
 //! MuJoCo is reported as skipped with the reason (never an error).
 //!
+//! **Vector environment, environment steps/s from Python.**
+//! `crates/sim/bench/vecenv_rate.py --num-envs N --seconds S --mode M`
+//! (JSON on stdout: the median of its 3 repeats) with
+//! `target/python-venv/bin/python` and its installed `neurobarrier` wheel,
+//! for the 2-link arm (`neurobarrier.gym`'s `NeuroBarrierVectorEnv` on
+//! `xia2019-2link/paper-dcrbf.toml`, zero actions) in torque and residual
+//! mode at `num_envs` 256, 1024 and 4096, on every core (rayon's threads:
+//! the target is "from Python on 2 cores"); the torque mode's best figure
+//! is compared with the target of 10⁶ steps/s. Without the script, the
+//! interpreter or the package, it is reported as skipped with the reason
+//! (never an error). The wheel must be built from this tree
+//! (`cargo xtask test` installs it) for the figure to be this code's.
+//!
 //! The report (JSON, with provenance: git commit, version, UTC date, the
 //! load average before and after) is written atomically to `--out`
 //! (default `out/bench-batch.json`); with `--json` it is also the last line
@@ -66,6 +79,10 @@ pub struct Args {
     /// 20 000 (10 s of the Panda at its 0.5 ms), 5 000 with `--quick`.
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..=100_000_000))]
     pub plant_steps: Option<u64>,
+    /// Seconds per repeat of each vector-environment measurement; default
+    /// 2, 0.5 with `--quick`.
+    #[arg(long)]
+    pub vecenv_seconds: Option<f64>,
     /// Where the JSON report is written (atomically).
     #[arg(long, default_value = "out/bench-batch.json")]
     pub out: PathBuf,
@@ -131,6 +148,8 @@ struct Report {
     two_link: Loop,
     panda: Loop,
     plant_panda: PlantBench,
+    /// The vector environment from Python ([`vec_env`]).
+    vec_env: Value,
     /// Issue 27's targets.
     targets: Value,
 }
@@ -165,6 +184,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                 .to_owned(),
         }
     );
+    let vs = args
+        .vecenv_seconds
+        .filter(|s| s.is_finite() && *s > 0.0)
+        .unwrap_or(if args.quick { 0.5 } else { 2.0 });
+    let vec_env = vec_env(&root, vs);
+    print_vec_env(&vec_env);
+    let vec_best = vec_env
+        .get("best_torque_steps_per_s")
+        .and_then(Value::as_f64);
     let report = Report {
         provenance: Provenance {
             git_commit: sim::output::git_commit(&root),
@@ -180,7 +208,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             "batched_over_single_2link": {"target": 3.0, "measured": two_link.ratio},
             "batched_over_single_panda": {"target": 2.5, "measured": panda_loop.ratio},
             "plant_over_mujoco_panda": {"target": 1.0, "measured": plant.ratio_vs_mujoco},
+            "vecenv_2link_steps_per_s": {
+                "target": VEC_ENV_TARGET,
+                "measured": vec_best,
+                "met": vec_best.map(|m| m >= VEC_ENV_TARGET),
+            },
         }),
+        vec_env,
         two_link,
         panda: panda_loop,
         plant_panda: plant,
@@ -404,61 +438,161 @@ fn open_loop(
     })
 }
 
-/// MuJoCo's rollout through `crates/sim/bench/mujoco_rollout.py`: its JSON
-/// with `"status": "measured"` and `steps_per_s` (RK4 steps of one run per
-/// second, from the script's own figure), or `{"status": "skipped",
-/// "reason": …}`.
-fn mujoco_rollout(root: &Path, urdf: &Path, dt: f64, steps: u64, runs: usize) -> Value {
+/// Issue 27's target for the vector environment: environment steps/s of
+/// the 2-link arm from Python on 2 cores.
+const VEC_ENV_TARGET: f64 = 1e6;
+
+/// The vector environments measured: `(mode, num_envs)`.
+const VEC_ENV_CASES: [(&str, usize); 6] = [
+    ("torque", 256),
+    ("torque", 1024),
+    ("torque", 4096),
+    ("residual", 256),
+    ("residual", 1024),
+    ("residual", 4096),
+];
+
+/// The vector environment's steps/s through `crates/sim/bench/vecenv_rate.py`
+/// (`seconds` per repeat): `{"status": "measured", "target", "cases": [the
+/// script's JSON per case], "best_torque_steps_per_s", "met"}`, or
+/// `{"status": "skipped", "reason": …}`.
+fn vec_env(root: &Path, seconds: f64) -> Value {
     let skipped = |reason: String| serde_json::json!({"status": "skipped", "reason": reason});
-    let script = root.join("crates/sim/bench/mujoco_rollout.py");
+    let mut cases = Vec::new();
+    for (mode, b) in VEC_ENV_CASES {
+        let args = [
+            "--num-envs".to_owned(),
+            b.to_string(),
+            "--seconds".to_owned(),
+            format!("{seconds:?}"),
+            "--mode".to_owned(),
+            mode.to_owned(),
+        ];
+        match python_script(root, "vecenv_rate.py", "neurobarrier.gym", &args) {
+            Ok(v) => cases.push(v),
+            Err(reason) => return skipped(reason),
+        }
+    }
+    let best = cases
+        .iter()
+        .filter(|c| c["mode"] == "torque")
+        .filter_map(|c| c.get("steps_per_s").and_then(Value::as_f64))
+        .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))));
+    serde_json::json!({
+        "status": "measured",
+        "scenario": "xia2019-2link/paper-dcrbf.toml",
+        "target": VEC_ENV_TARGET,
+        "cases": cases,
+        "best_torque_steps_per_s": best,
+        "met": best.map(|b| b >= VEC_ENV_TARGET),
+    })
+}
+
+fn print_vec_env(v: &Value) {
+    let Some(cases) = v.get("cases").and_then(Value::as_array) else {
+        println!(
+            "vector env (2-link, Python): skipped: {}",
+            v["reason"].as_str().unwrap_or("not measured")
+        );
+        return;
+    };
+    for c in cases {
+        println!(
+            "vector env (2-link, Python, {} threads): {:<8} num_envs {:>5}: {:>10.0} steps/s{}",
+            c["threads"],
+            c["mode"].as_str().unwrap_or("?"),
+            c["num_envs"],
+            c["steps_per_s"].as_f64().unwrap_or(f64::NAN),
+            match c["fallback_reason"].as_str() {
+                Some(r) => format!(" (fallback: {r})"),
+                None => String::new(),
+            }
+        );
+    }
+    let met = v["met"].as_bool().unwrap_or(false);
+    println!(
+        "vector env: best torque-mode {:.0} steps/s, target ≥ {VEC_ENV_TARGET:.0}: {}",
+        v["best_torque_steps_per_s"].as_f64().unwrap_or(f64::NAN),
+        if met { "met" } else { "NOT met" }
+    );
+}
+
+/// Runs `crates/sim/bench/<script> args…` with `target/python-venv/bin/python`
+/// once `import <module>` works there; the last JSON line of its stdout, or
+/// why it could not (the script, the interpreter or the module is missing,
+/// or the script failed).
+fn python_script(
+    root: &Path,
+    script: &str,
+    module: &str,
+    args: &[impl AsRef<std::ffi::OsStr>],
+) -> Result<Value, String> {
+    let script = root.join("crates/sim/bench").join(script);
     if !script.is_file() {
-        return skipped(format!("script not found: {}", script.display()));
+        return Err(format!("script not found: {}", script.display()));
     }
     let python = root.join("target/python-venv/bin/python");
     if !python.is_file() {
-        return skipped(format!(
+        return Err(format!(
             "no interpreter at {} (made by `cargo xtask test`)",
             python.display()
         ));
     }
-    match Command::new(&python).args(["-c", "import mujoco"]).output() {
+    let import = format!("import {module}");
+    match Command::new(&python).args(["-c", &import]).output() {
         Ok(o) if o.status.success() => {}
         Ok(o) => {
             let err = String::from_utf8_lossy(&o.stderr);
             let last = err.lines().last().unwrap_or("import failed").to_owned();
-            return skipped(format!("{} cannot import mujoco: {last}", python.display()));
+            return Err(format!(
+                "{} cannot import {module}: {last}",
+                python.display()
+            ));
         }
-        Err(e) => return skipped(format!("{} cannot be started: {e}", python.display())),
+        Err(e) => return Err(format!("{} cannot be started: {e}", python.display())),
     }
-    let out = Command::new(&python)
-        .arg(&script)
-        .arg("--urdf")
-        .arg(urdf)
-        .args(["--dt", &format!("{dt:?}")])
-        .args(["--steps", &steps.to_string()])
-        .args(["--runs", &runs.to_string()])
-        .args(["--seed", "1"])
-        .output();
-    let out = match out {
+    let out = match Command::new(&python).arg(&script).args(args).output() {
         Ok(o) if o.status.success() => o,
         Ok(o) => {
             let err = String::from_utf8_lossy(&o.stderr);
-            return skipped(format!(
+            return Err(format!(
                 "{} failed ({}): {}",
                 script.display(),
                 o.status,
                 err.lines().last().unwrap_or("")
             ));
         }
-        Err(e) => return skipped(format!("{} cannot be started: {e}", script.display())),
+        Err(e) => return Err(format!("{} cannot be started: {e}", script.display())),
     };
     let stdout = String::from_utf8_lossy(&out.stdout);
-    let parsed = stdout
+    stdout
         .lines()
         .rev()
-        .find_map(|l| serde_json::from_str::<Value>(l.trim()).ok());
-    let Some(v) = parsed else {
-        return skipped(format!("{} printed no JSON line", script.display()));
+        .find_map(|l| serde_json::from_str::<Value>(l.trim()).ok())
+        .ok_or_else(|| format!("{} printed no JSON line", script.display()))
+}
+
+/// MuJoCo's rollout through `crates/sim/bench/mujoco_rollout.py`: its JSON
+/// with `"status": "measured"` and `steps_per_s` (RK4 steps of one run per
+/// second, from the script's own figure), or `{"status": "skipped",
+/// "reason": …}`.
+fn mujoco_rollout(root: &Path, urdf: &Path, dt: f64, steps: u64, runs: usize) -> Value {
+    let skipped = |reason: String| serde_json::json!({"status": "skipped", "reason": reason});
+    let args = [
+        "--urdf".into(),
+        urdf.as_os_str().to_owned(),
+        "--dt".into(),
+        format!("{dt:?}").into(),
+        "--steps".into(),
+        steps.to_string().into(),
+        "--runs".into(),
+        runs.to_string().into(),
+        "--seed".into(),
+        "1".into(),
+    ];
+    let v: Value = match python_script(root, "mujoco_rollout.py", "mujoco", &args) {
+        Ok(v) => v,
+        Err(reason) => return skipped(reason),
     };
     // the script's figure of RK4 steps of one run per second, by any of
     // the names it may use
@@ -497,6 +631,17 @@ mod tests {
                 .as_str()
                 .unwrap()
                 .starts_with("script not found"),
+            "{v}"
+        );
+    }
+
+    #[test]
+    fn a_missing_vecenv_script_is_a_skip_not_an_error() {
+        let v = vec_env(&no_script_root(), 0.1);
+        assert_eq!(v["status"], "skipped");
+        let reason = v["reason"].as_str().unwrap();
+        assert!(
+            reason.starts_with("script not found") && reason.contains("vecenv_rate.py"),
             "{v}"
         );
     }

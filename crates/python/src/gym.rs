@@ -3,21 +3,23 @@
 //! Safety-Gymnasium conventions; the observation, reward, cost and episode
 //! ends are documented in `sim::env`).
 //!
-//! `VecEnv` steps `num_envs` environments of one scenario in one call, with
-//! the GIL released and the environments spread over rayon's threads, and
+//! `VecEnv` steps `num_envs` environments of one scenario in one call on
+//! sim's lane-parallel vector environment ([`sim::batch::VecEnv`]: four
+//! environments per lane group on the batched plant and controller, the
+//! groups spread over rayon's threads), with the GIL released, and
 //! resets an environment whose episode ended on its next step (Gymnasium's
 //! `NEXT_STEP` autoreset: that step's action is ignored and it returns the
 //! reset observation with reward 0, cost 0 and neither flag set).
 
 use std::sync::Mutex;
 
-use numpy::{PyArray1, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use rayon::prelude::*;
-use sim::{ActionMode, Env, EnvOptions, Scenario, Transition};
+use sim::batch::{StepOut, VecEnv};
+use sim::{ActionMode, Env, EnvOptions, Scenario};
 
-use crate::arrays::{read_vec, row_major_out, vec_out};
+use crate::arrays::{read_vec, vec_out};
 use crate::errors::sim_error;
 use crate::simulate::scenario_of;
 
@@ -204,29 +206,66 @@ impl PyEnv {
 
 /// `num_envs` environments of one scenario stepped together:
 /// `VecEnv(scenario, num_envs, action="torque", proximity=0.1,
-/// init_noise=0.0, base_dir=None)`.
+/// init_noise=0.0, base_dir=None)`, on sim's lane-parallel vector
+/// environment ([`sim::batch::VecEnv`]: groups of four environments on the
+/// batched plant and controller, split over rayon's threads; independent
+/// `sim::Env`s for a scenario the lanes do not cover).
 #[pyclass(name = "VecEnv", module = "neurobarrier._native")]
 pub struct PyVecEnv {
-    /// Behind a mutex only because a pyclass must be `Sync`.
-    envs: Mutex<Vec<Env>>,
-    /// Noise seed of each environment's current episode.
-    seeds: Vec<u64>,
-    /// Whether the environment's episode ended at the last step.
-    ended: Vec<bool>,
-    out: Vec<Transition>,
-    obs: Vec<f64>,
+    /// Behind a mutex only because a pyclass must be `Sync` (the methods
+    /// take `&mut self`, so `get_mut` never locks).
+    env: Mutex<VecEnv>,
     n: usize,
     effort: Vec<f64>,
 }
 
-impl PyVecEnv {
-    fn gather(&mut self) {
-        let w = 5 * self.n;
-        let envs = inner_mut(&mut self.envs);
-        for (row, e) in self.obs.chunks_exact_mut(w).zip(envs.iter()) {
-            row.copy_from_slice(e.observation());
-        }
+/// What `VecEnv.step` returns: `(observations (B, 5n), rewards, costs,
+/// terminated, truncated, violation)`.
+type VecStepResult<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<bool>>,
+    Bound<'py, PyArray1<bool>>,
+    Bound<'py, PyArray1<bool>>,
+);
+
+/// Fresh NumPy arrays for one step's outputs, written in place by `f`
+/// (with the GIL released) through their slices: no intermediate Rust
+/// buffer, no per-element Python object.
+fn with_outputs<'py>(
+    py: Python<'py>,
+    b: usize,
+    n: usize,
+    f: impl FnOnce(StepOut<'_>) -> Result<(), sim::SimError> + Send,
+) -> PyResult<VecStepResult<'py>> {
+    let obs = PyArray2::<f64>::zeros(py, [b, 5 * n], false);
+    let reward = PyArray1::<f64>::zeros(py, b, false);
+    let cost = PyArray1::<f64>::zeros(py, b, false);
+    let terminated = PyArray1::<bool>::zeros(py, b, false);
+    let truncated = PyArray1::<bool>::zeros(py, b, false);
+    let violation = PyArray1::<bool>::zeros(py, b, false);
+    {
+        let mut o = obs.readwrite();
+        let mut r = reward.readwrite();
+        let mut c = cost.readwrite();
+        let mut te = terminated.readwrite();
+        let mut tr = truncated.readwrite();
+        let mut vi = violation.readwrite();
+        let contiguous = |e: numpy::AsSliceError| {
+            PyValueError::new_err(format!("internal: a new array is not contiguous ({e})"))
+        };
+        let out = StepOut {
+            obs: o.as_slice_mut().map_err(contiguous)?,
+            reward: r.as_slice_mut().map_err(contiguous)?,
+            cost: c.as_slice_mut().map_err(contiguous)?,
+            terminated: te.as_slice_mut().map_err(contiguous)?,
+            truncated: tr.as_slice_mut().map_err(contiguous)?,
+            violation: vi.as_slice_mut().map_err(contiguous)?,
+        };
+        py.detach(|| f(out)).map_err(|e| sim_error(&e))?;
     }
+    Ok((obs, reward, cost, terminated, truncated, violation))
 }
 
 #[pymethods]
@@ -248,35 +287,18 @@ impl PyVecEnv {
         }
         let o = options(action, proximity, init_noise)?;
         let s = scenario_of(scenario, base_dir)?;
-        let first = Env::new(&s, o).map_err(|e| env_error(&e))?;
-        let n = first.dof();
-        let mut envs = Vec::new();
-        envs.try_reserve_exact(num_envs).map_err(|_| {
-            PyValueError::new_err(format!(
-                "num_envs: {num_envs} environments cannot be allocated"
-            ))
-        })?;
-        envs.push(first);
-        for _ in 1..num_envs {
-            envs.push(Env::new(&s, o).map_err(|e| env_error(&e))?);
-        }
-        let mut v = Self {
-            seeds: vec![s.seed; num_envs],
-            ended: vec![false; num_envs],
-            out: vec![Transition::default(); num_envs],
-            obs: vec![0.0; num_envs * 5 * n],
+        let env = VecEnv::new(&s, o, num_envs).map_err(|e| env_error(&e))?;
+        Ok(Self {
+            n: env.dof(),
             effort: effort(&s),
-            envs: Mutex::new(envs),
-            n,
-        };
-        v.gather();
-        Ok(v)
+            env: Mutex::new(env),
+        })
     }
 
     /// Number of environments.
     #[getter]
     fn num_envs(&self) -> usize {
-        self.seeds.len()
+        inner(&self.env).len()
     }
 
     /// Number of joints n.
@@ -288,13 +310,13 @@ impl PyVecEnv {
     /// Steps per episode.
     #[getter]
     fn episode_steps(&self) -> usize {
-        inner(&self.envs)[0].episode_steps()
+        inner(&self.env).episode_steps()
     }
 
     /// `k_a` per joint (rad), shape `(n,)`.
     #[getter]
     fn ka<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        vec_out(py, inner(&self.envs)[0].ka())
+        vec_out(py, inner(&self.env).ka())
     }
 
     /// The URDF's effort limits (N·m or N, NaN where none), shape `(n,)`.
@@ -303,52 +325,42 @@ impl PyVecEnv {
         vec_out(py, &self.effort)
     }
 
+    /// Why the environments run as independent single environments (a
+    /// scenario feature the lanes do not cover), or `None` on the lanes.
+    #[getter]
+    fn fallback_reason(&self) -> Option<&'static str> {
+        inner(&self.env).fallback_reason()
+    }
+
     /// Resets every environment (environment `i` gets noise seed `seed + i`
-    /// when `seed` is given, else the scenario's seed + i); returns the
-    /// observations, shape `(num_envs, 5n)`.
+    /// when `seed` is given, else environment 0's current seed + i);
+    /// returns the observations, shape `(num_envs, 5n)`.
     #[pyo3(signature = (seed=None))]
     fn reset<'py>(
         &mut self,
         py: Python<'py>,
         seed: Option<u64>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let base = seed.unwrap_or(self.seeds[0]);
-        let b = self.seeds.len();
-        for (i, s) in self.seeds.iter_mut().enumerate() {
-            *s = base.wrapping_add(i as u64);
-        }
-        let seeds = &self.seeds;
-        let envs = inner_mut(&mut self.envs);
-        py.detach(|| {
-            envs.par_iter_mut()
-                .zip(seeds.par_iter())
-                .try_for_each(|(e, s)| e.reset(Some(*s)).map(|_| ()))
-        })
-        .map_err(|e| sim_error(&e))?;
-        self.ended.iter_mut().for_each(|x| *x = false);
-        self.gather();
-        row_major_out(py, b, 5 * self.n, &self.obs)
+        let env = inner_mut(&mut self.env);
+        let base = seed.unwrap_or(env.seeds()[0]);
+        let (b, n) = (env.len(), self.n);
+        let (obs, ..) = with_outputs(py, b, n, |out| env.reset(base, out))?;
+        Ok(obs)
     }
 
     /// One step of every environment: `actions` float64 `(num_envs, n)`,
     /// finite (N·m). Returns `(observations (num_envs, 5n), rewards,
     /// costs, terminated, truncated, violation)` (the last five shape
-    /// `(num_envs,)`). An environment whose episode ended at the previous
-    /// step is reset instead (its seed advanced by `num_envs`).
-    #[allow(clippy::type_complexity)]
+    /// `(num_envs,)`), new arrays written in place by the engine. An
+    /// environment whose episode ended at the previous step is reset
+    /// instead (its seed advanced by `num_envs`).
     fn step<'py>(
         &mut self,
         py: Python<'py>,
         actions: PyReadonlyArray2<'py, f64>,
-    ) -> PyResult<(
-        Bound<'py, PyArray2<f64>>,
-        Bound<'py, PyArray1<f64>>,
-        Bound<'py, PyArray1<f64>>,
-        Bound<'py, PyArray1<bool>>,
-        Bound<'py, PyArray1<bool>>,
-        Bound<'py, PyArray1<bool>>,
-    )> {
-        let (b, n) = (self.seeds.len(), self.n);
+    ) -> PyResult<VecStepResult<'py>> {
+        let env = inner_mut(&mut self.env);
+        let (b, n) = (env.len(), self.n);
         if actions.shape() != [b, n] {
             return Err(PyValueError::new_err(format!(
                 "actions: expected a float64 array of shape ({b}, {n}), got shape {:?}",
@@ -371,38 +383,6 @@ impl PyVecEnv {
                 &copied
             }
         };
-        let stride = b as u64;
-        let envs = inner_mut(&mut self.envs);
-        let res = py.detach(|| {
-            envs.par_iter_mut()
-                .zip(self.out.par_iter_mut())
-                .zip(self.ended.par_iter_mut())
-                .zip(self.seeds.par_iter_mut())
-                .zip(flat.par_chunks_exact(n.max(1)))
-                .try_for_each(|((((e, out), ended), seed), act)| {
-                    if *ended {
-                        *seed = seed.wrapping_add(stride);
-                        e.reset(Some(*seed))?;
-                        *out = Transition::default();
-                        *ended = false;
-                    } else {
-                        *out = e.step(act)?;
-                        *ended = out.terminated || out.truncated;
-                    }
-                    Ok::<(), sim::SimError>(())
-                })
-        });
-        res.map_err(|e| sim_error(&e))?;
-        self.gather();
-        let pick = |f: fn(&Transition) -> f64| self.out.iter().map(f).collect::<Vec<f64>>();
-        let flag = |f: fn(&Transition) -> bool| self.out.iter().map(f).collect::<Vec<bool>>();
-        Ok((
-            row_major_out(py, b, 5 * n, &self.obs)?,
-            PyArray1::from_vec(py, pick(|t| t.reward)),
-            PyArray1::from_vec(py, pick(|t| t.cost)),
-            PyArray1::from_vec(py, flag(|t| t.terminated)),
-            PyArray1::from_vec(py, flag(|t| t.truncated)),
-            PyArray1::from_vec(py, flag(|t| t.violation)),
-        ))
+        with_outputs(py, b, n, |out| env.step(flat, out))
     }
 }

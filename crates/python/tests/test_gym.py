@@ -142,8 +142,11 @@ def test_vector_env_equals_single_envs_and_autoresets():
         obs, r, term, trunc, info = v.step(a)
         for i, e in enumerate(singles):
             o, ri, ti, tri, ii = e.step(a[i])
-            np.testing.assert_array_equal(obs[i], o)
-            assert r[i] == ri and term[i] == ti and trunc[i] == tri and info["cost"][i] == ii["cost"]
+            # the vector env's lane plant orders the ABA's operations unlike
+            # the single plant's (≈ 1e-13 relative, sim/tests/batch_env.rs)
+            np.testing.assert_allclose(obs[i], o, rtol=1e-11, atol=1e-11)
+            np.testing.assert_allclose([r[i], info["cost"][i]], [ri, ii["cost"]], rtol=1e-11, atol=1e-11)
+            assert term[i] == ti and trunc[i] == tri
     assert trunc.all(), "every environment reaches the duration at the last step"
     # NEXT_STEP autoreset: the following step ignores the action and resets
     obs, r, term, trunc, info = v.step(np.full((B, 2), 1e3))

@@ -56,6 +56,15 @@ impl Force {
         Self::new(Default::default(), [false; 3], 0.0, true, 0)
     }
 
+    /// Restarts the noise stream from `seed`, with the held noise back at
+    /// zero: the force [`Force::new`] builds with `seed` (the deterministic
+    /// part unchanged). Allocation-free: e.g. a vector environment's
+    /// in-place reset.
+    pub fn reseed(&mut self, seed: u64) {
+        self.rng = ChaCha8Rng::seed_from_u64(seed);
+        self.held = [0.0; 3];
+    }
+
     /// Draws the noise for the next hold interval. Allocation-free.
     pub fn sample_noise(&mut self) {
         if self.sigma == 0.0 || !self.noisy.iter().any(|&b| b) {

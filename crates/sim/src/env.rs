@@ -408,19 +408,11 @@ impl Env {
         if self.opts.init_noise == 0.0 {
             return self.reset_to(seed, None);
         }
-        use rand::{Rng, SeedableRng};
         let seed = seed.unwrap_or(self.scenario.seed);
-        // a stream of its own, apart from the scenario's noise streams
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ 0x6e62_2d65_6e76_2d78);
-        let w = self.opts.init_noise;
-        let x1: Vec<f64> = (0..self.n)
-            .map(|j| {
-                let (c, ka) = (self.centre[j], self.ka[j]);
-                let x = self.scenario.x1_0()[j] + rng.random_range(-w..=w);
-                x.clamp(c - 0.9 * ka, c + 0.9 * ka)
-            })
-            .collect();
-        let x2 = self.scenario.x2_0().to_vec();
+        let mut x1 = vec![0.0; self.n];
+        let s = &self.scenario;
+        initial_position(s, self.opts.init_noise, seed, &mut x1);
+        let x2 = s.x2_0().to_vec();
         self.reset_to(Some(seed), Some((&x1, &x2)))
     }
 
@@ -523,37 +515,14 @@ impl Env {
             self.k += 1;
         }
         self.observe();
-        let mut tr = Transition::default();
-        let n = self.n;
-        let (q, rest) = self.obs.split_at(n);
-        let xd = &rest[n..2 * n];
-        let m = &rest[3 * n..];
-        for (i, (&mi, &half)) in m.iter().zip(&self.half).enumerate() {
-            let e = q[i] - xd[i];
-            tr.reward -= e * e;
-            let ramp = 1.0 - mi / (self.opts.proximity * half);
-            tr.cost += ramp.clamp(0.0, 1.0);
-            if mi <= 0.0 {
-                tr.cost += 1.0;
-                tr.violation = true;
-            }
-        }
-        let finite = self.obs.iter().all(|x| x.is_finite());
-        if !finite {
-            // the plant diverged: every joint counts as past its barrier,
-            // and the observation's non-finite entries read 0
-            tr.reward = 0.0;
-            tr.cost = 2.0 * self.n as f64;
-            tr.violation = true;
-            for x in &mut self.obs {
-                if !x.is_finite() {
-                    *x = 0.0;
-                }
-            }
-        }
         let refused = !advanced && !matches!(self.sim.outcome(), Outcome::Completed);
-        tr.terminated = tr.violation || refused || !finite;
-        tr.truncated = !tr.terminated && (self.k >= self.steps || !advanced);
+        let end = StepEnd {
+            advanced,
+            refused,
+            k: self.k,
+            steps: self.steps,
+        };
+        let tr = transition(&mut self.obs, &self.half, self.opts.proximity, end);
         self.ended = tr.terminated || tr.truncated;
         Ok(tr)
     }
@@ -565,20 +534,17 @@ impl Env {
         self.reference
             .eval_into(t, &mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
         let (q, v) = self.sim.state();
-        let (o, rest) = self.obs.split_at_mut(n);
-        o.copy_from_slice(q);
-        let (o, rest) = rest.split_at_mut(n);
-        o.copy_from_slice(v);
-        let (o, rest) = rest.split_at_mut(n);
-        o.copy_from_slice(&self.xd);
-        let (o, m) = rest.split_at_mut(n);
-        o.copy_from_slice(&self.xd_dot);
+        let signals = Signals {
+            q,
+            v,
+            xd: &self.xd,
+            xd_dot: &self.xd_dot,
+        };
         if self.moving.is_none() {
-            for i in 0..n {
-                m[i] = self.ka[i] - (q[i] - self.centre[i]).abs();
-            }
+            observe_constant(&mut self.obs, signals, &self.ka, &self.centre);
             return;
         }
+        write_signals(&mut self.obs, signals);
         self.bounds_at(t);
         let (q, _) = self.sim.state();
         let m = &mut self.obs[4 * n..];
@@ -614,5 +580,119 @@ impl Env {
                 }
             }
         }
+    }
+}
+
+/// The state and reference of one observation (rad, rad/s; length n each).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Signals<'a> {
+    /// `q` (rad).
+    pub q: &'a [f64],
+    /// `q̇` (rad/s).
+    pub v: &'a [f64],
+    /// `x_d` (rad).
+    pub xd: &'a [f64],
+    /// `ẋ_d` (rad/s).
+    pub xd_dot: &'a [f64],
+}
+
+/// Writes `[q, q̇, x_d, ẋ_d]` into the first `4n` entries of `obs`
+/// (length `5n`; the margins are the caller's).
+fn write_signals(obs: &mut [f64], s: Signals<'_>) {
+    let n = s.q.len();
+    for (o, src) in obs.chunks_exact_mut(n).zip([s.q, s.v, s.xd, s.xd_dot]) {
+        o.copy_from_slice(src);
+    }
+}
+
+/// The observation `[q, q̇, x_d, ẋ_d, m]` (length `5n`, module doc) of a
+/// constant barrier: `m_i = k_a,i − |q_i − c_i|` (rad). Allocation-free;
+/// [`Env`] and the lane-parallel [`VecEnv`](crate::batch::VecEnv) both
+/// observe through it.
+pub(crate) fn observe_constant(obs: &mut [f64], s: Signals<'_>, ka: &[f64], centre: &[f64]) {
+    let n = s.q.len();
+    write_signals(obs, s);
+    let m = &mut obs[4 * n..5 * n];
+    for i in 0..n {
+        m[i] = ka[i] - (s.q[i] - centre[i]).abs();
+    }
+}
+
+/// How one step of the loop went, for [`transition`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StepEnd {
+    /// The plant advanced over the period (the sample was accepted and the
+    /// state stayed finite).
+    pub advanced: bool,
+    /// The run stopped short of its last sample: a refused sample or a
+    /// diverged plant.
+    pub refused: bool,
+    /// Steps taken in the episode after this one.
+    pub k: usize,
+    /// Steps per episode.
+    pub steps: usize,
+}
+
+/// The transition of a step from its new observation `obs` (`[q, q̇, x_d,
+/// ẋ_d, m]`, length `5n`; module doc): reward, cost (scale `half` per
+/// joint, band `proximity`), violation, and the episode's end; a
+/// non-finite observation scores reward 0 and cost `2n` and has its
+/// non-finite entries set to 0. Allocation-free; shared by [`Env`] and
+/// [`VecEnv`](crate::batch::VecEnv).
+pub(crate) fn transition(
+    obs: &mut [f64],
+    half: &[f64],
+    proximity: f64,
+    end: StepEnd,
+) -> Transition {
+    let n = half.len();
+    let mut tr = Transition::default();
+    let (q, rest) = obs.split_at(n);
+    let xd = &rest[n..2 * n];
+    let m = &rest[3 * n..4 * n];
+    for (i, (&mi, &half)) in m.iter().zip(half).enumerate() {
+        let e = q[i] - xd[i];
+        tr.reward -= e * e;
+        let ramp = 1.0 - mi / (proximity * half);
+        tr.cost += ramp.clamp(0.0, 1.0);
+        if mi <= 0.0 {
+            tr.cost += 1.0;
+            tr.violation = true;
+        }
+    }
+    let finite = obs.iter().all(|x| x.is_finite());
+    if !finite {
+        // the plant diverged: every joint counts as past its barrier,
+        // and the observation's non-finite entries read 0
+        tr.reward = 0.0;
+        tr.cost = 2.0 * n as f64;
+        tr.violation = true;
+        for x in obs.iter_mut() {
+            if !x.is_finite() {
+                *x = 0.0;
+            }
+        }
+    }
+    tr.terminated = tr.violation || end.refused || !finite;
+    tr.truncated = !tr.terminated && (end.k >= end.steps || !end.advanced);
+    tr
+}
+
+/// The initial position of an episode with seed `seed` into `x1` (rad,
+/// length n): the scenario's `x1(0)` plus a uniform draw in
+/// `[−w, w]` per joint (`w` = [`EnvOptions::init_noise`]) from a ChaCha8
+/// stream of its own (`seed ^ 0x6e62_2d65_6e76_2d78`, apart from the
+/// scenario's noise streams), clamped to 90 % of `k_a` about the barrier
+/// centre; `w = 0` gives `x1(0)` unchanged. Allocation-free.
+pub(crate) fn initial_position(s: &Scenario, w: f64, seed: u64, x1: &mut [f64]) {
+    x1.copy_from_slice(s.x1_0());
+    if w == 0.0 {
+        return;
+    }
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ 0x6e62_2d65_6e76_2d78);
+    for (j, x) in x1.iter_mut().enumerate() {
+        let (c, ka) = (s.barrier_centre()[j], s.ka()[j]);
+        *x = (*x + rng.random_range(-w..=w)).clamp(c - 0.9 * ka, c + 0.9 * ka);
     }
 }

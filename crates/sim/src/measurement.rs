@@ -188,4 +188,15 @@ impl control::batch::LaneController for NoisyLanes {
     fn adaptive_state(&self, lane: usize, out: &mut [f64]) {
         self.inner.adaptive_state(lane, out);
     }
+    /// The inner controller's lane reset, and the lane's noise stream
+    /// restarted from `seed` (as [`NoisyLanes::new`] seeds it).
+    fn reset_lane(&mut self, lane: usize, seed: u64) -> bool {
+        if !self.inner.reset_lane(lane, seed) {
+            return false;
+        }
+        if let Some((_, _, rng)) = &mut self.lanes[lane] {
+            *rng = stream(seed);
+        }
+        true
+    }
 }

@@ -130,6 +130,9 @@ pub struct IblfLanes {
     /// The log-BLF baseline's error barrier `k_b` (rad; `None`: the iBLF).
     kb: Option<Vec<Lanes>>,
     net: Option<LaneNet>,
+    /// Each lane's initial weight `Ŵ(0)` (every entry), for
+    /// [`LaneController::reset_lane`].
+    w0: Lanes,
     diag: LaneDiagnostics,
     /// The diagnostics of the step being computed (swapped or blended into `diag`).
     next: LaneDiagnostics,
@@ -197,6 +200,12 @@ impl IblfLanes {
                 .map(|i| core::array::from_fn(|l| f(specs[l], i)))
                 .collect()
         };
+        let w0: Lanes = core::array::from_fn(|l| {
+            specs[l]
+                .network
+                .as_ref()
+                .map_or(0.0, |ns| ns.initial_weight)
+        });
         let net = s0.network.as_ref().map(|ns0| {
             let rows = ns0.network.num_nodes();
             let two_level = match &ns0.network {
@@ -217,7 +226,6 @@ impl IblfLanes {
                 _ => 2,
             };
             let ns = |s: &ControllerSpec| s.network.as_ref().expect("same network kind").clone();
-            let w0: Lanes = core::array::from_fn(|l| ns(specs[l]).initial_weight);
             LaneNet {
                 network: ns0.network.clone(),
                 two_level,
@@ -268,6 +276,7 @@ impl IblfLanes {
             k2: per_lane(&|s, i| s.k2[i], n),
             ka: per_lane(&|s, i| s.ka[i], n),
             net,
+            w0,
             diag: LaneDiagnostics::zeros(n),
             next: LaneDiagnostics::zeros(n),
             g: vec![[0.0; LANES]; n],
@@ -535,6 +544,44 @@ impl LaneController for IblfLanes {
 
     fn adaptive_len(&self) -> usize {
         self.net.as_ref().map_or(0, |nn| nn.w.len())
+    }
+
+    /// The lane as [`IblfLanes::new`] built it: `Ŵ = Ŵ(0)`, the held `S′`,
+    /// the diagnostics and the lane's scratch zero, no speculated update
+    /// pending (the law has no noise stream and ignores the time).
+    fn reset_lane(&mut self, lane: usize, _seed: u64) -> bool {
+        let zero = |v: &mut [Lanes]| v.iter_mut().for_each(|x| x[lane] = 0.0);
+        for d in [&mut self.diag, &mut self.next] {
+            for f in [
+                &mut d.e,
+                &mut d.z,
+                &mut d.alpha,
+                &mut d.alpha_dot,
+                &mut d.tau1,
+                &mut d.tau2,
+                &mut d.weight_norms,
+            ] {
+                zero(f);
+            }
+            d.v1[lane] = 0.0;
+        }
+        zero(&mut self.g);
+        if let Some(nn) = &mut self.net {
+            nn.w.iter_mut().for_each(|w| w[lane] = self.w0[lane]);
+            for f in [
+                &mut nn.s,
+                &mut nn.s_new,
+                &mut nn.zin,
+                &mut nn.exps,
+                &mut nn.sums,
+                &mut nn.suffix,
+                &mut nn.next,
+            ] {
+                zero(f);
+            }
+            nn.pending = false;
+        }
+        true
     }
 
     fn adaptive_state(&self, lane: usize, out: &mut [f64]) {

@@ -156,6 +156,21 @@ pub trait LaneController {
     /// Adaptive weights per lane ([`Controller::adaptive_len`]).
     fn adaptive_len(&self) -> usize;
 
+    /// Re-initialises lane `lane` in place as the controller of a fresh run
+    /// with noise seed `seed` (the scenario's seed: initial weights, zero
+    /// held regressor, filters and integrators, measurement-noise streams
+    /// restarted), allocating nothing, so that the lane's next steps equal
+    /// those of a newly built controller bit for bit; returns `false` (and
+    /// leaves the lane unchanged) when the controller cannot, the default.
+    /// The lanes of a controller reset this way run at different times (a
+    /// vector environment's episodes restart independently), so only a
+    /// controller whose step does not depend on
+    /// [`set_time`](Self::set_time) may return `true`.
+    fn reset_lane(&mut self, lane: usize, seed: u64) -> bool {
+        let _ = (lane, seed);
+        false
+    }
+
     /// Copies lane `lane`'s column-major `Ŵ` ([`Controller::adaptive_state`])
     /// into `out` (length [`adaptive_len`](Self::adaptive_len)).
     fn adaptive_state(&self, lane: usize, out: &mut [f64]);

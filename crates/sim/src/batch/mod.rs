@@ -3,12 +3,15 @@
 //! structure of arrays over the runs. [`plant`] holds the plant side
 //! ([`LanePlant`]); the controller side is `control::batch`; [`run`] the
 //! loop ([`BatchSimulation`]) that steps them and records every run as the
-//! single-run engine does.
+//! single-run engine does; [`env`] the lane-parallel vector environment
+//! ([`VecEnv`], [`crate::Env`]'s semantics per environment).
 
+pub mod env;
 pub mod plant;
 pub mod rigid_lanes;
 pub mod run;
 
+pub use env::{PARALLEL_GROUPS, StepOut, VecEnv};
 pub use plant::{LanePlant, PerLanePlant};
 pub use rigid_lanes::{LanePlantError, LaneRigidBodyPlant};
 pub use run::{

@@ -43,6 +43,40 @@ pub trait LanePlant {
     /// (s) with the torque `tau` (N·m, per joint and lane) held.
     fn advance(&mut self, active: Mask, t: f64, period: f64, tau: &[Lanes]);
 
+    /// As [`advance`](Self::advance), each active lane `l` from its own
+    /// time `t[l]` (s) to `t[l] + period`: the lanes of a vector
+    /// environment, whose episodes restart at different times
+    /// ([`VecEnv`](super::VecEnv)). Default: one
+    /// [`advance`](Self::advance) per distinct time, over the lanes at that
+    /// time (exact for any plant; a lane-parallel plant overrides it to
+    /// advance every lane in one pass).
+    fn advance_at(&mut self, active: Mask, t: Lanes, period: f64, tau: &[Lanes]) {
+        let mut done = [false; LANES];
+        for l in 0..LANES {
+            if !active[l] || done[l] {
+                continue;
+            }
+            let mut same = [false; LANES];
+            for m in l..LANES {
+                same[m] = active[m] && !done[m] && t[m] == t[l];
+                done[m] |= same[m];
+            }
+            self.advance(same, t[l], period, tau);
+        }
+    }
+
+    /// Re-initialises lane `lane` in place as the plant of a fresh run with
+    /// noise seed `seed` (the disturbance's stream restarted from `seed`,
+    /// its held noise zero) and state (`x1`, `x2`: length n, rad, rad/s),
+    /// allocating nothing; returns `false` (and leaves the lane unchanged)
+    /// when the plant cannot, the default. A vector environment resets an
+    /// episode this way ([`VecEnv`](super::VecEnv)), and runs on the
+    /// single-run engine when a plant returns `false`.
+    fn reset_lane(&mut self, lane: usize, x1: &[f64], x2: &[f64], seed: u64) -> bool {
+        let _ = (lane, x1, x2, seed);
+        false
+    }
+
     /// The gravity torque `G(q)` (N·m) of every active lane's plant model
     /// at `q` (rad, per joint and lane) into `out`, for the effort metric
     /// `∫‖τ − G(q)‖²`; `false` (and `out` unspecified) when the plants

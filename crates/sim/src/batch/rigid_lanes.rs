@@ -109,8 +109,9 @@ pub struct LaneRigidBodyPlant {
     tmp: Vec<Lanes>,
     /// `τ − τ_f(q̇)` (n).
     tau_eff: Vec<Lanes>,
-    /// `(t, −f(t))` of the last force evaluation, cleared at each sample.
-    last_force: Option<(f64, [Lanes; 3])>,
+    /// `(t, −f(t))` of the last force evaluation (per-lane times), cleared
+    /// at each sample.
+    last_force: Option<(Lanes, [Lanes; 3])>,
 }
 
 impl LaneRigidBodyPlant {
@@ -236,8 +237,9 @@ impl LaneRigidBodyPlant {
         &mut self.forces[lane]
     }
 
-    /// `−f(t)` per axis and lane (N, world axes), cached for the repeated stage time.
-    fn neg_force(&mut self, t: f64) -> [Lanes; 3] {
+    /// `−f(t)` per axis and lane (N, world axes; lane `l` at its time `t[l]`), cached for
+    /// the repeated stage time.
+    fn neg_force(&mut self, t: Lanes) -> [Lanes; 3] {
         if let Some((tl, f)) = self.last_force
             && tl == t
         {
@@ -246,7 +248,7 @@ impl LaneRigidBodyPlant {
         let mut f = [[0.0; LANES]; 3];
         for (l, force) in self.forces.iter().enumerate() {
             if self.has_force[l] {
-                let v = force.at(t);
+                let v = force.at(t[l]);
                 for a in 0..3 {
                     f[a][l] = -v[a];
                 }
@@ -258,7 +260,7 @@ impl LaneRigidBodyPlant {
 
     /// `ẏ = [q̇; q̈]` for the stage state `y` (2n) at time `t` into stage `k` (the
     /// single-run `RigidBodyPlant::derivative` per lane).
-    fn derivative(&mut self, t: f64, from_tmp: bool, k: usize, tau: &[Lanes]) {
+    fn derivative(&mut self, t: Lanes, from_tmp: bool, k: usize, tau: &[Lanes]) {
         let n = self.n;
         let f = self.link.map(|_| self.neg_force(t));
         let y = if from_tmp { &self.tmp } else { &self.y };
@@ -300,16 +302,18 @@ impl LaneRigidBodyPlant {
         }
     }
 
-    /// One RK4 step from `t` by `h` of the active lanes (`Rk4::step`'s arithmetic).
-    fn rk4_step(&mut self, active: Mask, t: f64, h: f64, tau: &[Lanes]) {
+    /// One RK4 step from `t` (per lane) by `h` of the active lanes (`Rk4::step`'s
+    /// arithmetic).
+    fn rk4_step(&mut self, active: Mask, t: Lanes, h: f64, tau: &[Lanes]) {
         let half = 0.5 * h;
+        let at = |d: f64| t.map(|t| t + d);
         self.derivative(t, false, 0, tau);
         self.stage_state(0, half);
-        self.derivative(t + half, true, 1, tau);
+        self.derivative(at(half), true, 1, tau);
         self.stage_state(1, half);
-        self.derivative(t + half, true, 2, tau);
+        self.derivative(at(half), true, 2, tau);
         self.stage_state(2, h);
-        self.derivative(t + h, true, 3, tau);
+        self.derivative(at(h), true, 3, tau);
         let sixth = h / 6.0;
         let [k1, k2, k3, k4] = &self.k;
         for (i, y) in self.y.iter_mut().enumerate() {
@@ -371,15 +375,30 @@ impl LanePlant for LaneRigidBodyPlant {
 
     #[track_caller]
     fn advance(&mut self, active: Mask, t: f64, period: f64, tau: &[Lanes]) {
+        self.advance_at(active, [t; LANES], period, tau);
+    }
+
+    /// Every active lane in one pass, each lane's force at its own times.
+    #[track_caller]
+    fn advance_at(&mut self, active: Mask, t: Lanes, period: f64, tau: &[Lanes]) {
         assert!(tau.len() == self.n, "lane plant torque size");
         if !active.iter().any(|&a| a) {
             return;
         }
         let steps = steps_per_period(period, self.dt);
         for s in 0..steps {
-            let ts = t + s as f64 * self.dt;
+            let ts = t.map(|t| t + s as f64 * self.dt);
             self.rk4_step(active, ts, self.dt, tau);
         }
+    }
+
+    /// The lane's state, and its force's noise stream restarted from `seed`
+    /// ([`Force::reseed`]).
+    fn reset_lane(&mut self, lane: usize, x1: &[f64], x2: &[f64], seed: u64) -> bool {
+        self.set_state(lane, x1, x2);
+        self.forces[lane].reseed(seed);
+        self.last_force = None;
+        true
     }
 
     /// robot-model's lane-parallel gravity on each lane's model (payload included).
