@@ -78,6 +78,12 @@ impl Force {
         }
     }
 
+    /// The deterministic components (world x, y, z; N): `f(t)` is
+    /// `axes[a].value(t) + held_noise()[a]` per axis, exactly as [`Force::at`].
+    pub fn axes(&self) -> &[SinusoidSum; 3] {
+        &self.axes
+    }
+
     /// The noise currently held, per world axis (N).
     pub fn held_noise(&self) -> [f64; 3] {
         self.held

@@ -101,6 +101,13 @@ pub struct LaneRigidBodyPlant {
     /// Which lanes have a disturbance link (the others get `f = 0`).
     has_force: Mask,
     forces: [Force; LANES],
+    /// Per lane with a force, the first lane whose deterministic part (its
+    /// [`Force::axes`]) is the same: the lanes share the stage time, so that
+    /// lane's `axes[a].value(t)` is this one's, bit for bit, and is evaluated
+    /// once (the sines and cosines of the force are most of a 2-link stage
+    /// otherwise). `None` after [`force_mut`](Self::force_mut): recomputed at
+    /// the next evaluation.
+    force_src: Option<[usize; LANES]>,
     friction: Option<LaneFriction>,
     /// `[x1; x2]`, per joint and lane (2n).
     y: Vec<Lanes>,
@@ -200,6 +207,7 @@ impl LaneRigidBodyPlant {
             dt,
             link: link.map(|(_, l)| l),
             has_force: links.map(|l| l.is_some()),
+            force_src: None,
             forces,
             friction,
             y: z.clone(),
@@ -233,6 +241,7 @@ impl LaneRigidBodyPlant {
     /// Lane `lane`'s disturbance force, mutable (clears the cached force value).
     pub fn force_mut(&mut self, lane: usize) -> &mut Force {
         self.last_force = None;
+        self.force_src = None;
         &mut self.forces[lane]
     }
 
@@ -243,12 +252,28 @@ impl LaneRigidBodyPlant {
         {
             return f;
         }
+        let src = match self.force_src {
+            Some(src) => src,
+            None => {
+                let src = force_sources(&self.forces, self.has_force);
+                self.force_src = Some(src);
+                src
+            }
+        };
+        // Force::at per lane, `axes[a].value(t) + held[a]`, the deterministic
+        // part taken from the first lane that has the same one
+        let mut det = [[0.0; LANES]; 3];
         let mut f = [[0.0; LANES]; 3];
         for (l, force) in self.forces.iter().enumerate() {
             if self.has_force[l] {
-                let v = force.at(t);
+                let held = force.held_noise();
                 for a in 0..3 {
-                    f[a][l] = -v[a];
+                    det[a][l] = if src[l] == l {
+                        force.axes()[a].value(t)
+                    } else {
+                        det[a][src[l]]
+                    };
+                    f[a][l] = -(det[a][l] + held[a]);
                 }
             }
         }
@@ -320,6 +345,16 @@ impl LaneRigidBodyPlant {
             }
         }
     }
+}
+
+/// Per lane with a force, the first lane (≤ it) with a force of the same deterministic
+/// part ([`Force::axes`]); lanes without a force map to themselves (and are skipped).
+fn force_sources(forces: &[Force; LANES], has_force: Mask) -> [usize; LANES] {
+    std::array::from_fn(|l| {
+        (0..l)
+            .find(|&m| has_force[m] && has_force[l] && forces[m].axes() == forces[l].axes())
+            .unwrap_or(l)
+    })
 }
 
 impl LanePlant for LaneRigidBodyPlant {

@@ -308,6 +308,9 @@ struct Group {
     gravity: Vec<Lanes>,
     status: [Result<(), StepError>; LANES],
     wall: f64,
+    /// Per lane, the first lane with an equal reference (itself if none):
+    /// its `x_d(t)` is copied, bit for bit, instead of evaluated again.
+    ref_src: [usize; LANES],
 }
 
 /// Where scenario `i`'s run is.
@@ -514,6 +517,11 @@ impl Group {
         let soa = || vec![[0.0; LANES]; n];
         let mut active = [false; LANES];
         active[..runs.len()].fill(true);
+        let ref_src = std::array::from_fn(|l| {
+            (0..l.min(runs.len()))
+                .find(|&m| l < runs.len() && runs[m].reference == runs[l].reference)
+                .unwrap_or(l)
+        });
         Ok(Self {
             plant,
             ctrl,
@@ -530,6 +538,7 @@ impl Group {
             gravity: soa(),
             status: [Ok(()); LANES],
             wall: 0.0,
+            ref_src,
         })
     }
 
@@ -633,12 +642,22 @@ impl Group {
     /// into the runs' buffers and the structure-of-arrays inputs.
     fn gather(&mut self, active: Mask, t: f64) {
         let (x1, x2) = (self.plant.x1(), self.plant.x2());
-        for (l, run) in self.runs.iter_mut().enumerate() {
+        for l in 0..self.runs.len() {
             if !active[l] {
                 continue;
             }
-            run.reference
-                .eval_into(t, &mut run.xd, &mut run.xd_dot, &mut run.xd_ddot);
+            let (head, tail) = self.runs.split_at_mut(l);
+            let run = &mut tail[0];
+            match head.get(self.ref_src[l]) {
+                Some(src) if active[self.ref_src[l]] => {
+                    run.xd.copy_from_slice(&src.xd);
+                    run.xd_dot.copy_from_slice(&src.xd_dot);
+                    run.xd_ddot.copy_from_slice(&src.xd_ddot);
+                }
+                _ => run
+                    .reference
+                    .eval_into(t, &mut run.xd, &mut run.xd_dot, &mut run.xd_ddot),
+            }
             for (i, c) in run.opts.centre.iter().enumerate() {
                 let q = x1[i][l];
                 run.q[i] = q;
