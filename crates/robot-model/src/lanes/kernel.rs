@@ -3,7 +3,10 @@
 //! (`aba_core_world` on four lanes) and `G(q)`.
 
 use super::layout::{BodyLanes, BodyWs, LaneModel, Lanes, SYM3, p6};
-use super::ops::{L, Ops, ang, cross, dot3, dot6, join, ld, lin, mat_vec, sin_cos, st, sym_vec};
+use super::ops::{
+    L, Ops, ang, cross, cross_add, dot3, dot6, join, ld, lin, mat_vec, mat_vec_add, sin_cos, st,
+    sym_vec,
+};
 use crate::model::ROOT;
 
 /// The world placement and joint column of body `b` at `q` (its joint's positions), into
@@ -17,14 +20,18 @@ fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes)
         let qv = L(o, o.load(q));
         (
             xr,
-            [xt[0] + xr[2] * qv, xt[1] + xr[5] * qv, xt[2] + xr[8] * qv],
+            [
+                xr[2].mul_add(qv, xt[0]),
+                xr[5].mul_add(qv, xt[1]),
+                xr[8].mul_add(qv, xt[2]),
+            ],
         )
     } else {
         let (s, c) = sin_cos(o, q);
         let mut jr = xr;
         for a in 0..3 {
-            jr[3 * a] = c * xr[3 * a] + s * xr[3 * a + 1];
-            jr[3 * a + 1] = c * xr[3 * a + 1] - s * xr[3 * a];
+            jr[3 * a] = c.mul_add(xr[3 * a], s * xr[3 * a + 1]);
+            jr[3 * a + 1] = c.mul_sub(xr[3 * a + 1], s * xr[3 * a]);
         }
         (jr, xt)
     };
@@ -36,10 +43,9 @@ fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes)
         let pt = ld(o, &p.otrans);
         let or: [L<O>; 9] = arr!(o, 9, |k| {
             let (r, c) = (k / 3, k % 3);
-            pr[3 * r] * jr[c] + pr[3 * r + 1] * jr[3 + c] + pr[3 * r + 2] * jr[6 + c]
+            pr[3 * r + 2].mul_add(jr[6 + c], pr[3 * r + 1].mul_add(jr[3 + c], pr[3 * r] * jr[c]))
         });
-        let rt = mat_vec(&pr, &jt);
-        (or, [rt[0] + pt[0], rt[1] + pt[1], rt[2] + pt[2]])
+        (or, mat_vec_add(&pr, &jt, &pt))
     };
     let z = [or[2], or[5], or[8]];
     let s = if b.prismatic {
@@ -77,16 +83,20 @@ fn world_inertia<O: Ops>(
     // T = R I, then (T Rᵀ)(a, c) = Σ_k T(a, k) R(c, k)
     let t: [L<O>; 9] = arr!(o, 9, |k| {
         let (a, c) = (k / 3, k % 3);
-        r[3 * a] * i[c] + r[3 * a + 1] * i[3 + c] + r[3 * a + 2] * i[6 + c]
+        r[3 * a + 2].mul_add(i[6 + c], r[3 * a + 1].mul_add(i[3 + c], r[3 * a] * i[c]))
     });
-    let diag = L(o, o.splat(2.0)) * dot3(&rh, p) + m * dot3(p, p);
+    let diag = m.mul_add(dot3(p, p), L(o, o.splat(2.0)) * dot3(&rh, p));
+    let mp = [m * p[0], m * p[1], m * p[2]];
     let io: [L<O>; 6] = arr!(o, 6, |k| {
         let (a, c) = SYM3[k];
-        let e = t[3 * a] * r[3 * c] + t[3 * a + 1] * r[3 * c + 1] + t[3 * a + 2] * r[3 * c + 2];
-        let off = L(o, o.splat(0.0)) - (p[a] * rh[c] + rh[a] * p[c]) - m * p[a] * p[c];
-        if a == c { e + off + diag } else { e + off }
+        let e = t[3 * a + 2].mul_add(
+            r[3 * c + 2],
+            t[3 * a + 1].mul_add(r[3 * c + 1], t[3 * a] * r[3 * c]),
+        );
+        let e = if a == c { e + diag } else { e };
+        mp[a].neg_mul_add(p[c], rh[a].neg_mul_add(p[c], p[a].neg_mul_add(rh[c], e)))
     });
-    let hw = [rh[0] + p[0] * m, rh[1] + p[1] * m, rh[2] + p[2] * m];
+    let hw = [p[0].mul_add(m, rh[0]), p[1].mul_add(m, rh[1]), p[2].mul_add(m, rh[2])];
     (m, hw, io)
 }
 
@@ -108,21 +118,16 @@ pub(super) fn aba_kernel<O: Ops>(
     for (i, b) in model.bodies.iter().enumerate() {
         let s = placement(o, b, i, ws, q[i]);
         let qd = L(o, o.load(v[i]));
-        let sq: [L<O>; 6] = arr!(o, 6, |k| s[k] * qd);
-        let vi = if b.parent == ROOT {
-            sq
+        let vi: [L<O>; 6] = if b.parent == ROOT {
+            arr!(o, 6, |k| s[k] * qd)
         } else {
             let vp = ld(o, &ws[b.parent].v);
-            arr!(o, 6, |k| vp[k] + sq[k])
+            arr!(o, 6, |k| s[k].mul_add(qd, vp[k]))
         };
         // c = (V × S) q̇: lin = ω × S_lin + v × S_ang, ang = ω × S_ang
         let (vl, vw) = (lin(&vi), ang(&vi));
         let (sl, sw) = (lin(&s), ang(&s));
-        let cl = {
-            let a = cross(&vw, &sl);
-            let bb = cross(&vl, &sw);
-            [a[0] + bb[0], a[1] + bb[1], a[2] + bb[2]]
-        };
+        let cl = cross_add(&vl, &sw, &cross(&vw, &sl));
         let cw = cross(&vw, &sw);
         let c = join(
             [cl[0] * qd, cl[1] * qd, cl[2] * qd],
@@ -133,18 +138,19 @@ pub(super) fn aba_kernel<O: Ops>(
         // momentum Y V: lin = m v − h × ω, ang = I ω + h × v
         let hw = cross(&h, &vw);
         let hv = cross(&h, &vl);
-        let fl = [vl[0] * m - hw[0], vl[1] * m - hw[1], vl[2] * m - hw[2]];
-        let iw = [
-            io[0] * vw[0] + io[1] * vw[1] + io[2] * vw[2],
-            io[1] * vw[0] + io[3] * vw[1] + io[4] * vw[2],
-            io[2] * vw[0] + io[4] * vw[1] + io[5] * vw[2],
+        let fl = [
+            vl[0].mul_sub(m, hw[0]),
+            vl[1].mul_sub(m, hw[1]),
+            vl[2].mul_sub(m, hw[2]),
         ];
-        let fa = [iw[0] + hv[0], iw[1] + hv[1], iw[2] + hv[2]];
+        let fa = [
+            io[2].mul_add(vw[2], io[1].mul_add(vw[1], io[0].mul_add(vw[0], hv[0]))),
+            io[4].mul_add(vw[2], io[3].mul_add(vw[1], io[1].mul_add(vw[0], hv[1]))),
+            io[5].mul_add(vw[2], io[4].mul_add(vw[1], io[2].mul_add(vw[0], hv[2]))),
+        ];
         // bias p = V ×* (Y V): lin = ω × f_lin, ang = ω × f_ang + v × f_lin
         let pl = cross(&vw, &fl);
-        let pa1 = cross(&vw, &fa);
-        let pa2 = cross(&vl, &fl);
-        let pa = join(pl, [pa1[0] + pa2[0], pa1[1] + pa2[1], pa1[2] + pa2[2]]);
+        let pa = join(pl, cross_add(&vl, &fl, &cross(&vw, &fa)));
         // Y as a packed 6×6: [[m 1, −[h]×], [[h]×, I]]
         let mut ia = [zero; 21];
         ia[p6(0, 0)] = m;
@@ -171,8 +177,7 @@ pub(super) fn aba_kernel<O: Ops>(
             let w = &mut ws[*b];
             let r = ld(o, &w.orot);
             let t = ld(o, &w.otrans);
-            let ro = mat_vec(&r, &ld(o, off));
-            let origin = [ro[0] + t[0], ro[1] + t[1], ro[2] + t[2]];
+            let origin = mat_vec_add(&r, &ld(o, off), &t);
             let f = ld(o, f);
             let n = cross(&origin, &f);
             let mut pa = ld(o, &w.pa);
@@ -202,7 +207,7 @@ pub(super) fn aba_kernel<O: Ops>(
             let mut ia_a = ia;
             for r in 0..6 {
                 for cc in r..6 {
-                    ia_a[p6(r, cc)] = ia[p6(r, cc)] - ud[r] * u[cc];
+                    ia_a[p6(r, cc)] = ud[r].neg_mul_add(u[cc], ia[p6(r, cc)]);
                 }
             }
             let ic = sym_vec(&ia_a, &c);
@@ -214,7 +219,7 @@ pub(super) fn aba_kernel<O: Ops>(
             }
             let mut pap = ld(o, &wp.pa);
             for k in 0..6 {
-                pap[k] = pap[k] + (pa[k] + ic[k] + u[k] * ud_u);
+                pap[k] = pap[k] + u[k].mul_add(ud_u, pa[k] + ic[k]);
             }
             wp.ia = st(&iap);
             wp.pa = st(&pap);
@@ -233,7 +238,7 @@ pub(super) fn aba_kernel<O: Ops>(
         let u = ld(o, &w.u);
         let qdd = (L(o, o.load(w.uu)) - dot6(&u, &ai)) * L(o, o.load(w.d_inv));
         let s = ld(o, &w.s);
-        let a: [L<O>; 6] = arr!(o, 6, |k| ai[k] + s[k] * qdd);
+        let a: [L<O>; 6] = arr!(o, 6, |k| s[k].mul_add(qdd, ai[k]));
         ws[i].a = st(&a);
         out[i] = o.store(qdd.1);
     }
@@ -260,7 +265,7 @@ pub(super) fn gravity_kernel<O: Ops>(
         let p = ld(o, &w.otrans);
         let m = L(o, o.load(b.mass));
         let rh = mat_vec(&r, &ld(o, &b.h));
-        let h = [rh[0] + p[0] * m, rh[1] + p[1] * m, rh[2] + p[2] * m];
+        let h = [p[0].mul_add(m, rh[0]), p[1].mul_add(m, rh[1]), p[2].mul_add(m, rh[2])];
         let f = join([a0[0] * m, a0[1] * m, a0[2] * m], cross(&h, &a0));
         ws[i].pa = st(&f);
     }

@@ -1,12 +1,15 @@
 //! The lane operations the kernels of [`crate::lanes`] are written in: [`Ops`] on plain
 //! four-lane arrays ([`Portable`]) and on AVX2 registers (`pulp::x86::V3`), one IEEE
-//! operation per lane so both give the same bits; [`L`], a lane vector with operator
-//! overloading; the small 3- and 6-vector helpers; and the lane-parallel `sin_cos`.
+//! operation per lane (fused multiply-adds rounded once: `vfmadd` in AVX2, `f64::mul_add`
+//! on the arrays) so both give the same bits; [`L`], a lane vector with operator
+//! overloading; the small 3- and 6-vector helpers (sums of products as chains of fused
+//! multiply-adds); and the lane-parallel `sin_cos`.
 
 use super::layout::{LANES, Lanes, s6};
 
 /// The operations the kernels are written in: once on plain arrays, once on AVX2 registers.
-/// Each is one IEEE operation per lane, so both give the same bits.
+/// Each is one IEEE operation per lane (the fused ones rounded once), so both give the same
+/// bits.
 pub(super) trait Ops: Copy {
     type V: Copy;
     fn splat(self, x: f64) -> Self::V;
@@ -14,6 +17,17 @@ pub(super) trait Ops: Copy {
     fn sub(self, a: Self::V, b: Self::V) -> Self::V;
     fn mul(self, a: Self::V, b: Self::V) -> Self::V;
     fn div(self, a: Self::V, b: Self::V) -> Self::V;
+    /// `a·b + c`, rounded once.
+    fn fma(self, a: Self::V, b: Self::V, c: Self::V) -> Self::V;
+    /// `a·b − c`, rounded once.
+    fn fms(self, a: Self::V, b: Self::V, c: Self::V) -> Self::V;
+    /// `c − a·b`, rounded once.
+    fn fnma(self, a: Self::V, b: Self::V, c: Self::V) -> Self::V;
+    /// The quadrant step of [`sin_cos`]: with `kb` = `k + SHIFT` (the integer `k` in the low
+    /// mantissa bits) and `(s, c) = (sin r, cos r)`, returns `(sin, cos)` of `k·π/2 + r`:
+    /// `(s, c)`, `(c, −s)`, `(−s, −c)`, `(−c, s)` for `k mod 4 = 0, 1, 2, 3` (a swap and
+    /// two sign flips, exact).
+    fn quadrant(self, kb: Self::V, s: Self::V, c: Self::V) -> (Self::V, Self::V);
     fn load(self, x: Lanes) -> Self::V;
     fn store(self, v: Self::V) -> Lanes;
 }
@@ -44,6 +58,38 @@ impl Ops for Portable {
         [a[0] / b[0], a[1] / b[1], a[2] / b[2], a[3] / b[3]]
     }
     #[inline(always)]
+    fn fma(self, a: Lanes, b: Lanes, c: Lanes) -> Lanes {
+        [
+            a[0].mul_add(b[0], c[0]),
+            a[1].mul_add(b[1], c[1]),
+            a[2].mul_add(b[2], c[2]),
+            a[3].mul_add(b[3], c[3]),
+        ]
+    }
+    #[inline(always)]
+    fn fms(self, a: Lanes, b: Lanes, c: Lanes) -> Lanes {
+        // −c is exact, so a·b + (−c) rounded once is a·b − c rounded once
+        self.fma(a, b, c.map(|x| -x))
+    }
+    #[inline(always)]
+    fn fnma(self, a: Lanes, b: Lanes, c: Lanes) -> Lanes {
+        self.fma(a.map(|x| -x), b, c)
+    }
+    #[inline(always)]
+    fn quadrant(self, kb: Lanes, s: Lanes, c: Lanes) -> (Lanes, Lanes) {
+        let mut so = [0.0; LANES];
+        let mut co = [0.0; LANES];
+        for l in 0..LANES {
+            (so[l], co[l]) = match kb[l].to_bits() & 3 {
+                0 => (s[l], c[l]),
+                1 => (c[l], -s[l]),
+                2 => (-s[l], -c[l]),
+                _ => (-c[l], s[l]),
+            };
+        }
+        (so, co)
+    }
+    #[inline(always)]
     fn load(self, x: Lanes) -> Lanes {
         x
     }
@@ -56,8 +102,8 @@ impl Ops for Portable {
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use crate::lanes::Lanes;
-    use pulp::f64x4;
     use pulp::x86::V3;
+    use pulp::{f64x4, u64x4};
 
     impl super::Ops for V3 {
         type V = f64x4;
@@ -80,6 +126,36 @@ mod avx2 {
         #[inline(always)]
         fn div(self, a: f64x4, b: f64x4) -> f64x4 {
             self.div_f64x4(a, b)
+        }
+        #[inline(always)]
+        fn fma(self, a: f64x4, b: f64x4, c: f64x4) -> f64x4 {
+            self.mul_add_f64x4(a, b, c)
+        }
+        #[inline(always)]
+        fn fms(self, a: f64x4, b: f64x4, c: f64x4) -> f64x4 {
+            self.mul_sub_f64x4(a, b, c)
+        }
+        #[inline(always)]
+        fn fnma(self, a: f64x4, b: f64x4, c: f64x4) -> f64x4 {
+            self.negate_mul_add_f64x4(a, b, c)
+        }
+        #[inline(always)]
+        fn quadrant(self, kb: f64x4, s: f64x4, c: f64x4) -> (f64x4, f64x4) {
+            let bits: u64x4 = pulp::cast(kb);
+            let one = self.splat_u64x4(1);
+            // odd k: swap sine and cosine
+            let odd = self.cmp_eq_u64x4(self.and_u64x4(bits, one), one);
+            let (sv, cv) = (self.select_f64x4(odd, c, s), self.select_f64x4(odd, s, c));
+            // the sign of the sine flips for k mod 4 ∈ {2, 3} (bit 1), the cosine's for
+            // k mod 4 ∈ {1, 2} (bit 0 xor bit 1)
+            let b1 = self.shl_const_u64x4::<62>(bits);
+            let b0 = self.shl_const_u64x4::<63>(bits);
+            let sign = self.splat_u64x4(1 << 63);
+            let ssign = self.and_u64x4(b1, sign);
+            let csign = self.and_u64x4(self.xor_u64x4(b1, b0), sign);
+            let so = self.xor_u64x4(pulp::cast(sv), ssign);
+            let co = self.xor_u64x4(pulp::cast(cv), csign);
+            (pulp::cast(so), pulp::cast(co))
         }
         #[inline(always)]
         fn load(self, x: Lanes) -> f64x4 {
@@ -138,6 +214,24 @@ impl<O: Ops> core::ops::Div for L<O> {
     }
 }
 
+impl<O: Ops> L<O> {
+    /// `self·b + c`, rounded once.
+    #[inline(always)]
+    pub(super) fn mul_add(self, b: Self, c: Self) -> Self {
+        L(self.0, self.0.fma(self.1, b.1, c.1))
+    }
+    /// `self·b − c`, rounded once.
+    #[inline(always)]
+    pub(super) fn mul_sub(self, b: Self, c: Self) -> Self {
+        L(self.0, self.0.fms(self.1, b.1, c.1))
+    }
+    /// `c − self·b`, rounded once.
+    #[inline(always)]
+    pub(super) fn neg_mul_add(self, b: Self, c: Self) -> Self {
+        L(self.0, self.0.fnma(self.1, b.1, c.1))
+    }
+}
+
 #[inline(always)]
 pub(super) fn ld<O: Ops, const K: usize>(o: O, x: &[Lanes; K]) -> [L<O>; K] {
     let mut out = [L(o, o.splat(0.0)); K];
@@ -159,20 +253,32 @@ pub(super) fn st<O: Ops, const K: usize>(x: &[L<O>; K]) -> [Lanes; K] {
 #[inline(always)]
 pub(super) fn cross<O: Ops>(a: &[L<O>; 3], b: &[L<O>; 3]) -> [L<O>; 3] {
     [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
+        a[1].mul_sub(b[2], a[2] * b[1]),
+        a[2].mul_sub(b[0], a[0] * b[2]),
+        a[0].mul_sub(b[1], a[1] * b[0]),
+    ]
+}
+
+/// `c + a × b`.
+#[inline(always)]
+pub(super) fn cross_add<O: Ops>(a: &[L<O>; 3], b: &[L<O>; 3], c: &[L<O>; 3]) -> [L<O>; 3] {
+    [
+        a[1].mul_add(b[2], a[2].neg_mul_add(b[1], c[0])),
+        a[2].mul_add(b[0], a[0].neg_mul_add(b[2], c[1])),
+        a[0].mul_add(b[1], a[1].neg_mul_add(b[0], c[2])),
     ]
 }
 
 #[inline(always)]
 pub(super) fn dot3<O: Ops>(a: &[L<O>; 3], b: &[L<O>; 3]) -> L<O> {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    a[2].mul_add(b[2], a[1].mul_add(b[1], a[0] * b[0]))
 }
 
+/// `a·b` as two chains of three (linear and angular halves), added.
 #[inline(always)]
 pub(super) fn dot6<O: Ops>(a: &[L<O>; 6], b: &[L<O>; 6]) -> L<O> {
-    (a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) + (a[3] * b[3] + a[4] * b[4] + a[5] * b[5])
+    a[2].mul_add(b[2], a[1].mul_add(b[1], a[0] * b[0]))
+        + a[5].mul_add(b[5], a[4].mul_add(b[4], a[3] * b[3]))
 }
 
 #[inline(always)]
@@ -194,9 +300,20 @@ pub(super) fn join<O: Ops>(a: [L<O>; 3], b: [L<O>; 3]) -> [L<O>; 6] {
 #[inline(always)]
 pub(super) fn mat_vec<O: Ops>(r: &[L<O>; 9], x: &[L<O>; 3]) -> [L<O>; 3] {
     let o = r[0].0;
-    arr!(o, 3, |a| r[3 * a] * x[0]
-        + r[3 * a + 1] * x[1]
-        + r[3 * a + 2] * x[2])
+    arr!(o, 3, |a| r[3 * a + 2].mul_add(
+        x[2],
+        r[3 * a + 1].mul_add(x[1], r[3 * a] * x[0])
+    ))
+}
+
+/// `R x + t` for a row-major 3 × 3 `R`.
+#[inline(always)]
+pub(super) fn mat_vec_add<O: Ops>(r: &[L<O>; 9], x: &[L<O>; 3], t: &[L<O>; 3]) -> [L<O>; 3] {
+    let o = r[0].0;
+    arr!(o, 3, |a| r[3 * a + 2].mul_add(
+        x[2],
+        r[3 * a + 1].mul_add(x[1], r[3 * a].mul_add(x[0], t[a]))
+    ))
 }
 
 /// Symmetric packed 6 × 6 times a 6-vector.
@@ -204,8 +321,8 @@ pub(super) fn mat_vec<O: Ops>(r: &[L<O>; 9], x: &[L<O>; 3]) -> [L<O>; 3] {
 pub(super) fn sym_vec<O: Ops>(m: &[L<O>; 21], x: &[L<O>; 6]) -> [L<O>; 6] {
     let o = m[0].0;
     arr!(o, 6, |r| {
-        (m[s6(r, 0)] * x[0] + m[s6(r, 1)] * x[1] + m[s6(r, 2)] * x[2])
-            + (m[s6(r, 3)] * x[3] + m[s6(r, 4)] * x[4] + m[s6(r, 5)] * x[5])
+        m[s6(r, 2)].mul_add(x[2], m[s6(r, 1)].mul_add(x[1], m[s6(r, 0)] * x[0]))
+            + m[s6(r, 5)].mul_add(x[5], m[s6(r, 4)].mul_add(x[4], m[s6(r, 3)] * x[3]))
     })
 }
 
@@ -242,9 +359,10 @@ const C: [f64; 6] = [
 
 /// The sines and cosines of four angles (rad): `q = k·π/2 + r` (three-part Cody–Waite
 /// reduction), fdlibm's kernel polynomials for `sin r`, `cos r` on the lane vector, then the
-/// quadrant `k mod 4` per lane. Within 2⁻⁵² (absolute) of std's for `|q| ≤ 1e5` (tested
-/// against std); other lanes (larger, or not finite) take std's `sin_cos`. Only additions,
-/// subtractions and multiplications, so both kernels give the same bits.
+/// quadrant `k mod 4` in the register ([`Ops::quadrant`]: a swap and sign flips). Within
+/// 2⁻⁵² (absolute) of std's for `|q| ≤ 1e5` (tested against std); other lanes (larger, or
+/// not finite) take std's `sin_cos`. Only additions, subtractions and multiplications, so
+/// both kernels give the same bits.
 #[inline(always)]
 pub(super) fn sin_cos<O: Ops>(o: O, q: Lanes) -> (L<O>, L<O>) {
     let x = L(o, o.load(q));
@@ -266,19 +384,15 @@ pub(super) fn sin_cos<O: Ops>(o: O, q: Lanes) -> (L<O>, L<O>) {
     let hz = L(o, o.splat(0.5)) * z;
     let w = L(o, o.splat(1.0)) - hz;
     let c = w + (((L(o, o.splat(1.0)) - w) - hz) + z * pc);
-    let (s, c, k) = (o.store(s.1), o.store(c.1), o.store(k.1));
-    let mut so = [0.0; LANES];
-    let mut co = [0.0; LANES];
+    // k is an integer-valued double of magnitude < 2^17 where |q| ≤ SINCOS_MAX: k + SHIFT
+    // holds it in the low mantissa bits (two's complement for k < 0, mod 2^51)
+    let (so, co) = o.quadrant((k + shift).1, s.1, c.1);
+    if q.iter().all(|x| x.abs() <= SINCOS_MAX) {
+        return (L(o, so), L(o, co));
+    }
+    let (mut so, mut co) = (o.store(so), o.store(co));
     for l in 0..LANES {
-        if q[l].abs() <= SINCOS_MAX {
-            // k is an integer-valued double of magnitude < 2^17
-            (so[l], co[l]) = match (k[l] as i64) & 3 {
-                0 => (s[l], c[l]),
-                1 => (c[l], -s[l]),
-                2 => (-s[l], -c[l]),
-                _ => (-c[l], s[l]),
-            };
-        } else {
+        if !(q[l].abs() <= SINCOS_MAX) {
             (so[l], co[l]) = q[l].sin_cos();
         }
     }
