@@ -118,21 +118,24 @@ pub(super) fn aba_kernel<O: Ops>(
     for (i, b) in model.bodies.iter().enumerate() {
         let s = placement(o, b, i, ws, q[i]);
         let qd = L(o, o.load(v[i]));
-        let vi: [L<O>; 6] = if b.parent == ROOT {
-            arr!(o, 6, |k| s[k] * qd)
+        let (vi, c): ([L<O>; 6], [L<O>; 6]) = if b.parent == ROOT {
+            // V = S q̇, so c = (V × S) q̇ = (S × S) q̇² = 0 exactly
+            (arr!(o, 6, |k| s[k] * qd), [zero; 6])
         } else {
+            // c = (V × S) q̇ = (V_p × S) q̇ (S × S = 0): lin = ω_p × S_lin + v_p × S_ang,
+            // ang = ω_p × S_ang
             let vp = ld(o, &ws[b.parent].v);
-            arr!(o, 6, |k| s[k].mul_add(qd, vp[k]))
+            let (pl, pw) = (lin(&vp), ang(&vp));
+            let (sl, sw) = (lin(&s), ang(&s));
+            let cl = cross_add(&pl, &sw, &cross(&pw, &sl));
+            let cw = cross(&pw, &sw);
+            let c = join(
+                [cl[0] * qd, cl[1] * qd, cl[2] * qd],
+                [cw[0] * qd, cw[1] * qd, cw[2] * qd],
+            );
+            (arr!(o, 6, |k| s[k].mul_add(qd, vp[k])), c)
         };
-        // c = (V × S) q̇: lin = ω × S_lin + v × S_ang, ang = ω × S_ang
         let (vl, vw) = (lin(&vi), ang(&vi));
-        let (sl, sw) = (lin(&s), ang(&s));
-        let cl = cross_add(&vl, &sw, &cross(&vw, &sl));
-        let cw = cross(&vw, &sw);
-        let c = join(
-            [cl[0] * qd, cl[1] * qd, cl[2] * qd],
-            [cw[0] * qd, cw[1] * qd, cw[2] * qd],
-        );
         let w = &ws[i];
         let (m, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
         // momentum Y V: lin = m v − h × ω, ang = I ω + h × v
@@ -226,15 +229,16 @@ pub(super) fn aba_kernel<O: Ops>(
         }
     }
     for (i, b) in model.bodies.iter().enumerate() {
-        let ap: [L<O>; 6] = if b.parent == ROOT {
+        let w = &ws[i];
+        let ai: [L<O>; 6] = if b.parent == ROOT {
+            // a₀ = [−g; 0], and c = 0 at the root
             let g = ld(o, &model.gravity);
             [zero - g[0], zero - g[1], zero - g[2], zero, zero, zero]
         } else {
-            ld(o, &ws[b.parent].a)
+            let ap = ld(o, &ws[b.parent].a);
+            let c = ld(o, &w.c);
+            arr!(o, 6, |k| ap[k] + c[k])
         };
-        let w = &ws[i];
-        let c = ld(o, &w.c);
-        let ai: [L<O>; 6] = arr!(o, 6, |k| ap[k] + c[k]);
         let u = ld(o, &w.u);
         let qdd = (L(o, o.load(w.uu)) - dot6(&u, &ai)) * L(o, o.load(w.d_inv));
         let s = ld(o, &w.s);

@@ -118,6 +118,11 @@ pub struct LaneRigidBodyPlant {
     tau_eff: Vec<Lanes>,
     /// `(t, −f(t))` of the last force evaluation, cleared at each sample.
     last_force: Option<(f64, [Lanes; 3])>,
+    /// `(t, axes[a].value(t))` per axis and lane of the last two evaluation times (the
+    /// deterministic part outlives a sample: a step's last stage time is often the next
+    /// period's first), slot `det_next` replaced next; cleared by `force_mut`.
+    det_cache: [Option<(f64, [Lanes; 3])>; 2],
+    det_next: usize,
 }
 
 impl LaneRigidBodyPlant {
@@ -215,6 +220,8 @@ impl LaneRigidBodyPlant {
             tmp: z,
             tau_eff: vec![[0.0; LANES]; n],
             last_force: None,
+            det_cache: [None; 2],
+            det_next: 0,
         })
     }
 
@@ -242,6 +249,7 @@ impl LaneRigidBodyPlant {
     pub fn force_mut(&mut self, lane: usize) -> &mut Force {
         self.last_force = None;
         self.force_src = None;
+        self.det_cache = [None; 2];
         &mut self.forces[lane]
     }
 
@@ -261,18 +269,32 @@ impl LaneRigidBodyPlant {
             }
         };
         // Force::at per lane, `axes[a].value(t) + held[a]`, the deterministic
-        // part taken from the first lane that has the same one
-        let mut det = [[0.0; LANES]; 3];
+        // part taken from the first lane that has the same one (or from the cache)
+        let det = match self.det_cache.iter().flatten().find(|(tc, _)| *tc == t) {
+            Some((_, det)) => *det,
+            None => {
+                let mut det = [[0.0; LANES]; 3];
+                for (l, force) in self.forces.iter().enumerate() {
+                    if self.has_force[l] {
+                        for a in 0..3 {
+                            det[a][l] = if src[l] == l {
+                                force.axes()[a].value(t)
+                            } else {
+                                det[a][src[l]]
+                            };
+                        }
+                    }
+                }
+                self.det_cache[self.det_next] = Some((t, det));
+                self.det_next ^= 1;
+                det
+            }
+        };
         let mut f = [[0.0; LANES]; 3];
         for (l, force) in self.forces.iter().enumerate() {
             if self.has_force[l] {
                 let held = force.held_noise();
                 for a in 0..3 {
-                    det[a][l] = if src[l] == l {
-                        force.axes()[a].value(t)
-                    } else {
-                        det[a][src[l]]
-                    };
                     f[a][l] = -(det[a][l] + held[a]);
                 }
             }
