@@ -43,7 +43,10 @@ fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes)
         let pt = ld(o, &p.otrans);
         let or: [L<O>; 9] = arr!(o, 9, |k| {
             let (r, c) = (k / 3, k % 3);
-            pr[3 * r + 2].mul_add(jr[6 + c], pr[3 * r + 1].mul_add(jr[3 + c], pr[3 * r] * jr[c]))
+            pr[3 * r + 2].mul_add(
+                jr[6 + c],
+                pr[3 * r + 1].mul_add(jr[3 + c], pr[3 * r] * jr[c]),
+            )
         });
         (or, mat_vec_add(&pr, &jt, &pt))
     };
@@ -96,7 +99,11 @@ fn world_inertia<O: Ops>(
         let e = if a == c { e + diag } else { e };
         mp[a].neg_mul_add(p[c], rh[a].neg_mul_add(p[c], p[a].neg_mul_add(rh[c], e)))
     });
-    let hw = [p[0].mul_add(m, rh[0]), p[1].mul_add(m, rh[1]), p[2].mul_add(m, rh[2])];
+    let hw = [
+        p[0].mul_add(m, rh[0]),
+        p[1].mul_add(m, rh[1]),
+        p[2].mul_add(m, rh[2]),
+    ];
     (m, hw, io)
 }
 
@@ -269,7 +276,11 @@ pub(super) fn gravity_kernel<O: Ops>(
         let p = ld(o, &w.otrans);
         let m = L(o, o.load(b.mass));
         let rh = mat_vec(&r, &ld(o, &b.h));
-        let h = [p[0].mul_add(m, rh[0]), p[1].mul_add(m, rh[1]), p[2].mul_add(m, rh[2])];
+        let h = [
+            p[0].mul_add(m, rh[0]),
+            p[1].mul_add(m, rh[1]),
+            p[2].mul_add(m, rh[2]),
+        ];
         let f = join([a0[0] * m, a0[1] * m, a0[2] * m], cross(&h, &a0));
         ws[i].pa = st(&f);
     }

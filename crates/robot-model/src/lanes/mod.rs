@@ -16,10 +16,14 @@
 //!
 //! [`aba_lanes`] is the world-coordinate articulated-body algorithm of
 //! `forward_dynamics_with_forces` (crates/robot-model/src/aba.rs) written once over a small
-//! set of lane operations (add, sub, mul, div, one IEEE operation per lane, no fused
-//! multiply-add) and run in AVX2 registers through [`pulp`] where the CPU has them, else on
-//! plain arrays; both paths give the same bits ([`Backend`]). The symmetric 6 × 6 articulated
-//! inertias are stored as their 21 upper-triangle entries. The operation order differs from
+//! set of lane operations (add, sub, mul, div and fused multiply-adds `a·b ± c` rounded
+//! once, one IEEE operation per lane; every sum of products is a chain of fused
+//! multiply-adds, about half the instructions of separate products and sums) and run in
+//! AVX2 registers through [`pulp`] where the CPU has them, else on plain arrays; both paths
+//! give the same bits ([`Backend`]). The symmetric 6 × 6 articulated inertias are stored as
+//! their 21 upper-triangle entries. At a root joint the velocity product
+//! `c = (V × S) q̇` is exactly 0 (`V = S q̇`) and is not formed; elsewhere it is
+//! `(V_parent × S) q̇`. The operation order and the fused roundings differ from
 //! nalgebra's, so a lane agrees with the single-run `forward_dynamics_with_forces` on that
 //! lane's model to rounding, not bit for bit: `tests/lanes.rs` checks
 //! `|q̈_lane − q̈_single| ≤ 1e-12 · (1 + ‖q̈_single‖∞)` on the 2-link arm, the Panda and UR5
@@ -282,7 +286,10 @@ pub enum Backend {
     #[default]
     Auto,
     /// Plain four-lane arrays on any CPU: the same bits as the AVX2 kernels (every lane is
-    /// the same sequence of IEEE additions, subtractions, multiplications and divisions).
+    /// the same sequence of IEEE additions, subtractions, multiplications, divisions and
+    /// fused multiply-adds; the latter are `f64::mul_add`, one instruction where the target
+    /// has FMA and a correctly rounded library `fma` call otherwise, which makes this
+    /// backend several times slower there — it is the fallback for CPUs without AVX2).
     Portable,
 }
 

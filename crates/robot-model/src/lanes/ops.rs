@@ -300,10 +300,8 @@ pub(super) fn join<O: Ops>(a: [L<O>; 3], b: [L<O>; 3]) -> [L<O>; 6] {
 #[inline(always)]
 pub(super) fn mat_vec<O: Ops>(r: &[L<O>; 9], x: &[L<O>; 3]) -> [L<O>; 3] {
     let o = r[0].0;
-    arr!(o, 3, |a| r[3 * a + 2].mul_add(
-        x[2],
-        r[3 * a + 1].mul_add(x[1], r[3 * a] * x[0])
-    ))
+    arr!(o, 3, |a| r[3 * a + 2]
+        .mul_add(x[2], r[3 * a + 1].mul_add(x[1], r[3 * a] * x[0])))
 }
 
 /// `R x + t` for a row-major 3 × 3 `R`.
@@ -392,7 +390,12 @@ pub(super) fn sin_cos<O: Ops>(o: O, q: Lanes) -> (L<O>, L<O>) {
     }
     let (mut so, mut co) = (o.store(so), o.store(co));
     for l in 0..LANES {
-        if !(q[l].abs() <= SINCOS_MAX) {
+        // beyond SINCOS_MAX, or NaN / ±∞ (`is_some_and` is false for NaN)
+        let small = q[l]
+            .abs()
+            .partial_cmp(&SINCOS_MAX)
+            .is_some_and(|c| c.is_le());
+        if !small {
             (so[l], co[l]) = q[l].sin_cos();
         }
     }

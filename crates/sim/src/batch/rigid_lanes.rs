@@ -16,6 +16,13 @@
 //! `tests/batch_plant.rs` checks the states over 2000 steps of 1 ms of a closed loop on the
 //! 2-link arm and the Panda (with per-lane payloads, forces, noise and friction).
 //!
+//! The lanes share the stage times, so the deterministic part of the force
+//! (`Force::axes`, a sum of sinusoids) is evaluated once per stage time for every group
+//! of lanes with equal deterministic parts, and kept for the last two stage times across
+//! a sample (a period's last stage time is usually the next one's first); each lane adds
+//! its own held noise, `axes[a].value(t) + held[a]` as `Force::at`, so the force is the
+//! single run's bit for bit.
+//!
 //! An inactive lane's state is never written (its derivative is evaluated with the others,
 //! in the same registers, and discarded).
 
@@ -276,11 +283,11 @@ impl LaneRigidBodyPlant {
                 let mut det = [[0.0; LANES]; 3];
                 for (l, force) in self.forces.iter().enumerate() {
                     if self.has_force[l] {
-                        for a in 0..3 {
-                            det[a][l] = if src[l] == l {
-                                force.axes()[a].value(t)
+                        for (d, axis) in det.iter_mut().zip(force.axes()) {
+                            d[l] = if src[l] == l {
+                                axis.value(t)
                             } else {
-                                det[a][src[l]]
+                                d[src[l]]
                             };
                         }
                     }
