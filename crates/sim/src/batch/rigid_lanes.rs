@@ -17,6 +17,13 @@
 //! `tests/batch_plant.rs` checks the states over 2000 steps of 1 ms of a closed loop on the
 //! 2-link arm and the Panda (with per-lane payloads, forces, noise and friction).
 //!
+//! The lanes share the stage times, so the deterministic part of the force
+//! (`Force::axes`, a sum of sinusoids) is evaluated once per stage time for every group
+//! of lanes with equal deterministic parts, and kept for the last two stage times across
+//! a sample (a period's last stage time is usually the next one's first); each lane adds
+//! its own held noise, `axes[a].value(t) + held[a]` as `Force::at`, so the force is the
+//! single run's bit for bit.
+//!
 //! An inactive lane's state is never written (its derivative is evaluated with the others,
 //! in the same registers, and discarded).
 
@@ -116,6 +123,13 @@ pub struct LaneRigidBodyPlant {
     /// Which lanes have a disturbance link (the others get `f = 0`).
     has_force: Mask,
     forces: [Force; LANES],
+    /// Per lane with a force, the first lane whose deterministic part (its
+    /// [`Force::axes`]) is the same: the lanes share the stage time, so that
+    /// lane's `axes[a].value(t)` is this one's, bit for bit, and is evaluated
+    /// once (the sines and cosines of the force are most of a 2-link stage
+    /// otherwise). `None` after [`force_mut`](Self::force_mut): recomputed at
+    /// the next evaluation.
+    force_src: Option<[usize; LANES]>,
     friction: Option<LaneFriction>,
     /// `[x1; x2]`, per joint and lane (2n).
     y: Vec<Lanes>,
@@ -130,6 +144,11 @@ pub struct LaneRigidBodyPlant {
     /// `(t, −f(t))` of the last force evaluation (per-lane times), cleared
     /// at each sample.
     last_force: Option<(Lanes, [Lanes; 3])>,
+    /// `(t, axes[a].value(t))` per axis and lane of the last two evaluation times (per-lane
+    /// times; the deterministic part outlives a sample: a step's last stage time is often
+    /// the next period's first), slot `det_next` replaced next; cleared by `force_mut`.
+    det_cache: [Option<(Lanes, [Lanes; 3])>; 2],
+    det_next: usize,
 }
 
 impl LaneRigidBodyPlant {
@@ -236,6 +255,7 @@ impl LaneRigidBodyPlant {
             dt,
             link: link.map(|(_, l)| l),
             has_force: links.map(|l| l.is_some()),
+            force_src: None,
             forces,
             friction,
             y: z.clone(),
@@ -245,6 +265,8 @@ impl LaneRigidBodyPlant {
             tau_pulsed: vec![[0.0; LANES]; n],
             pulsed,
             last_force: None,
+            det_cache: [None; 2],
+            det_next: 0,
         })
     }
 
@@ -271,6 +293,8 @@ impl LaneRigidBodyPlant {
     /// Lane `lane`'s disturbance force, mutable (clears the cached force value).
     pub fn force_mut(&mut self, lane: usize) -> &mut Force {
         self.last_force = None;
+        self.force_src = None;
+        self.det_cache = [None; 2];
         &mut self.forces[lane]
     }
 
@@ -282,12 +306,45 @@ impl LaneRigidBodyPlant {
         {
             return f;
         }
+        let src = match self.force_src {
+            Some(src) => src,
+            None => {
+                let src = force_sources(&self.forces, self.has_force);
+                self.force_src = Some(src);
+                src
+            }
+        };
+        // Force::at per lane, `axes[a].value(t) + held[a]`, the deterministic
+        // part taken from the first lane that has the same one (or from the cache)
+        let det = match self.det_cache.iter().flatten().find(|(tc, _)| *tc == t) {
+            Some((_, det)) => *det,
+            None => {
+                let mut det = [[0.0; LANES]; 3];
+                for (l, force) in self.forces.iter().enumerate() {
+                    if self.has_force[l] {
+                        for (d, axis) in det.iter_mut().zip(force.axes()) {
+                            // a lane at another time than its source (a
+                            // vector environment's lanes restart apart)
+                            // evaluates its own
+                            d[l] = if src[l] == l || t[src[l]] != t[l] {
+                                axis.value(t[l])
+                            } else {
+                                d[src[l]]
+                            };
+                        }
+                    }
+                }
+                self.det_cache[self.det_next] = Some((t, det));
+                self.det_next ^= 1;
+                det
+            }
+        };
         let mut f = [[0.0; LANES]; 3];
         for (l, force) in self.forces.iter().enumerate() {
             if self.has_force[l] {
-                let v = force.at(t[l]);
+                let held = force.held_noise();
                 for a in 0..3 {
-                    f[a][l] = -v[a];
+                    f[a][l] = -(det[a][l] + held[a]);
                 }
             }
         }
@@ -376,6 +433,16 @@ impl LaneRigidBodyPlant {
             }
         }
     }
+}
+
+/// Per lane with a force, the first lane (≤ it) with a force of the same deterministic
+/// part ([`Force::axes`]); lanes without a force map to themselves (and are skipped).
+fn force_sources(forces: &[Force; LANES], has_force: Mask) -> [usize; LANES] {
+    std::array::from_fn(|l| {
+        (0..l)
+            .find(|&m| has_force[m] && has_force[l] && forces[m].axes() == forces[l].axes())
+            .unwrap_or(l)
+    })
 }
 
 impl LanePlant for LaneRigidBodyPlant {
