@@ -59,22 +59,27 @@ pub(crate) fn visiting_order(len: usize) -> impl Iterator<Item = usize> {
 /// positive, finite pivots.
 pub(crate) fn factors(h: &mut DMatrix<f64>) -> bool {
     let n = h.nrows();
+    // right-looking, on contiguous column slices (column-major storage):
+    // column j of L, then the trailing lower triangle updated by it
+    let a = h.as_mut_slice();
     for j in 0..n {
-        let mut d = h[(j, j)];
-        for k in 0..j {
-            d -= h[(j, k)] * h[(j, k)];
-        }
+        let (head, tail) = a.split_at_mut((j + 1) * n);
+        let col = &mut head[j * n..];
+        let d = col[j];
         if !(d > 0.0 && d.is_finite()) {
             return false;
         }
         let d = d.sqrt();
-        h[(j, j)] = d;
-        for i in j + 1..n {
-            let mut s = h[(i, j)];
-            for k in 0..j {
-                s -= h[(i, k)] * h[(j, k)];
+        col[j] = d;
+        for x in &mut col[j + 1..] {
+            *x /= d;
+        }
+        for (k, dst) in tail.chunks_exact_mut(n).enumerate() {
+            let k = j + 1 + k;
+            let lkj = col[k];
+            for (x, l) in dst[k..].iter_mut().zip(&col[k..]) {
+                *x -= l * lkj;
             }
-            h[(i, j)] = s / d;
         }
     }
     true
@@ -375,6 +380,34 @@ mod tests {
         }
         assert_eq!(range.range(), all.range());
         assert!(range.range().0.is_finite());
+    }
+
+    #[test]
+    fn the_factorisation_agrees_with_the_spectrum_on_random_matrices() {
+        // A = Q diag(λ) Qᵀ with Q from a QR of a random matrix, λ of either
+        // sign (|λ| ≥ 0.05): definite iff λ_min > 0
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(17);
+        for case in 0..400 {
+            let n = 1 + case % 7;
+            let g = DMatrix::from_fn(n, n, |_, _| rng.random_range(-1.0..1.0));
+            let q = g.qr().q();
+            let lam: Vec<f64> = (0..n)
+                .map(|_| {
+                    let x: f64 = rng.random_range(0.05..3.0);
+                    if rng.random_range(0.0..1.0) < 0.15 {
+                        -x
+                    } else {
+                        x
+                    }
+                })
+                .collect();
+            let a = &q
+                * DMatrix::from_diagonal(&nalgebra::DVector::from_vec(lam.clone()))
+                * q.transpose();
+            let mut h = a.clone();
+            let definite = lam.iter().all(|&l| l > 0.0);
+            assert_eq!(factors(&mut h), definite, "case {case}: λ = {lam:?}");
+        }
     }
 
     #[test]
