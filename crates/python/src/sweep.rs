@@ -56,6 +56,7 @@ fn result_dict<'py>(py: Python<'py>, r: &SweepResult) -> PyResult<Bound<'py, PyD
 }
 
 /// The sweep options of the Python arguments (same names, same meaning).
+#[allow(clippy::too_many_arguments)]
 fn options(
     scenario: PathBuf,
     seeds: u64,
