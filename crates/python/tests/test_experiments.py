@@ -48,7 +48,10 @@ def test_sweep_records_equal_single_runs_of_the_same_values(tmp_path):
     for x in recs:
         noise = [0.0, 0.5][x["combo"]]
         single = nb.simulate(paper_with(seed=x["seed"], noise=noise, duration=6.0), base_dir=PAPER.parent)
-        assert x["metrics"]["rms_e_window"] == single.metrics["rms_e_window"]
+        # the sweep runs on the batched engine, whose lane plant sums in
+        # another order than the single run's ABA: equal within 1e-12
+        for u, v in zip(x["metrics"]["rms_e_window"], single.metrics["rms_e_window"]):
+            assert abs(u - v) <= 1e-12 * (1 + abs(v)), (u, v)
         assert x["metrics"]["violations"] == single.metrics["violations"]
     assert [s["runs"] for s in r["summaries"]] == [2, 2]
 

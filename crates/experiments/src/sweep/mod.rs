@@ -575,7 +575,18 @@ mod tests {
             max_runs: 100,
             engine: Engine::Batched,
         };
-        let full = sweep(&args("full", 3), None).unwrap();
+        // The uninterrupted reference on the same engine as the cut sweep,
+        // so that the resumed records must equal it bit for bit (the two
+        // engines' agreement, within the stated tolerance, is
+        // the_batched_and_single_engines_give_equal_records).
+        let full = sweep(
+            &SweepOptions {
+                engine: Engine::Single,
+                ..args("full", 3)
+            },
+            None,
+        )
+        .unwrap();
         let cancel = AtomicBool::new(false);
         let stop = |_: &str, k: u64, _: u64| {
             if k >= 2 {
@@ -583,8 +594,7 @@ mod tests {
             }
         };
         // Cancellation is checked per task: one run per task on the single
-        // engine (a batched task holds LANES runs). The resumed records equal
-        // the full sweep's, which ran batched.
+        // engine (a batched task holds LANES runs).
         let cut = SweepOptions {
             engine: Engine::Single,
             ..args("cut", 3)

@@ -540,15 +540,30 @@ mod tests {
         ];
         let p = SweepPlan::new(spec(&vary, 2)).unwrap();
         let batch = p.run_batch(&[3, 0]).unwrap();
-        // A fresh plan (another "worker") running them one at a time.
+        // A fresh plan (another "worker") running them in batches of one:
+        // the lanes of a group are independent, so bit for bit.
         let q = SweepPlan::new(spec(&vary, 2)).unwrap();
-        let (r3, r0) = (q.run(3).unwrap(), q.run(0).unwrap());
+        let alone = |i| q.run_batch(&[i]).unwrap().remove(0);
+        let (r3, r0) = (alone(3), alone(0));
         for (a, b) in [(&batch[0], &r3), (&batch[1], &r0)] {
             assert_eq!((a.combo, a.seed, a.status), (b.combo, b.seed, b.status));
             let (ma, mb) = (a.metrics.as_ref().unwrap(), b.metrics.as_ref().unwrap());
             assert_eq!(ma.rms_e_window, mb.rms_e_window);
             assert_eq!(ma.max_abs_e_window, mb.max_abs_e_window);
             assert_eq!(ma.min_barrier_margin, mb.min_barrier_margin);
+            assert_eq!(ma.violations, mb.violations);
+        }
+        // and the single-run engine within sim's stated tolerance (the lane
+        // plant sums in another order than nalgebra's ABA)
+        for (a, i) in [(&batch[0], 3), (&batch[1], 0)] {
+            let b = q.run(i).unwrap();
+            let (ma, mb) = (a.metrics.as_ref().unwrap(), b.metrics.as_ref().unwrap());
+            for (x, y) in ma.rms_e_window.iter().zip(&mb.rms_e_window) {
+                assert!(
+                    (x - y).abs() <= 1e-12 * (1.0 + y.abs()),
+                    "run {i}: {x} vs {y}"
+                );
+            }
             assert_eq!(ma.violations, mb.violations);
         }
         assert_eq!((batch[0].combo, batch[0].seed), (1, 101));
