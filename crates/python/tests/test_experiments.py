@@ -58,15 +58,21 @@ def test_sweep_records_equal_single_runs_of_the_same_values(tmp_path):
 
 def test_sweep_engines_give_the_same_records_and_a_bad_engine_is_named(tmp_path):
     # 5 runs: one full group of four lanes and one lane alone
-    kw = dict(seeds=5, first_seed=3, vary=["disturbance.noise_sigma=0.3"], duration=3.0)
+    # a window over the whole 3 s run, so that its statistics exist
+    kw = dict(
+        seeds=5, first_seed=3, duration=3.0,
+        vary=["disturbance.noise_sigma=0.3", "output.metrics_window=[0.0, 3.0]"],
+    )
     b = nb.sweep(PAPER, out=tmp_path / "b", engine="batched", **kw)["records"]
     s = nb.sweep(PAPER, out=tmp_path / "s", engine="single", **kw)["records"]
     assert [(x["combo"], x["seed"]) for x in b] == [(x["combo"], x["seed"]) for x in s]
     for x, y in zip(b, s):
         assert x["status"] == y["status"] == "completed"
-        for key in ("rms_e_window", "max_abs_e", "max_abs_tau"):
+        for key in ("rms_e_window", "max_abs_e_window", "min_barrier_margin"):
+            assert len(x["metrics"][key]) == len(y["metrics"][key]) == 2, key
             for u, v in zip(x["metrics"][key], y["metrics"][key]):
                 assert abs(u - v) <= 1e-12 * (1 + abs(v)), (key, u, v)
+        assert x["metrics"]["violations"] == y["metrics"]["violations"]
     with pytest.raises(ValueError, match="engine: expected 'batched' or 'single', not 'simd'"):
         nb.sweep(PAPER, seeds=1, out=tmp_path / "x", engine="simd")
 
