@@ -85,6 +85,24 @@ pub(crate) fn factors(h: &mut DMatrix<f64>) -> bool {
     true
 }
 
+/// `Σ |M_ii|` (≥ `‖M‖₂` for a positive semidefinite `M`), the scale of the
+/// slack.
+fn trace_abs(m: &DMatrix<f64>) -> f64 {
+    (0..m.nrows()).map(|i| m[(i, i)].abs()).sum()
+}
+
+/// Whether `M − diag(d) ≻ 0` (lower triangle; `buf` n × n work).
+pub(crate) fn factors_shifted(m: &DMatrix<f64>, d: &[f64], buf: &mut DMatrix<f64>) -> bool {
+    if buf.shape() != m.shape() || d.len() != m.nrows() {
+        return false;
+    }
+    buf.copy_from(m);
+    for (i, d) in d.iter().enumerate() {
+        buf[(i, i)] -= d;
+    }
+    factors(buf)
+}
+
 /// `λ_min` and `λ_max` of a symmetric `M` over a sequence of states, as the
 /// exhaustive `min`/`max` over `M.symmetric_eigenvalues()` gives them, with
 /// the states that cannot change them skipped (module doc).
@@ -123,30 +141,65 @@ impl SpectrumRange {
         }
     }
 
-    /// Whether every eigenvalue of `m` lies strictly inside `(lo, hi)`.
-    fn inside(&mut self, m: &DMatrix<f64>) -> bool {
-        if self.exhaustive || !(self.lo.is_finite() && self.hi.is_finite()) {
-            return false;
-        }
+    /// `lo + s·tr M`, the shift whose `M − shift·I ≻ 0` certifies the
+    /// lower side, once both extremes exist.
+    pub(crate) fn lower_shift(&self, m: &DMatrix<f64>) -> Option<f64> {
+        (!self.exhaustive && self.lo.is_finite() && self.hi.is_finite())
+            .then(|| self.lo + SLACK * trace_abs(m))
+    }
+
+    /// Whether `λ_max(M) < hi` provably: Gershgorin's bound on the lower
+    /// triangle mirrored, else `(hi − s·tr M) I − M ≻ 0`.
+    pub(crate) fn upper_holds(&mut self, m: &DMatrix<f64>) -> bool {
         let n = m.nrows();
-        let t: f64 = (0..n).map(|i| m[(i, i)].abs()).sum();
-        let (a, b) = (self.lo + SLACK * t, self.hi - SLACK * t);
-        if self.buf.shape() != m.shape() {
-            self.buf = DMatrix::zeros(n, n);
+        let b = self.hi - SLACK * trace_abs(m);
+        let gershgorin = (0..n)
+            .map(|i| {
+                m[(i, i)]
+                    + (0..n)
+                        .filter(|&j| j != i)
+                        .map(|j| m[(i.max(j), i.min(j))].abs())
+                        .sum::<f64>()
+            })
+            .fold(f64::NEG_INFINITY, f64::max);
+        if gershgorin < b {
+            return true;
         }
-        self.buf.copy_from(m);
-        for i in 0..n {
-            self.buf[(i, i)] -= a;
-        }
-        if !factors(&mut self.buf) {
-            return false;
-        }
+        self.fit(m);
         self.buf.copy_from(m);
         self.buf.neg_mut();
         for i in 0..n {
             self.buf[(i, i)] += b;
         }
         factors(&mut self.buf)
+    }
+
+    fn fit(&mut self, m: &DMatrix<f64>) {
+        if self.buf.shape() != m.shape() {
+            self.buf = DMatrix::zeros(m.nrows(), m.ncols());
+        }
+    }
+
+    /// Whether every eigenvalue of `m` lies strictly inside `(lo, hi)`.
+    fn inside(&mut self, m: &DMatrix<f64>) -> bool {
+        let Some(a) = self.lower_shift(m) else {
+            return false;
+        };
+        if !self.upper_holds(m) {
+            return false;
+        }
+        self.fit(m);
+        self.buf.copy_from(m);
+        for i in 0..m.nrows() {
+            self.buf[(i, i)] -= a;
+        }
+        factors(&mut self.buf)
+    }
+
+    /// A state certified by the caller (as [`SpectrumRange::visit`] would
+    /// have skipped it).
+    pub(crate) fn skipped(&mut self) {
+        self.visited += 1;
     }
 
     /// One state's `M` (n × n, symmetric).
@@ -306,6 +359,53 @@ mod tests {
         // measured: 13 and 45 of 6000 solved
         assert!(s2 * 20 < v2, "2-link: {s2} of {v2} solved");
         assert!(s7 * 20 < v7, "panda: {s7} of {v7} solved");
+    }
+
+    #[test]
+    fn the_joint_pass_is_the_exhaustive_one_bit_for_bit() {
+        use crate::stability::Pass;
+        for (rel, dt, k) in [
+            ("xia2019-2link/xia2019-2link.urdf", 0.01, 50.0),
+            ("panda/panda.urdf", 0.001, 20.0),
+        ] {
+            let m = model(rel);
+            let n = m.nv();
+            let ms = trajectory(&m, 6000, dt, 23);
+            let gain = || VelocityGain {
+                form: "diag(k2)".into(),
+                direct: (0..n).map(|i| k * (1.0 + 0.3 * i as f64)).collect(),
+                scaled: None,
+            };
+            let (mut scan, mut all) = (Scan::new(gain()), Scan::exhaustive(gain()));
+            let (mut range, mut every) = (SpectrumRange::new(), SpectrumRange::exhaustive());
+            let q = vec![0.0; n];
+            for (r, x) in ms.iter().enumerate() {
+                all.visit(x, &q, r as f64 * dt, r);
+                every.visit(x);
+            }
+            let mut pass = Pass::new(n);
+            for r in visiting_order(ms.len()) {
+                pass.visit(&mut range, Some(&mut scan), &ms[r], &q, r as f64 * dt, r);
+            }
+            let (a, b) = (scan.best.unwrap(), all.best.unwrap());
+            assert_eq!(
+                (a.0.to_bits(), a.1.to_bits()),
+                (b.0.to_bits(), b.1.to_bits()),
+                "{rel}"
+            );
+            let (x, y) = (range.range(), every.range());
+            assert_eq!(
+                (x.0.to_bits(), x.1.to_bits()),
+                (y.0.to_bits(), y.1.to_bits()),
+                "{rel}"
+            );
+            assert_eq!(range.visited, ms.len());
+            assert!(
+                range.solved * 20 < ms.len(),
+                "{rel}: {} solved",
+                range.solved
+            );
+        }
     }
 
     #[test]

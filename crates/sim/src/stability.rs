@@ -50,7 +50,7 @@ use crate::build::{
     CT_INTEGRAL, ComputedTorqueIntegralSpec, ModelBasedSpec, SLOTINE_LI, SlotineLiSpec,
 };
 use crate::model_based::ModelBasedKind;
-use crate::spectrum::gain_below;
+use crate::spectrum::{SpectrumRange, factors_shifted, gain_below};
 
 /// The threshold of `T·λ_max(M⁻¹K)` above which a sampled velocity
 /// feedback is unstable (module doc): 2.
@@ -225,6 +225,29 @@ impl Scan {
         }
     }
 
+    /// For a constant diagonal `K = diag(k) ≥ 0` and a running maximum
+    /// `best`: `out_i = k_i / b`, `b = best·(1 − s)`, so that
+    /// `M − diag(out) ≻ 0` certifies `λ_max(M⁻¹K) < best` as
+    /// [`crate::spectrum::gain_below`] does; false (and `out` untouched)
+    /// otherwise, or for a non-finite `q`.
+    pub(crate) fn joint_shifts(&self, q: &[f64], out: &mut [f64]) -> bool {
+        let Some((best, _)) = self.best else {
+            return false;
+        };
+        let b = best * (1.0 - crate::spectrum::SLACK);
+        if !(self.certify && self.psd_diagonal && b > 0.0 && b.is_finite())
+            || q.len() != self.dof()
+            || out.len() != self.dof()
+            || q.iter().any(|x| !x.is_finite())
+        {
+            return false;
+        }
+        for (o, k) in out.iter_mut().zip(&self.gain.direct) {
+            *o = k / b;
+        }
+        true
+    }
+
     /// The joint count of the gain.
     pub(crate) fn dof(&self) -> usize {
         self.gain.direct.len()
@@ -285,6 +308,53 @@ impl Scan {
             lambda_max,
             at_t,
         })
+    }
+}
+
+/// One state of the post-processing's model pass through both trackers:
+/// the bounds report's `λ(M)` range and the indicator's scan, with one
+/// factorisation for both lower sides when `K` is a constant diagonal:
+/// `M − diag(max(lo + s·tr M, k_i/b)) ≻ 0` certifies `λ_min(M) > lo` and
+/// `λ_max(M⁻¹K) < best` at once ([`crate::spectrum`]); otherwise each
+/// tracker's own visit.
+pub(crate) struct Pass {
+    shifts: Vec<f64>,
+    buf: DMatrix<f64>,
+}
+
+impl Pass {
+    /// For `n` joints.
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            shifts: vec![0.0; n],
+            buf: DMatrix::zeros(n, n),
+        }
+    }
+
+    /// The state `q` (rad) at `t` (s), position `order` in the run, with
+    /// mass matrix `m`.
+    pub(crate) fn visit(
+        &mut self,
+        range: &mut SpectrumRange,
+        scan: Option<&mut Scan>,
+        m: &DMatrix<f64>,
+        q: &[f64],
+        t: f64,
+        order: usize,
+    ) {
+        if let (Some(sc), Some(a)) = (scan.as_deref(), range.lower_shift(m))
+            && sc.joint_shifts(q, &mut self.shifts)
+        {
+            self.shifts.iter_mut().for_each(|s| *s = s.max(a));
+            if range.upper_holds(m) && factors_shifted(m, &self.shifts, &mut self.buf) {
+                range.skipped();
+                return;
+            }
+        }
+        range.visit(m);
+        if let Some(sc) = scan {
+            sc.visit(m, q, t, order);
+        }
     }
 }
 

@@ -93,13 +93,10 @@ impl Recorder {
                     .map(|r| (self.trace.row(crate::trace::Signal::X1, r), self.trace.t[r])),
             )
             .collect();
+        let mut pass = crate::stability::Pass::new(self.x1_0.len());
         for i in visiting_order(states.len()) {
             let (q, t) = states[i];
-            let m = model.mass_matrix(q);
-            range.visit(m);
-            if let Some(scan) = &mut scan {
-                scan.visit(m, q, t, i);
-            }
+            pass.visit(&mut range, scan.as_mut(), model.mass_matrix(q), q, t, i);
         }
         let last = states.len();
         let range = Some(range.range());
