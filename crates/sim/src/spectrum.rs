@@ -317,23 +317,27 @@ mod tests {
     fn the_pruned_mass_matrix_range_is_the_exhaustive_one_bit_for_bit() {
         let (s2, v2) = range_matches_the_exhaustive_loop("xia2019-2link/xia2019-2link.urdf", 0.01);
         let (s7, v7) = range_matches_the_exhaustive_loop("panda/panda.urdf", 0.001);
-        // measured: 35 and 159 of 6000 solved
         // the certificate is what saves the work: on these smooth
-        // trajectories nearly every state is certified
+        // trajectories nearly every state is certified (measured: 35 and
+        // 159 of 6000 solved)
         assert!(s2 * 20 < v2, "2-link: {s2} of {v2} solved");
         assert!(s7 * 20 < v7, "panda: {s7} of {v7} solved");
+    }
+
+    /// A non-uniform diagonal gain, as `k2` is per joint: `k·(1 + 0.3 i)`.
+    fn diag_gain(n: usize, k: f64) -> VelocityGain {
+        VelocityGain {
+            form: "diag(k2)".into(),
+            direct: (0..n).map(|i| k * (1.0 + 0.3 * i as f64)).collect(),
+            scaled: None,
+        }
     }
 
     fn scan_matches_the_exhaustive_scan(rel: &str, dt: f64, k: f64) -> (usize, usize) {
         let m = model(rel);
         let n = m.nv();
         let ms = trajectory(&m, 6000, dt, 11);
-        // a non-uniform diagonal gain, as k2 is per joint
-        let gain = || VelocityGain {
-            form: "diag(k2)".into(),
-            direct: (0..n).map(|i| k * (1.0 + 0.3 * i as f64)).collect(),
-            scaled: None,
-        };
+        let gain = || diag_gain(n, k);
         let (mut pruned, mut all) = (Scan::new(gain()), Scan::exhaustive(gain()));
         let q = vec![0.0; n];
         for (r, x) in ms.iter().enumerate() {
@@ -371,11 +375,7 @@ mod tests {
             let m = model(rel);
             let n = m.nv();
             let ms = trajectory(&m, 6000, dt, 23);
-            let gain = || VelocityGain {
-                form: "diag(k2)".into(),
-                direct: (0..n).map(|i| k * (1.0 + 0.3 * i as f64)).collect(),
-                scaled: None,
-            };
+            let gain = || diag_gain(n, k);
             let (mut scan, mut all) = (Scan::new(gain()), Scan::exhaustive(gain()));
             let (mut range, mut every) = (SpectrumRange::new(), SpectrumRange::exhaustive());
             let q = vec![0.0; n];

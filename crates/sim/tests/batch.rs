@@ -11,7 +11,7 @@
 //! factories give today) every lane is its single run bit for bit, so every
 //! tolerance is 0; a lane-parallel implementation states its own here.
 
-use std::path::Path;
+mod common;
 
 use neurobarrier_sim::batch::{BatchError, BatchSimulation, Structure, fallback_reason, run_batch};
 use neurobarrier_sim::{Outcome, RunOutput, Scenario, Signal, run};
@@ -37,26 +37,7 @@ const TIMING: [&str; 4] = [
     "real_time_factor",
 ];
 
-fn load(model: &str, file: &str, duration: f64, edit: impl FnOnce(&mut toml::Table)) -> Scenario {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(model);
-    let text = std::fs::read_to_string(dir.join(file)).unwrap();
-    let mut t: toml::Table = text.parse().unwrap();
-    t.insert("duration".into(), duration.into());
-    let out = t.get_mut("output").unwrap().as_table_mut().unwrap();
-    out.remove("fig6_samples");
-    out.insert("approximation_samples".into(), false.into());
-    edit(&mut t);
-    Scenario::from_toml_value(t.into(), &dir, file).unwrap()
-}
-
-fn table<'a>(t: &'a mut toml::Table, k: &str) -> &'a mut toml::Table {
-    t.entry(k)
-        .or_insert_with(|| toml::Value::Table(Default::default()))
-        .as_table_mut()
-        .unwrap()
-}
+use common::{scenario as load, table};
 
 fn floats(v: &[f64]) -> toml::Value {
     toml::Value::try_from(v).unwrap()
@@ -252,7 +233,7 @@ fn panda_runs_equal_their_single_runs() {
 #[test]
 fn a_feature_the_batch_does_not_cover_runs_on_the_single_engine() {
     // the paper scenario as committed: it collects the Fig. 6 samples
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
+    let dir = common::model_dir("xia2019-2link");
     let text = std::fs::read_to_string(dir.join("paper-dcrbf.toml")).unwrap();
     let mut t: toml::Table = text.parse().unwrap();
     t.insert("duration".into(), 0.5.into());

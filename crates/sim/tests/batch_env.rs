@@ -13,7 +13,7 @@
 //! float of a transition must satisfy `|a − b| ≤ 1e-11·(1 + |b|)` over the
 //! episodes here, and every flag must be equal.
 
-use std::path::Path;
+mod common;
 
 use alloc_count::{CountingAllocator, count_allocations};
 use neurobarrier_sim::batch::{StepOut, VecEnv};
@@ -25,24 +25,7 @@ static GLOBAL: CountingAllocator = CountingAllocator;
 
 const TOL: f64 = 1e-11;
 
-fn scenario(
-    model: &str,
-    file: &str,
-    duration: f64,
-    edit: impl FnOnce(&mut toml::Table),
-) -> Scenario {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(model);
-    let text = std::fs::read_to_string(dir.join(file)).unwrap();
-    let mut t: toml::Table = text.parse().unwrap();
-    t.insert("duration".into(), duration.into());
-    let out = t.get_mut("output").unwrap().as_table_mut().unwrap();
-    out.remove("fig6_samples");
-    out.insert("approximation_samples".into(), false.into());
-    edit(&mut t);
-    Scenario::from_toml_value(t.into(), &dir, file).unwrap()
-}
+use common::scenario;
 
 fn two_link(duration: f64) -> Scenario {
     scenario("xia2019-2link", "paper-dcrbf.toml", duration, |_| {})
@@ -52,7 +35,7 @@ fn two_link(duration: f64) -> Scenario {
 fn the_shipped_two_link_scenario_runs_on_the_lanes() {
     // its approximation samples (fig6_samples) are not part of an
     // environment's loop, so they do not make it fall back
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link");
+    let dir = common::model_dir("xia2019-2link");
     let s = Scenario::from_file(&dir.join("paper-dcrbf.toml")).unwrap();
     for mode in [ActionMode::Torque, ActionMode::Residual] {
         let v = VecEnv::new(&s, opts(mode, 0.0), 5).unwrap();

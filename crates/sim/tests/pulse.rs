@@ -9,7 +9,6 @@
 //! each run the single-run engine's `Simulation::new(c)?.with_plant(…)`
 //! result; and bad pulse tables are refused with errors naming the field.
 
-use std::path::Path;
 use std::sync::Arc;
 
 use neurobarrier_sim::batch::{BatchError, BatchSimulation, run_batch_with_plants};
@@ -76,27 +75,15 @@ fn a_pulse_on_a_free_joint_changes_its_velocity_by_its_impulse_over_the_inertia(
     );
 }
 
-fn dir() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/xia2019-2link")
-}
+mod common;
 
 /// The paper's 2-link scenario over `duration` s with `edit` applied.
 fn two_link(duration: f64, edit: impl FnOnce(&mut toml::Table)) -> Result<Scenario, ScenarioError> {
-    let text = std::fs::read_to_string(dir().join("paper-dcrbf.toml")).unwrap();
-    let mut t: toml::Table = text.parse().unwrap();
-    t.insert("duration".into(), duration.into());
-    let out = t.get_mut("output").unwrap().as_table_mut().unwrap();
-    out.remove("fig6_samples");
-    out.insert("approximation_samples".into(), false.into());
-    edit(&mut t);
-    Scenario::from_toml_value(t.into(), &dir(), "paper-dcrbf.toml")
+    common::try_scenario("xia2019-2link", "paper-dcrbf.toml", duration, edit)
 }
 
 fn disturbance(t: &mut toml::Table) -> &mut toml::Table {
-    t.entry("disturbance")
-        .or_insert_with(|| toml::Value::Table(Default::default()))
-        .as_table_mut()
-        .unwrap()
+    common::table(t, "disturbance")
 }
 
 fn pulse(start: f64, width: f64, torque: toml::Value) -> toml::Value {
