@@ -1,13 +1,16 @@
-//! criterion bench of the lane-parallel ABA against the single-run one, per state: one
-//! `forward_dynamics_with_forces` (throughput 1) against one `aba_lanes` of four states
-//! (throughput 4), with a force on the last link, on the 2-link arm and the Panda of
-//! models/ (four lanes of the same model, four seeded random states).
+//! criterion bench of the lane-parallel ABA and CRBA against the single-run ones, per
+//! state: one `forward_dynamics_with_forces` (throughput 1) against one `aba_lanes` of four
+//! states (throughput 4), with a force on the last link; and four single-run `crba`
+//! (throughput 4) against one `crba_lanes` of the same four states (throughput 4); on the
+//! 2-link arm and the Panda of models/ (four lanes of the same model, four seeded random
+//! states).
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use nalgebra::Vector6;
 use neurobarrier_robot_model::lanes::{LANES, Lanes};
 use neurobarrier_robot_model::{
-    Data, LaneData, LaneModel, LoadOptions, Model, aba_lanes, forward_dynamics_with_forces,
+    Data, LaneData, LaneModel, LoadOptions, Model, aba_lanes, crba, crba_lanes,
+    forward_dynamics_with_forces,
 };
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -58,6 +61,26 @@ fn bench(c: &mut Criterion) {
             b.iter(|| {
                 black_box(aba_lanes(&lm, &mut lp, black_box(&q), &v, &tau, Some((link, &f)))[0])
             })
+        });
+        g.finish();
+
+        let mut g = c.benchmark_group(format!("crba/{label}"));
+        g.throughput(Throughput::Elements(LANES as u64));
+        let per_lane: [Vec<f64>; LANES] = std::array::from_fn(|l| q.iter().map(|v| v[l]).collect());
+        g.bench_function("single_x4", |b| {
+            b.iter(|| {
+                let mut s = 0.0;
+                for ql in &per_lane {
+                    s += crba(&model, &mut data, black_box(ql))[(n - 1, 0)];
+                }
+                black_box(s)
+            })
+        });
+        g.bench_function("lanes", |b| {
+            b.iter(|| black_box(crba_lanes(&lm, &mut ld, black_box(&q))[n - 1]))
+        });
+        g.bench_function("lanes_portable", |b| {
+            b.iter(|| black_box(crba_lanes(&lm, &mut lp, black_box(&q))[n - 1]))
         });
         g.finish();
     }

@@ -34,7 +34,9 @@ pub use error::ModelError;
 pub use fileio::read as input;
 pub use jacobian::{ReferenceFrame, frame_jacobian, frame_jacobian_in};
 pub use kinematics::forward_kinematics;
-pub use lanes::{Backend, LaneData, LaneModel, LaneModelError, aba_lanes, gravity_lanes};
+pub use lanes::{
+    Backend, LaneData, LaneModel, LaneModelError, aba_lanes, crba_lanes, gravity_lanes,
+};
 pub use model::{
     DEFAULT_MAX_DOF, DEFAULT_MAX_XML_DEPTH, JointInfo, JointKind, JointLimits, LinkId, LoadOptions,
     MAX_GRAVITY, MAX_INERTIA, MAX_LENGTH, MAX_MASS, MimicJoint, Model, Payload,

@@ -1,13 +1,14 @@
-//! Proves that the lane-parallel ABA and gravity allocate nothing once `LaneData` exists,
-//! with both kernels (AVX2 where the CPU has it, and the portable one): the counting global
-//! allocator of `neurobarrier-alloc-count` counts this thread's allocations.
+//! Proves that the lane-parallel ABA, gravity and mass matrix allocate nothing once
+//! `LaneData` exists, with both kernels (AVX2 where the CPU has it, and the portable one):
+//! the counting global allocator of `neurobarrier-alloc-count` counts this thread's
+//! allocations.
 
 mod common;
 
 use alloc_count::{Counting, CountingAllocator};
 use neurobarrier_robot_model::lanes::Lanes;
 use neurobarrier_robot_model::{
-    Backend, LaneData, LaneModel, LoadOptions, Model, aba_lanes, gravity_lanes,
+    Backend, LaneData, LaneModel, LoadOptions, Model, aba_lanes, crba_lanes, gravity_lanes,
 };
 
 #[global_allocator]
@@ -54,6 +55,38 @@ fn lane_kernels_allocate_nothing_after_lane_data_new() {
             let allocations = counting.count();
             drop(counting);
             assert!(sink.is_finite());
+            assert_eq!(allocations, 0, "{backend:?}: {allocations} allocations");
+        }
+    }
+}
+
+#[test]
+fn the_lane_mass_matrix_allocates_nothing_after_lane_data_new() {
+    let panda = Model::from_urdf_file(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/panda/panda.urdf"),
+        &LoadOptions::default(),
+    )
+    .unwrap();
+    // the branching tree too: its joints on different branches are never written
+    for model in [panda, common::two_link(), common::tree()] {
+        let n = model.nv();
+        let lm = LaneModel::new([&model; 4]).unwrap();
+        let mut r = common::rng(4);
+        let v = common::random_vec(&mut r, 4 * n, 1.5);
+        let q: Vec<Lanes> = (0..n)
+            .map(|i| std::array::from_fn(|l| v[4 * i + l]))
+            .collect();
+        for backend in [Backend::Auto, Backend::Portable] {
+            let mut data = LaneData::with_backend(&lm, backend);
+            let counting = Counting::arm();
+            let mut sink = 0.0;
+            for _ in 0..3 {
+                sink += crba_lanes(&lm, &mut data, &q)[n * n - 1][3];
+                sink += data.mass_matrix()[0][0];
+            }
+            let allocations = counting.count();
+            drop(counting);
+            assert!(sink.is_finite() && sink > 0.0);
             assert_eq!(allocations, 0, "{backend:?}: {allocations} allocations");
         }
     }

@@ -12,7 +12,13 @@ use crate::model::ROOT;
 /// The world placement and joint column of body `b` at `q` (its joint's positions), into
 /// `ws[i]`; returns `S` (world frame).
 #[inline(always)]
-fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes) -> [L<O>; 6] {
+pub(super) fn placement<O: Ops>(
+    o: O,
+    b: &BodyLanes,
+    i: usize,
+    ws: &mut [BodyWs],
+    q: Lanes,
+) -> [L<O>; 6] {
     let xr = ld(o, &b.xrot);
     let xt = ld(o, &b.xtrans);
     // the joint placement X_tree · Rz(q) or X_tree · Tz(q)
@@ -68,7 +74,7 @@ fn placement<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes)
 /// `(m, h' = R h + m p, I' = R I Rᵀ − (p h_rᵀ + h_r pᵀ) + (2 h_r·p + m |p|²) 1 − m p pᵀ)`
 /// (as `Inertia::transformed`), `I'` as the six entries of [`SYM3`].
 #[inline(always)]
-fn world_inertia<O: Ops>(
+pub(super) fn world_inertia<O: Ops>(
     o: O,
     b: &BodyLanes,
     r: &[L<O>; 9],

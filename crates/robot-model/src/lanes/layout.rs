@@ -27,8 +27,9 @@ pub(crate) struct BodyLanes {
     pub(crate) io: [Lanes; 6],
 }
 
-/// Four models of one structure, their parameters packed per lane for [`aba_lanes`](super::aba_lanes) and
-/// [`gravity_lanes`](super::gravity_lanes). Built once; immutable.
+/// Four models of one structure, their parameters packed per lane for
+/// [`aba_lanes`](super::aba_lanes), [`gravity_lanes`](super::gravity_lanes) and
+/// [`crba_lanes`](super::crba_lanes). Built once; immutable.
 #[derive(Clone, Debug)]
 pub struct LaneModel {
     pub(crate) bodies: Vec<BodyLanes>,
@@ -69,7 +70,8 @@ pub(crate) struct BodyWs {
     pub(crate) c: [Lanes; 6],
     /// Articulated bias force.
     pub(crate) pa: [Lanes; 6],
-    /// Articulated inertia, packed upper triangle.
+    /// Articulated inertia, packed upper triangle (in `crba_lanes`: the composite inertia's
+    /// ten rigid-body parameters in its first ten entries).
     pub(crate) ia: [Lanes; 21],
     /// `U = Iᴬ S`.
     pub(crate) u: [Lanes; 6],

@@ -1,6 +1,6 @@
-//! Forward dynamics and gravity of four independent states at once, one per lane, on four
-//! models of one structure (issue 27's batched engine): [`LaneModel`], [`LaneData`],
-//! [`aba_lanes`], [`gravity_lanes`].
+//! Forward dynamics, gravity and the mass matrix of four independent states at once, one
+//! per lane, on four models of one structure (issue 27's batched engine): [`LaneModel`],
+//! [`LaneData`], [`aba_lanes`], [`gravity_lanes`], [`crba_lanes`].
 //!
 //! # Layout
 //!
@@ -31,6 +31,19 @@
 //! a vectorised Cody–Waite reduction and fdlibm's kernel polynomials, within 2⁻⁵²
 //! (absolute) of std's, which the single-run code calls.
 //!
+//! [`crba_lanes`] is the composite rigid-body algorithm in world coordinates, on the same
+//! placements and world inertias as the ABA (`crba.rs`): the composite inertia of a body is
+//! the plain sum of its subtree's world inertias (kept as the ten parameters of one rigid
+//! body), `F_i = Ic_i S_i`, and `M_ij = S_jᵀ F_i` for every ancestor j of i. It returns the
+//! full symmetric matrix, column-major (`out[i + nv·j][l]` = `M_ij` of lane `l`), with
+//! `M_ij` and `M_ji` the same bits and exact zeros between joints on different branches.
+//! The single-run [`crba`](crate::crba) runs in body frames, so a lane agrees with it on
+//! that lane's model to rounding: `tests/crba_lanes.rs` checks
+//! `|M_lane − M_single| ≤ 1e-12 · (1 + max |M_single|)` entrywise (measured ≤ 1.2e-15) on
+//! the 2-link arm, the Panda, UR5 and the branching tree with per-lane payloads, and
+//! `½ q̇ᵀ M q̇` against the body-by-body [`kinetic_energy`](crate::kinetic_energy) within
+//! 1e-12 relative.
+//!
 //! Mimic joints are not supported (the single-run code solves those models by a dense
 //! Cholesky factorisation, not the ABA): [`LaneModel::new`] refuses them.
 //!
@@ -43,6 +56,7 @@ use ops::Ops;
 mod layout;
 #[macro_use]
 mod ops;
+mod crba;
 mod kernel;
 
 pub use layout::{LANES, LaneModel, Lanes};
@@ -278,7 +292,7 @@ impl LaneModel {
     }
 }
 
-/// Which kernels [`aba_lanes`] and [`gravity_lanes`] run.
+/// Which kernels [`aba_lanes`], [`gravity_lanes`] and [`crba_lanes`] run.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Backend {
     /// AVX2 registers (through [`pulp`]'s run-time detection) where the CPU has them, else
@@ -293,13 +307,16 @@ pub enum Backend {
     Portable,
 }
 
-/// The results and scratch of [`aba_lanes`] and [`gravity_lanes`] for one [`LaneModel`],
-/// sized once.
+/// The results and scratch of [`aba_lanes`], [`gravity_lanes`] and [`crba_lanes`] for one
+/// [`LaneModel`], sized once by [`LaneData::new`] (the kernels allocate nothing).
 #[derive(Clone, Debug)]
 pub struct LaneData {
     ws: Vec<BodyWs>,
     ddq: Vec<Lanes>,
     g: Vec<Lanes>,
+    /// `M(q)` of [`crba_lanes`], nv × nv column-major; the entries of joints on different
+    /// branches are never written and stay 0.
+    m: Vec<Lanes>,
     backend: Backend,
 }
 
@@ -316,6 +333,7 @@ impl LaneData {
             ws: vec![BodyWs::default(); n],
             ddq: vec![[0.0; LANES]; n],
             g: vec![[0.0; LANES]; n],
+            m: vec![[0.0; LANES]; n * n],
             backend,
         }
     }
@@ -333,6 +351,12 @@ impl LaneData {
     /// The last [`gravity_lanes`] result `G(q)` (N·m or N, per joint and lane).
     pub fn gravity_torque(&self) -> &[Lanes] {
         &self.g
+    }
+
+    /// The last [`crba_lanes`] result `M(q)` (kg·m², kg·m or kg, per entry and lane): the
+    /// full symmetric nv × nv matrix, column-major, `[i + nv·j][l]` = `M_ij` of lane `l`.
+    pub fn mass_matrix(&self) -> &[Lanes] {
+        &self.m
     }
 }
 
@@ -354,6 +378,12 @@ enum Call<'a> {
         q: &'a [Lanes],
         out: &'a mut [Lanes],
     },
+    Crba {
+        model: &'a LaneModel,
+        ws: &'a mut [BodyWs],
+        q: &'a [Lanes],
+        out: &'a mut [Lanes],
+    },
 }
 
 impl Call<'_> {
@@ -370,6 +400,7 @@ impl Call<'_> {
                 out,
             } => kernel::aba_kernel(o, model, ws, q, v, tau, fext, out),
             Call::Gravity { model, ws, q, out } => kernel::gravity_kernel(o, model, ws, q, out),
+            Call::Crba { model, ws, q, out } => crba::crba_kernel(o, model, ws, q, out),
         }
     }
 }
@@ -485,4 +516,43 @@ pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes])
         },
     );
     &data.g
+}
+
+/// The joint-space mass matrix `M(q)` (paper eq. 1; eq. 62 for the 2-link arm) of four
+/// configurations `q` (rad or m, per joint and lane, length nv), lane `l` on lane `l`'s
+/// model: the lane-parallel [`crba`](crate::crba), for the post-processing of batched runs.
+///
+/// Returns the full symmetric nv × nv matrix (kg·m² between revolute joints, kg·m between a
+/// revolute and a prismatic one, kg between prismatic ones), **column-major**:
+/// `out[i + nv·j][l]` = `M_ij` of lane `l` (`M_ij` and `M_ji` have the same bits; the
+/// entries of joints on different branches are exactly 0). Also in
+/// [`LaneData::mass_matrix`]. The world-frame composite rigid-body algorithm (see the
+/// module doc for its accuracy against the single-run [`crba`](crate::crba)).
+/// Allocation-free. Lanes never mix.
+///
+/// # Panics
+/// If `q`'s length differs from the model's nv.
+#[track_caller]
+pub fn crba_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
+    let n = model.nv();
+    assert!(
+        q.len() == n,
+        "crba_lanes: q has length {}, the lane model has nv = {n}",
+        q.len()
+    );
+    assert!(
+        data.ws.len() == n && data.m.len() == n * n,
+        "crba_lanes: data of another model"
+    );
+    let LaneData { ws, m, backend, .. } = data;
+    dispatch(
+        *backend,
+        Call::Crba {
+            model,
+            ws,
+            q,
+            out: m,
+        },
+    );
+    &data.m
 }
