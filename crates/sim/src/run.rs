@@ -58,7 +58,7 @@ use crate::scenario::Scenario;
 use crate::sensing::Sensing;
 use record::{End, Recorder};
 
-mod indicator;
+pub(crate) mod indicator;
 mod options;
 pub(crate) mod record;
 mod setup;
@@ -516,6 +516,7 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
             actuator: self.actuator.as_ref(),
             sensing: self.sensing.as_ref(),
             moving: self.moving.as_ref(),
+            pass: None,
         };
         self.rec.finish(&self.opts, end)
     }

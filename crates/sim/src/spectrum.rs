@@ -34,6 +34,10 @@
 //! exhaustive loop on trajectories of the 2-link arm and the Panda.
 
 use nalgebra::DMatrix;
+use robot_model::lanes::{LANES, Lanes};
+
+/// Which lanes an operation applies to.
+pub(crate) type Mask = [bool; LANES];
 
 /// The relative slack of every certificate (module doc).
 pub(crate) const SLACK: f64 = 1e-7;
@@ -91,6 +95,113 @@ fn trace_abs(m: &DMatrix<f64>) -> f64 {
     (0..m.nrows()).map(|i| m[(i, i)].abs()).sum()
 }
 
+/// [`trace_abs`] of each lane's matrix (`m`: n × n column-major per lane,
+/// entry `(i, j)` at `i + n·j`), summed in the same order.
+pub(crate) fn trace_abs_lanes(m: &[Lanes], n: usize) -> Lanes {
+    let mut tr = [0.0; LANES];
+    for i in 0..n {
+        for (t, x) in tr.iter_mut().zip(m[i + n * i]) {
+            *t += x.abs();
+        }
+    }
+    tr
+}
+
+/// [`factors`] on four lanes at once (`h`: n × n column-major per lane,
+/// destroyed): per lane, whether its lower triangle is positive definite.
+/// The same operations in the same order as [`factors`], so each lane's
+/// answer is [`factors`]'s on that lane's matrix; a lane that fails keeps
+/// being computed (its values unused).
+pub(crate) fn factors_lanes(h: &mut [Lanes], n: usize) -> Mask {
+    let mut ok = [true; LANES];
+    for j in 0..n {
+        let (head, tail) = h.split_at_mut((j + 1) * n);
+        let col = &mut head[j * n..];
+        let mut d = col[j];
+        for l in 0..LANES {
+            ok[l] &= d[l] > 0.0 && d[l].is_finite();
+            // a failed lane continues on 1 (no NaN spreads to the others:
+            // the lanes never mix)
+            d[l] = if ok[l] { d[l].sqrt() } else { 1.0 };
+        }
+        col[j] = d;
+        for x in &mut col[j + 1..] {
+            for l in 0..LANES {
+                x[l] /= d[l];
+            }
+        }
+        for (k, dst) in tail.chunks_exact_mut(n).enumerate() {
+            let k = j + 1 + k;
+            let lkj = col[k];
+            for (x, c) in dst[k..].iter_mut().zip(&col[k..]) {
+                for l in 0..LANES {
+                    x[l] -= c[l] * lkj[l];
+                }
+            }
+        }
+    }
+    ok
+}
+
+/// The joint certificate of [`crate::stability::Pass`] over four lanes'
+/// mass matrices `m` (n × n column-major per lane, symmetric): per lane
+/// `l` with `on[l]`, whether `λ_max(M) < upper[l]` (Gershgorin's bound on
+/// the lower triangle mirrored, else `upper·I − M ≻ 0`) and
+/// `M − diag(shift[·][l]) ≻ 0`, the tests and arithmetic of
+/// [`SpectrumRange::upper_holds`] and [`factors_shifted`] lane by lane.
+/// `buf` is n² lanes of work.
+pub(crate) fn certify_lanes(
+    m: &[Lanes],
+    n: usize,
+    shift: &[Lanes],
+    upper: Lanes,
+    on: Mask,
+    buf: &mut [Lanes],
+) -> Mask {
+    let mut up = [false; LANES];
+    let mut gersh = [f64::NEG_INFINITY; LANES];
+    for i in 0..n {
+        let mut off = [0.0; LANES];
+        for j in (0..n).filter(|&j| j != i) {
+            let x = m[i.max(j) + n * i.min(j)];
+            for l in 0..LANES {
+                off[l] += x[l].abs();
+            }
+        }
+        for l in 0..LANES {
+            gersh[l] = gersh[l].max(m[i + n * i][l] + off[l]);
+        }
+    }
+    for l in 0..LANES {
+        up[l] = on[l] && gersh[l] < upper[l];
+    }
+    if (0..LANES).any(|l| on[l] && !up[l]) {
+        for (b, x) in buf.iter_mut().zip(m) {
+            *b = x.map(|x| -x);
+        }
+        for i in 0..n {
+            for l in 0..LANES {
+                buf[i + n * i][l] += upper[l];
+            }
+        }
+        let f = factors_lanes(buf, n);
+        for l in 0..LANES {
+            up[l] |= on[l] && f[l];
+        }
+    }
+    if !up.contains(&true) {
+        return up;
+    }
+    buf.copy_from_slice(m);
+    for (i, d) in shift.iter().enumerate() {
+        for l in 0..LANES {
+            buf[i + n * i][l] -= d[l];
+        }
+    }
+    let f = factors_lanes(buf, n);
+    std::array::from_fn(|l| up[l] && f[l])
+}
+
 /// Whether `M − diag(d) ≻ 0` (lower triangle; `buf` n × n work).
 pub(crate) fn factors_shifted(m: &DMatrix<f64>, d: &[f64], buf: &mut DMatrix<f64>) -> bool {
     if buf.shape() != m.shape() || d.len() != m.nrows() {
@@ -144,8 +255,20 @@ impl SpectrumRange {
     /// `lo + s·tr M`, the shift whose `M − shift·I ≻ 0` certifies the
     /// lower side, once both extremes exist.
     pub(crate) fn lower_shift(&self, m: &DMatrix<f64>) -> Option<f64> {
+        self.lower_shift_at(trace_abs(m))
+    }
+
+    /// [`lower_shift`](Self::lower_shift) for `tr = Σ |M_ii|` (as
+    /// [`trace_abs`] sums it).
+    pub(crate) fn lower_shift_at(&self, tr: f64) -> Option<f64> {
         (!self.exhaustive && self.lo.is_finite() && self.hi.is_finite())
-            .then(|| self.lo + SLACK * trace_abs(m))
+            .then(|| self.lo + SLACK * tr)
+    }
+
+    /// `hi − s·tr`, below which `λ_max(M)` certifies the upper side, for
+    /// `tr = Σ |M_ii|`.
+    pub(crate) fn upper_bound_at(&self, tr: f64) -> f64 {
+        self.hi - SLACK * tr
     }
 
     /// Whether `λ_max(M) < hi` provably: Gershgorin's bound on the lower
@@ -507,6 +630,136 @@ mod tests {
             let mut h = a.clone();
             let definite = lam.iter().all(|&l| l > 0.0);
             assert_eq!(factors(&mut h), definite, "case {case}: λ = {lam:?}");
+        }
+    }
+
+    /// Four matrices (n × n) into lanes, column-major.
+    fn to_lanes(ms: [&DMatrix<f64>; LANES]) -> Vec<Lanes> {
+        let n = ms[0].nrows();
+        (0..n * n)
+            .map(|k| std::array::from_fn(|l| ms[l].as_slice()[k]))
+            .collect()
+    }
+
+    #[test]
+    fn the_lane_factorisation_and_certificate_are_the_scalar_ones_lane_by_lane() {
+        // random symmetric matrices of either definiteness (as above), four
+        // per case, one of them sometimes NaN
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(29);
+        let mut definite = 0;
+        for case in 0..200 {
+            let n = 1 + case % 7;
+            let mut ms: Vec<DMatrix<f64>> = (0..LANES)
+                .map(|_| {
+                    let g = DMatrix::from_fn(n, n, |_, _| rng.random_range(-1.0..1.0));
+                    let q = g.qr().q();
+                    let lam = nalgebra::DVector::from_fn(n, |_, _| {
+                        let x: f64 = rng.random_range(0.05..3.0);
+                        if rng.random_range(0.0..1.0) < 0.15 {
+                            -x
+                        } else {
+                            x
+                        }
+                    });
+                    &q * DMatrix::from_diagonal(&lam) * q.transpose()
+                })
+                .collect();
+            if case % 5 == 0 {
+                ms[case % LANES][(n - 1, 0)] = f64::NAN;
+            }
+            let lanes = to_lanes(std::array::from_fn(|l| &ms[l]));
+            let mut h = lanes.clone();
+            let got = factors_lanes(&mut h, n);
+            for l in 0..LANES {
+                let want = factors(&mut ms[l].clone());
+                definite += usize::from(want);
+                assert_eq!(got[l], want, "case {case}, lane {l}");
+            }
+            // the joint certificate at random bounds against its scalar parts
+            let upper: Lanes = std::array::from_fn(|_| rng.random_range(0.5..4.0));
+            let shift: Vec<Lanes> = (0..n)
+                .map(|_| std::array::from_fn(|_| rng.random_range(-3.0..0.5)))
+                .collect();
+            let on: Mask = std::array::from_fn(|l| l != case % LANES || case % 3 != 0);
+            let mut buf = vec![[0.0; LANES]; n * n];
+            let got = certify_lanes(&lanes, n, &shift, upper, on, &mut buf);
+            for l in 0..LANES {
+                let m = &ms[l];
+                let mut range = SpectrumRange::new();
+                // hi − s·tr = upper
+                range.hi = upper[l] + SLACK * trace_abs(m);
+                range.lo = 0.0;
+                let d: Vec<f64> = shift.iter().map(|x| x[l]).collect();
+                let mut b = DMatrix::zeros(n, n);
+                let want = on[l] && range.upper_holds(m) && factors_shifted(m, &d, &mut b);
+                assert_eq!(got[l], want, "case {case}, lane {l}: certificate");
+            }
+        }
+        assert!(
+            (200..700).contains(&definite),
+            "{definite} definite of 800: both outcomes tested"
+        );
+    }
+
+    #[test]
+    fn the_lane_pass_is_the_exhaustive_one_bit_for_bit() {
+        use crate::run::indicator::{LaneWork, PassState, visit_lanes};
+        for (rel, dt, k, rows) in [
+            (
+                "xia2019-2link/xia2019-2link.urdf",
+                0.01,
+                50.0,
+                [3000, 2999, 1700, 1],
+            ),
+            ("panda/panda.urdf", 0.001, 20.0, [3000, 3000, 2100, 16]),
+        ] {
+            let m = model(rel);
+            let n = m.nv();
+            // four runs of different lengths (one stopped at once)
+            let trajs: Vec<Vec<DMatrix<f64>>> = (0..LANES)
+                .map(|l| trajectory(&m, rows[l], dt, 31 + l as u64))
+                .collect();
+            let gain = || diag_gain(n, k);
+            let q = vec![0.0; n];
+            let mut passes: Vec<PassState> = (0..LANES)
+                .map(|_| PassState::for_test(Some(Scan::new(gain())), SpectrumRange::new(), n))
+                .collect();
+            let mut w = LaneWork::new(n);
+            let longest = rows.iter().copied().max().unwrap();
+            for i in visiting_order(longest) {
+                let ms = to_lanes(std::array::from_fn(|l| {
+                    trajs[l].get(i).unwrap_or(&trajs[l][0])
+                }));
+                let mut at: [Option<(&mut PassState, &[f64], f64)>; LANES] =
+                    std::array::from_fn(|_| None);
+                for (l, (a, p)) in at.iter_mut().zip(passes.iter_mut()).enumerate() {
+                    if i < rows[l] {
+                        *a = Some((p, &q, i as f64 * dt));
+                    }
+                }
+                visit_lanes(&mut at, i, &ms, &mut w);
+            }
+            let total: usize = rows.iter().sum();
+            assert!(
+                w.certified * 4 > total * 3,
+                "{rel}: {} of {total} states certified over the lanes",
+                w.certified
+            );
+            for (l, p) in passes.iter().enumerate() {
+                let (mut scan, mut range) = (Scan::exhaustive(gain()), SpectrumRange::exhaustive());
+                for (r, x) in trajs[l].iter().enumerate() {
+                    scan.visit(x, &q, r as f64 * dt, r);
+                    range.visit(x);
+                }
+                let ((lo, hi), best) = p.results();
+                let (x, y) = (range.range(), scan.best.unwrap());
+                let b = best.unwrap();
+                assert_eq!(
+                    (lo.to_bits(), hi.to_bits(), b.0.to_bits(), b.1.to_bits()),
+                    (x.0.to_bits(), x.1.to_bits(), y.0.to_bits(), y.1.to_bits()),
+                    "{rel}, lane {l}"
+                );
+            }
         }
     }
 

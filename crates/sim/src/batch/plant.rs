@@ -82,6 +82,18 @@ pub trait LanePlant {
     /// `∫‖τ − G(q)‖²`; `false` (and `out` unspecified) when the plants
     /// have no model ([`PlantModel::gravity`](crate::PlantModel::gravity)).
     fn gravity(&mut self, active: Mask, q: &[Lanes], out: &mut [Lanes]) -> bool;
+
+    /// The joint-space mass matrices `M(q)` of the four lanes' plant
+    /// models at `q` (rad, per joint and lane), for the post-processing's
+    /// model pass: the full symmetric n × n matrix of each lane,
+    /// column-major (entry `(i, j)` at `i + n·j`; kg·m², kg·m or kg).
+    /// `None`, the default, when the plant has no lane-parallel mass
+    /// matrix: each run's model then evaluates its own states. Allocates
+    /// nothing.
+    fn mass_matrices(&mut self, q: &[Lanes]) -> Option<&[Lanes]> {
+        let _ = q;
+        None
+    }
 }
 
 /// Any four [`Plant`]s behind [`LanePlant`], each advanced on its own

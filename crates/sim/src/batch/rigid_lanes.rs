@@ -30,7 +30,9 @@
 use std::sync::Arc;
 
 use control::batch::{LANES, Lanes, Mask};
-use robot_model::lanes::{LaneData, LaneModel, LaneModelError, aba_lanes, gravity_lanes};
+use robot_model::lanes::{
+    LaneData, LaneModel, LaneModelError, aba_lanes, crba_lanes, gravity_lanes,
+};
 use robot_model::{LinkId, Model};
 
 use crate::batch::plant::LanePlant;
@@ -531,5 +533,9 @@ impl LanePlant for LaneRigidBodyPlant {
             }
         }
         true
+    }
+    /// robot-model's lane-parallel CRBA on each lane's model (payload included).
+    fn mass_matrices(&mut self, q: &[Lanes]) -> Option<&[Lanes]> {
+        (q.len() == self.n).then(|| crba_lanes(&self.lane_model, &mut self.data, q))
     }
 }

@@ -67,6 +67,7 @@
 //! `metrics.wall_time_s` is the group's stepping time divided by its runs:
 //! a run's share of the lockstep work.
 
+use std::sync::Arc;
 use std::time::Instant;
 
 use control::batch::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask};
@@ -79,9 +80,11 @@ use crate::error::SimError;
 use crate::plant::{Dynamics, Integrated};
 use crate::reference::SinusoidReference;
 use crate::rigid_body::RigidBodyPlant;
+use crate::run::indicator::{LaneWork, PassResult, PassState, visit_lanes};
 use crate::run::record::{Accepted, End, Recorder};
 use crate::run::{LoopOptions, RunOutput, STEP_TIMING_STRIDE, Simulation};
 use crate::scenario::Scenario;
+use crate::spectrum::visiting_order;
 
 /// Why a batch cannot be set up.
 #[derive(Debug, thiserror::Error)]
@@ -274,6 +277,42 @@ struct Group {
     /// Per lane, the first lane with an equal reference (itself if none):
     /// its `x_d(t)` is copied, bit for bit, instead of evaluated again.
     ref_src: [usize; LANES],
+    /// The batch's shared reference samples, and which lanes' reference
+    /// they are (module doc).
+    tape: Option<(Arc<ReferenceTape>, Mask)>,
+}
+
+/// `x_d`, `ẋ_d`, `ẍ_d` of one reference at every controller sample
+/// `t_k = k·T` (`k ≤ periods`), evaluated once for all the groups of a
+/// batch that follow it: the groups step the same samples, so each copies
+/// the row its reference evaluation would give, bit for bit (the same
+/// `eval_into` at the same `t_k`).
+#[derive(Debug)]
+struct ReferenceTape {
+    /// Per sample `k`, `[x_d; ẋ_d; ẍ_d]` (3n).
+    rows: Vec<f64>,
+    n: usize,
+}
+
+impl ReferenceTape {
+    fn new(reference: &SinusoidReference, n: usize, period: f64, periods: usize) -> Self {
+        let mut rows = vec![0.0; 3 * n * (periods + 1)];
+        for (k, row) in rows.chunks_exact_mut(3 * n).enumerate() {
+            let (xd, rest) = row.split_at_mut(n);
+            let (xd_dot, xd_ddot) = rest.split_at_mut(n);
+            reference.eval_into(k as f64 * period, xd, xd_dot, xd_ddot);
+        }
+        Self { rows, n }
+    }
+
+    /// Sample `k`'s `(x_d, ẋ_d, ẍ_d)`, when the tape has it.
+    fn row(&self, k: usize) -> Option<(&[f64], &[f64], &[f64])> {
+        let n = self.n;
+        let row = self.rows.get(3 * n * k..3 * n * (k + 1))?;
+        let (xd, rest) = row.split_at(n);
+        let (xd_dot, xd_ddot) = rest.split_at(n);
+        Some((xd, xd_dot, xd_ddot))
+    }
 }
 
 /// Where scenario `i`'s run is.
@@ -391,6 +430,7 @@ impl BatchSimulation {
             let members = parts.by_ref().take(chunk.len()).collect();
             groups.push(Group::new((scenarios, plants), chunk, members)?);
         }
+        share_reference(&mut groups);
         Ok(Self {
             groups,
             singles,
@@ -479,6 +519,46 @@ pub fn run_batch_with_plants(
     Ok(b.finish())
 }
 
+/// Gives the groups that follow the first run's reference, at its period,
+/// one shared [`ReferenceTape`] (when there are two groups or more: a
+/// single group evaluates each sample once already).
+fn share_reference(groups: &mut [Group]) {
+    if groups.len() < 2 {
+        return;
+    }
+    let first = &groups[0].runs[0];
+    let (reference, period) = (first.reference.clone(), groups[0].period);
+    let on = |g: &Group| -> Mask {
+        std::array::from_fn(|l| {
+            g.period == period && g.runs.get(l).is_some_and(|r| r.reference == reference)
+        })
+    };
+    let periods = groups
+        .iter()
+        .flat_map(|g| {
+            let on = on(g);
+            g.runs
+                .iter()
+                .enumerate()
+                .filter(move |(l, _)| on[*l])
+                .map(|(_, r)| r.opts.periods)
+        })
+        .max()
+        .unwrap_or(0);
+    let tape = Arc::new(ReferenceTape::new(
+        &reference,
+        first.xd.len(),
+        period,
+        periods,
+    ));
+    for g in groups.iter_mut() {
+        let on = on(g);
+        if on.contains(&true) {
+            g.tape = Some((Arc::clone(&tape), on));
+        }
+    }
+}
+
 impl Group {
     /// The group of the control scenarios `scenarios[chunk[l]]` (1 to
     /// `LANES` of them) on the plants of `plants[chunk[l]]`, with the
@@ -554,6 +634,7 @@ impl Group {
             status: [Ok(()); LANES],
             wall: 0.0,
             ref_src,
+            tape: None,
         })
     }
 
@@ -573,7 +654,7 @@ impl Group {
             return false;
         }
         self.plant.sample(active, t);
-        self.gather(active, t);
+        self.gather(active, k, t);
         let r = LaneReference {
             xd: &self.xdc,
             xd_dot: &self.xd_dot,
@@ -655,16 +736,25 @@ impl Group {
 
     /// Every active lane's state, reference and barrier metrics at `t`:
     /// into the runs' buffers and the structure-of-arrays inputs.
-    fn gather(&mut self, active: Mask, t: f64) {
+    fn gather(&mut self, active: Mask, k: usize, t: f64) {
         let (x1, x2) = (self.plant.x1(), self.plant.x2());
+        let tape = self
+            .tape
+            .as_ref()
+            .and_then(|(tp, on)| Some((tp.row(k)?, on)));
         for l in 0..self.runs.len() {
             if !active[l] {
                 continue;
             }
             let (head, tail) = self.runs.split_at_mut(l);
             let run = &mut tail[0];
-            match head.get(self.ref_src[l]) {
-                Some(src) if active[self.ref_src[l]] => {
+            match (tape, head.get(self.ref_src[l])) {
+                (Some(((xd, xd_dot, xd_ddot), on)), _) if on[l] => {
+                    run.xd.copy_from_slice(xd);
+                    run.xd_dot.copy_from_slice(xd_dot);
+                    run.xd_ddot.copy_from_slice(xd_ddot);
+                }
+                (_, Some(src)) if active[self.ref_src[l]] => {
                     run.xd.copy_from_slice(&src.xd);
                     run.xd_dot.copy_from_slice(&src.xd_dot);
                     run.xd_ddot.copy_from_slice(&src.xd_ddot);
@@ -690,7 +780,8 @@ impl Group {
         }
     }
 
-    fn finish(self) -> Vec<RunOutput> {
+    fn finish(mut self) -> Vec<RunOutput> {
+        let mut passes = self.model_passes();
         let share = self.wall / self.runs.len() as f64;
         let (ctrl, period) = (self.ctrl, self.period);
         self.runs
@@ -708,8 +799,84 @@ impl Group {
                     actuator: None,
                     sensing: None,
                     moving: None,
+                    pass: passes[l].take(),
                 };
                 run.rec.finish(&run.opts, end)
+            })
+            .collect()
+    }
+
+    /// The model passes of the post-processing ([`Recorder::pass_begin`])
+    /// with the four lanes' mass matrices computed together
+    /// ([`LanePlant::mass_matrices`]): lane `l` visits its own states in
+    /// [`visiting_order`] of its own count (the order over the longest
+    /// run's states, the indices past a shorter run's end left out), each
+    /// state's `M(q)` from the lane-parallel model. `None` for a run whose
+    /// analysis does not run with a model, and for every run when the plant
+    /// has no lane-parallel mass matrix: those runs' own models evaluate
+    /// their states in [`Recorder::finish`].
+    fn model_passes(&mut self) -> Vec<Option<PassResult>> {
+        let none = |k: usize| (0..k).map(|_| None).collect::<Vec<_>>();
+        let n = self.plant.dof();
+        let has: Vec<bool> = self
+            .runs
+            .iter_mut()
+            .map(|r| Dynamics::model(&mut r.model).is_some())
+            .collect();
+        let mut work: Vec<Option<(PassState, Vec<(&[f64], f64)>)>> = self
+            .runs
+            .iter()
+            .zip(&has)
+            .map(|(r, &h)| {
+                h.then(|| r.rec.pass_begin().map(|st| (st, r.rec.pass_states())))
+                    .flatten()
+            })
+            .collect();
+        let longest = work.iter().flatten().map(|(_, s)| s.len()).max();
+        let Some(longest) = longest else {
+            return none(self.runs.len());
+        };
+        // a lane past its states is evaluated at its x1(0), a lane without
+        // a pass (or padding) at q = 0: valid states, results unused
+        let mut q = vec![[0.0; LANES]; n];
+        let mut lane_work = LaneWork::new(n);
+        for i in visiting_order(longest) {
+            for (l, w) in work.iter().enumerate() {
+                if let Some((_, s)) = w
+                    && let Some((x, _)) = s.get(i).or(s.first())
+                {
+                    for (dst, &x) in q.iter_mut().zip(x.iter()) {
+                        dst[l] = x;
+                    }
+                }
+            }
+            let Some(ms) = self.plant.mass_matrices(&q).filter(|ms| ms.len() == n * n) else {
+                return none(self.runs.len());
+            };
+            let mut at: [Option<(&mut PassState, &[f64], f64)>; LANES] =
+                std::array::from_fn(|_| None);
+            for (a, w) in at.iter_mut().zip(work.iter_mut()) {
+                if let Some((st, s)) = w
+                    && let Some(&(x, t)) = s.get(i)
+                {
+                    *a = Some((st, x, t));
+                }
+            }
+            visit_lanes(&mut at, i, ms, &mut lane_work);
+        }
+        let done: Vec<Option<(PassState, usize)>> = work
+            .into_iter()
+            .map(|w| w.map(|(st, s)| (st, s.len())))
+            .collect();
+        let period = self.period;
+        self.runs
+            .iter_mut()
+            .zip(done)
+            .map(|(run, d)| {
+                let (st, states) = d?;
+                let model = Dynamics::model(&mut run.model)?;
+                let stop = (run.stop_q.as_slice(), run.stop_k as f64 * period);
+                Some(run.rec.pass_end(&run.opts, st, states, model, stop))
             })
             .collect()
     }

@@ -10,8 +10,10 @@ use super::options::LoopOptions;
 use super::record::Recorder;
 use crate::error::SimError;
 use crate::plant::{Plant, PlantModel};
-use crate::spectrum::{SpectrumRange, visiting_order};
+use crate::spectrum::{SpectrumRange, certify_lanes, trace_abs_lanes, visiting_order};
 use crate::stability::{Scan, VelocityGain, VelocityGainReport};
+use nalgebra::DMatrix;
+use robot_model::lanes::{LANES, Lanes};
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     /// The loop with the velocity-feedback gain `K` of its law, for
@@ -46,67 +48,218 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     }
 }
 
+/// What a run's model pass gives ([`Recorder::model_pass`]): `(λ_min,
+/// λ_max)` of `M(q)` (kg·m²) for the bounds report, and `max_lambda_dt`,
+/// its gain report and why it is absent.
+pub(crate) type PassResult = (
+    Option<(f64, f64)>,
+    (Option<f64>, Option<VelocityGainReport>, Option<String>),
+);
+
+/// A run's model pass in progress: the two trackers fed one state at a
+/// time, in [`visiting_order`] over [`Recorder::pass_states`], by whoever
+/// computes the states' mass matrices (the run's own model in
+/// [`Recorder::model_pass`], four runs' lane-parallel model in the batched
+/// engine's finish). [`Recorder::pass_end`] concludes it.
+pub(crate) struct PassState {
+    scan: Option<Scan>,
+    range: SpectrumRange,
+    pass: crate::stability::Pass,
+}
+
+impl PassState {
+    /// The state `q` (rad) at `t` (s), position `order` in the run's
+    /// states, with mass matrix `m` (n × n, symmetric; only the lower
+    /// triangle and the diagonal are read by the certificates, the whole of
+    /// it by the solvers).
+    pub(crate) fn visit(&mut self, m: &DMatrix<f64>, q: &[f64], t: f64, order: usize) {
+        self.pass
+            .visit(&mut self.range, self.scan.as_mut(), m, q, t, order);
+    }
+
+    /// The joint certificate's inputs ([`crate::stability::Pass`]) for the
+    /// state `q` (rad) whose `M` has `tr = Σ |M_ii|`: the shifts
+    /// `max(lo + s·tr, k_i/b)` into `shifts` (n) and the bound
+    /// `hi − s·tr` that `λ_max(M)` must stay below, or `None` when the
+    /// joint certificate does not apply (no extremes yet, a gain that is
+    /// not a constant non-negative diagonal, a non-finite `q`). A state
+    /// that passes both ([`crate::spectrum::certify_lanes`]) is
+    /// [`skipped`](Self::skipped), as [`visit`](Self::visit) would skip it.
+    pub(crate) fn certificate(&self, q: &[f64], tr: f64, shifts: &mut [f64]) -> Option<f64> {
+        let sc = self.scan.as_ref()?;
+        let a = self.range.lower_shift_at(tr)?;
+        if !sc.joint_shifts(q, shifts) {
+            return None;
+        }
+        shifts.iter_mut().for_each(|s| *s = s.max(a));
+        Some(self.range.upper_bound_at(tr))
+    }
+
+    /// A state certified by the caller through
+    /// [`certificate`](Self::certificate).
+    pub(crate) fn skipped(&mut self) {
+        self.range.skipped();
+    }
+}
+
+impl PassState {
+    /// Trackers for a test: `scan` (the indicator's, if any) and `range`.
+    #[cfg(test)]
+    pub(crate) fn for_test(scan: Option<Scan>, range: SpectrumRange, n: usize) -> Self {
+        Self {
+            scan,
+            range,
+            pass: crate::stability::Pass::new(n),
+        }
+    }
+
+    /// The trackers' results: `(λ_min, λ_max)` and the scan's best
+    /// `(λ_max(M⁻¹K), t)`.
+    #[cfg(test)]
+    pub(crate) fn results(&self) -> ((f64, f64), Option<(f64, f64)>) {
+        (self.range.range(), self.scan.as_ref().and_then(|s| s.best))
+    }
+}
+
+/// The work buffers of [`visit_lanes`] for `n` joints.
+pub(crate) struct LaneWork {
+    n: usize,
+    shifts: Vec<Lanes>,
+    lane_shift: Vec<f64>,
+    cert: Vec<Lanes>,
+    m: DMatrix<f64>,
+    /// States the lane certificate skipped (the rest visited alone).
+    pub(crate) certified: usize,
+}
+
+impl LaneWork {
+    /// For `n` joints (allocates once).
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            n,
+            shifts: vec![[0.0; LANES]; n],
+            lane_shift: vec![0.0; n],
+            cert: vec![[0.0; LANES]; n * n],
+            m: DMatrix::zeros(n, n),
+            certified: 0,
+        }
+    }
+}
+
+/// One state of up to four model passes at once: lane `l`'s pass, when
+/// `at[l]` holds it, visits its state `q` (rad) at `t` (s), position
+/// `order` in its run, whose `M(q)` is lane `l` of `ms` (n × n
+/// column-major per lane, symmetric). The joint certificate runs over the
+/// lanes ([`certify_lanes`]); a lane it does not certify visits its state
+/// alone ([`PassState::visit`], which certifies it by a tracker's own test
+/// or solves it). Each pass ends as [`PassState::visit`] alone would leave
+/// it, bit for bit.
+pub(crate) fn visit_lanes(
+    at: &mut [Option<(&mut PassState, &[f64], f64)>; LANES],
+    order: usize,
+    ms: &[Lanes],
+    w: &mut LaneWork,
+) {
+    let n = w.n;
+    if ms.len() != n * n {
+        return;
+    }
+    let tr = trace_abs_lanes(ms, n);
+    let mut on = [false; LANES];
+    let mut upper = [0.0; LANES];
+    for (l, a) in at.iter().enumerate() {
+        if let Some((st, q, _)) = a
+            && let Some(b) = st.certificate(q, tr[l], &mut w.lane_shift)
+        {
+            on[l] = true;
+            upper[l] = b;
+            for (dst, d) in w.shifts.iter_mut().zip(&w.lane_shift) {
+                dst[l] = *d;
+            }
+        }
+    }
+    let certified = if on.contains(&true) {
+        certify_lanes(ms, n, &w.shifts, upper, on, &mut w.cert)
+    } else {
+        on
+    };
+    for (l, a) in at.iter_mut().enumerate() {
+        if let Some((st, q, t)) = a {
+            if certified[l] {
+                st.skipped();
+                w.certified += 1;
+                continue;
+            }
+            for (dst, src) in w.m.as_mut_slice().iter_mut().zip(ms) {
+                *dst = src[l];
+            }
+            st.visit(&w.m, q, *t, order);
+        }
+    }
+}
+
 impl Recorder {
-    /// The model's pass over the recorded states (post-processing;
-    /// allocates): `(λ_min, λ_max)` of `M(q)` over `x1(0)` and the trace
-    /// rows for the bounds report (`None` without a model or the analysis),
-    /// and `max_lambda_dt`, its gain report and why it is absent: the
-    /// indicator of [`crate::stability`] over the same states and the state
-    /// where the run stopped. Each state's `M(q)` is computed once.
-    ///
-    /// `model` is the plant's (`None` when the analysis did not run);
-    /// `stop` the plant's `q` (rad) and the time (s) of the sample where
-    /// the run stopped, visited when the run did not complete.
-    #[allow(clippy::type_complexity)]
-    pub(super) fn model_pass(
-        &self,
-        o: &LoopOptions,
-        model: Option<&mut dyn PlantModel>,
-        (stop_q, stop_t): (&[f64], f64),
-    ) -> (
-        Option<(f64, f64)>,
-        (Option<f64>, Option<VelocityGainReport>, Option<String>),
-    ) {
-        let model = model.filter(|_| self.analysis.is_on());
-        let Some(model) = model else {
-            let why = match &self.velocity_gain {
-                Err(why) => why.clone(),
-                Ok(_) if o.model_analysis => {
-                    "max_lambda_dt, velocity_gain: absent, the plant has no model (Plant::model)"
-                        .to_owned()
-                }
-                Ok(_) => "max_lambda_dt, velocity_gain: absent, the model-dependent analysis is \
-                          switched off (LoopOptions::model_analysis = false)"
-                    .to_owned(),
-            };
-            return (None, (None, None, Some(why)));
-        };
-        let mut scan = self
-            .velocity_gain
-            .as_ref()
-            .ok()
-            .map(|g| Scan::new(g.clone()));
-        let mut range = SpectrumRange::new();
-        let states: Vec<(&[f64], f64)> = std::iter::once((self.x1_0.as_slice(), 0.0))
+    /// The states of the model pass, in the run's order: `x1(0)` at 0 s,
+    /// then every trace row's `q` (rad) at its time (s).
+    pub(crate) fn pass_states(&self) -> Vec<(&[f64], f64)> {
+        std::iter::once((self.x1_0.as_slice(), 0.0))
             .chain(
                 (0..self.trace.len())
                     .map(|r| (self.trace.row(crate::trace::Signal::X1, r), self.trace.t[r])),
             )
-            .collect();
-        let mut pass = crate::stability::Pass::new(self.x1_0.len());
-        for i in visiting_order(states.len()) {
-            let (q, t) = states[i];
-            pass.visit(&mut range, scan.as_mut(), model.mass_matrix(q), q, t, i);
-        }
-        let last = states.len();
-        let range = Some(range.range());
-        let Some(mut scan) = scan else {
+            .collect()
+    }
+
+    /// The empty trackers of the model pass, or `None` when the
+    /// model-dependent analysis did not run.
+    pub(crate) fn pass_begin(&self) -> Option<PassState> {
+        self.analysis.is_on().then(|| PassState {
+            scan: self
+                .velocity_gain
+                .as_ref()
+                .ok()
+                .map(|g| Scan::new(g.clone())),
+            range: SpectrumRange::new(),
+            pass: crate::stability::Pass::new(self.x1_0.len()),
+        })
+    }
+
+    /// The pass's result without a model or without the analysis: no range,
+    /// and why `max_lambda_dt` is absent.
+    pub(crate) fn pass_absent(&self, o: &LoopOptions) -> PassResult {
+        let why = match &self.velocity_gain {
+            Err(why) => why.clone(),
+            Ok(_) if o.model_analysis => {
+                "max_lambda_dt, velocity_gain: absent, the plant has no model (Plant::model)"
+                    .to_owned()
+            }
+            Ok(_) => "max_lambda_dt, velocity_gain: absent, the model-dependent analysis is \
+                      switched off (LoopOptions::model_analysis = false)"
+                .to_owned(),
+        };
+        (None, (None, None, Some(why)))
+    }
+
+    /// Concludes a pass that visited all [`pass_states`](Self::pass_states)
+    /// (`states` of them): the state where the run stopped (`stop`: the
+    /// plant's `q`, rad, and the time, s, of the refused sample, visited
+    /// with `model` when the run did not complete), and the reports.
+    pub(crate) fn pass_end(
+        &self,
+        o: &LoopOptions,
+        st: PassState,
+        states: usize,
+        model: &mut dyn PlantModel,
+        (stop_q, stop_t): (&[f64], f64),
+    ) -> PassResult {
+        let range = Some(st.range.range());
+        let Some(mut scan) = st.scan else {
             let why = self.velocity_gain.as_ref().err().cloned();
             return (range, (None, None, why));
         };
         // where the run stopped: the plant's state at the refused sample
         if !self.outcome.is_completed() && stop_q.iter().all(|x| x.is_finite()) {
-            scan.visit(model.mass_matrix(stop_q), stop_q, stop_t, last);
+            scan.visit(model.mass_matrix(stop_q), stop_q, stop_t, states);
         }
         let period = o.controller_period;
         let indicator = match scan.report(period) {
@@ -122,5 +275,32 @@ impl Recorder {
             ),
         };
         (range, indicator)
+    }
+
+    /// The model's pass over the recorded states (post-processing;
+    /// allocates): `(λ_min, λ_max)` of `M(q)` over `x1(0)` and the trace
+    /// rows for the bounds report (`None` without a model or the analysis),
+    /// and `max_lambda_dt`, its gain report and why it is absent: the
+    /// indicator of [`crate::stability`] over the same states and the state
+    /// where the run stopped. Each state's `M(q)` is computed once.
+    ///
+    /// `model` is the plant's (`None` when the analysis did not run);
+    /// `stop` the plant's `q` (rad) and the time (s) of the sample where
+    /// the run stopped, visited when the run did not complete.
+    pub(super) fn model_pass(
+        &self,
+        o: &LoopOptions,
+        model: Option<&mut dyn PlantModel>,
+        stop: (&[f64], f64),
+    ) -> PassResult {
+        let (Some(model), Some(mut st)) = (model, self.pass_begin()) else {
+            return self.pass_absent(o);
+        };
+        let states = self.pass_states();
+        for i in visiting_order(states.len()) {
+            let (q, t) = states[i];
+            st.visit(model.mass_matrix(q), q, t, i);
+        }
+        self.pass_end(o, st, states.len(), model, stop)
     }
 }

@@ -90,6 +90,9 @@ pub(crate) struct End<'a> {
     pub(crate) actuator: Option<&'a Actuator>,
     pub(crate) sensing: Option<&'a Sensing>,
     pub(crate) moving: Option<&'a MovingBarrier>,
+    /// The model pass, when the caller ran it ([`Recorder::pass_begin`]);
+    /// `None`: [`Recorder::finish`] runs it with `model`.
+    pub(crate) pass: Option<super::indicator::PassResult>,
 }
 
 impl Recorder {
@@ -247,7 +250,10 @@ impl Recorder {
         }
         // one pass over the recorded states: λ(M) for the bounds report and
         // the stability indicator share each state's M(q)
-        let (range, (max_lambda_dt, velocity_gain, note)) = self.model_pass(o, end.model, end.stop);
+        let (range, (max_lambda_dt, velocity_gain, note)) = match end.pass.take() {
+            Some(done) => done,
+            None => self.model_pass(o, end.model, end.stop),
+        };
         let bounds = self.bounds(o, range);
         let acc = &self.acc;
         let mut absent = absent_notes(
