@@ -48,7 +48,18 @@ pub fn group_plant_at(
     scenarios: [&Scenario; LANES],
     dt: f64,
 ) -> Result<Box<dyn LanePlant + Send>, SimError> {
-    if let Ok(p) = LaneRigidBodyPlant::from_plants(scenarios.map(Scenario::plant), dt) {
+    group_plant_with(scenarios, dt, |_| {})
+}
+
+/// As [`group_plant_at`], with `prepare` applied to the lane-parallel
+/// plant when the lanes have one (a batch shares its force tapes so).
+pub(crate) fn group_plant_with(
+    scenarios: [&Scenario; LANES],
+    dt: f64,
+    prepare: impl FnOnce(&mut LaneRigidBodyPlant),
+) -> Result<Box<dyn LanePlant + Send>, SimError> {
+    if let Ok(mut p) = LaneRigidBodyPlant::from_plants(scenarios.map(Scenario::plant), dt) {
+        prepare(&mut p);
         return Ok(Box::new(p));
     }
     per_lane_plant(scenarios.map(|s| (s, dt)))

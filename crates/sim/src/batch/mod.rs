@@ -14,7 +14,7 @@ pub mod run;
 
 pub use env::{PARALLEL_GROUPS, StepOut, VecEnv};
 pub use plant::{LanePlant, PerLanePlant};
-pub use rigid_lanes::{LanePlantError, LaneRigidBodyPlant};
+pub use rigid_lanes::{ForceTape, LanePlantError, LaneRigidBodyPlant};
 pub use run::{
     BatchError, BatchSimulation, Structure, fallback_reason, group_controller, group_plant,
     group_plant_at, run_batch, run_batch_with_plants,

@@ -151,6 +151,65 @@ pub struct LaneRigidBodyPlant {
     /// the next period's first), slot `det_next` replaced next; cleared by `force_mut`.
     det_cache: [Option<(Lanes, [Lanes; 3])>; 2],
     det_next: usize,
+    /// A batch's shared deterministic force ([`ForceTape`]), the lanes it
+    /// serves, and the entry the next evaluation looks at first.
+    tape: Option<(Arc<ForceTape>, Mask)>,
+    tape_pos: usize,
+    /// Evaluations the tape served.
+    tape_hits: u64,
+}
+
+/// The deterministic part of one force, `axes[a].value(t)` (N, world axes),
+/// at every stage time of a run's RK4 steps, in the order the plant
+/// evaluates them: evaluated once for all the groups of a batch whose lanes
+/// have that force and step the same times (the groups of
+/// [`BatchSimulation`](super::BatchSimulation)), which look each stage time
+/// up, bit for bit the value they would compute (the same `value` at the
+/// same `t`).
+#[derive(Debug)]
+pub struct ForceTape {
+    axes: [crate::reference::SinusoidSum; 3],
+    /// `(t, axes[a].value(t))`, in evaluation order.
+    entries: Vec<(f64, [f64; 3])>,
+}
+
+impl ForceTape {
+    /// The tape of `force`'s deterministic part over `periods` controller
+    /// periods of `period` (s) from 0, at the RK4 step `dt` (s): the times
+    /// `k·T + s·dt` (+ `dt/2`, + `dt`) that [`LanePlant::advance`] steps,
+    /// `k < periods`, `s` below the steps per period.
+    pub fn new(force: &Force, period: f64, periods: usize, dt: f64) -> Self {
+        let steps = steps_per_period(period, dt);
+        let half = 0.5 * dt;
+        let mut entries = Vec::with_capacity(periods * steps * 3);
+        let axes = force.axes();
+        for k in 0..periods {
+            let t = k as f64 * period;
+            for s in 0..steps {
+                let ts = t + s as f64 * dt;
+                for ti in [ts, ts + half, ts + dt] {
+                    entries.push((ti, std::array::from_fn(|a| axes[a].value(ti))));
+                }
+            }
+        }
+        Self {
+            axes: axes.clone(),
+            entries,
+        }
+    }
+
+    /// Whether `force`'s deterministic part is this tape's.
+    pub fn serves(&self, force: &Force) -> bool {
+        *force.axes() == self.axes
+    }
+
+    /// The entry at `t` among `entries[pos..pos + 4]`, and its index.
+    fn find(&self, pos: usize, t: f64) -> Option<(usize, &[f64; 3])> {
+        let end = (pos + 4).min(self.entries.len());
+        (pos.min(end)..end)
+            .find(|&i| self.entries[i].0.to_bits() == t.to_bits())
+            .map(|i| (i, &self.entries[i].1))
+    }
 }
 
 impl LaneRigidBodyPlant {
@@ -269,6 +328,9 @@ impl LaneRigidBodyPlant {
             last_force: None,
             det_cache: [None; 2],
             det_next: 0,
+            tape: None,
+            tape_pos: 0,
+            tape_hits: 0,
         })
     }
 
@@ -287,16 +349,38 @@ impl LaneRigidBodyPlant {
         &self.lane_model
     }
 
+    /// The link the lanes' disturbance force acts on (`None`: no lane has
+    /// one).
+    pub fn disturbance_link(&self) -> Option<LinkId> {
+        self.link
+    }
+
     /// Lane `lane`'s disturbance force.
     pub fn force(&self, lane: usize) -> &Force {
         &self.forces[lane]
     }
 
-    /// Lane `lane`'s disturbance force, mutable (clears the cached force value).
+    /// Takes the deterministic force of the lanes `tape` serves from it
+    /// ([`ForceTape`]); the other lanes evaluate their own.
+    pub fn share_force(&mut self, tape: Arc<ForceTape>) {
+        let on = std::array::from_fn(|l| self.has_force[l] && tape.serves(&self.forces[l]));
+        self.tape = on.contains(&true).then_some((tape, on));
+        self.tape_pos = 0;
+    }
+
+    /// How many force evaluations the shared tape served
+    /// ([`share_force`](Self::share_force)); a diagnostic.
+    pub fn force_tape_hits(&self) -> u64 {
+        self.tape_hits
+    }
+
+    /// Lane `lane`'s disturbance force, mutable (clears the cached force
+    /// value and the shared tape).
     pub fn force_mut(&mut self, lane: usize) -> &mut Force {
         self.last_force = None;
         self.force_src = None;
         self.det_cache = [None; 2];
+        self.tape = None;
         &mut self.forces[lane]
     }
 
@@ -318,9 +402,22 @@ impl LaneRigidBodyPlant {
         };
         // Force::at per lane, `axes[a].value(t) + held[a]`, the deterministic
         // part taken from the first lane that has the same one (or from the cache)
-        let det = match self.det_cache.iter().flatten().find(|(tc, _)| *tc == t) {
-            Some((_, det)) => *det,
-            None => {
+        let taped = self.tape.as_ref().and_then(|(tape, on)| {
+            let t0 = t[0];
+            let same = (0..LANES).all(|l| !self.has_force[l] || (on[l] && t[l] == t0));
+            same.then(|| tape.find(self.tape_pos, t0)).flatten()
+        });
+        let det = match (
+            taped,
+            self.det_cache.iter().flatten().find(|(tc, _)| *tc == t),
+        ) {
+            (Some((i, v)), _) => {
+                self.tape_pos = i + 1;
+                self.tape_hits += 1;
+                [[v[0]; LANES], [v[1]; LANES], [v[2]; LANES]]
+            }
+            (None, Some((_, det))) => *det,
+            (None, None) => {
                 let mut det = [[0.0; LANES]; 3];
                 for (l, force) in self.forces.iter().enumerate() {
                     if self.has_force[l] {

@@ -73,8 +73,10 @@ use std::time::Instant;
 use control::batch::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask};
 use control::{Controller, Diagnostics, StepError};
 
+use super::factory::group_plant_with;
 pub use super::factory::{group_controller, group_plant, group_plant_at};
 use super::plant::LanePlant;
+use super::rigid_lanes::{ForceTape, LaneRigidBodyPlant};
 use crate::config::WeightScheme;
 use crate::error::SimError;
 use crate::plant::{Dynamics, Integrated};
@@ -425,10 +427,15 @@ impl BatchSimulation {
             parts.push((ctrl, opts));
         }
         let mut groups = Vec::with_capacity(lanes.len().div_ceil(LANES));
+        let mut share = ForceShare {
+            on: lanes.len() > LANES,
+            periods: parts.iter().map(|(_, o)| o.periods).max().unwrap_or(0),
+            tapes: Vec::new(),
+        };
         let mut parts = parts.into_iter();
         for chunk in lanes.chunks(LANES) {
             let members = parts.by_ref().take(chunk.len()).collect();
-            groups.push(Group::new((scenarios, plants), chunk, members)?);
+            groups.push(Group::new((scenarios, plants), chunk, members, &mut share)?);
         }
         share_reference(&mut groups);
         Ok(Self {
@@ -519,6 +526,35 @@ pub fn run_batch_with_plants(
     Ok(b.finish())
 }
 
+/// The force tapes of a batch's groups ([`ForceTape`]): one per
+/// deterministic force met, over the longest run, shared by every group
+/// whose lanes have it (when the batch has two groups or more).
+struct ForceShare {
+    on: bool,
+    periods: usize,
+    tapes: Vec<Arc<ForceTape>>,
+}
+
+impl ForceShare {
+    /// Shares lane 0's force of `p`, stepped at `period` and `dt` (s), with
+    /// the groups before and after it.
+    fn attach(&mut self, p: &mut LaneRigidBodyPlant, period: f64, dt: f64) {
+        if !self.on || p.disturbance_link().is_none() {
+            return;
+        }
+        let force = p.force(0);
+        let tape = match self.tapes.iter().find(|t| t.serves(force)) {
+            Some(t) => Arc::clone(t),
+            None => {
+                let t = Arc::new(ForceTape::new(force, period, self.periods, dt));
+                self.tapes.push(Arc::clone(&t));
+                t
+            }
+        };
+        p.share_force(tape);
+    }
+}
+
 /// Gives the groups that follow the first run's reference, at its period,
 /// one shared [`ReferenceTape`] (when there are two groups or more: a
 /// single group evaluates each sample once already).
@@ -567,6 +603,7 @@ impl Group {
         (scenarios, plants): (&[Scenario], &[Scenario]),
         chunk: &[usize],
         members: Vec<(Box<dyn Controller + Send>, LoopOptions)>,
+        share: &mut ForceShare,
     ) -> Result<Self, BatchError> {
         let pad = chunk[0];
         let lane_of = |l: usize| chunk.get(l).copied().unwrap_or(pad);
@@ -598,9 +635,9 @@ impl Group {
             .try_into()
             .unwrap_or_else(|_| unreachable!("LANES controllers were built"));
         let dt = runs[0].opts.dt;
-        let mut plant =
-            group_plant_at(plant_group, dt).map_err(|e| BatchError::sim(plants, pad, e))?;
         let period = runs[0].opts.controller_period;
+        let mut plant = group_plant_with(plant_group, dt, |p| share.attach(p, period, dt))
+            .map_err(|e| BatchError::sim(plants, pad, e))?;
         plant
             .check_period(period)
             .map_err(|e| BatchError::sim(scenarios, pad, e))?;
