@@ -137,11 +137,22 @@ pub fn sweep_with(args: &SweepOptions, ctl: &SweepControl<'_>) -> anyhow::Result
     let failure: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let stop = AtomicBool::new(false);
     let t0 = Instant::now();
-    // A batched sweep hands a group of LANES runs to each task (they share
-    // a structure unless a varied key changes it: SweepPlan::run_batch);
-    // the single engine one run.
+    // A batched sweep hands each task a batch of whole lane groups (they
+    // share a structure unless a varied key changes it:
+    // SweepPlan::run_batch), up to four groups, whose reference and
+    // disturbance force are then evaluated once for all of them
+    // (sim::batch), while every thread still gets two tasks or more; the
+    // single engine one run.
     let chunk = match plan.spec().engine {
-        Engine::Batched => control::batch::LANES,
+        Engine::Batched => {
+            let lanes = control::batch::LANES;
+            let threads = ctl.jobs.unwrap_or_else(rayon::current_num_threads).max(1);
+            pending
+                .len()
+                .div_ceil(2 * threads)
+                .next_multiple_of(lanes)
+                .clamp(lanes, 4 * lanes)
+        }
         Engine::Single => 1,
     };
     let work = || {
