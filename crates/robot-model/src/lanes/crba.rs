@@ -76,11 +76,13 @@ pub(super) fn crba_kernel<O: Ops>(
         }
         let p = model.bodies[i].parent;
         if p != ROOT {
-            let mut ic = [[0.0; super::LANES]; 10];
-            ic.copy_from_slice(&ws[i].ia[..10]);
             let pc = &mut ws[p].ia;
-            for k in 0..10 {
-                pc[k] = o.store((L(o, o.load(pc[k])) + L(o, o.load(ic[k]))).1);
+            pc[M] = o.store((L(o, o.load(pc[M])) + m).1);
+            for a in 0..3 {
+                pc[H + a] = o.store((L(o, o.load(pc[H + a])) + h[a]).1);
+            }
+            for k in 0..6 {
+                pc[I + k] = o.store((L(o, o.load(pc[I + k])) + io[k]).1);
             }
         }
     }
