@@ -269,7 +269,6 @@ fn lanes_never_mix_and_repeated_calls_agree() {
 }
 
 #[test]
-#[should_panic(expected = "crba_lanes: q has length 1")]
 fn a_configuration_of_the_wrong_length_panics_naming_it() {
     let m = Model::from_urdf_file(
         arm("xia2019-2link/xia2019-2link.urdf"),
@@ -278,5 +277,16 @@ fn a_configuration_of_the_wrong_length_panics_naming_it() {
     .unwrap();
     let lm = LaneModel::new([&m; LANES]).unwrap();
     let mut ld = LaneData::new(&lm);
-    let _ = crba_lanes(&lm, &mut ld, &[[0.0; LANES]]);
+    let err = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let _ = crba_lanes(&lm, &mut ld, &[[0.0; LANES]]);
+    }))
+    .expect_err("a q of length 1 on a 2-joint model is refused");
+    let msg = err
+        .downcast_ref::<String>()
+        .map(String::as_str)
+        .unwrap_or_default();
+    assert!(
+        msg.contains("crba_lanes: q has length 1") && msg.contains("nv = 2"),
+        "{msg}"
+    );
 }
