@@ -152,10 +152,14 @@ fn pick<T: Copy>(
 /// `duration_two_link` (s, default 12) and `duration_panda` (s, default 8). `models` is the models
 /// directory holding `xia2019-2link/` and `panda/` (the Python wrapper passes
 /// the shipped models by default). Writes `report.md`, `metrics.json` and the
-/// figures into `out`, replaced as a whole. Returns `{"out", "markdown",
-/// "metrics"}`.
+/// figures into `out`, replaced as a whole. `engine` is `"batched"` (the
+/// default: each evaluation's scenarios in lane groups of four) or
+/// `"single"` (one run per task), as `cargo xtask compare --engine`; the
+/// metrics are the same (docs/compare.md, "Engines"). Returns `{"out",
+/// "markdown", "metrics"}`.
 #[pyfunction]
-#[pyo3(signature = (out="out/compare".into(), models=None, robots=None, conditions=None, duration_two_link=None, duration_panda=None))]
+#[pyo3(signature = (out="out/compare".into(), models=None, robots=None, conditions=None, duration_two_link=None, duration_panda=None, engine="batched"))]
+#[allow(clippy::too_many_arguments)]
 pub fn compare<'py>(
     py: Python<'py>,
     out: PathBuf,
@@ -164,8 +168,12 @@ pub fn compare<'py>(
     conditions: Option<Vec<String>>,
     duration_two_link: Option<f64>,
     duration_panda: Option<f64>,
+    engine: &str,
 ) -> PyResult<Bound<'py, PyDict>> {
     let mut opts = CompareOptions::new(out, models.unwrap_or_else(|| PathBuf::from("models")));
+    opts.engine = engine
+        .parse::<experiments::sweep::Engine>()
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(format!("engine: {e}")))?;
     if let Some(r) = robots {
         opts.robots = pick("robots", r, &Robot::ALL, Robot::name)?;
     }

@@ -145,6 +145,8 @@ def test_compare_refuses_an_unknown_condition_listing_the_valid_ones(tmp_path):
         nb.compare(tmp_path / "c", robots=["ur5"])
     with pytest.raises(ValueError, match="duration_two_link"):
         nb.compare(tmp_path / "c", duration_two_link=1.0)
+    with pytest.raises(ValueError, match="engine.*turbo"):
+        nb.compare(tmp_path / "c", engine="turbo")
     assert not (tmp_path / "c").exists()
 
 

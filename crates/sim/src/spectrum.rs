@@ -262,7 +262,7 @@ impl SpectrumRange {
     /// [`trace_abs`] sums it).
     pub(crate) fn lower_shift_at(&self, tr: f64) -> Option<f64> {
         (!self.exhaustive && self.lo.is_finite() && self.hi.is_finite())
-            .then(|| self.lo + SLACK * tr)
+            .then_some(self.lo + SLACK * tr)
     }
 
     /// `hi − s·tr`, below which `λ_max(M)` certifies the upper side, for

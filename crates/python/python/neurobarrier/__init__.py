@@ -218,6 +218,7 @@ def compare(
     conditions: Optional[list] = None,
     duration_two_link: Optional[float] = None,
     duration_panda: Optional[float] = None,
+    engine: str = "batched",
 ) -> Dict[str, Any]:
     """The controller comparison study, as ``cargo xtask compare``
     (docs/compare.md): every law tuned on training scenarios drawn from a
@@ -233,11 +234,20 @@ def compare(
             ``"actuator_limits"``, ``"stress"``; default all five.
         duration_two_link, duration_panda: simulated time per run (s); default
             12 and 8. Must exceed the metrics window's start (5 s).
+        engine: ``"batched"`` (default; each evaluation's scenarios in lane
+            groups of four) or ``"single"`` (one run per task), as ``cargo
+            xtask compare --engine``; the metrics are the same.
 
-    Returns ``{"out", "markdown", "metrics"}``. An unknown robot or condition
-    raises ``ValueError`` listing the valid names.
+    Returns ``{"out", "markdown", "metrics"}``. An unknown robot, condition
+    or engine raises ``ValueError`` naming the valid ones.
     """
     base = _shipped.ROOT if models is None else fspath(models, "models")
     return _native.compare(
-        fspath(out, "out"), str(base), robots, conditions, duration_two_link, duration_panda
+        fspath(out, "out"),
+        str(base),
+        robots,
+        conditions,
+        duration_two_link,
+        duration_panda,
+        engine,
     )

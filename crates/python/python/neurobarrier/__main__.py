@@ -100,6 +100,7 @@ def _parser() -> argparse.ArgumentParser:
     c = sub.add_parser("compare", help="the controller comparison study", description="The controller comparison study (as cargo xtask compare, docs/compare.md).")
     c.add_argument("--out", default="out/compare", help="output directory (replaced as a whole); default out/compare")
     c.add_argument("--models", default=None, help="the models directory; default the shipped models")
+    c.add_argument("--engine", choices=["batched", "single"], default="batched", help="batched (default: lane groups of four) or single (one run per task); the metrics are the same")
 
     r = sub.add_parser("reproduce-paper", help="the paper's runs, figures and report", description="The paper's five runs and the Fig. 6 analysis (as cargo xtask reproduce-paper).")
     r.add_argument("--out", default="out/paper", help="output directory; default out/paper")
@@ -218,7 +219,7 @@ def _sweep(a: argparse.Namespace) -> int:
 def _compare(a: argparse.Namespace) -> int:
     from . import compare
 
-    r = compare(a.out, models=a.models)
+    r = compare(a.out, models=a.models, engine=a.engine)
     sys.stdout.write(r["markdown"])
     print(f"compare: wrote {r['out']}/{{report.md,metrics.json,compare-*.png,svg}}", file=sys.stderr)
     return 0

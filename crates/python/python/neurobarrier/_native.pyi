@@ -391,6 +391,7 @@ def compare(
     conditions: Optional[List[str]] = None,
     duration_two_link: Optional[float] = None,
     duration_panda: Optional[float] = None,
+    engine: str = "batched",
 ) -> Dict[str, Any]:
     """The controller comparison study into ``out``; see ``neurobarrier.compare``."""
 

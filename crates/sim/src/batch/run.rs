@@ -526,6 +526,10 @@ pub fn run_batch_with_plants(
     Ok(b.finish())
 }
 
+/// A run's model pass in a group's finish: its trackers and its states
+/// (`q`, rad, and `t`, s; [`Recorder::pass_states`]).
+type LanePass<'a> = (PassState, Vec<(&'a [f64], f64)>);
+
 /// The force tapes of a batch's groups ([`ForceTape`]): one per
 /// deterministic force met, over the longest run, shared by every group
 /// whose lanes have it (when the batch has two groups or more).
@@ -860,7 +864,7 @@ impl Group {
             .iter_mut()
             .map(|r| Dynamics::model(&mut r.model).is_some())
             .collect();
-        let mut work: Vec<Option<(PassState, Vec<(&[f64], f64)>)>> = self
+        let mut work: Vec<Option<LanePass<'_>>> = self
             .runs
             .iter()
             .zip(&has)
