@@ -3,13 +3,15 @@
 //! inertias (a payload on every link, different per lane) on the paper's 2-link arm, the
 //! Panda, the UR5 and the in-crate branching tree (with prismatic joints); the identity
 //! `RNEA(q, q̇, ABA(q, q̇, τ)) = τ` per lane; the same bits from the portable and the AVX2
-//! kernels; lanes that never mix; and the typed errors of `LaneModel::new`.
+//! kernels; the shared-configuration path (`place_lanes`, then `gravity_placed` and
+//! `aba_placed`) giving the unshared calls' bits; lanes that never mix; and the typed
+//! errors of `LaneModel::new`.
 
 mod common;
 
 use common::{random_vec, rng, urdf_path};
 use nalgebra::Vector6;
-use neurobarrier_robot_model::lanes::{LANES, Lanes};
+use neurobarrier_robot_model::lanes::{LANES, Lanes, aba_placed, gravity_placed, place_lanes};
 use neurobarrier_robot_model::{
     Backend, Data, LaneData, LaneModel, LaneModelError, LoadOptions, Model, Payload, aba_lanes,
     forward_dynamics, forward_dynamics_with_forces, generalized_gravity, gravity_lanes, rnea,
@@ -230,6 +232,89 @@ fn portable_and_simd_kernels_give_the_same_bits() {
         let p = bits(gravity_lanes(&lm, &mut port, &c.q));
         assert_eq!(a, p, "{name}: gravity");
     }
+}
+
+fn bits(x: &[Lanes]) -> Vec<[u64; LANES]> {
+    x.iter().map(|v| v.map(f64::to_bits)).collect()
+}
+
+#[test]
+fn the_placed_path_gives_the_unshared_bits() {
+    // per robot and backend, random states, torques and forces on per-lane payloads: G and
+    // q̈ from one placement equal gravity_lanes' and aba_lanes' bit for bit, in either
+    // order and repeatedly (the placement survives both placed kernels)
+    for (name, path, opts) in robots() {
+        for seed in 50..54 {
+            let c = case(&path, &opts, seed);
+            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+            let n = lm.nv();
+            for backend in [Backend::Auto, Backend::Portable] {
+                let mut plain = LaneData::with_backend(&lm, backend);
+                let g_want = bits(gravity_lanes(&lm, &mut plain, &c.q));
+                let fext = Some((c.link, &c.f));
+                let with_want = bits(aba_lanes(&lm, &mut plain, &c.q, &c.v, &c.tau, fext));
+                let without_want = bits(aba_lanes(&lm, &mut plain, &c.q, &c.v, &c.tau, None));
+
+                let mut shared = LaneData::with_backend(&lm, backend);
+                assert!(
+                    shared.placed_at().is_none(),
+                    "{name}: placed before any call"
+                );
+                place_lanes(&lm, &mut shared, &c.q);
+                assert_eq!(bits(shared.placed_at().unwrap()), bits(&c.q));
+                let at = format!("{name} seed {seed} {backend:?}");
+                assert_eq!(bits(gravity_placed(&lm, &mut shared)), g_want, "{at}: G");
+                assert_eq!(
+                    bits(aba_placed(&lm, &mut shared, &c.v, &c.tau, fext)),
+                    with_want,
+                    "{at}: q̈ with the force"
+                );
+                assert_eq!(
+                    bits(aba_placed(&lm, &mut shared, &c.v, &c.tau, None)),
+                    without_want,
+                    "{at}: q̈"
+                );
+                assert_eq!(
+                    bits(gravity_placed(&lm, &mut shared)),
+                    g_want,
+                    "{at}: G after q̈"
+                );
+                assert_eq!(bits(shared.gravity_torque()), g_want);
+
+                // another configuration through the unplaced kernels unplaces the data, and
+                // a new placement follows the new q
+                let q2: Vec<Lanes> = c.q.iter().map(|x| x.map(|v| 0.5 - v)).collect();
+                aba_lanes(&lm, &mut shared, &q2, &c.v, &c.tau, None);
+                assert!(
+                    shared.placed_at().is_none(),
+                    "{at}: aba_lanes keeps the placement"
+                );
+                place_lanes(&lm, &mut shared, &q2);
+                let g2 = bits(gravity_placed(&lm, &mut shared));
+                assert_eq!(
+                    g2,
+                    bits(gravity_lanes(&lm, &mut plain, &q2)),
+                    "{at}: G at q2"
+                );
+                assert!(shared.placed_at().is_some());
+                gravity_lanes(&lm, &mut shared, &q2);
+                assert!(shared.placed_at().is_none(), "{at}: gravity_lanes keeps it");
+                assert_ne!(g2, g_want, "{at}: G does not depend on q");
+                assert_eq!(n, c.q.len());
+            }
+        }
+    }
+}
+
+#[test]
+#[should_panic(expected = "not placed")]
+fn aba_placed_refuses_unplaced_data() {
+    let (_, path, opts) = robots().swap_remove(0);
+    let c = case(&path, &opts, 60);
+    let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+    let mut d = LaneData::new(&lm);
+    aba_lanes(&lm, &mut d, &c.q, &c.v, &c.tau, None);
+    aba_placed(&lm, &mut d, &c.v, &c.tau, None);
 }
 
 #[test]

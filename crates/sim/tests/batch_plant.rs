@@ -4,8 +4,9 @@
 //! amplitudes, noise) and friction (off in one lane), in a closed loop (PD plus each lane's
 //! own gravity compensation) of 1000 periods of 2 ms at dt = 1 ms, on the 2-link arm and the
 //! Panda; the scenario path (`Scenario::plant`); masking (an inactive lane bit for bit
-//! unchanged while the others go on); the typed construction errors; and no allocation in
-//! `sample`, `advance` and `gravity`.
+//! unchanged while the others go on); sharing `gravity`'s placement with the first RK4
+//! stage changing no bit; the typed construction errors; and no allocation in `sample`,
+//! `advance` and `gravity`.
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -221,6 +222,92 @@ fn an_inactive_lane_is_left_bit_for_bit_and_the_others_go_on() {
     assert!(lanes.x1().iter().zip(&x1).any(|(a, b)| a[0] != b[0]));
 }
 
+fn state_bits(p: &dyn LanePlant) -> Vec<[u64; LANES]> {
+    p.x1()
+        .iter()
+        .chain(p.x2())
+        .map(|x| x.map(f64::to_bits))
+        .collect()
+}
+
+/// `gravity` at the state before each `advance` (the batched loop's order) places the lane
+/// data there and the first RK4 stage reuses the placement: the states are bit for bit
+/// those of the same loop without `gravity` calls (every stage placing its bodies itself),
+/// also when the `q` asked for differs from the state only in a lane that is switched off
+/// (sharing), by one ulp in an active lane, or only in the sign of a zero (no sharing).
+#[test]
+fn sharing_the_gravity_placement_with_the_first_stage_changes_no_bit() {
+    for path in [
+        urdf("xia2019-2link/xia2019-2link.urdf"),
+        urdf("panda/panda.urdf"),
+    ] {
+        let (_, mut shared) = pair(&path);
+        let (_, mut plain) = pair(&path);
+        // G for the control law, from a third plant (its state is never advanced)
+        let (_, mut oracle) = pair(&path);
+        let n = shared.dof();
+        let (mut g, mut g_shared) = (vec![[0.0; LANES]; n], vec![[0.0; LANES]; n]);
+        let mut tau = vec![[0.0; LANES]; n];
+        for k in 0..300 {
+            let t = k as f64 * PERIOD;
+            let active = [true, true, k < 100, true];
+            shared.sample(active, t);
+            plain.sample(active, t);
+            if k % 4 == 3 {
+                // joint 1 exactly at 0 in every lane, then asked for at −0 in lane 3
+                // (equal under ==, not in bits)
+                for l in 0..LANES {
+                    let x1 = lane_of(shared.x1(), l, 1, 0.0);
+                    let x2 = lane_of(shared.x2(), l, n, 0.0);
+                    shared.set_state(l, &x1, &x2);
+                    plain.set_state(l, &x1, &x2);
+                }
+            }
+            let q = shared.x1().to_vec();
+            assert!(oracle.gravity(active, &q, &mut g));
+            let mut qg = q.clone();
+            match k % 4 {
+                0 => {}
+                // lane 2 is off from k = 100: shared there, refused before
+                1 => qg[n - 1][2] += 0.25,
+                2 => qg[0][1] = qg[0][1].next_up(),
+                _ => qg[1][3] = -0.0,
+            }
+            assert!(shared.gravity(active, &qg, &mut g_shared));
+            if k % 4 == 0 {
+                let b = |x: &[Lanes]| -> Vec<[u64; LANES]> {
+                    x.iter().map(|v| v.map(f64::to_bits)).collect()
+                };
+                assert_eq!(b(&g_shared), b(&g), "G at the state");
+            }
+            for i in 0..n {
+                for l in 0..LANES {
+                    let qd = 0.4 * (1.5 * t + (i + l) as f64).sin();
+                    tau[i][l] = 20.0 * (qd - q[i][l]) - 1.5 * shared.x2()[i][l] + g[i][l];
+                }
+            }
+            shared.advance(active, t, PERIOD, &tau);
+            plain.advance(active, t, PERIOD, &tau);
+            assert_eq!(
+                state_bits(&shared),
+                state_bits(&plain),
+                "{}: period {k}",
+                path.display()
+            );
+        }
+        assert!(shared.x2().iter().flatten().any(|v| v.abs() > 0.05));
+    }
+}
+
+/// Lane `l` of `x` (per joint and lane), its joint `set` replaced by `value` when `set` is
+/// below `x.len()`.
+fn lane_of(x: &[Lanes], l: usize, set: usize, value: f64) -> Vec<f64> {
+    x.iter()
+        .enumerate()
+        .map(|(i, v)| if i == set { value } else { v[l] })
+        .collect()
+}
+
 #[test]
 fn the_scenario_plants_batch() {
     // bsim's path: four scenarios' plants (different seeds), Scenario::dt
@@ -311,12 +398,16 @@ fn sample_advance_and_gravity_allocate_nothing() {
     let n = lanes.dof();
     let tau = vec![[0.5; LANES]; n];
     let q = lanes.x1().to_vec();
+    let mut qs = q.clone();
     let mut g = vec![[0.0; LANES]; n];
     let ((), allocations) = count_allocations(|| {
         for k in 0..20 {
             let t = k as f64 * PERIOD;
             let active = [true, k < 10, true, false];
             lanes.sample(active, t);
+            // at the state (the placement shared with the first stage), then elsewhere
+            qs.copy_from_slice(lanes.x1());
+            assert!(lanes.gravity(active, &qs, &mut g));
             lanes.advance(active, t, PERIOD, &tau);
             assert!(lanes.gravity(active, &q, &mut g));
         }

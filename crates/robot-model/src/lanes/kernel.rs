@@ -1,6 +1,11 @@
 //! The kernels of [`crate::lanes`], generic over the lane operations: the world
 //! placements and joint columns, the world inertias, the world-frame ABA
 //! (`aba_core_world` on four lanes) and `G(q)`.
+//!
+//! The ABA and `G(q)` either compute the q-dependent body quantities (placement, joint
+//! column, world inertia) inline, or take them from the workspace, where
+//! [`place_kernel`] stored them: the same operations on the same inputs in either case, so
+//! the same bits.
 
 use super::layout::{BodyLanes, BodyWs, LaneModel, Lanes, SYM3, p6};
 use super::ops::{
@@ -107,14 +112,30 @@ fn world_inertia<O: Ops>(
     (m, hw, io)
 }
 
-/// The world-frame ABA of `aba_core_world` on four lanes.
+/// The q-dependent quantities of every body at `q` into the workspace: the world
+/// placement and joint column ([`placement`]) and the world first moment and rotational
+/// inertia ([`world_inertia`]), for [`aba_kernel`] and [`gravity_kernel`] with `q = None`.
+#[inline(always)]
+pub(super) fn place_kernel<O: Ops>(o: O, model: &LaneModel, ws: &mut [BodyWs], q: &[Lanes]) {
+    for (i, b) in model.bodies.iter().enumerate() {
+        placement(o, b, i, ws, q[i]);
+        let w = &ws[i];
+        let (_, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
+        let w = &mut ws[i];
+        w.hw = st(&h);
+        w.iw = st(&io);
+    }
+}
+
+/// The world-frame ABA of `aba_core_world` on four lanes, at `q` (`Some`), or at the
+/// configuration [`place_kernel`] placed the workspace at (`None`).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn aba_kernel<O: Ops>(
     o: O,
     model: &LaneModel,
     ws: &mut [BodyWs],
-    q: &[Lanes],
+    q: Option<&[Lanes]>,
     v: &[Lanes],
     tau: &[Lanes],
     fext: Option<(usize, &[Lanes; 3])>,
@@ -123,7 +144,10 @@ pub(super) fn aba_kernel<O: Ops>(
     let n = model.bodies.len();
     let zero = L(o, o.splat(0.0));
     for (i, b) in model.bodies.iter().enumerate() {
-        let s = placement(o, b, i, ws, q[i]);
+        let s = match q {
+            Some(q) => placement(o, b, i, ws, q[i]),
+            None => ld(o, &ws[i].s),
+        };
         let qd = L(o, o.load(v[i]));
         let (vi, c): ([L<O>; 6], [L<O>; 6]) = if b.parent == ROOT {
             // V = S q̇, so c = (V × S) q̇ = (S × S) q̇² = 0 exactly
@@ -144,7 +168,10 @@ pub(super) fn aba_kernel<O: Ops>(
         };
         let (vl, vw) = (lin(&vi), ang(&vi));
         let w = &ws[i];
-        let (m, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
+        let (m, h, io) = match q {
+            Some(_) => world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans)),
+            None => (L(o, o.load(b.mass)), ld(o, &w.hw), ld(o, &w.iw)),
+        };
         // momentum Y V: lin = m v − h × ω, ang = I ω + h × v
         let hw = cross(&h, &vw);
         let hv = cross(&h, &vl);
@@ -257,30 +284,37 @@ pub(super) fn aba_kernel<O: Ops>(
 
 /// `G(q)` per lane: the world-frame RNEA at `q̇ = q̈ = 0`, where every body accelerates by
 /// `a₀ = [−g; 0]`, so body i's force is `[m a₀; h' × a₀]` (`h'` its world first moment),
-/// accumulated towards the root, and `G_i = S_iᵀ f_i`.
+/// accumulated towards the root, and `G_i = S_iᵀ f_i`. At `q` (`Some`), or at the
+/// configuration [`place_kernel`] placed the workspace at (`None`).
 #[inline(always)]
 pub(super) fn gravity_kernel<O: Ops>(
     o: O,
     model: &LaneModel,
     ws: &mut [BodyWs],
-    q: &[Lanes],
+    q: Option<&[Lanes]>,
     out: &mut [Lanes],
 ) {
     let zero = L(o, o.splat(0.0));
     let g = ld(o, &model.gravity);
     let a0 = [zero - g[0], zero - g[1], zero - g[2]];
     for (i, b) in model.bodies.iter().enumerate() {
-        placement(o, b, i, ws, q[i]);
-        let w = &ws[i];
-        let r = ld(o, &w.orot);
-        let p = ld(o, &w.otrans);
         let m = L(o, o.load(b.mass));
-        let rh = mat_vec(&r, &ld(o, &b.h));
-        let h = [
-            p[0].mul_add(m, rh[0]),
-            p[1].mul_add(m, rh[1]),
-            p[2].mul_add(m, rh[2]),
-        ];
+        // the world first moment h' = R h + m p, as world_inertia's
+        let h = match q {
+            Some(q) => {
+                placement(o, b, i, ws, q[i]);
+                let w = &ws[i];
+                let r = ld(o, &w.orot);
+                let p = ld(o, &w.otrans);
+                let rh = mat_vec(&r, &ld(o, &b.h));
+                [
+                    p[0].mul_add(m, rh[0]),
+                    p[1].mul_add(m, rh[1]),
+                    p[2].mul_add(m, rh[2]),
+                ]
+            }
+            None => ld(o, &ws[i].hw),
+        };
         let f = join([a0[0] * m, a0[1] * m, a0[2] * m], cross(&h, &a0));
         ws[i].pa = st(&f);
     }

@@ -63,6 +63,11 @@ pub(crate) struct BodyWs {
     pub(crate) otrans: [Lanes; 3],
     /// World joint column `S = [p × z; z]` or `[z; 0]`.
     pub(crate) s: [Lanes; 6],
+    /// World first moment `h' = R h + m p` (kg·m), stored by the placing kernel only.
+    pub(crate) hw: [Lanes; 3],
+    /// World rotational inertia about the world origin (kg·m²), the six entries of
+    /// [`SYM3`], stored by the placing kernel only.
+    pub(crate) iw: [Lanes; 6],
     /// Twist at the world origin.
     pub(crate) v: [Lanes; 6],
     /// `c = (V × S) q̇`.

@@ -1,6 +1,7 @@
 //! Forward dynamics and gravity of four independent states at once, one per lane, on four
 //! models of one structure (issue 27's batched engine): [`LaneModel`], [`LaneData`],
-//! [`aba_lanes`], [`gravity_lanes`].
+//! [`aba_lanes`], [`gravity_lanes`], and their shared-configuration variants
+//! [`place_lanes`], [`aba_placed`], [`gravity_placed`].
 //!
 //! # Layout
 //!
@@ -30,6 +31,19 @@
 //! with random states, torques, forces and per-lane payloads. The sines and cosines are
 //! a vectorised Cody–Waite reduction and fdlibm's kernel polynomials, within 2⁻⁵²
 //! (absolute) of std's, which the single-run code calls.
+//!
+//! # Sharing the configuration-dependent work
+//!
+//! Part of both algorithms depends on `q` only: each body's world placement (the sines and
+//! cosines of its joint, its world rotation and origin), its world joint column `S` and its
+//! world inertia (`R I Rᵀ` and the parallel-axis terms). A caller that needs `G(q)` and
+//! `q̈` at the same `q` (a simulation's effort metric at a sample, then the first RK4 stage
+//! from that sample) computes them once with [`place_lanes`], which leaves the
+//! [`LaneData`] *placed at* `q` ([`LaneData::placed_at`]), and then calls
+//! [`gravity_placed`] and [`aba_placed`], in any order and as often as it likes. These run
+//! the same operations on the same values as [`gravity_lanes`] and [`aba_lanes`] at that
+//! `q`, so they give the same bits (`tests/lanes.rs` asserts it, both backends). A call of
+//! [`aba_lanes`] or [`gravity_lanes`] overwrites the placement and leaves the data unplaced.
 //!
 //! Mimic joints are not supported (the single-run code solves those models by a dense
 //! Cholesky factorisation, not the ABA): [`LaneModel::new`] refuses them.
@@ -301,6 +315,10 @@ pub struct LaneData {
     ddq: Vec<Lanes>,
     g: Vec<Lanes>,
     backend: Backend,
+    /// The `q` of the last [`place_lanes`] (length nv), valid while `placed`.
+    placed_q: Vec<Lanes>,
+    /// Whether `ws` holds the placement at `placed_q` (cleared by the unplaced kernels).
+    placed: bool,
 }
 
 impl LaneData {
@@ -317,6 +335,8 @@ impl LaneData {
             ddq: vec![[0.0; LANES]; n],
             g: vec![[0.0; LANES]; n],
             backend,
+            placed_q: vec![[0.0; LANES]; n],
+            placed: false,
         }
     }
 
@@ -330,28 +350,46 @@ impl LaneData {
         &self.ddq
     }
 
-    /// The last [`gravity_lanes`] result `G(q)` (N·m or N, per joint and lane).
+    /// The last [`gravity_lanes`] or [`gravity_placed`] result `G(q)` (N·m or N, per joint
+    /// and lane).
     pub fn gravity_torque(&self) -> &[Lanes] {
         &self.g
+    }
+
+    /// The configuration `q` (rad or m, per joint and lane, length nv) of the last
+    /// [`place_lanes`], bit for bit, while the data is placed there; `None` before any
+    /// [`place_lanes`] and after an [`aba_lanes`] or [`gravity_lanes`] call (which
+    /// overwrite the placement). [`aba_placed`] and [`gravity_placed`] evaluate at this
+    /// `q`; a caller compares it (e.g. with `f64::to_bits`, per lane it needs) with the `q`
+    /// it wants before using them.
+    pub fn placed_at(&self) -> Option<&[Lanes]> {
+        self.placed.then_some(&self.placed_q[..])
     }
 }
 
 /// One kernel call, as a [`pulp::NullaryFnOnce`] so that the kernel is compiled inside
 /// `V3::vectorize`'s target-feature context (a closure would be compiled as baseline code).
 enum Call<'a> {
-    Aba {
+    Place {
         model: &'a LaneModel,
         ws: &'a mut [BodyWs],
         q: &'a [Lanes],
+    },
+    /// `q = None`: at the placement in `ws`.
+    Aba {
+        model: &'a LaneModel,
+        ws: &'a mut [BodyWs],
+        q: Option<&'a [Lanes]>,
         v: &'a [Lanes],
         tau: &'a [Lanes],
         fext: Option<(usize, &'a [Lanes; 3])>,
         out: &'a mut [Lanes],
     },
+    /// `q = None`: at the placement in `ws`.
     Gravity {
         model: &'a LaneModel,
         ws: &'a mut [BodyWs],
-        q: &'a [Lanes],
+        q: Option<&'a [Lanes]>,
         out: &'a mut [Lanes],
     },
 }
@@ -360,6 +398,7 @@ impl Call<'_> {
     #[inline(always)]
     fn run<O: Ops>(self, o: O) {
         match self {
+            Call::Place { model, ws, q } => kernel::place_kernel(o, model, ws, q),
             Call::Aba {
                 model,
                 ws,
@@ -430,8 +469,43 @@ pub fn aba_lanes<'d>(
     tau: &[Lanes],
     fext: Option<(LinkId, &[Lanes; 3])>,
 ) -> &'d [Lanes] {
+    check_len("q", q, model.nv());
+    aba_at(model, data, Some(q), v, tau, fext)
+}
+
+/// [`aba_lanes`] at the configuration `q` the data is placed at ([`place_lanes`],
+/// [`LaneData::placed_at`]): the same bits as `aba_lanes(model, data, q, v, tau, fext)`
+/// without recomputing the placements and world inertias. `v`, `tau`, `fext` and the result
+/// as [`aba_lanes`]'s; the data stays placed at `q`. Allocation-free.
+///
+/// # Panics
+/// If the data is not placed ([`LaneData::placed_at`] is `None`), a slice length differs
+/// from the model's nv, or the link index is not below [`LaneModel::num_links`].
+#[track_caller]
+pub fn aba_placed<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    v: &[Lanes],
+    tau: &[Lanes],
+    fext: Option<(LinkId, &[Lanes; 3])>,
+) -> &'d [Lanes] {
+    assert!(
+        data.placed,
+        "aba_placed: the lane data is not placed (call place_lanes first)"
+    );
+    aba_at(model, data, None, v, tau, fext)
+}
+
+#[track_caller]
+fn aba_at<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    q: Option<&[Lanes]>,
+    v: &[Lanes],
+    tau: &[Lanes],
+    fext: Option<(LinkId, &[Lanes; 3])>,
+) -> &'d [Lanes] {
     let n = model.nv();
-    check_len("q", q, n);
     check_len("v", v, n);
     check_len("tau", tau, n);
     assert!(data.ws.len() == n, "aba_lanes: data of another model");
@@ -444,6 +518,9 @@ pub fn aba_lanes<'d>(
         );
         (link.0, f)
     });
+    if q.is_some() {
+        data.placed = false;
+    }
     let LaneData {
         ws, ddq, backend, ..
     } = data;
@@ -462,6 +539,30 @@ pub fn aba_lanes<'d>(
     &data.ddq
 }
 
+/// Places the data at `q` (rad or m, per joint and lane, length nv): computes every body's
+/// world placement, joint column and world inertia at `q` into the workspace and remembers
+/// `q` ([`LaneData::placed_at`]), for [`aba_placed`] and [`gravity_placed`] (module doc,
+/// "Sharing the configuration-dependent work"). Allocation-free.
+///
+/// # Panics
+/// If `q`'s length differs from the model's nv, or `data` is of another model.
+#[track_caller]
+pub fn place_lanes(model: &LaneModel, data: &mut LaneData, q: &[Lanes]) {
+    let n = model.nv();
+    check_len("q", q, n);
+    assert!(data.ws.len() == n, "place_lanes: data of another model");
+    let LaneData {
+        ws,
+        backend,
+        placed_q,
+        placed,
+        ..
+    } = data;
+    dispatch(*backend, Call::Place { model, ws, q });
+    placed_q.copy_from_slice(q);
+    *placed = true;
+}
+
 /// The generalized gravity `G(q)` (N·m or N, per joint and lane) of four configurations
 /// `q` (rad or m, per joint and lane, length nv), lane `l` on lane `l`'s model: the
 /// lane-parallel [`generalized_gravity`](crate::generalized_gravity), for the effort metric.
@@ -471,9 +572,32 @@ pub fn aba_lanes<'d>(
 /// If `q`'s length differs from the model's nv.
 #[track_caller]
 pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
-    let n = model.nv();
-    check_len("q", q, n);
-    assert!(data.ws.len() == n, "gravity_lanes: data of another model");
+    check_len("q", q, model.nv());
+    data.placed = false;
+    gravity_at(model, data, Some(q))
+}
+
+/// [`gravity_lanes`] at the configuration `q` the data is placed at ([`place_lanes`],
+/// [`LaneData::placed_at`]): the same bits as `gravity_lanes(model, data, q)` without
+/// recomputing the placements. Also in [`LaneData::gravity_torque`]; the data stays placed
+/// at `q`. Allocation-free.
+///
+/// # Panics
+/// If the data is not placed ([`LaneData::placed_at`] is `None`).
+#[track_caller]
+pub fn gravity_placed<'d>(model: &LaneModel, data: &'d mut LaneData) -> &'d [Lanes] {
+    assert!(
+        data.placed,
+        "gravity_placed: the lane data is not placed (call place_lanes first)"
+    );
+    gravity_at(model, data, None)
+}
+
+fn gravity_at<'d>(model: &LaneModel, data: &'d mut LaneData, q: Option<&[Lanes]>) -> &'d [Lanes] {
+    assert!(
+        data.ws.len() == model.nv(),
+        "gravity_lanes: data of another model"
+    );
     let LaneData { ws, g, backend, .. } = data;
     dispatch(
         *backend,

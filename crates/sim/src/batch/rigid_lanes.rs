@@ -24,13 +24,24 @@
 //! its own held noise, `axes[a].value(t) + held[a]` as `Force::at`, so the force is the
 //! single run's bit for bit.
 //!
+//! The effort metric's `G(q)` at a sample ([`LanePlant::gravity`]) places the lane data at
+//! that `q` ([`robot_model::lanes::place_lanes`]: the bodies' world placements, joint
+//! columns and world inertias), and the first RK4 stage of the following
+//! [`advance`](LanePlant::advance) reuses them ([`robot_model::lanes::aba_placed`]) when
+//! its `q` is bit for bit the placed one on every active lane (as in the batched loop,
+//! which asks for `G` at the state it then advances); otherwise, and at every other stage,
+//! the ABA places the bodies itself. Both give the same bits, so the sharing changes no
+//! result.
+//!
 //! An inactive lane's state is never written (its derivative is evaluated with the others,
 //! in the same registers, and discarded).
 
 use std::sync::Arc;
 
 use control::batch::{LANES, Lanes, Mask};
-use robot_model::lanes::{LaneData, LaneModel, LaneModelError, aba_lanes, gravity_lanes};
+use robot_model::lanes::{
+    LaneData, LaneModel, LaneModelError, aba_lanes, aba_placed, gravity_placed, place_lanes,
+};
 use robot_model::{LinkId, Model};
 
 use crate::batch::plant::LanePlant;
@@ -353,8 +364,10 @@ impl LaneRigidBodyPlant {
     }
 
     /// `ẏ = [q̇; q̈]` for the stage state `y` (2n) at time `t` into stage `k` (the
-    /// single-run `RigidBodyPlant::derivative` per lane).
-    fn derivative(&mut self, t: Lanes, from_tmp: bool, k: usize, tau: &[Lanes]) {
+    /// single-run `RigidBodyPlant::derivative` per lane). `placed`: the lane data is placed
+    /// at this `q` on every lane that matters ([`placed_at_y`](Self::placed_at_y)), so the
+    /// ABA takes the placements from it.
+    fn derivative(&mut self, t: Lanes, from_tmp: bool, k: usize, tau: &[Lanes], placed: bool) {
         let n = self.n;
         let f = self.link.map(|_| self.neg_force(t));
         let y = if from_tmp { &self.tmp } else { &self.y };
@@ -398,10 +411,25 @@ impl LaneRigidBodyPlant {
             None => self.tau_eff.copy_from_slice(tau),
         }
         let fext = self.link.zip(f.as_ref());
-        let qdd = aba_lanes(&self.lane_model, &mut self.data, q, v, &self.tau_eff, fext);
+        let qdd = if placed {
+            aba_placed(&self.lane_model, &mut self.data, v, &self.tau_eff, fext)
+        } else {
+            aba_lanes(&self.lane_model, &mut self.data, q, v, &self.tau_eff, fext)
+        };
         let dy = &mut self.k[k];
         dy[..n].copy_from_slice(v);
         dy[n..].copy_from_slice(qdd);
+    }
+
+    /// Whether the lane data is placed ([`LaneData::placed_at`]) at `y`'s positions, bit
+    /// for bit, on every active lane (an inactive lane's derivative is discarded, and lanes
+    /// never mix, so its placement does not matter).
+    fn placed_at_y(&self, active: Mask) -> bool {
+        self.data.placed_at().is_some_and(|p| {
+            p.iter()
+                .zip(&self.y[..self.n])
+                .all(|(p, q)| (0..LANES).all(|l| !active[l] || p[l].to_bits() == q[l].to_bits()))
+        })
     }
 
     /// `tmp = y + h·k_k`.
@@ -416,13 +444,14 @@ impl LaneRigidBodyPlant {
     fn rk4_step(&mut self, active: Mask, t: Lanes, h: f64, tau: &[Lanes]) {
         let half = 0.5 * h;
         let at = |d: f64| t.map(|t| t + d);
-        self.derivative(t, false, 0, tau);
+        let placed = self.placed_at_y(active);
+        self.derivative(t, false, 0, tau, placed);
         self.stage_state(0, half);
-        self.derivative(at(half), true, 1, tau);
+        self.derivative(at(half), true, 1, tau, false);
         self.stage_state(1, half);
-        self.derivative(at(half), true, 2, tau);
+        self.derivative(at(half), true, 2, tau, false);
         self.stage_state(2, h);
-        self.derivative(at(h), true, 3, tau);
+        self.derivative(at(h), true, 3, tau, false);
         let sixth = h / 6.0;
         let [k1, k2, k3, k4] = &self.k;
         for (i, y) in self.y.iter_mut().enumerate() {
@@ -520,9 +549,11 @@ impl LanePlant for LaneRigidBodyPlant {
         true
     }
 
-    /// robot-model's lane-parallel gravity on each lane's model (payload included).
+    /// robot-model's lane-parallel gravity on each lane's model (payload included), placing
+    /// the lane data at `q` for the next RK4 step's first stage (module doc).
     fn gravity(&mut self, active: Mask, q: &[Lanes], out: &mut [Lanes]) -> bool {
-        let g = gravity_lanes(&self.lane_model, &mut self.data, q);
+        place_lanes(&self.lane_model, &mut self.data, q);
+        let g = gravity_placed(&self.lane_model, &mut self.data);
         for (o, g) in out.iter_mut().zip(g) {
             for l in 0..LANES {
                 if active[l] {
@@ -531,5 +562,49 @@ impl LanePlant for LaneRigidBodyPlant {
             }
         }
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plant() -> LaneRigidBodyPlant {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../models/xia2019-2link/xia2019-2link.urdf");
+        let m =
+            Arc::new(Model::from_urdf_file(&path, &robot_model::LoadOptions::default()).unwrap());
+        LaneRigidBodyPlant::from_parts(
+            std::array::from_fn(|_| (m.clone(), None, Force::zero(), None)),
+            1e-3,
+        )
+        .unwrap()
+    }
+
+    /// The first stage reuses `gravity`'s placement exactly when its `q` equals the
+    /// state's bit for bit on every active lane.
+    #[test]
+    fn the_first_stage_shares_the_placement_only_at_the_same_bits() {
+        let mut p = plant();
+        for l in 0..LANES {
+            p.set_state(l, &[0.3 * l as f64, 0.0], &[0.1, -0.2]);
+        }
+        let all = [true; LANES];
+        let mut g = vec![[0.0; LANES]; 2];
+        assert!(!p.placed_at_y(all), "placed before any gravity call");
+        let q = p.x1().to_vec();
+        assert!(p.gravity(all, &q, &mut g));
+        assert!(p.placed_at_y(all));
+        // joint 1 is +0 in every lane: −0 in lane 2 is == but not the same bits
+        let mut qz = q.clone();
+        qz[1][2] = -0.0;
+        assert!(p.gravity(all, &qz, &mut g));
+        assert!(!p.placed_at_y(all));
+        assert!(p.placed_at_y([true, true, false, true]), "lane 2 is off");
+        // after an advance the stages have overwritten the placement
+        assert!(p.gravity(all, &q, &mut g));
+        p.advance(all, 0.0, 1e-3, &[[1.0; LANES]; 2]);
+        assert!(!p.placed_at_y(all));
+        assert!(p.data.placed_at().is_none());
     }
 }
