@@ -1,12 +1,14 @@
-//! Proves that the lane-parallel ABA and gravity (also through `place_lanes`, `aba_placed`,
-//! `gravity_placed`) allocate nothing once `LaneData` exists,
+//! Proves that the lane-parallel ABA and gravity (also through `place_lanes`,
+//! `place_gravity_lanes`, `aba_placed`, `gravity_placed`) allocate nothing once `LaneData` exists,
 //! with both kernels (AVX2 where the CPU has it, and the portable one): the counting global
 //! allocator of `neurobarrier-alloc-count` counts this thread's allocations.
 
 mod common;
 
 use alloc_count::{Counting, CountingAllocator};
-use neurobarrier_robot_model::lanes::{Lanes, aba_placed, gravity_placed, place_lanes};
+use neurobarrier_robot_model::lanes::{
+    Lanes, aba_placed, gravity_placed, place_gravity_lanes, place_lanes,
+};
 use neurobarrier_robot_model::{
     Backend, LaneData, LaneModel, LoadOptions, Model, aba_lanes, gravity_lanes,
 };
@@ -54,6 +56,8 @@ fn lane_kernels_allocate_nothing_after_lane_data_new() {
                 place_lanes(&lm, &mut data, &q);
                 sink += gravity_placed(&lm, &mut data)[0][3];
                 sink += aba_placed(&lm, &mut data, &v, &tau, Some((link, &f)))[0][0];
+                sink += place_gravity_lanes(&lm, &mut data, &q)[0][1];
+                sink += aba_placed(&lm, &mut data, &v, &tau, None)[0][2];
             }
             let allocations = counting.count();
             drop(counting);

@@ -11,7 +11,9 @@ mod common;
 
 use common::{random_vec, rng, urdf_path};
 use nalgebra::Vector6;
-use neurobarrier_robot_model::lanes::{LANES, Lanes, aba_placed, gravity_placed, place_lanes};
+use neurobarrier_robot_model::lanes::{
+    LANES, Lanes, aba_placed, gravity_placed, place_gravity_lanes, place_lanes,
+};
 use neurobarrier_robot_model::{
     Backend, Data, LaneData, LaneModel, LaneModelError, LoadOptions, Model, Payload, aba_lanes,
     forward_dynamics, forward_dynamics_with_forces, generalized_gravity, gravity_lanes, rnea,
@@ -280,6 +282,20 @@ fn the_placed_path_gives_the_unshared_bits() {
                     "{at}: G after q̈"
                 );
                 assert_eq!(bits(shared.gravity_torque()), g_want);
+
+                // placing in the gravity pass: the same G, the same placement
+                let mut fused = LaneData::with_backend(&lm, backend);
+                assert_eq!(
+                    bits(place_gravity_lanes(&lm, &mut fused, &c.q)),
+                    g_want,
+                    "{at}: G fused"
+                );
+                assert_eq!(bits(fused.placed_at().unwrap()), bits(&c.q));
+                assert_eq!(
+                    bits(aba_placed(&lm, &mut fused, &c.v, &c.tau, fext)),
+                    with_want,
+                    "{at}: q̈ after the fused placement"
+                );
 
                 // another configuration through the unplaced kernels unplaces the data, and
                 // a new placement follows the new q

@@ -282,16 +282,28 @@ pub(super) fn aba_kernel<O: Ops>(
     }
 }
 
+/// Where [`gravity_kernel`] takes the q-dependent body quantities from.
+#[derive(Clone, Copy)]
+pub(super) enum GravityAt<'a> {
+    /// Computed at `q`: the placements and the world first moments (what `G` needs).
+    Q(&'a [Lanes]),
+    /// Computed at `q` and stored as [`place_kernel`] stores them (the world inertias
+    /// too), in the same pass: the workspace is placed at `q` afterwards.
+    Place(&'a [Lanes]),
+    /// Taken from the workspace, placed by [`place_kernel`] or `Place`.
+    Placed,
+}
+
 /// `G(q)` per lane: the world-frame RNEA at `q̇ = q̈ = 0`, where every body accelerates by
 /// `a₀ = [−g; 0]`, so body i's force is `[m a₀; h' × a₀]` (`h'` its world first moment),
-/// accumulated towards the root, and `G_i = S_iᵀ f_i`. At `q` (`Some`), or at the
-/// configuration [`place_kernel`] placed the workspace at (`None`).
+/// accumulated towards the root, and `G_i = S_iᵀ f_i`; at the configuration of `at`. `h'`
+/// is [`world_inertia`]'s (the same operations), so every `at` gives the same bits.
 #[inline(always)]
 pub(super) fn gravity_kernel<O: Ops>(
     o: O,
     model: &LaneModel,
     ws: &mut [BodyWs],
-    q: Option<&[Lanes]>,
+    at: GravityAt<'_>,
     out: &mut [Lanes],
 ) {
     let zero = L(o, o.splat(0.0));
@@ -300,8 +312,8 @@ pub(super) fn gravity_kernel<O: Ops>(
     for (i, b) in model.bodies.iter().enumerate() {
         let m = L(o, o.load(b.mass));
         // the world first moment h' = R h + m p, as world_inertia's
-        let h = match q {
-            Some(q) => {
+        let h = match at {
+            GravityAt::Q(q) => {
                 placement(o, b, i, ws, q[i]);
                 let w = &ws[i];
                 let r = ld(o, &w.orot);
@@ -313,7 +325,16 @@ pub(super) fn gravity_kernel<O: Ops>(
                     p[2].mul_add(m, rh[2]),
                 ]
             }
-            None => ld(o, &ws[i].hw),
+            GravityAt::Place(q) => {
+                placement(o, b, i, ws, q[i]);
+                let w = &ws[i];
+                let (_, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
+                let w = &mut ws[i];
+                w.hw = st(&h);
+                w.iw = st(&io);
+                h
+            }
+            GravityAt::Placed => ld(o, &ws[i].hw),
         };
         let f = join([a0[0] * m, a0[1] * m, a0[2] * m], cross(&h, &a0));
         ws[i].pa = st(&f);

@@ -1,7 +1,7 @@
 //! Forward dynamics and gravity of four independent states at once, one per lane, on four
 //! models of one structure (issue 27's batched engine): [`LaneModel`], [`LaneData`],
 //! [`aba_lanes`], [`gravity_lanes`], and their shared-configuration variants
-//! [`place_lanes`], [`aba_placed`], [`gravity_placed`].
+//! [`place_lanes`], [`aba_placed`], [`gravity_placed`], [`place_gravity_lanes`].
 //!
 //! # Layout
 //!
@@ -40,7 +40,8 @@
 //! `q̈` at the same `q` (a simulation's effort metric at a sample, then the first RK4 stage
 //! from that sample) computes them once with [`place_lanes`], which leaves the
 //! [`LaneData`] *placed at* `q` ([`LaneData::placed_at`]), and then calls
-//! [`gravity_placed`] and [`aba_placed`], in any order and as often as it likes. These run
+//! [`gravity_placed`] and [`aba_placed`], in any order and as often as it likes
+//! ([`place_gravity_lanes`] places and returns `G(q)` in one pass). These run
 //! the same operations on the same values as [`gravity_lanes`] and [`aba_lanes`] at that
 //! `q`, so they give the same bits (`tests/lanes.rs` asserts it, both backends). A call of
 //! [`aba_lanes`] or [`gravity_lanes`] overwrites the placement and leaves the data unplaced.
@@ -385,11 +386,10 @@ enum Call<'a> {
         fext: Option<(usize, &'a [Lanes; 3])>,
         out: &'a mut [Lanes],
     },
-    /// `q = None`: at the placement in `ws`.
     Gravity {
         model: &'a LaneModel,
         ws: &'a mut [BodyWs],
-        q: Option<&'a [Lanes]>,
+        at: kernel::GravityAt<'a>,
         out: &'a mut [Lanes],
     },
 }
@@ -408,7 +408,7 @@ impl Call<'_> {
                 fext,
                 out,
             } => kernel::aba_kernel(o, model, ws, q, v, tau, fext, out),
-            Call::Gravity { model, ws, q, out } => kernel::gravity_kernel(o, model, ws, q, out),
+            Call::Gravity { model, ws, at, out } => kernel::gravity_kernel(o, model, ws, at, out),
         }
     }
 }
@@ -574,7 +574,7 @@ pub fn place_lanes(model: &LaneModel, data: &mut LaneData, q: &[Lanes]) {
 pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
     check_len("q", q, model.nv());
     data.placed = false;
-    gravity_at(model, data, Some(q))
+    gravity_at(model, data, kernel::GravityAt::Q(q))
 }
 
 /// [`gravity_lanes`] at the configuration `q` the data is placed at ([`place_lanes`],
@@ -590,10 +590,35 @@ pub fn gravity_placed<'d>(model: &LaneModel, data: &'d mut LaneData) -> &'d [Lan
         data.placed,
         "gravity_placed: the lane data is not placed (call place_lanes first)"
     );
-    gravity_at(model, data, None)
+    gravity_at(model, data, kernel::GravityAt::Placed)
 }
 
-fn gravity_at<'d>(model: &LaneModel, data: &'d mut LaneData, q: Option<&[Lanes]>) -> &'d [Lanes] {
+/// [`place_lanes`] then [`gravity_placed`] in one pass over the bodies: places the data
+/// at `q` (rad or m, per joint and lane, length nv) for [`aba_placed`] and returns `G(q)`
+/// (N·m or N, per joint and lane; also in [`LaneData::gravity_torque`]), the same bits as
+/// `gravity_lanes(model, data, q)`. Allocation-free.
+///
+/// # Panics
+/// If `q`'s length differs from the model's nv, or `data` is of another model.
+#[track_caller]
+pub fn place_gravity_lanes<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    q: &[Lanes],
+) -> &'d [Lanes] {
+    check_len("q", q, model.nv());
+    gravity_at(model, data, kernel::GravityAt::Place(q));
+    data.placed_q.copy_from_slice(q);
+    data.placed = true;
+    &data.g
+}
+
+#[track_caller]
+fn gravity_at<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    at: kernel::GravityAt<'_>,
+) -> &'d [Lanes] {
     assert!(
         data.ws.len() == model.nv(),
         "gravity_lanes: data of another model"
@@ -604,7 +629,7 @@ fn gravity_at<'d>(model: &LaneModel, data: &'d mut LaneData, q: Option<&[Lanes]>
         Call::Gravity {
             model,
             ws,
-            q,
+            at,
             out: g,
         },
     );

@@ -25,8 +25,8 @@
 //! single run's bit for bit.
 //!
 //! The effort metric's `G(q)` at a sample ([`LanePlant::gravity`]) places the lane data at
-//! that `q` ([`robot_model::lanes::place_lanes`]: the bodies' world placements, joint
-//! columns and world inertias), and the first RK4 stage of the following
+//! that `q` ([`robot_model::lanes::place_gravity_lanes`]: the bodies' world placements,
+//! joint columns and world inertias, in the pass that gives `G`), and the first RK4 stage of the following
 //! [`advance`](LanePlant::advance) reuses them ([`robot_model::lanes::aba_placed`]) when
 //! its `q` is bit for bit the placed one on every active lane (as in the batched loop,
 //! which asks for `G` at the state it then advances); otherwise, and at every other stage,
@@ -40,7 +40,7 @@ use std::sync::Arc;
 
 use control::batch::{LANES, Lanes, Mask};
 use robot_model::lanes::{
-    LaneData, LaneModel, LaneModelError, aba_lanes, aba_placed, gravity_placed, place_lanes,
+    LaneData, LaneModel, LaneModelError, aba_lanes, aba_placed, place_gravity_lanes,
 };
 use robot_model::{LinkId, Model};
 
@@ -147,7 +147,7 @@ pub struct LaneRigidBodyPlant {
     /// RK4 stages (2n each) and the stage state.
     k: [Vec<Lanes>; 4],
     tmp: Vec<Lanes>,
-    /// `τ − τ_f(q̇)` (n).
+    /// `τ − τ_f(q̇)` (n), when some lane has friction.
     tau_eff: Vec<Lanes>,
     /// `τ + τ_p(t)` (n) when some lane's force has torque pulses (`pulsed`).
     tau_pulsed: Vec<Lanes>,
@@ -387,7 +387,8 @@ impl LaneRigidBodyPlant {
         } else {
             tau
         };
-        match &self.friction {
+        // τ − τ_f(q̇), or τ itself without friction
+        let tau_eff: &[Lanes] = match &self.friction {
             Some(fr) => {
                 // tanh(q̇ / v_s) of every joint and lane in one call (AVX2 where the CPU
                 // has it; the same bits as the single-run Friction::torque's)
@@ -407,14 +408,15 @@ impl LaneRigidBodyPlant {
                         };
                     }
                 }
+                &self.tau_eff
             }
-            None => self.tau_eff.copy_from_slice(tau),
-        }
+            None => tau,
+        };
         let fext = self.link.zip(f.as_ref());
         let qdd = if placed {
-            aba_placed(&self.lane_model, &mut self.data, v, &self.tau_eff, fext)
+            aba_placed(&self.lane_model, &mut self.data, v, tau_eff, fext)
         } else {
-            aba_lanes(&self.lane_model, &mut self.data, q, v, &self.tau_eff, fext)
+            aba_lanes(&self.lane_model, &mut self.data, q, v, tau_eff, fext)
         };
         let dy = &mut self.k[k];
         dy[..n].copy_from_slice(v);
@@ -455,9 +457,13 @@ impl LaneRigidBodyPlant {
         let sixth = h / 6.0;
         let [k1, k2, k3, k4] = &self.k;
         for (i, y) in self.y.iter_mut().enumerate() {
+            // every lane's sum (one vector expression), kept on the active lanes only
+            let next: Lanes = std::array::from_fn(|l| {
+                y[l] + sixth * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l])
+            });
             for l in 0..LANES {
                 if active[l] {
-                    y[l] += sixth * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l]);
+                    y[l] = next[l];
                 }
             }
         }
@@ -552,8 +558,7 @@ impl LanePlant for LaneRigidBodyPlant {
     /// robot-model's lane-parallel gravity on each lane's model (payload included), placing
     /// the lane data at `q` for the next RK4 step's first stage (module doc).
     fn gravity(&mut self, active: Mask, q: &[Lanes], out: &mut [Lanes]) -> bool {
-        place_lanes(&self.lane_model, &mut self.data, q);
-        let g = gravity_placed(&self.lane_model, &mut self.data);
+        let g = place_gravity_lanes(&self.lane_model, &mut self.data, q);
         for (o, g) in out.iter_mut().zip(g) {
             for l in 0..LANES {
                 if active[l] {
