@@ -1,6 +1,8 @@
 //! Forward dynamics, gravity and the mass matrix of four independent states at once, one
 //! per lane, on four models of one structure (issue 27's batched engine): [`LaneModel`],
-//! [`LaneData`], [`aba_lanes`], [`gravity_lanes`], [`crba_lanes`].
+//! [`LaneData`], [`aba_lanes`], [`gravity_lanes`], [`crba_lanes`], and the
+//! shared-configuration variants [`place_lanes`], [`aba_placed`], [`gravity_placed`],
+//! [`place_gravity_lanes`].
 //!
 //! # Layout
 //!
@@ -43,6 +45,21 @@
 //! the 2-link arm, the Panda, UR5 and the branching tree with per-lane payloads, and
 //! `½ q̇ᵀ M q̇` against the body-by-body [`kinetic_energy`](crate::kinetic_energy) within
 //! 1e-12 relative.
+//!
+//! # Sharing the configuration-dependent work
+//!
+//! Part of both algorithms depends on `q` only: each body's world placement (the sines and
+//! cosines of its joint, its world rotation and origin), its world joint column `S` and its
+//! world inertia (`R I Rᵀ` and the parallel-axis terms). A caller that needs `G(q)` and
+//! `q̈` at the same `q` (a simulation's effort metric at a sample, then the first RK4 stage
+//! from that sample) computes them once with [`place_lanes`], which leaves the
+//! [`LaneData`] *placed at* `q` ([`LaneData::placed_at`]), and then calls
+//! [`gravity_placed`] and [`aba_placed`], in any order and as often as it likes
+//! ([`place_gravity_lanes`] places and returns `G(q)` in one pass). These run
+//! the same operations on the same values as [`gravity_lanes`] and [`aba_lanes`] at that
+//! `q`, so they give the same bits (`tests/lanes.rs` asserts it, both backends). A call of
+//! [`aba_lanes`], [`gravity_lanes`] or [`crba_lanes`] overwrites the placement and leaves the
+//! data unplaced.
 //!
 //! Mimic joints are not supported (the single-run code solves those models by a dense
 //! Cholesky factorisation, not the ABA): [`LaneModel::new`] refuses them.
@@ -318,6 +335,10 @@ pub struct LaneData {
     /// branches are never written and stay 0.
     m: Vec<Lanes>,
     backend: Backend,
+    /// The `q` of the last [`place_lanes`] (length nv), valid while `placed`.
+    placed_q: Vec<Lanes>,
+    /// Whether `ws` holds the placement at `placed_q` (cleared by the unplaced kernels).
+    placed: bool,
 }
 
 impl LaneData {
@@ -335,6 +356,8 @@ impl LaneData {
             g: vec![[0.0; LANES]; n],
             m: vec![[0.0; LANES]; n * n],
             backend,
+            placed_q: vec![[0.0; LANES]; n],
+            placed: false,
         }
     }
 
@@ -348,7 +371,8 @@ impl LaneData {
         &self.ddq
     }
 
-    /// The last [`gravity_lanes`] result `G(q)` (N·m or N, per joint and lane).
+    /// The last [`gravity_lanes`] or [`gravity_placed`] result `G(q)` (N·m or N, per joint
+    /// and lane).
     pub fn gravity_torque(&self) -> &[Lanes] {
         &self.g
     }
@@ -358,15 +382,31 @@ impl LaneData {
     pub fn mass_matrix(&self) -> &[Lanes] {
         &self.m
     }
+
+    /// The configuration `q` (rad or m, per joint and lane, length nv) of the last
+    /// [`place_lanes`], bit for bit, while the data is placed there; `None` before any
+    /// [`place_lanes`] and after an [`aba_lanes`] or [`gravity_lanes`] call (which
+    /// overwrite the placement). [`aba_placed`] and [`gravity_placed`] evaluate at this
+    /// `q`; a caller compares it (e.g. with `f64::to_bits`, per lane it needs) with the `q`
+    /// it wants before using them.
+    pub fn placed_at(&self) -> Option<&[Lanes]> {
+        self.placed.then_some(&self.placed_q[..])
+    }
 }
 
 /// One kernel call, as a [`pulp::NullaryFnOnce`] so that the kernel is compiled inside
 /// `V3::vectorize`'s target-feature context (a closure would be compiled as baseline code).
 enum Call<'a> {
-    Aba {
+    Place {
         model: &'a LaneModel,
         ws: &'a mut [BodyWs],
         q: &'a [Lanes],
+    },
+    /// `q = None`: at the placement in `ws`.
+    Aba {
+        model: &'a LaneModel,
+        ws: &'a mut [BodyWs],
+        q: Option<&'a [Lanes]>,
         v: &'a [Lanes],
         tau: &'a [Lanes],
         fext: Option<(usize, &'a [Lanes; 3])>,
@@ -375,7 +415,7 @@ enum Call<'a> {
     Gravity {
         model: &'a LaneModel,
         ws: &'a mut [BodyWs],
-        q: &'a [Lanes],
+        at: kernel::GravityAt<'a>,
         out: &'a mut [Lanes],
     },
     Crba {
@@ -390,6 +430,7 @@ impl Call<'_> {
     #[inline(always)]
     fn run<O: Ops>(self, o: O) {
         match self {
+            Call::Place { model, ws, q } => kernel::place_kernel(o, model, ws, q),
             Call::Aba {
                 model,
                 ws,
@@ -399,7 +440,7 @@ impl Call<'_> {
                 fext,
                 out,
             } => kernel::aba_kernel(o, model, ws, q, v, tau, fext, out),
-            Call::Gravity { model, ws, q, out } => kernel::gravity_kernel(o, model, ws, q, out),
+            Call::Gravity { model, ws, at, out } => kernel::gravity_kernel(o, model, ws, at, out),
             Call::Crba { model, ws, q, out } => crba::crba_kernel(o, model, ws, q, out),
         }
     }
@@ -461,8 +502,43 @@ pub fn aba_lanes<'d>(
     tau: &[Lanes],
     fext: Option<(LinkId, &[Lanes; 3])>,
 ) -> &'d [Lanes] {
+    check_len("q", q, model.nv());
+    aba_at(model, data, Some(q), v, tau, fext)
+}
+
+/// [`aba_lanes`] at the configuration `q` the data is placed at ([`place_lanes`],
+/// [`LaneData::placed_at`]): the same bits as `aba_lanes(model, data, q, v, tau, fext)`
+/// without recomputing the placements and world inertias. `v`, `tau`, `fext` and the result
+/// as [`aba_lanes`]'s; the data stays placed at `q`. Allocation-free.
+///
+/// # Panics
+/// If the data is not placed ([`LaneData::placed_at`] is `None`), a slice length differs
+/// from the model's nv, or the link index is not below [`LaneModel::num_links`].
+#[track_caller]
+pub fn aba_placed<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    v: &[Lanes],
+    tau: &[Lanes],
+    fext: Option<(LinkId, &[Lanes; 3])>,
+) -> &'d [Lanes] {
+    assert!(
+        data.placed,
+        "aba_placed: the lane data is not placed (call place_lanes first)"
+    );
+    aba_at(model, data, None, v, tau, fext)
+}
+
+#[track_caller]
+fn aba_at<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    q: Option<&[Lanes]>,
+    v: &[Lanes],
+    tau: &[Lanes],
+    fext: Option<(LinkId, &[Lanes; 3])>,
+) -> &'d [Lanes] {
     let n = model.nv();
-    check_len("q", q, n);
     check_len("v", v, n);
     check_len("tau", tau, n);
     assert!(data.ws.len() == n, "aba_lanes: data of another model");
@@ -475,6 +551,9 @@ pub fn aba_lanes<'d>(
         );
         (link.0, f)
     });
+    if q.is_some() {
+        data.placed = false;
+    }
     let LaneData {
         ws, ddq, backend, ..
     } = data;
@@ -493,6 +572,30 @@ pub fn aba_lanes<'d>(
     &data.ddq
 }
 
+/// Places the data at `q` (rad or m, per joint and lane, length nv): computes every body's
+/// world placement, joint column and world inertia at `q` into the workspace and remembers
+/// `q` ([`LaneData::placed_at`]), for [`aba_placed`] and [`gravity_placed`] (module doc,
+/// "Sharing the configuration-dependent work"). Allocation-free.
+///
+/// # Panics
+/// If `q`'s length differs from the model's nv, or `data` is of another model.
+#[track_caller]
+pub fn place_lanes(model: &LaneModel, data: &mut LaneData, q: &[Lanes]) {
+    let n = model.nv();
+    check_len("q", q, n);
+    assert!(data.ws.len() == n, "place_lanes: data of another model");
+    let LaneData {
+        ws,
+        backend,
+        placed_q,
+        placed,
+        ..
+    } = data;
+    dispatch(*backend, Call::Place { model, ws, q });
+    placed_q.copy_from_slice(q);
+    *placed = true;
+}
+
 /// The generalized gravity `G(q)` (N·m or N, per joint and lane) of four configurations
 /// `q` (rad or m, per joint and lane, length nv), lane `l` on lane `l`'s model: the
 /// lane-parallel [`generalized_gravity`](crate::generalized_gravity), for the effort metric.
@@ -502,16 +605,64 @@ pub fn aba_lanes<'d>(
 /// If `q`'s length differs from the model's nv.
 #[track_caller]
 pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
-    let n = model.nv();
-    check_len("q", q, n);
-    assert!(data.ws.len() == n, "gravity_lanes: data of another model");
+    check_len("q", q, model.nv());
+    data.placed = false;
+    gravity_at(model, data, kernel::GravityAt::Q(q))
+}
+
+/// [`gravity_lanes`] at the configuration `q` the data is placed at ([`place_lanes`],
+/// [`LaneData::placed_at`]): the same bits as `gravity_lanes(model, data, q)` without
+/// recomputing the placements. Also in [`LaneData::gravity_torque`]; the data stays placed
+/// at `q`. Allocation-free.
+///
+/// # Panics
+/// If the data is not placed ([`LaneData::placed_at`] is `None`).
+#[track_caller]
+pub fn gravity_placed<'d>(model: &LaneModel, data: &'d mut LaneData) -> &'d [Lanes] {
+    assert!(
+        data.placed,
+        "gravity_placed: the lane data is not placed (call place_lanes first)"
+    );
+    gravity_at(model, data, kernel::GravityAt::Placed)
+}
+
+/// [`place_lanes`] then [`gravity_placed`] in one pass over the bodies: places the data
+/// at `q` (rad or m, per joint and lane, length nv) for [`aba_placed`] and returns `G(q)`
+/// (N·m or N, per joint and lane; also in [`LaneData::gravity_torque`]), the same bits as
+/// `gravity_lanes(model, data, q)`. Allocation-free.
+///
+/// # Panics
+/// If `q`'s length differs from the model's nv, or `data` is of another model.
+#[track_caller]
+pub fn place_gravity_lanes<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    q: &[Lanes],
+) -> &'d [Lanes] {
+    check_len("q", q, model.nv());
+    gravity_at(model, data, kernel::GravityAt::Place(q));
+    data.placed_q.copy_from_slice(q);
+    data.placed = true;
+    &data.g
+}
+
+#[track_caller]
+fn gravity_at<'d>(
+    model: &LaneModel,
+    data: &'d mut LaneData,
+    at: kernel::GravityAt<'_>,
+) -> &'d [Lanes] {
+    assert!(
+        data.ws.len() == model.nv(),
+        "gravity_lanes: data of another model"
+    );
     let LaneData { ws, g, backend, .. } = data;
     dispatch(
         *backend,
         Call::Gravity {
             model,
             ws,
-            q,
+            at,
             out: g,
         },
     );
@@ -544,6 +695,8 @@ pub fn crba_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) ->
         data.ws.len() == n && data.m.len() == n * n,
         "crba_lanes: data of another model"
     );
+    // the kernel overwrites the bodies' placements (module doc)
+    data.placed = false;
     let LaneData { ws, m, backend, .. } = data;
     dispatch(
         *backend,

@@ -24,6 +24,15 @@
 //! its own held noise, `axes[a].value(t) + held[a]` as `Force::at`, so the force is the
 //! single run's bit for bit.
 //!
+//! The effort metric's `G(q)` at a sample ([`LanePlant::gravity`]) places the lane data at
+//! that `q` ([`robot_model::lanes::place_gravity_lanes`]: the bodies' world placements,
+//! joint columns and world inertias, in the pass that gives `G`), and the first RK4 stage of the following
+//! [`advance`](LanePlant::advance) reuses them ([`robot_model::lanes::aba_placed`]) when
+//! its `q` is bit for bit the placed one on every active lane (as in the batched loop,
+//! which asks for `G` at the state it then advances); otherwise, and at every other stage,
+//! the ABA places the bodies itself. Both give the same bits, so the sharing changes no
+//! result.
+//!
 //! An inactive lane's state is never written (its derivative is evaluated with the others,
 //! in the same registers, and discarded).
 
@@ -31,7 +40,8 @@ use std::sync::Arc;
 
 use control::batch::{LANES, Lanes, Mask};
 use robot_model::lanes::{
-    LaneData, LaneModel, LaneModelError, aba_lanes, crba_lanes, gravity_lanes,
+    LaneData, LaneModel, LaneModelError, aba_lanes, aba_placed, crba_lanes,
+    place_gravity_lanes,
 };
 use robot_model::{LinkId, Model};
 
@@ -138,7 +148,7 @@ pub struct LaneRigidBodyPlant {
     /// RK4 stages (2n each) and the stage state.
     k: [Vec<Lanes>; 4],
     tmp: Vec<Lanes>,
-    /// `τ − τ_f(q̇)` (n).
+    /// `τ − τ_f(q̇)` (n), when some lane has friction.
     tau_eff: Vec<Lanes>,
     /// `τ + τ_p(t)` (n) when some lane's force has torque pulses (`pulsed`).
     tau_pulsed: Vec<Lanes>,
@@ -452,8 +462,10 @@ impl LaneRigidBodyPlant {
     }
 
     /// `ẏ = [q̇; q̈]` for the stage state `y` (2n) at time `t` into stage `k` (the
-    /// single-run `RigidBodyPlant::derivative` per lane).
-    fn derivative(&mut self, t: Lanes, from_tmp: bool, k: usize, tau: &[Lanes]) {
+    /// single-run `RigidBodyPlant::derivative` per lane). `placed`: the lane data is placed
+    /// at this `q` on every lane that matters ([`placed_at_y`](Self::placed_at_y)), so the
+    /// ABA takes the placements from it.
+    fn derivative(&mut self, t: Lanes, from_tmp: bool, k: usize, tau: &[Lanes], placed: bool) {
         let n = self.n;
         let f = self.link.map(|_| self.neg_force(t));
         let y = if from_tmp { &self.tmp } else { &self.y };
@@ -473,7 +485,8 @@ impl LaneRigidBodyPlant {
         } else {
             tau
         };
-        match &self.friction {
+        // τ − τ_f(q̇), or τ itself without friction
+        let tau_eff: &[Lanes] = match &self.friction {
             Some(fr) => {
                 // tanh(q̇ / v_s) of every joint and lane in one call (AVX2 where the CPU
                 // has it; the same bits as the single-run Friction::torque's)
@@ -493,14 +506,30 @@ impl LaneRigidBodyPlant {
                         };
                     }
                 }
+                &self.tau_eff
             }
-            None => self.tau_eff.copy_from_slice(tau),
-        }
+            None => tau,
+        };
         let fext = self.link.zip(f.as_ref());
-        let qdd = aba_lanes(&self.lane_model, &mut self.data, q, v, &self.tau_eff, fext);
+        let qdd = if placed {
+            aba_placed(&self.lane_model, &mut self.data, v, tau_eff, fext)
+        } else {
+            aba_lanes(&self.lane_model, &mut self.data, q, v, tau_eff, fext)
+        };
         let dy = &mut self.k[k];
         dy[..n].copy_from_slice(v);
         dy[n..].copy_from_slice(qdd);
+    }
+
+    /// Whether the lane data is placed ([`LaneData::placed_at`]) at `y`'s positions, bit
+    /// for bit, on every active lane (an inactive lane's derivative is discarded, and lanes
+    /// never mix, so its placement does not matter).
+    fn placed_at_y(&self, active: Mask) -> bool {
+        self.data.placed_at().is_some_and(|p| {
+            p.iter()
+                .zip(&self.y[..self.n])
+                .all(|(p, q)| (0..LANES).all(|l| !active[l] || p[l].to_bits() == q[l].to_bits()))
+        })
     }
 
     /// `tmp = y + h·k_k`.
@@ -515,19 +544,24 @@ impl LaneRigidBodyPlant {
     fn rk4_step(&mut self, active: Mask, t: Lanes, h: f64, tau: &[Lanes]) {
         let half = 0.5 * h;
         let at = |d: f64| t.map(|t| t + d);
-        self.derivative(t, false, 0, tau);
+        let placed = self.placed_at_y(active);
+        self.derivative(t, false, 0, tau, placed);
         self.stage_state(0, half);
-        self.derivative(at(half), true, 1, tau);
+        self.derivative(at(half), true, 1, tau, false);
         self.stage_state(1, half);
-        self.derivative(at(half), true, 2, tau);
+        self.derivative(at(half), true, 2, tau, false);
         self.stage_state(2, h);
-        self.derivative(at(h), true, 3, tau);
+        self.derivative(at(h), true, 3, tau, false);
         let sixth = h / 6.0;
         let [k1, k2, k3, k4] = &self.k;
         for (i, y) in self.y.iter_mut().enumerate() {
+            // every lane's sum (one vector expression), kept on the active lanes only
+            let next: Lanes = std::array::from_fn(|l| {
+                y[l] + sixth * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l])
+            });
             for l in 0..LANES {
                 if active[l] {
-                    y[l] += sixth * (k1[i][l] + 2.0 * k2[i][l] + 2.0 * k3[i][l] + k4[i][l]);
+                    y[l] = next[l];
                 }
             }
         }
@@ -619,9 +653,10 @@ impl LanePlant for LaneRigidBodyPlant {
         true
     }
 
-    /// robot-model's lane-parallel gravity on each lane's model (payload included).
+    /// robot-model's lane-parallel gravity on each lane's model (payload included), placing
+    /// the lane data at `q` for the next RK4 step's first stage (module doc).
     fn gravity(&mut self, active: Mask, q: &[Lanes], out: &mut [Lanes]) -> bool {
-        let g = gravity_lanes(&self.lane_model, &mut self.data, q);
+        let g = place_gravity_lanes(&self.lane_model, &mut self.data, q);
         for (o, g) in out.iter_mut().zip(g) {
             for l in 0..LANES {
                 if active[l] {
@@ -634,5 +669,49 @@ impl LanePlant for LaneRigidBodyPlant {
     /// robot-model's lane-parallel CRBA on each lane's model (payload included).
     fn mass_matrices(&mut self, q: &[Lanes]) -> Option<&[Lanes]> {
         (q.len() == self.n).then(|| crba_lanes(&self.lane_model, &mut self.data, q))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plant() -> LaneRigidBodyPlant {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../models/xia2019-2link/xia2019-2link.urdf");
+        let m =
+            Arc::new(Model::from_urdf_file(&path, &robot_model::LoadOptions::default()).unwrap());
+        LaneRigidBodyPlant::from_parts(
+            std::array::from_fn(|_| (m.clone(), None, Force::zero(), None)),
+            1e-3,
+        )
+        .unwrap()
+    }
+
+    /// The first stage reuses `gravity`'s placement exactly when its `q` equals the
+    /// state's bit for bit on every active lane.
+    #[test]
+    fn the_first_stage_shares_the_placement_only_at_the_same_bits() {
+        let mut p = plant();
+        for l in 0..LANES {
+            p.set_state(l, &[0.3 * l as f64, 0.0], &[0.1, -0.2]);
+        }
+        let all = [true; LANES];
+        let mut g = vec![[0.0; LANES]; 2];
+        assert!(!p.placed_at_y(all), "placed before any gravity call");
+        let q = p.x1().to_vec();
+        assert!(p.gravity(all, &q, &mut g));
+        assert!(p.placed_at_y(all));
+        // joint 1 is +0 in every lane: −0 in lane 2 is == but not the same bits
+        let mut qz = q.clone();
+        qz[1][2] = -0.0;
+        assert!(p.gravity(all, &qz, &mut g));
+        assert!(!p.placed_at_y(all));
+        assert!(p.placed_at_y([true, true, false, true]), "lane 2 is off");
+        // after an advance the stages have overwritten the placement
+        assert!(p.gravity(all, &q, &mut g));
+        p.advance(all, 0.0, 1e-3, &[[1.0; LANES]; 2]);
+        assert!(!p.placed_at_y(all));
+        assert!(p.data.placed_at().is_none());
     }
 }
