@@ -323,14 +323,22 @@ fn the_placed_path_gives_the_unshared_bits() {
 }
 
 #[test]
-#[should_panic(expected = "not placed")]
 fn aba_placed_refuses_unplaced_data() {
     let (_, path, opts) = robots().swap_remove(0);
     let c = case(&path, &opts, 60);
     let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
     let mut d = LaneData::new(&lm);
     aba_lanes(&lm, &mut d, &c.q, &c.v, &c.tau, None);
-    aba_placed(&lm, &mut d, &c.v, &c.tau, None);
+    let err = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        aba_placed(&lm, &mut d, &c.v, &c.tau, None);
+    }))
+    .expect_err("aba_placed ran on unplaced data");
+    let msg = err
+        .downcast_ref::<&str>()
+        .map(|m| m.to_string())
+        .or_else(|| err.downcast_ref::<String>().cloned())
+        .unwrap_or_default();
+    assert!(msg.contains("not placed"), "panic message: {msg:?}");
 }
 
 #[test]
