@@ -146,10 +146,10 @@ pub(crate) fn factors_lanes(h: &mut [Lanes], n: usize) -> Mask {
 /// The joint certificate of [`crate::stability::Pass`] over four lanes'
 /// mass matrices `m` (n × n column-major per lane, symmetric): per lane
 /// `l` with `on[l]`, whether `λ_max(M) < upper[l]` (Gershgorin's bound on
-/// the lower triangle mirrored, else `upper·I − M ≻ 0`) and
-/// `M − diag(shift[·][l]) ≻ 0`, the tests and arithmetic of
-/// [`SpectrumRange::upper_holds`] and [`factors_shifted`] lane by lane.
-/// `buf` is n² lanes of work.
+/// the lower triangle mirrored, else `upper·I − M ≻ 0`; the first mask)
+/// and, besides, `M − diag(shift[·][l]) ≻ 0` (the second), the tests and
+/// arithmetic of [`SpectrumRange::upper_holds`] and [`factors_shifted`]
+/// lane by lane. `buf` is n² lanes of work.
 pub(crate) fn certify_lanes(
     m: &[Lanes],
     n: usize,
@@ -157,7 +157,7 @@ pub(crate) fn certify_lanes(
     upper: Lanes,
     on: Mask,
     buf: &mut [Lanes],
-) -> Mask {
+) -> (Mask, Mask) {
     let mut up = [false; LANES];
     let mut gersh = [f64::NEG_INFINITY; LANES];
     for i in 0..n {
@@ -190,16 +190,28 @@ pub(crate) fn certify_lanes(
         }
     }
     if !up.contains(&true) {
-        return up;
+        return (up, up);
     }
+    let f = factors_shifted_lanes(m, n, |i| shift[i], buf);
+    (up, std::array::from_fn(|l| up[l] && f[l]))
+}
+
+/// Per lane, whether `M − diag(shift(i))` is positive definite ([`factors_shifted`]'s
+/// arithmetic lane by lane; `m` n × n column-major per lane, `buf` n² lanes of work).
+pub(crate) fn factors_shifted_lanes(
+    m: &[Lanes],
+    n: usize,
+    shift: impl Fn(usize) -> Lanes,
+    buf: &mut [Lanes],
+) -> Mask {
     buf.copy_from_slice(m);
-    for (i, d) in shift.iter().enumerate() {
+    for i in 0..n {
+        let d = shift(i);
         for l in 0..LANES {
             buf[i + n * i][l] -= d[l];
         }
     }
-    let f = factors_lanes(buf, n);
-    std::array::from_fn(|l| up[l] && f[l])
+    factors_lanes(buf, n)
 }
 
 /// Whether `M − diag(d) ≻ 0` (lower triangle; `buf` n × n work).
@@ -676,22 +688,29 @@ mod tests {
                 assert_eq!(got[l], want, "case {case}, lane {l}");
             }
             // the joint certificate at random bounds against its scalar parts
-            let upper: Lanes = std::array::from_fn(|_| rng.random_range(0.5..4.0));
+            // the bound a range of maximum `hi` asks for (upper_bound_at)
+            let his: Lanes = std::array::from_fn(|_| rng.random_range(0.5..4.0));
+            let tr = trace_abs_lanes(&lanes, n);
+            for l in 0..LANES {
+                assert_eq!(tr[l].to_bits(), trace_abs(&ms[l]).to_bits());
+            }
+            let upper: Lanes = std::array::from_fn(|l| his[l] - SLACK * tr[l]);
             let shift: Vec<Lanes> = (0..n)
                 .map(|_| std::array::from_fn(|_| rng.random_range(-3.0..0.5)))
                 .collect();
             let on: Mask = std::array::from_fn(|l| l != case % LANES || case % 3 != 0);
             let mut buf = vec![[0.0; LANES]; n * n];
-            let got = certify_lanes(&lanes, n, &shift, upper, on, &mut buf);
+            let (up, got) = certify_lanes(&lanes, n, &shift, upper, on, &mut buf);
             for l in 0..LANES {
                 let m = &ms[l];
                 let mut range = SpectrumRange::new();
-                // hi − s·tr = upper
-                range.hi = upper[l] + SLACK * trace_abs(m);
+                range.hi = his[l];
                 range.lo = 0.0;
                 let d: Vec<f64> = shift.iter().map(|x| x[l]).collect();
                 let mut b = DMatrix::zeros(n, n);
-                let want = on[l] && range.upper_holds(m) && factors_shifted(m, &d, &mut b);
+                let holds = on[l] && range.upper_holds(m);
+                assert_eq!(up[l], holds, "case {case}, lane {l}: upper side");
+                let want = holds && factors_shifted(m, &d, &mut b);
                 assert_eq!(got[l], want, "case {case}, lane {l}: certificate");
             }
         }

@@ -40,8 +40,7 @@ use std::sync::Arc;
 
 use control::batch::{LANES, Lanes, Mask};
 use robot_model::lanes::{
-    LaneData, LaneModel, LaneModelError, aba_lanes, aba_placed, crba_lanes,
-    place_gravity_lanes,
+    LaneData, LaneModel, LaneModelError, aba_lanes, aba_placed, crba_lanes, place_gravity_lanes,
 };
 use robot_model::{LinkId, Model};
 

@@ -736,8 +736,11 @@ impl Group {
             if !ok[l] {
                 continue;
             }
-            run.scatter(l, &self.tau, &self.gravity, diag);
             let last = k == run.opts.periods;
+            // the recorder reads α, α̇ and the weight norms only in a trace
+            // row (Recorder::accepted), τ₁ and τ₂ never
+            let row = k.is_multiple_of(run.opts.trace_decimation) || last;
+            run.scatter(l, &self.tau, &self.gravity, diag, row);
             let sample = Accepted {
                 k,
                 t,
@@ -952,8 +955,18 @@ impl Run {
         }
     }
 
-    /// Lane `l`'s torque, gravity and diagnostics into the run's buffers.
-    fn scatter(&mut self, l: usize, tau: &[Lanes], gravity: &[Lanes], d: &LaneDiagnostics) {
+    /// Lane `l`'s torque, gravity and the diagnostics the recorder reads
+    /// into the run's buffers: `e`, `z` and `V1` at every sample, `α`, `α̇`
+    /// and the weight norms too when the sample is a trace `row`. (`τ₁`,
+    /// `τ₂` stay as built: no record reads them.)
+    fn scatter(
+        &mut self,
+        l: usize,
+        tau: &[Lanes],
+        gravity: &[Lanes],
+        d: &LaneDiagnostics,
+        row: bool,
+    ) {
         let put = |dst: &mut [f64], src: &[Lanes]| {
             for (x, s) in dst.iter_mut().zip(src) {
                 *x = s[l];
@@ -964,11 +977,11 @@ impl Run {
         let o = &mut self.diag;
         put(&mut o.e, &d.e);
         put(&mut o.z, &d.z);
-        put(&mut o.alpha, &d.alpha);
-        put(&mut o.alpha_dot, &d.alpha_dot);
-        put(&mut o.tau1, &d.tau1);
-        put(&mut o.tau2, &d.tau2);
-        put(&mut o.weight_norms, &d.weight_norms);
+        if row {
+            put(&mut o.alpha, &d.alpha);
+            put(&mut o.alpha_dot, &d.alpha_dot);
+            put(&mut o.weight_norms, &d.weight_norms);
+        }
         o.v1 = d.v1[l];
     }
 

@@ -10,7 +10,9 @@ use super::options::LoopOptions;
 use super::record::Recorder;
 use crate::error::SimError;
 use crate::plant::{Plant, PlantModel};
-use crate::spectrum::{SpectrumRange, certify_lanes, trace_abs_lanes, visiting_order};
+use crate::spectrum::{
+    Mask, SpectrumRange, certify_lanes, factors_shifted_lanes, trace_abs_lanes, visiting_order,
+};
 use crate::stability::{Scan, VelocityGain, VelocityGainReport};
 use nalgebra::DMatrix;
 use robot_model::lanes::{LANES, Lanes};
@@ -78,27 +80,42 @@ impl PassState {
     }
 
     /// The joint certificate's inputs ([`crate::stability::Pass`]) for the
-    /// state `q` (rad) whose `M` has `tr = Σ |M_ii|`: the shifts
-    /// `max(lo + s·tr, k_i/b)` into `shifts` (n) and the bound
-    /// `hi − s·tr` that `λ_max(M)` must stay below, or `None` when the
+    /// state `q` (rad) whose `M` has `tr = Σ |M_ii|`: the indicator's
+    /// shifts `k_i/b` into `shifts` (n), the range's `lo + s·tr` and the
+    /// bound `hi − s·tr` that `λ_max(M)` must stay below (the joint shift
+    /// is `max(lo + s·tr, k_i/b)`), or `None` when the
     /// joint certificate does not apply (no extremes yet, a gain that is
     /// not a constant non-negative diagonal, a non-finite `q`). A state
     /// that passes both ([`crate::spectrum::certify_lanes`]) is
     /// [`skipped`](Self::skipped), as [`visit`](Self::visit) would skip it.
-    pub(crate) fn certificate(&self, q: &[f64], tr: f64, shifts: &mut [f64]) -> Option<f64> {
+    pub(crate) fn certificate(&self, q: &[f64], tr: f64, shifts: &mut [f64]) -> Option<(f64, f64)> {
         let sc = self.scan.as_ref()?;
         let a = self.range.lower_shift_at(tr)?;
         if !sc.joint_shifts(q, shifts) {
             return None;
         }
-        shifts.iter_mut().for_each(|s| *s = s.max(a));
-        Some(self.range.upper_bound_at(tr))
+        Some((a, self.range.upper_bound_at(tr)))
     }
 
     /// A state certified by the caller through
-    /// [`certificate`](Self::certificate).
+    /// [`certificate`](Self::certificate): for both trackers.
     pub(crate) fn skipped(&mut self) {
         self.range.skipped();
+    }
+
+    /// A state whose range side the caller certified, visited by the scan
+    /// alone (`m`, `q`, `t`, `order` as in [`visit`](Self::visit)).
+    pub(crate) fn visit_scan(&mut self, m: &DMatrix<f64>, q: &[f64], t: f64, order: usize) {
+        self.range.skipped();
+        if let Some(sc) = &mut self.scan {
+            sc.visit(m, q, t, order);
+        }
+    }
+
+    /// A state whose indicator side the caller certified, visited by the
+    /// range alone.
+    pub(crate) fn visit_range(&mut self, m: &DMatrix<f64>) {
+        self.range.visit(m);
     }
 }
 
@@ -125,6 +142,7 @@ impl PassState {
 pub(crate) struct LaneWork {
     n: usize,
     shifts: Vec<Lanes>,
+    gain: Vec<Lanes>,
     lane_shift: Vec<f64>,
     cert: Vec<Lanes>,
     m: DMatrix<f64>,
@@ -138,6 +156,7 @@ impl LaneWork {
         Self {
             n,
             shifts: vec![[0.0; LANES]; n],
+            gain: vec![[0.0; LANES]; n],
             lane_shift: vec![0.0; n],
             cert: vec![[0.0; LANES]; n * n],
             m: DMatrix::zeros(n, n),
@@ -166,26 +185,43 @@ pub(crate) fn visit_lanes(
     }
     let tr = trace_abs_lanes(ms, n);
     let mut on = [false; LANES];
-    let mut upper = [0.0; LANES];
+    let (mut lower, mut upper) = ([0.0; LANES], [0.0; LANES]);
     for (l, a) in at.iter().enumerate() {
         if let Some((st, q, _)) = a
-            && let Some(b) = st.certificate(q, tr[l], &mut w.lane_shift)
+            && let Some((lo, hi)) = st.certificate(q, tr[l], &mut w.lane_shift)
         {
             on[l] = true;
-            upper[l] = b;
-            for (dst, d) in w.shifts.iter_mut().zip(&w.lane_shift) {
+            (lower[l], upper[l]) = (lo, hi);
+            for (dst, d) in w.gain.iter_mut().zip(&w.lane_shift) {
                 dst[l] = *d;
             }
         }
     }
-    let certified = if on.contains(&true) {
+    for (j, g) in w.gain.iter().enumerate() {
+        w.shifts[j] = std::array::from_fn(|l| g[l].max(lower[l]));
+    }
+    let (up, certified) = if on.contains(&true) {
         certify_lanes(ms, n, &w.shifts, upper, on, &mut w.cert)
     } else {
-        on
+        (on, on)
+    };
+    // where the joint shift fails on a lane whose upper side holds, each
+    // tracker's own lower side: the range's `M − (lo + s·tr) I` and the
+    // indicator's `M − diag(k_i/b)` (the two parts of the joint shift)
+    let retry: Mask = std::array::from_fn(|l| up[l] && !certified[l]);
+    let (range_ok, scan_ok) = if retry.contains(&true) {
+        let r = factors_shifted_lanes(ms, n, |_| lower, &mut w.cert);
+        let s = factors_shifted_lanes(ms, n, |i| w.gain[i], &mut w.cert);
+        (
+            std::array::from_fn(|l| retry[l] && r[l]),
+            std::array::from_fn(|l| retry[l] && s[l]),
+        )
+    } else {
+        ([false; LANES], [false; LANES])
     };
     for (l, a) in at.iter_mut().enumerate() {
         if let Some((st, q, t)) = a {
-            if certified[l] {
+            if certified[l] || (range_ok[l] && scan_ok[l]) {
                 st.skipped();
                 w.certified += 1;
                 continue;
@@ -193,7 +229,11 @@ pub(crate) fn visit_lanes(
             for (dst, src) in w.m.as_mut_slice().iter_mut().zip(ms) {
                 *dst = src[l];
             }
-            st.visit(&w.m, q, *t, order);
+            match (range_ok[l], scan_ok[l]) {
+                (true, _) => st.visit_scan(&w.m, q, *t, order),
+                (_, true) => st.visit_range(&w.m),
+                _ => st.visit(&w.m, q, *t, order),
+            }
         }
     }
 }
