@@ -50,6 +50,17 @@
 //! structure are the control scenario's; a control scenario that falls
 //! back runs that same single-run pairing.
 //!
+//! # What the groups of a batch evaluate once
+//! The groups of a batch step the same sample times, so a batch of two
+//! groups or more evaluates the common time functions once for all of them:
+//! the first run's reference at every sample (`ReferenceTape`, for every
+//! lane with an equal reference) and each deterministic disturbance force
+//! at every RK4 stage time ([`ForceTape`], for the groups whose lanes all
+//! have it), looked up bit for bit. In [`BatchSimulation::finish`] each
+//! group runs its four runs' model passes together
+//! ([`LanePlant::mass_matrices`] and the certificates over the lanes,
+//! `run::indicator::visit_lanes`), each run's result its own pass's.
+//!
 //! # Where the implementations are chosen
 //! [`group_plant`] and [`group_controller`] (`batch/factory.rs`) build a
 //! group's plant and controller from its four scenarios; they are the one
