@@ -87,17 +87,20 @@ use control::{Controller, Diagnostics, StepError};
 use super::factory::group_plant_with;
 pub use super::factory::{group_controller, group_plant, group_plant_at};
 use super::plant::LanePlant;
-use super::rigid_lanes::{ForceTape, LaneRigidBodyPlant};
-use crate::config::WeightScheme;
 use crate::error::SimError;
 use crate::plant::{Dynamics, Integrated};
 use crate::reference::SinusoidReference;
 use crate::rigid_body::RigidBodyPlant;
-use crate::run::indicator::{LaneWork, PassResult, PassState, visit_lanes};
 use crate::run::record::{Accepted, End, Recorder};
 use crate::run::{LoopOptions, RunOutput, STEP_TIMING_STRIDE, Simulation};
 use crate::scenario::Scenario;
-use crate::spectrum::visiting_order;
+
+mod pass;
+mod structure;
+mod tape;
+
+pub use structure::{Structure, fallback_reason};
+use tape::{ForceShare, ReferenceTape};
 
 /// Why a batch cannot be set up.
 #[derive(Debug, thiserror::Error)]
@@ -156,94 +159,6 @@ impl BatchError {
     }
 }
 
-/// What the runs of one batch share (see the module doc). Times in s.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Structure {
-    /// Joint names, model order (their number is `n`).
-    pub joints: Vec<String>,
-    /// The controller's name ([`Controller::name`]).
-    pub law: &'static str,
-    /// The network label (`"dcrbf"`, `"rbf"`, `"none"`, …).
-    pub network: String,
-    /// Adaptive weights per run ([`Controller::adaptive_len`]).
-    pub weights: usize,
-    /// The plant's RK4 step `dt` (s).
-    pub dt: f64,
-    /// The controller period `T_c` (s).
-    pub controller_period: f64,
-}
-
-impl Structure {
-    /// The structure of scenario `s`, or `None` when it runs on the
-    /// single-run engine ([`fallback_reason`]). Builds its controller.
-    ///
-    /// # Errors
-    /// [`SimError`] if the controller cannot be built.
-    pub fn of(s: &Scenario) -> Result<Option<Self>, SimError> {
-        if fallback_reason(s).is_some() {
-            return Ok(None);
-        }
-        let (ctrl, opts) = Simulation::scenario_parts(s)?;
-        Ok(Some(Self::from_parts(ctrl.as_ref(), &opts)))
-    }
-
-    fn from_parts(ctrl: &(dyn Controller + Send), o: &LoopOptions) -> Self {
-        Self {
-            joints: o.joint_names.clone(),
-            law: ctrl.name(),
-            network: o.network.clone(),
-            weights: ctrl.adaptive_len(),
-            dt: o.dt,
-            controller_period: o.controller_period,
-        }
-    }
-
-    /// The first field in which `other` differs: `(what, self's, other's)`.
-    fn difference(&self, other: &Self) -> Option<(&'static str, String, String)> {
-        let d = |what, a: &dyn std::fmt::Debug, b: &dyn std::fmt::Debug| {
-            Some((what, format!("{a:?}"), format!("{b:?}")))
-        };
-        if self.joints != other.joints {
-            d("joints", &self.joints, &other.joints)
-        } else if self.law != other.law {
-            d("law", &self.law, &other.law)
-        } else if self.network != other.network {
-            d("network", &self.network, &other.network)
-        } else if self.weights != other.weights {
-            d("adaptive weights", &self.weights, &other.weights)
-        } else if self.dt != other.dt {
-            d("dt", &self.dt, &other.dt)
-        } else if self.controller_period != other.controller_period {
-            d(
-                "controller_period",
-                &self.controller_period,
-                &other.controller_period,
-            )
-        } else {
-            None
-        }
-    }
-}
-
-/// Why scenario `s` runs on the single-run engine inside a batch (the
-/// feature the batch loop does not cover), or `None` when it is batched.
-pub fn fallback_reason(s: &Scenario) -> Option<&'static str> {
-    let cfg = s.config();
-    if s.actuator().is_some() {
-        Some("an [actuator] model")
-    } else if s.sensing().is_some() {
-        Some("a [sensing] chain")
-    } else if s.moving_barrier().is_some() {
-        Some("a moving [barrier]")
-    } else if cfg.integrator.weights == WeightScheme::Rk4 {
-        Some("RK4 weights (integrator.weights = \"rk4\")")
-    } else if cfg.output.approximation_samples {
-        Some("approximation samples (output.approximation_samples)")
-    } else {
-        None
-    }
-}
-
 /// One lane's run: its options, reference, recorders, the plant model the
 /// observer evaluates, and its per-sample buffers.
 struct Run {
@@ -293,39 +208,6 @@ struct Group {
     /// The batch's shared reference samples, and which lanes' reference
     /// they are (module doc).
     tape: Option<(Arc<ReferenceTape>, Mask)>,
-}
-
-/// `x_d`, `ẋ_d`, `ẍ_d` of one reference at every controller sample
-/// `t_k = k·T` (`k ≤ periods`), evaluated once for all the groups of a
-/// batch that follow it: the groups step the same samples, so each copies
-/// the row its reference evaluation would give, bit for bit (the same
-/// `eval_into` at the same `t_k`).
-#[derive(Debug)]
-struct ReferenceTape {
-    /// Per sample `k`, `[x_d; ẋ_d; ẍ_d]` (3n).
-    rows: Vec<f64>,
-    n: usize,
-}
-
-impl ReferenceTape {
-    fn new(reference: &SinusoidReference, n: usize, period: f64, periods: usize) -> Self {
-        let mut rows = vec![0.0; 3 * n * (periods + 1)];
-        for (k, row) in rows.chunks_exact_mut(3 * n).enumerate() {
-            let (xd, rest) = row.split_at_mut(n);
-            let (xd_dot, xd_ddot) = rest.split_at_mut(n);
-            reference.eval_into(k as f64 * period, xd, xd_dot, xd_ddot);
-        }
-        Self { rows, n }
-    }
-
-    /// Sample `k`'s `(x_d, ẋ_d, ẍ_d)`, when the tape has it.
-    fn row(&self, k: usize) -> Option<(&[f64], &[f64], &[f64])> {
-        let n = self.n;
-        let row = self.rows.get(3 * n * k..3 * n * (k + 1))?;
-        let (xd, rest) = row.split_at(n);
-        let (xd_dot, xd_ddot) = rest.split_at(n);
-        Some((xd, xd_dot, xd_ddot))
-    }
 }
 
 /// Where scenario `i`'s run is.
@@ -535,39 +417,6 @@ pub fn run_batch_with_plants(
     let mut b = BatchSimulation::with_plants(control, plants)?;
     b.run_to_end();
     Ok(b.finish())
-}
-
-/// A run's model pass in a group's finish: its trackers and its states
-/// (`q`, rad, and `t`, s; [`Recorder::pass_states`]).
-type LanePass<'a> = (PassState, Vec<(&'a [f64], f64)>);
-
-/// The force tapes of a batch's groups ([`ForceTape`]): one per
-/// deterministic force met, over the longest run, shared by every group
-/// whose lanes have it (when the batch has two groups or more).
-struct ForceShare {
-    on: bool,
-    periods: usize,
-    tapes: Vec<Arc<ForceTape>>,
-}
-
-impl ForceShare {
-    /// Shares lane 0's force of `p`, stepped at `period` and `dt` (s), with
-    /// the groups before and after it.
-    fn attach(&mut self, p: &mut LaneRigidBodyPlant, period: f64, dt: f64) {
-        if !self.on || p.disturbance_link().is_none() {
-            return;
-        }
-        let force = p.force(0);
-        let tape = match self.tapes.iter().find(|t| t.serves(force)) {
-            Some(t) => Arc::clone(t),
-            None => {
-                let t = Arc::new(ForceTape::new(force, period, self.periods, dt));
-                self.tapes.push(Arc::clone(&t));
-                t
-            }
-        };
-        p.share_force(tape);
-    }
 }
 
 /// Gives the groups that follow the first run's reference, at its period,
@@ -857,81 +706,6 @@ impl Group {
                     pass: passes[l].take(),
                 };
                 run.rec.finish(&run.opts, end)
-            })
-            .collect()
-    }
-
-    /// The model passes of the post-processing ([`Recorder::pass_begin`])
-    /// with the four lanes' mass matrices computed together
-    /// ([`LanePlant::mass_matrices`]): lane `l` visits its own states in
-    /// [`visiting_order`] of its own count (the order over the longest
-    /// run's states, the indices past a shorter run's end left out), each
-    /// state's `M(q)` from the lane-parallel model. `None` for a run whose
-    /// analysis does not run with a model, and for every run when the plant
-    /// has no lane-parallel mass matrix: those runs' own models evaluate
-    /// their states in [`Recorder::finish`].
-    fn model_passes(&mut self) -> Vec<Option<PassResult>> {
-        let none = |k: usize| (0..k).map(|_| None).collect::<Vec<_>>();
-        let n = self.plant.dof();
-        let has: Vec<bool> = self
-            .runs
-            .iter_mut()
-            .map(|r| Dynamics::model(&mut r.model).is_some())
-            .collect();
-        let mut work: Vec<Option<LanePass<'_>>> = self
-            .runs
-            .iter()
-            .zip(&has)
-            .map(|(r, &h)| {
-                h.then(|| r.rec.pass_begin().map(|st| (st, r.rec.pass_states())))
-                    .flatten()
-            })
-            .collect();
-        let longest = work.iter().flatten().map(|(_, s)| s.len()).max();
-        let Some(longest) = longest else {
-            return none(self.runs.len());
-        };
-        // a lane past its states is evaluated at its x1(0), a lane without
-        // a pass (or padding) at q = 0: valid states, results unused
-        let mut q = vec![[0.0; LANES]; n];
-        let mut lane_work = LaneWork::new(n);
-        for i in visiting_order(longest) {
-            for (l, w) in work.iter().enumerate() {
-                if let Some((_, s)) = w
-                    && let Some((x, _)) = s.get(i).or(s.first())
-                {
-                    for (dst, &x) in q.iter_mut().zip(x.iter()) {
-                        dst[l] = x;
-                    }
-                }
-            }
-            let Some(ms) = self.plant.mass_matrices(&q).filter(|ms| ms.len() == n * n) else {
-                return none(self.runs.len());
-            };
-            let mut at: [Option<(&mut PassState, &[f64], f64)>; LANES] =
-                std::array::from_fn(|_| None);
-            for (a, w) in at.iter_mut().zip(work.iter_mut()) {
-                if let Some((st, s)) = w
-                    && let Some(&(x, t)) = s.get(i)
-                {
-                    *a = Some((st, x, t));
-                }
-            }
-            visit_lanes(&mut at, i, ms, &mut lane_work);
-        }
-        let done: Vec<Option<(PassState, usize)>> = work
-            .into_iter()
-            .map(|w| w.map(|(st, s)| (st, s.len())))
-            .collect();
-        let period = self.period;
-        self.runs
-            .iter_mut()
-            .zip(done)
-            .map(|(run, d)| {
-                let (st, states) = d?;
-                let model = Dynamics::model(&mut run.model)?;
-                let stop = (run.stop_q.as_slice(), run.stop_k as f64 * period);
-                Some(run.rec.pass_end(&run.opts, st, states, model, stop))
             })
             .collect()
     }

@@ -7,13 +7,13 @@ use control::Controller;
 
 use super::Simulation;
 use super::options::LoopOptions;
-use super::record::Recorder;
+use super::record::{PassResult, Recorder};
 use crate::error::SimError;
 use crate::plant::{Plant, PlantModel};
 use crate::spectrum::{
     Mask, SpectrumRange, certify_lanes, factors_shifted_lanes, trace_abs_lanes, visiting_order,
 };
-use crate::stability::{Scan, VelocityGain, VelocityGainReport};
+use crate::stability::{Scan, VelocityGain};
 use nalgebra::DMatrix;
 use robot_model::lanes::{LANES, Lanes};
 
@@ -49,14 +49,6 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
         Ok(self)
     }
 }
-
-/// What a run's model pass gives ([`Recorder::model_pass`]): `(λ_min,
-/// λ_max)` of `M(q)` (kg·m²) for the bounds report, and `max_lambda_dt`,
-/// its gain report and why it is absent.
-pub(crate) type PassResult = (
-    Option<(f64, f64)>,
-    (Option<f64>, Option<VelocityGainReport>, Option<String>),
-);
 
 /// A run's model pass in progress: the two trackers fed one state at a
 /// time, in [`visiting_order`] over [`Recorder::pass_states`], by whoever

@@ -21,7 +21,7 @@ use crate::metrics::{
 };
 use crate::plant::PlantModel;
 use crate::sensing::Sensing;
-use crate::stability::VelocityGain;
+use crate::stability::{VelocityGain, VelocityGainReport};
 use crate::trace::{Row, Trace};
 
 /// One run's recorders (allocated once at setup; the per-sample methods
@@ -77,6 +77,14 @@ pub(crate) struct Accepted<'a> {
     pub(crate) last: bool,
 }
 
+/// What a run's model pass gives ([`Recorder::model_pass`]): `(λ_min,
+/// λ_max)` of `M(q)` (kg·m²) for the bounds report, and `max_lambda_dt`,
+/// its gain report and why it is absent.
+pub(crate) type PassResult = (
+    Option<(f64, f64)>,
+    (Option<f64>, Option<VelocityGainReport>, Option<String>),
+);
+
 /// Where and how a run ended, for [`Recorder::finish`].
 pub(crate) struct End<'a> {
     /// The controller's name (`metrics.controller`).
@@ -92,7 +100,7 @@ pub(crate) struct End<'a> {
     pub(crate) moving: Option<&'a MovingBarrier>,
     /// The model pass, when the caller ran it ([`Recorder::pass_begin`]);
     /// `None`: [`Recorder::finish`] runs it with `model`.
-    pub(crate) pass: Option<super::indicator::PassResult>,
+    pub(crate) pass: Option<PassResult>,
 }
 
 impl Recorder {
