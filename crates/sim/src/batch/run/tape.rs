@@ -19,7 +19,12 @@ pub(super) struct ReferenceTape {
 }
 
 impl ReferenceTape {
-    pub(super) fn new(reference: &SinusoidReference, n: usize, period: f64, periods: usize) -> Self {
+    pub(super) fn new(
+        reference: &SinusoidReference,
+        n: usize,
+        period: f64,
+        periods: usize,
+    ) -> Self {
         let mut rows = vec![0.0; 3 * n * (periods + 1)];
         for (k, row) in rows.chunks_exact_mut(3 * n).enumerate() {
             let (xd, rest) = row.split_at_mut(n);
