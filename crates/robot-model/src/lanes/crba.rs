@@ -12,9 +12,9 @@
 //! `Ic S = [m s_lin − h × s_ang; I s_ang + h × s_lin]` (the ABA's momentum `Y V`) needs no
 //! packed 6 × 6 product.
 
-use super::kernel::{placement, world_inertia};
+use super::kernel::{inertia_times, placement, world_inertia};
 use super::layout::{BodyWs, LaneModel, Lanes};
-use super::ops::{L, Ops, ang, cross, dot6, ld, lin};
+use super::ops::{L, Ops, dot6, join, ld};
 use crate::model::ROOT;
 
 /// The ten parameters of a rigid-body inertia in `BodyWs::ia`: mass at 0, first moment at
@@ -55,17 +55,8 @@ pub(super) fn crba_kernel<O: Ops>(
         let h: [L<O>; 3] = arr!(o, 3, |a| L(o, o.load(w.ia[H + a])));
         let io: [L<O>; 6] = arr!(o, 6, |k| L(o, o.load(w.ia[I + k])));
         // F = Ic S: lin = m s_lin − h × s_ang, ang = I s_ang + h × s_lin (as the ABA's Y V)
-        let (sl, sw) = (lin(&s), ang(&s));
-        let hw = cross(&h, &sw);
-        let hv = cross(&h, &sl);
-        let f = [
-            sl[0].mul_sub(m, hw[0]),
-            sl[1].mul_sub(m, hw[1]),
-            sl[2].mul_sub(m, hw[2]),
-            io[2].mul_add(sw[2], io[1].mul_add(sw[1], io[0].mul_add(sw[0], hv[0]))),
-            io[4].mul_add(sw[2], io[3].mul_add(sw[1], io[1].mul_add(sw[0], hv[1]))),
-            io[5].mul_add(sw[2], io[4].mul_add(sw[1], io[2].mul_add(sw[0], hv[2]))),
-        ];
+        let (fl, fa) = inertia_times(m, &h, &io, &s);
+        let f = join(fl, fa);
         out[i + n * i] = o.store(dot6(&s, &f).1);
         let mut j = model.bodies[i].parent;
         while j != ROOT {

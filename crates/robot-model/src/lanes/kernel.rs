@@ -124,13 +124,47 @@ pub(super) fn world_inertia<O: Ops>(
 #[inline(always)]
 pub(super) fn place_kernel<O: Ops>(o: O, model: &LaneModel, ws: &mut [BodyWs], q: &[Lanes]) {
     for (i, b) in model.bodies.iter().enumerate() {
-        placement(o, b, i, ws, q[i]);
-        let w = &ws[i];
-        let (_, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
-        let w = &mut ws[i];
-        w.hw = st(&h);
-        w.iw = st(&io);
+        place_body(o, b, i, ws, q[i]);
     }
+}
+
+/// Body `b`'s placement at `q` and its world first moment and rotational inertia into
+/// `ws[i]` (one body of [`place_kernel`]); returns the first moment `h'`.
+#[inline(always)]
+fn place_body<O: Ops>(o: O, b: &BodyLanes, i: usize, ws: &mut [BodyWs], q: Lanes) -> [L<O>; 3] {
+    placement(o, b, i, ws, q);
+    let w = &ws[i];
+    let (_, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
+    let w = &mut ws[i];
+    w.hw = st(&h);
+    w.iw = st(&io);
+    h
+}
+
+/// A rigid-body spatial inertia `(m, h, I)` (world frame, `I` as the six entries of
+/// [`SYM3`]) times a motion `x = [x_lin; x_ang]`: `[m x_lin − h × x_ang; I x_ang + h × x_lin]`
+/// (the momentum `Y V` of the ABA, `Ic S` of the CRBA).
+#[inline(always)]
+pub(super) fn inertia_times<O: Ops>(
+    m: L<O>,
+    h: &[L<O>; 3],
+    io: &[L<O>; 6],
+    x: &[L<O>; 6],
+) -> ([L<O>; 3], [L<O>; 3]) {
+    let (xl, xw) = (lin(x), ang(x));
+    let hw = cross(h, &xw);
+    let hv = cross(h, &xl);
+    let fl = [
+        xl[0].mul_sub(m, hw[0]),
+        xl[1].mul_sub(m, hw[1]),
+        xl[2].mul_sub(m, hw[2]),
+    ];
+    let fa = [
+        io[2].mul_add(xw[2], io[1].mul_add(xw[1], io[0].mul_add(xw[0], hv[0]))),
+        io[4].mul_add(xw[2], io[3].mul_add(xw[1], io[1].mul_add(xw[0], hv[1]))),
+        io[5].mul_add(xw[2], io[4].mul_add(xw[1], io[2].mul_add(xw[0], hv[2]))),
+    ];
+    (fl, fa)
 }
 
 /// The world-frame ABA of `aba_core_world` on four lanes, at `q` (`Some`), or at the
@@ -179,18 +213,7 @@ pub(super) fn aba_kernel<O: Ops>(
             None => (L(o, o.load(b.mass)), ld(o, &w.hw), ld(o, &w.iw)),
         };
         // momentum Y V: lin = m v − h × ω, ang = I ω + h × v
-        let hw = cross(&h, &vw);
-        let hv = cross(&h, &vl);
-        let fl = [
-            vl[0].mul_sub(m, hw[0]),
-            vl[1].mul_sub(m, hw[1]),
-            vl[2].mul_sub(m, hw[2]),
-        ];
-        let fa = [
-            io[2].mul_add(vw[2], io[1].mul_add(vw[1], io[0].mul_add(vw[0], hv[0]))),
-            io[4].mul_add(vw[2], io[3].mul_add(vw[1], io[1].mul_add(vw[0], hv[1]))),
-            io[5].mul_add(vw[2], io[4].mul_add(vw[1], io[2].mul_add(vw[0], hv[2]))),
-        ];
+        let (fl, fa) = inertia_times(m, &h, &io, &vi);
         // bias p = V ×* (Y V): lin = ω × f_lin, ang = ω × f_ang + v × f_lin
         let pl = cross(&vw, &fl);
         let pa = join(pl, cross_add(&vl, &fl, &cross(&vw, &fa)));
@@ -331,15 +354,7 @@ pub(super) fn gravity_kernel<O: Ops>(
                     p[2].mul_add(m, rh[2]),
                 ]
             }
-            GravityAt::Place(q) => {
-                placement(o, b, i, ws, q[i]);
-                let w = &ws[i];
-                let (_, h, io) = world_inertia(o, b, &ld(o, &w.orot), &ld(o, &w.otrans));
-                let w = &mut ws[i];
-                w.hw = st(&h);
-                w.iw = st(&io);
-                h
-            }
+            GravityAt::Place(q) => place_body(o, b, i, ws, q[i]),
             GravityAt::Placed => ld(o, &ws[i].hw),
         };
         let f = join([a0[0] * m, a0[1] * m, a0[2] * m], cross(&h, &a0));

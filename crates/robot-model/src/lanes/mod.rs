@@ -469,11 +469,12 @@ fn dispatch(backend: Backend, call: Call<'_>) {
     call.run(ops::Portable);
 }
 
+/// Panics naming the function `func` unless the slice `what` has the model's length `n`.
 #[track_caller]
-fn check_len(what: &str, x: &[Lanes], n: usize) {
+fn check_len(func: &str, what: &str, x: &[Lanes], n: usize) {
     assert!(
         x.len() == n,
-        "aba_lanes: {what} has length {}, the lane model has nv = {n}",
+        "{func}: {what} has length {}, the lane model has nv = {n}",
         x.len()
     );
 }
@@ -502,8 +503,8 @@ pub fn aba_lanes<'d>(
     tau: &[Lanes],
     fext: Option<(LinkId, &[Lanes; 3])>,
 ) -> &'d [Lanes] {
-    check_len("q", q, model.nv());
-    aba_at(model, data, Some(q), v, tau, fext)
+    check_len("aba_lanes", "q", q, model.nv());
+    aba_at("aba_lanes", model, data, Some(q), v, tau, fext)
 }
 
 /// [`aba_lanes`] at the configuration `q` the data is placed at ([`place_lanes`],
@@ -526,11 +527,12 @@ pub fn aba_placed<'d>(
         data.placed,
         "aba_placed: the lane data is not placed (call place_lanes first)"
     );
-    aba_at(model, data, None, v, tau, fext)
+    aba_at("aba_placed", model, data, None, v, tau, fext)
 }
 
 #[track_caller]
 fn aba_at<'d>(
+    func: &str,
     model: &LaneModel,
     data: &'d mut LaneData,
     q: Option<&[Lanes]>,
@@ -539,13 +541,13 @@ fn aba_at<'d>(
     fext: Option<(LinkId, &[Lanes; 3])>,
 ) -> &'d [Lanes] {
     let n = model.nv();
-    check_len("v", v, n);
-    check_len("tau", tau, n);
-    assert!(data.ws.len() == n, "aba_lanes: data of another model");
+    check_len(func, "v", v, n);
+    check_len(func, "tau", tau, n);
+    assert!(data.ws.len() == n, "{func}: data of another model");
     let fext = fext.map(|(link, f)| {
         assert!(
             link.0 < model.links.len(),
-            "aba_lanes: link #{} of a model with {} links",
+            "{func}: link #{} of a model with {} links",
             link.0,
             model.links.len()
         );
@@ -582,7 +584,7 @@ fn aba_at<'d>(
 #[track_caller]
 pub fn place_lanes(model: &LaneModel, data: &mut LaneData, q: &[Lanes]) {
     let n = model.nv();
-    check_len("q", q, n);
+    check_len("place_lanes", "q", q, n);
     assert!(data.ws.len() == n, "place_lanes: data of another model");
     let LaneData {
         ws,
@@ -605,7 +607,7 @@ pub fn place_lanes(model: &LaneModel, data: &mut LaneData, q: &[Lanes]) {
 /// If `q`'s length differs from the model's nv.
 #[track_caller]
 pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
-    check_len("q", q, model.nv());
+    check_len("gravity_lanes", "q", q, model.nv());
     data.placed = false;
     gravity_at(model, data, kernel::GravityAt::Q(q))
 }
@@ -639,7 +641,7 @@ pub fn place_gravity_lanes<'d>(
     data: &'d mut LaneData,
     q: &[Lanes],
 ) -> &'d [Lanes] {
-    check_len("q", q, model.nv());
+    check_len("place_gravity_lanes", "q", q, model.nv());
     gravity_at(model, data, kernel::GravityAt::Place(q));
     data.placed_q.copy_from_slice(q);
     data.placed = true;
@@ -686,11 +688,7 @@ fn gravity_at<'d>(
 #[track_caller]
 pub fn crba_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
     let n = model.nv();
-    assert!(
-        q.len() == n,
-        "crba_lanes: q has length {}, the lane model has nv = {n}",
-        q.len()
-    );
+    check_len("crba_lanes", "q", q, n);
     assert!(
         data.ws.len() == n && data.m.len() == n * n,
         "crba_lanes: data of another model"
