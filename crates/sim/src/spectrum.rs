@@ -33,11 +33,8 @@
 //! factorisation fails). Unit tests compare the pruned trackers with the
 //! exhaustive loop on trajectories of the 2-link arm and the Panda.
 
+use control::batch::{LANES, Lanes, Mask};
 use nalgebra::DMatrix;
-use robot_model::lanes::{LANES, Lanes};
-
-/// Which lanes an operation applies to.
-pub(crate) type Mask = [bool; LANES];
 
 /// The relative slack of every certificate (module doc).
 pub(crate) const SLACK: f64 = 1e-7;
@@ -91,7 +88,7 @@ pub(crate) fn factors(h: &mut DMatrix<f64>) -> bool {
 
 /// `Σ |M_ii|` (≥ `‖M‖₂` for a positive semidefinite `M`), the scale of the
 /// slack.
-fn trace_abs(m: &DMatrix<f64>) -> f64 {
+pub(crate) fn trace_abs(m: &DMatrix<f64>) -> f64 {
     (0..m.nrows()).map(|i| m[(i, i)].abs()).sum()
 }
 
@@ -287,7 +284,7 @@ impl SpectrumRange {
     /// triangle mirrored, else `(hi − s·tr M) I − M ≻ 0`.
     pub(crate) fn upper_holds(&mut self, m: &DMatrix<f64>) -> bool {
         let n = m.nrows();
-        let b = self.hi - SLACK * trace_abs(m);
+        let b = self.upper_bound_at(trace_abs(m));
         let gershgorin = (0..n)
             .map(|i| {
                 m[(i, i)]
@@ -741,7 +738,7 @@ mod tests {
             let gain = || diag_gain(n, k);
             let q = vec![0.0; n];
             let mut passes: Vec<PassState> = (0..LANES)
-                .map(|_| PassState::for_test(Some(Scan::new(gain())), SpectrumRange::new(), n))
+                .map(|_| PassState::new(Some(Scan::new(gain())), n))
                 .collect();
             let mut w = LaneWork::new(n);
             let longest = rows.iter().copied().max().unwrap();

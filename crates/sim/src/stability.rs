@@ -50,7 +50,7 @@ use crate::build::{
     CT_INTEGRAL, ComputedTorqueIntegralSpec, ModelBasedSpec, SLOTINE_LI, SlotineLiSpec,
 };
 use crate::model_based::ModelBasedKind;
-use crate::spectrum::{SpectrumRange, factors_shifted, gain_below};
+use crate::spectrum::{SpectrumRange, factors_shifted, gain_below, trace_abs};
 
 /// The threshold of `T·λ_max(M⁻¹K)` above which a sampled velocity
 /// feedback is unstable (module doc): 2.
@@ -323,6 +323,25 @@ pub(crate) struct Pass {
 }
 
 impl Pass {
+    /// The joint certificate's inputs for the state `q` (rad) whose `M` has
+    /// `tr = Σ |M_ii|`: the indicator's shifts `k_i/b` into `shifts` (n),
+    /// and the range's lower shift `lo + s·tr` and upper bound `hi − s·tr`
+    /// (the joint shift is `max(lo + s·tr, k_i/b)`); `None` when the joint
+    /// certificate does not apply (no scan, no extremes yet, a gain that is
+    /// not a constant non-negative diagonal, a non-finite `q`).
+    pub(crate) fn inputs(
+        range: &SpectrumRange,
+        scan: Option<&Scan>,
+        q: &[f64],
+        tr: f64,
+        shifts: &mut [f64],
+    ) -> Option<(f64, f64)> {
+        let a = range.lower_shift_at(tr)?;
+        scan?
+            .joint_shifts(q, shifts)
+            .then(|| (a, range.upper_bound_at(tr)))
+    }
+
     /// For `n` joints.
     pub(crate) fn new(n: usize) -> Self {
         Self {
@@ -342,8 +361,8 @@ impl Pass {
         t: f64,
         order: usize,
     ) {
-        if let (Some(sc), Some(a)) = (scan.as_deref(), range.lower_shift(m))
-            && sc.joint_shifts(q, &mut self.shifts)
+        if let Some((a, _)) =
+            Self::inputs(range, scan.as_deref(), q, trace_abs(m), &mut self.shifts)
         {
             self.shifts.iter_mut().for_each(|s| *s = s.max(a));
             if range.upper_holds(m) && factors_shifted(m, &self.shifts, &mut self.buf) {

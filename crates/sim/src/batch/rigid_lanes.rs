@@ -184,19 +184,19 @@ pub struct ForceTape {
 
 impl ForceTape {
     /// The tape of `force`'s deterministic part over `periods` controller
-    /// periods of `period` (s) from 0, at the RK4 step `dt` (s): the times
-    /// `k·T + s·dt` (+ `dt/2`, + `dt`) that [`LanePlant::advance`] steps,
-    /// `k < periods`, `s` below the steps per period.
+    /// periods of `period` (s) from 0, at the RK4 step `dt` (s): the
+    /// distinct stage times ([`stage_times`]) of every step
+    /// ([`substep_time`]) that [`LanePlant::advance`] takes from `k·T`,
+    /// `k < periods`.
     pub fn new(force: &Force, period: f64, periods: usize, dt: f64) -> Self {
         let steps = steps_per_period(period, dt);
-        let half = 0.5 * dt;
         let mut entries = Vec::with_capacity(periods * steps * 3);
         let axes = force.axes();
         for k in 0..periods {
             let t = k as f64 * period;
             for s in 0..steps {
-                let ts = t + s as f64 * dt;
-                for ti in [ts, ts + half, ts + dt] {
+                let [t0, mid, end] = stage_times(substep_time(t, s, dt), dt);
+                for ti in [t0, mid, end] {
                     entries.push((ti, std::array::from_fn(|a| axes[a].value(ti))));
                 }
             }
@@ -416,36 +416,32 @@ impl LaneRigidBodyPlant {
             let same = (0..LANES).all(|l| !self.has_force[l] || (on[l] && t[l] == t0));
             same.then(|| tape.find(self.tape_pos, t0)).flatten()
         });
-        let det = match (
-            taped,
-            self.det_cache.iter().flatten().find(|(tc, _)| *tc == t),
-        ) {
-            (Some((i, v)), _) => {
-                self.tape_pos = i + 1;
-                self.tape_hits += 1;
-                [[v[0]; LANES], [v[1]; LANES], [v[2]; LANES]]
-            }
-            (None, Some((_, det))) => *det,
-            (None, None) => {
-                let mut det = [[0.0; LANES]; 3];
-                for (l, force) in self.forces.iter().enumerate() {
-                    if self.has_force[l] {
-                        for (d, axis) in det.iter_mut().zip(force.axes()) {
-                            // a lane at another time than its source (a
-                            // vector environment's lanes restart apart)
-                            // evaluates its own
-                            d[l] = if src[l] == l || t[src[l]] != t[l] {
-                                axis.value(t[l])
-                            } else {
-                                d[src[l]]
-                            };
-                        }
+        // the tape first; the two-slot cache is searched only when it misses
+        let det = if let Some((i, v)) = taped {
+            self.tape_pos = i + 1;
+            self.tape_hits += 1;
+            [[v[0]; LANES], [v[1]; LANES], [v[2]; LANES]]
+        } else if let Some((_, det)) = self.det_cache.iter().flatten().find(|(tc, _)| *tc == t) {
+            *det
+        } else {
+            let mut det = [[0.0; LANES]; 3];
+            for (l, force) in self.forces.iter().enumerate() {
+                if self.has_force[l] {
+                    for (d, axis) in det.iter_mut().zip(force.axes()) {
+                        // a lane at another time than its source (a
+                        // vector environment's lanes restart apart)
+                        // evaluates its own
+                        d[l] = if src[l] == l || t[src[l]] != t[l] {
+                            axis.value(t[l])
+                        } else {
+                            d[src[l]]
+                        };
                     }
                 }
-                self.det_cache[self.det_next] = Some((t, det));
-                self.det_next ^= 1;
-                det
             }
+            self.det_cache[self.det_next] = Some((t, det));
+            self.det_next ^= 1;
+            det
         };
         let mut f = [[0.0; LANES]; 3];
         for (l, force) in self.forces.iter().enumerate() {
@@ -542,15 +538,16 @@ impl LaneRigidBodyPlant {
     /// arithmetic).
     fn rk4_step(&mut self, active: Mask, t: Lanes, h: f64, tau: &[Lanes]) {
         let half = 0.5 * h;
-        let at = |d: f64| t.map(|t| t + d);
+        let times = t.map(|t| stage_times(t, h));
+        let at = |i: usize| -> Lanes { std::array::from_fn(|l| times[l][i]) };
         let placed = self.placed_at_y(active);
-        self.derivative(t, false, 0, tau, placed);
+        self.derivative(at(0), false, 0, tau, placed);
         self.stage_state(0, half);
-        self.derivative(at(half), true, 1, tau, false);
+        self.derivative(at(1), true, 1, tau, false);
         self.stage_state(1, half);
-        self.derivative(at(half), true, 2, tau, false);
+        self.derivative(at(1), true, 2, tau, false);
         self.stage_state(2, h);
-        self.derivative(at(h), true, 3, tau, false);
+        self.derivative(at(2), true, 3, tau, false);
         let sixth = h / 6.0;
         let [k1, k2, k3, k4] = &self.k;
         for (i, y) in self.y.iter_mut().enumerate() {
@@ -565,6 +562,19 @@ impl LaneRigidBodyPlant {
             }
         }
     }
+}
+
+/// The start of RK4 step `s` of a period that starts at `t` (s), at the step `dt` (s).
+#[inline]
+fn substep_time(t: f64, s: usize, dt: f64) -> f64 {
+    t + s as f64 * dt
+}
+
+/// The distinct stage times of an RK4 step of `h` (s) from `t` (s): `t`, `t + h/2` (the
+/// second and third stages) and `t + h`.
+#[inline]
+fn stage_times(t: f64, h: f64) -> [f64; 3] {
+    [t, t + 0.5 * h, t + h]
 }
 
 /// Per lane with a force, the first lane (≤ it) with a force of the same deterministic
@@ -638,7 +648,7 @@ impl LanePlant for LaneRigidBodyPlant {
         }
         let steps = steps_per_period(period, self.dt);
         for s in 0..steps {
-            let ts = t.map(|t| t + s as f64 * self.dt);
+            let ts = t.map(|t| substep_time(t, s, self.dt));
             self.rk4_step(active, ts, self.dt, tau);
         }
     }

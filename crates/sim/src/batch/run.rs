@@ -599,8 +599,13 @@ impl Group {
             let last = k == run.opts.periods;
             // the recorder reads α, α̇ and the weight norms only in a trace
             // row (Recorder::accepted), τ₁ and τ₂ never
-            let row = k.is_multiple_of(run.opts.trace_decimation) || last;
-            run.scatter(l, &self.tau, &self.gravity, diag, row);
+            run.scatter(
+                l,
+                &self.tau,
+                &self.gravity,
+                diag,
+                run.opts.trace_row(k, last),
+            );
             let sample = Accepted {
                 k,
                 t,

@@ -11,11 +11,11 @@ use super::record::{PassResult, Recorder};
 use crate::error::SimError;
 use crate::plant::{Plant, PlantModel};
 use crate::spectrum::{
-    Mask, SpectrumRange, certify_lanes, factors_shifted_lanes, trace_abs_lanes, visiting_order,
+    SpectrumRange, certify_lanes, factors_shifted_lanes, trace_abs_lanes, visiting_order,
 };
-use crate::stability::{Scan, VelocityGain};
+use crate::stability::{Pass, Scan, VelocityGain};
+use control::batch::{LANES, Lanes, Mask};
 use nalgebra::DMatrix;
-use robot_model::lanes::{LANES, Lanes};
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
     /// The loop with the velocity-feedback gain `K` of its law, for
@@ -58,10 +58,27 @@ impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
 pub(crate) struct PassState {
     scan: Option<Scan>,
     range: SpectrumRange,
-    pass: crate::stability::Pass,
+    pass: Pass,
 }
 
 impl PassState {
+    /// Empty trackers for `n` joints: the range, and the indicator's scan
+    /// when the law has a velocity gain (`scan`).
+    pub(crate) fn new(scan: Option<Scan>, n: usize) -> Self {
+        Self {
+            scan,
+            range: SpectrumRange::new(),
+            pass: Pass::new(n),
+        }
+    }
+
+    /// The trackers' results: `(λ_min, λ_max)` and the scan's best
+    /// `(λ_max(M⁻¹K), t)`.
+    #[cfg(test)]
+    pub(crate) fn results(&self) -> ((f64, f64), Option<(f64, f64)>) {
+        (self.range.range(), self.scan.as_ref().and_then(|s| s.best))
+    }
+
     /// The state `q` (rad) at `t` (s), position `order` in the run's
     /// states, with mass matrix `m` (n × n, symmetric; only the lower
     /// triangle and the diagonal are read by the certificates, the whole of
@@ -71,22 +88,12 @@ impl PassState {
             .visit(&mut self.range, self.scan.as_mut(), m, q, t, order);
     }
 
-    /// The joint certificate's inputs ([`crate::stability::Pass`]) for the
-    /// state `q` (rad) whose `M` has `tr = Σ |M_ii|`: the indicator's
-    /// shifts `k_i/b` into `shifts` (n), the range's `lo + s·tr` and the
-    /// bound `hi − s·tr` that `λ_max(M)` must stay below (the joint shift
-    /// is `max(lo + s·tr, k_i/b)`), or `None` when the
-    /// joint certificate does not apply (no extremes yet, a gain that is
-    /// not a constant non-negative diagonal, a non-finite `q`). A state
-    /// that passes both ([`crate::spectrum::certify_lanes`]) is
+    /// The joint certificate's inputs for the state `q` (rad) whose `M` has
+    /// `tr = Σ |M_ii|` ([`Pass::inputs`]). A state that passes the
+    /// certificate ([`crate::spectrum::certify_lanes`]) is
     /// [`skipped`](Self::skipped), as [`visit`](Self::visit) would skip it.
     pub(crate) fn certificate(&self, q: &[f64], tr: f64, shifts: &mut [f64]) -> Option<(f64, f64)> {
-        let sc = self.scan.as_ref()?;
-        let a = self.range.lower_shift_at(tr)?;
-        if !sc.joint_shifts(q, shifts) {
-            return None;
-        }
-        Some((a, self.range.upper_bound_at(tr)))
+        Pass::inputs(&self.range, self.scan.as_ref(), q, tr, shifts)
     }
 
     /// A state certified by the caller through
@@ -108,25 +115,6 @@ impl PassState {
     /// range alone.
     pub(crate) fn visit_range(&mut self, m: &DMatrix<f64>) {
         self.range.visit(m);
-    }
-}
-
-impl PassState {
-    /// Trackers for a test: `scan` (the indicator's, if any) and `range`.
-    #[cfg(test)]
-    pub(crate) fn for_test(scan: Option<Scan>, range: SpectrumRange, n: usize) -> Self {
-        Self {
-            scan,
-            range,
-            pass: crate::stability::Pass::new(n),
-        }
-    }
-
-    /// The trackers' results: `(λ_min, λ_max)` and the scan's best
-    /// `(λ_max(M⁻¹K), t)`.
-    #[cfg(test)]
-    pub(crate) fn results(&self) -> ((f64, f64), Option<(f64, f64)>) {
-        (self.range.range(), self.scan.as_ref().and_then(|s| s.best))
     }
 }
 
@@ -160,11 +148,13 @@ impl LaneWork {
 /// One state of up to four model passes at once: lane `l`'s pass, when
 /// `at[l]` holds it, visits its state `q` (rad) at `t` (s), position
 /// `order` in its run, whose `M(q)` is lane `l` of `ms` (n × n
-/// column-major per lane, symmetric). The joint certificate runs over the
-/// lanes ([`certify_lanes`]); a lane it does not certify visits its state
-/// alone ([`PassState::visit`], which certifies it by a tracker's own test
-/// or solves it). Each pass ends as [`PassState::visit`] alone would leave
-/// it, bit for bit.
+/// column-major per lane, symmetric; `ms` has n² lanes). The joint
+/// certificate runs over the lanes ([`certify_lanes`]); where it fails but
+/// the upper side holds, each tracker's own lower side is tried over the
+/// lanes; a tracker still uncertified visits the state alone (and solves
+/// it, or certifies it by its own test). Every certificate is sound on its
+/// own, so each pass ends as [`PassState::visit`] alone would leave it,
+/// bit for bit.
 pub(crate) fn visit_lanes(
     at: &mut [Option<(&mut PassState, &[f64], f64)>; LANES],
     order: usize,
@@ -172,9 +162,7 @@ pub(crate) fn visit_lanes(
     w: &mut LaneWork,
 ) {
     let n = w.n;
-    if ms.len() != n * n {
-        return;
-    }
+    debug_assert_eq!(ms.len(), n * n, "visit_lanes: n² lanes of M");
     let tr = trace_abs_lanes(ms, n);
     let mut on = [false; LANES];
     let (mut lower, mut upper) = ([0.0; LANES], [0.0; LANES]);
@@ -245,14 +233,13 @@ impl Recorder {
     /// The empty trackers of the model pass, or `None` when the
     /// model-dependent analysis did not run.
     pub(crate) fn pass_begin(&self) -> Option<PassState> {
-        self.analysis.is_on().then(|| PassState {
-            scan: self
+        self.analysis.is_on().then(|| {
+            let scan = self
                 .velocity_gain
                 .as_ref()
                 .ok()
-                .map(|g| Scan::new(g.clone())),
-            range: SpectrumRange::new(),
-            pass: crate::stability::Pass::new(self.x1_0.len()),
+                .map(|g| Scan::new(g.clone()));
+            PassState::new(scan, self.x1_0.len())
         })
     }
 

@@ -90,3 +90,12 @@ pub struct LoopOptions {
     /// carries no `p` and no lower bounds of the theorem's sets.
     pub bound_gains: Option<BoundGains>,
 }
+
+impl LoopOptions {
+    /// Whether controller sample `k` is a trace row: every
+    /// [`trace_decimation`](Self::trace_decimation)-th sample, and the run's
+    /// `last`.
+    pub(crate) fn trace_row(&self, k: usize, last: bool) -> bool {
+        k.is_multiple_of(self.trace_decimation) || last
+    }
+}

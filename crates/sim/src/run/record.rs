@@ -225,7 +225,7 @@ impl Recorder {
                 None => self.analysis.lost_model(),
             }
         }
-        if k.is_multiple_of(o.trace_decimation) || s.last {
+        if o.trace_row(k, s.last) {
             self.trace.push(Row {
                 t,
                 signals: [
