@@ -11,7 +11,7 @@ use neurobarrier_robot_model::lanes::{
     Lanes, aba_placed, gravity_placed, place_gravity_lanes, place_lanes,
 };
 use neurobarrier_robot_model::{
-    Backend, LaneData, LaneModel, LoadOptions, Model, aba_lanes, crba_lanes, gravity_lanes,
+    Backend, LaneData, LaneModel, aba_lanes, crba_lanes, gravity_lanes,
 };
 
 #[global_allocator]
@@ -27,11 +27,7 @@ fn the_counter_sees_allocations() {
 
 #[test]
 fn lane_kernels_allocate_nothing_after_lane_data_new() {
-    let panda = Model::from_urdf_file(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/panda/panda.urdf"),
-        &LoadOptions::default(),
-    )
-    .unwrap();
+    let panda = common::panda();
     let two = common::two_link();
     for model in [panda, two] {
         let n = model.nv();
@@ -70,11 +66,7 @@ fn lane_kernels_allocate_nothing_after_lane_data_new() {
 
 #[test]
 fn the_lane_mass_matrix_allocates_nothing_after_lane_data_new() {
-    let panda = Model::from_urdf_file(
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../models/panda/panda.urdf"),
-        &LoadOptions::default(),
-    )
-    .unwrap();
+    let panda = common::panda();
     // the branching tree too: its joints on different branches are never written
     for model in [panda, common::two_link(), common::tree()] {
         let n = model.nv();

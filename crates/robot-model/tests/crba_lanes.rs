@@ -8,82 +8,32 @@
 
 mod common;
 
-use common::{random_vec, rng, urdf_path};
+use common::{bits, lane, lane_model, pack, random_vec, rng};
 use nalgebra::DMatrix;
 use neurobarrier_robot_model::lanes::{LANES, Lanes};
 use neurobarrier_robot_model::{
-    Backend, Data, LaneData, LaneModel, LoadOptions, Model, Payload, crba, crba_lanes,
-    kinetic_energy,
+    Backend, Data, LaneData, LaneModel, LoadOptions, Model, crba, crba_lanes, kinetic_energy,
 };
-use rand::Rng;
-use rand_chacha::ChaCha8Rng;
-use std::path::PathBuf;
+use std::path::Path;
 
 /// Relative tolerance of a lane's entry against the single-run CRBA, scaled by
 /// `1 + max |M_ij|`: the two evaluate the same sums in different frames (world against body
 /// frames) and operation orders, so they differ by rounding only.
 const TOL: f64 = 1e-12;
 
-fn arm(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
-}
-
-/// The robots of tests/lanes.rs, as paths.
-fn robots() -> Vec<(&'static str, PathBuf, LoadOptions)> {
-    vec![
-        (
-            "xia2019-2link",
-            arm("xia2019-2link/xia2019-2link.urdf"),
-            LoadOptions::default(),
-        ),
-        ("panda", arm("panda/panda.urdf"), LoadOptions::default()),
-        ("ur5", arm("ur5/ur5.urdf"), LoadOptions::default()),
-        (
-            "tree",
-            urdf_path("tree.urdf"),
-            LoadOptions::default().lock("finger_right_joint", 0.02),
-        ),
-    ]
-}
-
-/// Four models of one URDF: lane 0 as loaded, lanes 1–3 with a random point mass (0–3 kg,
-/// within 0.2 m of the link origin) on every link, so every body's mass, centre of mass
-/// and rotational inertia differ per lane (as tests/lanes.rs builds them).
-fn lane_models(path: &PathBuf, opts: &LoadOptions, r: &mut ChaCha8Rng) -> [Model; LANES] {
-    let base = Model::from_urdf_file(path, opts).unwrap();
-    let names: Vec<String> = base.link_names().map(str::to_owned).collect();
-    std::array::from_fn(|l| {
-        if l == 0 {
-            return base.clone();
-        }
-        let mut o = opts.clone();
-        for name in &names {
-            o = o.payload(Payload {
-                link: name.clone(),
-                mass: r.random_range(0.0..3.0),
-                com: std::array::from_fn(|_| r.random_range(-0.2..0.2)),
-            });
-        }
-        Model::from_urdf_file(path, &o).unwrap()
-    })
-}
-
-/// Per joint, per lane, from per-lane vectors.
-fn pack(per_lane: &[Vec<f64>; LANES]) -> Vec<Lanes> {
-    (0..per_lane[0].len())
-        .map(|i| std::array::from_fn(|l| per_lane[l][i]))
-        .collect()
-}
-
-fn lane(x: &[Lanes], l: usize) -> Vec<f64> {
-    x.iter().map(|v| v[l]).collect()
-}
-
 /// Lane `l` of a column-major nv × nv lane matrix.
 fn lane_matrix(m: &[Lanes], n: usize, l: usize) -> DMatrix<f64> {
     DMatrix::from_fn(n, n, |i, j| m[i + n * j][l])
+}
+
+/// `crba_lanes` of a case: nv and the lane matrices.
+fn masses(c: &Case) -> (usize, Vec<Lanes>) {
+    let lm = lane_model(&c.models);
+    let mut ld = LaneData::new(&lm);
+    let got = crba_lanes(&lm, &mut ld, &c.q).to_vec();
+    // the result is also the data's mass matrix
+    assert_eq!(ld.mass_matrix(), &got[..]);
+    (lm.nv(), got)
 }
 
 struct Case {
@@ -92,9 +42,9 @@ struct Case {
     v: Vec<Lanes>,
 }
 
-fn case(path: &PathBuf, opts: &LoadOptions, seed: u64) -> Case {
+fn case(path: &Path, opts: &LoadOptions, seed: u64) -> Case {
     let mut r = rng(seed);
-    let models = lane_models(path, opts, &mut r);
+    let models = common::lane_models(path, opts, &mut r);
     let n = models[0].nv();
     let q = pack(&std::array::from_fn(|_| random_vec(&mut r, n, 1.5)));
     let v = pack(&std::array::from_fn(|_| random_vec(&mut r, n, 2.0)));
@@ -103,16 +53,12 @@ fn case(path: &PathBuf, opts: &LoadOptions, seed: u64) -> Case {
 
 #[test]
 fn each_lane_equals_the_single_run_crba_on_its_model() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         let mut worst = 0.0f64;
         for seed in 0..8 {
             let c = case(&path, &opts, seed);
-            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
-            let mut ld = LaneData::new(&lm);
-            let n = lm.nv();
-            let got = crba_lanes(&lm, &mut ld, &c.q).to_vec();
+            let (n, got) = masses(&c);
             assert_eq!(got.len(), n * n);
-            assert_eq!(ld.mass_matrix(), &got[..]);
             for (l, m) in c.models.iter().enumerate() {
                 let mut d = Data::new(m);
                 let want = crba(m, &mut d, &lane(&c.q, l)).clone();
@@ -144,13 +90,10 @@ fn each_lane_equals_the_single_run_crba_on_its_model() {
 #[test]
 fn the_lane_mass_matrix_is_exactly_symmetric_with_exact_zeros_across_branches() {
     let mut branch_pairs = 0;
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         for seed in 50..54 {
             let c = case(&path, &opts, seed);
-            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
-            let mut ld = LaneData::new(&lm);
-            let n = lm.nv();
-            let got = crba_lanes(&lm, &mut ld, &c.q).to_vec();
+            let (n, got) = masses(&c);
             for i in 0..n {
                 for j in 0..n {
                     let (a, b) = (got[i + n * j], got[j + n * i]);
@@ -174,13 +117,10 @@ fn the_lane_mass_matrix_is_exactly_symmetric_with_exact_zeros_across_branches() 
 
 #[test]
 fn every_lane_mass_matrix_is_positive_definite() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         for seed in 60..64 {
             let c = case(&path, &opts, seed);
-            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
-            let mut ld = LaneData::new(&lm);
-            let n = lm.nv();
-            let got = crba_lanes(&lm, &mut ld, &c.q).to_vec();
+            let (n, got) = masses(&c);
             for l in 0..LANES {
                 let m = lane_matrix(&got, n, l);
                 let eig = m.clone().symmetric_eigen();
@@ -196,13 +136,10 @@ fn every_lane_mass_matrix_is_positive_definite() {
 
 #[test]
 fn half_qdot_m_qdot_is_the_kinetic_energy_of_each_lane() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         for seed in 70..76 {
             let c = case(&path, &opts, seed);
-            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
-            let mut ld = LaneData::new(&lm);
-            let n = lm.nv();
-            let got = crba_lanes(&lm, &mut ld, &c.q).to_vec();
+            let (n, got) = masses(&c);
             for (l, m) in c.models.iter().enumerate() {
                 let mut d = Data::new(m);
                 let (q, v) = (lane(&c.q, l), lane(&c.v, l));
@@ -228,14 +165,12 @@ fn half_qdot_m_qdot_is_the_kinetic_energy_of_each_lane() {
 
 #[test]
 fn portable_and_simd_kernels_give_the_same_mass_matrix_bits() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         for seed in [31, 32] {
             let c = case(&path, &opts, seed);
-            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+            let lm = lane_model(&c.models);
             let mut auto = LaneData::new(&lm);
             let mut port = LaneData::with_backend(&lm, Backend::Portable);
-            let bits =
-                |x: &[Lanes]| -> Vec<[u64; 4]> { x.iter().map(|v| v.map(f64::to_bits)).collect() };
             let a = bits(crba_lanes(&lm, &mut auto, &c.q));
             let p = bits(crba_lanes(&lm, &mut port, &c.q));
             assert_eq!(a, p, "{name} seed {seed}");
@@ -247,9 +182,9 @@ fn portable_and_simd_kernels_give_the_same_mass_matrix_bits() {
 fn lanes_never_mix_and_repeated_calls_agree() {
     // a NaN configuration in lane 2 leaves the other lanes' bits unchanged, and a call after
     // it gives the clean result again (no state carried between calls)
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         let c = case(&path, &opts, 41);
-        let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+        let lm = lane_model(&c.models);
         let mut ld = LaneData::new(&lm);
         let clean = crba_lanes(&lm, &mut ld, &c.q).to_vec();
         let mut q = c.q.clone();
@@ -262,8 +197,6 @@ fn lanes_never_mix_and_repeated_calls_agree() {
         }
         assert!(lane(&dirty, 2).iter().any(|x| x.is_nan()));
         let again = crba_lanes(&lm, &mut ld, &c.q).to_vec();
-        let bits =
-            |x: &[Lanes]| -> Vec<[u64; 4]> { x.iter().map(|v| v.map(f64::to_bits)).collect() };
         assert_eq!(bits(&again), bits(&clean), "{name}: a second call differs");
     }
 }
@@ -271,7 +204,7 @@ fn lanes_never_mix_and_repeated_calls_agree() {
 #[test]
 fn a_configuration_of_the_wrong_length_panics_naming_it() {
     let m = Model::from_urdf_file(
-        arm("xia2019-2link/xia2019-2link.urdf"),
+        common::model_urdf("xia2019-2link/xia2019-2link.urdf"),
         &LoadOptions::default(),
     )
     .unwrap();

@@ -9,80 +9,22 @@
 
 mod common;
 
-use common::{random_vec, rng, urdf_path};
+use common::{bits, lane, lane_model, pack, random_vec, rng};
 use nalgebra::Vector6;
 use neurobarrier_robot_model::lanes::{
     LANES, Lanes, aba_placed, gravity_placed, place_gravity_lanes, place_lanes,
 };
 use neurobarrier_robot_model::{
-    Backend, Data, LaneData, LaneModel, LaneModelError, LoadOptions, Model, Payload, aba_lanes,
+    Backend, Data, LaneData, LaneModel, LaneModelError, LoadOptions, Model, aba_lanes,
     forward_dynamics, forward_dynamics_with_forces, generalized_gravity, gravity_lanes, rnea,
 };
 use rand::Rng;
-use rand_chacha::ChaCha8Rng;
-use std::path::PathBuf;
+use std::path::Path;
 
 /// Relative tolerance of a lane against the single-run result: the two evaluate the same
 /// world-frame ABA in another operation order, so they differ by rounding, amplified by the
 /// conditioning of M(q) (measured: at most 1e-13 on these robots).
 const TOL: f64 = 1e-12;
-
-fn arm(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../models")
-        .join(rel)
-}
-
-/// The robots of the comparison, as paths.
-fn robots() -> Vec<(&'static str, PathBuf, LoadOptions)> {
-    vec![
-        (
-            "xia2019-2link",
-            arm("xia2019-2link/xia2019-2link.urdf"),
-            LoadOptions::default(),
-        ),
-        ("panda", arm("panda/panda.urdf"), LoadOptions::default()),
-        ("ur5", arm("ur5/ur5.urdf"), LoadOptions::default()),
-        (
-            "tree",
-            urdf_path("tree.urdf"),
-            LoadOptions::default().lock("finger_right_joint", 0.02),
-        ),
-    ]
-}
-
-/// Four models of one URDF: lane 0 as loaded, lanes 1–3 with a random point mass (0–3 kg,
-/// within 0.2 m of the link origin) on every link, so every body's mass, centre of mass
-/// and rotational inertia differ per lane.
-fn lane_models(path: &PathBuf, opts: &LoadOptions, r: &mut ChaCha8Rng) -> [Model; LANES] {
-    let base = Model::from_urdf_file(path, opts).unwrap();
-    let names: Vec<String> = base.link_names().map(str::to_owned).collect();
-    std::array::from_fn(|l| {
-        if l == 0 {
-            return base.clone();
-        }
-        let mut o = opts.clone();
-        for name in &names {
-            o = o.payload(Payload {
-                link: name.clone(),
-                mass: r.random_range(0.0..3.0),
-                com: std::array::from_fn(|_| r.random_range(-0.2..0.2)),
-            });
-        }
-        Model::from_urdf_file(path, &o).unwrap()
-    })
-}
-
-/// Per joint, per lane, from per-lane vectors.
-fn pack(per_lane: &[Vec<f64>; LANES]) -> Vec<Lanes> {
-    (0..per_lane[0].len())
-        .map(|i| std::array::from_fn(|l| per_lane[l][i]))
-        .collect()
-}
-
-fn lane(x: &[Lanes], l: usize) -> Vec<f64> {
-    x.iter().map(|v| v[l]).collect()
-}
 
 fn inf(x: &[f64]) -> f64 {
     x.iter().fold(0.0, |m, v| f64::max(m, v.abs()))
@@ -105,9 +47,9 @@ struct Case {
     link: neurobarrier_robot_model::LinkId,
 }
 
-fn case(path: &PathBuf, opts: &LoadOptions, seed: u64) -> Case {
+fn case(path: &Path, opts: &LoadOptions, seed: u64) -> Case {
     let mut r = rng(seed);
-    let models = lane_models(path, opts, &mut r);
+    let models = common::lane_models(path, opts, &mut r);
     let n = models[0].nv();
     let q = pack(&std::array::from_fn(|_| random_vec(&mut r, n, 1.5)));
     let v = pack(&std::array::from_fn(|_| random_vec(&mut r, n, 2.0)));
@@ -127,7 +69,7 @@ fn case(path: &PathBuf, opts: &LoadOptions, seed: u64) -> Case {
 
 #[test]
 fn each_lane_equals_the_single_run_forward_dynamics_on_its_model() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         let mut worst = 0.0f64;
         for seed in 0..8 {
             let c = case(&path, &opts, seed);
@@ -164,10 +106,10 @@ fn each_lane_equals_the_single_run_forward_dynamics_on_its_model() {
 
 #[test]
 fn rnea_of_the_lane_accelerations_gives_back_the_torques() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         for seed in 10..14 {
             let c = case(&path, &opts, seed);
-            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+            let lm = lane_model(&c.models);
             let mut ld = LaneData::new(&lm);
             let qdd = aba_lanes(&lm, &mut ld, &c.q, &c.v, &c.tau, None).to_vec();
             for (l, m) in c.models.iter().enumerate() {
@@ -186,9 +128,9 @@ fn rnea_of_the_lane_accelerations_gives_back_the_torques() {
 
 #[test]
 fn gravity_lanes_equals_generalized_gravity() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         let c = case(&path, &opts, 21);
-        let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+        let lm = lane_model(&c.models);
         let mut ld = LaneData::new(&lm);
         let g = gravity_lanes(&lm, &mut ld, &c.q).to_vec();
         for (l, m) in c.models.iter().enumerate() {
@@ -205,14 +147,12 @@ fn gravity_lanes_equals_generalized_gravity() {
 
 #[test]
 fn portable_and_simd_kernels_give_the_same_bits() {
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         let c = case(&path, &opts, 31);
-        let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+        let lm = lane_model(&c.models);
         let mut auto = LaneData::new(&lm);
         let mut port = LaneData::with_backend(&lm, Backend::Portable);
         assert_eq!(port.backend(), Backend::Portable);
-        let bits =
-            |x: &[Lanes]| -> Vec<[u64; 4]> { x.iter().map(|v| v.map(f64::to_bits)).collect() };
         let a = bits(aba_lanes(
             &lm,
             &mut auto,
@@ -236,19 +176,15 @@ fn portable_and_simd_kernels_give_the_same_bits() {
     }
 }
 
-fn bits(x: &[Lanes]) -> Vec<[u64; LANES]> {
-    x.iter().map(|v| v.map(f64::to_bits)).collect()
-}
-
 #[test]
 fn the_placed_path_gives_the_unshared_bits() {
     // per robot and backend, random states, torques and forces on per-lane payloads: G and
     // q̈ from one placement equal gravity_lanes' and aba_lanes' bit for bit, in either
     // order and repeatedly (the placement survives both placed kernels)
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         for seed in 50..54 {
             let c = case(&path, &opts, seed);
-            let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+            let lm = lane_model(&c.models);
             let n = lm.nv();
             for backend in [Backend::Auto, Backend::Portable] {
                 let mut plain = LaneData::with_backend(&lm, backend);
@@ -324,9 +260,9 @@ fn the_placed_path_gives_the_unshared_bits() {
 
 #[test]
 fn aba_placed_refuses_unplaced_data() {
-    let (_, path, opts) = robots().swap_remove(0);
+    let (_, path, opts) = common::lane_robots().swap_remove(0);
     let c = case(&path, &opts, 60);
-    let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+    let lm = lane_model(&c.models);
     let mut d = LaneData::new(&lm);
     aba_lanes(&lm, &mut d, &c.q, &c.v, &c.tau, None);
     let err = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
@@ -344,9 +280,9 @@ fn aba_placed_refuses_unplaced_data() {
 #[test]
 fn lanes_never_mix() {
     // a NaN state in lane 2 leaves the other lanes' bits unchanged
-    for (name, path, opts) in robots() {
+    for (name, path, opts) in common::lane_robots() {
         let c = case(&path, &opts, 41);
-        let lm = LaneModel::new(std::array::from_fn(|l| &c.models[l])).unwrap();
+        let lm = lane_model(&c.models);
         let mut ld = LaneData::new(&lm);
         let clean = aba_lanes(&lm, &mut ld, &c.q, &c.v, &c.tau, Some((c.link, &c.f))).to_vec();
         let mut q = c.q.clone();
@@ -399,7 +335,7 @@ fn models_of_another_structure_are_refused_with_what_differs() {
     let tree = three_joints(true, false);
     let slider = three_joints(false, true);
     let two = Model::from_urdf_file(
-        arm("xia2019-2link/xia2019-2link.urdf"),
+        common::model_urdf("xia2019-2link/xia2019-2link.urdf"),
         &LoadOptions::default(),
     )
     .unwrap();

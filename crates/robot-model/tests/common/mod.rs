@@ -2,7 +2,8 @@
 //! and what the Pinocchio golden tests share (the workspace root, the URDF checksum).
 #![allow(dead_code)]
 
-use neurobarrier_robot_model::{LoadOptions, Model};
+use neurobarrier_robot_model::lanes::{LANES, Lanes};
+use neurobarrier_robot_model::{LaneModel, LoadOptions, Model, Payload};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::path::{Path, PathBuf};
@@ -112,4 +113,82 @@ pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
         .zip(b)
         .map(|(x, y)| (x - y).abs())
         .fold(0.0, f64::max)
+}
+
+/// `models/<rel>` of the workspace (the shipped robots).
+pub fn model_urdf(rel: &str) -> PathBuf {
+    workspace_root().join("models").join(rel)
+}
+
+/// The shipped Panda.
+pub fn panda() -> Model {
+    Model::from_urdf_file(model_urdf("panda/panda.urdf"), &LoadOptions::default()).unwrap()
+}
+
+/// The robots of the lane tests (`tests/lanes.rs`, `tests/crba_lanes.rs`), as paths: the
+/// paper's 2-link arm, the Panda, the UR5 and the in-crate branching tree (a prismatic
+/// finger locked).
+pub fn lane_robots() -> Vec<(&'static str, PathBuf, LoadOptions)> {
+    vec![
+        (
+            "xia2019-2link",
+            model_urdf("xia2019-2link/xia2019-2link.urdf"),
+            LoadOptions::default(),
+        ),
+        (
+            "panda",
+            model_urdf("panda/panda.urdf"),
+            LoadOptions::default(),
+        ),
+        ("ur5", model_urdf("ur5/ur5.urdf"), LoadOptions::default()),
+        (
+            "tree",
+            urdf_path("tree.urdf"),
+            LoadOptions::default().lock("finger_right_joint", 0.02),
+        ),
+    ]
+}
+
+/// Four models of one URDF: lane 0 as loaded, lanes 1–3 with a random point mass (0–3 kg,
+/// within 0.2 m of the link origin) on every link, so every body's mass, centre of mass
+/// and rotational inertia differ per lane.
+pub fn lane_models(path: &Path, opts: &LoadOptions, r: &mut ChaCha8Rng) -> [Model; LANES] {
+    let base = Model::from_urdf_file(path, opts).unwrap();
+    let names: Vec<String> = base.link_names().map(str::to_owned).collect();
+    std::array::from_fn(|l| {
+        if l == 0 {
+            return base.clone();
+        }
+        let mut o = opts.clone();
+        for name in &names {
+            o = o.payload(Payload {
+                link: name.clone(),
+                mass: r.random_range(0.0..3.0),
+                com: std::array::from_fn(|_| r.random_range(-0.2..0.2)),
+            });
+        }
+        Model::from_urdf_file(path, &o).unwrap()
+    })
+}
+
+/// The packed lane model of four models.
+pub fn lane_model(models: &[Model; LANES]) -> LaneModel {
+    LaneModel::new(std::array::from_fn(|l| &models[l])).unwrap()
+}
+
+/// Per joint, per lane, from per-lane vectors.
+pub fn pack(per_lane: &[Vec<f64>; LANES]) -> Vec<Lanes> {
+    (0..per_lane[0].len())
+        .map(|i| std::array::from_fn(|l| per_lane[l][i]))
+        .collect()
+}
+
+/// Lane `l` of per-joint lane values.
+pub fn lane(x: &[Lanes], l: usize) -> Vec<f64> {
+    x.iter().map(|v| v[l]).collect()
+}
+
+/// The bits of every lane value.
+pub fn bits(x: &[Lanes]) -> Vec<[u64; LANES]> {
+    x.iter().map(|v| v.map(f64::to_bits)).collect()
 }
