@@ -117,6 +117,13 @@ impl Analysis {
         self.status == Status::On
     }
 
+    /// Whether [`sample`](Self::sample) takes an approximation sample at `k`
+    /// (the analysis is on, the samples were asked for, `k` is a multiple
+    /// of the stride).
+    pub(crate) fn samples_at(&self, k: usize) -> bool {
+        self.is_on() && self.samples.is_some() && k.is_multiple_of(self.stride)
+    }
+
     /// The plant stopped offering a model during the run: the analysis is
     /// reported absent (never half-filled).
     pub(crate) fn lost_model(&mut self) {

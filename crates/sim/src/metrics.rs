@@ -5,10 +5,12 @@
 use serde::Serialize;
 
 mod bounds;
+mod lanes;
 mod study;
 
 pub use bounds::{BoundsReport, ultimate_bounds};
 pub(crate) use bounds::{omega_e, omega_z};
+pub(crate) use lanes::LaneAccumulator;
 pub use study::{EffortMetrics, NEAR_BARRIER_FRACTION, ProximityMetrics, TransientMetrics};
 
 /// How a run ended.

@@ -175,6 +175,48 @@ fn thirteen_two_link_runs_equal_their_single_runs() {
     assert!(out.iter().all(|o| o.outcome == Outcome::Completed));
 }
 
+/// Run `i` of a family whose lanes differ in what the batch keeps per lane:
+/// barrier centres, metrics windows (inside the run, so the window sums
+/// count), trace decimations, and references (runs 1, 3 and 4 follow
+/// another amplitude than run 0: in the first group lane 1 evaluates its
+/// reference and lane 3 copies it, in the second lane 0 evaluates its own
+/// and lane 1 reads the batch's shared samples of run 0's).
+fn per_lane(i: usize) -> Scenario {
+    load("xia2019-2link", "paper-dcrbf.toml", 1.5, |t| {
+        let f = i as f64;
+        t.insert("name".into(), format!("2link-lane-{i}").into());
+        t.insert("seed".into(), (500 + i as i64).into());
+        let c = table(t, "controller");
+        c.insert("barrier_centre".into(), floats(&[0.015 * f, -0.01 * f]));
+        let out = table(t, "output");
+        out.insert("metrics_window".into(), floats(&[0.4 + 0.1 * f, 1.2]));
+        out.insert("trace_decimation".into(), (7 + 3 * (i % 3) as i64).into());
+        if matches!(i, 1 | 3 | 4) {
+            let r = table(t, "reference");
+            let joints = r.get_mut("joints").unwrap().as_array_mut().unwrap();
+            let terms = joints[0].as_table_mut().unwrap().get_mut("terms").unwrap();
+            let t0 = terms.as_array_mut().unwrap()[0].as_table_mut().unwrap();
+            t0.insert("amplitude".into(), 0.9.into());
+        }
+    })
+}
+
+#[test]
+fn runs_with_their_own_centres_windows_decimations_and_references_equal_their_single_runs() {
+    let scenarios: Vec<Scenario> = (0..6).map(per_lane).collect();
+    let b = BatchSimulation::new(&scenarios).unwrap();
+    assert_eq!((b.groups(), b.singles()), (2, 0));
+    let out = against_single(&scenarios);
+    for (i, o) in out.iter().enumerate() {
+        assert_eq!(o.outcome, Outcome::Completed, "run {i}");
+        assert!(
+            o.metrics.samples_window > 0 && o.metrics.samples_window < o.metrics.samples,
+            "run {i}: the window covers part of the run"
+        );
+        assert_eq!(o.metrics.barrier_centre[1], -0.01 * i as f64, "run {i}");
+    }
+}
+
 /// A run whose joint 2 starts fast towards a barrier pulled in next to
 /// its start: the iBLF refuses a sample with `x1` at `k_a` a few periods in.
 fn hits_barrier() -> Scenario {

@@ -88,6 +88,7 @@ use super::factory::group_plant_with;
 pub use super::factory::{group_controller, group_plant, group_plant_at};
 use super::plant::LanePlant;
 use crate::error::SimError;
+use crate::metrics::LaneAccumulator;
 use crate::plant::{Dynamics, Integrated};
 use crate::reference::SinusoidReference;
 use crate::rigid_body::RigidBodyPlant;
@@ -176,8 +177,6 @@ struct Run {
     xd_ddot: Vec<f64>,
     tau: Vec<f64>,
     diag: Diagnostics,
-    /// `violations` before this sample's barrier metrics.
-    violations_before: u64,
     /// The sample where the run stopped and its `q` (rad).
     stop_k: usize,
     stop_q: Vec<f64>,
@@ -198,9 +197,19 @@ struct Group {
     xdc: Vec<Lanes>,
     xd_dot: Vec<Lanes>,
     xd_ddot: Vec<Lanes>,
+    /// `x_d` (rad), not centred, for the true error's metrics.
+    xd: Vec<Lanes>,
+    /// The barrier centres `c` (rad).
+    centre: Vec<Lanes>,
     tau: Vec<Lanes>,
     gravity: Vec<Lanes>,
     status: [Result<(), StepError>; LANES],
+    /// The runs' accumulators, stepped over the lanes (stored into each
+    /// run's recorder when it is refused, and in `finish`; `stored`).
+    acc: LaneAccumulator,
+    stored: Mask,
+    /// Each lane's `violations` before this sample's barrier metrics.
+    before: [u64; LANES],
     wall: f64,
     /// Per lane, the first lane with an equal reference (itself if none):
     /// its `x_d(t)` is copied, bit for bit, instead of evaluated again.
@@ -510,6 +519,15 @@ impl Group {
         }
         let ctrl = group_controller(group, ctrls);
         let n = plant.dof();
+        let centre = (0..n)
+            .map(|i| std::array::from_fn(|l| runs.get(l).map_or(0.0, |r| r.opts.centre[i])))
+            .collect();
+        let acc = LaneAccumulator::load(
+            &runs
+                .iter()
+                .map(|r| (&r.rec.acc, &r.rec.dev, &r.opts.ka[..]))
+                .collect::<Vec<_>>(),
+        );
         let soa = || vec![[0.0; LANES]; n];
         let mut active = [false; LANES];
         active[..runs.len()].fill(true);
@@ -530,9 +548,14 @@ impl Group {
             xdc: soa(),
             xd_dot: soa(),
             xd_ddot: soa(),
+            xd: soa(),
+            centre,
             tau: soa(),
             gravity: soa(),
             status: [Ok(()); LANES],
+            acc,
+            stored: [false; LANES],
+            before: [0; LANES],
             wall: 0.0,
             ref_src,
             tape: None,
@@ -569,8 +592,11 @@ impl Group {
         let mut ok = active;
         for (l, run) in self.runs.iter_mut().enumerate() {
             if let (true, Err(e)) = (active[l], self.status[l]) {
-                run.rec.refused(t, e, run.violations_before);
-                run.stop(k, None);
+                // the refusal's violation is counted on the run's own accumulator
+                self.acc.store(l, &mut run.rec.acc, &mut run.rec.dev);
+                self.stored[l] = true;
+                run.rec.refused(t, e, self.before[l]);
+                run.stop(k, (&self.q, l));
                 ok[l] = false;
             }
         }
@@ -592,39 +618,39 @@ impl Group {
         }
         let has_gravity = self.plant.gravity(ok, &self.q, &mut self.gravity);
         let diag = self.ctrl.diagnostics();
+        let signals = (&diag.e[..], &diag.z[..], &self.tau[..]);
+        let gravity = has_gravity.then_some(&self.gravity[..]);
+        self.acc.sample(ok, t, signals, gravity, period);
+        self.acc.state(ok, t, self.plant.x2(), &self.q, &self.xd);
         for (l, run) in self.runs.iter_mut().enumerate() {
             if !ok[l] {
                 continue;
             }
             let last = k == run.opts.periods;
-            // the recorder reads α, α̇ and the weight norms only in a trace
-            // row (Recorder::accepted), τ₁ and τ₂ never
-            run.scatter(
-                l,
-                &self.tau,
-                &self.gravity,
-                diag,
-                run.opts.trace_row(k, last),
-            );
-            let sample = Accepted {
-                k,
-                t,
-                q: &run.q,
-                v: &run.v,
-                x1c: &run.x1c,
-                xd: &run.xd,
-                tau: &run.tau,
-                d: &run.diag,
-                actuator: None,
-                measured: None,
-                last,
-            };
-            run.rec.accepted(
-                &run.opts,
-                &sample,
-                has_gravity,
-                Dynamics::model(&mut run.model),
-            );
+            if run.rec.reads_signals(&run.opts, k, last) {
+                run.fill(l, (&self.q, self.plant.x2()), &self.x1c, &self.xd);
+                // the recorder reads α, α̇ and the weight norms only in a
+                // trace row (Recorder::accepted_rest), τ₁ and τ₂ never
+                run.scatter(l, &self.tau, diag, run.opts.trace_row(k, last));
+                let sample = Accepted {
+                    k,
+                    t,
+                    q: &run.q,
+                    v: &run.v,
+                    x1c: &run.x1c,
+                    xd: &run.xd,
+                    tau: &run.tau,
+                    d: &run.diag,
+                    actuator: None,
+                    measured: None,
+                    last,
+                };
+                let model = Dynamics::model(&mut run.model);
+                run.rec.accepted_rest(&run.opts, &sample, model);
+            } else {
+                let has_model = Dynamics::model(&mut run.model).is_some();
+                run.rec.accepted_time(t, has_model);
+            }
             if last {
                 ok[l] = false;
             }
@@ -634,7 +660,7 @@ impl Group {
         for (l, run) in self.runs.iter_mut().enumerate() {
             if ok[l] && x1.iter().chain(x2).any(|x| !x[l].is_finite()) {
                 run.rec.diverged(t);
-                run.stop(k, Some((x1, l)));
+                run.stop(k, (x1, l));
                 ok[l] = false;
             }
         }
@@ -643,56 +669,70 @@ impl Group {
         ok.contains(&true)
     }
 
-    /// Every active lane's state, reference and barrier metrics at `t`:
-    /// into the runs' buffers and the structure-of-arrays inputs.
+    /// Every active lane's state, reference and barrier metrics at `t`,
+    /// into the structure-of-arrays inputs (a run's own buffers get its
+    /// reference only when it evaluates it; `Run::fill` copies the rest
+    /// where the recorder reads them).
     fn gather(&mut self, active: Mask, k: usize, t: f64) {
-        let (x1, x2) = (self.plant.x1(), self.plant.x2());
+        let x1 = self.plant.x1();
         let tape = self
             .tape
             .as_ref()
             .and_then(|(tp, on)| Some((tp.row(k)?, on)));
-        for l in 0..self.runs.len() {
+        let n = self.q.len();
+        for (l, run) in self.runs.iter_mut().enumerate() {
             if !active[l] {
                 continue;
             }
-            let (head, tail) = self.runs.split_at_mut(l);
-            let run = &mut tail[0];
-            match (tape, head.get(self.ref_src[l])) {
-                (Some(((xd, xd_dot, xd_ddot), on)), _) if on[l] => {
-                    run.xd.copy_from_slice(xd);
-                    run.xd_dot.copy_from_slice(xd_dot);
-                    run.xd_ddot.copy_from_slice(xd_ddot);
+            let src = self.ref_src[l];
+            let (xd, xd_dot, xd_ddot) = (&mut self.xd, &mut self.xd_dot, &mut self.xd_ddot);
+            match tape {
+                Some(((r, r_dot, r_ddot), on)) if on[l] => {
+                    for i in 0..n {
+                        (xd[i][l], xd_dot[i][l], xd_ddot[i][l]) = (r[i], r_dot[i], r_ddot[i]);
+                    }
                 }
-                (_, Some(src)) if active[self.ref_src[l]] => {
-                    run.xd.copy_from_slice(&src.xd);
-                    run.xd_dot.copy_from_slice(&src.xd_dot);
-                    run.xd_ddot.copy_from_slice(&src.xd_ddot);
+                // an earlier lane with an equal reference, bit for bit
+                _ if src < l && active[src] => {
+                    for i in 0..n {
+                        (xd[i][l], xd_dot[i][l], xd_ddot[i][l]) =
+                            (xd[i][src], xd_dot[i][src], xd_ddot[i][src]);
+                    }
                 }
-                _ => run
-                    .reference
-                    .eval_into(t, &mut run.xd, &mut run.xd_dot, &mut run.xd_ddot),
+                _ => {
+                    run.reference
+                        .eval_into(t, &mut run.xd, &mut run.xd_dot, &mut run.xd_ddot);
+                    for i in 0..n {
+                        (xd[i][l], xd_dot[i][l], xd_ddot[i][l]) =
+                            (run.xd[i], run.xd_dot[i], run.xd_ddot[i]);
+                    }
+                }
             }
-            for (i, c) in run.opts.centre.iter().enumerate() {
-                let q = x1[i][l];
-                run.q[i] = q;
-                run.v[i] = x2[i][l];
-                self.q[i][l] = q;
-                // the change of coordinates of a centred barrier (exact for c = 0)
-                run.x1c[i] = q - c;
-                self.x1c[i][l] = run.x1c[i];
-                self.xdc[i][l] = run.xd[i] - c;
-                self.xd_dot[i][l] = run.xd_dot[i];
-                self.xd_ddot[i][l] = run.xd_ddot[i];
-            }
-            run.violations_before = run.rec.acc.violations;
-            run.rec.acc.barrier(&run.x1c, &run.opts.ka);
         }
+        // the change of coordinates of a centred barrier (exact for c = 0)
+        for i in 0..n {
+            let c = self.centre[i];
+            for l in 0..LANES {
+                if active[l] {
+                    self.q[i][l] = x1[i][l];
+                    self.x1c[i][l] = x1[i][l] - c[l];
+                    self.xdc[i][l] = self.xd[i][l] - c[l];
+                }
+            }
+        }
+        self.before = self.acc.violations();
+        self.acc.barrier(active, &self.x1c);
     }
 
     fn finish(mut self) -> Vec<RunOutput> {
         let mut passes = self.model_passes();
         let share = self.wall / self.runs.len() as f64;
         let (ctrl, period) = (self.ctrl, self.period);
+        for (l, run) in self.runs.iter_mut().enumerate() {
+            if !self.stored[l] {
+                self.acc.store(l, &mut run.rec.acc, &mut run.rec.dev);
+            }
+        }
         self.runs
             .into_iter()
             .enumerate()
@@ -739,31 +779,22 @@ impl Run {
             xd_ddot: z(),
             tau: z(),
             diag: ctrl.diagnostics().clone(),
-            violations_before: 0,
             stop_k: 0,
             stop_q: z(),
         }
     }
 
-    /// Lane `l`'s torque, gravity and the diagnostics the recorder reads
-    /// into the run's buffers: `e`, `z` and `V1` at every sample, `α`, `α̇`
-    /// and the weight norms too when the sample is a trace `row`. (`τ₁`,
-    /// `τ₂` stay as built: no record reads them.)
-    fn scatter(
-        &mut self,
-        l: usize,
-        tau: &[Lanes],
-        gravity: &[Lanes],
-        d: &LaneDiagnostics,
-        row: bool,
-    ) {
+    /// Lane `l`'s torque and the diagnostics the recorder reads into the
+    /// run's buffers: `e`, `z` and `V1`, and `α`, `α̇` and the weight norms
+    /// too when the sample is a trace `row`. (`τ₁`, `τ₂` stay as built: no
+    /// record reads them; the accumulators read the lanes themselves.)
+    fn scatter(&mut self, l: usize, tau: &[Lanes], d: &LaneDiagnostics, row: bool) {
         let put = |dst: &mut [f64], src: &[Lanes]| {
             for (x, s) in dst.iter_mut().zip(src) {
                 *x = s[l];
             }
         };
         put(&mut self.tau, tau);
-        put(self.rec.gravity_buf(), gravity);
         let o = &mut self.diag;
         put(&mut o.e, &d.e);
         put(&mut o.z, &d.z);
@@ -775,17 +806,26 @@ impl Run {
         o.v1 = d.v1[l];
     }
 
-    /// The run stopped at sample `k`, its `q` the sample's (`None`) or
-    /// lane `l` of the plant's `x1` (`Some((x1, l))`).
-    fn stop(&mut self, k: usize, x1: Option<(&[Lanes], usize)>) {
+    /// The run stopped at sample `k`, its `q` (rad) lane `l` of `x1` (the
+    /// sample's `q`, or the plant's state after the advance).
+    fn stop(&mut self, k: usize, (x1, l): (&[Lanes], usize)) {
         self.stop_k = k;
-        match x1 {
-            None => self.stop_q.copy_from_slice(&self.q),
-            Some((x1, l)) => {
-                for (q, x) in self.stop_q.iter_mut().zip(x1) {
-                    *q = x[l];
-                }
-            }
+        for (q, x) in self.stop_q.iter_mut().zip(x1) {
+            *q = x[l];
         }
+    }
+
+    /// Lane `l`'s `q`, `q̇` (the sample's state `x`), `x1 − c` and `x_d`
+    /// into the run's buffers, for a sample the recorder reads.
+    fn fill(&mut self, l: usize, x: (&[Lanes], &[Lanes]), x1c: &[Lanes], xd: &[Lanes]) {
+        let put = |dst: &mut [f64], src: &[Lanes]| {
+            for (d, s) in dst.iter_mut().zip(src) {
+                *d = s[l];
+            }
+        };
+        put(&mut self.q, x.0);
+        put(&mut self.v, x.1);
+        put(&mut self.x1c, x1c);
+        put(&mut self.xd, xd);
     }
 }

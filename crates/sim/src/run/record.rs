@@ -195,11 +195,46 @@ impl Recorder {
         has_gravity: bool,
         model: Option<&mut dyn PlantModel>,
     ) {
-        let (k, t, d) = (s.k, s.t, s.d);
+        let (t, d) = (s.t, s.d);
         self.acc.sample(t, &d.e, &d.z, s.tau);
         let g = has_gravity.then_some(self.gravity.as_slice());
         self.acc.effort_with(s.tau, g, o.controller_period);
         self.dev.state(t, s.v, s.q, s.xd);
+        self.accepted_rest(o, s, model);
+    }
+
+    /// Whether [`accepted_rest`](Self::accepted_rest) at sample `k` (the
+    /// run's `last`) reads more of the sample than its time: at `k = 0`
+    /// (`V1(0)`, the analysis's `V2(0)`), at an approximation sample and at
+    /// a trace row. A loop that keeps the accumulators itself (the batched
+    /// one, [`crate::metrics::LaneAccumulator`]) and has no actuator or
+    /// sensing chain calls [`accepted_time`](Self::accepted_time) on the
+    /// other samples instead, without gathering the sample's signals.
+    pub(crate) fn reads_signals(&self, o: &LoopOptions, k: usize, last: bool) -> bool {
+        k == 0 || self.analysis.samples_at(k) || o.trace_row(k, last)
+    }
+
+    /// [`accepted_rest`](Self::accepted_rest) of a sample `k` at `t` (s)
+    /// where [`reads_signals`](Self::reads_signals) is false, the plant's
+    /// model present or not (`has_model`): what it does there.
+    pub(crate) fn accepted_time(&mut self, t: f64, has_model: bool) {
+        self.last_t = t;
+        if self.analysis.is_on() && !has_model {
+            self.analysis.lost_model();
+        }
+    }
+
+    /// Records an accepted sample apart from the accumulators (`acc`, and
+    /// `dev`'s state half): the actuator's bookkeeping, the time, `V1(0)`,
+    /// the analysis with `model`, and the trace row every
+    /// `trace_decimation`-th sample and at the last. Allocation-free.
+    pub(crate) fn accepted_rest(
+        &mut self,
+        o: &LoopOptions,
+        s: &Accepted<'_>,
+        model: Option<&mut dyn PlantModel>,
+    ) {
+        let (k, t, d) = (s.k, s.t, s.d);
         if let Some(a) = s.actuator {
             self.dev
                 .actuator(s.tau, a.delivered(), a.saturated(), a.rate_limited());
