@@ -2,9 +2,11 @@
 //! one scenario structure through `BatchSimulation` give, run by run, the
 //! `RunOutput` of `sim::run` — for 13 runs of the paper's 2-link arm (3 full
 //! groups of 4 and one group with one active lane) with different seeds,
-//! gains, payloads and initial states; with one run stopping at its barrier
-//! in mid-batch; for the Panda; with a run on the single-run fallback; and
-//! the typed error for a batch whose runs do not share a structure.
+//! gains, payloads and initial states; for 6 runs whose lanes differ in
+//! barrier centre, metrics window, trace decimation and reference; with one
+//! run stopping at its barrier in mid-batch; for the Panda; with a run on
+//! the single-run fallback; and the typed error for a batch whose runs do
+//! not share a structure.
 //!
 //! The comparison is per field with a relative tolerance
 //! `|a − b| ≤ tol·(1 + |b|)`: with `PerLane`/`PerLanePlant` (what the

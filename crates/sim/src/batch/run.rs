@@ -9,10 +9,15 @@
 //! reference, `x1 − c` and `x_d − c` and the barrier metrics; then the
 //! group's [`LaneController::compute`]; a lane whose sample is refused ends
 //! with the single-run engine's outcome; the accepted lanes are told the
-//! applied torque, adapt over `T_c` (not at their last sample), and each
-//! records its sample through the single-run engine's recorder
-//! (`run::record`: accumulators, effort with the group plant's `G(q)`, the
-//! model-dependent observer, trace rows); the lanes still running are
+//! applied torque, adapt over `T_c` (not at their last sample), and their
+//! samples are recorded: the accumulators (errors, torque, effort with the
+//! group plant's `G(q)`, barrier and device metrics) over the lanes at once
+//! (`metrics::LaneAccumulator`, each lane the single-run recorder's
+//! arithmetic, stored into the run's recorder when it is refused and at the
+//! end), the rest through the single-run engine's recorder
+//! (`run::record`: `V1(0)`, the model-dependent observer, trace rows) at
+//! the samples it reads, a run's buffers filled from the lanes only there;
+//! the lanes still running are
 //! advanced over `T_c` ([`LanePlant::advance`]) and a lane whose state is no
 //! longer finite ends as [`Outcome::PlantDiverged`](crate::Outcome). A lane
 //! that ends is masked out; the others go on. Nothing allocates once built.
@@ -81,8 +86,8 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use control::batch::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask};
-use control::{Controller, Diagnostics, StepError};
+use control::batch::{LANES, LaneController, LaneReference, Lanes, Mask};
+use control::{Controller, StepError};
 
 use super::factory::group_plant_with;
 pub use super::factory::{group_controller, group_plant, group_plant_at};
@@ -90,16 +95,16 @@ use super::plant::LanePlant;
 use crate::error::SimError;
 use crate::metrics::LaneAccumulator;
 use crate::plant::{Dynamics, Integrated};
-use crate::reference::SinusoidReference;
-use crate::rigid_body::RigidBodyPlant;
 use crate::run::record::{Accepted, End, Recorder};
 use crate::run::{LoopOptions, RunOutput, STEP_TIMING_STRIDE, Simulation};
 use crate::scenario::Scenario;
 
+mod member;
 mod pass;
 mod structure;
 mod tape;
 
+use member::Run;
 pub use structure::{Structure, fallback_reason};
 use tape::{ForceShare, ReferenceTape};
 
@@ -158,28 +163,6 @@ impl BatchError {
             source: Box::new(source),
         }
     }
-}
-
-/// One lane's run: its options, reference, recorders, the plant model the
-/// observer evaluates, and its per-sample buffers.
-struct Run {
-    opts: LoopOptions,
-    reference: SinusoidReference,
-    rec: Recorder,
-    /// The scenario's plant, for its model only (`M(q)` of the observer,
-    /// the bounds report and the stability indicator); never stepped.
-    model: RigidBodyPlant,
-    q: Vec<f64>,
-    v: Vec<f64>,
-    x1c: Vec<f64>,
-    xd: Vec<f64>,
-    xd_dot: Vec<f64>,
-    xd_ddot: Vec<f64>,
-    tau: Vec<f64>,
-    diag: Diagnostics,
-    /// The sample where the run stopped and its `q` (rad).
-    stop_k: usize,
-    stop_q: Vec<f64>,
 }
 
 /// A group of up to [`LANES`] runs stepped in lockstep.
@@ -710,13 +693,13 @@ impl Group {
             }
         }
         // the change of coordinates of a centred barrier (exact for c = 0)
-        for i in 0..n {
-            let c = self.centre[i];
+        let soa = self.q.iter_mut().zip(&mut self.x1c).zip(&mut self.xdc);
+        for (((q, x1c), xdc), ((x, c), xd)) in soa.zip(x1.iter().zip(&self.centre).zip(&self.xd)) {
             for l in 0..LANES {
                 if active[l] {
-                    self.q[i][l] = x1[i][l];
-                    self.x1c[i][l] = x1[i][l] - c[l];
-                    self.xdc[i][l] = self.xd[i][l] - c[l];
+                    q[l] = x[l];
+                    x1c[l] = x[l] - c[l];
+                    xdc[l] = xd[l] - c[l];
                 }
             }
         }
@@ -753,79 +736,5 @@ impl Group {
                 run.rec.finish(&run.opts, end)
             })
             .collect()
-    }
-}
-
-impl Run {
-    fn new(
-        s: &Scenario,
-        opts: LoopOptions,
-        rec: Recorder,
-        model: RigidBodyPlant,
-        ctrl: &(dyn Controller + Send),
-    ) -> Self {
-        let n = s.dof();
-        let z = || vec![0.0; n];
-        Self {
-            opts,
-            reference: s.reference().clone(),
-            rec,
-            model,
-            q: z(),
-            v: z(),
-            x1c: z(),
-            xd: z(),
-            xd_dot: z(),
-            xd_ddot: z(),
-            tau: z(),
-            diag: ctrl.diagnostics().clone(),
-            stop_k: 0,
-            stop_q: z(),
-        }
-    }
-
-    /// Lane `l`'s torque and the diagnostics the recorder reads into the
-    /// run's buffers: `e`, `z` and `V1`, and `α`, `α̇` and the weight norms
-    /// too when the sample is a trace `row`. (`τ₁`, `τ₂` stay as built: no
-    /// record reads them; the accumulators read the lanes themselves.)
-    fn scatter(&mut self, l: usize, tau: &[Lanes], d: &LaneDiagnostics, row: bool) {
-        let put = |dst: &mut [f64], src: &[Lanes]| {
-            for (x, s) in dst.iter_mut().zip(src) {
-                *x = s[l];
-            }
-        };
-        put(&mut self.tau, tau);
-        let o = &mut self.diag;
-        put(&mut o.e, &d.e);
-        put(&mut o.z, &d.z);
-        if row {
-            put(&mut o.alpha, &d.alpha);
-            put(&mut o.alpha_dot, &d.alpha_dot);
-            put(&mut o.weight_norms, &d.weight_norms);
-        }
-        o.v1 = d.v1[l];
-    }
-
-    /// The run stopped at sample `k`, its `q` (rad) lane `l` of `x1` (the
-    /// sample's `q`, or the plant's state after the advance).
-    fn stop(&mut self, k: usize, (x1, l): (&[Lanes], usize)) {
-        self.stop_k = k;
-        for (q, x) in self.stop_q.iter_mut().zip(x1) {
-            *q = x[l];
-        }
-    }
-
-    /// Lane `l`'s `q`, `q̇` (the sample's state `x`), `x1 − c` and `x_d`
-    /// into the run's buffers, for a sample the recorder reads.
-    fn fill(&mut self, l: usize, x: (&[Lanes], &[Lanes]), x1c: &[Lanes], xd: &[Lanes]) {
-        let put = |dst: &mut [f64], src: &[Lanes]| {
-            for (d, s) in dst.iter_mut().zip(src) {
-                *d = s[l];
-            }
-        };
-        put(&mut self.q, x.0);
-        put(&mut self.v, x.1);
-        put(&mut self.x1c, x1c);
-        put(&mut self.xd, xd);
     }
 }

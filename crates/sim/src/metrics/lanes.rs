@@ -442,8 +442,8 @@ mod tests {
                     lane.barrier(active, &x1c);
                     lane.sample(active, t, (&e, &z, &tau), with_g.then_some(&g[..]), period);
                     lane.state(active, t, &qd, &q, &xd);
-                    for l in 0..runs {
-                        assert_eq!(lane.violations()[l], accs[l].violations);
+                    for (l, acc) in accs.iter().enumerate() {
+                        assert_eq!(lane.violations()[l], acc.violations);
                     }
                 }
             }

@@ -6,7 +6,12 @@
 //! [`Recorder::accepted`]) and the post-processing into a [`RunOutput`]
 //! ([`Recorder::finish`]). Whatever loop steps the plant and the controller,
 //! a run's metrics, outcome and trace come from these functions, so both
-//! engines record a run the same way bit for bit.
+//! engines record a run the same way bit for bit. (The batched loop keeps
+//! the per-sample accumulators of its lanes in a
+//! [`LaneAccumulator`](crate::metrics::LaneAccumulator), the same
+//! arithmetic lane by lane, stored into each run's recorder before its
+//! refusal and `finish`, and calls [`Recorder::accepted_rest`] or
+//! [`Recorder::accepted_time`] for the rest.)
 
 use control::{Diagnostics, StepError};
 
