@@ -8,7 +8,7 @@
 
 mod common;
 
-use common::{bits, lane, lane_model, pack, random_vec, rng};
+use common::{bits, lane, lane_bits, lane_model, pack, random_vec, rng};
 use nalgebra::DMatrix;
 use neurobarrier_robot_model::lanes::{LANES, Lanes};
 use neurobarrier_robot_model::{
@@ -191,9 +191,11 @@ fn lanes_never_mix_and_repeated_calls_agree() {
         q[0][2] = f64::NAN;
         let dirty = crba_lanes(&lm, &mut ld, &q).to_vec();
         for l in [0, 1, 3] {
-            let a: Vec<u64> = lane(&clean, l).iter().map(|x| x.to_bits()).collect();
-            let b: Vec<u64> = lane(&dirty, l).iter().map(|x| x.to_bits()).collect();
-            assert_eq!(a, b, "{name}: lane {l} changed");
+            assert_eq!(
+                lane_bits(&clean, l),
+                lane_bits(&dirty, l),
+                "{name}: lane {l} changed"
+            );
         }
         assert!(lane(&dirty, 2).iter().any(|x| x.is_nan()));
         let again = crba_lanes(&lm, &mut ld, &c.q).to_vec();
@@ -210,14 +212,9 @@ fn a_configuration_of_the_wrong_length_panics_naming_it() {
     .unwrap();
     let lm = LaneModel::new([&m; LANES]).unwrap();
     let mut ld = LaneData::new(&lm);
-    let err = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+    let msg = common::panic_message("a q of length 1 on a 2-joint model is refused", || {
         let _ = crba_lanes(&lm, &mut ld, &[[0.0; LANES]]);
-    }))
-    .expect_err("a q of length 1 on a 2-joint model is refused");
-    let msg = err
-        .downcast_ref::<String>()
-        .map(String::as_str)
-        .unwrap_or_default();
+    });
     assert!(
         msg.contains("crba_lanes: q has length 1") && msg.contains("nv = 2"),
         "{msg}"

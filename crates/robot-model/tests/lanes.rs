@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::{bits, lane, lane_model, pack, random_vec, rng};
+use common::{bits, lane, lane_bits, lane_model, pack, random_vec, rng};
 use nalgebra::Vector6;
 use neurobarrier_robot_model::lanes::{
     LANES, Lanes, aba_placed, gravity_placed, place_gravity_lanes, place_lanes,
@@ -265,15 +265,9 @@ fn aba_placed_refuses_unplaced_data() {
     let lm = lane_model(&c.models);
     let mut d = LaneData::new(&lm);
     aba_lanes(&lm, &mut d, &c.q, &c.v, &c.tau, None);
-    let err = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+    let msg = common::panic_message("aba_placed ran on unplaced data", || {
         aba_placed(&lm, &mut d, &c.v, &c.tau, None);
-    }))
-    .expect_err("aba_placed ran on unplaced data");
-    let msg = err
-        .downcast_ref::<&str>()
-        .map(|m| m.to_string())
-        .or_else(|| err.downcast_ref::<String>().cloned())
-        .unwrap_or_default();
+    });
     assert!(msg.contains("not placed"), "panic message: {msg:?}");
 }
 
@@ -291,9 +285,11 @@ fn lanes_never_mix() {
         v[q.len() - 1][2] = f64::INFINITY;
         let dirty = aba_lanes(&lm, &mut ld, &q, &v, &c.tau, Some((c.link, &c.f))).to_vec();
         for l in [0, 1, 3] {
-            let a: Vec<u64> = lane(&clean, l).iter().map(|x| x.to_bits()).collect();
-            let b: Vec<u64> = lane(&dirty, l).iter().map(|x| x.to_bits()).collect();
-            assert_eq!(a, b, "{name}: lane {l} changed");
+            assert_eq!(
+                lane_bits(&clean, l),
+                lane_bits(&dirty, l),
+                "{name}: lane {l} changed"
+            );
         }
         assert!(lane(&dirty, 2).iter().any(|x| !x.is_finite()));
     }

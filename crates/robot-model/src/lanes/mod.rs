@@ -609,7 +609,7 @@ pub fn place_lanes(model: &LaneModel, data: &mut LaneData, q: &[Lanes]) {
 pub fn gravity_lanes<'d>(model: &LaneModel, data: &'d mut LaneData, q: &[Lanes]) -> &'d [Lanes] {
     check_len("gravity_lanes", "q", q, model.nv());
     data.placed = false;
-    gravity_at(model, data, kernel::GravityAt::Q(q))
+    gravity_at("gravity_lanes", model, data, kernel::GravityAt::Q(q))
 }
 
 /// [`gravity_lanes`] at the configuration `q` the data is placed at ([`place_lanes`],
@@ -625,7 +625,7 @@ pub fn gravity_placed<'d>(model: &LaneModel, data: &'d mut LaneData) -> &'d [Lan
         data.placed,
         "gravity_placed: the lane data is not placed (call place_lanes first)"
     );
-    gravity_at(model, data, kernel::GravityAt::Placed)
+    gravity_at("gravity_placed", model, data, kernel::GravityAt::Placed)
 }
 
 /// [`place_lanes`] then [`gravity_placed`] in one pass over the bodies: places the data
@@ -642,7 +642,12 @@ pub fn place_gravity_lanes<'d>(
     q: &[Lanes],
 ) -> &'d [Lanes] {
     check_len("place_gravity_lanes", "q", q, model.nv());
-    gravity_at(model, data, kernel::GravityAt::Place(q));
+    gravity_at(
+        "place_gravity_lanes",
+        model,
+        data,
+        kernel::GravityAt::Place(q),
+    );
     data.placed_q.copy_from_slice(q);
     data.placed = true;
     &data.g
@@ -650,14 +655,12 @@ pub fn place_gravity_lanes<'d>(
 
 #[track_caller]
 fn gravity_at<'d>(
+    func: &str,
     model: &LaneModel,
     data: &'d mut LaneData,
     at: kernel::GravityAt<'_>,
 ) -> &'d [Lanes] {
-    assert!(
-        data.ws.len() == model.nv(),
-        "gravity_lanes: data of another model"
-    );
+    assert!(data.ws.len() == model.nv(), "{func}: data of another model");
     let LaneData { ws, g, backend, .. } = data;
     dispatch(
         *backend,

@@ -188,6 +188,23 @@ pub fn lane(x: &[Lanes], l: usize) -> Vec<f64> {
     x.iter().map(|v| v[l]).collect()
 }
 
+/// The bits of lane `l` of per-joint lane values.
+pub fn lane_bits(x: &[Lanes], l: usize) -> Vec<u64> {
+    x.iter().map(|v| v[l].to_bits()).collect()
+}
+
+/// The message of the panic `f` raises (a `&str` or `String` payload).
+///
+/// # Panics
+/// If `f` returns without panicking (`what` says what should have panicked).
+pub fn panic_message(what: &str, f: impl FnOnce()) -> String {
+    let err = std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).expect_err(what);
+    err.downcast_ref::<&str>()
+        .map(|m| (*m).to_owned())
+        .or_else(|| err.downcast_ref::<String>().cloned())
+        .unwrap_or_default()
+}
+
 /// The bits of every lane value.
 pub fn bits(x: &[Lanes]) -> Vec<[u64; LANES]> {
     x.iter().map(|v| v.map(f64::to_bits)).collect()
