@@ -261,13 +261,8 @@ impl SpectrumRange {
         }
     }
 
-    /// `lo + s·tr M`, the shift whose `M − shift·I ≻ 0` certifies the
-    /// lower side, once both extremes exist.
-    pub(crate) fn lower_shift(&self, m: &DMatrix<f64>) -> Option<f64> {
-        self.lower_shift_at(trace_abs(m))
-    }
-
-    /// [`lower_shift`](Self::lower_shift) for `tr = Σ |M_ii|` (as
+    /// `lo + s·tr`, the shift whose `M − shift·I ≻ 0` certifies the lower
+    /// side, once both extremes exist, for `tr = Σ |M_ii|` (as
     /// [`trace_abs`] sums it).
     pub(crate) fn lower_shift_at(&self, tr: f64) -> Option<f64> {
         (!self.exhaustive && self.lo.is_finite() && self.hi.is_finite())
@@ -280,11 +275,11 @@ impl SpectrumRange {
         self.hi - SLACK * tr
     }
 
-    /// Whether `λ_max(M) < hi` provably: Gershgorin's bound on the lower
-    /// triangle mirrored, else `(hi − s·tr M) I − M ≻ 0`.
-    pub(crate) fn upper_holds(&mut self, m: &DMatrix<f64>) -> bool {
+    /// Whether `λ_max(M) < b` provably, for the bound `b` =
+    /// [`upper_bound_at`](Self::upper_bound_at)`(Σ |M_ii|)` (`hi − s·tr M`):
+    /// Gershgorin's bound on the lower triangle mirrored, else `b I − M ≻ 0`.
+    pub(crate) fn upper_holds(&mut self, m: &DMatrix<f64>, b: f64) -> bool {
         let n = m.nrows();
-        let b = self.upper_bound_at(trace_abs(m));
         let gershgorin = (0..n)
             .map(|i| {
                 m[(i, i)]
@@ -314,10 +309,11 @@ impl SpectrumRange {
 
     /// Whether every eigenvalue of `m` lies strictly inside `(lo, hi)`.
     fn inside(&mut self, m: &DMatrix<f64>) -> bool {
-        let Some(a) = self.lower_shift(m) else {
+        let tr = trace_abs(m);
+        let Some(a) = self.lower_shift_at(tr) else {
             return false;
         };
-        if !self.upper_holds(m) {
+        if !self.upper_holds(m, self.upper_bound_at(tr)) {
             return false;
         }
         self.fit(m);
@@ -705,7 +701,7 @@ mod tests {
                 range.lo = 0.0;
                 let d: Vec<f64> = shift.iter().map(|x| x[l]).collect();
                 let mut b = DMatrix::zeros(n, n);
-                let holds = on[l] && range.upper_holds(m);
+                let holds = on[l] && range.upper_holds(m, range.upper_bound_at(trace_abs(m)));
                 assert_eq!(up[l], holds, "case {case}, lane {l}: upper side");
                 let want = holds && factors_shifted(m, &d, &mut b);
                 assert_eq!(got[l], want, "case {case}, lane {l}: certificate");

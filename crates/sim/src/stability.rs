@@ -361,11 +361,11 @@ impl Pass {
         t: f64,
         order: usize,
     ) {
-        if let Some((a, _)) =
+        if let Some((a, b)) =
             Self::inputs(range, scan.as_deref(), q, trace_abs(m), &mut self.shifts)
         {
             self.shifts.iter_mut().for_each(|s| *s = s.max(a));
-            if range.upper_holds(m) && factors_shifted(m, &self.shifts, &mut self.buf) {
+            if range.upper_holds(m, b) && factors_shifted(m, &self.shifts, &mut self.buf) {
                 range.skipped();
                 return;
             }

@@ -63,7 +63,8 @@ use alloc::string::{String, ToString};
 use alloc::vec;
 use alloc::vec::Vec;
 
-use super::lane_kernels::{Adapt, LaneNet, Step, StepOut, TwoLevel, blend, gather};
+use super::gather;
+use super::lane_kernels::{Adapt, LaneNet, Step, StepOut, TwoLevel, blend};
 use super::lane_ops::{all, select};
 use super::{LANES, LaneController, LaneDiagnostics, LaneReference, Lanes, Mask};
 use crate::controller::{InputLayout, Reference};

@@ -11,7 +11,7 @@ use lanes::math;
 use nn::RbfNetwork;
 
 use super::lane_ops::{Ops, Portable, Wide, all, log1p_parts4, select};
-use super::{LANES, LaneDiagnostics, LaneReference, Lanes, Mask};
+use super::{LANES, LaneDiagnostics, LaneReference, Lanes, Mask, gather};
 use crate::controller::InputLayout;
 use crate::network_part::AdaptScheme;
 use crate::spec::Network;
@@ -71,13 +71,6 @@ pub(super) struct LaneNet {
     /// One lane's `Z` and `S′` for nn's own regressor.
     pub(super) z_lane: Vec<f64>,
     pub(super) s_lane: Vec<f64>,
-}
-
-/// Lane `l` of `v` into `out` (same length).
-pub(super) fn gather(v: &[Lanes], l: usize, out: &mut [f64]) {
-    for (o, x) in out.iter_mut().zip(v) {
-        *o = x[l];
-    }
 }
 
 /// The first step, τ2 and the network half of all four lanes in one

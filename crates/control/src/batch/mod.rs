@@ -39,6 +39,16 @@ pub type Lanes = [f64; LANES];
 /// Which lanes are active (`true`: the lane's run is still going).
 pub type Mask = [bool; LANES];
 
+/// Lane `l` of the per-joint lane values `v` (`v[i][l]`: joint `i`) into
+/// `out`, one run's values (the same length: `debug_assert`ed).
+#[inline]
+pub fn gather(v: &[Lanes], l: usize, out: &mut [f64]) {
+    debug_assert_eq!(v.len(), out.len(), "gather: lengths differ");
+    for (o, x) in out.iter_mut().zip(v) {
+        *o = x[l];
+    }
+}
+
 /// The reference of a group at one sample, per joint and lane (length n
 /// each): `x_d` (rad), `ẋ_d` (rad/s), `ẍ_d` (rad/s²), already in the
 /// controller's coordinates (a centred barrier's `x_d − c`).

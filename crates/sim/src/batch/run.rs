@@ -104,7 +104,7 @@ mod pass;
 mod structure;
 mod tape;
 
-use member::Run;
+use member::{Run, Signals};
 pub use structure::{Structure, fallback_reason};
 use tape::{ForceShare, ReferenceTape};
 
@@ -601,20 +601,25 @@ impl Group {
         }
         let has_gravity = self.plant.gravity(ok, &self.q, &mut self.gravity);
         let diag = self.ctrl.diagnostics();
-        let signals = (&diag.e[..], &diag.z[..], &self.tau[..]);
+        let errors = (&diag.e[..], &diag.z[..], &self.tau[..]);
         let gravity = has_gravity.then_some(&self.gravity[..]);
-        self.acc.sample(ok, t, signals, gravity, period);
+        self.acc.sample(ok, t, errors, gravity, period);
         self.acc.state(ok, t, self.plant.x2(), &self.q, &self.xd);
+        let signals = Signals {
+            x: (&self.q, self.plant.x2()),
+            x1c: &self.x1c,
+            xd: &self.xd,
+            tau: &self.tau,
+        };
         for (l, run) in self.runs.iter_mut().enumerate() {
             if !ok[l] {
                 continue;
             }
             let last = k == run.opts.periods;
             if run.rec.reads_signals(&run.opts, k, last) {
-                run.fill(l, (&self.q, self.plant.x2()), &self.x1c, &self.xd);
                 // the recorder reads α, α̇ and the weight norms only in a
                 // trace row (Recorder::accepted_rest), τ₁ and τ₂ never
-                run.scatter(l, &self.tau, diag, run.opts.trace_row(k, last));
+                run.fill(l, &signals, diag, run.opts.trace_row(k, last));
                 let sample = Accepted {
                     k,
                     t,

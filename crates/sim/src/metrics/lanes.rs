@@ -220,16 +220,14 @@ impl LaneAccumulator {
         let mut any = [false; LANES];
         let mut near = [false; LANES];
         for (j, x) in self.joints.iter_mut().zip(x1c) {
+            // every lane computes, an inactive one keeps its values (fold)
+            let m: Lanes = std::array::from_fn(|l| j.ka[l] - x[l].abs());
+            let ratio: Lanes = std::array::from_fn(|l| m[l] / j.ka[l]);
+            fold(&mut j.min_margin, active, &m, f64::min);
+            fold(&mut self.min_margin_ratio, active, &ratio, f64::min);
             for l in 0..LANES {
-                // every lane computes, an inactive one keeps its values (so
-                // the loop has no branch and vectorises)
-                let on = active[l];
-                let m = j.ka[l] - x[l].abs();
-                upd(&mut j.min_margin[l], on, |x| x.min(m));
-                let ratio = m / j.ka[l];
-                upd(&mut self.min_margin_ratio[l], on, |x| x.min(ratio));
-                near[l] |= on & (ratio < NEAR_BARRIER_FRACTION);
-                let over = on & (m <= 0.0);
+                near[l] |= active[l] & (ratio[l] < NEAR_BARRIER_FRACTION);
+                let over = active[l] & (m[l] <= 0.0);
                 j.violations[l] += u64::from(over);
                 any[l] |= over;
             }
@@ -263,6 +261,7 @@ impl LaneAccumulator {
         let mut s2 = [0.0; LANES];
         let mut sg = [0.0; LANES];
         let mut sd = [0.0; LANES];
+        // G per joint, or 0 for every joint without gravity (sg then unused)
         let zero = [[0.0; LANES]];
         let g = gravity.unwrap_or(&zero).iter().cycle();
         for ((j, g), ((e, z), tau)) in self.joints.iter_mut().zip(g).zip(e.iter().zip(z).zip(tau)) {
@@ -316,16 +315,16 @@ impl LaneAccumulator {
             std::array::from_fn(|l| active[l] & (t >= self.dev_w0[l]) & (t <= self.dev_w1[l]));
         let mut any = [false; LANES];
         for (j, (qd, (q, xd))) in self.joints.iter_mut().zip(qd.iter().zip(q.iter().zip(xd))) {
+            let e: Lanes = std::array::from_fn(|l| q[l] - xd[l]);
+            let e2: Lanes = std::array::from_fn(|l| e[l] * e[l]);
+            let add = |x: f64, v: f64| x + v;
+            fold(&mut j.dev_sum_e2, active, &e2, add);
+            fold(&mut j.dev_max_e, active, &e.map(f64::abs), f64::max);
+            fold(&mut j.dev_sum_e2_w, inw, &e2, add);
             for l in 0..LANES {
-                let on = active[l];
-                let over = on & (qd[l].abs() > j.vel_limit[l]);
+                let over = active[l] & (qd[l].abs() > j.vel_limit[l]);
                 j.vel_exceed[l] += u64::from(over);
                 any[l] |= over;
-                let e = q[l] - xd[l];
-                let e2 = e * e;
-                upd(&mut j.dev_sum_e2[l], on, |x| x + e2);
-                upd(&mut j.dev_max_e[l], on, |x| x.max(e.abs()));
-                upd(&mut j.dev_sum_e2_w[l], inw[l], |x| x + e2);
             }
         }
         for l in 0..LANES {
@@ -342,12 +341,6 @@ impl LaneAccumulator {
 fn fold(x: &mut Lanes, on: Mask, v: &Lanes, f: impl Fn(f64, f64) -> f64) {
     let new: Lanes = std::array::from_fn(|l| f(x[l], v[l]));
     *x = std::array::from_fn(|l| if on[l] { new[l] } else { x[l] });
-}
-
-/// `*x = f(*x)` where `on`, else `*x` unchanged (a select, not a branch).
-#[inline(always)]
-fn upd(x: &mut f64, on: bool, f: impl FnOnce(f64) -> f64) {
-    *x = if on { f(*x) } else { *x };
 }
 
 #[cfg(test)]

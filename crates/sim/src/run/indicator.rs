@@ -14,7 +14,7 @@ use crate::spectrum::{
     SpectrumRange, certify_lanes, factors_shifted_lanes, trace_abs_lanes, visiting_order,
 };
 use crate::stability::{Pass, Scan, VelocityGain};
-use control::batch::{LANES, Lanes, Mask};
+use control::batch::{LANES, Lanes, Mask, gather};
 use nalgebra::DMatrix;
 
 impl<C: Controller + ?Sized, P: Plant> Simulation<C, P> {
@@ -206,9 +206,7 @@ pub(crate) fn visit_lanes(
                 w.certified += 1;
                 continue;
             }
-            for (dst, src) in w.m.as_mut_slice().iter_mut().zip(ms) {
-                *dst = src[l];
-            }
+            gather(ms, l, w.m.as_mut_slice());
             match (range_ok[l], scan_ok[l]) {
                 (true, _) => st.visit_scan(&w.m, q, *t, order),
                 (_, true) => st.visit_range(&w.m),

@@ -1,7 +1,7 @@
 //! [`Run`]: one lane's run of a batched group, with the buffers the
 //! recorder reads (filled from the group's lanes where it reads them).
 
-use control::batch::{LaneDiagnostics, Lanes};
+use control::batch::{LaneDiagnostics, Lanes, gather};
 use control::{Controller, Diagnostics};
 
 use crate::reference::SinusoidReference;
@@ -65,48 +65,41 @@ impl Run {
         }
     }
 
-    /// Lane `l`'s torque and the diagnostics the recorder reads into the
-    /// run's buffers: `e`, `z` and `V1`, and `α`, `α̇` and the weight norms
-    /// too when the sample is a trace `row`. (`τ₁`, `τ₂` stay as built: no
-    /// record reads them; the accumulators read the lanes themselves.)
-    pub(super) fn scatter(&mut self, l: usize, tau: &[Lanes], d: &LaneDiagnostics, row: bool) {
-        let put = |dst: &mut [f64], src: &[Lanes]| {
-            for (x, s) in dst.iter_mut().zip(src) {
-                *x = s[l];
-            }
-        };
-        put(&mut self.tau, tau);
-        let o = &mut self.diag;
-        put(&mut o.e, &d.e);
-        put(&mut o.z, &d.z);
-        if row {
-            put(&mut o.alpha, &d.alpha);
-            put(&mut o.alpha_dot, &d.alpha_dot);
-            put(&mut o.weight_norms, &d.weight_norms);
-        }
-        o.v1 = d.v1[l];
-    }
-
     /// The run stopped at sample `k`, its `q` (rad) lane `l` of `x1` (the
     /// sample's `q`, or the plant's state after the advance).
     pub(super) fn stop(&mut self, k: usize, (x1, l): (&[Lanes], usize)) {
         self.stop_k = k;
-        for (q, x) in self.stop_q.iter_mut().zip(x1) {
-            *q = x[l];
-        }
+        gather(x1, l, &mut self.stop_q);
     }
 
-    /// Lane `l`'s `q`, `q̇` (the sample's state `x`), `x1 − c` and `x_d`
-    /// into the run's buffers, for a sample the recorder reads.
-    pub(super) fn fill(&mut self, l: usize, x: (&[Lanes], &[Lanes]), x1c: &[Lanes], xd: &[Lanes]) {
-        let put = |dst: &mut [f64], src: &[Lanes]| {
-            for (d, s) in dst.iter_mut().zip(src) {
-                *d = s[l];
-            }
-        };
-        put(&mut self.q, x.0);
-        put(&mut self.v, x.1);
-        put(&mut self.x1c, x1c);
-        put(&mut self.xd, xd);
+    /// Lane `l` of a sample the recorder reads into the run's buffers: the
+    /// sample's state `x = (q, q̇)`, `x1 − c`, `x_d`, the torque, and the
+    /// diagnostics' `e`, `z` and `V1`, with `α`, `α̇` and the weight norms
+    /// too when the sample is a trace `row`. (`τ₁`, `τ₂` stay as built: no
+    /// record reads them; the accumulators read the lanes themselves.)
+    pub(super) fn fill(&mut self, l: usize, s: &Signals<'_>, d: &LaneDiagnostics, row: bool) {
+        gather(s.x.0, l, &mut self.q);
+        gather(s.x.1, l, &mut self.v);
+        gather(s.x1c, l, &mut self.x1c);
+        gather(s.xd, l, &mut self.xd);
+        gather(s.tau, l, &mut self.tau);
+        let o = &mut self.diag;
+        gather(&d.e, l, &mut o.e);
+        gather(&d.z, l, &mut o.z);
+        if row {
+            gather(&d.alpha, l, &mut o.alpha);
+            gather(&d.alpha_dot, l, &mut o.alpha_dot);
+            gather(&d.weight_norms, l, &mut o.weight_norms);
+        }
+        o.v1 = d.v1[l];
     }
+}
+
+/// A group's signals at one sample, per joint and lane: the state `x = (q,
+/// q̇)` (rad, rad/s), `x1 − c` and `x_d` (rad), the torque `tau` (N·m).
+pub(super) struct Signals<'a> {
+    pub(super) x: (&'a [Lanes], &'a [Lanes]),
+    pub(super) x1c: &'a [Lanes],
+    pub(super) xd: &'a [Lanes],
+    pub(super) tau: &'a [Lanes],
 }
