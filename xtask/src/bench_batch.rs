@@ -60,6 +60,9 @@ use serde::Serialize;
 use serde_json::Value;
 use sim::Scenario;
 
+#[cfg(test)]
+mod readme;
+
 /// Arguments of `cargo xtask bench-batch`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
